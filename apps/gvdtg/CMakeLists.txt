@@ -1,0 +1,7 @@
+find_package(CLI11 REQUIRED)
+file(GLOB GVDTG_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(gvdtg_cli ${GVDTG_APP_SOURCES})
+set_target_properties(gvdtg_cli PROPERTIES OUTPUT_NAME gvdtg)
+target_link_libraries(gvdtg_cli PRIVATE gvdtg::gvdtg CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(gvdtg_cli PRIVATE ${GVDTG_WARNINGS})
+install(TARGETS gvdtg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+# One program per bench/bench_*.cpp.
+file(GLOB GVDTG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${GVDTG_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE gvdtg::gvdtg benchmark::benchmark OpenCVModules::OpenCVModules)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${name} PRIVATE GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Grid utilities: line of sight, inflation, shortest paths. All take core types only.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "gvdtg/grid/occupancy_grid.hpp"
+
+namespace gvdtg {
+
+/// Every cell a segment between two cell centres touches, including both ends (supercover:
+/// when the segment passes exactly through a cell corner, both side cells are included).
+std::vector<CellIndex> supercoverLine(CellIndex a, CellIndex b);
+
+/// Calls `visit(x, y)` for each supercover cell from a to b, stopping early when it returns false.
+/// Returns false if stopped early.
+bool forEachSupercoverCell(CellIndex a, CellIndex b, const std::function<bool(int, int)>& visit);
+
+/// True when every supercover cell between a and b is Free (Unknown and Occupied block,
+/// out of bounds blocks).
+bool lineOfSight(const OccupancyGrid& grid, CellIndex a, CellIndex b);
+
+/// A boolean mask of cells where a disk of `radius_m` centred on the cell centre would touch a
+/// blocking cell (Occupied; also Unknown when `unknown_blocks`). Result is row-major like the grid,
+/// 1 = blocked. Out-of-bounds counts as blocking.
+std::vector<std::uint8_t> inflate(const OccupancyGrid& grid, double radius_m, bool unknown_blocks);
+
+/// Offsets (dx, dy) of all cells whose centre lies within `radius_cells` of the origin cell centre.
+std::vector<CellIndex> diskOffsets(double radius_cells);
+
+/// A 8-connected grid path, from start to goal inclusive, and its length [cells].
+struct GridPath {
+  std::vector<CellIndex> cells;
+  double length_cells = 0.0;
+  bool found() const { return !cells.empty(); }
+};
+
+/// Traversability predicate used by the searches: true when the robot may stand on (x, y).
+using Passable = std::function<bool(int, int)>;
+
+/// A predicate over a blocked-mask as produced by inflate().
+Passable passableFromMask(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked);
+
+/// 8-connected A* with octile heuristic. Diagonal moves must not cut a blocked corner.
+/// Returns an empty path when no path exists or an endpoint is not passable.
+GridPath aStar(const OccupancyGrid& grid, CellIndex start, CellIndex goal, const Passable& passable);
+
+/// Bidirectional A* (two frontiers meeting in the middle, front-to-end octile heuristics,
+/// stopping rule of Pohl / Ikeda: stop when min f of either side >= best meeting cost).
+/// Returns a shortest path, same cost as aStar().
+GridPath bidirectionalAStar(const OccupancyGrid& grid, CellIndex start, CellIndex goal, const Passable& passable);
+
+/// Shortest 8-connected path distances [cells] from `source` to every cell (Dijkstra, same move
+/// rules as aStar). Unreachable cells hold +infinity. Stops expanding beyond `max_distance`.
+std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source, const Passable& passable,
+                                 double max_distance = std::numeric_limits<double>::infinity());
+
+/// Reconstructs the path to `goal` from a distance field by steepest descent (empty if unreachable).
+GridPath pathFromDistanceField(const OccupancyGrid& grid, const std::vector<float>& field, CellIndex goal,
+                               const Passable& passable);
+
+/// Converts grid cells to world points (cell centres).
+std::vector<Point2> toWorld(const OccupancyGrid& grid, const std::vector<CellIndex>& cells);
+
+/// Removes intermediate cells of a path while line of sight (for the predicate) holds between the
+/// kept points; the result starts and ends with the original ends.
+std::vector<CellIndex> shortcutPath(const std::vector<CellIndex>& cells, const Passable& passable);
+
+}  // namespace gvdtg

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The interface between every exploration planner and its driver (simulator, ROS node).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gvdtg/grid/occupancy_grid.hpp"
+
+namespace gvdtg {
+
+enum class PlanStatus {
+  Goal,   ///< a goal and a path to it
+  Done,   ///< no frontier left: exploration complete
+  Stuck,  ///< frontiers exist but none is reachable
+};
+
+const char* toString(PlanStatus s);
+
+/// What a planner sees each tick: the explored map (never the ground truth) and the pose.
+struct PlanRequest {
+  const OccupancyGrid& map;
+  Pose2 robot;
+  double time_s = 0.0;
+};
+
+/// A circle in world coordinates, for debug layers.
+struct DebugCircle {
+  double x = 0.0, y = 0.0, r = 0.0;
+  int id = -1;
+};
+
+/// The cost terms of a candidate target (paper eq. viewpoint_selection).
+struct TargetCost {
+  Point2 target;
+  bool direct = false;      ///< straight collision-free line from the robot
+  double d_t = 0.0;         ///< Euclidean distance when direct [m]
+  double t = 0.0;           ///< topological path length (incl. D_e) otherwise [m]
+  int n = 0;                ///< topological nodes on the path
+  double d_e = 0.0;         ///< end node → target [m]
+  double theta_t = 0.0;     ///< heading change [rad], in [0, pi]
+  double total = 0.0;       ///< C
+  int node_id = -1;         ///< GVD node of the frontier
+};
+
+/// What a planner can show of its reasoning (figures, replay viewer, RViz markers).
+struct DebugLayers {
+  std::vector<DebugCircle> gvd_nodes;
+  std::vector<DebugCircle> topo_nodes;
+  std::vector<std::vector<Point2>> edges;       ///< polylines
+  std::vector<Point2> frontiers;
+  std::vector<Point2> blacklisted;
+  std::optional<TargetCost> chosen;
+  std::vector<TargetCost> runners_up;           ///< next-best candidates, cheapest first
+};
+
+struct Plan {
+  PlanStatus status = PlanStatus::Done;
+  Point2 goal{};
+  std::vector<Point2> path;   ///< from (near) the robot to the goal, world coordinates
+  std::string reason;         ///< human-readable why (for Stuck/Done, and for logs)
+  std::vector<Point2> unreachable_frontiers;  ///< filled when Stuck
+  DebugLayers debug;
+};
+
+class ExplorationPlanner {
+ public:
+  virtual ~ExplorationPlanner() = default;
+  /// Called every replanning tick.
+  virtual Plan plan(const PlanRequest& request) = 0;
+  virtual std::string_view name() const = 0;
+  /// Told by the driver that the current goal could not be reached (path blocked, no progress).
+  virtual void reportFailure(Point2 /*goal*/) {}
+};
+
+}  // namespace gvdtg

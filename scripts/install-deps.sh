@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian packages gvdtg needs to build and test. Idempotent; quiet when all is present.
+# Usage: scripts/install-deps.sh [--ros]
+set -euo pipefail
+pkgs=(cmake g++ make ninja-build pkg-config
+      libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+      libnanoflann-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+      libgtest-dev libgmock-dev libbenchmark-dev)
+if [[ "${1:-}" == "--ros" ]]; then
+  pkgs+=(ros-core-dev libroscpp-dev rosbash ros-nav-msgs libtf2-ros-dev)
+fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+[[ $(id -u) -ne 0 ]] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq >/dev/null
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

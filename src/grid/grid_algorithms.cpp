@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/grid/grid_algorithms.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace gvdtg {
+namespace {
+
+constexpr double kSqrt2 = 1.4142135623730951;
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+double octile(int ax, int ay, int bx, int by) {
+  const int dx = std::abs(ax - bx);
+  const int dy = std::abs(ay - by);
+  return (kSqrt2 - 1.0) * std::min(dx, dy) + std::max(dx, dy);
+}
+
+// A diagonal step is allowed only when both orthogonal neighbours are passable (no corner cutting).
+bool stepAllowed(const OccupancyGrid& g, const Passable& passable, int x, int y, int k) {
+  const int nx = x + kDx[k];
+  const int ny = y + kDy[k];
+  if (!g.inBounds(nx, ny) || !passable(nx, ny)) return false;
+  if (k >= 4) return passable(x + kDx[k], y) && passable(x, y + kDy[k]);
+  return true;
+}
+
+double stepCost(int k) { return k >= 4 ? kSqrt2 : 1.0; }
+
+struct QueueEntry {
+  double f;
+  double g;
+  std::size_t idx;
+  bool operator>(const QueueEntry& o) const { return f > o.f || (f == o.f && idx > o.idx); }
+};
+using MinQueue = std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>>;
+
+GridPath tracePath(const OccupancyGrid& g, const std::vector<std::int64_t>& parent, std::size_t from_idx) {
+  GridPath p;
+  for (std::int64_t i = static_cast<std::int64_t>(from_idx); i >= 0; i = parent[static_cast<std::size_t>(i)]) {
+    p.cells.push_back(g.cellOf(static_cast<std::size_t>(i)));
+  }
+  std::reverse(p.cells.begin(), p.cells.end());
+  return p;
+}
+
+double polylineLength(const std::vector<CellIndex>& cells) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    len += std::hypot(cells[i].x - cells[i - 1].x, cells[i].y - cells[i - 1].y);
+  }
+  return len;
+}
+
+}  // namespace
+
+bool forEachSupercoverCell(CellIndex a, CellIndex b, const std::function<bool(int, int)>& visit) {
+  int x = a.x;
+  int y = a.y;
+  const int dx = std::abs(b.x - a.x);
+  const int dy = std::abs(b.y - a.y);
+  const int sx = b.x > a.x ? 1 : -1;
+  const int sy = b.y > a.y ? 1 : -1;
+  // Error term between centre-to-centre line and the cell boundary crossings, scaled by 2.
+  int error = dx - dy;
+  const int ddx = 2 * dx;
+  const int ddy = 2 * dy;
+  int n = 1 + dx + dy;
+  while (n > 0) {
+    if (!visit(x, y)) return false;
+    if (error > 0) {
+      x += sx;
+      error -= ddy;
+      --n;
+    } else if (error < 0) {
+      y += sy;
+      error += ddx;
+      --n;
+    } else {
+      if (n == 1) break;  // at b
+      // The line passes exactly through a corner: both side cells are touched.
+      if (!visit(x + sx, y)) return false;
+      if (!visit(x, y + sy)) return false;
+      x += sx;
+      y += sy;
+      error += ddx - ddy;
+      n -= 2;
+    }
+  }
+  return true;
+}
+
+std::vector<CellIndex> supercoverLine(CellIndex a, CellIndex b) {
+  std::vector<CellIndex> out;
+  forEachSupercoverCell(a, b, [&](int x, int y) {
+    out.push_back({x, y});
+    return true;
+  });
+  return out;
+}
+
+bool lineOfSight(const OccupancyGrid& grid, CellIndex a, CellIndex b) {
+  return forEachSupercoverCell(a, b, [&](int x, int y) { return grid.isFree(x, y); });
+}
+
+std::vector<CellIndex> diskOffsets(double radius_cells) {
+  std::vector<CellIndex> out;
+  const int r = static_cast<int>(std::ceil(radius_cells));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy <= radius_cells * radius_cells + 1e-9) out.push_back({dx, dy});
+    }
+  }
+  return out;
+}
+
+std::vector<std::uint8_t> inflate(const OccupancyGrid& grid, double radius_m, bool unknown_blocks) {
+  const int w = grid.width();
+  const int h = grid.height();
+  std::vector<std::uint8_t> blocked(grid.size(), 0);
+  auto blocking = [&](int x, int y) {
+    if (!grid.inBounds(x, y)) return true;
+    const CellState s = grid(x, y);
+    return s == CellState::Occupied || (unknown_blocks && s == CellState::Unknown);
+  };
+  // Offsets whose square lies within radius of the centre of the origin cell: a disk of
+  // `radius_m` centred on a cell centre touches the blocking cell's square.
+  const double rc = radius_m / grid.resolution();
+  const int r = static_cast<int>(std::ceil(rc + 0.5));
+  std::vector<CellIndex> offsets;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const double ex = std::max(std::abs(dx) - 0.5, 0.0);
+      const double ey = std::max(std::abs(dy) - 0.5, 0.0);
+      if (ex * ex + ey * ey < rc * rc - 1e-9 || (dx == 0 && dy == 0)) offsets.push_back({dx, dy});
+    }
+  }
+  // Only blocking cells with a non-blocking 4-neighbour can reach a free cell; interior ones are
+  // covered by their boundary. Out-of-map blocking is stamped from the boundary ring.
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (!blocking(x, y)) continue;
+      blocked[grid.index(x, y)] = 1;
+      if (!blocking(x + 1, y) || !blocking(x - 1, y) || !blocking(x, y + 1) || !blocking(x, y - 1)) {
+        for (const auto& o : offsets) {
+          const int nx = x + o.x;
+          const int ny = y + o.y;
+          if (grid.inBounds(nx, ny)) blocked[grid.index(nx, ny)] = 1;
+        }
+      }
+    }
+  }
+  // The map edge behaves as a wall.
+  if (rc > 0.0) {
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const int edge = std::min(std::min(x, w - 1 - x), std::min(y, h - 1 - y));
+        if ((edge + 0.5) * (edge + 0.5) < rc * rc - 1e-9) blocked[grid.index(x, y)] = 1;
+      }
+    }
+  }
+  return blocked;
+}
+
+Passable passableFromMask(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked) {
+  return [&grid, &blocked](int x, int y) { return grid.inBounds(x, y) && blocked[grid.index(x, y)] == 0; };
+}
+
+GridPath aStar(const OccupancyGrid& grid, CellIndex start, CellIndex goal, const Passable& passable) {
+  if (!grid.inBounds(start) || !grid.inBounds(goal) || !passable(start.x, start.y) || !passable(goal.x, goal.y)) {
+    return {};
+  }
+  const std::size_t n = grid.size();
+  std::vector<double> g(n, std::numeric_limits<double>::infinity());
+  std::vector<std::int64_t> parent(n, -1);
+  std::vector<std::uint8_t> closed(n, 0);
+  MinQueue open;
+  const std::size_t s = grid.index(start);
+  const std::size_t t = grid.index(goal);
+  g[s] = 0.0;
+  open.push({octile(start.x, start.y, goal.x, goal.y), 0.0, s});
+  while (!open.empty()) {
+    const QueueEntry cur = open.top();
+    open.pop();
+    if (closed[cur.idx]) continue;
+    closed[cur.idx] = 1;
+    if (cur.idx == t) {
+      GridPath p = tracePath(grid, parent, t);
+      p.length_cells = g[t];
+      return p;
+    }
+    const CellIndex c = grid.cellOf(cur.idx);
+    for (int k = 0; k < 8; ++k) {
+      if (!stepAllowed(grid, passable, c.x, c.y, k)) continue;
+      const std::size_t ni = grid.index(c.x + kDx[k], c.y + kDy[k]);
+      if (closed[ni]) continue;
+      const double ng = g[cur.idx] + stepCost(k);
+      if (ng < g[ni]) {
+        g[ni] = ng;
+        parent[ni] = static_cast<std::int64_t>(cur.idx);
+        open.push({ng + octile(c.x + kDx[k], c.y + kDy[k], goal.x, goal.y), ng, ni});
+      }
+    }
+  }
+  return {};
+}
+
+GridPath bidirectionalAStar(const OccupancyGrid& grid, CellIndex start, CellIndex goal, const Passable& passable) {
+  if (!grid.inBounds(start) || !grid.inBounds(goal) || !passable(start.x, start.y) || !passable(goal.x, goal.y)) {
+    return {};
+  }
+  if (start == goal) return GridPath{{start}, 0.0};
+  const std::size_t n = grid.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Side {
+    std::vector<double> g;
+    std::vector<std::int64_t> parent;
+    std::vector<std::uint8_t> closed;
+    MinQueue open;
+    CellIndex target;
+  };
+  Side sides[2];
+  const CellIndex ends[2] = {start, goal};
+  for (int s = 0; s < 2; ++s) {
+    sides[s].g.assign(n, inf);
+    sides[s].parent.assign(n, -1);
+    sides[s].closed.assign(n, 0);
+    sides[s].target = ends[1 - s];
+    const std::size_t i = grid.index(ends[s]);
+    sides[s].g[i] = 0.0;
+    sides[s].open.push({octile(ends[s].x, ends[s].y, ends[1 - s].x, ends[1 - s].y), 0.0, i});
+  }
+  double best = inf;
+  std::int64_t meet = -1;
+  auto topF = [&](Side& sd) {
+    while (!sd.open.empty() && sd.closed[sd.open.top().idx]) sd.open.pop();
+    return sd.open.empty() ? inf : sd.open.top().f;
+  };
+  while (true) {
+    const double f0 = topF(sides[0]);
+    const double f1 = topF(sides[1]);
+    // Each side's min f is a lower bound on any start-goal path through its open set.
+    if (std::max(f0, f1) >= best || (f0 == inf && f1 == inf)) break;
+    const int s = (sides[0].open.size() <= sides[1].open.size() && f0 != inf) || f1 == inf ? 0 : 1;
+    Side& me = sides[s];
+    Side& other = sides[1 - s];
+    const QueueEntry cur = me.open.top();
+    me.open.pop();
+    me.closed[cur.idx] = 1;
+    const CellIndex c = grid.cellOf(cur.idx);
+    for (int k = 0; k < 8; ++k) {
+      if (!stepAllowed(grid, passable, c.x, c.y, k)) continue;
+      const int nx = c.x + kDx[k];
+      const int ny = c.y + kDy[k];
+      const std::size_t ni = grid.index(nx, ny);
+      const double ng = me.g[cur.idx] + stepCost(k);
+      if (ng < me.g[ni] && !me.closed[ni]) {
+        me.g[ni] = ng;
+        me.parent[ni] = static_cast<std::int64_t>(cur.idx);
+        me.open.push({ng + octile(nx, ny, me.target.x, me.target.y), ng, ni});
+      }
+      if (other.g[ni] < inf && me.g[ni] + other.g[ni] < best) {
+        best = me.g[ni] + other.g[ni];
+        meet = static_cast<std::int64_t>(ni);
+      }
+    }
+  }
+  if (meet < 0) return {};
+  GridPath fwd = tracePath(grid, sides[0].parent, static_cast<std::size_t>(meet));
+  GridPath bwd = tracePath(grid, sides[1].parent, static_cast<std::size_t>(meet));
+  // bwd runs goal → meet; append it reversed without repeating the meeting cell.
+  for (auto it = bwd.cells.rbegin() + 1; it != bwd.cells.rend(); ++it) fwd.cells.push_back(*it);
+  fwd.length_cells = best;
+  return fwd;
+}
+
+std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source, const Passable& passable,
+                                 double max_distance) {
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<float> dist(grid.size(), inf);
+  if (!grid.inBounds(source) || !passable(source.x, source.y)) return dist;
+  std::vector<double> g(grid.size(), std::numeric_limits<double>::infinity());
+  MinQueue open;
+  const std::size_t s = grid.index(source);
+  g[s] = 0.0;
+  open.push({0.0, 0.0, s});
+  while (!open.empty()) {
+    const QueueEntry cur = open.top();
+    open.pop();
+    if (cur.g > g[cur.idx]) continue;
+    dist[cur.idx] = static_cast<float>(cur.g);
+    if (cur.g > max_distance) continue;
+    const CellIndex c = grid.cellOf(cur.idx);
+    for (int k = 0; k < 8; ++k) {
+      if (!stepAllowed(grid, passable, c.x, c.y, k)) continue;
+      const std::size_t ni = grid.index(c.x + kDx[k], c.y + kDy[k]);
+      const double ng = cur.g + stepCost(k);
+      if (ng < g[ni]) {
+        g[ni] = ng;
+        open.push({ng, ng, ni});
+      }
+    }
+  }
+  return dist;
+}
+
+GridPath pathFromDistanceField(const OccupancyGrid& grid, const std::vector<float>& field, CellIndex goal,
+                               const Passable& passable) {
+  if (!grid.inBounds(goal) || !std::isfinite(field[grid.index(goal)])) return {};
+  GridPath p;
+  CellIndex cur = goal;
+  p.cells.push_back(cur);
+  p.length_cells = field[grid.index(goal)];
+  while (field[grid.index(cur)] > 0.0f) {
+    int best_k = -1;
+    double best_v = field[grid.index(cur)];
+    for (int k = 0; k < 8; ++k) {
+      if (!stepAllowed(grid, passable, cur.x, cur.y, k)) continue;
+      const double v = field[grid.index(cur.x + kDx[k], cur.y + kDy[k])] + stepCost(k);
+      if (v <= best_v + 1e-4 && field[grid.index(cur.x + kDx[k], cur.y + kDy[k])] < field[grid.index(cur)]) {
+        best_v = v;
+        best_k = k;
+      }
+    }
+    if (best_k < 0) return {};  // field not consistent with the predicate
+    cur = {cur.x + kDx[best_k], cur.y + kDy[best_k]};
+    p.cells.push_back(cur);
+  }
+  std::reverse(p.cells.begin(), p.cells.end());
+  return p;
+}
+
+std::vector<Point2> toWorld(const OccupancyGrid& grid, const std::vector<CellIndex>& cells) {
+  std::vector<Point2> out;
+  out.reserve(cells.size());
+  for (const auto& c : cells) out.push_back(grid.cellToWorld(c));
+  return out;
+}
+
+std::vector<CellIndex> shortcutPath(const std::vector<CellIndex>& cells, const Passable& passable) {
+  if (cells.size() <= 2) return cells;
+  std::vector<CellIndex> out{cells.front()};
+  std::size_t anchor = 0;
+  while (anchor + 1 < cells.size()) {
+    std::size_t next = anchor + 1;
+    for (std::size_t j = cells.size() - 1; j > anchor + 1; --j) {
+      if (forEachSupercoverCell(cells[anchor], cells[j], [&](int x, int y) { return passable(x, y); })) {
+        next = j;
+        break;
+      }
+    }
+    out.push_back(cells[next]);
+    anchor = next;
+  }
+  (void)polylineLength;
+  return out;
+}
+
+}  // namespace gvdtg

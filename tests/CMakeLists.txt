@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One test executable per module folder: tests/<module>/*_test.cpp -> gvdtg_<module>_tests.
+file(GLOB GVDTG_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(module ${GVDTG_TEST_MODULES})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module} AND NOT module STREQUAL "data")
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+    if(sources)
+      add_executable(gvdtg_${module}_tests ${sources})
+      target_link_libraries(gvdtg_${module}_tests PRIVATE gvdtg::gvdtg GTest::gtest_main OpenCVModules::OpenCVModules)
+          target_include_directories(gvdtg_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+      target_compile_definitions(gvdtg_${module}_tests PRIVATE
+        GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      target_compile_options(gvdtg_${module}_tests PRIVATE ${GVDTG_WARNINGS})
+      gtest_discover_tests(gvdtg_${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+    endif()
+  endif()
+endforeach()

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Frontier test over GVD cells (paper section "Frontier Detection Based on Morphology").
+#pragma once
+
+#include <unordered_map>
+#include <vector>
+
+#include "gvdtg/grid/map_delta.hpp"
+#include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/gvd/gvd_node.hpp"
+
+namespace gvdtg::frontier {
+
+enum class FrontierTest {
+  Morphological,  ///< the paper's test: dilation overlap count and obstacle ratio
+  Naive,          ///< "unknown inside the GVD cell" (baseline / ablation)
+};
+
+struct FrontierParams {
+  FrontierTest test = FrontierTest::Morphological;  ///< which test to apply
+  int min_overlap_pixels = 5;      ///< unknown∩free contact below this → not a frontier [cells]
+  double max_obstacle_ratio = 0.8;  ///< share of the contact next to obstacles above this → not a frontier
+  int crop_margin_cells = 1;       ///< crop = disk of radius r_g + margin around the node
+  void validate() const;
+};
+
+/// Why a node was or was not judged a frontier (for tests, figures and the replay).
+enum class FrontierVerdict {
+  NoUnknown,        ///< the crop holds no unknown cell
+  OpenFrontier,     ///< unknown and free, no obstacle: frontier
+  SmallContact,     ///< unknown∩free overlap < min_overlap_pixels
+  ObstacleEdge,     ///< overlap mostly next to obstacles (> max_obstacle_ratio)
+  Frontier,         ///< passed both tests
+  NaiveFrontier,    ///< naive test: unknown inside the cell
+};
+
+inline bool isFrontier(FrontierVerdict v) {
+  return v == FrontierVerdict::OpenFrontier || v == FrontierVerdict::Frontier || v == FrontierVerdict::NaiveFrontier;
+}
+const char* toString(FrontierVerdict v);
+
+/// Classifies one GVD cell of `map` (centre cell, radius in cells) — stateless.
+FrontierVerdict classifyCell(const OccupancyGrid& map, CellIndex centre, double radius_cells,
+                             const FrontierParams& params);
+
+/// Keeps the verdict of every GVD node across cycles; re-tests only nodes that are new or whose
+/// crop intersects the cycle's changed cells.
+class MorphologicalDetector {
+ public:
+  explicit MorphologicalDetector(FrontierParams params = {});
+
+  /// `nodes`: the current GVD nodes. `delta`: changes of `map` since the previous call.
+  /// Returns the ids of the frontier nodes, ascending.
+  std::vector<int> update(const OccupancyGrid& map, const std::vector<GvdNode>& nodes, const MapDelta& delta);
+
+  const std::vector<int>& frontiers() const { return frontiers_; }
+  FrontierVerdict verdict(int node_id) const;
+  /// Nodes re-tested in the last update (for benchmarks and the incremental test).
+  std::size_t lastRetested() const { return last_retested_; }
+  const FrontierParams& params() const { return params_; }
+
+ private:
+  struct Entry {
+    CellRect crop;
+    FrontierVerdict verdict;
+  };
+  FrontierParams params_;
+  std::unordered_map<int, Entry> entries_;
+  std::vector<int> frontiers_;
+  std::size_t last_retested_ = 0;
+};
+
+}  // namespace gvdtg::frontier

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// One description of each params struct serves both reading a params file (typed, unknown keys
+// rejected) and printing the defaults (`gvdtg print-params`). The struct initialisers stay the
+// only place defaults are written.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "gvdtg/common/error.hpp"
+
+namespace gvdtg::io {
+
+/// Reads fields of one section (a YAML mapping) into a struct, remembering which keys it consumed.
+class SectionReader {
+ public:
+  SectionReader(const YAML::Node& node, std::string file, std::string section)
+      : node_(node), file_(std::move(file)), section_(std::move(section)) {
+    if (node_ && !node_.IsMap()) fail("", "must be a mapping of keys");
+  }
+
+  template <typename T>
+  void field(const char* key, T& value, const char* /*doc*/ = "") {
+    used_.insert(key);
+    if (!node_) return;
+    const YAML::Node n = node_[key];
+    if (!n) return;
+    if constexpr (std::is_same_v<T, bool>) {
+      if (!n.IsScalar()) fail(key, "must be true or false");
+      try { value = n.as<bool>(); } catch (const YAML::Exception&) { fail(key, "must be true or false, got '" + n.Scalar() + "'"); }
+    } else if constexpr (std::is_integral_v<T>) {
+      if (!n.IsScalar()) fail(key, "must be an integer");
+      try { value = n.as<T>(); } catch (const YAML::Exception&) { fail(key, "must be an integer, got '" + n.Scalar() + "'"); }
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (!n.IsScalar()) fail(key, "must be a number");
+      try { value = n.as<T>(); } catch (const YAML::Exception&) { fail(key, "must be a number, got '" + n.Scalar() + "'"); }
+      if (!std::isfinite(value)) fail(key, "must be finite");
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!n.IsScalar()) fail(key, "must be a string");
+      value = n.Scalar();
+    }
+  }
+
+  /// An enum read from one of the given names.
+  template <typename E>
+  void choice(const char* key, E& value, const std::vector<std::pair<const char*, E>>& names) {
+    used_.insert(key);
+    if (!node_ || !node_[key]) return;
+    const YAML::Node n = node_[key];
+    std::string allowed;
+    for (const auto& [name, v] : names) allowed += (allowed.empty() ? "" : ", ") + std::string(name);
+    if (n.IsScalar()) {
+      for (const auto& [name, v] : names) {
+        if (n.Scalar() == name) {
+          value = v;
+          return;
+        }
+      }
+    }
+    fail(key, "must be one of " + allowed + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : ""));
+  }
+
+  /// Throws if the section holds a key no field() consumed.
+  void rejectUnknownKeys() const {
+    if (!node_) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_.count(k)) {
+        std::string known;
+        for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
+        fail(k, "is not a known key (known: " + known + ")");
+      }
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InvalidParamsError(file_ + ": " + section_ + (key.empty() ? "" : "." + key) + " " + what);
+  }
+  YAML::Node node_;
+  std::string file_;
+  std::string section_;
+  std::set<std::string> used_;
+};
+
+/// Writes the fields of one section into a YAML emitter, with their doc strings as comments.
+class SectionWriter {
+ public:
+  explicit SectionWriter(YAML::Emitter& out) : out_(out) {}
+  template <typename T>
+  void field(const char* key, T& value, const char* doc = "") {
+    out_ << YAML::Key << key << YAML::Value << value;
+    if (doc && *doc) out_ << YAML::Comment(doc);
+  }
+  template <typename E>
+  void choice(const char* key, E& value, const std::vector<std::pair<const char*, E>>& names) {
+    for (const auto& [name, v] : names) {
+      if (v == value) out_ << YAML::Key << key << YAML::Value << name;
+    }
+  }
+
+ private:
+  YAML::Emitter& out_;
+};
+
+}  // namespace gvdtg::io

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The paper's viewpoint cost (eq. viewpoint_selection) and real-time target switching with
+// hysteresis and a blacklist that forgives when the map near an entry changes.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "gvdtg/grid/map_delta.hpp"
+#include "gvdtg/planner/exploration_planner.hpp"
+
+namespace gvdtg::planner {
+
+enum class Selection {
+  CostFunction,  ///< the paper's cost
+  Nearest,       ///< path length only (ablation: "nearest-target")
+};
+
+struct ViewpointParams {
+  double alpha = 0.2;               ///< weight of heading (direct) and node count (topological) terms [-], >= 0
+  double beta = 1.0;                ///< weight of the heading term on D_e (topological) [-], >= 0
+  Selection selection = Selection::CostFunction;  ///< cost function or nearest target
+  bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
+  double switch_margin = 0.25;      ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
+  double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]
+  int max_failures = 2;             ///< reported failures before a target is blacklisted, >= 1
+  double blacklist_radius_m = 0.5;  ///< candidates this close to a blacklisted point are skipped [m]
+  double forgive_radius_m = 1.0;    ///< a map change this close to an entry lifts it [m]
+  int forgive_min_cells = 20;       ///< ... when at least this many cells changed there
+  void validate() const;
+};
+
+/// Heading change [rad, in [0, π]] from `robot`'s yaw to the direction of `toward`.
+double headingChange(const Pose2& robot, Point2 toward);
+
+/// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e.
+/// With Selection::Nearest, total = D_t or T.
+void evaluateCost(TargetCost& c, const ViewpointParams& p);
+
+class ViewpointSelector {
+ public:
+  explicit ViewpointSelector(ViewpointParams params = {});
+
+  /// Chooses among costed, reachable candidates (their `total` filled by evaluateCost). Skips
+  /// blacklisted ones; keeps the current target unless it vanished or a candidate is cheaper by
+  /// the margin. Returns the index into `candidates`, or nullopt when none is eligible.
+  std::optional<std::size_t> choose(const std::vector<TargetCost>& candidates);
+
+  /// The driver could not reach `goal`. After max_failures reports it is blacklisted.
+  void reportFailure(Point2 goal);
+  /// Blacklists immediately (e.g. no path at all).
+  void blacklist(Point2 p);
+  /// Lifts blacklist entries near enough changed cells: the map there is different now.
+  void onMapChange(const OccupancyGrid& map, const MapDelta& delta);
+  bool isBlacklisted(Point2 p) const;
+  const std::vector<Point2>& blacklisted() const { return blacklist_; }
+
+  std::optional<Point2> current() const { return current_; }
+  void clearCurrent() { current_.reset(); }
+  const ViewpointParams& params() const { return params_; }
+
+ private:
+  struct Failure {
+    Point2 at;
+    int count;
+  };
+  ViewpointParams params_;
+  std::optional<Point2> current_;
+  std::vector<Point2> blacklist_;
+  std::vector<Failure> failures_;
+};
+
+}  // namespace gvdtg::planner

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/planner/viewpoint_selector.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "gvdtg/common/error.hpp"
+
+namespace gvdtg::planner {
+
+void ViewpointParams::validate() const {
+  auto bad = [](const std::string& f, double v, const char* range) {
+    throw InvalidParamsError("viewpoint." + f + " = " + std::to_string(v) + " must be " + range);
+  };
+  if (!(alpha >= 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, ">= 0");
+  if (!(beta >= 0.0) || !std::isfinite(beta)) bad("beta", beta, ">= 0");
+  if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");
+  if (!(same_target_m >= 0.0)) bad("same_target_m", same_target_m, ">= 0");
+  if (max_failures < 1) bad("max_failures", max_failures, ">= 1");
+  if (!(blacklist_radius_m >= 0.0)) bad("blacklist_radius_m", blacklist_radius_m, ">= 0");
+  if (!(forgive_radius_m >= 0.0)) bad("forgive_radius_m", forgive_radius_m, ">= 0");
+  if (forgive_min_cells < 1) bad("forgive_min_cells", forgive_min_cells, ">= 1");
+}
+
+double headingChange(const Pose2& robot, Point2 toward) {
+  const double dx = toward.x - robot.x;
+  const double dy = toward.y - robot.y;
+  if (std::hypot(dx, dy) < 1e-9) return 0.0;
+  return std::abs(wrapAngle(std::atan2(dy, dx) - robot.yaw));
+}
+
+void evaluateCost(TargetCost& c, const ViewpointParams& p) {
+  if (p.selection == Selection::Nearest) {
+    c.total = c.direct ? c.d_t : c.t;
+  } else if (c.direct) {
+    c.total = c.d_t + p.alpha * c.theta_t * c.d_t;
+  } else {
+    c.total = c.t + p.alpha * c.n * c.t + p.beta * c.theta_t * c.d_e;
+  }
+}
+
+ViewpointSelector::ViewpointSelector(ViewpointParams params) : params_(params) { params_.validate(); }
+
+bool ViewpointSelector::isBlacklisted(Point2 p) const {
+  for (const auto& b : blacklist_) {
+    if (distance(b, p) < params_.blacklist_radius_m) return true;
+  }
+  return false;
+}
+
+std::optional<std::size_t> ViewpointSelector::choose(const std::vector<TargetCost>& candidates) {
+  std::optional<std::size_t> best;
+  std::optional<std::size_t> continuing;
+  double continuing_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const TargetCost& c = candidates[i];
+    if (isBlacklisted(c.target)) continue;
+    if (!best || c.total < candidates[*best].total) best = i;
+    if (current_) {
+      const double d = distance(c.target, *current_);
+      if (d < params_.same_target_m && d < continuing_d) {
+        continuing = i;
+        continuing_d = d;
+      }
+    }
+  }
+  if (!best) {
+    current_.reset();
+    return std::nullopt;
+  }
+  std::size_t pick = *best;
+  if (continuing) {
+    const bool cheaper = candidates[*best].total < (1.0 - params_.switch_margin) * candidates[*continuing].total;
+    if (!params_.switching || !cheaper) pick = *continuing;
+  }
+  current_ = candidates[pick].target;
+  return pick;
+}
+
+void ViewpointSelector::blacklist(Point2 p) {
+  blacklist_.push_back(p);
+  if (current_ && distance(*current_, p) < params_.blacklist_radius_m) current_.reset();
+}
+
+void ViewpointSelector::reportFailure(Point2 goal) {
+  for (auto& f : failures_) {
+    if (distance(f.at, goal) < params_.blacklist_radius_m) {
+      if (++f.count >= params_.max_failures) blacklist(goal);
+      if (current_) current_.reset();
+      return;
+    }
+  }
+  failures_.push_back({goal, 1});
+  if (params_.max_failures <= 1) blacklist(goal);
+  current_.reset();
+}
+
+void ViewpointSelector::onMapChange(const OccupancyGrid& map, const MapDelta& delta) {
+  if (blacklist_.empty() || delta.changed.empty()) return;
+  const double r = params_.forgive_radius_m;
+  for (auto it = blacklist_.begin(); it != blacklist_.end();) {
+    const CellIndex c = map.worldToCell(*it);
+    const int rc = static_cast<int>(std::ceil(r / map.resolution()));
+    const CellRect near{c.x - rc, c.y - rc, c.x + rc + 1, c.y + rc + 1};
+    int changed = 0;
+    if (!delta.bbox.intersected(near).empty()) {
+      for (const std::size_t i : delta.changed) {
+        const CellIndex k = map.cellOf(i);
+        if (near.contains(k.x, k.y)) ++changed;
+      }
+    }
+    if (changed >= params_.forgive_min_cells) {
+      const Point2 p = *it;
+      it = blacklist_.erase(it);
+      std::erase_if(failures_, [&](const Failure& f) { return distance(f.at, p) < params_.blacklist_radius_m; });
+    } else {
+      ++it;
+    }
+  }
+}
+
+}  // namespace gvdtg::planner

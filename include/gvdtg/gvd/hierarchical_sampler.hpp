@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Hierarchical coverage-aware GVD sampling (paper Algorithm 2), maintained incrementally.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "gvdtg/grid/map_delta.hpp"
+#include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/gvd/gvd_node.hpp"
+
+namespace gvdtg::gvd {
+
+namespace internal {
+class ObstacleIndex;
+}
+
+struct SamplerParams {
+  double dense_window_m = 5.0;    ///< side of the square M_high centred on the robot [m], >= 0
+  int step_high_cells = 1;        ///< Δs_h: lattice step of candidates inside M_high [cells], >= 1
+  int step_low_cells = 8;         ///< Δs_l: lattice step of candidates outside M_high [cells], >= 1
+  double r_min_m = 0.15;          ///< nodes need clearance r_g > r_min; the search starts at r_min [m], >= 0
+  int dr_cells = 1;               ///< Δr: growth step of the Chebyshev search window [cells], >= 1
+  double r_max_m = 3.5;           ///< radius cap (lidar range) [m], > r_min
+  double delta_cells = 1.5;       ///< δ: obstacles with distance < d_min + δ form the set O [cells], > 0
+  double distinct_factor = 1.0;   ///< two obstacles of O are distinct when apart > factor · d_min (d_o > r), > 0
+  bool hierarchy = true;          ///< false: Δs_h everywhere (one uniform step)
+  bool coverage = true;           ///< false: no coverage map, every candidate is evaluated
+  bool open_space_nodes = true;   ///< a candidate with no obstacle within r_max becomes a node of radius r_max
+  bool resample_dense_window = true;  ///< revisit uncovered cells of M_high every update
+  std::uint32_t seed = 0;         ///< seed of the shuffled visiting order
+  /// @throw InvalidParamsError naming the field and value.
+  void validate() const;
+};
+
+/// What the last update did.
+struct SamplerStats {
+  std::size_t candidates = 0;  ///< lattice cells evaluated
+  std::size_t proposals = 0;   ///< candidates that yielded a node proposal
+  std::vector<int> added;      ///< ids born in the last update, ascending
+  std::vector<int> removed;    ///< ids removed in the last update, ascending
+};
+
+/// GVD nodes {centre, clearance} over the free space of a (denoised) working map, kept across
+/// planning cycles. Obstacles are Occupied cells and the map edge; Unknown does not stop radii.
+/// Each update costs in proportion to the changed area (plus M_high), not to the map.
+class HierarchicalSampler {
+ public:
+  /// @throw InvalidParamsError if `params` is invalid.
+  explicit HierarchicalSampler(SamplerParams params = {});
+  ~HierarchicalSampler();
+  HierarchicalSampler(HierarchicalSampler&&) noexcept;
+  HierarchicalSampler& operator=(HierarchicalSampler&&) noexcept;
+
+  /// Brings the nodes up to date with `map`, whose cells may differ from the previous call's only
+  /// inside `changed` (e.g. the rectangle returned by Denoiser::update). The first call, or a
+  /// change of geometry, rebuilds. `robot` places M_high; `cycle` is stored as born_cycle.
+  void update(const OccupancyGrid& map, CellRect changed, Pose2 robot, int cycle);
+  /// Same, with the delta's bounding box; `delta.full_reset` rebuilds.
+  void update(const OccupancyGrid& map, const MapDelta& delta, Pose2 robot, int cycle);
+  /// Drops every node (ids are not reused) and samples the whole map again.
+  void rebuild(const OccupancyGrid& map, Pose2 robot, int cycle);
+
+  /// All nodes, ascending id.
+  std::vector<GvdNode> nodes() const;
+  std::size_t size() const { return nodes_.size(); }
+  /// The node with `id`, or nullptr.
+  const GvdNode* node(int id) const;
+  /// Number of live nodes whose coverage disk (⌈r⌉ + 1 cells, paper eq. M_c) holds the cell; 0
+  /// when out of bounds or the coverage map is off.
+  int coverageCount(CellIndex c) const;
+  bool covered(CellIndex c) const { return coverageCount(c) > 0; }
+  /// Per-cell coverage counts, row-major like the map (empty when coverage is off).
+  const std::vector<std::uint16_t>& coverageMap() const { return cover_; }
+  /// True when cell c lies in M_high of the last update.
+  bool inDenseWindow(CellIndex c) const { return dense_.contains(c.x, c.y); }
+  CellRect denseWindow() const { return dense_; }
+  const SamplerStats& lastStats() const { return stats_; }
+  const SamplerParams& params() const { return params_; }
+  /// The working map as last seen.
+  const OccupancyGrid& map() const { return map_; }
+
+ private:
+  struct Proposal {
+    CellIndex cell;
+    double r_cells;
+    std::size_t order;
+  };
+  void sampleRects(const std::vector<CellRect>& rects, int cycle);
+  bool evaluate(CellIndex c, Proposal& out) const;
+  bool isGvdPoint(CellIndex g, double d_min) const;
+  void addNode(const Proposal& p, int cycle);
+  void removeNode(int id, std::vector<CellRect>& released);
+  void setDenseWindow(Pose2 robot);
+  const std::vector<CellIndex>& disk(int radius_cells);
+  int nodeBucketOf(CellIndex c) const;
+
+  SamplerParams params_;
+  double res_ = 0.05;
+  double r_min_c_ = 0.0;
+  double r_max_c_ = 0.0;
+  OccupancyGrid map_;
+  std::unique_ptr<internal::ObstacleIndex> obstacles_;
+  std::map<int, GvdNode> nodes_;
+  std::vector<std::uint16_t> cover_;
+  std::vector<int> node_at_;                    ///< per cell: id of the node centred there, or -1
+  std::vector<std::vector<int>> node_buckets_;  ///< node ids by centre, kNodeBucket-cell squares
+  int nbx_ = 0;
+  int nby_ = 0;
+  std::vector<std::uint32_t> stamp_;            ///< per cell: last sampling pass that visited it
+  std::uint32_t pass_ = 0;
+  std::vector<std::vector<CellIndex>> disks_;   ///< cached disk offsets by integer radius
+  CellRect dense_;
+  int next_id_ = 0;
+  std::mt19937 rng_;
+  SamplerStats stats_;
+};
+
+}  // namespace gvdtg::gvd

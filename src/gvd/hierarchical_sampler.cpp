@@ -1,0 +1,340 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/gvd/hierarchical_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "gvd/internal/obstacle_index.hpp"
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
+
+namespace gvdtg::gvd {
+namespace {
+
+constexpr int kNodeBucket = 16;
+constexpr double kEps = 1e-9;
+
+[[noreturn]] void bad(const char* field, double value, const char* expected) {
+  throw InvalidParamsError(std::string("gvd.") + field + " = " + std::to_string(value) + "; expected " + expected);
+}
+
+CellIndex roundCell(double x, double y) {
+  return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))};
+}
+
+}  // namespace
+
+void SamplerParams::validate() const {
+  if (!(dense_window_m >= 0.0) || !std::isfinite(dense_window_m)) bad("dense_window_m", dense_window_m, ">= 0");
+  if (step_high_cells < 1) bad("step_high_cells", step_high_cells, ">= 1");
+  if (step_low_cells < 1) bad("step_low_cells", step_low_cells, ">= 1");
+  if (!(r_min_m >= 0.0) || !std::isfinite(r_min_m)) bad("r_min_m", r_min_m, ">= 0");
+  if (dr_cells < 1) bad("dr_cells", dr_cells, ">= 1");
+  if (!(r_max_m > r_min_m) || !std::isfinite(r_max_m)) bad("r_max_m", r_max_m, "finite and > r_min_m");
+  if (!(delta_cells > 0.0) || !std::isfinite(delta_cells)) bad("delta_cells", delta_cells, "> 0");
+  if (!(distinct_factor > 0.0) || !std::isfinite(distinct_factor)) bad("distinct_factor", distinct_factor, "> 0");
+}
+
+HierarchicalSampler::HierarchicalSampler(SamplerParams params)
+    : params_(params), obstacles_(std::make_unique<internal::ObstacleIndex>()), rng_(params.seed) {
+  params_.validate();
+}
+HierarchicalSampler::~HierarchicalSampler() = default;
+HierarchicalSampler::HierarchicalSampler(HierarchicalSampler&&) noexcept = default;
+HierarchicalSampler& HierarchicalSampler::operator=(HierarchicalSampler&&) noexcept = default;
+
+std::vector<GvdNode> HierarchicalSampler::nodes() const {
+  std::vector<GvdNode> out;
+  out.reserve(nodes_.size());
+  for (const auto& [id, n] : nodes_) out.push_back(n);
+  return out;
+}
+
+const GvdNode* HierarchicalSampler::node(int id) const {
+  auto it = nodes_.find(id);
+  return it == nodes_.end() ? nullptr : &it->second;
+}
+
+int HierarchicalSampler::coverageCount(CellIndex c) const {
+  if (cover_.empty() || !map_.inBounds(c)) return 0;
+  return cover_[map_.index(c)];
+}
+
+const std::vector<CellIndex>& HierarchicalSampler::disk(int radius_cells) {
+  if (static_cast<std::size_t>(radius_cells) >= disks_.size()) disks_.resize(static_cast<std::size_t>(radius_cells) + 1);
+  auto& d = disks_[static_cast<std::size_t>(radius_cells)];
+  if (d.empty()) d = diskOffsets(radius_cells);
+  return d;
+}
+
+int HierarchicalSampler::nodeBucketOf(CellIndex c) const { return (c.y / kNodeBucket) * nbx_ + c.x / kNodeBucket; }
+
+void HierarchicalSampler::setDenseWindow(Pose2 robot) {
+  const CellIndex rc = map_.worldToCell(robot.position());
+  const int half = static_cast<int>(std::floor(params_.dense_window_m / (2.0 * res_) + kEps));
+  dense_ = CellRect{rc.x - half, rc.y - half, rc.x + half + 1, rc.y + half + 1}.intersected(map_.bounds());
+}
+
+void HierarchicalSampler::rebuild(const OccupancyGrid& map, Pose2 robot, int cycle) {
+  stats_ = {};
+  for (const auto& [id, n] : nodes_) stats_.removed.push_back(id);
+  nodes_.clear();
+  map_ = map;
+  res_ = map.resolution();
+  r_min_c_ = params_.r_min_m / res_;
+  r_max_c_ = params_.r_max_m / res_;
+  obstacles_->reset(map_);
+  cover_.assign(params_.coverage ? map_.size() : 0, 0);
+  node_at_.assign(map_.size(), -1);
+  nbx_ = (map_.width() + kNodeBucket - 1) / kNodeBucket;
+  nby_ = (map_.height() + kNodeBucket - 1) / kNodeBucket;
+  node_buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
+  stamp_.assign(map_.size(), 0);
+  pass_ = 0;
+  setDenseWindow(robot);
+  if (!map_.empty()) sampleRects({map_.bounds()}, cycle);
+}
+
+void HierarchicalSampler::update(const OccupancyGrid& map, const MapDelta& delta, Pose2 robot, int cycle) {
+  if (delta.full_reset) {
+    rebuild(map, robot, cycle);
+    return;
+  }
+  update(map, delta.bbox, robot, cycle);
+}
+
+void HierarchicalSampler::update(const OccupancyGrid& map, CellRect changed, Pose2 robot, int cycle) {
+  if (map_.empty() || !map_.sameGeometry(map)) {
+    rebuild(map, robot, cycle);
+    return;
+  }
+  stats_ = {};
+  setDenseWindow(robot);
+  const CellRect rect = changed.intersected(map.bounds());
+  std::vector<CellIndex> changed_cells, new_occ, lost_occ;
+  std::vector<int> doomed;
+  for (int y = rect.y0; y < rect.y1; ++y) {
+    for (int x = rect.x0; x < rect.x1; ++x) {
+      const std::size_t i = map.index(x, y);
+      const CellState was = map_[i];
+      const CellState now = map[i];
+      if (was == now) continue;
+      map_[i] = now;
+      changed_cells.push_back({x, y});
+      if (now == CellState::Occupied) new_occ.push_back({x, y});
+      if (was == CellState::Occupied) lost_occ.push_back({x, y});
+      if (was == CellState::Free && node_at_[i] >= 0) doomed.push_back(node_at_[i]);
+    }
+  }
+  obstacles_->update(map_, changed_cells);
+
+  // (a) Nodes whose centre left free space, whose disk now holds an obstacle, or that may have
+  // lost one of their defining obstacles.
+  if (!new_occ.empty() || !lost_occ.empty()) {
+    const int margin = static_cast<int>(std::ceil(r_max_c_ + params_.delta_cells)) + 2;
+    const CellRect region = rect.expanded(margin).intersected(map_.bounds());
+    const double lost_reach = params_.delta_cells + 1.0;
+    for (int by = region.y0 / kNodeBucket; by <= (region.y1 - 1) / kNodeBucket; ++by) {
+      for (int bx = region.x0 / kNodeBucket; bx <= (region.x1 - 1) / kNodeBucket; ++bx) {
+        for (int id : node_buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
+          const GvdNode& n = nodes_.at(id);
+          const double r = n.radius_m / res_;
+          bool invalid = false;
+          for (const CellIndex& o : new_occ) {
+            const double dx = o.x - n.cell.x, dy = o.y - n.cell.y;
+            if (dx * dx + dy * dy < r * r - kEps) {
+              invalid = true;
+              break;
+            }
+          }
+          for (std::size_t k = 0; k < lost_occ.size() && !invalid; ++k) {
+            const double dx = lost_occ[k].x - n.cell.x, dy = lost_occ[k].y - n.cell.y;
+            invalid = dx * dx + dy * dy <= (r + lost_reach) * (r + lost_reach);
+          }
+          if (invalid) doomed.push_back(id);
+        }
+      }
+    }
+  }
+  std::sort(doomed.begin(), doomed.end());
+  doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
+  std::vector<CellRect> rects{rect};
+  for (int id : doomed) removeNode(id, rects);
+  std::sort(stats_.removed.begin(), stats_.removed.end());
+
+  // (b)-(c) Sample the newly known and the newly uncovered space (and M_high).
+  if (params_.resample_dense_window) rects.push_back(dense_);
+  sampleRects(rects, cycle);
+}
+
+void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cycle) {
+  ++pass_;
+  std::vector<CellIndex> cands;
+  for (const CellRect& raw : rects) {
+    const CellRect r = raw.intersected(map_.bounds());
+    for (int y = r.y0; y < r.y1; ++y) {
+      for (int x = r.x0; x < r.x1; ++x) {
+        const std::size_t i = map_.index(x, y);
+        if (stamp_[i] == pass_) continue;
+        stamp_[i] = pass_;
+        const int step = (params_.hierarchy && !dense_.contains(x, y)) ? params_.step_low_cells : params_.step_high_cells;
+        if (x % step != 0 || y % step != 0) continue;
+        if (map_[i] != CellState::Free) continue;
+        if (params_.coverage ? cover_[i] != 0 : node_at_[i] >= 0) continue;
+        cands.push_back({x, y});
+      }
+    }
+  }
+  std::shuffle(cands.begin(), cands.end(), rng_);
+  std::vector<Proposal> props;
+  for (std::size_t k = 0; k < cands.size(); ++k) {
+    Proposal p;
+    if (evaluate(cands[k], p)) {
+      p.order = k;
+      props.push_back(p);
+    }
+  }
+  stats_.candidates += cands.size();
+  stats_.proposals += props.size();
+  // Largest radius first (paper: "according to radius priority"); ties keep the shuffled order.
+  std::stable_sort(props.begin(), props.end(), [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
+  for (const Proposal& p : props) {
+    const std::size_t i = map_.index(p.cell);
+    if (node_at_[i] >= 0) continue;
+    if (params_.coverage && cover_[i] != 0) continue;
+    addNode(p, cycle);
+  }
+}
+
+bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out) const {
+  const int r0 = std::max(1, static_cast<int>(std::floor(r_min_c_)));
+  const int r_cap = static_cast<int>(std::ceil(r_max_c_));
+  auto open = [&](CellIndex at) {
+    out.cell = at;
+    out.r_cells = r_max_c_;
+    return params_.open_space_nodes;
+  };
+  // Growing square window (the paper's Manhattan/Chebyshev estimate), then the exact distance.
+  const auto reach = obstacles_->chebyshevReach(c.x, c.y, r0, params_.dr_cells, r_cap);
+  if (!reach) return open(c);
+  const auto n0 = obstacles_->nearest(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
+  if (!n0.found) return false;
+  if (n0.distance >= r_max_c_) return open(c);
+  if (n0.distance <= kEps) return false;
+  // Retraction: walk away from the nearest obstacle while the clearance keeps growing, i.e. up
+  // to the bisector between it and the first obstacle on the other side.
+  const double ux = (c.x - n0.cell.x) / n0.distance;
+  const double uy = (c.y - n0.cell.y) / n0.distance;
+  double bx = c.x, by = c.y, bd = n0.distance, dq = n0.distance;
+  for (int k = 1; k <= 2 * r_cap + 2; ++k) {
+    const double qx = c.x + k * ux, qy = c.y + k * uy;
+    const CellIndex qc = roundCell(qx, qy);
+    if (!map_.isFree(qc.x, qc.y)) break;
+    const auto nq = obstacles_->nearest(qx, qy, dq + 1.0 + 1e-6);
+    if (!nq.found) break;
+    if (nq.distance < dq + 0.5) {
+      if (nq.distance > bd) {
+        bx = qx;
+        by = qy;
+        bd = nq.distance;
+      }
+      break;
+    }
+    dq = bd = nq.distance;
+    bx = qx;
+    by = qy;
+    if (dq >= r_max_c_) break;
+  }
+  const CellIndex g = roundCell(bx, by);
+  if (!map_.isFree(g.x, g.y)) return false;
+  const auto ng = obstacles_->nearest(g.x, g.y, bd + 1.0 + 1e-6);
+  if (!ng.found || ng.distance >= r_max_c_) return open(g);
+  if (ng.distance <= r_min_c_ + kEps) return false;
+  if (!isGvdPoint(g, ng.distance)) return false;
+  out.cell = g;
+  out.r_cells = ng.distance;
+  return true;
+}
+
+bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min) const {
+  // O = obstacles with distance < d_min + δ (paper eq. O_near).
+  std::vector<CellIndex> o;
+  obstacles_->within(g.x, g.y, d_min + params_.delta_cells, o);
+  if (o.size() < 2) return false;
+  auto d2 = [](CellIndex a, CellIndex b) {
+    const double dx = a.x - b.x, dy = a.y - b.y;
+    return dx * dx + dy * dy;
+  };
+  auto dist2g = [&](CellIndex a) { return d2(a, g); };
+  const auto a_it = std::min_element(o.begin(), o.end(), [&](CellIndex p, CellIndex q) { return dist2g(p) < dist2g(q); });
+  const CellIndex a = *a_it;
+  const CellIndex b = *std::max_element(o.begin(), o.end(), [&](CellIndex p, CellIndex q) { return d2(p, a) < d2(q, a); });
+  const double thr = params_.distinct_factor * d_min;
+  struct Pair {
+    CellIndex p, q;
+    double s2;
+  };
+  std::vector<Pair> pairs;
+  for (const CellIndex& p : o) {
+    if (d2(p, a) > thr * thr) pairs.push_back({a, p, d2(p, a)});
+    if (!(p == a) && d2(p, b) > thr * thr) pairs.push_back({b, p, d2(p, b)});
+  }
+  if (pairs.empty()) return false;
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& l, const Pair& r) { return l.s2 > r.s2; });
+  // Distinct sides: the chord between the two obstacles crosses free space, i.e. its midpoint
+  // is clear of obstacles by more than δ (two cells of one wall have their midpoint on the wall).
+  for (std::size_t k = 0; k < pairs.size() && k < 4; ++k) {
+    const double mx = 0.5 * (pairs[k].p.x + pairs[k].q.x), my = 0.5 * (pairs[k].p.y + pairs[k].q.y);
+    const CellIndex mc = roundCell(mx, my);
+    if (map_.isOccupied(mc.x, mc.y)) continue;
+    if (!obstacles_->anyWithin(mx, my, params_.delta_cells)) return true;
+  }
+  return false;
+}
+
+void HierarchicalSampler::addNode(const Proposal& p, int cycle) {
+  GvdNode n;
+  n.id = next_id_++;
+  n.cell = p.cell;
+  n.position = map_.cellToWorld(p.cell);
+  n.radius_m = p.r_cells * res_;
+  n.born_cycle = cycle;
+  nodes_.emplace(n.id, n);
+  node_at_[map_.index(p.cell)] = n.id;
+  node_buckets_[static_cast<std::size_t>(nodeBucketOf(p.cell))].push_back(n.id);
+  stats_.added.push_back(n.id);
+  if (!params_.coverage) return;
+  for (const CellIndex& off : disk(static_cast<int>(std::ceil(p.r_cells - kEps)) + 1)) {
+    const int x = p.cell.x + off.x, y = p.cell.y + off.y;
+    if (!map_.inBounds(x, y)) continue;
+    auto& c = cover_[map_.index(x, y)];
+    if (c < std::numeric_limits<std::uint16_t>::max()) ++c;
+  }
+}
+
+void HierarchicalSampler::removeNode(int id, std::vector<CellRect>& released) {
+  auto it = nodes_.find(id);
+  if (it == nodes_.end()) return;
+  const GvdNode n = it->second;
+  nodes_.erase(it);
+  node_at_[map_.index(n.cell)] = -1;
+  auto& b = node_buckets_[static_cast<std::size_t>(nodeBucketOf(n.cell))];
+  b.erase(std::remove(b.begin(), b.end(), id), b.end());
+  stats_.removed.push_back(id);
+  if (!params_.coverage) {
+    released.push_back(CellRect{n.cell.x, n.cell.y, n.cell.x + 1, n.cell.y + 1});
+    return;
+  }
+  const int rad = static_cast<int>(std::ceil(n.radius_m / res_ - kEps)) + 1;
+  for (const CellIndex& off : disk(rad)) {
+    const int x = n.cell.x + off.x, y = n.cell.y + off.y;
+    if (!map_.inBounds(x, y)) continue;
+    auto& c = cover_[map_.index(x, y)];
+    if (c > 0) --c;
+  }
+  released.push_back(CellRect{n.cell.x - rad, n.cell.y - rad, n.cell.x + rad + 1, n.cell.y + rad + 1});
+}
+
+}  // namespace gvdtg::gvd

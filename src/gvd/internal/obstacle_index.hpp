@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Bucket grid of obstacle boundary cells: the sampler's spatial index for nearest-obstacle queries.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "gvdtg/grid/occupancy_grid.hpp"
+
+namespace gvdtg::gvd::internal {
+
+/// Holds every boundary obstacle cell of a grid in square buckets of kBucket × kBucket cells.
+/// A boundary obstacle is an Occupied cell with at least one non-Occupied 8-neighbour, plus the
+/// ring of virtual cells just outside the map (the map edge is a wall). The nearest obstacle of
+/// any non-Occupied point is always a boundary obstacle (step from any other obstacle towards the
+/// point: the distance shrinks), so queries over this set are exact. Coordinates are in cells,
+/// cell (x, y) has its centre at (x, y). Updating a cell costs O(1) amortised.
+class ObstacleIndex {
+ public:
+  static constexpr int kBucket = 8;
+
+  /// Indexes `map` from scratch: O(map).
+  void reset(const OccupancyGrid& map);
+  /// `map` is the new state; `changed` the cells whose Occupied-ness may have changed.
+  void update(const OccupancyGrid& map, const std::vector<CellIndex>& changed);
+
+  bool contains(int x, int y) const;
+  std::size_t size() const { return count_; }
+
+  /// The paper's growing search window: the smallest r = r0 + k·dr (k ≥ 0, r ≤ r_cap) for which
+  /// the square of half-side r (Chebyshev ball) around cell (x, y) holds an obstacle; nullopt when
+  /// none does up to r_cap. Each step only scans the buckets of the new band.
+  std::optional<int> chebyshevReach(int x, int y, int r0, int dr, int r_cap) const;
+
+  struct Nearest {
+    double distance = 0.0;  ///< [cells]; +inf if none found within the bound
+    CellIndex cell;         ///< the nearest obstacle (may be a virtual edge cell, outside the map)
+    bool found = false;
+  };
+  /// Exact nearest obstacle to point (px, py) among those within `bound` cells.
+  Nearest nearest(double px, double py, double bound) const;
+  /// Appends every obstacle at distance < `bound` from (px, py).
+  void within(double px, double py, double bound, std::vector<CellIndex>& out) const;
+  /// True if some obstacle lies at distance < `bound` from (px, py).
+  bool anyWithin(double px, double py, double bound) const;
+
+ private:
+  bool isBoundary(const OccupancyGrid& map, int x, int y) const;
+  void insert(int x, int y);
+  void erase(int x, int y);
+  int bucketOf(int x, int y) const { return ((y + 1) / kBucket) * nbx_ + (x + 1) / kBucket; }
+  template <class F>
+  void forEachInBox(int x0, int y0, int x1, int y1, F&& f) const;
+
+  int w_ = 0;
+  int h_ = 0;
+  int nbx_ = 0;
+  int nby_ = 0;
+  std::size_t count_ = 0;
+  std::vector<std::vector<CellIndex>> buckets_;
+  std::vector<std::uint8_t> member_;  ///< per in-map cell: 1 if indexed
+};
+
+}  // namespace gvdtg::gvd::internal

@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvd/internal/obstacle_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gvdtg::gvd::internal {
+
+void ObstacleIndex::reset(const OccupancyGrid& map) {
+  w_ = map.width();
+  h_ = map.height();
+  nbx_ = (w_ + 2 + kBucket - 1) / kBucket;
+  nby_ = (h_ + 2 + kBucket - 1) / kBucket;
+  buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
+  member_.assign(map.size(), 0);
+  count_ = 0;
+  for (int x = -1; x <= w_; ++x) {
+    insert(x, -1);
+    insert(x, h_);
+  }
+  for (int y = 0; y < h_; ++y) {
+    insert(-1, y);
+    insert(w_, y);
+  }
+  for (int y = 0; y < h_; ++y) {
+    for (int x = 0; x < w_; ++x) {
+      if (isBoundary(map, x, y)) {
+        member_[map.index(x, y)] = 1;
+        insert(x, y);
+      }
+    }
+  }
+}
+
+bool ObstacleIndex::isBoundary(const OccupancyGrid& map, int x, int y) const {
+  if (map(x, y) != CellState::Occupied) return false;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if ((dx != 0 || dy != 0) && !map.isOccupied(x + dx, y + dy)) return true;
+    }
+  }
+  return false;
+}
+
+void ObstacleIndex::insert(int x, int y) {
+  buckets_[static_cast<std::size_t>(bucketOf(x, y))].push_back({x, y});
+  ++count_;
+}
+
+void ObstacleIndex::erase(int x, int y) {
+  auto& b = buckets_[static_cast<std::size_t>(bucketOf(x, y))];
+  auto it = std::find(b.begin(), b.end(), CellIndex{x, y});
+  if (it == b.end()) return;
+  *it = b.back();
+  b.pop_back();
+  --count_;
+}
+
+void ObstacleIndex::update(const OccupancyGrid& map, const std::vector<CellIndex>& changed) {
+  for (const CellIndex& c : changed) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = c.x + dx;
+        const int y = c.y + dy;
+        if (!map.inBounds(x, y)) continue;
+        const std::size_t i = map.index(x, y);
+        const bool want = isBoundary(map, x, y);
+        if (want && !member_[i]) {
+          member_[i] = 1;
+          insert(x, y);
+        } else if (!want && member_[i]) {
+          member_[i] = 0;
+          erase(x, y);
+        }
+      }
+    }
+  }
+}
+
+bool ObstacleIndex::contains(int x, int y) const {
+  if (x < -1 || y < -1 || x > w_ || y > h_) return false;
+  if (x == -1 || y == -1 || x == w_ || y == h_) return true;
+  return member_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)] != 0;
+}
+
+template <class F>
+void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, F&& f) const {
+  // Inclusive cell box, clipped to the indexed extent [-1, w] × [-1, h].
+  x0 = std::max(x0, -1);
+  y0 = std::max(y0, -1);
+  x1 = std::min(x1, w_);
+  y1 = std::min(y1, h_);
+  if (x1 < x0 || y1 < y0) return;
+  for (int by = (y0 + 1) / kBucket; by <= (y1 + 1) / kBucket; ++by) {
+    for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket; ++bx) {
+      for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
+        if (o.x >= x0 && o.x <= x1 && o.y >= y0 && o.y <= y1) f(o);
+      }
+    }
+  }
+}
+
+std::optional<int> ObstacleIndex::chebyshevReach(int x, int y, int r0, int dr, int r_cap) const {
+  int prev = -1;  // half-side already known to be empty
+  for (int r = std::max(0, r0);; r += std::max(1, dr)) {
+    if (r > r_cap) r = r_cap;
+    bool hit = false;
+    const int x0 = std::max(x - r, -1), y0 = std::max(y - r, -1), x1 = std::min(x + r, w_), y1 = std::min(y + r, h_);
+    for (int by = (y0 + 1) / kBucket; by <= (y1 + 1) / kBucket && !hit; ++by) {
+      for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket && !hit; ++bx) {
+        // Bucket cell extent [bx*B-1, bx*B+B-2].
+        const int cx0 = bx * kBucket - 1, cy0 = by * kBucket - 1, cx1 = cx0 + kBucket - 1, cy1 = cy0 + kBucket - 1;
+        if (prev >= 0 && cx0 >= x - prev && cx1 <= x + prev && cy0 >= y - prev && cy1 <= y + prev) continue;
+        for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
+          if (std::abs(o.x - x) <= r && std::abs(o.y - y) <= r) {
+            hit = true;
+            break;
+          }
+        }
+      }
+    }
+    if (hit) return r;
+    if (r >= r_cap) return std::nullopt;
+    prev = r;
+  }
+}
+
+ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound) const {
+  Nearest best;
+  best.distance = std::numeric_limits<double>::infinity();
+  double best2 = bound * bound;
+  const int b = static_cast<int>(std::ceil(bound));
+  const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, [&](const CellIndex& o) {
+    const double dx = o.x - px, dy = o.y - py;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < best2 || (!best.found && d2 <= best2)) {
+      best2 = d2;
+      best.cell = o;
+      best.found = true;
+    }
+  });
+  if (best.found) best.distance = std::sqrt(best2);
+  return best;
+}
+
+void ObstacleIndex::within(double px, double py, double bound, std::vector<CellIndex>& out) const {
+  const int b = static_cast<int>(std::ceil(bound));
+  const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+  const double b2 = bound * bound;
+  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, [&](const CellIndex& o) {
+    const double dx = o.x - px, dy = o.y - py;
+    if (dx * dx + dy * dy < b2) out.push_back(o);
+  });
+}
+
+bool ObstacleIndex::anyWithin(double px, double py, double bound) const {
+  bool any = false;
+  const int b = static_cast<int>(std::ceil(bound));
+  const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+  const double b2 = bound * bound;
+  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, [&](const CellIndex& o) {
+    const double dx = o.x - px, dy = o.y - py;
+    any = any || dx * dx + dy * dy < b2;
+  });
+  return any;
+}
+
+}  // namespace gvdtg::gvd::internal

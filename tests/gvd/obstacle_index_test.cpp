@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvd/internal/obstacle_index.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace gvdtg::gvd::internal {
+namespace {
+
+// Brute force: nearest Occupied cell or virtual edge cell (ring just outside the map).
+double bruteNearest(const OccupancyGrid& g, double px, double py) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int y = -1; y <= g.height(); ++y)
+    for (int x = -1; x <= g.width(); ++x)
+      if (!g.inBounds(x, y) ? (x == -1 || y == -1 || x == g.width() || y == g.height()) : g(x, y) == CellState::Occupied)
+        best = std::min(best, std::hypot(x - px, y - py));
+  return best;
+}
+
+int bruteChebyshev(const OccupancyGrid& g, int cx, int cy) {
+  int best = std::numeric_limits<int>::max();
+  for (int y = -1; y <= g.height(); ++y)
+    for (int x = -1; x <= g.width(); ++x)
+      if (!g.inBounds(x, y) || g(x, y) == CellState::Occupied) best = std::min(best, std::max(std::abs(x - cx), std::abs(y - cy)));
+  return best;
+}
+
+OccupancyGrid randomGrid(std::mt19937& rng, int w, int h, double p_occ) {
+  OccupancyGrid g(w, h, 0.05);
+  std::discrete_distribution<int> s({1.0 - p_occ, 1.0, p_occ});  // unknown, free, occupied
+  for (auto& c : g.data()) c = static_cast<CellState>(s(rng));
+  return g;
+}
+
+TEST(ObstacleIndexTest, EdgeRingIsAlwaysIndexed) {
+  OccupancyGrid g(5, 3, 0.05, {}, CellState::Free);
+  ObstacleIndex idx;
+  idx.reset(g);
+  EXPECT_EQ(idx.size(), 2u * 7u + 2u * 3u);
+  EXPECT_TRUE(idx.contains(-1, -1));
+  EXPECT_TRUE(idx.contains(5, 1));
+  EXPECT_FALSE(idx.contains(2, 1));
+  const auto n = idx.nearest(2, 1, 10.0);
+  ASSERT_TRUE(n.found);
+  EXPECT_DOUBLE_EQ(n.distance, 2.0);
+  EXPECT_FALSE(idx.nearest(2, 1, 1.5).found);
+}
+
+TEST(ObstacleIndexTest, InteriorOfSolidBlockIsNotIndexed) {
+  OccupancyGrid g(9, 9, 0.05, {}, CellState::Free);
+  for (int y = 2; y < 7; ++y)
+    for (int x = 2; x < 7; ++x) g(x, y) = CellState::Occupied;
+  ObstacleIndex idx;
+  idx.reset(g);
+  EXPECT_FALSE(idx.contains(4, 4));
+  EXPECT_TRUE(idx.contains(2, 4));
+  EXPECT_TRUE(idx.contains(6, 6));
+}
+
+TEST(ObstacleIndexTest, QueriesMatchBruteForceUnderIncrementalChanges) {
+  std::mt19937 rng(17);
+  OccupancyGrid g = randomGrid(rng, 47, 39, 0.08);
+  ObstacleIndex idx;
+  idx.reset(g);
+  std::uniform_int_distribution<int> px(0, 46), py(0, 38), st(0, 2);
+  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
+  for (int round = 0; round < 40; ++round) {
+    // Change a few cells, update incrementally, then compare with brute force and a fresh index.
+    std::vector<CellIndex> changed;
+    for (int k = 0; k < 15; ++k) {
+      const CellIndex c{px(rng), py(rng)};
+      g(c.x, c.y) = static_cast<CellState>(st(rng));
+      changed.push_back(c);
+    }
+    idx.update(g, changed);
+    ObstacleIndex fresh;
+    fresh.reset(g);
+    ASSERT_EQ(idx.size(), fresh.size());
+    for (int k = 0; k < 30; ++k) {
+      const int cx = px(rng), cy = py(rng);
+      if (g(cx, cy) == CellState::Occupied) continue;
+      const double qx = cx + jitter(rng), qy = cy + jitter(rng);
+      const double expect = bruteNearest(g, qx, qy);
+      const auto n = idx.nearest(qx, qy, 100.0);
+      ASSERT_TRUE(n.found);
+      ASSERT_NEAR(n.distance, expect, 1e-12) << qx << "," << qy;
+      const auto cheb = idx.chebyshevReach(cx, cy, 0, 1, 100);
+      ASSERT_TRUE(cheb.has_value());
+      ASSERT_EQ(*cheb, bruteChebyshev(g, cx, cy));
+      std::vector<CellIndex> within;
+      idx.within(qx, qy, expect + 1.5, within);
+      for (const CellIndex& o : within) ASSERT_LT(std::hypot(o.x - qx, o.y - qy), expect + 1.5);
+      ASSERT_FALSE(within.empty());
+      ASSERT_TRUE(idx.anyWithin(qx, qy, expect + 1e-9));
+      ASSERT_FALSE(idx.anyWithin(qx, qy, expect - 1e-9));
+    }
+  }
+}
+
+TEST(ObstacleIndexTest, ChebyshevReachRespectsStepAndCap) {
+  OccupancyGrid g(101, 101, 0.05, {}, CellState::Free);
+  g(50, 60) = CellState::Occupied;  // Chebyshev distance 10 from (50, 50)
+  ObstacleIndex idx;
+  idx.reset(g);
+  EXPECT_EQ(idx.chebyshevReach(50, 50, 3, 1, 40), 10);
+  EXPECT_EQ(idx.chebyshevReach(50, 50, 3, 4, 40), 11);  // 3, 7, 11: first window holding it
+  EXPECT_FALSE(idx.chebyshevReach(50, 50, 3, 1, 9).has_value());
+  EXPECT_EQ(idx.chebyshevReach(50, 50, 30, 1, 80), 30);  // starts already past it
+}
+
+}  // namespace
+}  // namespace gvdtg::gvd::internal

@@ -93,6 +93,7 @@ void HierarchicalSampler::rebuild(const OccupancyGrid& map, Pose2 robot, int cyc
   node_buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
   stamp_.assign(map_.size(), 0);
   pass_ = 0;
+  rng_.seed(params_.seed);  // a rebuild depends only on (params, map, robot)
   setDenseWindow(robot);
   if (!map_.empty()) sampleRects({map_.bounds()}, cycle);
 }

@@ -61,7 +61,8 @@ class HierarchicalSampler {
   void update(const OccupancyGrid& map, CellRect changed, Pose2 robot, int cycle);
   /// Same, with the delta's bounding box; `delta.full_reset` rebuilds.
   void update(const OccupancyGrid& map, const MapDelta& delta, Pose2 robot, int cycle);
-  /// Drops every node (ids are not reused) and samples the whole map again.
+  /// Drops every node (ids are not reused), reseeds the visiting order and samples the whole map
+  /// again: the result depends only on (params, map, robot).
   void rebuild(const OccupancyGrid& map, Pose2 robot, int cycle);
 
   /// All nodes, ascending id.

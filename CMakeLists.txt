@@ -46,6 +46,7 @@ endif()
 if(GVDTG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+add_subdirectory(tools)
 
 # Install + package config so another project can find_package(gvdtg).
 include(GNUInstallDirs)

@@ -1,0 +1,10 @@
+# Developer tools. make_maps regenerates the built-in maps:
+#   build/tools/make_maps --out maps --preview docs/img/maps_preview.png
+add_executable(make_maps make_maps.cpp)
+target_link_libraries(make_maps PRIVATE gvdtg::gvdtg OpenCVModules::OpenCVModules)
+target_compile_options(make_maps PRIVATE ${GVDTG_WARNINGS})
+# The maps test reruns the generator and compares its output with the committed maps.
+if(TARGET gvdtg_maps_tests)
+  add_dependencies(gvdtg_maps_tests make_maps)
+  target_compile_definitions(gvdtg_maps_tests PRIVATE GVDTG_MAKE_MAPS_EXE="$<TARGET_FILE:make_maps>")
+endif()

@@ -1,0 +1,572 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Generates the built-in 20 m x 20 m exploration maps S1-S4 (after the paper's simulation scenes)
+// as ROS map_server YAML + PGM, deterministically: same program, same bytes.
+//
+//   make_maps --out DIR [--preview PNG]
+//
+// Every map is checked before it is written (closed border, one 4-connected free component,
+// no diagonal-only gaps, walls >= 2 cells thick, start clearance >= 0.5 m, every free region
+// reachable by a disk of radius 0.25 m); a map that fails is a bug here and the program exits 1.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/grid/occupancy_grid.hpp"
+
+namespace {
+
+constexpr int kSize = 400;           // cells per side
+constexpr double kRes = 0.05;        // m/cell
+constexpr double kBorderM = 0.20;    // outer wall thickness [m]
+constexpr double kWallM = 0.15;      // inner wall thickness [m]
+constexpr double kReachRadiusM = 0.25;  // disk that must reach every free region (passages >= 0.55 m)
+constexpr double kStartClearanceM = 0.6;  // wanted clearance at the start (>= 0.5 m required)
+constexpr int kMaxUnreachedBlob = 40;  // free cells the reach disk may miss per corner blob
+
+int toCell(double m) { return static_cast<int>(std::lround(m / kRes)); }
+
+// A map under construction: 1 = occupied, 0 = free. Row 0 is the bottom (y up).
+class Canvas {
+ public:
+  Canvas() : occ_(kSize * kSize, 0) {}
+  std::uint8_t& at(int x, int y) { return occ_[static_cast<std::size_t>(y) * kSize + static_cast<std::size_t>(x)]; }
+  std::uint8_t at(int x, int y) const { return occ_[static_cast<std::size_t>(y) * kSize + static_cast<std::size_t>(x)]; }
+  bool occupied(int x, int y) const { return x < 0 || y < 0 || x >= kSize || y >= kSize || at(x, y) != 0; }
+
+  // Fills the cells of [x0, x1) x [y0, y1) metres (rounded to the grid) with `v`.
+  void rect(double x0, double y0, double x1, double y1, std::uint8_t v = 1) {
+    const int cx0 = std::max(0, toCell(std::min(x0, x1)));
+    const int cx1 = std::min(kSize, toCell(std::max(x0, x1)));
+    const int cy0 = std::max(0, toCell(std::min(y0, y1)));
+    const int cy1 = std::min(kSize, toCell(std::max(y0, y1)));
+    for (int y = cy0; y < cy1; ++y)
+      for (int x = cx0; x < cx1; ++x) at(x, y) = v;
+  }
+  void clear(double x0, double y0, double x1, double y1) { rect(x0, y0, x1, y1, 0); }
+  // Occupies every cell whose centre lies within r of (cx, cy) [m].
+  void disk(double cx, double cy, double r) {
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const double px = (x + 0.5) * kRes - cx;
+        const double py = (y + 0.5) * kRes - cy;
+        if (px * px + py * py <= r * r) at(x, y) = 1;
+      }
+  }
+  // A horizontal wall centred on y from x0 to x1 with door gaps [a, b) (metres).
+  void wallH(double y, double x0, double x1, const std::vector<std::pair<double, double>>& doors = {},
+             double t = kWallM) {
+    rect(x0, y - t / 2, x1, y + t / 2);
+    for (const auto& [a, b] : doors) clear(a, y - t / 2, b, y + t / 2);
+  }
+  void wallV(double x, double y0, double y1, const std::vector<std::pair<double, double>>& doors = {},
+             double t = kWallM) {
+    rect(x - t / 2, y0, x + t / 2, y1);
+    for (const auto& [a, b] : doors) clear(x - t / 2, a, x + t / 2, b);
+  }
+  void border() {
+    rect(0, 0, 20, kBorderM);
+    rect(0, 20 - kBorderM, 20, 20);
+    rect(0, 0, kBorderM, 20);
+    rect(20 - kBorderM, 0, 20, 20);
+  }
+  const std::vector<std::uint8_t>& data() const { return occ_; }
+  std::vector<std::uint8_t>& data() { return occ_; }
+
+ private:
+  std::vector<std::uint8_t> occ_;
+};
+
+struct MapSpec {
+  std::string name;
+  std::string description;
+  double start_hint_x = 0, start_hint_y = 0, start_yaw = 0;
+  int time_limit_s = 0;
+  Canvas canvas;
+  int obstacles = 0;  // randomly placed clutter (S4)
+};
+
+// ---------------------------------------------------------------------------------------------
+// The four scenes.
+
+// S1: open 20 x 20 m room with a few obstacles (boxes, round pillars, an L).
+MapSpec makeS1() {
+  MapSpec m{"S1", "a few obstacles in an open 20 m x 20 m room", 1.5, 1.5, 0.0, 500, {}};
+  Canvas& c = m.canvas;
+  c.border();
+  c.rect(3.5, 4.0, 5.5, 7.0);            // box
+  c.disk(10.0, 6.5, 1.0);                // round pillar
+  c.rect(14.0, 2.5, 17.0, 4.0);          // low bench
+  c.rect(8.0, 12.0, 12.5, 13.0);         // long bar
+  c.rect(3.0, 14.0, 4.0, 18.0);          // L-shape, vertical leg
+  c.rect(3.0, 14.0, 7.0, 15.0);          //          horizontal leg
+  c.disk(15.5, 9.5, 1.3);                // large round obstacle
+  c.rect(15.0, 15.0, 17.5, 17.5);        // box near the far corner
+  return m;
+}
+
+// S2: a more complex structure - three wings separated by walls whose doors and gaps are
+// narrow passages 0.6-0.8 m wide, plus clutter.
+MapSpec makeS2() {
+  MapSpec m{"S2", "rooms and corridors joined by narrow passages 0.6-0.8 m wide", 2.0, 2.0, 0.0, 550, {}};
+  Canvas& c = m.canvas;
+  c.border();
+  // West wing | east wings: a wall at x = 7 with two doors.
+  c.wallV(7.0, 0.0, 20.0, {{3.0, 3.7}, {14.0, 14.8}});
+  // East: south and north halves split at y = 10 with two doors.
+  c.wallH(10.0, 7.0, 20.0, {{10.0, 10.6}, {16.5, 17.3}});
+  // North-east: a partition from the top wall with a 0.6 m slot near its foot.
+  c.wallV(13.5, 12.5, 20.0, {{13.0, 13.6}});
+  // South-east: two blocks forming a 0.7 m corridor between them.
+  c.rect(10.0, 4.0, 13.0, 7.0);
+  c.rect(13.7, 4.0, 16.5, 7.0);
+  c.disk(17.8, 2.2, 0.6);
+  c.rect(8.5, 1.2, 9.5, 2.4);
+  // West wing: clutter and a room in the north-west corner with a 0.7 m door.
+  c.wallH(15.0, 0.0, 4.5, {});
+  c.wallV(4.5, 15.0, 20.0, {{16.0, 16.7}});
+  c.rect(2.0, 7.0, 4.5, 8.0);
+  c.disk(3.5, 11.5, 0.7);
+  c.rect(5.2, 5.5, 6.0, 9.5);
+  // North-east clutter.
+  c.rect(9.0, 16.0, 11.5, 17.0);
+  c.disk(16.8, 16.5, 0.8);
+  c.rect(15.0, 12.0, 18.5, 12.8);
+  return m;
+}
+
+// S3: a long wall partitions the area into a south and a north half; the halves are joined by
+// two passages at opposite ends ("bidirectional passage"), so leaving one half unfinished costs a
+// long return. Each half has its own structure.
+MapSpec makeS3() {
+  MapSpec m{"S3", "a partition wall with two passages at opposite ends joining two halves", 10.0, 2.0, M_PI / 2, 600, {}};
+  Canvas& c = m.canvas;
+  c.border();
+  // The partition at y = 10 (thicker: 0.25 m), passages 0.8 m near both ends.
+  c.wallH(10.0, 0.0, 20.0, {{1.2, 2.0}, {18.0, 18.8}}, 0.25);
+  // South half: three bays opening to a corridor along the partition.
+  c.wallV(5.0, 0.0, 7.5, {});
+  c.wallV(10.0 + 3.0, 0.0, 7.5, {});
+  c.wallV(16.0, 3.0, 8.5, {});
+  c.rect(7.0, 4.0, 9.5, 5.0);
+  c.disk(2.5, 5.0, 0.7);
+  c.rect(17.5, 1.0, 18.5, 2.5);
+  // North half: an inner room with two doors, pillars, and a 0.7 m slot between two blocks.
+  c.wallH(15.0, 5.0, 15.0, {{6.0, 6.8}, {13.0, 13.8}});
+  c.wallV(5.0, 15.0, 20.0, {});
+  c.wallV(15.0, 15.0, 20.0, {{17.0, 17.8}});
+  c.disk(10.0, 17.5, 0.8);
+  c.rect(2.0, 12.0, 3.5, 16.5);
+  c.rect(8.0, 12.0, 11.0, 13.2);
+  c.rect(11.7, 12.0, 14.0, 13.2);
+  c.disk(17.5, 13.0, 0.6);
+  return m;
+}
+
+// A portable uniform integer in [lo, hi] from mt19937 (std distributions differ across libraries).
+int uniformInt(std::mt19937& rng, int lo, int hi) {
+  const std::uint32_t span = static_cast<std::uint32_t>(hi - lo + 1);
+  return lo + static_cast<int>(rng() % span);
+}
+double uniformReal(std::mt19937& rng, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(rng()) / 4294967296.0);
+}
+
+// S4: an extremely complex scene - a 4 x 4 grid of 5 m rooms joined as a random maze (a spanning
+// tree, hence dead ends, plus a few loops and merged rooms), every room cluttered with obstacles.
+// Doors are 0.7-1.1 m; obstacles keep >= 0.6 m from everything else, so no passage is narrower.
+MapSpec makeS4() {
+  MapSpec m{"S4", "a maze of 16 cluttered rooms with dead ends, loops and doors 0.7-1.1 m", 2.5, 2.5, 0.0, 750, {}};
+  Canvas& c = m.canvas;
+  c.border();
+  std::mt19937 rng(20240604u);
+  constexpr int kRooms = 4;
+  constexpr double kRoomM = 5.0;
+  // Walls between rooms: vertical wall (i, j) between room (i, j) and (i+1, j); horizontal wall
+  // (i, j) between (i, j) and (i, j+1). A wall is Solid, has a Door, or is Open (removed).
+  enum class W { Solid, Door, Open };
+  std::vector<W> vwall((kRooms - 1) * kRooms, W::Solid), hwall(kRooms * (kRooms - 1), W::Solid);
+  auto vIdx = [](int i, int j) { return j * (kRooms - 1) + i; };
+  auto hIdx = [](int i, int j) { return j * kRooms + i; };
+  // Randomised depth-first spanning tree over rooms.
+  std::vector<int> visited(kRooms * kRooms, 0);
+  std::vector<std::pair<int, int>> stack{{0, 0}};
+  visited[0] = 1;
+  while (!stack.empty()) {
+    auto [i, j] = stack.back();
+    std::vector<int> dirs;
+    const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+    for (int d = 0; d < 4; ++d) {
+      const int ni = i + di[d], nj = j + dj[d];
+      if (ni >= 0 && nj >= 0 && ni < kRooms && nj < kRooms && !visited[nj * kRooms + ni]) dirs.push_back(d);
+    }
+    if (dirs.empty()) {
+      stack.pop_back();
+      continue;
+    }
+    const int d = dirs[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(dirs.size()) - 1))];
+    const int ni = i + di[d], nj = j + dj[d];
+    if (d == 0) vwall[static_cast<std::size_t>(vIdx(i, j))] = W::Door;
+    if (d == 1) vwall[static_cast<std::size_t>(vIdx(ni, j))] = W::Door;
+    if (d == 2) hwall[static_cast<std::size_t>(hIdx(i, j))] = W::Door;
+    if (d == 3) hwall[static_cast<std::size_t>(hIdx(i, nj))] = W::Door;
+    visited[static_cast<std::size_t>(nj * kRooms + ni)] = 1;
+    stack.push_back({ni, nj});
+  }
+  // A few extra doors (loops) and two walls removed entirely (open-plan halls).
+  for (int k = 0; k < 4; ++k) {
+    if (uniformInt(rng, 0, 1) == 0) {
+      vwall[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(vwall.size()) - 1))] = W::Door;
+    } else {
+      hwall[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(hwall.size()) - 1))] = W::Door;
+    }
+  }
+  vwall[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(vwall.size()) - 1))] = W::Open;
+  hwall[static_cast<std::size_t>(uniformInt(rng, 0, static_cast<int>(hwall.size()) - 1))] = W::Open;
+  auto doorSpan = [&](double lo) {
+    const double width = 0.7 + 0.1 * uniformInt(rng, 0, 4);  // 0.7 .. 1.1 m
+    const double a = lo + 0.8 + 0.05 * uniformInt(rng, 0, static_cast<int>((kRoomM - 1.6 - width) / 0.05));
+    return std::pair<double, double>{a, a + width};
+  };
+  for (int j = 0; j < kRooms; ++j)
+    for (int i = 0; i < kRooms - 1; ++i) {
+      const W w = vwall[static_cast<std::size_t>(vIdx(i, j))];
+      if (w == W::Open) continue;
+      const double x = (i + 1) * kRoomM, y0 = j * kRoomM, y1 = (j + 1) * kRoomM;
+      if (w == W::Door) c.wallV(x, y0 - kWallM / 2, y1 + kWallM / 2, {doorSpan(y0)});
+      else c.wallV(x, y0 - kWallM / 2, y1 + kWallM / 2);
+    }
+  for (int j = 0; j < kRooms - 1; ++j)
+    for (int i = 0; i < kRooms; ++i) {
+      const W w = hwall[static_cast<std::size_t>(hIdx(i, j))];
+      if (w == W::Open) continue;
+      const double y = (j + 1) * kRoomM, x0 = i * kRoomM, x1 = (i + 1) * kRoomM;
+      if (w == W::Door) c.wallH(y, x0 - kWallM / 2, x1 + kWallM / 2, {doorSpan(x0)});
+      else c.wallH(y, x0 - kWallM / 2, x1 + kWallM / 2);
+    }
+  // Wall stubs: in about half of the rooms a partial wall 1.5-2.5 m long juts from the middle of a
+  // solid side (the border counts), making alcoves and dead ends.
+  for (int j = 0; j < kRooms; ++j)
+    for (int i = 0; i < kRooms; ++i) {
+      if (uniformInt(rng, 0, 1) == 0 || (i == 0 && j == 0)) continue;
+      const int side = uniformInt(rng, 0, 3);  // 0 west, 1 east, 2 south, 3 north
+      const bool solid = side == 0   ? (i == 0 || vwall[static_cast<std::size_t>(vIdx(i - 1, j))] == W::Solid)
+                         : side == 1 ? (i == kRooms - 1 || vwall[static_cast<std::size_t>(vIdx(i, j))] == W::Solid)
+                         : side == 2 ? (j == 0 || hwall[static_cast<std::size_t>(hIdx(i, j - 1))] == W::Solid)
+                                     : (j == kRooms - 1 || hwall[static_cast<std::size_t>(hIdx(i, j))] == W::Solid);
+      if (!solid) continue;
+      const double len = 1.5 + 0.25 * uniformInt(rng, 0, 4);
+      const double x0 = i * kRoomM, y0 = j * kRoomM, mid = kRoomM / 2;
+      if (side == 0) c.wallH(y0 + mid, x0, x0 + len);
+      if (side == 1) c.wallH(y0 + mid, x0 + kRoomM - len, x0 + kRoomM);
+      if (side == 2) c.wallV(x0 + mid, y0, y0 + len);
+      if (side == 3) c.wallV(x0 + mid, y0 + kRoomM - len, y0 + kRoomM);
+    }
+  // Clutter: boxes and pillars that keep >= 0.6 m (12 cells) from every occupied cell, so they
+  // can narrow but never close a passage. Room (0, 0) around the start stays lighter.
+  const int keep = toCell(0.6);
+  auto fits = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0 - keep; y < y1 + keep; ++y)
+      for (int x = x0 - keep; x < x1 + keep; ++x)
+        if (c.occupied(x, y)) return false;
+    return true;
+  };
+  for (int attempt = 0; attempt < 2000; ++attempt) {
+    const bool round = uniformInt(rng, 0, 2) == 0;
+    const double w = uniformReal(rng, 0.3, 1.8);
+    const double h = round ? w : uniformReal(rng, 0.3, 1.8);
+    const double x = uniformReal(rng, 0.2, 19.8 - w);
+    const double y = uniformReal(rng, 0.2, 19.8 - h);
+    if (x < 4.0 && y < 4.0) continue;  // open space around the start
+    const int cx0 = toCell(x), cy0 = toCell(y), cx1 = toCell(x + w), cy1 = toCell(y + h);
+    if (!fits(cx0, cy0, cx1, cy1)) continue;
+    if (round) c.disk(x + w / 2, y + w / 2, w / 2);
+    else c.rect(x, y, x + w, y + h);
+    ++m.obstacles;
+  }
+  return m;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Clean-up and checks.
+
+// Removes diagonal-only gaps: in every 2x2 window where two free cells touch only at a corner
+// between two occupied cells, occupies one of the free cells (the lower-left one of the pair).
+void fixDiagonals(Canvas& c) {
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int y = 0; y + 1 < kSize; ++y)
+      for (int x = 0; x + 1 < kSize; ++x) {
+        const bool a = c.at(x, y) == 0, b = c.at(x + 1, y) == 0, d = c.at(x, y + 1) == 0, e = c.at(x + 1, y + 1) == 0;
+        if (a && e && !b && !d) {
+          c.at(x, y) = 1;
+          changed = true;
+        } else if (b && d && !a && !e) {
+          c.at(x + 1, y) = 1;
+          changed = true;
+        }
+      }
+  }
+}
+
+// Thickens 1-cell walls: an occupied cell with free cells on two opposite sides gets its
+// neighbour on one side occupied too (the +x / +y one).
+void thickenWalls(Canvas& c) {
+  for (int y = 1; y + 1 < kSize; ++y)
+    for (int x = 1; x + 1 < kSize; ++x) {
+      if (c.at(x, y) == 0) continue;
+      if (c.at(x - 1, y) == 0 && c.at(x + 1, y) == 0) c.at(x + 1, y) = 1;
+      if (c.at(x, y - 1) == 0 && c.at(x, y + 1) == 0) c.at(x, y + 1) = 1;
+    }
+}
+
+// Labels 4-connected components of free cells; returns the label of every cell (-1 occupied).
+std::vector<int> freeComponents(const Canvas& c, int* count) {
+  std::vector<int> label(kSize * kSize, -1);
+  int n = 0;
+  std::vector<int> queue;
+  for (int s = 0; s < kSize * kSize; ++s) {
+    if (c.data()[static_cast<std::size_t>(s)] != 0 || label[static_cast<std::size_t>(s)] >= 0) continue;
+    queue.assign(1, s);
+    label[static_cast<std::size_t>(s)] = n;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const int x = queue[q] % kSize, y = queue[q] / kSize;
+      const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
+      for (int k = 0; k < 4; ++k) {
+        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= kSize || ny[k] >= kSize) continue;
+        const int ni = ny[k] * kSize + nx[k];
+        if (c.data()[static_cast<std::size_t>(ni)] == 0 && label[static_cast<std::size_t>(ni)] < 0) {
+          label[static_cast<std::size_t>(ni)] = n;
+          queue.push_back(ni);
+        }
+      }
+    }
+    ++n;
+  }
+  *count = n;
+  return label;
+}
+
+// Exact clearance of a cell: distance from its centre to the nearest occupied cell's square [m].
+double clearance(const Canvas& c, int x, int y, int window) {
+  double best = window * kRes;
+  for (int dy = -window; dy <= window; ++dy)
+    for (int dx = -window; dx <= window; ++dx) {
+      if (!c.occupied(x + dx, y + dy)) continue;
+      const double ex = std::max(std::abs(dx) - 0.5, 0.0), ey = std::max(std::abs(dy) - 0.5, 0.0);
+      best = std::min(best, std::hypot(ex, ey) * kRes);
+    }
+  return best;
+}
+
+gvdtg::OccupancyGrid toGrid(const Canvas& c) {
+  gvdtg::OccupancyGrid g(kSize, kSize, kRes);
+  for (std::size_t i = 0; i < g.size(); ++i) g[i] = c.data()[i] ? gvdtg::CellState::Occupied : gvdtg::CellState::Free;
+  return g;
+}
+
+struct Finished {
+  double start_x = 0, start_y = 0;
+  double start_clearance = 0;
+  double free_area_m2 = 0;
+  int unreached_cells = 0;
+};
+
+[[noreturn]] void fail(const std::string& map, const std::string& what) {
+  std::cerr << "make_maps: " << map << ": " << what << "\n";
+  std::exit(1);
+}
+
+Finished finish(MapSpec& m) {
+  Canvas& c = m.canvas;
+  thickenWalls(c);
+  fixDiagonals(c);
+  Finished f;
+  // Start: the free cell nearest the hint with clearance >= kStartClearanceM.
+  const int hx = toCell(m.start_hint_x - kRes / 2), hy = toCell(m.start_hint_y - kRes / 2);
+  const int window = toCell(kStartClearanceM) + 2;
+  double best_d = 1e18;
+  int sx = -1, sy = -1;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const double d = std::hypot(x - hx, y - hy);
+      if (c.at(x, y) != 0 || d >= best_d) continue;
+      if (clearance(c, x, y, window) + 1e-9 < kStartClearanceM) continue;
+      best_d = d;
+      sx = x;
+      sy = y;
+    }
+  if (sx < 0) fail(m.name, "no start cell with enough clearance");
+  // Keep only the free component holding the start; others become occupied.
+  int n = 0;
+  std::vector<int> label = freeComponents(c, &n);
+  const int keep = label[static_cast<std::size_t>(sy * kSize + sx)];
+  for (std::size_t i = 0; i < label.size(); ++i)
+    if (label[i] >= 0 && label[i] != keep) c.data()[i] = 1;
+  fixDiagonals(c);
+  // Checks.
+  for (int i = 0; i < kSize; ++i)
+    if (!c.at(i, 0) || !c.at(i, kSize - 1) || !c.at(0, i) || !c.at(kSize - 1, i)) fail(m.name, "border not closed");
+  label = freeComponents(c, &n);
+  if (n != 1) fail(m.name, "free space is not one 4-connected component");
+  for (int y = 1; y + 1 < kSize; ++y)
+    for (int x = 1; x + 1 < kSize; ++x)
+      if (c.at(x, y) && ((!c.at(x - 1, y) && !c.at(x + 1, y)) || (!c.at(x, y - 1) && !c.at(x, y + 1))))
+        fail(m.name, "1-cell wall at " + std::to_string(x) + "," + std::to_string(y));
+  // Reach: cells where a disk of kReachRadiusM fits, connected to the start, dilated back.
+  const gvdtg::OccupancyGrid g = toGrid(c);
+  const auto blocked = gvdtg::inflate(g, kReachRadiusM, true);
+  const auto field = gvdtg::distanceField(g, {sx, sy}, gvdtg::passableFromMask(g, blocked));
+  Canvas reached;  // 1 = reached
+  const auto disk = gvdtg::diskOffsets(kReachRadiusM / kRes + 0.5);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      if (!std::isfinite(field[g.index(x, y)])) continue;
+      for (const auto& o : disk)
+        if (!c.occupied(x + o.x, y + o.y)) reached.at(x + o.x, y + o.y) = 1;
+    }
+  // Unreached free cells must form only small blobs (corners a disk cannot fill).
+  Canvas unreached;  // 0 = free and unreached (component search treats 0 as free)
+  for (std::size_t i = 0; i < c.data().size(); ++i) unreached.data()[i] = (c.data()[i] == 0 && !reached.data()[i]) ? 0 : 1;
+  int nu = 0;
+  const auto ul = freeComponents(unreached, &nu);
+  std::vector<int> sizes(static_cast<std::size_t>(nu), 0);
+  for (int l : ul)
+    if (l >= 0) ++sizes[static_cast<std::size_t>(l)], ++f.unreached_cells;
+  for (int s : sizes)
+    if (s > kMaxUnreachedBlob) fail(m.name, "a free region of " + std::to_string(s) + " cells is not reachable by the 0.25 m disk");
+  f.start_x = (sx + 0.5) * kRes;
+  f.start_y = (sy + 0.5) * kRes;
+  f.start_clearance = clearance(c, sx, sy, 40);
+  f.free_area_m2 = static_cast<double>(std::count(c.data().begin(), c.data().end(), 0)) * kRes * kRes;
+  return f;
+}
+
+void writeFile(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) {
+    std::cerr << "make_maps: cannot write " << path << "\n";
+    std::exit(1);
+  }
+}
+
+std::string pgmBytes(const Canvas& c) {
+  std::string s = "P5\n" + std::to_string(kSize) + " " + std::to_string(kSize) + "\n255\n";
+  // PGM rows run top to bottom; grid row 0 is the bottom.
+  for (int y = kSize - 1; y >= 0; --y)
+    for (int x = 0; x < kSize; ++x) s.push_back(static_cast<char>(c.at(x, y) ? 0 : 254));
+  return s;
+}
+
+std::string fmt(double v, int prec) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(prec);
+  o << v;
+  return o.str();
+}
+
+std::string yamlText(const MapSpec& m, const Finished& f) {
+  std::ostringstream y;
+  y << "# " << m.name << ": " << m.description << "\n"
+    << "# built-in gvdtg map, generated by tools/make_maps.cpp (do not edit by hand)\n"
+    << "# " << kSize << " x " << kSize << " cells, free area " << fmt(f.free_area_m2, 2)
+    << " m^2; start clearance " << fmt(f.start_clearance, 2) << " m\n"
+    << "# pixels: 254 free, 0 occupied (no unknown)\n"
+    << "image: " << m.name << ".pgm\n"
+    << "mode: trinary\n"
+    << "resolution: 0.05\n"
+    << "origin: [0.0, 0.0, 0.0]\n"
+    << "negate: 0\n"
+    << "occupied_thresh: 0.65\n"
+    << "free_thresh: 0.196\n"
+    << "start: [" << fmt(f.start_x, 3) << ", " << fmt(f.start_y, 3) << ", " << fmt(m.start_yaw, 4) << "]\n"
+    << "time_limit: " << m.time_limit_s << "\n";
+  return y.str();
+}
+
+// A 2 x 2 montage of the maps with their starts (free white, occupied black, start red).
+void writePreview(const std::vector<MapSpec>& maps, const std::vector<Finished>& fin, const std::string& path) {
+  const int pad = 30;
+  cv::Mat img(2 * (kSize + pad) + pad / 2, 2 * (kSize + pad) + pad / 2, CV_8UC3, cv::Scalar(235, 235, 235));
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    const int ox = pad / 2 + static_cast<int>(k % 2) * (kSize + pad);
+    const int oy = pad + static_cast<int>(k / 2) * (kSize + pad);
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const std::uint8_t v = maps[k].canvas.at(x, y) ? 40 : 255;
+        img.at<cv::Vec3b>(oy + kSize - 1 - y, ox + x) = cv::Vec3b(v, v, v);
+      }
+    // 1 m grid ticks along the frame.
+    for (int i = 0; i <= 20; ++i) {
+      cv::line(img, {ox + i * 20, oy + kSize}, {ox + i * 20, oy + kSize + (i % 5 ? 3 : 7)}, cv::Scalar(0, 0, 0));
+    }
+    const int px = ox + static_cast<int>(fin[k].start_x / kRes);
+    const int py = oy + kSize - 1 - static_cast<int>(fin[k].start_y / kRes);
+    cv::circle(img, {px, py}, 6, cv::Scalar(0, 0, 220), cv::FILLED);
+    const double yaw = maps[k].start_yaw;
+    cv::line(img, {px, py}, {px + static_cast<int>(14 * std::cos(yaw)), py - static_cast<int>(14 * std::sin(yaw))},
+             cv::Scalar(0, 0, 220), 2);
+    cv::putText(img, maps[k].name + "  (" + std::to_string(maps[k].time_limit_s) + " s)", {ox, oy - 8},
+                cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  if (!cv::imwrite(path, img)) {
+    std::cerr << "make_maps: cannot write " << path << "\n";
+    std::exit(1);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out_dir, preview;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
+    else if (a == "--preview" && i + 1 < argc) preview = argv[++i];
+    else if (a == "--help" || a == "-h") {
+      std::cout << "usage: make_maps --out DIR [--preview PNG]\n"
+                   "Writes S1..S4 (.yaml + .pgm) into DIR; optionally a 2x2 preview PNG.\n";
+      return 0;
+    } else {
+      std::cerr << "make_maps: unknown argument '" << a << "' (see --help)\n";
+      return 2;
+    }
+  }
+  if (out_dir.empty()) {
+    std::cerr << "make_maps: --out DIR is required (see --help)\n";
+    return 2;
+  }
+  std::vector<MapSpec> maps;
+  maps.push_back(makeS1());
+  maps.push_back(makeS2());
+  maps.push_back(makeS3());
+  maps.push_back(makeS4());
+  std::vector<Finished> fin;
+  for (auto& m : maps) {
+    fin.push_back(finish(m));
+    writeFile(out_dir + "/" + m.name + ".pgm", pgmBytes(m.canvas));
+    writeFile(out_dir + "/" + m.name + ".yaml", yamlText(m, fin.back()));
+    std::cout << m.name << ": start (" << fin.back().start_x << ", " << fin.back().start_y << "), clearance "
+              << fin.back().start_clearance << " m, free " << fin.back().free_area_m2 << " m^2, "
+              << fin.back().unreached_cells << " corner cells unreached by the 0.25 m disk";
+    if (m.obstacles > 0) std::cout << ", " << m.obstacles << " clutter obstacles";
+    std::cout << "\n";
+  }
+  if (!preview.empty()) writePreview(maps, fin, preview);
+  return 0;
+}

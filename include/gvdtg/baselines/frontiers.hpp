@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Grid frontiers for the baseline planners: known-free cells 8-adjacent to an unknown cell,
+// grouped by 8-connectivity.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gvdtg/grid/occupancy_grid.hpp"
+
+namespace gvdtg::baselines {
+
+/// One 8-connected group of frontier cells.
+struct FrontierGroup {
+  std::vector<CellIndex> cells;  ///< in discovery (BFS) order from the group's first cell
+  Point2 centroid{};             ///< mean of the cell centres [m]
+  double size_m = 0.0;           ///< cells.size() x resolution [m] (explore_lite's measure)
+};
+
+/// True when (x, y) is Free and one of its 8 neighbours is Unknown (out of bounds is not unknown).
+bool isFrontierCell(const OccupancyGrid& map, int x, int y);
+
+/// Grows the 8-connected group of frontier cells holding `seed` (which must be a frontier cell
+/// not yet in `taken`), marking its cells in `taken` (row-major, map-sized).
+FrontierGroup growFrontierGroup(const OccupancyGrid& map, CellIndex seed, std::vector<std::uint8_t>& taken);
+
+/// Every frontier group of the map whose size_m >= min_size_m, ordered by the row-major index of
+/// the group's first cell (deterministic).
+std::vector<FrontierGroup> findFrontierGroups(const OccupancyGrid& map, double min_size_m);
+
+}  // namespace gvdtg::baselines

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Nearest-frontier exploration (Yamauchi 1997): go to the frontier cell with the shortest path.
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "gvdtg/planner/exploration_planner.hpp"
+
+namespace gvdtg::baselines {
+
+struct NearestFrontierParams {
+  double robot_radius_m = 0.105;     ///< robot disk radius [m], > 0
+  double clearance_margin_m = 0.05;  ///< extra inflation beyond the radius [m], >= 0; >= half a cell
+                                     ///< diagonal keeps the whole disk clear between cell centres
+  double min_frontier_size_m = 0.3;  ///< groups shorter than this (cells x resolution) are dropped [m], >= 0
+  double blacklist_radius_m = 0.3;   ///< frontier cells this close to a failed goal are skipped [m], >= 0
+
+  /// @throw InvalidParamsError naming the field and its value.
+  void validate() const;
+};
+
+/// Frontier cells = known-free cells 8-adjacent to unknown, 8-connected groups, small groups
+/// dropped; goal = the reachable frontier cell nearest by grid path distance on the explored map
+/// inflated by robot_radius_m + clearance_margin_m (unknown blocks); a frontier cell, always
+/// inside that inflation, counts as reached from a reached cell within the inflation radius + 1.5
+/// cells that sees it. Plan::goal is that standing cell (the path's last point), the frontier cell
+/// is in debug.chosen->target; path = the grid path shortcut by line of sight. Done when no group is left; Stuck when groups exist but no
+/// non-blacklisted cell of them is reachable.
+class NearestFrontier final : public ExplorationPlanner {
+ public:
+  /// @throw InvalidParamsError if params are invalid.
+  explicit NearestFrontier(const NearestFrontierParams& params = {});
+
+  Plan plan(const PlanRequest& request) override;
+  std::string_view name() const override { return "nearest-frontier"; }
+  /// Blacklists the frontier cells within blacklist_radius_m of `goal` (and of the frontier cell
+  /// it was chosen for, when `goal` is the last plan's goal) for the rest of the run.
+  void reportFailure(Point2 goal) override;
+
+  const NearestFrontierParams& params() const { return params_; }
+  const std::vector<Point2>& blacklist() const { return blacklist_; }
+
+ private:
+  bool blacklisted(Point2 p) const;
+
+  NearestFrontierParams params_;
+  std::vector<Point2> blacklist_;
+  std::optional<Point2> last_goal_;  ///< goal of the last Goal plan (where the robot stands)
+  Point2 last_target_{};              ///< the frontier cell that plan was for
+};
+
+}  // namespace gvdtg::baselines

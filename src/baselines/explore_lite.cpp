@@ -9,10 +9,14 @@
 #include <utility>
 
 #include "baselines/internal/robot_reach.hpp"
-#include "gvdtg/baselines/frontiers.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/common/error.hpp"
 
 namespace gvdtg::baselines {
+using frontier::FrontierGroup;
+using frontier::findFrontierGroups;
+using frontier::growFrontierGroup;
+using frontier::isFrontierCell;
 namespace {
 
 void check(bool ok, const char* field, double v, const char* expected) {

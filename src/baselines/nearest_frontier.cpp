@@ -7,10 +7,14 @@
 #include <string>
 
 #include "baselines/internal/robot_reach.hpp"
-#include "gvdtg/baselines/frontiers.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/common/error.hpp"
 
 namespace gvdtg::baselines {
+using frontier::FrontierGroup;
+using frontier::findFrontierGroups;
+using frontier::growFrontierGroup;
+using frontier::isFrontierCell;
 namespace {
 
 void checkNonNegative(const char* field, double v, bool strictly_positive = false) {

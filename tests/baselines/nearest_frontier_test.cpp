@@ -8,10 +8,14 @@
 
 #include "baselines/baseline_properties.hpp"
 #include "baselines/grid_text.hpp"
-#include "gvdtg/baselines/frontiers.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/common/error.hpp"
 
 namespace gvdtg::baselines {
+using frontier::FrontierGroup;
+using frontier::findFrontierGroups;
+using frontier::growFrontierGroup;
+using frontier::isFrontierCell;
 namespace {
 
 using test::fillRect;

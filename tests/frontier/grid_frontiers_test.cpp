@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/baselines/frontiers.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 
 #include <gtest/gtest.h>
 
 #include "baselines/grid_text.hpp"
 
-namespace gvdtg::baselines {
+namespace gvdtg::frontier {
 namespace {
 
 using test::fillRect;
@@ -62,4 +62,4 @@ TEST(FrontiersTest, DiagonalNeighboursJoinOneGroup) {
 }
 
 }  // namespace
-}  // namespace gvdtg::baselines
+}  // namespace gvdtg::frontier

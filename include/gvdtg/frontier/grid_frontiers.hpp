@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Grid frontiers for the baseline planners: known-free cells 8-adjacent to an unknown cell,
+// Grid frontiers (used by the baseline planners and as the GVD-TG fallback): known-free cells 8-adjacent to an unknown cell,
 // grouped by 8-connectivity.
 #pragma once
 
@@ -8,7 +8,7 @@
 
 #include "gvdtg/grid/occupancy_grid.hpp"
 
-namespace gvdtg::baselines {
+namespace gvdtg::frontier {
 
 /// One 8-connected group of frontier cells.
 struct FrontierGroup {
@@ -28,4 +28,4 @@ FrontierGroup growFrontierGroup(const OccupancyGrid& map, CellIndex seed, std::v
 /// the group's first cell (deterministic).
 std::vector<FrontierGroup> findFrontierGroups(const OccupancyGrid& map, double min_size_m);
 
-}  // namespace gvdtg::baselines
+}  // namespace gvdtg::frontier

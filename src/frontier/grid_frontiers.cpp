@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/baselines/frontiers.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 
-namespace gvdtg::baselines {
+namespace gvdtg::frontier {
 
 bool isFrontierCell(const OccupancyGrid& map, int x, int y) {
   if (!map.isFree(x, y)) return false;
@@ -47,4 +47,4 @@ std::vector<FrontierGroup> findFrontierGroups(const OccupancyGrid& map, double m
   return out;
 }
 
-}  // namespace gvdtg::baselines
+}  // namespace gvdtg::frontier

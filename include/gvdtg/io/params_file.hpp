@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The params file: one YAML mapping per module, keys = the fields of that module's params
+// struct. Absent keys keep the struct's default; unknown keys and wrong types are errors.
+#pragma once
+
+#include <string>
+
+#include "gvdtg/baselines/explore_lite.hpp"
+#include "gvdtg/baselines/nearest_frontier.hpp"
+#include "gvdtg/planner/gvdtg_planner.hpp"
+
+namespace gvdtg::io {
+
+/// Everything a params file can set. Defaults are those of the member structs.
+struct ParamsFile {
+  planner::GvdtgParams gvdtg;                    ///< sections denoise, gvd, topology, graph, frontier, viewpoint, explorer
+  baselines::NearestFrontierParams nearest_frontier;  ///< section nearest_frontier
+  baselines::ExploreLiteParams explore_lite;     ///< section explore_lite
+};
+
+/// Reads and validates a params file. @throw IoError if unreadable; InvalidParamsError naming
+/// the file, section and key for an unknown section or key, a wrong type or an invalid value.
+ParamsFile loadParams(const std::string& path);
+
+/// Parses params from YAML text (`origin` names it in errors).
+ParamsFile parseParams(const std::string& yaml_text, const std::string& origin);
+
+/// The whole params file with every default and its doc comment (`gvdtg print-params`).
+std::string dumpParams(const ParamsFile& params = {});
+
+}  // namespace gvdtg::io

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The GVD-TG explorer: one facade over the stages of DESIGN.md's planning cycle.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "gvdtg/frontier/morphological_detector.hpp"
+#include "gvdtg/gvd/denoiser.hpp"
+#include "gvdtg/gvd/hierarchical_sampler.hpp"
+#include "gvdtg/planner/exploration_planner.hpp"
+#include "gvdtg/planner/viewpoint_selector.hpp"
+#include "gvdtg/topology/connectivity_oracle.hpp"
+#include "gvdtg/topology/mean_shift.hpp"
+#include "gvdtg/topology/topo_graph.hpp"
+
+namespace gvdtg::planner {
+
+/// Explorer-level switches; the stage params live in their own structs.
+struct ExplorerParams {
+  double robot_radius_m = 0.105;      ///< robot disk radius [m], > 0 (copied into the connectivity oracle)
+  bool denoise = true;                ///< run Alg. 1 (off: the stages see the raw explored map)
+  double reached_m = 0.3;             ///< a frontier this close to the robot counts as visited [m], > 0
+  bool grid_fallback = true;          ///< when no GVD cell is a frontier, go to the nearest grid frontier
+  double fallback_min_frontier_m = 0.3;  ///< smallest grid frontier group the fallback considers [m], >= 0
+  void validate() const;
+};
+
+/// Every parameter of the GVD-TG planner. Defaults are the struct initialisers (DESIGN.md).
+struct GvdtgParams {
+  ExplorerParams explorer;
+  gvd::DenoiseParams denoise;
+  gvd::SamplerParams gvd;
+  topology::ConnectivityParams connectivity;
+  topology::MeanShiftParams mean_shift;
+  topology::TopoGraphParams graph;
+  frontier::FrontierParams frontier;
+  ViewpointParams viewpoint;
+  /// Validates every section. @throw InvalidParamsError naming the field.
+  void validate() const;
+};
+
+/// Wall-clock time of each stage of the last cycle [ms].
+struct CycleTimings {
+  double diff_ms = 0, denoise_ms = 0, gvd_ms = 0, connectivity_ms = 0, clustering_ms = 0, graph_ms = 0,
+         frontier_ms = 0, selection_ms = 0, total_ms = 0;
+};
+
+class GvdtgPlanner : public ExplorationPlanner {
+ public:
+  /// @throw InvalidParamsError if `params` is invalid. `seed` seeds the GVD sampling order.
+  explicit GvdtgPlanner(GvdtgParams params = {}, std::uint64_t seed = 1);
+  ~GvdtgPlanner() override;
+
+  Plan plan(const PlanRequest& request) override;
+  std::string_view name() const override { return "gvdtg"; }
+  void reportFailure(Point2 goal) override;
+
+  /// Runs the perception stages (denoise → GVD → clustering → graph → frontiers) on `map`
+  /// without selecting a target (used by `gvdtg topo` and by plan()).
+  void updateStages(const OccupancyGrid& map, const Pose2& robot);
+
+  const CycleTimings& lastTimings() const { return timings_; }
+  const OccupancyGrid& workingMap() const;
+  const gvd::HierarchicalSampler& sampler() const { return sampler_; }
+  const topology::MeanShift& clusters() const { return clusters_; }
+  const topology::TopoGraph& graph() const { return graph_; }
+  const topology::ConnectivityOracle& oracle() const { return oracle_; }
+  const frontier::MorphologicalDetector& frontierDetector() const { return detector_; }
+  const GvdtgParams& params() const { return params_; }
+  int cycle() const { return cycle_; }
+
+ private:
+  Plan selectTarget(const Pose2& robot);
+  std::optional<Plan> gridFallback(const Pose2& robot);
+  std::vector<Point2> refinePath(std::vector<Point2> path);
+  std::optional<CellIndex> escapeCell(Point2 p) const;
+  void fillDebug(Plan& plan) const;
+
+  struct Fallback;  ///< the grid frontier planner used when no GVD cell is a frontier
+
+  GvdtgParams params_;
+  gvd::Denoiser denoiser_;
+  gvd::HierarchicalSampler sampler_;
+  topology::ConnectivityOracle oracle_;
+  topology::MeanShift clusters_;
+  topology::TopoGraph graph_;
+  frontier::MorphologicalDetector detector_;
+  ViewpointSelector selector_;
+  OccupancyGrid raw_prev_;
+  OccupancyGrid working_prev_;
+  std::vector<Point2> visited_;  ///< frontiers reached that stayed frontiers: not targets again
+  std::unique_ptr<Fallback> fallback_;
+  CycleTimings timings_;
+  int cycle_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace gvdtg::planner

@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/planner/gvdtg_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <string>
+
+#include "gvdtg/baselines/nearest_frontier.hpp"
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
+
+namespace gvdtg::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double polylineLength(const std::vector<Point2>& p) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) len += distance(p[i - 1], p[i]);
+  return len;
+}
+
+// First point of a route at least `min_d` from its start: the direction the robot must turn to.
+Point2 headingPoint(const std::vector<Point2>& route, double min_d) {
+  for (const Point2& p : route) {
+    if (distance(p, route.front()) >= min_d) return p;
+  }
+  return route.back();
+}
+
+}  // namespace
+
+void ExplorerParams::validate() const {
+  if (!(robot_radius_m > 0.0) || !std::isfinite(robot_radius_m)) {
+    throw InvalidParamsError("explorer.robot_radius_m = " + std::to_string(robot_radius_m) + " must be > 0");
+  }
+  if (!(reached_m > 0.0)) throw InvalidParamsError("explorer.reached_m = " + std::to_string(reached_m) + " must be > 0");
+  if (!(fallback_min_frontier_m >= 0.0)) {
+    throw InvalidParamsError("explorer.fallback_min_frontier_m = " + std::to_string(fallback_min_frontier_m) +
+                             " must be >= 0");
+  }
+}
+
+void GvdtgParams::validate() const {
+  explorer.validate();
+  denoise.validate();
+  gvd.validate();
+  connectivity.validate();
+  mean_shift.validate();
+  graph.validate();
+  frontier.validate();
+  viewpoint.validate();
+}
+
+namespace {
+GvdtgParams prepared(GvdtgParams p, std::uint64_t seed) {
+  p.validate();
+  p.connectivity.robot_radius_m = p.explorer.robot_radius_m;
+  p.gvd.seed = static_cast<std::uint32_t>(seed ^ (seed >> 32));
+  p.mean_shift.seed = static_cast<std::uint32_t>(seed * 2654435761ULL);
+  return p;
+}
+}  // namespace
+
+struct GvdtgPlanner::Fallback {
+  baselines::NearestFrontier planner;
+};
+
+GvdtgPlanner::GvdtgPlanner(GvdtgParams params, std::uint64_t seed)
+    : params_(prepared(params, seed)),
+      denoiser_(params_.denoise),
+      sampler_(params_.gvd),
+      oracle_(params_.connectivity),
+      clusters_(params_.mean_shift),
+      graph_(params_.graph),
+      detector_(params_.frontier),
+      selector_(params_.viewpoint) {
+  baselines::NearestFrontierParams nf;
+  nf.robot_radius_m = params_.explorer.robot_radius_m;
+  nf.min_frontier_size_m = params_.explorer.fallback_min_frontier_m;
+  fallback_ = std::make_unique<Fallback>(Fallback{baselines::NearestFrontier(nf)});
+}
+
+GvdtgPlanner::~GvdtgPlanner() = default;
+
+const OccupancyGrid& GvdtgPlanner::workingMap() const {
+  return params_.explorer.denoise ? denoiser_.map() : raw_prev_;
+}
+
+void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot) {
+  const auto t_start = Clock::now();
+  ++cycle_;
+  auto t = Clock::now();
+  const MapDelta raw_delta = diff(raw_prev_, map);
+  raw_prev_ = map;
+  timings_.diff_ms = msSince(t);
+
+  t = Clock::now();
+  MapDelta work_delta;
+  if (params_.explorer.denoise) {
+    const CellRect rect = denoiser_.update(map, raw_delta);
+    const OccupancyGrid& work = denoiser_.map();
+    if (raw_delta.full_reset || !working_prev_.sameGeometry(work)) {
+      work_delta = diff(OccupancyGrid{}, work);
+      working_prev_ = work;
+    } else {
+      work_delta = diffWithin(working_prev_, work, rect);
+      for (const std::size_t i : work_delta.changed) working_prev_[i] = work[i];
+    }
+  } else {
+    work_delta = raw_delta;
+  }
+  const OccupancyGrid& work = workingMap();
+  timings_.denoise_ms = msSince(t);
+
+  t = Clock::now();
+  const bool reset = !started_ || work_delta.full_reset;
+  sampler_.update(work, work_delta, robot, cycle_);
+  const gvd::SamplerStats& s = sampler_.lastStats();
+  timings_.gvd_ms = msSince(t);
+
+  t = Clock::now();
+  const MapDelta mask_delta = oracle_.update(work, work_delta);
+  timings_.connectivity_ms = msSince(t);
+
+  t = Clock::now();
+  const std::vector<GvdNode> nodes = sampler_.nodes();
+  if (reset || mask_delta.full_reset) {
+    clusters_.compute(nodes, oracle_);
+    timings_.clustering_ms = msSince(t);
+    t = Clock::now();
+    graph_.rebuild(clusters_, oracle_);
+  } else {
+    std::vector<GvdNode> added;
+    added.reserve(s.added.size());
+    for (const int id : s.added) {
+      if (const GvdNode* n = sampler_.node(id)) added.push_back(*n);
+    }
+    clusters_.update(added, s.removed, mask_delta, oracle_);
+    timings_.clustering_ms = msSince(t);
+    t = Clock::now();
+    graph_.update(clusters_, added, s.removed, mask_delta, oracle_);
+  }
+  timings_.graph_ms = msSince(t);
+
+  t = Clock::now();
+  detector_.update(work, nodes, work_delta);
+  selector_.onMapChange(map, raw_delta);
+  timings_.frontier_ms = msSince(t);
+  started_ = true;
+  timings_.total_ms = msSince(t_start);
+}
+
+void GvdtgPlanner::reportFailure(Point2 goal) {
+  selector_.reportFailure(goal);
+  fallback_->planner.reportFailure(goal);
+}
+
+std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
+  // Nearest passable cell (BFS over cells, Euclidean order within a small window) when the robot
+  // stands inside the inflation band next to a wall.
+  const OccupancyGrid& work = workingMap();
+  const CellIndex c = work.worldToCell(p);
+  if (oracle_.passable(p)) return c;
+  const int r = static_cast<int>(std::ceil(0.5 / work.resolution()));
+  std::optional<CellIndex> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const CellIndex n{c.x + dx, c.y + dy};
+      const double d = std::hypot(dx, dy);
+      if (d >= best_d || !work.inBounds(n) || !oracle_.passable(work.cellToWorld(n))) continue;
+      // Only cells the robot can slide to: free on the raw line.
+      if (!lineOfSight(work, c, n)) continue;
+      best = n;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
+  if (path.size() < 2) return path;
+  const OccupancyGrid& work = workingMap();
+  const Passable passable = oracle_.passablePredicate();
+  std::vector<Point2> out{path.front()};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Point2 a = out.back();
+    const Point2 b = path[i];
+    if (i == 1 || oracle_.connected(a, b)) {  // the first leg may start inside the inflation band
+      out.push_back(b);
+      continue;
+    }
+    const GridPath gp = bidirectionalAStar(work, work.worldToCell(a), work.worldToCell(b), passable);
+    if (!gp.found()) {
+      out.push_back(b);  // leave it to the driver's block detection
+      continue;
+    }
+    const auto cells = shortcutPath(gp.cells, passable);
+    for (std::size_t k = 1; k + 1 < cells.size(); ++k) out.push_back(work.cellToWorld(cells[k]));
+    out.push_back(b);
+  }
+  return out;
+}
+
+void GvdtgPlanner::fillDebug(Plan& plan) const {
+  DebugLayers& d = plan.debug;
+  for (const GvdNode& n : sampler_.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
+  for (const topology::TopoNode& t : clusters_.topoNodes(false)) d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
+  for (const topology::Edge& e : graph_.edges()) d.edges.push_back(e.path);
+  for (const int id : detector_.frontiers()) {
+    if (const GvdNode* n = sampler_.node(id)) d.frontiers.push_back(n->position);
+  }
+  d.blacklisted = selector_.blacklisted();
+}
+
+std::optional<Plan> GvdtgPlanner::gridFallback(const Pose2& robot) {
+  if (!params_.explorer.grid_fallback) return std::nullopt;
+  Plan p = fallback_->planner.plan(PlanRequest{workingMap(), robot, 0.0});
+  p.reason = "grid fallback: " + p.reason;
+  return p;
+}
+
+Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
+  Plan plan;
+  const std::vector<int>& frontier_ids = detector_.frontiers();
+  const std::optional<CellIndex> src_cell = escapeCell(robot.position());
+  const OccupancyGrid& work = workingMap();
+
+  struct Scored {
+    TargetCost cost;
+    std::vector<Point2> route;
+  };
+  std::vector<Scored> scored;
+  std::vector<Point2> unreachable;
+  if (!frontier_ids.empty() && src_cell) {
+    const Point2 src = *src_cell == work.worldToCell(robot.position()) ? robot.position() : work.cellToWorld(*src_cell);
+    const topology::ShortestPathTree tree = graph_.shortestPaths(src, oracle_);
+    for (const int id : frontier_ids) {
+      const GvdNode* n = sampler_.node(id);
+      if (!n) continue;
+      const Point2 target = n->position;
+      if (distance(robot.position(), target) < params_.explorer.reached_m) {
+        visited_.push_back(target);
+        continue;
+      }
+      if (std::any_of(visited_.begin(), visited_.end(),
+                      [&](Point2 v) { return distance(v, target) < params_.explorer.reached_m; })) {
+        continue;
+      }
+      Scored sc;
+      sc.cost.target = target;
+      sc.cost.node_id = id;
+      if (oracle_.connected(src, target)) {
+        sc.cost.direct = true;
+        sc.cost.d_t = distance(robot.position(), target);
+        sc.cost.theta_t = headingChange(robot, target);
+        sc.route = {robot.position(), target};
+        if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
+      } else {
+        topology::GraphPath gp = graph_.pathTo(tree, topology::VertexRef{topology::VertexType::Gvd, id});
+        if (!gp.found) {
+          unreachable.push_back(target);
+          continue;
+        }
+        sc.route = std::move(gp.polyline);
+        if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
+        sc.cost.t = polylineLength(sc.route);
+        sc.cost.n = gp.topo_nodes;
+        const int label = clusters_.labelOf(id);
+        const auto centre = label >= 0 ? clusters_.topoNode(label) : std::nullopt;
+        sc.cost.d_e = centre ? distance(centre->position, target) : 0.0;
+        sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
+      }
+      evaluateCost(sc.cost, params_.viewpoint);
+      scored.push_back(std::move(sc));
+    }
+  } else if (!frontier_ids.empty()) {
+    for (const int id : frontier_ids) {
+      if (const GvdNode* n = sampler_.node(id)) unreachable.push_back(n->position);
+    }
+  }
+
+  std::vector<TargetCost> costs;
+  costs.reserve(scored.size());
+  for (const auto& s : scored) costs.push_back(s.cost);
+  const std::optional<std::size_t> pick = selector_.choose(costs);
+  if (!pick) {
+    if (auto fb = gridFallback(robot)) {
+      if (fb->status == PlanStatus::Stuck) {
+        fb->unreachable_frontiers.insert(fb->unreachable_frontiers.end(), unreachable.begin(), unreachable.end());
+      }
+      return *fb;
+    }
+    if (frontier_ids.empty()) {
+      plan.status = PlanStatus::Done;
+      plan.reason = "no frontier left";
+    } else {
+      plan.status = PlanStatus::Stuck;
+      plan.reason = std::to_string(frontier_ids.size()) + " frontier(s), none reachable";
+      plan.unreachable_frontiers = unreachable;
+    }
+    return plan;
+  }
+  plan.status = PlanStatus::Goal;
+  plan.goal = scored[*pick].cost.target;
+  plan.path = refinePath(scored[*pick].route);
+  plan.reason = scored[*pick].cost.direct ? "direct frontier" : "frontier via topological graph";
+  plan.debug.chosen = scored[*pick].cost;
+  std::vector<std::size_t> order(scored.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a].total < costs[b].total; });
+  for (const std::size_t i : order) {
+    if (i != *pick && plan.debug.runners_up.size() < 5) plan.debug.runners_up.push_back(costs[i]);
+  }
+  return plan;
+}
+
+Plan GvdtgPlanner::plan(const PlanRequest& request) {
+  updateStages(request.map, request.robot);
+  const auto t = Clock::now();
+  Plan p = selectTarget(request.robot);
+  timings_.selection_ms = msSince(t);
+  timings_.total_ms += timings_.selection_ms;
+  fillDebug(p);
+  return p;
+}
+
+}  // namespace gvdtg::planner

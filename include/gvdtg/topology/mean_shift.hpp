@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Connectivity-constrained mean shift over GVD nodes (paper eqs. bandwith, points_connectable,
+// mean, label_rule), KD-tree accelerated and incremental per planning cycle.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "gvdtg/grid/map_delta.hpp"
+#include "gvdtg/gvd/gvd_node.hpp"
+#include "gvdtg/topology/connectivity_oracle.hpp"
+#include "gvdtg/topology/point_index.hpp"
+
+namespace gvdtg::topology {
+
+struct MeanShiftParams {
+  double quantile = 0.3;                          ///< q of eq. (bandwith): r_m = q-quantile of pairwise distances, (0, 1)
+  std::size_t exact_bandwidth_max_nodes = 2000;   ///< up to this many nodes r_m is exact (all pairs); above, sampled, >= 2
+  std::size_t bandwidth_sample_pairs = 200000;    ///< pairs drawn (seeded) when sampling r_m, >= 100
+  double bandwidth_override_m = 0.0;              ///< > 0: use this fixed r_m [m] instead of the quantile; >= 0
+  double bandwidth_tolerance = 0.25;              ///< relative drift of the re-estimated r_m that triggers a full re-cluster, > 0
+  double bandwidth_recheck_growth = 0.25;         ///< relative change of the node count since the last estimate that triggers a re-estimate, > 0
+  int max_iterations = 50;                        ///< mean-shift iterations per seed, >= 1
+  double convergence_epsilon_m = 1e-3;            ///< a seed has converged when its centre moves less than this [m], > 0
+  double merge_fraction = 0.5;                    ///< converged centres closer than merge_fraction·r_m (and connected) merge, (0, 2]
+  bool constrained = true;                        ///< false: plain mean shift (no connectivity anywhere), for comparison
+  bool use_kdtree = true;                         ///< false: linear neighbour scan (benchmark reference)
+  std::uint32_t seed = 1;                         ///< seed of the pair sampler
+  /// @throw InvalidParamsError naming the field and value.
+  void validate() const;
+};
+
+/// A topological node: a cluster centre in free space and the GVD nodes labelled to it.
+struct TopoNode {
+  int id = -1;               ///< stable while the cluster lives; never reused
+  Point2 position;           ///< the converged mean-shift centre [m]
+  CellIndex cell;            ///< grid cell of `position`
+  std::vector<int> members;  ///< GVD node ids, ascending
+};
+
+/// What the last compute()/update() did.
+struct MeanShiftStats {
+  bool full_recluster = false;     ///< every node was re-seeded (first call, bandwidth drift, map reset)
+  double bandwidth_m = 0.0;        ///< r_m in use
+  std::size_t nodes = 0;           ///< GVD nodes held
+  std::size_t seeds_run = 0;       ///< nodes whose mean shift was run this cycle
+  std::size_t stranded = 0;        ///< nodes whose own cell is blocked (no label)
+  std::size_t centres = 0;
+  std::size_t centres_created = 0;
+  std::size_t centres_removed = 0;
+  std::size_t labels_changed = 0;  ///< nodes whose label differs from the previous cycle (incl. new ones)
+};
+
+/// q-quantile of the pairwise distances of `pts` (eq. bandwith). Exact (all n(n-1)/2 pairs) when
+/// pts.size() <= exact_max_nodes, else estimated from `sample_pairs` pairs drawn uniformly with a
+/// std::mt19937 seeded by `seed`. Returns 0 for fewer than 2 points.
+/// @throw InvalidParamsError if q is not in (0, 1).
+double pairwiseDistanceQuantile(const std::vector<Point2>& pts, double q, std::size_t exact_max_nodes,
+                                std::size_t sample_pairs, std::uint32_t seed);
+
+class MeanShift {
+ public:
+  /// @throw InvalidParamsError if params are invalid.
+  explicit MeanShift(MeanShiftParams params = {});
+
+  /// Forgets all state and clusters `nodes` from scratch. The oracle must hold the current map.
+  /// @throw InvalidParamsError on duplicate node ids.
+  const MeanShiftStats& compute(const std::vector<GvdNode>& nodes, ConnectivityOracle& oracle);
+
+  /// One planning cycle: `added` nodes are new (ids not yet held), `removed` ids disappear;
+  /// `mask_delta` is what oracle.update() returned this cycle. Re-seeds only the touched nodes
+  /// (see docs/topology.md), keeps the other labels and centres.
+  /// @throw InvalidParamsError if an added id is already held.
+  const MeanShiftStats& update(const std::vector<GvdNode>& added, const std::vector<int>& removed,
+                               const MapDelta& mask_delta, ConnectivityOracle& oracle);
+
+  /// All centres, ascending id; `with_members` = false leaves `members` empty (O(centres)).
+  std::vector<TopoNode> topoNodes(bool with_members = true) const;
+  /// The centre `id`, if it exists.
+  std::optional<TopoNode> topoNode(int id) const;
+  /// Centre id of a GVD node; -1 when unknown id or stranded (its own cell is blocked).
+  int labelOf(int gvd_id) const;
+  const std::unordered_map<int, int>& labels() const { return label_; }
+  /// The GVD node `id` or nullptr.
+  const GvdNode* node(int id) const;
+  const std::unordered_map<int, GvdNode>& nodes() const { return nodes_; }
+  /// Spatial index over the held GVD node positions.
+  const PointIndex& index() const { return index_; }
+  double bandwidth() const { return bandwidth_; }
+  const MeanShiftStats& stats() const { return stats_; }
+  const MeanShiftParams& params() const { return params_; }
+
+  /// Runs the (constrained or plain) mean shift from `start` over the held nodes; returns the
+  /// converged centre and the neighbour count of its last window. Exposed for tests.
+  std::pair<Point2, std::size_t> shiftFrom(Point2 start, ConnectivityOracle& oracle) const;
+
+ private:
+  struct Centre {
+    Point2 position;
+    CellIndex cell;
+    std::vector<int> members;  // unsorted; kept small by erase-by-swap
+  };
+  void estimateBandwidth();
+  void detach(int gvd_id);
+  void attach(int gvd_id, int centre_id);
+  int nearestCentre(const GvdNode& n, ConnectivityOracle& oracle) const;
+  int newCentre(Point2 p, CellIndex c);
+  void recluster(const std::vector<int>& seeds, ConnectivityOracle& oracle,
+                 const std::unordered_map<int, int>& previous_label);
+
+  MeanShiftParams params_;
+  std::unordered_map<int, GvdNode> nodes_;
+  PointIndex index_;
+  std::unordered_map<int, Centre> centres_;
+  std::unordered_map<int, int> label_;
+  double bandwidth_ = 0.0;
+  std::size_t nodes_at_estimate_ = 0;
+  int next_centre_id_ = 0;
+  MeanShiftStats stats_;
+};
+
+}  // namespace gvdtg::topology

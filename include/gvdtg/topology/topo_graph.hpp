@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The topological graph: topological centres + GVD nodes, joined by collision-free edges, with the
+// paper's switching connection (straight GVD link, else bidirectional A* on the inflated grid).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "gvdtg/grid/map_delta.hpp"
+#include "gvdtg/gvd/gvd_node.hpp"
+#include "gvdtg/topology/connectivity_oracle.hpp"
+#include "gvdtg/topology/mean_shift.hpp"
+
+namespace gvdtg::topology {
+
+struct TopoGraphParams {
+  double join_search_radius_m = 5.0;       ///< longest straight "gvd" link bridging two components [m], > 0
+  double disk_touch_tolerance_m = 0.0;     ///< GVD disks "touch" when |a-b| <= r_a + r_b + this [m], >= 0
+  bool astar_fallback = true;              ///< run bidirectional A* when no straight link exists
+  /// @throw InvalidParamsError naming the field and value.
+  void validate() const;
+};
+
+enum class VertexType : std::uint8_t { Topo = 0, Gvd = 1 };
+struct VertexRef {
+  VertexType type = VertexType::Gvd;
+  int id = -1;
+  friend bool operator==(const VertexRef&, const VertexRef&) = default;
+};
+
+enum class EdgeKind : std::uint8_t { Center, Gvd, AStar };
+const char* toString(EdgeKind k);
+
+/// An undirected edge; `path` runs from a to b (world points, first = a's position, last = b's).
+struct Edge {
+  VertexRef a;
+  VertexRef b;
+  EdgeKind kind = EdgeKind::Gvd;
+  double length_m = 0.0;
+  std::vector<Point2> path;
+};
+
+/// A route on the graph from a world point.
+struct GraphPath {
+  bool found = false;
+  std::vector<Point2> polyline;       ///< from the query point to the target vertex [m]
+  double length_m = 0.0;              ///< polyline length [m]
+  int topo_nodes = 0;                 ///< topological centres on the route (paper's N)
+  std::vector<VertexRef> vertices;    ///< attach vertex first, target last
+};
+
+/// Single-source shortest paths from a world point (for costing many targets at once).
+struct ShortestPathTree {
+  bool attached = false;              ///< the source reached some vertex by a straight connected segment
+  Point2 source;
+  VertexRef attach;
+  double attach_length_m = 0.0;
+  std::vector<Point2> attach_path;    ///< source → attach vertex
+  std::unordered_map<std::uint32_t, std::pair<double, std::uint32_t>> dist_parent;  ///< vertex key → (graph distance from attach [m], parent key)
+  /// Route length from the source to `v` [m]; +inf when unreachable.
+  double distanceTo(VertexRef v) const;
+};
+
+struct GraphStats {
+  std::size_t vertices = 0;
+  std::size_t edges = 0;
+  std::size_t components = 0;          ///< among joinable vertices (stranded GVD nodes excluded)
+  std::size_t stranded = 0;            ///< GVD nodes whose cell is blocked for the robot (isolated)
+  std::size_t joins_gvd = 0;           ///< straight joins added this cycle
+  std::size_t joins_astar = 0;         ///< A* joins added this cycle
+  std::size_t astar_failures = 0;      ///< A* searches that found no path this cycle
+  std::size_t edges_rechecked = 0;     ///< edges re-validated because the map changed under them
+};
+
+class TopoGraph {
+ public:
+  /// @throw InvalidParamsError if params are invalid.
+  explicit TopoGraph(TopoGraphParams params = {});
+
+  /// Rebuilds from scratch from the clusters' nodes and labels.
+  const GraphStats& rebuild(const MeanShift& clusters, ConnectivityOracle& oracle);
+
+  /// One cycle: GVD nodes `added`/`removed` (same lists as given to MeanShift::update, which must
+  /// already have run), and the oracle's mask delta. Re-validates edges the change touches,
+  /// follows label changes, then re-joins components.
+  const GraphStats& update(const MeanShift& clusters, const std::vector<GvdNode>& added,
+                           const std::vector<int>& removed, const MapDelta& mask_delta,
+                           ConnectivityOracle& oracle);
+
+  std::vector<Edge> edges() const;  ///< sorted by (a, b)
+  std::size_t edgeCount() const { return edges_.size(); }
+  bool hasVertex(VertexRef v) const { return adjacency_.count(keyOf(v)) > 0; }
+  Point2 position(VertexRef v) const;
+  /// Component label of every vertex key (labels are the smallest key of the component).
+  std::unordered_map<std::uint32_t, std::uint32_t> components() const;
+  const GraphStats& stats() const { return stats_; }
+
+  /// Shortest route from `from` (attached to the nearest vertex it has a connected straight segment
+  /// to) to `to`. found = false when `to` is unknown, the source cannot attach, or no route exists.
+  GraphPath shortestPath(Point2 from, VertexRef to, ConnectivityOracle& oracle) const;
+  /// Dijkstra from `from` to every vertex.
+  ShortestPathTree shortestPaths(Point2 from, ConnectivityOracle& oracle) const;
+  /// Route to `to` read from a tree computed by shortestPaths().
+  GraphPath pathTo(const ShortestPathTree& tree, VertexRef to) const;
+
+  static std::uint32_t keyOf(VertexRef v) {
+    return (static_cast<std::uint32_t>(v.id) << 1) | static_cast<std::uint32_t>(v.type);
+  }
+  static VertexRef refOf(std::uint32_t key) {
+    return {static_cast<VertexType>(key & 1U), static_cast<int>(key >> 1)};
+  }
+
+ private:
+  struct EdgeData {
+    EdgeKind kind;
+    double length_m;
+    std::vector<Point2> path;  // from the smaller key to the larger key
+  };
+  static std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
+    return a < b ? (static_cast<std::uint64_t>(a) << 32) | b : (static_cast<std::uint64_t>(b) << 32) | a;
+  }
+  void addVertex(std::uint32_t k, Point2 p, CellIndex c);
+  void removeVertex(std::uint32_t k);
+  void addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::vector<Point2> path);
+  void removeEdge(std::uint32_t a, std::uint32_t b);
+  std::vector<Point2> straightPath(std::uint32_t a, std::uint32_t b, const ConnectivityOracle& oracle) const;
+  void linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& oracle);
+  void syncCentres(const MeanShift& clusters, ConnectivityOracle& oracle);
+  void joinComponents(const MeanShift& clusters, ConnectivityOracle& oracle);
+  bool attachSource(Point2 from, ConnectivityOracle& oracle, ShortestPathTree& tree) const;
+
+  TopoGraphParams params_;
+  std::unordered_map<std::uint32_t, Point2> position_;
+  std::unordered_map<std::uint32_t, CellIndex> cell_;
+  std::unordered_map<std::uint32_t, std::unordered_set<std::uint32_t>> adjacency_;
+  std::unordered_map<std::uint64_t, EdgeData> edges_;
+  std::unordered_map<int, int> centre_of_;      // gvd id -> centre id of its "center" edge
+  std::unordered_set<int> stranded_;            // gvd ids whose cell is blocked
+  PointIndex vertex_index_;                     // every vertex, id = vertex key
+  std::unordered_set<std::uint64_t> failed_astar_;  // (u, v) pairs A* failed on since the last map change
+  double max_radius_m_ = 0.0;
+  GraphStats stats_;
+};
+
+}  // namespace gvdtg::topology

@@ -1,0 +1,432 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/topology/mean_shift.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <unordered_set>
+
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
+
+namespace gvdtg::topology {
+namespace {
+
+[[noreturn]] void bad(const std::string& field, double value, const std::string& expected) {
+  throw InvalidParamsError("MeanShiftParams: " + field + " = " + std::to_string(value) + "; expected " + expected);
+}
+
+double quantileOf(std::vector<double>& v, double q) {
+  // Linear interpolation between closest ranks (numpy's default definition).
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
+  const double a = v[lo];
+  if (lo + 1 >= v.size()) return a;
+  const double b = *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(lo) + 1, v.end());
+  return a + (pos - static_cast<double>(lo)) * (b - a);
+}
+
+}  // namespace
+
+void MeanShiftParams::validate() const {
+  if (!(quantile > 0.0 && quantile < 1.0)) bad("quantile", quantile, "a value in (0, 1)");
+  if (exact_bandwidth_max_nodes < 2) bad("exact_bandwidth_max_nodes", static_cast<double>(exact_bandwidth_max_nodes), ">= 2");
+  if (bandwidth_sample_pairs < 100) bad("bandwidth_sample_pairs", static_cast<double>(bandwidth_sample_pairs), ">= 100");
+  if (!(bandwidth_override_m >= 0.0) || !std::isfinite(bandwidth_override_m)) {
+    bad("bandwidth_override_m", bandwidth_override_m, "a finite value >= 0");
+  }
+  if (!(bandwidth_tolerance > 0.0)) bad("bandwidth_tolerance", bandwidth_tolerance, "> 0");
+  if (!(bandwidth_recheck_growth > 0.0)) bad("bandwidth_recheck_growth", bandwidth_recheck_growth, "> 0");
+  if (max_iterations < 1) bad("max_iterations", max_iterations, ">= 1");
+  if (!(convergence_epsilon_m > 0.0)) bad("convergence_epsilon_m", convergence_epsilon_m, "> 0");
+  if (!(merge_fraction > 0.0 && merge_fraction <= 2.0)) bad("merge_fraction", merge_fraction, "a value in (0, 2]");
+}
+
+double pairwiseDistanceQuantile(const std::vector<Point2>& pts, double q, std::size_t exact_max_nodes,
+                                std::size_t sample_pairs, std::uint32_t seed) {
+  if (!(q > 0.0 && q < 1.0)) bad("quantile", q, "a value in (0, 1)");
+  const std::size_t n = pts.size();
+  if (n < 2) return 0.0;
+  std::vector<double> d;
+  if (n <= exact_max_nodes) {
+    d.reserve(n * (n - 1) / 2);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) d.push_back(distance(pts[i], pts[j]));
+    }
+  } else {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+    d.reserve(sample_pairs);
+    while (d.size() < sample_pairs) {
+      const std::size_t i = pick(rng);
+      const std::size_t j = pick(rng);
+      if (i != j) d.push_back(distance(pts[i], pts[j]));
+    }
+  }
+  return quantileOf(d, q);
+}
+
+MeanShift::MeanShift(MeanShiftParams params)
+    : params_(params), index_(params.use_kdtree ? PointIndex::Kind::KdTree : PointIndex::Kind::Linear) {
+  params_.validate();
+}
+
+const GvdNode* MeanShift::node(int id) const {
+  auto it = nodes_.find(id);
+  return it == nodes_.end() ? nullptr : &it->second;
+}
+
+int MeanShift::labelOf(int gvd_id) const {
+  auto it = label_.find(gvd_id);
+  return it == label_.end() ? -1 : it->second;
+}
+
+std::vector<TopoNode> MeanShift::topoNodes(bool with_members) const {
+  std::vector<TopoNode> out;
+  out.reserve(centres_.size());
+  for (const auto& [id, c] : centres_) {
+    TopoNode t{id, c.position, c.cell, {}};
+    if (with_members) {
+      t.members = c.members;
+      std::sort(t.members.begin(), t.members.end());
+    }
+    out.push_back(std::move(t));
+  }
+  std::sort(out.begin(), out.end(), [](const TopoNode& a, const TopoNode& b) { return a.id < b.id; });
+  return out;
+}
+
+std::optional<TopoNode> MeanShift::topoNode(int id) const {
+  auto it = centres_.find(id);
+  if (it == centres_.end()) return std::nullopt;
+  TopoNode t{id, it->second.position, it->second.cell, it->second.members};
+  std::sort(t.members.begin(), t.members.end());
+  return t;
+}
+
+void MeanShift::estimateBandwidth() {
+  if (params_.bandwidth_override_m > 0.0) {
+    bandwidth_ = params_.bandwidth_override_m;
+    return;
+  }
+  std::vector<int> ids;
+  ids.reserve(nodes_.size());
+  for (const auto& [id, n] : nodes_) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());  // deterministic sampling regardless of hash order
+  std::vector<Point2> pts;
+  pts.reserve(ids.size());
+  for (const int id : ids) pts.push_back(nodes_.at(id).position);
+  bandwidth_ = pairwiseDistanceQuantile(pts, params_.quantile, params_.exact_bandwidth_max_nodes,
+                                        params_.bandwidth_sample_pairs, params_.seed);
+  nodes_at_estimate_ = nodes_.size();
+}
+
+std::pair<Point2, std::size_t> MeanShift::shiftFrom(Point2 start, ConnectivityOracle& oracle) const {
+  Point2 p = start;
+  CellIndex cp = oracle.cellOf(p);
+  std::size_t support = 0;
+  std::vector<Neighbour> nb;
+  const bool constrained = params_.constrained;
+  for (int it = 0; it < params_.max_iterations; ++it) {
+    index_.radiusSearch(p, bandwidth_, nb);
+    double sx = 0.0;
+    double sy = 0.0;
+    std::size_t cnt = 0;
+    for (const Neighbour& n : nb) {
+      const GvdNode& q = nodes_.at(n.id);
+      if (constrained && !oracle.connected(cp, q.cell)) continue;  // eq. points_connectable
+      sx += q.position.x;
+      sy += q.position.y;
+      ++cnt;
+    }
+    if (cnt == 0) break;
+    const Point2 np{sx / static_cast<double>(cnt), sy / static_cast<double>(cnt)};  // eq. mean
+    const CellIndex nc = oracle.cellOf(np);
+    // Early stop: the new centre must be free and reachable from the old one; keep the old.
+    if (constrained && (!oracle.passable(nc) || !oracle.connected(cp, nc))) break;
+    const double shift = distance(np, p);
+    p = np;
+    cp = nc;
+    support = cnt;
+    if (shift < params_.convergence_epsilon_m) break;
+  }
+  return {p, support};
+}
+
+void MeanShift::detach(int gvd_id) {
+  auto it = label_.find(gvd_id);
+  if (it == label_.end()) return;
+  auto cit = centres_.find(it->second);
+  if (cit != centres_.end()) {
+    auto& m = cit->second.members;
+    auto pos = std::find(m.begin(), m.end(), gvd_id);
+    if (pos != m.end()) {
+      *pos = m.back();
+      m.pop_back();
+    }
+  }
+  label_.erase(it);
+}
+
+void MeanShift::attach(int gvd_id, int centre_id) {
+  label_[gvd_id] = centre_id;
+  centres_.at(centre_id).members.push_back(gvd_id);
+}
+
+int MeanShift::newCentre(Point2 p, CellIndex c) {
+  const int id = next_centre_id_++;
+  centres_.emplace(id, Centre{p, c, {}});
+  ++stats_.centres_created;
+  return id;
+}
+
+int MeanShift::nearestCentre(const GvdNode& n, ConnectivityOracle& oracle) const {
+  // eq. label_rule: the closest centre among those connected to the node.
+  std::vector<std::pair<double, int>> order;
+  order.reserve(centres_.size());
+  for (const auto& [id, c] : centres_) order.emplace_back(distance(n.position, c.position), id);
+  std::sort(order.begin(), order.end());
+  for (const auto& [d, id] : order) {
+    if (!params_.constrained || oracle.connected(n.cell, centres_.at(id).cell)) return id;
+  }
+  return -1;
+}
+
+void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& oracle,
+                          const std::unordered_map<int, int>& previous_label) {
+  struct Mode {
+    Point2 p;
+    CellIndex c;
+    std::size_t support;
+    int seed;
+  };
+  std::vector<Mode> modes;
+  std::vector<int> live_seeds;
+  modes.reserve(seeds.size());
+  for (const int s : seeds) {
+    const GvdNode& n = nodes_.at(s);
+    if (params_.constrained && !oracle.passable(n.cell)) {
+      ++stats_.stranded;
+      continue;
+    }
+    live_seeds.push_back(s);
+    auto [p, support] = shiftFrom(n.position, oracle);
+    modes.push_back({p, oracle.cellOf(p), support, s});
+  }
+  std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) {
+    return a.support > b.support || (a.support == b.support && a.seed < b.seed);
+  });
+  // Merge: a mode joins an existing (or earlier accepted) centre closer than the merge distance
+  // and connected to it; otherwise it becomes a new centre.
+  const double merge_d = params_.merge_fraction * bandwidth_;
+  const int first_new = next_centre_id_;
+  for (const Mode& m : modes) {
+    bool merged = false;
+    for (const auto& [id, c] : centres_) {
+      if (distance(m.p, c.position) < merge_d && (!params_.constrained || oracle.connected(m.c, c.cell))) {
+        merged = true;
+        break;
+      }
+    }
+    if (!merged) newCentre(m.p, m.c);
+  }
+  // Labels of the seeds.
+  std::vector<int> orphans;
+  for (const int s : live_seeds) {
+    const int c = nearestCentre(nodes_.at(s), oracle);
+    if (c < 0) {
+      orphans.push_back(s);
+    } else {
+      attach(s, c);
+    }
+  }
+  // A node connected to no centre becomes its own centre (later orphans may join it).
+  for (const int s : orphans) {
+    const GvdNode& n = nodes_.at(s);
+    int c = nearestCentre(n, oracle);
+    if (c < 0) c = newCentre(n.position, n.cell);
+    attach(s, c);
+  }
+  if (!orphans.empty()) {
+    // Orphan centres appeared after the first labels: re-apply the rule to every seed.
+    for (const int s : live_seeds) {
+      const int c = nearestCentre(nodes_.at(s), oracle);
+      if (c != label_.at(s)) {
+        detach(s);
+        attach(s, c);
+      }
+    }
+  }
+  // Untouched nodes closer to a centre created this cycle (and connected to it) move to it, so the
+  // label rule holds for every node. Only nodes within the largest node-to-centre distance of a
+  // new centre can prefer it.
+  std::unordered_set<int> seed_set(seeds.begin(), seeds.end());
+  if (next_centre_id_ > first_new) {
+    double d_max = 0.0;
+    for (const auto& [gid, cid] : label_) {
+      if (!seed_set.count(gid)) d_max = std::max(d_max, distance(nodes_.at(gid).position, centres_.at(cid).position));
+    }
+    std::unordered_map<int, std::pair<double, int>> better;  // gvd id -> (distance, centre)
+    std::vector<Neighbour> nb;
+    for (int cid = first_new; cid < next_centre_id_; ++cid) {
+      auto cit = centres_.find(cid);
+      if (cit == centres_.end()) continue;
+      index_.radiusSearch(cit->second.position, d_max, nb);
+      for (const Neighbour& q : nb) {
+        if (seed_set.count(q.id)) continue;
+        auto lit = label_.find(q.id);
+        if (lit == label_.end()) continue;
+        const GvdNode& n = nodes_.at(q.id);
+        const double d = std::sqrt(q.distance_sq);
+        auto bit = better.find(q.id);
+        const double current = bit != better.end() ? bit->second.first
+                                                   : distance(n.position, centres_.at(lit->second).position);
+        if (d < current && (!params_.constrained || oracle.connected(n.cell, cit->second.cell))) {
+          better[q.id] = {d, cid};
+        }
+      }
+    }
+    for (const auto& [gid, dc] : better) {
+      detach(gid);
+      attach(gid, dc.second);
+      ++stats_.labels_changed;
+    }
+  }
+  for (const int s : live_seeds) {
+    auto pit = previous_label.find(s);
+    if (pit == previous_label.end() || pit->second != label_.at(s)) ++stats_.labels_changed;
+  }
+  for (auto it = centres_.begin(); it != centres_.end();) {
+    if (it->second.members.empty()) {
+      it = centres_.erase(it);
+      ++stats_.centres_removed;
+    } else {
+      ++it;
+    }
+  }
+}
+
+const MeanShiftStats& MeanShift::compute(const std::vector<GvdNode>& nodes, ConnectivityOracle& oracle) {
+  nodes_.clear();
+  index_.clear();
+  centres_.clear();
+  label_.clear();
+  bandwidth_ = 0.0;
+  nodes_at_estimate_ = 0;
+  MapDelta reset;
+  reset.full_reset = true;
+  return update(nodes, {}, reset, oracle);
+}
+
+const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const std::vector<int>& removed,
+                                        const MapDelta& mask_delta, ConnectivityOracle& oracle) {
+  stats_ = {};
+  for (const GvdNode& n : added) {
+    if (nodes_.count(n.id)) {
+      throw InvalidParamsError("MeanShift::update(): added GVD node id " + std::to_string(n.id) + " is already held");
+    }
+  }
+  std::unordered_set<int> touched;
+  std::unordered_map<int, int> previous;
+  std::vector<Point2> removed_pos;
+  for (const int id : removed) {
+    auto it = nodes_.find(id);
+    if (it == nodes_.end()) continue;
+    removed_pos.push_back(it->second.position);
+    detach(id);
+    index_.erase(id);
+    nodes_.erase(it);
+  }
+  for (const GvdNode& n : added) {
+    nodes_.emplace(n.id, n);
+    index_.insert(n.id, n.position);
+    touched.insert(n.id);
+  }
+  // Bandwidth: fixed between cycles; re-estimated when the node count drifted, adopted (with a
+  // full re-cluster) only when it moved by more than the tolerance.
+  bool full = mask_delta.full_reset || bandwidth_ <= 0.0;
+  if (params_.bandwidth_override_m > 0.0) {
+    if (bandwidth_ != params_.bandwidth_override_m) full = true;
+    bandwidth_ = params_.bandwidth_override_m;
+  } else if (full) {
+    estimateBandwidth();
+  } else {
+    const double n = static_cast<double>(nodes_.size());
+    const double n0 = static_cast<double>(nodes_at_estimate_);
+    if (std::abs(n - n0) > params_.bandwidth_recheck_growth * n0) {
+      const double old = bandwidth_;
+      estimateBandwidth();
+      if (std::abs(bandwidth_ - old) <= params_.bandwidth_tolerance * old) {
+        bandwidth_ = old;
+      } else {
+        full = true;
+      }
+    }
+  }
+  if (full) {
+    centres_.clear();
+    label_.clear();
+    touched.clear();
+    for (const auto& [id, n] : nodes_) touched.insert(id);
+  } else {
+    std::vector<Neighbour> nb;
+    auto touchAround = [&](Point2 p) {
+      index_.radiusSearch(p, bandwidth_, nb);
+      for (const Neighbour& q : nb) touched.insert(q.id);
+    };
+    for (const GvdNode& n : added) touchAround(n.position);
+    for (const Point2& p : removed_pos) touchAround(p);
+    if (!mask_delta.changed.empty()) {
+      const OccupancyGrid& g = oracle.grid();
+      std::unordered_set<std::size_t> changed(mask_delta.changed.begin(), mask_delta.changed.end());
+      const CellRect box = mask_delta.bbox;
+      auto crosses = [&](CellIndex a, CellIndex b) {
+        const CellRect sb{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1};
+        if (sb.intersected(box).empty()) return false;
+        return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changed.count(g.index(x, y))); });
+      };
+      std::vector<int> dissolve;
+      for (auto& [cid, c] : centres_) {
+        if (changed.count(g.index(c.cell)) && !oracle.passable(c.cell)) {
+          dissolve.push_back(cid);
+          continue;
+        }
+        for (const int m : c.members) {
+          if (crosses(nodes_.at(m).cell, c.cell)) touched.insert(m);
+        }
+      }
+      for (const int cid : dissolve) {
+        for (const int m : centres_.at(cid).members) touched.insert(m);
+      }
+      // Stranded nodes whose cell changed may have become passable.
+      for (const auto& [id, n] : nodes_) {
+        if (!label_.count(id) && g.inBounds(n.cell) && changed.count(g.index(n.cell))) touched.insert(id);
+      }
+    }
+    // Nodes never labelled (stranded) stay candidates when nothing touches them: cheap to skip.
+  }
+  std::vector<int> seeds(touched.begin(), touched.end());
+  std::sort(seeds.begin(), seeds.end());
+  for (const int s : seeds) {
+    auto it = label_.find(s);
+    if (it != label_.end()) previous.emplace(s, it->second);
+    detach(s);
+  }
+  stats_.full_recluster = full;
+  stats_.seeds_run = seeds.size();
+  recluster(seeds, oracle, previous);
+  stats_.bandwidth_m = bandwidth_;
+  stats_.nodes = nodes_.size();
+  stats_.centres = centres_.size();
+  if (!full) {
+    std::size_t stranded = 0;
+    for (const auto& [id, n] : nodes_) stranded += label_.count(id) ? 0 : 1;
+    stats_.stranded = stranded;
+  }
+  return stats_;
+}
+
+}  // namespace gvdtg::topology

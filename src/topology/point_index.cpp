@@ -42,7 +42,9 @@ struct CollectRadius {
     if (d <= radius_sq) out->emplace_back(i, d);
     return true;
   }
-  double worstDist() const { return radius_sq; }
+  // nanoflann keeps a leaf point only when its distance is < worstDist(); widen it a hair so that
+  // points exactly at the radius are offered too, and filter with <= above.
+  double worstDist() const { return radius_sq * (1.0 + 1e-12) + 1e-300; }
 };
 
 constexpr std::size_t kLeafSize = 10;

@@ -143,12 +143,14 @@ void TopoGraph::linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& o
   }
   stranded_.erase(id);
   std::vector<Neighbour> nb;
-  clusters.index().radiusSearch(n->position, n->radius_m + max_radius_m_ + params_.disk_touch_tolerance_m, nb);
+  // kTouchEps absorbs rounding for disks that touch exactly.
+  constexpr double kTouchEps = 1e-9;
+  clusters.index().radiusSearch(n->position, n->radius_m + max_radius_m_ + params_.disk_touch_tolerance_m + kTouchEps, nb);
   for (const Neighbour& q : nb) {
     if (q.id == id) continue;
     const GvdNode* m = clusters.node(q.id);
     if (m == nullptr || stranded_.count(q.id)) continue;
-    const double reach = n->radius_m + m->radius_m + params_.disk_touch_tolerance_m;
+    const double reach = n->radius_m + m->radius_m + params_.disk_touch_tolerance_m + kTouchEps;
     if (q.distance_sq > reach * reach) continue;
     const std::uint32_t o = keyOf({VertexType::Gvd, q.id});
     if (!adjacency_.count(o)) continue;

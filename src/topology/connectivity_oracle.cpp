@@ -31,9 +31,12 @@ void ConnectivityOracle::reset(const OccupancyGrid& grid) {
   grid_ = grid;
   blocked_.assign(grid_.size(), 1);
   buckets_x_ = (grid_.width() + params_.bucket_cells - 1) / params_.bucket_cells;
+  const int buckets_y = (grid_.height() + params_.bucket_cells - 1) / params_.bucket_cells;
   lru_.clear();
   map_.clear();
-  bucket_index_.clear();
+  bucket_index_.assign(static_cast<std::size_t>(buckets_x_) * static_cast<std::size_t>(buckets_y), {});
+  live_refs_ = 0;
+  total_refs_ = 0;
   computeMask(grid_.bounds());
 }
 
@@ -104,9 +107,16 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
   }
   std::unordered_set<std::uint64_t> candidates;
   for (const std::uint32_t b : buckets) {
-    auto it = bucket_index_.find(b);
-    if (it == bucket_index_.end()) continue;
-    candidates.insert(it->second.begin(), it->second.end());
+    auto& list = bucket_index_[b];
+    // Scan and drop stale keys in the same pass.
+    std::size_t keep = 0;
+    for (const std::uint64_t key : list) {
+      if (!map_.count(key)) continue;
+      list[keep++] = key;
+      candidates.insert(key);
+    }
+    total_refs_ -= list.size() - keep;
+    list.resize(keep);
   }
   for (const std::uint64_t key : candidates) {
     auto mit = map_.find(key);
@@ -144,14 +154,24 @@ std::uint32_t ConnectivityOracle::bucketOf(int x, int y) const {
 }
 
 void ConnectivityOracle::dropEntry(std::list<Entry>::iterator it) {
-  for (const std::uint32_t b : it->buckets) {
-    auto bit = bucket_index_.find(b);
-    if (bit == bucket_index_.end()) continue;
-    bit->second.erase(it->key);
-    if (bit->second.empty()) bucket_index_.erase(bit);
-  }
+  live_refs_ -= it->bucket_refs;
   map_.erase(it->key);
   lru_.erase(it);
+}
+
+void ConnectivityOracle::compactBuckets() {
+  total_refs_ = 0;
+  for (auto& list : bucket_index_) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    std::size_t keep = 0;
+    for (const std::uint64_t key : list) {
+      if (map_.count(key)) list[keep++] = key;
+    }
+    list.resize(keep);
+    total_refs_ += keep;
+  }
+  live_refs_ = total_refs_;
 }
 
 bool ConnectivityOracle::connectedUncached(CellIndex a, CellIndex b) const {
@@ -177,22 +197,28 @@ bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
   }
   ++stats_.misses;
   if (grid_.index(a) > grid_.index(b)) std::swap(a, b);
-  Entry e{key, false, {}};
-  e.value = forEachSupercoverCell(a, b, [&](int x, int y) {
+  thread_local std::vector<std::uint32_t> touched;
+  touched.clear();
+  const bool value = forEachSupercoverCell(a, b, [&](int x, int y) {
     const std::uint32_t bk = bucketOf(x, y);
-    if (e.buckets.empty() || e.buckets.back() != bk) e.buckets.push_back(bk);
+    if (touched.empty() || touched.back() != bk) touched.push_back(bk);
     return blocked_[grid_.index(x, y)] == 0;
   });
-  std::sort(e.buckets.begin(), e.buckets.end());
-  e.buckets.erase(std::unique(e.buckets.begin(), e.buckets.end()), e.buckets.end());
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   if (map_.size() >= params_.cache_capacity) {
     dropEntry(std::prev(lru_.end()));
     ++stats_.lru_evictions;
   }
-  lru_.push_front(std::move(e));
-  Entry& stored = lru_.front();
+  lru_.push_front(Entry{key, value, static_cast<std::uint32_t>(touched.size())});
   map_.emplace(key, lru_.begin());
-  for (const std::uint32_t bk : stored.buckets) bucket_index_[bk].insert(key);
+  for (const std::uint32_t bk : touched) bucket_index_[bk].push_back(key);
+  live_refs_ += touched.size();
+  total_refs_ += touched.size();
+  // Amortised O(1): compact once stale references outnumber live ones (a key dropped and cached
+  // again may be listed twice until then; the exact re-walk makes that harmless).
+  if (total_refs_ > 2 * live_refs_ + 4096) compactBuckets();
+  const Entry& stored = lru_.front();
   return stored.value;
 }
 

@@ -124,13 +124,43 @@ void MeanShift::estimateBandwidth() {
   nodes_at_estimate_ = nodes_.size();
 }
 
+struct MeanShift::Memo {
+  std::unordered_map<std::size_t, std::size_t> mode_of_cell;  // linear cell index -> index into modes
+  std::vector<std::pair<Point2, std::size_t>> modes;
+};
+
 std::pair<Point2, std::size_t> MeanShift::shiftFrom(Point2 start, ConnectivityOracle& oracle) const {
+  return shift(start, oracle, nullptr);
+}
+
+std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle& oracle, Memo* memo) const {
   Point2 p = start;
   CellIndex cp = oracle.cellOf(p);
   std::size_t support = 0;
   std::vector<Neighbour> nb;
   const bool constrained = params_.constrained;
+  const OccupancyGrid& g = oracle.grid();
+  std::vector<std::size_t> visited;
+  auto finish = [&](Point2 mode, std::size_t sup) {
+    if (memo != nullptr) {
+      memo->modes.emplace_back(mode, sup);
+      for (const std::size_t c : visited) memo->mode_of_cell.emplace(c, memo->modes.size() - 1);
+    }
+    return std::pair{mode, sup};
+  };
   for (int it = 0; it < params_.max_iterations; ++it) {
+    // Trajectories that enter a cell an earlier one crossed follow it: with a flat kernel and the
+    // connectivity filter evaluated from the cell, the next windows are (all but) identical.
+    if (memo != nullptr && g.inBounds(cp)) {
+      const std::size_t ci = g.index(cp);
+      auto mit = memo->mode_of_cell.find(ci);
+      if (mit != memo->mode_of_cell.end()) {
+        const auto found = memo->modes[mit->second];
+        for (const std::size_t c : visited) memo->mode_of_cell.emplace(c, mit->second);
+        return found;
+      }
+      visited.push_back(ci);
+    }
     index_.radiusSearch(p, bandwidth_, nb);
     double sx = 0.0;
     double sy = 0.0;
@@ -147,13 +177,13 @@ std::pair<Point2, std::size_t> MeanShift::shiftFrom(Point2 start, ConnectivityOr
     const CellIndex nc = oracle.cellOf(np);
     // Early stop: the new centre must be free and reachable from the old one; keep the old.
     if (constrained && (!oracle.passable(nc) || !oracle.connected(cp, nc))) break;
-    const double shift = distance(np, p);
+    const double moved = distance(np, p);
     p = np;
     cp = nc;
     support = cnt;
-    if (shift < params_.convergence_epsilon_m) break;
+    if (moved < params_.convergence_epsilon_m) break;
   }
-  return {p, support};
+  return finish(p, support);
 }
 
 void MeanShift::detach(int gvd_id) {
@@ -206,6 +236,7 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
   std::vector<Mode> modes;
   std::vector<int> live_seeds;
   modes.reserve(seeds.size());
+  Memo memo;
   for (const int s : seeds) {
     const GvdNode& n = nodes_.at(s);
     if (params_.constrained && !oracle.passable(n.cell)) {
@@ -213,7 +244,7 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
       continue;
     }
     live_seeds.push_back(s);
-    auto [p, support] = shiftFrom(n.position, oracle);
+    auto [p, support] = shift(n.position, oracle, &memo);
     modes.push_back({p, oracle.cellOf(p), support, s});
   }
   std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) {

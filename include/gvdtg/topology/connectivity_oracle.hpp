@@ -91,12 +91,13 @@ class ConnectivityOracle {
   struct Entry {
     std::uint64_t key;
     bool value;
-    std::vector<std::uint32_t> buckets;  // distinct buckets of the cells the check visited
+    std::uint32_t bucket_refs;  // how many bucket lists name this entry
   };
   std::uint64_t keyOf(CellIndex a, CellIndex b) const;
   std::uint32_t bucketOf(int x, int y) const;
   void computeMask(CellRect region);
   void dropEntry(std::list<Entry>::iterator it);
+  void compactBuckets();
 
   ConnectivityParams params_;
   OccupancyGrid grid_;
@@ -104,7 +105,11 @@ class ConnectivityOracle {
   int buckets_x_ = 0;
   std::list<Entry> lru_;  // front = most recent
   std::unordered_map<std::uint64_t, std::list<Entry>::iterator> map_;
-  std::unordered_map<std::uint32_t, std::unordered_set<std::uint64_t>> bucket_index_;
+  // Bucket -> keys of entries whose checked cells touch it. Lazy: keys of dropped entries stay
+  // until the bucket is scanned or the lists are compacted (when stale refs outnumber live ones).
+  std::vector<std::vector<std::uint64_t>> bucket_index_;
+  std::size_t live_refs_ = 0;
+  std::size_t total_refs_ = 0;
   ConnectivityStats stats_;
 };
 

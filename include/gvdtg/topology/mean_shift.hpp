@@ -103,6 +103,8 @@ class MeanShift {
     CellIndex cell;
     std::vector<int> members;  // unsorted; kept small by erase-by-swap
   };
+  struct Memo;  // cell -> converged mode of an earlier trajectory in the same recluster()
+  std::pair<Point2, std::size_t> shift(Point2 start, ConnectivityOracle& oracle, Memo* memo) const;
   void estimateBandwidth();
   void detach(int gvd_id);
   void attach(int gvd_id, int centre_id);

@@ -1,0 +1,71 @@
+# gvdtg params file: every key with its default. Absent keys keep the default.
+explorer:
+  robot_radius_m: 0.105  # robot disk radius [m]
+  denoise: true  # run the incremental denoiser (Alg. 1)
+  reached_m: 0.29999999999999999  # a frontier this close to the robot counts as visited [m]
+  grid_fallback: true  # use grid frontiers when no GVD cell is a frontier
+  fallback_min_frontier_m: 0.29999999999999999  # smallest grid frontier group of the fallback [m]
+denoise:
+  window: 5  # vote window side [cells], odd
+  vote_threshold: 3  # unknown -> free when the count is > this
+  count: free
+gvd:
+  dense_window_m: 5  # side of M_high around the robot [m]
+  step_high_cells: 1  # fine step inside M_high [cells]
+  step_low_cells: 8  # coarse step outside M_high [cells]
+  r_min_m: 0.14999999999999999  # minimum GVD radius [m]
+  dr_cells: 1  # search radius growth step [cells]
+  r_max_m: 3.5  # radius cap (lidar range) [m]
+  delta_cells: 1.5  # equidistance tolerance [cells]
+  distinct_factor: 1  # obstacles distinct when apart > factor * d_min
+  hierarchy: true  # dense window on (off: fine step everywhere)
+  coverage: true  # coverage map M_c on
+  open_space_nodes: true  # nodes of radius r_max in open space
+  resample_dense_window: true  # revisit uncovered cells of M_high every cycle
+connectivity:
+  cache_capacity: 100000  # LRU connectivity cache entries
+  bucket_cells: 16  # invalidation bucket side [cells]
+mean_shift:
+  quantile: 0.29999999999999999  # bandwidth quantile q of pairwise distances
+  exact_bandwidth_max_nodes: 2000  # exact bandwidth up to this many nodes
+  bandwidth_sample_pairs: 200000  # pairs sampled above that
+  bandwidth_override_m: 0  # > 0: fixed bandwidth [m]
+  bandwidth_tolerance: 0.25  # relative drift that triggers a full re-cluster
+  bandwidth_recheck_growth: 0.25  # node count growth that triggers a re-estimate
+  max_iterations: 50  # mean-shift iterations per seed
+  convergence_epsilon_m: 0.001  # convergence step [m]
+  merge_fraction: 0.5  # merge centres closer than this * bandwidth
+  constrained: true  # connectivity constraint on (off: plain mean shift)
+  use_kdtree: true  # KD-tree neighbour search (off: linear scan)
+graph:
+  join_search_radius_m: 5  # longest straight link joining components [m]
+  disk_touch_tolerance_m: 0  # GVD disks touch within this slack [m]
+  astar_fallback: true  # bidirectional A* when no GVD link joins components
+frontier:
+  test: morphological
+  min_overlap_pixels: 5  # unknown/free contact below this: not a frontier
+  max_obstacle_ratio: 0.80000000000000004  # contact share next to obstacles above this: not a frontier
+  crop_margin_cells: 1  # crop = GVD disk + this margin [cells]
+viewpoint:
+  alpha: 0.20000000000000001  # weight of heading (direct) / node count (topological) terms
+  beta: 1  # weight of the heading term on D_e
+  selection: cost
+  switching: true  # re-evaluate and switch targets every tick
+  switch_margin: 0.25  # switch only when cheaper by this fraction
+  same_target_m: 0.59999999999999998  # a candidate this close continues the current target [m]
+  max_failures: 2  # failures before a target is blacklisted
+  blacklist_radius_m: 0.5  # blacklist radius [m]
+  forgive_radius_m: 1  # map changes this close lift a blacklist entry [m]
+  forgive_min_cells: 20  # ... when at least this many cells changed
+nearest_frontier:
+  clearance_margin_m: 0.050000000000000003  # extra inflation beyond the robot radius [m]
+  min_frontier_size_m: 0.29999999999999999  # smallest frontier group [m]
+  blacklist_radius_m: 0.29999999999999999  # blacklist radius around failed goals [m]
+explore_lite:
+  potential_scale: 3  # weight of the distance term
+  gain_scale: 1  # weight of the frontier size term
+  min_frontier_size_m: 0.75  # smallest frontier group [m]
+  progress_timeout_s: 30  # no progress for this long: blacklist [s]
+  blacklist_tolerance_cells: 5  # blacklist tolerance [cells]
+  explore_lite_units: true  # explore_lite's own cost units
+  clearance_margin_m: 0.050000000000000003  # extra inflation beyond the robot radius [m]

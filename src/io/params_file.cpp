@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/io/params_file.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "io/internal/param_binder.hpp"
+
+namespace gvdtg::io {
+namespace {
+
+// One bind() per params struct: the field names of the params file, in one place.
+template <typename V>
+void bind(V& v, planner::ExplorerParams& p) {
+  v.field("robot_radius_m", p.robot_radius_m, "robot disk radius [m]");
+  v.field("denoise", p.denoise, "run the incremental denoiser (Alg. 1)");
+  v.field("reached_m", p.reached_m, "a frontier this close to the robot counts as visited [m]");
+  v.field("grid_fallback", p.grid_fallback, "use grid frontiers when no GVD cell is a frontier");
+  v.field("fallback_min_frontier_m", p.fallback_min_frontier_m, "smallest grid frontier group of the fallback [m]");
+}
+template <typename V>
+void bind(V& v, gvd::DenoiseParams& p) {
+  v.field("window", p.window, "vote window side [cells], odd");
+  v.field("vote_threshold", p.vote_threshold, "unknown -> free when the count is > this");
+  v.choice("count", p.count, {{"free", gvd::VoteCount::Free}, {"known", gvd::VoteCount::Known}});
+}
+template <typename V>
+void bind(V& v, gvd::SamplerParams& p) {
+  v.field("dense_window_m", p.dense_window_m, "side of M_high around the robot [m]");
+  v.field("step_high_cells", p.step_high_cells, "fine step inside M_high [cells]");
+  v.field("step_low_cells", p.step_low_cells, "coarse step outside M_high [cells]");
+  v.field("r_min_m", p.r_min_m, "minimum GVD radius [m]");
+  v.field("dr_cells", p.dr_cells, "search radius growth step [cells]");
+  v.field("r_max_m", p.r_max_m, "radius cap (lidar range) [m]");
+  v.field("delta_cells", p.delta_cells, "equidistance tolerance [cells]");
+  v.field("distinct_factor", p.distinct_factor, "obstacles distinct when apart > factor * d_min");
+  v.field("hierarchy", p.hierarchy, "dense window on (off: fine step everywhere)");
+  v.field("coverage", p.coverage, "coverage map M_c on");
+  v.field("open_space_nodes", p.open_space_nodes, "nodes of radius r_max in open space");
+  v.field("resample_dense_window", p.resample_dense_window, "revisit uncovered cells of M_high every cycle");
+}
+template <typename V>
+void bind(V& v, topology::ConnectivityParams& p) {
+  v.field("cache_capacity", p.cache_capacity, "LRU connectivity cache entries");
+  v.field("bucket_cells", p.bucket_cells, "invalidation bucket side [cells]");
+}
+template <typename V>
+void bind(V& v, topology::MeanShiftParams& p) {
+  v.field("quantile", p.quantile, "bandwidth quantile q of pairwise distances");
+  v.field("exact_bandwidth_max_nodes", p.exact_bandwidth_max_nodes, "exact bandwidth up to this many nodes");
+  v.field("bandwidth_sample_pairs", p.bandwidth_sample_pairs, "pairs sampled above that");
+  v.field("bandwidth_override_m", p.bandwidth_override_m, "> 0: fixed bandwidth [m]");
+  v.field("bandwidth_tolerance", p.bandwidth_tolerance, "relative drift that triggers a full re-cluster");
+  v.field("bandwidth_recheck_growth", p.bandwidth_recheck_growth, "node count growth that triggers a re-estimate");
+  v.field("max_iterations", p.max_iterations, "mean-shift iterations per seed");
+  v.field("convergence_epsilon_m", p.convergence_epsilon_m, "convergence step [m]");
+  v.field("merge_fraction", p.merge_fraction, "merge centres closer than this * bandwidth");
+  v.field("constrained", p.constrained, "connectivity constraint on (off: plain mean shift)");
+  v.field("use_kdtree", p.use_kdtree, "KD-tree neighbour search (off: linear scan)");
+}
+template <typename V>
+void bind(V& v, topology::TopoGraphParams& p) {
+  v.field("join_search_radius_m", p.join_search_radius_m, "longest straight link joining components [m]");
+  v.field("disk_touch_tolerance_m", p.disk_touch_tolerance_m, "GVD disks touch within this slack [m]");
+  v.field("astar_fallback", p.astar_fallback, "bidirectional A* when no GVD link joins components");
+}
+template <typename V>
+void bind(V& v, frontier::FrontierParams& p) {
+  v.choice("test", p.test, {{"morphological", frontier::FrontierTest::Morphological}, {"naive", frontier::FrontierTest::Naive}});
+  v.field("min_overlap_pixels", p.min_overlap_pixels, "unknown/free contact below this: not a frontier");
+  v.field("max_obstacle_ratio", p.max_obstacle_ratio, "contact share next to obstacles above this: not a frontier");
+  v.field("crop_margin_cells", p.crop_margin_cells, "crop = GVD disk + this margin [cells]");
+}
+template <typename V>
+void bind(V& v, planner::ViewpointParams& p) {
+  v.field("alpha", p.alpha, "weight of heading (direct) / node count (topological) terms");
+  v.field("beta", p.beta, "weight of the heading term on D_e");
+  v.choice("selection", p.selection, {{"cost", planner::Selection::CostFunction}, {"nearest", planner::Selection::Nearest}});
+  v.field("switching", p.switching, "re-evaluate and switch targets every tick");
+  v.field("switch_margin", p.switch_margin, "switch only when cheaper by this fraction");
+  v.field("same_target_m", p.same_target_m, "a candidate this close continues the current target [m]");
+  v.field("max_failures", p.max_failures, "failures before a target is blacklisted");
+  v.field("blacklist_radius_m", p.blacklist_radius_m, "blacklist radius [m]");
+  v.field("forgive_radius_m", p.forgive_radius_m, "map changes this close lift a blacklist entry [m]");
+  v.field("forgive_min_cells", p.forgive_min_cells, "... when at least this many cells changed");
+}
+template <typename V>
+void bind(V& v, baselines::NearestFrontierParams& p) {
+  v.field("clearance_margin_m", p.clearance_margin_m, "extra inflation beyond the robot radius [m]");
+  v.field("min_frontier_size_m", p.min_frontier_size_m, "smallest frontier group [m]");
+  v.field("blacklist_radius_m", p.blacklist_radius_m, "blacklist radius around failed goals [m]");
+}
+template <typename V>
+void bind(V& v, baselines::ExploreLiteParams& p) {
+  v.field("potential_scale", p.potential_scale, "weight of the distance term");
+  v.field("gain_scale", p.gain_scale, "weight of the frontier size term");
+  v.field("min_frontier_size_m", p.min_frontier_size_m, "smallest frontier group [m]");
+  v.field("progress_timeout_s", p.progress_timeout_s, "no progress for this long: blacklist [s]");
+  v.field("blacklist_tolerance_cells", p.blacklist_tolerance_cells, "blacklist tolerance [cells]");
+  v.field("explore_lite_units", p.explore_lite_units, "explore_lite's own cost units");
+  v.field("clearance_margin_m", p.clearance_margin_m, "extra inflation beyond the robot radius [m]");
+}
+
+// Visits every section of the params file with a section visitor made by `make(name)`.
+template <typename MakeVisitor>
+void forEachSection(ParamsFile& p, MakeVisitor&& make) {
+  make("explorer", p.gvdtg.explorer);
+  make("denoise", p.gvdtg.denoise);
+  make("gvd", p.gvdtg.gvd);
+  make("connectivity", p.gvdtg.connectivity);
+  make("mean_shift", p.gvdtg.mean_shift);
+  make("graph", p.gvdtg.graph);
+  make("frontier", p.gvdtg.frontier);
+  make("viewpoint", p.gvdtg.viewpoint);
+  make("nearest_frontier", p.nearest_frontier);
+  make("explore_lite", p.explore_lite);
+}
+
+}  // namespace
+
+ParamsFile parseParams(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InvalidParamsError(origin + ": not valid YAML (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
+  }
+  ParamsFile out;
+  if (root.IsNull()) return out;
+  if (!root.IsMap()) throw InvalidParamsError(origin + ": must be a mapping of sections");
+  std::set<std::string> sections;
+  forEachSection(out, [&](const char* name, auto& params) {
+    sections.insert(name);
+    SectionReader r(root[name], origin, name);
+    bind(r, params);
+    r.rejectUnknownKeys();
+  });
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (!sections.count(k)) {
+      std::string known;
+      for (const auto& s : sections) known += (known.empty() ? "" : ", ") + s;
+      throw InvalidParamsError(origin + ": unknown section '" + k + "' (known: " + known + ")");
+    }
+  }
+  try {
+    out.gvdtg.validate();
+    out.nearest_frontier.validate();
+    out.explore_lite.validate();
+  } catch (const InvalidParamsError& e) {
+    throw InvalidParamsError(origin + ": " + e.what());
+  }
+  return out;
+}
+
+ParamsFile loadParams(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError("params file '" + path + "' cannot be opened (missing or unreadable)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parseParams(ss.str(), path);
+}
+
+std::string dumpParams(const ParamsFile& params) {
+  ParamsFile p = params;
+  YAML::Emitter out;
+  out.SetDoublePrecision(12);
+  out << YAML::BeginMap;
+  forEachSection(p, [&](const char* name, auto& section) {
+    out << YAML::Key << name << YAML::Value << YAML::BeginMap;
+    SectionWriter w(out);
+    bind(w, section);
+    out << YAML::EndMap;
+  });
+  out << YAML::EndMap;
+  return std::string("# gvdtg params file: every key with its default. Absent keys keep the default.\n") + out.c_str() +
+         "\n";
+}
+
+}  // namespace gvdtg::io

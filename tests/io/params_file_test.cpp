@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/io/params_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "gvdtg/common/error.hpp"
+
+namespace gvdtg::io {
+namespace {
+
+void expectParamsError(const std::string& text, std::initializer_list<std::string> fragments) {
+  try {
+    parseParams(text, "p.yaml");
+    FAIL() << "accepted: " << text;
+  } catch (const InvalidParamsError& e) {
+    for (const auto& f : fragments) EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+  }
+}
+
+TEST(ParamsFileTest, EmptyFileGivesDefaults) {
+  const ParamsFile p = parseParams("", "p.yaml");
+  EXPECT_EQ(p.gvdtg.gvd.step_low_cells, gvd::SamplerParams{}.step_low_cells);
+  EXPECT_EQ(p.gvdtg.viewpoint.alpha, planner::ViewpointParams{}.alpha);
+}
+
+TEST(ParamsFileTest, ReadsValuesOfEveryKind) {
+  const ParamsFile p = parseParams(
+      "gvd: {step_low_cells: 4, hierarchy: false, r_max_m: 3.0}\n"
+      "denoise: {count: known}\n"
+      "frontier: {test: naive}\n"
+      "viewpoint: {selection: nearest, alpha: 0.7}\n"
+      "explore_lite: {potential_scale: 2.5}\n",
+      "p.yaml");
+  EXPECT_EQ(p.gvdtg.gvd.step_low_cells, 4);
+  EXPECT_FALSE(p.gvdtg.gvd.hierarchy);
+  EXPECT_DOUBLE_EQ(p.gvdtg.gvd.r_max_m, 3.0);
+  EXPECT_EQ(p.gvdtg.denoise.count, gvd::VoteCount::Known);
+  EXPECT_EQ(p.gvdtg.frontier.test, frontier::FrontierTest::Naive);
+  EXPECT_EQ(p.gvdtg.viewpoint.selection, planner::Selection::Nearest);
+  EXPECT_DOUBLE_EQ(p.gvdtg.viewpoint.alpha, 0.7);
+  EXPECT_DOUBLE_EQ(p.explore_lite.potential_scale, 2.5);
+}
+
+TEST(ParamsFileTest, RejectsUnknownKeysWrongTypesAndBadValues) {
+  expectParamsError("gvd: {step_lo_cells: 4}\n", {"p.yaml", "gvd.step_lo_cells", "not a known key"});
+  expectParamsError("gvdd: {}\n", {"p.yaml", "unknown section 'gvdd'"});
+  expectParamsError("gvd: {step_low_cells: many}\n", {"gvd.step_low_cells", "integer", "many"});
+  expectParamsError("gvd: {hierarchy: perhaps}\n", {"gvd.hierarchy", "true or false"});
+  expectParamsError("viewpoint: {alpha: .nan}\n", {"viewpoint.alpha", "finite"});
+  expectParamsError("viewpoint: {alpha: -1}\n", {"p.yaml", "alpha"});
+  expectParamsError("frontier: {test: magic}\n", {"frontier.test", "morphological, naive", "magic"});
+  expectParamsError("gvd: 5\n", {"gvd", "mapping"});
+  expectParamsError("- a\n", {"p.yaml", "mapping"});
+  expectParamsError("gvd: {r_max_m: [1, 2]}\n", {"gvd.r_max_m", "number"});
+}
+
+TEST(ParamsFileTest, DumpRoundTripsAndShippedConfigLoads) {
+  const std::string dumped = dumpParams();
+  const ParamsFile p = parseParams(dumped, "dump");
+  EXPECT_EQ(dumpParams(p), dumped);
+  const auto shipped = std::filesystem::path(GVDTG_SOURCE_DIR) / "config" / "gvdtg.yaml";
+  ASSERT_TRUE(std::filesystem::exists(shipped));
+  const ParamsFile q = loadParams(shipped.string());
+  EXPECT_EQ(dumpParams(q), dumped) << "config/gvdtg.yaml drifted from the defaults: regenerate it with gvdtg print-params";
+  EXPECT_THROW(loadParams("/nonexistent/params.yaml"), IoError);
+}
+
+}  // namespace
+}  // namespace gvdtg::io

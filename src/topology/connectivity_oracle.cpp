@@ -110,10 +110,10 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
     auto& list = bucket_index_[b];
     // Scan and drop stale keys in the same pass.
     std::size_t keep = 0;
-    for (const std::uint64_t key : list) {
-      if (!map_.count(key)) continue;
-      list[keep++] = key;
-      candidates.insert(key);
+    for (const BucketRef& r : list) {
+      if (!liveRef(r)) continue;
+      list[keep++] = r;
+      candidates.insert(r.key);
     }
     total_refs_ -= list.size() - keep;
     list.resize(keep);
@@ -162,11 +162,9 @@ void ConnectivityOracle::dropEntry(std::list<Entry>::iterator it) {
 void ConnectivityOracle::compactBuckets() {
   total_refs_ = 0;
   for (auto& list : bucket_index_) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
     std::size_t keep = 0;
-    for (const std::uint64_t key : list) {
-      if (map_.count(key)) list[keep++] = key;
+    for (const BucketRef& r : list) {
+      if (liveRef(r)) list[keep++] = r;
     }
     list.resize(keep);
     total_refs_ += keep;
@@ -210,13 +208,13 @@ bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
     dropEntry(std::prev(lru_.end()));
     ++stats_.lru_evictions;
   }
-  lru_.push_front(Entry{key, value, static_cast<std::uint32_t>(touched.size())});
+  const std::uint32_t gen = ++generation_;
+  lru_.push_front(Entry{key, value, static_cast<std::uint32_t>(touched.size()), gen});
   map_.emplace(key, lru_.begin());
-  for (const std::uint32_t bk : touched) bucket_index_[bk].push_back(key);
+  for (const std::uint32_t bk : touched) bucket_index_[bk].push_back({key, gen});
   live_refs_ += touched.size();
   total_refs_ += touched.size();
-  // Amortised O(1): compact once stale references outnumber live ones (a key dropped and cached
-  // again may be listed twice until then; the exact re-walk makes that harmless).
+  // Amortised O(1): compact once stale references outnumber live ones.
   if (total_refs_ > 2 * live_refs_ + 4096) compactBuckets();
   const Entry& stored = lru_.front();
   return stored.value;

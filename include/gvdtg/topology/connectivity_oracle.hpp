@@ -92,7 +92,16 @@ class ConnectivityOracle {
     std::uint64_t key;
     bool value;
     std::uint32_t bucket_refs;  // how many bucket lists name this entry
+    std::uint32_t generation;   // distinguishes this entry from an earlier one with the same key
   };
+  struct BucketRef {
+    std::uint64_t key;
+    std::uint32_t generation;
+  };
+  bool liveRef(const BucketRef& r) const {
+    auto it = map_.find(r.key);
+    return it != map_.end() && it->second->generation == r.generation;
+  }
   std::uint64_t keyOf(CellIndex a, CellIndex b) const;
   std::uint32_t bucketOf(int x, int y) const;
   void computeMask(CellRect region);
@@ -107,7 +116,8 @@ class ConnectivityOracle {
   std::unordered_map<std::uint64_t, std::list<Entry>::iterator> map_;
   // Bucket -> keys of entries whose checked cells touch it. Lazy: keys of dropped entries stay
   // until the bucket is scanned or the lists are compacted (when stale refs outnumber live ones).
-  std::vector<std::vector<std::uint64_t>> bucket_index_;
+  std::vector<std::vector<BucketRef>> bucket_index_;
+  std::uint32_t generation_ = 0;
   std::size_t live_refs_ = 0;
   std::size_t total_refs_ = 0;
   ConnectivityStats stats_;

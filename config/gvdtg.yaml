@@ -2,9 +2,9 @@
 explorer:
   robot_radius_m: 0.105  # robot disk radius [m]
   denoise: true  # run the incremental denoiser (Alg. 1)
-  reached_m: 0.29999999999999999  # a frontier this close to the robot counts as visited [m]
+  reached_m: 0.3  # a frontier this close to the robot counts as visited [m]
   grid_fallback: true  # use grid frontiers when no GVD cell is a frontier
-  fallback_min_frontier_m: 0.29999999999999999  # smallest grid frontier group of the fallback [m]
+  fallback_min_frontier_m: 0.3  # smallest grid frontier group of the fallback [m]
 denoise:
   window: 5  # vote window side [cells], odd
   vote_threshold: 3  # unknown -> free when the count is > this
@@ -13,7 +13,7 @@ gvd:
   dense_window_m: 5  # side of M_high around the robot [m]
   step_high_cells: 1  # fine step inside M_high [cells]
   step_low_cells: 8  # coarse step outside M_high [cells]
-  r_min_m: 0.14999999999999999  # minimum GVD radius [m]
+  r_min_m: 0.15  # minimum GVD radius [m]
   dr_cells: 1  # search radius growth step [cells]
   r_max_m: 3.5  # radius cap (lidar range) [m]
   delta_cells: 1.5  # equidistance tolerance [cells]
@@ -26,7 +26,7 @@ connectivity:
   cache_capacity: 100000  # LRU connectivity cache entries
   bucket_cells: 16  # invalidation bucket side [cells]
 mean_shift:
-  quantile: 0.29999999999999999  # bandwidth quantile q of pairwise distances
+  quantile: 0.3  # bandwidth quantile q of pairwise distances
   exact_bandwidth_max_nodes: 2000  # exact bandwidth up to this many nodes
   bandwidth_sample_pairs: 200000  # pairs sampled above that
   bandwidth_override_m: 0  # > 0: fixed bandwidth [m]
@@ -44,23 +44,23 @@ graph:
 frontier:
   test: morphological
   min_overlap_pixels: 5  # unknown/free contact below this: not a frontier
-  max_obstacle_ratio: 0.80000000000000004  # contact share next to obstacles above this: not a frontier
+  max_obstacle_ratio: 0.8  # contact share next to obstacles above this: not a frontier
   crop_margin_cells: 1  # crop = GVD disk + this margin [cells]
 viewpoint:
-  alpha: 0.20000000000000001  # weight of heading (direct) / node count (topological) terms
+  alpha: 0.2  # weight of heading (direct) / node count (topological) terms
   beta: 1  # weight of the heading term on D_e
   selection: cost
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.25  # switch only when cheaper by this fraction
-  same_target_m: 0.59999999999999998  # a candidate this close continues the current target [m]
+  same_target_m: 0.6  # a candidate this close continues the current target [m]
   max_failures: 2  # failures before a target is blacklisted
   blacklist_radius_m: 0.5  # blacklist radius [m]
   forgive_radius_m: 1  # map changes this close lift a blacklist entry [m]
   forgive_min_cells: 20  # ... when at least this many cells changed
 nearest_frontier:
-  clearance_margin_m: 0.050000000000000003  # extra inflation beyond the robot radius [m]
-  min_frontier_size_m: 0.29999999999999999  # smallest frontier group [m]
-  blacklist_radius_m: 0.29999999999999999  # blacklist radius around failed goals [m]
+  clearance_margin_m: 0.05  # extra inflation beyond the robot radius [m]
+  min_frontier_size_m: 0.3  # smallest frontier group [m]
+  blacklist_radius_m: 0.3  # blacklist radius around failed goals [m]
 explore_lite:
   potential_scale: 3  # weight of the distance term
   gain_scale: 1  # weight of the frontier size term
@@ -68,4 +68,4 @@ explore_lite:
   progress_timeout_s: 30  # no progress for this long: blacklist [s]
   blacklist_tolerance_cells: 5  # blacklist tolerance [cells]
   explore_lite_units: true  # explore_lite's own cost units
-  clearance_margin_m: 0.050000000000000003  # extra inflation beyond the robot radius [m]
+  clearance_margin_m: 0.05  # extra inflation beyond the robot radius [m]

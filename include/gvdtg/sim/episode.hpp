@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// One exploration episode: ground truth, robot, lidar, mapper, follower and a planner, stepped at a
+// fixed rate of simulated time until coverage, time limit, planner Done/Stuck or a collision.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/planner/exploration_planner.hpp"
+#include "gvdtg/sim/sim_params.hpp"
+
+namespace gvdtg::sim {
+
+/// Wall-clock duration statistics of plan() calls [ms].
+struct PlanningStats {
+  double median = 0.0;
+  double p95 = 0.0;
+  double max = 0.0;
+};
+
+/// One robot pose of the trajectory.
+struct TrajectorySample {
+  double t = 0.0;  ///< simulated time [s]
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+/// Why an episode ended (strings as written in metrics.json).
+enum class EndReason { CoverageReached, NoFrontier, Stuck, TimeLimit, Collision };
+const char* toString(EndReason r);
+
+/// The optional return to the start after exploring.
+struct ReturnHome {
+  bool attempted = false;
+  bool reached = false;
+  double time_s = 0.0;      ///< simulated time of the return alone [s]
+  double distance_m = 0.0;  ///< [m]
+  std::string failure;      ///< why it did not reach the start, empty on success
+};
+
+struct Metrics {
+  std::string map;
+  std::string planner;
+  std::uint64_t seed = 0;
+  bool success = false;              ///< coverage ≥ target within the time limit and no collision
+  double coverage = 0.0;             ///< explored-Free share of the reachable free cells, in [0, 1]
+  double exploration_time_s = 0.0;   ///< simulated time when exploration ended [s]
+  double distance_m = 0.0;           ///< path length driven while exploring [m]
+  double average_speed_mps = 0.0;    ///< distance / exploration time [m/s]
+  double time_limit_s = 0.0;
+  int collisions = 0;
+  int replans = 0;                   ///< number of plan() calls
+  PlanningStats planning_ms;
+  std::vector<std::pair<double, double>> coverage_curve;  ///< (t [s], coverage), every sample period
+  EndReason end_reason = EndReason::TimeLimit;
+  std::vector<Point2> unreachable_frontiers;  ///< from the last plan when Stuck
+  std::string end_detail;            ///< the planner's reason for Done/Stuck, or the collision pose
+  std::size_t reachable_free_cells = 0;  ///< size of the coverage denominator
+  ReturnHome return_home;
+  std::vector<TrajectorySample> trajectory;  ///< every step, exploration then return
+};
+
+struct EpisodeResult {
+  Metrics metrics;
+  OccupancyGrid explored;  ///< the final explored map
+};
+
+/// Called every coverage sample period with (simulated time [s], coverage).
+using ProgressCallback = std::function<void(double t_s, double coverage)>;
+
+/// Labels stored in the metrics.
+struct EpisodeLabels {
+  std::string map;
+  std::string planner;
+};
+
+/// Runs one episode. The planner sees only the explored map. Ends with one of EndReason; when
+/// `params.episode.return_home` is set and exploration ended without a collision, then drives back
+/// to `start` along a grid A* path on the explored map (Occupied and Unknown block, inflated by the
+/// radius + return_clearance_m), reported apart in `metrics.return_home`.
+/// Deterministic: same inputs and seed give the same trajectory, bit for bit.
+/// @throw InvalidParamsError on invalid params, a start outside the map or colliding.
+EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, ExplorationPlanner& planner,
+                         const SimParams& params, const EpisodeLabels& labels = {},
+                         const ProgressCallback& progress = {});
+
+}  // namespace gvdtg::sim

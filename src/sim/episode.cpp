@@ -1,0 +1,346 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/sim/episode.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/sim/lidar.hpp"
+#include "gvdtg/sim/mapper.hpp"
+#include "gvdtg/sim/path_follower.hpp"
+#include "gvdtg/sim/world.hpp"
+
+namespace gvdtg::sim {
+
+const char* toString(EndReason r) {
+  switch (r) {
+    case EndReason::CoverageReached: return "coverage_reached";
+    case EndReason::NoFrontier: return "no_frontier";
+    case EndReason::Stuck: return "stuck";
+    case EndReason::TimeLimit: return "time_limit";
+    case EndReason::Collision: return "collision";
+  }
+  return "?";
+}
+
+namespace {
+
+// A goal within this distance of the previous one counts as the same goal (no-progress watch).
+constexpr double kSameGoalM = 0.25;
+
+long stepsFor(double seconds, double dt) { return std::max(1L, std::lround(seconds / dt)); }
+
+PlanningStats planningStats(std::vector<double> ms) {
+  PlanningStats s;
+  if (ms.empty()) return s;
+  std::sort(ms.begin(), ms.end());
+  const std::size_t n = ms.size();
+  s.median = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(n)));  // nearest rank
+  s.p95 = ms[std::clamp<std::size_t>(rank, 1, n) - 1];
+  s.max = ms.back();
+  return s;
+}
+
+// True when the robot disk, anywhere along the path ahead of the follower's position, overlaps a
+// cell the explored map now marks Occupied. Points within one radius of the robot are skipped.
+bool pathBlocked(const OccupancyGrid& explored, const PathFollower& follower, Point2 robot, double radius) {
+  const auto& path = follower.path();
+  if (path.empty()) return false;
+  const double step = 0.5 * explored.resolution();
+  auto occupied = [&](int x, int y) { return explored.inBounds(x, y) && explored(x, y) == CellState::Occupied; };
+  auto check = [&](Point2 q) { return distance(q, robot) > radius && diskOverlaps(explored, q, radius, occupied); };
+  if (path.size() == 1) return check(path[0]);
+  for (std::size_t i = follower.segment(); i + 1 < path.size(); ++i) {
+    const double len = distance(path[i], path[i + 1]);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int j = i == follower.segment() ? 0 : 1; j <= n; ++j) {
+      const double t = static_cast<double>(j) / n;
+      if (check({path[i].x + t * (path[i + 1].x - path[i].x), path[i].y + t * (path[i + 1].y - path[i].y)})) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Nearest passable cell to `c` by 8-connected BFS within `max_cells` steps (c itself if passable).
+std::optional<CellIndex> nearestPassable(const OccupancyGrid& g, CellIndex c, const Passable& passable, int max_cells) {
+  if (!g.inBounds(c)) return std::nullopt;
+  if (passable(c.x, c.y)) return c;
+  std::vector<int> depth(g.size(), -1);
+  std::deque<CellIndex> queue{c};
+  depth[g.index(c)] = 0;
+  while (!queue.empty()) {
+    const CellIndex q = queue.front();
+    queue.pop_front();
+    const int d = depth[g.index(q)];
+    if (d >= max_cells) continue;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const CellIndex n{q.x + dx, q.y + dy};
+        if (!g.inBounds(n) || depth[g.index(n)] >= 0) continue;
+        depth[g.index(n)] = d + 1;
+        if (passable(n.x, n.y)) return n;
+        queue.push_back(n);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
+std::vector<Point2> homePath(const OccupancyGrid& explored, Point2 from, Point2 to, double inflate_m) {
+  const std::vector<std::uint8_t> blocked = inflate(explored, inflate_m, /*unknown_blocks=*/true);
+  const Passable passable = passableFromMask(explored, blocked);
+  const int search = static_cast<int>(std::ceil(0.3 / explored.resolution()));
+  const auto s = nearestPassable(explored, explored.worldToCell(from), passable, search);
+  const auto g = nearestPassable(explored, explored.worldToCell(to), passable, search);
+  if (!s || !g) return {};
+  const GridPath p = aStar(explored, *s, *g, passable);
+  if (!p.found()) return {};
+  std::vector<Point2> out{from};
+  for (const Point2& q : toWorld(explored, shortcutPath(p.cells, passable))) out.push_back(q);
+  out.push_back(to);
+  return out;
+}
+
+class Episode {
+ public:
+  Episode(const OccupancyGrid& gt, const Pose2& start, ExplorationPlanner& planner, const SimParams& params,
+          const ProgressCallback& progress)
+      : gt_(gt),
+        start_(start),
+        planner_(planner),
+        p_(params),
+        progress_(progress),
+        lidar_(params.lidar, params.episode.seed),
+        mapper_(gt.width(), gt.height(), gt.resolution(), gt.origin(), params.mapper),
+        follower_(params.robot, params.follower),
+        pose_(start) {
+    reachable_ = reachableFreeCells(gt, start.position(), params.robot.radius_m);
+    total_ = static_cast<std::size_t>(std::count(reachable_.begin(), reachable_.end(), std::uint8_t{1}));
+    if (total_ == 0) {
+      throw InvalidParamsError("runEpisode(): no free cell is reachable from the start pose");
+    }
+  }
+
+  void run(Metrics& m) {
+    const EpisodeParams& e = p_.episode;
+    const long scan_every = stepsFor(1.0 / p_.lidar.rate_hz, e.dt_s);
+    const long replan_every = stepsFor(e.replan_period_s, e.dt_s);
+    const long sample_every = stepsFor(e.coverage_sample_period_s, e.dt_s);
+    const long window = stepsFor(e.no_progress_window_s, e.dt_s);
+    const long limit = static_cast<long>(std::ceil(e.time_limit_s / e.dt_s - 1e-9));
+    std::vector<double> plan_ms;
+    long last_plan = std::numeric_limits<long>::min() / 2;
+    bool has_goal = false;
+    Point2 goal{};
+    Point2 watch_pos = pose_.position();
+    long watch_step = 0;
+    m.trajectory.push_back({0.0, pose_.x, pose_.y, pose_.yaw});
+
+    for (;;) {
+      const double t = static_cast<double>(k_) * e.dt_s;
+      const bool map_changed = k_ % scan_every == 0 && scanAndMap();
+      if (k_ % sample_every == 0) {
+        m.coverage_curve.emplace_back(t, coverage());
+        if (progress_) progress_(t, coverage());
+      }
+      if (coverage() >= e.coverage_target) {
+        m.end_reason = EndReason::CoverageReached;
+        break;
+      }
+      if (k_ >= limit) {
+        m.end_reason = EndReason::TimeLimit;
+        break;
+      }
+      bool need = !has_goal || k_ - last_plan >= replan_every || follower_.reached();
+      if (has_goal && map_changed && pathBlocked(mapper_.map(), follower_, pose_.position(), p_.robot.radius_m)) {
+        planner_.reportFailure(goal);
+        need = true;
+      }
+      if (has_goal) {
+        if (distance(pose_.position(), watch_pos) >= e.no_progress_distance_m) {
+          watch_pos = pose_.position();
+          watch_step = k_;
+        } else if (k_ - watch_step >= window) {
+          planner_.reportFailure(goal);
+          need = true;
+          watch_pos = pose_.position();
+          watch_step = k_;
+        }
+      }
+      if (need) {
+        mapper_.takeChangedBox();
+        const auto t0 = std::chrono::steady_clock::now();
+        Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t});
+        plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        ++m.replans;
+        last_plan = k_;
+        if (plan.status == PlanStatus::Done) {
+          m.end_reason = EndReason::NoFrontier;
+          m.end_detail = plan.reason;
+          break;
+        }
+        if (plan.status == PlanStatus::Stuck) {
+          m.end_reason = EndReason::Stuck;
+          m.end_detail = plan.reason;
+          m.unreachable_frontiers = plan.unreachable_frontiers;
+          break;
+        }
+        if (!has_goal || distance(goal, plan.goal) > kSameGoalM) {
+          watch_pos = pose_.position();
+          watch_step = k_;
+        }
+        has_goal = true;
+        goal = plan.goal;
+        if (plan.path.empty()) plan.path.push_back(plan.goal);
+        follower_.setPath(std::move(plan.path));
+      }
+      if (!step(m, m.distance_m)) {
+        m.end_reason = EndReason::Collision;
+        break;
+      }
+    }
+    m.exploration_time_s = static_cast<double>(k_) * e.dt_s;
+    m.coverage = coverage();
+    m.average_speed_mps = m.exploration_time_s > 0.0 ? m.distance_m / m.exploration_time_s : 0.0;
+    m.planning_ms = planningStats(std::move(plan_ms));
+    m.success = m.collisions == 0 && m.coverage >= e.coverage_target && m.exploration_time_s <= e.time_limit_s + 1e-9;
+    if (e.return_home && m.end_reason != EndReason::Collision) returnHome(m);
+  }
+
+  const OccupancyGrid& explored() const { return mapper_.map(); }
+  std::size_t reachableCount() const { return total_; }
+
+ private:
+  double coverage() const { return static_cast<double>(covered_) / static_cast<double>(total_); }
+
+  // One scan into the map; keeps the covered count. True when a cell changed.
+  bool scanAndMap() {
+    const Scan scan = lidar_.scan(gt_, pose_);
+    const std::vector<CellChange> changes = mapper_.integrate(scan);
+    for (const CellChange& c : changes) {
+      if (!reachable_[c.index]) continue;
+      if (c.after == CellState::Free) ++covered_;
+      if (c.before == CellState::Free) --covered_;
+    }
+    return !changes.empty();
+  }
+
+  // Advances one step with the follower's command; false (robot stopped) on a collision.
+  bool step(Metrics& m, double& distance_m) {
+    const Twist cmd = follower_.command(pose_);
+    const Pose2 next = integrateUnicycle(pose_, cmd.v, cmd.omega, p_.episode.dt_s);
+    ++k_;
+    const double t = static_cast<double>(k_) * p_.episode.dt_s;
+    if (collides(gt_, next.position(), p_.robot.radius_m)) {
+      ++m.collisions;
+      std::ostringstream os;
+      os << "collision at t=" << t << " s moving to (" << next.x << ", " << next.y << ")";
+      m.end_detail = os.str();
+      m.trajectory.push_back({t, pose_.x, pose_.y, pose_.yaw});
+      return false;
+    }
+    distance_m += distance(pose_.position(), next.position());
+    pose_ = next;
+    m.trajectory.push_back({t, pose_.x, pose_.y, pose_.yaw});
+    return true;
+  }
+
+  void returnHome(Metrics& m) {
+    const EpisodeParams& e = p_.episode;
+    ReturnHome& rh = m.return_home;
+    rh.attempted = true;
+    const long scan_every = stepsFor(1.0 / p_.lidar.rate_hz, e.dt_s);
+    const long limit = static_cast<long>(std::ceil(e.return_time_limit_s / e.dt_s - 1e-9));
+    const long k0 = k_;
+    const Point2 home = start_.position();
+    bool has_path = false;
+    for (;;) {
+      const bool changed = k_ % scan_every == 0 && scanAndMap();
+      if (distance(pose_.position(), home) < p_.follower.goal_tolerance_m) {
+        rh.reached = true;
+        break;
+      }
+      if (k_ - k0 >= limit) {
+        rh.failure = "time limit of the return";
+        break;
+      }
+      if (!has_path || follower_.reached() ||
+          (changed && pathBlocked(mapper_.map(), follower_, pose_.position(), p_.robot.radius_m))) {
+        std::vector<Point2> path =
+            homePath(mapper_.map(), pose_.position(), home, p_.robot.radius_m + e.return_clearance_m);
+        if (path.empty()) {
+          rh.failure = "no path to the start on the explored map";
+          break;
+        }
+        follower_.setPath(std::move(path));
+        has_path = true;
+      }
+      const int before = m.collisions;
+      if (!step(m, rh.distance_m)) {
+        m.collisions = before;  // the exploration's count stays the exploration's
+        rh.failure = "collision: " + m.end_detail;
+        break;
+      }
+    }
+    rh.time_s = static_cast<double>(k_ - k0) * e.dt_s;
+  }
+
+  const OccupancyGrid& gt_;
+  Pose2 start_;
+  ExplorationPlanner& planner_;
+  SimParams p_;
+  ProgressCallback progress_;
+  Lidar lidar_;
+  LogOddsMapper mapper_;
+  PathFollower follower_;
+  Pose2 pose_;
+  std::vector<std::uint8_t> reachable_;
+  std::size_t total_ = 0;
+  std::size_t covered_ = 0;
+  long k_ = 0;
+};
+
+}  // namespace
+
+EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, ExplorationPlanner& planner,
+                         const SimParams& params, const EpisodeLabels& labels, const ProgressCallback& progress) {
+  params.validate();
+  if (ground_truth.empty()) throw InvalidParamsError("runEpisode(): the ground-truth map is empty");
+  if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.yaw)) {
+    throw InvalidParamsError("runEpisode(): start pose is not finite");
+  }
+  if (!ground_truth.inBounds(ground_truth.worldToCell(start.position()))) {
+    std::ostringstream os;
+    os << "runEpisode(): start (" << start.x << ", " << start.y << ") is outside the map";
+    throw InvalidParamsError(os.str());
+  }
+  if (collides(ground_truth, start.position(), params.robot.radius_m)) {
+    std::ostringstream os;
+    os << "runEpisode(): the robot disk (radius " << params.robot.radius_m << " m) at the start (" << start.x
+       << ", " << start.y << ") overlaps an obstacle or unknown cell of the ground truth";
+    throw InvalidParamsError(os.str());
+  }
+  Episode episode(ground_truth, start, planner, params, progress);
+  EpisodeResult result;
+  Metrics& m = result.metrics;
+  m.map = labels.map;
+  m.planner = labels.planner.empty() ? std::string(planner.name()) : labels.planner;
+  m.seed = params.episode.seed;
+  m.time_limit_s = params.episode.time_limit_s;
+  m.reachable_free_cells = episode.reachableCount();
+  episode.run(m);
+  result.explored = episode.explored();
+  return result;
+}
+
+}  // namespace gvdtg::sim

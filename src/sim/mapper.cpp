@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/sim/mapper.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/internal/ray_traversal.hpp"
+
+namespace gvdtg::sim {
+
+LogOddsMapper::LogOddsMapper(int width, int height, double resolution_m, Point2 origin, const MapperParams& params)
+    : params_(params), map_(width, height, resolution_m, origin, CellState::Unknown) {
+  params_.validate();
+  logodds_.assign(map_.size(), 0.0f);
+  touched_stamp_.assign(map_.size(), 0);
+}
+
+CellRect LogOddsMapper::takeChangedBox() {
+  const CellRect r = changed_box_;
+  changed_box_ = {};
+  return r;
+}
+
+std::vector<CellChange> LogOddsMapper::integrate(const Scan& scan) {
+  ++scan_id_;
+  const std::uint32_t miss_stamp = 2 * scan_id_;
+  const std::uint32_t hit_stamp = 2 * scan_id_ + 1;
+  touched_.clear();
+  // Each cell is updated at most once per scan; a hit in the scan wins over misses.
+  auto mark = [&](int x, int y, bool hit) {
+    const std::size_t i = map_.index(x, y);
+    if (touched_stamp_[i] < miss_stamp) touched_.push_back(i);
+    if (hit) {
+      touched_stamp_[i] = hit_stamp;
+    } else if (touched_stamp_[i] < miss_stamp) {
+      touched_stamp_[i] = miss_stamp;
+    }
+  };
+  const Point2 o = scan.pose.position();
+  for (std::size_t b = 0; b < scan.size(); ++b) {
+    const float r = scan.ranges[b];
+    if (!std::isfinite(r)) continue;
+    const bool hit = scan.hit[b] != 0;
+    const double length = hit ? r + params_.hit_extension_m : r;
+    internal::traverseRay(map_, o, scan.beamAngle(b), length, [&](int x, int y, double, double, bool last) {
+      if (!map_.inBounds(x, y)) return false;
+      mark(x, y, hit && last);
+      return true;
+    });
+  }
+  std::vector<CellChange> changes;
+  for (const std::size_t i : touched_) {
+    const float delta = touched_stamp_[i] == hit_stamp ? static_cast<float>(params_.logodds_hit)
+                                                       : static_cast<float>(params_.logodds_miss);
+    logodds_[i] = std::clamp(logodds_[i] + delta, static_cast<float>(params_.logodds_min),
+                             static_cast<float>(params_.logodds_max));
+    const CellState before = map_[i];
+    const CellState after =
+        logodds_[i] > static_cast<float>(params_.occupied_threshold) ? CellState::Occupied : CellState::Free;
+    if (after != before) {
+      map_[i] = after;
+      changes.push_back({i, before, after});
+      const CellIndex c = map_.cellOf(i);
+      changed_box_ = changed_box_.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
+    }
+  }
+  std::sort(changes.begin(), changes.end(), [](const CellChange& a, const CellChange& b) { return a.index < b.index; });
+  return changes;
+}
+
+}  // namespace gvdtg::sim

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/sim/sim_params.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "gvdtg/common/error.hpp"
+
+namespace gvdtg::sim {
+namespace {
+
+// Throws unless `ok`, naming the field, its value and the expected range.
+void require(bool ok, const char* field, double value, const char* expected) {
+  if (ok) return;
+  std::ostringstream os;
+  os.precision(17);
+  os << "SimParams: " << field << " = " << value << " is invalid; expected " << expected;
+  throw InvalidParamsError(os.str());
+}
+
+bool finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+void RobotParams::validate() const {
+  require(finite(radius_m) && radius_m > 0.0, "robot.radius_m", radius_m, "finite and > 0");
+  require(finite(v_max_mps) && v_max_mps > 0.0, "robot.v_max_mps", v_max_mps, "finite and > 0");
+  require(finite(omega_max_radps) && omega_max_radps > 0.0, "robot.omega_max_radps", omega_max_radps,
+          "finite and > 0");
+}
+
+void LidarParams::validate() const {
+  require(finite(fov_rad) && fov_rad > 0.0 && fov_rad <= 2.0 * M_PI + 1e-12, "lidar.fov_rad", fov_rad, "in (0, 2π]");
+  require(finite(angular_step_rad) && angular_step_rad > 0.0 && angular_step_rad <= fov_rad,
+          "lidar.angular_step_rad", angular_step_rad, "in (0, fov_rad]");
+  require(finite(range_min_m) && range_min_m >= 0.0, "lidar.range_min_m", range_min_m, "finite and >= 0");
+  require(finite(range_max_m) && range_max_m > range_min_m, "lidar.range_max_m", range_max_m,
+          "finite and > range_min_m");
+  require(finite(rate_hz) && rate_hz > 0.0, "lidar.rate_hz", rate_hz, "finite and > 0");
+  require(finite(noise_sigma_m) && noise_sigma_m >= 0.0, "lidar.noise_sigma_m", noise_sigma_m, "finite and >= 0");
+}
+
+void MapperParams::validate() const {
+  require(finite(logodds_hit) && logodds_hit > 0.0, "mapper.logodds_hit", logodds_hit, "finite and > 0");
+  require(finite(logodds_miss) && logodds_miss < 0.0, "mapper.logodds_miss", logodds_miss, "finite and < 0");
+  require(finite(logodds_min) && logodds_min < 0.0, "mapper.logodds_min", logodds_min, "finite and < 0");
+  require(finite(logodds_max) && logodds_max > 0.0, "mapper.logodds_max", logodds_max, "finite and > 0");
+  require(finite(occupied_threshold) && occupied_threshold >= logodds_min && occupied_threshold < logodds_max,
+          "mapper.occupied_threshold", occupied_threshold, "in [logodds_min, logodds_max)");
+  require(finite(hit_extension_m) && hit_extension_m >= 0.0, "mapper.hit_extension_m", hit_extension_m,
+          "finite and >= 0");
+}
+
+void FollowerParams::validate() const {
+  require(finite(lookahead_m) && lookahead_m > 0.0, "follower.lookahead_m", lookahead_m, "finite and > 0");
+  require(finite(corridor_tolerance_m) && corridor_tolerance_m > 0.0, "follower.corridor_tolerance_m",
+          corridor_tolerance_m, "finite and > 0");
+  require(finite(rotate_enter_rad) && rotate_enter_rad > 0.0 && rotate_enter_rad <= M_PI,
+          "follower.rotate_enter_rad", rotate_enter_rad, "in (0, π]");
+  require(finite(rotate_exit_rad) && rotate_exit_rad > 0.0 && rotate_exit_rad <= rotate_enter_rad,
+          "follower.rotate_exit_rad", rotate_exit_rad, "in (0, rotate_enter_rad]");
+  require(finite(rotate_gain) && rotate_gain > 0.0, "follower.rotate_gain", rotate_gain, "finite and > 0");
+  require(finite(goal_tolerance_m) && goal_tolerance_m > 0.0, "follower.goal_tolerance_m", goal_tolerance_m,
+          "finite and > 0");
+  require(finite(slowdown_distance_m) && slowdown_distance_m >= 0.0, "follower.slowdown_distance_m",
+          slowdown_distance_m, "finite and >= 0");
+  require(finite(v_min_mps) && v_min_mps > 0.0, "follower.v_min_mps", v_min_mps, "finite and > 0");
+}
+
+void EpisodeParams::validate() const {
+  require(finite(dt_s) && dt_s > 0.0, "episode.dt_s", dt_s, "finite and > 0");
+  require(finite(replan_period_s) && replan_period_s >= dt_s, "episode.replan_period_s", replan_period_s,
+          "finite and >= dt_s");
+  require(finite(time_limit_s) && time_limit_s > 0.0, "episode.time_limit_s", time_limit_s, "finite and > 0");
+  require(finite(coverage_target) && coverage_target > 0.0 && coverage_target <= 1.0, "episode.coverage_target",
+          coverage_target, "in (0, 1]");
+  require(finite(no_progress_window_s) && no_progress_window_s > 0.0, "episode.no_progress_window_s",
+          no_progress_window_s, "finite and > 0");
+  require(finite(no_progress_distance_m) && no_progress_distance_m > 0.0, "episode.no_progress_distance_m",
+          no_progress_distance_m, "finite and > 0");
+  require(finite(coverage_sample_period_s) && coverage_sample_period_s >= dt_s, "episode.coverage_sample_period_s",
+          coverage_sample_period_s, "finite and >= dt_s");
+  require(finite(return_time_limit_s) && return_time_limit_s > 0.0, "episode.return_time_limit_s",
+          return_time_limit_s, "finite and > 0");
+  require(finite(return_clearance_m) && return_clearance_m >= 0.0, "episode.return_clearance_m",
+          return_clearance_m, "finite and >= 0");
+}
+
+void SimParams::validate() const {
+  robot.validate();
+  lidar.validate();
+  mapper.validate();
+  follower.validate();
+  episode.validate();
+  require(follower.v_min_mps <= robot.v_max_mps, "follower.v_min_mps", follower.v_min_mps, "<= robot.v_max_mps");
+  require(lidar.range_max_m > robot.radius_m, "lidar.range_max_m", lidar.range_max_m, "> robot.radius_m");
+}
+
+}  // namespace gvdtg::sim

@@ -141,6 +141,7 @@ class Episode {
     std::vector<double> plan_ms;
     long last_plan = std::numeric_limits<long>::min() / 2;
     bool has_goal = false;
+    bool new_path = false;  // a fresh plan's path is checked against the map once, too
     Point2 goal{};
     Point2 watch_pos = pose_.position();
     long watch_step = 0;
@@ -162,10 +163,11 @@ class Episode {
         break;
       }
       bool need = !has_goal || k_ - last_plan >= replan_every || follower_.reached();
-      if (has_goal && map_changed && pathBlocked(mapper_.map(), follower_, pose_.position(), p_.robot.radius_m)) {
+      if (has_goal && (map_changed || new_path) && pathBlocked(mapper_.map(), follower_, pose_.position(), p_.robot.radius_m)) {
         planner_.reportFailure(goal);
         need = true;
       }
+      new_path = false;
       if (has_goal) {
         if (distance(pose_.position(), watch_pos) >= e.no_progress_distance_m) {
           watch_pos = pose_.position();
@@ -203,6 +205,7 @@ class Episode {
         goal = plan.goal;
         if (plan.path.empty()) plan.path.push_back(plan.goal);
         follower_.setPath(std::move(plan.path));
+        new_path = true;
       }
       if (!step(m, m.distance_m)) {
         m.end_reason = EndReason::Collision;

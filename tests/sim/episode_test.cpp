@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/sim/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <deque>
+
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/sim/world.hpp"
+#include "sim/test_worlds.hpp"
+
+namespace gvdtg::sim {
+namespace {
+
+// A tiny nearest-frontier planner for the tests: frontier = explored Free cell 8-adjacent to
+// Unknown; goal = the frontier cell with the shortest grid path over Free cells kept
+// `clearance_m` away from Occupied ones (frontiers within 0.3 m of the robot only when nothing
+// else is left); failed goals are blacklisted within 0.25 m.
+class TestFrontierPlanner : public ExplorationPlanner {
+ public:
+  explicit TestFrontierPlanner(double clearance_m) : clearance_m_(clearance_m) {}
+  std::string_view name() const override { return "test-frontier"; }
+  void reportFailure(Point2 goal) override { blacklist_.push_back(goal); }
+
+  Plan plan(const PlanRequest& req) override {
+    const OccupancyGrid& m = req.map;
+    const std::vector<std::uint8_t> blocked = inflate(m, clearance_m_, /*unknown_blocks=*/false);
+    const Passable passable = [&](int x, int y) {
+      return m.inBounds(x, y) && m(x, y) == CellState::Free && !blocked[m.index(x, y)];
+    };
+    const CellIndex start = nearestPassable(m.worldToCell(req.robot.position()), passable);
+    Plan plan;
+    if (!m.inBounds(start)) {
+      plan.status = PlanStatus::Stuck;
+      plan.reason = "robot cell not passable";
+      return plan;
+    }
+    const std::vector<float> field = distanceField(m, start, passable);
+    CellIndex best_far{-1, -1}, best_near{-1, -1};
+    float d_far = INFINITY, d_near = INFINITY;
+    for (int y = 0; y < m.height(); ++y) {
+      for (int x = 0; x < m.width(); ++x) {
+        const float d = field[m.index(x, y)];
+        if (!std::isfinite(d) || !isFrontier(m, x, y) || blacklisted(m.cellToWorld(x, y))) continue;
+        const bool near = distance(m.cellToWorld(x, y), req.robot.position()) < 0.3;
+        if (near && d < d_near) d_near = d, best_near = {x, y};
+        if (!near && d < d_far) d_far = d, best_far = {x, y};
+      }
+    }
+    const CellIndex goal = std::isfinite(d_far) ? best_far : best_near;
+    if (!m.inBounds(goal)) {
+      plan.status = PlanStatus::Done;
+      plan.reason = "no reachable frontier";
+      return plan;
+    }
+    const GridPath p = pathFromDistanceField(m, field, goal, passable);
+    plan.status = PlanStatus::Goal;
+    plan.goal = m.cellToWorld(goal);
+    plan.path = toWorld(m, shortcutPath(p.cells, passable));
+    return plan;
+  }
+
+ private:
+  static bool isFrontier(const OccupancyGrid& m, int x, int y) {
+    if (m(x, y) != CellState::Free) return false;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (m.isUnknown(x + dx, y + dy)) return true;
+    return false;
+  }
+  bool blacklisted(Point2 p) const {
+    for (const Point2& b : blacklist_)
+      if (distance(p, b) < 0.25) return true;
+    return false;
+  }
+  static CellIndex nearestPassable(CellIndex c, const Passable& passable) {
+    for (int r = 0; r <= 6; ++r)
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx)
+          if (std::max(std::abs(dx), std::abs(dy)) == r && passable(c.x + dx, c.y + dy)) return {c.x + dx, c.y + dy};
+    return {-1, -1};
+  }
+
+  double clearance_m_;
+  std::vector<Point2> blacklist_;
+};
+
+// A scripted planner: returns `plan` every call, counts calls and failures.
+class ScriptedPlanner : public ExplorationPlanner {
+ public:
+  explicit ScriptedPlanner(Plan p) : plan_(std::move(p)) {}
+  std::string_view name() const override { return "scripted"; }
+  Plan plan(const PlanRequest&) override {
+    ++calls;
+    if (!failures.empty() && stuck_after_failure) {
+      Plan s;
+      s.status = PlanStatus::Stuck;
+      s.reason = "gave up";
+      return s;
+    }
+    return plan_;
+  }
+  void reportFailure(Point2 goal) override { failures.push_back(goal); }
+  int calls = 0;
+  bool stuck_after_failure = false;
+  std::vector<Point2> failures;
+
+ private:
+  Plan plan_;
+};
+
+// 4 m × 4 m room with a 1 m box in the middle and a 2 m wall stub from the left at y = 3 m.
+OccupancyGrid room() {
+  OccupancyGrid g = test::boxWorld(80, 80);
+  test::fillRect(g, 30, 30, 50, 50, CellState::Occupied);
+  test::fillRect(g, 0, 60, 40, 62, CellState::Occupied);
+  return g;
+}
+
+SimParams roomParams() {
+  SimParams p;
+  p.episode.time_limit_s = 400.0;
+  p.episode.seed = 5;
+  return p;
+}
+
+TEST(Episode, TestPlannerExploresAHandmadeRoom) {
+  const OccupancyGrid gt = room();
+  TestFrontierPlanner planner(0.105 + 0.05);
+  std::vector<double> progress_t;
+  const EpisodeResult r = runEpisode(gt, {0.6, 0.6, 0.0}, planner, roomParams(), {"room", ""},
+                                     [&](double t, double) { progress_t.push_back(t); });
+  const Metrics& m = r.metrics;
+  std::printf("room: time %.1f s, distance %.2f m, coverage %.4f, replans %d, reachable %zu\n",
+              m.exploration_time_s, m.distance_m, m.coverage, m.replans, m.reachable_free_cells);
+  EXPECT_EQ(m.end_reason, EndReason::CoverageReached) << m.end_detail;
+  EXPECT_TRUE(m.success);
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_GE(m.coverage, 0.95);
+  EXPECT_LT(m.exploration_time_s, 400.0);
+  EXPECT_EQ(m.planner, "test-frontier");
+  EXPECT_EQ(m.map, "room");
+  EXPECT_GT(m.replans, 1);
+  EXPECT_GT(m.distance_m, 1.0);
+  EXPECT_LE(m.average_speed_mps, 0.3 + 1e-12);
+  EXPECT_NEAR(m.average_speed_mps, m.distance_m / m.exploration_time_s, 1e-12);
+  EXPECT_GE(m.planning_ms.max, m.planning_ms.p95);
+  EXPECT_GE(m.planning_ms.p95, m.planning_ms.median);
+  // One trajectory sample per 0.1 s step, one coverage sample and progress call per second.
+  ASSERT_EQ(m.trajectory.size(), static_cast<std::size_t>(std::lround(m.exploration_time_s / 0.1)) + 1);
+  for (std::size_t i = 0; i < m.trajectory.size(); ++i) EXPECT_NEAR(m.trajectory[i].t, 0.1 * i, 1e-9);
+  ASSERT_EQ(m.coverage_curve.size(), progress_t.size());
+  for (std::size_t i = 0; i < m.coverage_curve.size(); ++i) EXPECT_NEAR(m.coverage_curve[i].first, 1.0 * i, 1e-9);
+  // Coverage is recomputable from the final map.
+  const auto reach = reachableFreeCells(gt, {0.6, 0.6}, 0.105);
+  std::size_t total = 0, covered = 0;
+  for (std::size_t i = 0; i < gt.size(); ++i) {
+    total += reach[i];
+    covered += reach[i] && r.explored[i] == CellState::Free;
+  }
+  EXPECT_EQ(total, m.reachable_free_cells);
+  EXPECT_DOUBLE_EQ(m.coverage, static_cast<double>(covered) / static_cast<double>(total));
+  for (const auto& s : m.trajectory) EXPECT_FALSE(collides(gt, {s.x, s.y}, 0.105));
+}
+
+TEST(Episode, SameSeedGivesTheSameTrajectoryBitForBit) {
+  const OccupancyGrid gt = room();
+  SimParams p = roomParams();
+  p.episode.time_limit_s = 60.0;
+  TestFrontierPlanner a(0.155), b(0.155), c(0.155);
+  const EpisodeResult ra = runEpisode(gt, {0.6, 0.6, 0.0}, a, p);
+  const EpisodeResult rb = runEpisode(gt, {0.6, 0.6, 0.0}, b, p);
+  ASSERT_EQ(ra.metrics.trajectory.size(), rb.metrics.trajectory.size());
+  for (std::size_t i = 0; i < ra.metrics.trajectory.size(); ++i) {
+    const auto& u = ra.metrics.trajectory[i];
+    const auto& v = rb.metrics.trajectory[i];
+    ASSERT_TRUE(u.t == v.t && u.x == v.x && u.y == v.y && u.yaw == v.yaw) << "step " << i;
+  }
+  EXPECT_EQ(ra.explored, rb.explored);
+  EXPECT_EQ(ra.metrics.coverage_curve, rb.metrics.coverage_curve);
+  p.episode.seed = 6;  // another seed: other noise, another map
+  const EpisodeResult rc = runEpisode(gt, {0.6, 0.6, 0.0}, c, p);
+  EXPECT_NE(ra.explored, rc.explored);
+}
+
+TEST(Episode, CollisionStopsTheRobotAndFailsTheEpisode) {
+  const OccupancyGrid gt = test::boxWorld(40, 40);  // inner faces at 0.05 and 1.95
+  Plan p;
+  p.status = PlanStatus::Goal;
+  p.goal = {2.5, 1.0};
+  p.path = {{1.0, 1.0}, {2.5, 1.0}};  // straight through the right wall
+  ScriptedPlanner planner(p);
+  SimParams params;
+  params.episode.time_limit_s = 30.0;
+  const EpisodeResult r = runEpisode(gt, {1.0, 1.0, 0.0}, planner, params);
+  const Metrics& m = r.metrics;
+  EXPECT_EQ(m.end_reason, EndReason::Collision);
+  EXPECT_EQ(m.collisions, 1);
+  EXPECT_FALSE(m.success);
+  EXPECT_FALSE(planner.failures.empty());  // the blocked path was reported on the way
+  const auto& last = m.trajectory.back();
+  EXPECT_FALSE(collides(gt, {last.x, last.y}, 0.105));
+  EXPECT_GT(last.x, 1.95 - 0.105 - 0.031);  // stopped within one step of the wall
+  EXPECT_LT(m.exploration_time_s, 30.0);
+}
+
+TEST(Episode, PlannerDoneOrStuckEndsTheEpisode) {
+  const OccupancyGrid gt = test::boxWorld(40, 40);
+  Plan done;
+  done.status = PlanStatus::Done;
+  done.reason = "nothing left";
+  ScriptedPlanner pd(done);
+  const EpisodeResult rd = runEpisode(gt, {1.0, 1.0, 0.0}, pd, SimParams{});
+  EXPECT_EQ(rd.metrics.end_reason, EndReason::NoFrontier);
+  EXPECT_EQ(rd.metrics.end_detail, "nothing left");
+  EXPECT_EQ(rd.metrics.replans, 1);
+  EXPECT_EQ(rd.metrics.exploration_time_s, 0.0);
+  EXPECT_FALSE(rd.metrics.success);  // one 270° scan does not cover the box
+
+  Plan stuck;
+  stuck.status = PlanStatus::Stuck;
+  stuck.reason = "frontiers unreachable";
+  stuck.unreachable_frontiers = {{0.3, 0.4}, {1.5, 1.6}};
+  ScriptedPlanner ps(stuck);
+  const EpisodeResult rs = runEpisode(gt, {1.0, 1.0, 0.0}, ps, SimParams{});
+  EXPECT_EQ(rs.metrics.end_reason, EndReason::Stuck);
+  EXPECT_EQ(rs.metrics.unreachable_frontiers, stuck.unreachable_frontiers);
+  EXPECT_EQ(rs.metrics.end_detail, "frontiers unreachable");
+}
+
+TEST(Episode, NoProgressReportsFailureEveryWindowAndTimeLimitEnds) {
+  const OccupancyGrid gt = test::boxWorld(40, 40);
+  Plan p;
+  p.status = PlanStatus::Goal;
+  p.goal = {1.8, 1.8};
+  p.path = {{1.0, 1.0}};  // a path that ends where the robot stands: it never moves
+  ScriptedPlanner planner(p);
+  SimParams params;
+  params.episode.time_limit_s = 25.0;
+  params.episode.coverage_target = 1.0;
+  const EpisodeResult r = runEpisode(gt, {1.0, 1.0, 0.0}, planner, params);
+  EXPECT_EQ(r.metrics.end_reason, EndReason::TimeLimit);
+  EXPECT_DOUBLE_EQ(r.metrics.exploration_time_s, 25.0);
+  ASSERT_EQ(planner.failures.size(), 2u);  // at 10 s and 20 s
+  EXPECT_EQ(planner.failures[0], p.goal);
+  EXPECT_EQ(r.metrics.coverage_curve.size(), 26u);  // t = 0 .. 25 s
+  EXPECT_EQ(r.metrics.distance_m, 0.0);
+}
+
+TEST(Episode, PathThroughASeenObstacleIsReportedBlocked) {
+  OccupancyGrid gt = test::boxWorld(80, 40);  // 4 m × 2 m
+  test::fillRect(gt, 40, 10, 44, 30, CellState::Occupied);  // pillar at x ∈ [2.0, 2.2)
+  Plan p;
+  p.status = PlanStatus::Goal;
+  p.goal = {3.0, 1.0};
+  p.path = {{0.5, 1.0}, {3.0, 1.0}};
+  ScriptedPlanner planner(p);
+  planner.stuck_after_failure = true;
+  const EpisodeResult r = runEpisode(gt, {0.5, 1.0, 0.0}, planner, SimParams{});
+  EXPECT_EQ(r.metrics.end_reason, EndReason::Stuck);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  ASSERT_EQ(planner.failures.size(), 1u);
+  EXPECT_EQ(planner.failures[0], p.goal);
+  EXPECT_LT(r.metrics.exploration_time_s, 1.0);  // reported right after the first plan
+}
+
+TEST(Episode, ReturnHomeDrivesBackToTheStart) {
+  const OccupancyGrid gt = room();
+  TestFrontierPlanner planner(0.155);
+  SimParams p = roomParams();
+  p.episode.return_home = true;
+  const EpisodeResult r = runEpisode(gt, {0.6, 0.6, 0.0}, planner, p);
+  const Metrics& m = r.metrics;
+  ASSERT_EQ(m.end_reason, EndReason::CoverageReached);
+  EXPECT_TRUE(m.return_home.attempted);
+  EXPECT_TRUE(m.return_home.reached) << m.return_home.failure;
+  EXPECT_GT(m.return_home.time_s, 0.0);
+  const auto& last = m.trajectory.back();
+  EXPECT_LT(distance({last.x, last.y}, {0.6, 0.6}), p.follower.goal_tolerance_m);
+  EXPECT_NEAR(last.t, m.exploration_time_s + m.return_home.time_s, 1e-9);
+  EXPECT_EQ(m.collisions, 0);
+}
+
+TEST(Episode, RejectsBadStartsAndParams) {
+  const OccupancyGrid gt = test::boxWorld(40, 40);
+  Plan done;
+  ScriptedPlanner planner(done);
+  EXPECT_THROW(runEpisode(gt, {5.0, 1.0, 0.0}, planner, SimParams{}), InvalidParamsError);   // outside
+  EXPECT_THROW(runEpisode(gt, {0.1, 1.0, 0.0}, planner, SimParams{}), InvalidParamsError);   // in the wall
+  EXPECT_THROW(runEpisode(gt, {NAN, 1.0, 0.0}, planner, SimParams{}), InvalidParamsError);
+  SimParams bad;
+  bad.episode.coverage_target = 1.5;
+  EXPECT_THROW(runEpisode(gt, {1.0, 1.0, 0.0}, planner, bad), InvalidParamsError);
+}
+
+}  // namespace
+}  // namespace gvdtg::sim

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/io/outputs.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+#include "gvdtg/io/map_io.hpp"
+
+namespace gvdtg::io {
+
+std::string metricsJson(const sim::Metrics& m) {
+  nlohmann::ordered_json j;
+  j["map"] = m.map;
+  j["planner"] = m.planner;
+  j["seed"] = m.seed;
+  j["success"] = m.success;
+  j["coverage"] = m.coverage;
+  j["exploration_time_s"] = m.exploration_time_s;
+  j["distance_m"] = m.distance_m;
+  j["average_speed_mps"] = m.average_speed_mps;
+  j["time_limit_s"] = m.time_limit_s;
+  j["collisions"] = m.collisions;
+  j["replans"] = m.replans;
+  j["planning_ms"] = {{"median", m.planning_ms.median}, {"p95", m.planning_ms.p95}, {"max", m.planning_ms.max}};
+  nlohmann::ordered_json curve = nlohmann::ordered_json::array();
+  for (const auto& [t, c] : m.coverage_curve) curve.push_back({t, c});
+  j["coverage_curve"] = std::move(curve);
+  j["end_reason"] = sim::toString(m.end_reason);
+  if (m.end_reason == sim::EndReason::Stuck) {
+    nlohmann::ordered_json u = nlohmann::ordered_json::array();
+    for (const Point2& p : m.unreachable_frontiers) u.push_back({p.x, p.y});
+    j["unreachable_frontiers"] = std::move(u);
+  }
+  if (m.return_home.attempted) {
+    j["return_home"] = {{"reached", m.return_home.reached},
+                        {"time_s", m.return_home.time_s},
+                        {"distance_m", m.return_home.distance_m},
+                        {"failure", m.return_home.failure}};
+  }
+  std::string text = j.dump(2);
+  text.push_back('\n');
+  return text;
+}
+
+std::string trajectoryCsv(const std::vector<sim::TrajectorySample>& trajectory) {
+  std::string out = "t,x,y,yaw\n";
+  out.reserve(out.size() + trajectory.size() * 40);
+  char line[128];
+  for (const auto& s : trajectory) {
+    const int n = std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.6f\n", s.t, s.x, s.y, s.yaw);
+    out.append(line, static_cast<std::size_t>(n));
+  }
+  return out;
+}
+
+void writeMetricsJson(const std::string& path, const sim::Metrics& m) { writeFileAtomic(path, metricsJson(m)); }
+
+void writeTrajectoryCsv(const std::string& path, const std::vector<sim::TrajectorySample>& trajectory) {
+  writeFileAtomic(path, trajectoryCsv(trajectory));
+}
+
+}  // namespace gvdtg::io

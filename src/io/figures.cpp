@@ -87,14 +87,14 @@ cv::Mat render(const OccupancyGrid& gt, const OccupancyGrid& explored, const std
   }
   if (!traj.empty()) {
     const int marker = std::max(6, 3 * scale);
-    const cv::Point2d s = toPx(traj.front().x, traj.front().y);
-    cv::circle(map_img, fixed(s), (marker + 2) << kShift, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA, kShift);
-    cv::circle(map_img, fixed(s), marker << kShift, bgrScalar(fc::kStart), cv::FILLED, cv::LINE_AA, kShift);
     const cv::Point2d e = toPx(traj.back().x, traj.back().y);
     const std::vector<std::vector<cv::Point>> outline{starPolygon(e, 2.0 * marker + 3)};
     const std::vector<std::vector<cv::Point>> star{starPolygon(e, 2.0 * marker)};
     cv::fillPoly(map_img, outline, cv::Scalar(0, 0, 0), cv::LINE_AA);
     cv::fillPoly(map_img, star, bgrScalar(fc::kEnd), cv::LINE_AA);
+    const cv::Point2d s = toPx(traj.front().x, traj.front().y);
+    cv::circle(map_img, fixed(s), (marker + 2) << kShift, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(map_img, fixed(s), marker << kShift, bgrScalar(fc::kStart), cv::FILLED, cv::LINE_AA, kShift);
   }
   if (!opts.colour_bar) return map_img;
 

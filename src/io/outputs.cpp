@@ -8,6 +8,40 @@
 #include "gvdtg/io/map_io.hpp"
 
 namespace gvdtg::io {
+namespace {
+
+// Puts arrays that hold no array or object on one line ("[1.0, 0.5]"), as a person would write
+// the coverage curve, keeping the rest of the indented layout.
+std::string compactNumberArrays(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '[') {
+      const std::size_t close = text.find_first_of("[]{}\"", i + 1);
+      if (close != std::string::npos && text[close] == ']') {
+        out.push_back('[');
+        bool gap = false;
+        for (std::size_t k = i + 1; k < close; ++k) {
+          const char ch = text[k];
+          if (ch == '\n' || ch == ' ') {
+            gap = true;
+            continue;
+          }
+          if (gap && out.back() == ',') out.push_back(' ');
+          gap = false;
+          out.push_back(ch);
+        }
+        out.push_back(']');
+        i = close;
+        continue;
+      }
+    }
+    out.push_back(text[i]);
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string metricsJson(const sim::Metrics& m) {
   nlohmann::ordered_json j;
@@ -38,9 +72,7 @@ std::string metricsJson(const sim::Metrics& m) {
                         {"distance_m", m.return_home.distance_m},
                         {"failure", m.return_home.failure}};
   }
-  std::string text = j.dump(2);
-  text.push_back('\n');
-  return text;
+  return compactNumberArrays(j.dump(2)) + std::string(1, '\n');
 }
 
 std::string trajectoryCsv(const std::vector<sim::TrajectorySample>& trajectory) {

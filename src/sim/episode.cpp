@@ -34,6 +34,9 @@ namespace {
 // A goal within this distance of the previous one counts as the same goal (no-progress watch).
 constexpr double kSameGoalM = 0.25;
 
+// Simulated time of step k [s], rounded to 1 ns so that 2376 · 0.1 prints as 237.6.
+double simTime(long k, double dt) { return std::round(static_cast<double>(k) * dt * 1e9) / 1e9; }
+
 long stepsFor(double seconds, double dt) { return std::max(1L, std::lround(seconds / dt)); }
 
 PlanningStats planningStats(std::vector<double> ms) {
@@ -148,7 +151,7 @@ class Episode {
     m.trajectory.push_back({0.0, pose_.x, pose_.y, pose_.yaw});
 
     for (;;) {
-      const double t = static_cast<double>(k_) * e.dt_s;
+      const double t = simTime(k_, e.dt_s);
       const bool map_changed = k_ % scan_every == 0 && scanAndMap();
       if (k_ % sample_every == 0) {
         m.coverage_curve.emplace_back(t, coverage());
@@ -212,8 +215,12 @@ class Episode {
         break;
       }
     }
-    m.exploration_time_s = static_cast<double>(k_) * e.dt_s;
+    m.exploration_time_s = simTime(k_, e.dt_s);
     m.coverage = coverage();
+    // The curve ends with the final state, even between two samples.
+    if (m.coverage_curve.empty() || m.coverage_curve.back().first < m.exploration_time_s) {
+      m.coverage_curve.emplace_back(m.exploration_time_s, m.coverage);
+    }
     m.average_speed_mps = m.exploration_time_s > 0.0 ? m.distance_m / m.exploration_time_s : 0.0;
     m.planning_ms = planningStats(std::move(plan_ms));
     m.success = m.collisions == 0 && m.coverage >= e.coverage_target && m.exploration_time_s <= e.time_limit_s + 1e-9;
@@ -243,7 +250,7 @@ class Episode {
     const Twist cmd = follower_.command(pose_);
     const Pose2 next = integrateUnicycle(pose_, cmd.v, cmd.omega, p_.episode.dt_s);
     ++k_;
-    const double t = static_cast<double>(k_) * p_.episode.dt_s;
+    const double t = simTime(k_, p_.episode.dt_s);
     if (collides(gt_, next.position(), p_.robot.radius_m)) {
       ++m.collisions;
       std::ostringstream os;
@@ -295,7 +302,7 @@ class Episode {
         break;
       }
     }
-    rh.time_s = static_cast<double>(k_ - k0) * e.dt_s;
+    rh.time_s = simTime(k_ - k0, e.dt_s);
   }
 
   const OccupancyGrid& gt_;

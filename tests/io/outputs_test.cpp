@@ -47,6 +47,8 @@ TEST(MetricsJson, HasExactlyTheIssueKeysInOrder) {
   EXPECT_DOUBLE_EQ(j["coverage_curve"][1][0].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(j["coverage_curve"][1][1].get<double>(), 0.2);
   EXPECT_EQ(j["end_reason"], "coverage_reached");
+  // Number arrays sit on one line each.
+  EXPECT_NE(metricsJson(sampleMetrics()).find("    [1.0, 0.2]"), std::string::npos) << metricsJson(sampleMetrics());
 }
 
 TEST(MetricsJson, StuckListsUnreachableFrontiersAndReturnHomeIsReportedApart) {

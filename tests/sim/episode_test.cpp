@@ -152,8 +152,15 @@ TEST(Episode, TestPlannerExploresAHandmadeRoom) {
   // One trajectory sample per 0.1 s step, one coverage sample and progress call per second.
   ASSERT_EQ(m.trajectory.size(), static_cast<std::size_t>(std::lround(m.exploration_time_s / 0.1)) + 1);
   for (std::size_t i = 0; i < m.trajectory.size(); ++i) EXPECT_NEAR(m.trajectory[i].t, 0.1 * i, 1e-9);
-  ASSERT_EQ(m.coverage_curve.size(), progress_t.size());
-  for (std::size_t i = 0; i < m.coverage_curve.size(); ++i) EXPECT_NEAR(m.coverage_curve[i].first, 1.0 * i, 1e-9);
+  // The curve: one point per progress call (every second), plus the end if it fell between two.
+  ASSERT_GE(m.coverage_curve.size(), progress_t.size());
+  ASSERT_LE(m.coverage_curve.size(), progress_t.size() + 1);
+  for (std::size_t i = 0; i < progress_t.size(); ++i) {
+    EXPECT_NEAR(m.coverage_curve[i].first, 1.0 * i, 1e-9);
+    EXPECT_EQ(progress_t[i], m.coverage_curve[i].first);
+  }
+  EXPECT_EQ(m.coverage_curve.back().first, m.exploration_time_s);
+  EXPECT_EQ(m.coverage_curve.back().second, m.coverage);
   // Coverage is recomputable from the final map.
   const auto reach = reachableFreeCells(gt, {0.6, 0.6}, 0.105);
   std::size_t total = 0, covered = 0;

@@ -52,7 +52,7 @@ struct Metrics {
   int collisions = 0;
   int replans = 0;                   ///< number of plan() calls
   PlanningStats planning_ms;
-  std::vector<std::pair<double, double>> coverage_curve;  ///< (t [s], coverage), every sample period
+  std::vector<std::pair<double, double>> coverage_curve;  ///< (t [s], coverage) every sample period, plus the end
   EndReason end_reason = EndReason::TimeLimit;
   std::vector<Point2> unreachable_frontiers;  ///< from the last plan when Stuck
   std::string end_detail;            ///< the planner's reason for Done/Stuck, or the collision pose

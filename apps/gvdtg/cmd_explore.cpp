@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `gvdtg explore`: loads a map, runs one simulated exploration, writes metrics.json,
+// trajectory.csv, trajectory.png and the final map (map.yaml + map.pgm) into --out.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/io/figures.hpp"
+#include "gvdtg/io/map_io.hpp"
+#include "gvdtg/io/outputs.hpp"
+#include "gvdtg/planner/factory.hpp"
+#include "gvdtg/sim/episode.hpp"
+#include "gvdtg/sim/world.hpp"
+
+namespace gvdtg::cli {
+namespace {
+
+struct ExploreOptions {
+  std::string map;
+  std::string planner;
+  std::string start;  // "x,y,yaw"
+  std::uint64_t seed = 1;
+  std::optional<double> time_limit_s;
+  double coverage_target = sim::EpisodeParams{}.coverage_target;
+  std::string config;
+  std::string out = "out";
+  bool quiet = false;
+  bool return_home = false;
+};
+
+Pose2 parseStart(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  for (std::string part; std::getline(ss, part, ',');) parts.push_back(part);
+  if (parts.size() != 3 || text.back() == ',') {
+    throw InvalidParamsError("--start '" + text + "': expected three numbers x,y,yaw (metres, metres, radians)");
+  }
+  double v[3];
+  for (int i = 0; i < 3; ++i) {
+    try {
+      std::size_t used = 0;
+      v[i] = std::stod(parts[i], &used);
+      if (used != parts[i].size()) throw std::invalid_argument(parts[i]);
+    } catch (const std::exception&) {
+      throw InvalidParamsError("--start '" + text + "': '" + parts[i] + "' is not a number");
+    }
+    if (!std::isfinite(v[i])) throw InvalidParamsError("--start '" + text + "': values must be finite");
+  }
+  return {v[0], v[1], v[2]};
+}
+
+int runExplore(const ExploreOptions& o) {
+  const io::LoadedMap map = io::loadMap(o.map);
+  const OccupancyGrid& gt = map.grid;
+
+  Pose2 start;
+  if (!o.start.empty()) {
+    start = parseStart(o.start);
+  } else if (map.meta.start) {
+    start = *map.meta.start;
+  } else {
+    throw InvalidParamsError("map '" + o.map + "' has no 'start' key: pass --start x,y,yaw");
+  }
+  sim::SimParams params;
+  params.episode.seed = o.seed;
+  params.episode.coverage_target = o.coverage_target;
+  params.episode.return_home = o.return_home;
+  params.episode.time_limit_s = o.time_limit_s ? *o.time_limit_s : map.meta.time_limit_s.value_or(params.episode.time_limit_s);
+  if (!(o.coverage_target > 0.0 && o.coverage_target <= 1.0)) {
+    throw InvalidParamsError("--coverage-target " + std::to_string(o.coverage_target) + " must be in (0, 1]");
+  }
+  if (!std::isfinite(params.episode.time_limit_s) || params.episode.time_limit_s <= 0.0) {
+    throw InvalidParamsError("time limit " + std::to_string(params.episode.time_limit_s) + " s must be finite and > 0");
+  }
+  if (!gt.inBounds(gt.worldToCell(start.position()))) {
+    std::ostringstream os;
+    os << "start (" << start.x << ", " << start.y << ") lies outside the map '" << o.map << "' (" << gt.width() * gt.resolution()
+       << " m x " << gt.height() * gt.resolution() << " m from origin (" << gt.origin().x << ", " << gt.origin().y << "))";
+    throw InvalidParamsError(os.str());
+  }
+  if (sim::collides(gt, start.position(), params.robot.radius_m)) {
+    std::ostringstream os;
+    os << "start (" << start.x << ", " << start.y << ") is in or too close to an obstacle: the robot disk of radius "
+       << params.robot.radius_m << " m overlaps an occupied or unknown cell";
+    throw InvalidParamsError(os.str());
+  }
+  params.validate();
+
+  const std::string planner_name = o.planner.empty() ? plannerNames().front() : o.planner;
+  PlannerConfig cfg;
+  cfg.params_file = o.config;
+  cfg.seed = o.seed;
+  cfg.robot_radius_m = params.robot.radius_m;
+  std::unique_ptr<ExplorationPlanner> planner = makePlanner(planner_name, cfg);
+
+  const bool show = !o.quiet && ::isatty(STDERR_FILENO);
+  sim::ProgressCallback progress;
+  if (show) {
+    const double limit = params.episode.time_limit_s;
+    progress = [&map, &planner_name, limit](double t, double coverage) {
+      std::fprintf(stderr, "\r%s %s: t = %4.0f / %.0f s, coverage %5.1f %%   ", map.name.c_str(),
+                   planner_name.c_str(), t, limit, 100.0 * coverage);
+      std::fflush(stderr);
+    };
+  }
+  const sim::EpisodeResult result = sim::runEpisode(gt, start, *planner, params, {map.name, planner_name}, progress);
+  if (show) std::fputc('\n', stderr);
+
+  const std::filesystem::path out(o.out);
+  const sim::Metrics& m = result.metrics;
+  io::writeMetricsJson((out / "metrics.json").string(), m);
+  io::writeTrajectoryCsv((out / "trajectory.csv").string(), m.trajectory);
+  io::writeTrajectoryPng((out / "trajectory.png").string(), gt, result.explored, m.trajectory);
+  io::saveMap(result.explored, (out / "map.yaml").string());
+
+  std::printf("%s %s: success=%s coverage=%.1f%% time=%.1fs distance=%.2fm end=%s", m.map.c_str(), m.planner.c_str(),
+              m.success ? "yes" : "no", 100.0 * m.coverage, m.exploration_time_s, m.distance_m,
+              sim::toString(m.end_reason));
+  if (m.return_home.attempted) {
+    std::printf(" return=%s(%.1fs)", m.return_home.reached ? "reached" : "failed", m.return_home.time_s);
+  }
+  std::printf(" -> %s\n", out.string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addExploreCommand(CLI::App& app, Command& selected) {
+  auto o = std::make_shared<ExploreOptions>();
+  CLI::App* cmd = app.add_subcommand("explore", "Explore a map in the 2D simulator and write metrics and figures");
+  cmd->add_option("--map", o->map, "map_server YAML of the ground-truth world")->required();
+  cmd->add_option("--planner", o->planner, "planner name (default: the first of the registered planners)");
+  cmd->add_option("--start", o->start, "start pose x,y,yaw [m,m,rad] (default: the map's 'start' key)");
+  cmd->add_option("--seed", o->seed, "random seed of the lidar noise and the planner")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit_s, "exploration time limit [s] (default: the map's 'time_limit', else 500)");
+  cmd->add_option("--coverage-target", o->coverage_target, "success when this share of the reachable free cells is explored, in (0,1]")
+      ->capture_default_str();
+  cmd->add_option("--config", o->config, "planner params YAML");
+  cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+  cmd->add_flag("--quiet", o->quiet, "no progress display");
+  cmd->add_flag("--return-home", o->return_home, "drive back to the start after exploring (time reported apart)");
+  cmd->callback([o, &selected] { selected = [o] { return runExplore(*o); }; });
+}
+
+}  // namespace gvdtg::cli

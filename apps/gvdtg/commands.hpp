@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The gvdtg sub-commands. Each adds itself to the CLI11 app and, when selected on the command
+// line, stores the function main() runs after parsing (inside its gvdtg::Error handler).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace gvdtg::cli {
+
+/// Runs a selected command; returns the process exit code.
+using Command = std::function<int()>;
+
+/// `gvdtg explore`: one simulated exploration episode, outputs written into --out.
+void addExploreCommand(CLI::App& app, Command& selected);
+
+}  // namespace gvdtg::cli

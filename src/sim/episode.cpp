@@ -166,7 +166,7 @@ class Episode {
         break;
       }
       bool need = !has_goal || k_ - last_plan >= replan_every || follower_.reached();
-      if (has_goal && (map_changed || new_path) && pathBlocked(mapper_.map(), follower_, pose_.position(), p_.robot.radius_m)) {
+      if (has_goal && (map_changed || new_path) && pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius())) {
         planner_.reportFailure(goal);
         need = true;
       }
@@ -231,6 +231,7 @@ class Episode {
   std::size_t reachableCount() const { return total_; }
 
  private:
+  double blockRadius() const { return p_.robot.radius_m - p_.episode.blocked_check_margin_m; }
   double coverage() const { return static_cast<double>(covered_) / static_cast<double>(total_); }
 
   // One scan into the map; keeps the covered count. True when a cell changed.
@@ -285,7 +286,7 @@ class Episode {
         break;
       }
       if (!has_path || follower_.reached() ||
-          (changed && pathBlocked(mapper_.map(), follower_, pose_.position(), p_.robot.radius_m))) {
+          (changed && pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius()))) {
         std::vector<Point2> path =
             homePath(mapper_.map(), pose_.position(), home, p_.robot.radius_m + e.return_clearance_m);
         if (path.empty()) {

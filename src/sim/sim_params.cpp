@@ -93,6 +93,9 @@ void SimParams::validate() const {
   mapper.validate();
   follower.validate();
   episode.validate();
+  require(std::isfinite(episode.blocked_check_margin_m) && episode.blocked_check_margin_m >= 0.0 &&
+              episode.blocked_check_margin_m < robot.radius_m,
+          "episode.blocked_check_margin_m", episode.blocked_check_margin_m, "in [0, robot.radius_m)");
   require(follower.v_min_mps <= robot.v_max_mps, "follower.v_min_mps", follower.v_min_mps, "<= robot.v_max_mps");
   require(lidar.range_max_m > robot.radius_m, "lidar.range_max_m", lidar.range_max_m, "> robot.radius_m");
 }

@@ -65,6 +65,28 @@ TEST(PathFollower, DoesNotCutARightAngleCorner) {
   EXPECT_LT(worst, 0.05);
 }
 
+TEST(PathFollower, FollowsAnUnsmoothedGridPathAlmostAtFullSpeed) {
+  // An 8-connected grid path at 0.05 m: alternating straight and diagonal steps (22.5° overall).
+  std::vector<Point2> path{{0.0, 0.0}};
+  for (int i = 0; i < 40; ++i) path.push_back(path.back() + Point2{0.05, i % 2 == 0 ? 0.05 : 0.0});
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += distance(path[i - 1], path[i]);
+  PathFollower f(RobotParams{}, FollowerParams{});
+  f.setPath(path);
+  Pose2 pose{0.0, 0.0, std::atan2(1.0, 2.0)};
+  int steps = 0;
+  double worst = 0.0;
+  for (; steps < 1000 && !f.reached(); ++steps) {
+    const Twist c = f.command(pose);
+    pose = integrateUnicycle(pose, c.v, c.omega, 0.1);
+    worst = std::max(worst, distToPolyline(pose.position(), path));
+  }
+  ASSERT_TRUE(f.reached());
+  // The zigzag fits in the corridor: no stop at every vertex. Allow the final slow-down ramp.
+  EXPECT_LT(steps * 0.1, length / 0.3 + 2.0) << "length " << length;
+  EXPECT_LT(worst, 0.05);
+}
+
 TEST(PathFollower, NeverExceedsLimitsAndReachesRandomPaths) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coord(0.0, 8.0);

@@ -62,6 +62,9 @@ struct EpisodeParams {
   double no_progress_window_s = 10.0;  ///< same goal and less than `no_progress_distance_m` moved over this [s] → failure, > 0
   double no_progress_distance_m = 0.05;  ///< see above [m], > 0
   double coverage_sample_period_s = 1.0; ///< coverage curve / progress callback period [s], ≥ dt
+  /// A path counts as blocked when the disk of (radius − this) along it overlaps an explored
+  /// Occupied cell [m], in [0, radius): tolerates paths planned at exactly the radius [m].
+  double blocked_check_margin_m = 0.025;
   bool return_home = false;            ///< after exploring, drive back to the start
   double return_time_limit_s = 300.0;  ///< time budget of the return [s], > 0
   double return_clearance_m = 0.05;    ///< extra clearance beyond the radius of the return path [m], ≥ 0

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Builds any planner by name (GVD-TG and the baselines) for the CLI, the benchmark and ROS.
+// Builds planners by name, so drivers (CLI, benchmark, ROS node) need not know their types.
 #pragma once
 
 #include <cstdint>
@@ -12,16 +12,15 @@
 namespace gvdtg {
 
 struct PlannerConfig {
-  std::string params_file;        ///< optional params YAML; empty = the planner's defaults
-  std::uint64_t seed = 1;         ///< for any random choice inside the planner
-  double robot_radius_m = 0.105;  ///< the robot's footprint radius [m], > 0
+  std::string params_file;          ///< optional YAML params file ("" = defaults)
+  std::uint64_t seed = 1;           ///< seeds every random choice of the planner
+  double robot_radius_m = 0.105;    ///< robot disk radius used for collision-free paths [m]
 };
 
-/// A new planner called `name` (one of plannerNames()).
-/// @throw InvalidParamsError for an unknown name (listing the known ones) or bad params.
+/// @throw InvalidParamsError for an unknown name (the message lists the known ones) or bad params.
 std::unique_ptr<ExplorationPlanner> makePlanner(const std::string& name, const PlannerConfig& cfg);
 
-/// The names makePlanner() accepts, the default first.
+/// Registered planner names, the default ("gvdtg") first.
 std::vector<std::string> plannerNames();
 
 }  // namespace gvdtg

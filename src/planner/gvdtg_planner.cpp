@@ -187,6 +187,24 @@ std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
 
 std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
   if (path.size() < 2) return path;
+  // String pulling: from each kept point jump to the farthest later point in straight sight
+  // (robot disk), so graph detours and the attach leg do not make the robot zig-zag or turn back.
+  {
+    std::vector<Point2> pulled{path.front()};
+    std::size_t i = 0;
+    while (i + 1 < path.size()) {
+      std::size_t next = i + 1;
+      for (std::size_t j = path.size() - 1; j > i + 1; --j) {
+        if (oracle_.connected(path[i], path[j])) {
+          next = j;
+          break;
+        }
+      }
+      pulled.push_back(path[next]);
+      i = next;
+    }
+    path = std::move(pulled);
+  }
   const OccupancyGrid& work = workingMap();
   const Passable passable = oracle_.passablePredicate();
   std::vector<Point2> out{path.front()};

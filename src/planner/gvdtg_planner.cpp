@@ -227,6 +227,91 @@ std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
   return out;
 }
 
+std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
+  if (oracle_.passable(n.position)) return n.position;
+  const OccupancyGrid& work = workingMap();
+  const int r = static_cast<int>(std::ceil(std::min(n.radius_m, 1.5) / work.resolution()));
+  std::optional<CellIndex> best;
+  int best_d2 = std::numeric_limits<int>::max();
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const int d2 = dx * dx + dy * dy;
+      if (d2 >= best_d2 || d2 > r * r) continue;
+      const CellIndex c{n.cell.x + dx, n.cell.y + dy};
+      if (work.inBounds(c) && oracle_.passable(work.cellToWorld(c))) {
+        best = c;
+        best_d2 = d2;
+      }
+    }
+  }
+  if (!best) return std::nullopt;
+  return work.cellToWorld(*best);
+}
+
+std::optional<topology::GraphPath> GvdtgPlanner::routeTo(const topology::ShortestPathTree& tree, int node_id,
+                                                          Point2 stand) {
+  using topology::VertexRef;
+  using topology::VertexType;
+  const VertexRef own{VertexType::Gvd, node_id};
+  if (graph_.hasVertex(own) && std::isfinite(tree.distanceTo(own)) && distance(graph_.position(own), stand) < 1e-9) {
+    topology::GraphPath gp = graph_.pathTo(tree, own);
+    if (gp.found) return gp;
+  }
+  // Attach the stand point to the reachable graph vertex that minimises route + final leg:
+  // its own topological centre or one of the nearest GVD nodes, by a connected straight leg.
+  std::vector<VertexRef> options;
+  const int label = clusters_.labelOf(node_id);
+  if (label >= 0) options.push_back({VertexType::Topo, label});
+  std::vector<topology::Neighbour> near;
+  clusters_.index().kNearest(stand, 12, near);
+  for (const auto& nb : near) options.push_back({VertexType::Gvd, nb.id});
+  std::optional<VertexRef> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (const VertexRef& v : options) {
+    if (!graph_.hasVertex(v)) continue;
+    const double d = tree.distanceTo(v);
+    if (!std::isfinite(d)) continue;
+    const double cost = d + distance(graph_.position(v), stand);
+    if (cost < best_cost && oracle_.connected(graph_.position(v), stand)) {
+      best = v;
+      best_cost = cost;
+    }
+  }
+  if (!best) return std::nullopt;
+  topology::GraphPath gp = graph_.pathTo(tree, *best);
+  if (!gp.found) return std::nullopt;
+  gp.polyline.push_back(stand);
+  gp.length_m += distance(graph_.position(*best), stand);
+  return gp;
+}
+
+std::optional<std::vector<Point2>> GvdtgPlanner::trimmedLastPath(Point2 robot, Point2 goal) {
+  // Project the robot onto the last path; drop what lies behind it.
+  std::size_t seg = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < last_path_.size(); ++i) {
+    const Point2 a = last_path_[i];
+    const Point2 b = last_path_[i + 1];
+    const Point2 ab = b - a;
+    const double l2 = ab.x * ab.x + ab.y * ab.y;
+    const double t = l2 > 0 ? std::clamp(((robot.x - a.x) * ab.x + (robot.y - a.y) * ab.y) / l2, 0.0, 1.0) : 0.0;
+    const double d = distance(robot, a + t * ab);
+    if (d < best) {
+      best = d;
+      seg = i;
+    }
+  }
+  if (best > 0.3) return std::nullopt;  // the robot left the path
+  std::vector<Point2> out{robot};
+  for (std::size_t i = seg + 1; i < last_path_.size(); ++i) out.push_back(last_path_[i]);
+  out.back() = goal;
+  for (std::size_t i = 1; i + 1 < out.size(); ++i) {
+    if (!oracle_.connected(out[i], out[i + 1])) return std::nullopt;
+  }
+  if (out.size() == 2 && !oracle_.connected(out[0], out[1])) return std::nullopt;
+  return out;
+}
+
 void GvdtgPlanner::fillDebug(Plan& plan) const {
   DebugLayers& d = plan.debug;
   for (const GvdNode& n : sampler_.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
@@ -257,6 +342,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   };
   std::vector<Scored> scored;
   std::vector<Point2> unreachable;
+  int skipped_visited = 0;
   if (!frontier_ids.empty() && src_cell) {
     const Point2 src = *src_cell == work.worldToCell(robot.position()) ? robot.position() : work.cellToWorld(*src_cell);
     const topology::ShortestPathTree tree = graph_.shortestPaths(src, oracle_);
@@ -266,34 +352,43 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       const Point2 target = n->position;
       if (distance(robot.position(), target) < params_.explorer.reached_m) {
         visited_.push_back(target);
+        ++skipped_visited;
         continue;
       }
       if (std::any_of(visited_.begin(), visited_.end(),
                       [&](Point2 v) { return distance(v, target) < params_.explorer.reached_m; })) {
+        ++skipped_visited;
+        continue;
+      }
+      // A frontier node's centre often lies within the robot's clearance of the unknown it
+      // touches; the robot then aims at the nearest cell of the disk it can stand on.
+      const std::optional<Point2> stand = standPoint(*n);
+      if (!stand) {
+        unreachable.push_back(target);
         continue;
       }
       Scored sc;
-      sc.cost.target = target;
+      sc.cost.target = *stand;
       sc.cost.node_id = id;
-      if (oracle_.connected(src, target)) {
+      if (oracle_.connected(src, *stand)) {
         sc.cost.direct = true;
-        sc.cost.d_t = distance(robot.position(), target);
-        sc.cost.theta_t = headingChange(robot, target);
-        sc.route = {robot.position(), target};
+        sc.cost.d_t = distance(robot.position(), *stand);
+        sc.cost.theta_t = headingChange(robot, *stand);
+        sc.route = {robot.position(), *stand};
         if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
       } else {
-        topology::GraphPath gp = graph_.pathTo(tree, topology::VertexRef{topology::VertexType::Gvd, id});
-        if (!gp.found) {
+        std::optional<topology::GraphPath> gp = routeTo(tree, id, *stand);
+        if (!gp) {
           unreachable.push_back(target);
           continue;
         }
-        sc.route = std::move(gp.polyline);
+        sc.route = std::move(gp->polyline);
         if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
         sc.cost.t = polylineLength(sc.route);
-        sc.cost.n = gp.topo_nodes;
+        sc.cost.n = gp->topo_nodes;
         const int label = clusters_.labelOf(id);
         const auto centre = label >= 0 ? clusters_.topoNode(label) : std::nullopt;
-        sc.cost.d_e = centre ? distance(centre->position, target) : 0.0;
+        sc.cost.d_e = centre ? distance(centre->position, *stand) : 0.0;
         sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
       }
       evaluateCost(sc.cost, params_.viewpoint);
@@ -309,8 +404,13 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   costs.reserve(scored.size());
   for (const auto& s : scored) costs.push_back(s.cost);
   const std::optional<std::size_t> pick = selector_.choose(costs);
+  const std::string tally = " [" + std::to_string(frontier_ids.size()) + " GVD frontiers: " +
+                            std::to_string(scored.size()) + " costed, " + std::to_string(unreachable.size()) +
+                            " unreachable, " + std::to_string(skipped_visited) + " visited]";
   if (!pick) {
+    last_path_.clear();
     if (auto fb = gridFallback(robot)) {
+      fb->reason += tally;
       if (fb->status == PlanStatus::Stuck) {
         fb->unreachable_frontiers.insert(fb->unreachable_frontiers.end(), unreachable.begin(), unreachable.end());
       }
@@ -328,8 +428,15 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   }
   plan.status = PlanStatus::Goal;
   plan.goal = scored[*pick].cost.target;
-  plan.path = refinePath(scored[*pick].route);
-  plan.reason = scored[*pick].cost.direct ? "direct frontier" : "frontier via topological graph";
+  // Continuing the same target: keep the path the robot is already following while it is still
+  // collision-free, so that re-planning every tick does not make the heading flicker.
+  std::optional<std::vector<Point2>> kept;
+  if (!last_path_.empty() && distance(last_path_.back(), plan.goal) < params_.viewpoint.same_target_m) {
+    kept = trimmedLastPath(robot.position(), plan.goal);
+  }
+  plan.path = kept ? *kept : refinePath(scored[*pick].route);
+  last_path_ = plan.path;
+  plan.reason = std::string(scored[*pick].cost.direct ? "direct frontier" : "frontier via topological graph") + tally;
   plan.debug.chosen = scored[*pick].cost;
   std::vector<std::size_t> order(scored.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;

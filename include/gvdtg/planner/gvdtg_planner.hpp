@@ -77,6 +77,12 @@ class GvdtgPlanner : public ExplorationPlanner {
   Plan selectTarget(const Pose2& robot);
   std::optional<Plan> gridFallback(const Pose2& robot);
   std::vector<Point2> refinePath(std::vector<Point2> path);
+  /// Where the robot aims for a frontier node: its centre, or the nearest cell of its disk the
+  /// robot disk fits on (nullopt if none within 1.5 m).
+  std::optional<Point2> standPoint(const GvdNode& n) const;
+  /// Graph route from the tree's source to `stand` (the stand point of GVD node `node_id`).
+  std::optional<topology::GraphPath> routeTo(const topology::ShortestPathTree& tree, int node_id, Point2 stand);
+  std::optional<std::vector<Point2>> trimmedLastPath(Point2 robot, Point2 goal);
   std::optional<CellIndex> escapeCell(Point2 p) const;
   void fillDebug(Plan& plan) const;
 
@@ -92,6 +98,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   ViewpointSelector selector_;
   OccupancyGrid raw_prev_;
   OccupancyGrid working_prev_;
+  std::vector<Point2> last_path_;  ///< path of the last Goal plan
   std::vector<Point2> visited_;  ///< frontiers reached that stayed frontiers: not targets again
   std::unique_ptr<Fallback> fallback_;
   CycleTimings timings_;

@@ -6,7 +6,7 @@ CMAKE_FLAGS ?=
 .PHONY: deps configure build run test bench clean
 
 deps:
-	@bash scripts/install-deps.sh
+	@bash scripts/install-deps.sh --ros
 
 configure: deps
 	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DGVDTG_BUILD_TESTS=ON $(CMAKE_FLAGS) >/dev/null

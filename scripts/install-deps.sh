@@ -7,7 +7,9 @@ pkgs=(cmake g++ make ninja-build pkg-config
       libnanoflann-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
 if [[ "${1:-}" == "--ros" ]]; then
-  pkgs+=(ros-core-dev libroscpp-dev rosbash ros-nav-msgs libtf2-ros-dev)
+  # roscpp + message headers for the node, tf2_ros for the pose, python3-roslaunch for roscore.
+  pkgs+=(libroscpp-dev libtf2-ros-dev libnav-msgs-dev libmap-msgs-dev libgeometry-msgs-dev
+         libvisualization-msgs-dev libstd-msgs-dev python3-roslaunch)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

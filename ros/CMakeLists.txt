@@ -1,0 +1,78 @@
+# Optional ROS 1 node gvdtg_explore (Debian's ROS: headers in /usr/include, found by pkg-config).
+# GVDTG_ROS=ON requires ROS, AUTO builds when found, OFF never gets here.
+find_package(PkgConfig QUIET)
+set(GVDTG_ROS_MODULES roscpp tf2_ros nav_msgs map_msgs geometry_msgs visualization_msgs std_msgs)
+if(PkgConfig_FOUND)
+  pkg_check_modules(GVDTG_ROS_DEPS QUIET IMPORTED_TARGET ${GVDTG_ROS_MODULES})
+endif()
+if(NOT GVDTG_ROS_DEPS_FOUND)
+  if(GVDTG_ROS STREQUAL "ON")
+    message(FATAL_ERROR "GVDTG_ROS=ON but the ROS 1 packages (${GVDTG_ROS_MODULES}) were not found; "
+                        "run scripts/install-deps.sh --ros")
+  endif()
+  message(STATUS "gvdtg: ROS 1 not found, skipping the ROS node (scripts/install-deps.sh --ros installs it)")
+  return()
+endif()
+message(STATUS "gvdtg: building the ROS 1 node gvdtg_explore")
+
+# ROS 1 headers vs C++20: patched copies of the few headers using allocator::rebind.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/RosCxx20Compat.cmake)
+set(GVDTG_ROS_COMPAT_DIR ${CMAKE_CURRENT_BINARY_DIR}/cxx20_compat_include)
+gvdtg_ros_cxx20_compat(${GVDTG_ROS_COMPAT_DIR} /usr/include)
+
+# Message conversions: pure functions, unit-tested without a roscore.
+add_library(gvdtg_ros_conversions STATIC src/conversions.cpp)
+target_include_directories(gvdtg_ros_conversions BEFORE PUBLIC ${GVDTG_ROS_COMPAT_DIR})
+target_include_directories(gvdtg_ros_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gvdtg_ros_conversions PUBLIC gvdtg::gvdtg PkgConfig::GVDTG_ROS_DEPS)
+target_compile_options(gvdtg_ros_conversions PRIVATE ${GVDTG_WARNINGS})
+
+# Until the library defines makePlanner(), link a test-only factory (nearest-frontier only).
+set(GVDTG_ROS_HAS_FACTORY FALSE)
+file(GLOB_RECURSE _gvdtg_lib_sources ${PROJECT_SOURCE_DIR}/src/*.cpp)
+foreach(_src ${_gvdtg_lib_sources})
+  file(STRINGS ${_src} _hits REGEX "makePlanner\\(const")
+  if(_hits)
+    set(GVDTG_ROS_HAS_FACTORY TRUE)
+  endif()
+endforeach()
+add_executable(gvdtg_explore src/main.cpp src/explore_node.cpp)
+if(NOT GVDTG_ROS_HAS_FACTORY)
+  message(WARNING "gvdtg: the library defines no makePlanner(); gvdtg_explore links the test-only "
+                  "ros/test/fallback_factory.cpp (planner 'nearest-frontier' only)")
+  target_sources(gvdtg_explore PRIVATE test/fallback_factory.cpp)
+endif()
+target_link_libraries(gvdtg_explore PRIVATE gvdtg_ros_conversions)
+target_compile_options(gvdtg_explore PRIVATE ${GVDTG_WARNINGS})
+install(TARGETS gvdtg_explore RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/gvdtg/ros)
+
+if(GVDTG_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(gvdtg_ros_conversions_tests test/conversions_test.cpp)
+  target_link_libraries(gvdtg_ros_conversions_tests PRIVATE gvdtg_ros_conversions GTest::gtest_main)
+  target_compile_options(gvdtg_ros_conversions_tests PRIVATE ${GVDTG_WARNINGS})
+  gtest_discover_tests(gvdtg_ros_conversions_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+  find_program(GVDTG_ROSCORE roscore)
+  if(GVDTG_ROSCORE)
+    if(GVDTG_ROS_HAS_FACTORY)
+      set(_test_planner gvdtg)
+    else()
+      set(_test_planner nearest-frontier)
+    endif()
+    add_executable(gvdtg_ros_node_tests test/node_test.cpp)
+    target_link_libraries(gvdtg_ros_node_tests PRIVATE gvdtg_ros_conversions GTest::gtest)
+    target_compile_options(gvdtg_ros_node_tests PRIVATE ${GVDTG_WARNINGS})
+    target_compile_definitions(gvdtg_ros_node_tests PRIVATE
+      GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_ROSCORE="${GVDTG_ROSCORE}"
+      GVDTG_EXPLORE_NODE="$<TARGET_FILE:gvdtg_explore>" GVDTG_ROS_TEST_PLANNER="${_test_planner}")
+    add_dependencies(gvdtg_ros_node_tests gvdtg_explore)
+    # One process: one roscore on a free loopback port for all cases; a watchdog bounds it.
+    add_test(NAME gvdtg_ros_node_tests COMMAND gvdtg_ros_node_tests)
+    set_tests_properties(gvdtg_ros_node_tests PROPERTIES TIMEOUT 180)
+  else()
+    message(STATUS "gvdtg: roscore not found; the ROS node integration test is not registered")
+  endif()
+endif()

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// ROS 1 messages <-> gvdtg library types. Pure functions: no node handle, no roscore, no logging,
+// so they are unit-tested offline and a ROS 2 port only swaps the message headers.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/PoseArray.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Transform.h>
+#include <map_msgs/OccupancyGridUpdate.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/planner/exploration_planner.hpp"
+
+namespace gvdtg::ros1 {
+
+/// How nav_msgs/OccupancyGrid values (-1 unknown, 0..100 occupancy %) map to CellState.
+struct GridConversionParams {
+  int occupied_threshold = 65;  ///< value >= this is Occupied [%], 1..100
+  int free_threshold = 25;      ///< value < this (and >= 0) is Free [%], 0..occupied_threshold;
+                                ///< values in between, and -1 or any other negative, are Unknown
+
+  /// @throw InvalidParamsError naming the field and its value.
+  void validate() const;
+};
+
+/// One message value -> cell state (values above 100 read as Occupied).
+CellState toCellState(std::int8_t value, const GridConversionParams& params);
+
+/// nav_msgs/OccupancyGrid -> gvdtg::OccupancyGrid, same index order (row 0 = bottom).
+/// @throw InvalidMapError if data.size() != width*height, width/height is 0 or too large,
+///        resolution is not finite and > 0, or the origin is rotated (|yaw| > 1e-3 rad).
+OccupancyGrid fromMessage(const nav_msgs::OccupancyGrid& msg, const GridConversionParams& params);
+
+/// Writes a map_msgs/OccupancyGridUpdate patch into `grid` (as received after `fromMessage`).
+/// @throw InvalidMapError if the patch's data size is not width*height or it leaves the grid.
+void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params,
+                 OccupancyGrid& grid);
+
+/// True when a planner built on `before` must be re-created (re-anchored) for `after`: size,
+/// resolution or origin differ. An empty `before` never needs it.
+bool needsReanchor(const OccupancyGrid& before, const OccupancyGrid& after);
+
+/// Planar pose of a transform (x, y and the yaw of its rotation about z).
+Pose2 toPose2(const geometry_msgs::Transform& transform);
+
+/// Goal message: position `goal`, heading `yaw`.
+geometry_msgs::PoseStamped toPoseStamped(Point2 goal, double yaw, const std::string& frame, const ros::Time& stamp);
+
+/// Path message; each pose heads towards the next point (the last keeps the previous heading).
+nav_msgs::Path toPath(const std::vector<Point2>& path, const std::string& frame, const ros::Time& stamp);
+
+/// Frontier points as a PoseArray (identity orientations).
+geometry_msgs::PoseArray toPoseArray(const std::vector<Point2>& points, const std::string& frame, const ros::Time& stamp);
+
+geometry_msgs::PointStamped toPointStamped(Point2 p, const std::string& frame, const ros::Time& stamp);
+
+/// Marker namespaces produced by toMarkers(), one marker per namespace (plus a text marker).
+inline const std::vector<std::string> kMarkerNamespaces = {
+    "gvd_nodes", "topo_nodes", "topo_edges", "frontiers", "blacklisted", "chosen", "chosen_cost"};
+
+/// RViz markers of a plan's debug layers: GVD disks (cylinders, diameter = clearance), topological
+/// nodes (spheres) and edges (line list), frontiers, blacklisted frontiers, the chosen target and a
+/// text with its cost terms. Every namespace is always present (empty layers become DELETE
+/// markers), so stale markers disappear in RViz.
+visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::string& frame, const ros::Time& stamp);
+
+/// "exploring", "done", "stuck" (+ ": reason" when the reason is not empty).
+std::string statusText(PlanStatus status, const std::string& reason);
+
+}  // namespace gvdtg::ros1

@@ -1,0 +1,263 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg_ros/conversions.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/io/map_io.hpp"
+
+namespace gvdtg::ros1 {
+
+void GridConversionParams::validate() const {
+  if (occupied_threshold < 1 || occupied_threshold > 100)
+    throw InvalidParamsError("occupied_threshold = " + std::to_string(occupied_threshold) + "; must be in 1..100");
+  if (free_threshold < 0 || free_threshold > occupied_threshold)
+    throw InvalidParamsError("free_threshold = " + std::to_string(free_threshold) +
+                             "; must be in 0..occupied_threshold (" + std::to_string(occupied_threshold) + ")");
+}
+
+CellState toCellState(std::int8_t value, const GridConversionParams& params) {
+  if (value < 0) return CellState::Unknown;
+  if (value >= params.occupied_threshold) return CellState::Occupied;
+  if (value < params.free_threshold) return CellState::Free;
+  return CellState::Unknown;
+}
+
+namespace {
+
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+geometry_msgs::Quaternion quaternionOfYaw(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.w = std::cos(0.5 * yaw);
+  q.z = std::sin(0.5 * yaw);
+  return q;
+}
+
+geometry_msgs::Point pointOf(Point2 p, double z = 0.0) {
+  geometry_msgs::Point out;
+  out.x = p.x;
+  out.y = p.y;
+  out.z = z;
+  return out;
+}
+
+std_msgs::ColorRGBA rgba(float r, float g, float b, float a) {
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+}  // namespace
+
+OccupancyGrid fromMessage(const nav_msgs::OccupancyGrid& msg, const GridConversionParams& params) {
+  const auto& info = msg.info;
+  if (info.width == 0 || info.height == 0 || info.width > static_cast<unsigned>(io::kMaxMapDimension) ||
+      info.height > static_cast<unsigned>(io::kMaxMapDimension)) {
+    throw InvalidMapError("fromMessage(): map is " + std::to_string(info.width) + "x" + std::to_string(info.height) +
+                          " cells; width and height must be in 1.." + std::to_string(io::kMaxMapDimension));
+  }
+  const std::size_t expected = static_cast<std::size_t>(info.width) * info.height;
+  if (msg.data.size() != expected) {
+    throw InvalidMapError("fromMessage(): map data has " + std::to_string(msg.data.size()) + " cells, expected " +
+                          std::to_string(info.width) + "x" + std::to_string(info.height) + " = " +
+                          std::to_string(expected));
+  }
+  if (!std::isfinite(info.resolution) || info.resolution <= 0.0f) {
+    throw InvalidMapError("fromMessage(): resolution " + std::to_string(info.resolution) + " must be finite and > 0");
+  }
+  const double yaw = yawOf(info.origin.orientation);
+  if (!std::isfinite(yaw) || std::abs(yaw) > 1e-3) {
+    throw InvalidMapError("fromMessage(): map origin is rotated by " + std::to_string(yaw) +
+                          " rad; only axis-aligned maps (yaw 0) are supported");
+  }
+  OccupancyGrid grid(static_cast<int>(info.width), static_cast<int>(info.height), info.resolution,
+                     Point2{info.origin.position.x, info.origin.position.y});
+  for (std::size_t i = 0; i < expected; ++i) grid[i] = toCellState(msg.data[i], params);
+  return grid;
+}
+
+void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params,
+                 OccupancyGrid& grid) {
+  const std::size_t expected = static_cast<std::size_t>(update.width) * update.height;
+  if (update.data.size() != expected) {
+    throw InvalidMapError("applyUpdate(): update data has " + std::to_string(update.data.size()) +
+                          " cells, expected " + std::to_string(update.width) + "x" +
+                          std::to_string(update.height) + " = " + std::to_string(expected));
+  }
+  const long long x1 = static_cast<long long>(update.x) + update.width;
+  const long long y1 = static_cast<long long>(update.y) + update.height;
+  if (update.x < 0 || update.y < 0 || x1 > grid.width() || y1 > grid.height()) {
+    std::ostringstream os;
+    os << "applyUpdate(): patch [" << update.x << ", " << x1 << ") x [" << update.y << ", " << y1
+       << ") leaves the " << grid.width() << "x" << grid.height() << " map";
+    throw InvalidMapError(os.str());
+  }
+  for (unsigned r = 0; r < update.height; ++r) {
+    for (unsigned c = 0; c < update.width; ++c) {
+      grid(update.x + static_cast<int>(c), update.y + static_cast<int>(r)) =
+          toCellState(update.data[static_cast<std::size_t>(r) * update.width + c], params);
+    }
+  }
+}
+
+bool needsReanchor(const OccupancyGrid& before, const OccupancyGrid& after) {
+  if (before.empty()) return false;
+  return !before.sameGeometry(after);
+}
+
+Pose2 toPose2(const geometry_msgs::Transform& transform) {
+  return {transform.translation.x, transform.translation.y, wrapAngle(yawOf(transform.rotation))};
+}
+
+geometry_msgs::PoseStamped toPoseStamped(Point2 goal, double yaw, const std::string& frame, const ros::Time& stamp) {
+  geometry_msgs::PoseStamped msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  msg.pose.position = pointOf(goal);
+  msg.pose.orientation = quaternionOfYaw(yaw);
+  return msg;
+}
+
+nav_msgs::Path toPath(const std::vector<Point2>& path, const std::string& frame, const ros::Time& stamp) {
+  nav_msgs::Path msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  double yaw = 0.0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i + 1 < path.size() && distance(path[i], path[i + 1]) > 0.0)
+      yaw = std::atan2(path[i + 1].y - path[i].y, path[i + 1].x - path[i].x);
+    msg.poses.push_back(toPoseStamped(path[i], yaw, frame, stamp));
+  }
+  return msg;
+}
+
+geometry_msgs::PoseArray toPoseArray(const std::vector<Point2>& points, const std::string& frame, const ros::Time& stamp) {
+  geometry_msgs::PoseArray msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  for (const Point2& p : points) {
+    geometry_msgs::Pose pose;
+    pose.position = pointOf(p);
+    pose.orientation.w = 1.0;
+    msg.poses.push_back(pose);
+  }
+  return msg;
+}
+
+geometry_msgs::PointStamped toPointStamped(Point2 p, const std::string& frame, const ros::Time& stamp) {
+  geometry_msgs::PointStamped msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  msg.point = pointOf(p);
+  return msg;
+}
+
+visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::string& frame, const ros::Time& stamp) {
+  visualization_msgs::MarkerArray out;
+  int id = 0;
+  auto base = [&](const std::string& ns, int type) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = frame;
+    m.header.stamp = stamp;
+    m.ns = ns;
+    m.id = id++;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    return m;
+  };
+  auto finish = [&](visualization_msgs::Marker& m, bool empty) {
+    if (empty) m.action = visualization_msgs::Marker::DELETE;
+    out.markers.push_back(std::move(m));
+  };
+  // GVD disks: one flat cylinder per node would be many markers; a SPHERE_LIST cannot vary radii,
+  // so disks are drawn as a TRIANGLE_LIST fan per node (one marker for all).
+  {
+    auto m = base("gvd_nodes", visualization_msgs::Marker::TRIANGLE_LIST);
+    m.scale.x = m.scale.y = m.scale.z = 1.0;
+    m.color = rgba(0.2f, 0.6f, 1.0f, 0.25f);
+    constexpr int kSegments = 16;
+    for (const DebugCircle& c : debug.gvd_nodes) {
+      for (int k = 0; k < kSegments; ++k) {
+        const double a0 = 2.0 * M_PI * k / kSegments, a1 = 2.0 * M_PI * (k + 1) / kSegments;
+        m.points.push_back(pointOf({c.x, c.y}, 0.01));
+        m.points.push_back(pointOf({c.x + c.r * std::cos(a0), c.y + c.r * std::sin(a0)}, 0.01));
+        m.points.push_back(pointOf({c.x + c.r * std::cos(a1), c.y + c.r * std::sin(a1)}, 0.01));
+      }
+    }
+    finish(m, m.points.empty());
+  }
+  {
+    auto m = base("topo_nodes", visualization_msgs::Marker::SPHERE_LIST);
+    m.scale.x = m.scale.y = m.scale.z = 0.15;
+    m.color = rgba(1.0f, 0.5f, 0.0f, 1.0f);
+    for (const DebugCircle& c : debug.topo_nodes) m.points.push_back(pointOf({c.x, c.y}, 0.05));
+    finish(m, m.points.empty());
+  }
+  {
+    auto m = base("topo_edges", visualization_msgs::Marker::LINE_LIST);
+    m.scale.x = 0.03;
+    m.color = rgba(1.0f, 0.8f, 0.0f, 1.0f);
+    for (const auto& edge : debug.edges) {
+      for (std::size_t i = 0; i + 1 < edge.size(); ++i) {
+        m.points.push_back(pointOf(edge[i], 0.04));
+        m.points.push_back(pointOf(edge[i + 1], 0.04));
+      }
+    }
+    finish(m, m.points.empty());
+  }
+  {
+    auto m = base("frontiers", visualization_msgs::Marker::POINTS);
+    m.scale.x = m.scale.y = 0.05;
+    m.color = rgba(0.0f, 0.9f, 0.2f, 1.0f);
+    for (const Point2& p : debug.frontiers) m.points.push_back(pointOf(p, 0.02));
+    finish(m, m.points.empty());
+  }
+  {
+    auto m = base("blacklisted", visualization_msgs::Marker::POINTS);
+    m.scale.x = m.scale.y = 0.08;
+    m.color = rgba(0.9f, 0.0f, 0.0f, 1.0f);
+    for (const Point2& p : debug.blacklisted) m.points.push_back(pointOf(p, 0.03));
+    finish(m, m.points.empty());
+  }
+  {
+    auto m = base("chosen", visualization_msgs::Marker::SPHERE);
+    m.scale.x = m.scale.y = m.scale.z = 0.3;
+    m.color = rgba(1.0f, 0.0f, 1.0f, 0.9f);
+    if (debug.chosen) m.pose.position = pointOf(debug.chosen->target, 0.1);
+    finish(m, !debug.chosen);
+  }
+  {
+    auto m = base("chosen_cost", visualization_msgs::Marker::TEXT_VIEW_FACING);
+    m.scale.z = 0.25;
+    m.color = rgba(1.0f, 1.0f, 1.0f, 1.0f);
+    if (debug.chosen) {
+      const TargetCost& c = *debug.chosen;
+      std::ostringstream os;
+      os.precision(3);
+      os << "C=" << c.total;
+      if (c.direct) os << " direct d_t=" << c.d_t;
+      else os << " t=" << c.t << " n=" << c.n << " d_e=" << c.d_e;
+      os << " theta=" << c.theta_t;
+      m.text = os.str();
+      m.pose.position = pointOf(c.target, 0.5);
+    }
+    finish(m, !debug.chosen);
+  }
+  return out;
+}
+
+std::string statusText(PlanStatus status, const std::string& reason) {
+  std::string s = status == PlanStatus::Goal ? "exploring" : status == PlanStatus::Done ? "done" : "stuck";
+  if (!reason.empty()) s += ": " + reason;
+  return s;
+}
+
+}  // namespace gvdtg::ros1

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The gvdtg_explore node: map + TF in, goal / path / markers / status out. No algorithms here.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <map_msgs/OccupancyGridUpdate.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "gvdtg/planner/exploration_planner.hpp"
+#include "gvdtg/planner/factory.hpp"
+#include "gvdtg_ros/conversions.hpp"
+
+namespace gvdtg::ros1 {
+
+/// Node parameters (private namespace ~). Names follow explore_lite where it has an equivalent.
+struct NodeParams {
+  std::string planner = "gvdtg";                 ///< planner name for makePlanner()
+  std::string params_file;                       ///< library YAML params file ("" = defaults)
+  int seed = 1;                                  ///< seed of every random choice, >= 0
+  double robot_radius = 0.105;                   ///< robot disk radius [m], > 0
+  std::string global_frame = "map";              ///< frame of the map and of published goals
+  std::string robot_base_frame = "base_link";    ///< robot frame looked up in TF
+  double transform_tolerance = 0.3;              ///< max age of the robot pose transform [s], > 0
+  double planner_frequency = 1.0;                ///< replanning rate [Hz], > 0
+  double progress_timeout = 30.0;                ///< no progress towards a goal this long -> blacklist [s], > 0
+  bool visualize = true;                         ///< publish gvdtg/markers
+  std::string goal_topic = "move_base_simple/goal";  ///< where goals go (geometry_msgs/PoseStamped)
+  bool planner_only = false;                     ///< publish goal and path only; nobody drives them
+  bool return_home = false;                      ///< when done, send the start pose as the last goal
+  double progress_distance = 0.1;                ///< getting this much closer to the goal counts as progress [m], > 0
+  GridConversionParams grid;                     ///< occupied_threshold / free_threshold
+
+  /// @throw InvalidParamsError naming the parameter and its value.
+  void validate() const;
+};
+
+/// Reads NodeParams from the private handle. Wrongly typed values throw.
+/// @throw InvalidParamsError naming the parameter.
+NodeParams readParams(const ros::NodeHandle& private_nh);
+
+class ExploreNode {
+ public:
+  /// @throw InvalidParamsError for invalid parameters or an unknown planner name.
+  ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
+
+ private:
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg);
+  void onResume(const std_msgs::Bool::ConstPtr& msg);
+  void tick(const ros::TimerEvent&);
+  std::optional<Pose2> robotPose();
+  void publishStatus(const std::string& text);
+  void publishGoal(Point2 goal, double yaw, const ros::Time& now);
+  void installMap(OccupancyGrid map);
+
+  NodeParams params_;
+  PlannerConfig planner_cfg_;
+  ros::NodeHandle nh_;
+  ros::NodeHandle private_nh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber map_sub_, update_sub_, resume_sub_;
+  ros::Publisher goal_pub_, path_pub_, marker_pub_, status_pub_;
+  ros::Publisher frontiers_pub_, blacklisted_pub_, chosen_pub_;
+  ros::Timer timer_;
+
+  std::unique_ptr<ExplorationPlanner> planner_;
+  OccupancyGrid map_;
+  bool have_map_ = false;
+  bool paused_ = false;
+  std::optional<Pose2> home_;
+  bool home_sent_ = false;
+  std::optional<Point2> last_goal_;
+  double best_goal_distance_ = 0.0;
+  ros::Time last_progress_;
+  std::string last_status_;
+};
+
+}  // namespace gvdtg::ros1

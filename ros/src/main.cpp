@@ -8,8 +8,12 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "gvdtg_explore");
+  // Keep a handle alive outside the try: when the last one dies ROS shuts down, logging included,
+  // and the error below would be lost.
+  ros::NodeHandle nh;
+  ros::NodeHandle private_nh("~");
   try {
-    gvdtg::ros1::ExploreNode node{ros::NodeHandle(), ros::NodeHandle("~")};
+    gvdtg::ros1::ExploreNode node{nh, private_nh};
     ros::spin();
   } catch (const gvdtg::InvalidParamsError& e) {
     ROS_ERROR("gvdtg_explore: invalid parameter: %s", e.what());

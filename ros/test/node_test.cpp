@@ -301,7 +301,12 @@ class NodeUnderTest {
     resume_pub_ = nh_.advertise<std_msgs::Bool>("gvdtg/resume", 1, true);
   }
 
-  void publishMap(const nav_msgs::OccupancyGrid& m) { map_pub_.publish(m); }
+  /// Publishes a map once the node is up and connected (its first status reached us), so no
+  /// status it publishes in reaction is missed.
+  void publishMap(const nav_msgs::OccupancyGrid& m) {
+    waitFor(10.0, [&] { return !statuses_.empty(); });
+    map_pub_.publish(m);
+  }
   void resume(bool on) {
     std_msgs::Bool b;
     b.data = on;

@@ -36,7 +36,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "gvdtg/baselines/frontiers.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg_ros/conversions.hpp"
@@ -266,7 +266,7 @@ gvdtg::OccupancyGrid padded(const gvdtg::OccupancyGrid& g, int pad) {
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx)
       if (std::hypot(dx, dy) * map.resolution() <= tol_m && map.inBounds(c.x + dx, c.y + dy) &&
-          gvdtg::baselines::isFrontierCell(map, c.x + dx, c.y + dy))
+          gvdtg::frontier::isFrontierCell(map, c.x + dx, c.y + dy))
         return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "no frontier cell within " << tol_m << " m of the goal (" << gx << ", " << gy << ")";
 }

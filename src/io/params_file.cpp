@@ -75,6 +75,7 @@ template <typename V>
 void bind(V& v, planner::ViewpointParams& p) {
   v.field("alpha", p.alpha, "weight of heading (direct) / node count (topological) terms");
   v.field("beta", p.beta, "weight of the heading term on D_e");
+  v.field("gain_weight", p.gain_weight, "extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper");
   v.choice("selection", p.selection, {{"cost", planner::Selection::CostFunction}, {"nearest", planner::Selection::Nearest}});
   v.field("switching", p.switching, "re-evaluate and switch targets every tick");
   v.field("switch_margin", p.switch_margin, "switch only when cheaper by this fraction");

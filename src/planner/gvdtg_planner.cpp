@@ -227,6 +227,19 @@ std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
   return out;
 }
 
+double GvdtgPlanner::unknownArea(const GvdNode& n) const {
+  const OccupancyGrid& work = workingMap();
+  const double rc = n.radius_m / work.resolution();
+  const int r = static_cast<int>(std::ceil(rc));
+  std::size_t count = 0;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy <= rc * rc && work.isUnknown(n.cell.x + dx, n.cell.y + dy)) ++count;
+    }
+  }
+  return static_cast<double>(count) * work.resolution() * work.resolution();
+}
+
 std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
   if (oracle_.passable(n.position)) return n.position;
   const OccupancyGrid& work = workingMap();
@@ -391,6 +404,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
         sc.cost.d_e = centre ? distance(centre->position, *stand) : 0.0;
         sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
       }
+      if (params_.viewpoint.gain_weight > 0.0) sc.cost.unknown_m2 = unknownArea(*n);
       evaluateCost(sc.cost, params_.viewpoint);
       scored.push_back(std::move(sc));
     }

@@ -15,6 +15,7 @@ void ViewpointParams::validate() const {
   };
   if (!(alpha >= 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, ">= 0");
   if (!(beta >= 0.0) || !std::isfinite(beta)) bad("beta", beta, ">= 0");
+  if (!(gain_weight >= 0.0) || !std::isfinite(gain_weight)) bad("gain_weight", gain_weight, ">= 0");
   if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");
   if (!(same_target_m >= 0.0)) bad("same_target_m", same_target_m, ">= 0");
   if (max_failures < 1) bad("max_failures", max_failures, ">= 1");
@@ -38,6 +39,7 @@ void evaluateCost(TargetCost& c, const ViewpointParams& p) {
   } else {
     c.total = c.t + p.alpha * c.n * c.t + p.beta * c.theta_t * c.d_e;
   }
+  if (p.gain_weight > 0.0) c.total /= 1.0 + p.gain_weight * c.unknown_m2;
 }
 
 ViewpointSelector::ViewpointSelector(ViewpointParams params) : params_(params) { params_.validate(); }

@@ -47,7 +47,9 @@ TEST(ViewpointCostTest, HeadingChange) {
 }
 
 TEST(ViewpointSelectorTest, PicksCheapestThenHoldsWithHysteresis) {
-  ViewpointSelector s;  // margin 0.25
+  ViewpointParams p;
+  p.switch_margin = 0.25;
+  ViewpointSelector s(p);
   std::vector<TargetCost> c{direct({0, 0}, 0, 0), direct({5, 0}, 0, 0)};
   c[0].total = 10.0;
   c[1].total = 12.0;

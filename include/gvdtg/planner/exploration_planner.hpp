@@ -41,6 +41,7 @@ struct TargetCost {
   int n = 0;                ///< topological nodes on the path
   double d_e = 0.0;         ///< end node → target [m]
   double theta_t = 0.0;     ///< heading change [rad], in [0, pi]
+  double unknown_m2 = 0.0;  ///< unknown area inside the frontier's GVD disk [m²]
   double total = 0.0;       ///< C
   int node_id = -1;         ///< GVD node of the frontier
 };

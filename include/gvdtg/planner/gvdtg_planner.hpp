@@ -80,6 +80,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// Where the robot aims for a frontier node: its centre, or the nearest cell of its disk the
   /// robot disk fits on (nullopt if none within 1.5 m).
   std::optional<Point2> standPoint(const GvdNode& n) const;
+  /// Unknown area inside a node's disk [m²] (the optional gain term).
+  double unknownArea(const GvdNode& n) const;
   /// Graph route from the tree's source to `stand` (the stand point of GVD node `node_id`).
   std::optional<topology::GraphPath> routeTo(const topology::ShortestPathTree& tree, int node_id, Point2 stand);
   std::optional<std::vector<Point2>> trimmedLastPath(Point2 robot, Point2 goal);

@@ -17,11 +17,15 @@ enum class Selection {
 };
 
 struct ViewpointParams {
-  double alpha = 0.2;               ///< weight of heading (direct) and node count (topological) terms [-], >= 0
+  double alpha = 1.0;               ///< weight of heading (direct) and node count (topological) terms [-], >= 0
   double beta = 1.0;                ///< weight of the heading term on D_e (topological) [-], >= 0
   Selection selection = Selection::CostFunction;  ///< cost function or nearest target
+  /// Extension beyond the paper (0 = the paper's cost): C is divided by (1 + gain_weight·A_u),
+  /// A_u = unknown area inside the frontier's GVD disk [m²], so that large openings beat
+  /// leftover pockets [1/m²], >= 0.
+  double gain_weight = 0.0;
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
-  double switch_margin = 0.25;      ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
+  double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
   double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]
   int max_failures = 2;             ///< reported failures before a target is blacklisted, >= 1
   double blacklist_radius_m = 0.5;  ///< candidates this close to a blacklisted point are skipped [m]

@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/planner/gvdtg_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/planner/factory.hpp"
+
+namespace gvdtg::planner {
+namespace {
+
+// A closed room (walls 2 cells thick) of w×h cells; cells with x >= unknown_from are unknown.
+OccupancyGrid room(int w, int h, int unknown_from) {
+  OccupancyGrid g(w, h, 0.05, {}, CellState::Free);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (x < 2 || y < 2 || x >= w - 2 || y >= h - 2) g(x, y) = CellState::Occupied;
+      if (x >= unknown_from) g(x, y) = CellState::Unknown;
+    }
+  }
+  return g;
+}
+
+// Every point of the path is a cell the robot disk fits on in `map` (unknown and occupied block),
+// checked densely along each segment.
+void expectPathClear(const OccupancyGrid& map, const std::vector<Point2>& path, double radius) {
+  const auto blocked = inflate(map, radius, true);
+  ASSERT_FALSE(path.empty());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double len = distance(path[i - 1], path[i]);
+    const int steps = std::max(1, static_cast<int>(len / (map.resolution() / 4)));
+    for (int k = 0; k <= steps; ++k) {
+      const Point2 p = path[i - 1] + (static_cast<double>(k) / steps) * (path[i] - path[i - 1]);
+      const CellIndex c = map.worldToCell(p);
+      ASSERT_TRUE(map.inBounds(c));
+      if (i == 1 && distance(p, path.front()) < 0.15) continue;  // the robot may start inside the band
+      ASSERT_EQ(blocked[map.index(c)], 0) << "path point (" << p.x << ", " << p.y << ") segment " << i;
+    }
+  }
+}
+
+TEST(GvdtgPlannerTest, GoalIsKnownFreeAndPathClearInHalfKnownRoom) {
+  const OccupancyGrid map = room(120, 80, 70);
+  GvdtgPlanner planner;
+  const Pose2 robot{1.0, 2.0, 0.0};
+  const Plan p = planner.plan({map, robot, 0.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  const CellIndex g = map.worldToCell(p.goal);
+  EXPECT_EQ(map.get(g.x, g.y), CellState::Free);
+  EXPECT_GT(p.goal.x, 2.0);  // towards the unknown half
+  expectPathClear(map, p.path, 0.105);
+  EXPECT_FALSE(p.debug.gvd_nodes.empty());
+  EXPECT_FALSE(p.debug.topo_nodes.empty());
+  EXPECT_FALSE(p.debug.frontiers.empty());
+  ASSERT_TRUE(p.debug.chosen.has_value());
+  EXPECT_GT(p.debug.chosen->total, 0.0);
+  for (const auto& n : p.debug.gvd_nodes) EXPECT_EQ(map.get(map.worldToCell({n.x, n.y}).x, map.worldToCell({n.x, n.y}).y), CellState::Free);
+}
+
+TEST(GvdtgPlannerTest, DoneInFullyKnownRoom) {
+  GvdtgPlanner planner;
+  const Plan p = planner.plan({room(80, 60, 1000), Pose2{1.0, 1.0, 0.0}, 0.0});
+  EXPECT_EQ(p.status, PlanStatus::Done) << p.reason;
+}
+
+TEST(GvdtgPlannerTest, StuckWhenTheOnlyFrontierIsBehindASlit) {
+  // Left room known; a wall at x = 40..41 with a 1-cell slit; beyond it a free pocket seen through
+  // the slit, touching unknown. The robot disk cannot pass the slit.
+  OccupancyGrid map = room(100, 60, 70);
+  for (int y = 2; y < 58; ++y) {
+    map(40, y) = CellState::Occupied;
+    map(41, y) = CellState::Occupied;
+  }
+  map(40, 30) = CellState::Free;
+  map(41, 30) = CellState::Free;
+  GvdtgPlanner planner;
+  const Plan p = planner.plan({map, Pose2{1.0, 1.5, 0.0}, 0.0});
+  EXPECT_EQ(p.status, PlanStatus::Stuck) << p.reason;
+  EXPECT_FALSE(p.unreachable_frontiers.empty());
+}
+
+TEST(GvdtgPlannerTest, SameSeedSamePlans) {
+  const OccupancyGrid a = room(120, 80, 60);
+  const OccupancyGrid b = room(120, 80, 80);
+  auto run = [&] {
+    GvdtgPlanner planner({}, 7);
+    std::vector<Point2> goals;
+    goals.push_back(planner.plan({a, Pose2{1.0, 2.0, 0.0}, 0.0}).goal);
+    goals.push_back(planner.plan({b, Pose2{1.5, 2.0, 0.3}, 1.0}).goal);
+    return goals;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(GvdtgPlannerTest, RandomMapsKeepInvariants) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 25; ++trial) {
+    OccupancyGrid map = room(90, 70, 90);
+    std::uniform_int_distribution<int> x(4, 85), y(4, 65), len(3, 20), st(0, 2);
+    for (int k = 0; k < 12; ++k) {  // random wall segments and unknown blobs
+      const int x0 = x(rng), y0 = y(rng), l = len(rng);
+      const CellState s = st(rng) == 0 ? CellState::Unknown : CellState::Occupied;
+      for (int i = 0; i < l; ++i) {
+        if (k % 2) map.set({std::min(x0 + i, 87), y0}, s);
+        else map.set({x0, std::min(y0 + i, 67)}, s);
+      }
+    }
+    for (int yy = 2; yy < 68; ++yy)
+      for (int xx = 60; xx < 88; ++xx) map(xx, yy) = CellState::Unknown;
+    // Start on a free cell with room for the robot.
+    const auto blocked = inflate(map, 0.15, true);
+    Pose2 robot;
+    bool found = false;
+    for (int yy = 3; yy < 67 && !found; ++yy)
+      for (int xx = 3; xx < 58 && !found; ++xx)
+        if (!blocked[map.index(xx, yy)]) {
+          robot = {map.cellToWorld(xx, yy).x, map.cellToWorld(xx, yy).y, 0.0};
+          found = true;
+        }
+    ASSERT_TRUE(found);
+    GvdtgPlanner planner;
+    const Plan p = planner.plan({map, robot, 0.0});
+    // The stages work on the denoised map (unknown cells with > 3 free neighbours in 5×5 become
+    // free; occupied cells never change): node centres, goals and paths are free there.
+    const OccupancyGrid& work = planner.workingMap();
+    for (std::size_t i = 0; i < map.size(); ++i) {
+      if (map[i] == CellState::Occupied) ASSERT_EQ(work[i], CellState::Occupied);
+    }
+    for (const auto& n : p.debug.gvd_nodes) {
+      const CellIndex c = work.worldToCell({n.x, n.y});
+      ASSERT_EQ(work.get(c.x, c.y), CellState::Free) << "trial " << trial;
+    }
+    if (p.status == PlanStatus::Goal) {
+      const CellIndex g = work.worldToCell(p.goal);
+      ASSERT_EQ(work.get(g.x, g.y), CellState::Free) << "trial " << trial;
+      expectPathClear(work, p.path, 0.105);
+    } else {
+      ASSERT_EQ(p.status, PlanStatus::Stuck) << "trial " << trial << ": " << p.reason;  // unknown remains
+    }
+  }
+}
+
+TEST(GvdtgPlannerTest, FactoryBuildsEveryPlannerAndRejectsUnknownNames) {
+  for (const auto& name : plannerNames()) {
+    auto p = makePlanner(name, {});
+    ASSERT_TRUE(p);
+    EXPECT_EQ(p->name(), name);
+  }
+  try {
+    makePlanner("rrt", {});
+    FAIL();
+  } catch (const InvalidParamsError& e) {
+    EXPECT_NE(std::string(e.what()).find("nearest-frontier"), std::string::npos);
+  }
+  GvdtgParams bad;
+  bad.viewpoint.alpha = -1.0;
+  EXPECT_THROW(GvdtgPlanner{bad}, InvalidParamsError);
+}
+
+}  // namespace
+}  // namespace gvdtg::planner

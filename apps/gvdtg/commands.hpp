@@ -15,4 +15,7 @@ using Command = std::function<int()>;
 /// `gvdtg explore`: one simulated exploration episode, outputs written into --out.
 void addExploreCommand(CLI::App& app, Command& selected);
 
+/// `gvdtg bench`: maps × planners × seeds into --out, then the reports; or --merge folders.
+void addBenchCommand(CLI::App& app, Command& selected);
+
 }  // namespace gvdtg::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   gvdtg::cli::Command selected;
   gvdtg::cli::addExploreCommand(app, selected);
+  gvdtg::cli::addBenchCommand(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -141,4 +141,18 @@ void writeTrajectoryPng(const std::string& path, const OccupancyGrid& ground_tru
   writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
+void writePng(const std::string& path, const RgbImage& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3) {
+    throw IoError("writePng(): image of " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                  " px with " + std::to_string(image.rgb.size()) + " bytes is malformed, for '" + path + "'");
+  }
+  const cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  cv::Mat bgr_img;
+  cv::cvtColor(rgb, bgr_img, cv::COLOR_RGB2BGR);
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", bgr_img, png)) throw IoError("writePng(): PNG encoding failed for '" + path + "'");
+  writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
 }  // namespace gvdtg::io

@@ -51,4 +51,7 @@ RgbImage renderTrajectoryFigure(const OccupancyGrid& ground_truth, const Occupan
 void writeTrajectoryPng(const std::string& path, const OccupancyGrid& ground_truth, const OccupancyGrid& explored,
                         const std::vector<sim::TrajectorySample>& trajectory, const FigureOptions& opts = {});
 
+/// Encodes `image` as PNG and writes it atomically. @throw IoError naming the path.
+void writePng(const std::string& path, const RgbImage& image);
+
 }  // namespace gvdtg::io

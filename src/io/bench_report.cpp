@@ -1,0 +1,251 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/io/bench_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "gvdtg/common/error.hpp"
+
+namespace gvdtg::io {
+namespace {
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot open '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw IoError("cannot read '" + path + "'");
+  return ss.str();
+}
+
+template <typename T>
+T field(const nlohmann::json& j, const char* key, const std::string& origin) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw IoError(origin + ": missing key '" + key + "'");
+  try {
+    return it->get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw IoError(origin + ": key '" + key + "' has the wrong type");
+  }
+}
+
+struct MeanStd {
+  double mean = 0.0;
+  double std = 0.0;
+};
+
+MeanStd meanStd(const std::vector<double>& v) {
+  MeanStd r;
+  if (v.empty()) return r;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  r.mean = sum / static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0.0;
+    for (double x : v) ss += (x - r.mean) * (x - r.mean);
+    r.std = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return r;
+}
+
+std::string fmt(const std::optional<double>& v, int decimals) {
+  if (!v) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, *v);
+  return buf;
+}
+
+std::string fmtNumber(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// A CSV field: quoted when it holds a comma, quote or line break.
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + '"';
+}
+
+}  // namespace
+
+double defaultTimeLimitS(const OccupancyGrid& ground_truth) {
+  std::size_t free = 0;
+  for (int y = 0; y < ground_truth.height(); ++y) {
+    for (int x = 0; x < ground_truth.width(); ++x) free += ground_truth(x, y) == CellState::Free ? 1 : 0;
+  }
+  const double area = static_cast<double>(free) * ground_truth.resolution() * ground_truth.resolution();
+  return std::max(kTimeLimitFloorS, kTimeLimitPerFreeM2 * area);
+}
+
+sim::EndReason parseEndReason(const std::string& text) {
+  for (sim::EndReason r : {sim::EndReason::CoverageReached, sim::EndReason::NoFrontier, sim::EndReason::Stuck,
+                           sim::EndReason::TimeLimit, sim::EndReason::Collision}) {
+    if (text == sim::toString(r)) return r;
+  }
+  throw IoError("unknown end_reason '" + text + "'");
+}
+
+sim::Metrics parseMetricsJson(const std::string& text, const std::string& origin) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(origin + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!j.is_object()) throw IoError(origin + ": expected a JSON object");
+  sim::Metrics m;
+  m.map = field<std::string>(j, "map", origin);
+  m.planner = field<std::string>(j, "planner", origin);
+  m.seed = field<std::uint64_t>(j, "seed", origin);
+  m.success = field<bool>(j, "success", origin);
+  m.coverage = field<double>(j, "coverage", origin);
+  m.exploration_time_s = field<double>(j, "exploration_time_s", origin);
+  m.distance_m = field<double>(j, "distance_m", origin);
+  m.average_speed_mps = field<double>(j, "average_speed_mps", origin);
+  m.time_limit_s = field<double>(j, "time_limit_s", origin);
+  m.collisions = field<int>(j, "collisions", origin);
+  m.replans = field<int>(j, "replans", origin);
+  const auto pm = field<nlohmann::json>(j, "planning_ms", origin);
+  const std::string pm_origin = origin + " planning_ms";
+  m.planning_ms = {field<double>(pm, "median", pm_origin), field<double>(pm, "p95", pm_origin),
+                   field<double>(pm, "max", pm_origin)};
+  const auto curve = field<std::vector<std::pair<double, double>>>(j, "coverage_curve", origin);
+  m.coverage_curve = curve;
+  try {
+    m.end_reason = parseEndReason(field<std::string>(j, "end_reason", origin));
+  } catch (const IoError& e) {
+    throw IoError(origin + ": " + e.what());
+  }
+  if (j.contains("unreachable_frontiers")) {
+    for (const auto& [x, y] : field<std::vector<std::pair<double, double>>>(j, "unreachable_frontiers", origin)) {
+      m.unreachable_frontiers.push_back({x, y});
+    }
+  }
+  if (j.contains("return_home")) {
+    const auto rh = field<nlohmann::json>(j, "return_home", origin);
+    const std::string rh_origin = origin + " return_home";
+    m.return_home.attempted = true;
+    m.return_home.reached = field<bool>(rh, "reached", rh_origin);
+    m.return_home.time_s = field<double>(rh, "time_s", rh_origin);
+    m.return_home.distance_m = field<double>(rh, "distance_m", rh_origin);
+    m.return_home.failure = field<std::string>(rh, "failure", rh_origin);
+  }
+  return m;
+}
+
+sim::Metrics readMetricsJson(const std::string& path) { return parseMetricsJson(readText(path), "'" + path + "'"); }
+
+std::vector<sim::TrajectorySample> parseTrajectoryCsv(const std::string& text, const std::string& origin) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("t,x,y,yaw", 0) != 0) {
+    throw IoError(origin + ": expected the header 't,x,y,yaw'");
+  }
+  std::vector<sim::TrajectorySample> out;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line == "\r") continue;
+    sim::TrajectorySample s;
+    char tail = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf%c", &s.t, &s.x, &s.y, &s.yaw, &tail) < 4 ||
+        (tail != 0 && tail != '\r')) {
+      throw IoError(origin + ": line " + std::to_string(line_no) + " is not four numbers t,x,y,yaw");
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<sim::TrajectorySample> readTrajectoryCsv(const std::string& path) {
+  return parseTrajectoryCsv(readText(path), "'" + path + "'");
+}
+
+std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs) {
+  // Order: maps by first appearance, planners by first appearance within their map.
+  std::vector<std::string> maps;
+  std::map<std::string, std::vector<std::string>> planners;
+  std::map<std::pair<std::string, std::string>, std::vector<const sim::Metrics*>> groups;
+  for (const sim::Metrics& m : runs) {
+    if (std::find(maps.begin(), maps.end(), m.map) == maps.end()) maps.push_back(m.map);
+    auto& pl = planners[m.map];
+    if (std::find(pl.begin(), pl.end(), m.planner) == pl.end()) pl.push_back(m.planner);
+    groups[{m.map, m.planner}].push_back(&m);
+  }
+  std::vector<TableRow> rows;
+  for (const std::string& map : maps) {
+    for (const std::string& planner : planners[map]) {
+      TableRow r;
+      r.map = map;
+      r.planner = planner;
+      std::vector<double> times, dists, speeds;
+      for (const sim::Metrics* m : groups[{map, planner}]) {
+        ++r.runs;
+        r.time_limit_s = std::max(r.time_limit_s, m->time_limit_s);
+        if (!m->success) continue;
+        ++r.successes;
+        times.push_back(m->exploration_time_s);
+        dists.push_back(m->distance_m);
+        speeds.push_back(m->average_speed_mps);
+      }
+      if (r.successes > 0) {
+        const MeanStd t = meanStd(times), d = meanStd(dists), v = meanStd(speeds);
+        r.time_mean_s = t.mean;
+        r.time_std_s = t.std;
+        r.distance_mean_m = d.mean;
+        r.distance_std_m = d.std;
+        r.speed_mean_mps = v.mean;
+      }
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+std::string resultsCsv(const std::vector<sim::Metrics>& runs) {
+  std::string out =
+      "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
+      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason\n";
+  for (const sim::Metrics& m : runs) {
+    out += csvField(m.map) + ',' + csvField(m.planner) + ',' + std::to_string(m.seed) + ',' + (m.success ? "1" : "0") +
+           ',' + fmtNumber(m.coverage, 4) + ',' + fmtNumber(m.exploration_time_s, 1) + ',' + fmtNumber(m.distance_m, 2) +
+           ',' + fmtNumber(m.average_speed_mps, 3) + ',' + fmtNumber(m.time_limit_s, 1) + ',' +
+           std::to_string(m.collisions) + ',' + fmtNumber(m.planning_ms.median, 2) + ',' +
+           fmtNumber(m.planning_ms.p95, 2) + ',' + fmtNumber(m.planning_ms.max, 2) + ',' + sim::toString(m.end_reason) +
+           '\n';
+  }
+  return out;
+}
+
+std::string tableMarkdown(const std::vector<TableRow>& rows) {
+  std::string out =
+      "| Scene | Method | Exploration time avg (s) | std (s) | Movement distance avg (m) | std (m) | "
+      "Average speed (m/s) | Time limit (s) | Success number |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string previous_map;
+  bool first = true;
+  for (const TableRow& r : rows) {
+    const bool new_scene = first || r.map != previous_map;
+    first = false;
+    previous_map = r.map;
+    out += "| " + (new_scene ? r.map : std::string()) + " | " + r.planner + " | " + fmt(r.time_mean_s, 1) + " | " +
+           fmt(r.time_std_s, 1) + " | " + fmt(r.distance_mean_m, 2) + " | " + fmt(r.distance_std_m, 2) + " | " +
+           fmt(r.speed_mean_mps, 2) + " | " + fmtNumber(r.time_limit_s, 0) + " | " + std::to_string(r.successes) +
+           "/" + std::to_string(r.runs) + " |\n";
+  }
+  return out;
+}
+
+}  // namespace gvdtg::io

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/io/bench_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/io/outputs.hpp"
+
+namespace gvdtg::io {
+namespace {
+
+sim::Metrics run(const std::string& map, const std::string& planner, std::uint64_t seed, bool success, double time,
+                 double distance, double limit) {
+  sim::Metrics m;
+  m.map = map;
+  m.planner = planner;
+  m.seed = seed;
+  m.success = success;
+  m.coverage = success ? 0.96 : 0.5;
+  m.exploration_time_s = time;
+  m.distance_m = distance;
+  m.average_speed_mps = distance / time;
+  m.time_limit_s = limit;
+  m.planning_ms = {1.0, 2.0, 3.0};
+  m.end_reason = success ? sim::EndReason::CoverageReached : sim::EndReason::TimeLimit;
+  m.coverage_curve = {{0.0, 0.1}, {time, m.coverage}};
+  return m;
+}
+
+// A fixed handmade results set; the expected numbers are worked out by hand in the tests.
+std::vector<sim::Metrics> handmadeRuns() {
+  return {
+      run("S1", "gvdtg", 1, true, 100.0, 30.0, 500.0),
+      run("S1", "gvdtg", 2, true, 110.0, 33.0, 500.0),
+      run("S1", "gvdtg", 3, true, 120.0, 39.0, 500.0),
+      run("S1", "gvdtg", 4, false, 500.0, 90.0, 500.0),  // a failure: counted in runs, not in the means
+      run("S1", "nearest-frontier", 1, false, 500.0, 80.0, 500.0),
+      run("S1", "nearest-frontier", 2, false, 500.0, 70.0, 500.0),
+      run("S2", "gvdtg", 1, true, 200.0, 40.0, 550.0),  // a single success: std 0
+      run("S2", "explore-lite", 1, true, 300.0, 60.0, 550.0),
+      run("S2", "explore-lite", 2, true, 400.0, 100.0, 550.0),
+  };
+}
+
+TEST(SummarizeRuns, MeansAndSampleStdsOverSuccessesSuccessOverAllRuns) {
+  const std::vector<TableRow> rows = summarizeRuns(handmadeRuns());
+  ASSERT_EQ(rows.size(), 4u);
+  // S1 gvdtg: times 100, 110, 120 → mean 110, deviations −10, 0, 10 → sample std sqrt(200/2) = 10.
+  // distances 30, 33, 39 → mean 34, deviations −4, −1, 5 → sqrt((16+1+25)/2) = sqrt(21).
+  // speeds 0.3, 0.3, 0.325 → mean 0.925/3.
+  const TableRow& a = rows[0];
+  EXPECT_EQ(a.map, "S1");
+  EXPECT_EQ(a.planner, "gvdtg");
+  EXPECT_EQ(a.runs, 4u);
+  EXPECT_EQ(a.successes, 3u);
+  EXPECT_DOUBLE_EQ(a.time_limit_s, 500.0);
+  EXPECT_DOUBLE_EQ(*a.time_mean_s, 110.0);
+  EXPECT_DOUBLE_EQ(*a.time_std_s, 10.0);
+  EXPECT_DOUBLE_EQ(*a.distance_mean_m, 34.0);
+  EXPECT_NEAR(*a.distance_std_m, std::sqrt(21.0), 1e-12);
+  EXPECT_NEAR(*a.speed_mean_mps, (0.3 + 0.3 + 39.0 / 120.0) / 3.0, 1e-12);
+  // S1 nearest-frontier: no success → no means.
+  const TableRow& b = rows[1];
+  EXPECT_EQ(b.planner, "nearest-frontier");
+  EXPECT_EQ(b.runs, 2u);
+  EXPECT_EQ(b.successes, 0u);
+  EXPECT_FALSE(b.time_mean_s.has_value());
+  EXPECT_FALSE(b.distance_std_m.has_value());
+  EXPECT_FALSE(b.speed_mean_mps.has_value());
+  // S2 gvdtg: one run → std 0.
+  EXPECT_EQ(rows[2].map, "S2");
+  EXPECT_DOUBLE_EQ(*rows[2].time_mean_s, 200.0);
+  EXPECT_DOUBLE_EQ(*rows[2].time_std_s, 0.0);
+  // S2 explore-lite: 300, 400 → mean 350, std sqrt((50² + 50²)/1) = 70.71…; 60, 100 → 80, 28.28…
+  EXPECT_DOUBLE_EQ(*rows[3].time_mean_s, 350.0);
+  EXPECT_NEAR(*rows[3].time_std_s, 50.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(*rows[3].distance_mean_m, 80.0);
+  EXPECT_NEAR(*rows[3].distance_std_m, 20.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(*rows[3].speed_mean_mps, (0.2 + 0.25) / 2.0, 1e-12);
+}
+
+TEST(SummarizeRuns, KeepsFirstAppearanceOrderOfMapsAndPlanners) {
+  std::vector<sim::Metrics> runs = handmadeRuns();
+  std::swap(runs[0], runs[8]);  // S2 explore-lite now comes first
+  const std::vector<TableRow> rows = summarizeRuns(runs);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].map, "S2");
+  EXPECT_EQ(rows[0].planner, "explore-lite");
+  EXPECT_EQ(rows[1].planner, "gvdtg");
+  EXPECT_EQ(rows[2].map, "S1");
+}
+
+TEST(TableMarkdown, PaperLayoutWithDashesWhereNothingSucceeded) {
+  const std::string md = tableMarkdown(summarizeRuns(handmadeRuns()));
+  std::istringstream in(md);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 6u) << md;
+  EXPECT_EQ(lines[0],
+            "| Scene | Method | Exploration time avg (s) | std (s) | Movement distance avg (m) | std (m) | "
+            "Average speed (m/s) | Time limit (s) | Success number |");
+  EXPECT_EQ(lines[2], "| S1 | gvdtg | 110.0 | 10.0 | 34.00 | 4.58 | 0.31 | 500 | 3/4 |");
+  EXPECT_EQ(lines[3], "|  | nearest-frontier | – | – | – | – | – | 500 | 0/2 |");
+  EXPECT_EQ(lines[4], "| S2 | gvdtg | 200.0 | 0.0 | 40.00 | 0.00 | 0.20 | 550 | 1/1 |");
+  EXPECT_EQ(lines[5], "|  | explore-lite | 350.0 | 70.7 | 80.00 | 28.28 | 0.23 | 550 | 2/2 |");
+}
+
+TEST(ResultsCsv, OneRowPerRunWithTheIssueColumns) {
+  const std::vector<sim::Metrics> runs = handmadeRuns();
+  const std::string csv = resultsCsv(runs);
+  std::istringstream in(csv);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), runs.size() + 1);
+  EXPECT_EQ(lines[0],
+            "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
+            "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason");
+  EXPECT_EQ(lines[1], "S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached");
+  EXPECT_EQ(lines[4], "S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit");
+}
+
+TEST(MetricsJsonReader, ReadsBackWhatTheWriterWrote) {
+  sim::Metrics m = run("S3", "explore-lite", 7, false, 321.5, 45.25, 600.0);
+  m.end_reason = sim::EndReason::Stuck;
+  m.unreachable_frontiers = {{1.5, 2.5}};
+  m.collisions = 2;
+  m.replans = 17;
+  m.return_home.attempted = true;
+  m.return_home.reached = false;
+  m.return_home.time_s = 12.0;
+  m.return_home.failure = "no path";
+  const sim::Metrics r = parseMetricsJson(metricsJson(m), "test");
+  EXPECT_EQ(r.map, "S3");
+  EXPECT_EQ(r.planner, "explore-lite");
+  EXPECT_EQ(r.seed, 7u);
+  EXPECT_FALSE(r.success);
+  EXPECT_DOUBLE_EQ(r.exploration_time_s, 321.5);
+  EXPECT_DOUBLE_EQ(r.distance_m, 45.25);
+  EXPECT_DOUBLE_EQ(r.average_speed_mps, m.average_speed_mps);
+  EXPECT_EQ(r.collisions, 2);
+  EXPECT_EQ(r.replans, 17);
+  EXPECT_DOUBLE_EQ(r.planning_ms.p95, 2.0);
+  EXPECT_EQ(r.coverage_curve, m.coverage_curve);
+  EXPECT_EQ(r.end_reason, sim::EndReason::Stuck);
+  ASSERT_EQ(r.unreachable_frontiers.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.unreachable_frontiers[0].y, 2.5);
+  EXPECT_TRUE(r.return_home.attempted);
+  EXPECT_EQ(r.return_home.failure, "no path");
+  EXPECT_EQ(resultsCsv({r}), resultsCsv({m}));
+}
+
+TEST(MetricsJsonReader, NamesTheOriginAndKeyOnBadInput) {
+  try {
+    parseMetricsJson(R"({"map": "S1"})", "'x/metrics.json'");
+    FAIL() << "no throw";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("x/metrics.json"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("planner"), std::string::npos);
+  }
+  EXPECT_THROW(parseMetricsJson("not json", "o"), IoError);
+  EXPECT_THROW(parseEndReason("finished"), IoError);
+  EXPECT_EQ(parseEndReason("no_frontier"), sim::EndReason::NoFrontier);
+}
+
+TEST(TrajectoryCsvReader, RoundTripsAndRejectsGarbage) {
+  const std::vector<sim::TrajectorySample> t{{0.0, 1.0, 2.0, 0.5}, {0.1, 1.03, 2.0, -0.25}};
+  const std::vector<sim::TrajectorySample> r = parseTrajectoryCsv(trajectoryCsv(t), "o");
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_DOUBLE_EQ(r[1].t, 0.1);
+  EXPECT_DOUBLE_EQ(r[1].x, 1.03);
+  EXPECT_DOUBLE_EQ(r[1].yaw, -0.25);
+  EXPECT_THROW(parseTrajectoryCsv("a,b\n", "o"), IoError);
+  EXPECT_THROW(parseTrajectoryCsv("t,x,y,yaw\n1,2,3\n", "o"), IoError);
+  EXPECT_THROW(parseTrajectoryCsv("t,x,y,yaw\n1,2,3,4x\n", "o"), IoError);
+}
+
+TEST(DefaultTimeLimit, FloorThenProportionalToFreeArea) {
+  // 100 × 100 cells of 0.05 m all Free = 25 m² → 2.25 · 25 = 56 s < floor.
+  OccupancyGrid small(100, 100, 0.05, {}, CellState::Free);
+  EXPECT_DOUBLE_EQ(defaultTimeLimitS(small), kTimeLimitFloorS);
+  // 400 × 400 cells, half Free (rows 0–199) = 200 m² → 450 s; Unknown and Occupied do not count.
+  OccupancyGrid big(400, 400, 0.05, {}, CellState::Unknown);
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x) big(x, y) = y < 200 ? CellState::Free : (x % 2 ? CellState::Occupied : CellState::Unknown);
+  EXPECT_NEAR(defaultTimeLimitS(big), 450.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace gvdtg::io

@@ -214,11 +214,20 @@ RgbImage renderTrajectoryGrid(const std::vector<std::string>& row_labels, const 
                                std::to_string(col_labels.size()) + " column labels");
     }
   }
-  const int gap = 8, label_w = 110, title_h = 34, header_h = 26;
+  const int gap = 8, title_h = 34, header_h = 26;
+  int label_w = 80;  // wide enough for the longest map name
+  for (const std::string& l : row_labels) {
+    int base = 0;
+    label_w = std::max(label_w, cv::getTextSize(l, kFont, 0.6, 1, &base).width + 16);
+  }
   const int rows = static_cast<int>(row_labels.size()), cols = static_cast<int>(col_labels.size());
   cv::Mat img(title_h + header_h + rows * (panel_px + gap) + gap, label_w + cols * (panel_px + gap) + gap, CV_8UC3,
               kWhite);
-  putCentred(img, title, {img.cols / 2, title_h / 2}, 0.6);
+  {
+    int base = 0;
+    const int w = cv::getTextSize(title, kFont, 0.6, 1, &base).width;
+    putCentred(img, title, {img.cols / 2, title_h / 2}, std::min(0.6, 0.6 * (img.cols - 8) / std::max(1, w)));
+  }
   FigureOptions opts;
   opts.min_size_px = panel_px;
   opts.colour_bar = false;

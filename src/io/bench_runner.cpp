@@ -317,7 +317,7 @@ std::vector<TableRow> writeBenchReports(const std::string& dir) {
       cells.push_back(std::move(row));
       grids.push_back(std::move(grid));
     }
-    const std::string title = "trajectories, seed " + std::to_string(seed) + " (blue = start of the run, red = end)";
+    const std::string title = "seed " + std::to_string(seed) + ", blue = start, red = end";
     writePng((fs::path(dir) / "trajectories.png").string(), renderTrajectoryGrid(row_labels, plan.planners, cells, title));
   }
   return rows;

@@ -16,3 +16,17 @@ foreach(module ${GVDTG_TEST_MODULES})
     endif()
   endif()
 endforeach()
+
+# CLI smoke test of `gvdtg bench`: one short run, a resumed rerun (must not run again), a merge.
+if(TARGET gvdtg_cli)
+  set(_bench_dir ${PROJECT_BINARY_DIR}/bench_smoke)
+  add_test(NAME gvdtg_cli_bench_smoke COMMAND sh -c
+    "set -e; rm -rf '${_bench_dir}'; \
+     $<TARGET_FILE:gvdtg_cli> bench --maps '${PROJECT_SOURCE_DIR}/maps/houseexpo_0a1b29.yaml' --planners nearest-frontier --seeds 1 --jobs 1 --out '${_bench_dir}/a' 2>/dev/null >/dev/null; \
+     $<TARGET_FILE:gvdtg_cli> bench --maps '${PROJECT_SOURCE_DIR}/maps/houseexpo_0a1b29.yaml' --planners nearest-frontier --seeds 1 --jobs 1 --out '${_bench_dir}/a' 2>&1 >/dev/null | grep -q '(resumed)'; \
+     $<TARGET_FILE:gvdtg_cli> bench --merge '${_bench_dir}/a' --out '${_bench_dir}/m' >/dev/null; \
+     grep -q '| houseexpo_0a1b29 | nearest-frontier |.*| 300 | [01]/1 |' '${_bench_dir}/m/table.md'; \
+     test -s '${_bench_dir}/m/coverage.png' && test -s '${_bench_dir}/m/trajectories.png' && \
+     test \"$(wc -l < '${_bench_dir}/m/results.csv')\" -eq 2")
+  set_tests_properties(gvdtg_cli_bench_smoke PROPERTIES TIMEOUT 120)
+endif()

@@ -79,7 +79,9 @@ TEST(ViewpointSelectorTest, NoSwitchingKeepsTargetUntilItVanishes) {
 }
 
 TEST(ViewpointSelectorTest, BlacklistAfterRepeatedFailureAndForgiveOnChange) {
-  ViewpointSelector s;  // max_failures 2
+  ViewpointParams p;
+  p.switch_margin = 0.25;
+  ViewpointSelector s(p);  // max_failures 2
   std::vector<TargetCost> c{direct({1, 1}, 0, 0), direct({5, 5}, 0, 0)};
   c[0].total = 1.0;
   c[1].total = 2.0;

@@ -69,3 +69,43 @@ explore_lite:
   blacklist_tolerance_cells: 5  # blacklist tolerance [cells]
   explore_lite_units: true  # explore_lite's own cost units
   clearance_margin_m: 0.05  # extra inflation beyond the robot radius [m]
+sim:
+  robot:
+    radius_m: 0.105  # footprint disk radius [m], > 0
+    v_max_mps: 0.3  # forward speed limit [m/s], > 0
+    omega_max_radps: 0.3  # turn rate limit [rad/s], > 0
+  lidar:
+    fov_rad: 4.71238898038469  # field of view [rad], in (0, 2pi]
+    angular_step_rad: 0.0174532925199433  # angle between beams [rad], in (0, fov]
+    range_min_m: 0.12  # readings below this are dropped [m], >= 0
+    range_max_m: 3.5  # maximum range [m], > range_min
+    rate_hz: 5  # scan rate [Hz], > 0
+    noise_sigma_m: 0.01  # Gaussian range noise std-dev [m], >= 0
+  mapper:
+    logodds_hit: 0.85  # added to the hit cell [log-odds], > 0
+    logodds_miss: -0.4  # added to each traversed cell [log-odds], < 0
+    logodds_min: -2  # lower clamp [log-odds], < 0
+    logodds_max: 3.5  # upper clamp [log-odds], > 0
+    occupied_threshold: 0  # Occupied when log-odds > this
+    hit_extension_m: 0.025  # hit cell taken this far beyond the range [m], < one cell
+  follower:
+    lookahead_m: 0.3  # carrot distance along the path [m], > 0
+    corridor_tolerance_m: 0.03  # chord robot->carrot stays this close to the path [m]
+    rotate_enter_rad: 0.5  # turn in place above this heading error [rad]
+    rotate_exit_rad: 0.15  # ... until it falls below this [rad]
+    rotate_gain: 2  # omega = gain * error while turning in place [1/s]
+    goal_tolerance_m: 0.1  # goal reached within this distance [m]
+    slowdown_distance_m: 0.5  # speed ramps down over this remaining length [m]
+    v_min_mps: 0.05  # floor of the ramped speed [m/s]
+  episode:
+    dt_s: 0.1  # fixed simulation step [s], > 0
+    replan_period_s: 1  # planner called at least this often [s], >= dt
+    time_limit_s: 500  # exploration time limit [s] (a map's time_limit and --time-limit win)
+    coverage_target: 0.95  # success when coverage >= this, in (0, 1]
+    no_progress_window_s: 10  # no progress over this long -> failure [s]
+    no_progress_distance_m: 0.05  # ... i.e. moved less than this [m]
+    coverage_sample_period_s: 1  # coverage curve period [s], >= dt
+    blocked_check_margin_m: 0.025  # path blocked check uses radius minus this [m]
+    return_home: false  # after exploring, drive back to the start
+    return_time_limit_s: 300  # time budget of the return [s]
+    return_clearance_m: 0.05  # extra clearance of the return path [m]

@@ -12,11 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/io/figures.hpp"
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg/io/outputs.hpp"
+#include "gvdtg/io/params_file.hpp"
 #include "gvdtg/planner/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
 #include "gvdtg/sim/world.hpp"
@@ -30,7 +32,7 @@ struct ExploreOptions {
   std::string start;  // "x,y,yaw"
   std::uint64_t seed = 1;
   std::optional<double> time_limit_s;
-  double coverage_target = sim::EpisodeParams{}.coverage_target;
+  std::optional<double> coverage_target;
   std::string config;
   std::string out = "out";
   bool quiet = false;
@@ -38,23 +40,7 @@ struct ExploreOptions {
 };
 
 Pose2 parseStart(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream ss(text);
-  for (std::string part; std::getline(ss, part, ',');) parts.push_back(part);
-  if (parts.size() != 3 || text.back() == ',') {
-    throw InvalidParamsError("--start '" + text + "': expected three numbers x,y,yaw (metres, metres, radians)");
-  }
-  double v[3];
-  for (int i = 0; i < 3; ++i) {
-    try {
-      std::size_t used = 0;
-      v[i] = std::stod(parts[i], &used);
-      if (used != parts[i].size()) throw std::invalid_argument(parts[i]);
-    } catch (const std::exception&) {
-      throw InvalidParamsError("--start '" + text + "': '" + parts[i] + "' is not a number");
-    }
-    if (!std::isfinite(v[i])) throw InvalidParamsError("--start '" + text + "': values must be finite");
-  }
+  const std::vector<double> v = parseNumbers("--start", text, 3, "x,y,yaw (metres, metres, radians)");
   return {v[0], v[1], v[2]};
 }
 
@@ -70,13 +56,23 @@ int runExplore(const ExploreOptions& o) {
   } else {
     throw InvalidParamsError("map '" + o.map + "' has no 'start' key: pass --start x,y,yaw");
   }
-  sim::SimParams params;
+  // Simulator params: defaults < the params file's sim section < the map's time_limit < CLI flags.
+  sim::SimParams params = o.config.empty() ? sim::SimParams{} : io::loadParams(o.config).sim;
   params.episode.seed = o.seed;
-  params.episode.coverage_target = o.coverage_target;
-  params.episode.return_home = o.return_home;
-  params.episode.time_limit_s = o.time_limit_s ? *o.time_limit_s : map.meta.time_limit_s.value_or(params.episode.time_limit_s);
-  if (!(o.coverage_target > 0.0 && o.coverage_target <= 1.0)) {
-    throw InvalidParamsError("--coverage-target " + std::to_string(o.coverage_target) + " must be in (0, 1]");
+  if (o.coverage_target) {
+    if (!(*o.coverage_target > 0.0 && *o.coverage_target <= 1.0)) {
+      throw InvalidParamsError("--coverage-target " + std::to_string(*o.coverage_target) + " must be in (0, 1]");
+    }
+    params.episode.coverage_target = *o.coverage_target;
+  }
+  if (o.return_home) params.episode.return_home = true;
+  if (o.time_limit_s) {
+    if (!std::isfinite(*o.time_limit_s) || *o.time_limit_s <= 0.0) {
+      throw InvalidParamsError("--time-limit " + std::to_string(*o.time_limit_s) + " s must be finite and > 0");
+    }
+    params.episode.time_limit_s = *o.time_limit_s;
+  } else if (map.meta.time_limit_s) {
+    params.episode.time_limit_s = *map.meta.time_limit_s;
   }
   if (!std::isfinite(params.episode.time_limit_s) || params.episode.time_limit_s <= 0.0) {
     throw InvalidParamsError("time limit " + std::to_string(params.episode.time_limit_s) + " s must be finite and > 0");
@@ -101,6 +97,7 @@ int runExplore(const ExploreOptions& o) {
   cfg.seed = o.seed;
   cfg.robot_radius_m = params.robot.radius_m;
   std::unique_ptr<ExplorationPlanner> planner = makePlanner(planner_name, cfg);
+  prepareOutDir(o.out);  // every input is valid: fail now, not after the episode, if --out is not writable
 
   const bool show = !o.quiet && ::isatty(STDERR_FILENO);
   sim::ProgressCallback progress;
@@ -141,13 +138,13 @@ void addExploreCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--planner", o->planner, "planner name (default: the first of the registered planners)");
   cmd->add_option("--start", o->start, "start pose x,y,yaw [m,m,rad] (default: the map's 'start' key)");
   cmd->add_option("--seed", o->seed, "random seed of the lidar noise and the planner")->capture_default_str();
-  cmd->add_option("--time-limit", o->time_limit_s, "exploration time limit [s] (default: the map's 'time_limit', else 500)");
-  cmd->add_option("--coverage-target", o->coverage_target, "success when this share of the reachable free cells is explored, in (0,1]")
-      ->capture_default_str();
-  cmd->add_option("--config", o->config, "planner params YAML");
+  cmd->add_option("--time-limit", o->time_limit_s, "exploration time limit [s] (default: the map's 'time_limit', else the params file's sim.episode.time_limit_s)");
+  cmd->add_option("--coverage-target", o->coverage_target,
+                  "success when this share of the reachable free cells is explored, in (0,1] (default: sim.episode.coverage_target, 0.95)");
+  cmd->add_option("--config", o->config, "params YAML (planner sections and sim; see gvdtg print-params); flags override it");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "no progress display");
-  cmd->add_flag("--return-home", o->return_home, "drive back to the start after exploring (time reported apart)");
+  cmd->add_flag("--return-home", o->return_home, "drive back to the start after exploring (time reported apart; or sim.episode.return_home)");
   cmd->callback([o, &selected] { selected = [o] { return runExplore(*o); }; });
 }
 

@@ -15,4 +15,10 @@ using Command = std::function<int()>;
 /// `gvdtg explore`: one simulated exploration episode, outputs written into --out.
 void addExploreCommand(CLI::App& app, Command& selected);
 
+/// `gvdtg topo`: the GVD-TG stages on a static map, graph.json and topology.png written into --out.
+void addTopoCommand(CLI::App& app, Command& selected);
+
+/// `gvdtg print-params`: the params file with every default, on stdout.
+void addPrintParamsCommand(CLI::App& app, Command& selected);
+
 }  // namespace gvdtg::cli

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   gvdtg::cli::Command selected;
   gvdtg::cli::addExploreCommand(app, selected);
+  gvdtg::cli::addTopoCommand(app, selected);
+  gvdtg::cli::addPrintParamsCommand(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,12 +10,68 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/io/map_io.hpp"
+#include "io/internal/figure_canvas.hpp"
 
 namespace gvdtg::io {
+
+namespace internal {
+
+MapCanvas renderMapCanvas(const OccupancyGrid& gt, const OccupancyGrid& explored, const FigureOptions& opts,
+                          const char* who) {
+  if (!explored.empty() && !explored.sameGeometry(gt)) {
+    throw InvalidMapError(std::string(who) + ": the explored map's geometry differs from the ground truth's");
+  }
+  const int w = gt.width();
+  const int h = gt.height();
+  if (w == 0 || h == 0) throw InvalidMapError(std::string(who) + ": the map is empty");
+  const int longer = std::max(w, h);
+  MapCanvas canvas;
+  canvas.scale = std::clamp((std::max(opts.min_size_px, 1) + longer - 1) / longer, 1, std::max(opts.max_scale, 1));
+  canvas.height_cells = h;
+  canvas.resolution = gt.resolution();
+  canvas.origin = gt.origin();
+  cv::Mat cells(h, w, CV_8UC3);
+  namespace fc = figure_colours;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      std::array<std::uint8_t, 3> c = fc::kOutside;
+      switch (gt(x, y)) {
+        case CellState::Occupied: c = fc::kObstacle; break;
+        case CellState::Unknown: c = fc::kOutside; break;
+        case CellState::Free:
+          c = !explored.empty() && explored(x, y) == CellState::Free ? fc::kExploredFree : fc::kUnexploredFree;
+          break;
+      }
+      cells.at<cv::Vec3b>(h - 1 - y, x) = bgr(c);  // map row 0 at the bottom
+    }
+  }
+  cv::resize(cells, canvas.image, cv::Size(w * canvas.scale, h * canvas.scale), 0, 0, cv::INTER_NEAREST);
+  return canvas;
+}
+
+void writePngAtomic(const std::string& path, const cv::Mat& img, const char* who) {
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", img, png)) throw IoError(std::string(who) + ": PNG encoding failed for '" + path + "'");
+  writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
+RgbImage toRgbImage(const cv::Mat& img) {
+  cv::Mat rgb;
+  cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
+  RgbImage out;
+  out.width = rgb.cols;
+  out.height = rgb.rows;
+  out.rgb.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
+  return out;
+}
+
+}  // namespace internal
+
 namespace {
 
-cv::Vec3b bgr(const std::array<std::uint8_t, 3>& c) { return {c[2], c[1], c[0]}; }
-cv::Scalar bgrScalar(const std::array<std::uint8_t, 3>& c) { return {double(c[2]), double(c[1]), double(c[0])}; }
+using internal::bgrScalar;
+using internal::kShift;
+namespace fc = figure_colours;
 
 // The turbo colour map as 256 BGR entries.
 cv::Mat turboLut() {
@@ -38,37 +94,10 @@ std::vector<cv::Point> starPolygon(cv::Point2d c, double r_outer) {
 
 cv::Mat render(const OccupancyGrid& gt, const OccupancyGrid& explored, const std::vector<sim::TrajectorySample>& traj,
                const FigureOptions& opts) {
-  if (!explored.empty() && !explored.sameGeometry(gt)) {
-    throw InvalidMapError("renderTrajectoryFigure(): the explored map's geometry differs from the ground truth's");
-  }
-  const int w = gt.width();
-  const int h = gt.height();
-  if (w == 0 || h == 0) throw InvalidMapError("renderTrajectoryFigure(): the ground-truth map is empty");
-  const int longer = std::max(w, h);
-  const int scale = std::clamp((std::max(opts.min_size_px, 1) + longer - 1) / longer, 1, std::max(opts.max_scale, 1));
-  cv::Mat cells(h, w, CV_8UC3);
-  namespace fc = figure_colours;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      std::array<std::uint8_t, 3> c = fc::kOutside;
-      switch (gt(x, y)) {
-        case CellState::Occupied: c = fc::kObstacle; break;
-        case CellState::Unknown: c = fc::kOutside; break;
-        case CellState::Free:
-          c = !explored.empty() && explored(x, y) == CellState::Free ? fc::kExploredFree : fc::kUnexploredFree;
-          break;
-      }
-      cells.at<cv::Vec3b>(h - 1 - y, x) = bgr(c);  // map row 0 at the bottom
-    }
-  }
-  cv::Mat map_img;
-  cv::resize(cells, map_img, cv::Size(w * scale, h * scale), 0, 0, cv::INTER_NEAREST);
-
-  const double res = gt.resolution();
-  const Point2 o = gt.origin();
-  auto toPx = [&](double x, double y) {
-    return cv::Point2d((x - o.x) / res * scale, h * scale - (y - o.y) / res * scale);
-  };
+  internal::MapCanvas canvas = internal::renderMapCanvas(gt, explored, opts, "renderTrajectoryFigure()");
+  cv::Mat& map_img = canvas.image;
+  const int scale = canvas.scale;
+  auto toPx = [&](double x, double y) { return canvas.toPx({x, y}); };
   const cv::Mat lut = turboLut();
   const double t0 = traj.empty() ? 0.0 : traj.front().t;
   const double t1 = traj.empty() ? 0.0 : traj.back().t;
@@ -78,8 +107,7 @@ cv::Mat render(const OccupancyGrid& gt, const OccupancyGrid& explored, const std
     return cv::Scalar(c[0], c[1], c[2]);
   };
   const int thickness = std::max(2, scale / 2);
-  constexpr int kShift = 4;  // sub-pixel precision for the drawing calls
-  auto fixed = [&](cv::Point2d p) { return cv::Point(static_cast<int>(std::lround(p.x * (1 << kShift))), static_cast<int>(std::lround(p.y * (1 << kShift)))); };
+  auto fixed = [](cv::Point2d p) { return internal::MapCanvas::fixedPx(p); };
   for (std::size_t i = 1; i < traj.size(); ++i) {
     const cv::Point2d a = toPx(traj[i - 1].x, traj[i - 1].y);
     const cv::Point2d b = toPx(traj[i].x, traj[i].y);
@@ -123,22 +151,12 @@ cv::Mat render(const OccupancyGrid& gt, const OccupancyGrid& explored, const std
 
 RgbImage renderTrajectoryFigure(const OccupancyGrid& ground_truth, const OccupancyGrid& explored,
                                 const std::vector<sim::TrajectorySample>& trajectory, const FigureOptions& opts) {
-  const cv::Mat img = render(ground_truth, explored, trajectory, opts);
-  cv::Mat rgb;
-  cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
-  RgbImage out;
-  out.width = rgb.cols;
-  out.height = rgb.rows;
-  out.rgb.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
-  return out;
+  return internal::toRgbImage(render(ground_truth, explored, trajectory, opts));
 }
 
 void writeTrajectoryPng(const std::string& path, const OccupancyGrid& ground_truth, const OccupancyGrid& explored,
                         const std::vector<sim::TrajectorySample>& trajectory, const FigureOptions& opts) {
-  const cv::Mat img = render(ground_truth, explored, trajectory, opts);
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", img, png)) throw IoError("writeTrajectoryPng(): PNG encoding failed for '" + path + "'");
-  writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  internal::writePngAtomic(path, render(ground_truth, explored, trajectory, opts), "writeTrajectoryPng()");
 }
 
 }  // namespace gvdtg::io

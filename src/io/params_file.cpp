@@ -101,6 +101,67 @@ void bind(V& v, baselines::ExploreLiteParams& p) {
   v.field("clearance_margin_m", p.clearance_margin_m, "extra inflation beyond the robot radius [m]");
 }
 
+template <typename V>
+void bind(V& v, sim::RobotParams& p) {
+  v.field("radius_m", p.radius_m, "footprint disk radius [m], > 0");
+  v.field("v_max_mps", p.v_max_mps, "forward speed limit [m/s], > 0");
+  v.field("omega_max_radps", p.omega_max_radps, "turn rate limit [rad/s], > 0");
+}
+template <typename V>
+void bind(V& v, sim::LidarParams& p) {
+  v.field("fov_rad", p.fov_rad, "field of view [rad], in (0, 2pi]");
+  v.field("angular_step_rad", p.angular_step_rad, "angle between beams [rad], in (0, fov]");
+  v.field("range_min_m", p.range_min_m, "readings below this are dropped [m], >= 0");
+  v.field("range_max_m", p.range_max_m, "maximum range [m], > range_min");
+  v.field("rate_hz", p.rate_hz, "scan rate [Hz], > 0");
+  v.field("noise_sigma_m", p.noise_sigma_m, "Gaussian range noise std-dev [m], >= 0");
+}
+template <typename V>
+void bind(V& v, sim::MapperParams& p) {
+  v.field("logodds_hit", p.logodds_hit, "added to the hit cell [log-odds], > 0");
+  v.field("logodds_miss", p.logodds_miss, "added to each traversed cell [log-odds], < 0");
+  v.field("logodds_min", p.logodds_min, "lower clamp [log-odds], < 0");
+  v.field("logodds_max", p.logodds_max, "upper clamp [log-odds], > 0");
+  v.field("occupied_threshold", p.occupied_threshold, "Occupied when log-odds > this");
+  v.field("hit_extension_m", p.hit_extension_m, "hit cell taken this far beyond the range [m], < one cell");
+}
+template <typename V>
+void bind(V& v, sim::FollowerParams& p) {
+  v.field("lookahead_m", p.lookahead_m, "carrot distance along the path [m], > 0");
+  v.field("corridor_tolerance_m", p.corridor_tolerance_m, "chord robot->carrot stays this close to the path [m]");
+  v.field("rotate_enter_rad", p.rotate_enter_rad, "turn in place above this heading error [rad]");
+  v.field("rotate_exit_rad", p.rotate_exit_rad, "... until it falls below this [rad]");
+  v.field("rotate_gain", p.rotate_gain, "omega = gain * error while turning in place [1/s]");
+  v.field("goal_tolerance_m", p.goal_tolerance_m, "goal reached within this distance [m]");
+  v.field("slowdown_distance_m", p.slowdown_distance_m, "speed ramps down over this remaining length [m]");
+  v.field("v_min_mps", p.v_min_mps, "floor of the ramped speed [m/s]");
+}
+template <typename V>
+void bind(V& v, sim::EpisodeParams& p) {
+  // The seed is deliberately absent: it comes from the command line.
+  v.field("dt_s", p.dt_s, "fixed simulation step [s], > 0");
+  v.field("replan_period_s", p.replan_period_s, "planner called at least this often [s], >= dt");
+  v.field("time_limit_s", p.time_limit_s, "exploration time limit [s] (a map's time_limit and --time-limit win)");
+  v.field("coverage_target", p.coverage_target, "success when coverage >= this, in (0, 1]");
+  v.field("no_progress_window_s", p.no_progress_window_s, "no progress over this long -> failure [s]");
+  v.field("no_progress_distance_m", p.no_progress_distance_m, "... i.e. moved less than this [m]");
+  v.field("coverage_sample_period_s", p.coverage_sample_period_s, "coverage curve period [s], >= dt");
+  v.field("blocked_check_margin_m", p.blocked_check_margin_m, "path blocked check uses radius minus this [m]");
+  v.field("return_home", p.return_home, "after exploring, drive back to the start");
+  v.field("return_time_limit_s", p.return_time_limit_s, "time budget of the return [s]");
+  v.field("return_clearance_m", p.return_clearance_m, "extra clearance of the return path [m]");
+}
+
+// The sub-sections of the section "sim".
+template <typename MakeVisitor>
+void forEachSimSection(sim::SimParams& p, MakeVisitor&& make) {
+  make("robot", p.robot);
+  make("lidar", p.lidar);
+  make("mapper", p.mapper);
+  make("follower", p.follower);
+  make("episode", p.episode);
+}
+
 // Visits every section of the params file with a section visitor made by `make(name)`.
 template <typename MakeVisitor>
 void forEachSection(ParamsFile& p, MakeVisitor&& make) {
@@ -135,6 +196,25 @@ ParamsFile parseParams(const std::string& text, const std::string& origin) {
     bind(r, params);
     r.rejectUnknownKeys();
   });
+  sections.insert("sim");
+  if (const YAML::Node sim = root["sim"]) {
+    if (!sim.IsMap()) throw InvalidParamsError(origin + ": sim must be a mapping of sub-sections");
+    std::set<std::string> subs;
+    forEachSimSection(out.sim, [&](const char* name, auto& params) {
+      subs.insert(name);
+      SectionReader r(sim[name], origin, std::string("sim.") + name);
+      bind(r, params);
+      r.rejectUnknownKeys();
+    });
+    for (const auto& kv : sim) {
+      const std::string k = kv.first.as<std::string>();
+      if (!subs.count(k)) {
+        std::string known;
+        for (const auto& n : subs) known += (known.empty() ? "" : ", ") + n;
+        throw InvalidParamsError(origin + ": unknown section 'sim." + k + "' (known: " + known + ")");
+      }
+    }
+  }
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (!sections.count(k)) {
@@ -147,6 +227,7 @@ ParamsFile parseParams(const std::string& text, const std::string& origin) {
     out.gvdtg.validate();
     out.nearest_frontier.validate();
     out.explore_lite.validate();
+    out.sim.validate();
   } catch (const InvalidParamsError& e) {
     throw InvalidParamsError(origin + ": " + e.what());
   }
@@ -164,7 +245,7 @@ ParamsFile loadParams(const std::string& path) {
 std::string dumpParams(const ParamsFile& params) {
   ParamsFile p = params;
   YAML::Emitter out;
-  out.SetDoublePrecision(12);
+  out.SetDoublePrecision(15);  // enough that the shipped defaults read back (nearly) bit-exact
   out << YAML::BeginMap;
   forEachSection(p, [&](const char* name, auto& section) {
     out << YAML::Key << name << YAML::Value << YAML::BeginMap;
@@ -172,6 +253,14 @@ std::string dumpParams(const ParamsFile& params) {
     bind(w, section);
     out << YAML::EndMap;
   });
+  out << YAML::Key << "sim" << YAML::Value << YAML::BeginMap;
+  forEachSimSection(p.sim, [&](const char* name, auto& section) {
+    out << YAML::Key << name << YAML::Value << YAML::BeginMap;
+    SectionWriter w(out);
+    bind(w, section);
+    out << YAML::EndMap;
+  });
+  out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string("# gvdtg params file: every key with its default. Absent keys keep the default.\n") + out.c_str() +
          "\n";

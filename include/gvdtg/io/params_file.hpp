@@ -8,6 +8,7 @@
 #include "gvdtg/baselines/explore_lite.hpp"
 #include "gvdtg/baselines/nearest_frontier.hpp"
 #include "gvdtg/planner/gvdtg_planner.hpp"
+#include "gvdtg/sim/sim_params.hpp"
 
 namespace gvdtg::io {
 
@@ -16,6 +17,9 @@ struct ParamsFile {
   planner::GvdtgParams gvdtg;                    ///< sections denoise, gvd, topology, graph, frontier, viewpoint, explorer
   baselines::NearestFrontierParams nearest_frontier;  ///< section nearest_frontier
   baselines::ExploreLiteParams explore_lite;     ///< section explore_lite
+  /// Section sim with sub-sections robot, lidar, mapper, follower, episode. The seed
+  /// (episode.seed) is not part of the file: drivers take it from the command line.
+  sim::SimParams sim;
 };
 
 /// Reads and validates a params file. @throw IoError if unreadable; InvalidParamsError naming

@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// End-to-end tests of the gvdtg binary: help, explore and topo on tiny handmade maps, print-params,
+// and the bad-input matrix of issue 8 (exit 2, a message naming the culprit, nothing written).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/io/map_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("gvdtg_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs the binary with `args` (already shell-quoted where needed).
+  RunResult run(const std::string& args) const {
+    const fs::path so = dir_ / "stdout.txt";
+    const fs::path se = dir_ / "stderr.txt";
+    const std::string cmd = std::string("'") + GVDTG_CLI_PATH + "' " + args + " >'" + so.string() + "' 2>'" + se.string() + "'";
+    const int status = std::system(cmd.c_str());
+    RunResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(so);
+    r.err = slurp(se);
+    return r;
+  }
+
+  /// A 3 m x 3 m walled room (60 x 60 cells at 0.05 m) with a start key, written as map.yaml.
+  fs::path writeRoom(const std::string& name = "room") const {
+    gvdtg::OccupancyGrid g(60, 60, 0.05, {0.0, 0.0}, gvdtg::CellState::Free);
+    for (int i = 0; i < 60; ++i) {
+      g.set({i, 0}, gvdtg::CellState::Occupied);
+      g.set({i, 59}, gvdtg::CellState::Occupied);
+      g.set({0, i}, gvdtg::CellState::Occupied);
+      g.set({59, i}, gvdtg::CellState::Occupied);
+    }
+    for (int y = 0; y < 35; ++y) g.set({30, y}, gvdtg::CellState::Occupied);  // a wall half across the room
+    gvdtg::io::MapMetadata meta;
+    meta.start = gvdtg::Pose2{0.75, 0.75, 0.0};
+    meta.time_limit_s = 200.0;
+    const fs::path yaml = dir_ / (name + ".yaml");
+    gvdtg::io::saveMap(g, yaml.string(), meta);
+    return yaml;
+  }
+
+  /// A map YAML with the given body beside a valid 4 x 4 PGM (unless the body names another image).
+  fs::path writeYaml(const std::string& name, const std::string& body) const {
+    spit(dir_ / "ok.pgm", std::string("P5\n4 4\n255\n") + std::string(16, static_cast<char>(254)));
+    const fs::path p = dir_ / name;
+    spit(p, body);
+    return p;
+  }
+
+  /// The map_server keys every test YAML needs besides image / resolution / origin.
+  static std::string keys() { return "mode: trinary\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"; }
+
+  static std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+  /// Asserts exit code 2, every fragment in stderr, and that `out` is absent or empty.
+  void expectBadInput(const std::string& args, const std::vector<std::string>& fragments) const {
+    const fs::path out = dir_ / "out";
+    fs::remove_all(out);
+    const RunResult r = run(args + " --out " + q(out));
+    EXPECT_EQ(r.code, 2) << args << "\nstderr: " << r.err;
+    for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << args << "\nmissing '" << f << "' in: " << r.err;
+    if (fs::exists(out)) {
+      EXPECT_TRUE(fs::is_directory(out) && fs::is_empty(out)) << args << ": files left in --out";
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, HelpOnEveryCommandExitsZero) {
+  for (const std::string args : {"--help", "explore --help", "topo --help", "print-params --help"}) {
+    const RunResult r = run(args);
+    EXPECT_EQ(r.code, 0) << args << ": " << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
+  }
+  EXPECT_EQ(run("").code, 2);            // a sub-command is required
+  EXPECT_EQ(run("no-such-command").code, 2);
+}
+
+TEST_F(CliTest, PrintParamsEqualsShippedConfig) {
+  const RunResult r = run("print-params");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, slurp(fs::path(GVDTG_SOURCE_DIR) / "config" / "gvdtg.yaml"))
+      << "config/gvdtg.yaml drifted: regenerate it with gvdtg print-params";
+  EXPECT_NE(r.out.find("sim:"), std::string::npos);
+  EXPECT_EQ(r.out.find("seed:"), std::string::npos) << "the seed must stay out of the params file";
+}
+
+TEST_F(CliTest, ExploreTinyRoomWritesEveryOutput) {
+  const fs::path map = writeRoom();
+  const fs::path out = dir_ / "out";
+  const RunResult r = run("explore --quiet --map " + q(map) + " --seed 3 --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"metrics.json", "trajectory.csv", "trajectory.png", "map.yaml", "map.pgm"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_GT(fs::file_size(out / f), 0u) << f;
+  }
+  const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  EXPECT_EQ(m.at("map"), "room");
+  EXPECT_EQ(m.at("seed"), 3);
+  EXPECT_TRUE(m.at("success").get<bool>()) << m.dump();
+  EXPECT_GE(m.at("coverage").get<double>(), 0.95);
+  // The written map reads back with the room's geometry.
+  const gvdtg::io::LoadedMap back = gvdtg::io::loadMap((out / "map.yaml").string());
+  EXPECT_EQ(back.grid.width(), 60);
+  EXPECT_EQ(back.grid.height(), 60);
+  const std::string csv = slurp(out / "trajectory.csv");
+  EXPECT_EQ(csv.rfind("t,x,y,yaw\n", 0), 0u);
+}
+
+TEST_F(CliTest, ExploreParamsFileSimSectionAndFlagsOverride) {
+  const fs::path map = writeRoom();
+  const fs::path cfg = dir_ / "p.yaml";
+  spit(cfg, "sim:\n  episode: {time_limit_s: 7, coverage_target: 0.2}\n");
+  const fs::path out = dir_ / "out";
+  // The map's time_limit (200 s) beats the file's; the file's coverage target applies.
+  RunResult r = run("explore --quiet --map " + q(map) + " --config " + q(cfg) + " --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  EXPECT_DOUBLE_EQ(m.at("time_limit_s").get<double>(), 200.0);
+  EXPECT_TRUE(m.at("success").get<bool>());
+  const double t_low_target = m.at("exploration_time_s").get<double>();
+  // --time-limit beats both.
+  r = run("explore --quiet --map " + q(map) + " --config " + q(cfg) + " --time-limit 3 --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  EXPECT_DOUBLE_EQ(m.at("time_limit_s").get<double>(), 3.0);
+  // --coverage-target beats the file's 0.2: reaching 0.95 takes longer than reaching 0.2.
+  r = run("explore --quiet --map " + q(map) + " --config " + q(cfg) + " --coverage-target 0.95 --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  EXPECT_GT(m.at("exploration_time_s").get<double>(), t_low_target);
+}
+
+TEST_F(CliTest, TopoTinyRoomWritesGraphAndFigure) {
+  const fs::path map = writeRoom();
+  const fs::path out = dir_ / "topo";
+  const RunResult r = run("topo --map " + q(map) + " --robot 2.2,2.2 --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "topology.png"));
+  const auto j = nlohmann::json::parse(slurp(out / "graph.json"));
+  EXPECT_EQ(j.at("map"), "room");
+  EXPECT_GT(j.at("gvd_nodes").size(), 0u);
+  EXPECT_GT(j.at("topo_nodes").size(), 0u);
+  EXPECT_GT(j.at("edges").size(), 0u);
+  EXPECT_TRUE(j.at("frontiers").empty()) << "an all-known room has no frontier";
+  EXPECT_DOUBLE_EQ(j.at("robot")[0].get<double>(), 2.2);
+  EXPECT_TRUE(j.at("stats").contains("cache_hit_rate"));
+}
+
+// ---- the bad-input matrix (issue 8) ----
+
+TEST_F(CliTest, BadMapFiles) {
+  expectBadInput("explore --map " + q(dir_ / "missing.yaml"), {"missing.yaml"});
+  expectBadInput("explore --map " + q(writeYaml("noimg.yaml", keys() + "image: nothere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
+                 {"nothere.pgm"});
+  expectBadInput("explore --map " + q(writeYaml("list.yaml", "- a\n- b\n")), {"list.yaml", "mapping"});
+  expectBadInput("explore --map " + q(writeYaml("nores.yaml", keys() + "image: ok.pgm\norigin: [0, 0, 0]\n")), {"resolution"});
+  for (const std::string res : {"-0.05", "0", ".nan", "1e12"}) {
+    expectBadInput("explore --map " + q(writeYaml("res.yaml", keys() + "image: ok.pgm\nresolution: " + res + "\norigin: [0, 0, 0]\n")),
+                   {"res.yaml", "resolution"});
+  }
+  expectBadInput("explore --map " +
+                     q(writeYaml("occ.yaml", "mode: trinary\nnegate: 0\nfree_thresh: 0.196\nimage: ok.pgm\nresolution: 0.05\n"
+                                               "origin: [0, 0, 0]\noccupied_thresh: 1.5\n")),
+                 {"occupied_thresh"});
+  expectBadInput("explore --map " + q(writeYaml("free.yaml", "mode: trinary\nnegate: 0\nimage: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                                                               "occupied_thresh: 0.3\nfree_thresh: 0.6\n")),
+                 {"free_thresh"});
+  // Image over the dimension limit, and a truncated PGM.
+  spit(dir_ / "wide.pgm", "P5\n20001 1\n255\n" + std::string(20001, static_cast<char>(254)));
+  spit(dir_ / "wide.yaml", keys() + "image: wide.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  expectBadInput("explore --map " + q(dir_ / "wide.yaml"), {"wide.pgm", "20001"});
+  spit(dir_ / "cut.pgm", "P5\n10 10\n255\n" + std::string(50, static_cast<char>(254)));
+  spit(dir_ / "cut.yaml", keys() + "image: cut.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  expectBadInput("explore --map " + q(dir_ / "cut.yaml"), {"cut.pgm", "truncated"});
+  // The same map errors reach `topo` too.
+  expectBadInput("topo --map " + q(dir_ / "cut.yaml"), {"cut.pgm", "truncated"});
+}
+
+TEST_F(CliTest, BadStartsAndEpisodeFlags) {
+  const std::string map = "explore --quiet --map " + q(writeRoom());
+  expectBadInput(map + " --start 100,100,0", {"start", "outside"});
+  expectBadInput(map + " --start 0.01,0.01,0", {"start", "obstacle"});
+  expectBadInput(map + " --start nan,1,0", {"--start"});
+  expectBadInput(map + " --start 1,1", {"--start"});
+  for (const std::string c : {"0", "1.5", "-0.2", "nan"}) expectBadInput(map + " --coverage-target " + c, {"--coverage-target"});
+  expectBadInput(map + " --time-limit -5", {"--time-limit"});
+  expectBadInput(map + " --planner magic", {"magic", "gvdtg"});
+  const std::string topo = "topo --map " + q(writeRoom());
+  expectBadInput(topo + " --robot 50,50", {"--robot", "outside"});
+  expectBadInput(topo + " --robot 1,x", {"--robot", "'x'"});
+}
+
+TEST_F(CliTest, BadParamsFiles) {
+  const std::string map = q(writeRoom());
+  spit(dir_ / "key.yaml", "gvd: {step_lo_cells: 4}\n");
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "key.yaml"), {"key.yaml", "gvd.step_lo_cells"});
+  expectBadInput("topo --map " + map + " --config " + q(dir_ / "key.yaml"), {"key.yaml", "gvd.step_lo_cells"});
+  spit(dir_ / "type.yaml", "viewpoint: {alpha: lots}\n");
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "type.yaml"), {"type.yaml", "viewpoint.alpha", "number"});
+  spit(dir_ / "simkey.yaml", "sim: {robot: {radius: 0.2}}\n");
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "simkey.yaml"), {"sim.robot.radius"});
+  spit(dir_ / "seed.yaml", "sim: {episode: {seed: 4}}\n");
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "seed.yaml"), {"sim.episode.seed"});
+  spit(dir_ / "simval.yaml", "sim: {lidar: {range_max_m: -1}}\n");
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "simval.yaml"), {"lidar.range_max_m"});
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "none.yaml"), {"none.yaml"});
+}
+
+TEST_F(CliTest, UnwritableOutputFolder) {
+  const std::string map = q(writeRoom());
+  spit(dir_ / "plain_file", "x");
+  const fs::path out = dir_ / "plain_file" / "out";
+  for (const std::string cmd : {"explore --quiet", "topo"}) {
+    const RunResult r = run(cmd + " --map " + map + " --out " + q(out));
+    EXPECT_EQ(r.code, 2) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("plain_file"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  // --out naming an existing regular file.
+  const RunResult r = run("topo --map " + map + " --out " + q(dir_ / "plain_file"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir_ / "plain_file"), "x");
+}
+
+}  // namespace

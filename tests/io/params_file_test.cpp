@@ -56,6 +56,26 @@ TEST(ParamsFileTest, RejectsUnknownKeysWrongTypesAndBadValues) {
   expectParamsError("gvd: {r_max_m: [1, 2]}\n", {"gvd.r_max_m", "number"});
 }
 
+TEST(ParamsFileTest, SimSectionMapsOntoSimParams) {
+  const ParamsFile p = parseParams(
+      "sim:\n  robot: {radius_m: 0.2}\n  lidar: {range_max_m: 5.0}\n  mapper: {logodds_hit: 1.0}\n"
+      "  follower: {lookahead_m: 0.4}\n  episode: {time_limit_s: 42, return_home: true}\n",
+      "p.yaml");
+  EXPECT_DOUBLE_EQ(p.sim.robot.radius_m, 0.2);
+  EXPECT_DOUBLE_EQ(p.sim.lidar.range_max_m, 5.0);
+  EXPECT_DOUBLE_EQ(p.sim.mapper.logodds_hit, 1.0);
+  EXPECT_DOUBLE_EQ(p.sim.follower.lookahead_m, 0.4);
+  EXPECT_DOUBLE_EQ(p.sim.episode.time_limit_s, 42.0);
+  EXPECT_TRUE(p.sim.episode.return_home);
+  EXPECT_EQ(p.sim.episode.seed, sim::EpisodeParams{}.seed);  // untouched
+  EXPECT_DOUBLE_EQ(p.sim.lidar.fov_rad, sim::LidarParams{}.fov_rad);
+  expectParamsError("sim: {episode: {seed: 3}}\n", {"sim.episode.seed", "not a known key"});
+  expectParamsError("sim: {robots: {}}\n", {"unknown section 'sim.robots'"});
+  expectParamsError("sim: 3\n", {"sim", "mapping"});
+  expectParamsError("sim: {robot: {radius_m: fat}}\n", {"sim.robot.radius_m", "number"});
+  expectParamsError("sim: {lidar: {range_max_m: -1}}\n", {"p.yaml", "lidar.range_max_m"});
+}
+
 TEST(ParamsFileTest, DumpRoundTripsAndShippedConfigLoads) {
   const std::string dumped = dumpParams();
   const ParamsFile p = parseParams(dumped, "dump");

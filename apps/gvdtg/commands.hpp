@@ -18,4 +18,10 @@ void addExploreCommand(CLI::App& app, Command& selected);
 /// `gvdtg bench`: maps × planners × seeds into --out, then the reports; or --merge folders.
 void addBenchCommand(CLI::App& app, Command& selected);
 
+/// `gvdtg topo`: the GVD-TG stages on a static map, graph.json and topology.png written into --out.
+void addTopoCommand(CLI::App& app, Command& selected);
+
+/// `gvdtg print-params`: the params file with every default, on stdout.
+void addPrintParamsCommand(CLI::App& app, Command& selected);
+
 }  // namespace gvdtg::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   gvdtg::cli::Command selected;
   gvdtg::cli::addExploreCommand(app, selected);
   gvdtg::cli::addBenchCommand(app, selected);
+  gvdtg::cli::addTopoCommand(app, selected);
+  gvdtg::cli::addPrintParamsCommand(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

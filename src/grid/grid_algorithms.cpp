@@ -332,6 +332,37 @@ GridPath pathFromDistanceField(const OccupancyGrid& grid, const std::vector<floa
   return p;
 }
 
+std::vector<int> labelComponents(const OccupancyGrid& grid, const Passable& passable) {
+  std::vector<int> label(grid.size(), -1);
+  std::vector<std::uint8_t> pass(grid.size(), 0);
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) pass[grid.index(x, y)] = passable(x, y) ? 1 : 0;
+  }
+  auto ok = [&](int x, int y) { return grid.inBounds(x, y) && pass[grid.index(x, y)]; };
+  int next = 0;
+  std::vector<std::size_t> stack;
+  for (std::size_t s = 0; s < grid.size(); ++s) {
+    if (!pass[s] || label[s] >= 0) continue;
+    label[s] = next;
+    stack.assign(1, s);
+    while (!stack.empty()) {
+      const CellIndex c = grid.cellOf(stack.back());
+      stack.pop_back();
+      for (int k = 0; k < 8; ++k) {
+        const int nx = c.x + kDx[k];
+        const int ny = c.y + kDy[k];
+        if (!ok(nx, ny) || (k >= 4 && !(ok(nx, c.y) && ok(c.x, ny)))) continue;
+        const std::size_t ni = grid.index(nx, ny);
+        if (label[ni] >= 0) continue;
+        label[ni] = next;
+        stack.push_back(ni);
+      }
+    }
+    ++next;
+  }
+  return label;
+}
+
 std::vector<Point2> toWorld(const OccupancyGrid& grid, const std::vector<CellIndex>& cells) {
   std::vector<Point2> out;
   out.reserve(cells.size());

@@ -146,6 +146,10 @@ TEST(AStarTest, BidirectionalMatchesPlainCostOnRandomGrids) {
     auto p1 = aStar(g, a, b, pass);
     auto p2 = bidirectionalAStar(g, a, b, pass);
     ASSERT_EQ(p1.found(), p2.found()) << "k=" << k;
+    if (pass(a.x, a.y) && pass(b.x, b.y)) {
+      const auto lab = labelComponents(g, pass);
+      ASSERT_EQ(p1.found(), lab[g.index(a)] == lab[g.index(b)]) << "k=" << k;
+    }
     if (!p1.found()) continue;
     ++found;
     ASSERT_NEAR(p1.length_cells, p2.length_cells, 1e-9) << "k=" << k;
@@ -160,6 +164,9 @@ TEST(AStarTest, BidirectionalMatchesPlainCostOnRandomGrids) {
       len += std::hypot(ddx, ddy);
     }
     ASSERT_NEAR(len, p2.length_cells, 1e-9);
+    // Components agree with reachability.
+    const auto labels = labelComponents(g, pass);
+    ASSERT_EQ(labels[g.index(a)], labels[g.index(b)]);
     // Dijkstra agrees too.
     auto field = distanceField(g, a, pass);
     ASSERT_NEAR(field[g.index(b)], p1.length_cells, 1e-3);

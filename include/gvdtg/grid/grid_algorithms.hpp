@@ -63,6 +63,11 @@ std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source, co
 GridPath pathFromDistanceField(const OccupancyGrid& grid, const std::vector<float>& field, CellIndex goal,
                                const Passable& passable);
 
+/// Labels the connected components of passable cells under the move rules of aStar() (8-connected,
+/// no corner cutting): two cells share a label exactly when aStar() finds a path between them.
+/// Impassable cells hold -1. O(map).
+std::vector<int> labelComponents(const OccupancyGrid& grid, const Passable& passable);
+
 /// Converts grid cells to world points (cell centres).
 std::vector<Point2> toWorld(const OccupancyGrid& grid, const std::vector<CellIndex>& cells);
 

@@ -72,7 +72,7 @@ struct GraphStats {
   std::size_t stranded = 0;            ///< GVD nodes whose cell is blocked for the robot (isolated)
   std::size_t joins_gvd = 0;           ///< straight joins added this cycle
   std::size_t joins_astar = 0;         ///< A* joins added this cycle
-  std::size_t astar_failures = 0;      ///< A* searches that found no path this cycle
+  std::size_t astar_failures = 0;      ///< A* joins impossible this cycle (free space separates them, or the search failed)
   std::size_t edges_rechecked = 0;     ///< edges re-validated because the map changed under them
 };
 

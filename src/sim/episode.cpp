@@ -248,7 +248,7 @@ class Episode {
 
   // Advances one step with the follower's command; false (robot stopped) on a collision.
   bool step(Metrics& m, double& distance_m) {
-    const Twist cmd = follower_.command(pose_);
+    const Twist cmd = follower_.command(pose_, p_.episode.dt_s);
     const Pose2 next = integrateUnicycle(pose_, cmd.v, cmd.omega, p_.episode.dt_s);
     ++k_;
     const double t = simTime(k_, p_.episode.dt_s);

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/sim/world.hpp"
+
 namespace gvdtg::sim {
 namespace {
 
@@ -15,6 +18,9 @@ double projectParam(Point2 p, Point2 a, Point2 b) {
   if (len2 <= 0.0) return 0.0;
   return std::clamp(((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / len2, 0.0, 1.0);
 }
+
+// Heading error below which the robot counts as facing a target [rad].
+constexpr double kRecoverAlignRad = 0.05;
 
 Point2 lerp(Point2 a, Point2 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
 
@@ -28,14 +34,42 @@ PathFollower::PathFollower(const RobotParams& robot, const FollowerParams& param
 }
 
 void PathFollower::setPath(std::vector<Point2> path) {
+  // The turn-in-place state is kept: the next command() re-evaluates it against the new path with
+  // the same hysteresis, so a replan towards the same side neither stops nor restarts a turn.
   path_ = std::move(path);
   segment_ = 0;
   seg_t_ = 0.0;
   reached_ = path_.empty();
+  recovering_ = false;
+}
+
+void PathFollower::clear() {
+  setPath({});
   rotating_ = false;
 }
 
-void PathFollower::clear() { setPath({}); }
+Point2 PathFollower::closestPathPoint(Point2 p) const {
+  if (path_.size() < 2) return path_.empty() ? p : path_[0];
+  // Only the part of the path around the robot's projection: from the segment before it to
+  // lookahead + 0.5 m ahead, so a far part of a path that loops back is never mistaken for it.
+  const double window = params_.lookahead_m + 0.5;
+  double best = std::numeric_limits<double>::infinity();
+  Point2 out = path_[segment_];
+  double ahead = 0.0;
+  for (std::size_t i = segment_ > 0 ? segment_ - 1 : 0; i + 1 < path_.size(); ++i) {
+    const Point2 q = lerp(path_[i], path_[i + 1], projectParam(p, path_[i], path_[i + 1]));
+    const double d = distance(p, q);
+    if (d < best) {
+      best = d;
+      out = q;
+    }
+    if (i >= segment_) ahead += distance(path_[i], path_[i + 1]) * (i == segment_ ? 1.0 - seg_t_ : 1.0);
+    if (ahead > window) break;
+  }
+  return out;
+}
+
+double PathFollower::distanceToPath(Point2 p) const { return distance(p, closestPathPoint(p)); }
 
 void PathFollower::advanceProjection(Point2 p) {
   if (path_.size() < 2) return;
@@ -62,15 +96,13 @@ void PathFollower::advanceProjection(Point2 p) {
   seg_t_ = best_t;
 }
 
-Point2 PathFollower::chooseCarrot(Point2 p) const {
+Point2 PathFollower::chooseCarrot(Point2 p, double lookahead) const {
   if (path_.size() < 2) return path_.back();
   const Point2 q0 = lerp(path_[segment_], path_[segment_ + 1], seg_t_);
   std::vector<Point2> between;  // path vertices passed so far, from q0 towards the candidate
   Point2 best = path_[segment_ + 1];
   double travelled = distance(q0, path_[segment_ + 1]);
-  if (travelled >= params_.lookahead_m) {
-    return lerp(q0, path_[segment_ + 1], params_.lookahead_m / travelled);
-  }
+  if (travelled >= lookahead) return lerp(q0, path_[segment_ + 1], lookahead / travelled);
   auto chord_ok = [&](Point2 c) {
     for (const Point2& v : between) {
       if (distToSegment(v, p, c) > params_.corridor_tolerance_m) return false;
@@ -80,8 +112,8 @@ Point2 PathFollower::chooseCarrot(Point2 p) const {
   for (std::size_t j = segment_ + 1; j + 1 < path_.size(); ++j) {
     between.push_back(path_[j]);
     const double seg = distance(path_[j], path_[j + 1]);
-    const bool beyond = travelled + seg >= params_.lookahead_m;
-    const Point2 c = beyond ? lerp(path_[j], path_[j + 1], (params_.lookahead_m - travelled) / seg) : path_[j + 1];
+    const bool beyond = travelled + seg >= lookahead;
+    const Point2 c = beyond ? lerp(path_[j], path_[j + 1], (lookahead - travelled) / seg) : path_[j + 1];
     if (!chord_ok(c)) break;
     best = c;
     if (beyond) break;
@@ -97,7 +129,8 @@ double PathFollower::remainingLength(Point2 p) const {
   return len;
 }
 
-Twist PathFollower::command(const Pose2& pose) {
+Twist PathFollower::command(const Pose2& pose, double dt_s) {
+  if (!(dt_s > 0.0)) throw InvalidParamsError("PathFollower::command(): dt_s must be > 0");
   if (reached_ || path_.empty()) return {};
   const Point2 p = pose.position();
   advanceProjection(p);
@@ -107,28 +140,77 @@ Twist PathFollower::command(const Pose2& pose) {
     reached_ = true;
     return {};
   }
-  carrot_ = chooseCarrot(p);
+  auto errorTo = [&](Point2 c) { return wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw); };
+  carrot_ = chooseCarrot(p, params_.lookahead_m);
   if (distance(p, carrot_) < 1e-6) carrot_ = path_.back();
+  double err = errorTo(carrot_);
+  // Bring the carrot closer while the arc through it would bulge more than arc_sagitta_m off its
+  // chord: sagitta = (d/2)·tan(|e|/2). Two passes, since a closer carrot changes e a little.
+  for (int pass = 0; pass < 2 && std::abs(err) < 0.5 * M_PI; ++pass) {
+    const double d = distance(p, carrot_);
+    const double half = std::tan(0.5 * std::abs(err));
+    if (0.5 * d * half <= params_.arc_sagitta_m) break;
+    const double shorter = std::max(params_.min_lookahead_m, 2.0 * params_.arc_sagitta_m / half);
+    if (shorter >= d) break;
+    const Point2 c = chooseCarrot(p, shorter);
+    if (distance(p, c) < 1e-6) break;
+    carrot_ = c;
+    err = errorTo(carrot_);
+  }
   const double d = distance(p, carrot_);
-  const double err = wrapAngle(std::atan2(carrot_.y - p.y, carrot_.x - p.x) - pose.yaw);
   const double ae = std::abs(err);
   if (rotating_ && ae < params_.rotate_exit_rad) rotating_ = false;
-  if (!rotating_ && ae > params_.rotate_enter_rad) rotating_ = true;
-  Twist cmd;
-  if (rotating_) {
-    cmd.omega = std::clamp(params_.rotate_gain * err, -robot_.omega_max_radps, robot_.omega_max_radps);
-    return cmd;
+  if (!rotating_ && (ae > params_.rotate_enter_rad || ae >= 0.5 * M_PI)) rotating_ = true;
+  const double w_max = robot_.omega_max_radps;
+  Twist turn;  // turning in place towards the carrot, the always-safe fallback
+  turn.omega = std::clamp(params_.rotate_gain * err, -w_max, w_max);
+  const double dev = distanceToPath(p);
+  if (recovering_ && dev < 0.5 * params_.max_deviation_m) recovering_ = false;
+  if (recovering_) {
+    // Back onto the path: turn towards its closest point, then drive straight at it (the distance
+    // to the path only shrinks along that line).
+    const Point2 q = closestPathPoint(p);
+    const double eq = errorTo(q);
+    Twist back;
+    back.omega = std::clamp(params_.rotate_gain * eq, -w_max, w_max);
+    if (std::abs(eq) < kRecoverAlignRad) {
+      back.omega = 0.0;
+      back.v = std::min(robot_.v_max_mps, distance(p, q) / dt_s);
+    }
+    return back;
   }
+  if (rotating_) return turn;
+
   double v = robot_.v_max_mps;
   if (params_.slowdown_distance_m > 0.0) {
     v = std::max(params_.v_min_mps, robot_.v_max_mps * std::min(1.0, remaining / params_.slowdown_distance_m));
   }
   // Pure-pursuit arc through the carrot; slow down so its turn rate stays within the limit.
   const double kappa = d > 1e-9 ? 2.0 * std::sin(err) / d : 0.0;
-  if (std::abs(kappa) * v > robot_.omega_max_radps) v = robot_.omega_max_radps / std::abs(kappa);
+  if (std::abs(kappa) * v > w_max) v = w_max / std::abs(kappa);
+  Twist cmd;
   cmd.v = std::clamp(v, 0.0, robot_.v_max_mps);
-  cmd.omega = std::clamp(cmd.v * kappa, -robot_.omega_max_radps, robot_.omega_max_radps);
-  return cmd;
+  cmd.omega = std::clamp(cmd.v * kappa, -w_max, w_max);
+
+  // Deviation tube: the step's end and midpoint must stay within max_deviation_m of the path, or
+  // at least not get farther than the robot is now. Slower candidates turn at least as fast
+  // towards the carrot; turning in place never moves the robot and so always passes.
+  const double dt = dt_s;
+  const double bound = std::max(params_.max_deviation_m, dev);
+  auto inside = [&](const Twist& c) {
+    return distanceToPath(integrateUnicycle(pose, c.v, c.omega, 0.5 * dt).position()) <= bound &&
+           distanceToPath(integrateUnicycle(pose, c.v, c.omega, dt).position()) <= bound;
+  };
+  if (inside(cmd)) return cmd;
+  const double w_turn = std::copysign(std::max(std::abs(cmd.omega), std::abs(turn.omega)), err);
+  for (double f = 0.5; f > 0.03; f *= 0.5) {
+    const Twist slower{cmd.v * f, std::clamp(w_turn, -w_max, w_max)};
+    if (inside(slower)) return slower;
+  }
+  // Already facing the carrot but no forward step stays in the tube (the carrot lies beyond a
+  // corner the robot is on the outside of): go back onto the path first instead of waiting.
+  if (std::abs(err) < kRecoverAlignRad) recovering_ = true;
+  return turn;
 }
 
 }  // namespace gvdtg::sim

@@ -54,6 +54,11 @@ void MapperParams::validate() const {
 
 void FollowerParams::validate() const {
   require(finite(lookahead_m) && lookahead_m > 0.0, "follower.lookahead_m", lookahead_m, "finite and > 0");
+  require(finite(min_lookahead_m) && min_lookahead_m > 0.0 && min_lookahead_m <= lookahead_m,
+          "follower.min_lookahead_m", min_lookahead_m, "in (0, lookahead_m]");
+  require(finite(arc_sagitta_m) && arc_sagitta_m > 0.0, "follower.arc_sagitta_m", arc_sagitta_m, "finite and > 0");
+  require(finite(max_deviation_m) && max_deviation_m > 0.0, "follower.max_deviation_m", max_deviation_m,
+          "finite and > 0");
   require(finite(corridor_tolerance_m) && corridor_tolerance_m > 0.0, "follower.corridor_tolerance_m",
           corridor_tolerance_m, "finite and > 0");
   require(finite(rotate_enter_rad) && rotate_enter_rad > 0.0 && rotate_enter_rad <= M_PI,

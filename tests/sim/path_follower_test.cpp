@@ -40,7 +40,10 @@ TEST(PathFollower, TurnsInPlaceOnLargeHeadingError) {
 }
 
 TEST(PathFollower, SlowsDownNearTheGoalAndStopsThere) {
-  PathFollower f(RobotParams{}, FollowerParams{});
+  FollowerParams params;
+  params.slowdown_distance_m = 0.5;
+  params.v_min_mps = 0.05;
+  PathFollower f(RobotParams{}, params);
   f.setPath({{0.0, 0.0}, {2.0, 0.0}});
   const Twist c = f.command({1.8, 0.0, 0.0});  // 0.2 m left of a 0.5 m ramp
   EXPECT_NEAR(c.v, 0.3 * 0.2 / 0.5, 1e-12);
@@ -133,7 +136,7 @@ TEST(PathFollower, EmptyPathIsReachedAndCommandsNothing) {
 
 TEST(PathFollower, RejectsInvalidParams) {
   FollowerParams p;
-  p.rotate_exit_rad = 1.0;  // above rotate_enter
+  p.rotate_exit_rad = p.rotate_enter_rad + 0.1;  // above rotate_enter
   EXPECT_THROW(PathFollower(RobotParams{}, p), InvalidParamsError);
   RobotParams r;
   r.v_max_mps = -1.0;

@@ -16,12 +16,18 @@ struct Twist {
   double omega = 0.0;  ///< turn rate [rad/s], in [-ω_max, ω_max]
 };
 
-/// Carrot follower. The carrot is the farthest point up to `lookahead_m` along the path ahead of
-/// the robot's projection such that every path vertex in between stays within
-/// `corridor_tolerance_m` of the straight chord robot→carrot (so corners are not cut). Turns in
-/// place while the heading error exceeds `rotate_enter_rad` (until below `rotate_exit_rad`), else
-/// drives on the pure-pursuit arc through the carrot, slowing down so the arc's turn rate stays
-/// within ω_max and linearly over the last `slowdown_distance_m` of path.
+/// Regulated pure pursuit inside a deviation tube. The carrot is the farthest point up to
+/// `lookahead_m` along the path ahead of the robot's projection such that every path vertex in
+/// between stays within `corridor_tolerance_m` of the straight chord robot→carrot (so corners are
+/// not cut); it is brought closer (down to `min_lookahead_m`) when the heading error e is large, so
+/// that the pure-pursuit arc through it bulges at most `arc_sagitta_m` off its chord. The robot
+/// drives that arc with the speed regulated by its curvature (turn rate within ω_max) and ramped
+/// over the last `slowdown_distance_m` of path; it turns in place only while |e| exceeds
+/// `rotate_enter_rad` (until below `rotate_exit_rad`). Every command is checked by integrating it
+/// exactly: a step whose end or midpoint would lie farther than `max_deviation_m` from the path
+/// (and farther than the robot is now) is slowed, down to turning in place towards the carrot; when
+/// even that cannot help (facing the carrot from outside a corner) it drives straight back onto the
+/// closest path point first.
 class PathFollower {
  public:
   /// @throw InvalidParamsError when the params are invalid.
@@ -36,14 +42,21 @@ class PathFollower {
   bool hasPath() const { return !path_.empty(); }
   /// True once the robot got within goal tolerance of the last point.
   bool reached() const { return reached_; }
-  /// The command for the current pose; updates the progress along the path.
-  Twist command(const Pose2& pose);
+  /// The command for the current pose, to be held for `dt_s` [s] (> 0; the episode's step; the
+  /// deviation tube is checked over it); updates the progress along the path.
+  /// @throw InvalidParamsError when dt_s is not > 0.
+  Twist command(const Pose2& pose, double dt_s = 0.1);
   /// The last carrot chosen by command() [m].
   Point2 carrot() const { return carrot_; }
+  /// Distance from `p` to the current path polyline around the last projection (from the segment
+  /// before it to lookahead + 0.5 m ahead) [m]; to its point when it has one; 0 when empty.
+  double deviation(Point2 p) const { return distanceToPath(p); }
 
  private:
   void advanceProjection(Point2 p);
-  Point2 chooseCarrot(Point2 p) const;
+  Point2 chooseCarrot(Point2 p, double lookahead) const;
+  double distanceToPath(Point2 p) const;
+  Point2 closestPathPoint(Point2 p) const;
   double remainingLength(Point2 p) const;
 
   RobotParams robot_;
@@ -52,6 +65,7 @@ class PathFollower {
   std::size_t segment_ = 0;
   double seg_t_ = 0.0;  // projection parameter on the current segment, in [0, 1]
   bool rotating_ = false;
+  bool recovering_ = false;  // driving straight back onto the path (see command())
   bool reached_ = true;
   Point2 carrot_{};
 };

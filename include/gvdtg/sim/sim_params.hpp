@@ -40,16 +40,19 @@ struct MapperParams {
   void validate() const;
 };
 
-/// The path follower (carrot / pure pursuit with rotate-in-place).
+/// The path follower (regulated pure pursuit inside a deviation tube, see docs/simulator.md).
 struct FollowerParams {
-  double lookahead_m = 0.3;           ///< carrot distance along the path [m], > 0
-  double corridor_tolerance_m = 0.03; ///< the chord robot→carrot stays this close to the path [m], > 0
-  double rotate_enter_rad = 0.5;      ///< turn in place when |heading error| exceeds this [rad], in (0, π]
-  double rotate_exit_rad = 0.15;      ///< ... until it falls below this [rad], in (0, rotate_enter]
+  double lookahead_m = 0.3;           ///< longest carrot distance along the path [m], > 0
+  double min_lookahead_m = 0.05;      ///< shortest carrot distance when shortened for a large heading error [m], in (0, lookahead]
+  double corridor_tolerance_m = 0.025;///< the chord robot→carrot stays this close to the path vertices [m], > 0
+  double arc_sagitta_m = 0.012;       ///< carrot shortened so the pure-pursuit arc bulges at most this off its chord [m], > 0
+  double max_deviation_m = 0.025;     ///< hard bound: a step never ends (or passes its midpoint) farther than this from the path, unless it gets closer [m], > 0
+  double rotate_enter_rad = 1.4;      ///< turn in place when |heading error| exceeds this (always above π/2) [rad], in (0, π]
+  double rotate_exit_rad = 1.1;       ///< ... until it falls below this [rad], in (0, rotate_enter]
   double rotate_gain = 2.0;           ///< ω = gain · error while turning in place [1/s], > 0
   double goal_tolerance_m = 0.1;      ///< goal reached within this distance [m], > 0
-  double slowdown_distance_m = 0.5;   ///< speed ramps down linearly over this remaining path length [m], ≥ 0
-  double v_min_mps = 0.05;            ///< floor of the ramped speed [m/s], in (0, v_max]
+  double slowdown_distance_m = 0.2;   ///< speed ramps down linearly over this remaining path length [m], ≥ 0
+  double v_min_mps = 0.1;             ///< floor of the ramped speed [m/s], in (0, v_max]
   void validate() const;
 };
 

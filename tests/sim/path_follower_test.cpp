@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/sim/world.hpp"
@@ -125,6 +126,144 @@ TEST(PathFollower, NeverExceedsLimitsAndReachesRandomPaths) {
   EXPECT_EQ(reached, trials);
 }
 
+// Drives `path` from `pose` to the end (dt 0.1 s), checking the limits at every step; returns the
+// largest distance of the robot from the path, sampled at every step's end and midpoint.
+struct DriveResult {
+  bool reached = false;
+  double worst = 0.0;
+  int steps = 0;
+};
+DriveResult drive(PathFollower& f, Pose2 pose, const std::vector<Point2>& path, int budget) {
+  DriveResult r;
+  f.setPath(path);
+  for (; r.steps < budget && !f.reached(); ++r.steps) {
+    const Twist c = f.command(pose);
+    EXPECT_GE(c.v, 0.0);
+    EXPECT_LE(c.v, 0.3);
+    EXPECT_LE(std::abs(c.omega), 0.3);
+    r.worst = std::max(r.worst, distToPolyline(integrateUnicycle(pose, c.v, c.omega, 0.05).position(), path));
+    pose = integrateUnicycle(pose, c.v, c.omega, 0.1);
+    r.worst = std::max(r.worst, distToPolyline(pose.position(), path));
+  }
+  r.reached = f.reached();
+  return r;
+}
+
+TEST(PathFollower, StaysWithinTheDeviationBoundOnRandomAndSharpCorneredPaths) {
+  const FollowerParams params;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int reached = 0;
+  const int trials = 300;
+  double worst = 0.0;
+  for (int trial = 0; trial < trials; ++trial) {
+    PathFollower f(RobotParams{}, params);
+    Pose2 pose{0.0, 0.0, (unit(rng) * 2.0 - 1.0) * M_PI};
+    std::vector<Point2> path{pose.position()};
+    // Random turns; every third trial only sharp ones (90°–175°, left or right), short legs. Paths
+    // that cross or touch themselves (non-adjacent legs closer than 0.15 m) are drawn again: a
+    // planner's path never does, and the projection onto the path is ambiguous there.
+    const bool sharp = trial % 3 == 0;
+    for (bool ok = false; !ok;) {
+      path.assign(1, pose.position());
+      double dir = pose.yaw + (unit(rng) * 2.0 - 1.0) * M_PI;
+      const int n = 2 + static_cast<int>(unit(rng) * 6);
+      for (int i = 0; i < n; ++i) {
+        const double leg = sharp ? 0.15 + 0.6 * unit(rng) : 0.1 + 2.0 * unit(rng);
+        path.push_back(path.back() + Point2{leg * std::cos(dir), leg * std::sin(dir)});
+        const double turn = sharp ? (M_PI / 2 + unit(rng) * 1.48) : (unit(rng) * 2.0 - 1.0) * M_PI;
+        dir += unit(rng) < 0.5 ? -turn : turn;
+      }
+      ok = true;
+      for (std::size_t i = 0; i + 1 < path.size() && ok; ++i) {
+        for (std::size_t j = i + 2; j + 1 < path.size() && ok; ++j) {
+          const std::vector<Point2> leg{path[i], path[i + 1]};
+          for (int k = 0; k <= 20 && ok; ++k) {
+            ok = distToPolyline(path[j] + (k / 20.0) * (path[j + 1] - path[j]), leg) > 0.15;
+          }
+        }
+      }
+    }
+    const DriveResult r = drive(f, pose, path, 4000);
+    if (r.reached) ++reached;
+    else {
+      std::ostringstream os;
+      for (const Point2& q : path) os << " (" << q.x << ", " << q.y << ")";
+      ADD_FAILURE() << "trial " << trial << " not reached after " << r.steps << " steps; yaw " << pose.yaw << " path" << os.str();
+    }
+    worst = std::max(worst, r.worst);
+  }
+  EXPECT_EQ(reached, trials);
+  // Only rounding above the bound (the chord of a 0.1 s step is ≤ 3 cm long).
+  EXPECT_LE(worst, params.max_deviation_m + 1e-6);
+  EXPECT_LT(worst, 0.03);
+  EXPECT_GT(worst, 0.5 * params.max_deviation_m);  // the bound is actually used, not trivially met
+}
+
+TEST(PathFollower, StaysWithinTheBoundAcrossReplansOnAGridPath) {
+  // Replanning at 1 Hz: every 10 steps a new path starts at the robot's cell centre and rejoins
+  // the same 8-connected grid route (0.05 m cells) with a random detour vertex.
+  const FollowerParams params;
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> step(0, 7);
+  std::vector<Point2> route{{0.025, 0.025}};
+  const int dx[] = {1, 1, 0, -1, -1, -1, 0, 1}, dy[] = {0, 1, 1, 1, 0, -1, -1, -1};
+  int heading = 0;  // in [-2, 2] eighths of a turn: the route never folds back onto itself
+  for (int i = 0; i < 200; ++i) {
+    heading = std::clamp(heading + (step(rng) < 2 ? (step(rng) % 3) - 1 : 0), -2, 2);  // mostly straight
+    const int h = (heading + 8) % 8;
+    route.push_back(route.back() + Point2{0.05 * dx[h], 0.05 * dy[h]});
+  }
+  PathFollower f(RobotParams{}, params);
+  Pose2 pose{0.025, 0.025, 0.0};
+  double worst = 0.0;
+  std::size_t on = 0;
+  for (int k = 0; k < 3000 && on + 1 < route.size(); ++k) {
+    if (k % 10 == 0) {
+      // The robot's cell centre, then the route from the closest vertex on.
+      std::size_t best = on;
+      for (std::size_t i = on; i < std::min(route.size(), on + 20); ++i) {
+        if (distance(route[i], pose.position()) < distance(route[best], pose.position())) best = i;
+      }
+      on = best;
+      std::vector<Point2> path{{(std::floor(pose.x / 0.05) + 0.5) * 0.05, (std::floor(pose.y / 0.05) + 0.5) * 0.05}};
+      path.insert(path.end(), route.begin() + static_cast<long>(on), route.end());
+      f.setPath(path);
+    }
+    const Twist c = f.command(pose);
+    ASSERT_LE(std::abs(c.omega), 0.3);
+    ASSERT_LE(c.v, 0.3);
+    pose = integrateUnicycle(pose, c.v, c.omega, 0.1);
+    worst = std::max(worst, distToPolyline(pose.position(), route));
+    if (f.reached()) break;
+  }
+  EXPECT_LT(distance(pose.position(), route.back()), 0.15);
+  // The path's first point (a cell centre) is up to 0.035 m off the route: the robot may be that far.
+  EXPECT_LT(worst, 0.035 + 1e-6);
+}
+
+TEST(PathFollower, TurnsWhileDrivingOnAModerateHeadingError) {
+  PathFollower f(RobotParams{}, FollowerParams{});
+  f.setPath({{0.0, 0.0}, {2.0, 0.0}});
+  const Twist c = f.command({0.0, 0.0, 0.6});  // error -0.6 rad: the old follower turned in place
+  EXPECT_GT(c.v, 0.0);
+  EXPECT_LT(c.omega, 0.0);
+  // A replan with the same direction does not stop the robot.
+  f.setPath({{0.0, 0.0}, {2.5, 0.0}});
+  EXPECT_GT(f.command({0.0, 0.0, 0.6}).v, 0.0);
+}
+
+TEST(PathFollower, AModerateTurnIsFasterThanStopAndTurn) {
+  // A 60° bend: turning while driving must beat stopping at the vertex, turning, and driving on.
+  const std::vector<Point2> path{{0.0, 0.0}, {1.0, 0.0}, {1.0 + std::cos(M_PI / 3), std::sin(M_PI / 3)}};
+  PathFollower f(RobotParams{}, FollowerParams{});
+  const DriveResult r = drive(f, {0.0, 0.0, 0.0}, path, 1000);
+  ASSERT_TRUE(r.reached);
+  EXPECT_LT(r.worst, 0.03);
+  const double stop_and_turn = 2.0 / 0.3 + (M_PI / 3) / 0.3;
+  EXPECT_LT(r.steps * 0.1, stop_and_turn);
+}
+
 TEST(PathFollower, EmptyPathIsReachedAndCommandsNothing) {
   PathFollower f(RobotParams{}, FollowerParams{});
   f.setPath({});
@@ -138,6 +277,18 @@ TEST(PathFollower, RejectsInvalidParams) {
   FollowerParams p;
   p.rotate_exit_rad = p.rotate_enter_rad + 0.1;  // above rotate_enter
   EXPECT_THROW(PathFollower(RobotParams{}, p), InvalidParamsError);
+  p = FollowerParams{};
+  p.min_lookahead_m = 2.0 * p.lookahead_m;
+  EXPECT_THROW(PathFollower(RobotParams{}, p), InvalidParamsError);
+  p = FollowerParams{};
+  p.max_deviation_m = 0.0;
+  EXPECT_THROW(PathFollower(RobotParams{}, p), InvalidParamsError);
+  p = FollowerParams{};
+  p.arc_sagitta_m = -1.0;
+  EXPECT_THROW(PathFollower(RobotParams{}, p), InvalidParamsError);
+  PathFollower ok(RobotParams{}, FollowerParams{});
+  ok.setPath({{0.0, 0.0}, {1.0, 0.0}});
+  EXPECT_THROW(ok.command({}, 0.0), InvalidParamsError);
   RobotParams r;
   r.v_max_mps = -1.0;
   EXPECT_THROW(PathFollower(r, FollowerParams{}), InvalidParamsError);

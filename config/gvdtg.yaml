@@ -91,13 +91,16 @@ sim:
     hit_extension_m: 0.025  # hit cell taken this far beyond the range [m], < one cell
   follower:
     lookahead_m: 0.3  # carrot distance along the path [m], > 0
-    corridor_tolerance_m: 0.03  # chord robot->carrot stays this close to the path [m]
-    rotate_enter_rad: 0.5  # turn in place above this heading error [rad]
-    rotate_exit_rad: 0.15  # ... until it falls below this [rad]
+    corridor_tolerance_m: 0.025  # chord robot->carrot stays this close to the path [m]
+    rotate_enter_rad: 1.4  # turn in place above this heading error [rad]
+    rotate_exit_rad: 1.1  # ... until it falls below this [rad]
     rotate_gain: 2  # omega = gain * error while turning in place [1/s]
     goal_tolerance_m: 0.1  # goal reached within this distance [m]
-    slowdown_distance_m: 0.5  # speed ramps down over this remaining length [m]
-    v_min_mps: 0.05  # floor of the ramped speed [m/s]
+    slowdown_distance_m: 0.2  # speed ramps down over this remaining length [m]
+    v_min_mps: 0.1  # floor of the ramped speed [m/s]
+    min_lookahead_m: 0.05  # shortest carrot when shortened for a large heading error [m]
+    arc_sagitta_m: 0.012  # carrot shortened so the arc bulges at most this [m]
+    max_deviation_m: 0.025  # hard bound on the distance from the path [m]
   episode:
     dt_s: 0.1  # fixed simulation step [s], > 0
     replan_period_s: 1  # planner called at least this often [s], >= dt

@@ -61,6 +61,17 @@ std::string metricsJson(const sim::Metrics& m) {
   for (const auto& [t, c] : m.coverage_curve) curve.push_back({t, c});
   j["coverage_curve"] = std::move(curve);
   j["end_reason"] = sim::toString(m.end_reason);
+  if (!m.layer_counts.empty()) {
+    // One row per simulated second at most: [t, gvd_nodes, topo_nodes, frontiers].
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    double next_t = 0.0;
+    for (const auto& c : m.layer_counts) {
+      if (c.t_s + 1e-9 < next_t) continue;
+      rows.push_back({c.t_s, c.gvd_nodes, c.topo_nodes, c.frontiers});
+      next_t = c.t_s + 1.0;
+    }
+    j["layer_counts"] = std::move(rows);
+  }
   if (m.end_reason == sim::EndReason::Stuck) {
     nlohmann::ordered_json u = nlohmann::ordered_json::array();
     for (const Point2& p : m.unreachable_frontiers) u.push_back({p.x, p.y});

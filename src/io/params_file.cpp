@@ -136,6 +136,9 @@ void bind(V& v, sim::FollowerParams& p) {
   v.field("goal_tolerance_m", p.goal_tolerance_m, "goal reached within this distance [m]");
   v.field("slowdown_distance_m", p.slowdown_distance_m, "speed ramps down over this remaining length [m]");
   v.field("v_min_mps", p.v_min_mps, "floor of the ramped speed [m/s]");
+  v.field("min_lookahead_m", p.min_lookahead_m, "shortest carrot when shortened for a large heading error [m]");
+  v.field("arc_sagitta_m", p.arc_sagitta_m, "carrot shortened so the arc bulges at most this [m]");
+  v.field("max_deviation_m", p.max_deviation_m, "hard bound on the distance from the path [m]");
 }
 template <typename V>
 void bind(V& v, sim::EpisodeParams& p) {

@@ -188,6 +188,7 @@ class Episode {
         Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t});
         plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         ++m.replans;
+        m.layer_counts.push_back({t, plan.debug.gvd_nodes.size(), plan.debug.topo_nodes.size(), plan.debug.frontiers.size()});
         last_plan = k_;
         if (plan.status == PlanStatus::Done) {
           m.end_reason = EndReason::NoFrontier;

@@ -53,6 +53,15 @@ struct Metrics {
   int replans = 0;                   ///< number of plan() calls
   PlanningStats planning_ms;
   std::vector<std::pair<double, double>> coverage_curve;  ///< (t [s], coverage) every sample period, plus the end
+  /// Size of the planner's debug layers at each plan call: (t [s], GVD nodes, topological nodes,
+  /// frontiers). Empty layers (planners without a GVD) give zeros.
+  struct LayerCounts {
+    double t_s = 0.0;
+    std::size_t gvd_nodes = 0;
+    std::size_t topo_nodes = 0;
+    std::size_t frontiers = 0;
+  };
+  std::vector<LayerCounts> layer_counts;
   EndReason end_reason = EndReason::TimeLimit;
   std::vector<Point2> unreachable_frontiers;  ///< from the last plan when Stuck
   std::string end_detail;            ///< the planner's reason for Done/Stuck, or the collision pose

@@ -29,6 +29,7 @@ struct Case {
   std::string map;
   std::uint64_t seed;
   double min_coverage;
+  friend void PrintTo(const Case& c, std::ostream* os) { *os << c.map << " seed " << c.seed; }
 };
 
 class GvdtgExplorationTest : public ::testing::TestWithParam<Case> {};

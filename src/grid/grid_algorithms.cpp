@@ -46,14 +46,6 @@ GridPath tracePath(const OccupancyGrid& g, const std::vector<std::int64_t>& pare
   return p;
 }
 
-double polylineLength(const std::vector<CellIndex>& cells) {
-  double len = 0.0;
-  for (std::size_t i = 1; i < cells.size(); ++i) {
-    len += std::hypot(cells[i].x - cells[i - 1].x, cells[i].y - cells[i - 1].y);
-  }
-  return len;
-}
-
 }  // namespace
 
 bool forEachSupercoverCell(CellIndex a, CellIndex b, const std::function<bool(int, int)>& visit) {
@@ -116,6 +108,20 @@ std::vector<CellIndex> diskOffsets(double radius_cells) {
   return out;
 }
 
+std::vector<CellIndex> footprintOffsets(double radius_cells) {
+  const double rc = radius_cells;
+  const int r = static_cast<int>(std::ceil(rc + 0.5));
+  std::vector<CellIndex> offsets;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const double ex = std::max(std::abs(dx) - 0.5, 0.0);
+      const double ey = std::max(std::abs(dy) - 0.5, 0.0);
+      if (ex * ex + ey * ey < rc * rc - 1e-9 || (dx == 0 && dy == 0)) offsets.push_back({dx, dy});
+    }
+  }
+  return offsets;
+}
+
 std::vector<std::uint8_t> inflate(const OccupancyGrid& grid, double radius_m, bool unknown_blocks) {
   const int w = grid.width();
   const int h = grid.height();
@@ -128,15 +134,7 @@ std::vector<std::uint8_t> inflate(const OccupancyGrid& grid, double radius_m, bo
   // Offsets whose square lies within radius of the centre of the origin cell: a disk of
   // `radius_m` centred on a cell centre touches the blocking cell's square.
   const double rc = radius_m / grid.resolution();
-  const int r = static_cast<int>(std::ceil(rc + 0.5));
-  std::vector<CellIndex> offsets;
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const double ex = std::max(std::abs(dx) - 0.5, 0.0);
-      const double ey = std::max(std::abs(dy) - 0.5, 0.0);
-      if (ex * ex + ey * ey < rc * rc - 1e-9 || (dx == 0 && dy == 0)) offsets.push_back({dx, dy});
-    }
-  }
+  const std::vector<CellIndex> offsets = footprintOffsets(rc);
   // Only blocking cells with a non-blocking 4-neighbour can reach a free cell; interior ones are
   // covered by their boundary. Out-of-map blocking is stamped from the boundary ring.
   for (int y = 0; y < h; ++y) {
@@ -385,7 +383,6 @@ std::vector<CellIndex> shortcutPath(const std::vector<CellIndex>& cells, const P
     out.push_back(cells[next]);
     anchor = next;
   }
-  (void)polylineLength;
   return out;
 }
 

@@ -67,16 +67,7 @@ std::vector<std::uint8_t> reachableFreeCells(const OccupancyGrid& gt, Point2 sta
   }
 
   // Dilate back by the footprint: cells whose square a disk of radius_m at a cell centre overlaps.
-  const double rc = radius_m / gt.resolution();
-  const int r = static_cast<int>(std::ceil(rc + 0.5));
-  std::vector<CellIndex> offsets;
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const double ex = std::max(std::abs(dx) - 0.5, 0.0);
-      const double ey = std::max(std::abs(dy) - 0.5, 0.0);
-      if (ex * ex + ey * ey < rc * rc - 1e-9) offsets.push_back({dx, dy});
-    }
-  }
+  const std::vector<CellIndex> offsets = footprintOffsets(radius_m / gt.resolution());
   std::vector<std::uint8_t> out(gt.size(), 0);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {

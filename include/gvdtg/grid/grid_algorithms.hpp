@@ -29,6 +29,11 @@ bool lineOfSight(const OccupancyGrid& grid, CellIndex a, CellIndex b);
 /// 1 = blocked. Out-of-bounds counts as blocking.
 std::vector<std::uint8_t> inflate(const OccupancyGrid& grid, double radius_m, bool unknown_blocks);
 
+/// Offsets (dx, dy) of the cells whose square a disk of `radius_cells` centred on the origin cell's
+/// centre touches (distance to the nearest point of the square < radius), origin included: the
+/// robot-disk footprint used by inflate().
+std::vector<CellIndex> footprintOffsets(double radius_cells);
+
 /// Offsets (dx, dy) of all cells whose centre lies within `radius_cells` of the origin cell centre.
 std::vector<CellIndex> diskOffsets(double radius_cells);
 

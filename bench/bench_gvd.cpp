@@ -4,6 +4,11 @@
 // Run: build/bench/bench_gvd --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <string>
+
+#include "gvdtg/io/map_io.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -56,8 +61,15 @@ OccupancyGrid s4Like() {
   return g;
 }
 
+// The built-in map S4 (all known); the generated stand-in only if the map file is missing.
+OccupancyGrid s4() {
+  const std::string path = std::string(GVDTG_SOURCE_DIR) + "/maps/S4.yaml";
+  if (std::filesystem::exists(path)) return io::loadMap(path).grid;
+  return s4Like();
+}
+
 const OccupancyGrid& world() {
-  static const OccupancyGrid g = s4Like();
+  static const OccupancyGrid g = s4();
   return g;
 }
 

@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(BuiltInMaps, GvdtgExplorationTest,
                                            Case{"S2", 1, 0.6}, Case{"S2", 2, 0.6}, Case{"S2", 3, 0.6},
                                            Case{"S3", 1, 0.6}, Case{"S3", 2, 0.6}, Case{"S3", 3, 0.6},
                                            Case{"S4", 1, 0.5}, Case{"S4", 2, 0.5}, Case{"S4", 3, 0.5}),
-                         [](const auto& info) { return info.param.map + "_seed" + std::to_string(info.param.seed); });
+                         [](const auto& test_info) { return test_info.param.map + "_seed" + std::to_string(test_info.param.seed); });
 
 TEST(BaselineExplorationTest, NearestFrontierExploresS1WithoutCollision) {
   const sim::EpisodeResult r = explore("S1", "nearest-frontier", 1);

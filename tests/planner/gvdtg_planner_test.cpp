@@ -128,7 +128,9 @@ TEST(GvdtgPlannerTest, RandomMapsKeepInvariants) {
     // free; occupied cells never change): node centres, goals and paths are free there.
     const OccupancyGrid& work = planner.workingMap();
     for (std::size_t i = 0; i < map.size(); ++i) {
-      if (map[i] == CellState::Occupied) ASSERT_EQ(work[i], CellState::Occupied);
+      if (map[i] == CellState::Occupied) {
+        ASSERT_EQ(work[i], CellState::Occupied);
+      }
     }
     for (const auto& n : p.debug.gvd_nodes) {
       const CellIndex c = work.worldToCell({n.x, n.y});

@@ -9,13 +9,55 @@
 
 namespace gvdtg {
 
-std::vector<std::string> plannerNames() { return {"gvdtg", "nearest-frontier", "explore-lite"}; }
+namespace {
+
+// Named variants of the GVD-TG planner: the comparison method "uniform-gvd" (in the spirit of the
+// paper's "GVD" baseline) and one ablation per switch. Each is a params preset, so a params file
+// still applies on top of what the preset does not fix.
+struct Variant {
+  const char* name;
+  void (*apply)(planner::GvdtgParams&);
+};
+const Variant kVariants[] = {
+    {"uniform-gvd",
+     [](planner::GvdtgParams& p) {
+       p.explorer.denoise = false;
+       p.gvd.hierarchy = false;
+       p.gvd.step_high_cells = 8;  // one uniform step everywhere (0.4 m; finer makes thousands of nodes)
+       p.gvd.coverage = false;
+       p.mean_shift.constrained = false;
+       p.frontier.test = frontier::FrontierTest::Naive;
+       p.viewpoint.selection = planner::Selection::Nearest;
+     }},
+    {"gvdtg-no-denoise", [](planner::GvdtgParams& p) { p.explorer.denoise = false; }},
+    {"gvdtg-no-hierarchy", [](planner::GvdtgParams& p) { p.gvd.hierarchy = false; p.gvd.step_high_cells = p.gvd.step_low_cells; }},
+    {"gvdtg-no-coverage", [](planner::GvdtgParams& p) { p.gvd.coverage = false; }},
+    {"gvdtg-no-constraint", [](planner::GvdtgParams& p) { p.mean_shift.constrained = false; }},
+    {"gvdtg-naive-frontier", [](planner::GvdtgParams& p) { p.frontier.test = frontier::FrontierTest::Naive; }},
+    {"gvdtg-nearest-target", [](planner::GvdtgParams& p) { p.viewpoint.selection = planner::Selection::Nearest; }},
+    {"gvdtg-no-switching", [](planner::GvdtgParams& p) { p.viewpoint.switching = false; }},
+};
+
+}  // namespace
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names{"gvdtg", "nearest-frontier", "explore-lite"};
+  for (const Variant& v : kVariants) names.emplace_back(v.name);
+  return names;
+}
 
 std::unique_ptr<ExplorationPlanner> makePlanner(const std::string& name, const PlannerConfig& cfg) {
   io::ParamsFile params = cfg.params_file.empty() ? io::ParamsFile{} : io::loadParams(cfg.params_file);
   if (name == "gvdtg") {
     params.gvdtg.explorer.robot_radius_m = cfg.robot_radius_m;
     return std::make_unique<planner::GvdtgPlanner>(params.gvdtg, cfg.seed);
+  }
+  for (const Variant& v : kVariants) {
+    if (name == v.name) {
+      params.gvdtg.explorer.robot_radius_m = cfg.robot_radius_m;
+      v.apply(params.gvdtg);
+      return std::make_unique<planner::GvdtgPlanner>(params.gvdtg, cfg.seed, name);
+    }
   }
   if (name == "nearest-frontier") {
     params.nearest_frontier.robot_radius_m = cfg.robot_radius_m;

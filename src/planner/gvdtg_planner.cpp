@@ -72,8 +72,9 @@ struct GvdtgPlanner::Fallback {
   baselines::NearestFrontier planner;
 };
 
-GvdtgPlanner::GvdtgPlanner(GvdtgParams params, std::uint64_t seed)
+GvdtgPlanner::GvdtgPlanner(GvdtgParams params, std::uint64_t seed, std::string name)
     : params_(prepared(params, seed)),
+      name_(std::move(name)),
       denoiser_(params_.denoise),
       sampler_(params_.gvd),
       oracle_(params_.connectivity),

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -52,11 +53,12 @@ struct CycleTimings {
 class GvdtgPlanner : public ExplorationPlanner {
  public:
   /// @throw InvalidParamsError if `params` is invalid. `seed` seeds the GVD sampling order.
-  explicit GvdtgPlanner(GvdtgParams params = {}, std::uint64_t seed = 1);
+  /// `name` labels variants (e.g. "gvdtg-no-denoise"; see makePlanner()).
+  explicit GvdtgPlanner(GvdtgParams params = {}, std::uint64_t seed = 1, std::string name = "gvdtg");
   ~GvdtgPlanner() override;
 
   Plan plan(const PlanRequest& request) override;
-  std::string_view name() const override { return "gvdtg"; }
+  std::string_view name() const override { return name_; }
   void reportFailure(Point2 goal) override;
 
   /// Runs the perception stages (denoise → GVD → clustering → graph → frontiers) on `map`
@@ -91,6 +93,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   struct Fallback;  ///< the grid frontier planner used when no GVD cell is a frontier
 
   GvdtgParams params_;
+  std::string name_;
   gvd::Denoiser denoiser_;
   gvd::HierarchicalSampler sampler_;
   topology::ConnectivityOracle oracle_;

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   gvdtg::cli::addExploreCommand(app, selected);
   gvdtg::cli::addBenchCommand(app, selected);
   gvdtg::cli::addTopoCommand(app, selected);
+  gvdtg::cli::addOracleCommand(app, selected);
   gvdtg::cli::addPrintParamsCommand(app, selected);
   try {
     app.parse(argc, argv);

@@ -42,8 +42,25 @@ void OracleParams::validate() const {
   require(finite(omega_max_radps) && omega_max_radps > 0.0, "omega_max_radps", omega_max_radps, "finite and > 0");
 }
 
-std::vector<std::uint32_t> visibleCells(const OccupancyGrid& gt, Point2 p, const std::vector<std::uint8_t>& counted,
-                                        const OracleParams& params) {
+namespace {
+
+// Reusable dedupe stamps for visibility sets: a cell is in the current set when its stamp = id.
+struct VisScratch {
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t id = 0;
+};
+
+std::vector<std::uint32_t> visibleCellsWith(const OccupancyGrid& gt, Point2 p, const std::vector<std::uint8_t>& counted,
+                                            const OracleParams& params, VisScratch& scratch) {
+  if (scratch.stamp.size() != gt.size()) {
+    scratch.stamp.assign(gt.size(), 0);
+    scratch.id = 0;
+  }
+  if (++scratch.id == 0) {  // wrapped: reset
+    std::fill(scratch.stamp.begin(), scratch.stamp.end(), 0);
+    scratch.id = 1;
+  }
+  const std::uint32_t id = scratch.id;
   const std::size_t beams = static_cast<std::size_t>(std::floor(2.0 * M_PI / params.angular_step_rad + 1e-9));
   std::vector<std::uint32_t> out;
   std::vector<std::uint32_t> beam;
@@ -60,19 +77,40 @@ std::vector<std::uint32_t> visibleCells(const OccupancyGrid& gt, Point2 p, const
       if (counted[i]) beam.push_back(static_cast<std::uint32_t>(i));
       return true;
     });
-    if (!dropped) out.insert(out.end(), beam.begin(), beam.end());
+    if (dropped) continue;
+    for (const std::uint32_t i : beam) {
+      if (scratch.stamp[i] == id) continue;
+      scratch.stamp[i] = id;
+      out.push_back(i);
+    }
   }
+  return out;  // in beam order; duplicate-free
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> visibleCells(const OccupancyGrid& gt, Point2 p, const std::vector<std::uint8_t>& counted,
+                                        const OracleParams& params) {
+  VisScratch scratch;
+  std::vector<std::uint32_t> out = visibleCellsWith(gt, p, counted, params, scratch);
   std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
 std::vector<std::size_t> greedySetCover(const std::vector<std::vector<std::uint32_t>>& sets,
                                         std::vector<std::uint8_t>& covered, std::size_t target_count) {
+  return greedySetCover(
+      sets.size(), [&sets](std::size_t s) { return sets[s]; }, covered, target_count);
+}
+
+std::vector<std::size_t> greedySetCover(std::size_t set_count, const SetOf& set_of, std::vector<std::uint8_t>& covered,
+                                        std::size_t target_count) {
   std::size_t count = static_cast<std::size_t>(std::count(covered.begin(), covered.end(), std::uint8_t{1}));
+  std::vector<std::uint32_t> current;
   auto gainOf = [&](std::size_t s) {
+    current = set_of(s);
     std::size_t g = 0;
-    for (const std::uint32_t e : sets[s]) g += covered[e] ? 0 : 1;
+    for (const std::uint32_t e : current) g += covered[e] ? 0 : 1;
     return g;
   };
   // Lazy greedy: queued gains are upper bounds (gains only shrink); order (gain desc, index asc).
@@ -81,7 +119,7 @@ std::vector<std::size_t> greedySetCover(const std::vector<std::vector<std::uint3
     return a.first != b.first ? a.first < b.first : a.second > b.second;
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> queue(worse);
-  for (std::size_t s = 0; s < sets.size(); ++s) {
+  for (std::size_t s = 0; s < set_count; ++s) {
     const std::size_t g = gainOf(s);
     if (g > 0) queue.push({g, s});
   }
@@ -96,7 +134,7 @@ std::vector<std::size_t> greedySetCover(const std::vector<std::vector<std::uint3
       continue;
     }
     picks.push_back(top.second);
-    for (const std::uint32_t e : sets[top.second]) {
+    for (const std::uint32_t e : current) {
       if (!covered[e]) {
         covered[e] = 1;
         ++count;
@@ -182,15 +220,17 @@ OracleResult computeOracle(const OccupancyGrid& gt, const Pose2& start, const Or
     for (int x = step / 2; x < gt.width(); x += step)
       if (labels[gt.index(x, y)] == start_label) cand.push_back({x, y});
   r.candidates = cand.size();
-  std::vector<std::vector<std::uint32_t>> sets(cand.size());
-  for (std::size_t i = 0; i < cand.size(); ++i) sets[i] = visibleCells(gt, gt.cellToWorld(cand[i]), counted, params);
+  // Visibility sets are recomputed on demand (lazy greedy needs few re-evaluations) instead of
+  // being held: all of them would take ~0.6 GB on a 400×400 map.
+  VisScratch scratch;
+  const SetOf set_of = [&](std::size_t i) { return visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch); };
 
   std::vector<std::uint8_t> covered(gt.size(), 0);
   if (params.count_start_scan)
-    for (const std::uint32_t e : visibleCells(gt, start.position(), counted, params)) covered[e] = 1;
+    for (const std::uint32_t e : visibleCellsWith(gt, start.position(), counted, params, scratch)) covered[e] = 1;
   const auto target =
       static_cast<std::size_t>(std::ceil(params.coverage_target * static_cast<double>(r.reachable_cells) - 1e-9));
-  const std::vector<std::size_t> picks = greedySetCover(sets, covered, target);
+  const std::vector<std::size_t> picks = greedySetCover(cand.size(), set_of, covered, target);
   std::size_t seen = 0;
   for (std::size_t i = 0; i < covered.size(); ++i) seen += covered[i] && counted[i] ? 1 : 0;
   r.coverage = static_cast<double>(seen) / static_cast<double>(r.reachable_cells);

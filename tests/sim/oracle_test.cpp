@@ -116,6 +116,37 @@ TEST(Oracle, GreedySetCoverPicksLargestGainFirst) {
   EXPECT_EQ(greedySetCover(sets, c3, 6), (std::vector<std::size_t>{3}));
 }
 
+TEST(Oracle, OnDemandSetCoverMatchesHeldSets) {
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<std::uint32_t> elem(0, 49);
+    std::vector<std::vector<std::uint32_t>> sets(30);
+    for (auto& set : sets) {
+      for (int k = 0; k < 8; ++k) set.push_back(elem(rng));
+      std::sort(set.begin(), set.end());
+      set.erase(std::unique(set.begin(), set.end()), set.end());
+    }
+    std::vector<std::uint8_t> a(50, 0), b(50, 0);
+    const auto held = greedySetCover(sets, a, 45);
+    const auto lazy = greedySetCover(sets.size(), [&](std::size_t i) {
+      std::vector<std::uint32_t> r = sets[i];
+      std::reverse(r.begin(), r.end());  // order must not matter
+      return r;
+    }, b, 45);
+    EXPECT_EQ(held, lazy) << "seed " << seed;
+    EXPECT_EQ(a, b);
+    // Greedy: each pick's gain is at least the gain any other set would have had at that moment.
+    std::vector<std::uint8_t> c(50, 0);
+    for (const std::size_t pick : held) {
+      auto gain = [&](std::size_t s) {
+        return std::count_if(sets[s].begin(), sets[s].end(), [&](std::uint32_t e) { return !c[e]; });
+      };
+      for (std::size_t s = 0; s < sets.size(); ++s) EXPECT_GE(gain(pick), gain(s));
+      for (const std::uint32_t e : sets[pick]) c[e] = 1;
+    }
+  }
+}
+
 TEST(Oracle, SetCoverReachesTargetOnRandomWorlds) {
   for (std::uint32_t seed = 1; seed <= 4; ++seed) {
     std::mt19937 rng(seed);

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "gvdtg/grid/occupancy_grid.hpp"
@@ -27,7 +28,7 @@ struct OracleParams {
   void validate() const;
 };
 
-/// The cells (row-major indices into the grid) of `counted` that a noise-free 360° scan from `p`
+/// The cells (sorted row-major indices into the grid) of `counted` that a noise-free 360° scan from `p`
 /// marks Free: every cell a beam passes through before its first blocking cell, up to the range.
 /// A beam whose return is closer than range_min marks nothing (as the simulator drops it).
 std::vector<std::uint32_t> visibleCells(const OccupancyGrid& ground_truth, Point2 p,
@@ -38,6 +39,12 @@ std::vector<std::uint32_t> visibleCells(const OccupancyGrid& ground_truth, Point
 /// the initial coverage (1 = already covered, size = universe) and is updated. Returns the picks.
 std::vector<std::size_t> greedySetCover(const std::vector<std::vector<std::uint32_t>>& sets,
                                         std::vector<std::uint8_t>& covered, std::size_t target_count);
+
+/// The same greedy set cover over `set_count` sets produced on demand by `set_of(i)` (duplicate-free
+/// element indices, any order), so the sets need not all be held at once. Same picks.
+using SetOf = std::function<std::vector<std::uint32_t>(std::size_t)>;
+std::vector<std::size_t> greedySetCover(std::size_t set_count, const SetOf& set_of, std::vector<std::uint8_t>& covered,
+                                        std::size_t target_count);
 
 /// Open tour from vertex 0 over every vertex by nearest neighbour (ties: the lowest index) on the
 /// symmetric distance matrix `d` (n×n row-major). Returns the order, starting with 0.

@@ -109,7 +109,7 @@ class CliTest : public ::testing::Test {
 };
 
 TEST_F(CliTest, HelpOnEveryCommandExitsZero) {
-  for (const std::string args : {"--help", "explore --help", "topo --help", "print-params --help"}) {
+  for (const std::string args : {"--help", "explore --help", "topo --help", "oracle --help", "print-params --help"}) {
     const RunResult r = run(args);
     EXPECT_EQ(r.code, 0) << args << ": " << r.err;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
@@ -264,6 +264,25 @@ TEST_F(CliTest, UnwritableOutputFolder) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(dir_ / "plain_file"), "x");
+}
+
+TEST_F(CliTest, OracleTinyRoomWritesReference) {
+  const fs::path map = writeRoom();
+  const fs::path out = dir_ / "oracle";
+  const RunResult r = run("oracle --map " + q(map) + " --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("not a proven optimum"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out / "oracle.json"));
+  EXPECT_EQ(j.at("map"), "room");
+  // The half wall hides the far side from the start corner: at least one viewpoint is needed.
+  EXPECT_GE(j.at("viewpoints").size(), 1u);
+  EXPECT_GE(j.at("coverage").get<double>(), 0.95);
+  const double len = j.at("tour_length_m").get<double>();
+  EXPECT_GT(len, 0.0);
+  EXPECT_GE(j.at("tour_time_s").get<double>(), len / 0.3 - 1e-9);
+  EXPECT_NE(j.at("note").get<std::string>().find("not a proven optimum"), std::string::npos);
+  expectBadInput("oracle --map " + q(map) + " --coverage-target 1.5", {"coverage_target", "1.5"});
+  expectBadInput("oracle --map " + q(map) + " --spacing 0", {"spacing_m"});
 }
 
 }  // namespace

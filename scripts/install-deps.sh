@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian packages gvdtg needs to build and test. Idempotent; quiet when all is present.
-# Usage: scripts/install-deps.sh [--ros]
+# Usage: scripts/install-deps.sh [--ros] [--fuzz]
 set -euo pipefail
 pkgs=(cmake g++ make ninja-build pkg-config
       libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
       libnanoflann-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
-if [[ "${1:-}" == "--ros" ]]; then
+for arg in "$@"; do
+  # clang + compiler-rt (libFuzzer, ASan, UBSan runtimes) for `make fuzz`.
+  [[ "$arg" == "--fuzz" ]] && pkgs+=(clang libclang-rt-14-dev)
+done
+if [[ " $* " == *" --ros "* ]]; then
   # roscpp + message headers for the node, tf2_ros for the pose, python3-roslaunch for roscore.
   pkgs+=(libroscpp-dev libtf2-ros-dev libnav-msgs-dev libmap-msgs-dev libgeometry-msgs-dev
          libvisualization-msgs-dev libstd-msgs-dev python3-roslaunch)

@@ -82,22 +82,30 @@ GrayImage readPgm(const std::string& path, const std::string& bytes) {
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  img.value.resize(n);
   const double scale = 255.0 / static_cast<double>(maxval);
   if (binary) {
     ++pos;  // exactly one whitespace after maxval
     const std::size_t bpp = maxval > 255 ? 2 : 1;
+    // Checked before allocating: a short file claiming 20000x20000 must not cost 3 GB (found by fuzzing).
     if (bytes.size() < pos + n * bpp) {
       throw InvalidMapError("image '" + path + "': truncated PGM: expected " + std::to_string(n * bpp) +
                             " bytes of pixels for " + std::to_string(w) + "x" + std::to_string(h) + ", found " +
                             std::to_string(bytes.size() > pos ? bytes.size() - pos : 0));
     }
+    img.value.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       unsigned v = static_cast<unsigned char>(bytes[pos + i * bpp]);
       if (bpp == 2) v = (v << 8) | static_cast<unsigned char>(bytes[pos + i * bpp + 1]);
       img.value[i] = std::min(static_cast<double>(v), static_cast<double>(maxval)) * scale;
     }
   } else {
+    // Each ASCII pixel takes at least two bytes (a digit and a separator, the last one may end the file).
+    if (bytes.size() < pos + 2 * n - 1) {
+      throw InvalidMapError("image '" + path + "': truncated PGM: " + std::to_string(w) + "x" + std::to_string(h) +
+                            " pixels cannot fit in " + std::to_string(bytes.size() - std::min(pos, bytes.size())) +
+                            " bytes");
+    }
+    img.value.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       skipSpaceAndComments();
       if (pos >= bytes.size()) {

@@ -64,10 +64,11 @@ TEST(FuzzMapLoader, ReplaysRegressions) {
 }
 
 TEST(FuzzPlannerCycle, OpenRoomRunsEveryCycle) {
-  // open_room_32: a 32x32 all-free map, 3 cycles requested; nothing there is invalid input.
+  // open_room_32: a 32x32 all-free map; cycle byte 3 → 1 + 3 % 4 = 4 cycles; nothing there is
+  // invalid input, so every cycle must complete.
   const auto b = readBytes(fs::path(GVDTG_SOURCE_DIR) / "fuzz/corpus/planner_cycle/open_room_32");
   ASSERT_FALSE(b.empty());
-  EXPECT_EQ(fuzzPlannerCycle(b.data(), b.size()), 3);
+  EXPECT_EQ(fuzzPlannerCycle(b.data(), b.size()), 4);
 }
 
 TEST(FuzzPlannerCycle, ReplaysCorpusAndRegressions) {

@@ -17,11 +17,7 @@ namespace gvdtg::sim {
 namespace {
 
 void require(bool ok, const char* field, double value, const char* expected) {
-  if (ok) return;
-  std::ostringstream os;
-  os.precision(17);
-  os << "OracleParams: " << field << " = " << value << " is invalid; expected " << expected;
-  throw InvalidParamsError(os.str());
+  requireParam(ok, "OracleParams", field, value, expected);
 }
 
 bool finite(double v) { return std::isfinite(v); }

@@ -12,11 +12,7 @@ namespace {
 
 // Throws unless `ok`, naming the field, its value and the expected range.
 void require(bool ok, const char* field, double value, const char* expected) {
-  if (ok) return;
-  std::ostringstream os;
-  os.precision(17);
-  os << "SimParams: " << field << " = " << value << " is invalid; expected " << expected;
-  throw InvalidParamsError(os.str());
+  requireParam(ok, "SimParams", field, value, expected);
 }
 
 bool finite(double v) { return std::isfinite(v); }

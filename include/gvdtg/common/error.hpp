@@ -32,6 +32,9 @@ class InvalidParamsError : public Error {
   using Error::Error;
 };
 
+/// Throws InvalidParamsError "<owner>: <field> = <value> is invalid; expected <expected>" unless `ok`.
+void requireParam(bool ok, const char* owner, const char* field, double value, const char* expected);
+
 /// A file could not be read or written.
 class IoError : public Error {
  public:

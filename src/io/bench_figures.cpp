@@ -9,6 +9,7 @@
 #include <map>
 
 #include "gvdtg/common/error.hpp"
+#include "io/internal/figure_canvas.hpp"
 
 namespace gvdtg::io {
 namespace {
@@ -20,16 +21,6 @@ constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 const cv::Scalar kBlack(0, 0, 0);
 const cv::Scalar kWhite(255, 255, 255);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-
-RgbImage toRgbImage(const cv::Mat& bgr_img) {
-  cv::Mat rgb;
-  cv::cvtColor(bgr_img, rgb, cv::COLOR_BGR2RGB);
-  RgbImage out;
-  out.width = rgb.cols;
-  out.height = rgb.rows;
-  out.rgb.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
-  return out;
-}
 
 cv::Mat toMat(const RgbImage& img) {
   const cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
@@ -197,7 +188,7 @@ RgbImage renderCoverageFigure(const std::vector<CoveragePanel>& panels) {
     cv::putText(img, planners[i], {x + 28, y + 5}, kFont, 0.5, kBlack, 1, cv::LINE_AA);
     x += widths[i];
   }
-  return toRgbImage(img);
+  return internal::toRgbImage(img);
 }
 
 RgbImage renderTrajectoryGrid(const std::vector<std::string>& row_labels, const std::vector<std::string>& col_labels,
@@ -254,7 +245,7 @@ RgbImage renderTrajectoryGrid(const std::vector<std::string>& row_labels, const 
       fitted.copyTo(img(cv::Rect(x0 + (panel_px - fitted.cols) / 2, y0 + (panel_px - fitted.rows) / 2, fitted.cols, fitted.rows)));
     }
   }
-  return toRgbImage(img);
+  return internal::toRgbImage(img);
 }
 
 }  // namespace gvdtg::io

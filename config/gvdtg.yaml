@@ -101,6 +101,9 @@ sim:
     min_lookahead_m: 0.05  # shortest carrot when shortened for a large heading error [m]
     arc_sagitta_m: 0.012  # carrot shortened so the arc bulges at most this [m]
     max_deviation_m: 0.025  # hard bound on the distance from the path [m]
+    map_lookahead_m: 1  # carrot distance of map-aware corner cutting [m]; 0 = off
+    map_corridor_m: 0.5  # ... path vertices stay this close to the chord [m]
+    map_clearance_m: 0.05  # ... arc keeps this beyond the radius off Occupied [m]
   episode:
     dt_s: 0.1  # fixed simulation step [s], > 0
     replan_period_s: 1  # planner called at least this often [s], >= dt

@@ -139,6 +139,9 @@ void bind(V& v, sim::FollowerParams& p) {
   v.field("min_lookahead_m", p.min_lookahead_m, "shortest carrot when shortened for a large heading error [m]");
   v.field("arc_sagitta_m", p.arc_sagitta_m, "carrot shortened so the arc bulges at most this [m]");
   v.field("max_deviation_m", p.max_deviation_m, "hard bound on the distance from the path [m]");
+  v.field("map_lookahead_m", p.map_lookahead_m, "carrot distance of map-aware corner cutting [m]; 0 = off");
+  v.field("map_corridor_m", p.map_corridor_m, "... path vertices stay this close to the chord [m]");
+  v.field("map_clearance_m", p.map_clearance_m, "... arc keeps this beyond the radius off Occupied [m]");
 }
 template <typename V>
 void bind(V& v, sim::EpisodeParams& p) {

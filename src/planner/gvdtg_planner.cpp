@@ -26,6 +26,32 @@ double polylineLength(const std::vector<Point2>& p) {
   return len;
 }
 
+// True when the bare robot disk, swept along [a, b] (sampled every quarter cell), keeps off every
+// Occupied or Unknown cell square of `g`: the test of a first leg that starts inside the
+// oracle's inflation band (where the oracle's conservative mask refuses every line).
+bool diskLegClear(const OccupancyGrid& g, Point2 a, Point2 b, double radius_m) {
+  const double res = g.resolution();
+  const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) / (0.25 * res))));
+  const int reach = static_cast<int>(std::ceil(radius_m / res)) + 1;
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    const Point2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    const CellIndex c = g.worldToCell(p);
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const int x = c.x + dx;
+        const int y = c.y + dy;
+        if (g.get(x, y) == CellState::Free) continue;
+        const Point2 lo{g.origin().x + x * res, g.origin().y + y * res};
+        const double ex = std::max({lo.x - p.x, 0.0, p.x - (lo.x + res)});
+        const double ey = std::max({lo.y - p.y, 0.0, p.y - (lo.y + res)});
+        if (ex * ex + ey * ey < radius_m * radius_m) return false;
+      }
+    }
+  }
+  return true;
+}
+
 // First point of a route at least `min_d` from its start: the direction the robot must turn to.
 Point2 headingPoint(const std::vector<Point2>& route, double min_d) {
   for (const Point2& p : route) {
@@ -210,11 +236,28 @@ std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
   const Passable passable = oracle_.passablePredicate();
   std::vector<Point2> out{path.front()};
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const Point2 a = out.back();
+    Point2 a = out.back();
     const Point2 b = path[i];
-    if (i == 1 || oracle_.connected(a, b)) {  // the first leg may start inside the inflation band
+    if (oracle_.connected(a, b)) {
       out.push_back(b);
       continue;
+    }
+    if (i == 1) {
+      // The robot may stand inside the inflation band, where the oracle refuses every line: the
+      // leg stands when the bare disk along it is clear, else the robot first steps out of the band.
+      if (diskLegClear(work, a, b, params_.explorer.robot_radius_m)) {
+        out.push_back(b);
+        continue;
+      }
+      if (const auto e = escapeCell(a)) {
+        const Point2 out_of_band = work.cellToWorld(*e);
+        if (distance(out_of_band, a) > 1e-9) out.push_back(out_of_band);
+        a = out_of_band;
+        if (oracle_.connected(a, b)) {
+          out.push_back(b);
+          continue;
+        }
+      }
     }
     const GridPath gp = bidirectionalAStar(work, work.worldToCell(a), work.worldToCell(b), passable);
     if (!gp.found()) {
@@ -322,7 +365,11 @@ std::optional<std::vector<Point2>> GvdtgPlanner::trimmedLastPath(Point2 robot, P
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
     if (!oracle_.connected(out[i], out[i + 1])) return std::nullopt;
   }
-  if (out.size() == 2 && !oracle_.connected(out[0], out[1])) return std::nullopt;
+  // The robot is up to 0.3 m off the old path, so its leg to the next kept point is a new one.
+  if (!oracle_.connected(out[0], out[1]) &&
+      !diskLegClear(workingMap(), out[0], out[1], params_.explorer.robot_radius_m)) {
+    return std::nullopt;
+  }
   return out;
 }
 

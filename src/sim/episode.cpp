@@ -127,6 +127,7 @@ class Episode {
         mapper_(gt.width(), gt.height(), gt.resolution(), gt.origin(), params.mapper),
         follower_(params.robot, params.follower),
         pose_(start) {
+    follower_.setMap(&mapper_.map());
     reachable_ = reachableFreeCells(gt, start.position(), params.robot.radius_m);
     total_ = static_cast<std::size_t>(std::count(reachable_.begin(), reachable_.end(), std::uint8_t{1}));
     if (total_ == 0) {

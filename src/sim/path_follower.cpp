@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::sim {
@@ -41,6 +42,94 @@ void PathFollower::setPath(std::vector<Point2> path) {
   seg_t_ = 0.0;
   reached_ = path_.empty();
   recovering_ = false;
+}
+
+void PathFollower::setMap(const OccupancyGrid* map) {
+  map_ = map;
+  occupied_offsets_.clear();
+  unknown_offsets_.clear();
+  if (map_ == nullptr) return;
+  const double res = map_->resolution();
+  occupied_offsets_ = footprintOffsets((robot_.radius_m + params_.map_clearance_m) / res);
+  unknown_offsets_ = diskOffsets(robot_.radius_m / res);
+}
+
+bool PathFollower::footprintClear(Point2 p) const {
+  const CellIndex c = map_->worldToCell(p);
+  for (const CellIndex& o : occupied_offsets_) {
+    if (map_->get(c.x + o.x, c.y + o.y) == CellState::Occupied) return false;
+  }
+  for (const CellIndex& o : unknown_offsets_) {
+    if (map_->isUnknown(c.x + o.x, c.y + o.y)) return false;
+  }
+  return true;
+}
+
+bool PathFollower::chordClear(Point2 a, Point2 b) const {
+  const double len = distance(a, b);
+  const double step = 0.5 * map_->resolution();
+  const int n = static_cast<int>(std::ceil(len / step));
+  for (int i = 1; i <= n; ++i) {
+    if (!footprintClear(lerp(a, b, static_cast<double>(i) / n))) return false;
+  }
+  return true;
+}
+
+std::optional<Twist> PathFollower::mapCommand(const Pose2& pose, double remaining, double dt_s) {
+  (void)dt_s;
+  if (path_.size() < 2) return std::nullopt;
+  const Point2 p = pose.position();
+  // The farthest carrot (path vertices, or the point at map_lookahead_m) with a clear chord that
+  // passes every skipped vertex within map_corridor_m; the search stops at the first refusal.
+  const double look = params_.map_lookahead_m;
+  std::vector<Point2> between;
+  std::optional<Point2> best;
+  Point2 from = lerp(path_[segment_], path_[segment_ + 1], seg_t_);
+  double travelled = 0.0;
+  for (std::size_t j = segment_ + 1; j < path_.size(); ++j) {
+    const double seg = distance(from, path_[j]);
+    const bool beyond = travelled + seg >= look;
+    const Point2 c = beyond && seg > 0.0 ? lerp(from, path_[j], (look - travelled) / seg) : path_[j];
+    bool ok = chordClear(p, c);
+    for (std::size_t k = 0; ok && k < between.size(); ++k) ok = distToSegment(between[k], p, c) <= params_.map_corridor_m;
+    if (!ok) break;
+    best = c;
+    if (beyond) break;
+    travelled += seg;
+    between.push_back(path_[j]);
+    from = path_[j];
+  }
+  if (!best || distance(p, *best) < 1e-6) return std::nullopt;
+  const Point2 c = *best;
+  const double err = wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw);
+  const double ae = std::abs(err);
+  const double w_max = robot_.omega_max_radps;
+  if (rotating_ && ae < params_.rotate_exit_rad) rotating_ = false;
+  if (!rotating_ && (ae > params_.rotate_enter_rad || ae >= 0.5 * M_PI)) rotating_ = true;
+  if (rotating_) {
+    carrot_ = c;
+    return Twist{0.0, std::clamp(params_.rotate_gain * err, -w_max, w_max)};
+  }
+  double v = robot_.v_max_mps;
+  if (params_.slowdown_distance_m > 0.0) {
+    v = std::max(params_.v_min_mps, robot_.v_max_mps * std::min(1.0, remaining / params_.slowdown_distance_m));
+  }
+  const double d = distance(p, c);
+  const double kappa = 2.0 * std::sin(err) / d;
+  if (std::abs(kappa) * v > w_max) v = w_max / std::abs(kappa);
+  // The pure-pursuit arc through the carrot (chord d, turning 2·err) must be clear all along.
+  const double arc = ae > 1e-9 ? d * ae / std::sin(ae) : d;
+  const double step = 0.5 * map_->resolution();
+  const int n = static_cast<int>(std::ceil(arc / step));
+  for (int i = 1; i <= n; ++i) {
+    const Pose2 q = integrateUnicycle(pose, 1.0, kappa, arc * i / n);
+    if (!footprintClear(q.position())) return std::nullopt;
+  }
+  carrot_ = c;
+  Twist cmd;
+  cmd.v = std::clamp(v, 0.0, robot_.v_max_mps);
+  cmd.omega = std::clamp(cmd.v * kappa, -w_max, w_max);
+  return cmd;
 }
 
 void PathFollower::clear() {
@@ -139,6 +228,9 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
       remaining < params_.goal_tolerance_m + params_.lookahead_m) {
     reached_ = true;
     return {};
+  }
+  if (map_ != nullptr && params_.map_lookahead_m > 0.0 && !recovering_) {
+    if (const auto cmd = mapCommand(pose, remaining, dt_s)) return *cmd;
   }
   auto errorTo = [&](Point2 c) { return wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw); };
   carrot_ = chooseCarrot(p, params_.lookahead_m);

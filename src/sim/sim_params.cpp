@@ -67,6 +67,11 @@ void FollowerParams::validate() const {
   require(finite(slowdown_distance_m) && slowdown_distance_m >= 0.0, "follower.slowdown_distance_m",
           slowdown_distance_m, "finite and >= 0");
   require(finite(v_min_mps) && v_min_mps > 0.0, "follower.v_min_mps", v_min_mps, "finite and > 0");
+  require(finite(map_lookahead_m) && map_lookahead_m >= 0.0, "follower.map_lookahead_m", map_lookahead_m,
+          "finite and >= 0");
+  require(finite(map_corridor_m) && map_corridor_m > 0.0, "follower.map_corridor_m", map_corridor_m, "finite and > 0");
+  require(finite(map_clearance_m) && map_clearance_m >= 0.0, "follower.map_clearance_m", map_clearance_m,
+          "finite and >= 0");
 }
 
 void EpisodeParams::validate() const {

@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 #include <sstream>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::sim {
@@ -262,6 +265,116 @@ TEST(PathFollower, AModerateTurnIsFasterThanStopAndTurn) {
   EXPECT_LT(r.worst, 0.03);
   const double stop_and_turn = 2.0 / 0.3 + (M_PI / 3) / 0.3;
   EXPECT_LT(r.steps * 0.1, stop_and_turn);
+}
+
+// ---- map-aware corner cutting -------------------------------------------------------------------
+
+// Drives `f` along its path from `start` until reached (or `max_s`), returning the time taken and
+// the smallest distance from the robot centre to any Occupied cell square of `map`.
+struct MapDriveResult {
+  double time_s = 0.0;
+  double min_clearance_m = std::numeric_limits<double>::infinity();
+  bool reached = false;
+};
+MapDriveResult mapDrive(PathFollower& f, Pose2 pose, const OccupancyGrid& map, double max_s = 60.0) {
+  MapDriveResult r;
+  const double dt = 0.1;
+  for (; r.time_s < max_s && !f.reached(); r.time_s += dt) {
+    const Twist c = f.command(pose, dt);
+    pose = integrateUnicycle(pose, c.v, c.omega, dt);
+    for (int y = 0; y < map.height(); ++y) {
+      for (int x = 0; x < map.width(); ++x) {
+        if (map(x, y) != CellState::Occupied) continue;
+        const Point2 lo = map.cellToWorld(x, y) - Point2{0.5 * map.resolution(), 0.5 * map.resolution()};
+        const double ex = std::max({lo.x - pose.x, 0.0, pose.x - (lo.x + map.resolution())});
+        const double ey = std::max({lo.y - pose.y, 0.0, pose.y - (lo.y + map.resolution())});
+        r.min_clearance_m = std::min(r.min_clearance_m, std::hypot(ex, ey));
+      }
+    }
+  }
+  r.reached = f.reached();
+  return r;
+}
+
+OccupancyGrid freeBox(int w, int h) {
+  OccupancyGrid g(w, h, 0.05);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) g(x, y) = CellState::Free;
+  }
+  return g;
+}
+
+TEST(PathFollowerMap, CutsAnOpenCornerFasterThanTheTube) {
+  // A right-angle path in a 4 m x 4 m free room: with the map the robot may round the corner.
+  const OccupancyGrid room = freeBox(80, 80);
+  const std::vector<Point2> path{{1.0, 1.0}, {2.5, 1.0}, {2.5, 2.5}};
+  PathFollower tube(RobotParams{}, FollowerParams{});
+  tube.setPath(path);
+  const MapDriveResult a = mapDrive(tube, {1.0, 1.0, 0.0}, room);
+  PathFollower cut(RobotParams{}, FollowerParams{});
+  cut.setMap(&room);
+  cut.setPath(path);
+  const MapDriveResult b = mapDrive(cut, {1.0, 1.0, 0.0}, room);
+  ASSERT_TRUE(a.reached);
+  ASSERT_TRUE(b.reached);
+  // Stop-and-turn costs about (π/2 − the turn done while driving) / ω_max; rounding saves most of it.
+  EXPECT_LT(b.time_s, a.time_s - 2.0) << "tube " << a.time_s << " s, map-aware " << b.time_s << " s";
+}
+
+TEST(PathFollowerMap, KeepsItsClearanceAtACornerNextToAWall) {
+  // The same corner with a wall block filling the inside of the bend up to 0.2 m from the path:
+  // the arc may not come closer than radius + map_clearance_m to it.
+  OccupancyGrid room = freeBox(80, 80);
+  for (int y = 24; y < 80; ++y) {
+    for (int x = 0; x < 46; ++x) room(x, y) = CellState::Occupied;  // x < 2.3 m, y >= 1.2 m
+  }
+  const std::vector<Point2> path{{1.0, 1.0}, {2.5, 1.0}, {2.5, 2.5}};
+  PathFollower f(RobotParams{}, FollowerParams{});
+  f.setMap(&room);
+  f.setPath(path);
+  const MapDriveResult r = mapDrive(f, {1.0, 1.0, 0.0}, room);
+  ASSERT_TRUE(r.reached);
+  EXPECT_GE(r.min_clearance_m, RobotParams{}.radius_m) << "the robot disk touched the wall";
+}
+
+TEST(PathFollowerMap, NeverEntersUnknownOrNearOccupiedOnRandomMaps) {
+  // Random rooms with scattered blocks and unknown patches, random safe polylines through them:
+  // whatever the map-aware mode does, the robot disk never touches an Occupied cell.
+  std::mt19937 rng(11);
+  int driven = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    OccupancyGrid room = freeBox(60, 60);
+    std::uniform_int_distribution<int> cell(0, 59);
+    for (int k = 0; k < 12; ++k) {
+      const int cx = cell(rng), cy = cell(rng);
+      const CellState s = k % 3 == 0 ? CellState::Unknown : CellState::Occupied;
+      for (int y = cy; y < std::min(60, cy + 3); ++y) {
+        for (int x = cx; x < std::min(60, cx + 3); ++x) room(x, y) = s;
+      }
+    }
+    // A path of cell centres whose disks (radius + 1 cell) are all free: a grid walk.
+    const std::vector<std::uint8_t> blocked = inflate(room, 0.16, true);
+    std::vector<Point2> path;
+    CellIndex c{cell(rng), cell(rng)};
+    if (blocked[room.index(c.x, c.y)]) continue;
+    path.push_back(room.cellToWorld(c));
+    for (int leg = 0; leg < 4; ++leg) {
+      const CellIndex n{cell(rng), cell(rng)};
+      const GridPath gp = aStar(room, c, n, passableFromMask(room, blocked));
+      if (!gp.found()) continue;
+      for (std::size_t i = 1; i < gp.cells.size(); ++i) path.push_back(room.cellToWorld(gp.cells[i]));
+      c = n;
+    }
+    if (path.size() < 3) continue;
+    PathFollower f(RobotParams{}, FollowerParams{});
+    f.setMap(&room);
+    f.setPath(path);
+    const Point2 a = path[0], b = path[1];
+    const MapDriveResult r = mapDrive(f, {a.x, a.y, std::atan2(b.y - a.y, b.x - a.x)}, room, 200.0);
+    EXPECT_GE(r.min_clearance_m, RobotParams{}.radius_m) << "trial " << trial;
+    ++driven;
+  }
+  EXPECT_GE(driven, 15) << "too few random paths to mean anything";
 }
 
 TEST(PathFollower, EmptyPathIsReachedAndCommandsNothing) {

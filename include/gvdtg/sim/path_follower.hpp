@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "gvdtg/common/types.hpp"
+#include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/sim/sim_params.hpp"
 
 namespace gvdtg::sim {
@@ -28,6 +30,12 @@ struct Twist {
 /// (and farther than the robot is now) is slowed, down to turning in place towards the carrot; when
 /// even that cannot help (facing the carrot from outside a corner) it drives straight back onto the
 /// closest path point first.
+///
+/// Given the explored map (setMap()), the follower may also leave that tube to cut a corner: the
+/// carrot is then the farthest point up to `map_lookahead_m` along the path whose chord from the
+/// robot passes the path vertices within `map_corridor_m` and keeps the robot disk grown by
+/// `map_clearance_m` off Occupied (and the bare disk off Unknown) cells; the pure-pursuit arc to
+/// it is driven when that arc is clear in the same sense. Otherwise the tube-bound rule applies.
 class PathFollower {
  public:
   /// @throw InvalidParamsError when the params are invalid.
@@ -36,6 +44,9 @@ class PathFollower {
   /// counts as reached.
   void setPath(std::vector<Point2> path);
   void clear();
+  /// Enables the map-aware corner cutting against `map` (nullptr: off). The map must outlive its
+  /// use; its resolution must not change between calls.
+  void setMap(const OccupancyGrid* map);
   const std::vector<Point2>& path() const { return path_; }
   /// Index of the path segment [i, i+1] the robot was last projected on.
   std::size_t segment() const { return segment_; }
@@ -58,6 +69,10 @@ class PathFollower {
   double distanceToPath(Point2 p) const;
   Point2 closestPathPoint(Point2 p) const;
   double remainingLength(Point2 p) const;
+  bool footprintClear(Point2 p) const;
+  bool chordClear(Point2 a, Point2 b) const;
+  // The map-aware command, or nothing when no clear carrot / arc exists.
+  std::optional<Twist> mapCommand(const Pose2& pose, double remaining, double dt_s);
 
   RobotParams robot_;
   FollowerParams params_;
@@ -68,6 +83,9 @@ class PathFollower {
   bool recovering_ = false;  // driving straight back onto the path (see command())
   bool reached_ = true;
   Point2 carrot_{};
+  const OccupancyGrid* map_ = nullptr;
+  std::vector<CellIndex> occupied_offsets_;  // cells the grown disk touches
+  std::vector<CellIndex> unknown_offsets_;   // cells the bare disk touches
 };
 
 }  // namespace gvdtg::sim

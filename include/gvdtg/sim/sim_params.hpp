@@ -53,6 +53,11 @@ struct FollowerParams {
   double goal_tolerance_m = 0.1;      ///< goal reached within this distance [m], > 0
   double slowdown_distance_m = 0.2;   ///< speed ramps down linearly over this remaining path length [m], ≥ 0
   double v_min_mps = 0.1;             ///< floor of the ramped speed [m/s], in (0, v_max]
+  /// Map-aware corner cutting (used when the follower is given the explored map): carrot distance
+  /// along the path [m], ≥ 0; 0 turns the mode off (the tube-bound follower only).
+  double map_lookahead_m = 1.0;
+  double map_corridor_m = 0.5;        ///< path vertices stay this close to the chord robot→carrot in that mode [m], > 0
+  double map_clearance_m = 0.05;      ///< the arc keeps the robot disk grown by this off explored Occupied cells [m], ≥ 0
   void validate() const;
 };
 

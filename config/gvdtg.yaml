@@ -5,6 +5,8 @@ explorer:
   reached_m: 0.3  # a frontier this close to the robot counts as visited [m]
   grid_fallback: true  # use grid frontiers when no GVD cell is a frontier
   fallback_min_frontier_m: 0.3  # smallest grid frontier group of the fallback [m]
+  uncovered_frontiers: true  # grid frontiers no GVD frontier covers are candidates too
+  uncovered_min_frontier_m: 0.5  # smallest such grid frontier group [m]
 denoise:
   window: 5  # vote window side [cells], odd
   vote_threshold: 3  # unknown -> free when the count is > this

@@ -17,6 +17,8 @@ void bind(V& v, planner::ExplorerParams& p) {
   v.field("reached_m", p.reached_m, "a frontier this close to the robot counts as visited [m]");
   v.field("grid_fallback", p.grid_fallback, "use grid frontiers when no GVD cell is a frontier");
   v.field("fallback_min_frontier_m", p.fallback_min_frontier_m, "smallest grid frontier group of the fallback [m]");
+  v.field("uncovered_frontiers", p.uncovered_frontiers, "grid frontiers no GVD frontier covers are candidates too");
+  v.field("uncovered_min_frontier_m", p.uncovered_min_frontier_m, "smallest such grid frontier group [m]");
 }
 template <typename V>
 void bind(V& v, gvd::DenoiseParams& p) {

@@ -10,6 +10,7 @@
 
 #include "gvdtg/baselines/nearest_frontier.hpp"
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 
 namespace gvdtg::planner {
@@ -67,6 +68,10 @@ void ExplorerParams::validate() const {
     throw InvalidParamsError("explorer.robot_radius_m = " + std::to_string(robot_radius_m) + " must be > 0");
   }
   if (!(reached_m > 0.0)) throw InvalidParamsError("explorer.reached_m = " + std::to_string(reached_m) + " must be > 0");
+  if (!(uncovered_min_frontier_m >= 0.0)) {
+    throw InvalidParamsError("explorer.uncovered_min_frontier_m = " + std::to_string(uncovered_min_frontier_m) +
+                             " must be >= 0");
+  }
   if (!(fallback_min_frontier_m >= 0.0)) {
     throw InvalidParamsError("explorer.fallback_min_frontier_m = " + std::to_string(fallback_min_frontier_m) +
                              " must be >= 0");
@@ -384,6 +389,41 @@ void GvdtgPlanner::fillDebug(Plan& plan) const {
   d.blacklisted = selector_.blacklisted();
 }
 
+std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>& frontier_ids) const {
+  const OccupancyGrid& work = workingMap();
+  std::vector<const GvdNode*> covering;
+  for (const int id : frontier_ids) {
+    if (const GvdNode* n = sampler_.node(id)) covering.push_back(n);
+  }
+  std::vector<Point2> stands;
+  for (const frontier::FrontierGroup& g : frontier::findFrontierGroups(work, params_.explorer.uncovered_min_frontier_m)) {
+    // Covered when most of its cells lie within (a cell of) a GVD frontier disk.
+    std::size_t covered = 0;
+    for (const CellIndex& c : g.cells) {
+      const Point2 p = work.cellToWorld(c);
+      for (const GvdNode* n : covering) {
+        if (distance(p, n->position) <= n->radius_m + 2.0 * work.resolution()) {
+          ++covered;
+          break;
+        }
+      }
+    }
+    if (2 * covered >= g.cells.size()) continue;
+    // Stand where the robot fits, as close to the group's centroid as possible.
+    std::vector<CellIndex> cells = g.cells;
+    std::sort(cells.begin(), cells.end(), [&](CellIndex a, CellIndex b) {
+      return distance(work.cellToWorld(a), g.centroid) < distance(work.cellToWorld(b), g.centroid);
+    });
+    for (std::size_t k = 0; k < cells.size(); k += std::max<std::size_t>(1, cells.size() / 8)) {
+      if (const auto e = escapeCell(work.cellToWorld(cells[k]))) {
+        stands.push_back(work.cellToWorld(*e));
+        break;
+      }
+    }
+  }
+  return stands;
+}
+
 std::optional<Plan> GvdtgPlanner::gridFallback(const Pose2& robot) {
   if (!params_.explorer.grid_fallback) return std::nullopt;
   Plan p = fallback_->planner.plan(PlanRequest{workingMap(), robot, 0.0});
@@ -455,6 +495,40 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       if (params_.viewpoint.gain_weight > 0.0) sc.cost.unknown_m2 = unknownArea(*n);
       evaluateCost(sc.cost, params_.viewpoint);
       scored.push_back(std::move(sc));
+    }
+    if (params_.explorer.uncovered_frontiers) {
+      for (Point2 stand : uncoveredFrontierStands(frontier_ids)) {
+        if (distance(robot.position(), stand) < params_.explorer.reached_m ||
+            std::any_of(visited_.begin(), visited_.end(),
+                        [&](Point2 v) { return distance(v, stand) < params_.explorer.reached_m; })) {
+          if (distance(robot.position(), stand) < params_.explorer.reached_m) visited_.push_back(stand);
+          ++skipped_visited;
+          continue;
+        }
+        Scored sc;
+        sc.cost.target = stand;
+        if (oracle_.connected(src, stand)) {
+          sc.cost.direct = true;
+          sc.cost.d_t = distance(robot.position(), stand);
+          sc.cost.theta_t = headingChange(robot, stand);
+          sc.route = {robot.position(), stand};
+          if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
+        } else {
+          std::optional<topology::GraphPath> gp = routeTo(tree, -1, stand);
+          if (!gp) {
+            unreachable.push_back(stand);
+            continue;
+          }
+          sc.route = std::move(gp->polyline);
+          if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
+          sc.cost.t = polylineLength(sc.route);
+          sc.cost.n = gp->topo_nodes;
+          sc.cost.d_e = sc.route.size() >= 2 ? distance(sc.route[sc.route.size() - 2], stand) : 0.0;
+          sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
+        }
+        evaluateCost(sc.cost, params_.viewpoint);
+        scored.push_back(std::move(sc));
+      }
     }
   } else if (!frontier_ids.empty()) {
     for (const int id : frontier_ids) {

@@ -62,15 +62,27 @@ INSTANTIATE_TEST_SUITE_P(BuiltInMaps, GvdtgExplorationTest,
                                            Case{"S4", 1, 0.5}, Case{"S4", 2, 0.5}, Case{"S4", 3, 0.5}),
                          [](const auto& test_info) { return test_info.param.map + "_seed" + std::to_string(test_info.param.seed); });
 
-TEST(BaselineExplorationTest, NearestFrontierExploresS1WithoutCollision) {
-  const sim::EpisodeResult r = explore("S1", "nearest-frontier", 1);
-  std::printf("[ nearest-frontier S1 seed 1 ] coverage %.3f time %.1f s\n", r.metrics.coverage,
-              r.metrics.exploration_time_s);
+class BaselineExplorationTest : public ::testing::TestWithParam<std::string> {};
+
+// Issues 2 and 6: each baseline explores S1 to the 95 % target within its time limit.
+TEST_P(BaselineExplorationTest, ExploresS1ToTheTargetWithoutCollision) {
+  const sim::EpisodeResult r = explore("S1", GetParam(), 1);
+  std::printf("[ %s S1 seed 1 ] coverage %.3f time %.1f s distance %.1f m\n", GetParam().c_str(), r.metrics.coverage,
+              r.metrics.exploration_time_s, r.metrics.distance_m);
   EXPECT_EQ(r.metrics.collisions, 0);
-  EXPECT_GE(r.metrics.coverage, 0.85);
+  EXPECT_GE(r.metrics.coverage, 0.95);
+  EXPECT_TRUE(r.metrics.success);
+  EXPECT_EQ(r.metrics.end_reason, sim::EndReason::CoverageReached);
 }
 
-TEST(BaselineExplorationTest, SameSeedSameTrajectory) {
+INSTANTIATE_TEST_SUITE_P(Baselines, BaselineExplorationTest, ::testing::Values("nearest-frontier", "explore-lite"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n) ch = ch == '-' ? '_' : ch;
+                           return n;
+                         });
+
+TEST(DeterminismTest, SameSeedSameTrajectory) {
   const auto a = explore("S1", "gvdtg", 4).metrics;
   const auto b = explore("S1", "gvdtg", 4).metrics;
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());

@@ -27,6 +27,10 @@ struct ExplorerParams {
   double reached_m = 0.3;             ///< a frontier this close to the robot counts as visited [m], > 0
   bool grid_fallback = true;          ///< when no GVD cell is a frontier, go to the nearest grid frontier
   double fallback_min_frontier_m = 0.3;  ///< smallest grid frontier group the fallback considers [m], >= 0
+  /// Extension: grid frontier groups that no GVD frontier disk covers (e.g. a room seen through a
+  /// door, whose visible patch holds no GVD node) become candidates too, costed the same way.
+  bool uncovered_frontiers = true;
+  double uncovered_min_frontier_m = 0.5;  ///< smallest such group [m], >= 0
   void validate() const;
 };
 
@@ -88,6 +92,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::optional<topology::GraphPath> routeTo(const topology::ShortestPathTree& tree, int node_id, Point2 stand);
   std::optional<std::vector<Point2>> trimmedLastPath(Point2 robot, Point2 goal);
   std::optional<CellIndex> escapeCell(Point2 p) const;
+  // Stand points of the grid frontier groups no GVD frontier disk covers (explorer.uncovered_frontiers).
+  std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids) const;
   void fillDebug(Plan& plan) const;
 
   struct Fallback;  ///< the grid frontier planner used when no GVD cell is a frontier

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Closed-loop explorations on the built-in maps: the simulator drives each planner until the
-// episode ends. Thresholds are regression guards set below what the planners reach today; the
-// measured figures and the gap to the issue's 95 % target are in docs/RESULTS.md.
+// episode ends. S1 must reach the 95 % target within the paper's time limit (issue 5); S2-S4 have
+// regression guards below what the planner reaches today. Figures: docs/RESULTS.md.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -47,6 +47,10 @@ TEST_P(GvdtgExplorationTest, ExploresWithoutCollision) {
   EXPECT_NE(m.end_reason, sim::EndReason::Collision);
   EXPECT_NE(m.end_reason, sim::EndReason::Stuck);
   EXPECT_GE(m.coverage, c.min_coverage);
+  if (c.min_coverage >= 0.95) {
+    EXPECT_TRUE(m.success);
+    EXPECT_EQ(m.end_reason, sim::EndReason::CoverageReached);
+  }
   EXPECT_LE(m.exploration_time_s, *io::loadMap(std::string(GVDTG_SOURCE_DIR) + "/maps/" + c.map + ".yaml").meta.time_limit_s + 1e-6);
   // Coverage only grows, up to log-odds flicker of a few cells (a free cell a noisy beam turns
   // occupied again).
@@ -56,10 +60,12 @@ TEST_P(GvdtgExplorationTest, ExploresWithoutCollision) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltInMaps, GvdtgExplorationTest,
-                         ::testing::Values(Case{"S1", 1, 0.85}, Case{"S1", 2, 0.85}, Case{"S1", 3, 0.85},
-                                           Case{"S2", 1, 0.6}, Case{"S2", 2, 0.6}, Case{"S2", 3, 0.6},
-                                           Case{"S3", 1, 0.6}, Case{"S3", 2, 0.6}, Case{"S3", 3, 0.6},
-                                           Case{"S4", 1, 0.5}, Case{"S4", 2, 0.5}, Case{"S4", 3, 0.5}),
+                         ::testing::Values(Case{"S1", 1, 0.95}, Case{"S1", 2, 0.95}, Case{"S1", 3, 0.95},
+                                           // S2-S4 do not reach the 95 % target on every seed yet (issue 5,
+                                           // docs/RESULTS.md): regression guards below today's worst runs.
+                                           Case{"S2", 1, 0.85}, Case{"S2", 2, 0.85}, Case{"S2", 3, 0.85},
+                                           Case{"S3", 1, 0.85}, Case{"S3", 2, 0.85}, Case{"S3", 3, 0.85},
+                                           Case{"S4", 1, 0.7}, Case{"S4", 2, 0.7}, Case{"S4", 3, 0.7}),
                          [](const auto& test_info) { return test_info.param.map + "_seed" + std::to_string(test_info.param.seed); });
 
 class BaselineExplorationTest : public ::testing::TestWithParam<std::string> {};

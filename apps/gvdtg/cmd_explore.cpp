@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `gvdtg explore`: loads a map, runs one simulated exploration, writes metrics.json,
-// trajectory.csv, trajectory.png and the final map (map.yaml + map.pgm) into --out.
+// trajectory.csv, trajectory.png and the final map (map.yaml + map.pgm) into --out; with
+// --replay also replay.jsonl (docs/replay.md) for `gvdtg view`.
 #include <unistd.h>
 
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg/io/outputs.hpp"
 #include "gvdtg/io/params_file.hpp"
+#include "gvdtg/io/replay.hpp"
 #include "gvdtg/planner/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
 #include "gvdtg/sim/world.hpp"
@@ -37,6 +39,7 @@ struct ExploreOptions {
   std::string out = "out";
   bool quiet = false;
   bool return_home = false;
+  bool replay = false;
 };
 
 Pose2 parseStart(const std::string& text) {
@@ -109,11 +112,23 @@ int runExplore(const ExploreOptions& o) {
       std::fflush(stderr);
     };
   }
-  const sim::EpisodeResult result = sim::runEpisode(gt, start, *planner, params, {map.name, planner_name}, progress);
+  std::optional<io::ReplayRecorder> recorder;
+  sim::PlanObserver observer;
+  if (o.replay) {
+    recorder.emplace(io::ReplayInfo{map.name, planner_name, o.seed, gt.width(), gt.height(), gt.resolution(),
+                                    gt.origin(), start, params.episode.time_limit_s, params.episode.coverage_target});
+    observer = [&recorder](const sim::PlanCycle& c) { recorder->addCycle(c); };
+  }
+  const sim::EpisodeResult result =
+      sim::runEpisode(gt, start, *planner, params, {map.name, planner_name}, progress, observer);
   if (show) std::fputc('\n', stderr);
 
   const std::filesystem::path out(o.out);
   const sim::Metrics& m = result.metrics;
+  if (recorder) {
+    recorder->finish(m);
+    io::writeReplay((out / "replay.jsonl").string(), recorder->replay());
+  }
   io::writeMetricsJson((out / "metrics.json").string(), m);
   io::writeTrajectoryCsv((out / "trajectory.csv").string(), m.trajectory);
   io::writeTrajectoryPng((out / "trajectory.png").string(), gt, result.explored, m.trajectory);
@@ -145,6 +160,7 @@ void addExploreCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "no progress display");
   cmd->add_flag("--return-home", o->return_home, "drive back to the start after exploring (time reported apart; or sim.episode.return_home)");
+  cmd->add_flag("--replay", o->replay, "also write replay.jsonl, every planning cycle for the replay viewer (gvdtg view DIR)");
   cmd->callback([o, &selected] { selected = [o] { return runExplore(*o); }; });
 }
 

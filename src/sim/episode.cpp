@@ -117,12 +117,13 @@ std::vector<Point2> homePath(const OccupancyGrid& explored, Point2 from, Point2 
 class Episode {
  public:
   Episode(const OccupancyGrid& gt, const Pose2& start, ExplorationPlanner& planner, const SimParams& params,
-          const ProgressCallback& progress)
+          const ProgressCallback& progress, const PlanObserver& observer)
       : gt_(gt),
         start_(start),
         planner_(planner),
         p_(params),
         progress_(progress),
+        observer_(observer),
         lidar_(params.lidar, params.episode.seed),
         mapper_(gt.width(), gt.height(), gt.resolution(), gt.origin(), params.mapper),
         follower_(params.robot, params.follower),
@@ -190,6 +191,7 @@ class Episode {
         ++m.replans;
         m.layer_counts.push_back({t, plan.debug.gvd_nodes.size(), plan.debug.topo_nodes.size(), plan.debug.frontiers.size()});
         last_plan = k_;
+        if (observer_) observer_(PlanCycle{t, pose_, mapper_.map(), plan, plan_ms.back(), coverage()});
         if (plan.status == PlanStatus::Done) {
           m.end_reason = EndReason::NoFrontier;
           m.end_detail = plan.reason;
@@ -312,6 +314,7 @@ class Episode {
   ExplorationPlanner& planner_;
   SimParams p_;
   ProgressCallback progress_;
+  PlanObserver observer_;
   Lidar lidar_;
   LogOddsMapper mapper_;
   PathFollower follower_;
@@ -325,7 +328,8 @@ class Episode {
 }  // namespace
 
 EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, ExplorationPlanner& planner,
-                         const SimParams& params, const EpisodeLabels& labels, const ProgressCallback& progress) {
+                         const SimParams& params, const EpisodeLabels& labels, const ProgressCallback& progress,
+                         const PlanObserver& observer) {
   params.validate();
   if (ground_truth.empty()) throw InvalidParamsError("runEpisode(): the ground-truth map is empty");
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.yaw)) {
@@ -342,7 +346,7 @@ EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, 
        << ", " << start.y << ") overlaps an obstacle or unknown cell of the ground truth";
     throw InvalidParamsError(os.str());
   }
-  Episode episode(ground_truth, start, planner, params, progress);
+  Episode episode(ground_truth, start, planner, params, progress, observer);
   EpisodeResult result;
   Metrics& m = result.metrics;
   m.map = labels.map;

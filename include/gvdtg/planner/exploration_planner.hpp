@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "gvdtg/grid/occupancy_grid.hpp"
@@ -30,6 +31,7 @@ struct PlanRequest {
 struct DebugCircle {
   double x = 0.0, y = 0.0, r = 0.0;
   int id = -1;
+  friend bool operator==(const DebugCircle&, const DebugCircle&) = default;
 };
 
 /// The cost terms of a candidate target (paper eq. viewpoint_selection).
@@ -44,6 +46,7 @@ struct TargetCost {
   double unknown_m2 = 0.0;  ///< unknown area inside the frontier's GVD disk [m²]
   double total = 0.0;       ///< C
   int node_id = -1;         ///< GVD node of the frontier
+  friend bool operator==(const TargetCost&, const TargetCost&) = default;
 };
 
 /// What a planner can show of its reasoning (figures, replay viewer, RViz markers).
@@ -55,6 +58,9 @@ struct DebugLayers {
   std::vector<Point2> blacklisted;
   std::optional<TargetCost> chosen;
   std::vector<TargetCost> runners_up;           ///< next-best candidates, cheapest first
+  /// Wall-clock time of each stage of this plan() call [ms], in pipeline order (name, ms); empty
+  /// for planners that do not time their stages.
+  std::vector<std::pair<std::string, double>> stage_ms;
 };
 
 struct Plan {

@@ -24,6 +24,7 @@ struct PlanningStats {
 struct TrajectorySample {
   double t = 0.0;  ///< simulated time [s]
   double x = 0.0, y = 0.0, yaw = 0.0;
+  friend bool operator==(const TrajectorySample&, const TrajectorySample&) = default;
 };
 
 /// Why an episode ended (strings as written in metrics.json).
@@ -78,6 +79,20 @@ struct EpisodeResult {
 /// Called every coverage sample period with (simulated time [s], coverage).
 using ProgressCallback = std::function<void(double t_s, double coverage)>;
 
+/// One planning cycle as the driver saw it: what the planner was given and what it answered.
+/// References are valid only during the observer call.
+struct PlanCycle {
+  double t_s = 0.0;            ///< simulated time of the call [s]
+  Pose2 pose{};                ///< robot pose given to the planner
+  const OccupancyGrid& map;    ///< explored map given to the planner
+  const Plan& plan;            ///< the planner's answer (path, goal, debug layers)
+  double plan_ms = 0.0;        ///< wall-clock duration of plan() [ms]
+  double coverage = 0.0;       ///< coverage at the call, in [0, 1]
+};
+
+/// Called after every plan() call of the exploration (e.g. by the replay recorder).
+using PlanObserver = std::function<void(const PlanCycle&)>;
+
 /// Labels stored in the metrics.
 struct EpisodeLabels {
   std::string map;
@@ -88,10 +103,11 @@ struct EpisodeLabels {
 /// `params.episode.return_home` is set and exploration ended without a collision, then drives back
 /// to `start` along a grid A* path on the explored map (Occupied and Unknown block, inflated by the
 /// radius + return_clearance_m), reported apart in `metrics.return_home`.
+/// `observer`, when set, sees every planning cycle; it cannot change the episode.
 /// Deterministic: same inputs and seed give the same trajectory, bit for bit.
 /// @throw InvalidParamsError on invalid params, a start outside the map or colliding.
 EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, ExplorationPlanner& planner,
                          const SimParams& params, const EpisodeLabels& labels = {},
-                         const ProgressCallback& progress = {});
+                         const ProgressCallback& progress = {}, const PlanObserver& observer = {});
 
 }  // namespace gvdtg::sim

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The replay file of an exploration episode (docs/replay.md): one JSON line per planning cycle
+// holding what changed since the previous cycle (map cells, GVD nodes, topological nodes and
+// edges) and what the planner answered (frontiers, target with its cost terms, runners-up, path,
+// stage times), between a header line and an end line (trajectory, coverage curve, outcome).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/planner/exploration_planner.hpp"
+#include "gvdtg/sim/episode.hpp"
+
+namespace gvdtg::io {
+
+inline constexpr int kReplayVersion = 1;
+
+/// The header line: what was explored, by whom, on which grid.
+struct ReplayInfo {
+  std::string map;      ///< map name
+  std::string planner;  ///< planner name
+  std::uint64_t seed = 0;
+  int width = 0, height = 0;  ///< grid size [cells]
+  double resolution = 0.0;    ///< [m/cell]
+  Point2 origin{};            ///< world position of cell (0, 0)'s corner [m]
+  Pose2 start{};
+  double time_limit_s = 0.0;
+  double coverage_target = 0.0;
+  friend bool operator==(const ReplayInfo&, const ReplayInfo&) = default;
+};
+
+/// `length` consecutive cells (row-major index, from `index`) that all became `state`.
+struct CellRun {
+  std::size_t index = 0;
+  std::size_t length = 0;
+  CellState state = CellState::Unknown;
+  friend bool operator==(const CellRun&, const CellRun&) = default;
+};
+
+/// An edge of the topological graph as the replay names it: an id given by the recorder (the
+/// same polyline keeps its id from cycle to cycle) and the polyline.
+struct ReplayEdge {
+  int id = -1;
+  std::vector<Point2> polyline;
+  friend bool operator==(const ReplayEdge&, const ReplayEdge&) = default;
+};
+
+/// One planning cycle. Map and graph layers are deltas against the previous cycle (the first
+/// cycle's are against an all-Unknown map and empty layers); the other fields are complete.
+/// Values are rounded as written (docs/replay.md), so a read replay equals the recorded one.
+struct ReplayCycle {
+  int index = 0;        ///< 0, 1, 2, …
+  double t_s = 0.0;     ///< simulated time [s]
+  Pose2 pose{};
+  double coverage = 0.0;
+  double plan_ms = 0.0;  ///< wall-clock duration of plan() [ms]
+  std::vector<std::pair<std::string, double>> stage_ms;  ///< per planning stage [ms], may be empty
+  PlanStatus status = PlanStatus::Goal;
+  std::string reason;
+  std::vector<CellRun> map_runs;  ///< changed cells, ascending index, non-overlapping
+  std::vector<DebugCircle> gvd_added;  ///< new or moved GVD nodes (id, centre, radius)
+  std::vector<int> gvd_removed;        ///< ids gone (applied before gvd_added)
+  std::vector<DebugCircle> topo_added;
+  std::vector<int> topo_removed;
+  std::vector<ReplayEdge> edges_added;
+  std::vector<int> edges_removed;
+  std::vector<Point2> frontiers;
+  std::vector<Point2> blacklisted;
+  Point2 goal{};  ///< meaningful when status is Goal
+  std::vector<Point2> path;
+  std::optional<TargetCost> chosen;
+  std::vector<TargetCost> runners_up;
+  friend bool operator==(const ReplayCycle&, const ReplayCycle&) = default;
+};
+
+/// The end line: outcome, the whole trajectory (exploration then return) and the coverage curve.
+struct ReplayEnd {
+  std::string end_reason;
+  bool success = false;
+  double coverage = 0.0;
+  double exploration_time_s = 0.0;
+  double distance_m = 0.0;
+  std::vector<sim::TrajectorySample> trajectory;
+  std::vector<std::pair<double, double>> coverage_curve;  ///< (t [s], coverage)
+  friend bool operator==(const ReplayEnd&, const ReplayEnd&) = default;
+};
+
+struct Replay {
+  ReplayInfo info;
+  std::vector<ReplayCycle> cycles;
+  ReplayEnd end;
+  friend bool operator==(const Replay&, const Replay&) = default;
+};
+
+/// Builds a Replay while an episode runs: give it every PlanCycle (runEpisode's observer), then
+/// the final metrics. It keeps the previous cycle's map and layers to compute the deltas.
+class ReplayRecorder {
+ public:
+  /// `info` gives the grid; every map passed to addCycle() must have that size.
+  explicit ReplayRecorder(ReplayInfo info);
+  /// @throw InvalidParamsError when the map's size differs from the header's.
+  void addCycle(const sim::PlanCycle& cycle);
+  /// Fills the end line from the episode's metrics.
+  void finish(const sim::Metrics& metrics);
+  const Replay& replay() const { return replay_; }
+
+ private:
+  Replay replay_;
+  std::vector<CellState> map_;  ///< the map of the previous cycle
+  std::map<int, DebugCircle> gvd_, topo_;
+  std::map<std::vector<std::int64_t>, int> edges_;  ///< rounded polyline → edge id
+  int next_edge_id_ = 0;
+};
+
+/// The replay as JSON lines (header, cycles, end), each line ending in '\n'.
+std::string replayText(const Replay& replay);
+
+/// Parses replayText(). `source` names the text in errors.
+/// @throw IoError "<source> line N: …" on malformed JSON, a missing or mistyped key, a wrong
+/// format/version, or cycle deltas outside the grid.
+Replay parseReplay(std::string_view text, const std::string& source = "replay");
+
+/// Writes replayText() to `path` atomically. @throw IoError naming the path.
+void writeReplay(const std::string& path, const Replay& replay);
+
+/// Reads and parses a replay file. @throw IoError naming the path (and line).
+Replay readReplay(const std::string& path);
+
+/// The layers at a cycle, rebuilt by applying the cycles from the first in order.
+class ReplayState {
+ public:
+  explicit ReplayState(const ReplayInfo& info);
+  /// Applies one cycle's deltas. @throw IoError when a run leaves the grid.
+  void apply(const ReplayCycle& cycle);
+  const OccupancyGrid& map() const { return map_; }
+  const std::map<int, DebugCircle>& gvdNodes() const { return gvd_; }
+  const std::map<int, DebugCircle>& topoNodes() const { return topo_; }
+  const std::map<int, std::vector<Point2>>& edges() const { return edges_; }
+
+ private:
+  OccupancyGrid map_;
+  std::map<int, DebugCircle> gvd_, topo_;
+  std::map<int, std::vector<Point2>> edges_;
+};
+
+}  // namespace gvdtg::io

@@ -5,7 +5,8 @@ set -euo pipefail
 pkgs=(cmake g++ make ninja-build pkg-config
       libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
       libnanoflann-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-      libgtest-dev libgmock-dev libbenchmark-dev)
+      libgtest-dev libgmock-dev libbenchmark-dev
+      python3 chromium chromium-driver)  # the replay viewer's end-to-end test (tests/viewer/)
 for arg in "$@"; do
   # clang + compiler-rt (libFuzzer, ASan, UBSan runtimes) for `make fuzz`.
   [[ "$arg" == "--fuzz" ]] && pkgs+=(clang libclang-rt-14-dev)

@@ -40,3 +40,18 @@ if(TARGET gvdtg_cli)
      test \"$(wc -l < '${_bench_dir}/m/results.csv')\" -eq 2")
   set_tests_properties(gvdtg_cli_bench_smoke PROPERTIES TIMEOUT 120)
 endif()
+
+# End-to-end test of the replay viewer (viewer/, `gvdtg view`) in headless Chromium over WebDriver.
+# Exit code 77 (skipped) only where Chromium or chromedriver is missing; scripts/install-deps.sh
+# installs both.
+if(TARGET gvdtg_cli)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME gvdtg_viewer_e2e COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_e2e.py
+      --gvdtg $<TARGET_FILE:gvdtg_cli> --source-dir ${PROJECT_SOURCE_DIR}
+      --work ${PROJECT_BINARY_DIR}/viewer_e2e --screenshot ${PROJECT_BINARY_DIR}/viewer_e2e.png)
+  else()
+    add_test(NAME gvdtg_viewer_e2e COMMAND sh -c "echo 'SKIP: python3 not found, the viewer test did not run'; exit 77")
+  endif()
+  set_tests_properties(gvdtg_viewer_e2e PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -27,4 +27,7 @@ void addOracleCommand(CLI::App& app, Command& selected);
 /// `gvdtg print-params`: the params file with every default, on stdout.
 void addPrintParamsCommand(CLI::App& app, Command& selected);
 
+/// `gvdtg view`: serves a replay folder and the replay viewer on 127.0.0.1, prints the URL.
+void addViewCommand(CLI::App& app, Command& selected);
+
 }  // namespace gvdtg::cli

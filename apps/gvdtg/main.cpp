@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   gvdtg::cli::addTopoCommand(app, selected);
   gvdtg::cli::addOracleCommand(app, selected);
   gvdtg::cli::addPrintParamsCommand(app, selected);
+  gvdtg::cli::addViewCommand(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

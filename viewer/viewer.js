@@ -1,0 +1,549 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The gvdtg replay viewer page: map canvas (pan, zoom, layers, hover), timeline, side panel.
+// The map is an offscreen image of one pixel per cell, updated only where a cycle changed cells;
+// every frame draws that image scaled, then the vector layers on top.
+"use strict";
+
+(() => {
+  const $ = (id) => document.getElementById(id);
+  const canvas = $("map"), ctx = canvas.getContext("2d");
+  const slider = $("slider"), playBtn = $("play"), speedSel = $("speed"), clockEl = $("clock");
+  const tooltip = $("tooltip"), message = $("message");
+  const layerIds = ["gvd", "topo", "frontiers", "target", "trajectory"];
+
+  const BACKGROUND = "#1e2127";
+  // RGBA as little-endian uint32 (ABGR in memory) per cell state: unknown, free, occupied.
+  const CELL_COLOURS = [rgba(112, 117, 128), rgba(238, 238, 232), rgba(24, 24, 28)];
+  function rgba(r, g, b) { return (255 << 24) | (b << 16) | (g << 8) | r; }
+
+  let model = null;
+  let image = null, imageCtx = null, imageData = null, pixels = null;
+  let view = { zoom: 1, panX: 0, panY: 0 };   // screen = image pixel · zoom + pan (CSS px)
+  let clock = 0;          // simulated time shown [s]
+  let playing = false, lastFrame = 0;
+  let hover = null;       // {x, y, text} in CSS px
+  let drawQueued = false;
+  let markerScreen = null;  // where the robot marker was last drawn (for the test hook)
+
+  const hook = { loaded: false, error: null, draws: 0 };
+  window.gvdtgViewer = hook;
+
+  // ---- loading ----
+
+  function load(text, name) {
+    try {
+      model = parseReplay(text);
+    } catch (e) {
+      showError(`${name}: ${e.message}`);
+      return;
+    }
+    if (model.cycles.length === 0) {
+      showError(`${name}: the replay has no planning cycle`);
+      return;
+    }
+    const w = model.width, h = model.height;
+    image = document.createElement("canvas");
+    image.width = w;
+    image.height = h;
+    imageCtx = image.getContext("2d");
+    imageData = imageCtx.createImageData(w, h);
+    pixels = new Uint32Array(imageData.data.buffer);
+    model.seek(0);
+    paintCells(0, 0, w - 1, h - 1);
+    slider.max = String(model.cycles.length - 1);
+    slider.value = "0";
+    slider.disabled = false;
+    playBtn.disabled = false;
+    clock = model.cycles[0].t;
+    message.hidden = true;
+    fit();
+    renderRun(name);
+    hook.loaded = true;
+    hook.error = null;
+    update();
+  }
+
+  function showError(text) {
+    message.hidden = false;
+    message.textContent = "error: " + text;
+    hook.error = text;
+  }
+
+  $("file").addEventListener("change", (ev) => {
+    const f = ev.target.files[0];
+    if (!f) return;
+    message.hidden = false;
+    message.textContent = `loading ${f.name}…`;
+    f.text().then((t) => load(t, f.name), (e) => showError(e.message));
+  });
+
+  const param = new URLSearchParams(location.search).get("replay");
+  if (param) {
+    message.textContent = `loading ${param}…`;
+    fetch(param)
+      .then((r) => (r.ok ? r.text() : Promise.reject(new Error(`HTTP ${r.status}`))))
+      .then((t) => load(t, param), (e) => showError(`${param}: ${e.message}`));
+  }
+
+  // ---- the map image ----
+
+  // Repaints the cells of the box (cell coordinates, inclusive); row 0 is the map's bottom.
+  function paintCells(x0, y0, x1, y1) {
+    const w = model.width, h = model.height, map = model.map;
+    for (let y = y0; y <= y1; ++y) {
+      const row = (h - 1 - y) * w;
+      const src = y * w;
+      for (let x = x0; x <= x1; ++x) pixels[row + x] = CELL_COLOURS[map[src + x]];
+    }
+    imageCtx.putImageData(imageData, 0, 0, x0, h - 1 - y1, x1 - x0 + 1, y1 - y0 + 1);
+  }
+
+  function seek(k) {
+    const r = model.seek(k);
+    if (r.full) paintCells(0, 0, model.width - 1, model.height - 1);
+    else if (r.box) paintCells(r.box.x0, r.box.y0, r.box.x1, r.box.y1);
+  }
+
+  // ---- view transform ----
+
+  function cssSize() { return { w: canvas.clientWidth, h: canvas.clientHeight }; }
+  function fit() {
+    const s = cssSize();
+    view.zoom = 0.96 * Math.min(s.w / model.width, s.h / model.height);
+    view.panX = 0.5 * (s.w - view.zoom * model.width);
+    view.panY = 0.5 * (s.h - view.zoom * model.height);
+  }
+  function sx(x) { return view.panX + view.zoom * (x - model.origin.x) / model.resolution; }
+  function sy(y) { return view.panY + view.zoom * (model.height - (y - model.origin.y) / model.resolution); }
+  function metres(m) { return view.zoom * m / model.resolution; }
+  function worldAt(px, py) {
+    return {
+      x: model.origin.x + model.resolution * (px - view.panX) / view.zoom,
+      y: model.origin.y + model.resolution * (model.height - (py - view.panY) / view.zoom),
+    };
+  }
+
+  new ResizeObserver(() => {
+    const dpr = window.devicePixelRatio || 1;
+    canvas.width = Math.max(1, Math.round(canvas.clientWidth * dpr));
+    canvas.height = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    if (model && !hook.userMoved) fit();
+    requestDraw();
+  }).observe($("view"));
+
+  let drag = null;
+  canvas.addEventListener("mousedown", (e) => { drag = { x: e.clientX, y: e.clientY, panX: view.panX, panY: view.panY }; });
+  window.addEventListener("mouseup", () => { drag = null; });
+  canvas.addEventListener("mousemove", (e) => {
+    const r = canvas.getBoundingClientRect();
+    const px = e.clientX - r.left, py = e.clientY - r.top;
+    if (drag && model) {
+      view.panX = drag.panX + e.clientX - drag.x;
+      view.panY = drag.panY + e.clientY - drag.y;
+      hook.userMoved = true;
+      requestDraw();
+      return;
+    }
+    updateHover(px, py);
+  });
+  canvas.addEventListener("mouseleave", () => { hover = null; tooltip.hidden = true; requestDraw(); });
+  canvas.addEventListener("wheel", (e) => {
+    if (!model) return;
+    e.preventDefault();
+    const r = canvas.getBoundingClientRect();
+    const px = e.clientX - r.left, py = e.clientY - r.top;
+    const f = Math.pow(1.0015, -e.deltaY);
+    const z = Math.min(200, Math.max(0.05, view.zoom * f));
+    view.panX = px - (px - view.panX) * (z / view.zoom);
+    view.panY = py - (py - view.panY) * (z / view.zoom);
+    view.zoom = z;
+    hook.userMoved = true;
+    requestDraw();
+  }, { passive: false });
+  canvas.addEventListener("dblclick", () => { if (model) { fit(); hook.userMoved = false; requestDraw(); } });
+
+  // ---- timeline ----
+
+  function current() { return model.cycles[model.cur]; }
+  function endTime() {
+    const last = model.cycles[model.cycles.length - 1].t;
+    const traj = model.traj;
+    return traj.length ? Math.max(last, traj[traj.length - 4]) : last;
+  }
+  function stepTo(k) {
+    if (!model) return;
+    k = Math.max(0, Math.min(model.cycles.length - 1, k));
+    seek(k);
+    clock = model.cycles[k].t;
+    update();
+  }
+  function setPlaying(on) {
+    playing = on && !!model;
+    playBtn.textContent = playing ? "⏸" : "▶";
+    if (playing) {
+      if (clock >= endTime()) stepTo(0);
+      lastFrame = performance.now();
+      requestAnimationFrame(tick);
+    }
+  }
+  function tick(now) {
+    if (!playing) return;
+    const dt = Math.min(0.25, (now - lastFrame) / 1000);
+    lastFrame = now;
+    clock = Math.min(endTime(), clock + dt * Number(speedSel.value));
+    const k = model.cycleAt(clock);
+    if (k !== model.cur) seek(k);
+    update();
+    if (clock >= endTime()) setPlaying(false);
+    else requestAnimationFrame(tick);
+  }
+  playBtn.addEventListener("click", () => setPlaying(!playing));
+  slider.addEventListener("input", () => { setPlaying(false); stepTo(Number(slider.value)); });
+  document.addEventListener("keydown", (e) => {
+    if (!model || e.target.tagName === "SELECT") return;
+    if (e.key === "ArrowRight" || e.key === "ArrowLeft") {
+      e.preventDefault();
+      setPlaying(false);
+      stepTo(model.cur + (e.key === "ArrowRight" ? 1 : -1));
+    } else if (e.key === " ") {
+      e.preventDefault();
+      setPlaying(!playing);
+    } else if (e.key === "Home" || e.key === "End") {
+      e.preventDefault();
+      stepTo(e.key === "Home" ? 0 : model.cycles.length - 1);
+    }
+  });
+  for (const id of layerIds) $("layer-" + id).addEventListener("change", () => { hover = null; tooltip.hidden = true; requestDraw(); });
+  function shown(id) { return $("layer-" + id).checked; }
+
+  // ---- drawing ----
+
+  function requestDraw() {
+    if (drawQueued) return;
+    drawQueued = true;
+    requestAnimationFrame(() => { drawQueued = false; draw(); });
+  }
+
+  function update() {
+    slider.value = String(model.cur);
+    const c = current();
+    clockEl.textContent = `cycle ${model.cur + 1}/${model.cycles.length}  t = ${clock.toFixed(1)} s  coverage ${(100 * c.coverage).toFixed(1)} %`;
+    renderCycle(c);
+    renderTarget(c);
+    renderStages(c);
+    drawCoverage();
+    requestDraw();
+  }
+
+  function polyline(flat, from = 0, step = 2) {
+    ctx.beginPath();
+    for (let k = from; k + 1 < flat.length; k += step) {
+      const x = sx(flat[k]), y = sy(flat[k + 1]);
+      if (k === from) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    ctx.stroke();
+  }
+
+  function draw() {
+    const dpr = window.devicePixelRatio || 1;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = BACKGROUND;
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    if (!model) return;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(image, view.panX, view.panY, view.zoom * model.width, view.zoom * model.height);
+    const c = current();
+    ctx.lineJoin = "round";
+
+    if (shown("gvd")) {
+      ctx.fillStyle = "rgba(90, 170, 255, 0.10)";
+      ctx.strokeStyle = "rgba(90, 170, 255, 0.55)";
+      ctx.lineWidth = 1;
+      for (const n of model.gvd.values()) {
+        ctx.beginPath();
+        ctx.arc(sx(n[1]), sy(n[2]), Math.max(1, metres(n[3])), 0, 2 * Math.PI);
+        ctx.fill();
+        ctx.stroke();
+      }
+    }
+    if (shown("topo")) {
+      ctx.strokeStyle = "rgba(60, 200, 120, 0.9)";
+      ctx.lineWidth = 1.5;
+      for (const e of model.edges.values()) polyline(e);
+      ctx.fillStyle = "#21c46b";
+      for (const n of model.topo.values()) {
+        ctx.beginPath();
+        ctx.arc(sx(n[1]), sy(n[2]), 3.5, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    }
+    if (shown("trajectory")) {
+      const last = model.trajIndexAt(clock);
+      if (last > 0) {
+        ctx.strokeStyle = "#e8590c";
+        ctx.lineWidth = 2;
+        ctx.beginPath();
+        for (let i = 0; i <= last; ++i) {
+          const x = sx(model.traj[4 * i + 1]), y = sy(model.traj[4 * i + 2]);
+          if (i === 0) ctx.moveTo(x, y);
+          else ctx.lineTo(x, y);
+        }
+        ctx.stroke();
+      }
+    }
+    if (shown("frontiers")) {
+      ctx.fillStyle = "#ff3bd4";
+      const f = c.frontiers;
+      for (let k = 0; k + 1 < f.length; k += 2) {
+        ctx.beginPath();
+        ctx.arc(sx(f[k]), sy(f[k + 1]), 4, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    }
+    if (shown("target")) {
+      if (c.path.length >= 4) {
+        ctx.strokeStyle = "#ffd54a";
+        ctx.lineWidth = 2;
+        ctx.setLineDash([6, 4]);
+        polyline(c.path);
+        ctx.setLineDash([]);
+      }
+      ctx.strokeStyle = "#ffd54a";
+      ctx.lineWidth = 1.5;
+      c.runners_up.forEach((t, k) => {
+        ctx.beginPath();
+        ctx.arc(sx(t.x), sy(t.y), 6, 0, 2 * Math.PI);
+        ctx.stroke();
+        ctx.fillStyle = "#ffd54a";
+        ctx.font = "10px sans-serif";
+        ctx.fillText(String(k + 2), sx(t.x) + 7, sy(t.y) - 5);
+      });
+      if (c.chosen) star(sx(c.chosen.x), sy(c.chosen.y), 9, "#ffd54a");
+      ctx.strokeStyle = "#ff4d4d";
+      ctx.lineWidth = 2;
+      const b = c.blacklisted;
+      for (let k = 0; k + 1 < b.length; k += 2) {
+        const x = sx(b[k]), y = sy(b[k + 1]);
+        ctx.beginPath();
+        ctx.moveTo(x - 4, y - 4); ctx.lineTo(x + 4, y + 4);
+        ctx.moveTo(x + 4, y - 4); ctx.lineTo(x - 4, y + 4);
+        ctx.stroke();
+      }
+    }
+    // The robot, always drawn: a disk with a heading tick.
+    const p = model.poseAt(clock, c);
+    const rx = sx(p.x), ry = sy(p.y), rr = Math.max(5, metres(0.105));
+    ctx.fillStyle = "#00d5ff";
+    ctx.strokeStyle = "#003844";
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.arc(rx, ry, rr, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(rx, ry);
+    ctx.lineTo(rx + 1.8 * rr * Math.cos(p.yaw), ry - 1.8 * rr * Math.sin(p.yaw));
+    ctx.stroke();
+    markerScreen = { x: rx * dpr, y: ry * dpr };
+    if (hover && hover.ring) {
+      ctx.strokeStyle = "#ffffff";
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(hover.ring.x, hover.ring.y, hover.ring.r, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    hook.draws++;
+  }
+
+  function star(x, y, r, colour) {
+    ctx.fillStyle = colour;
+    ctx.strokeStyle = "#000";
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    for (let k = 0; k < 10; ++k) {
+      const a = -Math.PI / 2 + (k * Math.PI) / 5, rad = k % 2 === 0 ? r : 0.45 * r;
+      if (k === 0) ctx.moveTo(x + rad * Math.cos(a), y + rad * Math.sin(a));
+      else ctx.lineTo(x + rad * Math.cos(a), y + rad * Math.sin(a));
+    }
+    ctx.closePath();
+    ctx.fill();
+    ctx.stroke();
+  }
+
+  // ---- hover ----
+
+  const f3 = (v) => Number(v).toFixed(3);
+  function costText(t) {
+    const path = t.direct ? `direct  D_t = ${f3(t.d_t)} m` : `via graph  T = ${f3(t.t)} m  N = ${t.n}  D_e = ${f3(t.d_e)} m`;
+    return `${path}\nθ_t = ${f3(t.theta_t)} rad${t.unknown_m2 ? `  A_u = ${f3(t.unknown_m2)} m²` : ""}\nC = ${f3(t.total)}`;
+  }
+  function candidateOf(c, nodeId) {
+    if (c.chosen && c.chosen.node === nodeId) return { rank: 1, t: c.chosen };
+    const k = c.runners_up.findIndex((t) => t.node === nodeId);
+    return k >= 0 ? { rank: k + 2, t: c.runners_up[k] } : null;
+  }
+  function gvdAt(x, y) {
+    for (const n of model.gvd.values()) if (Math.abs(n[1] - x) < 1e-6 && Math.abs(n[2] - y) < 1e-6) return n;
+    return null;
+  }
+  function nodeText(n, c) {
+    let s = `GVD node ${n[0]}  (${f3(n[1])}, ${f3(n[2])})\nradius ${f3(n[3])} m`;
+    const cand = candidateOf(c, n[0]);
+    if (cand) s += `\n${cand.rank === 1 ? "chosen target" : "runner-up #" + cand.rank}\n` + costText(cand.t);
+    return s;
+  }
+
+  function updateHover(px, py) {
+    if (!model) return;
+    const c = current();
+    const near = (x, y) => Math.hypot(sx(x) - px, sy(y) - py) <= 8;
+    let found = null;
+    if (shown("target")) {
+      const all = (c.chosen ? [c.chosen] : []).concat(c.runners_up);
+      all.forEach((t, k) => {
+        if (!found && near(t.x, t.y)) {
+          const rank = c.chosen ? k + 1 : k + 2;
+          found = { x: t.x, y: t.y, text: `${rank === 1 ? "chosen target" : "runner-up #" + rank}  (GVD node ${t.node})\n${costText(t)}` };
+        }
+      });
+    }
+    if (!found && shown("frontiers")) {
+      const f = c.frontiers;
+      for (let k = 0; k + 1 < f.length && !found; k += 2) {
+        if (!near(f[k], f[k + 1])) continue;
+        const n = gvdAt(f[k], f[k + 1]);
+        let text = `frontier ${k / 2}  (${f3(f[k])}, ${f3(f[k + 1])})`;
+        if (n) {
+          text += `\n` + nodeText(n, c);
+          if (!candidateOf(c, n[0])) text += "\nno cost terms: not among the cheapest candidates this cycle";
+        }
+        found = { x: f[k], y: f[k + 1], text };
+      }
+    }
+    if (!found && shown("topo")) {
+      for (const n of model.topo.values()) {
+        if (near(n[1], n[2])) { found = { x: n[1], y: n[2], text: `topological node ${n[0]}  (${f3(n[1])}, ${f3(n[2])})` }; break; }
+      }
+    }
+    if (!found && shown("gvd")) {
+      const w = worldAt(px, py);
+      let best = null;
+      for (const n of model.gvd.values()) {
+        const d = Math.hypot(n[1] - w.x, n[2] - w.y);
+        if (near(n[1], n[2]) || d <= n[3]) if (!best || n[3] < best[3]) best = n;
+      }
+      if (best) found = { x: best[1], y: best[2], r: best[3], text: nodeText(best, c) };
+    }
+    if (!found) {
+      if (hover) { hover = null; tooltip.hidden = true; requestDraw(); }
+      return;
+    }
+    hover = { ring: { x: sx(found.x), y: sy(found.y), r: found.r ? Math.max(6, metres(found.r)) : 9 } };
+    tooltip.textContent = found.text;
+    tooltip.hidden = false;
+    const box = canvas.getBoundingClientRect();
+    tooltip.style.left = Math.min(px + 14, box.width - tooltip.offsetWidth - 4) + "px";
+    tooltip.style.top = Math.min(py + 14, box.height - tooltip.offsetHeight - 4) + "px";
+    requestDraw();
+  }
+
+  // ---- side panel ----
+
+  function esc(s) { return String(s).replace(/[&<>]/g, (ch) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;" })[ch]); }
+
+  function renderRun(name) {
+    const h = model.header, e = model.end;
+    $("run").innerHTML =
+      `<table><tr><td>file</td><td>${esc(name)}</td></tr>` +
+      `<tr><td>map · planner · seed</td><td>${esc(h.map)} · ${esc(h.planner)} · ${h.seed}</td></tr>` +
+      `<tr><td>grid</td><td>${h.width} × ${h.height} @ ${h.resolution} m</td></tr>` +
+      `<tr><td>outcome</td><td>${esc(e.end_reason)}${e.success ? " (success)" : ""}</td></tr>` +
+      `<tr><td>coverage · time</td><td>${e.coverage !== undefined ? (100 * e.coverage).toFixed(1) + " %" : "?"} · ${e.exploration_time_s !== undefined ? e.exploration_time_s.toFixed(1) + " s" : "?"}</td></tr></table>`;
+  }
+
+  function renderCycle(c) {
+    $("cycle").innerHTML =
+      `<table><tr><td>cycle · t</td><td>${c.i} · ${c.t.toFixed(1)} s</td></tr>` +
+      `<tr><td>status</td><td>${esc(c.status)}</td></tr>` +
+      `<tr><td>layers</td><td>${model.gvd.size} GVD · ${model.topo.size} topo · ${model.edges.size} edges · ${c.frontiers.length / 2} frontiers</td></tr>` +
+      `</table><div class="dim">${esc(c.reason)}</div>`;
+  }
+
+  function renderTarget(c) {
+    const rows = (c.chosen ? [c.chosen] : []).map((t) => [t, true]).concat(c.runners_up.map((t) => [t, false]));
+    if (rows.length === 0) {
+      $("target").innerHTML = `<div class="dim">no candidate this cycle</div>`;
+      return;
+    }
+    let html = `<table><tr><th>#</th><th>node</th><th>D_t / T</th><th>N</th><th>D_e</th><th>θ_t</th><th>C</th></tr>`;
+    rows.forEach(([t, chosen], k) => {
+      html += `<tr class="${chosen ? "chosen" : ""}"><td>${k + (c.chosen ? 1 : 2)}</td><td>${t.node}</td>` +
+              `<td>${t.direct ? f3(t.d_t) + " d" : f3(t.t)}</td><td>${t.direct ? "" : t.n}</td>` +
+              `<td>${t.direct ? "" : f3(t.d_e)}</td><td>${f3(t.theta_t)}</td><td>${f3(t.total)}</td></tr>`;
+    });
+    $("target").innerHTML = html + `</table><div class="dim">d: direct line (D_t); else graph path T.</div>`;
+  }
+
+  function renderStages(c) {
+    const entries = Object.entries(c.stages || {});
+    let html = `<table><tr><td>plan() total</td><td>${c.plan_ms.toFixed(2)} ms</td><td></td></tr>`;
+    const max = Math.max(1e-9, ...entries.map(([, v]) => v));
+    for (const [name, ms] of entries) {
+      html += `<tr><td>${esc(name)}</td><td>${ms.toFixed(2)}</td><td style="width:45%"><span class="bar" style="width:${(100 * ms / max).toFixed(1)}%"></span></td></tr>`;
+    }
+    if (entries.length === 0) html += `<tr><td colspan="3" class="dim">this planner reports no stage times</td></tr>`;
+    $("stages").innerHTML = html + "</table>";
+  }
+
+  function drawCoverage() {
+    const cv = $("coverage"), g = cv.getContext("2d");
+    const W = cv.width, H = cv.height, L = 30, B = 18, T = 6, R = 6;
+    g.fillStyle = "#1b1d22";
+    g.fillRect(0, 0, W, H);
+    const curve = model.end.coverage_curve && model.end.coverage_curve.length
+      ? model.end.coverage_curve
+      : model.cycles.flatMap((c) => [c.t, c.coverage]);
+    const tmax = Math.max(model.header.time_limit_s || 0, endTime(), 1);
+    const X = (t) => L + (W - L - R) * (t / tmax), Y = (v) => H - B - (H - B - T) * v;
+    g.strokeStyle = "#555";
+    g.fillStyle = "#999";
+    g.font = "10px sans-serif";
+    g.beginPath();
+    g.moveTo(L, T); g.lineTo(L, H - B); g.lineTo(W - R, H - B);
+    g.stroke();
+    g.fillText("100%", 2, T + 8);
+    g.fillText("0", L - 10, H - B);
+    g.fillText(`${tmax.toFixed(0)} s`, W - R - 34, H - 4);
+    if (model.header.coverage_target) {
+      g.setLineDash([3, 3]);
+      g.beginPath();
+      g.moveTo(L, Y(model.header.coverage_target)); g.lineTo(W - R, Y(model.header.coverage_target));
+      g.stroke();
+      g.setLineDash([]);
+    }
+    g.strokeStyle = "#5fa8ff";
+    g.lineWidth = 1.5;
+    g.beginPath();
+    for (let k = 0; k + 1 < curve.length; k += 2) {
+      if (k === 0) g.moveTo(X(curve[k]), Y(curve[k + 1]));
+      else g.lineTo(X(curve[k]), Y(curve[k + 1]));
+    }
+    g.stroke();
+    g.strokeStyle = "#ffd54a";
+    g.lineWidth = 1;
+    g.beginPath();
+    g.moveTo(X(clock), T); g.lineTo(X(clock), H - B);
+    g.stroke();
+  }
+
+  // Read-only state for scripted tests.
+  hook.cycle = () => (model ? model.cur : -1);
+  hook.cycles = () => (model ? model.cycles.length : 0);
+  hook.marker = () => markerScreen;
+  hook.clock = () => clock;
+  hook.current = () => (model ? current() : null);
+  hook.state = () => model;
+  hook.toScreen = (x, y) => [sx(x), sy(y)];  // world [m] -> CSS px in the map canvas
+})();

@@ -16,6 +16,7 @@
 
 #include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/io/map_io.hpp"
+#include "gvdtg/io/replay.hpp"
 
 namespace fs = std::filesystem;
 
@@ -109,7 +110,8 @@ class CliTest : public ::testing::Test {
 };
 
 TEST_F(CliTest, HelpOnEveryCommandExitsZero) {
-  for (const std::string args : {"--help", "explore --help", "topo --help", "oracle --help", "print-params --help"}) {
+  for (const std::string args : {"--help", "explore --help", "topo --help", "oracle --help", "print-params --help",
+                                 "view --help"}) {
     const RunResult r = run(args);
     EXPECT_EQ(r.code, 0) << args << ": " << r.err;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
@@ -147,6 +149,56 @@ TEST_F(CliTest, ExploreTinyRoomWritesEveryOutput) {
   EXPECT_EQ(back.grid.height(), 60);
   const std::string csv = slurp(out / "trajectory.csv");
   EXPECT_EQ(csv.rfind("t,x,y,yaw\n", 0), 0u);
+}
+
+TEST_F(CliTest, ExploreReplayHoldsEveryPlanningCycle) {
+  const fs::path map = writeRoom();
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run("explore --quiet --map " + q(map) + " --seed 3 --out " + q(out)).code, 0);
+  EXPECT_FALSE(fs::exists(out / "replay.jsonl")) << "written without --replay";
+  const RunResult r = run("explore --quiet --replay --map " + q(map) + " --seed 3 --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const gvdtg::io::Replay replay = gvdtg::io::readReplay((out / "replay.jsonl").string());
+  const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  EXPECT_EQ(replay.info.map, "room");
+  EXPECT_EQ(replay.info.width, 60);
+  EXPECT_EQ(replay.info.seed, 3u);
+  EXPECT_EQ(static_cast<int>(replay.cycles.size()), m.at("replans").get<int>());
+  EXPECT_EQ(replay.end.end_reason, m.at("end_reason").get<std::string>());
+  EXPECT_NEAR(replay.end.coverage, m.at("coverage").get<double>(), 1e-5);
+  // One trajectory sample per CSV row (the header aside).
+  const std::string csv = slurp(out / "trajectory.csv");
+  EXPECT_EQ(replay.end.trajectory.size() + 1, static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')));
+  ASSERT_FALSE(replay.cycles.empty());
+  EXPECT_FALSE(replay.cycles[0].map_runs.empty()) << "the first cycle holds the first map";
+  EXPECT_FALSE(replay.cycles[0].stage_ms.empty()) << "gvdtg times its stages";
+  for (std::size_t k = 1; k < replay.cycles.size(); ++k) EXPECT_GE(replay.cycles[k].t_s, replay.cycles[k - 1].t_s);
+  // Rebuilt in order, the map keeps growing: the last cycle knows at least the first one's cells.
+  gvdtg::io::ReplayState state(replay.info);
+  for (const auto& c : replay.cycles) state.apply(c);
+  const auto known = [](const gvdtg::OccupancyGrid& g) {
+    return std::count_if(g.data().begin(), g.data().end(), [](gvdtg::CellState s) { return s != gvdtg::CellState::Unknown; });
+  };
+  gvdtg::io::ReplayState first(replay.info);
+  first.apply(replay.cycles[0]);
+  EXPECT_GT(known(state.map()), known(first.map()));
+  EXPECT_FALSE(state.gvdNodes().empty());
+}
+
+TEST_F(CliTest, ViewBadInput) {
+  RunResult r = run("view " + q(dir_));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("holds no replay.jsonl"), std::string::npos) << r.err;
+  r = run("view " + q(dir_ / "missing"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is not a folder"), std::string::npos) << r.err;
+  spit(dir_ / "replay.jsonl", "{}\n");
+  r = run("view " + q(dir_) + " --port 70000");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--port 70000"), std::string::npos) << r.err;
+  r = run("view " + q(dir_) + " --viewer-dir " + q(dir_));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("holds no index.html"), std::string::npos) << r.err;
 }
 
 TEST_F(CliTest, ExploreParamsFileSimSectionAndFlagsOverride) {

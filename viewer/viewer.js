@@ -24,6 +24,9 @@
   let hover = null;       // {x, y, text} in CSS px
   let drawQueued = false;
   let markerScreen = null;  // where the robot marker was last drawn (for the test hook)
+  // The map layer: the map image drawn at the current view, screen-sized, kept between frames.
+  const base = document.createElement("canvas"), baseCtx = base.getContext("2d");
+  let baseValid = false, baseKey = "";
 
   const hook = { loaded: false, error: null, draws: 0 };
   window.gvdtgViewer = hook;
@@ -48,6 +51,7 @@
     imageCtx = image.getContext("2d");
     imageData = imageCtx.createImageData(w, h);
     pixels = new Uint32Array(imageData.data.buffer);
+    baseValid = false;
     model.seek(0);
     paintCells(0, 0, w - 1, h - 1);
     slider.max = String(model.cycles.length - 1);
@@ -96,6 +100,31 @@
       for (let x = x0; x <= x1; ++x) pixels[row + x] = CELL_COLOURS[map[src + x]];
     }
     imageCtx.putImageData(imageData, 0, 0, x0, h - 1 - y1, x1 - x0 + 1, y1 - y0 + 1);
+    // The screen-sized map layer: repaint only where these cells land (clipped, so it matches a
+    // full repaint pixel for pixel); a whole-map change or a new view repaints it all in draw().
+    if (!baseValid) return;
+    if (x1 - x0 + 1 === w && y1 - y0 + 1 === h) { baseValid = false; return; }
+    const dpr = window.devicePixelRatio || 1;
+    const bx0 = Math.floor((view.panX + view.zoom * x0) * dpr) - 1, by0 = Math.floor((view.panY + view.zoom * (h - 1 - y1)) * dpr) - 1;
+    const bx1 = Math.ceil((view.panX + view.zoom * (x1 + 1)) * dpr) + 1, by1 = Math.ceil((view.panY + view.zoom * (h - y0)) * dpr) + 1;
+    baseCtx.save();
+    baseCtx.beginPath();
+    baseCtx.rect(bx0, by0, bx1 - bx0, by1 - by0);
+    baseCtx.clip();
+    paintBase();
+    baseCtx.restore();
+  }
+
+  // The map image onto the map layer at the current view (device px).
+  function paintBase() {
+    const dpr = window.devicePixelRatio || 1;
+    baseCtx.setTransform(1, 0, 0, 1, 0, 0);
+    baseCtx.fillStyle = BACKGROUND;
+    baseCtx.fillRect(0, 0, base.width, base.height);
+    baseCtx.imageSmoothingEnabled = false;
+    baseCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    baseCtx.drawImage(image, view.panX, view.panY, view.zoom * model.width, view.zoom * model.height);
+    baseCtx.setTransform(1, 0, 0, 1, 0, 0);
   }
 
   function seek(k) {
@@ -246,14 +275,22 @@
   }
 
   function draw() {
+    const t0 = performance.now();
     const dpr = window.devicePixelRatio || 1;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.fillStyle = BACKGROUND;
     ctx.fillRect(0, 0, canvas.width, canvas.height);
     if (!model) return;
+    const key = [canvas.width, canvas.height, view.zoom, view.panX, view.panY, dpr].join(",");
+    if (!baseValid || key !== baseKey) {
+      base.width = canvas.width;
+      base.height = canvas.height;
+      paintBase();
+      baseValid = true;
+      baseKey = key;
+    }
+    ctx.drawImage(base, 0, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(image, view.panX, view.panY, view.zoom * model.width, view.zoom * model.height);
     const c = current();
     ctx.lineJoin = "round";
 
@@ -355,6 +392,7 @@
       ctx.stroke();
     }
     hook.draws++;
+    hook.drawMs = performance.now() - t0;
   }
 
   function star(x, y, r, colour) {

@@ -336,9 +336,9 @@ void GvdtgPlanner::fillDebug(Plan& plan) const {
   }
   d.blacklisted = selector_.blacklisted();
   const CycleTimings& t = timings_;
-  d.stage_ms = {{"diff", t.diff_ms},         {"denoise", t.denoise_ms},           {"gvd", t.gvd_ms},
+  d.stage_ms = {{"diff", t.diff_ms},           {"denoise", t.denoise_ms},       {"gvd", t.gvd_ms},
                 {"connectivity", t.connectivity_ms}, {"clustering", t.clustering_ms}, {"graph", t.graph_ms},
-                {"frontier", t.frontier_ms}, {"selection", t.selection_ms}};
+                {"frontier", t.frontier_ms},   {"selection", t.selection_ms}};
 }
 
 std::optional<Plan> GvdtgPlanner::gridFallback(const Pose2& robot) {

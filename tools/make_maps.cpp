@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Generates the built-in 20 m x 20 m exploration maps S1-S4 (after the paper's simulation scenes)
-// as ROS map_server YAML + PGM, deterministically: same program, same bytes.
+// as ROS map_server YAML + PGM, and the 100 m x 100 m office floor O1 of the performance benchmarks
+// as YAML + PNG, deterministically: same program, same pixels.
 //
 //   make_maps --out DIR [--preview PNG]
 //
@@ -41,25 +42,29 @@ int toCell(double m) { return static_cast<int>(std::lround(m / kRes)); }
 // A map under construction: 1 = occupied, 0 = free. Row 0 is the bottom (y up).
 class Canvas {
  public:
-  Canvas() : occ_(kSize * kSize, 0) {}
-  std::uint8_t& at(int x, int y) { return occ_[static_cast<std::size_t>(y) * kSize + static_cast<std::size_t>(x)]; }
-  std::uint8_t at(int x, int y) const { return occ_[static_cast<std::size_t>(y) * kSize + static_cast<std::size_t>(x)]; }
-  bool occupied(int x, int y) const { return x < 0 || y < 0 || x >= kSize || y >= kSize || at(x, y) != 0; }
+  Canvas() : Canvas(kSize) {}
+  explicit Canvas(int size) : n_(size), occ_(static_cast<std::size_t>(size) * static_cast<std::size_t>(size), 0) {}
+  int size() const { return n_; }
+  std::uint8_t& at(int x, int y) { return occ_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)]; }
+  std::uint8_t at(int x, int y) const { return occ_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)]; }
+  bool occupied(int x, int y) const { return x < 0 || y < 0 || x >= n_ || y >= n_ || at(x, y) != 0; }
 
   // Fills the cells of [x0, x1) x [y0, y1) metres (rounded to the grid) with `v`.
   void rect(double x0, double y0, double x1, double y1, std::uint8_t v = 1) {
     const int cx0 = std::max(0, toCell(std::min(x0, x1)));
-    const int cx1 = std::min(kSize, toCell(std::max(x0, x1)));
+    const int cx1 = std::min(n_, toCell(std::max(x0, x1)));
     const int cy0 = std::max(0, toCell(std::min(y0, y1)));
-    const int cy1 = std::min(kSize, toCell(std::max(y0, y1)));
+    const int cy1 = std::min(n_, toCell(std::max(y0, y1)));
     for (int y = cy0; y < cy1; ++y)
       for (int x = cx0; x < cx1; ++x) at(x, y) = v;
   }
   void clear(double x0, double y0, double x1, double y1) { rect(x0, y0, x1, y1, 0); }
   // Occupies every cell whose centre lies within r of (cx, cy) [m].
   void disk(double cx, double cy, double r) {
-    for (int y = 0; y < kSize; ++y)
-      for (int x = 0; x < kSize; ++x) {
+    const int x0 = std::max(0, toCell(cx - r) - 1), x1 = std::min(n_, toCell(cx + r) + 2);
+    const int y0 = std::max(0, toCell(cy - r) - 1), y1 = std::min(n_, toCell(cy + r) + 2);
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
         const double px = (x + 0.5) * kRes - cx;
         const double py = (y + 0.5) * kRes - cy;
         if (px * px + py * py <= r * r) at(x, y) = 1;
@@ -77,15 +82,17 @@ class Canvas {
     for (const auto& [a, b] : doors) clear(x - t / 2, a, x + t / 2, b);
   }
   void border() {
-    rect(0, 0, 20, kBorderM);
-    rect(0, 20 - kBorderM, 20, 20);
-    rect(0, 0, kBorderM, 20);
-    rect(20 - kBorderM, 0, 20, 20);
+    const double side = n_ * kRes;
+    rect(0, 0, side, kBorderM);
+    rect(0, side - kBorderM, side, side);
+    rect(0, 0, kBorderM, side);
+    rect(side - kBorderM, 0, side, side);
   }
   const std::vector<std::uint8_t>& data() const { return occ_; }
   std::vector<std::uint8_t>& data() { return occ_; }
 
  private:
+  int n_;
   std::vector<std::uint8_t> occ_;
 };
 
@@ -95,7 +102,8 @@ struct MapSpec {
   double start_hint_x = 0, start_hint_y = 0, start_yaw = 0;
   int time_limit_s = 0;
   Canvas canvas;
-  int obstacles = 0;  // randomly placed clutter (S4)
+  int obstacles = 0;  // randomly placed clutter (S4, O1)
+  std::string image_ext = ".pgm";  // O1 is stored as PNG: 4 MB as PGM, a few tens of kB compressed
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -299,6 +307,114 @@ MapSpec makeS4() {
   return m;
 }
 
+// Places up to `attempts` boxes and pillars at random inside [x0, x1) x [y0, y1) metres, each
+// keeping >= 0.6 m (12 cells) from every occupied cell, so clutter can narrow but never close a
+// passage. Returns how many were placed.
+int clutter(Canvas& c, std::mt19937& rng, double x0, double y0, double x1, double y1, int attempts, double max_m) {
+  const int keep = toCell(0.6);
+  auto fits = [&](int cx0, int cy0, int cx1, int cy1) {
+    for (int y = cy0 - keep; y < cy1 + keep; ++y)
+      for (int x = cx0 - keep; x < cx1 + keep; ++x)
+        if (c.occupied(x, y)) return false;
+    return true;
+  };
+  int placed = 0;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    const bool round = uniformInt(rng, 0, 2) == 0;
+    const double w = uniformReal(rng, 0.3, max_m);
+    const double h = round ? w : uniformReal(rng, 0.3, max_m);
+    if (x1 - x0 <= w || y1 - y0 <= h) continue;
+    const double x = uniformReal(rng, x0, x1 - w);
+    const double y = uniformReal(rng, y0, y1 - h);
+    if (!fits(toCell(x), toCell(y), toCell(x + w), toCell(y + h))) continue;
+    if (round) c.disk(x + w / 2, y + w / 2, w / 2);
+    else c.rect(x, y, x + w, y + h);
+    ++placed;
+  }
+  return placed;
+}
+
+// O1: a 100 m x 100 m office floor (2000 x 2000 cells) for the performance benchmarks. Two
+// east-west and two north-south corridors 2.4 m wide cut the floor into 3 x 3 blocks. The centre
+// block is an open-plan hall with a grid of pillars and desks; every other block holds two rows of
+// rooms 5-9 m wide and ~14 m deep. Each room has a door (0.8-1.2 m) to the corridor along its row
+// when there is one, and a door to its east neighbour in the row; the end rooms of a row open onto
+// the vertical corridor they touch, so every room is reachable. Rooms are cluttered like S4.
+MapSpec makeO1() {
+  constexpr int kCells = 2000;
+  MapSpec m{"O1", "a 100 m x 100 m office floor: 4 corridors, 3 x 3 blocks of rooms and an open-plan hall",
+            33.3, 33.3, 0.0, 20000, Canvas(kCells), 0, ".png"};
+  Canvas& c = m.canvas;
+  c.border();
+  std::mt19937 rng(20261213u);
+  constexpr double kSide = 100.0;
+  constexpr double kCorridorM = 2.4;
+  const double lines[2] = {33.3, 66.7};  // corridor centre lines (both axes)
+  // Block b (0..2) spans [lo, hi) along an axis: between the border and the corridors.
+  auto blockLo = [&](int b) { return b == 0 ? kBorderM : lines[b - 1] + kCorridorM / 2; };
+  auto blockHi = [&](int b) { return b == 2 ? kSide - kBorderM : lines[b] - kCorridorM / 2; };
+  auto door = [&](double lo, double hi) {
+    const double width = 0.8 + 0.1 * uniformInt(rng, 0, 4);  // 0.8 .. 1.2 m
+    const double a = lo + 0.6 + 0.05 * uniformInt(rng, 0, std::max(0, static_cast<int>((hi - lo - 1.2 - width) / 0.05)));
+    return std::pair<double, double>{a, a + width};
+  };
+  for (int bj = 0; bj < 3; ++bj)
+    for (int bi = 0; bi < 3; ++bi) {
+      const double x0 = blockLo(bi), x1 = blockHi(bi), y0 = blockLo(bj), y1 = blockHi(bj);
+      // The block's outline: walls along every corridor side (the border closes the others).
+      if (bi > 0) c.wallV(x0 + kWallM / 2, y0, y1);
+      if (bi < 2) c.wallV(x1 - kWallM / 2, y0, y1);
+      if (bj > 0) c.wallH(y0 + kWallM / 2, x0, x1);
+      if (bj < 2) c.wallH(y1 - kWallM / 2, x0, x1);
+      if (bi == 1 && bj == 1) {
+        // Open-plan hall: wide openings on all four sides, a pillar grid and desks.
+        const double mx = 0.5 * (x0 + x1), my = 0.5 * (y0 + y1);
+        for (const double a : {-8.0, 0.0, 8.0}) {
+          c.clear(mx + a - 1.5, y0, mx + a + 1.5, y0 + 2 * kWallM);
+          c.clear(mx + a - 1.5, y1 - 2 * kWallM, mx + a + 1.5, y1);
+          c.clear(x0, my + a - 1.5, x0 + 2 * kWallM, my + a + 1.5);
+          c.clear(x1 - 2 * kWallM, my + a - 1.5, x1, my + a + 1.5);
+        }
+        for (double px = x0 + 5.0; px < x1 - 3.0; px += 6.0)
+          for (double py = y0 + 5.0; py < y1 - 3.0; py += 6.0) c.rect(px - 0.25, py - 0.25, px + 0.25, py + 0.25);
+        m.obstacles += clutter(c, rng, x0 + 0.5, y0 + 0.5, x1 - 0.5, y1 - 0.5, 600, 1.6);
+        continue;
+      }
+      // Two rows of rooms split at the block's mid line.
+      const double ymid = 0.5 * (y0 + y1);
+      c.wallH(ymid, x0, x1);
+      for (int row = 0; row < 2; ++row) {
+        const double ry0 = row == 0 ? y0 : ymid, ry1 = row == 0 ? ymid : y1;
+        const bool corridor_side = row == 0 ? bj > 0 : bj < 2;  // a corridor along the row's outer side
+        const double wall_y = row == 0 ? y0 + kWallM / 2 : y1 - kWallM / 2;
+        // Room boundaries along x.
+        std::vector<double> xs{x0};
+        while (x1 - xs.back() > 14.0) xs.push_back(xs.back() + 5.0 + 0.5 * uniformInt(rng, 0, 8));
+        xs.push_back(x1);
+        for (std::size_t r = 0; r + 1 < xs.size(); ++r) {
+          const double rx0 = xs[r], rx1 = xs[r + 1];
+          if (r + 1 < xs.size() - 1) c.wallV(rx1, ry0, ry1, {door(ry0 + 0.5, ry1 - 0.5)});
+          if (corridor_side && uniformInt(rng, 0, 3) != 0) {
+            const auto d = door(rx0, rx1);
+            c.clear(d.first, wall_y - kWallM, d.second, wall_y + kWallM);
+          }
+          m.obstacles += clutter(c, rng, rx0 + 0.3, ry0 + 0.3, rx1 - 0.3, ry1 - 0.3, 40, 1.4);
+        }
+        // End rooms open onto the vertical corridor they touch.
+        const double dy0 = ry0 + 0.5, dy1 = ry1 - 0.5;
+        if (bi > 0) {
+          const auto d = door(dy0, dy1);
+          c.clear(x0, d.first, x0 + 2 * kWallM, d.second);
+        }
+        if (bi < 2) {
+          const auto d = door(dy0, dy1);
+          c.clear(x1 - 2 * kWallM, d.first, x1, d.second);
+        }
+      }
+    }
+  return m;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Clean-up and checks.
 
@@ -308,8 +424,8 @@ void fixDiagonals(Canvas& c) {
   bool changed = true;
   while (changed) {
     changed = false;
-    for (int y = 0; y + 1 < kSize; ++y)
-      for (int x = 0; x + 1 < kSize; ++x) {
+    for (int y = 0; y + 1 < c.size(); ++y)
+      for (int x = 0; x + 1 < c.size(); ++x) {
         const bool a = c.at(x, y) == 0, b = c.at(x + 1, y) == 0, d = c.at(x, y + 1) == 0, e = c.at(x + 1, y + 1) == 0;
         if (a && e && !b && !d) {
           c.at(x, y) = 1;
@@ -325,8 +441,8 @@ void fixDiagonals(Canvas& c) {
 // Thickens 1-cell walls: an occupied cell with free cells on two opposite sides gets its
 // neighbour on one side occupied too (the +x / +y one).
 void thickenWalls(Canvas& c) {
-  for (int y = 1; y + 1 < kSize; ++y)
-    for (int x = 1; x + 1 < kSize; ++x) {
+  for (int y = 1; y + 1 < c.size(); ++y)
+    for (int x = 1; x + 1 < c.size(); ++x) {
       if (c.at(x, y) == 0) continue;
       if (c.at(x - 1, y) == 0 && c.at(x + 1, y) == 0) c.at(x + 1, y) = 1;
       if (c.at(x, y - 1) == 0 && c.at(x, y + 1) == 0) c.at(x, y + 1) = 1;
@@ -335,19 +451,19 @@ void thickenWalls(Canvas& c) {
 
 // Labels 4-connected components of free cells; returns the label of every cell (-1 occupied).
 std::vector<int> freeComponents(const Canvas& c, int* count) {
-  std::vector<int> label(kSize * kSize, -1);
+  std::vector<int> label(static_cast<std::size_t>(c.size()) * static_cast<std::size_t>(c.size()), -1);
   int n = 0;
   std::vector<int> queue;
-  for (int s = 0; s < kSize * kSize; ++s) {
+  for (int s = 0; s < c.size() * c.size(); ++s) {
     if (c.data()[static_cast<std::size_t>(s)] != 0 || label[static_cast<std::size_t>(s)] >= 0) continue;
     queue.assign(1, s);
     label[static_cast<std::size_t>(s)] = n;
     for (std::size_t q = 0; q < queue.size(); ++q) {
-      const int x = queue[q] % kSize, y = queue[q] / kSize;
+      const int x = queue[q] % c.size(), y = queue[q] / c.size();
       const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
       for (int k = 0; k < 4; ++k) {
-        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= kSize || ny[k] >= kSize) continue;
-        const int ni = ny[k] * kSize + nx[k];
+        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= c.size() || ny[k] >= c.size()) continue;
+        const int ni = ny[k] * c.size() + nx[k];
         if (c.data()[static_cast<std::size_t>(ni)] == 0 && label[static_cast<std::size_t>(ni)] < 0) {
           label[static_cast<std::size_t>(ni)] = n;
           queue.push_back(ni);
@@ -373,7 +489,7 @@ double clearance(const Canvas& c, int x, int y, int window) {
 }
 
 gvdtg::OccupancyGrid toGrid(const Canvas& c) {
-  gvdtg::OccupancyGrid g(kSize, kSize, kRes);
+  gvdtg::OccupancyGrid g(c.size(), c.size(), kRes);
   for (std::size_t i = 0; i < g.size(); ++i) g[i] = c.data()[i] ? gvdtg::CellState::Occupied : gvdtg::CellState::Free;
   return g;
 }
@@ -400,8 +516,8 @@ Finished finish(MapSpec& m) {
   const int window = toCell(kStartClearanceM) + 2;
   double best_d = 1e18;
   int sx = -1, sy = -1;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < c.size(); ++y)
+    for (int x = 0; x < c.size(); ++x) {
       const double d = std::hypot(x - hx, y - hy);
       if (c.at(x, y) != 0 || d >= best_d) continue;
       if (clearance(c, x, y, window) + 1e-9 < kStartClearanceM) continue;
@@ -413,33 +529,33 @@ Finished finish(MapSpec& m) {
   // Keep only the free component holding the start; others become occupied.
   int n = 0;
   std::vector<int> label = freeComponents(c, &n);
-  const int keep = label[static_cast<std::size_t>(sy * kSize + sx)];
+  const int keep = label[static_cast<std::size_t>(sy * c.size() + sx)];
   for (std::size_t i = 0; i < label.size(); ++i)
     if (label[i] >= 0 && label[i] != keep) c.data()[i] = 1;
   fixDiagonals(c);
   // Checks.
-  for (int i = 0; i < kSize; ++i)
-    if (!c.at(i, 0) || !c.at(i, kSize - 1) || !c.at(0, i) || !c.at(kSize - 1, i)) fail(m.name, "border not closed");
+  for (int i = 0; i < c.size(); ++i)
+    if (!c.at(i, 0) || !c.at(i, c.size() - 1) || !c.at(0, i) || !c.at(c.size() - 1, i)) fail(m.name, "border not closed");
   label = freeComponents(c, &n);
   if (n != 1) fail(m.name, "free space is not one 4-connected component");
-  for (int y = 1; y + 1 < kSize; ++y)
-    for (int x = 1; x + 1 < kSize; ++x)
+  for (int y = 1; y + 1 < c.size(); ++y)
+    for (int x = 1; x + 1 < c.size(); ++x)
       if (c.at(x, y) && ((!c.at(x - 1, y) && !c.at(x + 1, y)) || (!c.at(x, y - 1) && !c.at(x, y + 1))))
         fail(m.name, "1-cell wall at " + std::to_string(x) + "," + std::to_string(y));
   // Reach: cells where a disk of kReachRadiusM fits, connected to the start, dilated back.
   const gvdtg::OccupancyGrid g = toGrid(c);
   const auto blocked = gvdtg::inflate(g, kReachRadiusM, true);
   const auto field = gvdtg::distanceField(g, {sx, sy}, gvdtg::passableFromMask(g, blocked));
-  Canvas reached;  // 1 = reached
+  Canvas reached(c.size());  // 1 = reached
   const auto disk = gvdtg::diskOffsets(kReachRadiusM / kRes + 0.5);
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < c.size(); ++y)
+    for (int x = 0; x < c.size(); ++x) {
       if (!std::isfinite(field[g.index(x, y)])) continue;
       for (const auto& o : disk)
         if (!c.occupied(x + o.x, y + o.y)) reached.at(x + o.x, y + o.y) = 1;
     }
   // Unreached free cells must form only small blobs (corners a disk cannot fill).
-  Canvas unreached;  // 0 = free and unreached (component search treats 0 as free)
+  Canvas unreached(c.size());  // 0 = free and unreached (component search treats 0 as free)
   for (std::size_t i = 0; i < c.data().size(); ++i) unreached.data()[i] = (c.data()[i] == 0 && !reached.data()[i]) ? 0 : 1;
   int nu = 0;
   const auto ul = freeComponents(unreached, &nu);
@@ -465,11 +581,22 @@ void writeFile(const std::string& path, const std::string& bytes) {
 }
 
 std::string pgmBytes(const Canvas& c) {
-  std::string s = "P5\n" + std::to_string(kSize) + " " + std::to_string(kSize) + "\n255\n";
+  std::string s = "P5\n" + std::to_string(c.size()) + " " + std::to_string(c.size()) + "\n255\n";
   // PGM rows run top to bottom; grid row 0 is the bottom.
-  for (int y = kSize - 1; y >= 0; --y)
-    for (int x = 0; x < kSize; ++x) s.push_back(static_cast<char>(c.at(x, y) ? 0 : 254));
+  for (int y = c.size() - 1; y >= 0; --y)
+    for (int x = 0; x < c.size(); ++x) s.push_back(static_cast<char>(c.at(x, y) ? 0 : 254));
   return s;
+}
+
+// The map as an 8-bit grey PNG (same pixel values as the PGM), maximum compression.
+void writePng(const Canvas& c, const std::string& path) {
+  cv::Mat img(c.size(), c.size(), CV_8UC1);
+  for (int y = 0; y < c.size(); ++y)
+    for (int x = 0; x < c.size(); ++x) img.at<std::uint8_t>(c.size() - 1 - y, x) = c.at(x, y) ? 0 : 254;
+  if (!cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
+    std::cerr << "make_maps: cannot write " << path << "\n";
+    std::exit(1);
+  }
 }
 
 std::string fmt(double v, int prec) {
@@ -484,10 +611,10 @@ std::string yamlText(const MapSpec& m, const Finished& f) {
   std::ostringstream y;
   y << "# " << m.name << ": " << m.description << "\n"
     << "# built-in gvdtg map, generated by tools/make_maps.cpp (do not edit by hand)\n"
-    << "# " << kSize << " x " << kSize << " cells, free area " << fmt(f.free_area_m2, 2)
+    << "# " << m.canvas.size() << " x " << m.canvas.size() << " cells, free area " << fmt(f.free_area_m2, 2)
     << " m^2; start clearance " << fmt(f.start_clearance, 2) << " m\n"
     << "# pixels: 254 free, 0 occupied (no unknown)\n"
-    << "image: " << m.name << ".pgm\n"
+    << "image: " << m.name << m.image_ext << "\n"
     << "mode: trinary\n"
     << "resolution: 0.05\n"
     << "origin: [0.0, 0.0, 0.0]\n"
@@ -540,7 +667,8 @@ int main(int argc, char** argv) {
     else if (a == "--preview" && i + 1 < argc) preview = argv[++i];
     else if (a == "--help" || a == "-h") {
       std::cout << "usage: make_maps --out DIR [--preview PNG]\n"
-                   "Writes S1..S4 (.yaml + .pgm) into DIR; optionally a 2x2 preview PNG.\n";
+                   "Writes S1..S4 (.yaml + .pgm) and the 100 m office floor O1 (.yaml + .png) into DIR;\n"
+                   "optionally a 2x2 preview PNG of S1..S4.\n";
       return 0;
     } else {
       std::cerr << "make_maps: unknown argument '" << a << "' (see --help)\n";
@@ -556,10 +684,12 @@ int main(int argc, char** argv) {
   maps.push_back(makeS2());
   maps.push_back(makeS3());
   maps.push_back(makeS4());
+  maps.push_back(makeO1());
   std::vector<Finished> fin;
   for (auto& m : maps) {
     fin.push_back(finish(m));
-    writeFile(out_dir + "/" + m.name + ".pgm", pgmBytes(m.canvas));
+    if (m.image_ext == ".png") writePng(m.canvas, out_dir + "/" + m.name + ".png");
+    else writeFile(out_dir + "/" + m.name + ".pgm", pgmBytes(m.canvas));
     writeFile(out_dir + "/" + m.name + ".yaml", yamlText(m, fin.back()));
     std::cout << m.name << ": start (" << fin.back().start_x << ", " << fin.back().start_y << "), clearance "
               << fin.back().start_clearance << " m, free " << fin.back().free_area_m2 << " m^2, "
@@ -567,6 +697,6 @@ int main(int argc, char** argv) {
     if (m.obstacles > 0) std::cout << ", " << m.obstacles << " clutter obstacles";
     std::cout << "\n";
   }
-  if (!preview.empty()) writePreview(maps, fin, preview);
+  if (!preview.empty()) writePreview({maps.begin(), maps.begin() + 4}, {fin.begin(), fin.begin() + 4}, preview);
   return 0;
 }

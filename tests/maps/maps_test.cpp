@@ -19,6 +19,7 @@
 
 #include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/io/map_io.hpp"
 
 namespace {
 
@@ -310,7 +311,51 @@ TEST(MakeMapsTest, RegeneratesCommittedMapsByteForByte) {
       EXPECT_TRUE(fresh == readBytes(kMaps / file)) << file << " differs from the generator's output";
     }
   }
+  // O1 is a PNG: its bytes depend on the zlib build, so the decoded cells and the YAML are compared.
+  EXPECT_TRUE(readBytes(tmp / "O1.yaml") == readBytes(kMaps / "O1.yaml")) << "O1.yaml differs from the generator's output";
+  const gvdtg::io::LoadedMap fresh = gvdtg::io::loadMap((tmp / "O1.yaml").string());
+  const gvdtg::io::LoadedMap committed = gvdtg::io::loadMap((kMaps / "O1.yaml").string());
+  EXPECT_TRUE(fresh.grid == committed.grid) << "O1.png decodes to other cells than the generator's output";
   fs::remove_all(tmp);
+}
+
+// The 100 m x 100 m office floor of the performance benchmarks (read by the library's loader).
+TEST(OfficeMapTest, SizeBorderConnectivityAndStart) {
+  const gvdtg::io::LoadedMap m = gvdtg::io::loadMap((kMaps / "O1.yaml").string());
+  const OccupancyGrid& g = m.grid;
+  ASSERT_EQ(g.width(), 2000);
+  ASSERT_EQ(g.height(), 2000);
+  EXPECT_EQ(g.resolution(), 0.05);
+  EXPECT_EQ(g.count(CellState::Unknown), 0u);
+  for (int i = 0; i < 2000; ++i) {
+    ASSERT_EQ(g(i, 0), CellState::Occupied);
+    ASSERT_EQ(g(i, 1999), CellState::Occupied);
+    ASSERT_EQ(g(0, i), CellState::Occupied);
+    ASSERT_EQ(g(1999, i), CellState::Occupied);
+  }
+  const double free_share = static_cast<double>(g.count(CellState::Free)) / static_cast<double>(g.size());
+  EXPECT_GT(free_share, 0.8);
+  EXPECT_LT(free_share, 0.95);
+  EXPECT_EQ(components4(g, freeMask(g)).size(), 1u);
+  ASSERT_TRUE(m.meta.start.has_value());
+  const auto c = g.worldToCell(m.meta.start->position());
+  ASSERT_TRUE(g.inBounds(c));
+  EXPECT_EQ(g(c.x, c.y), CellState::Free);
+  EXPECT_GE(clearance(g, c), 0.5);
+  // Every room is reachable by a disk of 0.25 m: the free cells it cannot sweep are corner blobs.
+  const auto blocked = gvdtg::inflate(g, 0.25, true);
+  const auto field = gvdtg::distanceField(g, c, gvdtg::passableFromMask(g, blocked));
+  std::vector<std::uint8_t> swept(g.size(), 0);
+  const auto disk = gvdtg::diskOffsets(0.25 / g.resolution() + 0.5);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (!std::isfinite(field[i])) continue;
+    const auto q = g.cellOf(i);
+    for (const auto& o : disk)
+      if (g.isFree(q.x + o.x, q.y + o.y)) swept[g.index(q.x + o.x, q.y + o.y)] = 1;
+  }
+  std::vector<std::uint8_t> missed(g.size(), 0);
+  for (std::size_t i = 0; i < g.size(); ++i) missed[i] = g[i] == CellState::Free && !swept[i];
+  for (int s : components4(g, missed)) EXPECT_LE(s, 40) << "a free region is behind a passage narrower than 0.55 m";
 }
 
 class RealMapTest : public ::testing::TestWithParam<const char*> {};

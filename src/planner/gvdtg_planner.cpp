@@ -94,12 +94,19 @@ const OccupancyGrid& GvdtgPlanner::workingMap() const {
   return params_.explorer.denoise ? denoiser_.map() : raw_prev_;
 }
 
-void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot) {
+void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, std::optional<CellRect> changed) {
   const auto t_start = Clock::now();
   ++cycle_;
   auto t = Clock::now();
-  const MapDelta raw_delta = diff(raw_prev_, map);
-  raw_prev_ = map;
+  MapDelta raw_delta;
+  if (changed && !raw_prev_.empty() && raw_prev_.sameGeometry(map)) {
+    // The driver bounds the change: diff and copy that rectangle only (O(box), not O(map)).
+    raw_delta = diffWithin(raw_prev_, map, *changed);
+    for (const std::size_t i : raw_delta.changed) raw_prev_[i] = map[i];
+  } else {
+    raw_delta = diff(raw_prev_, map);
+    raw_prev_ = map;
+  }
   timings_.diff_ms = msSince(t);
 
   t = Clock::now();
@@ -463,7 +470,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
 }
 
 Plan GvdtgPlanner::plan(const PlanRequest& request) {
-  updateStages(request.map, request.robot);
+  updateStages(request.map, request.robot, request.changed);
   const auto t = Clock::now();
   Plan p = selectTarget(request.robot);
   timings_.selection_ms = msSince(t);

@@ -183,9 +183,9 @@ class Episode {
         }
       }
       if (need) {
-        mapper_.takeChangedBox();
+        const CellRect changed = mapper_.takeChangedBox();
         const auto t0 = std::chrono::steady_clock::now();
-        Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t});
+        Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t, changed});
         plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         ++m.replans;
         m.layer_counts.push_back({t, plan.debug.gvd_nodes.size(), plan.debug.topo_nodes.size(), plan.debug.frontiers.size()});

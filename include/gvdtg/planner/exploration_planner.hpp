@@ -24,6 +24,11 @@ struct PlanRequest {
   const OccupancyGrid& map;
   Pose2 robot;
   double time_s = 0.0;
+  /// Optional promise of the driver: every cell of `map` whose state changed since the map of the
+  /// previous plan() call on this planner lies inside this rectangle (e.g. the mapper's changed
+  /// box). Lets incremental planners diff only that rectangle instead of the whole map. nullopt:
+  /// unknown, the planner compares the whole map. A wrong hint makes the planner miss changes.
+  std::optional<CellRect> changed = std::nullopt;
 };
 
 /// A circle in world coordinates, for debug layers.

@@ -62,8 +62,9 @@ class GvdtgPlanner : public ExplorationPlanner {
   void reportFailure(Point2 goal) override;
 
   /// Runs the perception stages (denoise → GVD → clustering → graph → frontiers) on `map`
-  /// without selecting a target (used by `gvdtg topo` and by plan()).
-  void updateStages(const OccupancyGrid& map, const Pose2& robot);
+  /// without selecting a target (used by `gvdtg topo` and by plan()). `changed`, when given,
+  /// bounds every cell that changed since the previous call (see PlanRequest::changed).
+  void updateStages(const OccupancyGrid& map, const Pose2& robot, std::optional<CellRect> changed = std::nullopt);
 
   const CycleTimings& lastTimings() const { return timings_; }
   const OccupancyGrid& workingMap() const;

@@ -112,6 +112,7 @@ struct Row {
   double inc_ms = 0;          // wall time of plan(), incremental
   double explored_m2 = 0;     // explored free area
   std::size_t gvd_nodes = 0;
+  std::size_t candidates = 0, proposals = 0;  // GVD sampler: lattice cells evaluated, proposals
   double full_ms = -1;        // sampled cycles only
   planner::CycleTimings full;
   double bfs_ms = -1;
@@ -267,6 +268,8 @@ int main(int argc, char** argv) {
     row.inc_ms = msSince(t0);
     row.inc = inc->lastTimings();
     row.gvd_nodes = p.debug.gvd_nodes.size();
+    row.candidates = inc->sampler().lastStats().candidates;
+    row.proposals = inc->sampler().lastStats().proposals;
     same += p.status == c.status && (p.status != PlanStatus::Goal || distance(p.goal, c.goal) < 1e-12);
     if (i % every == every / 2 || i + 1 == n) {
       {
@@ -341,13 +344,13 @@ int main(int argc, char** argv) {
   if (!csv.empty()) {
     std::ofstream out(csv);
     out << "cycle,t_s,explored_m2,gvd_nodes,diff_ms,denoise_ms,gvd_ms,connectivity_ms,clustering_ms,graph_ms,frontier_ms,"
-           "selection_ms,plan_ms,full_ms,bfs_ms\n";
+           "selection_ms,plan_ms,full_ms,bfs_ms,candidates,proposals\n";
     for (std::size_t i = 0; i < n; ++i) {
       const Row& r = rows[i];
       out << i << ',' << cycles[i].t_s << ',' << r.explored_m2 << ',' << r.gvd_nodes << ',' << r.inc.diff_ms << ','
           << r.inc.denoise_ms << ',' << r.inc.gvd_ms << ',' << r.inc.connectivity_ms << ',' << r.inc.clustering_ms << ','
           << r.inc.graph_ms << ',' << r.inc.frontier_ms << ',' << r.inc.selection_ms << ',' << r.inc_ms << ','
-          << r.full_ms << ',' << r.bfs_ms << '\n';
+          << r.full_ms << ',' << r.bfs_ms << ',' << r.candidates << ',' << r.proposals << '\n';
     }
   }
   if (!plot_path.empty()) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 
 namespace gvdtg {
@@ -37,9 +38,65 @@ struct QueueEntry {
 };
 using MinQueue = std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>>;
 
-GridPath tracePath(const OccupancyGrid& g, const std::vector<std::int64_t>& parent, std::size_t from_idx) {
+// Per-cell search state of A*, stored sparsely: an open-addressing table keyed by cell index, so
+// a search costs in proportion to the cells it visits, not to the map (no O(map) allocation and
+// fill per call: at 2000 x 2000 cells the dense arrays were 17 MB per side and call).
+class SearchNodes {
+ public:
+  struct Node {
+    std::size_t key = kEmpty;
+    double g = std::numeric_limits<double>::infinity();
+    std::int64_t parent = -1;
+    bool closed = false;
+  };
+  SearchNodes() : slots_(1024) {}
+  /// The node of cell `key`, created (g = inf, no parent, open) if absent.
+  Node& at(std::size_t key) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    Node& n = slot(key);
+    if (n.key == kEmpty) {
+      n.key = key;
+      ++used_;
+    }
+    return n;
+  }
+  double g(std::size_t key) const {
+    const Node& n = const_cast<SearchNodes*>(this)->slot(key);
+    return n.key == kEmpty ? std::numeric_limits<double>::infinity() : n.g;
+  }
+  bool closed(std::size_t key) const {
+    const Node& n = const_cast<SearchNodes*>(this)->slot(key);
+    return n.key != kEmpty && n.closed;
+  }
+  std::int64_t parent(std::size_t key) const {
+    const Node& n = const_cast<SearchNodes*>(this)->slot(key);
+    return n.key == kEmpty ? -1 : n.parent;
+  }
+
+ private:
+  static constexpr std::size_t kEmpty = std::numeric_limits<std::size_t>::max();
+  Node& slot(std::size_t key) {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t h = (key * 0x9E3779B97F4A7C15ULL) >> 20;
+    for (;; ++h) {
+      Node& n = slots_[h & mask];
+      if (n.key == key || n.key == kEmpty) return n;
+    }
+  }
+  void grow() {
+    std::vector<Node> old(slots_.size() * 2);
+    old.swap(slots_);
+    for (const Node& n : old) {
+      if (n.key != kEmpty) slot(n.key) = n;
+    }
+  }
+  std::vector<Node> slots_;  // size: a power of two, at most half full
+  std::size_t used_ = 0;
+};
+
+GridPath tracePath(const OccupancyGrid& g, const SearchNodes& nodes, std::size_t from_idx) {
   GridPath p;
-  for (std::int64_t i = static_cast<std::int64_t>(from_idx); i >= 0; i = parent[static_cast<std::size_t>(i)]) {
+  for (std::int64_t i = static_cast<std::int64_t>(from_idx); i >= 0; i = nodes.parent(static_cast<std::size_t>(i))) {
     p.cells.push_back(g.cellOf(static_cast<std::size_t>(i)));
   }
   std::reverse(p.cells.begin(), p.cells.end());
@@ -170,34 +227,34 @@ GridPath aStar(const OccupancyGrid& grid, CellIndex start, CellIndex goal, const
   if (!grid.inBounds(start) || !grid.inBounds(goal) || !passable(start.x, start.y) || !passable(goal.x, goal.y)) {
     return {};
   }
-  const std::size_t n = grid.size();
-  std::vector<double> g(n, std::numeric_limits<double>::infinity());
-  std::vector<std::int64_t> parent(n, -1);
-  std::vector<std::uint8_t> closed(n, 0);
+  SearchNodes nodes;
   MinQueue open;
   const std::size_t s = grid.index(start);
   const std::size_t t = grid.index(goal);
-  g[s] = 0.0;
+  nodes.at(s).g = 0.0;
   open.push({octile(start.x, start.y, goal.x, goal.y), 0.0, s});
   while (!open.empty()) {
     const QueueEntry cur = open.top();
     open.pop();
-    if (closed[cur.idx]) continue;
-    closed[cur.idx] = 1;
+    SearchNodes::Node& cn = nodes.at(cur.idx);
+    if (cn.closed) continue;
+    cn.closed = true;
+    const double cur_g = cn.g;
     if (cur.idx == t) {
-      GridPath p = tracePath(grid, parent, t);
-      p.length_cells = g[t];
+      GridPath p = tracePath(grid, nodes, t);
+      p.length_cells = cur_g;
       return p;
     }
     const CellIndex c = grid.cellOf(cur.idx);
     for (int k = 0; k < 8; ++k) {
       if (!stepAllowed(grid, passable, c.x, c.y, k)) continue;
       const std::size_t ni = grid.index(c.x + kDx[k], c.y + kDy[k]);
-      if (closed[ni]) continue;
-      const double ng = g[cur.idx] + stepCost(k);
-      if (ng < g[ni]) {
-        g[ni] = ng;
-        parent[ni] = static_cast<std::int64_t>(cur.idx);
+      SearchNodes::Node& nn = nodes.at(ni);
+      if (nn.closed) continue;
+      const double ng = cur_g + stepCost(k);
+      if (ng < nn.g) {
+        nn.g = ng;
+        nn.parent = static_cast<std::int64_t>(cur.idx);
         open.push({ng + octile(c.x + kDx[k], c.y + kDy[k], goal.x, goal.y), ng, ni});
       }
     }
@@ -210,30 +267,24 @@ GridPath bidirectionalAStar(const OccupancyGrid& grid, CellIndex start, CellInde
     return {};
   }
   if (start == goal) return GridPath{{start}, 0.0};
-  const std::size_t n = grid.size();
   const double inf = std::numeric_limits<double>::infinity();
   struct Side {
-    std::vector<double> g;
-    std::vector<std::int64_t> parent;
-    std::vector<std::uint8_t> closed;
+    SearchNodes nodes;
     MinQueue open;
     CellIndex target;
   };
   Side sides[2];
   const CellIndex ends[2] = {start, goal};
   for (int s = 0; s < 2; ++s) {
-    sides[s].g.assign(n, inf);
-    sides[s].parent.assign(n, -1);
-    sides[s].closed.assign(n, 0);
     sides[s].target = ends[1 - s];
     const std::size_t i = grid.index(ends[s]);
-    sides[s].g[i] = 0.0;
+    sides[s].nodes.at(i).g = 0.0;
     sides[s].open.push({octile(ends[s].x, ends[s].y, ends[1 - s].x, ends[1 - s].y), 0.0, i});
   }
   double best = inf;
   std::int64_t meet = -1;
   auto topF = [&](Side& sd) {
-    while (!sd.open.empty() && sd.closed[sd.open.top().idx]) sd.open.pop();
+    while (!sd.open.empty() && sd.nodes.closed(sd.open.top().idx)) sd.open.pop();
     return sd.open.empty() ? inf : sd.open.top().f;
   };
   while (true) {
@@ -246,28 +297,32 @@ GridPath bidirectionalAStar(const OccupancyGrid& grid, CellIndex start, CellInde
     Side& other = sides[1 - s];
     const QueueEntry cur = me.open.top();
     me.open.pop();
-    me.closed[cur.idx] = 1;
+    SearchNodes::Node& cn = me.nodes.at(cur.idx);
+    cn.closed = true;
+    const double cur_g = cn.g;
     const CellIndex c = grid.cellOf(cur.idx);
     for (int k = 0; k < 8; ++k) {
       if (!stepAllowed(grid, passable, c.x, c.y, k)) continue;
       const int nx = c.x + kDx[k];
       const int ny = c.y + kDy[k];
       const std::size_t ni = grid.index(nx, ny);
-      const double ng = me.g[cur.idx] + stepCost(k);
-      if (ng < me.g[ni] && !me.closed[ni]) {
-        me.g[ni] = ng;
-        me.parent[ni] = static_cast<std::int64_t>(cur.idx);
+      const double ng = cur_g + stepCost(k);
+      SearchNodes::Node& nn = me.nodes.at(ni);
+      if (ng < nn.g && !nn.closed) {
+        nn.g = ng;
+        nn.parent = static_cast<std::int64_t>(cur.idx);
         me.open.push({ng + octile(nx, ny, me.target.x, me.target.y), ng, ni});
       }
-      if (other.g[ni] < inf && me.g[ni] + other.g[ni] < best) {
-        best = me.g[ni] + other.g[ni];
+      const double og = other.nodes.g(ni);
+      if (og < inf && nn.g + og < best) {
+        best = nn.g + og;
         meet = static_cast<std::int64_t>(ni);
       }
     }
   }
   if (meet < 0) return {};
-  GridPath fwd = tracePath(grid, sides[0].parent, static_cast<std::size_t>(meet));
-  GridPath bwd = tracePath(grid, sides[1].parent, static_cast<std::size_t>(meet));
+  GridPath fwd = tracePath(grid, sides[0].nodes, static_cast<std::size_t>(meet));
+  GridPath bwd = tracePath(grid, sides[1].nodes, static_cast<std::size_t>(meet));
   // bwd runs goal → meet; append it reversed without repeating the meeting cell.
   for (auto it = bwd.cells.rbegin() + 1; it != bwd.cells.rend(); ++it) fwd.cells.push_back(*it);
   fwd.length_cells = best;

@@ -85,17 +85,28 @@ bool ObstacleIndex::contains(int x, int y) const {
 }
 
 template <class F>
-void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, F&& f) const {
-  // Inclusive cell box, clipped to the indexed extent [-1, w] × [-1, h].
+void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, double px, double py, const double& max_d2, F&& f) const {
+  // Inclusive cell box, clipped to the indexed extent [-1, w] × [-1, h]. Buckets run row by row
+  // (the order decides ties); a bucket whose cell extent lies farther than sqrt(max_d2) from
+  // (px, py) is skipped (its obstacles could not pass the callers' distance tests). `max_d2` is
+  // re-read per bucket, so a caller may shrink it while visiting. `f` returns false to stop.
   x0 = std::max(x0, -1);
   y0 = std::max(y0, -1);
   x1 = std::min(x1, w_);
   y1 = std::min(y1, h_);
   if (x1 < x0 || y1 < y0) return;
   for (int by = (y0 + 1) / kBucket; by <= (y1 + 1) / kBucket; ++by) {
+    const double cy0 = by * kBucket - 1, cy1 = cy0 + kBucket - 1;
+    const double ey = std::max({0.0, cy0 - py, py - cy1});
+    if (ey * ey > max_d2) continue;
     for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket; ++bx) {
+      const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
+      const double ex = std::max({0.0, cx0 - px, px - cx1});
+      if (ex * ex + ey * ey > max_d2) continue;
       for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
-        if (o.x >= x0 && o.x <= x1 && o.y >= y0 && o.y <= y1) f(o);
+        if (o.x >= x0 && o.x <= x1 && o.y >= y0 && o.y <= y1) {
+          if (!f(o)) return;
+        }
       }
     }
   }
@@ -132,7 +143,9 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
   double best2 = bound * bound;
   const int b = static_cast<int>(std::ceil(bound));
   const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
-  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, [&](const CellIndex& o) {
+  // Pruning by the shrinking best distance keeps the result exact: a skipped bucket holds only
+  // obstacles with d2 > best2, which would not replace the best (ties keep the first found).
+  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, px, py, best2, [&](const CellIndex& o) {
     const double dx = o.x - px, dy = o.y - py;
     const double d2 = dx * dx + dy * dy;
     if (d2 < best2 || (!best.found && d2 <= best2)) {
@@ -140,6 +153,7 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
       best.cell = o;
       best.found = true;
     }
+    return true;
   });
   if (best.found) best.distance = std::sqrt(best2);
   return best;
@@ -149,9 +163,10 @@ void ObstacleIndex::within(double px, double py, double bound, std::vector<CellI
   const int b = static_cast<int>(std::ceil(bound));
   const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
   const double b2 = bound * bound;
-  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, [&](const CellIndex& o) {
+  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, px, py, b2, [&](const CellIndex& o) {
     const double dx = o.x - px, dy = o.y - py;
     if (dx * dx + dy * dy < b2) out.push_back(o);
+    return true;
   });
 }
 
@@ -160,9 +175,10 @@ bool ObstacleIndex::anyWithin(double px, double py, double bound) const {
   const int b = static_cast<int>(std::ceil(bound));
   const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
   const double b2 = bound * bound;
-  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, [&](const CellIndex& o) {
+  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, px, py, b2, [&](const CellIndex& o) {
     const double dx = o.x - px, dy = o.y - py;
-    any = any || dx * dx + dy * dy < b2;
+    any = dx * dx + dy * dy < b2;
+    return !any;  // the first hit answers
   });
   return any;
 }

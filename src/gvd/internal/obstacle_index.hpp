@@ -51,7 +51,7 @@ class ObstacleIndex {
   void erase(int x, int y);
   int bucketOf(int x, int y) const { return ((y + 1) / kBucket) * nbx_ + (x + 1) / kBucket; }
   template <class F>
-  void forEachInBox(int x0, int y0, int x1, int y1, F&& f) const;
+  void forEachInBox(int x0, int y0, int x1, int y1, double px, double py, const double& max_d2, F&& f) const;
 
   int w_ = 0;
   int h_ = 0;

@@ -69,6 +69,11 @@ const std::vector<CellIndex>& HierarchicalSampler::disk(int radius_cells) {
   return d;
 }
 
+int HierarchicalSampler::nodeAt(std::size_t i) const {
+  const auto it = node_at_.find(i);
+  return it == node_at_.end() ? -1 : it->second;
+}
+
 int HierarchicalSampler::nodeBucketOf(CellIndex c) const { return (c.y / kNodeBucket) * nbx_ + c.x / kNodeBucket; }
 
 void HierarchicalSampler::setDenseWindow(Pose2 robot) {
@@ -87,12 +92,10 @@ void HierarchicalSampler::rebuild(const OccupancyGrid& map, Pose2 robot, int cyc
   r_max_c_ = params_.r_max_m / res_;
   obstacles_->reset(map_);
   cover_.assign(params_.coverage ? map_.size() : 0, 0);
-  node_at_.assign(map_.size(), -1);
+  node_at_.clear();
   nbx_ = (map_.width() + kNodeBucket - 1) / kNodeBucket;
   nby_ = (map_.height() + kNodeBucket - 1) / kNodeBucket;
   node_buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
-  stamp_.assign(map_.size(), 0);
-  pass_ = 0;
   rng_.seed(params_.seed);  // a rebuild depends only on (params, map, robot)
   setDenseWindow(robot);
   if (!map_.empty()) sampleRects({map_.bounds()}, cycle);
@@ -126,7 +129,9 @@ void HierarchicalSampler::update(const OccupancyGrid& map, CellRect changed, Pos
       changed_cells.push_back({x, y});
       if (now == CellState::Occupied) new_occ.push_back({x, y});
       if (was == CellState::Occupied) lost_occ.push_back({x, y});
-      if (was == CellState::Free && node_at_[i] >= 0) doomed.push_back(node_at_[i]);
+      if (was == CellState::Free) {
+        if (const int id = nodeAt(i); id >= 0) doomed.push_back(id);
+      }
     }
   }
   obstacles_->update(map_, changed_cells);
@@ -171,19 +176,25 @@ void HierarchicalSampler::update(const OccupancyGrid& map, CellRect changed, Pos
 }
 
 void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cycle) {
-  ++pass_;
+  // Cells already visited in this pass (the rects may overlap), over the rects' bounding box: a
+  // pass costs O(that box), with no per-map-cell state kept between passes.
+  CellRect box;
+  for (const CellRect& raw : rects) box = box.united(raw.intersected(map_.bounds()));
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(box.width()) * static_cast<std::size_t>(box.height()), 0);
   std::vector<CellIndex> cands;
   for (const CellRect& raw : rects) {
     const CellRect r = raw.intersected(map_.bounds());
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x) {
         const std::size_t i = map_.index(x, y);
-        if (stamp_[i] == pass_) continue;
-        stamp_[i] = pass_;
+        std::uint8_t& was_seen = seen[static_cast<std::size_t>(y - box.y0) * static_cast<std::size_t>(box.width()) +
+                                      static_cast<std::size_t>(x - box.x0)];
+        if (was_seen) continue;
+        was_seen = 1;
         const int step = (params_.hierarchy && !dense_.contains(x, y)) ? params_.step_low_cells : params_.step_high_cells;
         if (x % step != 0 || y % step != 0) continue;
         if (map_[i] != CellState::Free) continue;
-        if (params_.coverage ? cover_[i] != 0 : node_at_[i] >= 0) continue;
+        if (params_.coverage ? cover_[i] != 0 : nodeAt(i) >= 0) continue;
         cands.push_back({x, y});
       }
     }
@@ -203,7 +214,7 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
   std::stable_sort(props.begin(), props.end(), [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
   for (const Proposal& p : props) {
     const std::size_t i = map_.index(p.cell);
-    if (node_at_[i] >= 0) continue;
+    if (nodeAt(i) >= 0) continue;
     if (params_.coverage && cover_[i] != 0) continue;
     addNode(p, cycle);
   }
@@ -303,7 +314,7 @@ void HierarchicalSampler::addNode(const Proposal& p, int cycle) {
   n.radius_m = p.r_cells * res_;
   n.born_cycle = cycle;
   nodes_.emplace(n.id, n);
-  node_at_[map_.index(p.cell)] = n.id;
+  node_at_[map_.index(p.cell)] = n.id;  // a cell holds at most one node (checked by the callers)
   node_buckets_[static_cast<std::size_t>(nodeBucketOf(p.cell))].push_back(n.id);
   stats_.added.push_back(n.id);
   if (!params_.coverage) return;
@@ -320,7 +331,7 @@ void HierarchicalSampler::removeNode(int id, std::vector<CellRect>& released) {
   if (it == nodes_.end()) return;
   const GvdNode n = it->second;
   nodes_.erase(it);
-  node_at_[map_.index(n.cell)] = -1;
+  node_at_.erase(map_.index(n.cell));
   auto& b = node_buckets_[static_cast<std::size_t>(nodeBucketOf(n.cell))];
   b.erase(std::remove(b.begin(), b.end(), id), b.end());
   stats_.removed.push_back(id);

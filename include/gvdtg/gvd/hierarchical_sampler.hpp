@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <unordered_map>
 #include <vector>
 
 #include "gvdtg/grid/map_delta.hpp"
@@ -97,6 +98,7 @@ class HierarchicalSampler {
   void removeNode(int id, std::vector<CellRect>& released);
   void setDenseWindow(Pose2 robot);
   const std::vector<CellIndex>& disk(int radius_cells);
+  int nodeAt(std::size_t i) const;  ///< id of the node centred on cell i, or -1
   int nodeBucketOf(CellIndex c) const;
 
   SamplerParams params_;
@@ -107,12 +109,10 @@ class HierarchicalSampler {
   std::unique_ptr<internal::ObstacleIndex> obstacles_;
   std::map<int, GvdNode> nodes_;
   std::vector<std::uint16_t> cover_;
-  std::vector<int> node_at_;                    ///< per cell: id of the node centred there, or -1
+  std::unordered_map<std::size_t, int> node_at_;  ///< cell index -> id of the node centred there
   std::vector<std::vector<int>> node_buckets_;  ///< node ids by centre, kNodeBucket-cell squares
   int nbx_ = 0;
   int nby_ = 0;
-  std::vector<std::uint32_t> stamp_;            ///< per cell: last sampling pass that visited it
-  std::uint32_t pass_ = 0;
   std::vector<std::vector<CellIndex>> disks_;   ///< cached disk offsets by integer radius
   CellRect dense_;
   int next_id_ = 0;

@@ -286,6 +286,8 @@ int main(int argc, char** argv) {
     }
   }
   const std::size_t heap1 = mallinfo2().uordblks;
+  std::printf("planner state at the end: %zu GVD nodes, %zu graph edges, %zu cached connectivity pairs\n",
+              inc->sampler().size(), inc->graph().edgeCount(), inc->oracle().cacheSize());
   const std::size_t explored_free = free_cells;
   const std::size_t known = m.size() - m.count(CellState::Unknown);
   inc.reset();

@@ -33,11 +33,13 @@ RobotReach::RobotReach(const OccupancyGrid& map, Point2 robot, double inflation_
 
 std::optional<Approach> RobotReach::approach(CellIndex target) const {
   if (!map_->inBounds(target)) return std::nullopt;
-  if (reachable(target)) return Approach{target, field_[map_->index(target)]};
+  // Stand cells must be clear of the inflation: the escape cells around a robot inside it are
+  // for leaving it, not for stopping (their disk may touch a wall or the unknown).
+  if (reachable(target) && clear(target.x, target.y)) return Approach{target, field_[map_->index(target)]};
   std::optional<Approach> best;
   for (const auto& o : approach_offsets_) {
     const CellIndex p{target.x + o.x, target.y + o.y};
-    if (!reachable(p)) continue;
+    if (!reachable(p) || !clear(p.x, p.y)) continue;
     const double d = field_[map_->index(p)] + std::hypot(o.x, o.y);
     if ((!best || d < best->distance_cells) && lineOfSight(*map_, p, target)) best = Approach{p, d};
   }

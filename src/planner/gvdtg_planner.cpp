@@ -365,7 +365,8 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       if (!n) continue;
       const Point2 target = n->position;
       if (distance(robot.position(), target) < params_.explorer.reached_m) {
-        visited_.push_back(target);
+        // Once per point: a robot parked at a frontier used to add it every cycle (unbounded).
+        if (std::find(visited_.begin(), visited_.end(), target) == visited_.end()) visited_.push_back(target);
         ++skipped_visited;
         continue;
       }

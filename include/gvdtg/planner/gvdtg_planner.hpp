@@ -74,6 +74,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   const frontier::MorphologicalDetector& frontierDetector() const { return detector_; }
   const GvdtgParams& params() const { return params_; }
   int cycle() const { return cycle_; }
+  /// Frontier targets the robot came within reached_m of (never targets again), distinct.
+  const std::vector<Point2>& visitedFrontiers() const { return visited_; }
 
  private:
   Plan selectTarget(const Pose2& robot);

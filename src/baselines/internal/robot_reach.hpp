@@ -19,7 +19,8 @@ struct Approach {
 
 /// Path distances from the robot over the explored map inflated by `inflation_m` (Unknown blocks).
 /// A frontier cell touches unknown, so it is always inside the inflation: it is *approached* from
-/// a reached cell within `inflation_m` + 1.5 cells that sees it over known-free cells.
+/// a reached cell clear of the inflation within `inflation_m` + 1.5 cells that sees it over
+/// known-free cells (escape cells are never stand cells).
 /// The robot's own cell is always passable; when it lies inside the inflation, the known-free
 /// cells within `inflation_m` + 1 cell of it are passable too, so the robot can escape to the
 /// nearest properly passable cell.

@@ -24,6 +24,9 @@ struct GrayImage {
 };
 
 std::string readWholeFile(const std::string& path, const char* what) {
+  // A folder opens as an ifstream on Linux and reads as empty: say what it is instead.
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw IoError(std::string(what) + " '" + path + "' is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(std::string(what) + " '" + path + "' cannot be opened (missing or unreadable)");
   std::ostringstream ss;
@@ -129,6 +132,7 @@ GrayImage readOtherImage(const std::string& path, const std::string& bytes) {
     };
     checkDimensions(path, be32(16), be32(20));
   }
+  if (bytes.empty()) throw InvalidMapError("image '" + path + "': empty file");
   std::vector<unsigned char> buf(bytes.begin(), bytes.end());
   cv::Mat m;
   try {

@@ -219,6 +219,49 @@ TEST_F(CliTest, BadMapFiles) {
   expectBadInput("topo --map " + q(dir_ / "cut.yaml"), {"cut.pgm", "truncated"});
 }
 
+TEST_F(CliTest, UnreadableMapFiles) {
+  // Unreadable even for root: a folder where the YAML or the image should be.
+  fs::create_directories(dir_ / "dir.yaml");
+  expectBadInput("explore --map " + q(dir_ / "dir.yaml"), {"dir.yaml", "folder"});
+  fs::create_directories(dir_ / "img_dir.pgm");
+  expectBadInput("explore --map " + q(writeYaml("imgdir.yaml", keys() + "image: img_dir.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
+                 {"img_dir.pgm", "folder"});
+  // Bytes that are no image format at all, and an empty image file.
+  spit(dir_ / "junk.png", "this is not an image\n");
+  expectBadInput("explore --map " + q(writeYaml("junk.yaml", keys() + "image: junk.png\nresolution: 0.05\norigin: [0, 0, 0]\n")),
+                 {"junk.png"});
+  spit(dir_ / "empty.pgm", "");
+  expectBadInput("explore --map " + q(writeYaml("empty.yaml", keys() + "image: empty.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
+                 {"empty.pgm", "empty"});
+  // YAML that does not parse.
+  expectBadInput("explore --map " + q(writeYaml("broken.yaml", "image: [ok.pgm\nresolution: 0.05\n")), {"broken.yaml", "YAML"});
+  // The PGM header claims more than the dimension limit in the other axis, and a 16-bit cut.
+  spit(dir_ / "tall.pgm", "P5\n1 20001\n255\n");
+  spit(dir_ / "tall.yaml", keys() + "image: tall.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  expectBadInput("explore --map " + q(dir_ / "tall.yaml"), {"tall.pgm", "20001"});
+  spit(dir_ / "cut16.pgm", "P5\n4 4\n65535\n" + std::string(20, static_cast<char>(200)));
+  spit(dir_ / "cut16.yaml", keys() + "image: cut16.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  expectBadInput("explore --map " + q(dir_ / "cut16.yaml"), {"cut16.pgm", "truncated"});
+}
+
+TEST_F(CliTest, MoreBadStartsAndThresholds) {
+  const std::string map = "explore --quiet --map " + q(writeRoom());
+  expectBadInput(map + " --start -1,1,0", {"start", "outside"});
+  expectBadInput(map + " --start 1,inf,0", {"--start"});
+  expectBadInput(map + " --time-limit nan", {"--time-limit"});
+  for (const std::string t : {"-0.1", ".nan"}) {
+    expectBadInput("explore --map " + q(writeYaml("thr.yaml", "mode: trinary\nnegate: 0\nfree_thresh: " + t +
+                                                                   "\nimage: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                                                                   "occupied_thresh: 0.65\n")),
+                   {"thr.yaml", "free_thresh"});
+  }
+  // A params file with a section of the wrong shape, and a negative radius.
+  spit(dir_ / "shape.yaml", "gvd: 3\n");
+  expectBadInput(map + " --config " + q(dir_ / "shape.yaml"), {"shape.yaml", "gvd"});
+  spit(dir_ / "neg.yaml", "explorer: {robot_radius_m: -0.1}\n");
+  expectBadInput(map + " --config " + q(dir_ / "neg.yaml"), {"robot_radius_m"});
+}
+
 TEST_F(CliTest, BadStartsAndEpisodeFlags) {
   const std::string map = "explore --quiet --map " + q(writeRoom());
   expectBadInput(map + " --start 100,100,0", {"start", "outside"});

@@ -5,6 +5,8 @@ explorer:
   reached_m: 0.3  # a frontier this close to the robot counts as visited [m]
   grid_fallback: true  # use grid frontiers when no GVD cell is a frontier
   fallback_min_frontier_m: 0.3  # smallest grid frontier group of the fallback [m]
+  uncovered_frontiers: true  # grid frontiers no GVD frontier covers are candidates too
+  uncovered_min_frontier_m: 0.5  # smallest such grid frontier group [m]
 denoise:
   window: 5  # vote window side [cells], odd
   vote_threshold: 3  # unknown -> free when the count is > this
@@ -101,6 +103,9 @@ sim:
     min_lookahead_m: 0.05  # shortest carrot when shortened for a large heading error [m]
     arc_sagitta_m: 0.012  # carrot shortened so the arc bulges at most this [m]
     max_deviation_m: 0.025  # hard bound on the distance from the path [m]
+    map_lookahead_m: 1  # carrot distance of map-aware corner cutting [m]; 0 = off
+    map_corridor_m: 0.5  # ... path vertices stay this close to the chord [m]
+    map_clearance_m: 0.05  # ... arc keeps this beyond the radius off Occupied [m]
   episode:
     dt_s: 0.1  # fixed simulation step [s], > 0
     replan_period_s: 1  # planner called at least this often [s], >= dt

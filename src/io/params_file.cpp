@@ -17,6 +17,8 @@ void bind(V& v, planner::ExplorerParams& p) {
   v.field("reached_m", p.reached_m, "a frontier this close to the robot counts as visited [m]");
   v.field("grid_fallback", p.grid_fallback, "use grid frontiers when no GVD cell is a frontier");
   v.field("fallback_min_frontier_m", p.fallback_min_frontier_m, "smallest grid frontier group of the fallback [m]");
+  v.field("uncovered_frontiers", p.uncovered_frontiers, "grid frontiers no GVD frontier covers are candidates too");
+  v.field("uncovered_min_frontier_m", p.uncovered_min_frontier_m, "smallest such grid frontier group [m]");
 }
 template <typename V>
 void bind(V& v, gvd::DenoiseParams& p) {
@@ -139,6 +141,9 @@ void bind(V& v, sim::FollowerParams& p) {
   v.field("min_lookahead_m", p.min_lookahead_m, "shortest carrot when shortened for a large heading error [m]");
   v.field("arc_sagitta_m", p.arc_sagitta_m, "carrot shortened so the arc bulges at most this [m]");
   v.field("max_deviation_m", p.max_deviation_m, "hard bound on the distance from the path [m]");
+  v.field("map_lookahead_m", p.map_lookahead_m, "carrot distance of map-aware corner cutting [m]; 0 = off");
+  v.field("map_corridor_m", p.map_corridor_m, "... path vertices stay this close to the chord [m]");
+  v.field("map_clearance_m", p.map_clearance_m, "... arc keeps this beyond the radius off Occupied [m]");
 }
 template <typename V>
 void bind(V& v, sim::EpisodeParams& p) {

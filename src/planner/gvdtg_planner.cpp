@@ -10,6 +10,7 @@
 
 #include "gvdtg/baselines/nearest_frontier.hpp"
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 
 namespace gvdtg::planner {
@@ -24,6 +25,32 @@ double polylineLength(const std::vector<Point2>& p) {
   double len = 0.0;
   for (std::size_t i = 1; i < p.size(); ++i) len += distance(p[i - 1], p[i]);
   return len;
+}
+
+// True when the bare robot disk, swept along [a, b] (sampled every quarter cell), keeps off every
+// Occupied or Unknown cell square of `g`: the test of a first leg that starts inside the
+// oracle's inflation band (where the oracle's conservative mask refuses every line).
+bool diskLegClear(const OccupancyGrid& g, Point2 a, Point2 b, double radius_m) {
+  const double res = g.resolution();
+  const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) / (0.25 * res))));
+  const int reach = static_cast<int>(std::ceil(radius_m / res)) + 1;
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    const Point2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    const CellIndex c = g.worldToCell(p);
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const int x = c.x + dx;
+        const int y = c.y + dy;
+        if (g.get(x, y) == CellState::Free) continue;
+        const Point2 lo{g.origin().x + x * res, g.origin().y + y * res};
+        const double ex = std::max({lo.x - p.x, 0.0, p.x - (lo.x + res)});
+        const double ey = std::max({lo.y - p.y, 0.0, p.y - (lo.y + res)});
+        if (ex * ex + ey * ey < radius_m * radius_m) return false;
+      }
+    }
+  }
+  return true;
 }
 
 // First point of a route at least `min_d` from its start: the direction the robot must turn to.
@@ -41,6 +68,10 @@ void ExplorerParams::validate() const {
     throw InvalidParamsError("explorer.robot_radius_m = " + std::to_string(robot_radius_m) + " must be > 0");
   }
   if (!(reached_m > 0.0)) throw InvalidParamsError("explorer.reached_m = " + std::to_string(reached_m) + " must be > 0");
+  if (!(uncovered_min_frontier_m >= 0.0)) {
+    throw InvalidParamsError("explorer.uncovered_min_frontier_m = " + std::to_string(uncovered_min_frontier_m) +
+                             " must be >= 0");
+  }
   if (!(fallback_min_frontier_m >= 0.0)) {
     throw InvalidParamsError("explorer.fallback_min_frontier_m = " + std::to_string(fallback_min_frontier_m) +
                              " must be >= 0");
@@ -210,11 +241,28 @@ std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
   const Passable passable = oracle_.passablePredicate();
   std::vector<Point2> out{path.front()};
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const Point2 a = out.back();
+    Point2 a = out.back();
     const Point2 b = path[i];
-    if (i == 1 || oracle_.connected(a, b)) {  // the first leg may start inside the inflation band
+    if (oracle_.connected(a, b)) {
       out.push_back(b);
       continue;
+    }
+    if (i == 1) {
+      // The robot may stand inside the inflation band, where the oracle refuses every line: the
+      // leg stands when the bare disk along it is clear, else the robot first steps out of the band.
+      if (diskLegClear(work, a, b, params_.explorer.robot_radius_m)) {
+        out.push_back(b);
+        continue;
+      }
+      if (const auto e = escapeCell(a)) {
+        const Point2 out_of_band = work.cellToWorld(*e);
+        if (distance(out_of_band, a) > 1e-9) out.push_back(out_of_band);
+        a = out_of_band;
+        if (oracle_.connected(a, b)) {
+          out.push_back(b);
+          continue;
+        }
+      }
     }
     const GridPath gp = bidirectionalAStar(work, work.worldToCell(a), work.worldToCell(b), passable);
     if (!gp.found()) {
@@ -322,7 +370,11 @@ std::optional<std::vector<Point2>> GvdtgPlanner::trimmedLastPath(Point2 robot, P
   for (std::size_t i = 1; i + 1 < out.size(); ++i) {
     if (!oracle_.connected(out[i], out[i + 1])) return std::nullopt;
   }
-  if (out.size() == 2 && !oracle_.connected(out[0], out[1])) return std::nullopt;
+  // The robot is up to 0.3 m off the old path, so its leg to the next kept point is a new one.
+  if (!oracle_.connected(out[0], out[1]) &&
+      !diskLegClear(workingMap(), out[0], out[1], params_.explorer.robot_radius_m)) {
+    return std::nullopt;
+  }
   return out;
 }
 
@@ -335,6 +387,45 @@ void GvdtgPlanner::fillDebug(Plan& plan) const {
     if (const GvdNode* n = sampler_.node(id)) d.frontiers.push_back(n->position);
   }
   d.blacklisted = selector_.blacklisted();
+  const CycleTimings& t = timings_;
+  d.stage_ms = {{"diff", t.diff_ms},           {"denoise", t.denoise_ms},       {"gvd", t.gvd_ms},
+                {"connectivity", t.connectivity_ms}, {"clustering", t.clustering_ms}, {"graph", t.graph_ms},
+                {"frontier", t.frontier_ms},   {"selection", t.selection_ms}};
+}
+
+std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>& frontier_ids) const {
+  const OccupancyGrid& work = workingMap();
+  std::vector<const GvdNode*> covering;
+  for (const int id : frontier_ids) {
+    if (const GvdNode* n = sampler_.node(id)) covering.push_back(n);
+  }
+  std::vector<Point2> stands;
+  for (const frontier::FrontierGroup& g : frontier::findFrontierGroups(work, params_.explorer.uncovered_min_frontier_m)) {
+    // Covered when most of its cells lie within (a cell of) a GVD frontier disk.
+    std::size_t covered = 0;
+    for (const CellIndex& c : g.cells) {
+      const Point2 p = work.cellToWorld(c);
+      for (const GvdNode* n : covering) {
+        if (distance(p, n->position) <= n->radius_m + 2.0 * work.resolution()) {
+          ++covered;
+          break;
+        }
+      }
+    }
+    if (2 * covered >= g.cells.size()) continue;
+    // Stand where the robot fits, as close to the group's centroid as possible.
+    std::vector<CellIndex> cells = g.cells;
+    std::sort(cells.begin(), cells.end(), [&](CellIndex a, CellIndex b) {
+      return distance(work.cellToWorld(a), g.centroid) < distance(work.cellToWorld(b), g.centroid);
+    });
+    for (std::size_t k = 0; k < cells.size(); k += std::max<std::size_t>(1, cells.size() / 8)) {
+      if (const auto e = escapeCell(work.cellToWorld(cells[k]))) {
+        stands.push_back(work.cellToWorld(*e));
+        break;
+      }
+    }
+  }
+  return stands;
 }
 
 std::optional<Plan> GvdtgPlanner::gridFallback(const Pose2& robot) {
@@ -409,6 +500,40 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       if (params_.viewpoint.gain_weight > 0.0) sc.cost.unknown_m2 = unknownArea(*n);
       evaluateCost(sc.cost, params_.viewpoint);
       scored.push_back(std::move(sc));
+    }
+    if (params_.explorer.uncovered_frontiers) {
+      for (Point2 stand : uncoveredFrontierStands(frontier_ids)) {
+        if (distance(robot.position(), stand) < params_.explorer.reached_m ||
+            std::any_of(visited_.begin(), visited_.end(),
+                        [&](Point2 v) { return distance(v, stand) < params_.explorer.reached_m; })) {
+          if (distance(robot.position(), stand) < params_.explorer.reached_m) visited_.push_back(stand);
+          ++skipped_visited;
+          continue;
+        }
+        Scored sc;
+        sc.cost.target = stand;
+        if (oracle_.connected(src, stand)) {
+          sc.cost.direct = true;
+          sc.cost.d_t = distance(robot.position(), stand);
+          sc.cost.theta_t = headingChange(robot, stand);
+          sc.route = {robot.position(), stand};
+          if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
+        } else {
+          std::optional<topology::GraphPath> gp = routeTo(tree, -1, stand);
+          if (!gp) {
+            unreachable.push_back(stand);
+            continue;
+          }
+          sc.route = std::move(gp->polyline);
+          if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
+          sc.cost.t = polylineLength(sc.route);
+          sc.cost.n = gp->topo_nodes;
+          sc.cost.d_e = sc.route.size() >= 2 ? distance(sc.route[sc.route.size() - 2], stand) : 0.0;
+          sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
+        }
+        evaluateCost(sc.cost, params_.viewpoint);
+        scored.push_back(std::move(sc));
+      }
     }
   } else if (!frontier_ids.empty()) {
     for (const int id : frontier_ids) {

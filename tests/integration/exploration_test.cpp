@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Closed-loop explorations on the built-in maps: the simulator drives each planner until the
-// episode ends. Thresholds are regression guards set below what the planners reach today; the
-// measured figures and the gap to the issue's 95 % target are in docs/RESULTS.md.
+// episode ends. S1 must reach the 95 % target within the paper's time limit (issue 5); S2-S4 have
+// regression guards below what the planner reaches today. Figures: docs/RESULTS.md.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -47,6 +47,10 @@ TEST_P(GvdtgExplorationTest, ExploresWithoutCollision) {
   EXPECT_NE(m.end_reason, sim::EndReason::Collision);
   EXPECT_NE(m.end_reason, sim::EndReason::Stuck);
   EXPECT_GE(m.coverage, c.min_coverage);
+  if (c.min_coverage >= 0.95) {
+    EXPECT_TRUE(m.success);
+    EXPECT_EQ(m.end_reason, sim::EndReason::CoverageReached);
+  }
   EXPECT_LE(m.exploration_time_s, *io::loadMap(std::string(GVDTG_SOURCE_DIR) + "/maps/" + c.map + ".yaml").meta.time_limit_s + 1e-6);
   // Coverage only grows, up to log-odds flicker of a few cells (a free cell a noisy beam turns
   // occupied again).
@@ -56,21 +60,35 @@ TEST_P(GvdtgExplorationTest, ExploresWithoutCollision) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltInMaps, GvdtgExplorationTest,
-                         ::testing::Values(Case{"S1", 1, 0.85}, Case{"S1", 2, 0.85}, Case{"S1", 3, 0.85},
-                                           Case{"S2", 1, 0.6}, Case{"S2", 2, 0.6}, Case{"S2", 3, 0.6},
-                                           Case{"S3", 1, 0.6}, Case{"S3", 2, 0.6}, Case{"S3", 3, 0.6},
-                                           Case{"S4", 1, 0.5}, Case{"S4", 2, 0.5}, Case{"S4", 3, 0.5}),
+                         ::testing::Values(Case{"S1", 1, 0.95}, Case{"S1", 2, 0.95}, Case{"S1", 3, 0.95},
+                                           // S2-S4 do not reach the 95 % target on every seed yet (issue 5,
+                                           // docs/RESULTS.md): regression guards below today's worst runs.
+                                           Case{"S2", 1, 0.85}, Case{"S2", 2, 0.85}, Case{"S2", 3, 0.85},
+                                           Case{"S3", 1, 0.85}, Case{"S3", 2, 0.85}, Case{"S3", 3, 0.85},
+                                           Case{"S4", 1, 0.7}, Case{"S4", 2, 0.7}, Case{"S4", 3, 0.7}),
                          [](const auto& test_info) { return test_info.param.map + "_seed" + std::to_string(test_info.param.seed); });
 
-TEST(BaselineExplorationTest, NearestFrontierExploresS1WithoutCollision) {
-  const sim::EpisodeResult r = explore("S1", "nearest-frontier", 1);
-  std::printf("[ nearest-frontier S1 seed 1 ] coverage %.3f time %.1f s\n", r.metrics.coverage,
-              r.metrics.exploration_time_s);
+class BaselineExplorationTest : public ::testing::TestWithParam<std::string> {};
+
+// Issues 2 and 6: each baseline explores S1 to the 95 % target within its time limit.
+TEST_P(BaselineExplorationTest, ExploresS1ToTheTargetWithoutCollision) {
+  const sim::EpisodeResult r = explore("S1", GetParam(), 1);
+  std::printf("[ %s S1 seed 1 ] coverage %.3f time %.1f s distance %.1f m\n", GetParam().c_str(), r.metrics.coverage,
+              r.metrics.exploration_time_s, r.metrics.distance_m);
   EXPECT_EQ(r.metrics.collisions, 0);
-  EXPECT_GE(r.metrics.coverage, 0.85);
+  EXPECT_GE(r.metrics.coverage, 0.95);
+  EXPECT_TRUE(r.metrics.success);
+  EXPECT_EQ(r.metrics.end_reason, sim::EndReason::CoverageReached);
 }
 
-TEST(BaselineExplorationTest, SameSeedSameTrajectory) {
+INSTANTIATE_TEST_SUITE_P(Baselines, BaselineExplorationTest, ::testing::Values("nearest-frontier", "explore-lite"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n) ch = ch == '-' ? '_' : ch;
+                           return n;
+                         });
+
+TEST(DeterminismTest, SameSeedSameTrajectory) {
   const auto a = explore("S1", "gvdtg", 4).metrics;
   const auto b = explore("S1", "gvdtg", 4).metrics;
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());

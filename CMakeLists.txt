@@ -8,6 +8,7 @@ set(GVDTG_ROS AUTO CACHE STRING "Build the ROS 1 node in ros/: ON, OFF or AUTO (
 set_property(CACHE GVDTG_ROS PROPERTY STRINGS ON OFF AUTO)
 option(GVDTG_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (make test-sanitize)" OFF)
 option(GVDTG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; make fuzz)" OFF)
+option(GVDTG_TSAN "Build everything with ThreadSanitizer (make test-tsan); excludes GVDTG_SANITIZE" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +21,13 @@ if(GVDTG_SANITIZE)
   # Whole-project flags so the library, tests, apps and fuzzers share one instrumented ABI.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GVDTG_TSAN)
+  if(GVDTG_SANITIZE)
+    message(FATAL_ERROR "GVDTG_TSAN and GVDTG_SANITIZE cannot be combined (ThreadSanitizer excludes ASan)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 if(GVDTG_FUZZ)
   # Coverage feedback for libFuzzer in every object; the fuzz targets link the fuzzer main.

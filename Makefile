@@ -28,30 +28,48 @@ bench: deps
 clean:
 	rm -rf $(BUILD) out
 
-# Reliability (docs/RELIABILITY.md). Not part of `make test`: each takes minutes.
-ASAN_BUILD ?= build-asan
-FUZZ_BUILD ?= build-fuzz
+# Reliability (docs/RELIABILITY.md). One clang tree, $(SAN_BUILD), serves the ASan + UBSan test run
+# and the libFuzzer targets (every object carries both instrumentations).
+SAN_BUILD ?= build-san
+TSAN_BUILD ?= build-tsan
 FUZZ_SECONDS ?= 60
-SAN_FLAGS = -DGVDTG_ROS=OFF -DGVDTG_SANITIZE=ON
+SAN_CMAKE = CC=clang CXX=clang++ cmake -S . -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DGVDTG_ROS=OFF -DGVDTG_BUILD_BENCHMARKS=OFF
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+.PHONY: san-build test-sanitize test-sanitize-full test-tsan fuzz ci-reliability
 
-.PHONY: test-sanitize fuzz
-
-test-sanitize: deps
-	@cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SAN_FLAGS) >/dev/null
-	@cmake --build $(ASAN_BUILD) -j $(JOBS)
-	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS)
-
-fuzz:
+$(SAN_BUILD)/build.ninja:
 	@bash scripts/install-deps.sh --fuzz
-	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo $(SAN_FLAGS) \
-	  -DGVDTG_FUZZ=ON -DGVDTG_BUILD_TESTS=OFF -DGVDTG_BUILD_APPS=OFF >/dev/null
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_map_loader fuzz_planner_cycle
+	@$(SAN_CMAKE) -B $(SAN_BUILD) -DGVDTG_SANITIZE=ON -DGVDTG_FUZZ=ON >/dev/null
+
+san-build: $(SAN_BUILD)/build.ninja
+	@cmake --build $(SAN_BUILD) -j $(JOBS)
+
+# Every test executable under ASan + UBSan except the whole-episode ones (see the script);
+# test-sanitize-full runs the whole ctest suite (about an hour on 2 cores).
+test-sanitize: san-build
+	@JOBS=$(JOBS) bash scripts/run-sanitized-tests.sh $(SAN_BUILD)
+
+test-sanitize-full: san-build
+	@cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS)
+
+# ThreadSanitizer on the one threaded component: gvdtg bench's worker threads (io::runBench).
+test-tsan:
+	@bash scripts/install-deps.sh --fuzz
+	@$(SAN_CMAKE) -B $(TSAN_BUILD) -DGVDTG_TSAN=ON -DGVDTG_BUILD_APPS=OFF >/dev/null
+	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target gvdtg_io_tests
+	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/gvdtg_io_tests --gtest_filter='RunBench.*'
+
+fuzz: $(SAN_BUILD)/build.ninja
+	@cmake --build $(SAN_BUILD) -j $(JOBS) --target fuzz_map_loader fuzz_planner_cycle
 	@for t in map_loader planner_cycle; do \
-	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/crashes/$$t; \
+	  mkdir -p $(SAN_BUILD)/corpus/$$t $(SAN_BUILD)/crashes/$$t; \
 	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
 	  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
-	    -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/crashes/$$t/ \
-	    $(FUZZ_BUILD)/corpus/$$t fuzz/corpus/$$t || exit 1; \
+	  $(SAN_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+	    -print_final_stats=1 -artifact_prefix=$(SAN_BUILD)/crashes/$$t/ \
+	    $(SAN_BUILD)/corpus/$$t fuzz/corpus/$$t || exit 1; \
 	done
+
+# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the TSan run.
+ci-reliability: test-sanitize fuzz test-tsan

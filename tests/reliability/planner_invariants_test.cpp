@@ -145,7 +145,7 @@ TEST(PlannerInvariants, GvdtgDefaultParamsOnAdversarialGrids) {
     const planner::ExplorerParams& ex = pl.params().explorer;
     runScenario(
         s, [&](const PlanRequest& r) { return pl.plan(r); },
-        [&](const Plan& p, const OccupancyGrid& map, const Pose2& robot, int k) {
+        [&](const Plan& p, const OccupancyGrid& /*explored*/, const Pose2& robot, int k) {
           SCOPED_TRACE("cycle " + std::to_string(k) + " " + toString(p.status) + ": " + p.reason);
           EXPECT_TRUE(goalSafe(p, pl.workingMap(), gvdtgBand(pl.workingMap())));
           EXPECT_TRUE(structureSafe(pl));
@@ -185,6 +185,7 @@ TEST(PlannerInvariants, GvdtgVariedParamsAreSafe) {
     ++tally.scenarios;
     if (HasFailure()) break;
   }
+  RecordProperty("tally", tally.str());
   EXPECT_GT(tally.goals, n / 8) << tally.str();
 }
 
@@ -208,6 +209,7 @@ TEST(PlannerInvariants, NearestFrontierOnAdversarialGrids) {
     ++tally.scenarios;
     if (HasFailure()) break;
   }
+  RecordProperty("tally", tally.str());
   EXPECT_GT(tally.goals, n / 8) << tally.str();
   EXPECT_GT(tally.stuck, n / 50) << tally.str();
 }
@@ -233,6 +235,7 @@ TEST(PlannerInvariants, ExploreLiteOnAdversarialGrids) {
     ++tally.scenarios;
     if (HasFailure()) break;
   }
+  RecordProperty("tally", tally.str());
   EXPECT_GT(tally.goals, n / 8) << tally.str();
 }
 

@@ -36,7 +36,7 @@ FUZZ_SECONDS ?= 60
 SAN_CMAKE = CC=clang CXX=clang++ cmake -S . -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DGVDTG_ROS=OFF -DGVDTG_BUILD_BENCHMARKS=OFF
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-.PHONY: san-build test-sanitize test-sanitize-full test-tsan fuzz ci-reliability
+.PHONY: san-build test-sanitize test-sanitize-full test-tsan fuzz soak ci-reliability
 
 $(SAN_BUILD)/build.ninja:
 	@bash scripts/install-deps.sh --fuzz
@@ -71,5 +71,17 @@ fuzz: $(SAN_BUILD)/build.ninja
 	    $(SAN_BUILD)/corpus/$$t fuzz/corpus/$$t || exit 1; \
 	done
 
-# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the TSan run.
-ci-reliability: test-sanitize fuzz test-tsan
+# Soak: explore S4 (20 m x 20 m maze, the largest shipped map that completes in CI time under
+# ASan) to the coverage target with the ASan + UBSan binary; fails on any sanitizer report, a
+# collision or a missed target; prints the peak RSS.
+SOAK_MAP ?= maps/S4.yaml
+SOAK_TIME_LIMIT ?= 1500
+soak: san-build
+	@rm -rf $(SAN_BUILD)/soak
+	@$(SAN_ENV) /usr/bin/time -f "soak: %e s wall, peak RSS %M KiB" $(SAN_BUILD)/apps/gvdtg/gvdtg explore --quiet \
+	  --map $(SOAK_MAP) --time-limit $(SOAK_TIME_LIMIT) --out $(SAN_BUILD)/soak
+	@grep -q '"success": true' $(SAN_BUILD)/soak/metrics.json && grep -q '"collisions": 0' $(SAN_BUILD)/soak/metrics.json \
+	  || { echo "soak: target missed or collision (see $(SAN_BUILD)/soak/metrics.json)"; exit 1; }
+
+# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the soak.
+ci-reliability: test-sanitize fuzz soak

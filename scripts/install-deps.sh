@@ -8,8 +8,9 @@ pkgs=(cmake g++ make ninja-build pkg-config
       libgtest-dev libgmock-dev libbenchmark-dev
       python3 chromium chromium-driver)  # the replay viewer's end-to-end test (tests/viewer/)
 for arg in "$@"; do
-  # clang + compiler-rt (libFuzzer, ASan, UBSan runtimes) for `make fuzz`.
-  [[ "$arg" == "--fuzz" ]] && pkgs+=(clang libclang-rt-14-dev)
+  # clang + compiler-rt (libFuzzer, ASan, UBSan, TSan runtimes) for make test-sanitize / fuzz / test-tsan.
+  # time: /usr/bin/time for the soak run's peak RSS.
+  [[ "$arg" == "--fuzz" ]] && pkgs+=(clang libclang-rt-14-dev time)
 done
 if [[ " $* " == *" --ros "* ]]; then
   # roscpp + message headers for the node, tf2_ros for the pose, python3-roslaunch for roscore.

@@ -58,7 +58,8 @@ test-tsan:
 	@bash scripts/install-deps.sh --fuzz
 	@$(SAN_CMAKE) -B $(TSAN_BUILD) -DGVDTG_TSAN=ON -DGVDTG_BUILD_APPS=OFF >/dev/null
 	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target gvdtg_io_tests
-	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/gvdtg_io_tests --gtest_filter='RunBench.*'
+	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
+	  $(TSAN_BUILD)/tests/gvdtg_io_tests --gtest_filter='RunBench.*'
 
 fuzz: $(SAN_BUILD)/build.ninja
 	@cmake --build $(SAN_BUILD) -j $(JOBS) --target fuzz_map_loader fuzz_planner_cycle
@@ -83,5 +84,5 @@ soak: san-build
 	@grep -q '"success": true' $(SAN_BUILD)/soak/metrics.json && grep -q '"collisions": 0' $(SAN_BUILD)/soak/metrics.json \
 	  || { echo "soak: target missed or collision (see $(SAN_BUILD)/soak/metrics.json)"; exit 1; }
 
-# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the soak.
-ci-reliability: test-sanitize fuzz soak
+# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the soak, TSan.
+ci-reliability: test-sanitize fuzz soak test-tsan

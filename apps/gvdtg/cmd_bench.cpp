@@ -20,6 +20,7 @@
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg/planner/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
+#include "gvdtg/sim/oracle.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::cli {
@@ -38,6 +39,7 @@ struct BenchOptions {
   std::vector<std::string> merge;
   std::string out;
   bool quiet = false;
+  bool no_oracle = false;
 };
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -153,6 +155,28 @@ int runBenchCommand(const BenchOptions& o) {
     std::fflush(stderr);
   };
 
+  // The known-map reference of every map (issue 6: each row's distance / reference tour), computed
+  // once per output folder and kept in its bench.json, so a resumed sweep does not redo it.
+  if (!o.no_oracle) {
+    std::map<std::string, double> known;
+    if (fs::exists(fs::path(o.out) / "bench.json")) {
+      for (const io::BenchMap& m : io::readBenchPlan(o.out).maps) {
+        if (m.oracle_length_m > 0.0) known[m.yaml_path] = m.oracle_length_m;
+      }
+    }
+    for (std::size_t i = 0; i < plan.maps.size(); ++i) {
+      io::BenchMap& m = plan.maps[i];
+      if (const auto it = known.find(m.yaml_path); it != known.end()) {
+        m.oracle_length_m = it->second;
+        continue;
+      }
+      if (!o.quiet) std::fprintf(stderr, "oracle %s: computing the known-map reference tour...", m.name.c_str());
+      const sim::OracleResult r = sim::computeOracle(loaded[i].map.grid, loaded[i].start);
+      m.oracle_length_m = r.tour_length_m;
+      if (!o.quiet) std::fprintf(stderr, " %.2f m (coverage %.3f)\n", r.tour_length_m, r.coverage);
+    }
+  }
+
   io::runBench(plan, shard, o.out, runner, o.jobs, progress);
   printTable(io::writeBenchReports(o.out), o.out);
   return 0;
@@ -177,6 +201,8 @@ void addBenchCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--merge", o->merge, "result folders to combine into --out (no runs)")->expected(1, -1);
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_flag("--quiet", o->quiet, "no progress output");
+  cmd->add_flag("--no-oracle", o->no_oracle,
+                "skip the known-map reference tour per map (the oracle_ratio column stays empty)");
   cmd->callback([o, &selected] { selected = [o] { return runBenchCommand(*o); }; });
 }
 

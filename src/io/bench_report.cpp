@@ -173,7 +173,7 @@ std::vector<sim::TrajectorySample> readTrajectoryCsv(const std::string& path) {
   return parseTrajectoryCsv(readText(path), "'" + path + "'");
 }
 
-std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs) {
+std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle) {
   // Order: maps by first appearance, planners by first appearance within their map.
   std::vector<std::string> maps;
   std::map<std::string, std::vector<std::string>> planners;
@@ -191,6 +191,7 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs) {
       r.map = map;
       r.planner = planner;
       std::vector<double> times, dists, speeds;
+      const auto ref = oracle.find(map);
       for (const sim::Metrics* m : groups[{map, planner}]) {
         ++r.runs;
         r.time_limit_s = std::max(r.time_limit_s, m->time_limit_s);
@@ -207,6 +208,7 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs) {
         r.distance_mean_m = d.mean;
         r.distance_std_m = d.std;
         r.speed_mean_mps = v.mean;
+        if (ref != oracle.end() && ref->second > 0.0) r.oracle_ratio_mean = d.mean / ref->second;
       }
       rows.push_back(r);
     }
@@ -214,17 +216,20 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs) {
   return rows;
 }
 
-std::string resultsCsv(const std::vector<sim::Metrics>& runs) {
+std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle) {
   std::string out =
       "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
-      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason\n";
+      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio\n";
   for (const sim::Metrics& m : runs) {
+    const auto ref = oracle.find(m.map);
+    const std::string ratio =
+        ref != oracle.end() && ref->second > 0.0 ? fmtNumber(m.distance_m / ref->second, 3) : std::string();
     out += csvField(m.map) + ',' + csvField(m.planner) + ',' + std::to_string(m.seed) + ',' + (m.success ? "1" : "0") +
            ',' + fmtNumber(m.coverage, 4) + ',' + fmtNumber(m.exploration_time_s, 1) + ',' + fmtNumber(m.distance_m, 2) +
            ',' + fmtNumber(m.average_speed_mps, 3) + ',' + fmtNumber(m.time_limit_s, 1) + ',' +
            std::to_string(m.collisions) + ',' + fmtNumber(m.planning_ms.median, 2) + ',' +
            fmtNumber(m.planning_ms.p95, 2) + ',' + fmtNumber(m.planning_ms.max, 2) + ',' + sim::toString(m.end_reason) +
-           '\n';
+           ',' + ratio + '\n';
   }
   return out;
 }
@@ -232,8 +237,8 @@ std::string resultsCsv(const std::vector<sim::Metrics>& runs) {
 std::string tableMarkdown(const std::vector<TableRow>& rows) {
   std::string out =
       "| Scene | Method | Exploration time avg (s) | std (s) | Movement distance avg (m) | std (m) | "
-      "Average speed (m/s) | Time limit (s) | Success number |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+      "Average speed (m/s) | Time limit (s) | Success number | Distance / oracle |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string previous_map;
   bool first = true;
   for (const TableRow& r : rows) {
@@ -243,7 +248,7 @@ std::string tableMarkdown(const std::vector<TableRow>& rows) {
     out += "| " + (new_scene ? r.map : std::string()) + " | " + r.planner + " | " + fmt(r.time_mean_s, 1) + " | " +
            fmt(r.time_std_s, 1) + " | " + fmt(r.distance_mean_m, 2) + " | " + fmt(r.distance_std_m, 2) + " | " +
            fmt(r.speed_mean_mps, 2) + " | " + fmtNumber(r.time_limit_s, 0) + " | " + std::to_string(r.successes) +
-           "/" + std::to_string(r.runs) + " |\n";
+           "/" + std::to_string(r.runs) + " | " + fmt(r.oracle_ratio_mean, 2) + " |\n";
   }
   return out;
 }

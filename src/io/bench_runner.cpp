@@ -121,7 +121,8 @@ std::string benchPlanJson(const BenchPlan& plan) {
   nlohmann::ordered_json j;
   nlohmann::ordered_json maps = nlohmann::ordered_json::array();
   for (const BenchMap& m : plan.maps) {
-    maps.push_back({{"name", m.name}, {"yaml", m.yaml_path}, {"time_limit_s", m.time_limit_s}});
+    maps.push_back({{"name", m.name}, {"yaml", m.yaml_path}, {"time_limit_s", m.time_limit_s},
+                    {"oracle_length_m", m.oracle_length_m}});
   }
   j["maps"] = std::move(maps);
   j["planners"] = plan.planners;
@@ -134,7 +135,8 @@ BenchPlan parseBenchPlan(const std::string& text, const std::string& origin) {
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
     for (const auto& m : j.at("maps")) {
-      plan.maps.push_back({m.at("name").get<std::string>(), m.at("yaml").get<std::string>(), m.at("time_limit_s").get<double>()});
+      plan.maps.push_back({m.at("name").get<std::string>(), m.at("yaml").get<std::string>(),
+                           m.at("time_limit_s").get<double>(), m.value("oracle_length_m", 0.0)});
     }
     plan.planners = j.at("planners").get<std::vector<std::string>>();
     plan.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
@@ -267,8 +269,12 @@ std::vector<sim::Metrics> collectRuns(const std::string& dir) {
 std::vector<TableRow> writeBenchReports(const std::string& dir) {
   const BenchPlan plan = readBenchPlan(dir);
   const std::vector<sim::Metrics> runs = collectRuns(dir);
-  const std::vector<TableRow> rows = summarizeRuns(runs);
-  writeFileAtomic((fs::path(dir) / "results.csv").string(), resultsCsv(runs));
+  OracleLengths oracle;
+  for (const BenchMap& m : plan.maps) {
+    if (m.oracle_length_m > 0.0) oracle[m.name] = m.oracle_length_m;
+  }
+  const std::vector<TableRow> rows = summarizeRuns(runs, oracle);
+  writeFileAtomic((fs::path(dir) / "results.csv").string(), resultsCsv(runs, oracle));
   writeFileAtomic((fs::path(dir) / "table.md").string(), tableMarkdown(rows));
 
   // coverage.png: one panel per map that has runs.

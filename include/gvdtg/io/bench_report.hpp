@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,20 +53,26 @@ struct TableRow {
   std::optional<double> time_mean_s, time_std_s;          ///< exploration time [s]
   std::optional<double> distance_mean_m, distance_std_m;  ///< movement distance [m]
   std::optional<double> speed_mean_mps;                   ///< mean of the runs' average speeds [m/s]
+  std::optional<double> oracle_ratio_mean;                ///< mean distance / the map's reference tour length
 };
+
+/// Reference tour length per map name (`gvdtg oracle`) [m]; maps without one are absent.
+using OracleLengths = std::map<std::string, double>;
 
 /// Groups runs by (map, planner), in the order in which each map, and each planner within it,
 /// first appears in `runs`.
-std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs);
+std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle = {});
 
 /// results.csv: header `map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,
-/// time_limit_s,collisions,planning_ms_median,planning_ms_p95,planning_ms_max,end_reason`, then one
-/// row per run in the given order (success as 0/1; coverage to 1e-4, times to 0.1 s, distances to
-/// 0.01 m, speeds to 1e-3 m/s, planning times to 0.01 ms).
-std::string resultsCsv(const std::vector<sim::Metrics>& runs);
+/// time_limit_s,collisions,planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio`,
+/// then one row per run in the given order (success as 0/1; coverage to 1e-4, times to 0.1 s,
+/// distances to 0.01 m, speeds to 1e-3 m/s, planning times to 0.01 ms; oracle_ratio = distance /
+/// the map's reference tour length, to 1e-3, empty when the map has none).
+std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle = {});
 
 /// table.md: the paper's table layout — Scene | Method | exploration time avg, std (s) |
-/// movement distance avg, std (m) | average speed (m/s) | time limit (s) | success number (k/n).
+/// movement distance avg, std (m) | average speed (m/s) | time limit (s) | success number (k/n) |
+/// distance / oracle (mean over the successful runs).
 /// The scene name stands on the first row of its group only. "–" where no run succeeded.
 std::string tableMarkdown(const std::vector<TableRow>& rows);
 

@@ -24,6 +24,7 @@ struct BenchMap {
   std::string name;          ///< folder name and table label (the YAML's file stem)
   std::string yaml_path;     ///< map_server YAML of the ground truth (absolute when written by the CLI)
   double time_limit_s = 0;   ///< exploration time limit of its runs [s], > 0
+  double oracle_length_m = 0;  ///< known-map reference tour length (`gvdtg oracle`) [m]; 0 = not computed
 };
 
 /// A sweep: every map × planner × seed.

@@ -458,88 +458,79 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   if (!frontier_ids.empty() && src_cell) {
     const Point2 src = *src_cell == work.worldToCell(robot.position()) ? robot.position() : work.cellToWorld(*src_cell);
     const topology::ShortestPathTree tree = graph_.shortestPaths(src, oracle_);
+    // A target the robot stands at is visited (recorded once per point: a robot parked at a
+    // frontier used to add it every cycle); one near a visited point is not a target again.
+    auto visited = [&](Point2 target) {
+      if (distance(robot.position(), target) < params_.explorer.reached_m) {
+        if (std::find(visited_.begin(), visited_.end(), target) == visited_.end()) visited_.push_back(target);
+        return true;
+      }
+      return std::any_of(visited_.begin(), visited_.end(),
+                         [&](Point2 v) { return distance(v, target) < params_.explorer.reached_m; });
+    };
+    // The paper's cost of going to `stand`: direct when the oracle connects it to the robot, else
+    // by the topological graph (`node_id` = the frontier's GVD node, -1 for a grid frontier, whose
+    // D_e is then the final leg). Nothing when the graph does not reach it.
+    auto costed = [&](Point2 stand, int node_id) -> std::optional<Scored> {
+      Scored sc;
+      sc.cost.target = stand;
+      sc.cost.node_id = node_id;
+      if (oracle_.connected(src, stand)) {
+        sc.cost.direct = true;
+        sc.cost.d_t = distance(robot.position(), stand);
+        sc.cost.theta_t = headingChange(robot, stand);
+        sc.route = {robot.position(), stand};
+        if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
+        return sc;
+      }
+      std::optional<topology::GraphPath> gp = routeTo(tree, node_id, stand);
+      if (!gp) return std::nullopt;
+      sc.route = std::move(gp->polyline);
+      if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
+      sc.cost.t = polylineLength(sc.route);
+      sc.cost.n = gp->topo_nodes;
+      const int label = node_id >= 0 ? clusters_.labelOf(node_id) : -1;
+      const auto centre = label >= 0 ? clusters_.topoNode(label) : std::nullopt;
+      if (node_id < 0) {
+        sc.cost.d_e = sc.route.size() >= 2 ? distance(sc.route[sc.route.size() - 2], stand) : 0.0;
+      } else {
+        sc.cost.d_e = centre ? distance(centre->position, stand) : 0.0;
+      }
+      sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
+      return sc;
+    };
     for (const int id : frontier_ids) {
       const GvdNode* n = sampler_.node(id);
       if (!n) continue;
-      const Point2 target = n->position;
-      if (distance(robot.position(), target) < params_.explorer.reached_m) {
-        // Once per point: a robot parked at a frontier used to add it every cycle (unbounded).
-        if (std::find(visited_.begin(), visited_.end(), target) == visited_.end()) visited_.push_back(target);
-        ++skipped_visited;
-        continue;
-      }
-      if (std::any_of(visited_.begin(), visited_.end(),
-                      [&](Point2 v) { return distance(v, target) < params_.explorer.reached_m; })) {
+      if (visited(n->position)) {
         ++skipped_visited;
         continue;
       }
       // A frontier node's centre often lies within the robot's clearance of the unknown it
       // touches; the robot then aims at the nearest cell of the disk it can stand on.
       const std::optional<Point2> stand = standPoint(*n);
-      if (!stand) {
-        unreachable.push_back(target);
+      std::optional<Scored> sc = stand ? costed(*stand, id) : std::nullopt;
+      if (!sc) {
+        unreachable.push_back(n->position);
         continue;
       }
-      Scored sc;
-      sc.cost.target = *stand;
-      sc.cost.node_id = id;
-      if (oracle_.connected(src, *stand)) {
-        sc.cost.direct = true;
-        sc.cost.d_t = distance(robot.position(), *stand);
-        sc.cost.theta_t = headingChange(robot, *stand);
-        sc.route = {robot.position(), *stand};
-        if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
-      } else {
-        std::optional<topology::GraphPath> gp = routeTo(tree, id, *stand);
-        if (!gp) {
-          unreachable.push_back(target);
-          continue;
-        }
-        sc.route = std::move(gp->polyline);
-        if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
-        sc.cost.t = polylineLength(sc.route);
-        sc.cost.n = gp->topo_nodes;
-        const int label = clusters_.labelOf(id);
-        const auto centre = label >= 0 ? clusters_.topoNode(label) : std::nullopt;
-        sc.cost.d_e = centre ? distance(centre->position, *stand) : 0.0;
-        sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
-      }
-      if (params_.viewpoint.gain_weight > 0.0) sc.cost.unknown_m2 = unknownArea(*n);
-      evaluateCost(sc.cost, params_.viewpoint);
-      scored.push_back(std::move(sc));
+      if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = unknownArea(*n);
+      evaluateCost(sc->cost, params_.viewpoint);
+      scored.push_back(std::move(*sc));
     }
     if (params_.explorer.uncovered_frontiers) {
-      for (Point2 stand : uncoveredFrontierStands(frontier_ids)) {
-        if (distance(robot.position(), stand) < params_.explorer.reached_m ||
-            std::any_of(visited_.begin(), visited_.end(),
-                        [&](Point2 v) { return distance(v, stand) < params_.explorer.reached_m; })) {
-          if (distance(robot.position(), stand) < params_.explorer.reached_m) visited_.push_back(stand);
+      for (const Point2 stand : uncoveredFrontierStands(frontier_ids)) {
+        if (visited(stand)) {
           ++skipped_visited;
           continue;
         }
-        Scored sc;
-        sc.cost.target = stand;
-        if (oracle_.connected(src, stand)) {
-          sc.cost.direct = true;
-          sc.cost.d_t = distance(robot.position(), stand);
-          sc.cost.theta_t = headingChange(robot, stand);
-          sc.route = {robot.position(), stand};
-          if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
-        } else {
-          std::optional<topology::GraphPath> gp = routeTo(tree, -1, stand);
-          if (!gp) {
-            unreachable.push_back(stand);
-            continue;
-          }
-          sc.route = std::move(gp->polyline);
-          if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
-          sc.cost.t = polylineLength(sc.route);
-          sc.cost.n = gp->topo_nodes;
-          sc.cost.d_e = sc.route.size() >= 2 ? distance(sc.route[sc.route.size() - 2], stand) : 0.0;
-          sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
+        std::optional<Scored> sc = costed(stand, -1);
+        if (!sc) {
+          unreachable.push_back(stand);
+          continue;
         }
-        evaluateCost(sc.cost, params_.viewpoint);
-        scored.push_back(std::move(sc));
+        evaluateCost(sc->cost, params_.viewpoint);
+        scored.push_back(std::move(*sc));
       }
     }
   } else if (!frontier_ids.empty()) {

@@ -79,7 +79,7 @@ sim:
     omega_max_radps: 0.3  # turn rate limit [rad/s], > 0
   lidar:
     fov_rad: 4.71238898038469  # field of view [rad], in (0, 2pi]
-    angular_step_rad: 0.0174532925199433  # angle between beams [rad], in (0, fov]
+    angular_step_rad: 0.017453292519943295  # angle between beams [rad], in (0, fov]
     range_min_m: 0.12  # readings below this are dropped [m], >= 0
     range_max_m: 3.5  # maximum range [m], > range_min
     rate_hz: 5  # scan rate [Hz], > 0

@@ -87,5 +87,21 @@ TEST(ParamsFileTest, DumpRoundTripsAndShippedConfigLoads) {
   EXPECT_THROW(loadParams("/nonexistent/params.yaml"), IoError);
 }
 
+TEST(ParamsFileTest, PrintedDefaultsReadBackBitForBit) {
+  // A run with `--config` of the printed defaults must be the run without it: every double reads
+  // back exactly (3π/2 and 1° in radians are the values that did not with 15 digits).
+  const ParamsFile d;
+  const ParamsFile p = parseParams(dumpParams(), "dump");
+  EXPECT_EQ(p.sim.lidar.fov_rad, d.sim.lidar.fov_rad);
+  EXPECT_EQ(p.sim.lidar.angular_step_rad, d.sim.lidar.angular_step_rad);
+  EXPECT_EQ(p.sim.robot.omega_max_radps, d.sim.robot.omega_max_radps);
+  EXPECT_EQ(p.gvdtg.viewpoint.switch_margin, d.gvdtg.viewpoint.switch_margin);
+  EXPECT_EQ(p.gvdtg.gvd.delta_cells, d.gvdtg.gvd.delta_cells);
+  // And an arbitrary value survives too.
+  ParamsFile q;
+  q.sim.lidar.fov_rad = 1.0 / 3.0;
+  EXPECT_EQ(parseParams(dumpParams(q), "dump").sim.lidar.fov_rad, 1.0 / 3.0);
+}
+
 }  // namespace
 }  // namespace gvdtg::io

@@ -4,6 +4,10 @@
 // only place defaults are written.
 #pragma once
 
+#include <charconv>
+#include <string>
+#include <type_traits>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -96,7 +100,16 @@ class SectionWriter {
   explicit SectionWriter(YAML::Emitter& out) : out_(out) {}
   template <typename T>
   void field(const char* key, T& value, const char* doc = "") {
-    out_ << YAML::Key << key << YAML::Value << value;
+    out_ << YAML::Key << key << YAML::Value;
+    if constexpr (std::is_same_v<T, double>) {
+      // Shortest text that reads back to the same double: a printed params file reproduces the
+      // defaults bit for bit (a 15-digit 3π/2 did not, and changed every later decision).
+      char buf[32];
+      const auto res = std::to_chars(buf, buf + sizeof buf, value);
+      out_ << std::string(buf, res.ptr);
+    } else {
+      out_ << value;
+    }
     if (doc && *doc) out_ << YAML::Comment(doc);
   }
   template <typename E>

@@ -75,8 +75,7 @@ bool PathFollower::chordClear(Point2 a, Point2 b) const {
   return true;
 }
 
-std::optional<Twist> PathFollower::mapCommand(const Pose2& pose, double remaining, double dt_s) {
-  (void)dt_s;
+std::optional<Twist> PathFollower::mapCommand(const Pose2& pose, double remaining) {
   if (path_.size() < 2) return std::nullopt;
   const Point2 p = pose.position();
   // The farthest carrot (path vertices, or the point at map_lookahead_m) with a clear chord that
@@ -230,7 +229,7 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
     return {};
   }
   if (map_ != nullptr && params_.map_lookahead_m > 0.0 && !recovering_) {
-    if (const auto cmd = mapCommand(pose, remaining, dt_s)) return *cmd;
+    if (const auto cmd = mapCommand(pose, remaining)) return *cmd;
   }
   auto errorTo = [&](Point2 c) { return wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw); };
   carrot_ = chooseCarrot(p, params_.lookahead_m);

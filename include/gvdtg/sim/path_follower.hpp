@@ -72,7 +72,7 @@ class PathFollower {
   bool footprintClear(Point2 p) const;
   bool chordClear(Point2 a, Point2 b) const;
   // The map-aware command, or nothing when no clear carrot / arc exists.
-  std::optional<Twist> mapCommand(const Pose2& pose, double remaining, double dt_s);
+  std::optional<Twist> mapCommand(const Pose2& pose, double remaining);
 
   RobotParams robot_;
   FollowerParams params_;

@@ -53,6 +53,9 @@ viewpoint:
   beta: 1  # weight of the heading term on D_e
   gain_weight: 0  # extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper
   selection: cost
+  tour: true  # extension: first target minimises C + tour_weight * onward tour through the other candidates
+  tour_weight: 1  # weight of the onward tour length
+  tour_max_candidates: 40  # only the cheapest this many candidates (by C) enter the tour
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.5  # switch only when cheaper by this fraction
   same_target_m: 0.6  # a candidate this close continues the current target [m]

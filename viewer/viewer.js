@@ -415,7 +415,7 @@
   const f3 = (v) => Number(v).toFixed(3);
   function costText(t) {
     const path = t.direct ? `direct  D_t = ${f3(t.d_t)} m` : `via graph  T = ${f3(t.t)} m  N = ${t.n}  D_e = ${f3(t.d_e)} m`;
-    return `${path}\nθ_t = ${f3(t.theta_t)} rad${t.unknown_m2 ? `  A_u = ${f3(t.unknown_m2)} m²` : ""}\nC = ${f3(t.total)}`;
+    return `${path}\nθ_t = ${f3(t.theta_t)} rad${t.unknown_m2 ? `  A_u = ${f3(t.unknown_m2)} m²` : ""}${t.tour_m ? `\ntour = ${f3(t.tour_m)} m` : ""}\nC = ${f3(t.total)}`;
   }
   function candidateOf(c, nodeId) {
     if (c.chosen && c.chosen.node === nodeId) return { rank: 1, t: c.chosen };

@@ -79,6 +79,9 @@ void bind(V& v, planner::ViewpointParams& p) {
   v.field("beta", p.beta, "weight of the heading term on D_e");
   v.field("gain_weight", p.gain_weight, "extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper");
   v.choice("selection", p.selection, {{"cost", planner::Selection::CostFunction}, {"nearest", planner::Selection::Nearest}});
+  v.field("tour", p.tour, "extension: first target minimises C + tour_weight * onward tour through the other candidates");
+  v.field("tour_weight", p.tour_weight, "weight of the onward tour length");
+  v.field("tour_max_candidates", p.tour_max_candidates, "only the cheapest this many candidates (by C) enter the tour");
   v.field("switching", p.switching, "re-evaluate and switch targets every tick");
   v.field("switch_margin", p.switch_margin, "switch only when cheaper by this fraction");
   v.field("same_target_m", p.same_target_m, "a candidate this close continues the current target [m]");

@@ -47,6 +47,7 @@ TargetCost qcost(const TargetCost& c) {
   o.d_e = q(c.d_e, kCost);
   o.theta_t = q(c.theta_t, kAngle);
   o.unknown_m2 = q(c.unknown_m2, kCost);
+  o.tour_m = q(c.tour_m, kCost);
   o.total = q(c.total, kCost);
   return o;
 }
@@ -83,7 +84,7 @@ Json flat(const std::vector<Point2>& pts) {
 Json costJson(const TargetCost& c) {
   return Json{{"x", c.target.x}, {"y", c.target.y}, {"node", c.node_id},   {"direct", c.direct},
               {"d_t", c.d_t},    {"t", c.t},        {"n", c.n},            {"d_e", c.d_e},
-              {"theta_t", c.theta_t}, {"unknown_m2", c.unknown_m2}, {"total", c.total}};
+              {"theta_t", c.theta_t}, {"unknown_m2", c.unknown_m2}, {"tour_m", c.tour_m}, {"total", c.total}};
 }
 
 Json circlesJson(const std::vector<DebugCircle>& added, const std::vector<int>& removed, bool radius) {
@@ -238,6 +239,8 @@ class LineReader {
     c.d_e = num(j, "d_e");
     c.theta_t = num(j, "theta_t");
     c.unknown_m2 = num(j, "unknown_m2");
+    // Older replays have no tour term.
+    c.tour_m = j.contains("tour_m") ? num(j, "tour_m") : 0.0;
     c.total = num(j, "total");
     return c;
   }

@@ -28,7 +28,15 @@ const Variant kVariants[] = {
        p.mean_shift.constrained = false;
        p.frontier.test = frontier::FrontierTest::Naive;
        p.viewpoint.selection = planner::Selection::Nearest;
+       p.viewpoint.tour = false;
      }},
+    // The paper's selection alone: none of the extensions (tour ordering, uncovered grid frontiers).
+    {"gvdtg-paper",
+     [](planner::GvdtgParams& p) {
+       p.viewpoint.tour = false;
+       p.explorer.uncovered_frontiers = false;
+     }},
+    {"gvdtg-no-tour", [](planner::GvdtgParams& p) { p.viewpoint.tour = false; }},
     {"gvdtg-no-denoise", [](planner::GvdtgParams& p) { p.explorer.denoise = false; }},
     {"gvdtg-no-hierarchy", [](planner::GvdtgParams& p) { p.gvd.hierarchy = false; p.gvd.step_high_cells = p.gvd.step_low_cells; }},
     {"gvdtg-no-coverage", [](planner::GvdtgParams& p) { p.gvd.coverage = false; }},

@@ -7,6 +7,7 @@
 #include <deque>
 #include <limits>
 #include <string>
+#include <unordered_map>
 
 #include "gvdtg/baselines/nearest_frontier.hpp"
 #include "gvdtg/common/error.hpp"
@@ -17,6 +18,10 @@ namespace gvdtg::planner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Tour ordering: two stops at most this far apart, joined by a connected segment, are this far
+// apart; farther ones are measured through the graph [m].
+constexpr double kTourStraightM = 3.0;
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -435,6 +440,52 @@ std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>
   return stands;
 }
 
+std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops) {
+  const ViewpointParams& vp = params_.viewpoint;
+  // The cheapest stops by C (blacklisted ones left out) make the tour; the others get the
+  // longest member's tour, so they rank behind the members and among themselves by C.
+  std::vector<std::size_t> order(stops.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return stops[a].cost < stops[b].cost; });
+  std::vector<std::size_t> members;
+  for (const std::size_t i : order) {
+    if (members.size() < static_cast<std::size_t>(vp.tour_max_candidates) && !selector_.isBlacklisted(stops[i].target)) {
+      members.push_back(i);
+    }
+  }
+  std::vector<double> out(stops.size(), 0.0);
+  const std::size_t n = members.size();
+  if (n < 2) return out;
+  // Distances between stops: straight when short and connected, else through the graph between
+  // their anchors (one Dijkstra per distinct anchor) plus both final legs; 1.5 × straight when
+  // a stop has no anchor or the graph does not join them.
+  std::unordered_map<std::uint32_t, topology::ShortestPathTree> trees;
+  auto graphDistance = [&](const TourStop& a, const TourStop& b) -> double {
+    if (!a.anchor || !b.anchor) return std::numeric_limits<double>::infinity();
+    const std::uint32_t key = topology::TopoGraph::keyOf(*a.anchor);
+    auto it = trees.find(key);
+    if (it == trees.end()) it = trees.emplace(key, graph_.shortestPaths(graph_.position(*a.anchor), oracle_)).first;
+    return it->second.distanceTo(*b.anchor) + distance(graph_.position(*a.anchor), a.target) +
+           distance(graph_.position(*b.anchor), b.target);
+  };
+  std::vector<double> d(n * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const TourStop& a = stops[members[i]];
+      const TourStop& b = stops[members[j]];
+      const double e = distance(a.target, b.target);
+      double v = e <= kTourStraightM && oracle_.connected(a.target, b.target) ? e : graphDistance(a, b);
+      if (!std::isfinite(v)) v = 1.5 * e;
+      d[i * n + j] = d[j * n + i] = v;
+    }
+  }
+  const std::vector<double> tours = onwardTourLengths(d, n);
+  const double longest = *std::max_element(tours.begin(), tours.end());
+  std::fill(out.begin(), out.end(), longest);
+  for (std::size_t k = 0; k < n; ++k) out[members[k]] = tours[k];
+  return out;
+}
+
 std::optional<Plan> GvdtgPlanner::gridFallback(const Pose2& robot) {
   if (!params_.explorer.grid_fallback) return std::nullopt;
   Plan p = fallback_->planner.plan(PlanRequest{workingMap(), robot, 0.0});
@@ -451,6 +502,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   struct Scored {
     TargetCost cost;
     std::vector<Point2> route;
+    std::optional<topology::VertexRef> anchor;  // last graph vertex of a graph route to the target
   };
   std::vector<Scored> scored;
   std::vector<Point2> unreachable;
@@ -481,10 +533,14 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
         sc.cost.theta_t = headingChange(robot, stand);
         sc.route = {robot.position(), stand};
         if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
+        if (params_.viewpoint.tour) {
+          if (const auto gp = routeTo(tree, node_id, stand); gp && !gp->vertices.empty()) sc.anchor = gp->vertices.back();
+        }
         return sc;
       }
       std::optional<topology::GraphPath> gp = routeTo(tree, node_id, stand);
       if (!gp) return std::nullopt;
+      if (!gp->vertices.empty()) sc.anchor = gp->vertices.back();
       sc.route = std::move(gp->polyline);
       if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
       sc.cost.t = polylineLength(sc.route);
@@ -539,6 +595,16 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
     }
   }
 
+  if (params_.viewpoint.tour && scored.size() >= 2) {
+    std::vector<TourStop> stops;
+    stops.reserve(scored.size());
+    for (const Scored& sc : scored) stops.push_back({sc.cost.target, sc.anchor, sc.cost.total});
+    const std::vector<double> tour = onwardTours(stops);
+    for (std::size_t i = 0; i < scored.size(); ++i) {
+      scored[i].cost.tour_m = tour[i];
+      scored[i].cost.total += params_.viewpoint.tour_weight * tour[i];
+    }
+  }
   std::vector<TargetCost> costs;
   costs.reserve(scored.size());
   for (const auto& s : scored) costs.push_back(s.cost);

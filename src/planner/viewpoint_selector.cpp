@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gvdtg/planner/viewpoint_selector.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -16,6 +17,8 @@ void ViewpointParams::validate() const {
   if (!(alpha >= 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, ">= 0");
   if (!(beta >= 0.0) || !std::isfinite(beta)) bad("beta", beta, ">= 0");
   if (!(gain_weight >= 0.0) || !std::isfinite(gain_weight)) bad("gain_weight", gain_weight, ">= 0");
+  if (!(tour_weight >= 0.0) || !std::isfinite(tour_weight)) bad("tour_weight", tour_weight, ">= 0");
+  if (tour_max_candidates < 2) bad("tour_max_candidates", tour_max_candidates, ">= 2");
   if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");
   if (!(same_target_m >= 0.0)) bad("same_target_m", same_target_m, ">= 0");
   if (max_failures < 1) bad("max_failures", max_failures, ">= 1");
@@ -29,6 +32,44 @@ double headingChange(const Pose2& robot, Point2 toward) {
   const double dy = toward.y - robot.y;
   if (std::hypot(dx, dy) < 1e-9) return 0.0;
   return std::abs(wrapAngle(std::atan2(dy, dx) - robot.yaw));
+}
+
+std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t n) {
+  if (d.size() != n * n) throw InvalidParamsError("onwardTourLengths(): matrix is not n x n");
+  std::vector<double> out(n, 0.0);
+  std::vector<std::size_t> tour;
+  std::vector<char> used(n);
+  auto at = [&](std::size_t a, std::size_t b) { return d[a * n + b]; };
+  for (std::size_t s = 0; s < n; ++s) {
+    tour.assign(1, s);
+    std::fill(used.begin(), used.end(), 0);
+    used[s] = 1;
+    while (tour.size() < n) {
+      std::size_t next = n;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!used[j] && (next == n || at(tour.back(), j) < at(tour.back(), next))) next = j;
+      }
+      used[next] = 1;
+      tour.push_back(next);
+    }
+    // 2-opt on the open path with its first vertex fixed: reversing tour[i..j] replaces edges
+    // (i-1, i) and (j, j+1) by (i-1, j) and (i, j+1); the last vertex has no edge after it.
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (std::size_t i = 1; i + 1 < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+          const double before = at(tour[i - 1], tour[i]) + (j + 1 < n ? at(tour[j], tour[j + 1]) : 0.0);
+          const double after = at(tour[i - 1], tour[j]) + (j + 1 < n ? at(tour[i], tour[j + 1]) : 0.0);
+          if (after < before - 1e-9) {
+            std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i), tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+            improved = true;
+          }
+        }
+      }
+    }
+    for (std::size_t k = 1; k < n; ++k) out[s] += at(tour[k - 1], tour[k]);
+  }
+  return out;
 }
 
 void evaluateCost(TargetCost& c, const ViewpointParams& p) {
@@ -73,7 +114,11 @@ std::optional<std::size_t> ViewpointSelector::choose(const std::vector<TargetCos
   }
   std::size_t pick = *best;
   if (continuing) {
-    const bool cheaper = candidates[*best].total < (1.0 - params_.switch_margin) * candidates[*continuing].total;
+    // The margin is a share of the current target's own cost C, not of its tour term: a long
+    // onward tour would otherwise make every switch look small.
+    const TargetCost& cur = candidates[*continuing];
+    const double own = cur.total - params_.tour_weight * cur.tour_m;
+    const bool cheaper = candidates[*best].total < cur.total - params_.switch_margin * own;
     if (!params_.switching || !cheaper) pick = *continuing;
   }
   current_ = candidates[pick].target;

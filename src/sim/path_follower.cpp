@@ -65,6 +65,10 @@ bool PathFollower::footprintClear(Point2 p) const {
   return true;
 }
 
+bool PathFollower::touchesMap(Point2 p) const {
+  return diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) { return map_->get(x, y) != CellState::Free; });
+}
+
 bool PathFollower::chordClear(Point2 a, Point2 b) const {
   const double len = distance(a, b);
   const double step = 0.5 * map_->resolution();
@@ -103,11 +107,13 @@ std::optional<Twist> PathFollower::mapCommand(const Pose2& pose, double remainin
   const double err = wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw);
   const double ae = std::abs(err);
   const double w_max = robot_.omega_max_radps;
+  const Twist turn{0.0, std::clamp(params_.rotate_gain * err, -w_max, w_max)};
+  const bool was_rotating = rotating_;
   if (rotating_ && ae < params_.rotate_exit_rad) rotating_ = false;
   if (!rotating_ && (ae > params_.rotate_enter_rad || ae >= 0.5 * M_PI)) rotating_ = true;
   if (rotating_) {
     carrot_ = c;
-    return Twist{0.0, std::clamp(params_.rotate_gain * err, -w_max, w_max)};
+    return turn;
   }
   double v = robot_.v_max_mps;
   if (params_.slowdown_distance_m > 0.0) {
@@ -122,7 +128,17 @@ std::optional<Twist> PathFollower::mapCommand(const Pose2& pose, double remainin
   const int n = static_cast<int>(std::ceil(arc / step));
   for (int i = 1; i <= n; ++i) {
     const Pose2 q = integrateUnicycle(pose, 1.0, kappa, arc * i / n);
-    if (!footprintClear(q.position())) return std::nullopt;
+    if (footprintClear(q.position())) continue;
+    // A turn in place towards this carrot has begun: finish it while the arc is blocked (the
+    // chord is clear, and the arc tends to it as the error shrinks) rather than hand over to the
+    // tube follower, whose nearer carrot may lie on the other side and undo the turn (a livelock
+    // seen on S4: the two alternated for 26 s at one corner).
+    if (was_rotating && ae >= kRecoverAlignRad) {
+      rotating_ = true;
+      carrot_ = c;
+      return turn;
+    }
+    return std::nullopt;
   }
   carrot_ = c;
   Twist cmd;
@@ -288,9 +304,15 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
   // towards the carrot; turning in place never moves the robot and so always passes.
   const double dt = dt_s;
   const double bound = std::max(params_.max_deviation_m, dev);
+  // With the explored map, a step must also keep the bare robot disk off explored Occupied and
+  // Unknown cells (unless the robot already touches one): a path leg planned at exactly the
+  // radius from a box corner plus the tube's 2.5 cm let the robot clip the corner (S4 seed 2).
+  const bool guard = map_ != nullptr && params_.map_lookahead_m > 0.0 && !touchesMap(p);
   auto inside = [&](const Twist& c) {
-    return distanceToPath(integrateUnicycle(pose, c.v, c.omega, 0.5 * dt).position()) <= bound &&
-           distanceToPath(integrateUnicycle(pose, c.v, c.omega, dt).position()) <= bound;
+    const Point2 mid = integrateUnicycle(pose, c.v, c.omega, 0.5 * dt).position();
+    const Point2 end = integrateUnicycle(pose, c.v, c.omega, dt).position();
+    if (distanceToPath(mid) > bound || distanceToPath(end) > bound) return false;
+    return !guard || (!touchesMap(mid) && !touchesMap(end));
   };
   if (inside(cmd)) return cmd;
   const double w_turn = std::copysign(std::max(std::abs(cmd.omega), std::abs(turn.omega)), err);

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "gvdtg/common/error.hpp"
 
@@ -116,9 +119,104 @@ TEST(ViewpointSelectorTest, AllBlacklistedGivesNothing) {
   EXPECT_FALSE(s.current().has_value());
 }
 
+TEST(ViewpointSelectorTest, MarginIsAShareOfTheOwnCostNotOfTheTour) {
+  // Totals carry tour_weight · tour_m; the margin compares against the current target's own C.
+  ViewpointParams p;
+  p.switch_margin = 0.5;
+  p.tour_weight = 1.0;
+  ViewpointSelector s(p);
+  std::vector<TargetCost> c{direct({0, 0}, 0, 0), direct({5, 0}, 0, 0)};
+  c[0].tour_m = 20.0;
+  c[0].total = 2.0 + 20.0;  // C = 2
+  c[1].tour_m = 18.0;
+  c[1].total = 25.0;
+  EXPECT_EQ(s.choose(c), 0u);
+  c[1].total = 21.5;  // cheaper, but not by 0.5 · 2 = 1: keep
+  EXPECT_EQ(s.choose(c), 0u);
+  c[1].total = 20.5;  // cheaper by 1.5 > 1: switch (a share of the whole total, 11, would not)
+  EXPECT_EQ(s.choose(c), 1u);
+}
+
+// Points on a line, distance |xi - xj|, every open tour from each start by brute force.
+std::vector<double> lineMatrix(const std::vector<double>& x) {
+  std::vector<double> d(x.size() * x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t j = 0; j < x.size(); ++j) d[i * x.size() + j] = std::abs(x[i] - x[j]);
+  }
+  return d;
+}
+
+TEST(OnwardTourTest, PointsOnALineByHand) {
+  // A = 0, B = 1, C = 2, D = 10. From A: A B C D = 10. From B: B A C D = 1 + 2 + 8 = 11.
+  // From C: C B A D = 1 + 1 + 10 = 12. From D: D C B A = 10.
+  const std::vector<double> t = onwardTourLengths(lineMatrix({0, 1, 2, 10}), 4);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_DOUBLE_EQ(t[0], 10.0);
+  EXPECT_DOUBLE_EQ(t[1], 11.0);
+  EXPECT_DOUBLE_EQ(t[2], 12.0);
+  EXPECT_DOUBLE_EQ(t[3], 10.0);
+  // A pocket behind the start costs its way back: from 1 with stops at 0 and 5, going to the
+  // pocket first (1 + 5) beats leaving it for last (4 + 5).
+  EXPECT_DOUBLE_EQ(onwardTourLengths(lineMatrix({1, 0, 5}), 3)[0], 6.0);
+  EXPECT_DOUBLE_EQ(onwardTourLengths(lineMatrix({7}), 1)[0], 0.0);
+  EXPECT_THROW(onwardTourLengths({1.0, 2.0}, 2), InvalidParamsError);
+}
+
+TEST(OnwardTourTest, BetweenOptimumAndNearestNeighbourOnRandomPoints) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = 2 + trial % 6;  // 2..7: brute force stays small
+    std::vector<Point2> pts(n);
+    for (auto& q : pts) q = {u(rng), u(rng)};
+    std::vector<double> d(n * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) d[i * n + j] = distance(pts[i], pts[j]);
+    }
+    const std::vector<double> got = onwardTourLengths(d, n);
+    for (std::size_t s0 = 0; s0 < n; ++s0) {
+      std::vector<std::size_t> rest;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j != s0) rest.push_back(j);
+      }
+      double best = std::numeric_limits<double>::infinity();
+      do {
+        double len = 0.0;
+        std::size_t at = s0;
+        for (const std::size_t j : rest) {
+          len += d[at * n + j];
+          at = j;
+        }
+        best = std::min(best, len);
+      } while (std::next_permutation(rest.begin(), rest.end()));
+      double nn = 0.0;
+      std::vector<char> used(n, 0);
+      used[s0] = 1;
+      for (std::size_t at = s0, k = 1; k < n; ++k) {
+        std::size_t next = n;
+        for (std::size_t j = 0; j < n; ++j) {
+          if (!used[j] && (next == n || d[at * n + j] < d[at * n + next])) next = j;
+        }
+        nn += d[at * n + next];
+        used[next] = 1;
+        at = next;
+      }
+      EXPECT_GE(got[s0], best - 1e-9) << "trial " << trial << " start " << s0;
+      EXPECT_LE(got[s0], nn + 1e-9) << "trial " << trial << " start " << s0;
+      if (n <= 3) EXPECT_NEAR(got[s0], best, 1e-9) << "trial " << trial;
+    }
+  }
+}
+
 TEST(ViewpointSelectorTest, ParamsValidated) {
   ViewpointParams p;
   p.switch_margin = 1.0;
+  EXPECT_THROW(p.validate(), InvalidParamsError);
+  p = {};
+  p.tour_weight = -0.5;
+  EXPECT_THROW(p.validate(), InvalidParamsError);
+  p = {};
+  p.tour_max_candidates = 1;
   EXPECT_THROW(p.validate(), InvalidParamsError);
   p = {};
   p.alpha = -1;

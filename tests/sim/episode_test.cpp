@@ -202,6 +202,8 @@ TEST(Episode, CollisionStopsTheRobotAndFailsTheEpisode) {
   ScriptedPlanner planner(p);
   SimParams params;
   params.episode.time_limit_s = 30.0;
+  // The tube-bound follower only: the map-aware one refuses to drive into a wall it has seen.
+  params.follower.map_lookahead_m = 0.0;
   const EpisodeResult r = runEpisode(gt, {1.0, 1.0, 0.0}, planner, params);
   const Metrics& m = r.metrics;
   EXPECT_EQ(m.end_reason, EndReason::Collision);
@@ -212,6 +214,26 @@ TEST(Episode, CollisionStopsTheRobotAndFailsTheEpisode) {
   EXPECT_FALSE(collides(gt, {last.x, last.y}, 0.105));
   EXPECT_GT(last.x, 1.95 - 0.105 - 0.031);  // stopped within one step of the wall
   EXPECT_LT(m.exploration_time_s, 30.0);
+}
+
+TEST(Episode, MapAwareFollowerStopsShortOfASeenWallOnABadPath) {
+  // The same path through the wall with the default (map-aware) follower: the robot stops at the
+  // wall it has seen instead of hitting it, and the blocked path is reported.
+  const OccupancyGrid gt = test::boxWorld(40, 40);
+  Plan p;
+  p.status = PlanStatus::Goal;
+  p.goal = {2.5, 1.0};
+  p.path = {{1.0, 1.0}, {2.5, 1.0}};
+  ScriptedPlanner planner(p);
+  SimParams params;
+  params.episode.time_limit_s = 30.0;
+  const EpisodeResult r = runEpisode(gt, {1.0, 1.0, 0.0}, planner, params);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_EQ(r.metrics.end_reason, EndReason::TimeLimit);
+  EXPECT_FALSE(planner.failures.empty());
+  const auto& last = r.metrics.trajectory.back();
+  EXPECT_GT(last.x, 1.95 - 0.105 - 0.05);  // it did drive up to the wall
+  EXPECT_FALSE(collides(gt, {last.x, last.y}, 0.105));
 }
 
 TEST(Episode, PlannerDoneOrStuckEndsTheEpisode) {

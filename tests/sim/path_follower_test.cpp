@@ -337,6 +337,29 @@ TEST(PathFollowerMap, KeepsItsClearanceAtACornerNextToAWall) {
   EXPECT_GE(r.min_clearance_m, RobotParams{}.radius_m) << "the robot disk touched the wall";
 }
 
+TEST(PathFollowerMap, DoesNotClipABoxCornerAPathGrazes) {
+  // The S4 seed-2 collision, by hand: a straight leg along y = 1.036 m passes a box whose lower
+  // edge is at y = 1.15 m (cells 23..), 0.114 m off: legal for the planner (≥ the 0.105 m radius),
+  // but the robot starts turned 6° towards the box and the 2.5 cm tube alone let it swing within
+  // the radius of the corner. With the map, no step may put the bare disk on the box.
+  OccupancyGrid room = freeBox(80, 60);
+  for (int y = 23; y < 40; ++y) {
+    for (int x = 30; x < 40; ++x) room(x, y) = CellState::Occupied;  // 1.5 <= x < 2.0, y >= 1.15
+  }
+  const std::vector<Point2> path{{1.40, 1.036}, {3.0, 1.036}};
+  const Pose2 start{1.40, 1.036, 6.0 * M_PI / 180.0};
+  PathFollower tube(RobotParams{}, FollowerParams{});
+  tube.setPath(path);
+  const MapDriveResult a = mapDrive(tube, start, room);
+  PathFollower guarded(RobotParams{}, FollowerParams{});
+  guarded.setMap(&room);
+  guarded.setPath(path);
+  const MapDriveResult b = mapDrive(guarded, start, room);
+  ASSERT_TRUE(b.reached);
+  EXPECT_LT(a.min_clearance_m, 0.114) << "the tube-only robot did not swing towards the box: the case is not tested";
+  EXPECT_GE(b.min_clearance_m, RobotParams{}.radius_m);
+}
+
 TEST(PathFollowerMap, NeverEntersUnknownOrNearOccupiedOnRandomMaps) {
   // Random rooms with scattered blocks and unknown patches, random safe polylines through them:
   // whatever the map-aware mode does, the robot disk never touches an Occupied cell.
@@ -372,6 +395,9 @@ TEST(PathFollowerMap, NeverEntersUnknownOrNearOccupiedOnRandomMaps) {
     const Point2 a = path[0], b = path[1];
     const MapDriveResult r = mapDrive(f, {a.x, a.y, std::atan2(b.y - a.y, b.x - a.x)}, room, 200.0);
     EXPECT_GE(r.min_clearance_m, RobotParams{}.radius_m) << "trial " << trial;
+    // Every path here is clear at radius + 1 cell: the follower must get to its end (a livelock
+    // between a map-mode turn and the tube carrot once held the robot at one S4 corner for 26 s).
+    EXPECT_TRUE(r.reached) << "trial " << trial << " not reached in 200 s";
     ++driven;
   }
   EXPECT_GE(driven, 15) << "too few random paths to mean anything";

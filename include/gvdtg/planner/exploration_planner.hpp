@@ -49,7 +49,8 @@ struct TargetCost {
   double d_e = 0.0;         ///< end node → target [m]
   double theta_t = 0.0;     ///< heading change [rad], in [0, pi]
   double unknown_m2 = 0.0;  ///< unknown area inside the frontier's GVD disk [m²]
-  double total = 0.0;       ///< C
+  double tour_m = 0.0;      ///< extension: onward tour from this target through the other candidates [m], 0 when off
+  double total = 0.0;       ///< C (+ tour_weight · tour_m when the tour ordering is on)
   int node_id = -1;         ///< GVD node of the frontier
   friend bool operator==(const TargetCost&, const TargetCost&) = default;
 };

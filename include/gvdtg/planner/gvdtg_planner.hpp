@@ -97,6 +97,14 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::optional<CellIndex> escapeCell(Point2 p) const;
   // Stand points of the grid frontier groups no GVD frontier disk covers (explorer.uncovered_frontiers).
   std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids) const;
+  /// A candidate as the tour ordering sees it (viewpoint.tour).
+  struct TourStop {
+    Point2 target;
+    std::optional<topology::VertexRef> anchor;  ///< graph vertex it is reached from, if any
+    double cost = 0.0;                          ///< its C
+  };
+  /// Per stop: the onward tour length from it through the other stops [m] (see ViewpointParams::tour).
+  std::vector<double> onwardTours(const std::vector<TourStop>& stops);
   void fillDebug(Plan& plan) const;
 
   struct Fallback;  ///< the grid frontier planner used when no GVD cell is a frontier

@@ -24,6 +24,12 @@ struct ViewpointParams {
   /// A_u = unknown area inside the frontier's GVD disk [m²], so that large openings beat
   /// leftover pockets [1/m²], >= 0.
   double gain_weight = 0.0;
+  /// Extension beyond the paper: the first target is the one minimising C + tour_weight·(length
+  /// of a short open tour from it through every other candidate, nearest neighbour + 2-opt over
+  /// graph distances), so the robot clears a pocket on its way instead of coming back for it.
+  bool tour = true;
+  double tour_weight = 1.0;         ///< weight of the onward tour length [-], >= 0
+  int tour_max_candidates = 40;     ///< only the cheapest this many (by C) enter the tour, >= 2
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
   double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]
@@ -37,6 +43,11 @@ struct ViewpointParams {
 /// Heading change [rad, in [0, π]] from `robot`'s yaw to the direction of `toward`.
 double headingChange(const Pose2& robot, Point2 toward);
 
+/// Length of an open tour starting at each candidate and visiting all the others, for a
+/// symmetric n × n distance matrix `d` (row-major): nearest neighbour, then 2-opt moves that keep
+/// the start. A heuristic (not the optimum); result[i] = the tour length starting at i [m].
+std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t n);
+
 /// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e.
 /// With Selection::Nearest, total = D_t or T.
 void evaluateCost(TargetCost& c, const ViewpointParams& p);
@@ -47,7 +58,7 @@ class ViewpointSelector {
 
   /// Chooses among costed, reachable candidates (their `total` filled by evaluateCost). Skips
   /// blacklisted ones; keeps the current target unless it vanished or a candidate is cheaper by
-  /// the margin. Returns the index into `candidates`, or nullopt when none is eligible.
+  /// the margin (of the current target's C, its tour term excluded). Returns the index into `candidates`, or nullopt when none is eligible.
   std::optional<std::size_t> choose(const std::vector<TargetCost>& candidates);
 
   /// The driver could not reach `goal`. After max_failures reports it is blacklisted.

@@ -35,7 +35,10 @@ struct Twist {
 /// carrot is then the farthest point up to `map_lookahead_m` along the path whose chord from the
 /// robot passes the path vertices within `map_corridor_m` and keeps the robot disk grown by
 /// `map_clearance_m` off Occupied (and the bare disk off Unknown) cells; the pure-pursuit arc to
-/// it is driven when that arc is clear in the same sense. Otherwise the tube-bound rule applies.
+/// it is driven when that arc is clear in the same sense; a turn in place begun towards such a
+/// carrot is finished while its arc is blocked. Otherwise the tube-bound rule applies, and then a
+/// step must also keep the bare disk off explored non-Free cells (unless the robot already touches
+/// one): the tube alone would let a path planned at exactly the radius clip a corner.
 class PathFollower {
  public:
   /// @throw InvalidParamsError when the params are invalid.
@@ -71,6 +74,8 @@ class PathFollower {
   double remainingLength(Point2 p) const;
   bool footprintClear(Point2 p) const;
   bool chordClear(Point2 a, Point2 b) const;
+  /// The bare robot disk at `p` overlaps an explored cell that is not Free (map mode only).
+  bool touchesMap(Point2 p) const;
   // The map-aware command, or nothing when no clear carrot / arc exists.
   std::optional<Twist> mapCommand(const Pose2& pose, double remaining);
 

@@ -93,6 +93,7 @@ void HierarchicalSampler::rebuild(const OccupancyGrid& map, Pose2 robot, int cyc
   obstacles_->reset(map_);
   cover_.assign(params_.coverage ? map_.size() : 0, 0);
   node_at_.clear();
+  evals_.clear();
   nbx_ = (map_.width() + kNodeBucket - 1) / kNodeBucket;
   nby_ = (map_.height() + kNodeBucket - 1) / kNodeBucket;
   node_buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
@@ -117,7 +118,7 @@ void HierarchicalSampler::update(const OccupancyGrid& map, CellRect changed, Pos
   stats_ = {};
   setDenseWindow(robot);
   const CellRect rect = changed.intersected(map.bounds());
-  std::vector<CellIndex> changed_cells, new_occ, lost_occ;
+  std::vector<CellIndex> changed_cells, new_occ, lost_occ, occ_changed;
   std::vector<int> doomed;
   for (int y = rect.y0; y < rect.y1; ++y) {
     for (int x = rect.x0; x < rect.x1; ++x) {
@@ -129,12 +130,14 @@ void HierarchicalSampler::update(const OccupancyGrid& map, CellRect changed, Pos
       changed_cells.push_back({x, y});
       if (now == CellState::Occupied) new_occ.push_back({x, y});
       if (was == CellState::Occupied) lost_occ.push_back({x, y});
+      if ((was == CellState::Occupied) != (now == CellState::Occupied)) occ_changed.push_back({x, y});
       if (was == CellState::Free) {
         if (const int id = nodeAt(i); id >= 0) doomed.push_back(id);
       }
     }
   }
   obstacles_->update(map_, changed_cells);
+  invalidateEvals(rect, changed_cells, occ_changed);
 
   // (a) Nodes whose centre left free space, whose disk now holds an obstacle, or that may have
   // lost one of their defining obstacles.
@@ -203,7 +206,22 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
   std::vector<Proposal> props;
   for (std::size_t k = 0; k < cands.size(); ++k) {
     Proposal p;
-    if (evaluate(cands[k], p)) {
+    bool ok = false;
+    const std::size_t i = map_.index(cands[k]);
+    // Dense-window candidates are re-tried every update; their evaluation is reused while no
+    // cell it read has changed (invalidateEvals), which gives the same answer as evaluating.
+    const bool in_dense = dense_.contains(cands[k].x, cands[k].y);
+    if (auto it = in_dense ? evals_.find(i) : evals_.end(); it != evals_.end()) {
+      ok = it->second.ok;
+      p.cell = it->second.cell;
+      p.r_cells = it->second.r_cells;
+      ++stats_.cached;
+    } else {
+      Reads reads;
+      ok = evaluate(cands[k], p, reads);
+      if (in_dense) evals_[i] = CachedEval{ok, p.cell, p.r_cells, reads};
+    }
+    if (ok) {
       p.order = k;
       props.push_back(p);
     }
@@ -220,7 +238,15 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
   }
 }
 
-bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out) const {
+bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out, Reads& reads) const {
+  // `reads` collects every cell the answer depends on (CachedEval): the candidate cell, the map
+  // cells tested, and the boxes of the obstacle queries.
+  using internal::ObstacleIndex;
+  auto readCell = [&](CellIndex at) { reads.cells = reads.cells.united(CellRect{at.x, at.y, at.x + 1, at.y + 1}); };
+  auto readObs = [&](double px, double py, double bound) {
+    reads.obstacles = reads.obstacles.united(ObstacleIndex::queryBox(px, py, bound));
+  };
+  readCell(c);
   const int r0 = std::max(1, static_cast<int>(std::floor(r_min_c_)));
   const int r_cap = static_cast<int>(std::ceil(r_max_c_));
   auto open = [&](CellIndex at) {
@@ -230,7 +256,10 @@ bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out) const {
   };
   // Growing square window (the paper's Manhattan/Chebyshev estimate), then the exact distance.
   const auto reach = obstacles_->chebyshevReach(c.x, c.y, r0, params_.dr_cells, r_cap);
+  const int reach_r = reach ? *reach : r_cap;
+  reads.obstacles = reads.obstacles.united(CellRect{c.x - reach_r, c.y - reach_r, c.x + reach_r + 1, c.y + reach_r + 1});
   if (!reach) return open(c);
+  readObs(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
   const auto n0 = obstacles_->nearest(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
   if (!n0.found) return false;
   if (n0.distance >= r_max_c_) return open(c);
@@ -243,7 +272,9 @@ bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out) const {
   for (int k = 1; k <= 2 * r_cap + 2; ++k) {
     const double qx = c.x + k * ux, qy = c.y + k * uy;
     const CellIndex qc = roundCell(qx, qy);
+    readCell(qc);
     if (!map_.isFree(qc.x, qc.y)) break;
+    readObs(qx, qy, dq + 1.0 + 1e-6);
     const auto nq = obstacles_->nearest(qx, qy, dq + 1.0 + 1e-6);
     if (!nq.found) break;
     if (nq.distance < dq + 0.5) {
@@ -260,18 +291,21 @@ bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out) const {
     if (dq >= r_max_c_) break;
   }
   const CellIndex g = roundCell(bx, by);
+  readCell(g);
   if (!map_.isFree(g.x, g.y)) return false;
+  readObs(g.x, g.y, bd + 1.0 + 1e-6);
   const auto ng = obstacles_->nearest(g.x, g.y, bd + 1.0 + 1e-6);
   if (!ng.found || ng.distance >= r_max_c_) return open(g);
   if (ng.distance <= r_min_c_ + kEps) return false;
-  if (!isGvdPoint(g, ng.distance)) return false;
+  if (!isGvdPoint(g, ng.distance, reads)) return false;
   out.cell = g;
   out.r_cells = ng.distance;
   return true;
 }
 
-bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min) const {
+bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min, Reads& reads) const {
   // O = obstacles with distance < d_min + δ (paper eq. O_near).
+  reads.obstacles = reads.obstacles.united(internal::ObstacleIndex::queryBox(g.x, g.y, d_min + params_.delta_cells));
   std::vector<CellIndex> o;
   obstacles_->within(g.x, g.y, d_min + params_.delta_cells, o);
   if (o.size() < 2) return false;
@@ -300,10 +334,63 @@ bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min) const {
   for (std::size_t k = 0; k < pairs.size() && k < 4; ++k) {
     const double mx = 0.5 * (pairs[k].p.x + pairs[k].q.x), my = 0.5 * (pairs[k].p.y + pairs[k].q.y);
     const CellIndex mc = roundCell(mx, my);
+    reads.cells = reads.cells.united(CellRect{mc.x, mc.y, mc.x + 1, mc.y + 1});
     if (map_.isOccupied(mc.x, mc.y)) continue;
+    reads.obstacles = reads.obstacles.united(internal::ObstacleIndex::queryBox(mx, my, params_.delta_cells));
     if (!obstacles_->anyWithin(mx, my, params_.delta_cells)) return true;
   }
   return false;
+}
+
+std::size_t HierarchicalSampler::staleCachedEvaluations() const {
+  std::size_t stale = 0;
+  for (const auto& [i, e] : evals_) {
+    Proposal p;
+    Reads reads;
+    const bool ok = evaluate(map_.cellOf(i), p, reads);
+    if (ok != e.ok || (ok && (!(p.cell == e.cell) || p.r_cells != e.r_cells))) ++stale;
+  }
+  return stale;
+}
+
+void HierarchicalSampler::invalidateEvals(CellRect rect, const std::vector<CellIndex>& any,
+                                          const std::vector<CellIndex>& occ) {
+  if (evals_.empty()) return;
+  // Summed-area tables over `rect` of the changed cells, so "did a cell of this box change" is
+  // O(1) per cached entry. A cell's boundary-obstacle status depends on its 8-neighbours, so an
+  // Occupied-ness change is looked up in the obstacle-query box grown by one cell.
+  const int w = rect.width(), h = rect.height();
+  const bool changes = !any.empty();
+  if (changes) {
+    auto build = [&](std::vector<std::uint32_t>& sat, const std::vector<CellIndex>& cells) {
+      sat.assign(static_cast<std::size_t>(w + 1) * static_cast<std::size_t>(h + 1), 0);
+      for (const CellIndex& c : cells) ++sat[static_cast<std::size_t>(c.y - rect.y0 + 1) * (w + 1) + (c.x - rect.x0 + 1)];
+      for (int y = 1; y <= h; ++y) {
+        std::uint32_t row = 0;
+        for (int x = 1; x <= w; ++x) {
+          const std::size_t k = static_cast<std::size_t>(y) * (w + 1) + x;
+          row += sat[k];
+          sat[k] = row + sat[k - (w + 1)];
+        }
+      }
+    };
+    build(sat_any_, any);
+    build(sat_occ_, occ);
+  }
+  auto anyIn = [&](const std::vector<std::uint32_t>& sat, CellRect box) {
+    box = box.intersected(rect);
+    if (box.empty()) return false;
+    const std::size_t x0 = box.x0 - rect.x0, y0 = box.y0 - rect.y0, x1 = box.x1 - rect.x0, y1 = box.y1 - rect.y0;
+    const std::size_t s = w + 1;
+    return sat[y1 * s + x1] + sat[y0 * s + x0] != sat[y0 * s + x1] + sat[y1 * s + x0];
+  };
+  for (auto it = evals_.begin(); it != evals_.end();) {
+    const CellIndex c = map_.cellOf(it->first);
+    const Reads& r = it->second.reads;
+    const bool stale = !dense_.contains(c.x, c.y) ||
+                       (changes && (anyIn(sat_any_, r.cells) || anyIn(sat_occ_, r.obstacles.expanded(1))));
+    it = stale ? evals_.erase(it) : std::next(it);
+  }
 }
 
 void HierarchicalSampler::addNode(const Proposal& p, int cycle) {

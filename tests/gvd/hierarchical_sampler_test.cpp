@@ -318,6 +318,44 @@ TEST(SamplerTest, IncrementalRevealKeepsEveryPropertyAndCoversTheMap) {
   }
 }
 
+// The M_high evaluation cache must give exactly what evaluating again would: after every update,
+// each cached answer equals a fresh evaluation on the current map. Small robot steps keep most of
+// M_high in place; random obstacle cells appear and vanish near the robot (bucket lists are
+// reordered by erasures, which changes how ties between equidistant obstacles resolve).
+TEST(SamplerTest, CachedDenseEvaluationsEqualFreshOnes) {
+  std::size_t reused = 0;
+  for (std::uint32_t seed = 41; seed <= 43; ++seed) {
+    const OccupancyGrid truth = randomWorld(seed, 220, 180, 120);
+    OccupancyGrid known(truth.width(), truth.height(), kRes);
+    HierarchicalSampler s(SamplerParams{.seed = seed});
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> step(-6, 6), near(-45, 45), coin(0, 2);
+    int rx = 110, ry = 90;
+    const auto disk = diskOffsets(60.0);
+    for (int cycle = 0; cycle < 30; ++cycle) {
+      rx = std::clamp(rx + step(rng), 0, truth.width() - 1);
+      ry = std::clamp(ry + step(rng), 0, truth.height() - 1);
+      OccupancyGrid next = known;
+      for (const CellIndex& o : disk) {
+        const int x = rx + o.x, y = ry + o.y;
+        if (truth.inBounds(x, y)) next(x, y) = truth(x, y);
+      }
+      for (int k = 0; k < 12; ++k) {  // flicker: cells near the robot change state
+        const int x = rx + near(rng), y = ry + near(rng);
+        if (!next.inBounds(x, y)) continue;
+        next(x, y) = coin(rng) == 0 ? CellState::Occupied : (coin(rng) == 0 ? CellState::Unknown : CellState::Free);
+      }
+      const MapDelta d = diff(known, next);
+      s.update(next, d, poseAt(next, rx, ry), cycle);
+      known = next;
+      SCOPED_TRACE("seed " + std::to_string(seed) + " cycle " + std::to_string(cycle));
+      ASSERT_EQ(s.staleCachedEvaluations(), 0u);
+      reused += s.lastStats().cached;
+    }
+  }
+  EXPECT_GT(reused, 0u);  // the cache was exercised
+}
+
 TEST(SamplerTest, GeometryChangeRebuilds) {
   HierarchicalSampler s;
   const OccupancyGrid a = randomWorld(3, 100, 100, 30);

@@ -41,6 +41,7 @@ struct SamplerParams {
 struct SamplerStats {
   std::size_t candidates = 0;  ///< lattice cells evaluated
   std::size_t proposals = 0;   ///< candidates that yielded a node proposal
+  std::size_t cached = 0;      ///< candidates whose evaluation was reused (nothing it read changed)
   std::vector<int> added;      ///< ids born in the last update, ascending
   std::vector<int> removed;    ///< ids removed in the last update, ascending
 };
@@ -84,6 +85,11 @@ class HierarchicalSampler {
   const SamplerParams& params() const { return params_; }
   /// The working map as last seen.
   const OccupancyGrid& map() const { return map_; }
+  /// Number of cached M_high evaluations (kept while nothing they read changes).
+  std::size_t cachedEvaluations() const { return evals_.size(); }
+  /// Check for tests: re-evaluates every cached M_high candidate on the current map and returns
+  /// how many cached answers differ (0 when the cache is exact). O(cache) evaluations.
+  std::size_t staleCachedEvaluations() const;
 
  private:
   struct Proposal {
@@ -91,9 +97,25 @@ class HierarchicalSampler {
     double r_cells;
     std::size_t order;
   };
+  /// What an evaluation read: obstacle-index queries (their answers depend only on which cells
+  /// of `obstacles` are boundary obstacles) and map cells tested for Free / Occupied (`cells`).
+  struct Reads {
+    CellRect obstacles;
+    CellRect cells;
+  };
+  /// A dense-window candidate's evaluation, valid while no cell it read changes.
+  struct CachedEval {
+    bool ok = false;
+    CellIndex cell;
+    double r_cells = 0.0;
+    Reads reads;
+  };
   void sampleRects(const std::vector<CellRect>& rects, int cycle);
-  bool evaluate(CellIndex c, Proposal& out) const;
-  bool isGvdPoint(CellIndex g, double d_min) const;
+  bool evaluate(CellIndex c, Proposal& out, Reads& reads) const;
+  bool isGvdPoint(CellIndex g, double d_min, Reads& reads) const;
+  /// Drops the cached evaluations that read a cell changed in this update (`any`: every changed
+  /// cell, `occ`: cells whose Occupied-ness changed) or whose candidate left M_high.
+  void invalidateEvals(CellRect rect, const std::vector<CellIndex>& any, const std::vector<CellIndex>& occ);
   void addNode(const Proposal& p, int cycle);
   void removeNode(int id, std::vector<CellRect>& released);
   void setDenseWindow(Pose2 robot);
@@ -115,6 +137,8 @@ class HierarchicalSampler {
   int nby_ = 0;
   std::vector<std::vector<CellIndex>> disks_;   ///< cached disk offsets by integer radius
   CellRect dense_;
+  std::unordered_map<std::size_t, CachedEval> evals_;  ///< M_high candidates by cell index
+  std::vector<std::uint32_t> sat_any_, sat_occ_;        ///< per-update scratch (summed-area tables)
   int next_id_ = 0;
   std::mt19937 rng_;
   SamplerStats stats_;

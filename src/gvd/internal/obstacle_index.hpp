@@ -2,6 +2,7 @@
 // Bucket grid of obstacle boundary cells: the sampler's spatial index for nearest-obstacle queries.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -44,6 +45,16 @@ class ObstacleIndex {
   void within(double px, double py, double bound, std::vector<CellIndex>& out) const;
   /// True if some obstacle lies at distance < `bound` from (px, py).
   bool anyWithin(double px, double py, double bound) const;
+  /// The cells whose membership can decide nearest / within / anyWithin(px, py, bound): the
+  /// query's box grown to whole buckets, since the order of a bucket's list (which decides ties)
+  /// changes when any of its cells is inserted or erased.
+  static CellRect queryBox(double px, double py, double bound) {
+    const int b = static_cast<int>(std::ceil(bound));
+    const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+    auto lo = [](int v) { return ((v < -1 ? -1 : v) + 1) / kBucket * kBucket - 1; };
+    auto hi = [](int v) { return ((v < -1 ? -1 : v) + 1) / kBucket * kBucket - 1 + kBucket; };  // exclusive
+    return {lo(cx - b - 1), lo(cy - b - 1), hi(cx + b + 1), hi(cy + b + 1)};
+  }
 
  private:
   bool isBoundary(const OccupancyGrid& map, int x, int y) const;

@@ -106,39 +106,7 @@ GridPath tracePath(const OccupancyGrid& g, const SearchNodes& nodes, std::size_t
 }  // namespace
 
 bool forEachSupercoverCell(CellIndex a, CellIndex b, const std::function<bool(int, int)>& visit) {
-  int x = a.x;
-  int y = a.y;
-  const int dx = std::abs(b.x - a.x);
-  const int dy = std::abs(b.y - a.y);
-  const int sx = b.x > a.x ? 1 : -1;
-  const int sy = b.y > a.y ? 1 : -1;
-  // Error term between centre-to-centre line and the cell boundary crossings, scaled by 2.
-  int error = dx - dy;
-  const int ddx = 2 * dx;
-  const int ddy = 2 * dy;
-  int n = 1 + dx + dy;
-  while (n > 0) {
-    if (!visit(x, y)) return false;
-    if (error > 0) {
-      x += sx;
-      error -= ddy;
-      --n;
-    } else if (error < 0) {
-      y += sy;
-      error += ddx;
-      --n;
-    } else {
-      if (n == 1) break;  // at b
-      // The line passes exactly through a corner: both side cells are touched.
-      if (!visit(x + sx, y)) return false;
-      if (!visit(x, y + sy)) return false;
-      x += sx;
-      y += sy;
-      error += ddx - ddy;
-      n -= 2;
-    }
-  }
-  return true;
+  return walkSupercover(a, b, visit);
 }
 
 std::vector<CellIndex> supercoverLine(CellIndex a, CellIndex b) {

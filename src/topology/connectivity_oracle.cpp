@@ -31,12 +31,15 @@ void ConnectivityOracle::reset(const OccupancyGrid& grid) {
   grid_ = grid;
   blocked_.assign(grid_.size(), 1);
   buckets_x_ = (grid_.width() + params_.bucket_cells - 1) / params_.bucket_cells;
-  const int buckets_y = (grid_.height() + params_.bucket_cells - 1) / params_.bucket_cells;
-  lru_.clear();
-  map_.clear();
-  bucket_index_.assign(static_cast<std::size_t>(buckets_x_) * static_cast<std::size_t>(buckets_y), {});
-  live_refs_ = 0;
-  total_refs_ = 0;
+  buckets_y_ = (grid_.height() + params_.bucket_cells - 1) / params_.bucket_cells;
+  stamps_.assign(static_cast<std::size_t>(buckets_x_) * static_cast<std::size_t>(buckets_y_), 0);
+  epoch_ = 0;
+  tick_ = 0;
+  // Sets of kWays entries (one set when the capacity is smaller), never more than the capacity.
+  ways_ = std::min(kWays, params_.cache_capacity);
+  sets_ = std::max<std::size_t>(1, params_.cache_capacity / ways_);
+  slots_.assign(sets_ * ways_, Slot{});
+  size_ = 0;
   computeMask(grid_.bounds());
 }
 
@@ -86,7 +89,6 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
     for (int x = region.x0; x < region.x1; ++x) before.push_back(blocked_[grid_.index(x, y)]);
   }
   computeMask(region);
-  std::unordered_set<std::size_t> changed;
   std::size_t k = 0;
   for (int y = region.y0; y < region.y1; ++y) {
     for (int x = region.x0; x < region.x1; ++x, ++k) {
@@ -94,130 +96,110 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
       if (before[k] != blocked_[i]) {
         out.changed.push_back(i);
         out.bbox = out.bbox.united(CellRect{x, y, x + 1, y + 1});
-        changed.insert(i);
       }
     }
   }
-  if (changed.empty()) return out;
-  // Candidate entries: those indexed under a bucket holding a changed cell.
-  std::unordered_set<std::uint32_t> buckets;
+  if (out.changed.empty()) return out;
+  // Stamp the buckets holding a changed cell: entries computed before this epoch whose segment
+  // touches one of them are stale (checked lazily, at lookup).
+  ++epoch_;
   for (const std::size_t i : out.changed) {
     const CellIndex c = grid_.cellOf(i);
-    buckets.insert(bucketOf(c.x, c.y));
-  }
-  std::unordered_set<std::uint64_t> candidates;
-  for (const std::uint32_t b : buckets) {
-    auto& list = bucket_index_[b];
-    // Scan and drop stale keys in the same pass.
-    std::size_t keep = 0;
-    for (const BucketRef& r : list) {
-      if (!liveRef(r)) continue;
-      list[keep++] = r;
-      candidates.insert(r.key);
-    }
-    total_refs_ -= list.size() - keep;
-    list.resize(keep);
-  }
-  for (const std::uint64_t key : candidates) {
-    auto mit = map_.find(key);
-    if (mit == map_.end()) continue;
-    const CellIndex a = grid_.cellOf(static_cast<std::size_t>(key >> 32));
-    const CellIndex b = grid_.cellOf(static_cast<std::size_t>(key & 0xffffffffULL));
-    // Re-walk the prefix the original check visited: up to the first cell blocked before the
-    // change. Unchanged cells have the same state now as then.
-    bool hit = false;
-    forEachSupercoverCell(a, b, [&](int x, int y) {
-      const std::size_t i = grid_.index(x, y);
-      if (changed.count(i)) {
-        hit = true;
-        return false;
-      }
-      return blocked_[i] == 0;
-    });
-    if (hit) {
-      dropEntry(mit->second);
-      ++stats_.invalidations;
-    }
+    stamps_[static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells] = epoch_;
   }
   return out;
 }
 
-std::uint64_t ConnectivityOracle::keyOf(CellIndex a, CellIndex b) const {
-  std::uint64_t ia = grid_.index(a);
-  std::uint64_t ib = grid_.index(b);
-  if (ia > ib) std::swap(ia, ib);
-  return (ia << 32) | ib;
+std::size_t ConnectivityOracle::setOf(std::uint32_t lo, std::uint32_t hi) const {
+  std::uint64_t h = (static_cast<std::uint64_t>(lo) << 32 | hi) * 0x9E3779B97F4A7C15ULL;
+  h ^= h >> 29;
+  return static_cast<std::size_t>((static_cast<unsigned __int128>(h) * sets_) >> 64);
 }
 
-std::uint32_t ConnectivityOracle::bucketOf(int x, int y) const {
-  return static_cast<std::uint32_t>((y / params_.bucket_cells) * buckets_x_ + x / params_.bucket_cells);
-}
-
-void ConnectivityOracle::dropEntry(std::list<Entry>::iterator it) {
-  live_refs_ -= it->bucket_refs;
-  map_.erase(it->key);
-  lru_.erase(it);
-}
-
-void ConnectivityOracle::compactBuckets() {
-  total_refs_ = 0;
-  for (auto& list : bucket_index_) {
-    std::size_t keep = 0;
-    for (const BucketRef& r : list) {
-      if (liveRef(r)) list[keep++] = r;
-    }
-    list.resize(keep);
-    total_refs_ += keep;
+const ConnectivityOracle::Slot* ConnectivityOracle::find(std::uint32_t lo, std::uint32_t hi) const {
+  const Slot* set = &slots_[setOf(lo, hi) * ways_];
+  for (std::size_t w = 0; w < ways_; ++w) {
+    if (set[w].lo == lo && set[w].hi == hi) return &set[w];
   }
-  live_refs_ = total_refs_;
+  return nullptr;
+}
+
+ConnectivityOracle::Slot* ConnectivityOracle::find(std::uint32_t lo, std::uint32_t hi) {
+  return const_cast<Slot*>(static_cast<const ConnectivityOracle*>(this)->find(lo, hi));
+}
+
+bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
+  if (epoch_ == s.epoch) return true;  // no mask change since it was computed
+  bool ok = true;
+  forEachSegmentBucket(a, b, [&](int bx, int by) {
+    if (stamps_[static_cast<std::size_t>(by) * buckets_x_ + bx] > s.epoch) ok = false;
+  });
+  return ok;
 }
 
 bool ConnectivityOracle::connectedUncached(CellIndex a, CellIndex b) const {
   if (!grid_.inBounds(a) || !grid_.inBounds(b)) return false;
   if (grid_.index(a) > grid_.index(b)) std::swap(a, b);
-  return forEachSupercoverCell(a, b, [&](int x, int y) { return grid_.inBounds(x, y) && blocked_[grid_.index(x, y)] == 0; });
+  return walkSupercover(a, b, [&](int x, int y) { return grid_.inBounds(x, y) && blocked_[grid_.index(x, y)] == 0; });
 }
 
 bool ConnectivityOracle::isCached(CellIndex a, CellIndex b) const {
-  if (!grid_.inBounds(a) || !grid_.inBounds(b)) return false;
-  return map_.count(keyOf(a, b)) > 0;
+  if (!grid_.inBounds(a) || !grid_.inBounds(b) || slots_.empty()) return false;
+  std::uint32_t lo = static_cast<std::uint32_t>(grid_.index(a)), hi = static_cast<std::uint32_t>(grid_.index(b));
+  if (lo == hi) return false;
+  if (lo > hi) std::swap(lo, hi);
+  const Slot* s = find(lo, hi);
+  return s != nullptr && fresh(*s, a, b);
 }
 
 bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
   if (!grid_.inBounds(a) || !grid_.inBounds(b)) return false;
-  if (a == b) return blocked_[grid_.index(a)] == 0;
-  const std::uint64_t key = keyOf(a, b);
-  auto mit = map_.find(key);
-  if (mit != map_.end()) {
-    ++stats_.hits;
-    lru_.splice(lru_.begin(), lru_, mit->second);
-    return mit->second->value;
+  std::uint32_t lo = static_cast<std::uint32_t>(grid_.index(a)), hi = static_cast<std::uint32_t>(grid_.index(b));
+  if (lo == hi) return blocked_[lo] == 0;
+  if (lo > hi) {
+    std::swap(lo, hi);
+    std::swap(a, b);
+  }
+  ++tick_;
+  Slot* set = &slots_[setOf(lo, hi) * ways_];
+  Slot* target = nullptr;
+  for (std::size_t w = 0; w < ways_; ++w) {
+    if (set[w].lo == lo && set[w].hi == hi) {
+      target = &set[w];
+      break;
+    }
+  }
+  if (target != nullptr) {
+    if (fresh(*target, a, b)) {
+      ++stats_.hits;
+      target->use = (target->use & kValueBit) | (tick_ & ~kValueBit);
+      return (target->use & kValueBit) != 0;
+    }
+    ++stats_.invalidations;  // recomputed in place below
+  } else {
+    // An empty way, else the least recently used one (ticks compared modulo 2^31).
+    for (std::size_t w = 0; w < ways_ && target == nullptr; ++w) {
+      if (set[w].lo == set[w].hi) target = &set[w];
+    }
+    if (target == nullptr) {
+      target = &set[0];
+      std::uint32_t oldest = 0;
+      for (std::size_t w = 0; w < ways_; ++w) {
+        const std::uint32_t age = (tick_ - set[w].use) & ~kValueBit;
+        if (age > oldest) {
+          oldest = age;
+          target = &set[w];
+        }
+      }
+      ++stats_.lru_evictions;
+    } else {
+      ++size_;
+    }
   }
   ++stats_.misses;
-  if (grid_.index(a) > grid_.index(b)) std::swap(a, b);
-  thread_local std::vector<std::uint32_t> touched;
-  touched.clear();
-  const bool value = forEachSupercoverCell(a, b, [&](int x, int y) {
-    const std::uint32_t bk = bucketOf(x, y);
-    if (touched.empty() || touched.back() != bk) touched.push_back(bk);
-    return blocked_[grid_.index(x, y)] == 0;
-  });
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-  if (map_.size() >= params_.cache_capacity) {
-    dropEntry(std::prev(lru_.end()));
-    ++stats_.lru_evictions;
-  }
-  const std::uint32_t gen = ++generation_;
-  lru_.push_front(Entry{key, value, static_cast<std::uint32_t>(touched.size()), gen});
-  map_.emplace(key, lru_.begin());
-  for (const std::uint32_t bk : touched) bucket_index_[bk].push_back({key, gen});
-  live_refs_ += touched.size();
-  total_refs_ += touched.size();
-  // Amortised O(1): compact once stale references outnumber live ones.
-  if (total_refs_ > 2 * live_refs_ + 4096) compactBuckets();
-  const Entry& stored = lru_.front();
-  return stored.value;
+  const bool value = walkSupercover(a, b, [&](int x, int y) { return blocked_[grid_.index(x, y)] == 0; });
+  *target = Slot{lo, hi, epoch_, (tick_ & ~kValueBit) | (value ? kValueBit : 0u)};
+  return value;
 }
 
 }  // namespace gvdtg::topology

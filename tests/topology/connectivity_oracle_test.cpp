@@ -131,7 +131,48 @@ bool prefixCrosses(const OccupancyGrid& g, const std::vector<std::uint8_t>& old_
   return hit;
 }
 
-TEST(ConnectivityOracleTest, DeltaEvictsExactlyTheEntriesWhoseCellsChanged) {
+// Reference for what must stay cached: no changed cell lies in a bucket overlapping the
+// segment's bounding box (the oracle's stamp test is finer than that, never coarser).
+bool bboxBucketsChanged(const OccupancyGrid& g, const std::vector<std::uint8_t>& old_mask,
+                        const std::vector<std::uint8_t>& new_mask, CellIndex a, CellIndex b, int bucket) {
+  const int bx0 = std::min(a.x, b.x) / bucket, bx1 = std::max(a.x, b.x) / bucket;
+  const int by0 = std::min(a.y, b.y) / bucket, by1 = std::max(a.y, b.y) / bucket;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (old_mask[i] == new_mask[i]) continue;
+    const CellIndex c = g.cellOf(i);
+    if (c.x / bucket >= bx0 && c.x / bucket <= bx1 && c.y / bucket >= by0 && c.y / bucket <= by1) return true;
+  }
+  return false;
+}
+
+TEST(ConnectivityOracleTest, SegmentBucketsHoldEverySupercoverCell) {
+  std::mt19937 rng(29);
+  ConnectivityParams p = plain();
+  p.bucket_cells = 4;
+  const OccupancyGrid g(70, 45, 0.05, {}, CellState::Free);
+  ConnectivityOracle o(p);
+  o.reset(g);
+  std::uniform_int_distribution<int> px(0, 69), py(0, 44), small(0, 12);
+  for (int k = 0; k < 3000; ++k) {
+    // Short and long segments, with exact corner passes (diagonals) included.
+    const CellIndex a{px(rng), py(rng)};
+    CellIndex b{px(rng), py(rng)};
+    if (k % 3 == 0) b = {std::min(69, a.x + small(rng)), std::min(44, a.y + small(rng))};
+    if (k % 5 == 0) {
+      const int d = std::min({69 - a.x, 44 - a.y, small(rng)});
+      b = {a.x + d, a.y + d};
+    }
+    std::set<std::pair<int, int>> buckets;
+    o.forEachSegmentBucket(a, b, [&](int bx, int by) { buckets.insert({bx, by}); });
+    forEachSupercoverCell(a, b, [&](int x, int y) {
+      EXPECT_TRUE(buckets.count({x / 4, y / 4})) << "cell (" << x << "," << y << ") of (" << a.x << "," << a.y
+                                                 << ")-(" << b.x << "," << b.y << ")";
+      return true;
+    });
+  }
+}
+
+TEST(ConnectivityOracleTest, DeltaInvalidatesTheEntriesWhoseCellsChanged) {
   std::mt19937 rng(23);
   for (const double radius : {0.0, 0.105}) {
     ConnectivityParams p = plain();
@@ -173,7 +214,10 @@ TEST(ConnectivityOracleTest, DeltaEvictsExactlyTheEntriesWhoseCellsChanged) {
       for (std::size_t k = 0; k < pairs.size(); ++k) {
         const auto& [a, b] = pairs[k];
         if (!cached_before[k]) continue;
-        EXPECT_EQ(o.isCached(a, b), !prefixCrosses(next, old_mask, full, a, b));
+        // A changed cell on the checked prefix always invalidates; a change away from every
+        // bucket of the segment's box never does.
+        if (prefixCrosses(next, old_mask, full, a, b)) EXPECT_FALSE(o.isCached(a, b));
+        if (!bboxBucketsChanged(next, old_mask, full, a, b, p.bucket_cells)) EXPECT_TRUE(o.isCached(a, b));
         EXPECT_EQ(o.connected(a, b), o.connectedUncached(a, b));
       }
       g = next;

@@ -20,6 +20,44 @@ std::vector<CellIndex> supercoverLine(CellIndex a, CellIndex b);
 /// Returns false if stopped early.
 bool forEachSupercoverCell(CellIndex a, CellIndex b, const std::function<bool(int, int)>& visit);
 
+/// The same walk (same cells, same order) with the visitor inlined, for hot loops.
+template <class Visit>
+bool walkSupercover(CellIndex a, CellIndex b, Visit&& visit) {
+  int x = a.x;
+  int y = a.y;
+  const int dx = b.x > a.x ? b.x - a.x : a.x - b.x;
+  const int dy = b.y > a.y ? b.y - a.y : a.y - b.y;
+  const int sx = b.x > a.x ? 1 : -1;
+  const int sy = b.y > a.y ? 1 : -1;
+  // Error term between centre-to-centre line and the cell boundary crossings, scaled by 2.
+  int error = dx - dy;
+  const int ddx = 2 * dx;
+  const int ddy = 2 * dy;
+  int n = 1 + dx + dy;
+  while (n > 0) {
+    if (!visit(x, y)) return false;
+    if (error > 0) {
+      x += sx;
+      error -= ddy;
+      --n;
+    } else if (error < 0) {
+      y += sy;
+      error += ddx;
+      --n;
+    } else {
+      if (n == 1) break;  // at b
+      // The line passes exactly through a corner: both side cells are touched.
+      if (!visit(x + sx, y)) return false;
+      if (!visit(x, y + sy)) return false;
+      x += sx;
+      y += sy;
+      error += ddx - ddy;
+      n -= 2;
+    }
+  }
+  return true;
+}
+
 /// True when every supercover cell between a and b is Free (Unknown and Occupied block,
 /// out of bounds blocks).
 bool lineOfSight(const OccupancyGrid& grid, CellIndex a, CellIndex b);

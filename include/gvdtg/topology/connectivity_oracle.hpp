@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Straight-segment connectivity between grid cells, with an LRU cache that is invalidated
-// cell-exactly from the cycle's map delta (paper: "connectivity ... stored in an LRU cache").
+// Straight-segment connectivity between grid cells, with a bounded cache whose entries are
+// invalidated by the cycle's mask changes (paper: "connectivity ... stored in an LRU cache").
 #pragma once
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
-#include <list>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "gvdtg/grid/grid_algorithms.hpp"
@@ -22,9 +20,9 @@ struct ConnectivityParams {
   /// robot_radius_m + res·√2/2 (Unknown blocks), so the robot disk centred anywhere inside any
   /// crossed cell touches no Occupied/Unknown cell.
   double robot_radius_m = 0.105;
-  /// Maximum number of cached cell pairs (LRU), >= 1.
+  /// Maximum number of cached cell pairs (LRU within sets of 8), >= 1.
   std::size_t cache_capacity = 100000;
-  /// Edge of the square buckets [cells] indexing cache entries for invalidation, >= 1.
+  /// Edge of the square buckets [cells] whose change stamps invalidate cache entries, >= 1.
   int bucket_cells = 16;
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
@@ -34,8 +32,8 @@ struct ConnectivityParams {
 struct ConnectivityStats {
   std::uint64_t hits = 0;
   std::uint64_t misses = 0;
-  std::uint64_t lru_evictions = 0;   ///< entries dropped because the cache was full
-  std::uint64_t invalidations = 0;   ///< entries dropped because a cell of their segment changed
+  std::uint64_t lru_evictions = 0;   ///< entries dropped because their set of the cache was full
+  std::uint64_t invalidations = 0;   ///< lookups that found their entry stale (a bucket on its segment changed)
   double hitRate() const { return hits + misses == 0 ? 0.0 : static_cast<double>(hits) / static_cast<double>(hits + misses); }
 };
 
@@ -50,8 +48,9 @@ class ConnectivityOracle {
   void reset(const OccupancyGrid& grid);
 
   /// Applies this cycle's change. `grid` is the current map, `delta` = diff(previous, grid).
-  /// Re-derives the blocked mask only around the changed cells and evicts exactly the cached
-  /// entries whose checked segment crosses a cell whose blocked state changed.
+  /// Re-derives the blocked mask only around the changed cells and stamps the buckets holding a
+  /// cell whose blocked state changed: every cached entry whose segment touches such a bucket is
+  /// stale from then on (never answered again; recomputed on its next lookup). O(change).
   /// A full_reset delta, a geometry change or a first call falls back to reset().
   /// @return the cells whose *blocked* state changed (linear indices, ascending, + bbox);
   ///         full_reset set when the whole map was re-adopted.
@@ -83,44 +82,77 @@ class ConnectivityOracle {
 
   const ConnectivityStats& stats() const { return stats_; }
   void resetStats() { stats_ = {}; }
-  std::size_t cacheSize() const { return map_.size(); }
-  /// Whether the (unordered) pair is currently cached (does not touch LRU order or counters).
+  /// Entries held (stale ones included until overwritten), <= cache_capacity.
+  std::size_t cacheSize() const { return size_; }
+  /// Whether the (unordered) pair has a cached, still valid answer (does not touch LRU order or
+  /// counters).
   bool isCached(CellIndex a, CellIndex b) const;
+  /// Calls visit(bucket_x, bucket_y) for a superset of the buckets holding a supercover cell of
+  /// a-b (every bucket the closed centre-to-centre segment touches). Exposed for tests.
+  template <class Visit>
+  void forEachSegmentBucket(CellIndex a, CellIndex b, Visit&& visit) const;
+  /// Bytes held by the cache and its stamps (not the map copy and mask).
+  std::size_t cacheBytes() const { return slots_.capacity() * sizeof(Slot) + stamps_.capacity() * sizeof(std::uint32_t); }
 
  private:
-  struct Entry {
-    std::uint64_t key;
-    bool value;
-    std::uint32_t bucket_refs;  // how many bucket lists name this entry
-    std::uint32_t generation;   // distinguishes this entry from an earlier one with the same key
+  // One cached pair: linear cell indices lo < hi (lo == hi: empty slot), the epoch whose mask
+  // it was computed on, and the last-use tick (LRU within the set) with the answer in its top bit.
+  struct Slot {
+    std::uint32_t lo = 0;
+    std::uint32_t hi = 0;
+    std::uint32_t epoch = 0;
+    std::uint32_t use = 0;
   };
-  struct BucketRef {
-    std::uint64_t key;
-    std::uint32_t generation;
-  };
-  bool liveRef(const BucketRef& r) const {
-    auto it = map_.find(r.key);
-    return it != map_.end() && it->second->generation == r.generation;
-  }
-  std::uint64_t keyOf(CellIndex a, CellIndex b) const;
-  std::uint32_t bucketOf(int x, int y) const;
+  static constexpr std::uint32_t kValueBit = 0x80000000u;
+  static constexpr std::size_t kWays = 8;
+  std::size_t setOf(std::uint32_t lo, std::uint32_t hi) const;
+  Slot* find(std::uint32_t lo, std::uint32_t hi);
+  const Slot* find(std::uint32_t lo, std::uint32_t hi) const;
+  bool fresh(const Slot& s, CellIndex a, CellIndex b) const;
   void computeMask(CellRect region);
-  void dropEntry(std::list<Entry>::iterator it);
-  void compactBuckets();
 
   ConnectivityParams params_;
   OccupancyGrid grid_;
   std::vector<std::uint8_t> blocked_;
   int buckets_x_ = 0;
-  std::list<Entry> lru_;  // front = most recent
-  std::unordered_map<std::uint64_t, std::list<Entry>::iterator> map_;
-  // Bucket -> keys of entries whose checked cells touch it. Lazy: keys of dropped entries stay
-  // until the bucket is scanned or the lists are compacted (when stale refs outnumber live ones).
-  std::vector<std::vector<BucketRef>> bucket_index_;
-  std::uint32_t generation_ = 0;
-  std::size_t live_refs_ = 0;
-  std::size_t total_refs_ = 0;
+  int buckets_y_ = 0;
+  std::size_t ways_ = kWays;
+  std::size_t sets_ = 0;
+  std::vector<Slot> slots_;             // sets_ × ways_, allocated on the first reset
+  std::size_t size_ = 0;
+  std::vector<std::uint32_t> stamps_;   // per bucket: the last epoch in which a mask cell changed
+  std::uint32_t epoch_ = 0;             // count of updates that changed the mask
+  std::uint32_t tick_ = 0;              // LRU clock
   ConnectivityStats stats_;
 };
+
+template <class Visit>
+void ConnectivityOracle::forEachSegmentBucket(CellIndex a, CellIndex b, Visit&& visit) const {
+  // The supercover cells of a-b are the cells the closed segment between the two centres
+  // touches, so the buckets it touches hold them all. Column by column of buckets: the segment's
+  // y range over that column's x range (closed, widened by a rounding margin) gives the rows.
+  const double bc = params_.bucket_cells;
+  double xa = a.x + 0.5, ya = a.y + 0.5, xb = b.x + 0.5, yb = b.y + 0.5;
+  if (xa > xb) {
+    std::swap(xa, xb);
+    std::swap(ya, yb);
+  }
+  constexpr double kMargin = 1e-7;
+  const int c0 = static_cast<int>((xa - kMargin) / bc), c1 = static_cast<int>((xb + kMargin) / bc);
+  for (int c = c0; c <= c1; ++c) {
+    const double lo_x = std::max(xa, c * bc), hi_x = std::min(xb, (c + 1) * bc);
+    double y0 = ya, y1 = yb;
+    if (xb > xa) {
+      const double slope = (yb - ya) / (xb - xa);
+      y0 = ya + slope * (std::max(lo_x, xa) - xa);
+      y1 = ya + slope * (std::min(hi_x, xb) - xa);
+    }
+    if (y0 > y1) std::swap(y0, y1);
+    const int r0 = std::max(0, static_cast<int>((y0 - kMargin) / bc));
+    const int r1 = std::min(buckets_y_ - 1, static_cast<int>((y1 + kMargin) / bc));
+    if (c < 0 || c >= buckets_x_) continue;
+    for (int r = r0; r <= r1; ++r) visit(c, r);
+  }
+}
 
 }  // namespace gvdtg::topology

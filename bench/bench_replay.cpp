@@ -288,6 +288,12 @@ int main(int argc, char** argv) {
   const std::size_t heap1 = mallinfo2().uordblks;
   std::printf("planner state at the end: %zu GVD nodes, %zu graph edges, %zu cached connectivity pairs\n",
               inc->sampler().size(), inc->graph().edgeCount(), inc->oracle().cacheSize());
+  {
+    const topology::ConnectivityStats& cs = inc->oracle().stats();
+    std::printf("connectivity queries over the replay: %llu (hit rate %.3f, %llu stale, %llu evicted)\n",
+                static_cast<unsigned long long>(cs.hits + cs.misses), cs.hitRate(),
+                static_cast<unsigned long long>(cs.invalidations), static_cast<unsigned long long>(cs.lru_evictions));
+  }
   const std::size_t explored_free = free_cells;
   const std::size_t known = m.size() - m.count(CellState::Unknown);
   inc.reset();

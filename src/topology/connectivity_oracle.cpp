@@ -171,6 +171,9 @@ bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
   }
   if (target != nullptr) {
     if (fresh(*target, a, b)) {
+      // No bucket of its segment changed since target->epoch: the answer holds at this epoch too,
+      // so later hits before the next mask change skip the stamp walk.
+      target->epoch = epoch_;
       ++stats_.hits;
       target->use = (target->use & kValueBit) | (tick_ & ~kValueBit);
       return (target->use & kValueBit) != 0;

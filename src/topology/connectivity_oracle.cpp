@@ -128,6 +128,15 @@ ConnectivityOracle::Slot* ConnectivityOracle::find(std::uint32_t lo, std::uint32
   return const_cast<Slot*>(static_cast<const ConnectivityOracle*>(this)->find(lo, hi));
 }
 
+void ConnectivityOracle::prefetch(CellIndex a, CellIndex b) const {
+  if (slots_.empty() || !grid_.inBounds(a) || !grid_.inBounds(b)) return;
+  std::uint32_t lo = static_cast<std::uint32_t>(grid_.index(a)), hi = static_cast<std::uint32_t>(grid_.index(b));
+  if (lo > hi) std::swap(lo, hi);
+  const char* set = reinterpret_cast<const char*>(&slots_[setOf(lo, hi) * ways_]);
+  __builtin_prefetch(set);
+  __builtin_prefetch(set + ways_ * sizeof(Slot) - 1);
+}
+
 bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
   if (epoch_ == s.epoch) return true;  // no mask change since it was computed
   bool ok = true;

@@ -138,6 +138,7 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
   CellIndex cp = oracle.cellOf(p);
   std::size_t support = 0;
   std::vector<Neighbour> nb;
+  std::vector<const GvdNode*> window;
   const bool constrained = params_.constrained;
   const OccupancyGrid& g = oracle.grid();
   std::vector<std::size_t> visited;
@@ -165,8 +166,15 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
     double sx = 0.0;
     double sy = 0.0;
     std::size_t cnt = 0;
-    for (const Neighbour& n : nb) {
-      const GvdNode& q = nodes_.at(n.id);
+    window.clear();
+    for (const Neighbour& n : nb) window.push_back(&nodes_.at(n.id));
+    constexpr std::size_t kAhead = 8;  // cache sets requested ahead of use (memory latency)
+    if (constrained) {
+      for (std::size_t k = 0; k < kAhead && k < window.size(); ++k) oracle.prefetch(cp, window[k]->cell);
+    }
+    for (std::size_t k = 0; k < window.size(); ++k) {
+      const GvdNode& q = *window[k];
+      if (constrained && k + kAhead < window.size()) oracle.prefetch(cp, window[k + kAhead]->cell);
       if (constrained && !oracle.connected(cp, q.cell)) continue;  // eq. points_connectable
       sx += q.position.x;
       sy += q.position.y;

@@ -61,6 +61,8 @@ class ConnectivityOracle {
   bool connected(CellIndex a, CellIndex b);
   /// Same on the cells holding two world points.
   bool connected(Point2 a, Point2 b) { return connected(cellOf(a), cellOf(b)); }
+  /// Hint: connected(a, b) will be asked soon; starts loading its cache set (no other effect).
+  void prefetch(CellIndex a, CellIndex b) const;
   /// Uncached evaluation (reference for tests).
   bool connectedUncached(CellIndex a, CellIndex b) const;
 

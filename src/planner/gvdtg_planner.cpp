@@ -207,26 +207,29 @@ void GvdtgPlanner::reportFailure(Point2 goal) {
 }
 
 std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
-  // Nearest passable cell (BFS over cells, Euclidean order within a small window) when the robot
-  // stands inside the inflation band next to a wall.
+  // Nearest passable cell (Euclidean order within a 0.5 m window, ties in raster order) when the
+  // robot stands inside the inflation band next to a wall.
   const OccupancyGrid& work = workingMap();
   const CellIndex c = work.worldToCell(p);
   if (oracle_.passable(p)) return c;
   const int r = static_cast<int>(std::ceil(0.5 / work.resolution()));
-  std::optional<CellIndex> best;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const CellIndex n{c.x + dx, c.y + dy};
-      const double d = std::hypot(dx, dy);
-      if (d >= best_d || !work.inBounds(n) || !oracle_.passable(work.cellToWorld(n))) continue;
-      // Only cells the robot can slide to: free on the raw line.
-      if (!lineOfSight(work, c, n)) continue;
-      best = n;
-      best_d = d;
+  if (escape_offsets_.empty() || escape_radius_ != r) {
+    escape_radius_ = r;
+    escape_offsets_.clear();
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) escape_offsets_.push_back({dx, dy});
     }
+    // Stable: equal distances keep the raster order.
+    std::stable_sort(escape_offsets_.begin(), escape_offsets_.end(),
+                     [](CellIndex a, CellIndex b) { return a.x * a.x + a.y * a.y < b.x * b.x + b.y * b.y; });
   }
-  return best;
+  for (const CellIndex& o : escape_offsets_) {
+    const CellIndex n{c.x + o.x, c.y + o.y};
+    if (!work.inBounds(n) || !oracle_.passable(work.cellToWorld(n))) continue;
+    // Only cells the robot can slide to: free on the raw line.
+    if (lineOfSight(work, c, n)) return n;
+  }
+  return std::nullopt;
 }
 
 std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {

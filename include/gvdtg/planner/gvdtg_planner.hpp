@@ -95,6 +95,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::optional<topology::GraphPath> routeTo(const topology::ShortestPathTree& tree, int node_id, Point2 stand);
   std::optional<std::vector<Point2>> trimmedLastPath(Point2 robot, Point2 goal);
   std::optional<CellIndex> escapeCell(Point2 p) const;
+  mutable std::vector<CellIndex> escape_offsets_;  // escapeCell()'s window, nearest first
+  mutable int escape_radius_ = -1;
   // Stand points of the grid frontier groups no GVD frontier disk covers (explorer.uncovered_frontiers).
   std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids) const;
   /// A candidate as the tour ordering sees it (viewpoint.tour).

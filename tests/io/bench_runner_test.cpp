@@ -246,5 +246,43 @@ TEST(RunBench, ShardsMergedEqualOneWholeRun) {
   EXPECT_THROW(mergeBenchDirs({tmp / "nothing"}, tmp / "x"), IoError);
 }
 
+// The threaded part of `gvdtg bench` (what `make test-tsan` runs under ThreadSanitizer): every
+// planner family (the GVD-TG planner, a preset of it, both frontier baselines) in two worker
+// threads that share the ground-truth grid. Episodes are deterministic, so the parallel sweep must
+// equal the one-worker sweep run for run; shared mutable state in a planner would show as a
+// difference here and as a race under TSan.
+TEST(RunBench, TwoWorkersEqualOneWorkerForEveryPlannerFamily) {
+  TempDir tmp;
+  const LoadedMap map = loadMap(tinyMap(tmp / ""));
+  BenchPlan plan;
+  plan.maps = {{map.name, map.yaml_path, *map.meta.time_limit_s}};
+  plan.planners = {"gvdtg", "uniform-gvd", "nearest-frontier", "explore-lite"};
+  plan.seeds = {1, 2};
+  const EpisodeRunner real = [&](const BenchJob& j) {
+    sim::SimParams params;
+    params.episode.seed = j.seed;
+    params.episode.time_limit_s = j.time_limit_s;
+    PlannerConfig cfg;
+    cfg.seed = j.seed;
+    auto planner = makePlanner(j.planner, cfg);
+    return sim::runEpisode(map.grid, *map.meta.start, *planner, params, {map.name, j.planner}).metrics;
+  };
+  const std::vector<sim::Metrics> par = runBench(plan, {}, tmp / "par", real, 2);
+  const std::vector<sim::Metrics> ser = runBench(plan, {}, tmp / "ser", real, 1);
+  ASSERT_EQ(par.size(), 8u);
+  ASSERT_EQ(ser.size(), 8u);
+  for (std::size_t i = 0; i < par.size(); ++i) {
+    SCOPED_TRACE(par[i].planner + " seed " + std::to_string(par[i].seed));
+    EXPECT_EQ(par[i].planner, ser[i].planner);
+    EXPECT_GT(par[i].trajectory.size(), 10u);  // the robot moved: a real episode, not an early exit
+    EXPECT_EQ(par[i].collisions, 0);
+    EXPECT_EQ(par[i].trajectory.size(), ser[i].trajectory.size());
+    EXPECT_EQ(par[i].distance_m, ser[i].distance_m);
+    EXPECT_EQ(par[i].coverage, ser[i].coverage);
+    EXPECT_EQ(slurp(runDirectory(tmp / "par", "tiny", par[i].planner, par[i].seed) + "/trajectory.csv"),
+              slurp(runDirectory(tmp / "ser", "tiny", ser[i].planner, ser[i].seed) + "/trajectory.csv"));
+  }
+}
+
 }  // namespace
 }  // namespace gvdtg::io

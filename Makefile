@@ -88,7 +88,6 @@ soak: san-build
 	@grep -q '"success": true' $(SAN_BUILD)/soak/metrics.json && grep -q '"collisions": 0' $(SAN_BUILD)/soak/metrics.json \
 	  || { echo "soak: target missed or collision (see $(SAN_BUILD)/soak/metrics.json)"; exit 1; }
 
-# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the soak. TSan
-# (`make test-tsan`, a third build tree for the bench workers) is left to manual runs to keep CI
-# well under 30 minutes on 2 cores (the whole .ci/run took 19 min with it on a warm machine).
-ci-reliability: test-sanitize fuzz soak
+# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the soak and the TSan
+# run of the bench workers (its own small tree: ~130 s CPU cold, docs/RELIABILITY.md).
+ci-reliability: test-sanitize fuzz soak test-tsan

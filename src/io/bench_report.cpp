@@ -54,6 +54,13 @@ MeanStd meanStd(const std::vector<double>& v) {
   return r;
 }
 
+// Median of a non-empty list (mean of the two middle values for an even count).
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 std::string fmt(const std::optional<double>& v, int decimals) {
   if (!v) return "–";
   char buf[64];
@@ -190,11 +197,14 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
       TableRow r;
       r.map = map;
       r.planner = planner;
-      std::vector<double> times, dists, speeds;
+      std::vector<double> times, dists, speeds, planning;
+      double coverage_sum = 0.0;
       const auto ref = oracle.find(map);
       for (const sim::Metrics* m : groups[{map, planner}]) {
         ++r.runs;
         r.time_limit_s = std::max(r.time_limit_s, m->time_limit_s);
+        coverage_sum += m->coverage;
+        planning.push_back(m->planning_ms.median);
         if (!m->success) continue;
         ++r.successes;
         times.push_back(m->exploration_time_s);
@@ -210,6 +220,8 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
         r.speed_mean_mps = v.mean;
         if (ref != oracle.end() && ref->second > 0.0) r.oracle_ratio_mean = d.mean / ref->second;
       }
+      r.coverage_mean = coverage_sum / static_cast<double>(r.runs);
+      r.planning_ms_median = median(planning);
       rows.push_back(r);
     }
   }
@@ -234,21 +246,63 @@ std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLength
   return out;
 }
 
+bool isAblationPreset(const std::string& planner) { return planner.rfind("gvdtg-", 0) == 0; }
+
 std::string tableMarkdown(const std::vector<TableRow>& rows) {
-  std::string out =
-      "| Scene | Method | Exploration time avg (s) | std (s) | Movement distance avg (m) | std (m) | "
-      "Average speed (m/s) | Time limit (s) | Success number | Distance / oracle |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  std::string previous_map;
-  bool first = true;
-  for (const TableRow& r : rows) {
-    const bool new_scene = first || r.map != previous_map;
-    first = false;
-    previous_map = r.map;
-    out += "| " + (new_scene ? r.map : std::string()) + " | " + r.planner + " | " + fmt(r.time_mean_s, 1) + " | " +
-           fmt(r.time_std_s, 1) + " | " + fmt(r.distance_mean_m, 2) + " | " + fmt(r.distance_std_m, 2) + " | " +
-           fmt(r.speed_mean_mps, 2) + " | " + fmtNumber(r.time_limit_s, 0) + " | " + std::to_string(r.successes) +
-           "/" + std::to_string(r.runs) + " | " + fmt(r.oracle_ratio_mean, 2) + " |\n";
+  std::vector<const TableRow*> main_rows, ablation_rows;
+  for (const TableRow& r : rows) (isAblationPreset(r.planner) ? ablation_rows : main_rows).push_back(&r);
+  std::string out;
+  if (!main_rows.empty() || ablation_rows.empty()) {
+    out +=
+        "| Scene | Method | Exploration time avg (s) | std (s) | Movement distance avg (m) | std (m) | "
+        "Average speed (m/s) | Time limit (s) | Success number | Distance / oracle |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::string previous_map;
+    for (const TableRow* r : main_rows) {
+      const bool new_scene = r == main_rows.front() || r->map != previous_map;
+      previous_map = r->map;
+      out += "| " + (new_scene ? r->map : std::string()) + " | " + r->planner + " | " + fmt(r->time_mean_s, 1) +
+             " | " + fmt(r->time_std_s, 1) + " | " + fmt(r->distance_mean_m, 2) + " | " + fmt(r->distance_std_m, 2) +
+             " | " + fmt(r->speed_mean_mps, 2) + " | " + fmtNumber(r->time_limit_s, 0) + " | " +
+             std::to_string(r->successes) + "/" + std::to_string(r->runs) + " | " + fmt(r->oracle_ratio_mean, 2) +
+             " |\n";
+    }
+  }
+  if (ablation_rows.empty()) return out;
+
+  if (!out.empty()) out += "\n";
+  out +=
+      "## Ablations of gvdtg\n\n"
+      "Each preset switches one part of GVD-TG off (src/planner/factory.cpp). Time and distance over the "
+      "successful runs; coverage and planning time over all runs.\n\n"
+      "| Scene | Variant | Success number | Exploration time avg (s) | std (s) | Movement distance avg (m) | "
+      "std (m) | Time vs gvdtg | Final coverage | Planning ms (median) | Time limit (s) |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::vector<std::string> maps;
+  for (const TableRow* r : ablation_rows)
+    if (std::find(maps.begin(), maps.end(), r->map) == maps.end()) maps.push_back(r->map);
+  for (const std::string& map : maps) {
+    const TableRow* full = nullptr;
+    for (const TableRow* r : main_rows)
+      if (r->map == map && r->planner == "gvdtg") full = r;
+    std::vector<const TableRow*> group;
+    if (full) group.push_back(full);
+    for (const TableRow* r : ablation_rows)
+      if (r->map == map) group.push_back(r);
+    for (const TableRow* r : group) {
+      std::optional<double> vs;
+      if (r != full && full && full->time_mean_s && r->time_mean_s && *full->time_mean_s > 0.0) {
+        vs = 100.0 * (*r->time_mean_s - *full->time_mean_s) / *full->time_mean_s;
+      }
+      std::string vs_text = r == full ? std::string("(reference)") : fmt(vs, 1);
+      if (vs && *vs >= 0.0) vs_text = "+" + vs_text;
+      if (vs) vs_text += " %";
+      out += "| " + (r == group.front() ? map : std::string()) + " | " + r->planner + " | " +
+             std::to_string(r->successes) + "/" + std::to_string(r->runs) + " | " + fmt(r->time_mean_s, 1) + " | " +
+             fmt(r->time_std_s, 1) + " | " + fmt(r->distance_mean_m, 2) + " | " + fmt(r->distance_std_m, 2) + " | " +
+             vs_text + " | " + fmtNumber(r->coverage_mean, 3) + " | " + fmtNumber(r->planning_ms_median, 1) + " | " +
+             fmtNumber(r->time_limit_s, 0) + " |\n";
+    }
   }
   return out;
 }

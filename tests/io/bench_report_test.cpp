@@ -126,6 +126,55 @@ TEST(TableMarkdown, OracleRatioIsTheMeanSuccessfulDistanceOverTheReferenceTour) 
             std::string::npos) << csv;
 }
 
+TEST(TableMarkdown, AblationPresetsGetTheirOwnSectionAgainstGvdtg) {
+  EXPECT_TRUE(isAblationPreset("gvdtg-no-denoise"));
+  EXPECT_FALSE(isAblationPreset("gvdtg"));
+  EXPECT_FALSE(isAblationPreset("uniform-gvd"));
+  EXPECT_FALSE(isAblationPreset("explore-lite"));
+  std::vector<sim::Metrics> runs = handmadeRuns();
+  runs.push_back(run("S1", "gvdtg-no-denoise", 1, true, 121.0, 40.0, 500.0));
+  runs.back().planning_ms.median = 4.0;
+  runs.push_back(run("S1", "gvdtg-no-denoise", 2, false, 500.0, 90.0, 500.0));
+  runs.back().planning_ms.median = 6.0;
+  runs.push_back(run("S2", "gvdtg-no-coverage", 1, false, 550.0, 70.0, 550.0));
+  const std::vector<TableRow> rows = summarizeRuns(runs);
+  ASSERT_EQ(rows.size(), 6u);
+  // S1 gvdtg: coverages 0.96 × 3 and 0.5 → 3.38 / 4 = 0.845; planning medians all 1 → 1.
+  EXPECT_DOUBLE_EQ(rows[0].coverage_mean, 3.38 / 4.0);
+  EXPECT_DOUBLE_EQ(rows[0].planning_ms_median, 1.0);
+  // S1 no-denoise: median of {4, 6} = 5; coverage (0.96 + 0.5) / 2 = 0.73.
+  EXPECT_EQ(rows[2].planner, "gvdtg-no-denoise");
+  EXPECT_DOUBLE_EQ(rows[2].planning_ms_median, 5.0);
+  EXPECT_DOUBLE_EQ(rows[2].coverage_mean, 0.73);
+
+  const std::string md = tableMarkdown(rows);
+  std::istringstream in(md);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  // The paper's table keeps its 4 rows (no preset in it), then a blank line and the section.
+  ASSERT_EQ(lines.size(), 6u + 1u + 6u + 4u) << md;
+  EXPECT_EQ(lines[5], "|  | explore-lite | 350.0 | 70.7 | 80.00 | 28.28 | 0.23 | 550 | 2/2 | – |");
+  EXPECT_EQ(lines[6], "");
+  EXPECT_EQ(lines[7], "## Ablations of gvdtg");
+  EXPECT_EQ(lines[11],
+            "| Scene | Variant | Success number | Exploration time avg (s) | std (s) | Movement distance avg (m) | "
+            "std (m) | Time vs gvdtg | Final coverage | Planning ms (median) | Time limit (s) |");
+  // S1: gvdtg repeated as the reference, then no-denoise at 121 s against 110 s: +10.0 %.
+  EXPECT_EQ(lines[13], "| S1 | gvdtg | 3/4 | 110.0 | 10.0 | 34.00 | 4.58 | (reference) | 0.845 | 1.0 | 500 |");
+  EXPECT_EQ(lines[14], "|  | gvdtg-no-denoise | 1/2 | 121.0 | 0.0 | 40.00 | 0.00 | +10.0 % | 0.730 | 5.0 | 500 |");
+  // S2: no success for the preset: dashes, and no percentage.
+  EXPECT_EQ(lines[15], "| S2 | gvdtg | 1/1 | 200.0 | 0.0 | 40.00 | 0.00 | (reference) | 0.960 | 1.0 | 550 |");
+  EXPECT_EQ(lines[16], "|  | gvdtg-no-coverage | 0/1 | – | – | – | – | – | 0.500 | 1.0 | 550 |");
+  EXPECT_EQ(lines[8], "");
+
+  // A folder with presets only: just the section, no empty paper table.
+  const std::vector<sim::Metrics> only{run("S1", "gvdtg-no-switching", 1, true, 90.0, 30.0, 500.0)};
+  const std::string md2 = tableMarkdown(summarizeRuns(only));
+  EXPECT_EQ(md2.rfind("## Ablations of gvdtg", 0), 0u) << md2;
+  EXPECT_NE(md2.find("| S1 | gvdtg-no-switching | 1/1 | 90.0 | 0.0 | 30.00 | 0.00 | – | 0.960 | 1.0 | 500 |"),
+            std::string::npos) << md2;
+}
+
 TEST(ResultsCsv, OneRowPerRunWithTheIssueColumns) {
   const std::vector<sim::Metrics> runs = handmadeRuns();
   const std::string csv = resultsCsv(runs);

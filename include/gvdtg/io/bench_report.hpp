@@ -54,7 +54,14 @@ struct TableRow {
   std::optional<double> distance_mean_m, distance_std_m;  ///< movement distance [m]
   std::optional<double> speed_mean_mps;                   ///< mean of the runs' average speeds [m/s]
   std::optional<double> oracle_ratio_mean;                ///< mean distance / the map's reference tour length
+  // Over all runs (failures included).
+  double coverage_mean = 0.0;      ///< mean final coverage, in [0, 1]
+  double planning_ms_median = 0.0;  ///< median of the runs' median planning times [ms] (wall clock)
 };
+
+/// True for an ablation preset of the GVD-TG planner: a name "gvdtg-<switch>" (src/planner/factory.cpp).
+/// `gvdtg` itself, the baselines and `uniform-gvd` are not.
+bool isAblationPreset(const std::string& planner);
 
 /// Reference tour length per map name (`gvdtg oracle`) [m]; maps without one are absent.
 using OracleLengths = std::map<std::string, double>;
@@ -74,6 +81,10 @@ std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLength
 /// movement distance avg, std (m) | average speed (m/s) | time limit (s) | success number (k/n) |
 /// distance / oracle (mean over the successful runs).
 /// The scene name stands on the first row of its group only. "–" where no run succeeded.
+/// Ablation presets (isAblationPreset) are left out of that table and get their own section
+/// "## Ablations of gvdtg" when there are any: per scene, the `gvdtg` row (when present) then each
+/// preset, with success number, time and distance avg/std, time against `gvdtg` in % ("–" when
+/// either has no success), mean final coverage and the median planning time.
 std::string tableMarkdown(const std::vector<TableRow>& rows);
 
 }  // namespace gvdtg::io

@@ -64,6 +64,7 @@ nearest_frontier:
   clearance_margin_m: 0.05  # extra inflation beyond the robot radius [m]
   min_frontier_size_m: 0.3  # smallest frontier group [m]
   blacklist_radius_m: 0.3  # blacklist radius around failed goals [m]
+  min_target_distance_m: 0.3  # frontier cells nearer the robot only when no other is left [m]
 explore_lite:
   potential_scale: 3  # weight of the distance term
   gain_scale: 1  # weight of the frontier size term

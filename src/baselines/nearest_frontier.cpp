@@ -31,6 +31,7 @@ void NearestFrontierParams::validate() const {
   checkNonNegative("clearance_margin_m", clearance_margin_m);
   checkNonNegative("min_frontier_size_m", min_frontier_size_m);
   checkNonNegative("blacklist_radius_m", blacklist_radius_m);
+  checkNonNegative("min_target_distance_m", min_target_distance_m);
 }
 
 NearestFrontier::NearestFrontier(const NearestFrontierParams& params) : params_(params) { params_.validate(); }
@@ -64,15 +65,22 @@ Plan NearestFrontier::plan(const PlanRequest& request) {
   // The nearest reachable, non-blacklisted frontier cell (by path length to where the robot
   // stands to see it); ties go to the first found (row-major group order, then BFS order in the
   // group), so the choice is deterministic.
+  // Cells near the robot (or approached from near it) only when nothing else is left.
   std::optional<internal::Approach> best;
   CellIndex target{};
-  for (const auto& g : groups)
-    for (const auto& c : g.cells) {
-      const auto a = reach.approach(c);
-      if (!a || (best && a->distance_cells >= best->distance_cells) || blacklisted(map.cellToWorld(c))) continue;
-      best = a;
-      target = c;
-    }
+  const Point2 robot = request.robot.position();
+  for (const bool allow_near : {false, true}) {
+    if (best) break;
+    for (const auto& g : groups)
+      for (const auto& c : g.cells) {
+        if (!allow_near && distance(map.cellToWorld(c), robot) < params_.min_target_distance_m) continue;
+        const auto a = reach.approach(c);
+        if (!a || (best && a->distance_cells >= best->distance_cells) || blacklisted(map.cellToWorld(c))) continue;
+        if (!allow_near && distance(map.cellToWorld(a->stand), robot) < params_.min_target_distance_m) continue;
+        best = a;
+        target = c;
+      }
+  }
   if (!best) {
     plan.status = PlanStatus::Stuck;
     plan.reason = reach.robotInBounds() ? std::to_string(groups.size()) + " frontier group(s), none reachable"

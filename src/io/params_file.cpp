@@ -92,6 +92,7 @@ void bind(V& v, baselines::NearestFrontierParams& p) {
   v.field("clearance_margin_m", p.clearance_margin_m, "extra inflation beyond the robot radius [m]");
   v.field("min_frontier_size_m", p.min_frontier_size_m, "smallest frontier group [m]");
   v.field("blacklist_radius_m", p.blacklist_radius_m, "blacklist radius around failed goals [m]");
+  v.field("min_target_distance_m", p.min_target_distance_m, "frontier cells nearer the robot only when no other is left [m]");
 }
 template <typename V>
 void bind(V& v, baselines::ExploreLiteParams& p) {

@@ -114,6 +114,32 @@ TEST(NearestFrontierTest, ReportFailureBlacklistsTheGoalNeighbourhood) {
   EXPECT_EQ(p3.unreachable_frontiers.size(), 2u);
 }
 
+TEST(NearestFrontierTest, FrontierAtTheRobotsFeetOnlyWhenNothingElseIsLeft) {
+  // An unknown block x = 17..18, y = 14..16 just behind the robot (20, 15), like the lidar's blind
+  // wedge at the start: its frontier ring (x = 16..19, y = 13..17) lies within 4.5 cells = 0.22 m
+  // of the robot, and every cell that sees it clear of the inflation is within 0.3 m too. The
+  // other frontier is the unknown east end, x ≥ 50: 29 cells = 1.45 m away.
+  OccupancyGrid g = walledGrid(60, 30);
+  fillRect(g, 17, 14, 19, 17, CellState::Unknown);
+  fillRect(g, 50, 1, 59, 29, CellState::Unknown);
+  NearestFrontier nf;
+  const Plan p = nf.plan({g, at(g, 20, 15), 0.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal);
+  EXPECT_NEAR(p.debug.chosen->target.x, g.cellToWorld(49, 0).x, 1e-9) << "the east frontier, not the one underfoot";
+  EXPECT_GE(distance(p.goal, at(g, 20, 15).position()), 0.3);
+  // With the rule off, the block underfoot wins (nearest by path).
+  NearestFrontierParams off;
+  off.min_target_distance_m = 0.0;
+  const Plan q = NearestFrontier(off).plan({g, at(g, 20, 15), 0.0});
+  ASSERT_EQ(q.status, PlanStatus::Goal);
+  EXPECT_LT(distance(q.debug.chosen->target, at(g, 20, 15).position()), 0.3);
+  // When it is the only frontier left, it is still a target (not Stuck, not Done).
+  fillRect(g, 50, 1, 59, 29, CellState::Free);
+  const Plan r = nf.plan({g, at(g, 20, 15), 1.0});
+  ASSERT_EQ(r.status, PlanStatus::Goal);
+  EXPECT_LT(distance(r.debug.chosen->target, at(g, 20, 15).position()), 0.3);
+}
+
 TEST(NearestFrontierTest, ParamsAreValidated) {
   NearestFrontierParams p;
   EXPECT_NO_THROW(p.validate());
@@ -129,6 +155,9 @@ TEST(NearestFrontierTest, ParamsAreValidated) {
   }
   p = {};
   p.blacklist_radius_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(p.validate(), InvalidParamsError);
+  p = {};
+  p.min_target_distance_m = -0.1;
   EXPECT_THROW(p.validate(), InvalidParamsError);
 }
 

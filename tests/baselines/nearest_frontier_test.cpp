@@ -10,6 +10,7 @@
 #include "baselines/grid_text.hpp"
 #include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/io/params_file.hpp"
 
 namespace gvdtg::baselines {
 using frontier::FrontierGroup;
@@ -122,15 +123,16 @@ TEST(NearestFrontierTest, FrontierAtTheRobotsFeetOnlyWhenNothingElseIsLeft) {
   OccupancyGrid g = walledGrid(60, 30);
   fillRect(g, 17, 14, 19, 17, CellState::Unknown);
   fillRect(g, 50, 1, 59, 29, CellState::Unknown);
-  NearestFrontier nf;
+  NearestFrontierParams on;
+  on.min_target_distance_m = 0.3;  // the baseline's setting (io::ParamsFile); the struct's 0 is off
+  EXPECT_DOUBLE_EQ(io::ParamsFile{}.nearest_frontier.min_target_distance_m, 0.3);
+  NearestFrontier nf(on);
   const Plan p = nf.plan({g, at(g, 20, 15), 0.0});
   ASSERT_EQ(p.status, PlanStatus::Goal);
   EXPECT_NEAR(p.debug.chosen->target.x, g.cellToWorld(49, 0).x, 1e-9) << "the east frontier, not the one underfoot";
   EXPECT_GE(distance(p.goal, at(g, 20, 15).position()), 0.3);
   // With the rule off, the block underfoot wins (nearest by path).
-  NearestFrontierParams off;
-  off.min_target_distance_m = 0.0;
-  const Plan q = NearestFrontier(off).plan({g, at(g, 20, 15), 0.0});
+  const Plan q = NearestFrontier().plan({g, at(g, 20, 15), 0.0});
   ASSERT_EQ(q.status, PlanStatus::Goal);
   EXPECT_LT(distance(q.debug.chosen->target, at(g, 20, 15).position()), 0.3);
   // When it is the only frontier left, it is still a target (not Stuck, not Done).

@@ -16,7 +16,8 @@ struct NearestFrontierParams {
                                      ///< diagonal keeps the whole disk clear between cell centres
   double min_frontier_size_m = 0.3;  ///< groups shorter than this (cells x resolution) are dropped [m], >= 0
   double blacklist_radius_m = 0.3;   ///< frontier cells this close to a failed goal are skipped [m], >= 0
-  double min_target_distance_m = 0.3;  ///< frontier cells nearer the robot are targets only when no other is left [m], >= 0
+  double min_target_distance_m = 0.0;  ///< frontier cells nearer the robot are targets only when no other is left [m], >= 0;
+                                       ///< 0 = off (the GVD-TG grid fallback); the baseline gets 0.3 (io::ParamsFile)
 
   /// @throw InvalidParamsError naming the field and its value.
   void validate() const;

@@ -54,12 +54,16 @@ test-sanitize-full: san-build
 	@cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS)
 
 # ThreadSanitizer on the one threaded component: gvdtg bench's worker threads (io::runBench).
+# Cheap on purpose (it runs in CI): -O1, no apps, and only the library + gvdtg_tsan_tests
+# (tests/io/bench_runner_test.cpp) are built.
+TSAN_CMAKE = CC=clang CXX=clang++ cmake -S . -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DGVDTG_ROS=OFF -DGVDTG_BUILD_BENCHMARKS=OFF
 test-tsan:
 	@bash scripts/install-deps.sh --fuzz
-	@$(SAN_CMAKE) -B $(TSAN_BUILD) -DGVDTG_TSAN=ON -DGVDTG_BUILD_APPS=OFF >/dev/null
-	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target gvdtg_io_tests
+	@$(TSAN_CMAKE) -B $(TSAN_BUILD) -DGVDTG_TSAN=ON -DGVDTG_BUILD_APPS=OFF >/dev/null
+	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target gvdtg_tsan_tests
 	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
-	  $(TSAN_BUILD)/tests/gvdtg_io_tests --gtest_filter='RunBench.*'
+	  $(TSAN_BUILD)/tests/gvdtg_tsan_tests --gtest_filter='RunBench.*'
 
 fuzz: $(SAN_BUILD)/build.ninja
 	@cmake --build $(SAN_BUILD) -j $(JOBS) --target fuzz_map_loader fuzz_planner_cycle
@@ -84,7 +88,6 @@ soak: san-build
 	@grep -q '"success": true' $(SAN_BUILD)/soak/metrics.json && grep -q '"collisions": 0' $(SAN_BUILD)/soak/metrics.json \
 	  || { echo "soak: target missed or collision (see $(SAN_BUILD)/soak/metrics.json)"; exit 1; }
 
-# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the soak. TSan
-# (`make test-tsan`, a third build tree for the bench workers) is left to manual runs to keep CI
-# well under 30 minutes on 2 cores (the whole .ci/run took 19 min with it on a warm machine).
-ci-reliability: test-sanitize fuzz soak
+# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the soak and the TSan
+# run of the bench workers (its own small tree: ~130 s CPU cold, docs/RELIABILITY.md).
+ci-reliability: test-sanitize fuzz soak test-tsan

@@ -283,6 +283,13 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
     if (std::abs(eq) < kRecoverAlignRad) {
       back.omega = 0.0;
       back.v = std::min(robot_.v_max_mps, distance(p, q) / dt_s);
+      // The same map guard as below: no straight step onto a seen obstacle (the robot then waits,
+      // and the driver's no-progress watch asks for a new path).
+      if (map_ != nullptr && params_.map_lookahead_m > 0.0 && !touchesMap(p)) {
+        const Point2 end = integrateUnicycle(pose, back.v, 0.0, dt_s).position();
+        const Point2 mid = integrateUnicycle(pose, back.v, 0.0, 0.5 * dt_s).position();
+        if (touchesMap(mid) || touchesMap(end)) back.v = 0.0;
+      }
     }
     return back;
   }

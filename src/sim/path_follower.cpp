@@ -69,6 +69,15 @@ bool PathFollower::touchesMap(Point2 p) const {
   return diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) { return map_->get(x, y) != CellState::Free; });
 }
 
+bool PathFollower::stepBlockedByMap(const Pose2& pose, const Twist& c, double dt_s) const {
+  // With the explored map (map mode on), a step must keep the bare robot disk off explored
+  // non-Free cells, unless the robot already touches one: a path leg planned at exactly the radius
+  // from a box corner plus the tube's 2.5 cm let the robot clip the corner (S4 seed 2).
+  if (map_ == nullptr || !(params_.map_lookahead_m > 0.0) || touchesMap(pose.position())) return false;
+  return touchesMap(integrateUnicycle(pose, c.v, c.omega, 0.5 * dt_s).position()) ||
+         touchesMap(integrateUnicycle(pose, c.v, c.omega, dt_s).position());
+}
+
 bool PathFollower::chordClear(Point2 a, Point2 b) const {
   const double len = distance(a, b);
   const double step = 0.5 * map_->resolution();
@@ -283,13 +292,9 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
     if (std::abs(eq) < kRecoverAlignRad) {
       back.omega = 0.0;
       back.v = std::min(robot_.v_max_mps, distance(p, q) / dt_s);
-      // The same map guard as below: no straight step onto a seen obstacle (the robot then waits,
-      // and the driver's no-progress watch asks for a new path).
-      if (map_ != nullptr && params_.map_lookahead_m > 0.0 && !touchesMap(p)) {
-        const Point2 end = integrateUnicycle(pose, back.v, 0.0, dt_s).position();
-        const Point2 mid = integrateUnicycle(pose, back.v, 0.0, 0.5 * dt_s).position();
-        if (touchesMap(mid) || touchesMap(end)) back.v = 0.0;
-      }
+      // No straight step onto a seen obstacle either (the robot then waits, and the driver's
+      // no-progress watch asks for a new path).
+      if (stepBlockedByMap(pose, back, dt_s)) back.v = 0.0;
     }
     return back;
   }
@@ -311,15 +316,10 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
   // towards the carrot; turning in place never moves the robot and so always passes.
   const double dt = dt_s;
   const double bound = std::max(params_.max_deviation_m, dev);
-  // With the explored map, a step must also keep the bare robot disk off explored Occupied and
-  // Unknown cells (unless the robot already touches one): a path leg planned at exactly the
-  // radius from a box corner plus the tube's 2.5 cm let the robot clip the corner (S4 seed 2).
-  const bool guard = map_ != nullptr && params_.map_lookahead_m > 0.0 && !touchesMap(p);
   auto inside = [&](const Twist& c) {
-    const Point2 mid = integrateUnicycle(pose, c.v, c.omega, 0.5 * dt).position();
-    const Point2 end = integrateUnicycle(pose, c.v, c.omega, dt).position();
-    if (distanceToPath(mid) > bound || distanceToPath(end) > bound) return false;
-    return !guard || (!touchesMap(mid) && !touchesMap(end));
+    return distanceToPath(integrateUnicycle(pose, c.v, c.omega, 0.5 * dt).position()) <= bound &&
+           distanceToPath(integrateUnicycle(pose, c.v, c.omega, dt).position()) <= bound &&
+           !stepBlockedByMap(pose, c, dt);
   };
   if (inside(cmd)) return cmd;
   const double w_turn = std::copysign(std::max(std::abs(cmd.omega), std::abs(turn.omega)), err);

@@ -76,6 +76,9 @@ class PathFollower {
   bool chordClear(Point2 a, Point2 b) const;
   /// The bare robot disk at `p` overlaps an explored cell that is not Free (map mode only).
   bool touchesMap(Point2 p) const;
+  /// The step (c over dt) ends or passes its midpoint with the bare disk on an explored non-Free
+  /// cell while the robot does not touch one now (map mode only).
+  bool stepBlockedByMap(const Pose2& pose, const Twist& c, double dt_s) const;
   // The map-aware command, or nothing when no clear carrot / arc exists.
   std::optional<Twist> mapCommand(const Pose2& pose, double remaining);
 

@@ -2,6 +2,7 @@
 explorer:
   robot_radius_m: 0.105  # robot disk radius [m]
   denoise: true  # run the incremental denoiser (Alg. 1)
+  frontiers_on_raw: true  # frontier tests read the raw explored map, not the denoised one
   reached_m: 0.3  # a frontier this close to the robot counts as visited [m]
   grid_fallback: true  # use grid frontiers when no GVD cell is a frontier
   fallback_min_frontier_m: 0.3  # smallest grid frontier group of the fallback [m]
@@ -52,6 +53,7 @@ viewpoint:
   alpha: 1  # weight of heading (direct) / node count (topological) terms
   beta: 1  # weight of the heading term on D_e
   gain_weight: 0  # extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper
+  gain_radius_m: 0  # > 0: that unknown area is counted within this radius of the stand point [m]
   selection: cost
   tour: true  # extension: first target minimises C + tour_weight * onward tour through the other candidates
   tour_weight: 1  # weight of the onward tour length

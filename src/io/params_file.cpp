@@ -14,6 +14,7 @@ template <typename V>
 void bind(V& v, planner::ExplorerParams& p) {
   v.field("robot_radius_m", p.robot_radius_m, "robot disk radius [m]");
   v.field("denoise", p.denoise, "run the incremental denoiser (Alg. 1)");
+  v.field("frontiers_on_raw", p.frontiers_on_raw, "frontier tests read the raw explored map, not the denoised one");
   v.field("reached_m", p.reached_m, "a frontier this close to the robot counts as visited [m]");
   v.field("grid_fallback", p.grid_fallback, "use grid frontiers when no GVD cell is a frontier");
   v.field("fallback_min_frontier_m", p.fallback_min_frontier_m, "smallest grid frontier group of the fallback [m]");
@@ -78,6 +79,7 @@ void bind(V& v, planner::ViewpointParams& p) {
   v.field("alpha", p.alpha, "weight of heading (direct) / node count (topological) terms");
   v.field("beta", p.beta, "weight of the heading term on D_e");
   v.field("gain_weight", p.gain_weight, "extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper");
+  v.field("gain_radius_m", p.gain_radius_m, "> 0: that unknown area is counted within this radius of the stand point [m]");
   v.choice("selection", p.selection, {{"cost", planner::Selection::CostFunction}, {"nearest", planner::Selection::Nearest}});
   v.field("tour", p.tour, "extension: first target minimises C + tour_weight * onward tour through the other candidates");
   v.field("tour_weight", p.tour_weight, "weight of the onward tour length");

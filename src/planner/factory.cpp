@@ -30,14 +30,17 @@ const Variant kVariants[] = {
        p.viewpoint.selection = planner::Selection::Nearest;
        p.viewpoint.tour = false;
      }},
-    // The paper's selection alone: none of the extensions (tour ordering, uncovered grid frontiers).
+    // The paper's selection alone: none of the extensions (tour ordering, uncovered grid
+    // frontiers, frontier tests on the raw map).
     {"gvdtg-paper",
      [](planner::GvdtgParams& p) {
        p.viewpoint.tour = false;
        p.explorer.uncovered_frontiers = false;
+       p.explorer.frontiers_on_raw = false;
      }},
     {"gvdtg-no-tour", [](planner::GvdtgParams& p) { p.viewpoint.tour = false; }},
     {"gvdtg-no-denoise", [](planner::GvdtgParams& p) { p.explorer.denoise = false; }},
+    {"gvdtg-denoised-frontiers", [](planner::GvdtgParams& p) { p.explorer.frontiers_on_raw = false; }},
     {"gvdtg-no-hierarchy", [](planner::GvdtgParams& p) { p.gvd.hierarchy = false; p.gvd.step_high_cells = p.gvd.step_low_cells; }},
     {"gvdtg-no-coverage", [](planner::GvdtgParams& p) { p.gvd.coverage = false; }},
     {"gvdtg-no-constraint", [](planner::GvdtgParams& p) { p.mean_shift.constrained = false; }},

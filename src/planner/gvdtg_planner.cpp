@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -130,6 +131,10 @@ const OccupancyGrid& GvdtgPlanner::workingMap() const {
   return params_.explorer.denoise ? denoiser_.map() : raw_prev_;
 }
 
+const OccupancyGrid& GvdtgPlanner::frontierMap() const {
+  return params_.explorer.frontiers_on_raw ? raw_prev_ : workingMap();
+}
+
 void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, std::optional<CellRect> changed) {
   const auto t_start = Clock::now();
   ++cycle_;
@@ -194,7 +199,18 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
   timings_.graph_ms = msSince(t);
 
   t = Clock::now();
-  detector_.update(work, nodes, work_delta);
+  if (params_.explorer.frontiers_on_raw && params_.explorer.denoise) {
+    // Nodes are re-tested where either map changed: a node's disk can hold raw changes the
+    // denoiser hid, and newly sampled nodes come from the working delta.
+    MapDelta both;
+    std::set_union(raw_delta.changed.begin(), raw_delta.changed.end(), work_delta.changed.begin(),
+                   work_delta.changed.end(), std::back_inserter(both.changed));
+    both.bbox = raw_delta.bbox.united(work_delta.bbox);
+    both.full_reset = raw_delta.full_reset || work_delta.full_reset;
+    detector_.update(raw_prev_, nodes, both);
+  } else {
+    detector_.update(work, nodes, work_delta);
+  }
   selector_.onMapChange(map, raw_delta);
   timings_.frontier_ms = msSince(t);
   started_ = true;
@@ -291,17 +307,23 @@ std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
   return out;
 }
 
-double GvdtgPlanner::unknownArea(const GvdNode& n) const {
-  const OccupancyGrid& work = workingMap();
-  const double rc = n.radius_m / work.resolution();
+double GvdtgPlanner::unknownArea(CellIndex centre, double radius_m) const {
+  const OccupancyGrid& work = frontierMap();
+  const double rc = radius_m / work.resolution();
   const int r = static_cast<int>(std::ceil(rc));
   std::size_t count = 0;
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
-      if (dx * dx + dy * dy <= rc * rc && work.isUnknown(n.cell.x + dx, n.cell.y + dy)) ++count;
+      if (dx * dx + dy * dy <= rc * rc && work.isUnknown(centre.x + dx, centre.y + dy)) ++count;
     }
   }
   return static_cast<double>(count) * work.resolution() * work.resolution();
+}
+
+double GvdtgPlanner::targetGain(Point2 stand, const GvdNode* n) const {
+  const double r = params_.viewpoint.gain_radius_m;
+  if (r > 0.0) return unknownArea(workingMap().worldToCell(stand), r);
+  return n ? unknownArea(n->cell, n->radius_m) : 0.0;
 }
 
 std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
@@ -323,6 +345,35 @@ std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
   }
   if (!best) return std::nullopt;
   return work.cellToWorld(*best);
+}
+
+std::optional<topology::VertexRef> GvdtgPlanner::tourAnchor(const topology::ShortestPathTree& tree, int node_id,
+                                                             Point2 stand) {
+  using topology::VertexRef;
+  using topology::VertexType;
+  const VertexRef own{VertexType::Gvd, node_id};
+  if (graph_.hasVertex(own) && std::isfinite(tree.distanceTo(own)) && distance(graph_.position(own), stand) < 1e-9) {
+    return own;
+  }
+  // The reachable graph vertex nearest the stand point by a connected straight leg: unlike the
+  // route's last vertex, it does not depend on where the robot is, so tour distances between
+  // stops stay put from one tick to the next.
+  std::vector<topology::Neighbour> near;
+  clusters_.index().kNearest(stand, 12, near);
+  std::vector<VertexRef> options;
+  for (const auto& nb : near) options.push_back({VertexType::Gvd, nb.id});
+  if (const int label = clusters_.labelOf(node_id); label >= 0) options.push_back({VertexType::Topo, label});
+  std::optional<VertexRef> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const VertexRef& v : options) {
+    if (!graph_.hasVertex(v) || !std::isfinite(tree.distanceTo(v))) continue;
+    const double d = distance(graph_.position(v), stand);
+    if (d < best_d && oracle_.connected(graph_.position(v), stand)) {
+      best = v;
+      best_d = d;
+    }
+  }
+  return best;
 }
 
 std::optional<topology::GraphPath> GvdtgPlanner::routeTo(const topology::ShortestPathTree& tree, int node_id,
@@ -409,7 +460,7 @@ void GvdtgPlanner::fillDebug(Plan& plan) const {
 }
 
 std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>& frontier_ids) const {
-  const OccupancyGrid& work = workingMap();
+  const OccupancyGrid& work = frontierMap();
   std::vector<const GvdNode*> covering;
   for (const int id : frontier_ids) {
     if (const GvdNode* n = sampler_.node(id)) covering.push_back(n);
@@ -536,14 +587,12 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
         sc.cost.theta_t = headingChange(robot, stand);
         sc.route = {robot.position(), stand};
         if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
-        if (params_.viewpoint.tour) {
-          if (const auto gp = routeTo(tree, node_id, stand); gp && !gp->vertices.empty()) sc.anchor = gp->vertices.back();
-        }
+        if (params_.viewpoint.tour) sc.anchor = tourAnchor(tree, node_id, stand);
         return sc;
       }
       std::optional<topology::GraphPath> gp = routeTo(tree, node_id, stand);
       if (!gp) return std::nullopt;
-      if (!gp->vertices.empty()) sc.anchor = gp->vertices.back();
+      if (params_.viewpoint.tour) sc.anchor = tourAnchor(tree, node_id, stand);
       sc.route = std::move(gp->polyline);
       if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
       sc.cost.t = polylineLength(sc.route);
@@ -573,7 +622,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
         unreachable.push_back(n->position);
         continue;
       }
-      if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = unknownArea(*n);
+      if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = targetGain(*stand, n);
       evaluateCost(sc->cost, params_.viewpoint);
       scored.push_back(std::move(*sc));
     }
@@ -588,6 +637,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
           unreachable.push_back(stand);
           continue;
         }
+        if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = targetGain(stand, nullptr);
         evaluateCost(sc->cost, params_.viewpoint);
         scored.push_back(std::move(*sc));
       }

@@ -17,6 +17,7 @@ void ViewpointParams::validate() const {
   if (!(alpha >= 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, ">= 0");
   if (!(beta >= 0.0) || !std::isfinite(beta)) bad("beta", beta, ">= 0");
   if (!(gain_weight >= 0.0) || !std::isfinite(gain_weight)) bad("gain_weight", gain_weight, ">= 0");
+  if (!(gain_radius_m >= 0.0) || !std::isfinite(gain_radius_m)) bad("gain_radius_m", gain_radius_m, ">= 0");
   if (!(tour_weight >= 0.0) || !std::isfinite(tour_weight)) bad("tour_weight", tour_weight, ">= 0");
   if (tour_max_candidates < 2) bad("tour_max_candidates", tour_max_candidates, ">= 2");
   if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");

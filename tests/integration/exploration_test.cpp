@@ -61,11 +61,12 @@ TEST_P(GvdtgExplorationTest, ExploresWithoutCollision) {
 
 INSTANTIATE_TEST_SUITE_P(BuiltInMaps, GvdtgExplorationTest,
                          ::testing::Values(Case{"S1", 1, 0.95}, Case{"S1", 2, 0.95}, Case{"S1", 3, 0.95},
-                                           // S2-S4 do not reach the 95 % target on every seed yet (issue 5,
-                                           // docs/RESULTS.md): regression guards below today's worst runs.
-                                           Case{"S2", 1, 0.85}, Case{"S2", 2, 0.85}, Case{"S2", 3, 0.85},
-                                           Case{"S3", 1, 0.85}, Case{"S3", 2, 0.85}, Case{"S3", 3, 0.85},
-                                           Case{"S4", 1, 0.7}, Case{"S4", 2, 0.7}, Case{"S4", 3, 0.7}),
+                                           Case{"S3", 1, 0.95}, Case{"S3", 2, 0.95}, Case{"S3", 3, 0.95},
+                                           Case{"S2", 1, 0.95}, Case{"S2", 3, 0.95}, Case{"S4", 1, 0.95},
+                                           Case{"S4", 2, 0.95},
+                                           // Two runs miss the 95 % target today (issue 5, docs/RESULTS.md):
+                                           // S2 seed 2 ends at 0.894, S4 seed 3 at 0.941. Regression guards.
+                                           Case{"S2", 2, 0.87}, Case{"S4", 3, 0.9}),
                          [](const auto& test_info) { return test_info.param.map + "_seed" + std::to_string(test_info.param.seed); });
 
 class BaselineExplorationTest : public ::testing::TestWithParam<std::string> {};
@@ -82,8 +83,8 @@ TEST_P(BaselineExplorationTest, ExploresS1ToTheTargetWithoutCollision) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Baselines, BaselineExplorationTest, ::testing::Values("nearest-frontier", "explore-lite"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
                            for (char& ch : n) ch = ch == '-' ? '_' : ch;
                            return n;
                          });

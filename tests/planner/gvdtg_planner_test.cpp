@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
+#include <algorithm>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
@@ -81,6 +83,70 @@ TEST(GvdtgPlannerTest, StuckWhenTheOnlyFrontierIsBehindASlit) {
   const Plan p = planner.plan({map, Pose2{1.0, 1.5, 0.0}, 0.0});
   EXPECT_EQ(p.status, PlanStatus::Stuck) << p.reason;
   EXPECT_FALSE(p.unreachable_frontiers.empty());
+}
+
+TEST(GvdtgPlannerTest, FrontiersOnRawSeeAHoleTheDenoiserFilled) {
+  // A fully known room but for a 3 x 3 unknown hole in open floor. Every hole cell has more than
+  // 3 free cells in its 5 x 5 window, so the denoised map is complete: Done. With the frontier
+  // tests on the raw map the hole is a frontier and the robot is sent towards it.
+  OccupancyGrid map = room(80, 60, 1000);
+  for (int y = 29; y <= 31; ++y) {
+    for (int x = 39; x <= 41; ++x) map(x, y) = CellState::Unknown;
+  }
+  const Pose2 robot{0.5, 0.5, 0.0};
+  GvdtgPlanner denoised;
+  EXPECT_EQ(denoised.plan({map, robot, 0.0}).status, PlanStatus::Done);
+  GvdtgParams params;
+  params.explorer.frontiers_on_raw = true;
+  GvdtgPlanner raw(params);
+  const Plan p = raw.plan({map, robot, 0.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  EXPECT_LT(distance(p.goal, map.cellToWorld({40, 30})), 1.5);
+  OccupancyGrid filled = map;  // the path is planned on the denoised map, where the hole is free
+  for (int y = 29; y <= 31; ++y) {
+    for (int x = 39; x <= 41; ++x) filled(x, y) = CellState::Free;
+  }
+  expectPathClear(filled, p.path, 0.105);
+}
+
+TEST(GvdtgPlannerTest, TourLengthsDoNotDependOnWhereTheRobotStands) {
+  // Stops, their anchors and the distances between them are properties of the map: two robots a
+  // metres apart see the same candidates with the same onward tours. (The routes' last
+  // vertices, the anchors before, depend on the robot.)
+  OccupancyGrid map = room(200, 140, 120);
+  for (const auto& [x0, y0] : {std::pair{30, 30}, std::pair{70, 90}, std::pair{90, 20}, std::pair{45, 110}}) {
+    for (int y = y0; y < y0 + 14; ++y) {
+      for (int x = x0; x < x0 + 10; ++x) map(x, y) = CellState::Occupied;
+    }
+  }
+  // Walls across the known/unknown border: four corridors, each opening onto the unknown.
+  for (const int y0 : {35, 70, 105}) {
+    for (int y = y0; y < y0 + 2; ++y) {
+      for (int x = 100; x < 140; ++x) map(x, y) = CellState::Occupied;
+    }
+  }
+  GvdtgParams params;
+  params.gvd.hierarchy = false;  // the dense window follows the robot; uniform sampling does not
+  auto tours = [&](Pose2 robot) {
+    GvdtgPlanner planner(params);
+    const Plan p = planner.plan({map, robot, 0.0});
+    std::vector<std::pair<Point2, double>> out;
+    if (p.debug.chosen) out.push_back({p.debug.chosen->target, p.debug.chosen->tour_m});
+    for (const auto& c : p.debug.runners_up) out.push_back({c.target, c.tour_m});
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.first.x, a.first.y) < std::tie(b.first.x, b.first.y);
+    });
+    return out;
+  };
+  const auto a = tours({1.0, 3.0, 0.0});
+  const auto b = tours({4.5, 5.5, 1.0});
+  ASSERT_GE(a.size(), 3u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR(a[i].first.x, b[i].first.x, 1e-9);
+    EXPECT_NEAR(a[i].first.y, b[i].first.y, 1e-9);
+    EXPECT_NEAR(a[i].second, b[i].second, 1e-9) << "stop " << i;
+  }
 }
 
 TEST(GvdtgPlannerTest, SameSeedSamePlans) {

@@ -203,7 +203,9 @@ TEST(OnwardTourTest, BetweenOptimumAndNearestNeighbourOnRandomPoints) {
       }
       EXPECT_GE(got[s0], best - 1e-9) << "trial " << trial << " start " << s0;
       EXPECT_LE(got[s0], nn + 1e-9) << "trial " << trial << " start " << s0;
-      if (n <= 3) EXPECT_NEAR(got[s0], best, 1e-9) << "trial " << trial;
+      if (n <= 3) {
+        EXPECT_NEAR(got[s0], best, 1e-9) << "trial " << trial;
+      }
     }
   }
 }
@@ -217,6 +219,9 @@ TEST(ViewpointSelectorTest, ParamsValidated) {
   EXPECT_THROW(p.validate(), InvalidParamsError);
   p = {};
   p.tour_max_candidates = 1;
+  EXPECT_THROW(p.validate(), InvalidParamsError);
+  p = {};
+  p.gain_radius_m = -1.0;
   EXPECT_THROW(p.validate(), InvalidParamsError);
   p = {};
   p.alpha = -1;

@@ -24,6 +24,10 @@ namespace gvdtg::planner {
 struct ExplorerParams {
   double robot_radius_m = 0.105;      ///< robot disk radius [m], > 0 (copied into the connectivity oracle)
   bool denoise = true;                ///< run Alg. 1 (off: the stages see the raw explored map)
+  /// With denoise on: frontier tests (GVD frontiers, uncovered and fallback grid frontiers) read
+  /// the raw explored map, so cells the denoiser filled but the lidar never saw stay targets;
+  /// the GVD, connectivity and graph still use the denoised map.
+  bool frontiers_on_raw = true;
   double reached_m = 0.3;             ///< a frontier this close to the robot counts as visited [m], > 0
   bool grid_fallback = true;          ///< when no GVD cell is a frontier, go to the nearest grid frontier
   double fallback_min_frontier_m = 0.3;  ///< smallest grid frontier group the fallback considers [m], >= 0
@@ -72,6 +76,8 @@ class GvdtgPlanner : public ExplorationPlanner {
 
   const CycleTimings& lastTimings() const { return timings_; }
   const OccupancyGrid& workingMap() const;
+  /// The map frontier tests read: the raw explored map when `frontiers_on_raw`, else workingMap().
+  const OccupancyGrid& frontierMap() const;
   const gvd::HierarchicalSampler& sampler() const { return sampler_; }
   const topology::MeanShift& clusters() const { return clusters_; }
   const topology::TopoGraph& graph() const { return graph_; }
@@ -90,7 +96,14 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// robot disk fits on (nullopt if none within 1.5 m).
   std::optional<Point2> standPoint(const GvdNode& n) const;
   /// Unknown area inside a node's disk [m²] (the optional gain term).
-  double unknownArea(const GvdNode& n) const;
+  /// Unknown area [m²] of frontierMap() within `radius_m` of `centre`.
+  double unknownArea(CellIndex centre, double radius_m) const;
+  /// The gain term's A_u of a target: unknown area within gain_radius_m of its stand point, or,
+  /// when that is 0, inside its GVD node's disk (0 for a grid frontier).
+  double targetGain(Point2 stand, const GvdNode* n) const;
+  /// The tour's anchor of a stop: the reachable vertex nearest `stand` joined to it by a
+  /// connected leg (node_id's own vertex when `stand` is on it); independent of the robot.
+  std::optional<topology::VertexRef> tourAnchor(const topology::ShortestPathTree& tree, int node_id, Point2 stand);
   /// Graph route from the tree's source to `stand` (the stand point of GVD node `node_id`).
   std::optional<topology::GraphPath> routeTo(const topology::ShortestPathTree& tree, int node_id, Point2 stand);
   std::optional<std::vector<Point2>> trimmedLastPath(Point2 robot, Point2 goal);

@@ -24,6 +24,9 @@ struct ViewpointParams {
   /// A_u = unknown area inside the frontier's GVD disk [m²], so that large openings beat
   /// leftover pockets [1/m²], >= 0.
   double gain_weight = 0.0;
+  /// A_u counted within this radius of the stand point (e.g. the lidar range) instead of inside
+  /// the frontier's GVD disk when > 0 [m], >= 0.
+  double gain_radius_m = 0.0;
   /// Extension beyond the paper: the first target is the one minimising C + tour_weight·(length
   /// of a short open tour from it through every other candidate, nearest neighbour + 2-opt over
   /// graph distances), so the robot clears a pocket on its way instead of coming back for it.

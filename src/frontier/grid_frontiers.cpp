@@ -1,19 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gvdtg/frontier/grid_frontiers.hpp"
 
+#include <algorithm>
+
 namespace gvdtg::frontier {
+namespace {
 
-bool isFrontierCell(const OccupancyGrid& map, int x, int y) {
-  if (!map.isFree(x, y)) return false;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
-      if ((dx != 0 || dy != 0) && map.isUnknown(x + dx, y + dy)) return true;
-  return false;
-}
-
-FrontierGroup growFrontierGroup(const OccupancyGrid& map, CellIndex seed, std::vector<std::uint8_t>& taken) {
+// Breadth-first growth of the 8-connected frontier group holding `seed`; `take(x, y)` is true
+// (and marks the cell) when (x, y) is an in-bounds frontier cell not yet taken.
+template <class Take>
+FrontierGroup growGroup(const OccupancyGrid& map, CellIndex seed, Take&& take) {
   FrontierGroup g;
-  taken[map.index(seed)] = 1;
   g.cells.push_back(seed);
   double sx = 0.0, sy = 0.0;
   for (std::size_t q = 0; q < g.cells.size(); ++q) {
@@ -24,15 +21,32 @@ FrontierGroup growFrontierGroup(const OccupancyGrid& map, CellIndex seed, std::v
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int nx = c.x + dx, ny = c.y + dy;
-        if (!map.inBounds(nx, ny) || taken[map.index(nx, ny)] || !isFrontierCell(map, nx, ny)) continue;
-        taken[map.index(nx, ny)] = 1;
-        g.cells.push_back({nx, ny});
+        if (take(nx, ny)) g.cells.push_back({nx, ny});
       }
   }
   const double n = static_cast<double>(g.cells.size());
   g.centroid = {sx / n, sy / n};
   g.size_m = n * map.resolution();
   return g;
+}
+
+}  // namespace
+
+bool isFrontierCell(const OccupancyGrid& map, int x, int y) {
+  if (!map.isFree(x, y)) return false;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if ((dx != 0 || dy != 0) && map.isUnknown(x + dx, y + dy)) return true;
+  return false;
+}
+
+FrontierGroup growFrontierGroup(const OccupancyGrid& map, CellIndex seed, std::vector<std::uint8_t>& taken) {
+  taken[map.index(seed)] = 1;
+  return growGroup(map, seed, [&](int x, int y) {
+    if (!map.inBounds(x, y) || taken[map.index(x, y)] || !isFrontierCell(map, x, y)) return false;
+    taken[map.index(x, y)] = 1;
+    return true;
+  });
 }
 
 std::vector<FrontierGroup> findFrontierGroups(const OccupancyGrid& map, double min_size_m) {
@@ -44,6 +58,59 @@ std::vector<FrontierGroup> findFrontierGroups(const OccupancyGrid& map, double m
       FrontierGroup g = growFrontierGroup(map, {x, y}, taken);
       if (g.size_m + 1e-9 >= min_size_m) out.push_back(std::move(g));
     }
+  return out;
+}
+
+void FrontierCells::update(const OccupancyGrid& map, const MapDelta& delta) {
+  if (delta.full_reset || map.width() != width_ || map.height() != height_) {
+    width_ = map.width();
+    height_ = map.height();
+    cells_.clear();
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x)
+        if (isFrontierCell(map, x, y)) cells_.push_back(map.index(x, y));
+    return;
+  }
+  if (delta.changed.empty()) return;
+  // Old frontier cells plus every cell within one cell of a change; keep those that are
+  // frontier cells now. Cells farther from every change kept their status.
+  scratch_.assign(cells_.begin(), cells_.end());
+  for (const std::size_t i : delta.changed) {
+    const CellIndex c = map.cellOf(i);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (map.inBounds(c.x + dx, c.y + dy)) scratch_.push_back(map.index(c.x + dx, c.y + dy));
+  }
+  std::sort(scratch_.begin(), scratch_.end());
+  scratch_.erase(std::unique(scratch_.begin(), scratch_.end()), scratch_.end());
+  cells_.clear();
+  for (const std::size_t i : scratch_) {
+    const CellIndex c = map.cellOf(i);
+    if (isFrontierCell(map, c.x, c.y)) cells_.push_back(i);
+  }
+}
+
+std::vector<FrontierGroup> FrontierCells::groups(const OccupancyGrid& map, double min_size_m) const {
+  // Same scan as findFrontierGroups(): groups start at the untaken frontier cells in row-major
+  // order and grow in the same breadth-first order; `taken` is kept per frontier cell.
+  std::vector<FrontierGroup> out;
+  std::vector<std::uint8_t> taken(cells_.size(), 0);
+  auto slot = [&](std::size_t i) {
+    return static_cast<std::size_t>(std::lower_bound(cells_.begin(), cells_.end(), i) - cells_.begin());
+  };
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    if (taken[k]) continue;
+    taken[k] = 1;
+    FrontierGroup g = growGroup(map, map.cellOf(cells_[k]), [&](int x, int y) {
+      if (!map.inBounds(x, y)) return false;
+      const std::size_t i = map.index(x, y);
+      const std::size_t s = slot(i);
+      if (s == cells_.size() || cells_[s] != i || taken[s]) return false;
+      taken[s] = 1;
+      return true;
+    });
+    if (g.size_m + 1e-9 >= min_size_m) out.push_back(std::move(g));
+  }
   return out;
 }
 

@@ -195,6 +195,7 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
 
   t = Clock::now();
   detector_.update(work, nodes, work_delta);
+  if (params_.explorer.uncovered_frontiers) grid_frontiers_.update(work, work_delta);
   selector_.onMapChange(map, raw_delta);
   timings_.frontier_ms = msSince(t);
   started_ = true;
@@ -225,7 +226,7 @@ std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
   }
   for (const CellIndex& o : escape_offsets_) {
     const CellIndex n{c.x + o.x, c.y + o.y};
-    if (!work.inBounds(n) || !oracle_.passable(work.cellToWorld(n))) continue;
+    if (!work.inBounds(n) || !oracle_.passable(n)) continue;  // the cell of its centre is n
     // Only cells the robot can slide to: free on the raw line.
     if (lineOfSight(work, c, n)) return n;
   }
@@ -415,32 +416,63 @@ std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>
     if (const GvdNode* n = sampler_.node(id)) covering.push_back(n);
   }
   std::vector<Point2> stands;
-  for (const frontier::FrontierGroup& g : frontier::findFrontierGroups(work, params_.explorer.uncovered_min_frontier_m)) {
+  std::vector<const GvdNode*> near;
+  std::vector<std::pair<double, CellIndex>> by_distance;
+  // The groups of findFrontierGroups(work), kept up to date from the map deltas.
+  for (const frontier::FrontierGroup& g : grid_frontiers_.groups(work, params_.explorer.uncovered_min_frontier_m)) {
     // Covered when most of its cells lie within (a cell of) a GVD frontier disk.
+    nearCoveringNodes(g, covering, near);
     std::size_t covered = 0;
     for (const CellIndex& c : g.cells) {
       const Point2 p = work.cellToWorld(c);
-      for (const GvdNode* n : covering) {
-        if (distance(p, n->position) <= n->radius_m + 2.0 * work.resolution()) {
+      for (const GvdNode* n : near) {
+        const double reach = n->radius_m + 2.0 * work.resolution();
+        // hypot(dx, dy) >= max(|dx|, |dy|): the box test only skips disks that cannot hold p.
+        if (std::abs(p.x - n->position.x) > reach || std::abs(p.y - n->position.y) > reach) continue;
+        if (distance(p, n->position) <= reach) {
           ++covered;
           break;
         }
       }
     }
     if (2 * covered >= g.cells.size()) continue;
-    // Stand where the robot fits, as close to the group's centroid as possible.
-    std::vector<CellIndex> cells = g.cells;
-    std::sort(cells.begin(), cells.end(), [&](CellIndex a, CellIndex b) {
-      return distance(work.cellToWorld(a), g.centroid) < distance(work.cellToWorld(b), g.centroid);
-    });
-    for (std::size_t k = 0; k < cells.size(); k += std::max<std::size_t>(1, cells.size() / 8)) {
-      if (const auto e = escapeCell(work.cellToWorld(cells[k]))) {
+    // Stand where the robot fits, as close to the group's centroid as possible (the distances
+    // computed once; std::sort sees the same comparisons, so the order is the same).
+    by_distance.clear();
+    for (const CellIndex& c : g.cells) by_distance.emplace_back(distance(work.cellToWorld(c), g.centroid), c);
+    std::sort(by_distance.begin(), by_distance.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    const std::size_t step = std::max<std::size_t>(1, by_distance.size() / 8);
+    for (std::size_t k = 0; k < by_distance.size(); k += step) {
+      if (const auto e = escapeCell(work.cellToWorld(by_distance[k].second))) {
         stands.push_back(work.cellToWorld(*e));
         break;
       }
     }
   }
   return stands;
+}
+
+void GvdtgPlanner::nearCoveringNodes(const frontier::FrontierGroup& g, const std::vector<const GvdNode*>& covering,
+                                     std::vector<const GvdNode*>& near) const {
+  // The nodes whose disk (+ 2 cells) reaches the box of the group's cell centres, in their order.
+  const OccupancyGrid& work = workingMap();
+  Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Point2 hi{-lo.x, -lo.y};
+  for (const CellIndex& c : g.cells) {
+    const Point2 p = work.cellToWorld(c);
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  near.clear();
+  for (const GvdNode* n : covering) {
+    const double reach = n->radius_m + 2.0 * work.resolution() + 1e-6;  // + 1 um: rounding of the box sums
+    if (n->position.x < lo.x - reach || n->position.x > hi.x + reach || n->position.y < lo.y - reach ||
+        n->position.y > hi.y + reach) {
+      continue;
+    }
+    near.push_back(n);
+  }
 }
 
 std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops) {

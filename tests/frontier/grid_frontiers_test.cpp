@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "baselines/grid_text.hpp"
 
 namespace gvdtg::frontier {
@@ -59,6 +61,66 @@ TEST(FrontiersTest, DiagonalNeighboursJoinOneGroup) {
   const auto groups = findFrontierGroups(g, 0.0);
   ASSERT_EQ(groups.size(), 1u);
   EXPECT_EQ(groups[0].cells.size(), 2u);
+}
+
+void expectSameGroups(const std::vector<FrontierGroup>& got, const std::vector<FrontierGroup>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k].cells, want[k].cells) << "group " << k;
+    EXPECT_EQ(got[k].centroid.x, want[k].centroid.x);
+    EXPECT_EQ(got[k].centroid.y, want[k].centroid.y);
+    EXPECT_EQ(got[k].size_m, want[k].size_m);
+  }
+}
+
+TEST(FrontierCellsTest, FollowsAChangeNextToTheTrackedCells) {
+  // The 4 x 4 free block of the first test: 12 frontier cells. Revealing the unknown column
+  // x = 6, y = 2..5 as free moves the east side of the ring out by one cell.
+  OccupancyGrid g(10, 10, 0.05);
+  fillRect(g, 2, 2, 6, 6, CellState::Free);
+  FrontierCells fc;
+  fc.update(g, diff(OccupancyGrid{}, g));
+  EXPECT_EQ(fc.cells().size(), 12u);
+  OccupancyGrid next = g;
+  fillRect(next, 6, 2, 7, 6, CellState::Free);
+  const MapDelta d = diff(g, next);
+  ASSERT_EQ(d.changed.size(), 4u);
+  fc.update(next, d);
+  // Now a 5 x 4 block: its border has 14 cells, and (5, 3), (5, 4) are inside it.
+  EXPECT_EQ(fc.cells().size(), 14u);
+  EXPECT_FALSE(std::binary_search(fc.cells().begin(), fc.cells().end(), next.index(5, 3)));
+  EXPECT_TRUE(std::binary_search(fc.cells().begin(), fc.cells().end(), next.index(6, 3)));
+  expectSameGroups(fc.groups(next, 0.0), findFrontierGroups(next, 0.0));
+}
+
+TEST(FrontierCellsTest, EqualsTheFullScanOnRandomChangingMaps) {
+  // Seeded property test: random maps, random patches of changes (some touching the border),
+  // groups compared after every update, with and without a size filter.
+  for (const std::uint32_t seed : {1u, 2u, 3u, 4u}) {
+    std::mt19937 rng(seed);
+    const int w = 30 + static_cast<int>(rng() % 20), h = 25 + static_cast<int>(rng() % 20);
+    OccupancyGrid g(w, h, 0.05, {-0.3, 0.7});
+    std::uniform_int_distribution<int> state(0, 2);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) g(x, y) = static_cast<CellState>(state(rng));
+    FrontierCells fc;
+    fc.update(g, diff(OccupancyGrid{}, g));
+    for (int step = 0; step < 40; ++step) {
+      OccupancyGrid next = g;
+      const int n = static_cast<int>(rng() % 6);
+      for (int k = 0; k < n; ++k) {
+        const int x0 = static_cast<int>(rng() % w), y0 = static_cast<int>(rng() % h);
+        const int side = 1 + static_cast<int>(rng() % 5);
+        const auto s = static_cast<CellState>(state(rng));
+        for (int y = y0; y < std::min(h, y0 + side); ++y)
+          for (int x = x0; x < std::min(w, x0 + side); ++x) next(x, y) = s;
+      }
+      fc.update(next, diff(g, next));
+      g = next;
+      expectSameGroups(fc.groups(g, 0.0), findFrontierGroups(g, 0.0));
+      expectSameGroups(fc.groups(g, 0.3), findFrontierGroups(g, 0.3));
+    }
+  }
 }
 
 }  // namespace

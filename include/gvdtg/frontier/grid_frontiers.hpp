@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gvdtg/grid/map_delta.hpp"
 #include "gvdtg/grid/occupancy_grid.hpp"
 
 namespace gvdtg::frontier {
@@ -27,5 +28,26 @@ FrontierGroup growFrontierGroup(const OccupancyGrid& map, CellIndex seed, std::v
 /// Every frontier group of the map whose size_m >= min_size_m, ordered by the row-major index of
 /// the group's first cell (deterministic).
 std::vector<FrontierGroup> findFrontierGroups(const OccupancyGrid& map, double min_size_m);
+
+/// The frontier cells of a map kept up to date from its deltas, so that the groups cost what the
+/// frontier holds, not what the map holds: a cell's frontier status depends on it and its 8
+/// neighbours only, so only cells within one cell of a changed cell are re-tested.
+/// groups() returns exactly what findFrontierGroups() returns on the map of the last update().
+class FrontierCells {
+ public:
+  /// Adopts `map`, which differs from the map of the previous call exactly in `delta.changed`.
+  /// The first call, `delta.full_reset` or a new map size rescans the whole map.
+  void update(const OccupancyGrid& map, const MapDelta& delta);
+  /// findFrontierGroups(map, min_size_m), for the same `map` as the last update().
+  std::vector<FrontierGroup> groups(const OccupancyGrid& map, double min_size_m) const;
+  /// Frontier cells, linear indices ascending.
+  const std::vector<std::size_t>& cells() const { return cells_; }
+
+ private:
+  int width_ = -1;
+  int height_ = -1;
+  std::vector<std::size_t> cells_;
+  std::vector<std::size_t> scratch_;
+};
 
 }  // namespace gvdtg::frontier

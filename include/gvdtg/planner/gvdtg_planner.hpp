@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/frontier/morphological_detector.hpp"
 #include "gvdtg/gvd/denoiser.hpp"
 #include "gvdtg/gvd/hierarchical_sampler.hpp"
@@ -99,6 +100,9 @@ class GvdtgPlanner : public ExplorationPlanner {
   mutable int escape_radius_ = -1;
   // Stand points of the grid frontier groups no GVD frontier disk covers (explorer.uncovered_frontiers).
   std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids) const;
+  /// The nodes of `covering` whose disk (grown by 2 cells) can hold a cell of `g`, in order.
+  void nearCoveringNodes(const frontier::FrontierGroup& g, const std::vector<const GvdNode*>& covering,
+                         std::vector<const GvdNode*>& near) const;
   /// A candidate as the tour ordering sees it (viewpoint.tour).
   struct TourStop {
     Point2 target;
@@ -119,6 +123,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   topology::MeanShift clusters_;
   topology::TopoGraph graph_;
   frontier::MorphologicalDetector detector_;
+  frontier::FrontierCells grid_frontiers_;  ///< the working map's grid frontier cells (explorer.uncovered_frontiers)
   ViewpointSelector selector_;
   OccupancyGrid raw_prev_;
   OccupancyGrid working_prev_;

@@ -475,6 +475,55 @@ void GvdtgPlanner::nearCoveringNodes(const frontier::FrontierGroup& g, const std
   }
 }
 
+std::vector<double> GvdtgPlanner::tourDistances(const std::vector<TourStop>& stops,
+                                                const std::vector<std::size_t>& members) {
+  // Distances between stops: straight when short and connected, else through the graph between
+  // their anchors plus both final legs; 1.5 x straight when a stop has no anchor or the graph
+  // does not join them. The graph distances of all pairs come from one TopoGraph::distancesFrom()
+  // call (one search per distinct first anchor, stopped once its targets are settled).
+  const std::size_t n = members.size();
+  std::vector<double> d(n * n, 0.0);
+  struct Need {
+    std::size_t i, j, source, target;
+  };
+  std::vector<Need> needs;
+  std::unordered_map<std::uint32_t, std::size_t> source_of;  // anchor key -> index into sources
+  std::vector<Point2> sources;
+  std::vector<std::vector<topology::VertexRef>> targets;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const TourStop& a = stops[members[i]];
+      const TourStop& b = stops[members[j]];
+      const double e = distance(a.target, b.target);
+      if (e <= kTourStraightM && oracle_.connected(a.target, b.target)) {
+        d[i * n + j] = d[j * n + i] = e;
+        continue;
+      }
+      if (!a.anchor || !b.anchor) {
+        d[i * n + j] = d[j * n + i] = 1.5 * e;
+        continue;
+      }
+      const auto [it, fresh] = source_of.emplace(topology::TopoGraph::keyOf(*a.anchor), sources.size());
+      if (fresh) {
+        sources.push_back(graph_.position(*a.anchor));
+        targets.emplace_back();
+      }
+      needs.push_back({i, j, it->second, targets[it->second].size()});
+      targets[it->second].push_back(*b.anchor);
+    }
+  }
+  const std::vector<std::vector<double>> through = graph_.distancesFrom(sources, targets, oracle_);
+  for (const Need& nd : needs) {
+    const TourStop& a = stops[members[nd.i]];
+    const TourStop& b = stops[members[nd.j]];
+    double v = through[nd.source][nd.target] + distance(graph_.position(*a.anchor), a.target) +
+               distance(graph_.position(*b.anchor), b.target);
+    if (!std::isfinite(v)) v = 1.5 * distance(a.target, b.target);
+    d[nd.i * n + nd.j] = d[nd.j * n + nd.i] = v;
+  }
+  return d;
+}
+
 std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops) {
   const ViewpointParams& vp = params_.viewpoint;
   // The cheapest stops by C (blacklisted ones left out) make the tour; the others get the
@@ -491,29 +540,7 @@ std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops
   std::vector<double> out(stops.size(), 0.0);
   const std::size_t n = members.size();
   if (n < 2) return out;
-  // Distances between stops: straight when short and connected, else through the graph between
-  // their anchors (one Dijkstra per distinct anchor) plus both final legs; 1.5 × straight when
-  // a stop has no anchor or the graph does not join them.
-  std::unordered_map<std::uint32_t, topology::ShortestPathTree> trees;
-  auto graphDistance = [&](const TourStop& a, const TourStop& b) -> double {
-    if (!a.anchor || !b.anchor) return std::numeric_limits<double>::infinity();
-    const std::uint32_t key = topology::TopoGraph::keyOf(*a.anchor);
-    auto it = trees.find(key);
-    if (it == trees.end()) it = trees.emplace(key, graph_.shortestPaths(graph_.position(*a.anchor), oracle_)).first;
-    return it->second.distanceTo(*b.anchor) + distance(graph_.position(*a.anchor), a.target) +
-           distance(graph_.position(*b.anchor), b.target);
-  };
-  std::vector<double> d(n * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const TourStop& a = stops[members[i]];
-      const TourStop& b = stops[members[j]];
-      const double e = distance(a.target, b.target);
-      double v = e <= kTourStraightM && oracle_.connected(a.target, b.target) ? e : graphDistance(a, b);
-      if (!std::isfinite(v)) v = 1.5 * e;
-      d[i * n + j] = d[j * n + i] = v;
-    }
-  }
+  const std::vector<double> d = tourDistances(stops, members);
   const std::vector<double> tours = onwardTourLengths(d, n);
   const double longest = *std::max_element(tours.begin(), tours.end());
   std::fill(out.begin(), out.end(), longest);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <queue>
 #include <string>
@@ -493,6 +494,92 @@ ShortestPathTree TopoGraph::shortestPaths(Point2 from, ConnectivityOracle& oracl
     }
   }
   return tree;
+}
+
+std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Point2>& sources,
+                                                          const std::vector<std::vector<VertexRef>>& targets,
+                                                          ConnectivityOracle& oracle) const {
+  if (sources.size() != targets.size()) {
+    throw InvalidParamsError("TopoGraph::distancesFrom(): " + std::to_string(sources.size()) + " sources but " +
+                             std::to_string(targets.size()) + " target lists; expected one list per source");
+  }
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> out(sources.size());
+  for (std::size_t s = 0; s < sources.size(); ++s) out[s].assign(targets[s].size(), kInf);
+  if (sources.empty()) return out;
+  // Snapshot: dense vertex numbers, adjacency in CSR form with the edge lengths. Dijkstra's
+  // settled distances are min over neighbours of fl(d(u) + length), whatever the order the
+  // neighbours are relaxed in, so they equal shortestPaths()'s.
+  std::unordered_map<std::uint32_t, int> dense;
+  dense.reserve(adjacency_.size());
+  std::vector<int> start{0};
+  std::vector<int> to;
+  std::vector<double> len;
+  for (const auto& [k, adj] : adjacency_) dense.emplace(k, static_cast<int>(dense.size()));
+  std::vector<std::uint32_t> keys(dense.size());
+  for (const auto& [k, i] : dense) keys[static_cast<std::size_t>(i)] = k;
+  start.reserve(keys.size() + 1);
+  for (const std::uint32_t k : keys) {
+    for (const std::uint32_t w : adjacency_.at(k)) {
+      to.push_back(dense.at(w));
+      len.push_back(edges_.at(pairKey(k, w)).length_m);
+    }
+    start.push_back(static_cast<int>(to.size()));
+  }
+  const std::size_t n = keys.size();
+  std::vector<double> dist(n, kInf);
+  std::vector<std::uint8_t> done(n, 0);
+  std::vector<int> touched;
+  std::vector<int> wanted(n, 0);  // per vertex: how many of the current source's targets it is
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    ShortestPathTree tree;
+    if (!attachSource(sources[s], oracle, tree)) continue;
+    int left = 0;
+    for (const VertexRef& t : targets[s]) {
+      auto it = dense.find(keyOf(t));
+      if (it != dense.end() && wanted[static_cast<std::size_t>(it->second)]++ == 0) ++left;
+    }
+    const int src = dense.at(keyOf(tree.attach));
+    dist[static_cast<std::size_t>(src)] = 0.0;
+    touched.push_back(src);
+    open.push({0.0, src});
+    while (!open.empty() && left > 0) {
+      const auto [d, v] = open.top();
+      open.pop();
+      const auto vi = static_cast<std::size_t>(v);
+      if (done[vi]) continue;
+      done[vi] = 1;
+      if (wanted[vi] > 0) --left;
+      for (int e = start[vi]; e < start[vi + 1]; ++e) {
+        const auto w = static_cast<std::size_t>(to[static_cast<std::size_t>(e)]);
+        const double nd = d + len[static_cast<std::size_t>(e)];
+        if (nd < dist[w]) {
+          if (dist[w] == kInf) touched.push_back(static_cast<int>(w));
+          dist[w] = nd;
+          open.push({nd, static_cast<int>(w)});
+        }
+      }
+    }
+    for (std::size_t t = 0; t < targets[s].size(); ++t) {
+      auto it = dense.find(keyOf(targets[s][t]));
+      if (it == dense.end()) continue;
+      const auto ti = static_cast<std::size_t>(it->second);
+      if (done[ti]) out[s][t] = tree.attach_length_m + dist[ti];
+    }
+    for (const VertexRef& t : targets[s]) {
+      auto it = dense.find(keyOf(t));
+      if (it != dense.end()) wanted[static_cast<std::size_t>(it->second)] = 0;
+    }
+    for (const int v : touched) {
+      dist[static_cast<std::size_t>(v)] = kInf;
+      done[static_cast<std::size_t>(v)] = 0;
+    }
+    touched.clear();
+    open = {};
+  }
+  return out;
 }
 
 GraphPath TopoGraph::pathTo(const ShortestPathTree& tree, VertexRef to) const {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 #include <set>
@@ -245,6 +246,51 @@ TEST(TopoGraphTest, DijkstraMatchesBellmanFordAndPathsAreConsistent) {
   // Unknown target, and a source in a blocked cell.
   EXPECT_FALSE(graph.pathTo(tree, {VertexType::Gvd, 99999}).found);
   EXPECT_FALSE(graph.shortestPaths(g.cellToWorld(CellIndex{0, 0}), o).attached);
+}
+
+TEST(TopoGraphTest, DistancesFromEqualTheFullTreesBitForBit) {
+  // Random graphs with several components: every source (vertex positions, points off them, a
+  // blocked cell) against a random target list (repeats, another component, a missing vertex).
+  std::mt19937 rng(11);
+  std::size_t finite = 0, infinite = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const OccupancyGrid g = testing::randomMap(rng, 80, 60, 14, 2);
+    ConnectivityOracle o;
+    o.reset(g);
+    MeanShift ms;
+    ms.compute(testing::randomNodes(rng, g, 90, 0.15), o);
+    TopoGraph graph;
+    graph.rebuild(ms, o);
+    std::vector<VertexRef> vertices;
+    for (const Edge& e : graph.edges()) vertices.push_back(e.a), vertices.push_back(e.b);
+    ASSERT_FALSE(vertices.empty());
+    std::vector<Point2> sources{g.cellToWorld(CellIndex{0, 0})};
+    std::vector<std::vector<VertexRef>> targets(1, {vertices.front()});
+    for (int s = 0; s < 12; ++s) {
+      const VertexRef v = vertices[rng() % vertices.size()];
+      sources.push_back(graph.position(v) + (s % 2 ? Point2{0.02, -0.01} : Point2{}));
+      std::vector<VertexRef> t{VertexRef{VertexType::Gvd, 99999}};
+      for (int k = 0; k < 1 + static_cast<int>(rng() % 8); ++k) t.push_back(vertices[rng() % vertices.size()]);
+      t.push_back(t.back());
+      targets.push_back(t);
+    }
+    const auto got = graph.distancesFrom(sources, targets, o);
+    ASSERT_EQ(got.size(), sources.size());
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const ShortestPathTree tree = graph.shortestPaths(sources[s], o);
+      ASSERT_EQ(got[s].size(), targets[s].size());
+      for (std::size_t t = 0; t < targets[s].size(); ++t) {
+        const double want = tree.distanceTo(targets[s][t]);
+        EXPECT_EQ(got[s][t], want) << "trial " << trial << " source " << s << " target " << t;
+        (std::isfinite(want) ? finite : infinite) += 1;
+      }
+    }
+  }
+  EXPECT_GT(finite, 50u);
+  EXPECT_GT(infinite, 12u);  // more than the missing vertex and the blocked source alone
+  ConnectivityOracle o;
+  o.reset(room(10, 10));
+  EXPECT_THROW(TopoGraph().distancesFrom({Point2{}}, {}, o), InvalidParamsError);
 }
 
 TEST(TopoGraphTest, IncrementalExplorationMatchesFreeSpaceEveryCycle) {

@@ -111,6 +111,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   };
   /// Per stop: the onward tour length from it through the other stops [m] (see ViewpointParams::tour).
   std::vector<double> onwardTours(const std::vector<TourStop>& stops);
+  /// The tour's n x n distance matrix (row-major) between stops[members[k]].
+  std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   void fillDebug(Plan& plan) const;
 
   struct Fallback;  ///< the grid frontier planner used when no GVD cell is a frontier

@@ -104,6 +104,13 @@ class TopoGraph {
   GraphPath shortestPath(Point2 from, VertexRef to, ConnectivityOracle& oracle) const;
   /// Dijkstra from `from` to every vertex.
   ShortestPathTree shortestPaths(Point2 from, ConnectivityOracle& oracle) const;
+  /// Route lengths [m] from each of `sources` to each of its `targets`: result[s][t] ==
+  /// shortestPaths(sources[s], oracle).distanceTo(targets[s][t]) (+inf when unreachable or not a
+  /// vertex), bit for bit. One array snapshot of the graph serves every source, and each search
+  /// stops once all its targets are settled. @throw InvalidParamsError if the two sizes differ.
+  std::vector<std::vector<double>> distancesFrom(const std::vector<Point2>& sources,
+                                                 const std::vector<std::vector<VertexRef>>& targets,
+                                                 ConnectivityOracle& oracle) const;
   /// Route to `to` read from a tree computed by shortestPaths().
   GraphPath pathTo(const ShortestPathTree& tree, VertexRef to) const;
 

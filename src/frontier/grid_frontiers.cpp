@@ -69,6 +69,7 @@ void FrontierCells::update(const OccupancyGrid& map, const MapDelta& delta) {
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x)
         if (isFrontierCell(map, x, y)) cells_.push_back(map.index(x, y));
+    indexRows();
     return;
   }
   if (delta.changed.empty()) return;
@@ -88,27 +89,66 @@ void FrontierCells::update(const OccupancyGrid& map, const MapDelta& delta) {
     const CellIndex c = map.cellOf(i);
     if (isFrontierCell(map, c.x, c.y)) cells_.push_back(i);
   }
+  indexRows();
+}
+
+void FrontierCells::indexRows() {
+  row_start_.assign(static_cast<std::size_t>(height_) + 1, 0);
+  const auto w = static_cast<std::size_t>(width_);
+  for (const std::size_t i : cells_) ++row_start_[i / w + 1];
+  for (std::size_t y = 1; y < row_start_.size(); ++y) row_start_[y] += row_start_[y - 1];
 }
 
 std::vector<FrontierGroup> FrontierCells::groups(const OccupancyGrid& map, double min_size_m) const {
   // Same scan as findFrontierGroups(): groups start at the untaken frontier cells in row-major
-  // order and grow in the same breadth-first order; `taken` is kept per frontier cell.
+  // order and grow breadth-first, neighbours in the same (dy, dx) order as growGroup(). The
+  // neighbours' slots in cells_ come from one merge walk of each row with the rows beside it.
+  const std::size_t n = cells_.size();
+  const auto w = static_cast<std::size_t>(width_);
+  std::vector<std::int32_t> nb(9 * n, -1);  // nb[9k + 3(dy + 1) + dx + 1] = slot of that neighbour
+  for (std::size_t y = 0; y < static_cast<std::size_t>(height_); ++y) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      if ((dy < 0 && y == 0) || (dy > 0 && y + 1 == static_cast<std::size_t>(height_))) continue;
+      const std::size_t ny = y + static_cast<std::size_t>(dy + 1) - 1;  // y + dy
+      const std::size_t base = ny * w;
+      std::size_t q = row_start_[ny];
+      const std::size_t end = row_start_[ny + 1];
+      for (std::size_t k = row_start_[y]; k < row_start_[y + 1]; ++k) {
+        const std::size_t x = cells_[k] - y * w;
+        while (q < end && cells_[q] - base + 1 < x) ++q;  // first cell of row ny at x - 1 or later
+        for (std::size_t t = q; t < end && cells_[t] - base <= x + 1; ++t) {
+          const int dx = static_cast<int>(cells_[t] - base) - static_cast<int>(x);
+          if (dx == 0 && dy == 0) continue;
+          nb[9 * k + static_cast<std::size_t>(3 * (dy + 1) + dx + 1)] = static_cast<std::int32_t>(t);
+        }
+      }
+    }
+  }
   std::vector<FrontierGroup> out;
-  std::vector<std::uint8_t> taken(cells_.size(), 0);
-  auto slot = [&](std::size_t i) {
-    return static_cast<std::size_t>(std::lower_bound(cells_.begin(), cells_.end(), i) - cells_.begin());
-  };
-  for (std::size_t k = 0; k < cells_.size(); ++k) {
+  std::vector<std::uint8_t> taken(n, 0);
+  std::vector<std::size_t> queue;
+  for (std::size_t k = 0; k < n; ++k) {
     if (taken[k]) continue;
     taken[k] = 1;
-    FrontierGroup g = growGroup(map, map.cellOf(cells_[k]), [&](int x, int y) {
-      if (!map.inBounds(x, y)) return false;
-      const std::size_t i = map.index(x, y);
-      const std::size_t s = slot(i);
-      if (s == cells_.size() || cells_[s] != i || taken[s]) return false;
-      taken[s] = 1;
-      return true;
-    });
+    queue.assign(1, k);
+    FrontierGroup g;
+    double sx = 0.0, sy = 0.0;
+    for (std::size_t h = 0; h < queue.size(); ++h) {
+      const CellIndex c = map.cellOf(cells_[queue[h]]);
+      g.cells.push_back(c);
+      const Point2 p = map.cellToWorld(c);
+      sx += p.x;
+      sy += p.y;
+      for (std::size_t m = 0; m < 9; ++m) {
+        const std::int32_t t = nb[9 * queue[h] + m];
+        if (t < 0 || taken[static_cast<std::size_t>(t)]) continue;
+        taken[static_cast<std::size_t>(t)] = 1;
+        queue.push_back(static_cast<std::size_t>(t));
+      }
+    }
+    const double cnt = static_cast<double>(g.cells.size());
+    g.centroid = {sx / cnt, sy / cnt};
+    g.size_m = cnt * map.resolution();
     if (g.size_m + 1e-9 >= min_size_m) out.push_back(std::move(g));
   }
   return out;

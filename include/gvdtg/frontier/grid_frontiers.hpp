@@ -44,9 +44,11 @@ class FrontierCells {
   const std::vector<std::size_t>& cells() const { return cells_; }
 
  private:
+  void indexRows();
   int width_ = -1;
   int height_ = -1;
   std::vector<std::size_t> cells_;
+  std::vector<std::uint32_t> row_start_;  // cells_[row_start_[y] .. row_start_[y + 1]) lie in row y
   std::vector<std::size_t> scratch_;
 };
 

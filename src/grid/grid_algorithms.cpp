@@ -119,7 +119,7 @@ std::vector<CellIndex> supercoverLine(CellIndex a, CellIndex b) {
 }
 
 bool lineOfSight(const OccupancyGrid& grid, CellIndex a, CellIndex b) {
-  return forEachSupercoverCell(a, b, [&](int x, int y) { return grid.isFree(x, y); });
+  return walkSupercover(a, b, [&](int x, int y) { return grid.isFree(x, y); });  // inlined walk, same cells
 }
 
 std::vector<CellIndex> diskOffsets(double radius_cells) {

@@ -171,6 +171,7 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
 
   t = Clock::now();
   const MapDelta mask_delta = oracle_.update(work, work_delta);
+  dropEscapeCache(work, work_delta, mask_delta);
   timings_.connectivity_ms = msSince(t);
 
   t = Clock::now();
@@ -213,6 +214,15 @@ std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
   const OccupancyGrid& work = workingMap();
   const CellIndex c = work.worldToCell(p);
   if (oracle_.passable(p)) return c;
+  if (!work.inBounds(c)) return escapeSearch(c);
+  // The answer depends on the map and mask inside the window only (dropEscapeCache()).
+  const auto [it, fresh] = escape_cache_.try_emplace(work.index(c));
+  if (fresh) it->second = escapeSearch(c);
+  return it->second;
+}
+
+std::optional<CellIndex> GvdtgPlanner::escapeSearch(CellIndex c) const {
+  const OccupancyGrid& work = workingMap();
   const int r = static_cast<int>(std::ceil(0.5 / work.resolution()));
   if (escape_offsets_.empty() || escape_radius_ != r) {
     escape_radius_ = r;
@@ -231,6 +241,24 @@ std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
     if (lineOfSight(work, c, n)) return n;
   }
   return std::nullopt;
+}
+
+void GvdtgPlanner::dropEscapeCache(const OccupancyGrid& work, const MapDelta& work_delta, const MapDelta& mask_delta) {
+  // An entry read the working map and the mask inside its window (the search offsets and the
+  // lines of sight to them, which stay in the box of their two ends): drop it when a change
+  // reaches that box.
+  if (escape_cache_.empty()) return;
+  if (work_delta.full_reset || mask_delta.full_reset || escape_radius_ < 0 || escape_cache_.size() > 200000) {
+    escape_cache_.clear();
+    return;
+  }
+  if (work_delta.changed.empty() && mask_delta.changed.empty()) return;
+  const int r = escape_radius_;
+  std::erase_if(escape_cache_, [&](const auto& entry) {
+    const CellIndex c = work.cellOf(entry.first);
+    const CellRect window{c.x - r, c.y - r, c.x + r + 1, c.y + r + 1};
+    return !window.intersected(work_delta.bbox).empty() || !window.intersected(mask_delta.bbox).empty();
+  });
 }
 
 std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "gvdtg/frontier/grid_frontiers.hpp"
@@ -98,6 +99,10 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::optional<CellIndex> escapeCell(Point2 p) const;
   mutable std::vector<CellIndex> escape_offsets_;  // escapeCell()'s window, nearest first
   mutable int escape_radius_ = -1;
+  std::optional<CellIndex> escapeSearch(CellIndex c) const;  // escapeCell() for a blocked cell, uncached
+  /// Drops the escapeCell() answers whose window a working-map or mask change reaches.
+  void dropEscapeCache(const OccupancyGrid& work, const MapDelta& work_delta, const MapDelta& mask_delta);
+  mutable std::unordered_map<std::size_t, std::optional<CellIndex>> escape_cache_;  // by cell index
   // Stand points of the grid frontier groups no GVD frontier disk covers (explorer.uncovered_frontiers).
   std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids) const;
   /// The nodes of `covering` whose disk (grown by 2 cells) can hold a cell of `g`, in order.

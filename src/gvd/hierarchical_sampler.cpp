@@ -21,7 +21,7 @@ constexpr double kEps = 1e-9;
 }
 
 CellIndex roundCell(double x, double y) {
-  return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))};
+  return {internal::roundHalfAway(x), internal::roundHalfAway(y)};
 }
 
 }  // namespace

@@ -142,7 +142,7 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
   best.distance = std::numeric_limits<double>::infinity();
   double best2 = bound * bound;
   const int b = static_cast<int>(std::ceil(bound));
-  const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+  const int cx = roundHalfAway(px), cy = roundHalfAway(py);
   // Pruning by the shrinking best distance keeps the result exact: a skipped bucket holds only
   // obstacles with d2 > best2, which would not replace the best (ties keep the first found).
   forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, px, py, best2, [&](const CellIndex& o) {
@@ -161,7 +161,7 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
 
 void ObstacleIndex::within(double px, double py, double bound, std::vector<CellIndex>& out) const {
   const int b = static_cast<int>(std::ceil(bound));
-  const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+  const int cx = roundHalfAway(px), cy = roundHalfAway(py);
   const double b2 = bound * bound;
   forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, px, py, b2, [&](const CellIndex& o) {
     const double dx = o.x - px, dy = o.y - py;
@@ -173,7 +173,7 @@ void ObstacleIndex::within(double px, double py, double bound, std::vector<CellI
 bool ObstacleIndex::anyWithin(double px, double py, double bound) const {
   bool any = false;
   const int b = static_cast<int>(std::ceil(bound));
-  const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+  const int cx = roundHalfAway(px), cy = roundHalfAway(py);
   const double b2 = bound * bound;
   forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, px, py, b2, [&](const CellIndex& o) {
     const double dx = o.x - px, dy = o.y - py;

@@ -100,6 +100,20 @@ TEST(ObstacleIndexTest, QueriesMatchBruteForceUnderIncrementalChanges) {
   }
 }
 
+TEST(ObstacleIndexTest, RoundHalfAwayEqualsLround) {
+  // Halves, their neighbours one ulp away, negatives, and random values over the map range.
+  std::vector<double> vs{0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 0.49999999999999994, -0.49999999999999994,
+                         1e9 + 0.5, -1e9 - 0.5, 2147483646.4};
+  for (int k = -300; k <= 300; ++k) {
+    const double h = k + 0.5;
+    vs.insert(vs.end(), {h, std::nextafter(h, 1e300), std::nextafter(h, -1e300), static_cast<double>(k)});
+  }
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-5000.0, 5000.0);
+  for (int k = 0; k < 20000; ++k) vs.push_back(u(rng));
+  for (const double v : vs) ASSERT_EQ(roundHalfAway(v), static_cast<int>(std::lround(v))) << v;
+}
+
 TEST(ObstacleIndexTest, ChebyshevReachRespectsStepAndCap) {
   OccupancyGrid g(101, 101, 0.05, {}, CellState::Free);
   g(50, 60) = CellState::Occupied;  // Chebyshev distance 10 from (50, 50)

@@ -11,6 +11,14 @@
 
 namespace gvdtg::gvd::internal {
 
+/// std::lround(v) for |v| < 2^31 (half away from zero), inlined: libm's lround is a call, and the
+/// GVD queries round every query point. v - trunc(v) is exact in that range.
+inline int roundHalfAway(double v) {
+  const auto t = static_cast<long long>(v);
+  const double f = v - static_cast<double>(t);
+  return static_cast<int>(f >= 0.5 ? t + 1 : (f <= -0.5 ? t - 1 : t));
+}
+
 /// Holds every boundary obstacle cell of a grid in square buckets of kBucket × kBucket cells.
 /// A boundary obstacle is an Occupied cell with at least one non-Occupied 8-neighbour, plus the
 /// ring of virtual cells just outside the map (the map edge is a wall). The nearest obstacle of
@@ -50,7 +58,7 @@ class ObstacleIndex {
   /// changes when any of its cells is inserted or erased.
   static CellRect queryBox(double px, double py, double bound) {
     const int b = static_cast<int>(std::ceil(bound));
-    const int cx = static_cast<int>(std::lround(px)), cy = static_cast<int>(std::lround(py));
+    const int cx = roundHalfAway(px), cy = roundHalfAway(py);
     auto lo = [](int v) { return ((v < -1 ? -1 : v) + 1) / kBucket * kBucket - 1; };
     auto hi = [](int v) { return ((v < -1 ? -1 : v) + 1) / kBucket * kBucket - 1 + kBucket; };  // exclusive
     return {lo(cx - b - 1), lo(cy - b - 1), hi(cx + b + 1), hi(cy + b + 1)};

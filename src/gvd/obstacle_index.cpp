@@ -143,18 +143,61 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
   double best2 = bound * bound;
   const int b = static_cast<int>(std::ceil(bound));
   const int cx = roundHalfAway(px), cy = roundHalfAway(py);
-  // Pruning by the shrinking best distance keeps the result exact: a skipped bucket holds only
-  // obstacles with d2 > best2, which would not replace the best (ties keep the first found).
-  forEachInBox(cx - b - 1, cy - b - 1, cx + b + 1, cy + b + 1, px, py, best2, [&](const CellIndex& o) {
-    const double dx = o.x - px, dy = o.y - py;
-    const double d2 = dx * dx + dy * dy;
-    if (d2 < best2 || (!best.found && d2 <= best2)) {
-      best2 = d2;
-      best.cell = o;
-      best.found = true;
+  const int x0 = std::max(cx - b - 1, -1), y0 = std::max(cy - b - 1, -1);
+  const int x1 = std::min(cx + b + 1, w_), y1 = std::min(cy + b + 1, h_);
+  if (x1 < x0 || y1 < y0) return best;
+  // forEachInBox()'s bucket order and pruning, without its per-obstacle box test: an obstacle
+  // outside the box lies more than b + 1 >= bound + 1 from (px, py) on one axis, so it fails
+  // d2 <= best2 <= bound² anyway. Pruning by the shrinking best distance keeps the result
+  // exact: a skipped bucket holds only obstacles with d2 > best2, which would not replace the
+  // best (ties keep the first found) = nearestReference().
+  for (int by = (y0 + 1) / kBucket; by <= (y1 + 1) / kBucket; ++by) {
+    const double cy0 = by * kBucket - 1, cy1 = cy0 + kBucket - 1;
+    const double ey = std::max({0.0, cy0 - py, py - cy1});
+    if (ey * ey > best2) continue;
+    for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket; ++bx) {
+      const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
+      const double ex = std::max({0.0, cx0 - px, px - cx1});
+      if (ex * ex + ey * ey > best2) continue;
+      for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
+        const double dx = o.x - px, dy = o.y - py;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < best2 || (!best.found && d2 <= best2)) {
+          best2 = d2;
+          best.cell = o;
+          best.found = true;
+        }
+      }
     }
-    return true;
-  });
+  }
+  if (best.found) best.distance = std::sqrt(best2);
+  return best;
+}
+
+ObstacleIndex::Nearest ObstacleIndex::nearestReference(double px, double py, double bound) const {
+  // Every obstacle of the query box in bucket-row order, no pruning: the tie rule nearest() keeps.
+  Nearest best;
+  best.distance = std::numeric_limits<double>::infinity();
+  double best2 = bound * bound;
+  const int b = static_cast<int>(std::ceil(bound));
+  const int cx = roundHalfAway(px), cy = roundHalfAway(py);
+  const int x0 = std::max(cx - b - 1, -1), y0 = std::max(cy - b - 1, -1);
+  const int x1 = std::min(cx + b + 1, w_), y1 = std::min(cy + b + 1, h_);
+  if (x1 < x0 || y1 < y0) return best;
+  for (int by = (y0 + 1) / kBucket; by <= (y1 + 1) / kBucket; ++by) {
+    for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket; ++bx) {
+      for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
+        if (o.x < x0 || o.x > x1 || o.y < y0 || o.y > y1) continue;
+        const double dx = o.x - px, dy = o.y - py;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < best2 || (!best.found && d2 <= best2)) {
+          best2 = d2;
+          best.cell = o;
+          best.found = true;
+        }
+      }
+    }
+  }
   if (best.found) best.distance = std::sqrt(best2);
   return best;
 }

@@ -114,6 +114,44 @@ TEST(ObstacleIndexTest, RoundHalfAwayEqualsLround) {
   for (const double v : vs) ASSERT_EQ(roundHalfAway(v), static_cast<int>(std::lround(v))) << v;
 }
 
+TEST(ObstacleIndexTest, PrunedNearestKeepsTheUnprunedTieRule) {
+  // Integer and half-integer query points make many equidistant obstacles: the pruned search
+  // must return the very cell of the unpruned bucket-order scan, for small and large bounds,
+  // near the map edge too, with the index reordered by incremental erases and inserts.
+  std::mt19937 rng(23);
+  OccupancyGrid g = randomGrid(rng, 61, 53, 0.05);
+  ObstacleIndex idx;
+  idx.reset(g);
+  std::uniform_int_distribution<int> px(0, 60), py(0, 52), st(0, 2), half(0, 2);
+  std::size_t found = 0, ties = 0;
+  for (int round = 0; round < 30; ++round) {
+    std::vector<CellIndex> changed;
+    for (int k = 0; k < 20; ++k) {
+      const CellIndex c{px(rng), py(rng)};
+      g(c.x, c.y) = static_cast<CellState>(st(rng));
+      changed.push_back(c);
+    }
+    idx.update(g, changed);
+    for (int k = 0; k < 60; ++k) {
+      const double qx = px(rng) + 0.5 * half(rng), qy = py(rng) + 0.5 * half(rng);
+      for (const double bound : {1.0, 2.5, 6.0, 17.3, 40.0}) {
+        const auto want = idx.nearestReference(qx, qy, bound);
+        const auto got = idx.nearest(qx, qy, bound);
+        ASSERT_EQ(got.found, want.found) << qx << "," << qy << " bound " << bound;
+        if (!want.found) continue;
+        ++found;
+        ASSERT_EQ(got.cell, want.cell) << qx << "," << qy << " bound " << bound;
+        ASSERT_EQ(got.distance, want.distance);
+        std::vector<CellIndex> at;
+        idx.within(qx, qy, want.distance + 1e-9, at);
+        ties += at.size() > 1 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(found, 3000u);
+  EXPECT_GT(ties, 300u);  // the tie rule is exercised
+}
+
 TEST(ObstacleIndexTest, ChebyshevReachRespectsStepAndCap) {
   OccupancyGrid g(101, 101, 0.05, {}, CellState::Free);
   g(50, 60) = CellState::Occupied;  // Chebyshev distance 10 from (50, 50)

@@ -49,6 +49,8 @@ class ObstacleIndex {
   };
   /// Exact nearest obstacle to point (px, py) among those within `bound` cells.
   Nearest nearest(double px, double py, double bound) const;
+  /// nearest() without any pruning (reference for tests): same cell, same distance.
+  Nearest nearestReference(double px, double py, double bound) const;
   /// Appends every obstacle at distance < `bound` from (px, py).
   void within(double px, double py, double bound, std::vector<CellIndex>& out) const;
   /// True if some obstacle lies at distance < `bound` from (px, py).

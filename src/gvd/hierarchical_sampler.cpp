@@ -211,15 +211,23 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
     // Dense-window candidates are re-tried every update; their evaluation is reused while no
     // cell it read has changed (invalidateEvals), which gives the same answer as evaluating.
     const bool in_dense = dense_.contains(cands[k].x, cands[k].y);
-    if (auto it = in_dense ? evals_.find(i) : evals_.end(); it != evals_.end()) {
+    auto it = in_dense ? evals_.find(i) : evals_.end();
+    if (it != evals_.end() && it->second.covered && !discardable(it->second.cell)) {
+      evals_.erase(it);  // stopped early, and its point is free again: finish the evaluation
+      it = evals_.end();
+    }
+    if (it != evals_.end()) {
       ok = it->second.ok;
       p.cell = it->second.cell;
       p.r_cells = it->second.r_cells;
       ++stats_.cached;
+      if (it->second.covered) ++stats_.covered;
     } else {
       Reads reads;
-      ok = evaluate(cands[k], p, reads);
-      if (in_dense) evals_[i] = CachedEval{ok, p.cell, p.r_cells, reads};
+      const Eval e = evaluate(cands[k], p, reads, true);
+      ok = e == Eval::Proposed;
+      if (e == Eval::Covered) ++stats_.covered;
+      if (in_dense) evals_[i] = CachedEval{ok, e == Eval::Covered, p.cell, p.r_cells, reads};
     }
     if (ok) {
       p.order = k;
@@ -238,7 +246,13 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
   }
 }
 
-bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out, Reads& reads) const {
+bool HierarchicalSampler::discardable(CellIndex c) const {
+  const std::size_t i = map_.index(c);
+  return nodeAt(i) >= 0 || (params_.coverage && cover_[i] != 0);
+}
+
+HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& out, Reads& reads, bool defer,
+                                                        CellIndex* retracted) const {
   // `reads` collects every cell the answer depends on (CachedEval): the candidate cell, the map
   // cells tested, and the boxes of the obstacle queries.
   using internal::ObstacleIndex;
@@ -252,7 +266,7 @@ bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out, Reads& reads) con
   auto open = [&](CellIndex at) {
     out.cell = at;
     out.r_cells = r_max_c_;
-    return params_.open_space_nodes;
+    return params_.open_space_nodes ? Eval::Proposed : Eval::Rejected;
   };
   // Growing square window (the paper's Manhattan/Chebyshev estimate), then the exact distance.
   const auto reach = obstacles_->chebyshevReach(c.x, c.y, r0, params_.dr_cells, r_cap);
@@ -261,9 +275,9 @@ bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out, Reads& reads) con
   if (!reach) return open(c);
   readObs(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
   const auto n0 = obstacles_->nearest(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
-  if (!n0.found) return false;
+  if (!n0.found) return Eval::Rejected;
   if (n0.distance >= r_max_c_) return open(c);
-  if (n0.distance <= kEps) return false;
+  if (n0.distance <= kEps) return Eval::Rejected;
   // Retraction: walk away from the nearest obstacle while the clearance keeps growing, i.e. up
   // to the bisector between it and the first obstacle on the other side.
   const double ux = (c.x - n0.cell.x) / n0.distance;
@@ -292,15 +306,20 @@ bool HierarchicalSampler::evaluate(CellIndex c, Proposal& out, Reads& reads) con
   }
   const CellIndex g = roundCell(bx, by);
   readCell(g);
-  if (!map_.isFree(g.x, g.y)) return false;
+  if (!map_.isFree(g.x, g.y)) return Eval::Rejected;
+  if (retracted != nullptr) *retracted = g;
+  if (defer && discardable(g)) {
+    out.cell = g;
+    return Eval::Covered;
+  }
   readObs(g.x, g.y, bd + 1.0 + 1e-6);
   const auto ng = obstacles_->nearest(g.x, g.y, bd + 1.0 + 1e-6);
   if (!ng.found || ng.distance >= r_max_c_) return open(g);
-  if (ng.distance <= r_min_c_ + kEps) return false;
-  if (!isGvdPoint(g, ng.distance, reads)) return false;
+  if (ng.distance <= r_min_c_ + kEps) return Eval::Rejected;
+  if (!isGvdPoint(g, ng.distance, reads)) return Eval::Rejected;
   out.cell = g;
   out.r_cells = ng.distance;
-  return true;
+  return Eval::Proposed;
 }
 
 bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min, Reads& reads) const {
@@ -345,10 +364,17 @@ bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min, Reads& reads) co
 std::size_t HierarchicalSampler::staleCachedEvaluations() const {
   std::size_t stale = 0;
   for (const auto& [i, e] : evals_) {
+    // The full evaluation, never stopped early: a Covered entry must have stopped at the point
+    // it retracts to now; any other entry must give the same answer.
     Proposal p;
     Reads reads;
-    const bool ok = evaluate(map_.cellOf(i), p, reads);
-    if (ok != e.ok || (ok && (!(p.cell == e.cell) || p.r_cells != e.r_cells))) ++stale;
+    CellIndex g{-1, -1};
+    const bool ok = evaluate(map_.cellOf(i), p, reads, false, &g) == Eval::Proposed;
+    if (e.covered) {
+      if (!(g == e.cell)) ++stale;
+    } else if (ok != e.ok || (ok && (!(p.cell == e.cell) || p.r_cells != e.r_cells))) {
+      ++stale;
+    }
   }
   return stale;
 }

@@ -42,6 +42,7 @@ struct SamplerStats {
   std::size_t candidates = 0;  ///< lattice cells evaluated
   std::size_t proposals = 0;   ///< candidates that yielded a node proposal
   std::size_t cached = 0;      ///< candidates whose evaluation was reused (nothing it read changed)
+  std::size_t covered = 0;     ///< candidates whose retraction ended on a covered cell (not finished: discarded anyway)
   std::vector<int> added;      ///< ids born in the last update, ascending
   std::vector<int> removed;    ///< ids removed in the last update, ascending
 };
@@ -106,12 +107,19 @@ class HierarchicalSampler {
   /// A dense-window candidate's evaluation, valid while no cell it read changes.
   struct CachedEval {
     bool ok = false;
+    bool covered = false;  ///< stopped at its retracted point `cell`, which was discardable()
     CellIndex cell;
     double r_cells = 0.0;
     Reads reads;
   };
+  enum class Eval { Rejected, Proposed, Covered };
   void sampleRects(const std::vector<CellRect>& rects, int cycle);
-  bool evaluate(CellIndex c, Proposal& out, Reads& reads) const;
+  /// A proposal on cell c would be dropped by this pass: a node sits there or (coverage) a disk covers it.
+  bool discardable(CellIndex c) const;
+  /// Evaluates candidate c. With `defer`, stops with Covered (out.cell = the retracted point)
+  /// once that point is discardable(): whatever the rest would answer, this pass drops it, since
+  /// nodes and coverage only grow during a pass. `retracted`, if given, receives that point.
+  Eval evaluate(CellIndex c, Proposal& out, Reads& reads, bool defer, CellIndex* retracted = nullptr) const;
   bool isGvdPoint(CellIndex g, double d_min, Reads& reads) const;
   /// Drops the cached evaluations that read a cell changed in this update (`any`: every changed
   /// cell, `occ`: cells whose Occupied-ness changed) or whose candidate left M_high.

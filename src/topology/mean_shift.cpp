@@ -38,6 +38,7 @@ void MeanShiftParams::validate() const {
   if (!(bandwidth_override_m >= 0.0) || !std::isfinite(bandwidth_override_m)) {
     bad("bandwidth_override_m", bandwidth_override_m, "a finite value >= 0");
   }
+  if (!(bandwidth_max_m >= 0.0) || !std::isfinite(bandwidth_max_m)) bad("bandwidth_max_m", bandwidth_max_m, "a finite value >= 0");
   if (!(bandwidth_tolerance > 0.0)) bad("bandwidth_tolerance", bandwidth_tolerance, "> 0");
   if (!(bandwidth_recheck_growth > 0.0)) bad("bandwidth_recheck_growth", bandwidth_recheck_growth, "> 0");
   if (max_iterations < 1) bad("max_iterations", max_iterations, ">= 1");
@@ -121,6 +122,7 @@ void MeanShift::estimateBandwidth() {
   for (const int id : ids) pts.push_back(nodes_.at(id).position);
   bandwidth_ = pairwiseDistanceQuantile(pts, params_.quantile, params_.exact_bandwidth_max_nodes,
                                         params_.bandwidth_sample_pairs, params_.seed);
+  if (params_.bandwidth_max_m > 0.0) bandwidth_ = std::min(bandwidth_, params_.bandwidth_max_m);
   nodes_at_estimate_ = nodes_.size();
 }
 

@@ -287,6 +287,30 @@ TEST(MeanShiftTest, DegenerateInputsAndErrors) {
   p = {};
   p.merge_fraction = -1.0;
   EXPECT_THROW(MeanShift{p}, InvalidParamsError);
+  p = {};
+  p.bandwidth_max_m = -0.5;
+  EXPECT_THROW(MeanShift{p}, InvalidParamsError);
+}
+
+TEST(MeanShiftTest, BandwidthCapBoundsTheQuantile) {
+  // Nodes at x = 0.25, 0.5, ..., 2.0 m on one row: the 0.3-quantile of their pairwise distances
+  // is 0.5 m (28 pairs: 7 at 0.25 m, 6 at 0.5 m; rank 8.1 lies among the 0.5 m ones).
+  const OccupancyGrid g(60, 20, 0.05, {}, CellState::Free);
+  ConnectivityOracle o = plainOracle(g);
+  std::vector<GvdNode> nodes;
+  for (int k = 1; k <= 8; ++k) nodes.push_back(nodeAt(g, k, 5 * k, 10, 0.2));
+  MeanShift free_bw;
+  free_bw.compute(nodes, o);
+  EXPECT_NEAR(free_bw.bandwidth(), 0.5, 1e-12);
+  MeanShiftParams p;
+  p.bandwidth_max_m = 0.3;
+  MeanShift capped(p);
+  capped.compute(nodes, o);
+  EXPECT_DOUBLE_EQ(capped.bandwidth(), 0.3);
+  p.bandwidth_max_m = 2.0;  // above the quantile: no effect
+  MeanShift loose(p);
+  loose.compute(nodes, o);
+  EXPECT_NEAR(loose.bandwidth(), 0.5, 1e-12);
 }
 
 }  // namespace

@@ -73,9 +73,9 @@ void FrontierCells::update(const OccupancyGrid& map, const MapDelta& delta) {
     return;
   }
   if (delta.changed.empty()) return;
-  // Old frontier cells plus every cell within one cell of a change; keep those that are
-  // frontier cells now. Cells farther from every change kept their status.
-  scratch_.assign(cells_.begin(), cells_.end());
+  // Cells within one cell of a change, re-tested; every other frontier cell kept its status.
+  // A merge of the two sorted lists: O(frontier + change), no full sort.
+  scratch_.clear();
   for (const std::size_t i : delta.changed) {
     const CellIndex c = map.cellOf(i);
     for (int dy = -1; dy <= 1; ++dy)
@@ -84,11 +84,17 @@ void FrontierCells::update(const OccupancyGrid& map, const MapDelta& delta) {
   }
   std::sort(scratch_.begin(), scratch_.end());
   scratch_.erase(std::unique(scratch_.begin(), scratch_.end()), scratch_.end());
-  cells_.clear();
+  merged_.clear();
+  merged_.reserve(cells_.size() + scratch_.size());
+  std::size_t k = 0;
   for (const std::size_t i : scratch_) {
+    while (k < cells_.size() && cells_[k] < i) merged_.push_back(cells_[k++]);
+    if (k < cells_.size() && cells_[k] == i) ++k;  // re-tested below
     const CellIndex c = map.cellOf(i);
-    if (isFrontierCell(map, c.x, c.y)) cells_.push_back(i);
+    if (isFrontierCell(map, c.x, c.y)) merged_.push_back(i);
   }
+  while (k < cells_.size()) merged_.push_back(cells_[k++]);
+  cells_.swap(merged_);
   indexRows();
 }
 

@@ -49,7 +49,8 @@ class FrontierCells {
   int height_ = -1;
   std::vector<std::size_t> cells_;
   std::vector<std::uint32_t> row_start_;  // cells_[row_start_[y] .. row_start_[y + 1]) lie in row y
-  std::vector<std::size_t> scratch_;
+  std::vector<std::size_t> scratch_;  // per-update scratch: cells near the change
+  std::vector<std::size_t> merged_;   // per-update scratch: the new cells_
 };
 
 }  // namespace gvdtg::frontier

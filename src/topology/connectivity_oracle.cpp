@@ -34,6 +34,7 @@ void ConnectivityOracle::reset(const OccupancyGrid& grid) {
   buckets_y_ = (grid_.height() + params_.bucket_cells - 1) / params_.bucket_cells;
   stamps_.assign(static_cast<std::size_t>(buckets_x_) * static_cast<std::size_t>(buckets_y_), 0);
   epoch_ = 0;
+  recent_changes_.fill(CellRect{});
   tick_ = 0;
   // Sets of kWays entries (one set when the capacity is smaller), never more than the capacity.
   ways_ = std::min(kWays, params_.cache_capacity);
@@ -103,6 +104,7 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
   // Stamp the buckets holding a changed cell: entries computed before this epoch whose segment
   // touches one of them are stale (checked lazily, at lookup).
   ++epoch_;
+  recent_changes_[epoch_ % kRecentEpochs] = out.bbox;
   for (const std::size_t i : out.changed) {
     const CellIndex c = grid_.cellOf(i);
     stamps_[static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells] = epoch_;
@@ -139,6 +141,19 @@ void ConnectivityOracle::prefetch(CellIndex a, CellIndex b) const {
 
 bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
   if (epoch_ == s.epoch) return true;  // no mask change since it was computed
+  if (epoch_ - s.epoch <= kRecentEpochs) {
+    // Quick test: no cell changed since s.epoch inside the box of a and b grown to whole buckets
+    // means no bucket the segment touches (all inside that box) was stamped since: the same
+    // answer as the walk below, without reading the stamps.
+    const int bc = params_.bucket_cells;
+    const CellRect box{std::min(a.x, b.x) / bc * bc, std::min(a.y, b.y) / bc * bc, (std::max(a.x, b.x) / bc + 1) * bc,
+                       (std::max(a.y, b.y) / bc + 1) * bc};
+    bool clear = true;
+    for (std::uint32_t e = s.epoch + 1; e <= epoch_ && clear; ++e) {
+      clear = recent_changes_[e % kRecentEpochs].intersected(box).empty();
+    }
+    if (clear) return true;
+  }
   bool ok = true;
   forEachSegmentBucket(a, b, [&](int bx, int by) {
     if (stamps_[static_cast<std::size_t>(by) * buckets_x_ + bx] > s.epoch) ok = false;

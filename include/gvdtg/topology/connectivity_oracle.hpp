@@ -3,8 +3,9 @@
 // invalidated by the cycle's mask changes (paper: "connectivity ... stored in an LRU cache").
 #pragma once
 
-#include <cstddef>
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -124,6 +125,8 @@ class ConnectivityOracle {
   std::size_t size_ = 0;
   std::vector<std::uint32_t> stamps_;   // per bucket: the last epoch in which a mask cell changed
   std::uint32_t epoch_ = 0;             // count of updates that changed the mask
+  static constexpr std::uint32_t kRecentEpochs = 8;
+  std::array<CellRect, kRecentEpochs> recent_changes_{};  // bbox of the changed mask cells of epoch e, at [e % kRecentEpochs]
   std::uint32_t tick_ = 0;              // LRU clock
   ConnectivityStats stats_;
 };

@@ -111,7 +111,8 @@ std::vector<FrontierGroup> FrontierCells::groups(const OccupancyGrid& map, doubl
   // neighbours' slots in cells_ come from one merge walk of each row with the rows beside it.
   const std::size_t n = cells_.size();
   const auto w = static_cast<std::size_t>(width_);
-  std::vector<std::int32_t> nb(9 * n, -1);  // nb[9k + 3(dy + 1) + dx + 1] = slot of that neighbour
+  std::vector<std::int32_t>& nb = nb_;  // nb[9k + 3(dy + 1) + dx + 1] = slot of that neighbour
+  nb.assign(9 * n, -1);  // kept between calls: no large allocation per cycle
   for (std::size_t y = 0; y < static_cast<std::size_t>(height_); ++y) {
     for (int dy = -1; dy <= 1; ++dy) {
       if ((dy < 0 && y == 0) || (dy > 0 && y + 1 == static_cast<std::size_t>(height_))) continue;
@@ -131,8 +132,9 @@ std::vector<FrontierGroup> FrontierCells::groups(const OccupancyGrid& map, doubl
     }
   }
   std::vector<FrontierGroup> out;
-  std::vector<std::uint8_t> taken(n, 0);
-  std::vector<std::size_t> queue;
+  std::vector<std::uint8_t>& taken = taken_;
+  taken.assign(n, 0);
+  std::vector<std::size_t>& queue = queue_;
   for (std::size_t k = 0; k < n; ++k) {
     if (taken[k]) continue;
     taken[k] = 1;

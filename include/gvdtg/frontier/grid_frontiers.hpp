@@ -38,7 +38,8 @@ class FrontierCells {
   /// Adopts `map`, which differs from the map of the previous call exactly in `delta.changed`.
   /// The first call, `delta.full_reset` or a new map size rescans the whole map.
   void update(const OccupancyGrid& map, const MapDelta& delta);
-  /// findFrontierGroups(map, min_size_m), for the same `map` as the last update().
+  /// findFrontierGroups(map, min_size_m), for the same `map` as the last update() (uses scratch
+  /// buffers kept in the object: not for concurrent calls).
   std::vector<FrontierGroup> groups(const OccupancyGrid& map, double min_size_m) const;
   /// Frontier cells, linear indices ascending.
   const std::vector<std::size_t>& cells() const { return cells_; }
@@ -51,6 +52,9 @@ class FrontierCells {
   std::vector<std::uint32_t> row_start_;  // cells_[row_start_[y] .. row_start_[y + 1]) lie in row y
   std::vector<std::size_t> scratch_;  // per-update scratch: cells near the change
   std::vector<std::size_t> merged_;   // per-update scratch: the new cells_
+  mutable std::vector<std::int32_t> nb_;     // groups() scratch: neighbour slots
+  mutable std::vector<std::uint8_t> taken_;  // groups() scratch
+  mutable std::vector<std::size_t> queue_;   // groups() scratch
 };
 
 }  // namespace gvdtg::frontier

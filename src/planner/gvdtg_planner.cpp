@@ -176,6 +176,7 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
 
   t = Clock::now();
   const MapDelta mask_delta = oracle_.update(work, work_delta);
+  dropEscapeCache(work, work_delta, mask_delta);
   timings_.connectivity_ms = msSince(t);
 
   t = Clock::now();
@@ -199,7 +200,8 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
   timings_.graph_ms = msSince(t);
 
   t = Clock::now();
-  if (params_.explorer.frontiers_on_raw && params_.explorer.denoise) {
+  const bool on_raw = params_.explorer.frontiers_on_raw && params_.explorer.denoise;
+  if (on_raw) {
     // Nodes are re-tested where either map changed: a node's disk can hold raw changes the
     // denoiser hid, and newly sampled nodes come from the working delta.
     MapDelta both;
@@ -210,6 +212,9 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
     detector_.update(raw_prev_, nodes, both);
   } else {
     detector_.update(work, nodes, work_delta);
+  }
+  if (params_.explorer.uncovered_frontiers) {
+    grid_frontiers_.update(on_raw ? raw_prev_ : work, on_raw ? raw_delta : work_delta);
   }
   selector_.onMapChange(map, raw_delta);
   timings_.frontier_ms = msSince(t);
@@ -228,6 +233,15 @@ std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
   const OccupancyGrid& work = workingMap();
   const CellIndex c = work.worldToCell(p);
   if (oracle_.passable(p)) return c;
+  if (!work.inBounds(c)) return escapeSearch(c);
+  // The answer depends on the map and mask inside the window only (dropEscapeCache()).
+  const auto [it, fresh] = escape_cache_.try_emplace(work.index(c));
+  if (fresh) it->second = escapeSearch(c);
+  return it->second;
+}
+
+std::optional<CellIndex> GvdtgPlanner::escapeSearch(CellIndex c) const {
+  const OccupancyGrid& work = workingMap();
   const int r = static_cast<int>(std::ceil(0.5 / work.resolution()));
   if (escape_offsets_.empty() || escape_radius_ != r) {
     escape_radius_ = r;
@@ -241,11 +255,29 @@ std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
   }
   for (const CellIndex& o : escape_offsets_) {
     const CellIndex n{c.x + o.x, c.y + o.y};
-    if (!work.inBounds(n) || !oracle_.passable(work.cellToWorld(n))) continue;
+    if (!work.inBounds(n) || !oracle_.passable(n)) continue;  // the cell of its centre is n
     // Only cells the robot can slide to: free on the raw line.
     if (lineOfSight(work, c, n)) return n;
   }
   return std::nullopt;
+}
+
+void GvdtgPlanner::dropEscapeCache(const OccupancyGrid& work, const MapDelta& work_delta, const MapDelta& mask_delta) {
+  // An entry read the working map and the mask inside its window (the search offsets and the
+  // lines of sight to them, which stay in the box of their two ends): drop it when a change
+  // reaches that box.
+  if (escape_cache_.empty()) return;
+  if (work_delta.full_reset || mask_delta.full_reset || escape_radius_ < 0 || escape_cache_.size() > 200000) {
+    escape_cache_.clear();
+    return;
+  }
+  if (work_delta.changed.empty() && mask_delta.changed.empty()) return;
+  const int r = escape_radius_;
+  std::erase_if(escape_cache_, [&](const auto& entry) {
+    const CellIndex c = work.cellOf(entry.first);
+    const CellRect window{c.x - r, c.y - r, c.x + r + 1, c.y + r + 1};
+    return !window.intersected(work_delta.bbox).empty() || !window.intersected(mask_delta.bbox).empty();
+  });
 }
 
 std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
@@ -466,32 +498,112 @@ std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>
     if (const GvdNode* n = sampler_.node(id)) covering.push_back(n);
   }
   std::vector<Point2> stands;
-  for (const frontier::FrontierGroup& g : frontier::findFrontierGroups(work, params_.explorer.uncovered_min_frontier_m)) {
+  std::vector<const GvdNode*> near;
+  std::vector<std::pair<double, CellIndex>> by_distance;
+  // The groups of findFrontierGroups(work), kept up to date from the map deltas.
+  for (const frontier::FrontierGroup& g : grid_frontiers_.groups(work, params_.explorer.uncovered_min_frontier_m)) {
     // Covered when most of its cells lie within (a cell of) a GVD frontier disk.
+    nearCoveringNodes(g, covering, near);
     std::size_t covered = 0;
     for (const CellIndex& c : g.cells) {
       const Point2 p = work.cellToWorld(c);
-      for (const GvdNode* n : covering) {
-        if (distance(p, n->position) <= n->radius_m + 2.0 * work.resolution()) {
+      for (const GvdNode* n : near) {
+        const double reach = n->radius_m + 2.0 * work.resolution();
+        // hypot(dx, dy) >= max(|dx|, |dy|): the box test only skips disks that cannot hold p.
+        if (std::abs(p.x - n->position.x) > reach || std::abs(p.y - n->position.y) > reach) continue;
+        if (distance(p, n->position) <= reach) {
           ++covered;
           break;
         }
       }
     }
     if (2 * covered >= g.cells.size()) continue;
-    // Stand where the robot fits, as close to the group's centroid as possible.
-    std::vector<CellIndex> cells = g.cells;
-    std::sort(cells.begin(), cells.end(), [&](CellIndex a, CellIndex b) {
-      return distance(work.cellToWorld(a), g.centroid) < distance(work.cellToWorld(b), g.centroid);
-    });
-    for (std::size_t k = 0; k < cells.size(); k += std::max<std::size_t>(1, cells.size() / 8)) {
-      if (const auto e = escapeCell(work.cellToWorld(cells[k]))) {
+    // Stand where the robot fits, as close to the group's centroid as possible (the distances
+    // computed once; std::sort sees the same comparisons, so the order is the same).
+    by_distance.clear();
+    for (const CellIndex& c : g.cells) by_distance.emplace_back(distance(work.cellToWorld(c), g.centroid), c);
+    std::sort(by_distance.begin(), by_distance.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    const std::size_t step = std::max<std::size_t>(1, by_distance.size() / 8);
+    for (std::size_t k = 0; k < by_distance.size(); k += step) {
+      if (const auto e = escapeCell(work.cellToWorld(by_distance[k].second))) {
         stands.push_back(work.cellToWorld(*e));
         break;
       }
     }
   }
   return stands;
+}
+
+void GvdtgPlanner::nearCoveringNodes(const frontier::FrontierGroup& g, const std::vector<const GvdNode*>& covering,
+                                     std::vector<const GvdNode*>& near) const {
+  // The nodes whose disk (+ 2 cells) reaches the box of the group's cell centres, in their order.
+  const OccupancyGrid& work = workingMap();
+  Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Point2 hi{-lo.x, -lo.y};
+  for (const CellIndex& c : g.cells) {
+    const Point2 p = work.cellToWorld(c);
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  near.clear();
+  for (const GvdNode* n : covering) {
+    const double reach = n->radius_m + 2.0 * work.resolution() + 1e-6;  // + 1 um: rounding of the box sums
+    if (n->position.x < lo.x - reach || n->position.x > hi.x + reach || n->position.y < lo.y - reach ||
+        n->position.y > hi.y + reach) {
+      continue;
+    }
+    near.push_back(n);
+  }
+}
+
+std::vector<double> GvdtgPlanner::tourDistances(const std::vector<TourStop>& stops,
+                                                const std::vector<std::size_t>& members) {
+  // Distances between stops: straight when short and connected, else through the graph between
+  // their anchors plus both final legs; 1.5 x straight when a stop has no anchor or the graph
+  // does not join them. The graph distances of all pairs come from one TopoGraph::distancesFrom()
+  // call (one search per distinct first anchor, stopped once its targets are settled).
+  const std::size_t n = members.size();
+  std::vector<double> d(n * n, 0.0);
+  struct Need {
+    std::size_t i, j, source, target;
+  };
+  std::vector<Need> needs;
+  std::unordered_map<std::uint32_t, std::size_t> source_of;  // anchor key -> index into sources
+  std::vector<Point2> sources;
+  std::vector<std::vector<topology::VertexRef>> targets;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const TourStop& a = stops[members[i]];
+      const TourStop& b = stops[members[j]];
+      const double e = distance(a.target, b.target);
+      if (e <= kTourStraightM && oracle_.connected(a.target, b.target)) {
+        d[i * n + j] = d[j * n + i] = e;
+        continue;
+      }
+      if (!a.anchor || !b.anchor) {
+        d[i * n + j] = d[j * n + i] = 1.5 * e;
+        continue;
+      }
+      const auto [it, fresh] = source_of.emplace(topology::TopoGraph::keyOf(*a.anchor), sources.size());
+      if (fresh) {
+        sources.push_back(graph_.position(*a.anchor));
+        targets.emplace_back();
+      }
+      needs.push_back({i, j, it->second, targets[it->second].size()});
+      targets[it->second].push_back(*b.anchor);
+    }
+  }
+  const std::vector<std::vector<double>> through = graph_.distancesFrom(sources, targets, oracle_);
+  for (const Need& nd : needs) {
+    const TourStop& a = stops[members[nd.i]];
+    const TourStop& b = stops[members[nd.j]];
+    double v = through[nd.source][nd.target] + distance(graph_.position(*a.anchor), a.target) +
+               distance(graph_.position(*b.anchor), b.target);
+    if (!std::isfinite(v)) v = 1.5 * distance(a.target, b.target);
+    d[nd.i * n + nd.j] = d[nd.j * n + nd.i] = v;
+  }
+  return d;
 }
 
 std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops) {
@@ -510,29 +622,7 @@ std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops
   std::vector<double> out(stops.size(), 0.0);
   const std::size_t n = members.size();
   if (n < 2) return out;
-  // Distances between stops: straight when short and connected, else through the graph between
-  // their anchors (one Dijkstra per distinct anchor) plus both final legs; 1.5 × straight when
-  // a stop has no anchor or the graph does not join them.
-  std::unordered_map<std::uint32_t, topology::ShortestPathTree> trees;
-  auto graphDistance = [&](const TourStop& a, const TourStop& b) -> double {
-    if (!a.anchor || !b.anchor) return std::numeric_limits<double>::infinity();
-    const std::uint32_t key = topology::TopoGraph::keyOf(*a.anchor);
-    auto it = trees.find(key);
-    if (it == trees.end()) it = trees.emplace(key, graph_.shortestPaths(graph_.position(*a.anchor), oracle_)).first;
-    return it->second.distanceTo(*b.anchor) + distance(graph_.position(*a.anchor), a.target) +
-           distance(graph_.position(*b.anchor), b.target);
-  };
-  std::vector<double> d(n * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const TourStop& a = stops[members[i]];
-      const TourStop& b = stops[members[j]];
-      const double e = distance(a.target, b.target);
-      double v = e <= kTourStraightM && oracle_.connected(a.target, b.target) ? e : graphDistance(a, b);
-      if (!std::isfinite(v)) v = 1.5 * e;
-      d[i * n + j] = d[j * n + i] = v;
-    }
-  }
+  const std::vector<double> d = tourDistances(stops, members);
   const std::vector<double> tours = onwardTourLengths(d, n);
   const double longest = *std::max_element(tours.begin(), tours.end());
   std::fill(out.begin(), out.end(), longest);

@@ -94,9 +94,10 @@ TEST(GvdtgPlannerTest, FrontiersOnRawSeeAHoleTheDenoiserFilled) {
     for (int x = 39; x <= 41; ++x) map(x, y) = CellState::Unknown;
   }
   const Pose2 robot{0.5, 0.5, 0.0};
-  GvdtgPlanner denoised;
-  EXPECT_EQ(denoised.plan({map, robot, 0.0}).status, PlanStatus::Done);
   GvdtgParams params;
+  params.explorer.frontiers_on_raw = false;
+  GvdtgPlanner denoised(params);
+  EXPECT_EQ(denoised.plan({map, robot, 0.0}).status, PlanStatus::Done);
   params.explorer.frontiers_on_raw = true;
   GvdtgPlanner raw(params);
   const Plan p = raw.plan({map, robot, 0.0});

@@ -216,8 +216,12 @@ TEST(ConnectivityOracleTest, DeltaInvalidatesTheEntriesWhoseCellsChanged) {
         if (!cached_before[k]) continue;
         // A changed cell on the checked prefix always invalidates; a change away from every
         // bucket of the segment's box never does.
-        if (prefixCrosses(next, old_mask, full, a, b)) EXPECT_FALSE(o.isCached(a, b));
-        if (!bboxBucketsChanged(next, old_mask, full, a, b, p.bucket_cells)) EXPECT_TRUE(o.isCached(a, b));
+        if (prefixCrosses(next, old_mask, full, a, b)) {
+          EXPECT_FALSE(o.isCached(a, b));
+        }
+        if (!bboxBucketsChanged(next, old_mask, full, a, b, p.bucket_cells)) {
+          EXPECT_TRUE(o.isCached(a, b));
+        }
         EXPECT_EQ(o.connected(a, b), o.connectedUncached(a, b));
       }
       g = next;

@@ -224,7 +224,15 @@ def main():
             st = wd.js(CANVAS_STATS)
             check(st["w"] == 1280 - 330 or st["w"] > 500, "map canvas is %dx%d" % (st["w"], st["h"]))
             check(st["notBg"] > 0.2 * st["w"] * st["h"], "the canvas drew the map: %d of %d pixels are not background" % (st["notBg"], st["w"] * st["h"]))
-            check(st["free"] > 1000, "free cells are drawn (%d pixels)" % st["free"])
+            # The translucent GVD disks tint the free cells under them (how much depends on the
+            # run), so free cells are counted with that layer hidden.
+            toggle = "const b = document.getElementById('layer-gvd'); b.checked = %s; b.dispatchEvent(new Event('change'));"
+            wd.js(toggle % "false")
+            wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
+            free = wd.js(CANVAS_STATS)["free"]
+            check(free > 1000, "free cells are drawn (%d pixels with the GVD disks hidden)" % free)
+            wd.js(toggle % "true")
+            wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
 
             m0 = wd.js("return window.gvdtgViewer.marker();")
             wd.js(SNAPSHOT)

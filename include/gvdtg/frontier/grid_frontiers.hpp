@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gvdtg/grid/map_delta.hpp"
 #include "gvdtg/grid/occupancy_grid.hpp"
 
 namespace gvdtg::frontier {
@@ -27,5 +28,33 @@ FrontierGroup growFrontierGroup(const OccupancyGrid& map, CellIndex seed, std::v
 /// Every frontier group of the map whose size_m >= min_size_m, ordered by the row-major index of
 /// the group's first cell (deterministic).
 std::vector<FrontierGroup> findFrontierGroups(const OccupancyGrid& map, double min_size_m);
+
+/// The frontier cells of a map kept up to date from its deltas, so that the groups cost what the
+/// frontier holds, not what the map holds: a cell's frontier status depends on it and its 8
+/// neighbours only, so only cells within one cell of a changed cell are re-tested.
+/// groups() returns exactly what findFrontierGroups() returns on the map of the last update().
+class FrontierCells {
+ public:
+  /// Adopts `map`, which differs from the map of the previous call exactly in `delta.changed`.
+  /// The first call, `delta.full_reset` or a new map size rescans the whole map.
+  void update(const OccupancyGrid& map, const MapDelta& delta);
+  /// findFrontierGroups(map, min_size_m), for the same `map` as the last update() (uses scratch
+  /// buffers kept in the object: not for concurrent calls).
+  std::vector<FrontierGroup> groups(const OccupancyGrid& map, double min_size_m) const;
+  /// Frontier cells, linear indices ascending.
+  const std::vector<std::size_t>& cells() const { return cells_; }
+
+ private:
+  void indexRows();
+  int width_ = -1;
+  int height_ = -1;
+  std::vector<std::size_t> cells_;
+  std::vector<std::uint32_t> row_start_;  // cells_[row_start_[y] .. row_start_[y + 1]) lie in row y
+  std::vector<std::size_t> scratch_;  // per-update scratch: cells near the change
+  std::vector<std::size_t> merged_;   // per-update scratch: the new cells_
+  mutable std::vector<std::int32_t> nb_;     // groups() scratch: neighbour slots
+  mutable std::vector<std::uint8_t> taken_;  // groups() scratch
+  mutable std::vector<std::size_t> queue_;   // groups() scratch
+};
 
 }  // namespace gvdtg::frontier

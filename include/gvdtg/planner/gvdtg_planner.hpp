@@ -7,8 +7,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
+#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/frontier/morphological_detector.hpp"
 #include "gvdtg/gvd/denoiser.hpp"
 #include "gvdtg/gvd/hierarchical_sampler.hpp"
@@ -110,8 +112,15 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::optional<CellIndex> escapeCell(Point2 p) const;
   mutable std::vector<CellIndex> escape_offsets_;  // escapeCell()'s window, nearest first
   mutable int escape_radius_ = -1;
+  std::optional<CellIndex> escapeSearch(CellIndex c) const;  // escapeCell() for a blocked cell, uncached
+  /// Drops the escapeCell() answers whose window a working-map or mask change reaches.
+  void dropEscapeCache(const OccupancyGrid& work, const MapDelta& work_delta, const MapDelta& mask_delta);
+  mutable std::unordered_map<std::size_t, std::optional<CellIndex>> escape_cache_;  // by cell index
   // Stand points of the grid frontier groups no GVD frontier disk covers (explorer.uncovered_frontiers).
   std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids) const;
+  /// The nodes of `covering` whose disk (grown by 2 cells) can hold a cell of `g`, in order.
+  void nearCoveringNodes(const frontier::FrontierGroup& g, const std::vector<const GvdNode*>& covering,
+                         std::vector<const GvdNode*>& near) const;
   /// A candidate as the tour ordering sees it (viewpoint.tour).
   struct TourStop {
     Point2 target;
@@ -120,6 +129,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   };
   /// Per stop: the onward tour length from it through the other stops [m] (see ViewpointParams::tour).
   std::vector<double> onwardTours(const std::vector<TourStop>& stops);
+  /// The tour's n x n distance matrix (row-major) between stops[members[k]].
+  std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   void fillDebug(Plan& plan) const;
 
   struct Fallback;  ///< the grid frontier planner used when no GVD cell is a frontier
@@ -132,6 +143,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   topology::MeanShift clusters_;
   topology::TopoGraph graph_;
   frontier::MorphologicalDetector detector_;
+  frontier::FrontierCells grid_frontiers_;  ///< frontierMap()'s grid frontier cells (explorer.uncovered_frontiers)
   ViewpointSelector selector_;
   OccupancyGrid raw_prev_;
   OccupancyGrid working_prev_;

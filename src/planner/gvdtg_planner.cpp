@@ -379,25 +379,29 @@ std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
   return work.cellToWorld(*best);
 }
 
+std::vector<topology::VertexRef> GvdtgPlanner::attachOptions(int node_id, Point2 stand) const {
+  // The frontier's own topological centre and the GVD nodes nearest the stand point.
+  std::vector<topology::VertexRef> options;
+  const int label = clusters_.labelOf(node_id);
+  if (label >= 0) options.push_back({topology::VertexType::Topo, label});
+  std::vector<topology::Neighbour> near;
+  clusters_.index().kNearest(stand, 12, near);
+  for (const auto& nb : near) options.push_back({topology::VertexType::Gvd, nb.id});
+  return options;
+}
+
 std::optional<topology::VertexRef> GvdtgPlanner::tourAnchor(const topology::ShortestPathTree& tree, int node_id,
                                                              Point2 stand) {
-  using topology::VertexRef;
-  using topology::VertexType;
-  const VertexRef own{VertexType::Gvd, node_id};
+  const topology::VertexRef own{topology::VertexType::Gvd, node_id};
   if (graph_.hasVertex(own) && std::isfinite(tree.distanceTo(own)) && distance(graph_.position(own), stand) < 1e-9) {
     return own;
   }
-  // The reachable graph vertex nearest the stand point by a connected straight leg: unlike the
+  // The reachable option nearest the stand point by a connected straight leg: unlike the
   // route's last vertex, it does not depend on where the robot is, so tour distances between
   // stops stay put from one tick to the next.
-  std::vector<topology::Neighbour> near;
-  clusters_.index().kNearest(stand, 12, near);
-  std::vector<VertexRef> options;
-  for (const auto& nb : near) options.push_back({VertexType::Gvd, nb.id});
-  if (const int label = clusters_.labelOf(node_id); label >= 0) options.push_back({VertexType::Topo, label});
-  std::optional<VertexRef> best;
+  std::optional<topology::VertexRef> best;
   double best_d = std::numeric_limits<double>::infinity();
-  for (const VertexRef& v : options) {
+  for (const topology::VertexRef& v : attachOptions(node_id, stand)) {
     if (!graph_.hasVertex(v) || !std::isfinite(tree.distanceTo(v))) continue;
     const double d = distance(graph_.position(v), stand);
     if (d < best_d && oracle_.connected(graph_.position(v), stand)) {
@@ -419,12 +423,7 @@ std::optional<topology::GraphPath> GvdtgPlanner::routeTo(const topology::Shortes
   }
   // Attach the stand point to the reachable graph vertex that minimises route + final leg:
   // its own topological centre or one of the nearest GVD nodes, by a connected straight leg.
-  std::vector<VertexRef> options;
-  const int label = clusters_.labelOf(node_id);
-  if (label >= 0) options.push_back({VertexType::Topo, label});
-  std::vector<topology::Neighbour> near;
-  clusters_.index().kNearest(stand, 12, near);
-  for (const auto& nb : near) options.push_back({VertexType::Gvd, nb.id});
+  const std::vector<VertexRef> options = attachOptions(node_id, stand);
   std::optional<VertexRef> best;
   double best_cost = std::numeric_limits<double>::infinity();
   for (const VertexRef& v : options) {

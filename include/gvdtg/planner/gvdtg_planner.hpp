@@ -103,6 +103,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// The gain term's A_u of a target: unknown area within gain_radius_m of its stand point, or,
   /// when that is 0, inside its GVD node's disk (0 for a grid frontier).
   double targetGain(Point2 stand, const GvdNode* n) const;
+  /// Vertices a stand point may attach to: its node's topological centre, its 12 nearest GVD nodes.
+  std::vector<topology::VertexRef> attachOptions(int node_id, Point2 stand) const;
   /// The tour's anchor of a stop: the reachable vertex nearest `stand` joined to it by a
   /// connected leg (node_id's own vertex when `stand` is on it); independent of the robot.
   std::optional<topology::VertexRef> tourAnchor(const topology::ShortestPathTree& tree, int node_id, Point2 stand);

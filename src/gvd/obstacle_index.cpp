@@ -137,15 +137,42 @@ std::optional<int> ObstacleIndex::chebyshevReach(int x, int y, int r0, int dr, i
   }
 }
 
+namespace {
+
+// The query box of nearest() / nearestReference(): the cells within ceil(bound) + 1 of the
+// rounded query point, clipped to the map and its edge ring.
+struct QueryBox {
+  int x0, y0, x1, y1;
+  bool empty() const { return x1 < x0 || y1 < y0; }
+};
+
+QueryBox cellBox(double px, double py, double bound, int w, int h) {
+  const int b = static_cast<int>(std::ceil(bound));
+  const int cx = roundHalfAway(px), cy = roundHalfAway(py);
+  return {std::max(cx - b - 1, -1), std::max(cy - b - 1, -1), std::min(cx + b + 1, w), std::min(cy + b + 1, h)};
+}
+
+// Keeps `o` when strictly nearer than the best so far (ties keep the first found); the first
+// obstacle found may sit exactly at the bound.
+inline void offer(const CellIndex& o, double px, double py, double& best2, ObstacleIndex::Nearest& best) {
+  const double dx = o.x - px, dy = o.y - py;
+  const double d2 = dx * dx + dy * dy;
+  if (d2 < best2 || (!best.found && d2 <= best2)) {
+    best2 = d2;
+    best.cell = o;
+    best.found = true;
+  }
+}
+
+}  // namespace
+
 ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound) const {
   Nearest best;
   best.distance = std::numeric_limits<double>::infinity();
   double best2 = bound * bound;
-  const int b = static_cast<int>(std::ceil(bound));
-  const int cx = roundHalfAway(px), cy = roundHalfAway(py);
-  const int x0 = std::max(cx - b - 1, -1), y0 = std::max(cy - b - 1, -1);
-  const int x1 = std::min(cx + b + 1, w_), y1 = std::min(cy + b + 1, h_);
-  if (x1 < x0 || y1 < y0) return best;
+  const QueryBox q = cellBox(px, py, bound, w_, h_);
+  if (q.empty()) return best;
+  const int x0 = q.x0, y0 = q.y0, x1 = q.x1, y1 = q.y1;
   // forEachInBox()'s bucket order and pruning, without its per-obstacle box test: an obstacle
   // outside the box lies more than b + 1 >= bound + 1 from (px, py) on one axis, so it fails
   // d2 <= best2 <= bound² anyway. Pruning by the shrinking best distance keeps the result
@@ -159,15 +186,7 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
       const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
       const double ex = std::max({0.0, cx0 - px, px - cx1});
       if (ex * ex + ey * ey > best2) continue;
-      for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
-        const double dx = o.x - px, dy = o.y - py;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 < best2 || (!best.found && d2 <= best2)) {
-          best2 = d2;
-          best.cell = o;
-          best.found = true;
-        }
-      }
+      for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) offer(o, px, py, best2, best);
     }
   }
   if (best.found) best.distance = std::sqrt(best2);
@@ -179,22 +198,12 @@ ObstacleIndex::Nearest ObstacleIndex::nearestReference(double px, double py, dou
   Nearest best;
   best.distance = std::numeric_limits<double>::infinity();
   double best2 = bound * bound;
-  const int b = static_cast<int>(std::ceil(bound));
-  const int cx = roundHalfAway(px), cy = roundHalfAway(py);
-  const int x0 = std::max(cx - b - 1, -1), y0 = std::max(cy - b - 1, -1);
-  const int x1 = std::min(cx + b + 1, w_), y1 = std::min(cy + b + 1, h_);
-  if (x1 < x0 || y1 < y0) return best;
-  for (int by = (y0 + 1) / kBucket; by <= (y1 + 1) / kBucket; ++by) {
-    for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket; ++bx) {
+  const QueryBox q = cellBox(px, py, bound, w_, h_);
+  if (q.empty()) return best;
+  for (int by = (q.y0 + 1) / kBucket; by <= (q.y1 + 1) / kBucket; ++by) {
+    for (int bx = (q.x0 + 1) / kBucket; bx <= (q.x1 + 1) / kBucket; ++bx) {
       for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
-        if (o.x < x0 || o.x > x1 || o.y < y0 || o.y > y1) continue;
-        const double dx = o.x - px, dy = o.y - py;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 < best2 || (!best.found && d2 <= best2)) {
-          best2 = d2;
-          best.cell = o;
-          best.found = true;
-        }
+        if (o.x >= q.x0 && o.x <= q.x1 && o.y >= q.y0 && o.y <= q.y1) offer(o, px, py, best2, best);
       }
     }
   }

@@ -18,6 +18,7 @@
 #include "gvdtg/io/bench_report.hpp"
 #include "gvdtg/io/bench_runner.hpp"
 #include "gvdtg/io/map_io.hpp"
+#include "gvdtg/io/params_file.hpp"
 #include "gvdtg/planner/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
 #include "gvdtg/sim/oracle.hpp"
@@ -111,7 +112,9 @@ int runBenchCommand(const BenchOptions& o) {
     plan.seeds = io::parseSeeds(o.seeds);
   }
 
-  sim::SimParams base;
+  // Simulator params as in `gvdtg explore`: defaults < the params file's sim section < each map's
+  // time_limit (or the default that grows with its free area).
+  const sim::SimParams base = o.config.empty() ? sim::SimParams{} : io::loadParams(o.config).sim;
   for (const Loaded& l : loaded) {
     if (sim::collides(l.map.grid, l.start.position(), base.robot.radius_m)) {
       throw InvalidParamsError("map '" + l.map.yaml_path + "': its start is in or too close to an obstacle");
@@ -196,7 +199,7 @@ void addBenchCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--runs", o->runs, "seeds 1..runs (ignored when --seeds is given)")->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "seed list, e.g. 1-10 or 1,3,5");
   cmd->add_option("--jobs", o->jobs, "worker threads (0 = number of cores)")->capture_default_str();
-  cmd->add_option("--config", o->config, "planner params YAML");
+  cmd->add_option("--config", o->config, "params YAML: planner sections and sim (see gvdtg print-params)");
   cmd->add_option("--shard", o->shard, "run share i of n (every n-th run starting at i), e.g. 0/2")->capture_default_str();
   cmd->add_option("--merge", o->merge, "result folders to combine into --out (no runs)")->expected(1, -1);
   cmd->add_option("--out", o->out, "output folder")->required();

@@ -225,6 +225,31 @@ TEST_F(CliTest, ExploreParamsFileSimSectionAndFlagsOverride) {
   EXPECT_GT(m.at("exploration_time_s").get<double>(), t_low_target);
 }
 
+
+TEST_F(CliTest, BenchParamsFileSimSectionApplies) {
+  // gvdtg bench once read only the planner sections of --config; its sim section must apply as
+  // in explore, and the same seed must give the same episode in both commands.
+  const fs::path map = writeRoom();
+  const fs::path cfg = dir_ / "p.yaml";
+  spit(cfg, "sim:\n  episode: {coverage_target: 0.2}\n  robot: {v_max_mps: 0.2}\n");
+  const fs::path plain = dir_ / "plain";
+  const fs::path with = dir_ / "with";
+  const fs::path ex = dir_ / "ex";
+  const std::string common = "bench --quiet --no-oracle --planners gvdtg --seeds 1 --jobs 1 --maps " + q(map);
+  ASSERT_EQ(run(common + " --out " + q(plain)).code, 0);
+  RunResult r = run(common + " --config " + q(cfg) + " --out " + q(with));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("explore --quiet --seed 1 --map " + q(map) + " --config " + q(cfg) + " --out " + q(ex));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto m_plain = nlohmann::json::parse(slurp(plain / "room" / "gvdtg" / "1" / "metrics.json"));
+  const auto m_with = nlohmann::json::parse(slurp(with / "room" / "gvdtg" / "1" / "metrics.json"));
+  const auto m_ex = nlohmann::json::parse(slurp(ex / "metrics.json"));
+  EXPECT_LT(m_with.at("coverage").get<double>(), 0.9);
+  EXPECT_GE(m_plain.at("coverage").get<double>(), 0.95);
+  EXPECT_LT(m_with.at("exploration_time_s").get<double>(), m_plain.at("exploration_time_s").get<double>());
+  EXPECT_DOUBLE_EQ(m_with.at("exploration_time_s").get<double>(), m_ex.at("exploration_time_s").get<double>());
+  EXPECT_DOUBLE_EQ(m_with.at("distance_m").get<double>(), m_ex.at("distance_m").get<double>());
+}
 TEST_F(CliTest, TopoTinyRoomWritesGraphAndFigure) {
   const fs::path map = writeRoom();
   const fs::path out = dir_ / "topo";

@@ -35,13 +35,47 @@ double headingChange(const Pose2& robot, Point2 toward) {
   return std::abs(wrapAngle(std::atan2(dy, dx) - robot.yaw));
 }
 
-std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t n) {
-  if (d.size() != n * n) throw InvalidParamsError("onwardTourLengths(): matrix is not n x n");
-  std::vector<double> out(n, 0.0);
-  std::vector<std::size_t> tour;
+namespace {
+
+double openTourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour) {
+  double len = 0.0;
+  for (std::size_t k = 1; k < tour.size(); ++k) len += d[tour[k - 1] * n + tour[k]];
+  return len;
+}
+
+// 2-opt on the open path with its first vertex fixed: reversing tour[i..j] replaces edges
+// (i-1, i) and (j, j+1) by (i-1, j) and (i, j+1); the last vertex has no edge after it.
+void twoOpt(const std::vector<double>& d, std::size_t n, std::vector<std::size_t>& tour) {
+  auto at = [&](std::size_t a, std::size_t b) { return d[a * n + b]; };
+  const std::size_t m = tour.size();
+  for (bool improved = true; improved;) {
+    improved = false;
+    for (std::size_t i = 1; i + 1 < m; ++i) {
+      for (std::size_t j = i + 1; j < m; ++j) {
+        const double before = at(tour[i - 1], tour[i]) + (j + 1 < m ? at(tour[j], tour[j + 1]) : 0.0);
+        const double after = at(tour[i - 1], tour[j]) + (j + 1 < m ? at(tour[i], tour[j + 1]) : 0.0);
+        if (after < before - 1e-9) {
+          std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i), tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+          improved = true;
+        }
+      }
+    }
+  }
+}
+
+void checkSquare(const std::vector<double>& d, std::size_t n, const char* who) {
+  if (d.size() != n * n) throw InvalidParamsError(std::string(who) + "(): matrix is not n x n");
+}
+
+}  // namespace
+
+std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>& d, std::size_t n) {
+  checkSquare(d, n, "onwardTourOrders");
+  std::vector<std::vector<std::size_t>> out(n);
   std::vector<char> used(n);
   auto at = [&](std::size_t a, std::size_t b) { return d[a * n + b]; };
   for (std::size_t s = 0; s < n; ++s) {
+    std::vector<std::size_t>& tour = out[s];
     tour.assign(1, s);
     std::fill(used.begin(), used.end(), 0);
     used[s] = 1;
@@ -53,24 +87,43 @@ std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t 
       used[next] = 1;
       tour.push_back(next);
     }
-    // 2-opt on the open path with its first vertex fixed: reversing tour[i..j] replaces edges
-    // (i-1, i) and (j, j+1) by (i-1, j) and (i, j+1); the last vertex has no edge after it.
-    for (bool improved = true; improved;) {
-      improved = false;
-      for (std::size_t i = 1; i + 1 < n; ++i) {
-        for (std::size_t j = i + 1; j < n; ++j) {
-          const double before = at(tour[i - 1], tour[i]) + (j + 1 < n ? at(tour[j], tour[j + 1]) : 0.0);
-          const double after = at(tour[i - 1], tour[j]) + (j + 1 < n ? at(tour[i], tour[j + 1]) : 0.0);
-          if (after < before - 1e-9) {
-            std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i), tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
-            improved = true;
-          }
-        }
-      }
-    }
-    for (std::size_t k = 1; k < n; ++k) out[s] += at(tour[k - 1], tour[k]);
+    twoOpt(d, n, tour);
   }
   return out;
+}
+
+std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t n) {
+  const std::vector<std::vector<std::size_t>> orders = onwardTourOrders(d, n);
+  std::vector<double> out(n, 0.0);
+  for (std::size_t s = 0; s < n; ++s) out[s] = openTourLength(d, n, orders[s]);
+  return out;
+}
+
+double warmTour(const std::vector<double>& d, std::size_t n, std::vector<std::size_t>& order) {
+  checkSquare(d, n, "warmTour");
+  std::vector<char> used(n);
+  for (const std::size_t k : order) {
+    if (k >= n || used[k]) throw InvalidParamsError("warmTour(): order holds an index twice or out of range");
+    used[k] = 1;
+  }
+  if (order.empty()) return 0.0;
+  auto at = [&](std::size_t a, std::size_t b) { return d[a * n + b]; };
+  for (std::size_t j = 0; j < n; ++j) {
+    if (used[j]) continue;
+    // Cheapest insertion after position p (p = last: appended), never before the fixed first.
+    std::size_t best_p = order.size() - 1;
+    double best = at(order.back(), j);
+    for (std::size_t p = 0; p + 1 < order.size(); ++p) {
+      const double extra = at(order[p], j) + at(j, order[p + 1]) - at(order[p], order[p + 1]);
+      if (extra < best) {
+        best = extra;
+        best_p = p;
+      }
+    }
+    order.insert(order.begin() + static_cast<std::ptrdiff_t>(best_p) + 1, j);
+  }
+  twoOpt(d, n, order);
+  return openTourLength(d, n, order);
 }
 
 void evaluateCost(TargetCost& c, const ViewpointParams& p) {

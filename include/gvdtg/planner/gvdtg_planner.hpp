@@ -150,6 +150,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   OccupancyGrid raw_prev_;
   OccupancyGrid working_prev_;
   std::vector<Point2> last_path_;  ///< path of the last Goal plan
+  std::vector<Point2> last_tour_;  ///< onward tour of the last chosen target, its stops in order (viewpoint.tour_warm_start)
+  std::vector<std::vector<Point2>> tour_orders_;  ///< per stop of the last onwardTours() call: its tour's stops, empty for non-members
   std::vector<Point2> visited_;  ///< frontiers reached that stayed frontiers: not targets again
   std::unique_ptr<Fallback> fallback_;
   CycleTimings timings_;

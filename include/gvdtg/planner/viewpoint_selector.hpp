@@ -33,6 +33,10 @@ struct ViewpointParams {
   bool tour = true;
   double tour_weight = 1.0;         ///< weight of the onward tour length [-], >= 0
   int tour_max_candidates = 40;     ///< only the cheapest this many (by C) enter the tour, >= 2
+  /// The last cycle's chosen tour, its stops matched to this cycle's candidates (within
+  /// same_target_m) and the new ones inserted, is a second estimate of its first stop's onward
+  /// tour; the shorter of the two counts. Damps target flips from the heuristic's noise.
+  bool tour_warm_start = true;
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
   double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]
@@ -50,6 +54,15 @@ double headingChange(const Pose2& robot, Point2 toward);
 /// symmetric n × n distance matrix `d` (row-major): nearest neighbour, then 2-opt moves that keep
 /// the start. A heuristic (not the optimum); result[i] = the tour length starting at i [m].
 std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t n);
+
+/// The orders behind onwardTourLengths(): result[i] starts at i and lists every index once.
+std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>& d, std::size_t n);
+
+/// Warm start of a tour kept from the previous cycle: `order` (distinct indices < n, its first
+/// fixed) is completed with every missing index at its cheapest insertion position, never before
+/// the first, then improved by the same 2-opt. Rewrites `order`; returns the tour's length [m]
+/// (0 for an empty order). @throw InvalidParamsError on a repeated or out-of-range index.
+double warmTour(const std::vector<double>& d, std::size_t n, std::vector<std::size_t>& order);
 
 /// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e.
 /// With Selection::Nearest, total = D_t or T.

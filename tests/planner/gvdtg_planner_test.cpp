@@ -150,6 +150,47 @@ TEST(GvdtgPlannerTest, TourLengthsDoNotDependOnWhereTheRobotStands) {
   }
 }
 
+TEST(GvdtgPlannerTest, WarmStartNeverLengthensTheKeptTour) {
+  // viewpoint.tour_warm_start: on an unchanged map the second cycle's candidates are the first
+  // one's, so the kept tour matches every stop; its first stop's tour is then at most the cold
+  // estimate, and no other candidate's tour changes.
+  OccupancyGrid map = room(200, 140, 120);
+  for (const auto& [x0, y0] : {std::pair{30, 30}, std::pair{70, 90}, std::pair{90, 20}, std::pair{45, 110}}) {
+    for (int y = y0; y < y0 + 14; ++y) {
+      for (int x = x0; x < x0 + 10; ++x) map(x, y) = CellState::Occupied;
+    }
+  }
+  for (const int y0 : {35, 70, 105}) {
+    for (int y = y0; y < y0 + 2; ++y) {
+      for (int x = 100; x < 140; ++x) map(x, y) = CellState::Occupied;
+    }
+  }
+  GvdtgParams params;
+  params.gvd.hierarchy = false;
+  params.viewpoint.tour_warm_start = true;
+  GvdtgPlanner warm(params);
+  params.viewpoint.tour_warm_start = false;
+  GvdtgPlanner cold(params);
+  const Pose2 robot{1.0, 3.0, 0.0};
+  const Plan w1 = warm.plan({map, robot, 0.0});
+  const Plan c1 = cold.plan({map, robot, 0.0});
+  ASSERT_TRUE(w1.debug.chosen && c1.debug.chosen);
+  EXPECT_EQ(w1.debug.chosen->target, c1.debug.chosen->target);  // no kept tour yet: same cycle
+  EXPECT_DOUBLE_EQ(w1.debug.chosen->tour_m, c1.debug.chosen->tour_m);
+  const Plan w2 = warm.plan({map, robot, 1.0});
+  const Plan c2 = cold.plan({map, robot, 1.0});
+  ASSERT_TRUE(w2.debug.chosen && c2.debug.chosen);
+  EXPECT_EQ(w2.debug.chosen->target, w1.debug.chosen->target);
+  EXPECT_LE(w2.debug.chosen->tour_m, c2.debug.chosen->tour_m + 1e-9);
+  ASSERT_EQ(w2.debug.runners_up.size(), c2.debug.runners_up.size());
+  for (const TargetCost& r : w2.debug.runners_up) {
+    const auto same = std::find_if(c2.debug.runners_up.begin(), c2.debug.runners_up.end(),
+                                   [&](const TargetCost& c) { return c.target == r.target; });
+    ASSERT_NE(same, c2.debug.runners_up.end());
+    EXPECT_DOUBLE_EQ(r.tour_m, same->tour_m);
+  }
+}
+
 TEST(GvdtgPlannerTest, SameSeedSamePlans) {
   const OccupancyGrid a = room(120, 80, 60);
   const OccupancyGrid b = room(120, 80, 80);

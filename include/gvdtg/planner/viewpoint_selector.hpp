@@ -35,8 +35,9 @@ struct ViewpointParams {
   int tour_max_candidates = 40;     ///< only the cheapest this many (by C) enter the tour, >= 2
   /// The last cycle's chosen tour, its stops matched to this cycle's candidates (within
   /// same_target_m) and the new ones inserted, is a second estimate of its first stop's onward
-  /// tour; the shorter of the two counts. Damps target flips from the heuristic's noise.
-  bool tour_warm_start = true;
+  /// tour; the shorter of the two counts. Meant to damp target flips from the heuristic's noise;
+  /// off: not shown to help over S2 + S4 × seeds 1-40 (docs/planner.md, "Session 5").
+  bool tour_warm_start = false;
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
   double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]

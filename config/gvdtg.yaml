@@ -55,6 +55,7 @@ viewpoint:
   beta: 1  # weight of the heading term on D_e
   gain_weight: 0  # extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper
   gain_radius_m: 0  # > 0: that unknown area is counted within this radius of the stand point [m]
+  turn_weight_m: 0  # extension: add w * heading change to C [m/rad]; 0 = paper
   selection: cost
   tour: true  # extension: first target minimises C + tour_weight * onward tour through the other candidates
   tour_weight: 1  # weight of the onward tour length

@@ -81,6 +81,7 @@ void bind(V& v, planner::ViewpointParams& p) {
   v.field("beta", p.beta, "weight of the heading term on D_e");
   v.field("gain_weight", p.gain_weight, "extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper");
   v.field("gain_radius_m", p.gain_radius_m, "> 0: that unknown area is counted within this radius of the stand point [m]");
+  v.field("turn_weight_m", p.turn_weight_m, "extension: add w * heading change to C [m/rad]; 0 = paper");
   v.choice("selection", p.selection, {{"cost", planner::Selection::CostFunction}, {"nearest", planner::Selection::Nearest}});
   v.field("tour", p.tour, "extension: first target minimises C + tour_weight * onward tour through the other candidates");
   v.field("tour_weight", p.tour_weight, "weight of the onward tour length");

@@ -17,6 +17,7 @@ void ViewpointParams::validate() const {
   if (!(alpha >= 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, ">= 0");
   if (!(beta >= 0.0) || !std::isfinite(beta)) bad("beta", beta, ">= 0");
   if (!(gain_weight >= 0.0) || !std::isfinite(gain_weight)) bad("gain_weight", gain_weight, ">= 0");
+  if (!(turn_weight_m >= 0.0) || !std::isfinite(turn_weight_m)) bad("turn_weight_m", turn_weight_m, ">= 0");
   if (!(gain_radius_m >= 0.0) || !std::isfinite(gain_radius_m)) bad("gain_radius_m", gain_radius_m, ">= 0");
   if (!(tour_weight >= 0.0) || !std::isfinite(tour_weight)) bad("tour_weight", tour_weight, ">= 0");
   if (tour_max_candidates < 2) bad("tour_max_candidates", tour_max_candidates, ">= 2");
@@ -134,6 +135,7 @@ void evaluateCost(TargetCost& c, const ViewpointParams& p) {
   } else {
     c.total = c.t + p.alpha * c.n * c.t + p.beta * c.theta_t * c.d_e;
   }
+  if (p.selection != Selection::Nearest) c.total += p.turn_weight_m * c.theta_t;
   if (p.gain_weight > 0.0) c.total /= 1.0 + p.gain_weight * c.unknown_m2;
 }
 

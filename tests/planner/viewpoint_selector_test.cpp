@@ -36,6 +36,12 @@ TEST(ViewpointCostTest, DirectAndTopologicalFormulas) {
   t.theta_t = 1.0;
   evaluateCost(t, p);
   EXPECT_NEAR(t.total, 10.0 + 0.5 * 3 * 10.0 + 2.0 * 1.0 * 1.5, 1e-12);
+  // turn_weight_m adds the turn at its metres-per-radian rate to either form, not to Nearest.
+  p.turn_weight_m = 1.5;
+  evaluateCost(d, p);
+  EXPECT_NEAR(d.total, 4.0 + 0.5 * (M_PI / 2) * 4.0 + 1.5 * (M_PI / 2), 1e-12);
+  evaluateCost(t, p);
+  EXPECT_NEAR(t.total, 10.0 + 0.5 * 3 * 10.0 + 2.0 * 1.0 * 1.5 + 1.5 * 1.0, 1e-12);
   p.selection = Selection::Nearest;
   evaluateCost(t, p);
   EXPECT_DOUBLE_EQ(t.total, 10.0);
@@ -277,6 +283,9 @@ TEST(ViewpointSelectorTest, ParamsValidated) {
   EXPECT_THROW(p.validate(), InvalidParamsError);
   p = {};
   p.gain_radius_m = -1.0;
+  EXPECT_THROW(p.validate(), InvalidParamsError);
+  p = {};
+  p.turn_weight_m = -0.1;
   EXPECT_THROW(p.validate(), InvalidParamsError);
   p = {};
   p.alpha = -1;

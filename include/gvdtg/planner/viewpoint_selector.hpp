@@ -27,6 +27,10 @@ struct ViewpointParams {
   /// A_u counted within this radius of the stand point (e.g. the lidar range) instead of inside
   /// the frontier's GVD disk when > 0 [m], >= 0.
   double gain_radius_m = 0.0;
+  /// Extension beyond the paper (0 = the paper's cost): turn_weight_m·θ_t is added to C, the
+  /// turn's time in metres of driving (v_max / ω_max = 1 m/rad on the paper's robot), which the
+  /// paper's θ terms scale by D_t or D_e instead [m/rad], >= 0.
+  double turn_weight_m = 0.0;
   /// Extension beyond the paper: the first target is the one minimising C + tour_weight·(length
   /// of a short open tour from it through every other candidate, nearest neighbour + 2-opt over
   /// graph distances), so the robot clears a pocket on its way instead of coming back for it.
@@ -65,7 +69,8 @@ std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>
 /// (0 for an empty order). @throw InvalidParamsError on a repeated or out-of-range index.
 double warmTour(const std::vector<double>& d, std::size_t n, std::vector<std::size_t>& order);
 
-/// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e.
+/// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e;
+/// then + turn_weight_m·θ_t, then divided by the gain factor.
 /// With Selection::Nearest, total = D_t or T.
 void evaluateCost(TargetCost& c, const ViewpointParams& p);
 

@@ -623,45 +623,48 @@ std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops
   const std::size_t n = members.size();
   if (n < 2) return out;
   const std::vector<double> d = tourDistances(stops, members);
-  std::vector<std::vector<std::size_t>> orders = onwardTourOrders(d, n);
-  std::vector<double> tours(n, 0.0);
-  for (std::size_t k = 0; k < n; ++k) {
-    for (std::size_t i = 1; i < n; ++i) tours[k] += d[orders[k][i - 1] * n + orders[k][i]];
-  }
-  if (vp.tour_warm_start && !last_tour_.empty()) {
-    // Match the last chosen tour's stops, in order, to the nearest unmatched member each.
-    std::vector<std::size_t> warm;
-    std::vector<char> taken(n, 0);
-    for (const Point2 p : last_tour_) {
-      std::size_t best = n;
-      double best_d = vp.same_target_m;
-      for (std::size_t k = 0; k < n; ++k) {
-        const double e = distance(p, stops[members[k]].target);
-        if (!taken[k] && e < best_d) {
-          best = k;
-          best_d = e;
-        }
-      }
-      if (best == n) continue;
-      taken[best] = 1;
-      warm.push_back(best);
-    }
-    if (!warm.empty()) {
-      const std::size_t first = warm.front();
-      const double len = warmTour(d, n, warm);
-      if (len < tours[first] - 1e-9) {
-        tours[first] = len;
-        orders[first] = std::move(warm);
-      }
-    }
-  }
+  const std::vector<double> tours = vp.tour_warm_start ? warmStartedTours(stops, members, d) : onwardTourLengths(d, n);
   const double longest = *std::max_element(tours.begin(), tours.end());
   std::fill(out.begin(), out.end(), longest);
+  for (std::size_t k = 0; k < n; ++k) out[members[k]] = tours[k];
+  return out;
+}
+
+std::vector<double> GvdtgPlanner::warmStartedTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members,
+                                                   const std::vector<double>& d) {
+  const std::size_t n = members.size();
+  std::vector<std::vector<std::size_t>> orders = onwardTourOrders(d, n);
+  std::vector<double> tours(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) tours[k] = openTourLength(d, n, orders[k]);
+  // Match the last chosen tour's stops, in order, to the nearest unmatched member each.
+  std::vector<std::size_t> warm;
+  std::vector<char> taken(n, 0);
+  for (const Point2 p : last_tour_) {
+    std::size_t best = n;
+    double best_d = params_.viewpoint.same_target_m;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double e = distance(p, stops[members[k]].target);
+      if (!taken[k] && e < best_d) {
+        best = k;
+        best_d = e;
+      }
+    }
+    if (best == n) continue;
+    taken[best] = 1;
+    warm.push_back(best);
+  }
+  if (!warm.empty()) {
+    const std::size_t first = warm.front();
+    const double len = warmTour(d, n, warm);
+    if (len < tours[first] - 1e-9) {
+      tours[first] = len;
+      orders[first] = std::move(warm);
+    }
+  }
   for (std::size_t k = 0; k < n; ++k) {
-    out[members[k]] = tours[k];
     for (const std::size_t j : orders[k]) tour_orders_[members[k]].push_back(stops[members[j]].target);
   }
-  return out;
+  return tours;
 }
 
 std::optional<Plan> GvdtgPlanner::gridFallback(const Pose2& robot) {

@@ -38,12 +38,6 @@ double headingChange(const Pose2& robot, Point2 toward) {
 
 namespace {
 
-double openTourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour) {
-  double len = 0.0;
-  for (std::size_t k = 1; k < tour.size(); ++k) len += d[tour[k - 1] * n + tour[k]];
-  return len;
-}
-
 // 2-opt on the open path with its first vertex fixed: reversing tour[i..j] replaces edges
 // (i-1, i) and (j, j+1) by (i-1, j) and (i, j+1); the last vertex has no edge after it.
 void twoOpt(const std::vector<double>& d, std::size_t n, std::vector<std::size_t>& tour) {
@@ -69,6 +63,12 @@ void checkSquare(const std::vector<double>& d, std::size_t n, const char* who) {
 }
 
 }  // namespace
+
+double openTourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour) {
+  double len = 0.0;
+  for (std::size_t k = 1; k < tour.size(); ++k) len += d[tour[k - 1] * n + tour[k]];
+  return len;
+}
 
 std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>& d, std::size_t n) {
   checkSquare(d, n, "onwardTourOrders");

@@ -131,6 +131,10 @@ class GvdtgPlanner : public ExplorationPlanner {
   };
   /// Per stop: the onward tour length from it through the other stops [m] (see ViewpointParams::tour).
   std::vector<double> onwardTours(const std::vector<TourStop>& stops);
+  /// viewpoint.tour_warm_start: onwardTourLengths() over `d`, with the first stop of last_tour_'s
+  /// match taking the warm-started tour when shorter; fills tour_orders_ for the members.
+  std::vector<double> warmStartedTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members,
+                                       const std::vector<double>& d);
   /// The tour's n x n distance matrix (row-major) between stops[members[k]].
   std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   void fillDebug(Plan& plan) const;

@@ -60,6 +60,9 @@ double headingChange(const Pose2& robot, Point2 toward);
 /// the start. A heuristic (not the optimum); result[i] = the tour length starting at i [m].
 std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t n);
 
+/// Length of the open path visiting `tour` (indices into the n × n matrix `d`) in order [m].
+double openTourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour);
+
 /// The orders behind onwardTourLengths(): result[i] starts at i and lists every index once.
 std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>& d, std::size_t n);
 

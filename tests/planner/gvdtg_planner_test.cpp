@@ -110,22 +110,28 @@ TEST(GvdtgPlannerTest, FrontiersOnRawSeeAHoleTheDenoiserFilled) {
   expectPathClear(filled, p.path, 0.105);
 }
 
-TEST(GvdtgPlannerTest, TourLengthsDoNotDependOnWhereTheRobotStands) {
-  // Stops, their anchors and the distances between them are properties of the map: two robots a
-  // metres apart see the same candidates with the same onward tours. (The routes' last
-  // vertices, the anchors before, depend on the robot.)
+// room(200, 140, 120) with four boxes in the known part and walls across the known/unknown
+// border: four corridors, each opening onto the unknown (several frontiers, a tour between them).
+OccupancyGrid boxesAndCorridors() {
   OccupancyGrid map = room(200, 140, 120);
   for (const auto& [x0, y0] : {std::pair{30, 30}, std::pair{70, 90}, std::pair{90, 20}, std::pair{45, 110}}) {
     for (int y = y0; y < y0 + 14; ++y) {
       for (int x = x0; x < x0 + 10; ++x) map(x, y) = CellState::Occupied;
     }
   }
-  // Walls across the known/unknown border: four corridors, each opening onto the unknown.
   for (const int y0 : {35, 70, 105}) {
     for (int y = y0; y < y0 + 2; ++y) {
       for (int x = 100; x < 140; ++x) map(x, y) = CellState::Occupied;
     }
   }
+  return map;
+}
+
+TEST(GvdtgPlannerTest, TourLengthsDoNotDependOnWhereTheRobotStands) {
+  // Stops, their anchors and the distances between them are properties of the map: two robots a
+  // metres apart see the same candidates with the same onward tours. (The routes' last
+  // vertices, the anchors before, depend on the robot.)
+  const OccupancyGrid map = boxesAndCorridors();
   GvdtgParams params;
   params.gvd.hierarchy = false;  // the dense window follows the robot; uniform sampling does not
   auto tours = [&](Pose2 robot) {
@@ -154,17 +160,7 @@ TEST(GvdtgPlannerTest, WarmStartNeverLengthensTheKeptTour) {
   // viewpoint.tour_warm_start: on an unchanged map the second cycle's candidates are the first
   // one's, so the kept tour matches every stop; its first stop's tour is then at most the cold
   // estimate, and no other candidate's tour changes.
-  OccupancyGrid map = room(200, 140, 120);
-  for (const auto& [x0, y0] : {std::pair{30, 30}, std::pair{70, 90}, std::pair{90, 20}, std::pair{45, 110}}) {
-    for (int y = y0; y < y0 + 14; ++y) {
-      for (int x = x0; x < x0 + 10; ++x) map(x, y) = CellState::Occupied;
-    }
-  }
-  for (const int y0 : {35, 70, 105}) {
-    for (int y = y0; y < y0 + 2; ++y) {
-      for (int x = 100; x < 140; ++x) map(x, y) = CellState::Occupied;
-    }
-  }
+  const OccupancyGrid map = boxesAndCorridors();
   GvdtgParams params;
   params.gvd.hierarchy = false;
   params.viewpoint.tour_warm_start = true;

@@ -61,6 +61,7 @@ viewpoint:
   tour_weight: 1  # weight of the onward tour length
   tour_max_candidates: 40  # only the cheapest this many candidates (by C) enter the tour
   tour_warm_start: false  # last cycle's tour, matched and completed, also estimates its first stop's tour
+  tour_region_m: 0  # > 0: the tour visits square regions of this side, not single candidates [m]
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.5  # switch only when cheaper by this fraction
   same_target_m: 0.6  # a candidate this close continues the current target [m]

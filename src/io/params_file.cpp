@@ -87,6 +87,7 @@ void bind(V& v, planner::ViewpointParams& p) {
   v.field("tour_weight", p.tour_weight, "weight of the onward tour length");
   v.field("tour_max_candidates", p.tour_max_candidates, "only the cheapest this many candidates (by C) enter the tour");
   v.field("tour_warm_start", p.tour_warm_start, "last cycle's tour, matched and completed, also estimates its first stop's tour");
+  v.field("tour_region_m", p.tour_region_m, "> 0: the tour visits square regions of this side, not single candidates [m]");
   v.field("switching", p.switching, "re-evaluate and switch targets every tick");
   v.field("switch_margin", p.switch_margin, "switch only when cheaper by this fraction");
   v.field("same_target_m", p.same_target_m, "a candidate this close continues the current target [m]");

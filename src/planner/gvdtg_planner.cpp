@@ -619,14 +619,38 @@ std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops
     }
   }
   std::vector<double> out(stops.size(), 0.0);
-  tour_orders_.assign(stops.size(), {});
+  if (vp.tour_region_m > 0.0) return regionTours(stops, members);
   const std::size_t n = members.size();
   if (n < 2) return out;
   const std::vector<double> d = tourDistances(stops, members);
-  const std::vector<double> tours = vp.tour_warm_start ? warmStartedTours(stops, members, d) : onwardTourLengths(d, n);
+  std::vector<double> tours;
+  if (vp.tour_warm_start) {
+    tour_orders_.assign(stops.size(), {});
+    tours = warmStartedTours(stops, members, d);
+  } else {
+    tours = onwardTourLengths(d, n);
+  }
   const double longest = *std::max_element(tours.begin(), tours.end());
   std::fill(out.begin(), out.end(), longest);
   for (std::size_t k = 0; k < n; ++k) out[members[k]] = tours[k];
+  return out;
+}
+
+std::vector<double> GvdtgPlanner::regionTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members) {
+  // `members` are sorted by C, so a region's first member is its cheapest: its representative.
+  std::vector<Point2> points;
+  points.reserve(members.size());
+  for (const std::size_t i : members) points.push_back(stops[i].target);
+  const std::vector<std::size_t> group = regionGroups(points, params_.viewpoint.tour_region_m);
+  std::vector<std::size_t> reps;
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    if (group[k] == reps.size()) reps.push_back(members[k]);
+  }
+  std::vector<double> out(stops.size(), 0.0);
+  if (reps.size() < 2) return out;
+  const std::vector<double> tours = onwardTourLengths(tourDistances(stops, reps), reps.size());
+  std::fill(out.begin(), out.end(), *std::max_element(tours.begin(), tours.end()));
+  for (std::size_t k = 0; k < members.size(); ++k) out[members[k]] = tours[group[k]];
   return out;
 }
 

@@ -20,6 +20,7 @@ void ViewpointParams::validate() const {
   if (!(turn_weight_m >= 0.0) || !std::isfinite(turn_weight_m)) bad("turn_weight_m", turn_weight_m, ">= 0");
   if (!(gain_radius_m >= 0.0) || !std::isfinite(gain_radius_m)) bad("gain_radius_m", gain_radius_m, ">= 0");
   if (!(tour_weight >= 0.0) || !std::isfinite(tour_weight)) bad("tour_weight", tour_weight, ">= 0");
+  if (!(tour_region_m >= 0.0) || !std::isfinite(tour_region_m)) bad("tour_region_m", tour_region_m, ">= 0");
   if (tour_max_candidates < 2) bad("tour_max_candidates", tour_max_candidates, ">= 2");
   if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");
   if (!(same_target_m >= 0.0)) bad("same_target_m", same_target_m, ">= 0");
@@ -63,6 +64,21 @@ void checkSquare(const std::vector<double>& d, std::size_t n, const char* who) {
 }
 
 }  // namespace
+
+std::vector<std::size_t> regionGroups(const std::vector<Point2>& points, double cell_m) {
+  if (!(cell_m > 0.0) || !std::isfinite(cell_m)) throw InvalidParamsError("regionGroups(): cell_m must be > 0");
+  std::vector<std::pair<long long, long long>> cells;  // one per group, in order of first point
+  std::vector<std::size_t> out;
+  out.reserve(points.size());
+  for (const Point2 p : points) {
+    const std::pair<long long, long long> c{static_cast<long long>(std::floor(p.x / cell_m)),
+                                            static_cast<long long>(std::floor(p.y / cell_m))};
+    const auto it = std::find(cells.begin(), cells.end(), c);
+    out.push_back(static_cast<std::size_t>(it - cells.begin()));
+    if (it == cells.end()) cells.push_back(c);
+  }
+  return out;
+}
 
 double openTourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour) {
   double len = 0.0;

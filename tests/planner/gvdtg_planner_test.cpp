@@ -187,6 +187,54 @@ TEST(GvdtgPlannerTest, WarmStartNeverLengthensTheKeptTour) {
   }
 }
 
+TEST(GvdtgPlannerTest, RegionToursShareOneTourPerRegion) {
+  // viewpoint.tour_region_m: candidates in one region share its tour; regions of 1 mm hold one
+  // candidate each and give the per-candidate tours; one region over the whole map leaves no
+  // tour to make (every tour term 0).
+  const OccupancyGrid map = boxesAndCorridors();
+  GvdtgParams params;
+  params.gvd.hierarchy = false;
+  const Pose2 robot{1.0, 3.0, 0.0};
+  auto candidates = [&](double region_m) {
+    params.viewpoint.tour_region_m = region_m;
+    GvdtgPlanner planner(params);
+    const Plan p = planner.plan({map, robot, 0.0});
+    std::vector<TargetCost> out;
+    if (p.debug.chosen) out.push_back(*p.debug.chosen);
+    out.insert(out.end(), p.debug.runners_up.begin(), p.debug.runners_up.end());
+    std::sort(out.begin(), out.end(), [](const TargetCost& a, const TargetCost& b) {
+      return std::tie(a.target.x, a.target.y) < std::tie(b.target.x, b.target.y);
+    });
+    return out;
+  };
+  const std::vector<TargetCost> single = candidates(0.0);
+  const std::vector<TargetCost> tiny = candidates(0.001);
+  ASSERT_GE(single.size(), 3u);
+  ASSERT_EQ(single.size(), tiny.size());
+  for (std::size_t i = 0; i < single.size(); ++i) {
+    EXPECT_EQ(single[i].target, tiny[i].target);
+    EXPECT_DOUBLE_EQ(single[i].tour_m, tiny[i].tour_m) << "candidate " << i;
+  }
+  for (const TargetCost& c : candidates(1000.0)) EXPECT_EQ(c.tour_m, 0.0);
+  const double cell = 3.0;
+  const std::vector<TargetCost> coarse = candidates(cell);
+  ASSERT_EQ(coarse.size(), single.size());
+  const std::vector<std::size_t> group = [&] {
+    std::vector<Point2> pts;
+    for (const TargetCost& c : coarse) pts.push_back(c.target);
+    return regionGroups(pts, cell);
+  }();
+  ASSERT_LT(*std::max_element(group.begin(), group.end()) + 1, coarse.size()) << "no two candidates share a region";
+  bool some_tour = false;
+  for (std::size_t i = 0; i < coarse.size(); ++i) {
+    some_tour = some_tour || coarse[i].tour_m > 0.0;
+    for (std::size_t j = i + 1; j < coarse.size(); ++j) {
+      if (group[i] == group[j]) EXPECT_DOUBLE_EQ(coarse[i].tour_m, coarse[j].tour_m) << i << " and " << j;
+    }
+  }
+  EXPECT_TRUE(some_tour);
+}
+
 TEST(GvdtgPlannerTest, SameSeedSamePlans) {
   const OccupancyGrid a = room(120, 80, 60);
   const OccupancyGrid b = room(120, 80, 80);

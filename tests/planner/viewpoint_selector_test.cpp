@@ -239,6 +239,20 @@ TEST(OnwardTourTest, WarmTourByHand) {
   EXPECT_THROW(warmTour(d, 4, outside), InvalidParamsError);
 }
 
+TEST(OnwardTourTest, RegionGroupsByHand) {
+  // 4 m cells from the world origin: [0, 4) x [0, 4) holds the first, second and fifth point;
+  // x = 4.1 starts the next cell; x = -0.1 lies in the cell left of the origin.
+  const std::vector<Point2> pts{{0.5, 0.5}, {3.9, 0.1}, {4.1, 0.0}, {-0.1, 2.0}, {1.0, 3.0}, {4.0, 3.99}};
+  EXPECT_EQ(regionGroups(pts, 4.0), (std::vector<std::size_t>{0, 0, 1, 2, 0, 1}));
+  EXPECT_EQ(regionGroups(pts, 100.0), (std::vector<std::size_t>{0, 0, 0, 1, 0, 0}));  // -0.1: left of 0
+  EXPECT_EQ(regionGroups(pts, 0.01), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_TRUE(regionGroups({}, 1.0).empty());
+  EXPECT_THROW(regionGroups(pts, 0.0), InvalidParamsError);
+  ViewpointParams p;
+  p.tour_region_m = -1.0;
+  EXPECT_THROW(p.validate(), InvalidParamsError);
+}
+
 TEST(OnwardTourTest, WarmTourVisitsEveryStopOnceOnRandomPoints) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 10.0);

@@ -135,6 +135,9 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// match taking the warm-started tour when shorter; fills tour_orders_ for the members.
   std::vector<double> warmStartedTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members,
                                        const std::vector<double>& d);
+  /// viewpoint.tour_region_m > 0: the onward tours over the members' regions (regionGroups()),
+  /// represented by their cheapest member; each member gets its region's tour.
+  std::vector<double> regionTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   /// The tour's n x n distance matrix (row-major) between stops[members[k]].
   std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   void fillDebug(Plan& plan) const;

@@ -42,6 +42,12 @@ struct ViewpointParams {
   /// tour; the shorter of the two counts. Meant to damp target flips from the heuristic's noise;
   /// off: not shown to help over S2 + S4 × seeds 1-40 (docs/planner.md, "Session 5").
   bool tour_warm_start = false;
+  /// Region-level ordering (extension, 0 = off): the candidates are grouped by the square cell of
+  /// this side (aligned with the world origin) their target lies in, the tour visits the groups
+  /// (each represented by its cheapest member by C) instead of the candidates, and every member
+  /// of a group gets its group's onward tour. Fewer, coarser stops: the tour term moves less
+  /// from tick to tick. The warm start does not apply in this mode [m], >= 0.
+  double tour_region_m = 0.0;
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
   double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]
@@ -59,6 +65,10 @@ double headingChange(const Pose2& robot, Point2 toward);
 /// symmetric n × n distance matrix `d` (row-major): nearest neighbour, then 2-opt moves that keep
 /// the start. A heuristic (not the optimum); result[i] = the tour length starting at i [m].
 std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t n);
+
+/// The square cell of side `cell_m` (> 0, aligned with the world origin) each point lies in,
+/// numbered in the order of the cells' first points: result[i] = the group of points[i].
+std::vector<std::size_t> regionGroups(const std::vector<Point2>& points, double cell_m);
 
 /// Length of the open path visiting `tour` (indices into the n × n matrix `d`) in order [m].
 double openTourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour);

@@ -612,14 +612,17 @@ std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops
   std::vector<std::size_t> order(stops.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return stops[a].cost < stops[b].cost; });
+  // With regions, every eligible stop is a member and the limit counts regions instead.
+  const bool regions = vp.tour_region_m > 0.0;
   std::vector<std::size_t> members;
   for (const std::size_t i : order) {
-    if (members.size() < static_cast<std::size_t>(vp.tour_max_candidates) && !selector_.isBlacklisted(stops[i].target)) {
+    if ((regions || members.size() < static_cast<std::size_t>(vp.tour_max_candidates)) &&
+        !selector_.isBlacklisted(stops[i].target)) {
       members.push_back(i);
     }
   }
+  if (regions) return regionTours(stops, members);
   std::vector<double> out(stops.size(), 0.0);
-  if (vp.tour_region_m > 0.0) return regionTours(stops, members);
   const std::size_t n = members.size();
   if (n < 2) return out;
   const std::vector<double> d = tourDistances(stops, members);
@@ -642,15 +645,20 @@ std::vector<double> GvdtgPlanner::regionTours(const std::vector<TourStop>& stops
   points.reserve(members.size());
   for (const std::size_t i : members) points.push_back(stops[i].target);
   const std::vector<std::size_t> group = regionGroups(points, params_.viewpoint.tour_region_m);
+  // Regions are numbered in order of their cheapest member; the first tour_max_candidates of
+  // them make the tour, the members of the others get the longest tour (as non-members do).
+  const std::size_t limit = static_cast<std::size_t>(params_.viewpoint.tour_max_candidates);
   std::vector<std::size_t> reps;
   for (std::size_t k = 0; k < members.size(); ++k) {
-    if (group[k] == reps.size()) reps.push_back(members[k]);
+    if (group[k] == reps.size() && reps.size() < limit) reps.push_back(members[k]);
   }
   std::vector<double> out(stops.size(), 0.0);
   if (reps.size() < 2) return out;
   const std::vector<double> tours = onwardTourLengths(tourDistances(stops, reps), reps.size());
   std::fill(out.begin(), out.end(), *std::max_element(tours.begin(), tours.end()));
-  for (std::size_t k = 0; k < members.size(); ++k) out[members[k]] = tours[group[k]];
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    if (group[k] < reps.size()) out[members[k]] = tours[group[k]];
+  }
   return out;
 }
 

@@ -229,7 +229,9 @@ TEST(GvdtgPlannerTest, RegionToursShareOneTourPerRegion) {
   for (std::size_t i = 0; i < coarse.size(); ++i) {
     some_tour = some_tour || coarse[i].tour_m > 0.0;
     for (std::size_t j = i + 1; j < coarse.size(); ++j) {
-      if (group[i] == group[j]) EXPECT_DOUBLE_EQ(coarse[i].tour_m, coarse[j].tour_m) << i << " and " << j;
+      if (group[i] == group[j]) {
+        EXPECT_DOUBLE_EQ(coarse[i].tour_m, coarse[j].tour_m) << i << " and " << j;
+      }
     }
   }
   EXPECT_TRUE(some_tour);

@@ -45,8 +45,10 @@ struct ViewpointParams {
   /// Region-level ordering (extension, 0 = off): the candidates are grouped by the square cell of
   /// this side (aligned with the world origin) their target lies in, the tour visits the groups
   /// (each represented by its cheapest member by C) instead of the candidates, and every member
-  /// of a group gets its group's onward tour. Fewer, coarser stops: the tour term moves less
-  /// from tick to tick. The warm start does not apply in this mode [m], >= 0.
+  /// of a group gets its group's onward tour. Every eligible candidate is grouped (the tour
+  /// reaches the far regions too) and tour_max_candidates counts regions. Fewer, coarser stops:
+  /// the tour term moves less from tick to tick. The warm start does not apply here. Off: not
+  /// shown to help over S2 + S4 x seeds 1-40 (docs/planner.md, "Session 6") [m], >= 0.
   double tour_region_m = 0.0;
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)

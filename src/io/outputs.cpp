@@ -61,6 +61,13 @@ std::string metricsJson(const sim::Metrics& m) {
   for (const auto& [t, c] : m.coverage_curve) curve.push_back({t, c});
   j["coverage_curve"] = std::move(curve);
   j["end_reason"] = sim::toString(m.end_reason);
+  if (m.motion) {
+    j["motion"] = {{"turning_in_place_s", m.motion->turning_in_place_s},
+                   {"stopped_s", m.motion->stopped_s},
+                   {"moving_s", m.motion->moving_s},
+                   {"slow_s", m.motion->slow_s},
+                   {"rotation_rad", m.motion->rotation_rad}};
+  }
   if (!m.layer_counts.empty()) {
     // One row per simulated second at most: [t, gvd_nodes, topo_nodes, frontiers].
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();

@@ -29,6 +29,27 @@ const char* toString(EndReason r) {
   return "?";
 }
 
+MotionBreakdown motionBreakdown(const std::vector<TrajectorySample>& trajectory, double until_t_s, double slow_mps) {
+  MotionBreakdown out;
+  constexpr double kInPlaceMps = 0.03;  // docs/simulator.md: moves < 3 mm in a 0.1 s step
+  for (std::size_t k = 1; k < trajectory.size() && trajectory[k].t <= until_t_s + 1e-9; ++k) {
+    const TrajectorySample& a = trajectory[k - 1];
+    const TrajectorySample& b = trajectory[k];
+    const double dt = b.t - a.t;
+    if (!(dt > 0.0)) continue;
+    const double v = std::hypot(b.x - a.x, b.y - a.y) / dt;
+    const double turn = std::abs(wrapAngle(b.yaw - a.yaw));
+    out.rotation_rad += turn;
+    if (v < kInPlaceMps) {
+      (turn > 1e-9 ? out.turning_in_place_s : out.stopped_s) += dt;
+    } else {
+      out.moving_s += dt;
+      if (v < slow_mps) out.slow_s += dt;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 // A goal within this distance of the previous one counts as the same goal (no-progress watch).
@@ -226,6 +247,7 @@ class Episode {
       m.coverage_curve.emplace_back(m.exploration_time_s, m.coverage);
     }
     m.average_speed_mps = m.exploration_time_s > 0.0 ? m.distance_m / m.exploration_time_s : 0.0;
+    m.motion = motionBreakdown(m.trajectory, m.exploration_time_s, 0.5 * p_.robot.v_max_mps);
     m.planning_ms = planningStats(std::move(plan_ms));
     m.success = m.collisions == 0 && m.coverage >= e.coverage_target && m.exploration_time_s <= e.time_limit_s + 1e-9;
     if (e.return_home && m.end_reason != EndReason::Collision) returnHome(m);

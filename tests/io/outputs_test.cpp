@@ -51,6 +51,21 @@ TEST(MetricsJson, HasExactlyTheIssueKeysInOrder) {
   EXPECT_NE(metricsJson(sampleMetrics()).find("    [1.0, 0.2]"), std::string::npos) << metricsJson(sampleMetrics());
 }
 
+TEST(MetricsJson, MotionBreakdownFollowsTheEndReasonWhenSet) {
+  sim::Metrics m = sampleMetrics();
+  m.motion = sim::MotionBreakdown{12.5, 1.0, 107.0, 20.0, 33.0};
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(metricsJson(m));
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j.items()) keys.push_back(k);
+  ASSERT_EQ(keys.back(), "motion");
+  EXPECT_EQ(keys[keys.size() - 2], "end_reason");
+  EXPECT_DOUBLE_EQ(j["motion"]["turning_in_place_s"].get<double>(), 12.5);
+  EXPECT_DOUBLE_EQ(j["motion"]["stopped_s"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["motion"]["moving_s"].get<double>(), 107.0);
+  EXPECT_DOUBLE_EQ(j["motion"]["slow_s"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(j["motion"]["rotation_rad"].get<double>(), 33.0);
+}
+
 TEST(MetricsJson, StuckListsUnreachableFrontiersAndReturnHomeIsReportedApart) {
   sim::Metrics m = sampleMetrics();
   m.end_reason = sim::EndReason::Stuck;

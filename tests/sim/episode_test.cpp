@@ -171,6 +171,30 @@ TEST(Episode, TestPlannerExploresAHandmadeRoom) {
   EXPECT_EQ(total, m.reachable_free_cells);
   EXPECT_DOUBLE_EQ(m.coverage, static_cast<double>(covered) / static_cast<double>(total));
   for (const auto& s : m.trajectory) EXPECT_FALSE(collides(gt, {s.x, s.y}, 0.105));
+  // The motion breakdown covers every step of the exploration.
+  ASSERT_TRUE(m.motion.has_value());
+  EXPECT_NEAR(m.motion->turning_in_place_s + m.motion->stopped_s + m.motion->moving_s, m.exploration_time_s, 1e-6);
+  EXPECT_LE(m.motion->slow_s, m.motion->moving_s);
+  EXPECT_GT(m.motion->rotation_rad, 0.0);
+}
+
+TEST(MotionBreakdownTest, StepsByHand) {
+  // 0.1 s steps: 3 cm straight (0.3 m/s, moving), a 0.03 rad turn without moving (in place), a
+  // step that neither moves nor turns (stopped), 1 cm with a 0.02 rad turn (0.1 m/s: moving,
+  // slow below 0.15 m/s), 2 mm with a turn (0.02 m/s: in place); the last step is after until_t.
+  const std::vector<TrajectorySample> traj{{0.0, 0.0, 0.0, 0.0},   {0.1, 0.03, 0.0, 0.0},  {0.2, 0.03, 0.0, 0.03},
+                                           {0.3, 0.03, 0.0, 0.03}, {0.4, 0.04, 0.0, 0.05}, {0.5, 0.042, 0.0, 0.1},
+                                           {0.6, 0.5, 0.0, 3.0}};
+  const MotionBreakdown b = motionBreakdown(traj, 0.5, 0.15);
+  EXPECT_NEAR(b.moving_s, 0.2, 1e-12);
+  EXPECT_NEAR(b.slow_s, 0.1, 1e-12);
+  EXPECT_NEAR(b.turning_in_place_s, 0.2, 1e-12);
+  EXPECT_NEAR(b.stopped_s, 0.1, 1e-12);
+  EXPECT_NEAR(b.rotation_rad, 0.1, 1e-12);
+  // Heading changes wrap: from 3.1 to -3.1 is 0.083 rad, not 6.2.
+  const MotionBreakdown w = motionBreakdown({{0.0, 0.0, 0.0, 3.1}, {0.1, 0.0, 0.0, -3.1}}, 1.0, 0.15);
+  EXPECT_NEAR(w.rotation_rad, 2.0 * M_PI - 6.2, 1e-9);
+  EXPECT_EQ(motionBreakdown({}, 1.0, 0.15).moving_s, 0.0);
 }
 
 TEST(Episode, SameSeedGivesTheSameTrajectoryBitForBit) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,20 @@ struct TrajectorySample {
   double x = 0.0, y = 0.0, yaw = 0.0;
   friend bool operator==(const TrajectorySample&, const TrajectorySample&) = default;
 };
+
+/// Where an exploration's time went, from its trajectory: steps slower than 0.03 m/s that turn
+/// are "turning in place", those that neither move nor turn "stopped", the others "moving" (of
+/// which "slow" below half of v_max); and the heading change summed over all steps.
+struct MotionBreakdown {
+  double turning_in_place_s = 0.0;
+  double stopped_s = 0.0;
+  double moving_s = 0.0;
+  double slow_s = 0.0;
+  double rotation_rad = 0.0;
+};
+/// MotionBreakdown of the steps of `trajectory` that end at or before `until_t_s`, with "slow"
+/// meaning below `slow_mps` [m/s].
+MotionBreakdown motionBreakdown(const std::vector<TrajectorySample>& trajectory, double until_t_s, double slow_mps);
 
 /// Why an episode ended (strings as written in metrics.json).
 enum class EndReason { CoverageReached, NoFrontier, Stuck, TimeLimit, Collision };
@@ -68,6 +83,7 @@ struct Metrics {
   std::string end_detail;            ///< the planner's reason for Done/Stuck, or the collision pose
   std::size_t reachable_free_cells = 0;  ///< size of the coverage denominator
   ReturnHome return_home;
+  std::optional<MotionBreakdown> motion;  ///< of the exploration (not the return), set by the episode
   std::vector<TrajectorySample> trajectory;  ///< every step, exploration then return
 };
 

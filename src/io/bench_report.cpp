@@ -140,6 +140,13 @@ sim::Metrics parseMetricsJson(const std::string& text, const std::string& origin
       m.unreachable_frontiers.push_back({x, y});
     }
   }
+  if (j.contains("motion")) {
+    const auto mo = field<nlohmann::json>(j, "motion", origin);
+    const std::string mo_origin = origin + " motion";
+    m.motion = sim::MotionBreakdown{field<double>(mo, "turning_in_place_s", mo_origin),
+                                    field<double>(mo, "stopped_s", mo_origin), field<double>(mo, "moving_s", mo_origin),
+                                    field<double>(mo, "slow_s", mo_origin), field<double>(mo, "rotation_rad", mo_origin)};
+  }
   if (j.contains("return_home")) {
     const auto rh = field<nlohmann::json>(j, "return_home", origin);
     const std::string rh_origin = origin + " return_home";
@@ -231,7 +238,7 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
 std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle) {
   std::string out =
       "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
-      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio\n";
+      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio,turning_in_place_s,rotation_rad\n";
   for (const sim::Metrics& m : runs) {
     const auto ref = oracle.find(m.map);
     const std::string ratio =
@@ -241,7 +248,8 @@ std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLength
            ',' + fmtNumber(m.average_speed_mps, 3) + ',' + fmtNumber(m.time_limit_s, 1) + ',' +
            std::to_string(m.collisions) + ',' + fmtNumber(m.planning_ms.median, 2) + ',' +
            fmtNumber(m.planning_ms.p95, 2) + ',' + fmtNumber(m.planning_ms.max, 2) + ',' + sim::toString(m.end_reason) +
-           ',' + ratio + '\n';
+           ',' + ratio + ',' + (m.motion ? fmtNumber(m.motion->turning_in_place_s, 1) : std::string()) + ',' +
+           (m.motion ? fmtNumber(m.motion->rotation_rad, 1) : std::string()) + '\n';
   }
   return out;
 }

@@ -120,9 +120,9 @@ TEST(TableMarkdown, OracleRatioIsTheMeanSuccessfulDistanceOverTheReferenceTour) 
   EXPECT_NE(md.find("| S1 | gvdtg | 110.0 | 10.0 | 34.00 | 4.58 | 0.31 | 500 | 3/4 | 1.70 |"), std::string::npos) << md;
   // Per run, every run carries its own ratio, failures included.
   const std::string csv = resultsCsv(handmadeRuns(), oracle);
-  EXPECT_NE(csv.find("S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,1.500\n"),
+  EXPECT_NE(csv.find("S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,1.500,,\n"),
             std::string::npos) << csv;
-  EXPECT_NE(csv.find("S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,4.500\n"),
+  EXPECT_NE(csv.find("S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,4.500,,\n"),
             std::string::npos) << csv;
 }
 
@@ -184,9 +184,9 @@ TEST(ResultsCsv, OneRowPerRunWithTheIssueColumns) {
   ASSERT_EQ(lines.size(), runs.size() + 1);
   EXPECT_EQ(lines[0],
             "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
-            "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio");
-  EXPECT_EQ(lines[1], "S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,");
-  EXPECT_EQ(lines[4], "S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,");
+            "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio,turning_in_place_s,rotation_rad");
+  EXPECT_EQ(lines[1], "S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,,,");
+  EXPECT_EQ(lines[4], "S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,,,");
 }
 
 TEST(MetricsJsonReader, ReadsBackWhatTheWriterWrote) {
@@ -199,6 +199,7 @@ TEST(MetricsJsonReader, ReadsBackWhatTheWriterWrote) {
   m.return_home.reached = false;
   m.return_home.time_s = 12.0;
   m.return_home.failure = "no path";
+  m.motion = sim::MotionBreakdown{40.25, 0.5, 280.75, 30.0, 61.5};
   const sim::Metrics r = parseMetricsJson(metricsJson(m), "test");
   EXPECT_EQ(r.map, "S3");
   EXPECT_EQ(r.planner, "explore-lite");
@@ -216,7 +217,12 @@ TEST(MetricsJsonReader, ReadsBackWhatTheWriterWrote) {
   EXPECT_DOUBLE_EQ(r.unreachable_frontiers[0].y, 2.5);
   EXPECT_TRUE(r.return_home.attempted);
   EXPECT_EQ(r.return_home.failure, "no path");
+  ASSERT_TRUE(r.motion.has_value());
+  EXPECT_DOUBLE_EQ(r.motion->turning_in_place_s, 40.25);
+  EXPECT_DOUBLE_EQ(r.motion->slow_s, 30.0);
+  EXPECT_DOUBLE_EQ(r.motion->rotation_rad, 61.5);
   EXPECT_EQ(resultsCsv({r}), resultsCsv({m}));
+  EXPECT_NE(resultsCsv({m}).find(",40.2,61.5\n"), std::string::npos) << resultsCsv({m});
 }
 
 TEST(MetricsJsonReader, NamesTheOriginAndKeyOnBadInput) {

@@ -13,7 +13,8 @@ void ObstacleIndex::reset(const OccupancyGrid& map) {
   nbx_ = (w_ + 2 + kBucket - 1) / kBucket;
   nby_ = (h_ + 2 + kBucket - 1) / kBucket;
   buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
-  member_.assign(map.size(), 0);
+  words_ = (w_ + 2 + 63) / 64;
+  bits_.assign(static_cast<std::size_t>(h_ + 2) * static_cast<std::size_t>(words_), 0);
   count_ = 0;
   for (int x = -1; x <= w_; ++x) {
     insert(x, -1);
@@ -25,10 +26,7 @@ void ObstacleIndex::reset(const OccupancyGrid& map) {
   }
   for (int y = 0; y < h_; ++y) {
     for (int x = 0; x < w_; ++x) {
-      if (isBoundary(map, x, y)) {
-        member_[map.index(x, y)] = 1;
-        insert(x, y);
-      }
+      if (isBoundary(map, x, y)) insert(x, y);
     }
   }
 }
@@ -45,6 +43,7 @@ bool ObstacleIndex::isBoundary(const OccupancyGrid& map, int x, int y) const {
 
 void ObstacleIndex::insert(int x, int y) {
   buckets_[static_cast<std::size_t>(bucketOf(x, y))].push_back({x, y});
+  setBit(x, y, true);
   ++count_;
 }
 
@@ -54,6 +53,7 @@ void ObstacleIndex::erase(int x, int y) {
   if (it == b.end()) return;
   *it = b.back();
   b.pop_back();
+  setBit(x, y, false);
   --count_;
 }
 
@@ -64,13 +64,11 @@ void ObstacleIndex::update(const OccupancyGrid& map, const std::vector<CellIndex
         const int x = c.x + dx;
         const int y = c.y + dy;
         if (!map.inBounds(x, y)) continue;
-        const std::size_t i = map.index(x, y);
         const bool want = isBoundary(map, x, y);
-        if (want && !member_[i]) {
-          member_[i] = 1;
+        const bool have = bit(x, y);
+        if (want && !have) {
           insert(x, y);
-        } else if (!want && member_[i]) {
-          member_[i] = 0;
+        } else if (!want && have) {
           erase(x, y);
         }
       }
@@ -80,8 +78,7 @@ void ObstacleIndex::update(const OccupancyGrid& map, const std::vector<CellIndex
 
 bool ObstacleIndex::contains(int x, int y) const {
   if (x < -1 || y < -1 || x > w_ || y > h_) return false;
-  if (x == -1 || y == -1 || x == w_ || y == h_) return true;
-  return member_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)] != 0;
+  return bit(x, y);
 }
 
 template <class F>
@@ -112,28 +109,57 @@ void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, double px, doub
   }
 }
 
+int ObstacleIndex::lastSetIn(const std::uint64_t* row, int lo, int hi) {
+  if (hi < lo) return -1;
+  const int wl = lo >> 6;
+  for (int w = hi >> 6; w >= wl; --w) {
+    std::uint64_t v = row[w];
+    if (w == (hi >> 6) && (hi & 63) != 63) v &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;  // bits <= hi
+    if (w == wl) v &= ~std::uint64_t{0} << (lo & 63);                                       // bits >= lo
+    if (v != 0) return w * 64 + 63 - std::countl_zero(v);
+  }
+  return -1;
+}
+
+int ObstacleIndex::firstSetIn(const std::uint64_t* row, int lo, int hi) {
+  if (hi < lo) return -1;
+  const int wh = hi >> 6;
+  for (int w = lo >> 6; w <= wh; ++w) {
+    std::uint64_t v = row[w];
+    if (w == (lo >> 6)) v &= ~std::uint64_t{0} << (lo & 63);
+    if (w == wh && (hi & 63) != 63) v &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;
+    if (v != 0) return w * 64 + std::countr_zero(v);
+  }
+  return -1;
+}
+
 std::optional<int> ObstacleIndex::chebyshevReach(int x, int y, int r0, int dr, int r_cap) const {
-  int prev = -1;  // half-side already known to be empty
-  for (int r = std::max(0, r0);; r += std::max(1, dr)) {
-    if (r > r_cap) r = r_cap;
-    bool hit = false;
-    const int x0 = std::max(x - r, -1), y0 = std::max(y - r, -1), x1 = std::min(x + r, w_), y1 = std::min(y + r, h_);
-    for (int by = (y0 + 1) / kBucket; by <= (y1 + 1) / kBucket && !hit; ++by) {
-      for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket && !hit; ++bx) {
-        // Bucket cell extent [bx*B-1, bx*B+B-2].
-        const int cx0 = bx * kBucket - 1, cy0 = by * kBucket - 1, cx1 = cx0 + kBucket - 1, cy1 = cy0 + kBucket - 1;
-        if (prev >= 0 && cx0 >= x - prev && cx1 <= x + prev && cy0 >= y - prev && cy1 <= y + prev) continue;
-        for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
-          if (std::abs(o.x - x) <= r && std::abs(o.y - y) <= r) {
-            hit = true;
-            break;
-          }
-        }
+  // The square of half-side r around (x, y) holds an obstacle iff the Chebyshev distance d of the
+  // nearest one is <= r, so the answer is the first window size of the sequence r0, r0 + dr, ...
+  // (capped at r_cap) that reaches d. d comes from the bitmap rows y, y +- 1, ... taking in each
+  // row the obstacle next to column x on either side, until the row offset exceeds the best.
+  int best = std::numeric_limits<int>::max();
+  const int lim = std::max(r_cap, 0);  // no window is larger
+  const int xlo = std::max(x - lim, -1), xhi = std::min(x + lim, w_);
+  if (xlo <= xhi) {
+    for (int j = 0; j <= lim && j < best; ++j) {
+      for (const int yy : {y - j, y + j}) {
+        if (yy < -1 || yy > h_ || (j == 0 && yy != y)) continue;
+        const std::uint64_t* row = &bits_[static_cast<std::size_t>(yy + 1) * static_cast<std::size_t>(words_)];
+        const int reach = std::min(best - 1, lim);  // only a strictly better one matters
+        const int lo = std::max(xlo, x - reach), hi = std::min(xhi, x + reach);
+        const int l = lastSetIn(row, lo + 1, std::min(x, hi) + 1);
+        if (l >= 0) best = std::min(best, std::max(j, x - (l - 1)));
+        const int r = firstSetIn(row, std::max(x + 1, lo) + 1, hi + 1);
+        if (r >= 0) best = std::min(best, std::max(j, (r - 1) - x));
+        if (j == 0) break;
       }
     }
-    if (hit) return r;
+  }
+  for (int r = std::max(0, r0);; r += std::max(1, dr)) {
+    if (r > r_cap) r = r_cap;
+    if (best <= r) return r;
     if (r >= r_cap) return std::nullopt;
-    prev = r;
   }
 }
 
@@ -191,6 +217,69 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
   }
   if (best.found) best.distance = std::sqrt(best2);
   return best;
+}
+
+ObstacleIndex::Nearest ObstacleIndex::scanRows(double px, double py, double bound, int* ties) const {
+  // nearest()'s result is min{d2 <= bound²} (its pruning and tie rule only pick the cell), so
+  // any complete visit of the obstacles in the query box gives the same distance. In a row, the
+  // obstacles beyond the nearest one on each side of px are farther (by >= 1 in d2).
+  Nearest best;
+  best.distance = std::numeric_limits<double>::infinity();
+  double best2 = bound * bound;
+  int t = 0;
+  const QueryBox q = cellBox(px, py, bound, w_, h_);
+  if (!q.empty()) {
+    const int xs = static_cast<int>(std::floor(px));
+    const int l_lo = q.x0 + 1, l_hi = std::min(xs, q.x1) + 1;  // bit positions, left of / at px
+    const int r_lo = std::max(xs + 1, q.x0) + 1, r_hi = q.x1 + 1;
+    auto row = [&](int y) {
+      const double dy = y - py;
+      const std::uint64_t* bits = &bits_[static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_)];
+      auto offer = [&](int x) {
+        const double dx = x - px;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 > best2) return;
+        t = (best.found && d2 == best2) ? t + 1 : 1;
+        best2 = d2;
+        best.cell = {x, y};
+        best.found = true;
+      };
+      if (const int l = lastSetIn(bits, l_lo, l_hi); l >= 0) offer(l - 1);
+      if (const int r = firstSetIn(bits, r_lo, r_hi); r >= 0) offer(r - 1);
+    };
+    const int cy = std::clamp(roundHalfAway(py), q.y0, q.y1);
+    for (int y = cy; y <= q.y1; ++y) {
+      const double dy = y - py;
+      if (dy * dy > best2) {
+        if (dy > 0) break;  // |dy| only grows from here
+        continue;
+      }
+      row(y);
+    }
+    for (int y = cy - 1; y >= q.y0; --y) {
+      const double dy = y - py;
+      if (dy * dy > best2) {
+        if (dy < 0) break;
+        continue;
+      }
+      row(y);
+    }
+  }
+  if (best.found) best.distance = std::sqrt(best2);
+  if (ties != nullptr) *ties = t;
+  return best;
+}
+
+ObstacleIndex::Nearest ObstacleIndex::nearestDistance(double px, double py, double bound) const {
+  Nearest r = scanRows(px, py, bound, nullptr);
+  r.cell = {};
+  return r;
+}
+
+ObstacleIndex::Nearest ObstacleIndex::nearestUnique(double px, double py, double bound) const {
+  int ties = 0;
+  const Nearest r = scanRows(px, py, bound, &ties);
+  return (r.found && ties > 1) ? nearest(px, py, bound) : r;
 }
 
 ObstacleIndex::Nearest ObstacleIndex::nearestReference(double px, double py, double bound) const {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 namespace gvdtg::gvd::internal {
@@ -150,6 +151,87 @@ TEST(ObstacleIndexTest, PrunedNearestKeepsTheUnprunedTieRule) {
   }
   EXPECT_GT(found, 3000u);
   EXPECT_GT(ties, 300u);  // the tie rule is exercised
+}
+
+// The bucket-scan Chebyshev reach the bitmap version replaced (reference for the test below).
+std::optional<int> bucketChebyshevReach(const OccupancyGrid& g, int x, int y, int r0, int dr, int r_cap) {
+  for (int r = std::max(0, r0);; r += std::max(1, dr)) {
+    if (r > r_cap) r = r_cap;
+    bool hit = false;
+    for (int yy = y - r; yy <= y + r && !hit; ++yy)
+      for (int xx = x - r; xx <= x + r && !hit; ++xx)
+        hit = (xx >= -1 && yy >= -1 && xx <= g.width() && yy <= g.height()) &&
+              (!g.inBounds(xx, yy) || g(xx, yy) == CellState::Occupied);
+    if (hit) return r;
+    if (r >= r_cap) return std::nullopt;
+  }
+}
+
+TEST(ObstacleIndexTest, RowScanQueriesEqualTheBucketScan) {
+  // nearestDistance() must give nearest()'s distance bit for bit (and its `found`), and
+  // nearestUnique() nearest()'s cell too, on integer, half-integer and arbitrary points, with
+  // bounds around the true distance (the bound decides `found`), after incremental edits that
+  // reorder the buckets, on a map wider than one 64-bit bitmap word; chebyshevReach() must equal
+  // the window scan for every step and cap.
+  std::mt19937 rng(41);
+  OccupancyGrid g = randomGrid(rng, 150, 71, 0.03);
+  ObstacleIndex idx;
+  idx.reset(g);
+  std::uniform_int_distribution<int> px(0, 149), py(0, 70), st(0, 2), kind(0, 3), step(1, 5), start(0, 12);
+  std::uniform_real_distribution<double> u(-0.5, 0.5), rb(0.5, 45.0);
+  std::size_t found = 0, ties = 0, misses = 0;
+  for (int round = 0; round < 40; ++round) {
+    std::vector<CellIndex> changed;
+    for (int k = 0; k < 25; ++k) {
+      const CellIndex c{px(rng), py(rng)};
+      g(c.x, c.y) = static_cast<CellState>(st(rng));
+      changed.push_back(c);
+    }
+    idx.update(g, changed);
+    for (int k = 0; k < 80; ++k) {
+      const int cx = px(rng), cy = py(rng);
+      const int kd = kind(rng);
+      const double qx = cx + (kd == 0 ? 0.0 : kd == 1 ? 0.5 : u(rng)), qy = cy + (kd == 0 ? 0.0 : kd == 1 ? -0.5 : u(rng));
+      const auto exact = idx.nearestReference(qx, qy, 1e9);
+      for (const double bound : {rb(rng), exact.distance, exact.distance + 1e-6, std::nextafter(exact.distance, 0.0), 1.0, 3.0}) {
+        const auto want = idx.nearest(qx, qy, bound);
+        const auto d = idx.nearestDistance(qx, qy, bound);
+        const auto n = idx.nearestUnique(qx, qy, bound);
+        ASSERT_EQ(d.found, want.found) << qx << "," << qy << " bound " << bound;
+        ASSERT_EQ(n.found, want.found);
+        if (!want.found) {
+          ++misses;
+          continue;
+        }
+        ++found;
+        ASSERT_EQ(d.distance, want.distance) << qx << "," << qy << " bound " << bound;
+        ASSERT_EQ(n.distance, want.distance);
+        ASSERT_EQ(n.cell, want.cell) << qx << "," << qy << " bound " << bound;
+        std::vector<CellIndex> at;
+        idx.within(qx, qy, want.distance + 1e-9, at);
+        ties += at.size() > 1 ? 1 : 0;
+      }
+      if (g(cx, cy) != CellState::Occupied) {
+        const int r0 = start(rng), dr = step(rng);
+        for (const int cap : {0, 3, 10, 40, 200}) {
+          ASSERT_EQ(idx.chebyshevReach(cx, cy, r0, dr, cap), bucketChebyshevReach(g, cx, cy, r0, dr, cap))
+              << cx << "," << cy << " r0 " << r0 << " dr " << dr << " cap " << cap;
+        }
+      }
+    }
+    for (int y = -1; y <= g.height(); ++y)
+      for (int x = -1; x <= g.width(); ++x) {
+        const bool edge = !g.inBounds(x, y);
+        bool boundary = false;
+        if (!edge && g(x, y) == CellState::Occupied)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) boundary = boundary || ((dx || dy) && !g.isOccupied(x + dx, y + dy));
+        ASSERT_EQ(idx.contains(x, y), edge || boundary) << x << "," << y;
+      }
+  }
+  EXPECT_GT(found, 10000u);
+  EXPECT_GT(misses, 1000u);  // bounds below the distance: found = false
+  EXPECT_GT(ties, 400u);     // equidistant obstacles: nearestUnique falls back to the bucket order
 }
 
 TEST(ObstacleIndexTest, ChebyshevReachRespectsStepAndCap) {

@@ -2,6 +2,7 @@
 // Bucket grid of obstacle boundary cells: the sampler's spatial index for nearest-obstacle queries.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -49,6 +50,13 @@ class ObstacleIndex {
   };
   /// Exact nearest obstacle to point (px, py) among those within `bound` cells.
   Nearest nearest(double px, double py, double bound) const;
+  /// The distance of nearest() (bit for bit, and `found`), `cell` left unset: a scan of the rows
+  /// of the obstacle bitmap outward from the query row, taking in each row only the obstacles
+  /// next to the query column on either side. The minimum does not depend on the visiting order.
+  Nearest nearestDistance(double px, double py, double bound) const;
+  /// nearest() (same cell, same distance) through the row scan when exactly one obstacle is
+  /// nearest; with several equidistant ones the bucket scan decides, as in nearest().
+  Nearest nearestUnique(double px, double py, double bound) const;
   /// nearest() without any pruning (reference for tests): same cell, same distance.
   Nearest nearestReference(double px, double py, double bound) const;
   /// Appends every obstacle at distance < `bound` from (px, py).
@@ -68,6 +76,22 @@ class ObstacleIndex {
 
  private:
   bool isBoundary(const OccupancyGrid& map, int x, int y) const;
+  /// Row scan of nearestDistance()/nearestUnique(); `ties` counts the obstacles at the minimum.
+  Nearest scanRows(double px, double py, double bound, int* ties) const;
+  // Bitmap of the indexed cells over [-1, w] x [-1, h]: bit (x + 1) of row (y + 1).
+  bool bit(int x, int y) const {
+    const std::size_t k = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);
+    return ((bits_[k >> 6] >> (k & 63)) & 1u) != 0;
+  }
+  void setBit(int x, int y, bool on) {
+    const std::size_t k = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);
+    const std::uint64_t m = std::uint64_t{1} << (k & 63);
+    bits_[k >> 6] = on ? (bits_[k >> 6] | m) : (bits_[k >> 6] & ~m);
+  }
+  /// Largest bit position p in [lo, hi] (row-local, 0-based) set in `row`, or -1.
+  static int lastSetIn(const std::uint64_t* row, int lo, int hi);
+  /// Smallest bit position p in [lo, hi] set in `row`, or -1.
+  static int firstSetIn(const std::uint64_t* row, int lo, int hi);
   void insert(int x, int y);
   void erase(int x, int y);
   int bucketOf(int x, int y) const { return ((y + 1) / kBucket) * nbx_ + (x + 1) / kBucket; }
@@ -80,7 +104,8 @@ class ObstacleIndex {
   int nby_ = 0;
   std::size_t count_ = 0;
   std::vector<std::vector<CellIndex>> buckets_;
-  std::vector<std::uint8_t> member_;  ///< per in-map cell: 1 if indexed
+  int words_ = 0;                     ///< 64-bit words per bitmap row
+  std::vector<std::uint64_t> bits_;   ///< the indexed cells (edge ring included), one bit each
 };
 
 }  // namespace gvdtg::gvd::internal

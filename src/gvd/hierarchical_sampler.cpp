@@ -274,7 +274,7 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
   reads.obstacles = reads.obstacles.united(CellRect{c.x - reach_r, c.y - reach_r, c.x + reach_r + 1, c.y + reach_r + 1});
   if (!reach) return open(c);
   readObs(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
-  const auto n0 = obstacles_->nearestUnique(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
+  const auto n0 = obstacles_->nearest(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
   if (!n0.found) return Eval::Rejected;
   if (n0.distance >= r_max_c_) return open(c);
   if (n0.distance <= kEps) return Eval::Rejected;
@@ -289,7 +289,7 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     readCell(qc);
     if (!map_.isFree(qc.x, qc.y)) break;
     readObs(qx, qy, dq + 1.0 + 1e-6);
-    const auto nq = obstacles_->nearestDistance(qx, qy, dq + 1.0 + 1e-6);
+    const auto nq = obstacles_->nearest(qx, qy, dq + 1.0 + 1e-6);
     if (!nq.found) break;
     if (nq.distance < dq + 0.5) {
       if (nq.distance > bd) {
@@ -313,7 +313,7 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     return Eval::Covered;
   }
   readObs(g.x, g.y, bd + 1.0 + 1e-6);
-  const auto ng = obstacles_->nearestDistance(g.x, g.y, bd + 1.0 + 1e-6);
+  const auto ng = obstacles_->nearest(g.x, g.y, bd + 1.0 + 1e-6);
   if (!ng.found || ng.distance >= r_max_c_) return open(g);
   if (ng.distance <= r_min_c_ + kEps) return Eval::Rejected;
   if (!isGvdPoint(g, ng.distance, reads)) return Eval::Rejected;

@@ -219,69 +219,6 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
   return best;
 }
 
-ObstacleIndex::Nearest ObstacleIndex::scanRows(double px, double py, double bound, int* ties) const {
-  // nearest()'s result is min{d2 <= bound²} (its pruning and tie rule only pick the cell), so
-  // any complete visit of the obstacles in the query box gives the same distance. In a row, the
-  // obstacles beyond the nearest one on each side of px are farther (by >= 1 in d2).
-  Nearest best;
-  best.distance = std::numeric_limits<double>::infinity();
-  double best2 = bound * bound;
-  int t = 0;
-  const QueryBox q = cellBox(px, py, bound, w_, h_);
-  if (!q.empty()) {
-    const int xs = static_cast<int>(std::floor(px));
-    const int l_lo = q.x0 + 1, l_hi = std::min(xs, q.x1) + 1;  // bit positions, left of / at px
-    const int r_lo = std::max(xs + 1, q.x0) + 1, r_hi = q.x1 + 1;
-    auto row = [&](int y) {
-      const double dy = y - py;
-      const std::uint64_t* bits = &bits_[static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_)];
-      auto offer = [&](int x) {
-        const double dx = x - px;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 > best2) return;
-        t = (best.found && d2 == best2) ? t + 1 : 1;
-        best2 = d2;
-        best.cell = {x, y};
-        best.found = true;
-      };
-      if (const int l = lastSetIn(bits, l_lo, l_hi); l >= 0) offer(l - 1);
-      if (const int r = firstSetIn(bits, r_lo, r_hi); r >= 0) offer(r - 1);
-    };
-    const int cy = std::clamp(roundHalfAway(py), q.y0, q.y1);
-    for (int y = cy; y <= q.y1; ++y) {
-      const double dy = y - py;
-      if (dy * dy > best2) {
-        if (dy > 0) break;  // |dy| only grows from here
-        continue;
-      }
-      row(y);
-    }
-    for (int y = cy - 1; y >= q.y0; --y) {
-      const double dy = y - py;
-      if (dy * dy > best2) {
-        if (dy < 0) break;
-        continue;
-      }
-      row(y);
-    }
-  }
-  if (best.found) best.distance = std::sqrt(best2);
-  if (ties != nullptr) *ties = t;
-  return best;
-}
-
-ObstacleIndex::Nearest ObstacleIndex::nearestDistance(double px, double py, double bound) const {
-  Nearest r = scanRows(px, py, bound, nullptr);
-  r.cell = {};
-  return r;
-}
-
-ObstacleIndex::Nearest ObstacleIndex::nearestUnique(double px, double py, double bound) const {
-  int ties = 0;
-  const Nearest r = scanRows(px, py, bound, &ties);
-  return (r.found && ties > 1) ? nearest(px, py, bound) : r;
-}
-
 ObstacleIndex::Nearest ObstacleIndex::nearestReference(double px, double py, double bound) const {
   // Every obstacle of the query box in bucket-row order, no pruning: the tie rule nearest() keeps.
   Nearest best;

@@ -167,19 +167,16 @@ std::optional<int> bucketChebyshevReach(const OccupancyGrid& g, int x, int y, in
   }
 }
 
-TEST(ObstacleIndexTest, RowScanQueriesEqualTheBucketScan) {
-  // nearestDistance() must give nearest()'s distance bit for bit (and its `found`), and
-  // nearestUnique() nearest()'s cell too, on integer, half-integer and arbitrary points, with
-  // bounds around the true distance (the bound decides `found`), after incremental edits that
-  // reorder the buckets, on a map wider than one 64-bit bitmap word; chebyshevReach() must equal
-  // the window scan for every step and cap.
+TEST(ObstacleIndexTest, BitmapChebyshevReachAndMembershipEqualTheWindowScan) {
+  // chebyshevReach() (a row scan of the obstacle bitmap) must equal the growing-window scan for
+  // every start, step and cap, and contains() the boundary rule, after incremental edits, on a
+  // map wider than one 64-bit bitmap word (obstacles across word borders).
   std::mt19937 rng(41);
   OccupancyGrid g = randomGrid(rng, 150, 71, 0.03);
   ObstacleIndex idx;
   idx.reset(g);
-  std::uniform_int_distribution<int> px(0, 149), py(0, 70), st(0, 2), kind(0, 3), step(1, 5), start(0, 12);
-  std::uniform_real_distribution<double> u(-0.5, 0.5), rb(0.5, 45.0);
-  std::size_t found = 0, ties = 0, misses = 0;
+  std::uniform_int_distribution<int> px(0, 149), py(0, 70), st(0, 2), step(1, 5), start(0, 12);
+  std::size_t hits = 0, none = 0;
   for (int round = 0; round < 40; ++round) {
     std::vector<CellIndex> changed;
     for (int k = 0; k < 25; ++k) {
@@ -190,48 +187,27 @@ TEST(ObstacleIndexTest, RowScanQueriesEqualTheBucketScan) {
     idx.update(g, changed);
     for (int k = 0; k < 80; ++k) {
       const int cx = px(rng), cy = py(rng);
-      const int kd = kind(rng);
-      const double qx = cx + (kd == 0 ? 0.0 : kd == 1 ? 0.5 : u(rng)), qy = cy + (kd == 0 ? 0.0 : kd == 1 ? -0.5 : u(rng));
-      const auto exact = idx.nearestReference(qx, qy, 1e9);
-      for (const double bound : {rb(rng), exact.distance, exact.distance + 1e-6, std::nextafter(exact.distance, 0.0), 1.0, 3.0}) {
-        const auto want = idx.nearest(qx, qy, bound);
-        const auto d = idx.nearestDistance(qx, qy, bound);
-        const auto n = idx.nearestUnique(qx, qy, bound);
-        ASSERT_EQ(d.found, want.found) << qx << "," << qy << " bound " << bound;
-        ASSERT_EQ(n.found, want.found);
-        if (!want.found) {
-          ++misses;
-          continue;
-        }
-        ++found;
-        ASSERT_EQ(d.distance, want.distance) << qx << "," << qy << " bound " << bound;
-        ASSERT_EQ(n.distance, want.distance);
-        ASSERT_EQ(n.cell, want.cell) << qx << "," << qy << " bound " << bound;
-        std::vector<CellIndex> at;
-        idx.within(qx, qy, want.distance + 1e-9, at);
-        ties += at.size() > 1 ? 1 : 0;
-      }
-      if (g(cx, cy) != CellState::Occupied) {
-        const int r0 = start(rng), dr = step(rng);
-        for (const int cap : {0, 3, 10, 40, 200}) {
-          ASSERT_EQ(idx.chebyshevReach(cx, cy, r0, dr, cap), bucketChebyshevReach(g, cx, cy, r0, dr, cap))
-              << cx << "," << cy << " r0 " << r0 << " dr " << dr << " cap " << cap;
-        }
+      if (g(cx, cy) == CellState::Occupied) continue;
+      const int r0 = start(rng), dr = step(rng);
+      for (const int cap : {0, 3, 10, 40, 200}) {
+        const auto want = bucketChebyshevReach(g, cx, cy, r0, dr, cap);
+        ASSERT_EQ(idx.chebyshevReach(cx, cy, r0, dr, cap), want) << cx << "," << cy << " r0 " << r0 << " dr " << dr << " cap " << cap;
+        ++(want ? hits : none);
       }
     }
-    for (int y = -1; y <= g.height(); ++y)
-      for (int x = -1; x <= g.width(); ++x) {
-        const bool edge = !g.inBounds(x, y);
+    for (int y = -2; y <= g.height() + 1; ++y)
+      for (int x = -2; x <= g.width() + 1; ++x) {
+        const bool ring = (x == -1 || y == -1 || x == g.width() || y == g.height()) && x >= -1 && y >= -1 &&
+                          x <= g.width() && y <= g.height();
         bool boundary = false;
-        if (!edge && g(x, y) == CellState::Occupied)
+        if (g.inBounds(x, y) && g(x, y) == CellState::Occupied)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) boundary = boundary || ((dx || dy) && !g.isOccupied(x + dx, y + dy));
-        ASSERT_EQ(idx.contains(x, y), edge || boundary) << x << "," << y;
+        ASSERT_EQ(idx.contains(x, y), ring || boundary) << x << "," << y;
       }
   }
-  EXPECT_GT(found, 10000u);
-  EXPECT_GT(misses, 1000u);  // bounds below the distance: found = false
-  EXPECT_GT(ties, 400u);     // equidistant obstacles: nearestUnique falls back to the bucket order
+  EXPECT_GT(hits, 1000u);
+  EXPECT_GT(none, 1000u);  // caps below the distance
 }
 
 TEST(ObstacleIndexTest, ChebyshevReachRespectsStepAndCap) {

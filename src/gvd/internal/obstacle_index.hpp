@@ -50,13 +50,6 @@ class ObstacleIndex {
   };
   /// Exact nearest obstacle to point (px, py) among those within `bound` cells.
   Nearest nearest(double px, double py, double bound) const;
-  /// The distance of nearest() (bit for bit, and `found`), `cell` left unset: a scan of the rows
-  /// of the obstacle bitmap outward from the query row, taking in each row only the obstacles
-  /// next to the query column on either side. The minimum does not depend on the visiting order.
-  Nearest nearestDistance(double px, double py, double bound) const;
-  /// nearest() (same cell, same distance) through the row scan when exactly one obstacle is
-  /// nearest; with several equidistant ones the bucket scan decides, as in nearest().
-  Nearest nearestUnique(double px, double py, double bound) const;
   /// nearest() without any pruning (reference for tests): same cell, same distance.
   Nearest nearestReference(double px, double py, double bound) const;
   /// Appends every obstacle at distance < `bound` from (px, py).
@@ -76,8 +69,6 @@ class ObstacleIndex {
 
  private:
   bool isBoundary(const OccupancyGrid& map, int x, int y) const;
-  /// Row scan of nearestDistance()/nearestUnique(); `ties` counts the obstacles at the minimum.
-  Nearest scanRows(double px, double py, double bound, int* ties) const;
   // Bitmap of the indexed cells over [-1, w] x [-1, h]: bit (x + 1) of row (y + 1).
   bool bit(int x, int y) const {
     const std::size_t k = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);

@@ -384,6 +384,35 @@ std::vector<int> labelComponents(const OccupancyGrid& grid, const Passable& pass
   return label;
 }
 
+int LazyComponents::of(CellIndex c) {
+  const int w = grid_.width(), h = grid_.height();
+  if (!grid_.inBounds(c) || blocked_[grid_.index(c)] != 0) return -1;
+  // Zero-initialised on first use: a large vector of zeros comes from fresh (untouched) pages,
+  // so only the flooded cells cost.
+  if (label_.empty()) label_.assign(grid_.size(), 0);
+  const std::size_t s = grid_.index(c);
+  if (label_[s] != 0) return static_cast<int>(label_[s] - 1);
+  const std::uint32_t id = ++next_;
+  auto ok = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && blocked_[grid_.index(x, y)] == 0; };
+  label_[s] = id;
+  stack_.assign(1, static_cast<std::uint32_t>(s));
+  while (!stack_.empty()) {
+    const std::size_t i = stack_.back();
+    stack_.pop_back();
+    const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
+    // labelComponents()'s moves: 4 straight, 4 diagonal when both straight neighbours are passable.
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (!ok(nx, ny) || (k >= 4 && !(ok(nx, y) && ok(x, ny)))) continue;
+      const std::size_t ni = grid_.index(nx, ny);
+      if (label_[ni] != 0) continue;
+      label_[ni] = id;
+      stack_.push_back(static_cast<std::uint32_t>(ni));
+    }
+  }
+  return static_cast<int>(id - 1);
+}
+
 std::vector<Point2> toWorld(const OccupancyGrid& grid, const std::vector<CellIndex>& cells) {
   std::vector<Point2> out;
   out.reserve(cells.size());

@@ -194,3 +194,40 @@ TEST(MapDeltaTest, ReportsChangedCellsAndBox) {
 
 }  // namespace
 }  // namespace gvdtg
+
+namespace gvdtg {
+namespace {
+
+TEST(LazyComponentsTest, SamePartitionAsLabelComponents) {
+  // Random masks from sparse to dense (many small components, diagonal contacts that the
+  // no-corner-cutting rule separates): every pair of cells is in one lazy component exactly when
+  // labelComponents() gives them one label; impassable cells are -1. Queried in random order, so
+  // components are flooded from arbitrary cells.
+  std::mt19937 rng(7);
+  std::size_t same = 0, differ = 0;
+  for (const double p_block : {0.1, 0.3, 0.45, 0.6}) {
+    for (int rep = 0; rep < 5; ++rep) {
+      OccupancyGrid g(37, 29, 0.05);
+      std::bernoulli_distribution b(p_block);
+      std::vector<std::uint8_t> blocked(g.size());
+      for (auto& v : blocked) v = b(rng) ? 1 : 0;
+      const std::vector<int> full = labelComponents(g, passableFromMask(g, blocked));
+      LazyComponents lazy(g, blocked);
+      std::uniform_int_distribution<int> px(-1, 37), py(-1, 29);
+      for (int k = 0; k < 3000; ++k) {
+        const CellIndex a{px(rng), py(rng)}, c{px(rng), py(rng)};
+        const int fa = g.inBounds(a) ? full[g.index(a)] : -1, fc = g.inBounds(c) ? full[g.index(c)] : -1;
+        const int la = lazy.of(a), lc = lazy.of(c);
+        ASSERT_EQ(la < 0, fa < 0) << a.x << "," << a.y;
+        if (fa < 0 || fc < 0) continue;
+        ASSERT_EQ(la == lc, fa == fc) << a.x << "," << a.y << " / " << c.x << "," << c.y;
+        ++(fa == fc ? same : differ);
+      }
+    }
+  }
+  EXPECT_GT(same, 1000u);
+  EXPECT_GT(differ, 1000u);
+}
+
+}  // namespace
+}  // namespace gvdtg

@@ -111,6 +111,24 @@ GridPath pathFromDistanceField(const OccupancyGrid& grid, const std::vector<floa
 /// Impassable cells hold -1. O(map).
 std::vector<int> labelComponents(const OccupancyGrid& grid, const Passable& passable);
 
+/// labelComponents() of a blocked mask (passable = in bounds and mask 0), computed lazily: a
+/// cell's component is flooded the first time one of its cells is asked for, so the cost is the
+/// size of the components asked about, not of the map. of(a) == of(b) exactly when
+/// labelComponents() gives a and b the same label (the numbering differs); -1 for impassable.
+/// The grid and mask must outlive this object and stay unchanged.
+class LazyComponents {
+ public:
+  LazyComponents(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked) : grid_(grid), blocked_(blocked) {}
+  int of(CellIndex c);
+
+ private:
+  const OccupancyGrid& grid_;
+  const std::vector<std::uint8_t>& blocked_;
+  std::vector<std::uint32_t> label_;  ///< per cell: component + 1, 0 = not flooded yet
+  std::vector<std::uint32_t> stack_;
+  std::uint32_t next_ = 0;
+};
+
 /// Converts grid cells to world points (cell centres).
 std::vector<Point2> toWorld(const OccupancyGrid& grid, const std::vector<CellIndex>& cells);
 

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace gvdtg::gvd::internal {
 
 void ObstacleIndex::reset(const OccupancyGrid& map) {
@@ -13,6 +17,8 @@ void ObstacleIndex::reset(const OccupancyGrid& map) {
   nbx_ = (w_ + 2 + kBucket - 1) / kBucket;
   nby_ = (h_ + 2 + kBucket - 1) / kBucket;
   buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
+  nwords_ = (nbx_ + 63) / 64;
+  nonempty_.assign(static_cast<std::size_t>(nby_) * static_cast<std::size_t>(nwords_), 0);
   words_ = (w_ + 2 + 63) / 64;
   bits_.assign(static_cast<std::size_t>(h_ + 2) * static_cast<std::size_t>(words_), 0);
   count_ = 0;
@@ -42,17 +48,26 @@ bool ObstacleIndex::isBoundary(const OccupancyGrid& map, int x, int y) const {
 }
 
 void ObstacleIndex::insert(int x, int y) {
-  buckets_[static_cast<std::size_t>(bucketOf(x, y))].push_back({x, y});
+  const int bi = bucketOf(x, y);
+  buckets_[static_cast<std::size_t>(bi)].push_back({x, y});
+  const int by = bi / nbx_, bx = bi % nbx_;
+  nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] |= std::uint64_t{1} << (bx & 63);
   setBit(x, y, true);
   ++count_;
 }
 
 void ObstacleIndex::erase(int x, int y) {
-  auto& b = buckets_[static_cast<std::size_t>(bucketOf(x, y))];
+  const int bi = bucketOf(x, y);
+  auto& b = buckets_[static_cast<std::size_t>(bi)];
   auto it = std::find(b.begin(), b.end(), CellIndex{x, y});
   if (it == b.end()) return;
   *it = b.back();
   b.pop_back();
+  if (b.empty()) {
+    const int by = bi / nbx_, bx = bi % nbx_;
+    nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] &=
+        ~(std::uint64_t{1} << (bx & 63));
+  }
   setBit(x, y, false);
   --count_;
 }
@@ -96,16 +111,19 @@ void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, double px, doub
     const double cy0 = by * kBucket - 1, cy1 = cy0 + kBucket - 1;
     const double ey = std::max({0.0, cy0 - py, py - cy1});
     if (ey * ey > max_d2) continue;
-    for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket; ++bx) {
+    bool go = true;
+    forNonEmpty(by, (x0 + 1) / kBucket, (x1 + 1) / kBucket, [&](int bx) {  // empty buckets add nothing
       const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
       const double ex = std::max({0.0, cx0 - px, px - cx1});
-      if (ex * ex + ey * ey > max_d2) continue;
+      if (ex * ex + ey * ey > max_d2) return true;
       for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
         if (o.x >= x0 && o.x <= x1 && o.y >= y0 && o.y <= y1) {
-          if (!f(o)) return;
+          if (!f(o)) return go = false;
         }
       }
-    }
+      return true;
+    });
+    if (!go) return;
   }
 }
 
@@ -190,6 +208,34 @@ inline void offer(const CellIndex& o, double px, double py, double& best2, Obsta
   }
 }
 
+// The smallest d2 = (o.x - px)² + (o.y - py)² over the n cells at `o`: the same doubles as
+// offer() computes (IEEE subtraction, multiplication and the sum of two squares are exact
+// functions of their operands), two cells at a time with SSE2, without branches.
+inline double bucketMin2(const CellIndex* o, std::size_t n, double px, double py) {
+  static_assert(sizeof(CellIndex) == 2 * sizeof(int));
+  std::size_t k = 0;
+  double m = std::numeric_limits<double>::infinity();
+#if defined(__SSE2__)
+  const __m128d p = _mm_set_pd(py, px);  // (px, py)
+  __m128d mv = _mm_set1_pd(m);
+  for (; k + 2 <= n; k += 2) {
+    const __m128i xy = _mm_loadu_si128(reinterpret_cast<const __m128i*>(o + k));  // x0 y0 x1 y1
+    const __m128d a = _mm_sub_pd(_mm_cvtepi32_pd(xy), p);                          // (dx0, dy0)
+    const __m128d b = _mm_sub_pd(_mm_cvtepi32_pd(_mm_shuffle_epi32(xy, 0x0E)), p);  // (dx1, dy1)
+    const __m128d a2 = _mm_mul_pd(a, a), b2 = _mm_mul_pd(b, b);
+    const __m128d s = _mm_add_pd(_mm_unpacklo_pd(a2, b2), _mm_unpackhi_pd(a2, b2));  // (d2_0, d2_1)
+    mv = _mm_min_pd(s, mv);
+  }
+  m = std::min(_mm_cvtsd_f64(mv), _mm_cvtsd_f64(_mm_unpackhi_pd(mv, mv)));
+#endif
+  for (; k < n; ++k) {
+    const double dx = o[k].x - px, dy = o[k].y - py;
+    const double d2 = dx * dx + dy * dy;
+    m = d2 < m ? d2 : m;
+  }
+  return m;
+}
+
 }  // namespace
 
 ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound) const {
@@ -208,12 +254,26 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
     const double cy0 = by * kBucket - 1, cy1 = cy0 + kBucket - 1;
     const double ey = std::max({0.0, cy0 - py, py - cy1});
     if (ey * ey > best2) continue;
-    for (int bx = (x0 + 1) / kBucket; bx <= (x1 + 1) / kBucket; ++bx) {
+    forNonEmpty(by, (x0 + 1) / kBucket, (x1 + 1) / kBucket, [&](int bx) {  // empty buckets offer nothing
       const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
       const double ex = std::max({0.0, cx0 - px, px - cx1});
-      if (ex * ex + ey * ey > best2) continue;
-      for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) offer(o, px, py, best2, best);
-    }
+      if (ex * ex + ey * ey > best2) return true;
+      // offer() over the bucket in list order keeps the first cell at the bucket's minimum m
+      // when m passes its test, else nothing: find m first (no branch per cell), then the cell.
+      const std::vector<CellIndex>& b = buckets_[static_cast<std::size_t>(by * nbx_ + bx)];
+      const double m = bucketMin2(b.data(), b.size(), px, py);
+      if (!(m < best2 || (!best.found && m <= best2))) return true;
+      for (const CellIndex& o : b) {
+        const double dx = o.x - px, dy = o.y - py;
+        if (dx * dx + dy * dy == m) {
+          best.cell = o;
+          break;
+        }
+      }
+      best2 = m;
+      best.found = true;
+      return true;
+    });
   }
   if (best.found) best.distance = std::sqrt(best2);
   return best;

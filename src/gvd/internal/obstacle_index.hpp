@@ -95,6 +95,22 @@ class ObstacleIndex {
   int nby_ = 0;
   std::size_t count_ = 0;
   std::vector<std::vector<CellIndex>> buckets_;
+  /// Calls f(bx) for the buckets bx0..bx1 (ascending) of bucket row `by` that hold an obstacle.
+  template <class F>
+  void forNonEmpty(int by, int bx0, int bx1, F&& f) const {
+    const std::uint64_t* row = &nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_)];
+    for (int w = bx0 >> 6; w <= (bx1 >> 6); ++w) {
+      std::uint64_t v = row[w];
+      if (w == (bx0 >> 6)) v &= ~std::uint64_t{0} << (bx0 & 63);
+      if (w == (bx1 >> 6) && (bx1 & 63) != 63) v &= (std::uint64_t{1} << ((bx1 & 63) + 1)) - 1;
+      while (v != 0) {
+        if (!f(w * 64 + std::countr_zero(v))) return;
+        v &= v - 1;
+      }
+    }
+  }
+  int nwords_ = 0;                    ///< 64-bit words per bucket row of nonempty_
+  std::vector<std::uint64_t> nonempty_;  ///< one bit per bucket: 1 if it holds an obstacle
   int words_ = 0;                     ///< 64-bit words per bitmap row
   std::vector<std::uint64_t> bits_;   ///< the indexed cells (edge ring included), one bit each
 };

@@ -127,30 +127,6 @@ void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, double px, doub
   }
 }
 
-int ObstacleIndex::lastSetIn(const std::uint64_t* row, int lo, int hi) {
-  if (hi < lo) return -1;
-  const int wl = lo >> 6;
-  for (int w = hi >> 6; w >= wl; --w) {
-    std::uint64_t v = row[w];
-    if (w == (hi >> 6) && (hi & 63) != 63) v &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;  // bits <= hi
-    if (w == wl) v &= ~std::uint64_t{0} << (lo & 63);                                       // bits >= lo
-    if (v != 0) return w * 64 + 63 - std::countl_zero(v);
-  }
-  return -1;
-}
-
-int ObstacleIndex::firstSetIn(const std::uint64_t* row, int lo, int hi) {
-  if (hi < lo) return -1;
-  const int wh = hi >> 6;
-  for (int w = lo >> 6; w <= wh; ++w) {
-    std::uint64_t v = row[w];
-    if (w == (lo >> 6)) v &= ~std::uint64_t{0} << (lo & 63);
-    if (w == wh && (hi & 63) != 63) v &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;
-    if (v != 0) return w * 64 + std::countr_zero(v);
-  }
-  return -1;
-}
-
 std::optional<int> ObstacleIndex::chebyshevReach(int x, int y, int r0, int dr, int r_cap) const {
   // The square of half-side r around (x, y) holds an obstacle iff the Chebyshev distance d of the
   // nearest one is <= r, so the answer is the first window size of the sequence r0, r0 + dr, ...

@@ -79,10 +79,32 @@ class ObstacleIndex {
     const std::uint64_t m = std::uint64_t{1} << (k & 63);
     bits_[k >> 6] = on ? (bits_[k >> 6] | m) : (bits_[k >> 6] & ~m);
   }
-  /// Largest bit position p in [lo, hi] (row-local, 0-based) set in `row`, or -1.
-  static int lastSetIn(const std::uint64_t* row, int lo, int hi);
-  /// Smallest bit position p in [lo, hi] set in `row`, or -1.
-  static int firstSetIn(const std::uint64_t* row, int lo, int hi);
+  /// Largest bit position p in [lo, hi] (row-local, 0-based) set in `row`, or -1; firstSetIn: the
+  /// smallest. Inline: chebyshevReach() calls them twice per row.
+  static int lastSetIn(const std::uint64_t* row, int lo, int hi) {
+    if (hi < lo) return -1;
+    const int wl = lo >> 6;
+    for (int w = hi >> 6; w >= wl; --w) {
+      std::uint64_t v = row[w];
+      if (w == (hi >> 6) && (hi & 63) != 63) v &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;  // bits <= hi
+      if (w == wl) v &= ~std::uint64_t{0} << (lo & 63);                                       // bits >= lo
+      if (v != 0) return w * 64 + 63 - std::countl_zero(v);
+    }
+    return -1;
+  }
+
+  static int firstSetIn(const std::uint64_t* row, int lo, int hi) {
+    if (hi < lo) return -1;
+    const int wh = hi >> 6;
+    for (int w = lo >> 6; w <= wh; ++w) {
+      std::uint64_t v = row[w];
+      if (w == (lo >> 6)) v &= ~std::uint64_t{0} << (lo & 63);
+      if (w == wh && (hi & 63) != 63) v &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;
+      if (v != 0) return w * 64 + std::countr_zero(v);
+    }
+    return -1;
+  }
+
   void insert(int x, int y);
   void erase(int x, int y);
   int bucketOf(int x, int y) const { return ((y + 1) / kBucket) * nbx_ + (x + 1) / kBucket; }

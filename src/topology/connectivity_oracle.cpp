@@ -30,8 +30,6 @@ double ConnectivityOracle::inflationRadius() const {
 void ConnectivityOracle::reset(const OccupancyGrid& grid) {
   grid_ = grid;
   blocked_.assign(grid_.size(), 1);
-  tiles_x_ = (grid_.width() + 7) / 8;
-  tiles_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>((grid_.height() + 7) / 8), 0);
   buckets_x_ = (grid_.width() + params_.bucket_cells - 1) / params_.bucket_cells;
   buckets_y_ = (grid_.height() + params_.bucket_cells - 1) / params_.bucket_cells;
   stamps_.assign(static_cast<std::size_t>(buckets_x_) * static_cast<std::size_t>(buckets_y_), 0);
@@ -49,21 +47,6 @@ void ConnectivityOracle::reset(const OccupancyGrid& grid) {
 void ConnectivityOracle::computeMask(CellRect region) {
   region = region.intersected(grid_.bounds());
   if (region.empty()) return;
-  computeMaskBytes(region);
-  syncTiles(region);
-}
-
-void ConnectivityOracle::syncTiles(CellRect region) {
-  for (int y = region.y0; y < region.y1; ++y) {
-    for (int x = region.x0; x < region.x1; ++x) {
-      std::uint64_t& t = tiles_[static_cast<std::size_t>(y >> 3) * static_cast<std::size_t>(tiles_x_) + static_cast<std::size_t>(x >> 3)];
-      const std::uint64_t m = std::uint64_t{1} << (((y & 7) << 3) | (x & 7));
-      t = blocked_[grid_.index(x, y)] != 0 ? (t | m) : (t & ~m);
-    }
-  }
-}
-
-void ConnectivityOracle::computeMaskBytes(CellRect region) {
   const double radius = inflationRadius();
   if (radius <= 0.0) {
     for (int y = region.y0; y < region.y1; ++y) {
@@ -241,8 +224,7 @@ bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
     }
   }
   ++stats_.misses;
-  // The supercover stays in the box of a and b (in bounds): the tile bit is blocked_ there.
-  const bool value = walkSupercover(a, b, [&](int x, int y) { return !tileBlocked(x, y); });
+  const bool value = walkSupercover(a, b, [&](int x, int y) { return blocked_[grid_.index(x, y)] == 0; });
   *target = Slot{lo, hi, epoch_, (tick_ & ~kValueBit) | (value ? kValueBit : 0u)};
   return value;
 }

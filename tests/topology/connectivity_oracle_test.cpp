@@ -230,39 +230,6 @@ TEST(ConnectivityOracleTest, DeltaInvalidatesTheEntriesWhoseCellsChanged) {
   }
 }
 
-TEST(ConnectivityOracleTest, TileMaskWalksEqualTheByteMaskAfterDeltas) {
-  // Cache misses walk the 8 x 8 bit tiles: with a one-entry cache nearly every query is a miss,
-  // and must equal the byte-mask walk after each incremental update, on a map whose sides are
-  // not multiples of 8, with and without inflation.
-  std::mt19937 rng(57);
-  for (const double radius : {0.0, 0.105}) {
-    ConnectivityParams p = plain();
-    p.robot_radius_m = radius;
-    p.cache_capacity = 1;
-    OccupancyGrid g = randomMap(rng, 61, 45, 10, 3);
-    ConnectivityOracle o(p);
-    o.reset(g);
-    std::uniform_int_distribution<int> px(0, 60), py(0, 44), st(0, 2);
-    std::size_t yes = 0, no = 0;
-    for (int cycle = 0; cycle < 20; ++cycle) {
-      OccupancyGrid next = g;
-      const int x0 = px(rng), y0 = py(rng);
-      for (int y = y0; y < std::min(45, y0 + 6); ++y)
-        for (int x = x0; x < std::min(61, x0 + 6); ++x) next(x, y) = static_cast<CellState>(st(rng));
-      o.update(next, diff(g, next));
-      for (int k = 0; k < 400; ++k) {
-        const CellIndex a{px(rng), py(rng)}, b{px(rng), py(rng)};
-        const bool want = o.connectedUncached(a, b);
-        ASSERT_EQ(o.connected(a, b), want) << a.x << "," << a.y << " -> " << b.x << "," << b.y;
-        ++(want ? yes : no);
-      }
-      g = next;
-    }
-    EXPECT_GT(yes, 200u);
-    EXPECT_GT(no, 200u);
-  }
-}
-
 TEST(ConnectivityOracleTest, FullResetDeltaAdoptsNewGeometry) {
   ConnectivityOracle o(plain());
   const OccupancyGrid a(10, 10, 0.05, {}, CellState::Free);

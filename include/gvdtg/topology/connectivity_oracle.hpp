@@ -113,22 +113,10 @@ class ConnectivityOracle {
   const Slot* find(std::uint32_t lo, std::uint32_t hi) const;
   bool fresh(const Slot& s, CellIndex a, CellIndex b) const;
   void computeMask(CellRect region);
-  void computeMaskBytes(CellRect region);
-  /// Copies blocked_ inside `region` into tiles_.
-  void syncTiles(CellRect region);
-  bool tileBlocked(int x, int y) const {
-    return ((tiles_[static_cast<std::size_t>(y >> 3) * static_cast<std::size_t>(tiles_x_) + static_cast<std::size_t>(x >> 3)] >>
-             (((y & 7) << 3) | (x & 7))) & 1u) != 0;
-  }
 
   ConnectivityParams params_;
   OccupancyGrid grid_;
   std::vector<std::uint8_t> blocked_;
-  // blocked_ again, one bit per cell in 8 x 8 tiles (one 64-bit word each, row-major): the
-  // supercover walks of cache misses read it, since a walk then stays within a few cache lines
-  // (a byte row of a large map is a cache line per cell for a steep segment).
-  std::vector<std::uint64_t> tiles_;
-  int tiles_x_ = 0;
   int buckets_x_ = 0;
   int buckets_y_ = 0;
   std::size_t ways_ = kWays;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#if defined(__SSE2__)
+#if defined(__SSE2__) && !defined(__FMA__)
 #include <emmintrin.h>
 #endif
 
@@ -191,7 +191,7 @@ inline double bucketMin2(const CellIndex* o, std::size_t n, double px, double py
   static_assert(sizeof(CellIndex) == 2 * sizeof(int));
   std::size_t k = 0;
   double m = std::numeric_limits<double>::infinity();
-#if defined(__SSE2__)
+#if defined(__SSE2__) && !defined(__FMA__)  // with FMA the compiler may fuse the scalar sums differently
   const __m128d p = _mm_set_pd(py, px);  // (px, py)
   __m128d mv = _mm_set1_pd(m);
   for (; k + 2 <= n; k += 2) {
@@ -243,11 +243,12 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
         const double dx = o.x - px, dy = o.y - py;
         if (dx * dx + dy * dy == m) {
           best.cell = o;
-          break;
+          best2 = m;
+          best.found = true;
+          return true;
         }
       }
-      best2 = m;
-      best.found = true;
+      for (const CellIndex& o : b) offer(o, px, py, best2, best);  // not reached: m is some cell's d2
       return true;
     });
   }

@@ -161,6 +161,41 @@ bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
   return ok;
 }
 
+bool ConnectivityOracle::clearSupercover(CellIndex a, CellIndex b) const {
+  // walkSupercover()'s steps (same cells, same order) on a pointer into blocked_: a step in x
+  // moves it by sx, a step in y by sy rows, instead of computing y * width + x for every cell.
+  // a and b are in bounds, so every cell of the supercover (inside their box) is.
+  const std::ptrdiff_t w = grid_.width();
+  const std::uint8_t* p = blocked_.data() + grid_.index(a);
+  const int dx = b.x > a.x ? b.x - a.x : a.x - b.x;
+  const int dy = b.y > a.y ? b.y - a.y : a.y - b.y;
+  const std::ptrdiff_t sx = b.x > a.x ? 1 : -1;
+  const std::ptrdiff_t sy = b.y > a.y ? w : -w;
+  int error = dx - dy;
+  const int ddx = 2 * dx;
+  const int ddy = 2 * dy;
+  int n = 1 + dx + dy;
+  while (n > 0) {
+    if (*p != 0) return false;
+    if (error > 0) {
+      p += sx;
+      error -= ddy;
+      --n;
+    } else if (error < 0) {
+      p += sy;
+      error += ddx;
+      --n;
+    } else {
+      if (n == 1) break;  // at b
+      if (p[sx] != 0 || p[sy] != 0) return false;  // through a corner: both side cells
+      p += sx + sy;
+      error += ddx - ddy;
+      n -= 2;
+    }
+  }
+  return true;
+}
+
 bool ConnectivityOracle::connectedUncached(CellIndex a, CellIndex b) const {
   if (!grid_.inBounds(a) || !grid_.inBounds(b)) return false;
   if (grid_.index(a) > grid_.index(b)) std::swap(a, b);
@@ -224,7 +259,7 @@ bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
     }
   }
   ++stats_.misses;
-  const bool value = walkSupercover(a, b, [&](int x, int y) { return blocked_[grid_.index(x, y)] == 0; });
+  const bool value = clearSupercover(a, b);
   *target = Slot{lo, hi, epoch_, (tick_ & ~kValueBit) | (value ? kValueBit : 0u)};
   return value;
 }

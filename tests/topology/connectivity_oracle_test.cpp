@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 #include <set>
 
@@ -227,6 +229,44 @@ TEST(ConnectivityOracleTest, DeltaInvalidatesTheEntriesWhoseCellsChanged) {
       g = next;
     }
     EXPECT_GT(o.stats().invalidations, 0u);
+  }
+}
+
+TEST(ConnectivityOracleTest, MissWalksEqualTheGenericSupercoverAfterDeltas) {
+  // Cache misses walk the supercover with a stepped pointer: with a one-entry cache nearly every
+  // query is a miss and must equal connectedUncached() (walkSupercover with a cell visitor)
+  // after each incremental update, with and without inflation, in all eight directions and
+  // through exact corners (pairs on diagonals are frequent on a small map).
+  std::mt19937 rng(57);
+  for (const double radius : {0.0, 0.105}) {
+    ConnectivityParams p = plain();
+    p.robot_radius_m = radius;
+    p.cache_capacity = 1;
+    OccupancyGrid g = randomMap(rng, 61, 45, 10, 3);
+    ConnectivityOracle o(p);
+    o.reset(g);
+    std::uniform_int_distribution<int> px(0, 60), py(0, 44), st(0, 2), d(-12, 12);
+    std::size_t yes = 0, no = 0;
+    for (int cycle = 0; cycle < 20; ++cycle) {
+      OccupancyGrid next = g;
+      const int x0 = px(rng), y0 = py(rng);
+      for (int y = y0; y < std::min(45, y0 + 6); ++y)
+        for (int x = x0; x < std::min(61, x0 + 6); ++x) next(x, y) = static_cast<CellState>(st(rng));
+      o.update(next, diff(g, next));
+      for (int k = 0; k < 600; ++k) {
+        const CellIndex a{px(rng), py(rng)};
+        const int e = d(rng);
+        // A third of the pairs exactly diagonal (the corner rule at every step).
+        const CellIndex b = k % 3 == 0 ? CellIndex{std::clamp(a.x + e, 0, 60), std::clamp(a.y + (k % 2 ? e : -e), 0, 44)}
+                                       : CellIndex{px(rng), py(rng)};
+        const bool want = o.connectedUncached(a, b);
+        ASSERT_EQ(o.connected(a, b), want) << a.x << "," << a.y << " -> " << b.x << "," << b.y;
+        ++(want ? yes : no);
+      }
+      g = next;
+    }
+    EXPECT_GT(yes, 300u);
+    EXPECT_GT(no, 300u);
   }
 }
 

@@ -113,6 +113,8 @@ class ConnectivityOracle {
   const Slot* find(std::uint32_t lo, std::uint32_t hi) const;
   bool fresh(const Slot& s, CellIndex a, CellIndex b) const;
   void computeMask(CellRect region);
+  /// walkSupercover(a, b) over blocked_ == 0, for in-bounds a and b, stepping a pointer.
+  bool clearSupercover(CellIndex a, CellIndex b) const;
 
   ConnectivityParams params_;
   OccupancyGrid grid_;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 namespace gvdtg::gvd::internal {
@@ -150,6 +151,63 @@ TEST(ObstacleIndexTest, PrunedNearestKeepsTheUnprunedTieRule) {
   }
   EXPECT_GT(found, 3000u);
   EXPECT_GT(ties, 300u);  // the tie rule is exercised
+}
+
+// The bucket-scan Chebyshev reach the bitmap version replaced (reference for the test below).
+std::optional<int> bucketChebyshevReach(const OccupancyGrid& g, int x, int y, int r0, int dr, int r_cap) {
+  for (int r = std::max(0, r0);; r += std::max(1, dr)) {
+    if (r > r_cap) r = r_cap;
+    bool hit = false;
+    for (int yy = y - r; yy <= y + r && !hit; ++yy)
+      for (int xx = x - r; xx <= x + r && !hit; ++xx)
+        hit = (xx >= -1 && yy >= -1 && xx <= g.width() && yy <= g.height()) &&
+              (!g.inBounds(xx, yy) || g(xx, yy) == CellState::Occupied);
+    if (hit) return r;
+    if (r >= r_cap) return std::nullopt;
+  }
+}
+
+TEST(ObstacleIndexTest, BitmapChebyshevReachAndMembershipEqualTheWindowScan) {
+  // chebyshevReach() (a row scan of the obstacle bitmap) must equal the growing-window scan for
+  // every start, step and cap, and contains() the boundary rule, after incremental edits, on a
+  // map wider than one 64-bit bitmap word (obstacles across word borders).
+  std::mt19937 rng(41);
+  OccupancyGrid g = randomGrid(rng, 150, 71, 0.03);
+  ObstacleIndex idx;
+  idx.reset(g);
+  std::uniform_int_distribution<int> px(0, 149), py(0, 70), st(0, 2), step(1, 5), start(0, 12);
+  std::size_t hits = 0, none = 0;
+  for (int round = 0; round < 40; ++round) {
+    std::vector<CellIndex> changed;
+    for (int k = 0; k < 25; ++k) {
+      const CellIndex c{px(rng), py(rng)};
+      g(c.x, c.y) = static_cast<CellState>(st(rng));
+      changed.push_back(c);
+    }
+    idx.update(g, changed);
+    for (int k = 0; k < 80; ++k) {
+      const int cx = px(rng), cy = py(rng);
+      if (g(cx, cy) == CellState::Occupied) continue;
+      const int r0 = start(rng), dr = step(rng);
+      for (const int cap : {0, 3, 10, 40, 200}) {
+        const auto want = bucketChebyshevReach(g, cx, cy, r0, dr, cap);
+        ASSERT_EQ(idx.chebyshevReach(cx, cy, r0, dr, cap), want) << cx << "," << cy << " r0 " << r0 << " dr " << dr << " cap " << cap;
+        ++(want ? hits : none);
+      }
+    }
+    for (int y = -2; y <= g.height() + 1; ++y)
+      for (int x = -2; x <= g.width() + 1; ++x) {
+        const bool ring = (x == -1 || y == -1 || x == g.width() || y == g.height()) && x >= -1 && y >= -1 &&
+                          x <= g.width() && y <= g.height();
+        bool boundary = false;
+        if (g.inBounds(x, y) && g(x, y) == CellState::Occupied)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) boundary = boundary || ((dx || dy) && !g.isOccupied(x + dx, y + dy));
+        ASSERT_EQ(idx.contains(x, y), ring || boundary) << x << "," << y;
+      }
+  }
+  EXPECT_GT(hits, 1000u);
+  EXPECT_GT(none, 1000u);  // caps below the distance
 }
 
 TEST(ObstacleIndexTest, ChebyshevReachRespectsStepAndCap) {

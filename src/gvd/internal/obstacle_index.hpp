@@ -2,6 +2,7 @@
 // Bucket grid of obstacle boundary cells: the sampler's spatial index for nearest-obstacle queries.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -68,6 +69,42 @@ class ObstacleIndex {
 
  private:
   bool isBoundary(const OccupancyGrid& map, int x, int y) const;
+  // Bitmap of the indexed cells over [-1, w] x [-1, h]: bit (x + 1) of row (y + 1).
+  bool bit(int x, int y) const {
+    const std::size_t k = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);
+    return ((bits_[k >> 6] >> (k & 63)) & 1u) != 0;
+  }
+  void setBit(int x, int y, bool on) {
+    const std::size_t k = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);
+    const std::uint64_t m = std::uint64_t{1} << (k & 63);
+    bits_[k >> 6] = on ? (bits_[k >> 6] | m) : (bits_[k >> 6] & ~m);
+  }
+  /// Largest bit position p in [lo, hi] (row-local, 0-based) set in `row`, or -1; firstSetIn: the
+  /// smallest. Inline: chebyshevReach() calls them twice per row.
+  static int lastSetIn(const std::uint64_t* row, int lo, int hi) {
+    if (hi < lo) return -1;
+    const int wl = lo >> 6;
+    for (int w = hi >> 6; w >= wl; --w) {
+      std::uint64_t v = row[w];
+      if (w == (hi >> 6) && (hi & 63) != 63) v &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;  // bits <= hi
+      if (w == wl) v &= ~std::uint64_t{0} << (lo & 63);                                       // bits >= lo
+      if (v != 0) return w * 64 + 63 - std::countl_zero(v);
+    }
+    return -1;
+  }
+
+  static int firstSetIn(const std::uint64_t* row, int lo, int hi) {
+    if (hi < lo) return -1;
+    const int wh = hi >> 6;
+    for (int w = lo >> 6; w <= wh; ++w) {
+      std::uint64_t v = row[w];
+      if (w == (lo >> 6)) v &= ~std::uint64_t{0} << (lo & 63);
+      if (w == wh && (hi & 63) != 63) v &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;
+      if (v != 0) return w * 64 + std::countr_zero(v);
+    }
+    return -1;
+  }
+
   void insert(int x, int y);
   void erase(int x, int y);
   int bucketOf(int x, int y) const { return ((y + 1) / kBucket) * nbx_ + (x + 1) / kBucket; }
@@ -80,7 +117,24 @@ class ObstacleIndex {
   int nby_ = 0;
   std::size_t count_ = 0;
   std::vector<std::vector<CellIndex>> buckets_;
-  std::vector<std::uint8_t> member_;  ///< per in-map cell: 1 if indexed
+  /// Calls f(bx) for the buckets bx0..bx1 (ascending) of bucket row `by` that hold an obstacle.
+  template <class F>
+  void forNonEmpty(int by, int bx0, int bx1, F&& f) const {
+    const std::uint64_t* row = &nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_)];
+    for (int w = bx0 >> 6; w <= (bx1 >> 6); ++w) {
+      std::uint64_t v = row[w];
+      if (w == (bx0 >> 6)) v &= ~std::uint64_t{0} << (bx0 & 63);
+      if (w == (bx1 >> 6) && (bx1 & 63) != 63) v &= (std::uint64_t{1} << ((bx1 & 63) + 1)) - 1;
+      while (v != 0) {
+        if (!f(w * 64 + std::countr_zero(v))) return;
+        v &= v - 1;
+      }
+    }
+  }
+  int nwords_ = 0;                    ///< 64-bit words per bucket row of nonempty_
+  std::vector<std::uint64_t> nonempty_;  ///< one bit per bucket: 1 if it holds an obstacle
+  int words_ = 0;                     ///< 64-bit words per bitmap row
+  std::vector<std::uint64_t> bits_;   ///< the indexed cells (edge ring included), one bit each
 };
 
 }  // namespace gvdtg::gvd::internal

@@ -204,14 +204,20 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
       TableRow r;
       r.map = map;
       r.planner = planner;
-      std::vector<double> times, dists, speeds, planning;
+      std::vector<double> times, dists, speeds, planning, turning, rotation_per_m;
       double coverage_sum = 0.0;
+      double time_all_sum = 0.0;
       const auto ref = oracle.find(map);
       for (const sim::Metrics* m : groups[{map, planner}]) {
         ++r.runs;
         r.time_limit_s = std::max(r.time_limit_s, m->time_limit_s);
         coverage_sum += m->coverage;
+        time_all_sum += m->exploration_time_s;
         planning.push_back(m->planning_ms.median);
+        if (m->motion) {
+          turning.push_back(m->motion->turning_in_place_s);
+          if (m->distance_m > 0.0) rotation_per_m.push_back(m->motion->rotation_rad / m->distance_m);
+        }
         if (!m->success) continue;
         ++r.successes;
         times.push_back(m->exploration_time_s);
@@ -228,6 +234,9 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
         if (ref != oracle.end() && ref->second > 0.0) r.oracle_ratio_mean = d.mean / ref->second;
       }
       r.coverage_mean = coverage_sum / static_cast<double>(r.runs);
+      r.time_all_mean_s = time_all_sum / static_cast<double>(r.runs);
+      if (!turning.empty()) r.turning_in_place_mean_s = meanStd(turning).mean;
+      if (!rotation_per_m.empty()) r.rotation_per_m_mean = meanStd(rotation_per_m).mean;
       r.planning_ms_median = median(planning);
       rows.push_back(r);
     }
@@ -274,6 +283,24 @@ std::string tableMarkdown(const std::vector<TableRow>& rows) {
              " | " + fmt(r->speed_mean_mps, 2) + " | " + fmtNumber(r->time_limit_s, 0) + " | " +
              std::to_string(r->successes) + "/" + std::to_string(r->runs) + " | " + fmt(r->oracle_ratio_mean, 2) +
              " |\n";
+    }
+  }
+  const bool motion = std::any_of(main_rows.begin(), main_rows.end(),
+                                  [](const TableRow* r) { return r->turning_in_place_mean_s.has_value(); });
+  if (motion) {
+    out +=
+        "\n## Where the time went\n\n"
+        "Over all runs, failures included (their time is the time they ended at). Turning in place: "
+        "steps slower than 0.03 m/s that turn (metrics.json \"motion\").\n\n"
+        "| Scene | Method | Time, all runs (s) | Final coverage | Turning in place (s) | Rotation per metre (rad/m) |\n"
+        "|---|---|---:|---:|---:|---:|\n";
+    std::string previous_map;
+    for (const TableRow* r : main_rows) {
+      const bool new_scene = r == main_rows.front() || r->map != previous_map;
+      previous_map = r->map;
+      out += "| " + (new_scene ? r->map : std::string()) + " | " + r->planner + " | " + fmtNumber(r->time_all_mean_s, 1) +
+             " | " + fmtNumber(r->coverage_mean, 3) + " | " + fmt(r->turning_in_place_mean_s, 1) + " | " +
+             fmt(r->rotation_per_m_mean, 2) + " |\n";
     }
   }
   if (ablation_rows.empty()) return out;

@@ -126,6 +126,27 @@ TEST(TableMarkdown, OracleRatioIsTheMeanSuccessfulDistanceOverTheReferenceTour) 
             std::string::npos) << csv;
 }
 
+TEST(TableMarkdown, WhereTheTimeWentOverAllRunsWhenRunsCarryMotion) {
+  std::vector<sim::Metrics> runs = handmadeRuns();
+  // S1 gvdtg: 10, 20, 30 s turning in place and 3, 6, 9 rad over 30, 33, 39 m; the failure has
+  // none (a run recorded before the breakdown): the means are over the three.
+  runs[0].motion = sim::MotionBreakdown{10.0, 0.0, 90.0, 5.0, 3.0};
+  runs[1].motion = sim::MotionBreakdown{20.0, 0.0, 90.0, 5.0, 6.0};
+  runs[2].motion = sim::MotionBreakdown{30.0, 0.0, 90.0, 5.0, 9.0};
+  const std::vector<TableRow> rows = summarizeRuns(runs);
+  ASSERT_TRUE(rows[0].turning_in_place_mean_s.has_value());
+  EXPECT_DOUBLE_EQ(*rows[0].turning_in_place_mean_s, 20.0);
+  EXPECT_DOUBLE_EQ(*rows[0].rotation_per_m_mean, (3.0 / 30.0 + 6.0 / 33.0 + 9.0 / 39.0) / 3.0);
+  EXPECT_DOUBLE_EQ(rows[0].time_all_mean_s, (100.0 + 110.0 + 120.0 + 500.0) / 4.0);
+  EXPECT_FALSE(rows[1].turning_in_place_mean_s.has_value());
+  const std::string md = tableMarkdown(rows);
+  EXPECT_NE(md.find("\n## Where the time went\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| S1 | gvdtg | 207.5 | 0.845 | 20.0 | 0.17 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("|  | nearest-frontier | 500.0 | 0.500 | – | – |\n"), std::string::npos) << md;
+  // Without any motion breakdown the section is left out (the paper's table alone).
+  EXPECT_EQ(tableMarkdown(summarizeRuns(handmadeRuns())).find("Where the time went"), std::string::npos);
+}
+
 TEST(TableMarkdown, AblationPresetsGetTheirOwnSectionAgainstGvdtg) {
   EXPECT_TRUE(isAblationPreset("gvdtg-no-denoise"));
   EXPECT_FALSE(isAblationPreset("gvdtg"));

@@ -57,6 +57,10 @@ struct TableRow {
   // Over all runs (failures included).
   double coverage_mean = 0.0;      ///< mean final coverage, in [0, 1]
   double planning_ms_median = 0.0;  ///< median of the runs' median planning times [ms] (wall clock)
+  double time_all_mean_s = 0.0;     ///< mean exploration time, failures at their end [s]
+  // Over the runs that carry a motion breakdown (metrics.json "motion"); empty when none does.
+  std::optional<double> turning_in_place_mean_s;  ///< mean time turning in place [s]
+  std::optional<double> rotation_per_m_mean;      ///< mean of the runs' rotation / distance [rad/m]
 };
 
 /// True for an ablation preset of the GVD-TG planner: a name "gvdtg-<switch>" (src/planner/factory.cpp).

@@ -268,17 +268,19 @@ bool isAblationPreset(const std::string& planner) { return planner.rfind("gvdtg-
 std::string tableMarkdown(const std::vector<TableRow>& rows) {
   std::vector<const TableRow*> main_rows, ablation_rows;
   for (const TableRow& r : rows) (isAblationPreset(r.planner) ? ablation_rows : main_rows).push_back(&r);
+  // The map's name on the first of its rows, blank on the others (the paper's layout).
+  auto sceneCell = [&](std::size_t i) {
+    return i == 0 || main_rows[i]->map != main_rows[i - 1]->map ? main_rows[i]->map : std::string();
+  };
   std::string out;
   if (!main_rows.empty() || ablation_rows.empty()) {
     out +=
         "| Scene | Method | Exploration time avg (s) | std (s) | Movement distance avg (m) | std (m) | "
         "Average speed (m/s) | Time limit (s) | Success number | Distance / oracle |\n"
         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    std::string previous_map;
-    for (const TableRow* r : main_rows) {
-      const bool new_scene = r == main_rows.front() || r->map != previous_map;
-      previous_map = r->map;
-      out += "| " + (new_scene ? r->map : std::string()) + " | " + r->planner + " | " + fmt(r->time_mean_s, 1) +
+    for (std::size_t i = 0; i < main_rows.size(); ++i) {
+      const TableRow* r = main_rows[i];
+      out += "| " + sceneCell(i) + " | " + r->planner + " | " + fmt(r->time_mean_s, 1) +
              " | " + fmt(r->time_std_s, 1) + " | " + fmt(r->distance_mean_m, 2) + " | " + fmt(r->distance_std_m, 2) +
              " | " + fmt(r->speed_mean_mps, 2) + " | " + fmtNumber(r->time_limit_s, 0) + " | " +
              std::to_string(r->successes) + "/" + std::to_string(r->runs) + " | " + fmt(r->oracle_ratio_mean, 2) +
@@ -294,11 +296,9 @@ std::string tableMarkdown(const std::vector<TableRow>& rows) {
         "steps slower than 0.03 m/s that turn (metrics.json \"motion\").\n\n"
         "| Scene | Method | Time, all runs (s) | Final coverage | Turning in place (s) | Rotation per metre (rad/m) |\n"
         "|---|---|---:|---:|---:|---:|\n";
-    std::string previous_map;
-    for (const TableRow* r : main_rows) {
-      const bool new_scene = r == main_rows.front() || r->map != previous_map;
-      previous_map = r->map;
-      out += "| " + (new_scene ? r->map : std::string()) + " | " + r->planner + " | " + fmtNumber(r->time_all_mean_s, 1) +
+    for (std::size_t i = 0; i < main_rows.size(); ++i) {
+      const TableRow* r = main_rows[i];
+      out += "| " + sceneCell(i) + " | " + r->planner + " | " + fmtNumber(r->time_all_mean_s, 1) +
              " | " + fmtNumber(r->coverage_mean, 3) + " | " + fmt(r->turning_in_place_mean_s, 1) + " | " +
              fmt(r->rotation_per_m_mean, 2) + " |\n";
     }

@@ -35,6 +35,7 @@ void ConnectivityOracle::reset(const OccupancyGrid& grid) {
   stamps_.assign(static_cast<std::size_t>(buckets_x_) * static_cast<std::size_t>(buckets_y_), 0);
   epoch_ = 0;
   recent_changes_.fill(CellRect{});
+  for (auto& l : recent_buckets_) l.clear();
   tick_ = 0;
   // Sets of kWays entries (one set when the capacity is smaller), never more than the capacity.
   ways_ = std::min(kWays, params_.cache_capacity);
@@ -105,9 +106,13 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
   // touches one of them are stale (checked lazily, at lookup).
   ++epoch_;
   recent_changes_[epoch_ % kRecentEpochs] = out.bbox;
+  std::vector<std::uint32_t>& listed = recent_buckets_[epoch_ % kRecentEpochs];
+  listed.clear();
   for (const std::size_t i : out.changed) {
     const CellIndex c = grid_.cellOf(i);
-    stamps_[static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells] = epoch_;
+    const std::size_t bi = static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells;
+    if (stamps_[bi] != epoch_) listed.push_back(static_cast<std::uint32_t>(bi));  // first cell of this bucket in this epoch
+    stamps_[bi] = epoch_;
   }
   return out;
 }
@@ -153,12 +158,48 @@ bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
       clear = recent_changes_[e % kRecentEpochs].intersected(box).empty();
     }
     if (clear) return true;
+    // The buckets stamped since s.epoch are exactly those listed for the epochs s.epoch + 1 ..
+    // epoch_ (a stamp only grows). When they are few, test each against the segment (the same
+    // per-column arithmetic as the walk below, so the same answer) instead of walking every
+    // bucket of the segment.
+    std::size_t listed = 0;
+    for (std::uint32_t e = s.epoch + 1; e <= epoch_; ++e) listed += recent_buckets_[e % kRecentEpochs].size();
+    if (listed <= kBucketListLimit) {
+      const int bx0 = std::min(a.x, b.x) / bc, bx1 = std::max(a.x, b.x) / bc;
+      const int by0 = std::min(a.y, b.y) / bc, by1 = std::max(a.y, b.y) / bc;
+      for (std::uint32_t e = s.epoch + 1; e <= epoch_; ++e) {
+        for (const std::uint32_t bi : recent_buckets_[e % kRecentEpochs]) {
+          const int bx = static_cast<int>(bi % static_cast<std::uint32_t>(buckets_x_));
+          const int by = static_cast<int>(bi / static_cast<std::uint32_t>(buckets_x_));
+          // The walk visits only buckets inside the segment's bucket box (its columns and rows
+          // are those of the two end cells' buckets, see forEachSegmentBucket()).
+          if (bx < bx0 || bx > bx1 || by < by0 || by > by1) continue;
+          if (segmentTouchesBucket(a, b, bx, by)) return false;
+        }
+      }
+      return true;
+    }
   }
   bool ok = true;
   forEachSegmentBucket(a, b, [&](int bx, int by) {
     if (stamps_[static_cast<std::size_t>(by) * buckets_x_ + bx] > s.epoch) ok = false;
   });
   return ok;
+}
+
+bool ConnectivityOracle::segmentTouchesBucket(CellIndex a, CellIndex b, int bx, int by) const {
+  const double bc = params_.bucket_cells;
+  double xa = a.x + 0.5, ya = a.y + 0.5, xb = b.x + 0.5, yb = b.y + 0.5;
+  if (xa > xb) {
+    std::swap(xa, xb);
+    std::swap(ya, yb);
+  }
+  constexpr double kMargin = 1e-7;
+  const int c0 = static_cast<int>((xa - kMargin) / bc), c1 = static_cast<int>((xb + kMargin) / bc);
+  if (bx < c0 || bx > c1 || bx < 0 || bx >= buckets_x_) return false;
+  int r0 = 0, r1 = -1;
+  segmentColumnRows(xa, ya, xb, yb, bx, r0, r1);
+  return by >= r0 && by <= r1;
 }
 
 bool ConnectivityOracle::clearSupercover(CellIndex a, CellIndex b) const {
@@ -219,8 +260,51 @@ bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
     std::swap(lo, hi);
     std::swap(a, b);
   }
+  return lookup(a, b, lo, hi, &slots_[setOf(lo, hi) * ways_]);
+}
+
+void ConnectivityOracle::connectedMany(CellIndex a, const CellIndex* bs, std::size_t n, std::uint8_t* out) {
+  // Pass 1: the set of every pair (kNone: answered without the cache); pass 2: the lookups in
+  // order, loading the set kAhead pairs ahead.
+  constexpr std::size_t kNone = ~std::size_t{0};
+  constexpr std::size_t kAhead = 8;
+  many_sets_.resize(n);
+  const bool a_in = grid_.inBounds(a);
+  const std::uint32_t ia = a_in ? static_cast<std::uint32_t>(grid_.index(a)) : 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    many_sets_[k] = kNone;
+    if (!a_in || !grid_.inBounds(bs[k])) continue;
+    std::uint32_t lo = ia, hi = static_cast<std::uint32_t>(grid_.index(bs[k]));
+    if (lo == hi) continue;
+    if (lo > hi) std::swap(lo, hi);
+    many_sets_[k] = setOf(lo, hi) * ways_;
+  }
+  auto load = [&](std::size_t k) {
+    if (many_sets_[k] == kNone) return;
+    const char* set = reinterpret_cast<const char*>(&slots_[many_sets_[k]]);
+    __builtin_prefetch(set);
+    __builtin_prefetch(set + ways_ * sizeof(Slot) - 1);
+  };
+  for (std::size_t k = 0; k < kAhead && k < n; ++k) load(k);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k + kAhead < n) load(k + kAhead);
+    const CellIndex b = bs[k];
+    if (!a_in || !grid_.inBounds(b)) {
+      out[k] = 0;
+      continue;
+    }
+    const std::uint32_t ib = static_cast<std::uint32_t>(grid_.index(b));
+    if (ib == ia) {
+      out[k] = blocked_[ia] == 0 ? 1 : 0;
+      continue;
+    }
+    const bool v = ia < ib ? lookup(a, b, ia, ib, &slots_[many_sets_[k]]) : lookup(b, a, ib, ia, &slots_[many_sets_[k]]);
+    out[k] = v ? 1 : 0;
+  }
+}
+
+bool ConnectivityOracle::lookup(CellIndex a, CellIndex b, std::uint32_t lo, std::uint32_t hi, Slot* set) {
   ++tick_;
-  Slot* set = &slots_[setOf(lo, hi) * ways_];
   Slot* target = nullptr;
   for (std::size_t w = 0; w < ways_; ++w) {
     if (set[w].lo == lo && set[w].hi == hi) {

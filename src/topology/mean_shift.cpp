@@ -140,7 +140,9 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
   CellIndex cp = oracle.cellOf(p);
   std::size_t support = 0;
   std::vector<Neighbour> nb;
-  std::vector<const GvdNode*> window;
+  std::vector<Point2> window;  // positions of the neighbours, in radiusSearch order
+  std::vector<CellIndex> cells;
+  std::vector<std::uint8_t> linked;
   const bool constrained = params_.constrained;
   const OccupancyGrid& g = oracle.grid();
   std::vector<std::size_t> visited;
@@ -169,17 +171,27 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
     double sy = 0.0;
     std::size_t cnt = 0;
     window.clear();
-    for (const Neighbour& n : nb) window.push_back(&nodes_.at(n.id));
-    constexpr std::size_t kAhead = 8;  // cache sets requested ahead of use (memory latency)
+    cells.clear();
+    for (const Neighbour& n : nb) {
+      if (n.id >= 0 && static_cast<std::size_t>(n.id) < dense_.size() && dense_[static_cast<std::size_t>(n.id)].live) {
+        const Held& h = dense_[static_cast<std::size_t>(n.id)];
+        window.push_back(h.position);
+        cells.push_back(h.cell);
+      } else {
+        const GvdNode& q = heldNode(n.id);
+        window.push_back(q.position);
+        cells.push_back(q.cell);
+      }
+    }
+    // eq. points_connectable, asked in window order (as one connected() call per node would).
     if (constrained) {
-      for (std::size_t k = 0; k < kAhead && k < window.size(); ++k) oracle.prefetch(cp, window[k]->cell);
+      linked.resize(cells.size());
+      oracle.connectedMany(cp, cells.data(), cells.size(), linked.data());
     }
     for (std::size_t k = 0; k < window.size(); ++k) {
-      const GvdNode& q = *window[k];
-      if (constrained && k + kAhead < window.size()) oracle.prefetch(cp, window[k + kAhead]->cell);
-      if (constrained && !oracle.connected(cp, q.cell)) continue;  // eq. points_connectable
-      sx += q.position.x;
-      sy += q.position.y;
+      if (constrained && linked[k] == 0) continue;
+      sx += window[k].x;
+      sy += window[k].y;
       ++cnt;
     }
     if (cnt == 0) break;
@@ -194,6 +206,19 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
     if (moved < params_.convergence_epsilon_m) break;
   }
   return finish(p, support);
+}
+
+void MeanShift::holdDense(const GvdNode& n) {
+  // Ids are small and dense in practice (the sampler counts them up); a far outlier stays in
+  // nodes_ only, so the table never grows beyond a few entries per held node.
+  if (n.id < 0 || static_cast<std::size_t>(n.id) > 4 * nodes_.size() + 4096) return;
+  const auto i = static_cast<std::size_t>(n.id);
+  if (i >= dense_.size()) dense_.resize(i + 1);
+  dense_[i] = Held{n.position, n.cell, true};
+}
+
+void MeanShift::dropDense(int id) {
+  if (id >= 0 && static_cast<std::size_t>(id) < dense_.size()) dense_[static_cast<std::size_t>(id)].live = false;
 }
 
 void MeanShift::detach(int gvd_id) {
@@ -352,6 +377,7 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
 
 const MeanShiftStats& MeanShift::compute(const std::vector<GvdNode>& nodes, ConnectivityOracle& oracle) {
   nodes_.clear();
+  dense_.clear();
   index_.clear();
   centres_.clear();
   label_.clear();
@@ -380,9 +406,11 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
     detach(id);
     index_.erase(id);
     nodes_.erase(it);
+    dropDense(id);
   }
   for (const GvdNode& n : added) {
     nodes_.emplace(n.id, n);
+    holdDense(n);
     index_.insert(n.id, n.position);
     touched.insert(n.id);
   }

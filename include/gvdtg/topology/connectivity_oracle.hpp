@@ -62,6 +62,10 @@ class ConnectivityOracle {
   bool connected(CellIndex a, CellIndex b);
   /// Same on the cells holding two world points.
   bool connected(Point2 a, Point2 b) { return connected(cellOf(a), cellOf(b)); }
+  /// out[k] = connected(a, bs[k]) (1 or 0) for k = 0 .. n-1, asked in that order: the same
+  /// answers, cache updates and counters as n calls, with each pair hashed once and its cache set
+  /// loaded a few pairs ahead.
+  void connectedMany(CellIndex a, const CellIndex* bs, std::size_t n, std::uint8_t* out);
   /// Hint: connected(a, b) will be asked soon; starts loading its cache set (no other effect).
   void prefetch(CellIndex a, CellIndex b) const;
   /// Uncached evaluation (reference for tests).
@@ -94,6 +98,9 @@ class ConnectivityOracle {
   /// a-b (every bucket the closed centre-to-centre segment touches). Exposed for tests.
   template <class Visit>
   void forEachSegmentBucket(CellIndex a, CellIndex b, Visit&& visit) const;
+  /// Whether forEachSegmentBucket(a, b, ...) visits bucket (bx, by), computed for that bucket's
+  /// column alone (the same arithmetic). Exposed for tests.
+  bool segmentTouchesBucket(CellIndex a, CellIndex b, int bx, int by) const;
   /// Bytes held by the cache and its stamps (not the map copy and mask).
   std::size_t cacheBytes() const { return slots_.capacity() * sizeof(Slot) + stamps_.capacity() * sizeof(std::uint32_t); }
 
@@ -112,6 +119,9 @@ class ConnectivityOracle {
   Slot* find(std::uint32_t lo, std::uint32_t hi);
   const Slot* find(std::uint32_t lo, std::uint32_t hi) const;
   bool fresh(const Slot& s, CellIndex a, CellIndex b) const;
+  /// connected() for in-bounds a, b with lo = index(a) < hi = index(b), set = their cache set.
+  bool lookup(CellIndex a, CellIndex b, std::uint32_t lo, std::uint32_t hi, Slot* set);
+  std::vector<std::size_t> many_sets_;  // connectedMany()'s per-pair set offsets (scratch)
   void computeMask(CellRect region);
   /// walkSupercover(a, b) over blocked_ == 0, for in-bounds a and b, stepping a pointer.
   bool clearSupercover(CellIndex a, CellIndex b) const;
@@ -129,6 +139,13 @@ class ConnectivityOracle {
   std::uint32_t epoch_ = 0;             // count of updates that changed the mask
   static constexpr std::uint32_t kRecentEpochs = 8;
   std::array<CellRect, kRecentEpochs> recent_changes_{};  // bbox of the changed mask cells of epoch e, at [e % kRecentEpochs]
+  /// The buckets stamped in epoch e (each once), at [e % kRecentEpochs]; fresh() tests a segment
+  /// against these when they are few instead of walking the segment's buckets.
+  std::array<std::vector<std::uint32_t>, kRecentEpochs> recent_buckets_{};
+  static constexpr std::size_t kBucketListLimit = 24;  // listed buckets per lookup up to which the list is tested
+  /// The rows [r0, r1] of bucket column c that the segment (xa, ya)-(xb, yb) (cell units, centres,
+  /// xa <= xb) touches; r0 > r1 when none. The arithmetic of forEachSegmentBucket().
+  void segmentColumnRows(double xa, double ya, double xb, double yb, int c, int& r0, int& r1) const;
   std::uint32_t tick_ = 0;              // LRU clock
   ConnectivityStats stats_;
 };
@@ -147,19 +164,27 @@ void ConnectivityOracle::forEachSegmentBucket(CellIndex a, CellIndex b, Visit&& 
   constexpr double kMargin = 1e-7;
   const int c0 = static_cast<int>((xa - kMargin) / bc), c1 = static_cast<int>((xb + kMargin) / bc);
   for (int c = c0; c <= c1; ++c) {
-    const double lo_x = std::max(xa, c * bc), hi_x = std::min(xb, (c + 1) * bc);
-    double y0 = ya, y1 = yb;
-    if (xb > xa) {
-      const double slope = (yb - ya) / (xb - xa);
-      y0 = ya + slope * (std::max(lo_x, xa) - xa);
-      y1 = ya + slope * (std::min(hi_x, xb) - xa);
-    }
-    if (y0 > y1) std::swap(y0, y1);
-    const int r0 = std::max(0, static_cast<int>((y0 - kMargin) / bc));
-    const int r1 = std::min(buckets_y_ - 1, static_cast<int>((y1 + kMargin) / bc));
     if (c < 0 || c >= buckets_x_) continue;
+    int r0 = 0, r1 = -1;
+    segmentColumnRows(xa, ya, xb, yb, c, r0, r1);
     for (int r = r0; r <= r1; ++r) visit(c, r);
   }
+}
+
+inline void ConnectivityOracle::segmentColumnRows(double xa, double ya, double xb, double yb, int c, int& r0,
+                                                  int& r1) const {
+  const double bc = params_.bucket_cells;
+  constexpr double kMargin = 1e-7;
+  const double lo_x = std::max(xa, c * bc), hi_x = std::min(xb, (c + 1) * bc);
+  double y0 = ya, y1 = yb;
+  if (xb > xa) {
+    const double slope = (yb - ya) / (xb - xa);
+    y0 = ya + slope * (std::max(lo_x, xa) - xa);
+    y1 = ya + slope * (std::min(hi_x, xb) - xa);
+  }
+  if (y0 > y1) std::swap(y0, y1);
+  r0 = std::max(0, static_cast<int>((y0 - kMargin) / bc));
+  r1 = std::min(buckets_y_ - 1, static_cast<int>((y1 + kMargin) / bc));
 }
 
 }  // namespace gvdtg::topology

@@ -114,8 +114,20 @@ class MeanShift {
   void recluster(const std::vector<int>& seeds, ConnectivityOracle& oracle,
                  const std::unordered_map<int, int>& previous_label);
 
+  /// Position and cell of every held node with an id in [0, dense_.size()), by id: the mean-shift
+  /// windows read them without a hash lookup per neighbour (ids outside use nodes_).
+  struct Held {
+    Point2 position;
+    CellIndex cell;
+    bool live = false;
+  };
+  void holdDense(const GvdNode& n);
+  void dropDense(int id);
+  const GvdNode& heldNode(int id) const { return nodes_.at(id); }
+
   MeanShiftParams params_;
   std::unordered_map<int, GvdNode> nodes_;
+  std::vector<Held> dense_;
   PointIndex index_;
   std::unordered_map<int, Centre> centres_;
   std::unordered_map<int, int> label_;

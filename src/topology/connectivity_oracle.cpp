@@ -111,7 +111,10 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
   for (const std::size_t i : out.changed) {
     const CellIndex c = grid_.cellOf(i);
     const std::size_t bi = static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells;
-    if (stamps_[bi] != epoch_) listed.push_back(static_cast<std::uint32_t>(bi));  // first cell of this bucket in this epoch
+    if (stamps_[bi] != epoch_) {  // the first changed cell of this bucket in this epoch
+      listed.push_back(static_cast<std::uint32_t>(c.y / params_.bucket_cells) << 16 |
+                       static_cast<std::uint32_t>(c.x / params_.bucket_cells));
+    }
     stamps_[bi] = epoch_;
   }
   return out;
@@ -151,8 +154,9 @@ bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
     // means no bucket the segment touches (all inside that box) was stamped since: the same
     // answer as the walk below, without reading the stamps.
     const int bc = params_.bucket_cells;
-    const CellRect box{std::min(a.x, b.x) / bc * bc, std::min(a.y, b.y) / bc * bc, (std::max(a.x, b.x) / bc + 1) * bc,
-                       (std::max(a.y, b.y) / bc + 1) * bc};
+    const int bx0 = std::min(a.x, b.x) / bc, bx1 = std::max(a.x, b.x) / bc;
+    const int by0 = std::min(a.y, b.y) / bc, by1 = std::max(a.y, b.y) / bc;
+    const CellRect box{bx0 * bc, by0 * bc, (bx1 + 1) * bc, (by1 + 1) * bc};
     bool clear = true;
     for (std::uint32_t e = s.epoch + 1; e <= epoch_ && clear; ++e) {
       clear = recent_changes_[e % kRecentEpochs].intersected(box).empty();
@@ -164,13 +168,10 @@ bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
     // bucket of the segment.
     std::size_t listed = 0;
     for (std::uint32_t e = s.epoch + 1; e <= epoch_; ++e) listed += recent_buckets_[e % kRecentEpochs].size();
-    if (listed <= kBucketListLimit) {
-      const int bx0 = std::min(a.x, b.x) / bc, bx1 = std::max(a.x, b.x) / bc;
-      const int by0 = std::min(a.y, b.y) / bc, by1 = std::max(a.y, b.y) / bc;
+    if (listed <= kBucketListLimit && buckets_x_ <= 0x10000 && buckets_y_ <= 0x10000) {  // (by, bx) fit 16 bits each
       for (std::uint32_t e = s.epoch + 1; e <= epoch_; ++e) {
-        for (const std::uint32_t bi : recent_buckets_[e % kRecentEpochs]) {
-          const int bx = static_cast<int>(bi % static_cast<std::uint32_t>(buckets_x_));
-          const int by = static_cast<int>(bi / static_cast<std::uint32_t>(buckets_x_));
+        for (const std::uint32_t bxy : recent_buckets_[e % kRecentEpochs]) {
+          const int bx = static_cast<int>(bxy & 0xFFFFu), by = static_cast<int>(bxy >> 16);
           // The walk visits only buckets inside the segment's bucket box (its columns and rows
           // are those of the two end cells' buckets, see forEachSegmentBucket()).
           if (bx < bx0 || bx > bx1 || by < by0 || by > by1) continue;

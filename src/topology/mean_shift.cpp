@@ -139,13 +139,14 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
   Point2 p = start;
   CellIndex cp = oracle.cellOf(p);
   std::size_t support = 0;
-  std::vector<Neighbour> nb;
-  std::vector<Point2> window;  // positions of the neighbours, in radiusSearch order
-  std::vector<CellIndex> cells;
-  std::vector<std::uint8_t> linked;
+  std::vector<Neighbour>& nb = scratch_.nb;
+  std::vector<Point2>& window = scratch_.window;
+  std::vector<CellIndex>& cells = scratch_.cells;
+  std::vector<std::uint8_t>& linked = scratch_.linked;
   const bool constrained = params_.constrained;
   const OccupancyGrid& g = oracle.grid();
-  std::vector<std::size_t> visited;
+  std::vector<std::size_t>& visited = scratch_.visited;
+  visited.clear();
   auto finish = [&](Point2 mode, std::size_t sup) {
     if (memo != nullptr) {
       memo->modes.emplace_back(mode, sup);

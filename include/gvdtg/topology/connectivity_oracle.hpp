@@ -139,10 +139,10 @@ class ConnectivityOracle {
   std::uint32_t epoch_ = 0;             // count of updates that changed the mask
   static constexpr std::uint32_t kRecentEpochs = 8;
   std::array<CellRect, kRecentEpochs> recent_changes_{};  // bbox of the changed mask cells of epoch e, at [e % kRecentEpochs]
-  /// The buckets stamped in epoch e (each once), at [e % kRecentEpochs]; fresh() tests a segment
-  /// against these when they are few instead of walking the segment's buckets.
+  /// The buckets stamped in epoch e (each once, as by << 16 | bx), at [e % kRecentEpochs]; fresh()
+  /// tests a segment against these when they are few instead of walking the segment's buckets.
   std::array<std::vector<std::uint32_t>, kRecentEpochs> recent_buckets_{};
-  static constexpr std::size_t kBucketListLimit = 24;  // listed buckets per lookup up to which the list is tested
+  static constexpr std::size_t kBucketListLimit = 64;  // listed buckets per lookup up to which the list is tested
   /// The rows [r0, r1] of bucket column c that the segment (xa, ya)-(xb, yb) (cell units, centres,
   /// xa <= xb) touches; r0 > r1 when none. The arithmetic of forEachSegmentBucket().
   void segmentColumnRows(double xa, double ya, double xb, double yb, int c, int& r0, int& r1) const;

@@ -125,6 +125,16 @@ class MeanShift {
   void dropDense(int id);
   const GvdNode& heldNode(int id) const { return nodes_.at(id); }
 
+  /// shift()'s per-call buffers, kept between calls so a window allocates nothing.
+  struct Scratch {
+    std::vector<Neighbour> nb;
+    std::vector<Point2> window;  // positions of the neighbours, in radiusSearch order
+    std::vector<CellIndex> cells;
+    std::vector<std::uint8_t> linked;
+    std::vector<std::size_t> visited;
+  };
+  mutable Scratch scratch_;
+
   MeanShiftParams params_;
   std::unordered_map<int, GvdNode> nodes_;
   std::vector<Held> dense_;

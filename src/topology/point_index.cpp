@@ -29,17 +29,19 @@ struct SlotCloud {
 using KdTree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, SlotCloud, double, std::size_t>, SlotCloud,
                                                            2, std::size_t>;
 
-// Radius result set writing straight into Neighbour (ids translated later).
+// Radius result set writing straight into Neighbour, the slot translated to its id on the way
+// (the order of the results is nanoflann's visiting order).
 struct CollectRadius {
   using DistanceType = double;
   using IndexType = std::size_t;
   double radius_sq;
-  std::vector<std::pair<std::size_t, double>>* out;
+  const int* slot_id;
+  std::vector<Neighbour>* out;
   void init() {}
   std::size_t size() const { return out->size(); }
   bool full() const { return true; }
   bool addPoint(double d, std::size_t i) {
-    if (d <= radius_sq) out->emplace_back(i, d);
+    if (d <= radius_sq) out->push_back({slot_id[i], d});
     return true;
   }
   // nanoflann keeps a leaf point only when its distance is < worstDist(); widen it a hair so that
@@ -160,13 +162,9 @@ struct KdImpl final : PointIndex::Impl {
   }
   void radius(Point2 q, double r, std::vector<Neighbour>& out) const override {
     out.clear();
-    thread_local std::vector<std::pair<std::size_t, double>> raw;
-    raw.clear();
-    CollectRadius rs{r * r, &raw};
+    CollectRadius rs{r * r, slot_id.data(), &out};
     const double query[2] = {q.x, q.y};
     tree->findNeighbors(rs, query, nanoflann::SearchParams(32, 0.0f, false));
-    out.reserve(raw.size());
-    for (const auto& [s, d2] : raw) out.push_back({slot_id[s], d2});
   }
   void knn(Point2 q, std::size_t k, std::vector<Neighbour>& out) const override {
     out.clear();

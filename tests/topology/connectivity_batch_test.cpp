@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Session-7 structures of the clustering stage: the per-bucket segment test behind the cache's
-// freshness check, the batched lookups of ConnectivityOracle::connectedMany(), and the mean
-// shift's dense node table (checked against a plain re-implementation of one shift).
+// freshness check, the batched lookups of ConnectivityOracle::connectedMany(), long miss walks,
+// and the mean shift's dense node table (checked against a plain re-implementation of one
+// shift).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -177,6 +178,54 @@ TEST(ConnectedManyTest, SameAnswersCacheAndCountersAsOneCallPerPair) {
     }
     EXPECT_GT(single.stats().lru_evictions, 100u);
   }
+}
+
+TEST(MissWalkTest, OneBlockedCellAnywhereOnTheWalkIsFound) {
+  // A single blocked cell at any position along a 40-cell row (the first and the last cell
+  // included) answers false, in both directions; with none blocked, true. (Written for a
+  // chunked walk that ORs 16 cells before testing, tried and dropped in session 7.)
+  for (int k = -1; k < 40; ++k) {
+    OccupancyGrid g(40, 3, 0.05, {}, CellState::Free);
+    if (k >= 0) g(k, 1) = CellState::Occupied;
+    ConnectivityOracle o(plainParams(1, 8));
+    o.reset(g);
+    EXPECT_EQ(o.connected(CellIndex{0, 1}, CellIndex{39, 1}), k < 0) << k;
+    EXPECT_EQ(o.connected(CellIndex{39, 1}, CellIndex{0, 1}), k < 0) << k;
+  }
+  // Through exact corners: the diagonal (0,0)-(5,5) also needs both side cells of every corner
+  // it passes, e.g. (1,0) and (0,1), but not (2,0).
+  for (const CellIndex blocked : {CellIndex{1, 0}, CellIndex{0, 1}, CellIndex{5, 4}, CellIndex{2, 0}, CellIndex{5, 5}}) {
+    OccupancyGrid g(6, 6, 0.05, {}, CellState::Free);
+    g(blocked.x, blocked.y) = CellState::Occupied;
+    ConnectivityOracle o(plainParams(1, 8));
+    o.reset(g);
+    const bool want = blocked == CellIndex{2, 0};
+    EXPECT_EQ(o.connected(CellIndex{0, 0}, CellIndex{5, 5}), want) << blocked.x << "," << blocked.y;
+    EXPECT_EQ(o.connected(CellIndex{5, 5}, CellIndex{0, 0}), want) << blocked.x << "," << blocked.y;
+  }
+}
+
+TEST(MissWalkTest, LongWalksEqualTheGenericSupercover) {
+  // Segments up to ~280 cells on a map with sparse single blocked cells (so most walks run long
+  // and a block sits anywhere in a chunk), a one-entry cache: every query walks.
+  std::mt19937 rng(101);
+  OccupancyGrid g(200, 180, 0.05, {}, CellState::Free);
+  std::uniform_int_distribution<int> px(0, 199), py(0, 179), d(-60, 60);
+  for (int k = 0; k < 90; ++k) g(px(rng), py(rng)) = CellState::Occupied;
+  ConnectivityOracle o(plainParams(1, 16));
+  o.reset(g);
+  std::size_t yes = 0, no = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const CellIndex a{px(rng), py(rng)};
+    const int e = d(rng);
+    const CellIndex b = k % 4 == 0 ? CellIndex{std::clamp(a.x + e, 0, 199), std::clamp(a.y + (k % 8 ? e : -e), 0, 179)}
+                                   : CellIndex{px(rng), py(rng)};
+    const bool want = o.connectedUncached(a, b);
+    ASSERT_EQ(o.connected(a, b), want) << a.x << "," << a.y << " -> " << b.x << "," << b.y;
+    ++(want ? yes : no);
+  }
+  EXPECT_GT(yes, 2000u);
+  EXPECT_GT(no, 2000u);
 }
 
 // One constrained mean shift from `start` as specified (the window in the index's order, the

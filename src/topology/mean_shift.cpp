@@ -251,12 +251,23 @@ int MeanShift::newCentre(Point2 p, CellIndex c) {
 
 int MeanShift::nearestCentre(const GvdNode& n, ConnectivityOracle& oracle) const {
   // eq. label_rule: the closest centre among those connected to the node.
-  std::vector<std::pair<double, int>> order;
+  // Candidates in ascending (distance, id) order, the first connected one wins. The nearest is
+  // usually connected, so the next candidate is picked by a linear scan for the smallest
+  // remaining (the same order as a sort, hence the same connected() calls); after a few
+  // failures the rest is sorted.
+  std::vector<CentreCandidate>& order = centre_order_;
+  order.clear();
   order.reserve(centres_.size());
-  for (const auto& [id, c] : centres_) order.emplace_back(distance(n.position, c.position), id);
-  std::sort(order.begin(), order.end());
-  for (const auto& [d, id] : order) {
-    if (!params_.constrained || oracle.connected(n.cell, centres_.at(id).cell)) return id;
+  for (const auto& [id, c] : centres_) order.push_back({distance(n.position, c.position), id, c.cell});
+  constexpr int kScans = 4;
+  std::size_t done = 0;
+  for (; done < order.size() && done < static_cast<std::size_t>(kScans); ++done) {
+    std::swap(order[done], *std::min_element(order.begin() + static_cast<std::ptrdiff_t>(done), order.end()));
+    if (!params_.constrained || oracle.connected(n.cell, order[done].cell)) return order[done].id;
+  }
+  std::sort(order.begin() + static_cast<std::ptrdiff_t>(done), order.end());
+  for (; done < order.size(); ++done) {
+    if (!params_.constrained || oracle.connected(n.cell, order[done].cell)) return order[done].id;
   }
   return -1;
 }
@@ -451,16 +462,31 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
     for (const Point2& p : removed_pos) touchAround(p);
     if (!mask_delta.changed.empty()) {
       const OccupancyGrid& g = oracle.grid();
-      std::unordered_set<std::size_t> changed(mask_delta.changed.begin(), mask_delta.changed.end());
+      // The changed cells as one byte per cell of their bounding box (instead of a hash set
+      // probed for every supercover cell below).
+      CellRect cbox;
+      for (const std::size_t i : mask_delta.changed) {
+        const CellIndex c = g.cellOf(i);
+        cbox = cbox.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
+      }
+      std::vector<std::uint8_t> in_delta(static_cast<std::size_t>(cbox.width()) * static_cast<std::size_t>(cbox.height()), 0);
+      for (const std::size_t i : mask_delta.changed) {
+        const CellIndex c = g.cellOf(i);
+        in_delta[static_cast<std::size_t>(c.y - cbox.y0) * static_cast<std::size_t>(cbox.width()) + static_cast<std::size_t>(c.x - cbox.x0)] = 1;
+      }
+      auto changedAt = [&](int x, int y) {
+        return cbox.contains(x, y) &&
+               in_delta[static_cast<std::size_t>(y - cbox.y0) * static_cast<std::size_t>(cbox.width()) + static_cast<std::size_t>(x - cbox.x0)] != 0;
+      };
       const CellRect box = mask_delta.bbox;
       auto crosses = [&](CellIndex a, CellIndex b) {
         const CellRect sb{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1};
         if (sb.intersected(box).empty()) return false;
-        return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changed.count(g.index(x, y))); });
+        return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changedAt(x, y)); });
       };
       std::vector<int> dissolve;
       for (auto& [cid, c] : centres_) {
-        if (changed.count(g.index(c.cell)) && !oracle.passable(c.cell)) {
+        if (changedAt(c.cell.x, c.cell.y) && !oracle.passable(c.cell)) {
           dissolve.push_back(cid);
           continue;
         }
@@ -473,7 +499,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
       }
       // Stranded nodes whose cell changed may have become passable.
       for (const auto& [id, n] : nodes_) {
-        if (!label_.count(id) && g.inBounds(n.cell) && changed.count(g.index(n.cell))) touched.insert(id);
+        if (!label_.count(id) && g.inBounds(n.cell) && changedAt(n.cell.x, n.cell.y)) touched.insert(id);
       }
     }
     // Nodes never labelled (stranded) stay candidates when nothing touches them: cheap to skip.

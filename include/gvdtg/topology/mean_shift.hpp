@@ -134,6 +134,14 @@ class MeanShift {
     std::vector<std::size_t> visited;
   };
   mutable Scratch scratch_;
+  /// nearestCentre()'s candidates (distance, id, cell), kept between calls.
+  struct CentreCandidate {
+    double d;
+    int id;
+    CellIndex cell;
+    bool operator<(const CentreCandidate& o) const { return d < o.d || (d == o.d && id < o.id); }
+  };
+  mutable std::vector<CentreCandidate> centre_order_;
 
   MeanShiftParams params_;
   std::unordered_map<int, GvdNode> nodes_;

@@ -210,9 +210,11 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
 }
 
 void MeanShift::holdDense(const GvdNode& n) {
-  // Ids are small and dense in practice (the sampler counts them up); a far outlier stays in
-  // nodes_ only, so the table never grows beyond a few entries per held node.
-  if (n.id < 0 || static_cast<std::size_t>(n.id) > 4 * nodes_.size() + 4096) return;
+  // Ids are small in practice: the sampler counts them up, and removed ids are not reused, so
+  // the largest id grows faster than the held count (O1 after 3000 s: 1073 nodes, largest id
+  // 7859). A far outlier stays in nodes_ only, so the table (32 B per entry) stays within 32
+  // entries per held node plus 65536.
+  if (n.id < 0 || static_cast<std::size_t>(n.id) > 32 * nodes_.size() + 65536) return;
   const auto i = static_cast<std::size_t>(n.id);
   if (i >= dense_.size()) dense_.resize(i + 1);
   dense_[i] = Held{n.position, n.cell, true};

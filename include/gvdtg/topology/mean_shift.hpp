@@ -95,7 +95,8 @@ class MeanShift {
   const MeanShiftParams& params() const { return params_; }
 
   /// Runs the (constrained or plain) mean shift from `start` over the held nodes; returns the
-  /// converged centre and the neighbour count of its last window. Exposed for tests.
+  /// converged centre and the neighbour count of its last window. Exposed for tests. Reuses
+  /// buffers of this object: not for concurrent calls on one MeanShift.
   std::pair<Point2, std::size_t> shiftFrom(Point2 start, ConnectivityOracle& oracle) const;
 
  private:

@@ -265,41 +265,46 @@ bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
 }
 
 void ConnectivityOracle::connectedMany(CellIndex a, const CellIndex* bs, std::size_t n, std::uint8_t* out) {
-  // Pass 1: the set of every pair (kNone: answered without the cache); pass 2: the lookups in
-  // order, loading the set kAhead pairs ahead.
-  constexpr std::size_t kNone = ~std::size_t{0};
+  // Pass 1 answers the pairs that need no cache (a cell off the map: false; the origin itself:
+  // its own cell) and hashes the others; pass 2 looks those up in order, loading each set kAhead
+  // pairs ahead. Only the lookups touch the cache and its counters, as in connected().
   constexpr std::size_t kAhead = 8;
-  many_sets_.resize(n);
-  const bool a_in = grid_.inBounds(a);
-  const std::uint32_t ia = a_in ? static_cast<std::uint32_t>(grid_.index(a)) : 0;
+  if (!grid_.inBounds(a)) {
+    std::fill(out, out + n, std::uint8_t{0});
+    return;
+  }
+  many_.resize(n);
+  const auto w = static_cast<unsigned>(grid_.width()), h = static_cast<unsigned>(grid_.height());
+  const std::uint32_t ia = static_cast<std::uint32_t>(grid_.index(a));
   for (std::size_t k = 0; k < n; ++k) {
-    many_sets_[k] = kNone;
-    if (!a_in || !grid_.inBounds(bs[k])) continue;
-    std::uint32_t lo = ia, hi = static_cast<std::uint32_t>(grid_.index(bs[k]));
-    if (lo == hi) continue;
-    if (lo > hi) std::swap(lo, hi);
-    many_sets_[k] = setOf(lo, hi) * ways_;
+    const CellIndex b = bs[k];
+    Pending& q = many_[k];
+    q.set = nullptr;
+    if (static_cast<unsigned>(b.x) >= w || static_cast<unsigned>(b.y) >= h) {
+      out[k] = 0;
+      continue;
+    }
+    const std::uint32_t ib = static_cast<std::uint32_t>(b.y) * w + static_cast<std::uint32_t>(b.x);
+    if (ib == ia) {
+      out[k] = blocked_[ia] == 0 ? 1 : 0;
+      continue;
+    }
+    q.lo = ia < ib ? ia : ib;
+    q.hi = ia < ib ? ib : ia;
+    q.set = &slots_[setOf(q.lo, q.hi) * ways_];
   }
   auto load = [&](std::size_t k) {
-    if (many_sets_[k] == kNone) return;
-    const char* set = reinterpret_cast<const char*>(&slots_[many_sets_[k]]);
+    if (many_[k].set == nullptr) return;
+    const char* set = reinterpret_cast<const char*>(many_[k].set);
     __builtin_prefetch(set);
     __builtin_prefetch(set + ways_ * sizeof(Slot) - 1);
   };
   for (std::size_t k = 0; k < kAhead && k < n; ++k) load(k);
   for (std::size_t k = 0; k < n; ++k) {
     if (k + kAhead < n) load(k + kAhead);
-    const CellIndex b = bs[k];
-    if (!a_in || !grid_.inBounds(b)) {
-      out[k] = 0;
-      continue;
-    }
-    const std::uint32_t ib = static_cast<std::uint32_t>(grid_.index(b));
-    if (ib == ia) {
-      out[k] = blocked_[ia] == 0 ? 1 : 0;
-      continue;
-    }
-    const bool v = ia < ib ? lookup(a, b, ia, ib, &slots_[many_sets_[k]]) : lookup(b, a, ib, ia, &slots_[many_sets_[k]]);
+    const Pending& q = many_[k];
+    if (q.set == nullptr) continue;
+    const bool v = q.lo == ia ? lookup(a, bs[k], q.lo, q.hi, q.set) : lookup(bs[k], a, q.lo, q.hi, q.set);
     out[k] = v ? 1 : 0;
   }
 }

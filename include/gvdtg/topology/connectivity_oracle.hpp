@@ -121,7 +121,12 @@ class ConnectivityOracle {
   bool fresh(const Slot& s, CellIndex a, CellIndex b) const;
   /// connected() for in-bounds a, b with lo = index(a) < hi = index(b), set = their cache set.
   bool lookup(CellIndex a, CellIndex b, std::uint32_t lo, std::uint32_t hi, Slot* set);
-  std::vector<std::size_t> many_sets_;  // connectedMany()'s per-pair set offsets (scratch)
+  struct Pending {  // connectedMany()'s pair k: its cache set (nullptr: answered without the cache)
+    Slot* set = nullptr;
+    std::uint32_t lo = 0;
+    std::uint32_t hi = 0;
+  };
+  std::vector<Pending> many_;  // scratch of connectedMany()
   void computeMask(CellRect region);
   /// walkSupercover(a, b) over blocked_ == 0, for in-bounds a and b, stepping a pointer.
   bool clearSupercover(CellIndex a, CellIndex b) const;

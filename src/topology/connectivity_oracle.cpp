@@ -35,6 +35,7 @@ void ConnectivityOracle::reset(const OccupancyGrid& grid) {
   stamps_.assign(static_cast<std::size_t>(buckets_x_) * static_cast<std::size_t>(buckets_y_), 0);
   epoch_ = 0;
   recent_changes_.fill(CellRect{});
+  for (auto& l : recent_buckets_) l.clear();
   tick_ = 0;
   // Sets of kWays entries (one set when the capacity is smaller), never more than the capacity.
   ways_ = std::min(kWays, params_.cache_capacity);
@@ -105,9 +106,16 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
   // touches one of them are stale (checked lazily, at lookup).
   ++epoch_;
   recent_changes_[epoch_ % kRecentEpochs] = out.bbox;
+  std::vector<std::uint32_t>& listed = recent_buckets_[epoch_ % kRecentEpochs];
+  listed.clear();
   for (const std::size_t i : out.changed) {
     const CellIndex c = grid_.cellOf(i);
-    stamps_[static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells] = epoch_;
+    const std::size_t bi = static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells;
+    if (stamps_[bi] != epoch_) {  // the first changed cell of this bucket in this epoch
+      listed.push_back(static_cast<std::uint32_t>(c.y / params_.bucket_cells) << 16 |
+                       static_cast<std::uint32_t>(c.x / params_.bucket_cells));
+    }
+    stamps_[bi] = epoch_;
   }
   return out;
 }
@@ -146,19 +154,53 @@ bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
     // means no bucket the segment touches (all inside that box) was stamped since: the same
     // answer as the walk below, without reading the stamps.
     const int bc = params_.bucket_cells;
-    const CellRect box{std::min(a.x, b.x) / bc * bc, std::min(a.y, b.y) / bc * bc, (std::max(a.x, b.x) / bc + 1) * bc,
-                       (std::max(a.y, b.y) / bc + 1) * bc};
+    const int bx0 = std::min(a.x, b.x) / bc, bx1 = std::max(a.x, b.x) / bc;
+    const int by0 = std::min(a.y, b.y) / bc, by1 = std::max(a.y, b.y) / bc;
+    const CellRect box{bx0 * bc, by0 * bc, (bx1 + 1) * bc, (by1 + 1) * bc};
     bool clear = true;
     for (std::uint32_t e = s.epoch + 1; e <= epoch_ && clear; ++e) {
       clear = recent_changes_[e % kRecentEpochs].intersected(box).empty();
     }
     if (clear) return true;
+    // The buckets stamped since s.epoch are exactly those listed for the epochs s.epoch + 1 ..
+    // epoch_ (a stamp only grows). When they are few, test each against the segment (the same
+    // per-column arithmetic as the walk below, so the same answer) instead of walking every
+    // bucket of the segment.
+    std::size_t listed = 0;
+    for (std::uint32_t e = s.epoch + 1; e <= epoch_; ++e) listed += recent_buckets_[e % kRecentEpochs].size();
+    if (listed <= kBucketListLimit && buckets_x_ <= 0x10000 && buckets_y_ <= 0x10000) {  // (by, bx) fit 16 bits each
+      for (std::uint32_t e = s.epoch + 1; e <= epoch_; ++e) {
+        for (const std::uint32_t bxy : recent_buckets_[e % kRecentEpochs]) {
+          const int bx = static_cast<int>(bxy & 0xFFFFu), by = static_cast<int>(bxy >> 16);
+          // The walk visits only buckets inside the segment's bucket box (its columns and rows
+          // are those of the two end cells' buckets, see forEachSegmentBucket()).
+          if (bx < bx0 || bx > bx1 || by < by0 || by > by1) continue;
+          if (segmentTouchesBucket(a, b, bx, by)) return false;
+        }
+      }
+      return true;
+    }
   }
   bool ok = true;
   forEachSegmentBucket(a, b, [&](int bx, int by) {
     if (stamps_[static_cast<std::size_t>(by) * buckets_x_ + bx] > s.epoch) ok = false;
   });
   return ok;
+}
+
+bool ConnectivityOracle::segmentTouchesBucket(CellIndex a, CellIndex b, int bx, int by) const {
+  const double bc = params_.bucket_cells;
+  double xa = a.x + 0.5, ya = a.y + 0.5, xb = b.x + 0.5, yb = b.y + 0.5;
+  if (xa > xb) {
+    std::swap(xa, xb);
+    std::swap(ya, yb);
+  }
+  constexpr double kMargin = 1e-7;
+  const int c0 = static_cast<int>((xa - kMargin) / bc), c1 = static_cast<int>((xb + kMargin) / bc);
+  if (bx < c0 || bx > c1 || bx < 0 || bx >= buckets_x_) return false;
+  int r0 = 0, r1 = -1;
+  segmentColumnRows(xa, ya, xb, yb, bx, r0, r1);
+  return by >= r0 && by <= r1;
 }
 
 bool ConnectivityOracle::clearSupercover(CellIndex a, CellIndex b) const {
@@ -219,8 +261,56 @@ bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
     std::swap(lo, hi);
     std::swap(a, b);
   }
+  return lookup(a, b, lo, hi, &slots_[setOf(lo, hi) * ways_]);
+}
+
+void ConnectivityOracle::connectedMany(CellIndex a, const CellIndex* bs, std::size_t n, std::uint8_t* out) {
+  // Pass 1 answers the pairs that need no cache (a cell off the map: false; the origin itself:
+  // its own cell) and hashes the others; pass 2 looks those up in order, loading each set kAhead
+  // pairs ahead. Only the lookups touch the cache and its counters, as in connected().
+  constexpr std::size_t kAhead = 8;
+  if (!grid_.inBounds(a)) {
+    std::fill(out, out + n, std::uint8_t{0});
+    return;
+  }
+  many_.resize(n);
+  const auto w = static_cast<unsigned>(grid_.width()), h = static_cast<unsigned>(grid_.height());
+  const std::uint32_t ia = static_cast<std::uint32_t>(grid_.index(a));
+  for (std::size_t k = 0; k < n; ++k) {
+    const CellIndex b = bs[k];
+    Pending& q = many_[k];
+    q.set = nullptr;
+    if (static_cast<unsigned>(b.x) >= w || static_cast<unsigned>(b.y) >= h) {
+      out[k] = 0;
+      continue;
+    }
+    const std::uint32_t ib = static_cast<std::uint32_t>(b.y) * w + static_cast<std::uint32_t>(b.x);
+    if (ib == ia) {
+      out[k] = blocked_[ia] == 0 ? 1 : 0;
+      continue;
+    }
+    q.lo = ia < ib ? ia : ib;
+    q.hi = ia < ib ? ib : ia;
+    q.set = &slots_[setOf(q.lo, q.hi) * ways_];
+  }
+  auto load = [&](std::size_t k) {
+    if (many_[k].set == nullptr) return;
+    const char* set = reinterpret_cast<const char*>(many_[k].set);
+    __builtin_prefetch(set);
+    __builtin_prefetch(set + ways_ * sizeof(Slot) - 1);
+  };
+  for (std::size_t k = 0; k < kAhead && k < n; ++k) load(k);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k + kAhead < n) load(k + kAhead);
+    const Pending& q = many_[k];
+    if (q.set == nullptr) continue;
+    const bool v = q.lo == ia ? lookup(a, bs[k], q.lo, q.hi, q.set) : lookup(bs[k], a, q.lo, q.hi, q.set);
+    out[k] = v ? 1 : 0;
+  }
+}
+
+bool ConnectivityOracle::lookup(CellIndex a, CellIndex b, std::uint32_t lo, std::uint32_t hi, Slot* set) {
   ++tick_;
-  Slot* set = &slots_[setOf(lo, hi) * ways_];
   Slot* target = nullptr;
   for (std::size_t w = 0; w < ways_; ++w) {
     if (set[w].lo == lo && set[w].hi == hi) {

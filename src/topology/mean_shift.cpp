@@ -139,11 +139,14 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
   Point2 p = start;
   CellIndex cp = oracle.cellOf(p);
   std::size_t support = 0;
-  std::vector<Neighbour> nb;
-  std::vector<const GvdNode*> window;
+  std::vector<Neighbour>& nb = scratch_.nb;
+  std::vector<Point2>& window = scratch_.window;
+  std::vector<CellIndex>& cells = scratch_.cells;
+  std::vector<std::uint8_t>& linked = scratch_.linked;
   const bool constrained = params_.constrained;
   const OccupancyGrid& g = oracle.grid();
-  std::vector<std::size_t> visited;
+  std::vector<std::size_t>& visited = scratch_.visited;
+  visited.clear();
   auto finish = [&](Point2 mode, std::size_t sup) {
     if (memo != nullptr) {
       memo->modes.emplace_back(mode, sup);
@@ -169,17 +172,27 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
     double sy = 0.0;
     std::size_t cnt = 0;
     window.clear();
-    for (const Neighbour& n : nb) window.push_back(&nodes_.at(n.id));
-    constexpr std::size_t kAhead = 8;  // cache sets requested ahead of use (memory latency)
+    cells.clear();
+    for (const Neighbour& n : nb) {
+      if (n.id >= 0 && static_cast<std::size_t>(n.id) < dense_.size() && dense_[static_cast<std::size_t>(n.id)].live) {
+        const Held& h = dense_[static_cast<std::size_t>(n.id)];
+        window.push_back(h.position);
+        cells.push_back(h.cell);
+      } else {
+        const GvdNode& q = heldNode(n.id);
+        window.push_back(q.position);
+        cells.push_back(q.cell);
+      }
+    }
+    // eq. points_connectable, asked in window order (as one connected() call per node would).
     if (constrained) {
-      for (std::size_t k = 0; k < kAhead && k < window.size(); ++k) oracle.prefetch(cp, window[k]->cell);
+      linked.resize(cells.size());
+      oracle.connectedMany(cp, cells.data(), cells.size(), linked.data());
     }
     for (std::size_t k = 0; k < window.size(); ++k) {
-      const GvdNode& q = *window[k];
-      if (constrained && k + kAhead < window.size()) oracle.prefetch(cp, window[k + kAhead]->cell);
-      if (constrained && !oracle.connected(cp, q.cell)) continue;  // eq. points_connectable
-      sx += q.position.x;
-      sy += q.position.y;
+      if (constrained && linked[k] == 0) continue;
+      sx += window[k].x;
+      sy += window[k].y;
       ++cnt;
     }
     if (cnt == 0) break;
@@ -194,6 +207,21 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
     if (moved < params_.convergence_epsilon_m) break;
   }
   return finish(p, support);
+}
+
+void MeanShift::holdDense(const GvdNode& n) {
+  // Ids are small in practice: the sampler counts them up, and removed ids are not reused, so
+  // the largest id grows faster than the held count (O1 after 3000 s: 1073 nodes, largest id
+  // 7859). A far outlier stays in nodes_ only, so the table (32 B per entry) stays within 32
+  // entries per held node plus 65536.
+  if (n.id < 0 || static_cast<std::size_t>(n.id) > 32 * nodes_.size() + 65536) return;
+  const auto i = static_cast<std::size_t>(n.id);
+  if (i >= dense_.size()) dense_.resize(i + 1);
+  dense_[i] = Held{n.position, n.cell, true};
+}
+
+void MeanShift::dropDense(int id) {
+  if (id >= 0 && static_cast<std::size_t>(id) < dense_.size()) dense_[static_cast<std::size_t>(id)].live = false;
 }
 
 void MeanShift::detach(int gvd_id) {
@@ -225,12 +253,23 @@ int MeanShift::newCentre(Point2 p, CellIndex c) {
 
 int MeanShift::nearestCentre(const GvdNode& n, ConnectivityOracle& oracle) const {
   // eq. label_rule: the closest centre among those connected to the node.
-  std::vector<std::pair<double, int>> order;
+  // Candidates in ascending (distance, id) order, the first connected one wins. The nearest is
+  // usually connected, so the next candidate is picked by a linear scan for the smallest
+  // remaining (the same order as a sort, hence the same connected() calls); after a few
+  // failures the rest is sorted.
+  std::vector<CentreCandidate>& order = centre_order_;
+  order.clear();
   order.reserve(centres_.size());
-  for (const auto& [id, c] : centres_) order.emplace_back(distance(n.position, c.position), id);
-  std::sort(order.begin(), order.end());
-  for (const auto& [d, id] : order) {
-    if (!params_.constrained || oracle.connected(n.cell, centres_.at(id).cell)) return id;
+  for (const auto& [id, c] : centres_) order.push_back({distance(n.position, c.position), id, c.cell});
+  constexpr int kScans = 4;
+  std::size_t done = 0;
+  for (; done < order.size() && done < static_cast<std::size_t>(kScans); ++done) {
+    std::swap(order[done], *std::min_element(order.begin() + static_cast<std::ptrdiff_t>(done), order.end()));
+    if (!params_.constrained || oracle.connected(n.cell, order[done].cell)) return order[done].id;
+  }
+  std::sort(order.begin() + static_cast<std::ptrdiff_t>(done), order.end());
+  for (; done < order.size(); ++done) {
+    if (!params_.constrained || oracle.connected(n.cell, order[done].cell)) return order[done].id;
   }
   return -1;
 }
@@ -352,6 +391,7 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
 
 const MeanShiftStats& MeanShift::compute(const std::vector<GvdNode>& nodes, ConnectivityOracle& oracle) {
   nodes_.clear();
+  dense_.clear();
   index_.clear();
   centres_.clear();
   label_.clear();
@@ -380,9 +420,11 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
     detach(id);
     index_.erase(id);
     nodes_.erase(it);
+    dropDense(id);
   }
   for (const GvdNode& n : added) {
     nodes_.emplace(n.id, n);
+    holdDense(n);
     index_.insert(n.id, n.position);
     touched.insert(n.id);
   }
@@ -422,16 +464,31 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
     for (const Point2& p : removed_pos) touchAround(p);
     if (!mask_delta.changed.empty()) {
       const OccupancyGrid& g = oracle.grid();
-      std::unordered_set<std::size_t> changed(mask_delta.changed.begin(), mask_delta.changed.end());
+      // The changed cells as one byte per cell of their bounding box (instead of a hash set
+      // probed for every supercover cell below).
+      CellRect cbox;
+      for (const std::size_t i : mask_delta.changed) {
+        const CellIndex c = g.cellOf(i);
+        cbox = cbox.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
+      }
+      std::vector<std::uint8_t> in_delta(static_cast<std::size_t>(cbox.width()) * static_cast<std::size_t>(cbox.height()), 0);
+      for (const std::size_t i : mask_delta.changed) {
+        const CellIndex c = g.cellOf(i);
+        in_delta[static_cast<std::size_t>(c.y - cbox.y0) * static_cast<std::size_t>(cbox.width()) + static_cast<std::size_t>(c.x - cbox.x0)] = 1;
+      }
+      auto changedAt = [&](int x, int y) {
+        return cbox.contains(x, y) &&
+               in_delta[static_cast<std::size_t>(y - cbox.y0) * static_cast<std::size_t>(cbox.width()) + static_cast<std::size_t>(x - cbox.x0)] != 0;
+      };
       const CellRect box = mask_delta.bbox;
       auto crosses = [&](CellIndex a, CellIndex b) {
         const CellRect sb{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1};
         if (sb.intersected(box).empty()) return false;
-        return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changed.count(g.index(x, y))); });
+        return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changedAt(x, y)); });
       };
       std::vector<int> dissolve;
       for (auto& [cid, c] : centres_) {
-        if (changed.count(g.index(c.cell)) && !oracle.passable(c.cell)) {
+        if (changedAt(c.cell.x, c.cell.y) && !oracle.passable(c.cell)) {
           dissolve.push_back(cid);
           continue;
         }
@@ -444,7 +501,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
       }
       // Stranded nodes whose cell changed may have become passable.
       for (const auto& [id, n] : nodes_) {
-        if (!label_.count(id) && g.inBounds(n.cell) && changed.count(g.index(n.cell))) touched.insert(id);
+        if (!label_.count(id) && g.inBounds(n.cell) && changedAt(n.cell.x, n.cell.y)) touched.insert(id);
       }
     }
     // Nodes never labelled (stranded) stay candidates when nothing touches them: cheap to skip.

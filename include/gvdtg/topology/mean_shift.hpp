@@ -95,7 +95,8 @@ class MeanShift {
   const MeanShiftParams& params() const { return params_; }
 
   /// Runs the (constrained or plain) mean shift from `start` over the held nodes; returns the
-  /// converged centre and the neighbour count of its last window. Exposed for tests.
+  /// converged centre and the neighbour count of its last window. Exposed for tests. Reuses
+  /// buffers of this object: not for concurrent calls on one MeanShift.
   std::pair<Point2, std::size_t> shiftFrom(Point2 start, ConnectivityOracle& oracle) const;
 
  private:
@@ -114,8 +115,38 @@ class MeanShift {
   void recluster(const std::vector<int>& seeds, ConnectivityOracle& oracle,
                  const std::unordered_map<int, int>& previous_label);
 
+  /// Position and cell of every held node with an id in [0, dense_.size()), by id: the mean-shift
+  /// windows read them without a hash lookup per neighbour (ids outside use nodes_).
+  struct Held {
+    Point2 position;
+    CellIndex cell;
+    bool live = false;
+  };
+  void holdDense(const GvdNode& n);
+  void dropDense(int id);
+  const GvdNode& heldNode(int id) const { return nodes_.at(id); }
+
+  /// shift()'s per-call buffers, kept between calls so a window allocates nothing.
+  struct Scratch {
+    std::vector<Neighbour> nb;
+    std::vector<Point2> window;  // positions of the neighbours, in radiusSearch order
+    std::vector<CellIndex> cells;
+    std::vector<std::uint8_t> linked;
+    std::vector<std::size_t> visited;
+  };
+  mutable Scratch scratch_;
+  /// nearestCentre()'s candidates (distance, id, cell), kept between calls.
+  struct CentreCandidate {
+    double d;
+    int id;
+    CellIndex cell;
+    bool operator<(const CentreCandidate& o) const { return d < o.d || (d == o.d && id < o.id); }
+  };
+  mutable std::vector<CentreCandidate> centre_order_;
+
   MeanShiftParams params_;
   std::unordered_map<int, GvdNode> nodes_;
+  std::vector<Held> dense_;
   PointIndex index_;
   std::unordered_map<int, Centre> centres_;
   std::unordered_map<int, int> label_;

@@ -62,6 +62,9 @@ viewpoint:
   tour_max_candidates: 40  # only the cheapest this many candidates (by C) enter the tour
   tour_warm_start: false  # last cycle's tour, matched and completed, also estimates its first stop's tour
   tour_region_m: 0  # > 0: the tour visits square regions of this side, not single candidates [m]
+  minor_gain_m2: 4  # > 0: stand points seeing less Unknown than this are pockets, deferred [m2]
+  minor_range_m: 3.5  # ray length of that visibility count [m]
+  minor_grab_m: 1  # a pocket this close to the robot is not deferred [m]
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.5  # switch only when cheaper by this fraction
   same_target_m: 0.6  # a candidate this close continues the current target [m]

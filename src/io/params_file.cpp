@@ -88,6 +88,9 @@ void bind(V& v, planner::ViewpointParams& p) {
   v.field("tour_max_candidates", p.tour_max_candidates, "only the cheapest this many candidates (by C) enter the tour");
   v.field("tour_warm_start", p.tour_warm_start, "last cycle's tour, matched and completed, also estimates its first stop's tour");
   v.field("tour_region_m", p.tour_region_m, "> 0: the tour visits square regions of this side, not single candidates [m]");
+  v.field("minor_gain_m2", p.minor_gain_m2, "> 0: stand points seeing less Unknown than this are pockets, deferred [m2]");
+  v.field("minor_range_m", p.minor_range_m, "ray length of that visibility count [m]");
+  v.field("minor_grab_m", p.minor_grab_m, "a pocket this close to the robot is not deferred [m]");
   v.field("switching", p.switching, "re-evaluate and switch targets every tick");
   v.field("switch_margin", p.switch_margin, "switch only when cheaper by this fraction");
   v.field("same_target_m", p.same_target_m, "a candidate this close continues the current target [m]");

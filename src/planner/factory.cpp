@@ -29,16 +29,19 @@ const Variant kVariants[] = {
        p.frontier.test = frontier::FrontierTest::Naive;
        p.viewpoint.selection = planner::Selection::Nearest;
        p.viewpoint.tour = false;
+       p.viewpoint.minor_gain_m2 = 0.0;
      }},
-    // The paper's selection alone: none of the extensions (tour ordering, uncovered grid
-    // frontiers, frontier tests on the raw map).
+    // The paper's selection alone: none of the extensions (tour ordering, deferred pockets,
+    // uncovered grid frontiers, frontier tests on the raw map).
     {"gvdtg-paper",
      [](planner::GvdtgParams& p) {
        p.viewpoint.tour = false;
+       p.viewpoint.minor_gain_m2 = 0.0;
        p.explorer.uncovered_frontiers = false;
        p.explorer.frontiers_on_raw = false;
      }},
     {"gvdtg-no-tour", [](planner::GvdtgParams& p) { p.viewpoint.tour = false; }},
+    {"gvdtg-no-pockets", [](planner::GvdtgParams& p) { p.viewpoint.minor_gain_m2 = 0.0; }},
     {"gvdtg-no-denoise", [](planner::GvdtgParams& p) { p.explorer.denoise = false; }},
     {"gvdtg-denoised-frontiers", [](planner::GvdtgParams& p) { p.explorer.frontiers_on_raw = false; }},
     {"gvdtg-no-hierarchy", [](planner::GvdtgParams& p) { p.gvd.hierarchy = false; p.gvd.step_high_cells = p.gvd.step_low_cells; }},

@@ -358,6 +358,47 @@ double GvdtgPlanner::targetGain(Point2 stand, const GvdNode* n) const {
   return n ? unknownArea(n->cell, n->radius_m) : 0.0;
 }
 
+double GvdtgPlanner::visibleUnknown(Point2 stand) const {
+  const OccupancyGrid& map = frontierMap();
+  const double res = map.resolution();
+  const CellIndex c0 = map.worldToCell(stand);
+  const int r = static_cast<int>(std::ceil(params_.viewpoint.minor_range_m / res));
+  const int side = 2 * r + 1;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(side) * static_cast<std::size_t>(side), 0);
+  auto local = [&](CellIndex c) -> std::uint8_t* {
+    const int lx = c.x - c0.x + r, ly = c.y - c0.y + r;
+    if (lx < 0 || ly < 0 || lx >= side || ly >= side || !map.inBounds(c)) return nullptr;
+    return &seen[static_cast<std::size_t>(ly) * static_cast<std::size_t>(side) + static_cast<std::size_t>(lx)];
+  };
+  std::vector<CellIndex> found;
+  const Point2 o = map.cellToWorld(c0);
+  constexpr int kRays = 180;
+  for (int k = 0; k < kRays; ++k) {
+    const double a = 2.0 * M_PI * k / kRays;
+    const double dx = std::cos(a), dy = std::sin(a);
+    // Half-cell steps from the stand cell's centre out to the range.
+    for (int s = 1; s <= 2 * r; ++s) {
+      const double len = 0.5 * s * res;
+      const CellIndex c = map.worldToCell({o.x + len * dx, o.y + len * dy});
+      std::uint8_t* m = local(c);
+      if (!m) break;
+      const CellState st = map.get(c.x, c.y);
+      if (st == CellState::Occupied) break;
+      if (st == CellState::Unknown && !*m) {
+        *m = 1;
+        found.push_back(c);
+      }
+    }
+  }
+  return static_cast<double>(found.size()) * res * res;
+}
+
+bool GvdtgPlanner::isPocket(const Pose2& robot, Point2 stand) const {
+  const ViewpointParams& vp = params_.viewpoint;
+  return vp.minor_gain_m2 > 0.0 && distance(robot.position(), stand) > vp.minor_grab_m &&
+         visibleUnknown(stand) < vp.minor_gain_m2;
+}
+
 std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
   if (oracle_.passable(n.position)) return n.position;
   const OccupancyGrid& work = workingMap();
@@ -614,14 +655,28 @@ std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return stops[a].cost < stops[b].cost; });
   // With regions, every eligible stop is a member and the limit counts regions instead.
   const bool regions = vp.tour_region_m > 0.0;
+  // Deferred pockets (deferPockets()) stay out of the tour.
+  const bool defer = deferPockets(stops);
   std::vector<std::size_t> members;
   for (const std::size_t i : order) {
     if ((regions || members.size() < static_cast<std::size_t>(vp.tour_max_candidates)) &&
-        !selector_.isBlacklisted(stops[i].target)) {
+        !selector_.isBlacklisted(stops[i].target) && !(defer && stops[i].pocket)) {
       members.push_back(i);
     }
   }
-  if (regions) return regionTours(stops, members);
+  return regions ? regionTours(stops, members) : memberTours(stops, members);
+}
+
+bool GvdtgPlanner::deferPockets(const std::vector<TourStop>& stops) const {
+  auto any = [&](bool pocket) {
+    return std::any_of(stops.begin(), stops.end(),
+                       [&](const TourStop& s) { return s.pocket == pocket && !selector_.isBlacklisted(s.target); });
+  };
+  return any(true) && any(false);
+}
+
+std::vector<double> GvdtgPlanner::memberTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members) {
+  const ViewpointParams& vp = params_.viewpoint;
   std::vector<double> out(stops.size(), 0.0);
   const std::size_t n = members.size();
   if (n < 2) return out;
@@ -716,6 +771,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
     TargetCost cost;
     std::vector<Point2> route;
     std::optional<topology::VertexRef> anchor;  // last graph vertex of a graph route to the target
+    bool pocket = false;                        // deferred, see ViewpointParams::minor_gain_m2
   };
   std::vector<Scored> scored;
   std::vector<Point2> unreachable;
@@ -783,6 +839,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       }
       if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = targetGain(*stand, n);
       evaluateCost(sc->cost, params_.viewpoint);
+      sc->pocket = isPocket(robot, *stand);
       scored.push_back(std::move(*sc));
     }
     if (params_.explorer.uncovered_frontiers) {
@@ -798,6 +855,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
         }
         if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = targetGain(stand, nullptr);
         evaluateCost(sc->cost, params_.viewpoint);
+        sc->pocket = isPocket(robot, stand);
         scored.push_back(std::move(*sc));
       }
     }
@@ -811,11 +869,25 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   if (params_.viewpoint.tour && scored.size() >= 2) {
     std::vector<TourStop> stops;
     stops.reserve(scored.size());
-    for (const Scored& sc : scored) stops.push_back({sc.cost.target, sc.anchor, sc.cost.total});
+    for (const Scored& sc : scored) stops.push_back({sc.cost.target, sc.anchor, sc.cost.total, sc.pocket});
     const std::vector<double> tour = onwardTours(stops);
     for (std::size_t i = 0; i < scored.size(); ++i) {
       scored[i].cost.tour_m = tour[i];
       scored[i].cost.total += params_.viewpoint.tour_weight * tour[i];
+    }
+  }
+  if (params_.viewpoint.minor_gain_m2 > 0.0) {
+    // Deferred pockets rank behind every other candidate: a penalty above every total.
+    std::vector<TourStop> stops;
+    double penalty = 0.0;
+    for (const Scored& sc : scored) {
+      stops.push_back({sc.cost.target, sc.anchor, sc.cost.total, sc.pocket});
+      penalty = std::max(penalty, sc.cost.total + 1.0);
+    }
+    if (deferPockets(stops)) {
+      for (Scored& sc : scored) {
+        if (sc.pocket) sc.cost.total += penalty;
+      }
     }
   }
   std::vector<TargetCost> costs;

@@ -21,6 +21,9 @@ void ViewpointParams::validate() const {
   if (!(gain_radius_m >= 0.0) || !std::isfinite(gain_radius_m)) bad("gain_radius_m", gain_radius_m, ">= 0");
   if (!(tour_weight >= 0.0) || !std::isfinite(tour_weight)) bad("tour_weight", tour_weight, ">= 0");
   if (!(tour_region_m >= 0.0) || !std::isfinite(tour_region_m)) bad("tour_region_m", tour_region_m, ">= 0");
+  if (!(minor_gain_m2 >= 0.0) || !std::isfinite(minor_gain_m2)) bad("minor_gain_m2", minor_gain_m2, ">= 0");
+  if (!(minor_range_m > 0.0) || !std::isfinite(minor_range_m)) bad("minor_range_m", minor_range_m, "> 0");
+  if (!(minor_grab_m >= 0.0) || !std::isfinite(minor_grab_m)) bad("minor_grab_m", minor_grab_m, ">= 0");
   if (tour_max_candidates < 2) bad("tour_max_candidates", tour_max_candidates, ">= 2");
   if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");
   if (!(same_target_m >= 0.0)) bad("same_target_m", same_target_m, ">= 0");

@@ -194,6 +194,7 @@ TEST(GvdtgPlannerTest, RegionToursShareOneTourPerRegion) {
   const OccupancyGrid map = boxesAndCorridors();
   GvdtgParams params;
   params.gvd.hierarchy = false;
+  params.viewpoint.minor_gain_m2 = 0.0;  // no deferred pockets: every candidate may join the tour
   const Pose2 robot{1.0, 3.0, 0.0};
   auto candidates = [&](double region_m) {
     params.viewpoint.tour_region_m = region_m;
@@ -235,6 +236,98 @@ TEST(GvdtgPlannerTest, RegionToursShareOneTourPerRegion) {
     }
   }
   EXPECT_TRUE(some_tour);
+}
+
+TEST(GvdtgPlannerTest, VisibleUnknownByHand) {
+  // A known room (0.05 m cells) with a 10 x 10 cell Unknown square (0.25 m^2), cells x 50-59,
+  // y 25-34, seen from cell (30, 30): its near edge is 0.975 m away, its far edge 1.475 m, where
+  // the rays (every 2 deg) are at most 5.2 cm apart: nearly every cell is crossed, none beyond it.
+  OccupancyGrid map = room(80, 60, 1000);
+  GvdtgPlanner empty{GvdtgParams{}};
+  empty.plan({map, Pose2{1.525, 1.525, 0.0}, 0.0});
+  EXPECT_EQ(empty.visibleUnknown(map.cellToWorld({30, 30})), 0.0);
+  for (int y = 25; y < 35; ++y) {
+    for (int x = 50; x < 60; ++x) map(x, y) = CellState::Unknown;
+  }
+  const Point2 stand = map.cellToWorld({30, 30});
+  auto visible = [](const OccupancyGrid& m, Point2 at, double range) {
+    GvdtgParams params;
+    params.viewpoint.minor_range_m = range;
+    GvdtgPlanner planner(params);
+    planner.plan({m, Pose2{at.x, at.y, 0.0}, 0.0});
+    return planner.visibleUnknown(at);
+  };
+  const double v = visible(map, stand, 3.5);
+  EXPECT_LE(v, 100 * 0.0025 + 1e-12);
+  EXPECT_GE(v, 90 * 0.0025);
+  EXPECT_EQ(visible(map, stand, 0.9), 0.0) << "the square lies beyond the range";
+  OccupancyGrid walled = map;  // an Occupied wall between the stand point and the square
+  for (int y = 2; y < 58; ++y) walled(45, y) = CellState::Occupied;
+  EXPECT_EQ(visible(walled, stand, 3.5), 0.0);
+}
+
+TEST(GvdtgPlannerTest, VisibleUnknownNeverExceedsTheUnknownInRangeOnRandomMaps) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    OccupancyGrid map = room(60, 60, 1000);
+    std::uniform_int_distribution<int> cell(2, 57), kind(0, 9);
+    for (int k = 0; k < 900; ++k) {
+      const int x = cell(rng), y = cell(rng), t = kind(rng);
+      map(x, y) = t < 3 ? CellState::Unknown : t < 4 ? CellState::Occupied : CellState::Free;
+    }
+    const CellIndex c{30, 30};
+    map(c.x, c.y) = CellState::Free;
+    GvdtgParams params;
+    params.viewpoint.minor_range_m = 1.0;
+    GvdtgPlanner planner(params);
+    planner.plan({map, Pose2{map.cellToWorld(c).x, map.cellToWorld(c).y, 0.0}, 0.0});
+    const double v = planner.visibleUnknown(map.cellToWorld(c));
+    std::size_t in_range = 0;  // Unknown cells whose centre is within range + one cell diagonal
+    for (int y = 0; y < 60; ++y) {
+      for (int x = 0; x < 60; ++x) {
+        if (map.isUnknown(x, y) && std::hypot(x - c.x, y - c.y) <= 20.0 + 1.5) ++in_range;
+      }
+    }
+    EXPECT_LE(v, static_cast<double>(in_range) * 0.0025 + 1e-12) << "trial " << trial;
+    // Ring the stand cell with Occupied cells, Free inside: nothing is visible any more.
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        map(c.x + dx, c.y + dy) = std::max(std::abs(dx), std::abs(dy)) == 2 ? CellState::Occupied : CellState::Free;
+      }
+    }
+    GvdtgPlanner ringed(params);
+    ringed.plan({map, Pose2{map.cellToWorld(c).x, map.cellToWorld(c).y, 0.0}, 0.0});
+    EXPECT_EQ(ringed.visibleUnknown(map.cellToWorld(c)), 0.0) << "trial " << trial;
+  }
+}
+
+TEST(GvdtgPlannerTest, PocketsRankBehindOpenings) {
+  // A known 10 m x 7 m room whose right part (x >= 8 m) is Unknown, with an 8 x 8 cell Unknown
+  // pocket in open floor 2 m from the robot. The paper's cost takes the near pocket first; with
+  // deferred pockets (it sees 0.16 m^2 of Unknown, the opening several m^2) the opening comes first,
+  // and once the opening is explored the pocket is the target again.
+  OccupancyGrid map = room(200, 140, 160);
+  for (int y = 66; y < 74; ++y) {
+    for (int x = 58; x < 66; ++x) map(x, y) = CellState::Unknown;
+  }
+  const Pose2 robot{1.0, 3.5, 0.0};
+  auto goal = [&](const OccupancyGrid& m, double minor) {
+    GvdtgParams params;
+    params.viewpoint.minor_gain_m2 = minor;
+    GvdtgPlanner planner(params);
+    const Plan p = planner.plan({m, robot, 0.0});
+    EXPECT_EQ(p.status, PlanStatus::Goal) << p.reason;
+    return p.goal;
+  };
+  const Point2 pocket = map.cellToWorld({62, 70});
+  EXPECT_LT(distance(goal(map, 0.0), pocket), 1.0) << "the paper's cost: the near pocket first";
+  const Point2 deferred = goal(map, 4.0);
+  EXPECT_GT(deferred.x, 5.5) << "deferred: the opening (x = 8 m) first, not (" << deferred.x << ", " << deferred.y << ")";
+  OccupancyGrid explored = room(200, 140, 1000);  // the opening explored: only the pocket is left
+  for (int y = 66; y < 74; ++y) {
+    for (int x = 58; x < 66; ++x) explored(x, y) = CellState::Unknown;
+  }
+  EXPECT_LT(distance(goal(explored, 4.0), pocket), 1.0) << "a pocket alone is not deferred";
 }
 
 TEST(GvdtgPlannerTest, SameSeedSamePlans) {

@@ -89,6 +89,10 @@ class GvdtgPlanner : public ExplorationPlanner {
   int cycle() const { return cycle_; }
   /// Frontier targets the robot came within reached_m of (never targets again), distinct.
   const std::vector<Point2>& visitedFrontiers() const { return visited_; }
+  /// Unknown cells of frontierMap() [m² of cells] that rays from `stand` cross: 180 rays (every
+  /// 2°) of viewpoint.minor_range_m, through Unknown, stopped by Occupied and the map edge. The
+  /// pocket test of viewpoint.minor_gain_m2; far cells between two rays are not counted.
+  double visibleUnknown(Point2 stand) const;
 
  private:
   Plan selectTarget(const Pose2& robot);
@@ -97,7 +101,6 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// Where the robot aims for a frontier node: its centre, or the nearest cell of its disk the
   /// robot disk fits on (nullopt if none within 1.5 m).
   std::optional<Point2> standPoint(const GvdNode& n) const;
-  /// Unknown area inside a node's disk [m²] (the optional gain term).
   /// Unknown area [m²] of frontierMap() within `radius_m` of `centre`.
   double unknownArea(CellIndex centre, double radius_m) const;
   /// The gain term's A_u of a target: unknown area within gain_radius_m of its stand point, or,
@@ -128,9 +131,16 @@ class GvdtgPlanner : public ExplorationPlanner {
     Point2 target;
     std::optional<topology::VertexRef> anchor;  ///< graph vertex it is reached from, if any
     double cost = 0.0;                          ///< its C
+    bool pocket = false;                        ///< deferred (ViewpointParams::minor_gain_m2)
   };
   /// Per stop: the onward tour length from it through the other stops [m] (see ViewpointParams::tour).
   std::vector<double> onwardTours(const std::vector<TourStop>& stops);
+  /// There are pocket stops to defer: some eligible (not blacklisted) stop is a pocket, another is not.
+  bool deferPockets(const std::vector<TourStop>& stops) const;
+  /// A candidate at `stand` is a deferred pocket (ViewpointParams::minor_gain_m2).
+  bool isPocket(const Pose2& robot, Point2 stand) const;
+  /// onwardTours() over the chosen members (not regions): the others get the longest tour.
+  std::vector<double> memberTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   /// viewpoint.tour_warm_start: onwardTourLengths() over `d`, with the first stop of last_tour_'s
   /// match taking the warm-started tour when shorter; fills tour_orders_ for the members.
   std::vector<double> warmStartedTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members,

@@ -50,6 +50,15 @@ struct ViewpointParams {
   /// the tour term moves less from tick to tick. The warm start does not apply here. Off: not
   /// shown to help over S2 + S4 x seeds 1-40 (docs/planner.md, "Session 6") [m], >= 0.
   double tour_region_m = 0.0;
+  /// Deferred pockets (extension beyond the paper; 0 = off, the paper's choice) [m²], >= 0: a
+  /// candidate whose stand point sees less than this much Unknown (GvdtgPlanner::visibleUnknown())
+  /// and lies farther than minor_grab_m from the robot is a pocket. While any other candidate
+  /// exists, pockets stay out of the onward tour and rank behind every other candidate, so the
+  /// leftover shadows behind boxes do not outbid the doors to unexplored rooms. Default 4 from the
+  /// sweep over S2 + S4 × seeds 1-40 (docs/planner.md, "Session 7").
+  double minor_gain_m2 = 4.0;
+  double minor_range_m = 3.5;       ///< ray length of that visibility count [m], > 0
+  double minor_grab_m = 1.0;        ///< a pocket this close to the robot (straight) counts as usual [m], >= 0
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
   double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]

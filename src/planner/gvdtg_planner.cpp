@@ -359,44 +359,64 @@ double GvdtgPlanner::targetGain(Point2 stand, const GvdNode* n) const {
 }
 
 double GvdtgPlanner::visibleUnknown(Point2 stand) const {
+  return visibleUnknown(stand, std::numeric_limits<std::size_t>::max());
+}
+
+double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap) const {
   const OccupancyGrid& map = frontierMap();
   const double res = map.resolution();
-  const CellIndex c0 = map.worldToCell(stand);
   const int r = static_cast<int>(std::ceil(params_.viewpoint.minor_range_m / res));
   const int side = 2 * r + 1;
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(side) * static_cast<std::size_t>(side), 0);
-  auto local = [&](CellIndex c) -> std::uint8_t* {
-    const int lx = c.x - c0.x + r, ly = c.y - c0.y + r;
-    if (lx < 0 || ly < 0 || lx >= side || ly >= side || !map.inBounds(c)) return nullptr;
-    return &seen[static_cast<std::size_t>(ly) * static_cast<std::size_t>(side) + static_cast<std::size_t>(lx)];
-  };
-  std::vector<CellIndex> found;
-  const Point2 o = map.cellToWorld(c0);
-  constexpr int kRays = 180;
-  for (int k = 0; k < kRays; ++k) {
-    const double a = 2.0 * M_PI * k / kRays;
-    const double dx = std::cos(a), dy = std::sin(a);
-    // Half-cell steps from the stand cell's centre out to the range.
-    for (int s = 1; s <= 2 * r; ++s) {
-      const double len = 0.5 * s * res;
-      const CellIndex c = map.worldToCell({o.x + len * dx, o.y + len * dy});
-      std::uint8_t* m = local(c);
-      if (!m) break;
-      const CellState st = map.get(c.x, c.y);
-      if (st == CellState::Occupied) break;
-      if (st == CellState::Unknown && !*m) {
-        *m = 1;
-        found.push_back(c);
+  if (ray_range_ != r) {
+    // The cells each ray crosses, as offsets from the stand cell (half-cell steps from its centre
+    // out to the range, repeats dropped): the same for every stand cell.
+    ray_range_ = r;
+    ray_cells_.clear();
+    ray_starts_.assign(1, 0);
+    constexpr int kRays = 180;
+    for (int k = 0; k < kRays; ++k) {
+      const double a = 2.0 * M_PI * k / kRays;
+      const double dx = std::cos(a), dy = std::sin(a);
+      CellIndex last{0, 0};
+      for (int step = 1; step <= 2 * r; ++step) {
+        const double len = 0.5 * step;
+        const CellIndex o{static_cast<int>(std::floor(0.5 + len * dx)), static_cast<int>(std::floor(0.5 + len * dy))};
+        if (o == last) continue;
+        last = o;
+        ray_cells_.push_back(o);
       }
+      ray_starts_.push_back(ray_cells_.size());
     }
   }
-  return static_cast<double>(found.size()) * res * res;
+  const CellIndex c0 = map.worldToCell(stand);
+  ray_seen_.assign(static_cast<std::size_t>(side) * static_cast<std::size_t>(side), 0);
+  std::size_t count = 0;
+  for (std::size_t k = 0; k + 1 < ray_starts_.size(); ++k) {
+    for (std::size_t j = ray_starts_[k]; j < ray_starts_[k + 1]; ++j) {
+      const CellIndex o = ray_cells_[j];
+      const int x = c0.x + o.x, y = c0.y + o.y;
+      if (!map.inBounds(x, y)) break;
+      const CellState st = map.get(x, y);
+      if (st == CellState::Occupied) break;
+      if (st != CellState::Unknown) continue;
+      std::uint8_t& m = ray_seen_[static_cast<std::size_t>(o.y + r) * static_cast<std::size_t>(side) + static_cast<std::size_t>(o.x + r)];
+      if (m) continue;
+      m = 1;
+      if (++count >= cap) return static_cast<double>(count) * res * res;
+    }
+  }
+  return static_cast<double>(count) * res * res;
+}
+
+std::size_t GvdtgPlanner::minorCap() const {
+  const double cell = frontierMap().resolution();
+  return static_cast<std::size_t>(std::ceil(params_.viewpoint.minor_gain_m2 / (cell * cell) - 1e-9));
 }
 
 bool GvdtgPlanner::isPocket(const Pose2& robot, Point2 stand) const {
   const ViewpointParams& vp = params_.viewpoint;
   return vp.minor_gain_m2 > 0.0 && distance(robot.position(), stand) > vp.minor_grab_m &&
-         visibleUnknown(stand) < vp.minor_gain_m2;
+         visibleUnknown(stand, minorCap()) < vp.minor_gain_m2;
 }
 
 std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {

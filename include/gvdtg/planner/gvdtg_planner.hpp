@@ -139,6 +139,14 @@ class GvdtgPlanner : public ExplorationPlanner {
   bool deferPockets(const std::vector<TourStop>& stops) const;
   /// A candidate at `stand` is a deferred pocket (ViewpointParams::minor_gain_m2).
   bool isPocket(const Pose2& robot, Point2 stand) const;
+  /// visibleUnknown() that stops counting at `cap` cells (the pocket test needs no more).
+  double visibleUnknown(Point2 stand, std::size_t cap) const;
+  /// The cell count at which a stand point sees minor_gain_m2 of Unknown.
+  std::size_t minorCap() const;
+  mutable int ray_range_ = -1;                 // visibleUnknown()'s ray table, for this range [cells]
+  mutable std::vector<CellIndex> ray_cells_;   // ... cells of all rays, as offsets
+  mutable std::vector<std::size_t> ray_starts_;  // ... ray k is [starts[k], starts[k + 1])
+  mutable std::vector<std::uint8_t> ray_seen_;   // ... cells counted, over the (2 range + 1)^2 window
   /// onwardTours() over the chosen members (not regions): the others get the longest tour.
   std::vector<double> memberTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   /// viewpoint.tour_warm_start: onwardTourLengths() over `d`, with the first stop of last_tour_'s

@@ -359,19 +359,21 @@ double GvdtgPlanner::targetGain(Point2 stand, const GvdNode* n) const {
 }
 
 double GvdtgPlanner::visibleUnknown(Point2 stand) const {
-  return visibleUnknown(stand, std::numeric_limits<std::size_t>::max());
+  return visibleUnknown(stand, std::numeric_limits<std::size_t>::max(), params_.viewpoint.minor_range_m);
 }
 
-double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap) const {
+double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_m) const {
   const OccupancyGrid& map = frontierMap();
   const double res = map.resolution();
-  const int r = static_cast<int>(std::ceil(params_.viewpoint.minor_range_m / res));
+  const int r = static_cast<int>(std::ceil(range_m / res));
   const int side = 2 * r + 1;
-  if (ray_range_ != r) {
-    // The cells each ray crosses, as offsets from the stand cell (half-cell steps from its centre
-    // out to the range, repeats dropped): the same for every stand cell.
+  if (ray_range_ < r) {
+    // The cells each ray crosses, as offsets from the stand cell with the half-cell step that
+    // first reaches them (half-cell steps from its centre, repeats dropped): the same for every
+    // stand cell. Built for the longest range asked so far; a shorter range is a prefix.
     ray_range_ = r;
     ray_cells_.clear();
+    ray_steps_.clear();
     ray_starts_.assign(1, 0);
     constexpr int kRays = 180;
     for (int k = 0; k < kRays; ++k) {
@@ -384,6 +386,7 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap) const {
         if (o == last) continue;
         last = o;
         ray_cells_.push_back(o);
+        ray_steps_.push_back(step);
       }
       ray_starts_.push_back(ray_cells_.size());
     }
@@ -392,7 +395,7 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap) const {
   ray_seen_.assign(static_cast<std::size_t>(side) * static_cast<std::size_t>(side), 0);
   std::size_t count = 0;
   for (std::size_t k = 0; k + 1 < ray_starts_.size(); ++k) {
-    for (std::size_t j = ray_starts_[k]; j < ray_starts_[k + 1]; ++j) {
+    for (std::size_t j = ray_starts_[k]; j < ray_starts_[k + 1] && ray_steps_[j] <= 2 * r; ++j) {
       const CellIndex o = ray_cells_[j];
       const int x = c0.x + o.x, y = c0.y + o.y;
       if (!map.inBounds(x, y)) break;
@@ -413,10 +416,14 @@ std::size_t GvdtgPlanner::minorCap() const {
   return static_cast<std::size_t>(std::ceil(params_.viewpoint.minor_gain_m2 / (cell * cell) - 1e-9));
 }
 
-bool GvdtgPlanner::isPocket(const Pose2& robot, Point2 stand) const {
+bool GvdtgPlanner::isPocket(const Pose2& robot, Point2 stand, const GvdNode* n) const {
   const ViewpointParams& vp = params_.viewpoint;
+  // An open-space node (radius r_max) touches its Unknown only at its rim: its rays reach r_max
+  // farther, what the robot would see from that rim.
+  const bool open = n != nullptr && n->radius_m >= params_.gvd.r_max_m - 1e-9;
+  const double range = vp.minor_range_m + (open ? n->radius_m : 0.0);
   return vp.minor_gain_m2 > 0.0 && distance(robot.position(), stand) > vp.minor_grab_m &&
-         visibleUnknown(stand, minorCap()) < vp.minor_gain_m2;
+         visibleUnknown(stand, minorCap(), range) < vp.minor_gain_m2;
 }
 
 std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
@@ -859,7 +866,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       }
       if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = targetGain(*stand, n);
       evaluateCost(sc->cost, params_.viewpoint);
-      sc->pocket = isPocket(robot, *stand);
+      sc->pocket = isPocket(robot, *stand, n);
       scored.push_back(std::move(*sc));
     }
     if (params_.explorer.uncovered_frontiers) {
@@ -875,7 +882,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
         }
         if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = targetGain(stand, nullptr);
         evaluateCost(sc->cost, params_.viewpoint);
-        sc->pocket = isPocket(robot, stand);
+        sc->pocket = isPocket(robot, stand, nullptr);
         scored.push_back(std::move(*sc));
       }
     }

@@ -137,14 +137,16 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::vector<double> onwardTours(const std::vector<TourStop>& stops);
   /// There are pocket stops to defer: some eligible (not blacklisted) stop is a pocket, another is not.
   bool deferPockets(const std::vector<TourStop>& stops) const;
-  /// A candidate at `stand` is a deferred pocket (ViewpointParams::minor_gain_m2).
-  bool isPocket(const Pose2& robot, Point2 stand) const;
-  /// visibleUnknown() that stops counting at `cap` cells (the pocket test needs no more).
-  double visibleUnknown(Point2 stand, std::size_t cap) const;
+  /// A candidate at `stand` (of frontier node `n`, nullptr for a grid frontier) is a deferred
+  /// pocket (ViewpointParams::minor_gain_m2). An open-space node (radius r_max) sees r_max farther.
+  bool isPocket(const Pose2& robot, Point2 stand, const GvdNode* n) const;
+  /// visibleUnknown() with rays of `range_m`, counting up to `cap` cells (the pocket test needs no more).
+  double visibleUnknown(Point2 stand, std::size_t cap, double range_m) const;
   /// The cell count at which a stand point sees minor_gain_m2 of Unknown.
   std::size_t minorCap() const;
-  mutable int ray_range_ = -1;                 // visibleUnknown()'s ray table, for this range [cells]
+  mutable int ray_range_ = -1;                 // visibleUnknown()'s ray table, built up to this range [cells]
   mutable std::vector<CellIndex> ray_cells_;   // ... cells of all rays, as offsets
+  mutable std::vector<int> ray_steps_;           // ... the half-cell step first reaching each
   mutable std::vector<std::size_t> ray_starts_;  // ... ray k is [starts[k], starts[k + 1])
   mutable std::vector<std::uint8_t> ray_seen_;   // ... cells counted, over the (2 range + 1)^2 window
   /// onwardTours() over the chosen members (not regions): the others get the longest tour.

@@ -57,7 +57,7 @@ struct ViewpointParams {
   /// leftover shadows behind boxes do not outbid the doors to unexplored rooms. Default 4 from the
   /// sweep over S2 + S4 × seeds 1-40 (docs/planner.md, "Session 7").
   double minor_gain_m2 = 4.0;
-  double minor_range_m = 3.5;       ///< ray length of that visibility count [m], > 0
+  double minor_range_m = 3.5;       ///< ray length of that visibility count (+ r_max for an open-space frontier node) [m], > 0
   double minor_grab_m = 1.0;        ///< a pocket this close to the robot (straight) counts as usual [m], >= 0
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)

@@ -189,17 +189,10 @@ bool ConnectivityOracle::fresh(const Slot& s, CellIndex a, CellIndex b) const {
 }
 
 bool ConnectivityOracle::segmentTouchesBucket(CellIndex a, CellIndex b, int bx, int by) const {
-  const double bc = params_.bucket_cells;
-  double xa = a.x + 0.5, ya = a.y + 0.5, xb = b.x + 0.5, yb = b.y + 0.5;
-  if (xa > xb) {
-    std::swap(xa, xb);
-    std::swap(ya, yb);
-  }
-  constexpr double kMargin = 1e-7;
-  const int c0 = static_cast<int>((xa - kMargin) / bc), c1 = static_cast<int>((xb + kMargin) / bc);
-  if (bx < c0 || bx > c1 || bx < 0 || bx >= buckets_x_) return false;
+  const SegmentSpan s = segmentSpan(a, b);
+  if (bx < s.c0 || bx > s.c1 || bx < 0 || bx >= buckets_x_) return false;
   int r0 = 0, r1 = -1;
-  segmentColumnRows(xa, ya, xb, yb, bx, r0, r1);
+  segmentColumnRows(s.xa, s.ya, s.xb, s.yb, bx, r0, r1);
   return by >= r0 && by <= r1;
 }
 

@@ -151,6 +151,13 @@ class ConnectivityOracle {
   /// The rows [r0, r1] of bucket column c that the segment (xa, ya)-(xb, yb) (cell units, centres,
   /// xa <= xb) touches; r0 > r1 when none. The arithmetic of forEachSegmentBucket().
   void segmentColumnRows(double xa, double ya, double xb, double yb, int c, int& r0, int& r1) const;
+  /// The segment between the centres of a and b, ordered so that xa <= xb, and the bucket columns
+  /// c0..c1 its x range (widened by a rounding margin) spans: the set-up of forEachSegmentBucket().
+  struct SegmentSpan {
+    double xa, ya, xb, yb;
+    int c0, c1;
+  };
+  SegmentSpan segmentSpan(CellIndex a, CellIndex b) const;
   std::uint32_t tick_ = 0;              // LRU clock
   ConnectivityStats stats_;
 };
@@ -160,20 +167,26 @@ void ConnectivityOracle::forEachSegmentBucket(CellIndex a, CellIndex b, Visit&& 
   // The supercover cells of a-b are the cells the closed segment between the two centres
   // touches, so the buckets it touches hold them all. Column by column of buckets: the segment's
   // y range over that column's x range (closed, widened by a rounding margin) gives the rows.
-  const double bc = params_.bucket_cells;
-  double xa = a.x + 0.5, ya = a.y + 0.5, xb = b.x + 0.5, yb = b.y + 0.5;
-  if (xa > xb) {
-    std::swap(xa, xb);
-    std::swap(ya, yb);
-  }
-  constexpr double kMargin = 1e-7;
-  const int c0 = static_cast<int>((xa - kMargin) / bc), c1 = static_cast<int>((xb + kMargin) / bc);
-  for (int c = c0; c <= c1; ++c) {
+  const SegmentSpan s = segmentSpan(a, b);
+  for (int c = s.c0; c <= s.c1; ++c) {
     if (c < 0 || c >= buckets_x_) continue;
     int r0 = 0, r1 = -1;
-    segmentColumnRows(xa, ya, xb, yb, c, r0, r1);
+    segmentColumnRows(s.xa, s.ya, s.xb, s.yb, c, r0, r1);
     for (int r = r0; r <= r1; ++r) visit(c, r);
   }
+}
+
+inline ConnectivityOracle::SegmentSpan ConnectivityOracle::segmentSpan(CellIndex a, CellIndex b) const {
+  const double bc = params_.bucket_cells;
+  SegmentSpan s{a.x + 0.5, a.y + 0.5, b.x + 0.5, b.y + 0.5, 0, 0};
+  if (s.xa > s.xb) {
+    std::swap(s.xa, s.xb);
+    std::swap(s.ya, s.yb);
+  }
+  constexpr double kMargin = 1e-7;
+  s.c0 = static_cast<int>((s.xa - kMargin) / bc);
+  s.c1 = static_cast<int>((s.xb + kMargin) / bc);
+  return s;
 }
 
 inline void ConnectivityOracle::segmentColumnRows(double xa, double ya, double xb, double yb, int c, int& r0,

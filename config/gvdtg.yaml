@@ -33,7 +33,7 @@ mean_shift:
   exact_bandwidth_max_nodes: 2000  # exact bandwidth up to this many nodes
   bandwidth_sample_pairs: 200000  # pairs sampled above that
   bandwidth_override_m: 0  # > 0: fixed bandwidth [m]
-  bandwidth_max_m: 0  # > 0: cap of the quantile bandwidth [m]; 0 = uncapped
+  bandwidth_max_m: 3  # > 0: cap of the quantile bandwidth [m]; 0 = uncapped (paper)
   bandwidth_tolerance: 0.25  # relative drift that triggers a full re-cluster
   bandwidth_recheck_growth: 0.25  # node count growth that triggers a re-estimate
   max_iterations: 50  # mean-shift iterations per seed

@@ -53,7 +53,7 @@ void bind(V& v, topology::MeanShiftParams& p) {
   v.field("exact_bandwidth_max_nodes", p.exact_bandwidth_max_nodes, "exact bandwidth up to this many nodes");
   v.field("bandwidth_sample_pairs", p.bandwidth_sample_pairs, "pairs sampled above that");
   v.field("bandwidth_override_m", p.bandwidth_override_m, "> 0: fixed bandwidth [m]");
-  v.field("bandwidth_max_m", p.bandwidth_max_m, "> 0: cap of the quantile bandwidth [m]; 0 = uncapped");
+  v.field("bandwidth_max_m", p.bandwidth_max_m, "> 0: cap of the quantile bandwidth [m]; 0 = uncapped (paper)");
   v.field("bandwidth_tolerance", p.bandwidth_tolerance, "relative drift that triggers a full re-cluster");
   v.field("bandwidth_recheck_growth", p.bandwidth_recheck_growth, "node count growth that triggers a re-estimate");
   v.field("max_iterations", p.max_iterations, "mean-shift iterations per seed");

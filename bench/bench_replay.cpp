@@ -29,6 +29,7 @@
 #include "gvdtg/baselines/explore_lite.hpp"
 #include "gvdtg/grid/map_delta.hpp"
 #include "gvdtg/io/map_io.hpp"
+#include "gvdtg/io/params_file.hpp"
 #include "gvdtg/planner/gvdtg_planner.hpp"
 #include "gvdtg/sim/episode.hpp"
 
@@ -118,8 +119,9 @@ struct Row {
   double bfs_ms = -1;
 };
 
-planner::GvdtgParams defaultParams(double radius) {
-  planner::GvdtgParams p;
+// The default params, or the planner sections of a params file (gvdtg print-params).
+planner::GvdtgParams plannerParams(const std::string& config, double radius) {
+  planner::GvdtgParams p = config.empty() ? planner::GvdtgParams{} : io::loadParams(config).gvdtg;
   p.explorer.robot_radius_m = radius;
   return p;
 }
@@ -193,7 +195,7 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map_path, csv, plot_path;
+  std::string map_path, csv, plot_path, config;
   std::optional<double> time_limit;
   int samples = 30;
   bool hint = true;
@@ -206,9 +208,11 @@ int main(int argc, char** argv) {
     else if (a == "--csv") csv = next();
     else if (a == "--plot") plot_path = next();
     else if (a == "--no-hint") hint = false;
+    else if (a == "--config") config = next();
     else {
       std::fprintf(stderr,
-                   "usage: bench_replay --map YAML [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--no-hint]\n");
+                   "usage: bench_replay --map YAML [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--no-hint]"
+                   " [--config PARAMS_YAML]\n");
       return 2;
     }
   }
@@ -220,7 +224,7 @@ int main(int argc, char** argv) {
   sim::SimParams sp;
   sp.episode.seed = 1;
   sp.episode.time_limit_s = time_limit.value_or(map.meta.time_limit_s.value_or(500.0));
-  const planner::GvdtgParams params = defaultParams(sp.robot.radius_m);
+  const planner::GvdtgParams params = plannerParams(config, sp.robot.radius_m);
 
   // 1. The live run, recorded.
   std::vector<Cycle> cycles;
@@ -279,10 +283,16 @@ int main(int argc, char** argv) {
         row.full_ms = msSince(t0);
         row.full = full.lastTimings();
       }
-      baselines::ExploreLite bfs;
-      t0 = Clock::now();
-      (void)bfs.plan(PlanRequest{m, c.robot, c.t_s});
-      row.bfs_ms = msSince(t0);
+      // explore-lite's search allocates its full-map arrays per call, and their cost depends on
+      // the allocator's state (fresh pages or reused heap): the faster of two calls, each on a
+      // fresh instance, so the ratio is against the BFS's best case.
+      for (int k = 0; k < 2; ++k) {
+        baselines::ExploreLite bfs;
+        t0 = Clock::now();
+        (void)bfs.plan(PlanRequest{m, c.robot, c.t_s});
+        const double ms = msSince(t0);
+        row.bfs_ms = k == 0 ? ms : std::min(row.bfs_ms, ms);
+      }
     }
   }
   const std::size_t heap1 = mallinfo2().uordblks;

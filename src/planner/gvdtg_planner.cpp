@@ -217,6 +217,7 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
     grid_frontiers_.update(on_raw ? raw_prev_ : work, on_raw ? raw_delta : work_delta);
   }
   selector_.onMapChange(map, raw_delta);
+  dropVisibleCache(raw_delta, work_delta);
   timings_.frontier_ms = msSince(t);
   started_ = true;
   timings_.total_ms = msSince(t_start);
@@ -277,6 +278,23 @@ void GvdtgPlanner::dropEscapeCache(const OccupancyGrid& work, const MapDelta& wo
     const CellIndex c = work.cellOf(entry.first);
     const CellRect window{c.x - r, c.y - r, c.x + r + 1, c.y + r + 1};
     return !window.intersected(work_delta.bbox).empty() || !window.intersected(mask_delta.bbox).empty();
+  });
+}
+
+void GvdtgPlanner::dropVisibleCache(const MapDelta& raw_delta, const MapDelta& work_delta) {
+  // frontierMap() is the raw or the working map: its changes lie in one of the two boxes.
+  if (visible_cache_.empty()) return;
+  if (raw_delta.full_reset || work_delta.full_reset || visible_cache_.size() > 100000) {
+    visible_cache_.clear();
+    return;
+  }
+  if (raw_delta.changed.empty() && work_delta.changed.empty()) return;
+  const OccupancyGrid& map = frontierMap();
+  std::erase_if(visible_cache_, [&](const auto& entry) {
+    const CellIndex c = map.cellOf(static_cast<std::size_t>(entry.first >> 16));
+    const int r = static_cast<int>(entry.first & 0xffff);
+    const CellRect window{c.x - r, c.y - r, c.x + r + 1, c.y + r + 1};
+    return !window.intersected(raw_delta.bbox).empty() || !window.intersected(work_delta.bbox).empty();
   });
 }
 
@@ -392,8 +410,27 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_
     }
   }
   const CellIndex c0 = map.worldToCell(stand);
-  ray_seen_.assign(static_cast<std::size_t>(side) * static_cast<std::size_t>(side), 0);
+  // Every cell a ray reads lies in the window c0 +- r: the count is cached by (cell, r) until a
+  // change reaches that window (a count stopped at a cap answers any cap up to it).
+  VisibleEntry* entry = nullptr;
+  if (map.inBounds(c0) && r < 0x10000) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(map.index(c0)) << 16) | static_cast<std::uint64_t>(r);
+    entry = &visible_cache_[key];
+    if (entry->cap >= cap || (entry->cap > 0 && entry->count < entry->cap)) {
+      return static_cast<double>(std::min(entry->count, cap)) * res * res;
+    }
+  }
+  const std::size_t window = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+  if (ray_seen_.size() < window || ray_stamp_ == std::numeric_limits<std::uint32_t>::max()) {
+    ray_seen_.assign(std::max(window, ray_seen_.size()), 0);
+    ray_stamp_ = 0;
+  }
+  const std::uint32_t stamp = ++ray_stamp_;
   std::size_t count = 0;
+  auto done = [&]() {
+    if (entry != nullptr) *entry = VisibleEntry{cap, count};
+    return static_cast<double>(count) * res * res;
+  };
   for (std::size_t k = 0; k + 1 < ray_starts_.size(); ++k) {
     for (std::size_t j = ray_starts_[k]; j < ray_starts_[k + 1] && ray_steps_[j] <= 2 * r; ++j) {
       const CellIndex o = ray_cells_[j];
@@ -402,13 +439,13 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_
       const CellState st = map.get(x, y);
       if (st == CellState::Occupied) break;
       if (st != CellState::Unknown) continue;
-      std::uint8_t& m = ray_seen_[static_cast<std::size_t>(o.y + r) * static_cast<std::size_t>(side) + static_cast<std::size_t>(o.x + r)];
-      if (m) continue;
-      m = 1;
-      if (++count >= cap) return static_cast<double>(count) * res * res;
+      std::uint32_t& m = ray_seen_[static_cast<std::size_t>(o.y + r) * static_cast<std::size_t>(side) + static_cast<std::size_t>(o.x + r)];
+      if (m == stamp) continue;
+      m = stamp;
+      if (++count >= cap) return done();
     }
   }
-  return static_cast<double>(count) * res * res;
+  return done();
 }
 
 std::size_t GvdtgPlanner::minorCap() const {

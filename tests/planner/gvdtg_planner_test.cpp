@@ -301,6 +301,50 @@ TEST(GvdtgPlannerTest, VisibleUnknownNeverExceedsTheUnknownInRangeOnRandomMaps) 
   }
 }
 
+TEST(GvdtgPlannerTest, VisibleUnknownCacheFollowsTheMap) {
+  // One planner answers visibleUnknown() at fixed stand points from its cache between plan()
+  // calls that change random patches of the map (near the stand points and far from them); a
+  // fresh planner on the same map computes every answer anew. They must agree after each change.
+  std::mt19937 rng(5);
+  OccupancyGrid map = room(120, 120, 1000);
+  std::uniform_int_distribution<int> cell(2, 117), kind(0, 9), side(1, 6);
+  for (int k = 0; k < 3000; ++k) {
+    const int t = kind(rng);
+    map(cell(rng), cell(rng)) = t < 4 ? CellState::Unknown : t < 5 ? CellState::Occupied : CellState::Free;
+  }
+  const std::vector<CellIndex> stands{{30, 30}, {60, 60}, {90, 40}, {40, 95}};
+  for (const CellIndex& c : stands) map(c.x, c.y) = CellState::Free;
+  GvdtgParams params;
+  params.viewpoint.minor_range_m = 1.5;
+  GvdtgPlanner cached(params);
+  const Pose2 robot{map.cellToWorld({60, 60}).x, map.cellToWorld({60, 60}).y, 0.0};
+  int changed_answers = 0;
+  std::vector<double> before;
+  for (int step = 0; step < 25; ++step) {
+    if (step > 0) {  // one random patch, then every answer again
+      const int x0 = cell(rng), y0 = cell(rng), w = side(rng), h = side(rng), t = kind(rng);
+      for (int y = y0; y < std::min(y0 + h, 118); ++y) {
+        for (int x = x0; x < std::min(x0 + w, 118); ++x) {
+          if (std::find(stands.begin(), stands.end(), CellIndex{x, y}) != stands.end()) continue;
+          map(x, y) = t < 5 ? CellState::Unknown : t < 7 ? CellState::Occupied : CellState::Free;
+        }
+      }
+    }
+    cached.plan({map, robot, static_cast<double>(step)});
+    GvdtgPlanner fresh(params);
+    fresh.plan({map, robot, 0.0});
+    std::vector<double> now;
+    for (const CellIndex& c : stands) {
+      const double v = cached.visibleUnknown(map.cellToWorld(c));
+      EXPECT_EQ(v, fresh.visibleUnknown(map.cellToWorld(c))) << "step " << step << " stand " << c.x << "," << c.y;
+      now.push_back(v);
+    }
+    if (!before.empty()) changed_answers += now != before;
+    before = now;
+  }
+  EXPECT_GT(changed_answers, 0) << "no patch reached a stand point's rays: the test checks nothing";
+}
+
 TEST(GvdtgPlannerTest, PocketsRankBehindOpenings) {
   // A known 10 m x 7 m room whose right part (x >= 8 m) is Unknown, with an 8 x 8 cell Unknown
   // pocket in open floor 2 m from the robot. The paper's cost takes the near pocket first; with

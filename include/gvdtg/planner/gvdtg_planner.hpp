@@ -148,7 +148,15 @@ class GvdtgPlanner : public ExplorationPlanner {
   mutable std::vector<CellIndex> ray_cells_;   // ... cells of all rays, as offsets
   mutable std::vector<int> ray_steps_;           // ... the half-cell step first reaching each
   mutable std::vector<std::size_t> ray_starts_;  // ... ray k is [starts[k], starts[k + 1])
-  mutable std::vector<std::uint8_t> ray_seen_;   // ... cells counted, over the (2 range + 1)^2 window
+  mutable std::vector<std::uint32_t> ray_seen_;  // ... cells counted in call ray_stamp_, over the (2 range + 1)^2 window
+  mutable std::uint32_t ray_stamp_ = 0;
+  /// The pocket test's counts by (stand cell, range): valid while frontierMap() keeps every cell
+  /// of the entry's (2 range + 1)^2 window (dropVisibleCache()).
+  struct VisibleEntry {
+    std::size_t cap = 0, count = 0;
+  };
+  mutable std::unordered_map<std::uint64_t, VisibleEntry> visible_cache_;
+  void dropVisibleCache(const MapDelta& raw_delta, const MapDelta& work_delta);
   /// onwardTours() over the chosen members (not regions): the others get the longest tour.
   std::vector<double> memberTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   /// viewpoint.tour_warm_start: onwardTourLengths() over `d`, with the first stop of last_tour_'s

@@ -25,6 +25,7 @@ gvd:
   coverage: true  # coverage map M_c on
   open_space_nodes: true  # nodes of radius r_max in open space
   resample_dense_window: true  # revisit uncovered cells of M_high every cycle
+  coarse_first_cells: 1  # > 1: evaluate this coarser lattice first, then the fine cells left uncovered
 connectivity:
   cache_capacity: 100000  # LRU connectivity cache entries
   bucket_cells: 16  # invalidation bucket side [cells]

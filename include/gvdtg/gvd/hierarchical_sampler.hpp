@@ -32,6 +32,10 @@ struct SamplerParams {
   bool coverage = true;           ///< false: no coverage map, every candidate is evaluated
   bool open_space_nodes = true;   ///< a candidate with no obstacle within r_max becomes a node of radius r_max
   bool resample_dense_window = true;  ///< revisit uncovered cells of M_high every update
+  /// > 1 (with coverage): a pass first evaluates and adds the candidates on this coarser lattice
+  /// [cells], then only the fine candidates the new disks left uncovered; <= 1: one pass (the
+  /// default: 4 cuts S4's GVD p95 ~8x but explores slower, docs/PERFORMANCE.md "Session 8").
+  int coarse_first_cells = 1;
   std::uint32_t seed = 0;         ///< seed of the shuffled visiting order
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
@@ -114,6 +118,8 @@ class HierarchicalSampler {
   };
   enum class Eval { Rejected, Proposed, Covered };
   void sampleRects(const std::vector<CellRect>& rects, int cycle);
+  /// Evaluates `cands` (in their order) and adds the proposals, largest radius first.
+  void evaluateAndAdd(const std::vector<CellIndex>& cands, int cycle);
   /// A proposal on cell c would be dropped by this pass: a node sits there or (coverage) a disk covers it.
   bool discardable(CellIndex c) const;
   /// Evaluates candidate c. With `defer`, stops with Covered (out.cell = the retracted point)

@@ -220,6 +220,7 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
 
 void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, int cycle) {
   std::vector<Proposal> props;
+  RetractedMemo memo;  // the map and the nodes do not change until the proposals are added
   for (std::size_t k = 0; k < cands.size(); ++k) {
     Proposal p;
     bool ok = false;
@@ -240,7 +241,7 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
       if (it->second.covered) ++stats_.covered;
     } else {
       Reads reads;
-      const Eval e = evaluate(cands[k], p, reads, true);
+      const Eval e = evaluate(cands[k], p, reads, true, nullptr, &memo);
       ok = e == Eval::Proposed;
       if (e == Eval::Covered) ++stats_.covered;
       if (in_dense) evals_[i] = CachedEval{ok, e == Eval::Covered, p.cell, p.r_cells, reads};
@@ -252,6 +253,7 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
   }
   stats_.candidates += cands.size();
   stats_.proposals += props.size();
+  for (const auto& [g, a] : memo) stats_.shared += a.uses - 1;
   // Largest radius first (paper: "according to radius priority"); ties keep the shuffled order.
   std::stable_sort(props.begin(), props.end(), [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
   for (const Proposal& p : props) {
@@ -268,7 +270,7 @@ bool HierarchicalSampler::discardable(CellIndex c) const {
 }
 
 HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& out, Reads& reads, bool defer,
-                                                        CellIndex* retracted) const {
+                                                        CellIndex* retracted, RetractedMemo* memo) const {
   // `reads` collects every cell the answer depends on (CachedEval): the candidate cell, the map
   // cells tested, and the boxes of the obstacle queries.
   using internal::ObstacleIndex;
@@ -329,8 +331,35 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     return Eval::Covered;
   }
   readObs(g.x, g.y, bd + 1.0 + 1e-6);
+  if (memo == nullptr) return evaluateRetracted(g, bd, out, reads);
+  // Many candidates of a pass retract to the same point; its answer is computed once.
+  auto [it, fresh] = memo->try_emplace(map_.index(g));
+  RetractedAnswer& a = it->second;
+  if (fresh) {
+    Proposal p{g, 0.0, 0};
+    a.e = evaluateRetracted(g, bd, p, a.reads);
+    a.r_cells = p.r_cells;
+  }
+  ++a.uses;
+  reads.obstacles = reads.obstacles.united(a.reads.obstacles);
+  reads.cells = reads.cells.united(a.reads.cells);
+  if (a.e == Eval::Proposed) {
+    out.cell = g;
+    out.r_cells = a.r_cells;
+  }
+  return a.e;
+}
+
+HierarchicalSampler::Eval HierarchicalSampler::evaluateRetracted(CellIndex g, double bd, Proposal& out,
+                                                                 Reads& reads) const {
+  // The true clearance of g is within bd + 1/√2 (g is b rounded), so the query below finds it
+  // whatever bd is: the answer, and what it reads, depend on g alone.
   const auto ng = obstacles_->nearest(g.x, g.y, bd + 1.0 + 1e-6);
-  if (!ng.found || ng.distance >= r_max_c_) return open(g);
+  if (!ng.found || ng.distance >= r_max_c_) {
+    out.cell = g;
+    out.r_cells = r_max_c_;
+    return params_.open_space_nodes ? Eval::Proposed : Eval::Rejected;
+  }
   if (ng.distance <= r_min_c_ + kEps) return Eval::Rejected;
   if (!isGvdPoint(g, ng.distance, reads)) return Eval::Rejected;
   out.cell = g;

@@ -357,7 +357,7 @@ TEST(SamplerTest, IncrementalRevealKeepsEveryPropertyAndCoversTheMap) {
 // M_high in place; random obstacle cells appear and vanish near the robot (bucket lists are
 // reordered by erasures, which changes how ties between equidistant obstacles resolve).
 TEST(SamplerTest, CachedDenseEvaluationsEqualFreshOnes) {
-  std::size_t reused = 0;
+  std::size_t reused = 0, shared = 0;
   for (std::uint32_t seed = 41; seed <= 43; ++seed) {
     const OccupancyGrid truth = randomWorld(seed, 220, 180, 120);
     OccupancyGrid known(truth.width(), truth.height(), kRes);
@@ -385,9 +385,11 @@ TEST(SamplerTest, CachedDenseEvaluationsEqualFreshOnes) {
       SCOPED_TRACE("seed " + std::to_string(seed) + " cycle " + std::to_string(cycle));
       ASSERT_EQ(s.staleCachedEvaluations(), 0u);
       reused += s.lastStats().cached;
+      shared += s.lastStats().shared;
     }
   }
   EXPECT_GT(reused, 0u);  // the cache was exercised
+  EXPECT_GT(shared, 0u);  // and so was the pass's memo of retracted points (cached entries computed through it)
 }
 
 TEST(SamplerTest, GeometryChangeRebuilds) {

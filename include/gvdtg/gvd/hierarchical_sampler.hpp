@@ -47,6 +47,7 @@ struct SamplerStats {
   std::size_t proposals = 0;   ///< candidates that yielded a node proposal
   std::size_t cached = 0;      ///< candidates whose evaluation was reused (nothing it read changed)
   std::size_t covered = 0;     ///< candidates whose retraction ended on a covered cell (not finished: discarded anyway)
+  std::size_t shared = 0;      ///< evaluated candidates whose retracted point an earlier one of the pass had answered
   std::vector<int> added;      ///< ids born in the last update, ascending
   std::vector<int> removed;    ///< ids removed in the last update, ascending
 };
@@ -125,7 +126,20 @@ class HierarchicalSampler {
   /// Evaluates candidate c. With `defer`, stops with Covered (out.cell = the retracted point)
   /// once that point is discardable(): whatever the rest would answer, this pass drops it, since
   /// nodes and coverage only grow during a pass. `retracted`, if given, receives that point.
-  Eval evaluate(CellIndex c, Proposal& out, Reads& reads, bool defer, CellIndex* retracted = nullptr) const;
+  /// The answer at a retracted point (evaluateRetracted) and what it read, kept for one pass.
+  struct RetractedAnswer {
+    Eval e = Eval::Rejected;
+    double r_cells = 0.0;
+    Reads reads;
+    std::size_t uses = 0;  ///< candidates of the pass that retracted to this point
+  };
+  using RetractedMemo = std::unordered_map<std::size_t, RetractedAnswer>;
+  /// `memo`, if given, answers a retracted point already evaluated in this pass (same answer).
+  Eval evaluate(CellIndex c, Proposal& out, Reads& reads, bool defer, CellIndex* retracted = nullptr,
+                RetractedMemo* memo = nullptr) const;
+  /// The rest of evaluate() at retracted point g (clearance of the walk's end bd): open space,
+  /// too narrow, or a GVD point with the clearance as radius.
+  Eval evaluateRetracted(CellIndex g, double bd, Proposal& out, Reads& reads) const;
   bool isGvdPoint(CellIndex g, double d_min, Reads& reads) const;
   /// Drops the cached evaluations that read a cell changed in this update (`any`: every changed
   /// cell, `occ`: cells whose Occupied-ness changed) or whose candidate left M_high.

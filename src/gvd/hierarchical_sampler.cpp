@@ -220,7 +220,7 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
 
 void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, int cycle) {
   std::vector<Proposal> props;
-  RetractedMemo memo;  // the map and the nodes do not change until the proposals are added
+  PassMemo memo;
   for (std::size_t k = 0; k < cands.size(); ++k) {
     Proposal p;
     bool ok = false;
@@ -253,7 +253,7 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
   }
   stats_.candidates += cands.size();
   stats_.proposals += props.size();
-  for (const auto& [g, a] : memo) stats_.shared += a.uses - 1;
+  for (const auto& [g, a] : memo.retracted) stats_.shared += a.uses - 1;
   // Largest radius first (paper: "according to radius priority"); ties keep the shuffled order.
   std::stable_sort(props.begin(), props.end(), [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
   for (const Proposal& p : props) {
@@ -270,7 +270,7 @@ bool HierarchicalSampler::discardable(CellIndex c) const {
 }
 
 HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& out, Reads& reads, bool defer,
-                                                        CellIndex* retracted, RetractedMemo* memo) const {
+                                                        CellIndex* retracted, PassMemo* memo) const {
   // `reads` collects every cell the answer depends on (CachedEval): the candidate cell, the map
   // cells tested, and the boxes of the obstacle queries.
   using internal::ObstacleIndex;
@@ -307,17 +307,19 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     readCell(qc);
     if (!map_.isFree(qc.x, qc.y)) break;
     readObs(qx, qy, dq + 1.0 + 1e-6);
-    const auto nq = obstacles_->nearest(qx, qy, dq + 1.0 + 1e-6);
-    if (!nq.found) break;
-    if (nq.distance < dq + 0.5) {
-      if (nq.distance > bd) {
+    const double nq = memo != nullptr && qx == qc.x && qy == qc.y
+                          ? stepClearance(qc, dq + 1.0 + 1e-6, *memo)
+                          : obstacles_->nearest(qx, qy, dq + 1.0 + 1e-6).distance;
+    if (!std::isfinite(nq)) break;  // none within the bound
+    if (nq < dq + 0.5) {
+      if (nq > bd) {
         bx = qx;
         by = qy;
-        bd = nq.distance;
+        bd = nq;
       }
       break;
     }
-    dq = bd = nq.distance;
+    dq = bd = nq;
     bx = qx;
     by = qy;
     if (dq >= r_max_c_) break;
@@ -333,7 +335,7 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
   readObs(g.x, g.y, bd + 1.0 + 1e-6);
   if (memo == nullptr) return evaluateRetracted(g, bd, out, reads);
   // Many candidates of a pass retract to the same point; its answer is computed once.
-  auto [it, fresh] = memo->try_emplace(map_.index(g));
+  auto [it, fresh] = memo->retracted.try_emplace(map_.index(g));
   RetractedAnswer& a = it->second;
   if (fresh) {
     Proposal p{g, 0.0, 0};
@@ -348,6 +350,21 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     out.r_cells = a.r_cells;
   }
   return a.e;
+}
+
+double HierarchicalSampler::stepClearance(CellIndex c, double bound, PassMemo& memo) const {
+  auto [it, fresh] = memo.steps.try_emplace(map_.index(c));
+  PassMemo::Step& s = it->second;
+  if (!fresh && (s.found || bound <= s.bound)) {
+    // The same doubles as nearest(): d2 = dx² + dy², found when d2 <= bound², distance sqrt(d2).
+    if (!s.found) return std::numeric_limits<double>::infinity();
+    const double dx = s.cell.x - c.x, dy = s.cell.y - c.y;
+    const double d2 = dx * dx + dy * dy;
+    return d2 <= bound * bound ? std::sqrt(d2) : std::numeric_limits<double>::infinity();
+  }
+  const auto n = obstacles_->nearest(c.x, c.y, bound);
+  s = {n.cell, bound, n.found};
+  return n.found ? n.distance : std::numeric_limits<double>::infinity();
 }
 
 HierarchicalSampler::Eval HierarchicalSampler::evaluateRetracted(CellIndex g, double bd, Proposal& out,

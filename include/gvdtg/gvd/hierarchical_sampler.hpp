@@ -133,10 +133,25 @@ class HierarchicalSampler {
     Reads reads;
     std::size_t uses = 0;  ///< candidates of the pass that retracted to this point
   };
-  using RetractedMemo = std::unordered_map<std::size_t, RetractedAnswer>;
-  /// `memo`, if given, answers a retracted point already evaluated in this pass (same answer).
+  /// What one pass has computed, by cell index (the map and the nodes do not change until its
+  /// proposals are added): the answers at retracted points, and the nearest obstacle to the
+  /// retraction steps that fall on a cell centre (walks away from an axis-aligned wall do, and
+  /// many of them share their steps).
+  struct PassMemo {
+    std::unordered_map<std::size_t, RetractedAnswer> retracted;
+    struct Step {
+      CellIndex cell;        ///< the nearest obstacle, if found within `bound`
+      double bound = 0.0;    ///< the largest bound asked so far
+      bool found = false;
+    };
+    std::unordered_map<std::size_t, Step> steps;
+  };
+  /// `memo`, if given, answers what this pass already computed (the same answers and reads).
   Eval evaluate(CellIndex c, Proposal& out, Reads& reads, bool defer, CellIndex* retracted = nullptr,
-                RetractedMemo* memo = nullptr) const;
+                PassMemo* memo = nullptr) const;
+  /// obstacles_->nearest(cell centre c, bound), through `memo`: the nearest obstacle within a
+  /// bound does not depend on the bound once it lies within it (ties: the first in bucket order).
+  double stepClearance(CellIndex c, double bound, PassMemo& memo) const;
   /// The rest of evaluate() at retracted point g (clearance of the walk's end bd): open space,
   /// too narrow, or a GVD point with the clearance as radius.
   Eval evaluateRetracted(CellIndex g, double bd, Proposal& out, Reads& reads) const;

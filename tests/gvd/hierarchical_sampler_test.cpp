@@ -392,6 +392,33 @@ TEST(SamplerTest, CachedDenseEvaluationsEqualFreshOnes) {
   EXPECT_GT(shared, 0u);  // and so was the pass's memo of retracted points (cached entries computed through it)
 }
 
+// In open space the retraction walks are long, and many candidates of a pass retract to the same
+// points. Every cached answer, computed through the pass memo, must equal an evaluation without
+// it (staleCachedEvaluations()), also after obstacles appear and vanish.
+TEST(SamplerTest, OpenSpaceCachedEvaluationsEqualFreshOnes) {
+  for (std::uint32_t seed = 51; seed <= 53; ++seed) {
+    OccupancyGrid g = randomWorld(seed, 240, 200, 6);  // a few obstacles: walks of up to ~70 steps
+    HierarchicalSampler s(SamplerParams{.dense_window_m = 10.0, .seed = seed});
+    s.rebuild(g, poseAt(g, 120, 100), 0);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ASSERT_EQ(s.staleCachedEvaluations(), 0u);
+    expectValidNodes(s, g);
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> near(-90, 90);
+    for (int cycle = 1; cycle <= 4; ++cycle) {
+      OccupancyGrid next = g;
+      for (int k = 0; k < 3; ++k) {  // small obstacles appear and vanish near the robot
+        const int x = 120 + near(rng), y = 100 + near(rng);
+        if (next.inBounds(x, y)) next(x, y) = next(x, y) == CellState::Occupied ? CellState::Free : CellState::Occupied;
+      }
+      s.update(next, diff(g, next), poseAt(next, 120, 100), cycle);
+      g = next;
+      ASSERT_EQ(s.staleCachedEvaluations(), 0u) << "cycle " << cycle;
+      expectValidNodes(s, g);
+    }
+  }
+}
+
 TEST(SamplerTest, GeometryChangeRebuilds) {
   HierarchicalSampler s;
   const OccupancyGrid a = randomWorld(3, 100, 100, 30);

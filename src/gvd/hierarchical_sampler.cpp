@@ -281,20 +281,15 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
   readCell(c);
   const int r0 = std::max(1, static_cast<int>(std::floor(r_min_c_)));
   const int r_cap = static_cast<int>(std::ceil(r_max_c_));
-  auto open = [&](CellIndex at) {
-    out.cell = at;
-    out.r_cells = r_max_c_;
-    return params_.open_space_nodes ? Eval::Proposed : Eval::Rejected;
-  };
   // Growing square window (the paper's Manhattan/Chebyshev estimate), then the exact distance.
   const auto reach = obstacles_->chebyshevReach(c.x, c.y, r0, params_.dr_cells, r_cap);
   const int reach_r = reach ? *reach : r_cap;
   reads.obstacles = reads.obstacles.united(CellRect{c.x - reach_r, c.y - reach_r, c.x + reach_r + 1, c.y + reach_r + 1});
-  if (!reach) return open(c);
+  if (!reach) return openSpace(c, out);
   readObs(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
   const auto n0 = obstacles_->nearest(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
   if (!n0.found) return Eval::Rejected;
-  if (n0.distance >= r_max_c_) return open(c);
+  if (n0.distance >= r_max_c_) return openSpace(c, out);
   if (n0.distance <= kEps) return Eval::Rejected;
   // Retraction: walk away from the nearest obstacle while the clearance keeps growing, i.e. up
   // to the bisector between it and the first obstacle on the other side.
@@ -367,16 +362,18 @@ double HierarchicalSampler::stepClearance(CellIndex c, double bound, PassMemo& m
   return n.found ? n.distance : std::numeric_limits<double>::infinity();
 }
 
+HierarchicalSampler::Eval HierarchicalSampler::openSpace(CellIndex at, Proposal& out) const {
+  out.cell = at;
+  out.r_cells = r_max_c_;
+  return params_.open_space_nodes ? Eval::Proposed : Eval::Rejected;
+}
+
 HierarchicalSampler::Eval HierarchicalSampler::evaluateRetracted(CellIndex g, double bd, Proposal& out,
                                                                  Reads& reads) const {
   // The true clearance of g is within bd + 1/√2 (g is b rounded), so the query below finds it
   // whatever bd is: the answer, and what it reads, depend on g alone.
   const auto ng = obstacles_->nearest(g.x, g.y, bd + 1.0 + 1e-6);
-  if (!ng.found || ng.distance >= r_max_c_) {
-    out.cell = g;
-    out.r_cells = r_max_c_;
-    return params_.open_space_nodes ? Eval::Proposed : Eval::Rejected;
-  }
+  if (!ng.found || ng.distance >= r_max_c_) return openSpace(g, out);
   if (ng.distance <= r_min_c_ + kEps) return Eval::Rejected;
   if (!isGvdPoint(g, ng.distance, reads)) return Eval::Rejected;
   out.cell = g;

@@ -34,7 +34,7 @@ struct SamplerParams {
   bool resample_dense_window = true;  ///< revisit uncovered cells of M_high every update
   /// > 1 (with coverage): a pass first evaluates and adds the candidates on this coarser lattice
   /// [cells], then only the fine candidates the new disks left uncovered; <= 1: one pass (the
-  /// default: 4 cuts S4's GVD p95 ~8x but explores slower, docs/PERFORMANCE.md "Session 8").
+  /// default: 4 cuts S4's GVD p95 ~8x but explores slower, docs/PERFORMANCE.md "Sessions 8-9").
   int coarse_first_cells = 1;
   std::uint32_t seed = 0;         ///< seed of the shuffled visiting order
   /// @throw InvalidParamsError naming the field and value.
@@ -123,9 +123,6 @@ class HierarchicalSampler {
   void evaluateAndAdd(const std::vector<CellIndex>& cands, int cycle);
   /// A proposal on cell c would be dropped by this pass: a node sits there or (coverage) a disk covers it.
   bool discardable(CellIndex c) const;
-  /// Evaluates candidate c. With `defer`, stops with Covered (out.cell = the retracted point)
-  /// once that point is discardable(): whatever the rest would answer, this pass drops it, since
-  /// nodes and coverage only grow during a pass. `retracted`, if given, receives that point.
   /// The answer at a retracted point (evaluateRetracted) and what it read, kept for one pass.
   struct RetractedAnswer {
     Eval e = Eval::Rejected;
@@ -146,6 +143,9 @@ class HierarchicalSampler {
     };
     std::unordered_map<std::size_t, Step> steps;
   };
+  /// Evaluates candidate c. With `defer`, stops with Covered (out.cell = the retracted point)
+  /// once that point is discardable(): whatever the rest would answer, this pass drops it, since
+  /// nodes and coverage only grow during a pass. `retracted`, if given, receives that point.
   /// `memo`, if given, answers what this pass already computed (the same answers and reads).
   Eval evaluate(CellIndex c, Proposal& out, Reads& reads, bool defer, CellIndex* retracted = nullptr,
                 PassMemo* memo = nullptr) const;
@@ -155,6 +155,9 @@ class HierarchicalSampler {
   /// The rest of evaluate() at retracted point g (clearance of the walk's end bd): open space,
   /// too narrow, or a GVD point with the clearance as radius.
   Eval evaluateRetracted(CellIndex g, double bd, Proposal& out, Reads& reads) const;
+  /// A candidate or retracted point `at` with no obstacle within r_max: a node of radius r_max
+  /// there (`open_space_nodes`), else rejected.
+  Eval openSpace(CellIndex at, Proposal& out) const;
   bool isGvdPoint(CellIndex g, double d_min, Reads& reads) const;
   /// Drops the cached evaluations that read a cell changed in this update (`any`: every changed
   /// cell, `occ`: cells whose Occupied-ness changed) or whose candidate left M_high.

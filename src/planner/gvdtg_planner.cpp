@@ -27,12 +27,6 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-double polylineLength(const std::vector<Point2>& p) {
-  double len = 0.0;
-  for (std::size_t i = 1; i < p.size(); ++i) len += distance(p[i - 1], p[i]);
-  return len;
-}
-
 // True when the bare robot disk, swept along [a, b] (sampled every quarter cell), keeps off every
 // Occupied or Unknown cell square of `g`: the test of a first leg that starts inside the
 // oracle's inflation band (where the oracle's conservative mask refuses every line).
@@ -60,12 +54,23 @@ bool diskLegClear(const OccupancyGrid& g, Point2 a, Point2 b, double radius_m) {
 }
 
 // First point of a route at least `min_d` from its start: the direction the robot must turn to.
-Point2 headingPoint(const std::vector<Point2>& route, double min_d) {
-  for (const Point2& p : route) {
-    if (distance(p, route.front()) >= min_d) return p;
+// What the cost reads of a graph route, fed its points in order: polylineLength(route),
+// route[size - 2], and the first point 0.25 m or more from the first (else the last).
+struct RouteSummary {
+  static constexpr double kHeadingM = 0.25;
+  std::size_t points = 0;
+  Point2 front, last, before_last;
+  double length_m = 0.0;
+  std::optional<Point2> heading;
+  void operator()(Point2 p) {
+    if (points == 0) front = p;
+    else length_m += distance(last, p);
+    if (!heading && distance(p, front) >= kHeadingM) heading = p;
+    before_last = last;
+    last = p;
+    ++points;
   }
-  return route.back();
-}
+};
 
 }  // namespace
 
@@ -496,7 +501,8 @@ std::vector<topology::VertexRef> GvdtgPlanner::attachOptions(int node_id, Point2
 }
 
 std::optional<topology::VertexRef> GvdtgPlanner::tourAnchor(const topology::ShortestPathTree& tree, int node_id,
-                                                             Point2 stand) {
+                                                             Point2 stand,
+                                                             const std::vector<topology::VertexRef>& options) {
   const topology::VertexRef own{topology::VertexType::Gvd, node_id};
   if (graph_.hasVertex(own) && std::isfinite(tree.distanceTo(own)) && distance(graph_.position(own), stand) < 1e-9) {
     return own;
@@ -506,7 +512,7 @@ std::optional<topology::VertexRef> GvdtgPlanner::tourAnchor(const topology::Shor
   // stops stay put from one tick to the next.
   std::optional<topology::VertexRef> best;
   double best_d = std::numeric_limits<double>::infinity();
-  for (const topology::VertexRef& v : attachOptions(node_id, stand)) {
+  for (const topology::VertexRef& v : options) {
     if (!graph_.hasVertex(v) || !std::isfinite(tree.distanceTo(v))) continue;
     const double d = distance(graph_.position(v), stand);
     if (d < best_d && oracle_.connected(graph_.position(v), stand)) {
@@ -517,18 +523,17 @@ std::optional<topology::VertexRef> GvdtgPlanner::tourAnchor(const topology::Shor
   return best;
 }
 
-std::optional<topology::GraphPath> GvdtgPlanner::routeTo(const topology::ShortestPathTree& tree, int node_id,
-                                                          Point2 stand) {
+std::optional<GvdtgPlanner::RouteEnd> GvdtgPlanner::routeEnd(const topology::ShortestPathTree& tree, int node_id,
+                                                             Point2 stand,
+                                                             const std::vector<topology::VertexRef>& options) {
   using topology::VertexRef;
   using topology::VertexType;
   const VertexRef own{VertexType::Gvd, node_id};
   if (graph_.hasVertex(own) && std::isfinite(tree.distanceTo(own)) && distance(graph_.position(own), stand) < 1e-9) {
-    topology::GraphPath gp = graph_.pathTo(tree, own);
-    if (gp.found) return gp;
+    return RouteEnd{own, true};
   }
   // Attach the stand point to the reachable graph vertex that minimises route + final leg:
   // its own topological centre or one of the nearest GVD nodes, by a connected straight leg.
-  const std::vector<VertexRef> options = attachOptions(node_id, stand);
   std::optional<VertexRef> best;
   double best_cost = std::numeric_limits<double>::infinity();
   for (const VertexRef& v : options) {
@@ -542,11 +547,7 @@ std::optional<topology::GraphPath> GvdtgPlanner::routeTo(const topology::Shortes
     }
   }
   if (!best) return std::nullopt;
-  topology::GraphPath gp = graph_.pathTo(tree, *best);
-  if (!gp.found) return std::nullopt;
-  gp.polyline.push_back(stand);
-  gp.length_m += distance(graph_.position(*best), stand);
-  return gp;
+  return RouteEnd{*best, false};
 }
 
 std::optional<std::vector<Point2>> GvdtgPlanner::trimmedLastPath(Point2 robot, Point2 goal) {
@@ -835,14 +836,26 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
     TargetCost cost;
     std::vector<Point2> route;
     std::optional<topology::VertexRef> anchor;  // last graph vertex of a graph route to the target
+    std::optional<RouteEnd> end;                // a graph route's end; `route` is then built for the pick only
     bool pocket = false;                        // deferred, see ViewpointParams::minor_gain_m2
   };
   std::vector<Scored> scored;
   std::vector<Point2> unreachable;
   int skipped_visited = 0;
+  Point2 src;
+  topology::ShortestPathTree tree;
+  // The points of a graph route to `stand`, in order: the robot when it plans from an escape
+  // cell, the tree's route to the end vertex, then `stand` unless the route ends on it. Returns
+  // the route's topological centres.
+  auto walkRoute = [&](const RouteEnd& end, Point2 stand, auto&& f) {
+    if (src != robot.position()) f(robot.position());
+    const int topo = graph_.forEachPathPoint(tree, end.vertex, f);
+    if (!end.own) f(stand);
+    return topo;
+  };
   if (!frontier_ids.empty() && src_cell) {
-    const Point2 src = *src_cell == work.worldToCell(robot.position()) ? robot.position() : work.cellToWorld(*src_cell);
-    const topology::ShortestPathTree tree = graph_.shortestPaths(src, oracle_);
+    src = *src_cell == work.worldToCell(robot.position()) ? robot.position() : work.cellToWorld(*src_cell);
+    tree = graph_.shortestPaths(src, oracle_);
     // A target the robot stands at is visited (recorded once per point: a robot parked at a
     // frontier used to add it every cycle); one near a visited point is not a target again.
     auto visited = [&](Point2 target) {
@@ -866,24 +879,26 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
         sc.cost.theta_t = headingChange(robot, stand);
         sc.route = {robot.position(), stand};
         if (src != robot.position()) sc.route.insert(sc.route.begin() + 1, src);
-        if (params_.viewpoint.tour) sc.anchor = tourAnchor(tree, node_id, stand);
+        if (params_.viewpoint.tour) sc.anchor = tourAnchor(tree, node_id, stand, attachOptions(node_id, stand));
         return sc;
       }
-      std::optional<topology::GraphPath> gp = routeTo(tree, node_id, stand);
-      if (!gp) return std::nullopt;
-      if (params_.viewpoint.tour) sc.anchor = tourAnchor(tree, node_id, stand);
-      sc.route = std::move(gp->polyline);
-      if (src != robot.position()) sc.route.insert(sc.route.begin(), robot.position());
-      sc.cost.t = polylineLength(sc.route);
-      sc.cost.n = gp->topo_nodes;
+      const std::vector<topology::VertexRef> options = attachOptions(node_id, stand);
+      sc.end = routeEnd(tree, node_id, stand, options);
+      if (!sc.end) return std::nullopt;
+      if (params_.viewpoint.tour) sc.anchor = tourAnchor(tree, node_id, stand, options);
+      // The route's length, last leg and heading point, summed point by point as over the
+      // built polyline (the same additions in the same order).
+      RouteSummary sum;
+      sc.cost.n = walkRoute(*sc.end, stand, sum);
+      sc.cost.t = sum.length_m;
       const int label = node_id >= 0 ? clusters_.labelOf(node_id) : -1;
       const auto centre = label >= 0 ? clusters_.topoNode(label) : std::nullopt;
       if (node_id < 0) {
-        sc.cost.d_e = sc.route.size() >= 2 ? distance(sc.route[sc.route.size() - 2], stand) : 0.0;
+        sc.cost.d_e = sum.points >= 2 ? distance(sum.before_last, stand) : 0.0;
       } else {
         sc.cost.d_e = centre ? distance(centre->position, stand) : 0.0;
       }
-      sc.cost.theta_t = headingChange(robot, headingPoint(sc.route, 0.25));
+      sc.cost.theta_t = headingChange(robot, sum.heading.value_or(sum.last));
       return sc;
     };
     for (const int id : frontier_ids) {
@@ -989,6 +1004,9 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   std::optional<std::vector<Point2>> kept;
   if (!last_path_.empty() && distance(last_path_.back(), plan.goal) < params_.viewpoint.same_target_m) {
     kept = trimmedLastPath(robot.position(), plan.goal);
+  }
+  if (!kept && scored[*pick].end) {
+    walkRoute(*scored[*pick].end, plan.goal, [&](Point2 p) { scored[*pick].route.push_back(p); });
   }
   plan.path = kept ? *kept : refinePath(scored[*pick].route);
   last_path_ = plan.path;

@@ -69,8 +69,8 @@ void TopoGraphParams::validate() const {
 }
 
 double ShortestPathTree::distanceTo(VertexRef v) const {
-  auto it = dist_parent.find(TopoGraph::keyOf(v));
-  return it == dist_parent.end() ? std::numeric_limits<double>::infinity() : attach_length_m + it->second.first;
+  const int i = graph ? graph->denseOf(TopoGraph::keyOf(v)) : -1;
+  return i < 0 ? std::numeric_limits<double>::infinity() : attach_length_m + dist[static_cast<std::size_t>(i)];
 }
 
 TopoGraph::TopoGraph(TopoGraphParams params) : params_(params) { params_.validate(); }
@@ -342,6 +342,7 @@ const GraphStats& TopoGraph::update(const MeanShift& clusters, const std::vector
                                     const std::vector<int>& removed, const MapDelta& mask_delta,
                                     ConnectivityOracle& oracle) {
   if (mask_delta.full_reset && !adjacency_.empty()) return rebuild(clusters, oracle);
+  ++version_;  // arrays() are rebuilt after any update
   stats_ = {};
   for (const int id : removed) {
     removeVertex(keyOf({VertexType::Gvd, id}));
@@ -470,25 +471,64 @@ bool TopoGraph::attachSource(Point2 from, ConnectivityOracle& oracle, ShortestPa
   }
 }
 
+std::shared_ptr<const GraphArrays> TopoGraph::arrays() const {
+  if (arrays_ && arrays_version_ == version_) return arrays_;
+  auto g = std::make_shared<GraphArrays>();
+  g->keys.reserve(adjacency_.size());
+  std::uint32_t max_key = 0;
+  for (const auto& [k, adj] : adjacency_) {
+    g->keys.push_back(k);
+    max_key = std::max(max_key, k);
+  }
+  g->dense_of_key.assign(g->keys.empty() ? 0 : static_cast<std::size_t>(max_key) + 1, -1);
+  for (std::size_t i = 0; i < g->keys.size(); ++i) g->dense_of_key[g->keys[i]] = static_cast<int>(i);
+  g->start.reserve(g->keys.size() + 1);
+  g->start.push_back(0);
+  g->to.reserve(2 * edges_.size());
+  g->len.reserve(2 * edges_.size());
+  for (const std::uint32_t k : g->keys) {
+    for (const std::uint32_t w : adjacency_.at(k)) {
+      g->to.push_back(g->dense_of_key[w]);
+      g->len.push_back(edges_.at(pairKey(k, w)).length_m);
+    }
+    g->start.push_back(static_cast<int>(g->to.size()));
+  }
+  arrays_ = std::move(g);
+  arrays_version_ = version_;
+  return arrays_;
+}
+
 ShortestPathTree TopoGraph::shortestPaths(Point2 from, ConnectivityOracle& oracle) const {
   ShortestPathTree tree;
   if (!attachSource(from, oracle, tree)) return tree;
+  tree.graph = arrays();
+  const GraphArrays& g = *tree.graph;
+  const std::size_t n = g.keys.size();
+  tree.dist.assign(n, std::numeric_limits<double>::infinity());
+  tree.parent.assign(n, -1);
+  std::vector<std::uint8_t> done(n, 0);
+  // Ordered by (distance, vertex key), and relaxing in adjacency-set order with a strict
+  // improvement, as the hash-map version this replaced: ties resolve the same way.
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   const std::uint32_t s = keyOf(tree.attach);
-  tree.dist_parent[s] = {0.0, s};
+  tree.dist[static_cast<std::size_t>(g.denseOf(s))] = 0.0;
+  tree.reached = 1;
   open.push({0.0, s});
-  std::unordered_set<std::uint32_t> done;
   while (!open.empty()) {
     const auto [d, v] = open.top();
     open.pop();
-    if (!done.insert(v).second) continue;
-    for (const std::uint32_t w : adjacency_.at(v)) {
-      const double nd = d + edges_.at(pairKey(v, w)).length_m;
-      auto it = tree.dist_parent.find(w);
-      if (it == tree.dist_parent.end() || nd < it->second.first) {
-        tree.dist_parent[w] = {nd, v};
-        open.push({nd, w});
+    const auto vi = static_cast<std::size_t>(g.dense_of_key[v]);
+    if (done[vi]) continue;
+    done[vi] = 1;
+    for (int e = g.start[vi]; e < g.start[vi + 1]; ++e) {
+      const auto wi = static_cast<std::size_t>(g.to[static_cast<std::size_t>(e)]);
+      const double nd = d + g.len[static_cast<std::size_t>(e)];
+      if (nd < tree.dist[wi]) {
+        if (tree.dist[wi] == std::numeric_limits<double>::infinity()) ++tree.reached;
+        tree.dist[wi] = nd;
+        tree.parent[wi] = static_cast<int>(vi);
+        open.push({nd, g.keys[wi]});
       }
     }
   }
@@ -506,26 +546,13 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
   std::vector<std::vector<double>> out(sources.size());
   for (std::size_t s = 0; s < sources.size(); ++s) out[s].assign(targets[s].size(), kInf);
   if (sources.empty()) return out;
-  // Snapshot: dense vertex numbers, adjacency in CSR form with the edge lengths. Dijkstra's
-  // settled distances are min over neighbours of fl(d(u) + length), whatever the order the
-  // neighbours are relaxed in, so they equal shortestPaths()'s.
-  std::unordered_map<std::uint32_t, int> dense;
-  dense.reserve(adjacency_.size());
-  std::vector<int> start{0};
-  std::vector<int> to;
-  std::vector<double> len;
-  for (const auto& [k, adj] : adjacency_) dense.emplace(k, static_cast<int>(dense.size()));
-  std::vector<std::uint32_t> keys(dense.size());
-  for (const auto& [k, i] : dense) keys[static_cast<std::size_t>(i)] = k;
-  start.reserve(keys.size() + 1);
-  for (const std::uint32_t k : keys) {
-    for (const std::uint32_t w : adjacency_.at(k)) {
-      to.push_back(dense.at(w));
-      len.push_back(edges_.at(pairKey(k, w)).length_m);
-    }
-    start.push_back(static_cast<int>(to.size()));
-  }
-  const std::size_t n = keys.size();
+  // Dijkstra's settled distances are min over neighbours of fl(d(u) + length), whatever the
+  // order the neighbours are relaxed in, so they equal shortestPaths()'s.
+  const std::shared_ptr<const GraphArrays> arr = arrays();
+  const std::vector<int>& start = arr->start;
+  const std::vector<int>& to = arr->to;
+  const std::vector<double>& len = arr->len;
+  const std::size_t n = arr->keys.size();
   std::vector<double> dist(n, kInf);
   std::vector<std::uint8_t> done(n, 0);
   std::vector<int> touched;
@@ -537,10 +564,10 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
     if (!attachSource(sources[s], oracle, tree)) continue;
     int left = 0;
     for (const VertexRef& t : targets[s]) {
-      auto it = dense.find(keyOf(t));
-      if (it != dense.end() && wanted[static_cast<std::size_t>(it->second)]++ == 0) ++left;
+      const int ti = arr->denseOf(keyOf(t));
+      if (ti >= 0 && wanted[static_cast<std::size_t>(ti)]++ == 0) ++left;
     }
-    const int src = dense.at(keyOf(tree.attach));
+    const int src = arr->denseOf(keyOf(tree.attach));
     dist[static_cast<std::size_t>(src)] = 0.0;
     touched.push_back(src);
     open.push({0.0, src});
@@ -562,14 +589,14 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
       }
     }
     for (std::size_t t = 0; t < targets[s].size(); ++t) {
-      auto it = dense.find(keyOf(targets[s][t]));
-      if (it == dense.end()) continue;
-      const auto ti = static_cast<std::size_t>(it->second);
+      const int tk = arr->denseOf(keyOf(targets[s][t]));
+      if (tk < 0) continue;
+      const auto ti = static_cast<std::size_t>(tk);
       if (done[ti]) out[s][t] = tree.attach_length_m + dist[ti];
     }
     for (const VertexRef& t : targets[s]) {
-      auto it = dense.find(keyOf(t));
-      if (it != dense.end()) wanted[static_cast<std::size_t>(it->second)] = 0;
+      const int ti = arr->denseOf(keyOf(t));
+      if (ti >= 0) wanted[static_cast<std::size_t>(ti)] = 0;
     }
     for (const int v : touched) {
       dist[static_cast<std::size_t>(v)] = kInf;
@@ -581,30 +608,25 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
   return out;
 }
 
+bool TopoGraph::routeKeys(const ShortestPathTree& tree, VertexRef to, std::vector<std::uint32_t>& seq) const {
+  seq.clear();
+  if (!tree.attached || !tree.graph) return false;
+  const GraphArrays& g = *tree.graph;
+  int v = g.denseOf(keyOf(to));
+  if (v < 0 || tree.dist[static_cast<std::size_t>(v)] == std::numeric_limits<double>::infinity()) return false;
+  for (; v >= 0; v = tree.parent[static_cast<std::size_t>(v)]) seq.push_back(g.keys[static_cast<std::size_t>(v)]);
+  std::reverse(seq.begin(), seq.end());
+  return true;
+}
+
 GraphPath TopoGraph::pathTo(const ShortestPathTree& tree, VertexRef to) const {
   GraphPath out;
-  if (!tree.attached) return out;
-  const std::uint32_t t = keyOf(to);
-  auto it = tree.dist_parent.find(t);
-  if (it == tree.dist_parent.end()) return out;
-  std::vector<std::uint32_t> seq{t};
-  while (seq.back() != keyOf(tree.attach)) seq.push_back(tree.dist_parent.at(seq.back()).second);
-  std::reverse(seq.begin(), seq.end());
+  const int topo = forEachPathPoint(tree, to, [&](Point2 p) { out.polyline.push_back(p); });
+  if (topo < 0) return out;
   out.found = true;
-  out.polyline = tree.attach_path;
-  for (std::size_t i = 1; i < seq.size(); ++i) {
-    const EdgeData& e = edges_.at(pairKey(seq[i - 1], seq[i]));
-    if (seq[i - 1] < seq[i]) {
-      for (const Point2& p : e.path) pushDistinct(out.polyline, p);
-    } else {
-      for (auto p = e.path.rbegin(); p != e.path.rend(); ++p) pushDistinct(out.polyline, *p);
-    }
-  }
+  out.topo_nodes = topo;
   out.length_m = polylineLength(out.polyline);
-  for (const std::uint32_t k : seq) {
-    out.vertices.push_back(refOf(k));
-    if (refOf(k).type == VertexType::Topo) ++out.topo_nodes;
-  }
+  for (const std::uint32_t k : route_scratch_) out.vertices.push_back(refOf(k));
   return out;
 }
 

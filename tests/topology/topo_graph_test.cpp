@@ -31,6 +31,30 @@ MeanShiftParams smallBandwidth(double r) {
   return p;
 }
 
+// arrays() describes the graph as it is now: one dense number per vertex, and per vertex exactly
+// its edges with their lengths.
+void expectArraysMatchGraph(const TopoGraph& graph) {
+  const std::shared_ptr<const GraphArrays> a = graph.arrays();
+  std::map<std::pair<std::uint32_t, std::uint32_t>, double> want, got;
+  std::set<std::uint32_t> vertices;
+  for (const Edge& e : graph.edges()) {
+    const auto ka = TopoGraph::keyOf(e.a), kb = TopoGraph::keyOf(e.b);
+    want[{ka, kb}] = want[{kb, ka}] = e.length_m;
+  }
+  ASSERT_EQ(a->start.size(), a->keys.size() + 1);
+  for (std::size_t v = 0; v < a->keys.size(); ++v) {
+    EXPECT_TRUE(graph.hasVertex(TopoGraph::refOf(a->keys[v])));
+    EXPECT_EQ(a->denseOf(a->keys[v]), static_cast<int>(v));
+    vertices.insert(a->keys[v]);
+    for (int e = a->start[v]; e < a->start[v + 1]; ++e) {
+      got[{a->keys[v], a->keys[static_cast<std::size_t>(a->to[static_cast<std::size_t>(e)])]}] = a->len[static_cast<std::size_t>(e)];
+    }
+  }
+  EXPECT_EQ(vertices.size(), a->keys.size());
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(graph.arrays(), a);  // kept while the graph does not change
+}
+
 void expectEdgesSafe(const TopoGraph& graph, const OccupancyGrid& g) {
   for (const Edge& e : graph.edges()) {
     ASSERT_GE(e.path.size(), 1u);
@@ -228,7 +252,7 @@ TEST(TopoGraphTest, DijkstraMatchesBellmanFordAndPathsAreConsistent) {
     }
     if (!relaxed) break;
   }
-  ASSERT_EQ(d.size(), tree.dist_parent.size());
+  ASSERT_EQ(d.size(), tree.reached);
   for (const auto& [k, dist] : d) {
     EXPECT_NEAR(tree.distanceTo(TopoGraph::refOf(k)), tree.attach_length_m + dist, 1e-9);
     const GraphPath p = graph.pathTo(tree, TopoGraph::refOf(k));
@@ -242,7 +266,12 @@ TEST(TopoGraphTest, DijkstraMatchesBellmanFordAndPathsAreConsistent) {
     EXPECT_EQ(p.topo_nodes, topo);
     EXPECT_EQ(p.vertices.front(), tree.attach);
     EXPECT_TRUE(testing::diskPathCollisionFree(g, p.polyline, kRobot));
+    // Streaming the route gives the polyline's points, and the same count of centres.
+    std::vector<Point2> streamed;
+    EXPECT_EQ(graph.forEachPathPoint(tree, TopoGraph::refOf(k), [&](Point2 q) { streamed.push_back(q); }), p.topo_nodes);
+    EXPECT_EQ(streamed, p.polyline);
   }
+  EXPECT_EQ(graph.forEachPathPoint(tree, {VertexType::Gvd, 99999}, [](Point2) {}), -1);
   // Unknown target, and a source in a blocked cell.
   EXPECT_FALSE(graph.pathTo(tree, {VertexType::Gvd, 99999}).found);
   EXPECT_FALSE(graph.shortestPaths(g.cellToWorld(CellIndex{0, 0}), o).attached);
@@ -328,6 +357,16 @@ TEST(TopoGraphTest, IncrementalExplorationMatchesFreeSpaceEveryCycle) {
     for (const int id : removed) held.erase(id);
     expectEdgesSafe(graph, known);
     expectConnectivityMatchesFreeSpace(graph, ms, o);
+    expectArraysMatchGraph(graph);
+  }
+  // Removals alone, one node at a time, on an unchanged map: the arrays follow each of them.
+  const MapDelta none;
+  for (int k = 0; k < 8 && !held.empty(); ++k) {
+    const int id = *held.begin();
+    ms.update({}, {id}, none, o);
+    graph.update(ms, {}, {id}, none, o);
+    held.erase(id);
+    expectArraysMatchGraph(graph);
   }
 }
 

@@ -110,9 +110,18 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::vector<topology::VertexRef> attachOptions(int node_id, Point2 stand) const;
   /// The tour's anchor of a stop: the reachable vertex nearest `stand` joined to it by a
   /// connected leg (node_id's own vertex when `stand` is on it); independent of the robot.
-  std::optional<topology::VertexRef> tourAnchor(const topology::ShortestPathTree& tree, int node_id, Point2 stand);
-  /// Graph route from the tree's source to `stand` (the stand point of GVD node `node_id`).
-  std::optional<topology::GraphPath> routeTo(const topology::ShortestPathTree& tree, int node_id, Point2 stand);
+  /// `options` = attachOptions(node_id, stand).
+  std::optional<topology::VertexRef> tourAnchor(const topology::ShortestPathTree& tree, int node_id, Point2 stand,
+                                                const std::vector<topology::VertexRef>& options);
+  /// Where a graph route from the tree's source to `stand` (the stand point of GVD node
+  /// `node_id`) leaves the graph: node_id's own vertex when `stand` is on it (`own`), else the
+  /// reachable option minimising route + straight connected leg. nullopt when none.
+  struct RouteEnd {
+    topology::VertexRef vertex;
+    bool own = false;
+  };
+  std::optional<RouteEnd> routeEnd(const topology::ShortestPathTree& tree, int node_id, Point2 stand,
+                                   const std::vector<topology::VertexRef>& options);
   std::optional<std::vector<Point2>> trimmedLastPath(Point2 robot, Point2 goal);
   std::optional<CellIndex> escapeCell(Point2 p) const;
   mutable std::vector<CellIndex> escape_offsets_;  // escapeCell()'s window, nearest first

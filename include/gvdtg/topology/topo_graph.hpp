@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -53,6 +54,20 @@ struct GraphPath {
   std::vector<VertexRef> vertices;    ///< attach vertex first, target last
 };
 
+/// The graph's adjacency as arrays: dense vertex numbers (in the order the vertex table iterates),
+/// each vertex's neighbours in the order its adjacency set iterates, with the edge lengths.
+/// TopoGraph builds it lazily and keeps it until the next update().
+struct GraphArrays {
+  std::vector<std::uint32_t> keys;   ///< dense number -> vertex key
+  std::vector<int> dense_of_key;     ///< vertex key -> dense number, -1 when not a vertex
+  std::vector<int> start;            ///< CSR: neighbours of v are to[start[v] .. start[v + 1])
+  std::vector<int> to;
+  std::vector<double> len;           ///< edge length [m], parallel to `to`
+  int denseOf(std::uint32_t key) const {
+    return key < dense_of_key.size() ? dense_of_key[key] : -1;
+  }
+};
+
 /// Single-source shortest paths from a world point (for costing many targets at once).
 struct ShortestPathTree {
   bool attached = false;              ///< the source reached some vertex by a straight connected segment
@@ -60,7 +75,10 @@ struct ShortestPathTree {
   VertexRef attach;
   double attach_length_m = 0.0;
   std::vector<Point2> attach_path;    ///< source → attach vertex
-  std::unordered_map<std::uint32_t, std::pair<double, std::uint32_t>> dist_parent;  ///< vertex key → (graph distance from attach [m], parent key)
+  std::shared_ptr<const GraphArrays> graph;  ///< the arrays the tree was computed on
+  std::vector<double> dist;           ///< by dense number: graph distance from attach [m], +inf when unreached
+  std::vector<int> parent;            ///< by dense number: the previous vertex on the route, -1 for attach / unreached
+  std::size_t reached = 0;            ///< vertices with a finite distance
   /// Route length from the source to `v` [m]; +inf when unreachable.
   double distanceTo(VertexRef v) const;
 };
@@ -113,6 +131,12 @@ class TopoGraph {
                                                  ConnectivityOracle& oracle) const;
   /// Route to `to` read from a tree computed by shortestPaths().
   GraphPath pathTo(const ShortestPathTree& tree, VertexRef to) const;
+  /// Calls f(p) for every point of pathTo(tree, to).polyline, in order, without building it.
+  /// Returns the route's topological centres (pathTo's topo_nodes), or -1 when there is no route.
+  template <class F>
+  int forEachPathPoint(const ShortestPathTree& tree, VertexRef to, F&& f) const;
+  /// The arrays of the current graph (rebuilt here when the graph changed since the last call).
+  std::shared_ptr<const GraphArrays> arrays() const;
 
   static std::uint32_t keyOf(VertexRef v) {
     return (static_cast<std::uint32_t>(v.id) << 1) | static_cast<std::uint32_t>(v.type);
@@ -139,6 +163,9 @@ class TopoGraph {
   void syncCentres(const MeanShift& clusters, ConnectivityOracle& oracle);
   void joinComponents(const MeanShift& clusters, ConnectivityOracle& oracle);
   bool attachSource(Point2 from, ConnectivityOracle& oracle, ShortestPathTree& tree) const;
+  /// Vertex keys of the tree's route to `to`, attach first; false when there is none.
+  bool routeKeys(const ShortestPathTree& tree, VertexRef to, std::vector<std::uint32_t>& seq) const;
+  const std::vector<Point2>& edgePath(std::uint32_t a, std::uint32_t b) const { return edges_.at(pairKey(a, b)).path; }
 
   TopoGraphParams params_;
   std::unordered_map<std::uint32_t, Point2> position_;
@@ -151,6 +178,38 @@ class TopoGraph {
   std::unordered_set<std::uint64_t> failed_astar_;  // (u, v) pairs A* failed on since the last map change
   double max_radius_m_ = 0.0;
   GraphStats stats_;
+  std::uint64_t version_ = 0;  // bumped by every update(), the one way the graph changes
+  mutable std::shared_ptr<const GraphArrays> arrays_;  // of version arrays_version_
+  mutable std::uint64_t arrays_version_ = 0;
+  mutable std::vector<std::uint32_t> route_scratch_;   // forEachPathPoint()
 };
+
+template <class F>
+int TopoGraph::forEachPathPoint(const ShortestPathTree& tree, VertexRef to, F&& f) const {
+  std::vector<std::uint32_t>& seq = route_scratch_;
+  if (!routeKeys(tree, to, seq)) return -1;
+  // pathTo(): the attach path, then each edge's points in travel order, a point equal to the
+  // previous one dropped.
+  bool any = false;
+  Point2 last;
+  auto emit = [&](Point2 p, bool distinct_only) {
+    if (distinct_only && any && last == p) return;
+    f(p);
+    last = p;
+    any = true;
+  };
+  for (const Point2& p : tree.attach_path) emit(p, false);
+  for (std::size_t i = 1; i < seq.size(); ++i) {
+    const std::vector<Point2>& path = edgePath(seq[i - 1], seq[i]);
+    if (seq[i - 1] < seq[i]) {
+      for (const Point2& p : path) emit(p, true);
+    } else {
+      for (auto p = path.rbegin(); p != path.rend(); ++p) emit(*p, true);
+    }
+  }
+  int topo = 0;
+  for (const std::uint32_t k : seq) topo += refOf(k).type == VertexType::Topo ? 1 : 0;
+  return topo;
+}
 
 }  // namespace gvdtg::topology

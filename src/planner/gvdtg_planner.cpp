@@ -585,7 +585,9 @@ void GvdtgPlanner::fillDebug(Plan& plan) const {
   DebugLayers& d = plan.debug;
   for (const GvdNode& n : sampler_.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
   for (const topology::TopoNode& t : clusters_.topoNodes(false)) d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
-  for (const topology::Edge& e : graph_.edges()) d.edges.push_back(e.path);
+  std::vector<topology::Edge> edges = graph_.edges();
+  d.edges.reserve(edges.size());
+  for (topology::Edge& e : edges) d.edges.push_back(std::move(e.path));  // one copy of each path, not two
   for (const int id : detector_.frontiers()) {
     if (const GvdNode* n = sampler_.node(id)) d.frontiers.push_back(n->position);
   }

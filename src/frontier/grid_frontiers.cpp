@@ -2,6 +2,7 @@
 #include "gvdtg/frontier/grid_frontiers.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace gvdtg::frontier {
 namespace {
@@ -70,9 +71,14 @@ void FrontierCells::update(const OccupancyGrid& map, const MapDelta& delta) {
       for (int x = 0; x < width_; ++x)
         if (isFrontierCell(map, x, y)) cells_.push_back(map.index(x, y));
     indexRows();
+    held_valid_ = false;
     return;
   }
   if (delta.changed.empty()) return;
+  for (const std::size_t i : delta.changed) {
+    const CellIndex c = map.cellOf(i);
+    pending_ = pending_.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
+  }
   // Cells within one cell of a change, re-tested; every other frontier cell kept its status.
   // A merge of the two sorted lists: O(frontier + change), no full sort.
   scratch_.clear();
@@ -105,59 +111,117 @@ void FrontierCells::indexRows() {
   for (std::size_t y = 1; y < row_start_.size(); ++y) row_start_[y] += row_start_[y - 1];
 }
 
-std::vector<FrontierGroup> FrontierCells::groups(const OccupancyGrid& map, double min_size_m) const {
-  // Same scan as findFrontierGroups(): groups start at the untaken frontier cells in row-major
-  // order and grow breadth-first, neighbours in the same (dy, dx) order as growGroup(). The
-  // neighbours' slots in cells_ come from one merge walk of each row with the rows beside it.
-  const std::size_t n = cells_.size();
-  const auto w = static_cast<std::size_t>(width_);
-  std::vector<std::int32_t>& nb = nb_;  // nb[9k + 3(dy + 1) + dx + 1] = slot of that neighbour
-  nb.assign(9 * n, -1);  // kept between calls: no large allocation per cycle
-  for (std::size_t y = 0; y < static_cast<std::size_t>(height_); ++y) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      if ((dy < 0 && y == 0) || (dy > 0 && y + 1 == static_cast<std::size_t>(height_))) continue;
-      const std::size_t ny = y + static_cast<std::size_t>(dy + 1) - 1;  // y + dy
-      const std::size_t base = ny * w;
-      std::size_t q = row_start_[ny];
-      const std::size_t end = row_start_[ny + 1];
-      for (std::size_t k = row_start_[y]; k < row_start_[y + 1]; ++k) {
-        const std::size_t x = cells_[k] - y * w;
-        while (q < end && cells_[q] - base + 1 < x) ++q;  // first cell of row ny at x - 1 or later
-        for (std::size_t t = q; t < end && cells_[t] - base <= x + 1; ++t) {
-          const int dx = static_cast<int>(cells_[t] - base) - static_cast<int>(x);
-          if (dx == 0 && dy == 0) continue;
-          nb[9 * k + static_cast<std::size_t>(3 * (dy + 1) + dx + 1)] = static_cast<std::int32_t>(t);
-        }
-      }
-    }
-  }
-  std::vector<FrontierGroup> out;
-  std::vector<std::uint8_t>& taken = taken_;
-  taken.assign(n, 0);
+std::int64_t FrontierCells::slotOf(int x, int y) const {
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
+  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+  const auto b = cells_.begin() + row_start_[static_cast<std::size_t>(y)];
+  const auto e = cells_.begin() + row_start_[static_cast<std::size_t>(y) + 1];
+  const auto it = std::lower_bound(b, e, i);
+  return it != e && *it == i ? it - cells_.begin() : -1;
+}
+
+FrontierCells::Held FrontierCells::grow(const OccupancyGrid& map, std::size_t k, std::vector<std::uint8_t>& taken) const {
+  // findFrontierGroups()'s growth: breadth-first, neighbours in (dy, dx) order, the centroid
+  // summed in discovery order.
+  Held h{{}, cells_[k], {}};
+  FrontierGroup& g = h.group;
   std::vector<std::size_t>& queue = queue_;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (taken[k]) continue;
-    taken[k] = 1;
-    queue.assign(1, k);
-    FrontierGroup g;
-    double sx = 0.0, sy = 0.0;
-    for (std::size_t h = 0; h < queue.size(); ++h) {
-      const CellIndex c = map.cellOf(cells_[queue[h]]);
-      g.cells.push_back(c);
-      const Point2 p = map.cellToWorld(c);
-      sx += p.x;
-      sy += p.y;
-      for (std::size_t m = 0; m < 9; ++m) {
-        const std::int32_t t = nb[9 * queue[h] + m];
+  taken[k] = 1;
+  queue.assign(1, k);
+  double sx = 0.0, sy = 0.0;
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const CellIndex c = map.cellOf(cells_[queue[q]]);
+    g.cells.push_back(c);
+    h.box = h.box.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
+    const Point2 p = map.cellToWorld(c);
+    sx += p.x;
+    sy += p.y;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const std::int64_t t = slotOf(c.x + dx, c.y + dy);
         if (t < 0 || taken[static_cast<std::size_t>(t)]) continue;
         taken[static_cast<std::size_t>(t)] = 1;
         queue.push_back(static_cast<std::size_t>(t));
       }
     }
-    const double cnt = static_cast<double>(g.cells.size());
-    g.centroid = {sx / cnt, sy / cnt};
-    g.size_m = cnt * map.resolution();
-    if (g.size_m + 1e-9 >= min_size_m) out.push_back(std::move(g));
+  }
+  const double cnt = static_cast<double>(g.cells.size());
+  g.centroid = {sx / cnt, sy / cnt};
+  g.size_m = cnt * map.resolution();
+  return h;
+}
+
+void FrontierCells::regroupAll(const OccupancyGrid& map) const {
+  // Groups start at the untaken frontier cells in row-major order (findFrontierGroups()).
+  held_.clear();
+  std::vector<std::uint8_t>& taken = taken_;
+  taken.assign(cells_.size(), 0);
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    if (!taken[k]) held_.push_back(grow(map, k, taken));
+  }
+  kept_ = 0;
+  grown_ = held_.size();
+}
+
+void FrontierCells::regroupNear(const OccupancyGrid& map) const {
+  // A cell's frontier status changes only within one cell of a changed cell, so a group with no
+  // cell within two cells of a change lost no cell and gained no neighbour: it is still a whole
+  // group, with the same first cell, so it grows into the same list. The other groups' cells and
+  // the cells near the changes are regrouped, seeded in row-major order: every cell of a new
+  // group that is not a kept one is among the seeds, so each grows from its first cell.
+  const CellRect near = pending_.expanded(2);
+  const CellRect retested = pending_.expanded(1).intersected(CellRect{0, 0, width_, height_});
+  std::vector<Held> kept;
+  std::vector<std::size_t> seeds;
+  for (Held& h : held_) {
+    if (h.box.intersected(near).empty()) {
+      kept.push_back(std::move(h));
+      continue;
+    }
+    for (const CellIndex& c : h.group.cells) {
+      if (const std::int64_t t = slotOf(c.x, c.y); t >= 0) seeds.push_back(static_cast<std::size_t>(t));
+    }
+  }
+  for (int y = retested.y0; y < retested.y1; ++y) {
+    const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_);
+    const auto e = cells_.begin() + row_start_[static_cast<std::size_t>(y) + 1];
+    for (auto it = std::lower_bound(cells_.begin() + row_start_[static_cast<std::size_t>(y)], e,
+                                    base + static_cast<std::size_t>(retested.x0));
+         it != e && *it < base + static_cast<std::size_t>(retested.x1); ++it) {
+      seeds.push_back(static_cast<std::size_t>(it - cells_.begin()));
+    }
+  }
+  std::sort(seeds.begin(), seeds.end());
+  seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+  std::vector<std::uint8_t>& taken = taken_;
+  taken.assign(cells_.size(), 0);
+  std::vector<Held> grown;
+  for (const std::size_t k : seeds) {
+    if (!taken[k]) grown.push_back(grow(map, k, taken));
+  }
+  kept_ = kept.size();
+  grown_ = grown.size();
+  held_.clear();
+  std::merge(std::make_move_iterator(kept.begin()), std::make_move_iterator(kept.end()),
+             std::make_move_iterator(grown.begin()), std::make_move_iterator(grown.end()), std::back_inserter(held_),
+             [](const Held& a, const Held& b) { return a.first < b.first; });
+}
+
+std::vector<FrontierGroup> FrontierCells::groups(const OccupancyGrid& map, double min_size_m) const {
+  if (!held_valid_) {
+    regroupAll(map);
+  } else if (!pending_.empty()) {
+    regroupNear(map);
+  } else {
+    kept_ = held_.size();
+    grown_ = 0;
+  }
+  held_valid_ = true;
+  pending_ = {};
+  std::vector<FrontierGroup> out;
+  for (const Held& h : held_) {
+    if (h.group.size_m + 1e-9 >= min_size_m) out.push_back(h.group);
   }
   return out;
 }

@@ -117,9 +117,42 @@ TEST(FrontierCellsTest, EqualsTheFullScanOnRandomChangingMaps) {
       }
       fc.update(next, diff(g, next));
       g = next;
+      if (step % 4 == 3) continue;  // changes of two updates reach the next groups() together
       expectSameGroups(fc.groups(g, 0.0), findFrontierGroups(g, 0.0));
       expectSameGroups(fc.groups(g, 0.3), findFrontierGroups(g, 0.3));
     }
+  }
+}
+
+TEST(FrontierCellsTest, LocalChangesKeepTheFarGroupsAndEqualTheFullScan) {
+  // An explorer's changes: one small patch at a time (a cell from, next to or far from the
+  // frontier), on a map with many groups. The groups far from the patch are kept, the others
+  // re-grown, and the result equals the full scan after every update.
+  for (const std::uint32_t seed : {7u, 8u, 9u}) {
+    std::mt19937 rng(seed);
+    const int w = 120, h = 80;
+    OccupancyGrid g(w, h, 0.05, {1.0, -2.0});
+    std::uniform_int_distribution<int> state(0, 2);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) g(x, y) = static_cast<CellState>(state(rng));
+    FrontierCells fc;
+    fc.update(g, diff(OccupancyGrid{}, g));
+    expectSameGroups(fc.groups(g, 0.0), findFrontierGroups(g, 0.0));
+    std::size_t kept = 0, grown = 0;
+    for (int step = 0; step < 60; ++step) {
+      OccupancyGrid next = g;
+      const int x0 = static_cast<int>(rng() % w), y0 = static_cast<int>(rng() % h);
+      const int side = 1 + static_cast<int>(rng() % 4);
+      const auto st = static_cast<CellState>(state(rng));
+      for (int y = y0; y < std::min(h, y0 + side); ++y)
+        for (int x = x0; x < std::min(w, x0 + side); ++x) next(x, y) = st;
+      fc.update(next, diff(g, next));
+      g = next;
+      expectSameGroups(fc.groups(g, 0.1), findFrontierGroups(g, 0.1));
+      kept += fc.keptGroups();
+      grown += fc.grownGroups();
+    }
+    EXPECT_GT(kept, 20 * grown) << "seed " << seed;  // most groups lie far from a patch
   }
 }
 

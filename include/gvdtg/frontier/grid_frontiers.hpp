@@ -43,18 +43,37 @@ class FrontierCells {
   std::vector<FrontierGroup> groups(const OccupancyGrid& map, double min_size_m) const;
   /// Frontier cells, linear indices ascending.
   const std::vector<std::size_t>& cells() const { return cells_; }
+  /// Groups the last groups() call kept from the call before (their cells lie two cells or more
+  /// from every map change in between), and groups it re-grew.
+  std::size_t keptGroups() const { return kept_; }
+  std::size_t grownGroups() const { return grown_; }
 
  private:
+  // Every group (of any size) of the cells at the last groups() call, by first cell ascending.
+  struct Held {
+    FrontierGroup group;
+    std::size_t first;  // linear index of the group's first cell (its smallest)
+    CellRect box;       // of its cells
+  };
   void indexRows();
+  void regroupAll(const OccupancyGrid& map) const;
+  void regroupNear(const OccupancyGrid& map) const;
+  /// Slot in cells_ of the frontier cell (x, y), or -1.
+  std::int64_t slotOf(int x, int y) const;
+  /// Grows the group from slot `k` (untaken) breadth-first, neighbours in growGroup()'s order.
+  Held grow(const OccupancyGrid& map, std::size_t k, std::vector<std::uint8_t>& taken) const;
   int width_ = -1;
   int height_ = -1;
   std::vector<std::size_t> cells_;
   std::vector<std::uint32_t> row_start_;  // cells_[row_start_[y] .. row_start_[y + 1]) lie in row y
   std::vector<std::size_t> scratch_;  // per-update scratch: cells near the change
   std::vector<std::size_t> merged_;   // per-update scratch: the new cells_
-  mutable std::vector<std::int32_t> nb_;     // groups() scratch: neighbour slots
   mutable std::vector<std::uint8_t> taken_;  // groups() scratch
   mutable std::vector<std::size_t> queue_;   // groups() scratch
+  mutable std::vector<Held> held_;
+  mutable bool held_valid_ = false;          // false after a rescan: groups() regroups everything
+  mutable CellRect pending_;                 // box of the map changes since held_ was made
+  mutable std::size_t kept_ = 0, grown_ = 0;
 };
 
 }  // namespace gvdtg::frontier

@@ -389,7 +389,6 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_
   const OccupancyGrid& map = frontierMap();
   const double res = map.resolution();
   const int r = static_cast<int>(std::ceil(range_m / res));
-  const int side = 2 * r + 1;
   if (ray_range_ < r) {
     // The cells each ray crosses, as offsets from the stand cell with the half-cell step that
     // first reaches them (half-cell steps from its centre, repeats dropped): the same for every
@@ -397,6 +396,7 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_
     ray_range_ = r;
     ray_cells_.clear();
     ray_steps_.clear();
+    ray_slot_.clear();  // the tables derived below are made again
     ray_starts_.assign(1, 0);
     constexpr int kRays = 180;
     for (int k = 0; k < kRays; ++k) {
@@ -425,7 +425,36 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_
       return static_cast<double>(std::min(entry->count, cap)) * res * res;
     }
   }
-  const std::size_t window = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+  // Seen-marks over the window of the table's range (every range's cells lie in it), each ray
+  // cell's slot there and its offset in the map, and where each ray stops at range r.
+  const int big = ray_range_;
+  const std::size_t big_side = 2 * static_cast<std::size_t>(big) + 1;
+  if (ray_slot_.size() != ray_cells_.size()) {
+    ray_slot_.resize(ray_cells_.size());
+    for (std::size_t j = 0; j < ray_cells_.size(); ++j) {
+      ray_slot_[j] = static_cast<std::uint32_t>(static_cast<std::size_t>(ray_cells_[j].y + big) * big_side +
+                                                static_cast<std::size_t>(ray_cells_[j].x + big));
+    }
+    ray_width_ = -1;
+    ray_ends_r_ = -1;
+  }
+  if (ray_width_ != map.width()) {
+    ray_width_ = map.width();
+    ray_lin_.resize(ray_cells_.size());
+    for (std::size_t j = 0; j < ray_cells_.size(); ++j) {
+      ray_lin_[j] = static_cast<std::ptrdiff_t>(ray_cells_[j].y) * ray_width_ + ray_cells_[j].x;
+    }
+  }
+  if (ray_ends_r_ != r) {
+    ray_ends_r_ = r;
+    ray_ends_.resize(ray_starts_.size() - 1);
+    for (std::size_t k = 0; k + 1 < ray_starts_.size(); ++k) {
+      std::size_t j = ray_starts_[k];
+      while (j < ray_starts_[k + 1] && ray_steps_[j] <= 2 * r) ++j;
+      ray_ends_[k] = j;
+    }
+  }
+  const std::size_t window = big_side * big_side;
   if (ray_seen_.size() < window || ray_stamp_ == std::numeric_limits<std::uint32_t>::max()) {
     ray_seen_.assign(std::max(window, ray_seen_.size()), 0);
     ray_stamp_ = 0;
@@ -436,15 +465,18 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_
     if (entry != nullptr) *entry = VisibleEntry{cap, count};
     return static_cast<double>(count) * res * res;
   };
+  // Each ray reads its cells in order until an Occupied cell or the map's edge; an Unknown cell
+  // counts once over all rays. Away from the edge no cell needs a bounds test.
+  const bool inside = c0.x - r >= 0 && c0.y - r >= 0 && c0.x + r < map.width() && c0.y + r < map.height();
+  const CellState* centre = inside ? map.data().data() + map.index(c0) : nullptr;
   for (std::size_t k = 0; k + 1 < ray_starts_.size(); ++k) {
-    for (std::size_t j = ray_starts_[k]; j < ray_starts_[k + 1] && ray_steps_[j] <= 2 * r; ++j) {
-      const CellIndex o = ray_cells_[j];
-      const int x = c0.x + o.x, y = c0.y + o.y;
-      if (!map.inBounds(x, y)) break;
-      const CellState st = map.get(x, y);
+    for (std::size_t j = ray_starts_[k]; j < ray_ends_[k]; ++j) {
+      const int x = c0.x + ray_cells_[j].x, y = c0.y + ray_cells_[j].y;
+      if (!inside && !map.inBounds(x, y)) break;
+      const CellState st = inside ? centre[ray_lin_[j]] : map.get(x, y);
       if (st == CellState::Occupied) break;
       if (st != CellState::Unknown) continue;
-      std::uint32_t& m = ray_seen_[static_cast<std::size_t>(o.y + r) * static_cast<std::size_t>(side) + static_cast<std::size_t>(o.x + r)];
+      std::uint32_t& m = ray_seen_[ray_slot_[j]];
       if (m == stamp) continue;
       m = stamp;
       if (++count >= cap) return done();

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 #include <random>
 #include <tuple>
@@ -264,6 +266,52 @@ TEST(GvdtgPlannerTest, VisibleUnknownByHand) {
   OccupancyGrid walled = map;  // an Occupied wall between the stand point and the square
   for (int y = 2; y < 58; ++y) walled(45, y) = CellState::Occupied;
   EXPECT_EQ(visible(walled, stand, 3.5), 0.0);
+}
+
+// visibleUnknown()'s definition, cast ray by ray: 180 rays every 2 deg, read every half cell
+// from the stand cell's centre up to the range, each stopping at an Occupied cell or the map's
+// edge; the Unknown cells they cross beyond the stand cell, each counted once [m^2].
+double visibleUnknownReference(const OccupancyGrid& map, CellIndex c0, double range_m) {
+  const int r = static_cast<int>(std::ceil(range_m / map.resolution()));
+  std::set<std::pair<int, int>> seen;
+  for (int k = 0; k < 180; ++k) {
+    const double a = 2.0 * M_PI * k / 180;
+    for (int step = 1; step <= 2 * r; ++step) {
+      const int x = c0.x + static_cast<int>(std::floor(0.5 + 0.5 * step * std::cos(a)));
+      const int y = c0.y + static_cast<int>(std::floor(0.5 + 0.5 * step * std::sin(a)));
+      if (x == c0.x && y == c0.y) continue;
+      if (!map.inBounds(x, y) || map.isOccupied(x, y)) break;
+      if (map.isUnknown(x, y)) seen.insert({x, y});
+    }
+  }
+  return static_cast<double>(seen.size()) * map.resolution() * map.resolution();
+}
+
+TEST(GvdtgPlannerTest, VisibleUnknownEqualsTheRayByRayDefinition) {
+  // Random maps; stand points in the middle and 0-6 cells from the map's edge (where rays leave
+  // the map), after plan() has filled the planner's ray tables (possibly for a longer range).
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 6; ++trial) {
+    OccupancyGrid map(150, 130, 0.05, {}, CellState::Free);
+    std::uniform_int_distribution<int> kind(0, 19);
+    for (int y = 0; y < map.height(); ++y) {
+      for (int x = 0; x < map.width(); ++x) {
+        const int t = kind(rng);
+        if (t < 3) map(x, y) = CellState::Unknown;
+        if (t == 3 && (x + y) % 3 == 0) map(x, y) = CellState::Occupied;
+      }
+    }
+    GvdtgParams params;
+    params.viewpoint.minor_range_m = trial % 2 ? 1.0 : 2.2;
+    GvdtgPlanner planner(params);
+    planner.plan({map, Pose2{3.7, 3.2, 0.0}, 0.0});
+    const std::vector<CellIndex> stands{{75, 65}, {0, 0}, {3, 60}, {149, 129}, {146, 2}, {70, 127}, {40, 6}};
+    for (const CellIndex& c : stands) {
+      EXPECT_EQ(planner.visibleUnknown(map.cellToWorld(c)),
+                visibleUnknownReference(planner.frontierMap(), c, params.viewpoint.minor_range_m))
+          << "trial " << trial << " stand " << c.x << "," << c.y;
+    }
+  }
 }
 
 TEST(GvdtgPlannerTest, VisibleUnknownNeverExceedsTheUnknownInRangeOnRandomMaps) {

@@ -159,6 +159,11 @@ class GvdtgPlanner : public ExplorationPlanner {
   mutable std::vector<std::size_t> ray_starts_;  // ... ray k is [starts[k], starts[k + 1])
   mutable std::vector<std::uint32_t> ray_seen_;  // ... cells counted in call ray_stamp_, over the (2 range + 1)^2 window
   mutable std::uint32_t ray_stamp_ = 0;
+  mutable std::vector<std::uint32_t> ray_slot_;  // ... each cell's slot in ray_seen_
+  mutable std::vector<std::ptrdiff_t> ray_lin_;  // ... each cell's offset in a map of width ray_width_
+  mutable int ray_width_ = -1;
+  mutable std::vector<std::size_t> ray_ends_;    // ... ray k read over [starts[k], ends[k]) at range ray_ends_r_
+  mutable int ray_ends_r_ = -1;
   /// The pocket test's counts by (stand cell, range): valid while frontierMap() keeps every cell
   /// of the entry's (2 range + 1)^2 window (dropVisibleCache()).
   struct VisibleEntry {

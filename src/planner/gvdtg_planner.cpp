@@ -504,21 +504,25 @@ std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
   if (oracle_.passable(n.position)) return n.position;
   const OccupancyGrid& work = workingMap();
   const int r = static_cast<int>(std::ceil(std::min(n.radius_m, 1.5) / work.resolution()));
-  std::optional<CellIndex> best;
-  int best_d2 = std::numeric_limits<int>::max();
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const int d2 = dx * dx + dy * dy;
-      if (d2 >= best_d2 || d2 > r * r) continue;
-      const CellIndex c{n.cell.x + dx, n.cell.y + dy};
-      if (work.inBounds(c) && oracle_.passable(work.cellToWorld(c))) {
-        best = c;
-        best_d2 = d2;
+  // The nearest passable cell of the disk, the first in row-major order among equally near
+  // ones: the disk's offsets sorted by (distance, dy, dx), tried until one is passable.
+  if (static_cast<std::size_t>(r) >= stand_offsets_.size()) stand_offsets_.resize(static_cast<std::size_t>(r) + 1);
+  std::vector<CellIndex>& offsets = stand_offsets_[static_cast<std::size_t>(r)];
+  if (offsets.empty()) {
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (dx * dx + dy * dy <= r * r) offsets.push_back({dx, dy});
       }
     }
+    std::stable_sort(offsets.begin(), offsets.end(), [](CellIndex a, CellIndex b) {
+      return a.x * a.x + a.y * a.y < b.x * b.x + b.y * b.y;
+    });
   }
-  if (!best) return std::nullopt;
-  return work.cellToWorld(*best);
+  for (const CellIndex& o : offsets) {
+    const CellIndex c{n.cell.x + o.x, n.cell.y + o.y};
+    if (work.inBounds(c) && oracle_.passable(work.cellToWorld(c))) return work.cellToWorld(c);
+  }
+  return std::nullopt;
 }
 
 std::vector<topology::VertexRef> GvdtgPlanner::attachOptions(int node_id, Point2 stand) const {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <set>
 
 #include <cmath>
@@ -312,6 +313,52 @@ TEST(GvdtgPlannerTest, VisibleUnknownEqualsTheRayByRayDefinition) {
           << "trial " << trial << " stand " << c.x << "," << c.y;
     }
   }
+}
+
+TEST(GvdtgPlannerTest, StandPointIsTheNearestPassableCellOfTheDisk) {
+  // Random cluttered maps: for nodes at random cells (in walls, in the inflation band, in the
+  // open) and radii, standPoint() equals a scan of the whole disk for the passable cell of
+  // least squared offset, the first in row-major order among ties.
+  std::mt19937 rng(17);
+  std::size_t moved = 0, none = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    OccupancyGrid map = room(90, 70, 1000);
+    std::uniform_int_distribution<int> cx(1, 88), cy(1, 68);
+    for (int k = 0; k < 60; ++k) {  // wall blocks
+      const int x0 = cx(rng), y0 = cy(rng), w = 1 + static_cast<int>(rng() % 8), h = 1 + static_cast<int>(rng() % 8);
+      for (int y = y0; y < std::min(y0 + h, 69); ++y)
+        for (int x = x0; x < std::min(x0 + w, 89); ++x) map(x, y) = CellState::Occupied;
+    }
+    GvdtgPlanner planner{GvdtgParams{}};
+    planner.plan({map, Pose2{map.cellToWorld({45, 35}).x, map.cellToWorld({45, 35}).y, 0.0}, 0.0});
+    const OccupancyGrid& work = planner.workingMap();
+    for (int q = 0; q < 150; ++q) {
+      GvdNode n;
+      n.cell = {cx(rng), cy(rng)};
+      n.position = work.cellToWorld(n.cell);
+      n.radius_m = 0.05 * static_cast<double>(rng() % 40);
+      std::optional<Point2> want;
+      if (planner.oracle().passable(n.position)) {
+        want = n.position;
+      } else {
+        const int r = static_cast<int>(std::ceil(std::min(n.radius_m, 1.5) / work.resolution()));
+        int best = std::numeric_limits<int>::max();
+        for (int dy = -r; dy <= r; ++dy) {
+          for (int dx = -r; dx <= r; ++dx) {
+            const CellIndex c{n.cell.x + dx, n.cell.y + dy};
+            const int d2 = dx * dx + dy * dy;
+            if (d2 > r * r || d2 >= best || !work.inBounds(c) || !planner.oracle().passable(work.cellToWorld(c))) continue;
+            best = d2;
+            want = work.cellToWorld(c);
+          }
+        }
+        (want ? moved : none) += 1;
+      }
+      EXPECT_EQ(planner.standPoint(n), want) << "trial " << trial << " cell " << n.cell.x << "," << n.cell.y;
+    }
+  }
+  EXPECT_GT(moved, 50u);
+  EXPECT_GT(none, 5u);
 }
 
 TEST(GvdtgPlannerTest, VisibleUnknownNeverExceedsTheUnknownInRangeOnRandomMaps) {

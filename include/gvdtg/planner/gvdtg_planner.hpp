@@ -93,14 +93,16 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// 2°) of viewpoint.minor_range_m, through Unknown, stopped by Occupied and the map edge. The
   /// pocket test of viewpoint.minor_gain_m2; far cells between two rays are not counted.
   double visibleUnknown(Point2 stand) const;
+  /// Where the robot aims for a frontier node: its centre, or the nearest cell (centre) of its
+  /// disk, up to 1.5 m, that the oracle finds passable, the first in row-major order among
+  /// equally near ones; nullopt if none.
+  std::optional<Point2> standPoint(const GvdNode& n) const;
 
  private:
   Plan selectTarget(const Pose2& robot);
   std::optional<Plan> gridFallback(const Pose2& robot);
   std::vector<Point2> refinePath(std::vector<Point2> path);
-  /// Where the robot aims for a frontier node: its centre, or the nearest cell of its disk the
-  /// robot disk fits on (nullopt if none within 1.5 m).
-  std::optional<Point2> standPoint(const GvdNode& n) const;
+  mutable std::vector<std::vector<CellIndex>> stand_offsets_;  // standPoint()'s disks by radius, nearest first
   /// Unknown area [m²] of frontierMap() within `radius_m` of `centre`.
   double unknownArea(CellIndex centre, double radius_m) const;
   /// The gain term's A_u of a target: unknown area within gain_radius_m of its stand point, or,

@@ -136,13 +136,20 @@ FrontierCells::Held FrontierCells::grow(const OccupancyGrid& map, std::size_t k,
     const Point2 p = map.cellToWorld(c);
     sx += p.x;
     sy += p.y;
+    // Rows y - 1, y, y + 1: one search per row for x - 1, then its cells up to x + 1 in order.
     for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const std::int64_t t = slotOf(c.x + dx, c.y + dy);
-        if (t < 0 || taken[static_cast<std::size_t>(t)]) continue;
-        taken[static_cast<std::size_t>(t)] = 1;
-        queue.push_back(static_cast<std::size_t>(t));
+      const int y = c.y + dy;
+      if (y < 0 || y >= height_) continue;
+      const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_);
+      const auto e = cells_.begin() + row_start_[static_cast<std::size_t>(y) + 1];
+      auto it = std::lower_bound(cells_.begin() + row_start_[static_cast<std::size_t>(y)], e,
+                                 base + static_cast<std::size_t>(std::max(c.x - 1, 0)));
+      for (; it != e && *it <= base + static_cast<std::size_t>(c.x) + 1; ++it) {
+        if (dy == 0 && *it == base + static_cast<std::size_t>(c.x)) continue;
+        const auto t = static_cast<std::size_t>(it - cells_.begin());
+        if (taken[t]) continue;
+        taken[t] = 1;
+        queue.push_back(t);
       }
     }
   }

@@ -206,10 +206,11 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
   keys.reserve(adjacency_.size());
   for (const auto& [k, adj] : adjacency_) keys.push_back(k);
   std::sort(keys.begin(), keys.end());
-  std::unordered_map<std::uint32_t, std::size_t> dense;
-  for (std::size_t i = 0; i < keys.size(); ++i) dense.emplace(keys[i], i);
+  // Dense numbers by vertex key (keys ascending), in an array: looked up once per edge per cycle.
+  std::vector<std::size_t> dense(keys.empty() ? 0 : static_cast<std::size_t>(keys.back()) + 1, 0);
+  for (std::size_t i = 0; i < keys.size(); ++i) dense[keys[i]] = i;
   Dsu dsu(keys.size());
-  for (const auto& [pk, e] : edges_) dsu.unite(dense.at(static_cast<std::uint32_t>(pk >> 32)), dense.at(static_cast<std::uint32_t>(pk)));
+  for (const auto& [pk, e] : edges_) dsu.unite(dense[static_cast<std::uint32_t>(pk >> 32)], dense[static_cast<std::uint32_t>(pk)]);
   auto joinable = [&](std::uint32_t k) {
     const VertexRef r = refOf(k);
     return r.type == VertexType::Topo || !stranded_.count(r.id);
@@ -222,7 +223,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
     // Current components of joinable vertices.
     std::unordered_map<std::size_t, std::vector<std::uint32_t>> comps;
     for (const std::uint32_t k : keys) {
-      if (joinable(k)) comps[dsu.find(dense.at(k))].push_back(k);
+      if (joinable(k)) comps[dsu.find(dense[k])].push_back(k);
     }
     stats_.components = comps.size();
     std::size_t best_root = 0;
@@ -248,7 +249,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
       clusters.index().radiusSearch(position_.at(u), params_.join_search_radius_m, nb);
       for (const Neighbour& q : nb) {
         const std::uint32_t v = keyOf({VertexType::Gvd, q.id});
-        if (!adjacency_.count(v) || !joinable(v) || dsu.find(dense.at(v)) == best_root) continue;
+        if (!adjacency_.count(v) || !joinable(v) || dsu.find(dense[v]) == best_root) continue;
         cands.push_back({std::sqrt(q.distance_sq), u, v});
       }
     }
@@ -259,7 +260,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
     for (const Cand& c : cands) {
       if (oracle.connected(cell_.at(c.u), cell_.at(c.v))) {
         addEdge(c.u, c.v, EdgeKind::Gvd, straightPath(c.u, c.v, oracle));
-        dsu.unite(dense.at(c.u), dense.at(c.v));
+        dsu.unite(dense[c.u], dense[c.v]);
         ++stats_.joins_gvd;
         joined = true;
         break;
@@ -310,7 +311,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
         for (const Point2& p : toWorld(oracle.grid(), shortcutPath(gp.cells, passable))) pushDistinct(path, p);
         pushDistinct(path, position_.at(c.v));
         addEdge(c.u, c.v, EdgeKind::AStar, std::move(path));
-        dsu.unite(dense.at(c.u), dense.at(c.v));
+        dsu.unite(dense[c.u], dense[c.v]);
         ++stats_.joins_astar;
         joined = true;
         break;

@@ -279,17 +279,18 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     reads.obstacles = reads.obstacles.united(ObstacleIndex::queryBox(px, py, bound));
   };
   readCell(c);
-  const int r0 = std::max(1, static_cast<int>(std::floor(r_min_c_)));
   const int r_cap = static_cast<int>(std::ceil(r_max_c_));
-  // Growing square window (the paper's Manhattan/Chebyshev estimate), then the exact distance.
-  const auto reach = obstacles_->chebyshevReach(c.x, c.y, r0, params_.dr_cells, r_cap);
-  const int reach_r = reach ? *reach : r_cap;
-  reads.obstacles = reads.obstacles.united(CellRect{c.x - reach_r, c.y - reach_r, c.x + reach_r + 1, c.y + reach_r + 1});
-  if (!reach) return openSpace(c, out);
-  readObs(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
-  const auto n0 = obstacles_->nearest(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
-  if (!n0.found) return Eval::Rejected;
-  if (n0.distance >= r_max_c_) return openSpace(c, out);
+  // The paper grows a square window (Chebyshev reach) and then asks the exact distance within
+  // reach·√2: the nearest obstacle n0 within any bound that holds it is the same cell (ties: the
+  // first in bucket order), and with none within r_max the candidate is open space either way
+  // (no window up to r_cap, or n0 at >= r_max). So one query bounded just past r_max answers
+  // it; nearestRings() visits the buckets nearest first, so the large bound costs little.
+  // What the answer reads: obstacles no farther than n0 (a new one there could replace it) and
+  // n0's bucket (erasures reorder it), i.e. the query box of n0's distance.
+  const double b0 = r_max_c_ + 1.0;
+  const auto n0 = obstacles_->nearestRings(c.x, c.y, b0);
+  readObs(c.x, c.y, n0.found ? n0.distance : b0);
+  if (!n0.found || n0.distance >= r_max_c_) return openSpace(c, out);
   if (n0.distance <= kEps) return Eval::Rejected;
   // Retraction: walk away from the nearest obstacle while the clearance keeps growing, i.e. up
   // to the bisector between it and the first obstacle on the other side.

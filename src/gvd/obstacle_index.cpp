@@ -256,6 +256,80 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
   return best;
 }
 
+ObstacleIndex::Nearest ObstacleIndex::nearestRings(double px, double py, double bound) const {
+  // The answer of nearest() (= nearestReference()). nearestReference() takes, among the obstacles with d2 <= bound², the smallest d2 and, among
+  // equal ones, the first in bucket order (bucket row, bucket column, list position). Here the
+  // buckets are visited in rings around the query point's bucket, nearest first, so the bound
+  // shrinks fast; the tie rule is kept by comparing bucket indices (row-major, so ascending
+  // index is bucket order) when a bucket's minimum equals the best so far, and within a bucket
+  // the first cell at its minimum is taken. A bucket whose cell extent lies farther than the
+  // best is skipped (it holds only d2 > best2), and the rings stop once every further bucket
+  // does. Obstacles outside the query box lie farther than the bound, so they never pass.
+  Nearest best;
+  best.distance = std::numeric_limits<double>::infinity();
+  double best2 = bound * bound;
+  const QueryBox q = cellBox(px, py, bound, w_, h_);
+  if (q.empty()) return best;
+  const int bx0 = (q.x0 + 1) / kBucket, bx1 = (q.x1 + 1) / kBucket;
+  const int by0 = (q.y0 + 1) / kBucket, by1 = (q.y1 + 1) / kBucket;
+  const int pbx = std::clamp((std::clamp(roundHalfAway(px), -1, w_) + 1) / kBucket, bx0, bx1);
+  const int pby = std::clamp((std::clamp(roundHalfAway(py), -1, h_) + 1) / kBucket, by0, by1);
+  int best_bucket = std::numeric_limits<int>::max();
+  auto visit = [&](int by, int bx) {
+    const double cy0 = by * kBucket - 1, cy1 = cy0 + kBucket - 1;
+    const double ey = std::max({0.0, cy0 - py, py - cy1});
+    const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
+    const double ex = std::max({0.0, cx0 - px, px - cx1});
+    if (ex * ex + ey * ey > best2) return;
+    const int bi = by * nbx_ + bx;
+    const std::vector<CellIndex>& b = buckets_[static_cast<std::size_t>(bi)];
+    const double m = bucketMin2(b.data(), b.size(), px, py);
+    if (!(m < best2 || (m == best2 && (!best.found || bi < best_bucket)))) return;
+    for (const CellIndex& o : b) {
+      const double dx = o.x - px, dy = o.y - py;
+      if (dx * dx + dy * dy == m) {
+        best.cell = o;
+        best2 = m;
+        best.found = true;
+        best_bucket = bi;
+        return;
+      }
+    }
+  };
+  auto occupied = [&](int by, int bx) {
+    return ((nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] >>
+             (bx & 63)) & 1u) != 0;
+  };
+  const int kmax = std::max({pbx - bx0, bx1 - pbx, pby - by0, by1 - pby});
+  for (int k = 0; k <= kmax; ++k) {
+    if (k > 0) {
+      // Every cell of ring k (and beyond) lies at least g from the query point on some axis.
+      const double g = std::min({px - ((pbx - k) * kBucket + kBucket - 2), (pbx + k) * kBucket - 1 - px,
+                                 py - ((pby - k) * kBucket + kBucket - 2), (pby + k) * kBucket - 1 - py});
+      if (g > 0.0 && g * g > best2 * (1.0 + 1e-12) + 1e-12) break;
+    }
+    const int rx0 = std::max(bx0, pbx - k), rx1 = std::min(bx1, pbx + k);
+    for (const int by : {pby - k, pby + k}) {
+      if (by < by0 || by > by1) continue;
+      forNonEmpty(by, rx0, rx1, [&](int bx) {
+        visit(by, bx);
+        return true;
+      });
+      if (k == 0) break;
+    }
+    if (k == 0) continue;
+    const int ry0 = std::max(by0, pby - k + 1), ry1 = std::min(by1, pby + k - 1);
+    for (const int bx : {pbx - k, pbx + k}) {
+      if (bx < bx0 || bx > bx1) continue;
+      for (int by = ry0; by <= ry1; ++by) {
+        if (occupied(by, bx)) visit(by, bx);
+      }
+    }
+  }
+  if (best.found) best.distance = std::sqrt(best2);
+  return best;
+}
+
 ObstacleIndex::Nearest ObstacleIndex::nearestReference(double px, double py, double bound) const {
   // Every obstacle of the query box in bucket-row order, no pruning: the tie rule nearest() keeps.
   Nearest best;

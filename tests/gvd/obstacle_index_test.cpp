@@ -210,6 +210,98 @@ TEST(ObstacleIndexTest, BitmapChebyshevReachAndMembershipEqualTheWindowScan) {
   EXPECT_GT(none, 1000u);  // caps below the distance
 }
 
+// nearestRings() visits buckets in rings around the query point (nearest first); it must return the
+// very cell and distance of the bucket-order scan: on sparse maps (answers many rings away, as
+// for candidates in open space), with walls of equidistant cells (ties across rings and within
+// a bucket), for query points between cells and off the map, with lists reordered by erasures.
+TEST(ObstacleIndexTest, RingOrderNearestEqualsTheBucketOrderScan) {
+  std::mt19937 rng(77);
+  std::size_t found = 0, ties = 0, none = 0;
+  for (const double p_occ : {0.0005, 0.004, 0.03}) {
+    OccupancyGrid g = randomGrid(rng, 203, 141, p_occ);
+    for (int x = 20; x < 180; ++x) g(x, 70) = CellState::Occupied;  // a long wall: many ties
+    for (int y = 10; y < 130; ++y) g(100, y) = CellState::Occupied;
+    ObstacleIndex idx;
+    idx.reset(g);
+    std::uniform_int_distribution<int> px(0, 202), py(0, 140), st(0, 2), half(0, 2);
+    std::uniform_real_distribution<double> ux(-12.0, 215.0), uy(-12.0, 153.0);
+    for (int round = 0; round < 12; ++round) {
+      std::vector<CellIndex> changed;
+      for (int k = 0; k < 40; ++k) {
+        const CellIndex c{px(rng), py(rng)};
+        g(c.x, c.y) = static_cast<CellState>(st(rng));
+        changed.push_back(c);
+      }
+      idx.update(g, changed);
+      for (int k = 0; k < 150; ++k) {
+        const bool lattice = k % 2 == 0;
+        const double qx = lattice ? px(rng) + 0.5 * half(rng) : ux(rng);
+        const double qy = lattice ? py(rng) + 0.5 * half(rng) : uy(rng);
+        for (const double bound : {0.5, 3.0, 9.7, 24.0, 71.0, 300.0}) {
+          const auto want = idx.nearestReference(qx, qy, bound);
+          const auto got = idx.nearestRings(qx, qy, bound);
+          ASSERT_EQ(got.found, want.found) << qx << "," << qy << " bound " << bound;
+          const auto rows = idx.nearest(qx, qy, bound);
+          ASSERT_EQ(rows.found, want.found);
+          ASSERT_EQ(rows.cell, want.cell);
+          if (!want.found) {
+            ++none;
+            continue;
+          }
+          ++found;
+          ASSERT_EQ(got.cell, want.cell) << qx << "," << qy << " bound " << bound;
+          ASSERT_EQ(got.distance, want.distance);
+          std::vector<CellIndex> at;
+          idx.within(qx, qy, want.distance + 1e-9, at);
+          ties += at.size() > 1 ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(found, 8000u);
+  EXPECT_GT(ties, 1000u);
+  EXPECT_GT(none, 300u);
+}
+
+// The sampler asks one nearest() bounded just past r_max instead of the paper's growing square
+// window followed by a query within reach·√2: both must find the same obstacle, and agree on
+// open space (no window up to r_cap, or the obstacle at >= r_max).
+TEST(ObstacleIndexTest, OneBoundedQueryEqualsChebyshevReachThenNearest) {
+  std::mt19937 rng(5);
+  std::size_t open = 0, near = 0;
+  for (const double p_occ : {0.0003, 0.002, 0.02}) {
+    OccupancyGrid g = randomGrid(rng, 260, 230, p_occ);
+    ObstacleIndex idx;
+    idx.reset(g);
+    std::uniform_int_distribution<int> px(0, 259), py(0, 229);
+    for (const double r_max : {12.5, 40.0, 70.0}) {
+      const int r_cap = static_cast<int>(std::ceil(r_max));
+      for (int k = 0; k < 1500; ++k) {
+        const int cx = px(rng), cy = py(rng);
+        if (g(cx, cy) != CellState::Free) continue;
+        bool want_open = false;
+        ObstacleIndex::Nearest want;
+        if (const auto reach = idx.chebyshevReach(cx, cy, 3, 1, r_cap)) {
+          want = idx.nearest(cx, cy, *reach * std::sqrt(2.0) + 1e-6);
+          ASSERT_TRUE(want.found);
+          want_open = want.distance >= r_max;
+        } else {
+          want_open = true;
+        }
+        const auto got = idx.nearestRings(cx, cy, r_max + 1.0);
+        const bool got_open = !got.found || got.distance >= r_max;
+        ASSERT_EQ(got_open, want_open) << cx << "," << cy << " r_max " << r_max;
+        ++(want_open ? open : near);
+        if (want_open) continue;
+        ASSERT_EQ(got.cell, want.cell) << cx << "," << cy;
+        ASSERT_EQ(got.distance, want.distance);
+      }
+    }
+  }
+  EXPECT_GT(open, 300u);
+  EXPECT_GT(near, 3000u);
+}
+
 TEST(ObstacleIndexTest, ChebyshevReachRespectsStepAndCap) {
   OccupancyGrid g(101, 101, 0.05, {}, CellState::Free);
   g(50, 60) = CellState::Occupied;  // Chebyshev distance 10 from (50, 50)

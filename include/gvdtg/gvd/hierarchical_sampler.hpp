@@ -24,7 +24,9 @@ struct SamplerParams {
   int step_high_cells = 1;        ///< Δs_h: lattice step of candidates inside M_high [cells], >= 1
   int step_low_cells = 8;         ///< Δs_l: lattice step of candidates outside M_high [cells], >= 1
   double r_min_m = 0.15;          ///< nodes need clearance r_g > r_min; the search starts at r_min [m], >= 0
-  int dr_cells = 1;               ///< Δr: growth step of the Chebyshev search window [cells], >= 1
+  /// Δr: growth step of the paper's Chebyshev search window [cells], >= 1. It never changed an
+  /// answer (the window only bounds the exact query), and the sampler now asks that query directly.
+  int dr_cells = 1;
   double r_max_m = 3.5;           ///< radius cap (lidar range) [m], > r_min
   double delta_cells = 1.5;       ///< δ: obstacles with distance < d_min + δ form the set O [cells], > 0
   double distinct_factor = 1.0;   ///< two obstacles of O are distinct when apart > factor · d_min (d_o > r), > 0

@@ -50,6 +50,10 @@ class ObstacleIndex {
   };
   /// Exact nearest obstacle to point (px, py) among those within `bound` cells.
   Nearest nearest(double px, double py, double bound) const;
+  /// nearest()'s answer, with the buckets visited in rings around the query point, nearest
+  /// first: cheaper when the bound is much larger than the answer (nearest() scans the buckets
+  /// row by row, which suits a bound close to the answer).
+  Nearest nearestRings(double px, double py, double bound) const;
   /// nearest() without any pruning (reference for tests): same cell, same distance.
   Nearest nearestReference(double px, double py, double bound) const;
   /// Appends every obstacle at distance < `bound` from (px, py).

@@ -17,6 +17,7 @@ void ObstacleIndex::reset(const OccupancyGrid& map) {
   nbx_ = (w_ + 2 + kBucket - 1) / kBucket;
   nby_ = (h_ + 2 + kBucket - 1) / kBucket;
   buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
+  boxes_.assign(buckets_.size(), {});
   nwords_ = (nbx_ + 63) / 64;
   nonempty_.assign(static_cast<std::size_t>(nby_) * static_cast<std::size_t>(nwords_), 0);
   words_ = (w_ + 2 + 63) / 64;
@@ -49,7 +50,10 @@ bool ObstacleIndex::isBoundary(const OccupancyGrid& map, int x, int y) const {
 
 void ObstacleIndex::insert(int x, int y) {
   const int bi = bucketOf(x, y);
-  buckets_[static_cast<std::size_t>(bi)].push_back({x, y});
+  auto& b = buckets_[static_cast<std::size_t>(bi)];
+  b.push_back({x, y});
+  Box& box = boxes_[static_cast<std::size_t>(bi)];
+  box = b.size() == 1 ? Box{x, y, x, y} : Box{std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x), std::max(box.y1, y)};
   const int by = bi / nbx_, bx = bi % nbx_;
   nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] |= std::uint64_t{1} << (bx & 63);
   setBit(x, y, true);
@@ -63,6 +67,11 @@ void ObstacleIndex::erase(int x, int y) {
   if (it == b.end()) return;
   *it = b.back();
   b.pop_back();
+  Box& box = boxes_[static_cast<std::size_t>(bi)];
+  if (!b.empty() && (x == box.x0 || x == box.x1 || y == box.y0 || y == box.y1)) {  // it may have been extreme
+    box = {b[0].x, b[0].y, b[0].x, b[0].y};
+    for (const CellIndex& o : b) box = {std::min(box.x0, o.x), std::min(box.y0, o.y), std::max(box.x1, o.x), std::max(box.y1, o.y)};
+  }
   if (b.empty()) {
     const int by = bi / nbx_, bx = bi % nbx_;
     nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] &=
@@ -113,9 +122,7 @@ void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, double px, doub
     if (ey * ey > max_d2) continue;
     bool go = true;
     forNonEmpty(by, (x0 + 1) / kBucket, (x1 + 1) / kBucket, [&](int bx) {  // empty buckets add nothing
-      const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
-      const double ex = std::max({0.0, cx0 - px, px - cx1});
-      if (ex * ex + ey * ey > max_d2) return true;
+      if (boxDist2(by * nbx_ + bx, px, py) > max_d2) return true;
       for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
         if (o.x >= x0 && o.x <= x1 && o.y >= y0 && o.y <= y1) {
           if (!f(o)) return go = false;
@@ -231,9 +238,7 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
     const double ey = std::max({0.0, cy0 - py, py - cy1});
     if (ey * ey > best2) continue;
     forNonEmpty(by, (x0 + 1) / kBucket, (x1 + 1) / kBucket, [&](int bx) {  // empty buckets offer nothing
-      const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
-      const double ex = std::max({0.0, cx0 - px, px - cx1});
-      if (ex * ex + ey * ey > best2) return true;
+      if (boxDist2(by * nbx_ + bx, px, py) > best2) return true;
       // offer() over the bucket in list order keeps the first cell at the bucket's minimum m
       // when m passes its test, else nothing: find m first (no branch per cell), then the cell.
       const std::vector<CellIndex>& b = buckets_[static_cast<std::size_t>(by * nbx_ + bx)];
@@ -276,12 +281,8 @@ ObstacleIndex::Nearest ObstacleIndex::nearestRings(double px, double py, double 
   const int pby = std::clamp((std::clamp(roundHalfAway(py), -1, h_) + 1) / kBucket, by0, by1);
   int best_bucket = std::numeric_limits<int>::max();
   auto visit = [&](int by, int bx) {
-    const double cy0 = by * kBucket - 1, cy1 = cy0 + kBucket - 1;
-    const double ey = std::max({0.0, cy0 - py, py - cy1});
-    const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
-    const double ex = std::max({0.0, cx0 - px, px - cx1});
-    if (ex * ex + ey * ey > best2) return;
     const int bi = by * nbx_ + bx;
+    if (boxDist2(bi, px, py) > best2) return;
     const std::vector<CellIndex>& b = buckets_[static_cast<std::size_t>(bi)];
     const double m = bucketMin2(b.data(), b.size(), px, py);
     if (!(m < best2 || (m == best2 && (!best.found || bi < best_bucket)))) return;

@@ -2,6 +2,7 @@
 // Bucket grid of obstacle boundary cells: the sampler's spatial index for nearest-obstacle queries.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -134,6 +135,19 @@ class ObstacleIndex {
         v &= v - 1;
       }
     }
+  }
+  /// The bounding box of a non-empty bucket's cells (inclusive); meaningless for an empty one.
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes_;
+  /// Squared distance from (px, py) to bucket bi's box: no more than any of its cells' d2 (the
+  /// same roundings, monotone), so a bucket whose box lies farther than the best holds no answer.
+  double boxDist2(int bi, double px, double py) const {
+    const Box& b = boxes_[static_cast<std::size_t>(bi)];
+    const double ex = std::max({0.0, b.x0 - px, px - b.x1});
+    const double ey = std::max({0.0, b.y0 - py, py - b.y1});
+    return ex * ex + ey * ey;
   }
   int nwords_ = 0;                    ///< 64-bit words per bucket row of nonempty_
   std::vector<std::uint64_t> nonempty_;  ///< one bit per bucket: 1 if it holds an obstacle

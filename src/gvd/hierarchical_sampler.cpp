@@ -196,7 +196,7 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
         if (was_seen) continue;
         was_seen = 1;
         const int step = (params_.hierarchy && !dense_.contains(x, y)) ? params_.step_low_cells : params_.step_high_cells;
-        if (x % step != 0 || y % step != 0) continue;
+        if (step != 1 && (x % step != 0 || y % step != 0)) continue;
         if (map_[i] != CellState::Free) continue;
         if (params_.coverage ? cover_[i] != 0 : nodeAt(i) >= 0) continue;
         cands.push_back({x, y});
@@ -302,7 +302,7 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     const CellIndex qc = roundCell(qx, qy);
     readCell(qc);
     if (!map_.isFree(qc.x, qc.y)) break;
-    readObs(qx, qy, dq + 1.0 + 1e-6);
+    reads.obstacles = reads.obstacles.united(ObstacleIndex::queryBoxAt(qc.x, qc.y, dq + 1.0 + 1e-6));  // qc: (qx, qy) rounded
     const double nq = memo != nullptr && qx == qc.x && qy == qc.y
                           ? stepClearance(qc, dq + 1.0 + 1e-6, *memo)
                           : obstacles_->nearest(qx, qy, dq + 1.0 + 1e-6).distance;

@@ -173,7 +173,7 @@ struct QueryBox {
   bool empty() const { return x1 < x0 || y1 < y0; }
 };
 
-QueryBox cellBox(double px, double py, double bound, int w, int h) {
+[[gnu::always_inline]] inline QueryBox cellBox(double px, double py, double bound, int w, int h) {
   const int b = static_cast<int>(std::ceil(bound));
   const int cx = roundHalfAway(px), cy = roundHalfAway(py);
   return {std::max(cx - b - 1, -1), std::max(cy - b - 1, -1), std::min(cx + b + 1, w), std::min(cy + b + 1, h)};

@@ -65,8 +65,11 @@ class ObstacleIndex {
   /// query's box grown to whole buckets, since the order of a bucket's list (which decides ties)
   /// changes when any of its cells is inserted or erased.
   static CellRect queryBox(double px, double py, double bound) {
+    return queryBoxAt(roundHalfAway(px), roundHalfAway(py), bound);
+  }
+  /// queryBox() for a query point that rounds to cell (cx, cy).
+  static CellRect queryBoxAt(int cx, int cy, double bound) {
     const int b = static_cast<int>(std::ceil(bound));
-    const int cx = roundHalfAway(px), cy = roundHalfAway(py);
     auto lo = [](int v) { return ((v < -1 ? -1 : v) + 1) / kBucket * kBucket - 1; };
     auto hi = [](int v) { return ((v < -1 ? -1 : v) + 1) / kBucket * kBucket - 1 + kBucket; };  // exclusive
     return {lo(cx - b - 1), lo(cy - b - 1), hi(cx + b + 1), hi(cy + b + 1)};

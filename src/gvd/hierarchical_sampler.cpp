@@ -349,8 +349,8 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
 }
 
 double HierarchicalSampler::stepClearance(CellIndex c, double bound, PassMemo& memo) const {
-  auto [it, fresh] = memo.steps.try_emplace(map_.index(c));
-  PassMemo::Step& s = it->second;
+  auto [slot, fresh] = memo.steps.tryEmplace(map_.index(c));
+  PassMemo::Step& s = *slot;
   if (!fresh && (s.found || bound <= s.bound)) {
     // The same doubles as nearest(): d2 = dx² + dy², found when d2 <= bound², distance sqrt(d2).
     if (!s.found) return std::numeric_limits<double>::infinity();

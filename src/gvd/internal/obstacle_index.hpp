@@ -129,10 +129,13 @@ class ObstacleIndex {
   template <class F>
   void forNonEmpty(int by, int bx0, int bx1, F&& f) const {
     const std::uint64_t* row = &nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_)];
-    for (int w = bx0 >> 6; w <= (bx1 >> 6); ++w) {
+    const int w0 = bx0 >> 6, w1 = bx1 >> 6;
+    const std::uint64_t lo = ~std::uint64_t{0} << (bx0 & 63);         // bits >= bx0 of word w0
+    const std::uint64_t hi = ~std::uint64_t{0} >> (63 - (bx1 & 63));  // bits <= bx1 of word w1
+    for (int w = w0; w <= w1; ++w) {
       std::uint64_t v = row[w];
-      if (w == (bx0 >> 6)) v &= ~std::uint64_t{0} << (bx0 & 63);
-      if (w == (bx1 >> 6) && (bx1 & 63) != 63) v &= (std::uint64_t{1} << ((bx1 & 63) + 1)) - 1;
+      if (w == w0) v &= lo;
+      if (w == w1) v &= hi;
       while (v != 0) {
         if (!f(w * 64 + std::countr_zero(v))) return;
         v &= v - 1;

@@ -253,7 +253,7 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
   }
   stats_.candidates += cands.size();
   stats_.proposals += props.size();
-  for (const auto& [g, a] : memo.retracted) stats_.shared += a.uses - 1;
+  memo.retracted.forEach([&](const RetractedAnswer& a) { stats_.shared += a.uses - 1; });
   // Largest radius first (paper: "according to radius priority"); ties keep the shuffled order.
   std::stable_sort(props.begin(), props.end(), [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
   for (const Proposal& p : props) {
@@ -331,8 +331,8 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
   readObs(g.x, g.y, bd + 1.0 + 1e-6);
   if (memo == nullptr) return evaluateRetracted(g, bd, out, reads);
   // Many candidates of a pass retract to the same point; its answer is computed once.
-  auto [it, fresh] = memo->retracted.try_emplace(map_.index(g));
-  RetractedAnswer& a = it->second;
+  auto [slot, fresh] = memo->retracted.tryEmplace(map_.index(g));
+  RetractedAnswer& a = *slot;
   if (fresh) {
     Proposal p{g, 0.0, 0};
     a.e = evaluateRetracted(g, bd, p, a.reads);

@@ -126,6 +126,57 @@ class HierarchicalSampler {
   void evaluateAndAdd(const std::vector<CellIndex>& cands, int cycle);
   /// A proposal on cell c would be dropped by this pass: a node sits there or (coverage) a disk covers it.
   bool discardable(CellIndex c) const;
+  /// A pass's memo table by cell index: open addressing with linear probing, at most half full,
+  /// no erase (a pass looks up a few million keys; std::unordered_map's node per entry cost more).
+  template <class V>
+  class FlatTable {
+   public:
+    /// The entry of `key`, and true if it was just made (value-initialised).
+    std::pair<V*, bool> tryEmplace(std::size_t key) {
+      if ((used_ + 1) * 2 > slots_.size()) grow();
+      std::size_t i = slot(key);
+      while (slots_[i].key != kEmpty) {
+        if (slots_[i].key == key) return {&slots_[i].value, false};
+        i = (i + 1) & (slots_.size() - 1);
+      }
+      slots_[i] = {key, V{}};
+      ++used_;
+      return {&slots_[i].value, true};
+    }
+    std::size_t size() const { return used_; }
+    /// Calls f(value) for every entry, in no particular order.
+    template <class F>
+    void forEach(F&& f) const {
+      for (const Slot& o : slots_) {
+        if (o.key != kEmpty) f(o.value);
+      }
+    }
+
+   private:
+    static constexpr std::size_t kEmpty = ~std::size_t{0};
+    struct Slot {
+      std::size_t key = kEmpty;
+      V value{};
+    };
+    std::size_t slot(std::size_t key) const {
+      return static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> shift_);
+    }
+    void grow() {
+      std::vector<Slot> old(slots_.empty() ? 0 : slots_.size() * 2);
+      old.swap(slots_);
+      if (slots_.empty()) slots_.resize(1024);
+      shift_ = 64 - std::countr_zero(slots_.size());
+      for (const Slot& o : old) {
+        if (o.key == kEmpty) continue;
+        std::size_t i = slot(o.key);
+        while (slots_[i].key != kEmpty) i = (i + 1) & (slots_.size() - 1);
+        slots_[i] = o;
+      }
+    }
+    std::vector<Slot> slots_;
+    std::size_t used_ = 0;
+    int shift_ = 64;
+  };
   /// The answer at a retracted point (evaluateRetracted) and what it read, kept for one pass.
   struct RetractedAnswer {
     Eval e = Eval::Rejected;
@@ -138,56 +189,13 @@ class HierarchicalSampler {
   /// retraction steps that fall on a cell centre (walks away from an axis-aligned wall do, and
   /// many of them share their steps).
   struct PassMemo {
-    std::unordered_map<std::size_t, RetractedAnswer> retracted;
+    FlatTable<RetractedAnswer> retracted;
     struct Step {
       CellIndex cell;        ///< the nearest obstacle, if found within `bound`
       double bound = 0.0;    ///< the largest bound asked so far
       bool found = false;
     };
-    /// Steps by cell index: open addressing with linear probing (no erase), half full at most.
-    /// A pass looks up a few million steps; std::unordered_map's node per entry cost more.
-    class StepTable {
-     public:
-      /// The entry of `key`, and true if it was just made (value-initialised).
-      std::pair<Step*, bool> tryEmplace(std::size_t key) {
-        if ((used_ + 1) * 2 > slots_.size()) grow();
-        std::size_t i = slot(key);
-        while (slots_[i].key != kEmpty) {
-          if (slots_[i].key == key) return {&slots_[i].step, false};
-          i = (i + 1) & (slots_.size() - 1);
-        }
-        slots_[i] = {key, Step{}};
-        ++used_;
-        return {&slots_[i].step, true};
-      }
-      std::size_t size() const { return used_; }
-
-     private:
-      static constexpr std::size_t kEmpty = ~std::size_t{0};
-      struct Slot {
-        std::size_t key = kEmpty;
-        Step step;
-      };
-      std::size_t slot(std::size_t key) const {
-        return static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> shift_);
-      }
-      void grow() {
-        std::vector<Slot> old(slots_.empty() ? 0 : slots_.size() * 2);
-        old.swap(slots_);
-        if (slots_.empty()) slots_.resize(1024);
-        shift_ = 64 - std::countr_zero(slots_.size());
-        for (const Slot& o : old) {
-          if (o.key == kEmpty) continue;
-          std::size_t i = slot(o.key);
-          while (slots_[i].key != kEmpty) i = (i + 1) & (slots_.size() - 1);
-          slots_[i] = o;
-        }
-      }
-      std::vector<Slot> slots_;
-      std::size_t used_ = 0;
-      int shift_ = 64;
-    };
-    StepTable steps;
+    FlatTable<Step> steps;
   };
   /// Evaluates candidate c. With `defer`, stops with Covered (out.cell = the retracted point)
   /// once that point is discardable(): whatever the rest would answer, this pass drops it, since

@@ -228,12 +228,13 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
     // Dense-window candidates are re-tried every update; their evaluation is reused while no
     // cell it read has changed (invalidateEvals), which gives the same answer as evaluating.
     const bool in_dense = dense_.contains(cands[k].x, cands[k].y);
-    auto it = in_dense ? evals_.find(i) : evals_.end();
-    if (it != evals_.end() && it->second.covered && !discardable(it->second.cell)) {
-      evals_.erase(it);  // stopped early, and its point is free again: finish the evaluation
-      it = evals_.end();
+    // An invalidated entry is kept (not erased) and overwritten below: no node freed and made.
+    const auto it = in_dense ? evals_.find(i) : evals_.end();
+    bool hit = it != evals_.end() && it->second.valid;
+    if (hit && it->second.covered && !discardable(it->second.cell)) {
+      hit = false;  // stopped early, and its point is free again: finish the evaluation
     }
-    if (it != evals_.end()) {
+    if (hit) {
       ok = it->second.ok;
       p.cell = it->second.cell;
       p.r_cells = it->second.r_cells;
@@ -244,7 +245,14 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
       const Eval e = evaluate(cands[k], p, reads, true, nullptr, &memo);
       ok = e == Eval::Proposed;
       if (e == Eval::Covered) ++stats_.covered;
-      if (in_dense) evals_[i] = CachedEval{ok, e == Eval::Covered, p.cell, p.r_cells, reads};
+      if (in_dense) {
+        const CachedEval fresh{ok, e == Eval::Covered, true, p.cell, p.r_cells, reads};
+        if (it != evals_.end()) {
+          it->second = fresh;
+        } else {
+          evals_.emplace(i, fresh);
+        }
+      }
     }
     if (ok) {
       p.order = k;
@@ -421,9 +429,16 @@ bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min, Reads& reads) co
   return false;
 }
 
+std::size_t HierarchicalSampler::cachedEvaluations() const {
+  std::size_t n = 0;
+  for (const auto& [i, e] : evals_) n += e.valid ? 1 : 0;
+  return n;
+}
+
 std::size_t HierarchicalSampler::staleCachedEvaluations() const {
   std::size_t stale = 0;
   for (const auto& [i, e] : evals_) {
+    if (!e.valid) continue;  // invalidated: never used again until overwritten
     // The full evaluation, never stopped early: a Covered entry must have stopped at the point
     // it retracts to now; any other entry must give the same answer.
     Proposal p;
@@ -470,12 +485,19 @@ void HierarchicalSampler::invalidateEvals(CellRect rect, const std::vector<CellI
     const std::size_t s = w + 1;
     return sat[y1 * s + x1] + sat[y0 * s + x0] != sat[y0 * s + x1] + sat[y1 * s + x0];
   };
+  // An entry whose candidate left M_high is erased; a stale one is only marked (its node is
+  // reused when the candidate is evaluated again).
   for (auto it = evals_.begin(); it != evals_.end();) {
     const CellIndex c = map_.cellOf(it->first);
-    const Reads& r = it->second.reads;
-    const bool stale = !dense_.contains(c.x, c.y) ||
-                       (changes && (anyIn(sat_any_, r.cells) || anyIn(sat_occ_, r.obstacles.expanded(1))));
-    it = stale ? evals_.erase(it) : std::next(it);
+    if (!dense_.contains(c.x, c.y)) {
+      it = evals_.erase(it);
+      continue;
+    }
+    CachedEval& e = it->second;
+    if (e.valid && changes && (anyIn(sat_any_, e.reads.cells) || anyIn(sat_occ_, e.reads.obstacles.expanded(1)))) {
+      e.valid = false;
+    }
+    ++it;
   }
 }
 

@@ -95,7 +95,7 @@ class HierarchicalSampler {
   /// The working map as last seen.
   const OccupancyGrid& map() const { return map_; }
   /// Number of cached M_high evaluations (kept while nothing they read changes).
-  std::size_t cachedEvaluations() const { return evals_.size(); }
+  std::size_t cachedEvaluations() const;
   /// Check for tests: re-evaluates every cached M_high candidate on the current map and returns
   /// how many cached answers differ (0 when the cache is exact). O(cache) evaluations.
   std::size_t staleCachedEvaluations() const;
@@ -116,6 +116,7 @@ class HierarchicalSampler {
   struct CachedEval {
     bool ok = false;
     bool covered = false;  ///< stopped at its retracted point `cell`, which was discardable()
+    bool valid = true;     ///< false once a cell it read changed (kept to be overwritten in place)
     CellIndex cell;
     double r_cells = 0.0;
     Reads reads;

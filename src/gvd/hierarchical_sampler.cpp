@@ -196,7 +196,7 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
         if (was_seen) continue;
         was_seen = 1;
         const int step = (params_.hierarchy && !dense_.contains(x, y)) ? params_.step_low_cells : params_.step_high_cells;
-        if (x % step != 0 || y % step != 0) continue;
+        if (step != 1 && (x % step != 0 || y % step != 0)) continue;
         if (map_[i] != CellState::Free) continue;
         if (params_.coverage ? cover_[i] != 0 : nodeAt(i) >= 0) continue;
         cands.push_back({x, y});
@@ -228,12 +228,13 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
     // Dense-window candidates are re-tried every update; their evaluation is reused while no
     // cell it read has changed (invalidateEvals), which gives the same answer as evaluating.
     const bool in_dense = dense_.contains(cands[k].x, cands[k].y);
-    auto it = in_dense ? evals_.find(i) : evals_.end();
-    if (it != evals_.end() && it->second.covered && !discardable(it->second.cell)) {
-      evals_.erase(it);  // stopped early, and its point is free again: finish the evaluation
-      it = evals_.end();
+    // An invalidated entry is kept (not erased) and overwritten below: no node freed and made.
+    const auto it = in_dense ? evals_.find(i) : evals_.end();
+    bool hit = it != evals_.end() && it->second.valid;
+    if (hit && it->second.covered && !discardable(it->second.cell)) {
+      hit = false;  // stopped early, and its point is free again: finish the evaluation
     }
-    if (it != evals_.end()) {
+    if (hit) {
       ok = it->second.ok;
       p.cell = it->second.cell;
       p.r_cells = it->second.r_cells;
@@ -244,7 +245,14 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
       const Eval e = evaluate(cands[k], p, reads, true, nullptr, &memo);
       ok = e == Eval::Proposed;
       if (e == Eval::Covered) ++stats_.covered;
-      if (in_dense) evals_[i] = CachedEval{ok, e == Eval::Covered, p.cell, p.r_cells, reads};
+      if (in_dense) {
+        const CachedEval fresh{ok, e == Eval::Covered, true, p.cell, p.r_cells, reads};
+        if (it != evals_.end()) {
+          it->second = fresh;
+        } else {
+          evals_.emplace(i, fresh);
+        }
+      }
     }
     if (ok) {
       p.order = k;
@@ -253,7 +261,7 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
   }
   stats_.candidates += cands.size();
   stats_.proposals += props.size();
-  for (const auto& [g, a] : memo.retracted) stats_.shared += a.uses - 1;
+  memo.retracted.forEach([&](const RetractedAnswer& a) { stats_.shared += a.uses - 1; });
   // Largest radius first (paper: "according to radius priority"); ties keep the shuffled order.
   std::stable_sort(props.begin(), props.end(), [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
   for (const Proposal& p : props) {
@@ -279,17 +287,18 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     reads.obstacles = reads.obstacles.united(ObstacleIndex::queryBox(px, py, bound));
   };
   readCell(c);
-  const int r0 = std::max(1, static_cast<int>(std::floor(r_min_c_)));
   const int r_cap = static_cast<int>(std::ceil(r_max_c_));
-  // Growing square window (the paper's Manhattan/Chebyshev estimate), then the exact distance.
-  const auto reach = obstacles_->chebyshevReach(c.x, c.y, r0, params_.dr_cells, r_cap);
-  const int reach_r = reach ? *reach : r_cap;
-  reads.obstacles = reads.obstacles.united(CellRect{c.x - reach_r, c.y - reach_r, c.x + reach_r + 1, c.y + reach_r + 1});
-  if (!reach) return openSpace(c, out);
-  readObs(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
-  const auto n0 = obstacles_->nearest(c.x, c.y, *reach * std::sqrt(2.0) + 1e-6);
-  if (!n0.found) return Eval::Rejected;
-  if (n0.distance >= r_max_c_) return openSpace(c, out);
+  // The paper grows a square window (Chebyshev reach) and then asks the exact distance within
+  // reach·√2: the nearest obstacle n0 within any bound that holds it is the same cell (ties: the
+  // first in bucket order), and with none within r_max the candidate is open space either way
+  // (no window up to r_cap, or n0 at >= r_max). So one query bounded just past r_max answers
+  // it; nearestRings() visits the buckets nearest first, so the large bound costs little.
+  // What the answer reads: obstacles no farther than n0 (a new one there could replace it) and
+  // n0's bucket (erasures reorder it), i.e. the query box of n0's distance.
+  const double b0 = r_max_c_ + 1.0;
+  const auto n0 = obstacles_->nearestRings(c.x, c.y, b0);
+  readObs(c.x, c.y, n0.found ? n0.distance : b0);
+  if (!n0.found || n0.distance >= r_max_c_) return openSpace(c, out);
   if (n0.distance <= kEps) return Eval::Rejected;
   // Retraction: walk away from the nearest obstacle while the clearance keeps growing, i.e. up
   // to the bisector between it and the first obstacle on the other side.
@@ -301,7 +310,7 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     const CellIndex qc = roundCell(qx, qy);
     readCell(qc);
     if (!map_.isFree(qc.x, qc.y)) break;
-    readObs(qx, qy, dq + 1.0 + 1e-6);
+    reads.obstacles = reads.obstacles.united(ObstacleIndex::queryBoxAt(qc.x, qc.y, dq + 1.0 + 1e-6));  // qc: (qx, qy) rounded
     const double nq = memo != nullptr && qx == qc.x && qy == qc.y
                           ? stepClearance(qc, dq + 1.0 + 1e-6, *memo)
                           : obstacles_->nearest(qx, qy, dq + 1.0 + 1e-6).distance;
@@ -330,8 +339,8 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
   readObs(g.x, g.y, bd + 1.0 + 1e-6);
   if (memo == nullptr) return evaluateRetracted(g, bd, out, reads);
   // Many candidates of a pass retract to the same point; its answer is computed once.
-  auto [it, fresh] = memo->retracted.try_emplace(map_.index(g));
-  RetractedAnswer& a = it->second;
+  auto [slot, fresh] = memo->retracted.tryEmplace(map_.index(g));
+  RetractedAnswer& a = *slot;
   if (fresh) {
     Proposal p{g, 0.0, 0};
     a.e = evaluateRetracted(g, bd, p, a.reads);
@@ -348,8 +357,8 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
 }
 
 double HierarchicalSampler::stepClearance(CellIndex c, double bound, PassMemo& memo) const {
-  auto [it, fresh] = memo.steps.try_emplace(map_.index(c));
-  PassMemo::Step& s = it->second;
+  auto [slot, fresh] = memo.steps.tryEmplace(map_.index(c));
+  PassMemo::Step& s = *slot;
   if (!fresh && (s.found || bound <= s.bound)) {
     // The same doubles as nearest(): d2 = dx² + dy², found when d2 <= bound², distance sqrt(d2).
     if (!s.found) return std::numeric_limits<double>::infinity();
@@ -420,9 +429,16 @@ bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min, Reads& reads) co
   return false;
 }
 
+std::size_t HierarchicalSampler::cachedEvaluations() const {
+  std::size_t n = 0;
+  for (const auto& [i, e] : evals_) n += e.valid ? 1 : 0;
+  return n;
+}
+
 std::size_t HierarchicalSampler::staleCachedEvaluations() const {
   std::size_t stale = 0;
   for (const auto& [i, e] : evals_) {
+    if (!e.valid) continue;  // invalidated: never used again until overwritten
     // The full evaluation, never stopped early: a Covered entry must have stopped at the point
     // it retracts to now; any other entry must give the same answer.
     Proposal p;
@@ -469,12 +485,19 @@ void HierarchicalSampler::invalidateEvals(CellRect rect, const std::vector<CellI
     const std::size_t s = w + 1;
     return sat[y1 * s + x1] + sat[y0 * s + x0] != sat[y0 * s + x1] + sat[y1 * s + x0];
   };
+  // An entry whose candidate left M_high is erased; a stale one is only marked (its node is
+  // reused when the candidate is evaluated again).
   for (auto it = evals_.begin(); it != evals_.end();) {
     const CellIndex c = map_.cellOf(it->first);
-    const Reads& r = it->second.reads;
-    const bool stale = !dense_.contains(c.x, c.y) ||
-                       (changes && (anyIn(sat_any_, r.cells) || anyIn(sat_occ_, r.obstacles.expanded(1))));
-    it = stale ? evals_.erase(it) : std::next(it);
+    if (!dense_.contains(c.x, c.y)) {
+      it = evals_.erase(it);
+      continue;
+    }
+    CachedEval& e = it->second;
+    if (e.valid && changes && (anyIn(sat_any_, e.reads.cells) || anyIn(sat_occ_, e.reads.obstacles.expanded(1)))) {
+      e.valid = false;
+    }
+    ++it;
   }
 }
 

@@ -17,6 +17,7 @@ void ObstacleIndex::reset(const OccupancyGrid& map) {
   nbx_ = (w_ + 2 + kBucket - 1) / kBucket;
   nby_ = (h_ + 2 + kBucket - 1) / kBucket;
   buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
+  boxes_.assign(buckets_.size(), {});
   nwords_ = (nbx_ + 63) / 64;
   nonempty_.assign(static_cast<std::size_t>(nby_) * static_cast<std::size_t>(nwords_), 0);
   words_ = (w_ + 2 + 63) / 64;
@@ -49,7 +50,10 @@ bool ObstacleIndex::isBoundary(const OccupancyGrid& map, int x, int y) const {
 
 void ObstacleIndex::insert(int x, int y) {
   const int bi = bucketOf(x, y);
-  buckets_[static_cast<std::size_t>(bi)].push_back({x, y});
+  auto& b = buckets_[static_cast<std::size_t>(bi)];
+  b.push_back({x, y});
+  Box& box = boxes_[static_cast<std::size_t>(bi)];
+  box = b.size() == 1 ? Box{x, y, x, y} : Box{std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x), std::max(box.y1, y)};
   const int by = bi / nbx_, bx = bi % nbx_;
   nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] |= std::uint64_t{1} << (bx & 63);
   setBit(x, y, true);
@@ -63,6 +67,11 @@ void ObstacleIndex::erase(int x, int y) {
   if (it == b.end()) return;
   *it = b.back();
   b.pop_back();
+  Box& box = boxes_[static_cast<std::size_t>(bi)];
+  if (!b.empty() && (x == box.x0 || x == box.x1 || y == box.y0 || y == box.y1)) {  // it may have been extreme
+    box = {b[0].x, b[0].y, b[0].x, b[0].y};
+    for (const CellIndex& o : b) box = {std::min(box.x0, o.x), std::min(box.y0, o.y), std::max(box.x1, o.x), std::max(box.y1, o.y)};
+  }
   if (b.empty()) {
     const int by = bi / nbx_, bx = bi % nbx_;
     nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] &=
@@ -113,9 +122,7 @@ void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, double px, doub
     if (ey * ey > max_d2) continue;
     bool go = true;
     forNonEmpty(by, (x0 + 1) / kBucket, (x1 + 1) / kBucket, [&](int bx) {  // empty buckets add nothing
-      const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
-      const double ex = std::max({0.0, cx0 - px, px - cx1});
-      if (ex * ex + ey * ey > max_d2) return true;
+      if (boxDist2(by * nbx_ + bx, px, py) > max_d2) return true;
       for (const CellIndex& o : buckets_[static_cast<std::size_t>(by * nbx_ + bx)]) {
         if (o.x >= x0 && o.x <= x1 && o.y >= y0 && o.y <= y1) {
           if (!f(o)) return go = false;
@@ -166,7 +173,7 @@ struct QueryBox {
   bool empty() const { return x1 < x0 || y1 < y0; }
 };
 
-QueryBox cellBox(double px, double py, double bound, int w, int h) {
+[[gnu::always_inline]] inline QueryBox cellBox(double px, double py, double bound, int w, int h) {
   const int b = static_cast<int>(std::ceil(bound));
   const int cx = roundHalfAway(px), cy = roundHalfAway(py);
   return {std::max(cx - b - 1, -1), std::max(cy - b - 1, -1), std::min(cx + b + 1, w), std::min(cy + b + 1, h)};
@@ -231,9 +238,7 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
     const double ey = std::max({0.0, cy0 - py, py - cy1});
     if (ey * ey > best2) continue;
     forNonEmpty(by, (x0 + 1) / kBucket, (x1 + 1) / kBucket, [&](int bx) {  // empty buckets offer nothing
-      const double cx0 = bx * kBucket - 1, cx1 = cx0 + kBucket - 1;
-      const double ex = std::max({0.0, cx0 - px, px - cx1});
-      if (ex * ex + ey * ey > best2) return true;
+      if (boxDist2(by * nbx_ + bx, px, py) > best2) return true;
       // offer() over the bucket in list order keeps the first cell at the bucket's minimum m
       // when m passes its test, else nothing: find m first (no branch per cell), then the cell.
       const std::vector<CellIndex>& b = buckets_[static_cast<std::size_t>(by * nbx_ + bx)];
@@ -251,6 +256,76 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
       for (const CellIndex& o : b) offer(o, px, py, best2, best);  // not reached: m is some cell's d2
       return true;
     });
+  }
+  if (best.found) best.distance = std::sqrt(best2);
+  return best;
+}
+
+ObstacleIndex::Nearest ObstacleIndex::nearestRings(double px, double py, double bound) const {
+  // The answer of nearest() (= nearestReference()). nearestReference() takes, among the obstacles with d2 <= bound², the smallest d2 and, among
+  // equal ones, the first in bucket order (bucket row, bucket column, list position). Here the
+  // buckets are visited in rings around the query point's bucket, nearest first, so the bound
+  // shrinks fast; the tie rule is kept by comparing bucket indices (row-major, so ascending
+  // index is bucket order) when a bucket's minimum equals the best so far, and within a bucket
+  // the first cell at its minimum is taken. A bucket whose cell extent lies farther than the
+  // best is skipped (it holds only d2 > best2), and the rings stop once every further bucket
+  // does. Obstacles outside the query box lie farther than the bound, so they never pass.
+  Nearest best;
+  best.distance = std::numeric_limits<double>::infinity();
+  double best2 = bound * bound;
+  const QueryBox q = cellBox(px, py, bound, w_, h_);
+  if (q.empty()) return best;
+  const int bx0 = (q.x0 + 1) / kBucket, bx1 = (q.x1 + 1) / kBucket;
+  const int by0 = (q.y0 + 1) / kBucket, by1 = (q.y1 + 1) / kBucket;
+  const int pbx = std::clamp((std::clamp(roundHalfAway(px), -1, w_) + 1) / kBucket, bx0, bx1);
+  const int pby = std::clamp((std::clamp(roundHalfAway(py), -1, h_) + 1) / kBucket, by0, by1);
+  int best_bucket = std::numeric_limits<int>::max();
+  auto visit = [&](int by, int bx) {
+    const int bi = by * nbx_ + bx;
+    if (boxDist2(bi, px, py) > best2) return;
+    const std::vector<CellIndex>& b = buckets_[static_cast<std::size_t>(bi)];
+    const double m = bucketMin2(b.data(), b.size(), px, py);
+    if (!(m < best2 || (m == best2 && (!best.found || bi < best_bucket)))) return;
+    for (const CellIndex& o : b) {
+      const double dx = o.x - px, dy = o.y - py;
+      if (dx * dx + dy * dy == m) {
+        best.cell = o;
+        best2 = m;
+        best.found = true;
+        best_bucket = bi;
+        return;
+      }
+    }
+  };
+  auto occupied = [&](int by, int bx) {
+    return ((nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] >>
+             (bx & 63)) & 1u) != 0;
+  };
+  const int kmax = std::max({pbx - bx0, bx1 - pbx, pby - by0, by1 - pby});
+  for (int k = 0; k <= kmax; ++k) {
+    if (k > 0) {
+      // Every cell of ring k (and beyond) lies at least g from the query point on some axis.
+      const double g = std::min({px - ((pbx - k) * kBucket + kBucket - 2), (pbx + k) * kBucket - 1 - px,
+                                 py - ((pby - k) * kBucket + kBucket - 2), (pby + k) * kBucket - 1 - py});
+      if (g > 0.0 && g * g > best2 * (1.0 + 1e-12) + 1e-12) break;
+    }
+    const int rx0 = std::max(bx0, pbx - k), rx1 = std::min(bx1, pbx + k);
+    for (const int by : {pby - k, pby + k}) {
+      if (by < by0 || by > by1) continue;
+      forNonEmpty(by, rx0, rx1, [&](int bx) {
+        visit(by, bx);
+        return true;
+      });
+      if (k == 0) break;
+    }
+    if (k == 0) continue;
+    const int ry0 = std::max(by0, pby - k + 1), ry1 = std::min(by1, pby + k - 1);
+    for (const int bx : {pbx - k, pbx + k}) {
+      if (bx < bx0 || bx > bx1) continue;
+      for (int by = ry0; by <= ry1; ++by) {
+        if (occupied(by, bx)) visit(by, bx);
+      }
+    }
   }
   if (best.found) best.distance = std::sqrt(best2);
   return best;

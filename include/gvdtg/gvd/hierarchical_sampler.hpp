@@ -2,6 +2,7 @@
 // Hierarchical coverage-aware GVD sampling (paper Algorithm 2), maintained incrementally.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -24,7 +25,9 @@ struct SamplerParams {
   int step_high_cells = 1;        ///< Δs_h: lattice step of candidates inside M_high [cells], >= 1
   int step_low_cells = 8;         ///< Δs_l: lattice step of candidates outside M_high [cells], >= 1
   double r_min_m = 0.15;          ///< nodes need clearance r_g > r_min; the search starts at r_min [m], >= 0
-  int dr_cells = 1;               ///< Δr: growth step of the Chebyshev search window [cells], >= 1
+  /// Δr: growth step of the paper's Chebyshev search window [cells], >= 1. It never changed an
+  /// answer (the window only bounds the exact query), and the sampler now asks that query directly.
+  int dr_cells = 1;
   double r_max_m = 3.5;           ///< radius cap (lidar range) [m], > r_min
   double delta_cells = 1.5;       ///< δ: obstacles with distance < d_min + δ form the set O [cells], > 0
   double distinct_factor = 1.0;   ///< two obstacles of O are distinct when apart > factor · d_min (d_o > r), > 0
@@ -92,7 +95,7 @@ class HierarchicalSampler {
   /// The working map as last seen.
   const OccupancyGrid& map() const { return map_; }
   /// Number of cached M_high evaluations (kept while nothing they read changes).
-  std::size_t cachedEvaluations() const { return evals_.size(); }
+  std::size_t cachedEvaluations() const;
   /// Check for tests: re-evaluates every cached M_high candidate on the current map and returns
   /// how many cached answers differ (0 when the cache is exact). O(cache) evaluations.
   std::size_t staleCachedEvaluations() const;
@@ -113,6 +116,7 @@ class HierarchicalSampler {
   struct CachedEval {
     bool ok = false;
     bool covered = false;  ///< stopped at its retracted point `cell`, which was discardable()
+    bool valid = true;     ///< false once a cell it read changed (kept to be overwritten in place)
     CellIndex cell;
     double r_cells = 0.0;
     Reads reads;
@@ -123,6 +127,57 @@ class HierarchicalSampler {
   void evaluateAndAdd(const std::vector<CellIndex>& cands, int cycle);
   /// A proposal on cell c would be dropped by this pass: a node sits there or (coverage) a disk covers it.
   bool discardable(CellIndex c) const;
+  /// A pass's memo table by cell index: open addressing with linear probing, at most half full,
+  /// no erase (a pass looks up a few million keys; std::unordered_map's node per entry cost more).
+  template <class V>
+  class FlatTable {
+   public:
+    /// The entry of `key`, and true if it was just made (value-initialised).
+    std::pair<V*, bool> tryEmplace(std::size_t key) {
+      if ((used_ + 1) * 2 > slots_.size()) grow();
+      std::size_t i = slot(key);
+      while (slots_[i].key != kEmpty) {
+        if (slots_[i].key == key) return {&slots_[i].value, false};
+        i = (i + 1) & (slots_.size() - 1);
+      }
+      slots_[i] = {key, V{}};
+      ++used_;
+      return {&slots_[i].value, true};
+    }
+    std::size_t size() const { return used_; }
+    /// Calls f(value) for every entry, in no particular order.
+    template <class F>
+    void forEach(F&& f) const {
+      for (const Slot& o : slots_) {
+        if (o.key != kEmpty) f(o.value);
+      }
+    }
+
+   private:
+    static constexpr std::size_t kEmpty = ~std::size_t{0};
+    struct Slot {
+      std::size_t key = kEmpty;
+      V value{};
+    };
+    std::size_t slot(std::size_t key) const {
+      return static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> shift_);
+    }
+    void grow() {
+      std::vector<Slot> old(slots_.empty() ? 0 : slots_.size() * 2);
+      old.swap(slots_);
+      if (slots_.empty()) slots_.resize(1024);
+      shift_ = 64 - std::countr_zero(slots_.size());
+      for (const Slot& o : old) {
+        if (o.key == kEmpty) continue;
+        std::size_t i = slot(o.key);
+        while (slots_[i].key != kEmpty) i = (i + 1) & (slots_.size() - 1);
+        slots_[i] = o;
+      }
+    }
+    std::vector<Slot> slots_;
+    std::size_t used_ = 0;
+    int shift_ = 64;
+  };
   /// The answer at a retracted point (evaluateRetracted) and what it read, kept for one pass.
   struct RetractedAnswer {
     Eval e = Eval::Rejected;
@@ -135,13 +190,13 @@ class HierarchicalSampler {
   /// retraction steps that fall on a cell centre (walks away from an axis-aligned wall do, and
   /// many of them share their steps).
   struct PassMemo {
-    std::unordered_map<std::size_t, RetractedAnswer> retracted;
+    FlatTable<RetractedAnswer> retracted;
     struct Step {
       CellIndex cell;        ///< the nearest obstacle, if found within `bound`
       double bound = 0.0;    ///< the largest bound asked so far
       bool found = false;
     };
-    std::unordered_map<std::size_t, Step> steps;
+    FlatTable<Step> steps;
   };
   /// Evaluates candidate c. With `defer`, stops with Covered (out.cell = the retracted point)
   /// once that point is discardable(): whatever the rest would answer, this pass drops it, since

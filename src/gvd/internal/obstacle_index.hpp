@@ -2,6 +2,7 @@
 // Bucket grid of obstacle boundary cells: the sampler's spatial index for nearest-obstacle queries.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -50,6 +51,10 @@ class ObstacleIndex {
   };
   /// Exact nearest obstacle to point (px, py) among those within `bound` cells.
   Nearest nearest(double px, double py, double bound) const;
+  /// nearest()'s answer, with the buckets visited in rings around the query point, nearest
+  /// first: cheaper when the bound is much larger than the answer (nearest() scans the buckets
+  /// row by row, which suits a bound close to the answer).
+  Nearest nearestRings(double px, double py, double bound) const;
   /// nearest() without any pruning (reference for tests): same cell, same distance.
   Nearest nearestReference(double px, double py, double bound) const;
   /// Appends every obstacle at distance < `bound` from (px, py).
@@ -60,8 +65,11 @@ class ObstacleIndex {
   /// query's box grown to whole buckets, since the order of a bucket's list (which decides ties)
   /// changes when any of its cells is inserted or erased.
   static CellRect queryBox(double px, double py, double bound) {
+    return queryBoxAt(roundHalfAway(px), roundHalfAway(py), bound);
+  }
+  /// queryBox() for a query point that rounds to cell (cx, cy).
+  static CellRect queryBoxAt(int cx, int cy, double bound) {
     const int b = static_cast<int>(std::ceil(bound));
-    const int cx = roundHalfAway(px), cy = roundHalfAway(py);
     auto lo = [](int v) { return ((v < -1 ? -1 : v) + 1) / kBucket * kBucket - 1; };
     auto hi = [](int v) { return ((v < -1 ? -1 : v) + 1) / kBucket * kBucket - 1 + kBucket; };  // exclusive
     return {lo(cx - b - 1), lo(cy - b - 1), hi(cx + b + 1), hi(cy + b + 1)};
@@ -121,15 +129,31 @@ class ObstacleIndex {
   template <class F>
   void forNonEmpty(int by, int bx0, int bx1, F&& f) const {
     const std::uint64_t* row = &nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_)];
-    for (int w = bx0 >> 6; w <= (bx1 >> 6); ++w) {
+    const int w0 = bx0 >> 6, w1 = bx1 >> 6;
+    const std::uint64_t lo = ~std::uint64_t{0} << (bx0 & 63);         // bits >= bx0 of word w0
+    const std::uint64_t hi = ~std::uint64_t{0} >> (63 - (bx1 & 63));  // bits <= bx1 of word w1
+    for (int w = w0; w <= w1; ++w) {
       std::uint64_t v = row[w];
-      if (w == (bx0 >> 6)) v &= ~std::uint64_t{0} << (bx0 & 63);
-      if (w == (bx1 >> 6) && (bx1 & 63) != 63) v &= (std::uint64_t{1} << ((bx1 & 63) + 1)) - 1;
+      if (w == w0) v &= lo;
+      if (w == w1) v &= hi;
       while (v != 0) {
         if (!f(w * 64 + std::countr_zero(v))) return;
         v &= v - 1;
       }
     }
+  }
+  /// The bounding box of a non-empty bucket's cells (inclusive); meaningless for an empty one.
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes_;
+  /// Squared distance from (px, py) to bucket bi's box: no more than any of its cells' d2 (the
+  /// same roundings, monotone), so a bucket whose box lies farther than the best holds no answer.
+  double boxDist2(int bi, double px, double py) const {
+    const Box& b = boxes_[static_cast<std::size_t>(bi)];
+    const double ex = std::max({0.0, b.x0 - px, px - b.x1});
+    const double ey = std::max({0.0, b.y0 - py, py - b.y1});
+    return ex * ex + ey * ey;
   }
   int nwords_ = 0;                    ///< 64-bit words per bucket row of nonempty_
   std::vector<std::uint64_t> nonempty_;  ///< one bit per bucket: 1 if it holds an obstacle

@@ -53,9 +53,9 @@ bool diskLegClear(const OccupancyGrid& g, Point2 a, Point2 b, double radius_m) {
   return true;
 }
 
-// First point of a route at least `min_d` from its start: the direction the robot must turn to.
 // What the cost reads of a graph route, fed its points in order: polylineLength(route),
-// route[size - 2], and the first point 0.25 m or more from the first (else the last).
+// route[size - 2], and the first point 0.25 m or more from the first (else the last): the
+// direction the robot must turn to.
 struct RouteSummary {
   static constexpr double kHeadingM = 0.25;
   std::size_t points = 0;

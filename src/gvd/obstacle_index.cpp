@@ -219,6 +219,15 @@ inline double bucketMin2(const CellIndex* o, std::size_t n, double px, double py
   return m;
 }
 
+// The first cell of a bucket's list at squared distance m from (px, py) (m = bucketMin2()).
+const CellIndex* firstAt(const std::vector<CellIndex>& b, double m, double px, double py) {
+  for (const CellIndex& o : b) {
+    const double dx = o.x - px, dy = o.y - py;
+    if (dx * dx + dy * dy == m) return &o;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound) const {
@@ -244,14 +253,11 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
       const std::vector<CellIndex>& b = buckets_[static_cast<std::size_t>(by * nbx_ + bx)];
       const double m = bucketMin2(b.data(), b.size(), px, py);
       if (!(m < best2 || (!best.found && m <= best2))) return true;
-      for (const CellIndex& o : b) {
-        const double dx = o.x - px, dy = o.y - py;
-        if (dx * dx + dy * dy == m) {
-          best.cell = o;
-          best2 = m;
-          best.found = true;
-          return true;
-        }
+      if (const CellIndex* o = firstAt(b, m, px, py)) {
+        best.cell = *o;
+        best2 = m;
+        best.found = true;
+        return true;
       }
       for (const CellIndex& o : b) offer(o, px, py, best2, best);  // not reached: m is some cell's d2
       return true;
@@ -286,15 +292,11 @@ ObstacleIndex::Nearest ObstacleIndex::nearestRings(double px, double py, double 
     const std::vector<CellIndex>& b = buckets_[static_cast<std::size_t>(bi)];
     const double m = bucketMin2(b.data(), b.size(), px, py);
     if (!(m < best2 || (m == best2 && (!best.found || bi < best_bucket)))) return;
-    for (const CellIndex& o : b) {
-      const double dx = o.x - px, dy = o.y - py;
-      if (dx * dx + dy * dy == m) {
-        best.cell = o;
-        best2 = m;
-        best.found = true;
-        best_bucket = bi;
-        return;
-      }
+    if (const CellIndex* o = firstAt(b, m, px, py)) {
+      best.cell = *o;
+      best2 = m;
+      best.found = true;
+      best_bucket = bi;
     }
   };
   auto occupied = [&](int by, int bx) {

@@ -77,9 +77,18 @@ int HierarchicalSampler::nodeAt(std::size_t i) const {
 
 int HierarchicalSampler::nodeBucketOf(CellIndex c) const { return (c.y / kNodeBucket) * nbx_ + c.x / kNodeBucket; }
 
+int HierarchicalSampler::denseHalf() const {
+  return static_cast<int>(std::floor(params_.dense_window_m / (2.0 * res_) + kEps));
+}
+
+HierarchicalSampler::EvalSlot& HierarchicalSampler::evalSlot(CellIndex c) {
+  const auto side = static_cast<std::size_t>(eval_side_);
+  return evals_[(static_cast<std::size_t>(c.y) % side) * side + static_cast<std::size_t>(c.x) % side];
+}
+
 void HierarchicalSampler::setDenseWindow(Pose2 robot) {
   const CellIndex rc = map_.worldToCell(robot.position());
-  const int half = static_cast<int>(std::floor(params_.dense_window_m / (2.0 * res_) + kEps));
+  const int half = denseHalf();
   dense_ = CellRect{rc.x - half, rc.y - half, rc.x + half + 1, rc.y + half + 1}.intersected(map_.bounds());
 }
 
@@ -94,7 +103,8 @@ void HierarchicalSampler::rebuild(const OccupancyGrid& map, Pose2 robot, int cyc
   obstacles_->reset(map_);
   cover_.assign(params_.coverage ? map_.size() : 0, 0);
   node_at_.clear();
-  evals_.clear();
+  eval_side_ = 2 * denseHalf() + 1;
+  evals_.assign(static_cast<std::size_t>(eval_side_) * static_cast<std::size_t>(eval_side_), EvalSlot{});
   nbx_ = (map_.width() + kNodeBucket - 1) / kNodeBucket;
   nby_ = (map_.height() + kNodeBucket - 1) / kNodeBucket;
   node_buckets_.assign(static_cast<std::size_t>(nbx_) * static_cast<std::size_t>(nby_), {});
@@ -224,35 +234,28 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
   for (std::size_t k = 0; k < cands.size(); ++k) {
     Proposal p;
     bool ok = false;
-    const std::size_t i = map_.index(cands[k]);
     // Dense-window candidates are re-tried every update; their evaluation is reused while no
     // cell it read has changed (invalidateEvals), which gives the same answer as evaluating.
     const bool in_dense = dense_.contains(cands[k].x, cands[k].y);
     // An invalidated entry is kept (not erased) and overwritten below: no node freed and made.
-    const auto it = in_dense ? evals_.find(i) : evals_.end();
-    bool hit = it != evals_.end() && it->second.valid;
-    if (hit && it->second.covered && !discardable(it->second.cell)) {
+    EvalSlot* slot = in_dense ? &evalSlot(cands[k]) : nullptr;
+    const CachedEval* cached = slot && slot->holds(cands[k]) ? &slot->eval : nullptr;
+    bool hit = cached && cached->valid;
+    if (hit && cached->covered && !discardable(cached->cell)) {
       hit = false;  // stopped early, and its point is free again: finish the evaluation
     }
     if (hit) {
-      ok = it->second.ok;
-      p.cell = it->second.cell;
-      p.r_cells = it->second.r_cells;
+      ok = cached->ok;
+      p.cell = cached->cell;
+      p.r_cells = cached->r_cells;
       ++stats_.cached;
-      if (it->second.covered) ++stats_.covered;
+      if (cached->covered) ++stats_.covered;
     } else {
       Reads reads;
       const Eval e = evaluate(cands[k], p, reads, true, nullptr, &memo);
       ok = e == Eval::Proposed;
       if (e == Eval::Covered) ++stats_.covered;
-      if (in_dense) {
-        const CachedEval fresh{ok, e == Eval::Covered, true, p.cell, p.r_cells, reads};
-        if (it != evals_.end()) {
-          it->second = fresh;
-        } else {
-          evals_.emplace(i, fresh);
-        }
-      }
+      if (slot) *slot = EvalSlot{cands[k], CachedEval{ok, e == Eval::Covered, true, p.cell, p.r_cells, reads}};
     }
     if (ok) {
       p.order = k;
@@ -431,20 +434,21 @@ bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min, Reads& reads) co
 
 std::size_t HierarchicalSampler::cachedEvaluations() const {
   std::size_t n = 0;
-  for (const auto& [i, e] : evals_) n += e.valid ? 1 : 0;
+  for (const EvalSlot& s : evals_) n += s.at.x >= 0 && s.eval.valid ? 1 : 0;
   return n;
 }
 
 std::size_t HierarchicalSampler::staleCachedEvaluations() const {
   std::size_t stale = 0;
-  for (const auto& [i, e] : evals_) {
-    if (!e.valid) continue;  // invalidated: never used again until overwritten
+  for (const EvalSlot& s : evals_) {
+    const CachedEval& e = s.eval;
+    if (s.at.x < 0 || !e.valid) continue;  // invalidated: never used again until overwritten
     // The full evaluation, never stopped early: a Covered entry must have stopped at the point
     // it retracts to now; any other entry must give the same answer.
     Proposal p;
     Reads reads;
     CellIndex g{-1, -1};
-    const bool ok = evaluate(map_.cellOf(i), p, reads, false, &g) == Eval::Proposed;
+    const bool ok = evaluate(s.at, p, reads, false, &g) == Eval::Proposed;
     if (e.covered) {
       if (!(g == e.cell)) ++stale;
     } else if (ok != e.ok || (ok && (!(p.cell == e.cell) || p.r_cells != e.r_cells))) {
@@ -456,7 +460,6 @@ std::size_t HierarchicalSampler::staleCachedEvaluations() const {
 
 void HierarchicalSampler::invalidateEvals(CellRect rect, const std::vector<CellIndex>& any,
                                           const std::vector<CellIndex>& occ) {
-  if (evals_.empty()) return;
   // Summed-area tables over `rect` of the changed cells, so "did a cell of this box change" is
   // O(1) per cached entry. A cell's boundary-obstacle status depends on its 8-neighbours, so an
   // Occupied-ness change is looked up in the obstacle-query box grown by one cell.
@@ -485,19 +488,18 @@ void HierarchicalSampler::invalidateEvals(CellRect rect, const std::vector<CellI
     const std::size_t s = w + 1;
     return sat[y1 * s + x1] + sat[y0 * s + x0] != sat[y0 * s + x1] + sat[y1 * s + x0];
   };
-  // An entry whose candidate left M_high is erased; a stale one is only marked (its node is
-  // reused when the candidate is evaluated again).
-  for (auto it = evals_.begin(); it != evals_.end();) {
-    const CellIndex c = map_.cellOf(it->first);
-    if (!dense_.contains(c.x, c.y)) {
-      it = evals_.erase(it);
+  // An entry whose candidate left M_high is dropped (it would miss the invalidations while
+  // outside); a stale one is only marked, and overwritten when the candidate is evaluated again.
+  for (EvalSlot& s : evals_) {
+    if (s.at.x < 0) continue;
+    if (!dense_.contains(s.at.x, s.at.y)) {
+      s.at = {-1, -1};
       continue;
     }
-    CachedEval& e = it->second;
+    CachedEval& e = s.eval;
     if (e.valid && changes && (anyIn(sat_any_, e.reads.cells) || anyIn(sat_occ_, e.reads.obstacles.expanded(1)))) {
       e.valid = false;
     }
-    ++it;
   }
 }
 

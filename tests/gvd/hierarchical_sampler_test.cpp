@@ -419,6 +419,34 @@ TEST(SamplerTest, OpenSpaceCachedEvaluationsEqualFreshOnes) {
   }
 }
 
+// The cache keeps M_high's evaluations in slots by (x mod side, y mod side). An entry whose cell
+// leaves the window must go: the map may change under it while the robot is away, and when the
+// robot comes back with no change in that cycle the entry would be reused although stale.
+TEST(SamplerTest, EntriesLeavingTheDenseWindowAreNotReusedWhenTheRobotReturns) {
+  for (std::uint32_t seed = 61; seed <= 63; ++seed) {
+    OccupancyGrid g = randomWorld(seed, 300, 120, 25);
+    HierarchicalSampler s(SamplerParams{.dense_window_m = 3.0, .seed = seed});  // 61 cells
+    s.rebuild(g, poseAt(g, 50, 60), 0);
+    ASSERT_GT(s.cachedEvaluations(), 0u);
+    // Away (the window at x 220..280 does not reach x < 80): obstacles change near the start.
+    OccupancyGrid next = g;
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> near(-25, 25);
+    for (int k = 0; k < 40; ++k) {
+      const int x = 50 + near(rng), y = 60 + near(rng);
+      next(x, y) = next(x, y) == CellState::Occupied ? CellState::Free : CellState::Occupied;
+    }
+    s.update(next, diff(g, next), poseAt(next, 250, 60), 1);
+    g = next;
+    // Back, and nothing changes this cycle.
+    s.update(g, MapDelta{}, poseAt(g, 50, 60), 2);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    EXPECT_GT(s.cachedEvaluations(), 0u);
+    EXPECT_EQ(s.staleCachedEvaluations(), 0u);
+    expectValidNodes(s, g);
+  }
+}
+
 TEST(SamplerTest, GeometryChangeRebuilds) {
   HierarchicalSampler s;
   const OccupancyGrid a = randomWorld(3, 100, 100, 30);

@@ -121,6 +121,16 @@ class HierarchicalSampler {
     double r_cells = 0.0;
     Reads reads;
   };
+  /// One slot of the dense-window cache: cell c lives in slot (c.y mod side, c.x mod side), so
+  /// the cells of one window (side x side at most) never share a slot. `at` = the candidate
+  /// cell, x = -1 when empty. A flat array, swept in memory order by invalidateEvals().
+  struct EvalSlot {
+    CellIndex at{-1, -1};
+    CachedEval eval;
+    bool holds(CellIndex c) const { return at.x == c.x && at.y == c.y; }
+  };
+  /// The slot that holds (or would hold) cell c's evaluation.
+  EvalSlot& evalSlot(CellIndex c);
   enum class Eval { Rejected, Proposed, Covered };
   void sampleRects(const std::vector<CellRect>& rects, int cycle);
   /// Evaluates `cands` (in their order) and adds the proposals, largest radius first.
@@ -220,6 +230,8 @@ class HierarchicalSampler {
   void addNode(const Proposal& p, int cycle);
   void removeNode(int id, std::vector<CellRect>& released);
   void setDenseWindow(Pose2 robot);
+  /// Half the side of M_high [cells].
+  int denseHalf() const;
   const std::vector<CellIndex>& disk(int radius_cells);
   int nodeAt(std::size_t i) const;  ///< id of the node centred on cell i, or -1
   int nodeBucketOf(CellIndex c) const;
@@ -238,7 +250,8 @@ class HierarchicalSampler {
   int nby_ = 0;
   std::vector<std::vector<CellIndex>> disks_;   ///< cached disk offsets by integer radius
   CellRect dense_;
-  std::unordered_map<std::size_t, CachedEval> evals_;  ///< M_high candidates by cell index
+  std::vector<EvalSlot> evals_;  ///< M_high candidates' evaluations, see EvalSlot
+  int eval_side_ = 0;             ///< side of the largest dense window [cells]
   std::vector<std::uint32_t> sat_any_, sat_occ_;        ///< per-update scratch (summed-area tables)
   int next_id_ = 0;
   std::mt19937 rng_;

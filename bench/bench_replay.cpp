@@ -268,10 +268,11 @@ int main(int argc, char** argv) {
     row.explored_m2 = static_cast<double>(free_cells) * cell_m2;
     const std::optional<CellRect> changed = hint ? c.changed : std::nullopt;
     auto t0 = Clock::now();
-    const Plan p = inc->plan(PlanRequest{m, c.robot, c.t_s, changed});
+    // A driver that draws nothing: no map-sized debug layers (PlanRequest::debug_layers).
+    const Plan p = inc->plan(PlanRequest{m, c.robot, c.t_s, changed, false});
     row.inc_ms = msSince(t0);
     row.inc = inc->lastTimings();
-    row.gvd_nodes = p.debug.gvd_nodes.size();
+    row.gvd_nodes = p.debug.gvd_node_count;
     row.candidates = inc->sampler().lastStats().candidates;
     row.proposals = inc->sampler().lastStats().proposals;
     same += p.status == c.status && (p.status != PlanStatus::Goal || distance(p.goal, c.goal) < 1e-12);
@@ -279,7 +280,7 @@ int main(int argc, char** argv) {
       {
         planner::GvdtgPlanner full(params, 1);
         t0 = Clock::now();
-        (void)full.plan(PlanRequest{m, c.robot, c.t_s});
+        (void)full.plan(PlanRequest{m, c.robot, c.t_s, std::nullopt, false});
         row.full_ms = msSince(t0);
         row.full = full.lastTimings();
       }
@@ -289,7 +290,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k < 2; ++k) {
         baselines::ExploreLite bfs;
         t0 = Clock::now();
-        (void)bfs.plan(PlanRequest{m, c.robot, c.t_s});
+        (void)bfs.plan(PlanRequest{m, c.robot, c.t_s, std::nullopt, false});
         const double ms = msSince(t0);
         row.bfs_ms = k == 0 ? ms : std::min(row.bfs_ms, ms);
       }

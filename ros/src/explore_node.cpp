@@ -218,7 +218,7 @@ void ExploreNode::tick(const ros::TimerEvent&) {
 
   Plan plan;
   try {
-    plan = planner_->plan(PlanRequest{map_, *pose, now.toSec()});
+    plan = planner_->plan(PlanRequest{map_, *pose, now.toSec(), std::nullopt, params_.visualize});
   } catch (const Error& e) {
     ROS_ERROR_THROTTLE(5.0, "gvdtg_explore: planning failed: %s", e.what());
     publishStatus(std::string("error: planning failed: ") + e.what());

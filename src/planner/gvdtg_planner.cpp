@@ -617,13 +617,18 @@ std::optional<std::vector<Point2>> GvdtgPlanner::trimmedLastPath(Point2 robot, P
   return out;
 }
 
-void GvdtgPlanner::fillDebug(Plan& plan) const {
+void GvdtgPlanner::fillDebug(Plan& plan, bool layers) const {
   DebugLayers& d = plan.debug;
-  for (const GvdNode& n : sampler_.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
-  for (const topology::TopoNode& t : clusters_.topoNodes(false)) d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
-  std::vector<topology::Edge> edges = graph_.edges();
-  d.edges.reserve(edges.size());
-  for (topology::Edge& e : edges) d.edges.push_back(std::move(e.path));  // one copy of each path, not two
+  const std::vector<topology::TopoNode> topo = clusters_.topoNodes(false);
+  d.gvd_node_count = sampler_.size();
+  d.topo_node_count = topo.size();
+  if (layers) {
+    for (const GvdNode& n : sampler_.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
+    for (const topology::TopoNode& t : topo) d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
+    std::vector<topology::Edge> edges = graph_.edges();
+    d.edges.reserve(edges.size());
+    for (topology::Edge& e : edges) d.edges.push_back(std::move(e.path));  // one copy of each path, not two
+  }
   for (const int id : detector_.frontiers()) {
     if (const GvdNode* n = sampler_.node(id)) d.frontiers.push_back(n->position);
   }
@@ -1065,7 +1070,7 @@ Plan GvdtgPlanner::plan(const PlanRequest& request) {
   Plan p = selectTarget(request.robot);
   timings_.selection_ms = msSince(t);
   timings_.total_ms += timings_.selection_ms;
-  fillDebug(p);
+  fillDebug(p, request.debug_layers);
   return p;
 }
 

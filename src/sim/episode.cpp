@@ -208,10 +208,11 @@ class Episode {
       if (need) {
         const CellRect changed = mapper_.takeChangedBox();
         const auto t0 = std::chrono::steady_clock::now();
-        Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t, changed});
+        // The map-sized debug layers only when an observer may draw or record them.
+        Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t, changed, static_cast<bool>(observer_)});
         plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         ++m.replans;
-        m.layer_counts.push_back({t, plan.debug.gvd_nodes.size(), plan.debug.topo_nodes.size(), plan.debug.frontiers.size()});
+        m.layer_counts.push_back({t, plan.debug.gvd_node_count, plan.debug.topo_node_count, plan.debug.frontiers.size()});
         last_plan = k_;
         if (observer_) observer_(PlanCycle{t, pose_, mapper_.map(), plan, plan_ms.back(), coverage()});
         if (plan.status == PlanStatus::Done) {

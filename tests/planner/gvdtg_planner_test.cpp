@@ -482,6 +482,29 @@ TEST(GvdtgPlannerTest, SameSeedSamePlans) {
   EXPECT_EQ(run(), run());
 }
 
+// Without the map-sized debug layers a planner plans the same; the layers stay empty and their
+// sizes are still reported.
+TEST(GvdtgPlannerTest, PlansWithoutDebugLayersEqualPlansWithThem) {
+  const OccupancyGrid a = room(120, 80, 60);
+  const OccupancyGrid b = room(120, 80, 80);
+  GvdtgPlanner with({}, 7), without({}, 7);
+  for (const auto& [map, robot] : {std::pair{&a, Pose2{1.0, 2.0, 0.0}}, std::pair{&b, Pose2{1.5, 2.0, 0.3}}}) {
+    const Plan p = with.plan({*map, robot, 0.0});
+    const Plan q = without.plan({*map, robot, 0.0, std::nullopt, false});
+    EXPECT_EQ(p.status, q.status);
+    EXPECT_EQ(p.goal, q.goal);
+    EXPECT_EQ(p.path, q.path);
+    EXPECT_EQ(p.debug.frontiers, q.debug.frontiers);
+    ASSERT_FALSE(p.debug.gvd_nodes.empty());
+    ASSERT_FALSE(p.debug.edges.empty());
+    EXPECT_EQ(p.debug.gvd_node_count, p.debug.gvd_nodes.size());
+    EXPECT_EQ(p.debug.topo_node_count, p.debug.topo_nodes.size());
+    EXPECT_TRUE(q.debug.gvd_nodes.empty() && q.debug.topo_nodes.empty() && q.debug.edges.empty());
+    EXPECT_EQ(q.debug.gvd_node_count, p.debug.gvd_nodes.size());
+    EXPECT_EQ(q.debug.topo_node_count, p.debug.topo_nodes.size());
+  }
+}
+
 TEST(GvdtgPlannerTest, RandomMapsKeepInvariants) {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 25; ++trial) {

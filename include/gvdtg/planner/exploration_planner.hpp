@@ -30,6 +30,10 @@ struct PlanRequest {
   /// box). Lets incremental planners diff only that rectangle instead of the whole map. nullopt:
   /// unknown, the planner compares the whole map. A wrong hint makes the planner miss changes.
   std::optional<CellRect> changed = std::nullopt;
+  /// Whether to fill the debug layers that grow with the map (DebugLayers::gvd_nodes, topo_nodes,
+  /// edges): copying them costs O(map) per call, so a driver that draws or records nothing asks
+  /// for none. Their sizes are in DebugLayers::gvd_node_count / topo_node_count either way.
+  bool debug_layers = true;
 };
 
 /// A circle in world coordinates, for debug layers.
@@ -67,6 +71,10 @@ struct DebugLayers {
   /// Wall-clock time of each stage of this plan() call [ms], in pipeline order (name, ms); empty
   /// for planners that do not time their stages.
   std::vector<std::pair<std::string, double>> stage_ms;
+  /// Sizes of gvd_nodes and topo_nodes, set also when PlanRequest::debug_layers left them empty
+  /// (0 for planners without these layers).
+  std::size_t gvd_node_count = 0;
+  std::size_t topo_node_count = 0;
 };
 
 struct Plan {

@@ -184,7 +184,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::vector<double> regionTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   /// The tour's n x n distance matrix (row-major) between stops[members[k]].
   std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
-  void fillDebug(Plan& plan) const;
+  void fillDebug(Plan& plan, bool layers) const;
 
   struct Fallback;  ///< the grid frontier planner used when no GVD cell is a frontier
 

@@ -188,6 +188,7 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
   const std::vector<GvdNode> nodes = sampler_.nodes();
   if (reset || mask_delta.full_reset) {
     clusters_.compute(nodes, oracle_);
+    dropNearCache({}, {}, true);
     timings_.clustering_ms = msSince(t);
     t = Clock::now();
     graph_.rebuild(clusters_, oracle_);
@@ -198,6 +199,7 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
       if (const GvdNode* n = sampler_.node(id)) added.push_back(*n);
     }
     clusters_.update(added, s.removed, mask_delta, oracle_);
+    dropNearCache(added, s.removed, false);
     timings_.clustering_ms = msSince(t);
     t = Clock::now();
     graph_.update(clusters_, added, s.removed, mask_delta, oracle_);
@@ -525,15 +527,71 @@ std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
   return std::nullopt;
 }
 
+namespace {
+constexpr std::size_t kAttachNearest = 12;  // GVD nodes a stand point may attach to
+}  // namespace
+
 std::vector<topology::VertexRef> GvdtgPlanner::attachOptions(int node_id, Point2 stand) const {
   // The frontier's own topological centre and the GVD nodes nearest the stand point.
   std::vector<topology::VertexRef> options;
   const int label = clusters_.labelOf(node_id);
   if (label >= 0) options.push_back({topology::VertexType::Topo, label});
-  std::vector<topology::Neighbour> near;
-  clusters_.index().kNearest(stand, 12, near);
-  for (const auto& nb : near) options.push_back({topology::VertexType::Gvd, nb.id});
+  for (const int id : nearestNodes(stand)) options.push_back({topology::VertexType::Gvd, id});
   return options;
+}
+
+const std::vector<int>& GvdtgPlanner::nearestNodes(Point2 stand) const {
+  const OccupancyGrid& work = workingMap();
+  const std::size_t key = work.index(work.worldToCell(stand));
+  const auto it = near_cache_.find(key);
+  if (it != near_cache_.end() && it->second.stand == stand) {
+    it->second.used = cycle_;
+    return it->second.ids;
+  }
+  // One more than needed: when the next one lies as far as the last, the 12 are not unique, and
+  // the answer is the index's own 12-NN answer, not kept.
+  std::vector<topology::Neighbour> near;
+  clusters_.index().kNearest(stand, kAttachNearest + 1, near);
+  if (near.size() > kAttachNearest && near[kAttachNearest].distance_sq == near[kAttachNearest - 1].distance_sq) {
+    if (it != near_cache_.end()) near_cache_.erase(it);
+    clusters_.index().kNearest(stand, kAttachNearest, near);
+    near_scratch_.clear();
+    for (const auto& nb : near) near_scratch_.push_back(nb.id);
+    return near_scratch_;
+  }
+  if (near.size() > kAttachNearest) near.resize(kAttachNearest);
+  NearEntry& e = it != near_cache_.end() ? it->second : near_cache_[key];
+  e.stand = stand;
+  e.ids.clear();
+  for (const auto& nb : near) e.ids.push_back(nb.id);
+  // With fewer than 12 nodes in the index any new node joins the answer.
+  e.reach_sq = near.size() < kAttachNearest ? std::numeric_limits<double>::infinity() : near.back().distance_sq;
+  e.used = cycle_;
+  return e.ids;
+}
+
+void GvdtgPlanner::dropNearCache(const std::vector<GvdNode>& added, const std::vector<int>& removed, bool reset) {
+  if (reset) {
+    near_cache_.clear();
+    return;
+  }
+  std::vector<int> gone = removed;
+  std::sort(gone.begin(), gone.end());
+  std::erase_if(near_cache_, [&](const auto& entry) {
+    const NearEntry& e = entry.second;
+    if (e.used < cycle_ - 1) return true;  // not asked for last cycle: its frontier is gone or moved
+    for (const int id : e.ids) {
+      if (std::binary_search(gone.begin(), gone.end(), id)) return true;
+    }
+    // A node as near as the last kept one may displace it (or tie with it): 1e-9 relative slack
+    // over the index's own rounding of the squared distance.
+    const double limit = e.reach_sq * (1.0 + 1e-9) + 1e-12;
+    for (const GvdNode& n : added) {
+      const double dx = n.position.x - e.stand.x, dy = n.position.y - e.stand.y;
+      if (dx * dx + dy * dy <= limit) return true;
+    }
+    return false;
+  });
 }
 
 std::optional<topology::VertexRef> GvdtgPlanner::tourAnchor(const topology::ShortestPathTree& tree, int node_id,

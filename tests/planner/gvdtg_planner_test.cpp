@@ -440,6 +440,55 @@ TEST(GvdtgPlannerTest, VisibleUnknownCacheFollowsTheMap) {
   EXPECT_GT(changed_answers, 0) << "no patch reached a stand point's rays: the test checks nothing";
 }
 
+// nearestNodes() keeps its answers between plan() calls; after every call each frontier's answer
+// must equal the index's own 12-NN answer now, while the map is revealed around a moving robot
+// and random patches flicker (nodes are added and removed near and far from the stand points).
+TEST(GvdtgPlannerTest, KeptNearestNodesEqualTheIndexAnswer) {
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    std::mt19937 rng(seed);
+    OccupancyGrid truth(200, 160, 0.05, {}, CellState::Free);
+    std::uniform_int_distribution<int> cx(4, 195), cy(4, 155), side(2, 9), step(-8, 8), coin(0, 3);
+    for (int k = 0; k < 40; ++k) {
+      const int x0 = cx(rng), y0 = cy(rng), w = side(rng), h = side(rng);
+      for (int y = y0; y < std::min(y0 + h, 160); ++y) {
+        for (int x = x0; x < std::min(x0 + w, 200); ++x) truth(x, y) = CellState::Occupied;
+      }
+    }
+    OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
+    GvdtgPlanner planner({}, seed);
+    int rx = 100, ry = 80, checked = 0;
+    for (int cycle = 0; cycle < 30; ++cycle) {
+      rx = std::clamp(rx + step(rng), 10, 189);
+      ry = std::clamp(ry + step(rng), 10, 149);
+      for (int y = ry - 30; y <= ry + 30; ++y) {
+        for (int x = rx - 30; x <= rx + 30; ++x) {
+          if (known.inBounds(x, y) && (x - rx) * (x - rx) + (y - ry) * (y - ry) <= 900) known(x, y) = truth(x, y);
+        }
+      }
+      for (int k = 0; k < 6; ++k) {  // flicker anywhere in the known part
+        const int x = cx(rng), y = cy(rng);
+        if (known(x, y) != CellState::Unknown) known(x, y) = coin(rng) == 0 ? CellState::Occupied : CellState::Free;
+      }
+      known(rx, ry) = CellState::Free;
+      const Point2 robot = known.cellToWorld({rx, ry});
+      planner.plan({known, Pose2{robot.x, robot.y, 0.0}, static_cast<double>(cycle)});
+      for (const int id : planner.frontierDetector().frontiers()) {
+        const GvdNode* n = planner.sampler().node(id);
+        ASSERT_NE(n, nullptr);
+        const std::optional<Point2> stand = planner.standPoint(*n);
+        if (!stand) continue;
+        std::vector<topology::Neighbour> fresh;
+        planner.clusters().index().kNearest(*stand, 12, fresh);
+        std::vector<int> ids;
+        for (const auto& nb : fresh) ids.push_back(nb.id);
+        ASSERT_EQ(planner.nearestNodes(*stand), ids) << "seed " << seed << " cycle " << cycle << " node " << id;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 100) << "seed " << seed;
+  }
+}
+
 TEST(GvdtgPlannerTest, PocketsRankBehindOpenings) {
   // A known 10 m x 7 m room whose right part (x >= 8 m) is Unknown, with an 8 x 8 cell Unknown
   // pocket in open floor 2 m from the robot. The paper's cost takes the near pocket first; with

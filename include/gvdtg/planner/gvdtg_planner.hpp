@@ -97,6 +97,10 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// disk, up to 1.5 m, that the oracle finds passable, the first in row-major order among
   /// equally near ones; nullopt if none.
   std::optional<Point2> standPoint(const GvdNode& n) const;
+  /// The ids of the 12 GVD nodes nearest `stand` (a cell centre), nearest first, ties by id:
+  /// clusters().index()'s answer, kept between cycles while it cannot change. Valid until the
+  /// next call.
+  const std::vector<int>& nearestNodes(Point2 stand) const;
 
  private:
   Plan selectTarget(const Pose2& robot);
@@ -110,6 +114,20 @@ class GvdtgPlanner : public ExplorationPlanner {
   double targetGain(Point2 stand, const GvdNode* n) const;
   /// Vertices a stand point may attach to: its node's topological centre, its 12 nearest GVD nodes.
   std::vector<topology::VertexRef> attachOptions(int node_id, Point2 stand) const;
+  /// A kept answer of nearestNodes(): valid while no node it holds is removed and no node is
+  /// added within its 12th distance. Answers with a tie at that distance are never kept (which
+  /// of the tied nodes the index returns can depend on its history).
+  struct NearEntry {
+    Point2 stand;
+    std::vector<int> ids;
+    double reach_sq = 0.0;  // squared distance of the last of `ids`
+    int used = 0;           // the last cycle that asked
+  };
+  /// Drops the kept nearestNodes() answers the GVD change can alter, and those not asked for
+  /// in the last cycle.
+  void dropNearCache(const std::vector<GvdNode>& added, const std::vector<int>& removed, bool reset);
+  mutable std::unordered_map<std::size_t, NearEntry> near_cache_;  // by the stand point's cell index
+  mutable std::vector<int> near_scratch_;                          // an answer that is not kept
   /// The tour's anchor of a stop: the reachable vertex nearest `stand` joined to it by a
   /// connected leg (node_id's own vertex when `stand` is on it); independent of the robot.
   /// `options` = attachOptions(node_id, stand).

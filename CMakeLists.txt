@@ -43,6 +43,7 @@ find_package(OpenCVModules REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 
 set(GVDTG_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
@@ -53,7 +54,7 @@ add_library(gvdtg::gvdtg ALIAS gvdtg)
 target_include_directories(gvdtg
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gvdtg PRIVATE OpenCVModules::OpenCVModules yaml-cpp nanoflann::nanoflann nlohmann_json::nlohmann_json)
+target_link_libraries(gvdtg PUBLIC Threads::Threads PRIVATE OpenCVModules::OpenCVModules yaml-cpp nanoflann::nanoflann nlohmann_json::nlohmann_json)
 target_compile_options(gvdtg PRIVATE ${GVDTG_WARNINGS})
 set_target_properties(gvdtg PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -53,9 +53,10 @@ test-sanitize: san-build
 test-sanitize-full: san-build
 	@cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS)
 
-# ThreadSanitizer on the one threaded component: gvdtg bench's worker threads (io::runBench).
+# ThreadSanitizer on the threaded components: gvdtg bench's worker threads (io::runBench) and
+# WorkerPool with the GVD sampler's threaded passes (gvd.threads > 1).
 # Cheap on purpose (it runs in CI): -O1, no apps, and only the library + gvdtg_tsan_tests
-# (tests/io/bench_runner_test.cpp) are built.
+# (tests/io/bench_runner_test.cpp, tests/common/worker_pool_test.cpp) are built.
 TSAN_CMAKE = CC=clang CXX=clang++ cmake -S . -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DGVDTG_ROS=OFF -DGVDTG_BUILD_BENCHMARKS=OFF
 test-tsan:
@@ -63,7 +64,7 @@ test-tsan:
 	@$(TSAN_CMAKE) -B $(TSAN_BUILD) -DGVDTG_TSAN=ON -DGVDTG_BUILD_APPS=OFF >/dev/null
 	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target gvdtg_tsan_tests
 	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
-	  $(TSAN_BUILD)/tests/gvdtg_tsan_tests --gtest_filter='RunBench.*'
+	  $(TSAN_BUILD)/tests/gvdtg_tsan_tests --gtest_filter='RunBench.*:WorkerPoolTest.*'
 
 fuzz: $(SAN_BUILD)/build.ninja
 	@cmake --build $(SAN_BUILD) -j $(JOBS) --target fuzz_map_loader fuzz_planner_cycle

@@ -36,11 +36,13 @@ void SamplerParams::validate() const {
   if (!(delta_cells > 0.0) || !std::isfinite(delta_cells)) bad("delta_cells", delta_cells, "> 0");
   if (!(distinct_factor > 0.0) || !std::isfinite(distinct_factor)) bad("distinct_factor", distinct_factor, "> 0");
   if (coarse_first_cells < 1) bad("coarse_first_cells", coarse_first_cells, ">= 1");
+  if (threads < 1 || threads > 64) bad("threads", threads, "in [1, 64]");
 }
 
 HierarchicalSampler::HierarchicalSampler(SamplerParams params)
     : params_(params), obstacles_(std::make_unique<internal::ObstacleIndex>()), rng_(params.seed) {
   params_.validate();
+  pool_ = std::make_unique<WorkerPool>(params_.threads);
 }
 HierarchicalSampler::~HierarchicalSampler() = default;
 HierarchicalSampler::HierarchicalSampler(HierarchicalSampler&&) noexcept = default;
@@ -229,10 +231,21 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
 }
 
 void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, int cycle) {
-  std::vector<Proposal> props;
-  PassMemo memo;
-  for (std::size_t k = 0; k < cands.size(); ++k) {
-    Proposal p;
+  // Nothing a candidate's evaluation reads changes during the loop (proposals are added after
+  // it), the pass memo answers as evaluating would, and each candidate writes only its own
+  // outcome and cache slot: so the loop may run on several threads, each with its own memo and
+  // counters, and the proposals are taken in candidate order afterwards, whoever evaluated them.
+  struct Worker {
+    PassMemo memo;
+    std::size_t cached = 0, covered = 0;
+  };
+  const int threads = cands.size() >= kParallelCandidates ? pool_->size() : 1;
+  std::vector<Worker> workers(static_cast<std::size_t>(threads));
+  std::vector<Proposal> outcome(cands.size());
+  std::vector<std::uint8_t> proposed(cands.size(), 0);
+  auto run = [&](std::size_t k, int worker) {
+    Worker& w = workers[static_cast<std::size_t>(worker)];
+    Proposal& p = outcome[k];
     bool ok = false;
     // Dense-window candidates are re-tried every update; their evaluation is reused while no
     // cell it read has changed (invalidateEvals), which gives the same answer as evaluating.
@@ -248,23 +261,34 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
       ok = cached->ok;
       p.cell = cached->cell;
       p.r_cells = cached->r_cells;
-      ++stats_.cached;
-      if (cached->covered) ++stats_.covered;
+      ++w.cached;
+      if (cached->covered) ++w.covered;
     } else {
       Reads reads;
-      const Eval e = evaluate(cands[k], p, reads, true, nullptr, &memo);
+      const Eval e = evaluate(cands[k], p, reads, true, nullptr, &w.memo);
       ok = e == Eval::Proposed;
-      if (e == Eval::Covered) ++stats_.covered;
+      if (e == Eval::Covered) ++w.covered;
       if (slot) *slot = EvalSlot{cands[k], CachedEval{ok, e == Eval::Covered, true, p.cell, p.r_cells, reads}};
     }
-    if (ok) {
-      p.order = k;
-      props.push_back(p);
-    }
+    p.order = k;
+    proposed[k] = ok ? 1 : 0;
+  };
+  if (threads > 1) {
+    pool_->forEach(cands.size(), kParallelChunk, run);
+  } else {
+    for (std::size_t k = 0; k < cands.size(); ++k) run(k, 0);
+  }
+  std::vector<Proposal> props;
+  for (std::size_t k = 0; k < cands.size(); ++k) {
+    if (proposed[k]) props.push_back(outcome[k]);
   }
   stats_.candidates += cands.size();
   stats_.proposals += props.size();
-  memo.retracted.forEach([&](const RetractedAnswer& a) { stats_.shared += a.uses - 1; });
+  for (const Worker& w : workers) {
+    stats_.cached += w.cached;
+    stats_.covered += w.covered;
+    w.memo.retracted.forEach([&](const RetractedAnswer& a) { stats_.shared += a.uses - 1; });
+  }
   // Largest radius first (paper: "according to radius priority"); ties keep the shuffled order.
   std::stable_sort(props.begin(), props.end(), [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
   for (const Proposal& p : props) {

@@ -42,6 +42,7 @@ void bind(V& v, gvd::SamplerParams& p) {
   v.field("open_space_nodes", p.open_space_nodes, "nodes of radius r_max in open space");
   v.field("resample_dense_window", p.resample_dense_window, "revisit uncovered cells of M_high every cycle");
   v.field("coarse_first_cells", p.coarse_first_cells, "> 1: evaluate this coarser lattice first, then the fine cells left uncovered");
+  v.field("threads", p.threads, "threads evaluating a pass's candidates (the nodes do not depend on it)");
 }
 template <typename V>
 void bind(V& v, topology::ConnectivityParams& p) {

@@ -447,6 +447,55 @@ TEST(SamplerTest, EntriesLeavingTheDenseWindowAreNotReusedWhenTheRobotReturns) {
   }
 }
 
+// Evaluating a pass on several threads gives the nodes one thread gives (same ids, cells, radii,
+// cycles), through a rebuild and incremental updates with flicker near the moving robot.
+TEST(SamplerTest, ThreadsDoNotChangeTheNodes) {
+  auto same = [](const std::vector<GvdNode>& a, const std::vector<GvdNode>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i].id != b[i].id || !(a[i].cell == b[i].cell) || a[i].radius_m != b[i].radius_m ||
+          a[i].born_cycle != b[i].born_cycle) {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (std::uint32_t seed = 71; seed <= 72; ++seed) {
+    const OccupancyGrid truth = randomWorld(seed, 260, 200, 90);
+    OccupancyGrid known(truth.width(), truth.height(), kRes);
+    HierarchicalSampler one(SamplerParams{.seed = seed});
+    HierarchicalSampler two(SamplerParams{.seed = seed, .threads = 2});
+    HierarchicalSampler three(SamplerParams{.seed = seed, .threads = 3});
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> step(-9, 9), near(-40, 40), coin(0, 2);
+    int rx = 130, ry = 100;
+    const auto disk = diskOffsets(70.0);
+    std::size_t parallel_passes = 0;
+    for (int cycle = 0; cycle < 20; ++cycle) {
+      rx = std::clamp(rx + step(rng), 0, truth.width() - 1);
+      ry = std::clamp(ry + step(rng), 0, truth.height() - 1);
+      OccupancyGrid next = known;
+      for (const CellIndex& o : disk) {
+        if (truth.inBounds(rx + o.x, ry + o.y)) next(rx + o.x, ry + o.y) = truth(rx + o.x, ry + o.y);
+      }
+      for (int k = 0; k < 10; ++k) {
+        const int x = rx + near(rng), y = ry + near(rng);
+        if (next.inBounds(x, y)) next(x, y) = coin(rng) == 0 ? CellState::Occupied : CellState::Free;
+      }
+      const MapDelta d = diff(known, next);
+      for (HierarchicalSampler* s : {&one, &two, &three}) s->update(next, d, poseAt(next, rx, ry), cycle);
+      known = next;
+      SCOPED_TRACE("seed " + std::to_string(seed) + " cycle " + std::to_string(cycle));
+      ASSERT_TRUE(same(one.nodes(), two.nodes()));
+      ASSERT_TRUE(same(one.nodes(), three.nodes()));
+      EXPECT_EQ(one.lastStats().candidates, two.lastStats().candidates);
+      EXPECT_EQ(one.lastStats().cached, three.lastStats().cached);
+      parallel_passes += one.lastStats().candidates >= 256;
+    }
+    EXPECT_GT(parallel_passes, 5u);  // passes big enough to be split between threads
+  }
+}
+
 TEST(SamplerTest, GeometryChangeRebuilds) {
   HierarchicalSampler s;
   const OccupancyGrid a = randomWorld(3, 100, 100, 30);

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "gvdtg/common/worker_pool.hpp"
 #include "gvdtg/grid/map_delta.hpp"
 #include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/gvd/gvd_node.hpp"
@@ -40,6 +41,9 @@ struct SamplerParams {
   /// default: 4 cuts S4's GVD p95 ~8x but explores slower, docs/PERFORMANCE.md "Sessions 8-9").
   int coarse_first_cells = 1;
   std::uint32_t seed = 0;         ///< seed of the shuffled visiting order
+  /// Threads that evaluate a pass's candidates, in [1, 64]. The nodes do not depend on it (the
+  /// proposals are taken in candidate order); only SamplerStats::shared does (a memo per thread).
+  int threads = 1;
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
 };
@@ -50,7 +54,7 @@ struct SamplerStats {
   std::size_t proposals = 0;   ///< candidates that yielded a node proposal
   std::size_t cached = 0;      ///< candidates whose evaluation was reused (nothing it read changed)
   std::size_t covered = 0;     ///< candidates whose retraction ended on a covered cell (not finished: discarded anyway)
-  std::size_t shared = 0;      ///< evaluated candidates whose retracted point an earlier one of the pass had answered
+  std::size_t shared = 0;      ///< evaluated candidates whose retracted point an earlier one of the pass (on the same thread) had answered
   std::vector<int> added;      ///< ids born in the last update, ascending
   std::vector<int> removed;    ///< ids removed in the last update, ascending
 };
@@ -255,6 +259,9 @@ class HierarchicalSampler {
   std::vector<std::uint32_t> sat_any_, sat_occ_;        ///< per-update scratch (summed-area tables)
   int next_id_ = 0;
   std::mt19937 rng_;
+  std::unique_ptr<WorkerPool> pool_;  // params_.threads; a pointer so that the sampler stays movable
+  static constexpr std::size_t kParallelCandidates = 256;  // smaller passes run on one thread
+  static constexpr std::size_t kParallelChunk = 32;        // candidates per chunk a thread takes
   SamplerStats stats_;
 };
 

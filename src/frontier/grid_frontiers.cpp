@@ -123,7 +123,7 @@ std::int64_t FrontierCells::slotOf(int x, int y) const {
 FrontierCells::Held FrontierCells::grow(const OccupancyGrid& map, std::size_t k, std::vector<std::uint8_t>& taken) const {
   // findFrontierGroups()'s growth: breadth-first, neighbours in (dy, dx) order, the centroid
   // summed in discovery order.
-  Held h{{}, cells_[k], {}};
+  Held h{{}, cells_[k], {}, next_stamp_++};
   FrontierGroup& g = h.group;
   std::vector<std::size_t>& queue = queue_;
   taken[k] = 1;
@@ -227,8 +227,12 @@ std::vector<FrontierGroup> FrontierCells::groups(const OccupancyGrid& map, doubl
   held_valid_ = true;
   pending_ = {};
   std::vector<FrontierGroup> out;
+  stamps_.clear();
   for (const Held& h : held_) {
-    if (h.group.size_m + 1e-9 >= min_size_m) out.push_back(h.group);
+    if (h.group.size_m + 1e-9 >= min_size_m) {
+      out.push_back(h.group);
+      stamps_.push_back(h.stamp);
+    }
   }
   return out;
 }

@@ -56,6 +56,14 @@ bool diskLegClear(const OccupancyGrid& g, Point2 a, Point2 b, double radius_m) {
 // What the cost reads of a graph route, fed its points in order: polylineLength(route),
 // route[size - 2], and the first point 0.25 m or more from the first (else the last): the
 // direction the robot must turn to.
+// Whether node n's disk grown by two cells (of `res`) can reach the box [lo, hi] of a frontier
+// group's cell centres (nearCoveringNodes()).
+bool diskReachesBox(const GvdNode& n, Point2 lo, Point2 hi, double res) {
+  const double reach = n.radius_m + 2.0 * res + 1e-6;  // + 1 um: rounding of the box sums
+  return !(n.position.x < lo.x - reach || n.position.x > hi.x + reach || n.position.y < lo.y - reach ||
+           n.position.y > hi.y + reach);
+}
+
 struct RouteSummary {
   static constexpr double kHeadingM = 0.25;
   std::size_t points = 0;
@@ -697,19 +705,63 @@ void GvdtgPlanner::fillDebug(Plan& plan, bool layers) const {
                 {"frontier", t.frontier_ms},   {"selection", t.selection_ms}};
 }
 
-std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>& frontier_ids) const {
+std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>& frontier_ids, bool cached) const {
   const OccupancyGrid& work = frontierMap();
   std::vector<const GvdNode*> covering;
   for (const int id : frontier_ids) {
     if (const GvdNode* n = sampler_.node(id)) covering.push_back(n);
   }
+  // The covering nodes that came or went since the last call (both lists ascending by id; a
+  // node never changes under its id): a kept verdict is redone when one can reach its group.
+  std::vector<const GvdNode*> changed;
+  std::vector<GvdNode> now;
+  now.reserve(covering.size());
+  for (const GvdNode* n : covering) now.push_back(*n);
+  {
+    auto a = uncovered_covering_.begin();
+    auto b = now.begin();
+    while (a != uncovered_covering_.end() || b != now.end()) {
+      if (b == now.end() || (a != uncovered_covering_.end() && a->id < b->id)) {
+        changed.push_back(&*a++);
+      } else if (a == uncovered_covering_.end() || b->id < a->id) {
+        changed.push_back(&*b++);
+      } else {
+        ++a;
+        ++b;
+      }
+    }
+  }
   std::vector<Point2> stands;
   std::vector<const GvdNode*> near;
   std::vector<std::pair<double, CellIndex>> by_distance;
+  for (auto& [stamp, e] : uncovered_cache_) e.used = false;
   // The groups of findFrontierGroups(work), kept up to date from the map deltas.
-  for (const frontier::FrontierGroup& g : grid_frontiers_.groups(work, params_.explorer.uncovered_min_frontier_m)) {
+  const std::vector<frontier::FrontierGroup> groups =
+      grid_frontiers_.groups(work, params_.explorer.uncovered_min_frontier_m);
+  const std::vector<std::uint64_t>& stamps = grid_frontiers_.groupStamps();
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    const frontier::FrontierGroup& g = groups[gi];
+    auto tryStands = [&](const UncoveredEntry& e) {
+      if (e.covered) return;
+      for (const CellIndex& c : e.tries) {
+        if (const auto esc = escapeCell(work.cellToWorld(c))) {
+          stands.push_back(work.cellToWorld(*esc));
+          return;
+        }
+      }
+    };
+    if (cached) {
+      const auto it = uncovered_cache_.find(stamps[gi]);
+      if (it != uncovered_cache_.end() &&
+          std::none_of(changed.begin(), changed.end(), [&](const GvdNode* n) { return diskReachesBox(*n, it->second.lo, it->second.hi, work.resolution()); })) {
+        it->second.used = true;
+        tryStands(it->second);
+        continue;
+      }
+    }
+    UncoveredEntry entry;
     // Covered when most of its cells lie within (a cell of) a GVD frontier disk.
-    nearCoveringNodes(g, covering, near);
+    nearCoveringNodes(g, covering, near, &entry.lo, &entry.hi);
     std::size_t covered = 0;
     for (const CellIndex& c : g.cells) {
       const Point2 p = work.cellToWorld(c);
@@ -723,26 +775,33 @@ std::vector<Point2> GvdtgPlanner::uncoveredFrontierStands(const std::vector<int>
         }
       }
     }
-    if (2 * covered >= g.cells.size()) continue;
-    // Stand where the robot fits, as close to the group's centroid as possible (the distances
-    // computed once; std::sort sees the same comparisons, so the order is the same).
-    by_distance.clear();
-    for (const CellIndex& c : g.cells) by_distance.emplace_back(distance(work.cellToWorld(c), g.centroid), c);
-    std::sort(by_distance.begin(), by_distance.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    const std::size_t step = std::max<std::size_t>(1, by_distance.size() / 8);
-    for (std::size_t k = 0; k < by_distance.size(); k += step) {
-      if (const auto e = escapeCell(work.cellToWorld(by_distance[k].second))) {
-        stands.push_back(work.cellToWorld(*e));
-        break;
-      }
+    entry.covered = 2 * covered >= g.cells.size();
+    if (!entry.covered) {
+      // Stand where the robot fits, as close to the group's centroid as possible (the distances
+      // computed once; std::sort sees the same comparisons, so the order is the same): every
+      // (size / 8)-th cell by distance is tried.
+      by_distance.clear();
+      for (const CellIndex& c : g.cells) by_distance.emplace_back(distance(work.cellToWorld(c), g.centroid), c);
+      std::sort(by_distance.begin(), by_distance.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
+      const std::size_t step = std::max<std::size_t>(1, by_distance.size() / 8);
+      for (std::size_t k = 0; k < by_distance.size(); k += step) entry.tries.push_back(by_distance[k].second);
     }
+    tryStands(entry);
+    if (cached) {
+      entry.used = true;
+      uncovered_cache_[stamps[gi]] = std::move(entry);
+    }
+  }
+  if (cached) {
+    std::erase_if(uncovered_cache_, [](const auto& kv) { return !kv.second.used; });  // groups gone
+    uncovered_covering_ = std::move(now);
   }
   return stands;
 }
 
 void GvdtgPlanner::nearCoveringNodes(const frontier::FrontierGroup& g, const std::vector<const GvdNode*>& covering,
-                                     std::vector<const GvdNode*>& near) const {
+                                     std::vector<const GvdNode*>& near, Point2* box_lo, Point2* box_hi) const {
   // The nodes whose disk (+ 2 cells) reaches the box of the group's cell centres, in their order.
   const OccupancyGrid& work = workingMap();
   Point2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -752,14 +811,11 @@ void GvdtgPlanner::nearCoveringNodes(const frontier::FrontierGroup& g, const std
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   }
+  if (box_lo) *box_lo = lo;
+  if (box_hi) *box_hi = hi;
   near.clear();
   for (const GvdNode* n : covering) {
-    const double reach = n->radius_m + 2.0 * work.resolution() + 1e-6;  // + 1 um: rounding of the box sums
-    if (n->position.x < lo.x - reach || n->position.x > hi.x + reach || n->position.y < lo.y - reach ||
-        n->position.y > hi.y + reach) {
-      continue;
-    }
-    near.push_back(n);
+    if (diskReachesBox(*n, lo, hi, work.resolution())) near.push_back(n);
   }
 }
 

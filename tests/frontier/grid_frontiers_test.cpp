@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <random>
 
 #include "baselines/grid_text.hpp"
@@ -153,6 +155,46 @@ TEST(FrontierCellsTest, LocalChangesKeepTheFarGroupsAndEqualTheFullScan) {
       grown += fc.grownGroups();
     }
     EXPECT_GT(kept, 20 * grown) << "seed " << seed;  // most groups lie far from a patch
+  }
+}
+
+// groupStamps(): a stamp seen before means the very cells seen with it; most stamps carry over
+// from call to call (kept groups), and a re-grown group never reuses one.
+TEST(FrontierCellsTest, EqualStampsMeanEqualGroups) {
+  for (const std::uint32_t seed : {11u, 12u}) {
+    std::mt19937 rng(seed);
+    const int w = 120, h = 80;
+    OccupancyGrid g(w, h, 0.05);
+    std::uniform_int_distribution<int> state(0, 2);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) g(x, y) = static_cast<CellState>(state(rng));
+    FrontierCells fc;
+    fc.update(g, diff(OccupancyGrid{}, g));
+    std::map<std::uint64_t, std::vector<CellIndex>> seen;
+    std::size_t carried = 0, fresh = 0;
+    for (int step = 0; step < 40; ++step) {
+      if (step > 0) {
+        OccupancyGrid next = g;
+        const int x0 = static_cast<int>(rng() % w), y0 = static_cast<int>(rng() % h);
+        const auto st = static_cast<CellState>(state(rng));
+        for (int y = y0; y < std::min(h, y0 + 3); ++y)
+          for (int x = x0; x < std::min(w, x0 + 3); ++x) next(x, y) = st;
+        fc.update(next, diff(g, next));
+        g = next;
+      }
+      const std::vector<FrontierGroup> groups = fc.groups(g, 0.1);
+      ASSERT_EQ(fc.groupStamps().size(), groups.size());
+      for (std::size_t i = 0; i < groups.size(); ++i) {
+        const auto [it, is_new] = seen.emplace(fc.groupStamps()[i], groups[i].cells);
+        if (is_new) {
+          ++fresh;
+        } else {
+          ++carried;
+          ASSERT_EQ(it->second, groups[i].cells) << "seed " << seed << " step " << step;
+        }
+      }
+    }
+    EXPECT_GT(carried, 10 * fresh) << "seed " << seed;
   }
 }
 

@@ -489,6 +489,50 @@ TEST(GvdtgPlannerTest, KeptNearestNodesEqualTheIndexAnswer) {
   }
 }
 
+// uncoveredFrontierStands() keeps each grid frontier group's verdict while the group and the
+// covering nodes near it stay; after every plan() the kept answer must equal a recomputation.
+TEST(GvdtgPlannerTest, KeptUncoveredStandsEqualARecomputation) {
+  std::size_t stands = 0;
+  for (std::uint32_t seed = 4; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    OccupancyGrid truth(220, 160, 0.05, {}, CellState::Free);
+    std::uniform_int_distribution<int> cx(4, 215), cy(4, 155), side(2, 12), step(-10, 10), coin(0, 3);
+    for (int k = 0; k < 45; ++k) {
+      const int x0 = cx(rng), y0 = cy(rng), w = side(rng), h = side(rng);
+      for (int y = y0; y < std::min(y0 + h, 160); ++y) {
+        for (int x = x0; x < std::min(x0 + w, 220); ++x) truth(x, y) = CellState::Occupied;
+      }
+    }
+    OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
+    GvdtgParams params;
+    params.explorer.uncovered_frontiers = true;
+    params.explorer.uncovered_min_frontier_m = 0.1;
+    params.frontier.min_overlap_pixels = 40;  // fewer GVD frontiers: many groups uncovered, and
+    params.frontier.max_obstacle_ratio = 0.3; // groups change verdict as frontier nodes come and go
+    GvdtgPlanner planner(params, seed);
+    int rx = 110, ry = 80;
+    for (int cycle = 0; cycle < 30; ++cycle) {
+      rx = std::clamp(rx + step(rng), 10, 209);
+      ry = std::clamp(ry + step(rng), 10, 149);
+      for (int y = ry - 35; y <= ry + 35; ++y) {
+        for (int x = rx - 35; x <= rx + 35; ++x) {
+          if (known.inBounds(x, y) && (x - rx) * (x - rx) + (y - ry) * (y - ry) <= 35 * 35 && coin(rng) != 0) {
+            known(x, y) = truth(x, y);  // ragged scans: many small frontier groups
+          }
+        }
+      }
+      known(rx, ry) = CellState::Free;
+      const Point2 robot = known.cellToWorld({rx, ry});
+      planner.plan({known, Pose2{robot.x, robot.y, 0.0}, static_cast<double>(cycle)});
+      const std::vector<int>& ids = planner.frontierDetector().frontiers();
+      const std::vector<Point2> kept = planner.uncoveredFrontierStands(ids);
+      ASSERT_EQ(kept, planner.uncoveredFrontierStands(ids, false)) << "seed " << seed << " cycle " << cycle;
+      stands += kept.size();
+    }
+  }
+  EXPECT_GT(stands, 50u);  // the groups were not all covered: the stand search ran
+}
+
 TEST(GvdtgPlannerTest, PocketsRankBehindOpenings) {
   // A known 10 m x 7 m room whose right part (x >= 8 m) is Unknown, with an 8 x 8 cell Unknown
   // pocket in open floor 2 m from the robot. The paper's cost takes the near pocket first; with

@@ -47,6 +47,10 @@ class FrontierCells {
   /// from every map change in between), and groups it re-grew.
   std::size_t keptGroups() const { return kept_; }
   std::size_t grownGroups() const { return grown_; }
+  /// One stamp per group of the last groups() result, in its order: a group keeps its stamp
+  /// while it is kept from call to call, a (re-)grown group gets a new one, so an equal stamp
+  /// means the same cells (and centroid) as when the stamp was first seen.
+  const std::vector<std::uint64_t>& groupStamps() const { return stamps_; }
 
  private:
   // Every group (of any size) of the cells at the last groups() call, by first cell ascending.
@@ -54,6 +58,7 @@ class FrontierCells {
     FrontierGroup group;
     std::size_t first;  // linear index of the group's first cell (its smallest)
     CellRect box;       // of its cells
+    std::uint64_t stamp = 0;  // see groupStamps()
   };
   void indexRows();
   void regroupAll(const OccupancyGrid& map) const;
@@ -74,6 +79,8 @@ class FrontierCells {
   mutable bool held_valid_ = false;          // false after a rescan: groups() regroups everything
   mutable CellRect pending_;                 // box of the map changes since held_ was made
   mutable std::size_t kept_ = 0, grown_ = 0;
+  mutable std::uint64_t next_stamp_ = 1;
+  mutable std::vector<std::uint64_t> stamps_;  // of the last groups() result
 };
 
 }  // namespace gvdtg::frontier

@@ -97,6 +97,10 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// disk, up to 1.5 m, that the oracle finds passable, the first in row-major order among
   /// equally near ones; nullopt if none.
   std::optional<Point2> standPoint(const GvdNode& n) const;
+  /// Stand points of the grid frontier groups no disk of the GVD frontier nodes `frontier_ids`
+  /// (ascending) covers (explorer.uncovered_frontiers), one per group, in group order. `cached`:
+  /// reuse the verdicts of groups that did not change (the same answer; false recomputes all).
+  std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids, bool cached = true) const;
   /// The ids of the 12 GVD nodes nearest `stand` (a cell centre), nearest first, ties by id:
   /// clusters().index()'s answer, kept between cycles while it cannot change. Valid until the
   /// next call.
@@ -150,11 +154,21 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// Drops the escapeCell() answers whose window a working-map or mask change reaches.
   void dropEscapeCache(const OccupancyGrid& work, const MapDelta& work_delta, const MapDelta& mask_delta);
   mutable std::unordered_map<std::size_t, std::optional<CellIndex>> escape_cache_;  // by cell index
-  // Stand points of the grid frontier groups no GVD frontier disk covers (explorer.uncovered_frontiers).
-  std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids) const;
-  /// The nodes of `covering` whose disk (grown by 2 cells) can hold a cell of `g`, in order.
+  /// A grid frontier group's verdict in uncoveredFrontierStands(), kept while its group keeps
+  /// its stamp (FrontierCells::groupStamps()) and no covering node near it changes: covered, or
+  /// the cells to try escapeCell() on, in order (the escapes are asked again every call).
+  struct UncoveredEntry {
+    bool covered = false;
+    std::vector<CellIndex> tries;
+    Point2 lo, hi;  // box of the group's cell centres
+    bool used = false;
+  };
+  mutable std::unordered_map<std::uint64_t, UncoveredEntry> uncovered_cache_;  // by group stamp
+  mutable std::vector<GvdNode> uncovered_covering_;  // the covering nodes of the last call, by id
+  /// The nodes of `covering` whose disk (grown by 2 cells) can hold a cell of `g`, in order;
+  /// `box_lo`/`box_hi`, if given, receive the box of g's cell centres.
   void nearCoveringNodes(const frontier::FrontierGroup& g, const std::vector<const GvdNode*>& covering,
-                         std::vector<const GvdNode*>& near) const;
+                         std::vector<const GvdNode*>& near, Point2* box_lo = nullptr, Point2* box_hi = nullptr) const;
   /// A candidate as the tour ordering sees it (viewpoint.tour).
   struct TourStop {
     Point2 target;

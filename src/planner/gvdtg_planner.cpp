@@ -14,11 +14,14 @@
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "planner/internal/route_memo.hpp"
 
 namespace gvdtg::planner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using internal::RouteMemo;
+using internal::RouteSummary;
 
 // Tour ordering: two stops at most this far apart, joined by a connected segment, are this far
 // apart; farther ones are measured through the graph [m].
@@ -63,22 +66,6 @@ bool diskReachesBox(const GvdNode& n, Point2 lo, Point2 hi, double res) {
   return !(n.position.x < lo.x - reach || n.position.x > hi.x + reach || n.position.y < lo.y - reach ||
            n.position.y > hi.y + reach);
 }
-
-struct RouteSummary {
-  static constexpr double kHeadingM = 0.25;
-  std::size_t points = 0;
-  Point2 front, last, before_last;
-  double length_m = 0.0;
-  std::optional<Point2> heading;
-  void operator()(Point2 p) {
-    if (points == 0) front = p;
-    else length_m += distance(last, p);
-    if (!heading && distance(p, front) >= kHeadingM) heading = p;
-    before_last = last;
-    last = p;
-    ++points;
-  }
-};
 
 }  // namespace
 
@@ -1001,6 +988,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   int skipped_visited = 0;
   Point2 src;
   topology::ShortestPathTree tree;
+  std::optional<RouteMemo> routes;  // of `tree`
   // The points of a graph route to `stand`, in order: the robot when it plans from an escape
   // cell, the tree's route to the end vertex, then `stand` unless the route ends on it. Returns
   // the route's topological centres.
@@ -1013,6 +1001,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   if (!frontier_ids.empty() && src_cell) {
     src = *src_cell == work.worldToCell(robot.position()) ? robot.position() : work.cellToWorld(*src_cell);
     tree = graph_.shortestPaths(src, oracle_);
+    routes.emplace(graph_, tree, robot.position(), src);
     // A target the robot stands at is visited (recorded once per point: a robot parked at a
     // frontier used to add it every cycle); one near a visited point is not a target again.
     auto visited = [&](Point2 target) {
@@ -1044,9 +1033,12 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       if (!sc.end) return std::nullopt;
       if (params_.viewpoint.tour) sc.anchor = tourAnchor(tree, node_id, stand, options);
       // The route's length, last leg and heading point, summed point by point as over the
-      // built polyline (the same additions in the same order).
-      RouteSummary sum;
-      sc.cost.n = walkRoute(*sc.end, stand, sum);
+      // built polyline (the same additions in the same order; walkRoute() with the memo's
+      // summary of the route to the end vertex).
+      const RouteMemo::State& to_end = routes->to(sc.end->vertex);
+      RouteSummary sum = to_end.sum;
+      if (!sc.end->own) sum(stand);
+      sc.cost.n = to_end.topo;
       sc.cost.t = sum.length_m;
       const int label = node_id >= 0 ? clusters_.labelOf(node_id) : -1;
       const auto centre = label >= 0 ? clusters_.topoNode(label) : std::nullopt;

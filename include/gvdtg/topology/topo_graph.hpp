@@ -135,6 +135,11 @@ class TopoGraph {
   /// Returns the route's topological centres (pathTo's topo_nodes), or -1 when there is no route.
   template <class F>
   int forEachPathPoint(const ShortestPathTree& tree, VertexRef to, F&& f) const;
+  /// Calls f(p) for every point of the edge between vertex keys `from` and `to`, in travel order
+  /// (the leg forEachPathPoint() streams, before it drops a point equal to the previous one).
+  /// @throw std::out_of_range when there is no such edge.
+  template <class F>
+  void forEachEdgePoint(std::uint32_t from, std::uint32_t to, F&& f) const;
   /// The arrays of the current graph (rebuilt here when the graph changed since the last call).
   std::shared_ptr<const GraphArrays> arrays() const;
 
@@ -199,17 +204,20 @@ int TopoGraph::forEachPathPoint(const ShortestPathTree& tree, VertexRef to, F&& 
     any = true;
   };
   for (const Point2& p : tree.attach_path) emit(p, false);
-  for (std::size_t i = 1; i < seq.size(); ++i) {
-    const std::vector<Point2>& path = edgePath(seq[i - 1], seq[i]);
-    if (seq[i - 1] < seq[i]) {
-      for (const Point2& p : path) emit(p, true);
-    } else {
-      for (auto p = path.rbegin(); p != path.rend(); ++p) emit(*p, true);
-    }
-  }
+  for (std::size_t i = 1; i < seq.size(); ++i) forEachEdgePoint(seq[i - 1], seq[i], [&](Point2 p) { emit(p, true); });
   int topo = 0;
   for (const std::uint32_t k : seq) topo += refOf(k).type == VertexType::Topo ? 1 : 0;
   return topo;
+}
+
+template <class F>
+void TopoGraph::forEachEdgePoint(std::uint32_t from, std::uint32_t to, F&& f) const {
+  const std::vector<Point2>& path = edgePath(from, to);  // stored from the smaller key
+  if (from < to) {
+    for (const Point2& p : path) f(p);
+  } else {
+    for (auto p = path.rbegin(); p != path.rend(); ++p) f(*p);
+  }
 }
 
 }  // namespace gvdtg::topology

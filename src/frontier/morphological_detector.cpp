@@ -3,8 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
+#include <cstdint>
 #include <unordered_set>
+#include <vector>
 
 #include "gvdtg/common/error.hpp"
 
@@ -51,27 +52,29 @@ FrontierVerdict classifyCell(const OccupancyGrid& map, CellIndex centre, double 
   const double rr = (radius_cells + params.crop_margin_cells) * (radius_cells + params.crop_margin_cells);
   const int w = rect.width();
   const int h = rect.height();
-  // Masks over the disk-shaped crop; cells off the map count as obstacle (the map edge is a wall).
-  cv::Mat unknown = cv::Mat::zeros(h, w, CV_8U);
-  cv::Mat free = cv::Mat::zeros(h, w, CV_8U);
-  cv::Mat obstacle = cv::Mat::zeros(h, w, CV_8U);
+  // The disk-shaped crop as one byte per cell, bits kUnknown / kFree / kObstacle (0 outside the
+  // disk); cells off the map count as obstacle (the map edge is a wall). A frame of empty cells
+  // around it lets the 3 x 3 pass below read every neighbour without a bounds test.
+  constexpr std::uint8_t kUnknown = 1, kFree = 2, kObstacle = 4;
+  const int fw = w + 2;
+  thread_local std::vector<std::uint8_t> crop;
+  crop.assign(static_cast<std::size_t>(fw) * static_cast<std::size_t>(h + 2), 0);
   int n_unknown = 0;
   int n_obstacle = 0;
   for (int y = rect.y0; y < rect.y1; ++y) {
+    std::uint8_t* row = crop.data() + static_cast<std::size_t>(y - rect.y0 + 1) * static_cast<std::size_t>(fw) + 1;
     for (int x = rect.x0; x < rect.x1; ++x) {
       const double dx = x - centre.x;
       const double dy = y - centre.y;
       if (dx * dx + dy * dy > rr + 1e-9) continue;
-      const int my = y - rect.y0;
-      const int mx = x - rect.x0;
       switch (map.get(x, y)) {
         case CellState::Unknown:
-          unknown.at<std::uint8_t>(my, mx) = 1;
+          row[x - rect.x0] = kUnknown;
           ++n_unknown;
           break;
-        case CellState::Free: free.at<std::uint8_t>(my, mx) = 1; break;
+        case CellState::Free: row[x - rect.x0] = kFree; break;
         case CellState::Occupied:
-          obstacle.at<std::uint8_t>(my, mx) = 1;
+          row[x - rect.x0] = kObstacle;
           ++n_obstacle;
           break;
       }
@@ -81,15 +84,24 @@ FrontierVerdict classifyCell(const OccupancyGrid& map, CellIndex centre, double 
   if (params.test == FrontierTest::Naive) return FrontierVerdict::NaiveFrontier;
   if (n_obstacle == 0) return FrontierVerdict::OpenFrontier;
 
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});  // 8-neighbourhood
-  cv::Mat du, df, dob;
-  cv::dilate(unknown, du, kernel);
-  cv::dilate(free, df, kernel);
-  cv::dilate(obstacle, dob, kernel);
-  const cv::Mat contact = du.mul(df);
-  const int n_contact = cv::countNonZero(contact);
+  // The paper's morphology: dilate each mask by the 8-neighbourhood (3 x 3), contact = dilated
+  // unknown AND dilated free, edge = contact AND dilated obstacle, counted over the crop. One
+  // cell's three dilations are the OR of its 3 x 3 neighbours' bits.
+  int n_contact = 0;
+  int n_edge = 0;
+  for (int y = 1; y <= h; ++y) {
+    const std::uint8_t* up = crop.data() + static_cast<std::size_t>(y - 1) * static_cast<std::size_t>(fw);
+    const std::uint8_t* mid = up + fw;
+    const std::uint8_t* down = mid + fw;
+    for (int x = 1; x <= w; ++x) {
+      const std::uint8_t any = up[x - 1] | up[x] | up[x + 1] | mid[x - 1] | mid[x] | mid[x + 1] | down[x - 1] |
+                               down[x] | down[x + 1];
+      if ((any & (kUnknown | kFree)) != (kUnknown | kFree)) continue;
+      ++n_contact;
+      n_edge += (any & kObstacle) != 0 ? 1 : 0;
+    }
+  }
   if (n_contact < params.min_overlap_pixels) return FrontierVerdict::SmallContact;
-  const int n_edge = cv::countNonZero(contact.mul(dob));
   const double ratio = static_cast<double>(n_edge) / static_cast<double>(n_contact);
   if (ratio > params.max_obstacle_ratio) return FrontierVerdict::ObstacleEdge;
   return FrontierVerdict::Frontier;
@@ -110,22 +122,37 @@ std::vector<int> MorphologicalDetector::update(const OccupancyGrid& map, const s
   last_retested_ = 0;
   std::unordered_set<int> alive;
   alive.reserve(nodes.size());
-  // Changed cells bucketed coarsely so a node's crop can be checked without scanning every change.
+  // A summed-area table of the changed cells over their box: "did a cell of this crop change"
+  // is O(1) per node instead of a scan of every change.
+  const CellRect box = delta.bbox.intersected(CellRect{0, 0, map.width(), map.height()});
+  const auto bw = static_cast<std::size_t>(std::max(0, box.width())) + 1;
+  if (!delta.full_reset && !box.empty()) {
+    sat_.assign(bw * (static_cast<std::size_t>(box.height()) + 1), 0);
+    for (const std::size_t i : delta.changed) {
+      const CellIndex c = map.cellOf(i);
+      if (box.contains(c.x, c.y)) ++sat_[static_cast<std::size_t>(c.y - box.y0 + 1) * bw + static_cast<std::size_t>(c.x - box.x0 + 1)];
+    }
+    for (std::size_t y = 1; y <= static_cast<std::size_t>(box.height()); ++y) {
+      std::uint32_t row = 0;
+      for (std::size_t x = 1; x < bw; ++x) {
+        row += sat_[y * bw + x];
+        sat_[y * bw + x] = row + sat_[(y - 1) * bw + x];
+      }
+    }
+  }
+  auto changedIn = [&](CellRect crop) {
+    const CellRect r = crop.intersected(box);
+    if (r.empty()) return false;
+    const auto x0 = static_cast<std::size_t>(r.x0 - box.x0), x1 = static_cast<std::size_t>(r.x1 - box.x0);
+    const auto y0 = static_cast<std::size_t>(r.y0 - box.y0), y1 = static_cast<std::size_t>(r.y1 - box.y0);
+    return sat_[y1 * bw + x1] + sat_[y0 * bw + x0] != sat_[y0 * bw + x1] + sat_[y1 * bw + x0];
+  };
   for (const GvdNode& n : nodes) {
     alive.insert(n.id);
     const double rc = n.radius_m / map.resolution();
     const CellRect crop = cropRect(n.cell, rc, params_.crop_margin_cells);
     auto it = entries_.find(n.id);
-    bool retest = it == entries_.end() || it->second.crop != crop || delta.full_reset;
-    if (!retest && !delta.bbox.intersected(crop).empty()) {
-      for (const std::size_t i : delta.changed) {
-        const CellIndex c = map.cellOf(i);
-        if (crop.contains(c.x, c.y)) {
-          retest = true;
-          break;
-        }
-      }
-    }
+    const bool retest = it == entries_.end() || it->second.crop != crop || delta.full_reset || changedIn(crop);
     if (!retest) continue;
     ++last_retested_;
     entries_[n.id] = Entry{crop, classifyCell(map, n.cell, rc, params_)};

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "gvdtg/common/error.hpp"
@@ -153,6 +155,72 @@ TEST(MorphologicalDetectorTest, IncrementalEqualsFromScratchOnRandomMaps) {
       ASSERT_EQ(got, want) << "trial " << trial << " step " << step;
       prev = g;
     }
+  }
+}
+
+// The paper's test written with OpenCV's dilation (as it was before session 11), the reference
+// for classifyCell()'s one-pass 3 x 3 version.
+FrontierVerdict referenceVerdict(const OccupancyGrid& map, CellIndex centre, double radius_cells,
+                                 const FrontierParams& params) {
+  const int r = static_cast<int>(std::ceil(radius_cells)) + params.crop_margin_cells;
+  const CellRect rect{centre.x - r, centre.y - r, centre.x + r + 1, centre.y + r + 1};
+  const double rr = (radius_cells + params.crop_margin_cells) * (radius_cells + params.crop_margin_cells);
+  cv::Mat unknown = cv::Mat::zeros(rect.height(), rect.width(), CV_8U);
+  cv::Mat free = unknown.clone(), obstacle = unknown.clone();
+  int n_unknown = 0, n_obstacle = 0;
+  for (int y = rect.y0; y < rect.y1; ++y) {
+    for (int x = rect.x0; x < rect.x1; ++x) {
+      const double dx = x - centre.x, dy = y - centre.y;
+      if (dx * dx + dy * dy > rr + 1e-9) continue;
+      const CellState st = map.get(x, y);  // off the map: Occupied
+      cv::Mat& m = st == CellState::Unknown ? unknown : st == CellState::Free ? free : obstacle;
+      m.at<std::uint8_t>(y - rect.y0, x - rect.x0) = 1;
+      n_unknown += st == CellState::Unknown;
+      n_obstacle += st == CellState::Occupied;
+    }
+  }
+  if (n_unknown == 0) return FrontierVerdict::NoUnknown;
+  if (n_obstacle == 0) return FrontierVerdict::OpenFrontier;
+  const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  cv::Mat du, df, dob;
+  cv::dilate(unknown, du, k);
+  cv::dilate(free, df, k);
+  cv::dilate(obstacle, dob, k);
+  const cv::Mat contact = du.mul(df);
+  const int n_contact = cv::countNonZero(contact);
+  if (n_contact < params.min_overlap_pixels) return FrontierVerdict::SmallContact;
+  const double ratio = static_cast<double>(cv::countNonZero(contact.mul(dob))) / n_contact;
+  return ratio > params.max_obstacle_ratio ? FrontierVerdict::ObstacleEdge : FrontierVerdict::Frontier;
+}
+
+TEST(FrontierTest, VerdictsEqualTheOpenCvDilationOnRandomCrops) {
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> state(0, 2), cx(0, 59), radius(1, 14), margin(0, 3), overlap(0, 30);
+  std::map<FrontierVerdict, int> seen;
+  for (int trial = 0; trial < 40; ++trial) {
+    OccupancyGrid g(60, 50, 0.05, {}, CellState::Free);
+    // Blobs of each state, so that contacts, edges and pure areas all occur.
+    for (int b = 0; b < 25; ++b) {
+      const auto st = static_cast<CellState>(state(rng));
+      const int x0 = cx(rng), y0 = cx(rng) % 50, s = 1 + radius(rng) / 2;
+      for (int y = y0; y < std::min(50, y0 + s); ++y)
+        for (int x = x0; x < std::min(60, x0 + s); ++x) g(x, y) = st;
+    }
+    for (int q = 0; q < 30; ++q) {
+      const CellIndex c{cx(rng), cx(rng) % 50};  // near the edge too: off-map cells are walls
+      const double rc = radius(rng) + 0.25 * (q % 4);
+      FrontierParams p;
+      p.crop_margin_cells = margin(rng);
+      p.min_overlap_pixels = overlap(rng);
+      p.max_obstacle_ratio = 0.1 * (q % 10);
+      const FrontierVerdict want = referenceVerdict(g, c, rc, p);
+      ASSERT_EQ(classifyCell(g, c, rc, p), want) << "trial " << trial << " query " << q;
+      ++seen[want];
+    }
+  }
+  for (const FrontierVerdict v : {FrontierVerdict::NoUnknown, FrontierVerdict::OpenFrontier, FrontierVerdict::SmallContact,
+                                  FrontierVerdict::ObstacleEdge, FrontierVerdict::Frontier}) {
+    EXPECT_GT(seen[v], 5) << toString(v);  // every verdict was compared
   }
 }
 

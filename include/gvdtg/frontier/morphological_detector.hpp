@@ -2,6 +2,7 @@
 // Frontier test over GVD cells (paper section "Frontier Detection Based on Morphology").
 #pragma once
 
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -66,6 +67,7 @@ class MorphologicalDetector {
   };
   FrontierParams params_;
   std::unordered_map<int, Entry> entries_;
+  std::vector<std::uint32_t> sat_;  // update() scratch: summed-area table of the changed cells
   std::vector<int> frontiers_;
   std::size_t last_retested_ = 0;
 };

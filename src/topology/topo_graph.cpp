@@ -10,6 +10,7 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/topology/free_space_probe.hpp"
 
 namespace gvdtg::topology {
 namespace {
@@ -217,7 +218,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
   };
   std::unordered_set<std::size_t> separated;
   const Passable passable = oracle.passablePredicate();
-  LazyComponents space(oracle.grid(), oracle.blockedMask());
+  FreeSpaceProbe space(oracle.grid(), oracle.blockedMask());
   std::vector<Neighbour> nb;
   while (true) {
     // Current components of joinable vertices.
@@ -288,14 +289,12 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
       std::sort(order.begin(), order.end(), [](const Cand& a, const Cand& b) {
         return a.d < b.d || (a.d == b.d && (a.u < b.u || (a.u == b.u && a.v < b.v)));
       });
-      // Free-space components of the robot's passable mask, flooded once per call and only where
-      // asked (LazyComponents): A* between cells of different components cannot succeed, so it
-      // is not run (on a large map each failing search would flood a whole component).
+      // Free-space components of the robot's passable mask (FreeSpaceProbe): A* between cells of
+      // different components cannot succeed, so it is not run (on a large map each failing
+      // search would flood a whole component).
       for (const Cand& c : order) {
         if (failed_astar_.count(pairKey(c.u, c.v))) continue;
-        const int lu = space.of(cell_.at(c.u));
-        const int lv = space.of(cell_.at(c.v));
-        if (lu < 0 || lu != lv) {
+        if (!space.sameComponent(cell_.at(c.u), cell_.at(c.v))) {
           ++stats_.astar_failures;
           failed_astar_.insert(pairKey(c.u, c.v));
           continue;

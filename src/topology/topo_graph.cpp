@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
-#include <queue>
+#include <iterator>
+#include <stdexcept>
 #include <string>
 
 #include "gvdtg/common/error.hpp"
@@ -24,28 +24,6 @@ double polylineLength(const std::vector<Point2>& p) {
 void pushDistinct(std::vector<Point2>& out, Point2 p) {
   if (out.empty() || !(out.back() == p)) out.push_back(p);
 }
-
-// Union-find over dense indices.
-struct Dsu {
-  std::vector<std::size_t> parent;
-  std::vector<std::size_t> size;
-  explicit Dsu(std::size_t n) : parent(n), size(n, 1) { std::iota(parent.begin(), parent.end(), 0); }
-  std::size_t find(std::size_t x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    if (size[a] < size[b]) std::swap(a, b);
-    parent[b] = a;
-    size[a] += size[b];
-  }
-};
 
 }  // namespace
 
@@ -76,59 +54,100 @@ double ShortestPathTree::distanceTo(VertexRef v) const {
 
 TopoGraph::TopoGraph(TopoGraphParams params) : params_(params) { params_.validate(); }
 
+const TopoGraph::Slot& TopoGraph::vertex(std::uint32_t k) const {
+  if (!isVertex(k)) throw std::out_of_range("TopoGraph: no vertex with key " + std::to_string(k));
+  return slots_[k];
+}
+
 Point2 TopoGraph::position(VertexRef v) const {
-  auto it = position_.find(keyOf(v));
-  if (it == position_.end()) {
+  if (!isVertex(keyOf(v))) {
     throw InvalidParamsError("TopoGraph::position(): no vertex " + std::string(v.type == VertexType::Topo ? "topo " : "gvd ") +
                              std::to_string(v.id));
   }
-  return it->second;
+  return slots_[keyOf(v)].position;
 }
 
 void TopoGraph::addVertex(std::uint32_t k, Point2 p, CellIndex c) {
-  if (adjacency_.count(k)) return;
-  adjacency_.emplace(k, std::unordered_set<std::uint32_t>{});
-  position_[k] = p;
-  cell_[k] = c;
+  if (isVertex(k)) return;
+  if (k >= slots_.size()) slots_.resize(static_cast<std::size_t>(k) + 1);
+  Slot& s = slots_[k];
+  s.position = p;
+  s.cell = c;
+  s.live = true;
+  s.nbrs.clear();
+  ++vertex_count_;
+  vertex_order_.insert(k);
   vertex_index_.insert(static_cast<int>(k), p);
 }
 
 void TopoGraph::removeVertex(std::uint32_t k) {
-  auto it = adjacency_.find(k);
-  if (it == adjacency_.end()) return;
-  const std::vector<std::uint32_t> nbrs(it->second.begin(), it->second.end());
-  for (const std::uint32_t n : nbrs) removeEdge(k, n);
-  adjacency_.erase(k);
-  position_.erase(k);
-  cell_.erase(k);
+  if (!isVertex(k)) return;
+  std::vector<Nbr> nbrs;
+  nbrs.swap(slots_[k].nbrs);
+  for (const Nbr& n : nbrs) removeEdge(k, n.key);
+  nbrs.clear();
+  slots_[k].nbrs.swap(nbrs);  // keep the capacity for the key's next vertex
+  slots_[k].live = false;
+  --vertex_count_;
+  vertex_order_.erase(k);
   vertex_index_.erase(static_cast<int>(k));
 }
+
+namespace {
+
+// Sets the length of the neighbour `key` in `nbrs`, adding it when absent.
+template <class N>
+void setNbr(std::vector<N>& nbrs, std::uint32_t key, double len) {
+  for (N& n : nbrs) {
+    if (n.key == key) {
+      n.length_m = len;
+      return;
+    }
+  }
+  nbrs.push_back({key, len});
+}
+
+template <class N>
+void eraseNbr(std::vector<N>& nbrs, std::uint32_t key) {
+  for (N& n : nbrs) {
+    if (n.key == key) {
+      n = nbrs.back();
+      nbrs.pop_back();
+      return;
+    }
+  }
+}
+
+}  // namespace
 
 void TopoGraph::addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::vector<Point2> path) {
   if (a > b) {
     std::swap(a, b);
     std::reverse(path.begin(), path.end());
   }
+  if (!isVertex(a) || !isVertex(b)) throw std::out_of_range("TopoGraph::addEdge(): an end is not a vertex");
   const double len = polylineLength(path);
   edges_[pairKey(a, b)] = EdgeData{kind, len, std::move(path)};
-  adjacency_.at(a).insert(b);
-  adjacency_.at(b).insert(a);
+  setNbr(slots_[a].nbrs, b, len);
+  setNbr(slots_[b].nbrs, a, len);
 }
 
 void TopoGraph::removeEdge(std::uint32_t a, std::uint32_t b) {
   if (edges_.erase(pairKey(a, b)) == 0) return;
-  adjacency_.at(a).erase(b);
-  adjacency_.at(b).erase(a);
+  eraseNbr(slots_[a].nbrs, b);
+  eraseNbr(slots_[b].nbrs, a);
 }
 
 std::vector<Point2> TopoGraph::straightPath(std::uint32_t a, std::uint32_t b, const ConnectivityOracle& oracle) const {
   // Through the two cell centres: the oracle vouches for the segment between cell centres, and a
   // point's offset to its own cell centre stays inside that (unblocked) cell.
   std::vector<Point2> p;
-  pushDistinct(p, position_.at(a));
-  pushDistinct(p, oracle.grid().cellToWorld(cell_.at(a)));
-  pushDistinct(p, oracle.grid().cellToWorld(cell_.at(b)));
-  pushDistinct(p, position_.at(b));
+  const Slot& sa = vertex(a);
+  const Slot& sb = vertex(b);
+  pushDistinct(p, sa.position);
+  pushDistinct(p, oracle.grid().cellToWorld(sa.cell));
+  pushDistinct(p, oracle.grid().cellToWorld(sb.cell));
+  pushDistinct(p, sb.position);
   return p;
 }
 
@@ -139,7 +158,8 @@ void TopoGraph::linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& o
   if (!oracle.passable(n->cell)) {
     // Stranded: keep the vertex isolated.
     stranded_.insert(id);
-    const std::vector<std::uint32_t> nbrs(adjacency_.at(k).begin(), adjacency_.at(k).end());
+    std::vector<std::uint32_t> nbrs;
+    for (const Nbr& o : vertex(k).nbrs) nbrs.push_back(o.key);
     for (const std::uint32_t o : nbrs) removeEdge(k, o);
     return;
   }
@@ -155,7 +175,7 @@ void TopoGraph::linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& o
     const double reach = n->radius_m + m->radius_m + params_.disk_touch_tolerance_m + kTouchEps;
     if (q.distance_sq > reach * reach) continue;
     const std::uint32_t o = keyOf({VertexType::Gvd, q.id});
-    if (!adjacency_.count(o)) continue;
+    if (!isVertex(o)) continue;
     if (oracle.connected(n->cell, m->cell)) {
       auto it = edges_.find(pairKey(k, o));
       if (it == edges_.end() || it->second.kind != EdgeKind::Gvd) addEdge(k, o, EdgeKind::Gvd, straightPath(k, o, oracle));
@@ -170,12 +190,11 @@ void TopoGraph::syncCentres(const MeanShift& clusters, ConnectivityOracle& oracl
   for (const TopoNode& t : clusters.topoNodes(false)) {
     const std::uint32_t k = keyOf({VertexType::Topo, t.id});
     live.insert(k);
-    auto it = position_.find(k);
-    if (it != position_.end() && !(it->second == t.position)) removeVertex(k);
+    if (isVertex(k) && !(slots_[k].position == t.position)) removeVertex(k);
     addVertex(k, t.position, t.cell);
   }
   std::vector<std::uint32_t> dead;
-  for (const auto& [k, adj] : adjacency_) {
+  for (const std::uint32_t k : vertex_order_) {
     if (refOf(k).type == VertexType::Topo && !live.count(k)) dead.push_back(k);
   }
   for (const std::uint32_t k : dead) removeVertex(k);
@@ -183,61 +202,105 @@ void TopoGraph::syncCentres(const MeanShift& clusters, ConnectivityOracle& oracl
   std::vector<int> gone;
   for (const auto& [gid, cid] : centre_of_) {
     const int now = clusters.labelOf(gid);
-    if (now != cid || !adjacency_.count(keyOf({VertexType::Topo, cid}))) gone.push_back(gid);
+    if (now != cid || !isVertex(keyOf({VertexType::Topo, cid}))) gone.push_back(gid);
   }
   for (const int gid : gone) {
     const std::uint32_t g = keyOf({VertexType::Gvd, gid});
     const std::uint32_t c = keyOf({VertexType::Topo, centre_of_.at(gid)});
-    if (adjacency_.count(g) && adjacency_.count(c)) removeEdge(g, c);
+    if (isVertex(g) && isVertex(c)) removeEdge(g, c);
     centre_of_.erase(gid);
   }
   for (const auto& [gid, cid] : clusters.labels()) {
     if (centre_of_.count(gid)) continue;
     const std::uint32_t g = keyOf({VertexType::Gvd, gid});
     const std::uint32_t c = keyOf({VertexType::Topo, cid});
-    if (!adjacency_.count(g) || !adjacency_.count(c) || stranded_.count(gid)) continue;
-    if (!oracle.connected(cell_.at(g), cell_.at(c))) continue;  // plain mean shift may label across walls
+    if (!isVertex(g) || !isVertex(c) || stranded_.count(gid)) continue;
+    if (!oracle.connected(slots_[g].cell, slots_[c].cell)) continue;  // plain mean shift may label across walls
     addEdge(g, c, EdgeKind::Center, straightPath(g, c, oracle));
     centre_of_[gid] = cid;
   }
 }
 
 void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& oracle) {
-  std::vector<std::uint32_t> keys;
-  keys.reserve(adjacency_.size());
-  for (const auto& [k, adj] : adjacency_) keys.push_back(k);
-  std::sort(keys.begin(), keys.end());
-  // Dense numbers by vertex key (keys ascending), in an array: looked up once per edge per cycle.
-  std::vector<std::size_t> dense(keys.empty() ? 0 : static_cast<std::size_t>(keys.back()) + 1, 0);
-  for (std::size_t i = 0; i < keys.size(); ++i) dense[keys[i]] = i;
-  Dsu dsu(keys.size());
-  for (const auto& [pk, e] : edges_) dsu.unite(dense[static_cast<std::uint32_t>(pk >> 32)], dense[static_cast<std::uint32_t>(pk)]);
   auto joinable = [&](std::uint32_t k) {
     const VertexRef r = refOf(k);
     return r.type == VertexType::Topo || !stranded_.count(r.id);
   };
-  std::unordered_set<std::size_t> separated;
-  const Passable passable = oracle.passablePredicate();
-  FreeSpaceProbe space(oracle.grid(), oracle.blockedMask());
-  std::vector<Neighbour> nb;
-  while (true) {
-    // Current components of joinable vertices.
-    std::unordered_map<std::size_t, std::vector<std::uint32_t>> comps;
-    for (const std::uint32_t k : keys) {
-      if (joinable(k)) comps[dsu.find(dense[k])].push_back(k);
-    }
-    stats_.components = comps.size();
-    std::size_t best_root = 0;
-    std::size_t best_size = std::numeric_limits<std::size_t>::max();
-    for (const auto& [root, members] : comps) {
-      if (separated.count(root)) continue;
-      if (members.size() < best_size || (members.size() == best_size && members.front() < comps.at(best_root).front())) {
-        best_root = root;
-        best_size = members.size();
+  // Components by a flood over the adjacency. `size` counts every vertex of a component,
+  // `members` its joinable vertices, ascending. A join merges two components the way the
+  // union-find this replaced did (union by size): the larger survives, the one joined from (x)
+  // on a tie, and the survivor keeps its `separated` mark (it failed to join this call).
+  struct Comp {
+    std::vector<std::uint32_t> members;
+    std::size_t size = 0;
+    bool separated = false;
+  };
+  std::vector<Comp> comps;
+  std::vector<int> comp(slots_.size(), -1);  // by vertex key
+  {
+    std::vector<std::uint32_t> stack;
+    for (std::uint32_t k = 0; k < slots_.size(); ++k) {
+      if (!slots_[k].live || comp[k] >= 0) continue;
+      const int c = static_cast<int>(comps.size());
+      comps.emplace_back();
+      comp[k] = c;
+      stack.assign(1, k);
+      while (!stack.empty()) {
+        const std::uint32_t v = stack.back();
+        stack.pop_back();
+        ++comps[static_cast<std::size_t>(c)].size;
+        for (const Nbr& w : slots_[v].nbrs) {
+          if (comp[w.key] < 0) {
+            comp[w.key] = c;
+            stack.push_back(w.key);
+          }
+        }
       }
     }
-    if (comps.size() <= 1 || best_size == std::numeric_limits<std::size_t>::max()) break;
-    const std::vector<std::uint32_t>& x = comps.at(best_root);
+    for (std::uint32_t k = 0; k < slots_.size(); ++k) {
+      if (slots_[k].live && joinable(k)) comps[static_cast<std::size_t>(comp[k])].members.push_back(k);
+    }
+  }
+  auto merge = [&](std::uint32_t u, std::uint32_t v) {
+    int a = comp[u];
+    int b = comp[v];
+    if (comps[static_cast<std::size_t>(a)].size < comps[static_cast<std::size_t>(b)].size) std::swap(a, b);
+    Comp& ca = comps[static_cast<std::size_t>(a)];
+    Comp& cb = comps[static_cast<std::size_t>(b)];
+    for (const std::uint32_t k : cb.members) comp[k] = a;
+    std::vector<std::uint32_t> merged;
+    merged.reserve(ca.members.size() + cb.members.size());
+    std::merge(ca.members.begin(), ca.members.end(), cb.members.begin(), cb.members.end(), std::back_inserter(merged));
+    ca.members = std::move(merged);
+    ca.size += cb.size;
+    cb.members.clear();
+    cb.size = 0;
+  };
+  FreeSpaceProbe space(oracle.grid(), oracle.blockedMask());
+  const Passable passable = oracle.passablePredicate();
+  std::vector<Neighbour> nb;
+  while (true) {
+    // Current components of joinable vertices; X = the smallest not yet separated (ties: the one
+    // with the smallest key).
+    std::size_t count = 0;
+    int best = -1;
+    for (std::size_t c = 0; c < comps.size(); ++c) {
+      const Comp& k = comps[c];
+      if (k.members.empty()) continue;
+      ++count;
+      if (k.separated) continue;
+      if (best < 0) {
+        best = static_cast<int>(c);
+        continue;
+      }
+      const Comp& b = comps[static_cast<std::size_t>(best)];
+      if (k.members.size() < b.members.size() || (k.members.size() == b.members.size() && k.members.front() < b.members.front())) {
+        best = static_cast<int>(c);
+      }
+    }
+    stats_.components = count;
+    if (count <= 1 || best < 0) break;
+    const std::vector<std::uint32_t>& x = comps[static_cast<std::size_t>(best)].members;
     // 1) The shortest straight collision-free link from a GVD node of X to one of another component.
     struct Cand {
       double d;
@@ -247,10 +310,10 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
     std::vector<Cand> cands;
     for (const std::uint32_t u : x) {
       if (refOf(u).type != VertexType::Gvd) continue;
-      clusters.index().radiusSearch(position_.at(u), params_.join_search_radius_m, nb);
+      clusters.index().radiusSearch(slots_[u].position, params_.join_search_radius_m, nb);
       for (const Neighbour& q : nb) {
         const std::uint32_t v = keyOf({VertexType::Gvd, q.id});
-        if (!adjacency_.count(v) || !joinable(v) || dsu.find(dense[v]) == best_root) continue;
+        if (!isVertex(v) || !joinable(v) || comp[v] == best) continue;
         cands.push_back({std::sqrt(q.distance_sq), u, v});
       }
     }
@@ -259,9 +322,9 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
     });
     bool joined = false;
     for (const Cand& c : cands) {
-      if (oracle.connected(cell_.at(c.u), cell_.at(c.v))) {
+      if (oracle.connected(slots_[c.u].cell, slots_[c.v].cell)) {
         addEdge(c.u, c.v, EdgeKind::Gvd, straightPath(c.u, c.v, oracle));
-        dsu.unite(dense[c.u], dense[c.v]);
+        merge(c.u, c.v);
         ++stats_.joins_gvd;
         joined = true;
         break;
@@ -271,21 +334,26 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
     // 2) Bidirectional A* on the inflated grid between X and each other component's closest node,
     //    nearest component first; components the free space separates from X all fail.
     if (params_.astar_fallback) {
-      std::unordered_map<std::size_t, Cand> closest;  // other root -> closest pair
+      std::vector<Cand> closest(comps.size(), Cand{0.0, 0, 0});
+      std::vector<std::uint8_t> has(comps.size(), 0);
       for (const std::uint32_t u : x) {
         if (refOf(u).type != VertexType::Gvd) continue;
-        for (const auto& [root, members] : comps) {
-          if (root == best_root) continue;
-          for (const std::uint32_t v : members) {
+        for (std::size_t r = 0; r < comps.size(); ++r) {
+          if (static_cast<int>(r) == best) continue;
+          for (const std::uint32_t v : comps[r].members) {
             if (refOf(v).type != VertexType::Gvd) continue;
-            const double d = distance(position_.at(u), position_.at(v));
-            auto it = closest.find(root);
-            if (it == closest.end() || d < it->second.d) closest[root] = {d, u, v};
+            const double d = distance(slots_[u].position, slots_[v].position);
+            if (has[r] == 0 || d < closest[r].d) {
+              closest[r] = {d, u, v};
+              has[r] = 1;
+            }
           }
         }
       }
       std::vector<Cand> order;
-      for (const auto& [root, c] : closest) order.push_back(c);
+      for (std::size_t r = 0; r < comps.size(); ++r) {
+        if (has[r] != 0) order.push_back(closest[r]);
+      }
       std::sort(order.begin(), order.end(), [](const Cand& a, const Cand& b) {
         return a.d < b.d || (a.d == b.d && (a.u < b.u || (a.u == b.u && a.v < b.v)));
       });
@@ -294,36 +362,38 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
       // search would flood a whole component).
       for (const Cand& c : order) {
         if (failed_astar_.count(pairKey(c.u, c.v))) continue;
-        if (!space.sameComponent(cell_.at(c.u), cell_.at(c.v))) {
+        const CellIndex cu = slots_[c.u].cell;
+        const CellIndex cv = slots_[c.v].cell;
+        if (!space.sameComponent(cu, cv)) {
           ++stats_.astar_failures;
           failed_astar_.insert(pairKey(c.u, c.v));
           continue;
         }
-        const GridPath gp = bidirectionalAStar(oracle.grid(), cell_.at(c.u), cell_.at(c.v), passable);
+        const GridPath gp = bidirectionalAStar(oracle.grid(), cu, cv, passable);
         if (!gp.found()) {
           ++stats_.astar_failures;
           failed_astar_.insert(pairKey(c.u, c.v));
           continue;
         }
         std::vector<Point2> path;
-        pushDistinct(path, position_.at(c.u));
+        pushDistinct(path, slots_[c.u].position);
         for (const Point2& p : toWorld(oracle.grid(), shortcutPath(gp.cells, passable))) pushDistinct(path, p);
-        pushDistinct(path, position_.at(c.v));
+        pushDistinct(path, slots_[c.v].position);
         addEdge(c.u, c.v, EdgeKind::AStar, std::move(path));
-        dsu.unite(dense[c.u], dense[c.v]);
+        merge(c.u, c.v);
         ++stats_.joins_astar;
         joined = true;
         break;
       }
     }
-    if (!joined) separated.insert(best_root);
+    if (!joined) comps[static_cast<std::size_t>(best)].separated = true;
   }
 }
 
 const GraphStats& TopoGraph::rebuild(const MeanShift& clusters, ConnectivityOracle& oracle) {
-  position_.clear();
-  cell_.clear();
-  adjacency_.clear();
+  slots_.clear();
+  vertex_count_ = 0;
+  vertex_order_.clear();
   edges_.clear();
   centre_of_.clear();
   stranded_.clear();
@@ -341,7 +411,7 @@ const GraphStats& TopoGraph::rebuild(const MeanShift& clusters, ConnectivityOrac
 const GraphStats& TopoGraph::update(const MeanShift& clusters, const std::vector<GvdNode>& added,
                                     const std::vector<int>& removed, const MapDelta& mask_delta,
                                     ConnectivityOracle& oracle) {
-  if (mask_delta.full_reset && !adjacency_.empty()) return rebuild(clusters, oracle);
+  if (mask_delta.full_reset && vertex_count_ > 0) return rebuild(clusters, oracle);
   ++version_;  // arrays() are rebuilt after any update
   stats_ = {};
   for (const int id : removed) {
@@ -403,7 +473,7 @@ const GraphStats& TopoGraph::update(const MeanShift& clusters, const std::vector
   for (const int id : order) linkGvd(id, clusters, oracle);
   syncCentres(clusters, oracle);
   joinComponents(clusters, oracle);
-  stats_.vertices = adjacency_.size();
+  stats_.vertices = vertex_count_;
   stats_.edges = edges_.size();
   stats_.stranded = stranded_.size();
   return stats_;
@@ -425,18 +495,15 @@ std::vector<Edge> TopoGraph::edges() const {
 
 std::unordered_map<std::uint32_t, std::uint32_t> TopoGraph::components() const {
   std::unordered_map<std::uint32_t, std::uint32_t> label;
-  std::vector<std::uint32_t> keys;
-  for (const auto& [k, adj] : adjacency_) keys.push_back(k);
-  std::sort(keys.begin(), keys.end());
-  for (const std::uint32_t s : keys) {
-    if (label.count(s)) continue;
+  for (std::uint32_t s = 0; s < slots_.size(); ++s) {
+    if (!slots_[s].live || label.count(s)) continue;
     std::vector<std::uint32_t> stack{s};
     label[s] = s;
     while (!stack.empty()) {
       const std::uint32_t v = stack.back();
       stack.pop_back();
-      for (const std::uint32_t w : adjacency_.at(v)) {
-        if (label.emplace(w, s).second) stack.push_back(w);
+      for (const Nbr& w : slots_[v].nbrs) {
+        if (label.emplace(w.key, s).second) stack.push_back(w.key);
       }
     }
   }
@@ -454,13 +521,14 @@ bool TopoGraph::attachSource(Point2 from, ConnectivityOracle& oracle, ShortestPa
     vertex_index_.kNearest(from, k, nb);
     for (std::size_t i = checked; i < nb.size(); ++i) {
       const auto key = static_cast<std::uint32_t>(nb[i].id);
-      if (oracle.connected(fc, cell_.at(key))) {
+      const Slot& sk = vertex(key);
+      if (oracle.connected(fc, sk.cell)) {
         tree.attached = true;
         tree.attach = refOf(key);
         pushDistinct(tree.attach_path, from);
         pushDistinct(tree.attach_path, oracle.grid().cellToWorld(fc));
-        pushDistinct(tree.attach_path, oracle.grid().cellToWorld(cell_.at(key)));
-        pushDistinct(tree.attach_path, position_.at(key));
+        pushDistinct(tree.attach_path, oracle.grid().cellToWorld(sk.cell));
+        pushDistinct(tree.attach_path, sk.position);
         tree.attach_length_m = polylineLength(tree.attach_path);
         return true;
       }
@@ -474,22 +542,21 @@ bool TopoGraph::attachSource(Point2 from, ConnectivityOracle& oracle, ShortestPa
 std::shared_ptr<const GraphArrays> TopoGraph::arrays() const {
   if (arrays_ && arrays_version_ == version_) return arrays_;
   auto g = std::make_shared<GraphArrays>();
-  g->keys.reserve(adjacency_.size());
-  std::uint32_t max_key = 0;
-  for (const auto& [k, adj] : adjacency_) {
+  g->keys.reserve(vertex_count_);
+  g->dense_of_key.assign(slots_.size(), -1);
+  for (std::uint32_t k = 0; k < slots_.size(); ++k) {
+    if (!slots_[k].live) continue;
+    g->dense_of_key[k] = static_cast<int>(g->keys.size());
     g->keys.push_back(k);
-    max_key = std::max(max_key, k);
   }
-  g->dense_of_key.assign(g->keys.empty() ? 0 : static_cast<std::size_t>(max_key) + 1, -1);
-  for (std::size_t i = 0; i < g->keys.size(); ++i) g->dense_of_key[g->keys[i]] = static_cast<int>(i);
   g->start.reserve(g->keys.size() + 1);
   g->start.push_back(0);
   g->to.reserve(2 * edges_.size());
   g->len.reserve(2 * edges_.size());
   for (const std::uint32_t k : g->keys) {
-    for (const std::uint32_t w : adjacency_.at(k)) {
-      g->to.push_back(g->dense_of_key[w]);
-      g->len.push_back(edges_.at(pairKey(k, w)).length_m);
+    for (const Nbr& w : slots_[k].nbrs) {
+      g->to.push_back(g->dense_of_key[w.key]);
+      g->len.push_back(w.length_m);
     }
     g->start.push_back(static_cast<int>(g->to.size()));
   }
@@ -497,6 +564,74 @@ std::shared_ptr<const GraphArrays> TopoGraph::arrays() const {
   arrays_version_ = version_;
   return arrays_;
 }
+
+namespace {
+
+// Dijkstra's open set: a binary min-heap of dense vertex numbers ordered by (dist, number), with
+// decrease-key (pos[v] = v's place, -1 when absent). Popping the least (distance, number) among
+// the open vertices is what a heap of (distance, number) entries with stale entries skipped does,
+// so the settling order, and with it every tie, is the same.
+class OpenSet {
+ public:
+  OpenSet(std::vector<int>& heap, std::vector<int>& pos, const double* dist) : heap_(heap), pos_(pos), dist_(dist) {}
+  bool empty() const { return heap_.empty(); }
+  void pushOrDecrease(int v) {
+    std::size_t i;
+    if (pos_[static_cast<std::size_t>(v)] < 0) {
+      i = heap_.size();
+      heap_.push_back(v);
+    } else {
+      i = static_cast<std::size_t>(pos_[static_cast<std::size_t>(v)]);
+    }
+    while (i > 0) {
+      const std::size_t p = (i - 1) / 2;
+      if (!less(v, heap_[p])) break;
+      place(heap_[p], i);
+      i = p;
+    }
+    place(v, i);
+  }
+  int pop() {
+    const int top = heap_.front();
+    pos_[static_cast<std::size_t>(top)] = -1;
+    const int last = heap_.back();
+    heap_.pop_back();
+    const std::size_t n = heap_.size();
+    if (n > 0) {
+      std::size_t i = 0;
+      while (true) {
+        std::size_t c = 2 * i + 1;
+        if (c >= n) break;
+        if (c + 1 < n && less(heap_[c + 1], heap_[c])) ++c;
+        if (!less(heap_[c], last)) break;
+        place(heap_[c], i);
+        i = c;
+      }
+      place(last, i);
+    }
+    return top;
+  }
+  /// Empties the set (pos of what is left back to -1).
+  void clear() {
+    for (const int v : heap_) pos_[static_cast<std::size_t>(v)] = -1;
+    heap_.clear();
+  }
+
+ private:
+  bool less(int a, int b) const {
+    const double da = dist_[a], db = dist_[b];
+    return da < db || (da == db && a < b);
+  }
+  void place(int v, std::size_t i) {
+    heap_[i] = v;
+    pos_[static_cast<std::size_t>(v)] = static_cast<int>(i);
+  }
+  std::vector<int>& heap_;
+  std::vector<int>& pos_;
+  const double* dist_;
+};
+
+}  // namespace
 
 ShortestPathTree TopoGraph::shortestPaths(Point2 from, ConnectivityOracle& oracle) const {
   ShortestPathTree tree;
@@ -506,29 +641,28 @@ ShortestPathTree TopoGraph::shortestPaths(Point2 from, ConnectivityOracle& oracl
   const std::size_t n = g.keys.size();
   tree.dist.assign(n, std::numeric_limits<double>::infinity());
   tree.parent.assign(n, -1);
-  std::vector<std::uint8_t> done(n, 0);
-  // Ordered by (distance, vertex key), and relaxing in adjacency-set order with a strict
-  // improvement, as the hash-map version this replaced: ties resolve the same way.
-  using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const std::uint32_t s = keyOf(tree.attach);
-  tree.dist[static_cast<std::size_t>(g.denseOf(s))] = 0.0;
+  // Settled in (distance, vertex key) order (dense numbers ascend with keys), relaxing with a
+  // strict improvement: the parents are those of the (distance, key) heap this replaced.
+  heap_.clear();
+  heap_pos_.assign(n, -1);
+  OpenSet open(heap_, heap_pos_, tree.dist.data());
+  const int s = g.denseOf(keyOf(tree.attach));
+  tree.dist[static_cast<std::size_t>(s)] = 0.0;
   tree.reached = 1;
-  open.push({0.0, s});
+  open.pushOrDecrease(s);
   while (!open.empty()) {
-    const auto [d, v] = open.top();
-    open.pop();
-    const auto vi = static_cast<std::size_t>(g.dense_of_key[v]);
-    if (done[vi]) continue;
-    done[vi] = 1;
+    const int v = open.pop();
+    const auto vi = static_cast<std::size_t>(v);
+    const double d = tree.dist[vi];
     for (int e = g.start[vi]; e < g.start[vi + 1]; ++e) {
       const auto wi = static_cast<std::size_t>(g.to[static_cast<std::size_t>(e)]);
       const double nd = d + g.len[static_cast<std::size_t>(e)];
+      // A settled vertex is never improved (lengths are >= 0), so it is not re-opened.
       if (nd < tree.dist[wi]) {
         if (tree.dist[wi] == std::numeric_limits<double>::infinity()) ++tree.reached;
         tree.dist[wi] = nd;
-        tree.parent[wi] = static_cast<int>(vi);
-        open.push({nd, g.keys[wi]});
+        tree.parent[wi] = v;
+        open.pushOrDecrease(static_cast<int>(wi));
       }
     }
   }
@@ -553,12 +687,17 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
   const std::vector<int>& to = arr->to;
   const std::vector<double>& len = arr->len;
   const std::size_t n = arr->keys.size();
-  std::vector<double> dist(n, kInf);
-  std::vector<std::uint8_t> done(n, 0);
-  std::vector<int> touched;
-  std::vector<int> wanted(n, 0);  // per vertex: how many of the current source's targets it is
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  std::vector<double>& dist = search_dist_;
+  std::vector<std::uint8_t>& done = search_done_;
+  std::vector<int>& wanted = search_wanted_;  // per vertex: how many of the current source's targets it is
+  std::vector<int>& touched = search_touched_;
+  dist.assign(n, kInf);
+  done.assign(n, 0);
+  wanted.assign(n, 0);
+  touched.clear();
+  heap_.clear();
+  heap_pos_.assign(n, -1);
+  OpenSet open(heap_, heap_pos_, dist.data());
   for (std::size_t s = 0; s < sources.size(); ++s) {
     ShortestPathTree tree;
     if (!attachSource(sources[s], oracle, tree)) continue;
@@ -570,21 +709,20 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
     const int src = arr->denseOf(keyOf(tree.attach));
     dist[static_cast<std::size_t>(src)] = 0.0;
     touched.push_back(src);
-    open.push({0.0, src});
+    open.pushOrDecrease(src);
     while (!open.empty() && left > 0) {
-      const auto [d, v] = open.top();
-      open.pop();
+      const int v = open.pop();
       const auto vi = static_cast<std::size_t>(v);
-      if (done[vi]) continue;
       done[vi] = 1;
       if (wanted[vi] > 0) --left;
+      const double d = dist[vi];
       for (int e = start[vi]; e < start[vi + 1]; ++e) {
         const auto w = static_cast<std::size_t>(to[static_cast<std::size_t>(e)]);
         const double nd = d + len[static_cast<std::size_t>(e)];
         if (nd < dist[w]) {
           if (dist[w] == kInf) touched.push_back(static_cast<int>(w));
           dist[w] = nd;
-          open.push({nd, static_cast<int>(w)});
+          open.pushOrDecrease(static_cast<int>(w));
         }
       }
     }
@@ -603,7 +741,7 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
       done[static_cast<std::size_t>(v)] = 0;
     }
     touched.clear();
-    open = {};
+    open.clear();
   }
   return out;
 }

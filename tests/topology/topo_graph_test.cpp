@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
+#include <optional>
+#include <queue>
 #include <random>
 #include <set>
 
@@ -368,6 +371,213 @@ TEST(TopoGraphTest, IncrementalExplorationMatchesFreeSpaceEveryCycle) {
     held.erase(id);
     expectArraysMatchGraph(graph);
   }
+}
+
+// The Dijkstra of the (distance, vertex key) heap with stale entries skipped and a strict
+// improvement, over the graph's edge list: the reference for shortestPaths()'s distances and, on
+// ties, parents.
+struct ReferenceTree {
+  std::map<std::uint32_t, double> dist;
+  std::map<std::uint32_t, std::uint32_t> parent;
+};
+ReferenceTree referenceDijkstra(const TopoGraph& graph, std::uint32_t source) {
+  std::map<std::uint32_t, std::vector<std::pair<std::uint32_t, double>>> adj;
+  for (const Edge& e : graph.edges()) {
+    const auto a = TopoGraph::keyOf(e.a), b = TopoGraph::keyOf(e.b);
+    adj[a].push_back({b, e.length_m});
+    adj[b].push_back({a, e.length_m});
+  }
+  ReferenceTree t;
+  std::set<std::uint32_t> done;
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  t.dist[source] = 0.0;
+  open.push({0.0, source});
+  while (!open.empty()) {
+    const auto [d, v] = open.top();
+    open.pop();
+    if (!done.insert(v).second) continue;
+    for (const auto& [w, len] : adj[v]) {
+      const double nd = d + len;
+      auto it = t.dist.find(w);
+      if (it == t.dist.end() || nd < it->second) {
+        t.dist[w] = nd;
+        t.parent[w] = v;
+        open.push({nd, w});
+      }
+    }
+  }
+  return t;
+}
+
+TEST(TopoGraphTest, ShortestPathsParentsFollowTheDistanceKeyOrderOnTies) {
+  // A lattice of equal disks in an open room: many equal-length edges, so many vertices have
+  // several predecessors at exactly the same distance and the parent is decided by the order.
+  OccupancyGrid g = room(60, 60);
+  ConnectivityOracle o;
+  o.reset(g);
+  std::vector<GvdNode> nodes;
+  for (int y = 6; y <= 54; y += 6) {
+    for (int x = 6; x <= 54; x += 6) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, y, 0.16));
+  }
+  MeanShift ms(smallBandwidth(0.5));
+  ms.compute(nodes, o);
+  TopoGraph graph;
+  graph.rebuild(ms, o);
+  std::size_t ties = 0;
+  for (int s = 0; s < static_cast<int>(nodes.size()); s += 7) {
+    const ShortestPathTree tree = graph.shortestPaths(nodes[static_cast<std::size_t>(s)].position, o);
+    ASSERT_TRUE(tree.attached);
+    const ReferenceTree ref = referenceDijkstra(graph, TopoGraph::keyOf(tree.attach));
+    const GraphArrays& a = *tree.graph;
+    ASSERT_EQ(tree.reached, ref.dist.size());
+    for (std::size_t v = 0; v < a.keys.size(); ++v) {
+      const std::uint32_t k = a.keys[v];
+      auto it = ref.dist.find(k);
+      if (it == ref.dist.end()) {
+        EXPECT_EQ(tree.dist[v], std::numeric_limits<double>::infinity());
+        continue;
+      }
+      EXPECT_EQ(tree.dist[v], it->second) << "vertex " << k;
+      auto pit = ref.parent.find(k);
+      if (pit == ref.parent.end()) {
+        EXPECT_EQ(tree.parent[v], -1);
+      } else {
+        ASSERT_GE(tree.parent[v], 0);
+        EXPECT_EQ(a.keys[static_cast<std::size_t>(tree.parent[v])], pit->second) << "vertex " << k;
+      }
+      // Count the ties the order decided: another neighbour at exactly the same distance.
+      int preds = 0;
+      for (int e = a.start[v]; e < a.start[v + 1]; ++e) {
+        const auto w = static_cast<std::size_t>(a.to[static_cast<std::size_t>(e)]);
+        if (tree.dist[w] + a.len[static_cast<std::size_t>(e)] == tree.dist[v]) ++preds;
+      }
+      ties += preds >= 2 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(ties, 20u);
+}
+
+// components(), arrays() and the stats follow random incremental sequences (nodes added and
+// removed, walls appearing and disappearing) exactly as a from-scratch reading of edges() does.
+TEST(TopoGraphTest, AdjacencyBookkeepingMatchesTheEdgeListOnRandomSequences) {
+  for (const unsigned seed : {3u, 17u, 29u}) {
+    std::mt19937 rng(seed);
+    const OccupancyGrid truth = testing::randomMap(rng, 90, 60, 14, 0);
+    const std::vector<GvdNode> all = testing::randomNodes(rng, truth, 160, 0.15);
+    ConnectivityOracle o;
+    OccupancyGrid known = truth;
+    o.reset(known);
+    OccupancyGrid prev = known;
+    MeanShift ms;
+    TopoGraph graph;
+    std::set<int> held;
+    bool first = true;
+    for (int cycle = 0; cycle < 14; ++cycle) {
+      // A wall segment toggles now and then.
+      if (cycle % 3 == 2) {
+        const int x = 10 + static_cast<int>(rng() % 70);
+        const int y0 = 1 + static_cast<int>(rng() % 40);
+        const bool block = rng() % 2 == 0;
+        for (int y = y0; y < std::min(y0 + 18, known.height() - 1); ++y) known(x, y) = block ? CellState::Occupied : truth(x, y);
+      }
+      const MapDelta md = o.update(known, diff(prev, known));
+      prev = known;
+      std::vector<GvdNode> added;
+      for (const GvdNode& n : all) {
+        if (!held.count(n.id) && rng() % 4 == 0) added.push_back(n);
+      }
+      std::vector<int> removed;
+      for (const int id : held) {
+        if (rng() % 6 == 0) removed.push_back(id);
+      }
+      if (first) {
+        ms.compute(added, o);
+        graph.rebuild(ms, o);
+        first = false;
+      } else {
+        ms.update(added, removed, md, o);
+        graph.update(ms, added, removed, md, o);
+      }
+      for (const auto& n : added) held.insert(n.id);
+      for (const int id : removed) held.erase(id);
+      expectArraysMatchGraph(graph);
+      // Components from the edge list (label = smallest key), over the vertices that exist.
+      std::map<std::uint32_t, std::set<std::uint32_t>> adj;
+      std::set<std::uint32_t> keys;
+      for (const auto& [id, n] : ms.nodes()) keys.insert(TopoGraph::keyOf({VertexType::Gvd, id}));
+      for (const TopoNode& t : ms.topoNodes(false)) {
+        if (graph.hasVertex({VertexType::Topo, t.id})) keys.insert(TopoGraph::keyOf({VertexType::Topo, t.id}));
+      }
+      for (const Edge& e : graph.edges()) {
+        const auto a = TopoGraph::keyOf(e.a), b = TopoGraph::keyOf(e.b);
+        adj[a].insert(b);
+        adj[b].insert(a);
+        ASSERT_TRUE(keys.count(a) && keys.count(b));
+      }
+      std::map<std::uint32_t, std::uint32_t> want;
+      for (const std::uint32_t s : keys) {
+        if (want.count(s)) continue;
+        std::vector<std::uint32_t> stack{s};
+        want[s] = s;
+        while (!stack.empty()) {
+          const std::uint32_t v = stack.back();
+          stack.pop_back();
+          for (const std::uint32_t w : adj[v]) {
+            if (want.emplace(w, s).second) stack.push_back(w);
+          }
+        }
+      }
+      const auto got = graph.components();
+      const std::map<std::uint32_t, std::uint32_t> got_sorted(got.begin(), got.end());
+      EXPECT_EQ(got_sorted, want) << "seed " << seed << " cycle " << cycle;
+      EXPECT_EQ(graph.stats().vertices, keys.size());
+      EXPECT_EQ(graph.stats().edges, graph.edges().size());
+      // Components left after the joins: those holding a vertex that is not a stranded GVD node.
+      std::set<std::uint32_t> joinable_comps;
+      for (const std::uint32_t k : keys) {
+        const VertexRef r = TopoGraph::refOf(k);
+        if (r.type == VertexType::Topo || o.passable(ms.node(r.id)->cell)) joinable_comps.insert(want.at(k));
+      }
+      EXPECT_EQ(graph.stats().components, joinable_comps.size()) << "seed " << seed << " cycle " << cycle;
+    }
+  }
+}
+
+// An A* edge replaced by a straight "gvd" edge once the wall between its ends goes: the
+// adjacency's copy of the edge length follows the replacement.
+TEST(TopoGraphTest, ReplacedEdgeKeepsTheArraysLengthInStep) {
+  OccupancyGrid g = room(60, 40);
+  for (int y = 0; y < 40; ++y) {
+    if (y < 28 || y > 35) g(30, y) = CellState::Occupied;  // wall with a door at y = 28..35
+  }
+  ConnectivityOracle o;
+  o.reset(g);
+  // Touching disks on both sides of the wall.
+  const std::vector<GvdNode> nodes{nodeAt(g, 0, 26, 8, 0.25), nodeAt(g, 1, 34, 8, 0.25)};
+  MeanShift ms(smallBandwidth(0.3));
+  ms.compute(nodes, o);
+  TopoGraph graph;
+  const GraphStats& s = graph.rebuild(ms, o);
+  ASSERT_EQ(s.joins_astar, 1u);
+  const auto kindBetween = [&]() {
+    for (const Edge& e : graph.edges()) {
+      if (e.a == VertexRef{VertexType::Gvd, 0} && e.b == VertexRef{VertexType::Gvd, 1}) return std::optional<Edge>(e);
+    }
+    return std::optional<Edge>();
+  };
+  ASSERT_TRUE(kindBetween());
+  EXPECT_EQ(kindBetween()->kind, EdgeKind::AStar);
+  expectArraysMatchGraph(graph);
+  OccupancyGrid open = g;
+  for (int y = 1; y < 39; ++y) open(30, y) = CellState::Free;
+  const MapDelta md = o.update(open, diff(g, open));
+  ms.update({}, {}, md, o);
+  graph.update(ms, {}, {}, md, o);
+  ASSERT_TRUE(kindBetween());
+  EXPECT_EQ(kindBetween()->kind, EdgeKind::Gvd);
+  EXPECT_LT(kindBetween()->length_m, 1.0);
+  expectArraysMatchGraph(graph);
 }
 
 TEST(TopoGraphTest, InvalidParamsThrow) {

@@ -54,8 +54,9 @@ struct GraphPath {
   std::vector<VertexRef> vertices;    ///< attach vertex first, target last
 };
 
-/// The graph's adjacency as arrays: dense vertex numbers (in the order the vertex table iterates),
-/// each vertex's neighbours in the order its adjacency set iterates, with the edge lengths.
+/// The graph's adjacency as arrays: dense vertex numbers in ascending vertex-key order (so comparing
+/// dense numbers compares keys), each vertex's neighbours in the order its edges were added, with
+/// the edge lengths.
 /// TopoGraph builds it lazily and keeps it until the next update().
 struct GraphArrays {
   std::vector<std::uint32_t> keys;   ///< dense number -> vertex key
@@ -111,7 +112,7 @@ class TopoGraph {
 
   std::vector<Edge> edges() const;  ///< sorted by (a, b)
   std::size_t edgeCount() const { return edges_.size(); }
-  bool hasVertex(VertexRef v) const { return adjacency_.count(keyOf(v)) > 0; }
+  bool hasVertex(VertexRef v) const { return isVertex(keyOf(v)); }
   Point2 position(VertexRef v) const;
   /// Component label of every vertex key (labels are the smallest key of the component).
   std::unordered_map<std::uint32_t, std::uint32_t> components() const;
@@ -154,6 +155,20 @@ class TopoGraph {
   static std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
     return a < b ? (static_cast<std::uint64_t>(a) << 32) | b : (static_cast<std::uint64_t>(b) << 32) | a;
   }
+  /// A vertex: slots_ is indexed by vertex key (keys are small: ids count up), live = a vertex.
+  struct Nbr {
+    std::uint32_t key;
+    double length_m;  // == edges_.at(pairKey(this vertex, key)).length_m
+  };
+  struct Slot {
+    Point2 position;
+    CellIndex cell;
+    bool live = false;
+    std::vector<Nbr> nbrs;  // one per edge
+  };
+  bool isVertex(std::uint32_t k) const { return k < slots_.size() && slots_[k].live; }
+  /// @throw std::out_of_range when `k` is not a vertex.
+  const Slot& vertex(std::uint32_t k) const;
   void addVertex(std::uint32_t k, Point2 p, CellIndex c);
   void removeVertex(std::uint32_t k);
   void addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::vector<Point2> path);
@@ -168,9 +183,12 @@ class TopoGraph {
   const std::vector<Point2>& edgePath(std::uint32_t a, std::uint32_t b) const { return edges_.at(pairKey(a, b)).path; }
 
   TopoGraphParams params_;
-  std::unordered_map<std::uint32_t, Point2> position_;
-  std::unordered_map<std::uint32_t, CellIndex> cell_;
-  std::unordered_map<std::uint32_t, std::unordered_set<std::uint32_t>> adjacency_;
+  std::vector<Slot> slots_;
+  std::size_t vertex_count_ = 0;
+  // The vertex keys, inserted and erased as vertices come and go: its iteration order is the one
+  // the hash map of vertices this replaced had, which syncCentres() removes dead centres in (the
+  // order reaches the vertex KD-tree, whose structure depends on it).
+  std::unordered_set<std::uint32_t> vertex_order_;
   std::unordered_map<std::uint64_t, EdgeData> edges_;
   std::unordered_map<int, int> centre_of_;      // gvd id -> centre id of its "center" edge
   std::unordered_set<int> stranded_;            // gvd ids whose cell is blocked
@@ -182,6 +200,13 @@ class TopoGraph {
   mutable std::shared_ptr<const GraphArrays> arrays_;  // of version arrays_version_
   mutable std::uint64_t arrays_version_ = 0;
   mutable std::vector<std::uint32_t> route_scratch_;   // forEachPathPoint()
+  // distancesFrom()'s per-vertex buffers, kept between calls.
+  mutable std::vector<double> search_dist_;
+  mutable std::vector<std::uint8_t> search_done_;
+  mutable std::vector<int> search_wanted_;
+  mutable std::vector<int> search_touched_;
+  mutable std::vector<int> heap_;      // Dijkstra's open set: a binary heap of dense numbers
+  mutable std::vector<int> heap_pos_;  // by dense number: place in heap_, -1 when absent
 };
 
 template <class F>

@@ -69,7 +69,11 @@ Point2 TopoGraph::position(VertexRef v) const {
 
 void TopoGraph::addVertex(std::uint32_t k, Point2 p, CellIndex c) {
   if (isVertex(k)) return;
-  if (k >= slots_.size()) slots_.resize(static_cast<std::size_t>(k) + 1);
+  if (k >= slots_.size()) {
+    slots_.resize(static_cast<std::size_t>(k) + 1);
+    live_bits_.resize(slots_.size() / 64 + 1, 0);
+  }
+  live_bits_[k / 64] |= std::uint64_t{1} << (k % 64);
   Slot& s = slots_[k];
   s.position = p;
   s.cell = c;
@@ -88,6 +92,7 @@ void TopoGraph::removeVertex(std::uint32_t k) {
   nbrs.clear();
   slots_[k].nbrs.swap(nbrs);  // keep the capacity for the key's next vertex
   slots_[k].live = false;
+  live_bits_[k / 64] &= ~(std::uint64_t{1} << (k % 64));
   --vertex_count_;
   vertex_order_.erase(k);
   vertex_index_.erase(static_cast<int>(k));
@@ -239,8 +244,8 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
   std::vector<int> comp(slots_.size(), -1);  // by vertex key
   {
     std::vector<std::uint32_t> stack;
-    for (std::uint32_t k = 0; k < slots_.size(); ++k) {
-      if (!slots_[k].live || comp[k] >= 0) continue;
+    forEachVertexKey([&](std::uint32_t k) {
+      if (comp[k] >= 0) return;
       const int c = static_cast<int>(comps.size());
       comps.emplace_back();
       comp[k] = c;
@@ -256,10 +261,10 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
           }
         }
       }
-    }
-    for (std::uint32_t k = 0; k < slots_.size(); ++k) {
-      if (slots_[k].live && joinable(k)) comps[static_cast<std::size_t>(comp[k])].members.push_back(k);
-    }
+    });
+    forEachVertexKey([&](std::uint32_t k) {
+      if (joinable(k)) comps[static_cast<std::size_t>(comp[k])].members.push_back(k);
+    });
   }
   auto merge = [&](std::uint32_t u, std::uint32_t v) {
     int a = comp[u];
@@ -392,6 +397,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
 
 const GraphStats& TopoGraph::rebuild(const MeanShift& clusters, ConnectivityOracle& oracle) {
   slots_.clear();
+  live_bits_.clear();
   vertex_count_ = 0;
   vertex_order_.clear();
   edges_.clear();
@@ -495,8 +501,8 @@ std::vector<Edge> TopoGraph::edges() const {
 
 std::unordered_map<std::uint32_t, std::uint32_t> TopoGraph::components() const {
   std::unordered_map<std::uint32_t, std::uint32_t> label;
-  for (std::uint32_t s = 0; s < slots_.size(); ++s) {
-    if (!slots_[s].live || label.count(s)) continue;
+  forEachVertexKey([&](std::uint32_t s) {
+    if (label.count(s)) return;
     std::vector<std::uint32_t> stack{s};
     label[s] = s;
     while (!stack.empty()) {
@@ -506,7 +512,7 @@ std::unordered_map<std::uint32_t, std::uint32_t> TopoGraph::components() const {
         if (label.emplace(w.key, s).second) stack.push_back(w.key);
       }
     }
-  }
+  });
   return label;
 }
 
@@ -544,11 +550,10 @@ std::shared_ptr<const GraphArrays> TopoGraph::arrays() const {
   auto g = std::make_shared<GraphArrays>();
   g->keys.reserve(vertex_count_);
   g->dense_of_key.assign(slots_.size(), -1);
-  for (std::uint32_t k = 0; k < slots_.size(); ++k) {
-    if (!slots_[k].live) continue;
+  forEachVertexKey([&](std::uint32_t k) {
     g->dense_of_key[k] = static_cast<int>(g->keys.size());
     g->keys.push_back(k);
-  }
+  });
   g->start.reserve(g->keys.size() + 1);
   g->start.push_back(0);
   g->to.reserve(2 * edges_.size());

@@ -167,6 +167,15 @@ class TopoGraph {
     std::vector<Nbr> nbrs;  // one per edge
   };
   bool isVertex(std::uint32_t k) const { return k < slots_.size() && slots_[k].live; }
+  /// Calls f(key) for every vertex, ascending key (O(vertices + largest key / 64)).
+  template <class F>
+  void forEachVertexKey(F&& f) const {
+    for (std::size_t w = 0; w < live_bits_.size(); ++w) {
+      for (std::uint64_t b = live_bits_[w]; b != 0; b &= b - 1) {
+        f(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(b))));
+      }
+    }
+  }
   /// @throw std::out_of_range when `k` is not a vertex.
   const Slot& vertex(std::uint32_t k) const;
   void addVertex(std::uint32_t k, Point2 p, CellIndex c);
@@ -185,6 +194,7 @@ class TopoGraph {
   TopoGraphParams params_;
   std::vector<Slot> slots_;
   std::size_t vertex_count_ = 0;
+  std::vector<std::uint64_t> live_bits_;  // bit k = slots_[k].live
   // The vertex keys, inserted and erased as vertices come and go: its iteration order is the one
   // the hash map of vertices this replaced had, which syncCentres() removes dead centres in (the
   // order reaches the vertex KD-tree, whose structure depends on it).

@@ -125,14 +125,19 @@ void eraseNbr(std::vector<N>& nbrs, std::uint32_t key) {
 
 }  // namespace
 
-void TopoGraph::addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::vector<Point2> path) {
+void TopoGraph::addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::vector<Point2> path, const OccupancyGrid& grid) {
   if (a > b) {
     std::swap(a, b);
     std::reverse(path.begin(), path.end());
   }
   if (!isVertex(a) || !isVertex(b)) throw std::out_of_range("TopoGraph::addEdge(): an end is not a vertex");
   const double len = polylineLength(path);
-  edges_[pairKey(a, b)] = EdgeData{kind, len, std::move(path)};
+  CellRect cells;
+  for (const Point2& p : path) {
+    const CellIndex c = grid.worldToCell(p);
+    cells = cells.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
+  }
+  edges_[pairKey(a, b)] = EdgeData{kind, len, std::move(path), cells};
   setNbr(slots_[a].nbrs, b, len);
   setNbr(slots_[b].nbrs, a, len);
 }
@@ -183,7 +188,7 @@ void TopoGraph::linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& o
     if (!isVertex(o)) continue;
     if (oracle.connected(n->cell, m->cell)) {
       auto it = edges_.find(pairKey(k, o));
-      if (it == edges_.end() || it->second.kind != EdgeKind::Gvd) addEdge(k, o, EdgeKind::Gvd, straightPath(k, o, oracle));
+      if (it == edges_.end() || it->second.kind != EdgeKind::Gvd) addEdge(k, o, EdgeKind::Gvd, straightPath(k, o, oracle), oracle.grid());
     } else {
       removeEdge(k, o);
     }
@@ -221,7 +226,7 @@ void TopoGraph::syncCentres(const MeanShift& clusters, ConnectivityOracle& oracl
     const std::uint32_t c = keyOf({VertexType::Topo, cid});
     if (!isVertex(g) || !isVertex(c) || stranded_.count(gid)) continue;
     if (!oracle.connected(slots_[g].cell, slots_[c].cell)) continue;  // plain mean shift may label across walls
-    addEdge(g, c, EdgeKind::Center, straightPath(g, c, oracle));
+    addEdge(g, c, EdgeKind::Center, straightPath(g, c, oracle), oracle.grid());
     centre_of_[gid] = cid;
   }
 }
@@ -328,7 +333,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
     bool joined = false;
     for (const Cand& c : cands) {
       if (oracle.connected(slots_[c.u].cell, slots_[c.v].cell)) {
-        addEdge(c.u, c.v, EdgeKind::Gvd, straightPath(c.u, c.v, oracle));
+        addEdge(c.u, c.v, EdgeKind::Gvd, straightPath(c.u, c.v, oracle), oracle.grid());
         merge(c.u, c.v);
         ++stats_.joins_gvd;
         joined = true;
@@ -384,7 +389,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
         pushDistinct(path, slots_[c.u].position);
         for (const Point2& p : toWorld(oracle.grid(), shortcutPath(gp.cells, passable))) pushDistinct(path, p);
         pushDistinct(path, slots_[c.v].position);
-        addEdge(c.u, c.v, EdgeKind::AStar, std::move(path));
+        addEdge(c.u, c.v, EdgeKind::AStar, std::move(path), oracle.grid());
         merge(c.u, c.v);
         ++stats_.joins_astar;
         joined = true;
@@ -434,15 +439,32 @@ const GraphStats& TopoGraph::update(const MeanShift& clusters, const std::vector
   if (!mask_delta.changed.empty()) {
     failed_astar_.clear();
     const OccupancyGrid& g = oracle.grid();
-    std::unordered_set<std::size_t> changed(mask_delta.changed.begin(), mask_delta.changed.end());
+    // The changed cells as one byte per cell of their bounding box (not a hash set probed for
+    // every supercover cell).
+    CellRect cbox;
+    for (const std::size_t i : mask_delta.changed) {
+      const CellIndex c = g.cellOf(i);
+      cbox = cbox.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
+    }
+    const auto cw = static_cast<std::size_t>(cbox.width());
+    std::vector<std::uint8_t> in_delta(cw * static_cast<std::size_t>(cbox.height()), 0);
+    for (const std::size_t i : mask_delta.changed) {
+      const CellIndex c = g.cellOf(i);
+      in_delta[static_cast<std::size_t>(c.y - cbox.y0) * cw + static_cast<std::size_t>(c.x - cbox.x0)] = 1;
+    }
+    auto changedAt = [&](int x, int y) {
+      return cbox.contains(x, y) && in_delta[static_cast<std::size_t>(y - cbox.y0) * cw + static_cast<std::size_t>(x - cbox.x0)] != 0;
+    };
     const CellRect box = mask_delta.bbox;
     auto segmentHits = [&](CellIndex a, CellIndex b) {
       const CellRect sb{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1};
       if (sb.intersected(box).empty()) return false;
-      return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changed.count(g.index(x, y))); });
+      return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changedAt(x, y)); });
     };
     std::vector<std::uint64_t> drop;
     for (const auto& [pk, e] : edges_) {
+      // Every segment's cell box lies in the path's: no segment can reach `box` when it does not.
+      if (e.cells.intersected(box).empty()) continue;
       bool hit = false;
       for (std::size_t i = 1; i < e.path.size() && !hit; ++i) {
         hit = segmentHits(g.worldToCell(e.path[i - 1]), g.worldToCell(e.path[i]));

@@ -580,6 +580,36 @@ TEST(TopoGraphTest, ReplacedEdgeKeepsTheArraysLengthInStep) {
   expectArraysMatchGraph(graph);
 }
 
+// A wall appearing across the middle of a long straight edge (far from both ends): the edge
+// is re-checked and dropped (update() skips edges by the box of their path's cells).
+TEST(TopoGraphTest, WallAcrossTheMiddleOfALongEdgeDropsIt) {
+  OccupancyGrid g = room(100, 30);
+  ConnectivityOracle o;
+  o.reset(g);
+  const std::vector<GvdNode> nodes{nodeAt(g, 0, 20, 15, 1.0), nodeAt(g, 1, 60, 15, 1.0)};  // touching disks, 2 m apart
+  MeanShift ms(smallBandwidth(0.3));
+  ms.compute(nodes, o);
+  TopoGraph graph;
+  graph.rebuild(ms, o);
+  auto linked = [&]() {
+    for (const Edge& e : graph.edges()) {
+      if (e.a == VertexRef{VertexType::Gvd, 0} && e.b == VertexRef{VertexType::Gvd, 1}) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(linked());
+  OccupancyGrid walled = g;
+  for (int y = 1; y < 29; ++y) walled(40, y) = CellState::Occupied;
+  const MapDelta md = o.update(walled, diff(g, walled));
+  ms.update({}, {}, md, o);
+  const GraphStats& s = graph.update(ms, {}, {}, md, o);
+  EXPECT_GE(s.edges_rechecked, 1u);
+  EXPECT_FALSE(linked());
+  EXPECT_EQ(s.components, 2u);
+  expectEdgesSafe(graph, walled);
+  expectArraysMatchGraph(graph);
+}
+
 TEST(TopoGraphTest, InvalidParamsThrow) {
   TopoGraphParams p;
   p.join_search_radius_m = 0.0;

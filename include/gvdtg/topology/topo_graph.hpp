@@ -151,6 +151,7 @@ class TopoGraph {
     EdgeKind kind;
     double length_m;
     std::vector<Point2> path;  // from the smaller key to the larger key
+    CellRect cells;            // bounding box of the cells of `path`'s points (update()'s mask-change test)
   };
   static std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
     return a < b ? (static_cast<std::uint64_t>(a) << 32) | b : (static_cast<std::uint64_t>(b) << 32) | a;
@@ -180,7 +181,7 @@ class TopoGraph {
   const Slot& vertex(std::uint32_t k) const;
   void addVertex(std::uint32_t k, Point2 p, CellIndex c);
   void removeVertex(std::uint32_t k);
-  void addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::vector<Point2> path);
+  void addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::vector<Point2> path, const OccupancyGrid& grid);
   void removeEdge(std::uint32_t a, std::uint32_t b);
   std::vector<Point2> straightPath(std::uint32_t a, std::uint32_t b, const ConnectivityOracle& oracle) const;
   void linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& oracle);

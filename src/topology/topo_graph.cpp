@@ -196,16 +196,28 @@ void TopoGraph::linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& o
 }
 
 void TopoGraph::syncCentres(const MeanShift& clusters, ConnectivityOracle& oracle) {
-  std::unordered_set<std::uint32_t> live;
-  for (const TopoNode& t : clusters.topoNodes(false)) {
+  // Centres that are not vertices yet (or moved), added in ascending id order: the order the
+  // vertex index sees them in.
+  struct Fresh {
+    int id;
+    Point2 position;
+    CellIndex cell;
+  };
+  std::vector<Fresh> fresh;
+  clusters.forEachCentre([&](int id, Point2 p, CellIndex c) {
+    const std::uint32_t k = keyOf({VertexType::Topo, id});
+    if (!isVertex(k) || !(slots_[k].position == p)) fresh.push_back({id, p, c});
+  });
+  std::sort(fresh.begin(), fresh.end(), [](const Fresh& a, const Fresh& b) { return a.id < b.id; });
+  for (const Fresh& t : fresh) {
     const std::uint32_t k = keyOf({VertexType::Topo, t.id});
-    live.insert(k);
     if (isVertex(k) && !(slots_[k].position == t.position)) removeVertex(k);
     addVertex(k, t.position, t.cell);
   }
   std::vector<std::uint32_t> dead;
   for (const std::uint32_t k : vertex_order_) {
-    if (refOf(k).type == VertexType::Topo && !live.count(k)) dead.push_back(k);
+    const VertexRef r = refOf(k);
+    if (r.type == VertexType::Topo && !clusters.hasCentre(r.id)) dead.push_back(k);
   }
   for (const std::uint32_t k : dead) removeVertex(k);
   // Follow the labels: one "center" edge per labelled GVD node.

@@ -82,6 +82,13 @@ class MeanShift {
   std::vector<TopoNode> topoNodes(bool with_members = true) const;
   /// The centre `id`, if it exists.
   std::optional<TopoNode> topoNode(int id) const;
+  /// Whether the centre `id` exists (O(1)).
+  bool hasCentre(int id) const { return centres_.count(id) > 0; }
+  /// Calls f(id, position, cell) for every centre, in no particular order (O(centres)).
+  template <class F>
+  void forEachCentre(F&& f) const {
+    for (const auto& [id, c] : centres_) f(id, c.position, c.cell);
+  }
   /// Centre id of a GVD node; -1 when unknown id or stranded (its own cell is blocked).
   int labelOf(int gvd_id) const;
   const std::unordered_map<int, int>& labels() const { return label_; }

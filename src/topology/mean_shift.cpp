@@ -493,7 +493,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
           continue;
         }
         for (const int m : c.members) {
-          if (crosses(nodes_.at(m).cell, c.cell)) touched.insert(m);
+          if (crosses(heldCell(m), c.cell)) touched.insert(m);
         }
       }
       for (const int cid : dissolve) {
@@ -501,7 +501,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
       }
       // Stranded nodes whose cell changed may have become passable.
       for (const auto& [id, n] : nodes_) {
-        if (!label_.count(id) && g.inBounds(n.cell) && changedAt(n.cell.x, n.cell.y)) touched.insert(id);
+        if (g.inBounds(n.cell) && changedAt(n.cell.x, n.cell.y) && !label_.count(id)) touched.insert(id);
       }
     }
     // Nodes never labelled (stranded) stay candidates when nothing touches them: cheap to skip.
@@ -520,9 +520,9 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
   stats_.nodes = nodes_.size();
   stats_.centres = centres_.size();
   if (!full) {
-    std::size_t stranded = 0;
-    for (const auto& [id, n] : nodes_) stranded += label_.count(id) ? 0 : 1;
-    stats_.stranded = stranded;
+    // Every label belongs to a held node (labels go with their node), so the unlabelled count is
+    // the difference.
+    stats_.stranded = nodes_.size() - label_.size();
   }
   return stats_;
 }

@@ -268,6 +268,51 @@ TEST(MeanShiftTest, IncrementalExplorationKeepsInvariants) {
   EXPECT_TRUE(saw_partial) << "every cycle re-clustered everything";
 }
 
+// stats().stranded (now the held count minus the label count) equals a from-scratch count of the
+// unlabelled nodes on random incremental sequences, with walls stranding nodes and going again.
+TEST(MeanShiftTest, StrandedCountMatchesAFreshCountOnRandomSequences) {
+  for (const unsigned seed : {4u, 8u, 15u}) {
+    std::mt19937 rng(seed);
+    const OccupancyGrid truth = testing::randomMap(rng, 90, 50, 12, 0);
+    const std::vector<GvdNode> all = testing::randomNodes(rng, truth, 150, 0.15);
+    ConnectivityOracle o{ConnectivityParams{}};
+    OccupancyGrid known = truth;
+    OccupancyGrid prev;
+    MeanShift ms;
+    std::set<int> held;
+    std::size_t stranded_seen = 0;
+    for (int cycle = 0; cycle < 12; ++cycle) {
+      // Block a few cells under held nodes, and clear earlier blocks now and then.
+      if (cycle % 4 == 3) known = truth;
+      for (const int id : held) {
+        if (rng() % 10 == 0) {
+          const CellIndex c = all[static_cast<std::size_t>(id)].cell;
+          known(c.x, c.y) = CellState::Occupied;
+        }
+      }
+      const MapDelta md = o.update(known, diff(prev, known));
+      prev = known;
+      std::vector<GvdNode> added;
+      for (const GvdNode& n : all) {
+        if (!held.count(n.id) && rng() % 3 == 0) added.push_back(n);
+      }
+      std::vector<int> removed;
+      for (const int id : held) {
+        if (rng() % 7 == 0) removed.push_back(id);
+      }
+      const MeanShiftStats& s = ms.update(added, removed, md, o);
+      for (const auto& n : added) held.insert(n.id);
+      for (const int id : removed) held.erase(id);
+      std::size_t want = 0;
+      for (const auto& [id, n] : ms.nodes()) want += ms.labelOf(id) < 0 ? 1 : 0;
+      EXPECT_EQ(s.stranded, want) << "seed " << seed << " cycle " << cycle;
+      EXPECT_EQ(s.nodes, held.size());
+      stranded_seen += want;
+    }
+    EXPECT_GT(stranded_seen, 0u) << "seed " << seed << ": no node was ever stranded";
+  }
+}
+
 TEST(MeanShiftTest, DegenerateInputsAndErrors) {
   const OccupancyGrid g(10, 10, 0.05, {}, CellState::Free);
   ConnectivityOracle o = plainOracle(g);

@@ -132,6 +132,13 @@ class MeanShift {
   void holdDense(const GvdNode& n);
   void dropDense(int id);
   const GvdNode& heldNode(int id) const { return nodes_.at(id); }
+  /// The cell of the held node `id` (from dense_ when it is there).
+  CellIndex heldCell(int id) const {
+    if (id >= 0 && static_cast<std::size_t>(id) < dense_.size() && dense_[static_cast<std::size_t>(id)].live) {
+      return dense_[static_cast<std::size_t>(id)].cell;
+    }
+    return nodes_.at(id).cell;
+  }
 
   /// shift()'s per-call buffers, kept between calls so a window allocates nothing.
   struct Scratch {

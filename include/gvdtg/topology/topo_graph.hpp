@@ -121,7 +121,8 @@ class TopoGraph {
   /// Shortest route from `from` (attached to the nearest vertex it has a connected straight segment
   /// to) to `to`. found = false when `to` is unknown, the source cannot attach, or no route exists.
   GraphPath shortestPath(Point2 from, VertexRef to, ConnectivityOracle& oracle) const;
-  /// Dijkstra from `from` to every vertex.
+  /// Dijkstra from `from` to every vertex. shortestPaths() and distancesFrom() reuse heap buffers
+  /// of this object (as they use the oracle's cache): not for concurrent calls on one graph.
   ShortestPathTree shortestPaths(Point2 from, ConnectivityOracle& oracle) const;
   /// Route lengths [m] from each of `sources` to each of its `targets`: result[s][t] ==
   /// shortestPaths(sources[s], oracle).distanceTo(targets[s][t]) (+inf when unreachable or not a

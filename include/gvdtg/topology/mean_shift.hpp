@@ -82,6 +82,13 @@ class MeanShift {
   std::vector<TopoNode> topoNodes(bool with_members = true) const;
   /// The centre `id`, if it exists.
   std::optional<TopoNode> topoNode(int id) const;
+  /// Whether the centre `id` exists (O(1)).
+  bool hasCentre(int id) const { return centres_.count(id) > 0; }
+  /// Calls f(id, position, cell) for every centre, in no particular order (O(centres)).
+  template <class F>
+  void forEachCentre(F&& f) const {
+    for (const auto& [id, c] : centres_) f(id, c.position, c.cell);
+  }
   /// Centre id of a GVD node; -1 when unknown id or stranded (its own cell is blocked).
   int labelOf(int gvd_id) const;
   const std::unordered_map<int, int>& labels() const { return label_; }
@@ -125,6 +132,13 @@ class MeanShift {
   void holdDense(const GvdNode& n);
   void dropDense(int id);
   const GvdNode& heldNode(int id) const { return nodes_.at(id); }
+  /// The cell of the held node `id` (from dense_ when it is there).
+  CellIndex heldCell(int id) const {
+    if (id >= 0 && static_cast<std::size_t>(id) < dense_.size() && dense_[static_cast<std::size_t>(id)].live) {
+      return dense_[static_cast<std::size_t>(id)].cell;
+    }
+    return nodes_.at(id).cell;
+  }
 
   /// shift()'s per-call buffers, kept between calls so a window allocates nothing.
   struct Scratch {

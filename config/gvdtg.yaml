@@ -26,6 +26,7 @@ gvd:
   open_space_nodes: true  # nodes of radius r_max in open space
   resample_dense_window: true  # revisit uncovered cells of M_high every cycle
   coarse_first_cells: 1  # > 1: evaluate this coarser lattice first, then the fine cells left uncovered
+  threads: 1  # threads evaluating a pass's candidates (the nodes do not depend on it)
 connectivity:
   cache_capacity: 100000  # LRU connectivity cache entries
   bucket_cells: 16  # invalidation bucket side [cells]

@@ -672,12 +672,11 @@ std::optional<std::vector<Point2>> GvdtgPlanner::trimmedLastPath(Point2 robot, P
 
 void GvdtgPlanner::fillDebug(Plan& plan, bool layers) const {
   DebugLayers& d = plan.debug;
-  const std::vector<topology::TopoNode> topo = clusters_.topoNodes(false);
   d.gvd_node_count = sampler_.size();
-  d.topo_node_count = topo.size();
+  d.topo_node_count = clusters_.centreCount();
   if (layers) {
     for (const GvdNode& n : sampler_.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
-    for (const topology::TopoNode& t : topo) d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
+    for (const topology::TopoNode& t : clusters_.topoNodes(false)) d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
     std::vector<topology::Edge> edges = graph_.edges();
     d.edges.reserve(edges.size());
     for (topology::Edge& e : edges) d.edges.push_back(std::move(e.path));  // one copy of each path, not two

@@ -82,6 +82,8 @@ class MeanShift {
   std::vector<TopoNode> topoNodes(bool with_members = true) const;
   /// The centre `id`, if it exists.
   std::optional<TopoNode> topoNode(int id) const;
+  /// Number of centres (topoNodes().size(), O(1)).
+  std::size_t centreCount() const { return centres_.size(); }
   /// Whether the centre `id` exists (O(1)).
   bool hasCentre(int id) const { return centres_.count(id) > 0; }
   /// Calls f(id, position, cell) for every centre, in no particular order (O(centres)).

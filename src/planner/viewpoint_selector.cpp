@@ -45,16 +45,19 @@ namespace {
 // 2-opt on the open path with its first vertex fixed: reversing tour[i..j] replaces edges
 // (i-1, i) and (j, j+1) by (i-1, j) and (i, j+1); the last vertex has no edge after it.
 void twoOpt(const std::vector<double>& d, std::size_t n, std::vector<std::size_t>& tour) {
-  auto at = [&](std::size_t a, std::size_t b) { return d[a * n + b]; };
   const std::size_t m = tour.size();
   for (bool improved = true; improved;) {
     improved = false;
     for (std::size_t i = 1; i + 1 < m; ++i) {
+      // Rows of the two stops at the cut before i (tour[i] changes only when a move is made).
+      const double* prev = &d[tour[i - 1] * n];
+      const double* first = &d[tour[i] * n];
       for (std::size_t j = i + 1; j < m; ++j) {
-        const double before = at(tour[i - 1], tour[i]) + (j + 1 < m ? at(tour[j], tour[j + 1]) : 0.0);
-        const double after = at(tour[i - 1], tour[j]) + (j + 1 < m ? at(tour[i], tour[j + 1]) : 0.0);
+        const double before = prev[tour[i]] + (j + 1 < m ? d[tour[j] * n + tour[j + 1]] : 0.0);
+        const double after = prev[tour[j]] + (j + 1 < m ? first[tour[j + 1]] : 0.0);
         if (after < before - 1e-9) {
           std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i), tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+          first = &d[tour[i] * n];
           improved = true;
         }
       }
@@ -93,7 +96,6 @@ std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>
   checkSquare(d, n, "onwardTourOrders");
   std::vector<std::vector<std::size_t>> out(n);
   std::vector<char> used(n);
-  auto at = [&](std::size_t a, std::size_t b) { return d[a * n + b]; };
   for (std::size_t s = 0; s < n; ++s) {
     std::vector<std::size_t>& tour = out[s];
     tour.assign(1, s);
@@ -101,8 +103,9 @@ std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>
     used[s] = 1;
     while (tour.size() < n) {
       std::size_t next = n;
+      const double* row = &d[tour.back() * n];
       for (std::size_t j = 0; j < n; ++j) {
-        if (!used[j] && (next == n || at(tour.back(), j) < at(tour.back(), next))) next = j;
+        if (!used[j] && (next == n || row[j] < row[next])) next = j;
       }
       used[next] = 1;
       tour.push_back(next);

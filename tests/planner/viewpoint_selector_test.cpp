@@ -306,5 +306,62 @@ TEST(ViewpointSelectorTest, ParamsValidated) {
   EXPECT_THROW(ViewpointSelector{p}, InvalidParamsError);
 }
 
+// onwardTourOrders() as first written (nearest neighbour, then first-improvement 2-opt moves
+// that keep the start, every distance read through an index function): the reference for the
+// row-pointer version, which must make the same moves in the same order.
+std::vector<std::vector<std::size_t>> referenceTourOrders(const std::vector<double>& d, std::size_t n) {
+  auto at = [&](std::size_t a, std::size_t b) { return d[a * n + b]; };
+  std::vector<std::vector<std::size_t>> out(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    std::vector<std::size_t>& tour = out[s];
+    std::vector<char> used(n, 0);
+    tour.assign(1, s);
+    used[s] = 1;
+    while (tour.size() < n) {
+      std::size_t next = n;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!used[j] && (next == n || at(tour.back(), j) < at(tour.back(), next))) next = j;
+      }
+      used[next] = 1;
+      tour.push_back(next);
+    }
+    const std::size_t m = tour.size();
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (std::size_t i = 1; i + 1 < m; ++i) {
+        for (std::size_t j = i + 1; j < m; ++j) {
+          const double before = at(tour[i - 1], tour[i]) + (j + 1 < m ? at(tour[j], tour[j + 1]) : 0.0);
+          const double after = at(tour[i - 1], tour[j]) + (j + 1 < m ? at(tour[i], tour[j + 1]) : 0.0);
+          if (after < before - 1e-9) {
+            std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i), tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+            improved = true;
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+TEST(OnwardTourTest, OrdersEqualTheReferenceOnRandomMatrices) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 30.0);
+  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{7}, std::size_t{20}, std::size_t{40}}) {
+    for (int trial = 0; trial < 4; ++trial) {
+      // Points in the plane (ties and near-ties when snapped to a coarse grid), and asymmetric
+      // detour factors as graph distances give.
+      std::vector<double> d(n * n, 0.0);
+      std::vector<std::pair<double, double>> p(n);
+      for (auto& q : p) q = {trial % 2 ? std::round(u(rng)) : u(rng), trial % 2 ? std::round(u(rng)) : u(rng)};
+      for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = 0; b < n; ++b) {
+          if (a != b) d[a * n + b] = std::hypot(p[a].first - p[b].first, p[a].second - p[b].second) * (trial < 2 ? 1.0 : 1.0 + 0.01 * static_cast<double>((a * 7 + b) % 5));
+        }
+      }
+      ASSERT_EQ(onwardTourOrders(d, n), referenceTourOrders(d, n)) << "n " << n << " trial " << trial;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gvdtg::planner

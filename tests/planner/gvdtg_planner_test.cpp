@@ -440,20 +440,27 @@ TEST(GvdtgPlannerTest, VisibleUnknownCacheFollowsTheMap) {
   EXPECT_GT(changed_answers, 0) << "no patch reached a stand point's rays: the test checks nothing";
 }
 
+// A free w x h world (0.05 m cells) with `boxes` random obstacle boxes of 2..max_side cells a side.
+OccupancyGrid boxWorld(std::mt19937& rng, int w, int h, int boxes, int max_side) {
+  OccupancyGrid g(w, h, 0.05, {}, CellState::Free);
+  std::uniform_int_distribution<int> cx(4, w - 5), cy(4, h - 5), side(2, max_side);
+  for (int k = 0; k < boxes; ++k) {
+    const int x0 = cx(rng), y0 = cy(rng), bw = side(rng), bh = side(rng);
+    for (int y = y0; y < std::min(y0 + bh, h); ++y) {
+      for (int x = x0; x < std::min(x0 + bw, w); ++x) g(x, y) = CellState::Occupied;
+    }
+  }
+  return g;
+}
+
 // nearestNodes() keeps its answers between plan() calls; after every call each frontier's answer
 // must equal the index's own 12-NN answer now, while the map is revealed around a moving robot
 // and random patches flicker (nodes are added and removed near and far from the stand points).
 TEST(GvdtgPlannerTest, KeptNearestNodesEqualTheIndexAnswer) {
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     std::mt19937 rng(seed);
-    OccupancyGrid truth(200, 160, 0.05, {}, CellState::Free);
-    std::uniform_int_distribution<int> cx(4, 195), cy(4, 155), side(2, 9), step(-8, 8), coin(0, 3);
-    for (int k = 0; k < 40; ++k) {
-      const int x0 = cx(rng), y0 = cy(rng), w = side(rng), h = side(rng);
-      for (int y = y0; y < std::min(y0 + h, 160); ++y) {
-        for (int x = x0; x < std::min(x0 + w, 200); ++x) truth(x, y) = CellState::Occupied;
-      }
-    }
+    const OccupancyGrid truth = boxWorld(rng, 200, 160, 40, 9);
+    std::uniform_int_distribution<int> cx(4, 195), cy(4, 155), step(-8, 8), coin(0, 3);
     OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
     GvdtgPlanner planner({}, seed);
     int rx = 100, ry = 80, checked = 0;
@@ -495,14 +502,8 @@ TEST(GvdtgPlannerTest, KeptUncoveredStandsEqualARecomputation) {
   std::size_t stands = 0;
   for (std::uint32_t seed = 4; seed <= 6; ++seed) {
     std::mt19937 rng(seed);
-    OccupancyGrid truth(220, 160, 0.05, {}, CellState::Free);
-    std::uniform_int_distribution<int> cx(4, 215), cy(4, 155), side(2, 12), step(-10, 10), coin(0, 3);
-    for (int k = 0; k < 45; ++k) {
-      const int x0 = cx(rng), y0 = cy(rng), w = side(rng), h = side(rng);
-      for (int y = y0; y < std::min(y0 + h, 160); ++y) {
-        for (int x = x0; x < std::min(x0 + w, 220); ++x) truth(x, y) = CellState::Occupied;
-      }
-    }
+    const OccupancyGrid truth = boxWorld(rng, 220, 160, 45, 12);
+    std::uniform_int_distribution<int> step(-10, 10), coin(0, 3);
     OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
     GvdtgParams params;
     params.explorer.uncovered_frontiers = true;

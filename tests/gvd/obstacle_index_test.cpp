@@ -36,6 +36,33 @@ OccupancyGrid randomGrid(std::mt19937& rng, int w, int h, double p_occ) {
   return g;
 }
 
+// Sets `n` random cells (drawn with px, py) to random states (st) and tells the index.
+void changeRandomCells(std::mt19937& rng, OccupancyGrid& g, ObstacleIndex& idx, int n,
+                       std::uniform_int_distribution<int>& px, std::uniform_int_distribution<int>& py,
+                       std::uniform_int_distribution<int>& st) {
+  std::vector<CellIndex> changed;
+  for (int k = 0; k < n; ++k) {
+    const CellIndex c{px(rng), py(rng)};
+    g(c.x, c.y) = static_cast<CellState>(st(rng));
+    changed.push_back(c);
+  }
+  idx.update(g, changed);
+}
+
+// `got` is the reference answer `want` (found, the very cell, the distance bit for bit); counts
+// the found answers and those with another obstacle at the same distance (the tie rule in use).
+void expectSameNearest(const ObstacleIndex& idx, const ObstacleIndex::Nearest& want, const ObstacleIndex::Nearest& got,
+                       double qx, double qy, double bound, std::size_t& found, std::size_t& ties) {
+  ASSERT_EQ(got.found, want.found) << qx << "," << qy << " bound " << bound;
+  if (!want.found) return;
+  ++found;
+  ASSERT_EQ(got.cell, want.cell) << qx << "," << qy << " bound " << bound;
+  ASSERT_EQ(got.distance, want.distance);
+  std::vector<CellIndex> at;
+  idx.within(qx, qy, want.distance + 1e-9, at);
+  ties += at.size() > 1 ? 1 : 0;
+}
+
 TEST(ObstacleIndexTest, EdgeRingIsAlwaysIndexed) {
   OccupancyGrid g(5, 3, 0.05, {}, CellState::Free);
   ObstacleIndex idx;
@@ -126,26 +153,12 @@ TEST(ObstacleIndexTest, PrunedNearestKeepsTheUnprunedTieRule) {
   std::uniform_int_distribution<int> px(0, 60), py(0, 52), st(0, 2), half(0, 2);
   std::size_t found = 0, ties = 0;
   for (int round = 0; round < 30; ++round) {
-    std::vector<CellIndex> changed;
-    for (int k = 0; k < 20; ++k) {
-      const CellIndex c{px(rng), py(rng)};
-      g(c.x, c.y) = static_cast<CellState>(st(rng));
-      changed.push_back(c);
-    }
-    idx.update(g, changed);
+    changeRandomCells(rng, g, idx, 20, px, py, st);
     for (int k = 0; k < 60; ++k) {
       const double qx = px(rng) + 0.5 * half(rng), qy = py(rng) + 0.5 * half(rng);
       for (const double bound : {1.0, 2.5, 6.0, 17.3, 40.0}) {
-        const auto want = idx.nearestReference(qx, qy, bound);
-        const auto got = idx.nearest(qx, qy, bound);
-        ASSERT_EQ(got.found, want.found) << qx << "," << qy << " bound " << bound;
-        if (!want.found) continue;
-        ++found;
-        ASSERT_EQ(got.cell, want.cell) << qx << "," << qy << " bound " << bound;
-        ASSERT_EQ(got.distance, want.distance);
-        std::vector<CellIndex> at;
-        idx.within(qx, qy, want.distance + 1e-9, at);
-        ties += at.size() > 1 ? 1 : 0;
+        ASSERT_NO_FATAL_FAILURE(expectSameNearest(idx, idx.nearestReference(qx, qy, bound), idx.nearest(qx, qy, bound),
+                                                  qx, qy, bound, found, ties));
       }
     }
   }
@@ -226,13 +239,7 @@ TEST(ObstacleIndexTest, RingOrderNearestEqualsTheBucketOrderScan) {
     std::uniform_int_distribution<int> px(0, 202), py(0, 140), st(0, 2), half(0, 2);
     std::uniform_real_distribution<double> ux(-12.0, 215.0), uy(-12.0, 153.0);
     for (int round = 0; round < 12; ++round) {
-      std::vector<CellIndex> changed;
-      for (int k = 0; k < 40; ++k) {
-        const CellIndex c{px(rng), py(rng)};
-        g(c.x, c.y) = static_cast<CellState>(st(rng));
-        changed.push_back(c);
-      }
-      idx.update(g, changed);
+      changeRandomCells(rng, g, idx, 40, px, py, st);
       for (int k = 0; k < 150; ++k) {
         const bool lattice = k % 2 == 0;
         const double qx = lattice ? px(rng) + 0.5 * half(rng) : ux(rng);
@@ -244,16 +251,8 @@ TEST(ObstacleIndexTest, RingOrderNearestEqualsTheBucketOrderScan) {
           const auto rows = idx.nearest(qx, qy, bound);
           ASSERT_EQ(rows.found, want.found);
           ASSERT_EQ(rows.cell, want.cell);
-          if (!want.found) {
-            ++none;
-            continue;
-          }
-          ++found;
-          ASSERT_EQ(got.cell, want.cell) << qx << "," << qy << " bound " << bound;
-          ASSERT_EQ(got.distance, want.distance);
-          std::vector<CellIndex> at;
-          idx.within(qx, qy, want.distance + 1e-9, at);
-          ties += at.size() > 1 ? 1 : 0;
+          none += want.found ? 0 : 1;
+          ASSERT_NO_FATAL_FAILURE(expectSameNearest(idx, want, got, qx, qy, bound, found, ties));
         }
       }
     }

@@ -305,6 +305,11 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(cs.hits + cs.misses), cs.hitRate(),
                 static_cast<unsigned long long>(cs.invalidations), static_cast<unsigned long long>(cs.lru_evictions));
   }
+  {
+    const topology::TopoGraph::SearchCounts& sc = inc->graph().searchCounts();
+    std::printf("tour distance searches over the replay: %zu run, %zu answered by a kept search (%.1f %%)\n", sc.searched,
+                sc.reused, 100.0 * static_cast<double>(sc.reused) / std::max<double>(1, static_cast<double>(sc.searched + sc.reused)));
+  }
   const std::size_t explored_free = free_cells;
   const std::size_t known = m.size() - m.count(CellState::Unknown);
   inc.reset();

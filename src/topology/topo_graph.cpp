@@ -7,6 +7,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <functional>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
@@ -94,6 +95,7 @@ void TopoGraph::removeVertex(std::uint32_t k) {
   slots_[k].live = false;
   live_bits_[k / 64] &= ~(std::uint64_t{1} << (k % 64));
   --vertex_count_;
+  if (!kept_.empty()) removed_log_.push_back(k);
   vertex_order_.erase(k);
   vertex_index_.erase(static_cast<int>(k));
 }
@@ -137,13 +139,18 @@ void TopoGraph::addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::ve
     const CellIndex c = grid.worldToCell(p);
     cells = cells.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
   }
-  edges_[pairKey(a, b)] = EdgeData{kind, len, std::move(path), cells};
+  const auto [it, fresh] = edges_.try_emplace(pairKey(a, b));
+  logEdgeChange(a, b, fresh ? std::numeric_limits<double>::quiet_NaN() : it->second.length_m, len);
+  it->second = EdgeData{kind, len, std::move(path), cells};
   setNbr(slots_[a].nbrs, b, len);
   setNbr(slots_[b].nbrs, a, len);
 }
 
 void TopoGraph::removeEdge(std::uint32_t a, std::uint32_t b) {
-  if (edges_.erase(pairKey(a, b)) == 0) return;
+  const auto it = edges_.find(pairKey(a, b));
+  if (it == edges_.end()) return;
+  logEdgeChange(a, b, it->second.length_m, std::numeric_limits<double>::quiet_NaN());
+  edges_.erase(it);
   eraseNbr(slots_[a].nbrs, b);
   eraseNbr(slots_[b].nbrs, a);
 }
@@ -413,6 +420,9 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
 }
 
 const GraphStats& TopoGraph::rebuild(const MeanShift& clusters, ConnectivityOracle& oracle) {
+  kept_.clear();  // vertex keys start over: no kept search applies
+  edge_log_.clear();
+  removed_log_.clear();
   slots_.clear();
   live_bits_.clear();
   vertex_count_ = 0;
@@ -708,6 +718,197 @@ ShortestPathTree TopoGraph::shortestPaths(Point2 from, ConnectivityOracle& oracl
   return tree;
 }
 
+void TopoGraph::logEdgeChange(std::uint32_t a, std::uint32_t b, double before, double after) {
+  if (kept_.empty()) return;
+  edge_log_.push_back({a, b, before, after});
+  // A graph that changes for long without a distancesFrom() call: forget the kept searches
+  // rather than let the log grow.
+  constexpr std::size_t kMaxLog = std::size_t{1} << 16;
+  if (edge_log_.size() > kMaxLog) {
+    kept_.clear();
+    edge_log_.clear();
+    removed_log_.clear();
+  }
+}
+
+namespace {
+std::size_t slotOf(std::uint32_t key, std::size_t mask) {
+  return (static_cast<std::size_t>(key) * 0x9E3779B1U) & mask;
+}
+}  // namespace
+
+void TopoGraph::KeptSearch::index() {
+  std::size_t cap = 16;
+  while (cap < 2 * keys.size()) cap *= 2;
+  table.assign(cap, -1);
+  const std::size_t mask = cap - 1;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    std::size_t h = slotOf(keys[i], mask);
+    while (table[h] >= 0) h = (h + 1) & mask;
+    table[h] = static_cast<int>(i);
+  }
+}
+
+int TopoGraph::KeptSearch::find(std::uint32_t key) const {
+  const std::size_t mask = table.size() - 1;
+  for (std::size_t h = slotOf(key, mask);; h = (h + 1) & mask) {
+    const int i = table[h];
+    if (i < 0 || keys[static_cast<std::size_t>(i)] == key) return i;
+  }
+}
+
+int TopoGraph::KeptSearch::add(std::uint32_t key) {
+  const int i = static_cast<int>(keys.size());
+  keys.push_back(key);
+  dist.push_back(bound);
+  parent.push_back(-1);
+  state.push_back(kUnsettled);
+  if (2 * keys.size() > table.size()) {
+    index();
+  } else {
+    const std::size_t mask = table.size() - 1;
+    std::size_t h = slotOf(key, mask);
+    while (table[h] >= 0) h = (h + 1) & mask;
+    table[h] = i;
+  }
+  return i;
+}
+
+void TopoGraph::repair(KeptSearch& k, std::vector<std::tuple<double, std::uint32_t, int>>& seeds) const {
+  // Values do not depend on the order vertices are settled in (Dijkstra's sums are the least
+  // route sums), only the parents of ties do.
+  using Item = std::tuple<double, std::uint32_t, int>;
+  std::make_heap(seeds.begin(), seeds.end(), std::greater<>());
+  while (!seeds.empty()) {
+    std::pop_heap(seeds.begin(), seeds.end(), std::greater<>());
+    const auto [d, key, from] = seeds.back();
+    seeds.pop_back();
+    int i = k.find(key);
+    if (d >= k.lowerBound(i)) continue;
+    if (i < 0) i = k.add(key);
+    const auto ii = static_cast<std::size_t>(i);
+    k.dist[ii] = d;
+    k.parent[ii] = from;
+    k.state[ii] = KeptSearch::kExact;
+    for (const Nbr& w : slots_[key].nbrs) {
+      const double nd = d + w.length_m;
+      if (nd < k.lowerBound(k.find(w.key))) {
+        seeds.push_back(Item{nd, w.key, i});
+        std::push_heap(seeds.begin(), seeds.end(), std::greater<>());
+      }
+    }
+  }
+}
+
+void TopoGraph::applyChangeLog() const {
+  // A kept search's distances are Dijkstra's: each settled vertex's is its tree parent's plus the
+  // edge between them, no edge offers a settled vertex less, and every unsettled vertex is at
+  // least `bound` away. After a change:
+  // 1. A removed vertex is unsettled, and so is every vertex whose tree route lost or changed an
+  //    edge (the subtrees below such edges): their distances are no longer known.
+  // 2. Every other settled vertex keeps an intact route, so its distance is at most the kept
+  //    one, and lowerBound() is still a lower bound for every vertex unless a route uses a new or
+  //    changed edge x-y with fl(lowerBound(x) + length) < lowerBound(y), or enters an unsettled
+  //    vertex of step 1 from a settled one (removing edges only lengthens routes, and
+  //    floating-point sums are monotone, so this holds for the rounded sums Dijkstra adds up).
+  // 3. repair() from those edges settles every vertex some route brings below its bound.
+  // The search then holds Dijkstra's distances of the changed graph again.
+  if (edge_log_.empty() && removed_log_.empty()) return;
+  std::vector<std::tuple<double, std::uint32_t, int>> seeds;
+  std::vector<int> roots, first, children, queue;
+  std::erase_if(kept_, [&](KeptSearch& k) {
+    roots.clear();
+    for (const std::uint32_t r : removed_log_) {
+      if (r == k.source) return true;
+      const int i = k.find(r);
+      if (k.exact(i)) roots.push_back(i);
+    }
+    for (const EdgeChange& c : edge_log_) {
+      if (c.before == c.after) continue;  // (false when either is NaN)
+      for (const auto& [x, y] : {std::pair{c.a, c.b}, std::pair{c.b, c.a}}) {
+        const int iy = k.find(y);
+        if (k.exact(iy) && k.parent[static_cast<std::size_t>(iy)] >= 0 && k.parent[static_cast<std::size_t>(iy)] == k.find(x)) {
+          roots.push_back(iy);
+        }
+      }
+    }
+    seeds.clear();
+    if (!roots.empty()) {
+      // The subtrees below the roots (children lists by counting, then breadth first).
+      const std::size_t n = k.keys.size();
+      first.assign(n + 1, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (k.parent[i] >= 0) ++first[static_cast<std::size_t>(k.parent[i]) + 1];
+      }
+      for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+      children.resize(static_cast<std::size_t>(first[n]));
+      queue.assign(first.begin(), first.end() - 1);  // fill positions
+      for (std::size_t i = 0; i < n; ++i) {
+        if (k.parent[i] >= 0) children[static_cast<std::size_t>(queue[static_cast<std::size_t>(k.parent[i])]++)] = static_cast<int>(i);
+      }
+      queue.clear();
+      for (const int r : roots) {
+        if (!k.exact(r)) continue;
+        k.state[static_cast<std::size_t>(r)] = KeptSearch::kUnsettled;
+        queue.push_back(r);
+      }
+      for (std::size_t q = 0; q < queue.size(); ++q) {
+        const auto v = static_cast<std::size_t>(queue[q]);
+        for (int c = first[v]; c < first[v + 1]; ++c) {
+          const int ch = children[static_cast<std::size_t>(c)];
+          if (!k.exact(ch)) continue;
+          k.state[static_cast<std::size_t>(ch)] = KeptSearch::kUnsettled;
+          queue.push_back(ch);
+        }
+      }
+      // Routes into them from the settled vertices left.
+      for (const int v : queue) {
+        const std::uint32_t key = k.keys[static_cast<std::size_t>(v)];
+        if (!isVertex(key)) continue;
+        for (const Nbr& w : slots_[key].nbrs) {
+          const int iw = k.find(w.key);
+          if (k.exact(iw)) seeds.emplace_back(k.dist[static_cast<std::size_t>(iw)] + w.length_m, key, iw);
+        }
+      }
+    }
+    for (const EdgeChange& c : edge_log_) {
+      if (std::isnan(c.after)) continue;
+      for (const auto& [x, y] : {std::pair{c.a, c.b}, std::pair{c.b, c.a}}) {
+        const int ix = k.find(x);
+        if (!k.exact(ix)) continue;
+        const double d = k.dist[static_cast<std::size_t>(ix)] + c.after;
+        if (d < k.lowerBound(k.find(y))) seeds.emplace_back(d, y, ix);
+      }
+    }
+    repair(k, seeds);
+    return false;
+  });
+  edge_log_.clear();
+  removed_log_.clear();
+}
+
+void TopoGraph::keepSearch(KeptSearch& k, std::uint32_t source, std::uint64_t call, bool exhausted,
+                           const GraphArrays& arr) const {
+  const std::vector<int>& settled = search_settled_;
+  k.source = source;
+  k.used = call;
+  k.bound = exhausted ? std::numeric_limits<double>::infinity() : search_dist_[static_cast<std::size_t>(settled.back())];
+  k.keys.clear();
+  k.dist.clear();
+  k.parent.clear();
+  k.state.assign(settled.size(), KeptSearch::kExact);
+  // search_order_[dense number] = index, set for a vertex before its children read it.
+  for (std::size_t i = 0; i < settled.size(); ++i) {
+    const auto vi = static_cast<std::size_t>(settled[i]);
+    const int p = search_parent_[vi];
+    k.keys.push_back(arr.keys[vi]);
+    k.dist.push_back(search_dist_[vi]);
+    k.parent.push_back(p < 0 ? -1 : search_order_[static_cast<std::size_t>(p)]);
+    search_order_[vi] = static_cast<int>(i);
+  }
+  k.index();
+}
+
 std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Point2>& sources,
                                                           const std::vector<std::vector<VertexRef>>& targets,
                                                           ConnectivityOracle& oracle) const {
@@ -719,6 +920,8 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
   std::vector<std::vector<double>> out(sources.size());
   for (std::size_t s = 0; s < sources.size(); ++s) out[s].assign(targets[s].size(), kInf);
   if (sources.empty()) return out;
+  applyChangeLog();
+  const std::uint64_t call = ++search_calls_;
   // Dijkstra's settled distances are min over neighbours of fl(d(u) + length), whatever the
   // order the neighbours are relaxed in, so they equal shortestPaths()'s.
   const std::shared_ptr<const GraphArrays> arr = arrays();
@@ -730,9 +933,13 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
   std::vector<std::uint8_t>& done = search_done_;
   std::vector<int>& wanted = search_wanted_;  // per vertex: how many of the current source's targets it is
   std::vector<int>& touched = search_touched_;
+  std::vector<int>& parent = search_parent_;
+  std::vector<int>& settled = search_settled_;
   dist.assign(n, kInf);
   done.assign(n, 0);
   wanted.assign(n, 0);
+  parent.assign(n, -1);
+  search_order_.resize(n);
   touched.clear();
   heap_.clear();
   heap_pos_.assign(n, -1);
@@ -740,19 +947,45 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
   for (std::size_t s = 0; s < sources.size(); ++s) {
     ShortestPathTree tree;
     if (!attachSource(sources[s], oracle, tree)) continue;
+    const std::uint32_t src_key = keyOf(tree.attach);
+    // A kept search answers when it settled every target that is a vertex (or, complete, knows
+    // the others are unreachable).
+    auto kept = std::find_if(kept_.begin(), kept_.end(), [&](const KeptSearch& k) { return k.source == src_key; });
+    if (kept != kept_.end()) {
+      bool answers = true;
+      for (std::size_t t = 0; t < targets[s].size() && answers; ++t) {
+        const std::uint32_t tk = keyOf(targets[s][t]);
+        if (arr->denseOf(tk) < 0) continue;
+        const int i = kept->find(tk);
+        if (kept->exact(i)) {
+          out[s][t] = tree.attach_length_m + kept->dist[static_cast<std::size_t>(i)];
+        } else if (kept->lowerBound(i) != kInf) {
+          answers = false;  // (a complete search knows that what it did not settle is unreachable)
+        }
+      }
+      if (answers) {
+        kept->used = call;
+        ++search_counts_.reused;
+        continue;
+      }
+      std::fill(out[s].begin(), out[s].end(), kInf);
+    }
+    ++search_counts_.searched;
     int left = 0;
     for (const VertexRef& t : targets[s]) {
       const int ti = arr->denseOf(keyOf(t));
       if (ti >= 0 && wanted[static_cast<std::size_t>(ti)]++ == 0) ++left;
     }
-    const int src = arr->denseOf(keyOf(tree.attach));
+    const int src = arr->denseOf(src_key);
     dist[static_cast<std::size_t>(src)] = 0.0;
     touched.push_back(src);
     open.pushOrDecrease(src);
+    settled.clear();
     while (!open.empty() && left > 0) {
       const int v = open.pop();
       const auto vi = static_cast<std::size_t>(v);
       done[vi] = 1;
+      settled.push_back(v);
       if (wanted[vi] > 0) --left;
       const double d = dist[vi];
       for (int e = start[vi]; e < start[vi + 1]; ++e) {
@@ -761,6 +994,7 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
         if (nd < dist[w]) {
           if (dist[w] == kInf) touched.push_back(static_cast<int>(w));
           dist[w] = nd;
+          parent[w] = v;
           open.pushOrDecrease(static_cast<int>(w));
         }
       }
@@ -771,6 +1005,13 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
       const auto ti = static_cast<std::size_t>(tk);
       if (done[ti]) out[s][t] = tree.attach_length_m + dist[ti];
     }
+    // Keep the search for the next calls.
+    if (settled.empty()) {
+      if (kept != kept_.end()) kept_.erase(kept);
+    } else {
+      if (kept == kept_.end()) kept = kept_.insert(kept_.end(), KeptSearch{});
+      keepSearch(*kept, src_key, call, open.empty(), *arr);
+    }
     for (const VertexRef& t : targets[s]) {
       const int ti = arr->denseOf(keyOf(t));
       if (ti >= 0) wanted[static_cast<std::size_t>(ti)] = 0;
@@ -778,10 +1019,14 @@ std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Poin
     for (const int v : touched) {
       dist[static_cast<std::size_t>(v)] = kInf;
       done[static_cast<std::size_t>(v)] = 0;
+      parent[static_cast<std::size_t>(v)] = -1;
     }
     touched.clear();
     open.clear();
   }
+  // Searches no source asked for in the last few calls are dropped.
+  constexpr std::uint64_t kKeepCalls = 3;
+  std::erase_if(kept_, [&](const KeptSearch& k) { return k.used + kKeepCalls <= call; });
   return out;
 }
 

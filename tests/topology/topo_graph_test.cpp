@@ -375,6 +375,84 @@ TEST(TopoGraphTest, IncrementalExplorationMatchesFreeSpaceEveryCycle) {
   }
 }
 
+TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
+  // An exploration that adds nodes, removes some on the routes, closes a door across the known
+  // part and opens it again: every cycle the same sources (the oldest vertices still there) ask
+  // for random targets, and each answer, kept or searched, must equal a fresh tree's bit for bit.
+  std::size_t kept_after_change = 0, searched = 0, finite = 0;
+  for (const unsigned seed : {21U, 22U, 23U}) {
+    std::mt19937 rng(seed);
+    const OccupancyGrid truth = testing::randomMap(rng, 140, 60, 24, 0);
+    const std::vector<GvdNode> all = testing::randomNodes(rng, truth, 260, 0.15);
+    ConnectivityOracle o;
+    OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
+    OccupancyGrid prev;
+    MeanShift ms;
+    TopoGraph graph;
+    std::set<int> held;
+    for (int cycle = 0; cycle < 16; ++cycle) {
+      const int reveal = 30 + 8 * cycle;
+      for (int y = 0; y < truth.height(); ++y) {
+        for (int x = 0; x < std::min(reveal, truth.width()); ++x) known(x, y) = truth(x, y);
+      }
+      for (int y = 1; y < truth.height() - 1; ++y) {
+        if (cycle == 7) known(45, y) = CellState::Occupied;  // closes
+        if (cycle == 10) known(45, y) = truth(45, y);        // opens again
+      }
+      const MapDelta md = o.update(known, diff(prev, known));
+      prev = known;
+      std::vector<GvdNode> added;
+      for (const GvdNode& n : all) {
+        if (n.cell.x < reveal - 3 && !held.count(n.id)) added.push_back(n);
+      }
+      std::vector<int> removed;
+      for (const int id : held) {
+        if (id % 11 == cycle % 11 && id > 20) removed.push_back(id);
+      }
+      ms.update(added, removed, md, o);
+      graph.update(ms, added, removed, md, o);
+      for (const auto& n : added) held.insert(n.id);
+      for (const int id : removed) held.erase(id);
+      std::vector<VertexRef> vertices;
+      for (const Edge& e : graph.edges()) vertices.push_back(e.a), vertices.push_back(e.b);
+      if (vertices.empty()) continue;
+      std::sort(vertices.begin(), vertices.end(), [](const VertexRef& a, const VertexRef& b) {
+        return TopoGraph::keyOf(a) < TopoGraph::keyOf(b);
+      });
+      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+      std::vector<Point2> sources;
+      std::vector<std::vector<VertexRef>> targets;
+      for (std::size_t s = 0; s < std::min<std::size_t>(8, vertices.size()); ++s) {
+        sources.push_back(graph.position(vertices[s]));
+        std::vector<VertexRef> t;
+        for (int k = 0; k < 1 + static_cast<int>(rng() % 6); ++k) t.push_back(vertices[rng() % vertices.size()]);
+        targets.push_back(t);
+      }
+      for (int ask = 0; ask < 2; ++ask) {  // the second call, on the same graph, is all kept answers
+        const TopoGraph::SearchCounts before = graph.searchCounts();
+        const auto got = graph.distancesFrom(sources, targets, o);
+        if (ask == 0) kept_after_change += graph.searchCounts().reused - before.reused;
+        if (ask == 1) {
+          EXPECT_EQ(graph.searchCounts().searched, before.searched) << "cycle " << cycle;
+        }
+        for (std::size_t s = 0; s < sources.size(); ++s) {
+          const ShortestPathTree tree = graph.shortestPaths(sources[s], o);
+          for (std::size_t t = 0; t < targets[s].size(); ++t) {
+            const double want = tree.distanceTo(targets[s][t]);
+            EXPECT_EQ(got[s][t], want) << "seed " << seed << " cycle " << cycle << " source " << s << " target " << t;
+            finite += std::isfinite(want) ? 1 : 0;
+          }
+        }
+      }
+    }
+    searched += graph.searchCounts().searched;
+  }
+  EXPECT_GT(finite, 300u);
+  // Kept searches answered after changes (221 here), and searches ran (163).
+  EXPECT_GT(kept_after_change, 150u);
+  EXPECT_GT(searched, 30u);
+}
+
 // The Dijkstra of the (distance, vertex key) heap with stale entries skipped and a strict
 // improvement, over the graph's edge list: the reference for shortestPaths()'s distances and, on
 // ties, parents.

@@ -3,10 +3,12 @@
 // paper's switching connection (straight GVD link, else bidirectional A* on the inflated grid).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -127,10 +129,19 @@ class TopoGraph {
   /// Route lengths [m] from each of `sources` to each of its `targets`: result[s][t] ==
   /// shortestPaths(sources[s], oracle).distanceTo(targets[s][t]) (+inf when unreachable or not a
   /// vertex), bit for bit. One array snapshot of the graph serves every source, and each search
-  /// stops once all its targets are settled. @throw InvalidParamsError if the two sizes differ.
+  /// stops once all its targets are settled. A search is kept for the next calls (per source
+  /// vertex, while its source is asked for) and answers again when it settled the targets asked
+  /// and no graph change since can alter a distance it settled (see searchCounts()).
+  /// @throw InvalidParamsError if the two sizes differ.
   std::vector<std::vector<double>> distancesFrom(const std::vector<Point2>& sources,
                                                  const std::vector<std::vector<VertexRef>>& targets,
                                                  ConnectivityOracle& oracle) const;
+  /// distancesFrom()'s sources so far: answered by a new search, or by a kept one.
+  struct SearchCounts {
+    std::size_t searched = 0;
+    std::size_t reused = 0;
+  };
+  const SearchCounts& searchCounts() const { return search_counts_; }
   /// Route to `to` read from a tree computed by shortestPaths().
   GraphPath pathTo(const ShortestPathTree& tree, VertexRef to) const;
   /// Calls f(p) for every point of pathTo(tree, to).polyline, in order, without building it.
@@ -224,6 +235,48 @@ class TopoGraph {
   mutable std::vector<int> search_touched_;
   mutable std::vector<int> heap_;      // Dijkstra's open set: a binary heap of dense numbers
   mutable std::vector<int> heap_pos_;  // by dense number: place in heap_, -1 when absent
+  mutable std::vector<int> search_parent_;  // by dense number, set when a vertex is improved
+  mutable std::vector<int> search_settled_;  // dense numbers settled by the current search
+  mutable std::vector<int> search_order_;    // by dense number: index in the search's settling order
+
+  // distancesFrom()'s kept searches, and the graph changes they have not seen yet.
+  struct KeptSearch {
+    // kExact: the kept distance is the graph's; kUnsettled: the vertex was removed, or a change
+    // left its distance unknown (the vertex is at least `bound` away, as if never settled).
+    enum State : std::uint8_t { kExact, kUnsettled };
+    std::uint32_t source = 0;            // the attach vertex's key
+    std::vector<std::uint32_t> keys;     // the settled vertices (and some that are no more)
+    std::vector<double> dist;            // parallel to keys: settled distance from source
+    std::vector<int> parent;             // the tree parent's index, -1 for the source
+    std::vector<State> state;
+    std::vector<int> table;              // open addressing, key -> index, -1 empty; size a power of 2
+    double bound = 0.0;                  // every unsettled vertex is at least this far (+inf: unreachable)
+    std::uint64_t used = 0;              // the distancesFrom() call that last used it
+    void index();                        // builds `table` from `keys`
+    int find(std::uint32_t key) const;   // index, or -1 when never settled
+    int add(std::uint32_t key);          // a new entry for a key never settled
+    bool exact(int i) const { return i >= 0 && state[static_cast<std::size_t>(i)] == kExact; }
+    /// A lower bound on the graph's distance to entry i (-1: never settled): its distance, or
+    /// `bound` when it is unsettled.
+    double lowerBound(int i) const { return exact(i) ? dist[static_cast<std::size_t>(i)] : bound; }
+  };
+  struct EdgeChange {
+    std::uint32_t a, b;
+    double before, after;  // length [m], NaN when there was / is no edge
+  };
+  void logEdgeChange(std::uint32_t a, std::uint32_t b, double before, double after);
+  /// Fills `k` from the search just run (search_settled_, search_dist_, search_parent_).
+  void keepSearch(KeptSearch& k, std::uint32_t source, std::uint64_t call, bool exhausted, const GraphArrays& arr) const;
+  /// Applies the logged changes to the kept searches and clears the log (see applyChanges()).
+  void applyChangeLog() const;
+  /// Dijkstra over the current graph from the `seeds` (distance, key, parent index), through the
+  /// vertices it brings below their lowerBound(), which it settles at their new distance.
+  void repair(KeptSearch& k, std::vector<std::tuple<double, std::uint32_t, int>>& seeds) const;
+  mutable std::vector<KeptSearch> kept_;
+  mutable std::vector<EdgeChange> edge_log_;        // edges changed since the last distancesFrom()
+  mutable std::vector<std::uint32_t> removed_log_;  // vertex keys removed since then
+  mutable std::uint64_t search_calls_ = 0;
+  mutable SearchCounts search_counts_;
 };
 
 template <class F>

@@ -139,9 +139,16 @@ void TopoGraph::addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::ve
     const CellIndex c = grid.worldToCell(p);
     cells = cells.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
   }
-  const auto [it, fresh] = edges_.try_emplace(pairKey(a, b));
+  const std::uint64_t pk = pairKey(a, b);
+  const auto [it, fresh] = edges_.try_emplace(pk);
   logEdgeChange(a, b, fresh ? std::numeric_limits<double>::quiet_NaN() : it->second.length_m, len);
-  it->second = EdgeData{kind, len, std::move(path), cells};
+  const auto slot = fresh ? static_cast<std::uint32_t>(edge_boxes_.size()) : it->second.box_slot;
+  if (fresh) {
+    edge_boxes_.push_back({cells, pk});
+  } else {
+    edge_boxes_[slot].cells = cells;
+  }
+  it->second = EdgeData{kind, len, std::move(path), slot};
   setNbr(slots_[a].nbrs, b, len);
   setNbr(slots_[b].nbrs, a, len);
 }
@@ -150,7 +157,13 @@ void TopoGraph::removeEdge(std::uint32_t a, std::uint32_t b) {
   const auto it = edges_.find(pairKey(a, b));
   if (it == edges_.end()) return;
   logEdgeChange(a, b, it->second.length_m, std::numeric_limits<double>::quiet_NaN());
+  const std::uint32_t slot = it->second.box_slot;
   edges_.erase(it);
+  if (slot + 1 != edge_boxes_.size()) {
+    edge_boxes_[slot] = edge_boxes_.back();
+    edges_.at(edge_boxes_[slot].pair).box_slot = slot;
+  }
+  edge_boxes_.pop_back();
   eraseNbr(slots_[a].nbrs, b);
   eraseNbr(slots_[b].nbrs, a);
 }
@@ -428,6 +441,7 @@ const GraphStats& TopoGraph::rebuild(const MeanShift& clusters, ConnectivityOrac
   vertex_count_ = 0;
   vertex_order_.clear();
   edges_.clear();
+  edge_boxes_.clear();
   centre_of_.clear();
   stranded_.clear();
   failed_astar_.clear();
@@ -484,9 +498,11 @@ const GraphStats& TopoGraph::update(const MeanShift& clusters, const std::vector
       return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changedAt(x, y)); });
     };
     std::vector<std::uint64_t> drop;
-    for (const auto& [pk, e] : edges_) {
+    for (const EdgeBox& eb : edge_boxes_) {
       // Every segment's cell box lies in the path's: no segment can reach `box` when it does not.
-      if (e.cells.intersected(box).empty()) continue;
+      if (eb.cells.intersected(box).empty()) continue;
+      const std::uint64_t pk = eb.pair;
+      const EdgeData& e = edges_.at(pk);
       bool hit = false;
       for (std::size_t i = 1; i < e.path.size() && !hit; ++i) {
         hit = segmentHits(g.worldToCell(e.path[i - 1]), g.worldToCell(e.path[i]));

@@ -168,7 +168,13 @@ class TopoGraph {
     EdgeKind kind;
     double length_m;
     std::vector<Point2> path;  // from the smaller key to the larger key
-    CellRect cells;            // bounding box of the cells of `path`'s points (update()'s mask-change test)
+    std::uint32_t box_slot;    // this edge's entry in edge_boxes_
+  };
+  // Every edge's bounding box of the cells of its path's points, in one flat array that
+  // update()'s mask-change test scans (instead of walking the edge map's nodes).
+  struct EdgeBox {
+    CellRect cells;
+    std::uint64_t pair;
   };
   static std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
     return a < b ? (static_cast<std::uint64_t>(a) << 32) | b : (static_cast<std::uint64_t>(b) << 32) | a;
@@ -218,6 +224,7 @@ class TopoGraph {
   // order reaches the vertex KD-tree, whose structure depends on it).
   std::unordered_set<std::uint32_t> vertex_order_;
   std::unordered_map<std::uint64_t, EdgeData> edges_;
+  std::vector<EdgeBox> edge_boxes_;
   std::unordered_map<int, int> centre_of_;      // gvd id -> centre id of its "center" edge
   std::unordered_set<int> stranded_;            // gvd ids whose cell is blocked
   PointIndex vertex_index_;                     // every vertex, id = vertex key

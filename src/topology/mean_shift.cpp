@@ -100,6 +100,14 @@ std::vector<TopoNode> MeanShift::topoNodes(bool with_members) const {
   return out;
 }
 
+bool MeanShift::centre(int id, Point2& position, CellIndex& cell) const {
+  const auto it = centres_.find(id);
+  if (it == centres_.end()) return false;
+  position = it->second.position;
+  cell = it->second.cell;
+  return true;
+}
+
 std::optional<TopoNode> MeanShift::topoNode(int id) const {
   auto it = centres_.find(id);
   if (it == centres_.end()) return std::nullopt;
@@ -237,9 +245,11 @@ void MeanShift::detach(int gvd_id) {
     }
   }
   label_.erase(it);
+  if (!changes_.full) changes_.relabelled.push_back(gvd_id);
 }
 
 void MeanShift::attach(int gvd_id, int centre_id) {
+  if (!changes_.full) changes_.relabelled.push_back(gvd_id);
   label_[gvd_id] = centre_id;
   centres_.at(centre_id).members.push_back(gvd_id);
 }
@@ -247,6 +257,7 @@ void MeanShift::attach(int gvd_id, int centre_id) {
 int MeanShift::newCentre(Point2 p, CellIndex c) {
   const int id = next_centre_id_++;
   centres_.emplace(id, Centre{p, c, {}});
+  if (!changes_.full) changes_.centres_created.push_back(id);
   ++stats_.centres_created;
   return id;
 }
@@ -381,6 +392,7 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
   }
   for (auto it = centres_.begin(); it != centres_.end();) {
     if (it->second.members.empty()) {
+      if (!changes_.full) changes_.centres_erased.push_back(it->first);
       it = centres_.erase(it);
       ++stats_.centres_removed;
     } else {
@@ -405,6 +417,11 @@ const MeanShiftStats& MeanShift::compute(const std::vector<GvdNode>& nodes, Conn
 const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const std::vector<int>& removed,
                                         const MapDelta& mask_delta, ConnectivityOracle& oracle) {
   stats_ = {};
+  ++changes_.update;
+  changes_.full = false;
+  changes_.centres_created.clear();
+  changes_.centres_erased.clear();
+  changes_.relabelled.clear();
   for (const GvdNode& n : added) {
     if (nodes_.count(n.id)) {
       throw InvalidParamsError("MeanShift::update(): added GVD node id " + std::to_string(n.id) + " is already held");
@@ -450,6 +467,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
     }
   }
   if (full) {
+    changes_.full = true;
     centres_.clear();
     label_.clear();
     touched.clear();

@@ -216,6 +216,13 @@ void TopoGraph::linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& o
 }
 
 void TopoGraph::syncCentres(const MeanShift& clusters, ConnectivityOracle& oracle) {
+  // After an update() of `clusters` the graph has seen the one before of, only what it changed
+  // is looked at; otherwise (the first call, a rebuild, a full re-cluster, a skipped update)
+  // every centre and label. Both give the same graph.
+  const MeanShiftChanges& ch = clusters.changes();
+  const bool all = sync_all_ || ch.full || ch.update != synced_update_ + 1;
+  synced_update_ = ch.update;
+  sync_all_ = false;
   // Centres that are not vertices yet (or moved), added in ascending id order: the order the
   // vertex index sees them in.
   struct Fresh {
@@ -224,42 +231,87 @@ void TopoGraph::syncCentres(const MeanShift& clusters, ConnectivityOracle& oracl
     CellIndex cell;
   };
   std::vector<Fresh> fresh;
-  clusters.forEachCentre([&](int id, Point2 p, CellIndex c) {
+  auto consider = [&](int id, Point2 p, CellIndex c) {
     const std::uint32_t k = keyOf({VertexType::Topo, id});
     if (!isVertex(k) || !(slots_[k].position == p)) fresh.push_back({id, p, c});
-  });
+  };
+  if (all) {
+    clusters.forEachCentre(consider);
+  } else {
+    for (const int id : ch.centres_created) {
+      Point2 p;
+      CellIndex c;
+      if (clusters.centre(id, p, c)) consider(id, p, c);
+    }
+  }
   std::sort(fresh.begin(), fresh.end(), [](const Fresh& a, const Fresh& b) { return a.id < b.id; });
   for (const Fresh& t : fresh) {
     const std::uint32_t k = keyOf({VertexType::Topo, t.id});
     if (isVertex(k) && !(slots_[k].position == t.position)) removeVertex(k);
     addVertex(k, t.position, t.cell);
   }
+  // Centres that are gone, removed in vertex_order_'s order (it reaches the vertex index). Only
+  // an erased centre can be one when the graph followed every update.
   std::vector<std::uint32_t> dead;
-  for (const std::uint32_t k : vertex_order_) {
-    const VertexRef r = refOf(k);
-    if (r.type == VertexType::Topo && !clusters.hasCentre(r.id)) dead.push_back(k);
+  std::vector<std::uint32_t> erased;
+  if (!all) {
+    for (const int id : ch.centres_erased) {
+      const std::uint32_t k = keyOf({VertexType::Topo, id});
+      if (isVertex(k) && !clusters.hasCentre(id)) erased.push_back(k);
+    }
+  }
+  if (all || erased.size() > 1) {
+    for (const std::uint32_t k : vertex_order_) {
+      const VertexRef r = refOf(k);
+      if (r.type == VertexType::Topo && !clusters.hasCentre(r.id)) dead.push_back(k);
+    }
+  } else {
+    dead = erased;
   }
   for (const std::uint32_t k : dead) removeVertex(k);
-  // Follow the labels: one "center" edge per labelled GVD node.
-  std::vector<int> gone;
-  for (const auto& [gid, cid] : centre_of_) {
-    const int now = clusters.labelOf(gid);
-    if (now != cid || !isVertex(keyOf({VertexType::Topo, cid}))) gone.push_back(gid);
-  }
-  for (const int gid : gone) {
-    const std::uint32_t g = keyOf({VertexType::Gvd, gid});
-    const std::uint32_t c = keyOf({VertexType::Topo, centre_of_.at(gid)});
-    if (isVertex(g) && isVertex(c)) removeEdge(g, c);
-    centre_of_.erase(gid);
-  }
-  for (const auto& [gid, cid] : clusters.labels()) {
-    if (centre_of_.count(gid)) continue;
+  // Follow the labels: one "center" edge per labelled GVD node. A node whose label changed (or
+  // whose centre went) loses its edge; the labelled nodes without one try to link, every cycle
+  // until they do (unlinked_ keeps them between cycles).
+  auto relink = [&](int gid) {
+    const auto it = centre_of_.find(gid);
+    if (it == centre_of_.end()) return;
+    const int cid = it->second;
+    if (clusters.labelOf(gid) == cid && isVertex(keyOf({VertexType::Topo, cid}))) return;
     const std::uint32_t g = keyOf({VertexType::Gvd, gid});
     const std::uint32_t c = keyOf({VertexType::Topo, cid});
-    if (!isVertex(g) || !isVertex(c) || stranded_.count(gid)) continue;
-    if (!oracle.connected(slots_[g].cell, slots_[c].cell)) continue;  // plain mean shift may label across walls
+    if (isVertex(g) && isVertex(c)) removeEdge(g, c);
+    centre_of_.erase(it);
+  };
+  std::vector<int> tries;
+  if (all) {
+    std::vector<int> gone;
+    for (const auto& [gid, cid] : centre_of_) gone.push_back(gid);
+    for (const int gid : gone) relink(gid);
+    for (const auto& [gid, cid] : clusters.labels()) tries.push_back(gid);
+    unlinked_.clear();
+  } else {
+    for (const int gid : ch.relabelled) relink(gid);
+    tries.assign(unlinked_.begin(), unlinked_.end());
+    tries.insert(tries.end(), ch.relabelled.begin(), ch.relabelled.end());
+    std::sort(tries.begin(), tries.end());
+    tries.erase(std::unique(tries.begin(), tries.end()), tries.end());
+  }
+  for (const int gid : tries) {
+    const int cid = clusters.labelOf(gid);
+    if (cid < 0 || centre_of_.count(gid)) {
+      unlinked_.erase(gid);
+      continue;
+    }
+    const std::uint32_t g = keyOf({VertexType::Gvd, gid});
+    const std::uint32_t c = keyOf({VertexType::Topo, cid});
+    // (plain mean shift may label across walls)
+    if (!isVertex(g) || !isVertex(c) || stranded_.count(gid) || !oracle.connected(slots_[g].cell, slots_[c].cell)) {
+      unlinked_.insert(gid);
+      continue;
+    }
     addEdge(g, c, EdgeKind::Center, straightPath(g, c, oracle), oracle.grid());
     centre_of_[gid] = cid;
+    unlinked_.erase(gid);
   }
 }
 
@@ -443,6 +495,8 @@ const GraphStats& TopoGraph::rebuild(const MeanShift& clusters, ConnectivityOrac
   edges_.clear();
   edge_boxes_.clear();
   centre_of_.clear();
+  unlinked_.clear();
+  sync_all_ = true;
   stranded_.clear();
   failed_astar_.clear();
   vertex_index_.clear();
@@ -520,7 +574,9 @@ const GraphStats& TopoGraph::update(const MeanShift& clusters, const std::vector
       const auto b = static_cast<std::uint32_t>(pk);
       if (edges_.at(pk).kind == EdgeKind::Center) {
         const VertexRef ra = refOf(a);
-        centre_of_.erase(ra.type == VertexType::Gvd ? ra.id : refOf(b).id);
+        const int gid = ra.type == VertexType::Gvd ? ra.id : refOf(b).id;
+        centre_of_.erase(gid);
+        unlinked_.insert(gid);
       }
       removeEdge(a, b);
     }

@@ -453,6 +453,72 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
   EXPECT_GT(searched, 30u);
 }
 
+TEST(TopoGraphTest, FollowingTheClustersChangesGivesTheGraphOfLookingAtEveryCentre) {
+  // Graph A follows MeanShift::changes() every cycle. Graph B is fed a twin of the clusters that
+  // gets an extra empty update() first, so B never sees consecutive updates and looks at every
+  // centre and label each cycle. Same exploration as above (door closing and opening, removals
+  // on the routes): the two must hold the same edges, cycle by cycle.
+  std::size_t centre_edges = 0;
+  for (const unsigned seed : {31U, 32U}) {
+    std::mt19937 rng(seed);
+    const OccupancyGrid truth = testing::randomMap(rng, 140, 60, 24, 0);
+    const std::vector<GvdNode> all = testing::randomNodes(rng, truth, 260, 0.15);
+    ConnectivityOracle o;
+    OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
+    OccupancyGrid prev;
+    MeanShift ms, twin;
+    TopoGraph a, b;
+    std::set<int> held;
+    const MapDelta none;
+    // 16 cycles of exploration, then 24 quiet ones: a short wall across the map now and then,
+    // and one node removed (it comes back the next cycle).
+    for (int cycle = 0; cycle < 40; ++cycle) {
+      const int reveal = 30 + 8 * std::min(cycle, 15);
+      for (int y = 0; y < truth.height(); ++y) {
+        for (int x = 0; x < std::min(reveal, truth.width()); ++x) known(x, y) = truth(x, y);
+      }
+      for (int y = 1; y < truth.height() - 1; ++y) {
+        if (cycle == 7) known(45, y) = CellState::Occupied;
+        if (cycle == 10) known(45, y) = truth(45, y);
+      }
+      if (cycle >= 16 && cycle % 4 != 3) {
+        const int wx = 20 + 9 * (cycle % 11);
+        for (int y = 5 + cycle % 7; y < 30 + cycle % 13; ++y) known(wx, y) = CellState::Occupied;
+      }
+      const MapDelta md = o.update(known, diff(prev, known));
+      prev = known;
+      std::vector<GvdNode> added;
+      for (const GvdNode& n : all) {
+        if (n.cell.x < reveal - 3 && !held.count(n.id)) added.push_back(n);
+      }
+      std::vector<int> removed;
+      for (const int id : held) {
+        if (cycle < 16 ? id % 11 == cycle % 11 && id > 20 : id == 21 + 7 * cycle) removed.push_back(id);
+      }
+      ms.update(added, removed, md, o);
+      twin.update({}, {}, none, o);
+      twin.update(added, removed, md, o);
+      ASSERT_EQ(ms.labels(), twin.labels()) << "cycle " << cycle;
+      a.update(ms, added, removed, md, o);
+      b.update(twin, added, removed, md, o);
+      for (const auto& n : added) held.insert(n.id);
+      for (const int id : removed) held.erase(id);
+      const std::vector<Edge> ea = a.edges(), eb = b.edges();
+      ASSERT_EQ(ea.size(), eb.size()) << "seed " << seed << " cycle " << cycle;
+      for (std::size_t i = 0; i < ea.size(); ++i) {
+        EXPECT_EQ(ea[i].a, eb[i].a);
+        EXPECT_EQ(ea[i].b, eb[i].b);
+        EXPECT_EQ(ea[i].kind, eb[i].kind);
+        EXPECT_EQ(ea[i].path, eb[i].path);
+        centre_edges += ea[i].kind == EdgeKind::Center ? 1 : 0;
+      }
+      EXPECT_EQ(a.arrays()->keys, b.arrays()->keys) << "seed " << seed << " cycle " << cycle;  // the vertices
+      expectArraysMatchGraph(a);
+    }
+  }
+  EXPECT_GT(centre_edges, 500u);
+}
+
 // The Dijkstra of the (distance, vertex key) heap with stale entries skipped and a strict
 // improvement, over the graph's edge list: the reference for shortestPaths()'s distances and, on
 // ties, parents.

@@ -62,6 +62,16 @@ struct MeanShiftStats {
 double pairwiseDistanceQuantile(const std::vector<Point2>& pts, double q, std::size_t exact_max_nodes,
                                 std::size_t sample_pairs, std::uint32_t seed);
 
+/// What one MeanShift::update() (or compute()) changed, for a stage that follows the clusters
+/// (TopoGraph::update()).
+struct MeanShiftChanges {
+  std::uint64_t update = 0;          ///< the call's number: 1 for the first update() or compute()
+  bool full = false;                 ///< every node was re-clustered; the lists below are not filled
+  std::vector<int> centres_created;  ///< ascending (ids count up)
+  std::vector<int> centres_erased;
+  std::vector<int> relabelled;       ///< GVD node ids attached to or detached from a centre (repeats possible)
+};
+
 class MeanShift {
  public:
   /// @throw InvalidParamsError if params are invalid.
@@ -86,6 +96,9 @@ class MeanShift {
   std::size_t centreCount() const { return centres_.size(); }
   /// Whether the centre `id` exists (O(1)).
   bool hasCentre(int id) const { return centres_.count(id) > 0; }
+  /// A centre's position and cell; false when there is no centre `id`.
+  bool centre(int id, Point2& position, CellIndex& cell) const;
+  const MeanShiftChanges& changes() const { return changes_; }
   /// Calls f(id, position, cell) for every centre, in no particular order (O(centres)).
   template <class F>
   void forEachCentre(F&& f) const {
@@ -170,6 +183,7 @@ class MeanShift {
   std::size_t nodes_at_estimate_ = 0;
   int next_centre_id_ = 0;
   MeanShiftStats stats_;
+  MeanShiftChanges changes_;
 };
 
 }  // namespace gvdtg::topology

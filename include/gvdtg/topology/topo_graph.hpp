@@ -226,6 +226,9 @@ class TopoGraph {
   std::unordered_map<std::uint64_t, EdgeData> edges_;
   std::vector<EdgeBox> edge_boxes_;
   std::unordered_map<int, int> centre_of_;      // gvd id -> centre id of its "center" edge
+  std::unordered_set<int> unlinked_;            // labelled gvd ids without a "center" edge
+  std::uint64_t synced_update_ = 0;             // the MeanShift update syncCentres() followed last
+  bool sync_all_ = true;                        // syncCentres() looks at every centre and label next time
   std::unordered_set<int> stranded_;            // gvd ids whose cell is blocked
   PointIndex vertex_index_;                     // every vertex, id = vertex key
   std::unordered_set<std::uint64_t> failed_astar_;  // (u, v) pairs A* failed on since the last map change

@@ -834,6 +834,9 @@ int TopoGraph::KeptSearch::add(std::uint32_t key) {
   keys.push_back(key);
   dist.push_back(bound);
   parent.push_back(-1);
+  first_child.push_back(-1);
+  next_sibling.push_back(-1);
+  prev_sibling.push_back(-1);
   state.push_back(kUnsettled);
   if (2 * keys.size() > table.size()) {
     index();
@@ -844,6 +847,23 @@ int TopoGraph::KeptSearch::add(std::uint32_t key) {
     table[h] = i;
   }
   return i;
+}
+
+void TopoGraph::KeptSearch::setParent(int i, int p) {
+  const auto ii = static_cast<std::size_t>(i);
+  if (const int old = parent[ii]; old >= 0) {
+    const int prev = prev_sibling[ii], next = next_sibling[ii];
+    (prev >= 0 ? next_sibling[static_cast<std::size_t>(prev)] : first_child[static_cast<std::size_t>(old)]) = next;
+    if (next >= 0) prev_sibling[static_cast<std::size_t>(next)] = prev;
+  }
+  parent[ii] = p;
+  prev_sibling[ii] = -1;
+  next_sibling[ii] = -1;
+  if (p < 0) return;
+  const auto pp = static_cast<std::size_t>(p);
+  next_sibling[ii] = first_child[pp];
+  if (first_child[pp] >= 0) prev_sibling[static_cast<std::size_t>(first_child[pp])] = i;
+  first_child[pp] = i;
 }
 
 void TopoGraph::repair(KeptSearch& k, std::vector<std::tuple<double, std::uint32_t, int>>& seeds) const {
@@ -860,7 +880,7 @@ void TopoGraph::repair(KeptSearch& k, std::vector<std::tuple<double, std::uint32
     if (i < 0) i = k.add(key);
     const auto ii = static_cast<std::size_t>(i);
     k.dist[ii] = d;
-    k.parent[ii] = from;
+    k.setParent(i, from);
     k.state[ii] = KeptSearch::kExact;
     for (const Nbr& w : slots_[key].nbrs) {
       const double nd = d + w.length_m;
@@ -887,7 +907,7 @@ void TopoGraph::applyChangeLog() const {
   // The search then holds Dijkstra's distances of the changed graph again.
   if (edge_log_.empty() && removed_log_.empty()) return;
   std::vector<std::tuple<double, std::uint32_t, int>> seeds;
-  std::vector<int> roots, first, children, queue;
+  std::vector<int> roots, queue;
   std::erase_if(kept_, [&](KeptSearch& k) {
     roots.clear();
     for (const std::uint32_t r : removed_log_) {
@@ -906,18 +926,7 @@ void TopoGraph::applyChangeLog() const {
     }
     seeds.clear();
     if (!roots.empty()) {
-      // The subtrees below the roots (children lists by counting, then breadth first).
-      const std::size_t n = k.keys.size();
-      first.assign(n + 1, 0);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (k.parent[i] >= 0) ++first[static_cast<std::size_t>(k.parent[i]) + 1];
-      }
-      for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
-      children.resize(static_cast<std::size_t>(first[n]));
-      queue.assign(first.begin(), first.end() - 1);  // fill positions
-      for (std::size_t i = 0; i < n; ++i) {
-        if (k.parent[i] >= 0) children[static_cast<std::size_t>(queue[static_cast<std::size_t>(k.parent[i])]++)] = static_cast<int>(i);
-      }
+      // The subtrees below the roots, breadth first.
       queue.clear();
       for (const int r : roots) {
         if (!k.exact(r)) continue;
@@ -925,12 +934,10 @@ void TopoGraph::applyChangeLog() const {
         queue.push_back(r);
       }
       for (std::size_t q = 0; q < queue.size(); ++q) {
-        const auto v = static_cast<std::size_t>(queue[q]);
-        for (int c = first[v]; c < first[v + 1]; ++c) {
-          const int ch = children[static_cast<std::size_t>(c)];
-          if (!k.exact(ch)) continue;
-          k.state[static_cast<std::size_t>(ch)] = KeptSearch::kUnsettled;
-          queue.push_back(ch);
+        for (int c = k.first_child[static_cast<std::size_t>(queue[q])]; c >= 0; c = k.next_sibling[static_cast<std::size_t>(c)]) {
+          if (!k.exact(c)) continue;
+          k.state[static_cast<std::size_t>(c)] = KeptSearch::kUnsettled;
+          queue.push_back(c);
         }
       }
       // Routes into them from the settled vertices left.
@@ -967,7 +974,10 @@ void TopoGraph::keepSearch(KeptSearch& k, std::uint32_t source, std::uint64_t ca
   k.bound = exhausted ? std::numeric_limits<double>::infinity() : search_dist_[static_cast<std::size_t>(settled.back())];
   k.keys.clear();
   k.dist.clear();
-  k.parent.clear();
+  k.parent.assign(settled.size(), -1);
+  k.first_child.assign(settled.size(), -1);
+  k.next_sibling.assign(settled.size(), -1);
+  k.prev_sibling.assign(settled.size(), -1);
   k.state.assign(settled.size(), KeptSearch::kExact);
   // search_order_[dense number] = index, set for a vertex before its children read it.
   for (std::size_t i = 0; i < settled.size(); ++i) {
@@ -975,7 +985,7 @@ void TopoGraph::keepSearch(KeptSearch& k, std::uint32_t source, std::uint64_t ca
     const int p = search_parent_[vi];
     k.keys.push_back(arr.keys[vi]);
     k.dist.push_back(search_dist_[vi]);
-    k.parent.push_back(p < 0 ? -1 : search_order_[static_cast<std::size_t>(p)]);
+    k.setParent(static_cast<int>(i), p < 0 ? -1 : search_order_[static_cast<std::size_t>(p)]);
     search_order_[vi] = static_cast<int>(i);
   }
   k.index();

@@ -258,6 +258,8 @@ class TopoGraph {
     std::vector<std::uint32_t> keys;     // the settled vertices (and some that are no more)
     std::vector<double> dist;            // parallel to keys: settled distance from source
     std::vector<int> parent;             // the tree parent's index, -1 for the source
+    // Each entry's children (entries whose parent it is, settled or not) as a doubly linked list.
+    std::vector<int> first_child, next_sibling, prev_sibling;
     std::vector<State> state;
     std::vector<int> table;              // open addressing, key -> index, -1 empty; size a power of 2
     double bound = 0.0;                  // every unsettled vertex is at least this far (+inf: unreachable)
@@ -265,6 +267,7 @@ class TopoGraph {
     void index();                        // builds `table` from `keys`
     int find(std::uint32_t key) const;   // index, or -1 when never settled
     int add(std::uint32_t key);          // a new entry for a key never settled
+    void setParent(int i, int p);        // parent[i] = p, keeping the children lists
     bool exact(int i) const { return i >= 0 && state[static_cast<std::size_t>(i)] == kExact; }
     /// A lower bound on the graph's distance to entry i (-1: never settled): its distance, or
     /// `bound` when it is unsettled.

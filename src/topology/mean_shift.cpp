@@ -251,38 +251,54 @@ void MeanShift::detach(int gvd_id) {
 void MeanShift::attach(int gvd_id, int centre_id) {
   if (!changes_.full) changes_.relabelled.push_back(gvd_id);
   label_[gvd_id] = centre_id;
-  centres_.at(centre_id).members.push_back(gvd_id);
+  Centre& c = centres_.at(centre_id);
+  c.members.push_back(gvd_id);
+  c.reach_m = std::max(c.reach_m, distance(nodes_.at(gvd_id).position, c.position));
 }
 
 int MeanShift::newCentre(Point2 p, CellIndex c) {
   const int id = next_centre_id_++;
-  centres_.emplace(id, Centre{p, c, {}});
+  centres_.emplace(id, Centre{p, c, {}, 0.0});
+  centre_index_.insert(id, p);
   if (!changes_.full) changes_.centres_created.push_back(id);
   ++stats_.centres_created;
   return id;
 }
 
 int MeanShift::nearestCentre(const GvdNode& n, ConnectivityOracle& oracle) const {
-  // eq. label_rule: the closest centre among those connected to the node.
-  // Candidates in ascending (distance, id) order, the first connected one wins. The nearest is
-  // usually connected, so the next candidate is picked by a linear scan for the smallest
-  // remaining (the same order as a sort, hence the same connected() calls); after a few
-  // failures the rest is sorted.
+  // eq. label_rule: the closest centre among those connected to the node: the first connected one
+  // in ascending (distance, id) order. The centres come from the centre index in growing radii
+  // R: every centre with distance() <= R is among those the index returns for R (plus slack for
+  // its squared-distance rounding) and every other one lies farther, so each ring's candidates,
+  // sorted, continue the order over all centres. Within a ring the nearest is usually connected,
+  // so the next candidate is picked by a linear scan for the smallest remaining (the same order
+  // as a sort); after a few failures the rest is sorted.
   std::vector<CentreCandidate>& order = centre_order_;
-  order.clear();
-  order.reserve(centres_.size());
-  for (const auto& [id, c] : centres_) order.push_back({distance(n.position, c.position), id, c.cell});
-  constexpr int kScans = 4;
-  std::size_t done = 0;
-  for (; done < order.size() && done < static_cast<std::size_t>(kScans); ++done) {
-    std::swap(order[done], *std::min_element(order.begin() + static_cast<std::ptrdiff_t>(done), order.end()));
-    if (!params_.constrained || oracle.connected(n.cell, order[done].cell)) return order[done].id;
+  std::vector<Neighbour>& nb = scratch_.centres;
+  double tried = -1.0;  // candidates at distance() <= tried were tried
+  for (double r = std::max(bandwidth_, 0.5);; r *= 2.0) {
+    centre_index_.radiusSearch(n.position, r * (1.0 + 1e-9) + 1e-9, nb);
+    const bool every = nb.size() >= centres_.size();
+    const double upto = every ? std::numeric_limits<double>::infinity() : r;
+    order.clear();
+    for (const Neighbour& q : nb) {
+      const Centre& c = centres_.at(q.id);
+      const double d = distance(n.position, c.position);
+      if (d > tried && d <= upto) order.push_back({d, q.id, c.cell});
+    }
+    constexpr int kScans = 4;
+    std::size_t done = 0;
+    for (; done < order.size() && done < static_cast<std::size_t>(kScans); ++done) {
+      std::swap(order[done], *std::min_element(order.begin() + static_cast<std::ptrdiff_t>(done), order.end()));
+      if (!params_.constrained || oracle.connected(n.cell, order[done].cell)) return order[done].id;
+    }
+    std::sort(order.begin() + static_cast<std::ptrdiff_t>(done), order.end());
+    for (; done < order.size(); ++done) {
+      if (!params_.constrained || oracle.connected(n.cell, order[done].cell)) return order[done].id;
+    }
+    if (every) return -1;
+    tried = r;
   }
-  std::sort(order.begin() + static_cast<std::ptrdiff_t>(done), order.end());
-  for (; done < order.size(); ++done) {
-    if (!params_.constrained || oracle.connected(n.cell, order[done].cell)) return order[done].id;
-  }
-  return -1;
 }
 
 void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& oracle,
@@ -315,8 +331,11 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
   const double merge_d = params_.merge_fraction * bandwidth_;
   const int first_new = next_centre_id_;
   for (const Mode& m : modes) {
+    // (any such centre: the index's candidates within merge_d, plus slack for its rounding)
     bool merged = false;
-    for (const auto& [id, c] : centres_) {
+    centre_index_.radiusSearch(m.p, merge_d * (1.0 + 1e-9) + 1e-9, scratch_.centres);
+    for (const Neighbour& q : scratch_.centres) {
+      const Centre& c = centres_.at(q.id);
       if (distance(m.p, c.position) < merge_d && (!params_.constrained || oracle.connected(m.c, c.cell))) {
         merged = true;
         break;
@@ -393,6 +412,7 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
   for (auto it = centres_.begin(); it != centres_.end();) {
     if (it->second.members.empty()) {
       if (!changes_.full) changes_.centres_erased.push_back(it->first);
+      centre_index_.erase(it->first);
       it = centres_.erase(it);
       ++stats_.centres_removed;
     } else {
@@ -406,6 +426,7 @@ const MeanShiftStats& MeanShift::compute(const std::vector<GvdNode>& nodes, Conn
   dense_.clear();
   index_.clear();
   centres_.clear();
+  centre_index_.clear();
   label_.clear();
   bandwidth_ = 0.0;
   nodes_at_estimate_ = 0;
@@ -469,6 +490,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
   if (full) {
     changes_.full = true;
     centres_.clear();
+  centre_index_.clear();
     label_.clear();
     touched.clear();
     for (const auto& [id, n] : nodes_) touched.insert(id);
@@ -504,12 +526,22 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
         if (sb.intersected(box).empty()) return false;
         return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changedAt(x, y)); });
       };
+      // A member's segment to its centre lies within reach_m (plus the cells' rounding) of the
+      // centre: a centre that far from the changed box has no member to look at.
+      const double res = g.resolution();
+      auto nearBox = [&](CellIndex c, double reach_m) {
+        const double dx = std::max({0.0, static_cast<double>(box.x0 - c.x), static_cast<double>(c.x - (box.x1 - 1))});
+        const double dy = std::max({0.0, static_cast<double>(box.y0 - c.y), static_cast<double>(c.y - (box.y1 - 1))});
+        const double reach = reach_m / res + 3.0;
+        return dx * dx + dy * dy <= reach * reach;
+      };
       std::vector<int> dissolve;
       for (auto& [cid, c] : centres_) {
         if (changedAt(c.cell.x, c.cell.y) && !oracle.passable(c.cell)) {
           dissolve.push_back(cid);
           continue;
         }
+        if (!nearBox(c.cell, c.reach_m)) continue;
         for (const int m : c.members) {
           if (crosses(heldCell(m), c.cell)) touched.insert(m);
         }
@@ -517,9 +549,14 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
       for (const int cid : dissolve) {
         for (const int m : centres_.at(cid).members) touched.insert(m);
       }
-      // Stranded nodes whose cell changed may have become passable.
-      for (const auto& [id, n] : nodes_) {
-        if (g.inBounds(n.cell) && changedAt(n.cell.x, n.cell.y) && !label_.count(id)) touched.insert(id);
+      // Stranded nodes whose cell changed may have become passable (the nodes within the box's
+      // circumcircle, plus a cell).
+      const Point2 lo = g.cellToWorld(CellIndex{box.x0, box.y0});
+      const Point2 hi = g.cellToWorld(CellIndex{box.x1 - 1, box.y1 - 1});
+      index_.radiusSearch(Point2{(lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0}, distance(lo, hi) / 2.0 + 2.0 * res, nb);
+      for (const Neighbour& q : nb) {
+        const CellIndex c = heldCell(q.id);
+        if (g.inBounds(c) && changedAt(c.x, c.y) && !label_.count(q.id)) touched.insert(q.id);
       }
     }
     // Nodes never labelled (stranded) stay candidates when nothing touches them: cheap to skip.

@@ -233,6 +233,55 @@ TEST(MeanShiftTest, WallAppearingBetweenNodeAndCentreRelabels) {
   for (const int l : left) EXPECT_FALSE(right.count(l)) << "one centre on both sides of the new wall";
 }
 
+TEST(MeanShiftTest, MaskChangesFarFromCentresReachTheNodesTheyConcern) {
+  // One long open room, one wide bandwidth: few centres, long node-to-centre segments.
+  // (1) A short wall far from every centre cuts some of those segments: the nodes it cuts must
+  //     be relabelled (each node stays connected to its centre).
+  // (2) Two stranded nodes far apart are freed in one change: both must get a label (the change
+  //     box spans them; its middle is far from either).
+  OccupancyGrid g(240, 30, 0.05, {}, CellState::Free);
+  ConnectivityParams cp;
+  cp.robot_radius_m = 0.0;
+  ConnectivityOracle o(cp);
+  o.update(g, diff(OccupancyGrid{}, g));
+  std::vector<GvdNode> nodes;
+  for (int x = 10; x <= 230; x += 4) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 15, 0.3));
+  MeanShift ms(fixedBandwidth(4.0, true));
+  ms.compute(nodes, o);
+  expectInvariants(ms, o, false);
+  const auto centres = ms.topoNodes();
+  ASSERT_LE(centres.size(), 3u);
+  // A wall across the middle row, between two node columns, far from every centre.
+  int wall_x = -1;
+  for (int x = 30; x < 210 && wall_x < 0; x += 4) {
+    const int wx = x + 2;
+    bool far = true;
+    for (const TopoNode& t : centres) far = far && std::abs(t.cell.x - wx) > 20;
+    if (far) wall_x = wx;
+  }
+  ASSERT_GE(wall_x, 0);
+  OccupancyGrid walled = g;
+  for (int y = 10; y <= 20; ++y) walled(wall_x, y) = CellState::Occupied;
+  MapDelta md = o.update(walled, diff(g, walled));
+  ms.update({}, {}, md, o);
+  expectInvariants(ms, o, false);
+  // Strand two far-apart nodes, then free both at once.
+  const GvdNode& a = nodes[3];
+  const GvdNode& b = nodes[nodes.size() - 4];
+  OccupancyGrid blocked = walled;
+  blocked(a.cell.x, a.cell.y) = CellState::Occupied;
+  blocked(b.cell.x, b.cell.y) = CellState::Occupied;
+  md = o.update(blocked, diff(walled, blocked));
+  ms.update({}, {}, md, o);
+  EXPECT_LT(ms.labelOf(a.id), 0);
+  EXPECT_LT(ms.labelOf(b.id), 0);
+  md = o.update(walled, diff(blocked, walled));
+  ms.update({}, {}, md, o);
+  EXPECT_GE(ms.labelOf(a.id), 0);
+  EXPECT_GE(ms.labelOf(b.id), 0);
+  expectInvariants(ms, o, false);
+}
+
 TEST(MeanShiftTest, IncrementalExplorationKeepsInvariants) {
   std::mt19937 rng(9);
   const OccupancyGrid truth = testing::randomMap(rng, 120, 60, 20, 0);

@@ -126,6 +126,7 @@ class MeanShift {
     Point2 position;
     CellIndex cell;
     std::vector<int> members;  // unsorted; kept small by erase-by-swap
+    double reach_m = 0.0;      // >= the distance of every member (of any member it ever had)
   };
   struct Memo;  // cell -> converged mode of an earlier trajectory in the same recluster()
   std::pair<Point2, std::size_t> shift(Point2 start, ConnectivityOracle& oracle, Memo* memo) const;
@@ -162,6 +163,7 @@ class MeanShift {
     std::vector<CellIndex> cells;
     std::vector<std::uint8_t> linked;
     std::vector<std::size_t> visited;
+    std::vector<Neighbour> centres;  // nearestCentre(), recluster()'s merge test
   };
   mutable Scratch scratch_;
   /// nearestCentre()'s candidates (distance, id, cell), kept between calls.
@@ -178,6 +180,7 @@ class MeanShift {
   std::vector<Held> dense_;
   PointIndex index_;
   std::unordered_map<int, Centre> centres_;
+  PointIndex centre_index_;  // the centres' positions, id = centre id
   std::unordered_map<int, int> label_;
   double bandwidth_ = 0.0;
   std::size_t nodes_at_estimate_ = 0;

@@ -8,7 +8,7 @@
 // frontier BFS. Reports median / p95 / max, the ratios, the simulator speed of the recording run,
 // and the heap held by the replayed planner at the end.
 //
-//   bench_replay --map maps/S4.yaml [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--no-hint]
+//   bench_replay --map maps/S4.yaml [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--stage-plot PNG] [--no-hint]
 #include <malloc.h>
 
 #include <algorithm>
@@ -192,10 +192,77 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
   cv::imwrite(path, img);
 }
 
+// Per-stage running medians (101 cycles) against explored area, linear y: where a cycle's time
+// goes as the map grows.
+void plotStages(const std::vector<Row>& rows, const std::string& title, const std::string& path) {
+  const int W = 900, H = 520, L = 70, R = 20, T = 40, B = 55;
+  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Rect area(L, T, W - L - R, H - T - B);
+  struct Series {
+    const char* name;
+    cv::Scalar colour;
+    double (*get)(const Row&);
+    std::vector<double> med;
+  };
+  std::vector<Series> series{
+      {"plan() wall", cv::Scalar(0, 0, 0), [](const Row& r) { return r.inc_ms; }, {}},
+      {"gvd", cv::Scalar(40, 40, 220), [](const Row& r) { return r.inc.gvd_ms; }, {}},
+      {"selection", cv::Scalar(200, 90, 20), [](const Row& r) { return r.inc.selection_ms; }, {}},
+      {"clustering", cv::Scalar(40, 160, 40), [](const Row& r) { return r.inc.clustering_ms; }, {}},
+      {"graph", cv::Scalar(160, 40, 160), [](const Row& r) { return r.inc.graph_ms; }, {}},
+      {"frontier", cv::Scalar(0, 150, 220), [](const Row& r) { return r.inc.frontier_ms; }, {}},
+  };
+  double xmax = 1.0, ymax = 0.5;
+  for (Series& s : series) {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::vector<double> w;
+      for (std::size_t j = i >= 50 ? i - 50 : 0; j < std::min(rows.size(), i + 51); ++j) w.push_back(s.get(rows[j]));
+      s.med.push_back(stats(w).median);
+      ymax = std::max(ymax, s.med.back());
+    }
+  }
+  for (const Row& r : rows) xmax = std::max(xmax, r.explored_m2);
+  ymax = std::ceil(ymax * 1.25);
+  auto px = [&](double x, double y) {
+    return cv::Point(area.x + static_cast<int>(x / xmax * area.width), area.y + area.height - static_cast<int>(y / ymax * area.height));
+  };
+  const cv::Scalar black(0, 0, 0);
+  for (double y = 0; y <= ymax + 1e-9; y += ymax > 8 ? 2.0 : 1.0) {
+    cv::line(img, px(0, y), px(xmax, y), cv::Scalar(225, 225, 225));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", y);
+    cv::putText(img, buf, px(0, y) + cv::Point(-30, 5), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
+  }
+  const double xstep = xmax > 4000 ? 1000 : xmax > 400 ? 100 : 50;
+  for (double x = 0; x <= xmax; x += xstep) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+    cv::putText(img, buf, px(x, 0) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
+  }
+  int ly = T + 15;
+  for (const Series& s : series) {
+    std::vector<cv::Point> line;
+    for (std::size_t i = 0; i < rows.size(); ++i) line.push_back(px(rows[i].explored_m2, s.med[i]));
+    cv::polylines(img, line, false, s.colour, 2, cv::LINE_AA);
+    const cv::Point p(area.x + 15, ly);
+    cv::line(img, p + cv::Point(-8, 0), p + cv::Point(8, 0), s.colour, 2);
+    cv::putText(img, s.name, p + cv::Point(14, 5), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
+    ly += 18;
+  }
+  cv::rectangle(img, area, black, 1);
+  cv::putText(img, title, {L, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.55, black, 1, cv::LINE_AA);
+  cv::putText(img, "explored free area (m^2)", {L + area.width / 2 - 90, H - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
+  cv::Mat ylab(20, 240, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::putText(ylab, "running median, 101 cycles (ms)", {2, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
+  cv::rotate(ylab, ylab, cv::ROTATE_90_COUNTERCLOCKWISE);
+  ylab.copyTo(img(cv::Rect(4, T + area.height / 2 - 120, 20, 240)));
+  cv::imwrite(path, img);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map_path, csv, plot_path, config;
+  std::string map_path, csv, plot_path, stage_plot_path, config;
   std::optional<double> time_limit;
   int samples = 30;
   bool hint = true;
@@ -207,11 +274,12 @@ int main(int argc, char** argv) {
     else if (a == "--samples") samples = std::stoi(next());
     else if (a == "--csv") csv = next();
     else if (a == "--plot") plot_path = next();
+    else if (a == "--stage-plot") stage_plot_path = next();
     else if (a == "--no-hint") hint = false;
     else if (a == "--config") config = next();
     else {
       std::fprintf(stderr,
-                   "usage: bench_replay --map YAML [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--no-hint]"
+                   "usage: bench_replay --map YAML [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--stage-plot PNG] [--no-hint]"
                    " [--config PARAMS_YAML]\n");
       return 2;
     }
@@ -379,6 +447,9 @@ int main(int argc, char** argv) {
   }
   if (!plot_path.empty()) {
     plot(rows, map.name + ": planning cycle against explored area (" + std::to_string(n) + " cycles)", plot_path);
+  }
+  if (!stage_plot_path.empty()) {
+    plotStages(rows, map.name + ": where the cycle goes as the map grows (" + std::to_string(n) + " cycles)", stage_plot_path);
   }
   return 0;
 }

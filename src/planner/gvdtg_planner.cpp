@@ -1039,12 +1039,13 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       if (!sc.end->own) sum(stand);
       sc.cost.n = to_end.topo;
       sc.cost.t = sum.length_m;
-      const int label = node_id >= 0 ? clusters_.labelOf(node_id) : -1;
-      const auto centre = label >= 0 ? clusters_.topoNode(label) : std::nullopt;
       if (node_id < 0) {
         sc.cost.d_e = sum.points >= 2 ? distance(sum.before_last, stand) : 0.0;
       } else {
-        sc.cost.d_e = centre ? distance(centre->position, stand) : 0.0;
+        Point2 centre;
+        CellIndex centre_cell;
+        const int label = clusters_.labelOf(node_id);
+        sc.cost.d_e = label >= 0 && clusters_.centre(label, centre, centre_cell) ? distance(centre, stand) : 0.0;
       }
       sc.cost.theta_t = headingChange(robot, sum.heading.value_or(sum.last));
       return sc;

@@ -177,6 +177,17 @@ TEST(MeanShiftTest, RandomMapsSatisfyInvariantsAndLabelRule) {
     EXPECT_GT(s.centres, 0u);
     EXPECT_LT(s.centres, nodes.size());
     expectInvariants(ms, o, true);
+    // centre() reads what topoNode() reports, without the members.
+    for (const TopoNode& t : ms.topoNodes()) {
+      Point2 p;
+      CellIndex c;
+      ASSERT_TRUE(ms.centre(t.id, p, c));
+      EXPECT_EQ(p, t.position);
+      EXPECT_EQ(c, t.cell);
+    }
+    Point2 p;
+    CellIndex c;
+    EXPECT_FALSE(ms.centre(-1, p, c));
   }
 }
 

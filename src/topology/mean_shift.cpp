@@ -489,6 +489,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
   }
   if (full) {
     changes_.full = true;
+    changes_.relabelled.clear();  // (the removals above)
     centres_.clear();
   centre_index_.clear();
     label_.clear();

@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <iterator>
 #include <stdexcept>
 #include <string>
-#include <functional>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"

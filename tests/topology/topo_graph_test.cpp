@@ -556,6 +556,40 @@ ReferenceTree referenceDijkstra(const TopoGraph& graph, std::uint32_t source) {
   return t;
 }
 
+// Every distance and parent of `tree` equals the reference Dijkstra's; returns how many vertices
+// had several predecessors at exactly their distance (ties the order decided).
+std::size_t expectTreeMatchesReference(const TopoGraph& graph, const ShortestPathTree& tree) {
+  const ReferenceTree ref = referenceDijkstra(graph, TopoGraph::keyOf(tree.attach));
+  const GraphArrays& a = *tree.graph;
+  EXPECT_EQ(tree.reached, ref.dist.size());
+  std::size_t ties = 0;
+  for (std::size_t v = 0; v < a.keys.size(); ++v) {
+    const std::uint32_t k = a.keys[v];
+    auto it = ref.dist.find(k);
+    if (it == ref.dist.end()) {
+      EXPECT_EQ(tree.dist[v], std::numeric_limits<double>::infinity());
+      continue;
+    }
+    EXPECT_EQ(tree.dist[v], it->second) << "vertex " << k;
+    auto pit = ref.parent.find(k);
+    if (pit == ref.parent.end()) {
+      EXPECT_EQ(tree.parent[v], -1);
+    } else {
+      EXPECT_GE(tree.parent[v], 0);
+      if (tree.parent[v] >= 0) {
+        EXPECT_EQ(a.keys[static_cast<std::size_t>(tree.parent[v])], pit->second) << "vertex " << k;
+      }
+    }
+    int preds = 0;
+    for (int e = a.start[v]; e < a.start[v + 1]; ++e) {
+      const auto w = static_cast<std::size_t>(a.to[static_cast<std::size_t>(e)]);
+      if (tree.dist[w] + a.len[static_cast<std::size_t>(e)] == tree.dist[v]) ++preds;
+    }
+    ties += preds >= 2 ? 1 : 0;
+  }
+  return ties;
+}
+
 TEST(TopoGraphTest, ShortestPathsParentsFollowTheDistanceKeyOrderOnTies) {
   // A lattice of equal disks in an open room: many equal-length edges, so many vertices have
   // several predecessors at exactly the same distance and the parent is decided by the order.
@@ -574,34 +608,52 @@ TEST(TopoGraphTest, ShortestPathsParentsFollowTheDistanceKeyOrderOnTies) {
   for (int s = 0; s < static_cast<int>(nodes.size()); s += 7) {
     const ShortestPathTree tree = graph.shortestPaths(nodes[static_cast<std::size_t>(s)].position, o);
     ASSERT_TRUE(tree.attached);
-    const ReferenceTree ref = referenceDijkstra(graph, TopoGraph::keyOf(tree.attach));
-    const GraphArrays& a = *tree.graph;
-    ASSERT_EQ(tree.reached, ref.dist.size());
-    for (std::size_t v = 0; v < a.keys.size(); ++v) {
-      const std::uint32_t k = a.keys[v];
-      auto it = ref.dist.find(k);
-      if (it == ref.dist.end()) {
-        EXPECT_EQ(tree.dist[v], std::numeric_limits<double>::infinity());
-        continue;
-      }
-      EXPECT_EQ(tree.dist[v], it->second) << "vertex " << k;
-      auto pit = ref.parent.find(k);
-      if (pit == ref.parent.end()) {
-        EXPECT_EQ(tree.parent[v], -1);
-      } else {
-        ASSERT_GE(tree.parent[v], 0);
-        EXPECT_EQ(a.keys[static_cast<std::size_t>(tree.parent[v])], pit->second) << "vertex " << k;
-      }
-      // Count the ties the order decided: another neighbour at exactly the same distance.
-      int preds = 0;
-      for (int e = a.start[v]; e < a.start[v + 1]; ++e) {
-        const auto w = static_cast<std::size_t>(a.to[static_cast<std::size_t>(e)]);
-        if (tree.dist[w] + a.len[static_cast<std::size_t>(e)] == tree.dist[v]) ++preds;
-      }
-      ties += preds >= 2 ? 1 : 0;
-    }
+    ties += expectTreeMatchesReference(graph, tree);
   }
   EXPECT_GT(ties, 20u);
+}
+
+TEST(TopoGraphTest, ShortestPathsEqualTheReferenceWhileTheLatticeChanges) {
+  // The same lattice; every cycle a few nodes go (the source's stays) and those of the cycle
+  // before come back. Each tree (asked for twice per cycle, as the planner's scratch buffers
+  // are reused) must equal the reference Dijkstra, parents on ties included.
+  OccupancyGrid g = room(60, 60);
+  ConnectivityOracle o;
+  o.reset(g);
+  std::vector<GvdNode> nodes;
+  for (int y = 6; y <= 54; y += 6) {
+    for (int x = 6; x <= 54; x += 6) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, y, 0.16));
+  }
+  MeanShift ms(smallBandwidth(0.5));
+  ms.compute(nodes, o);
+  TopoGraph graph;
+  graph.rebuild(ms, o);
+  const Point2 source = nodes[40].position;
+  std::mt19937 rng(5);
+  std::vector<int> out;
+  const MapDelta none;
+  std::size_t ties = 0;
+  for (int cycle = 0; cycle < 12; ++cycle) {
+    std::vector<GvdNode> back;
+    for (const int id : out) back.push_back(nodes[static_cast<std::size_t>(id)]);
+    std::vector<int> gone;
+    for (int k = 0; k < 3; ++k) {
+      const int id = static_cast<int>(rng() % nodes.size());
+      if (id != 40 && std::find(out.begin(), out.end(), id) == out.end() &&
+          std::find(gone.begin(), gone.end(), id) == gone.end()) {
+        gone.push_back(id);
+      }
+    }
+    ms.update(back, gone, none, o);
+    graph.update(ms, back, gone, none, o);
+    out = gone;
+    for (int ask = 0; ask < 2; ++ask) {
+      const ShortestPathTree tree = graph.shortestPaths(source, o);
+      ASSERT_TRUE(tree.attached);
+      ties += expectTreeMatchesReference(graph, tree);
+    }
+  }
+  EXPECT_GT(ties, 100u);
 }
 
 // components(), arrays() and the stats follow random incremental sequences (nodes added and

@@ -375,44 +375,69 @@ TEST(TopoGraphTest, IncrementalExplorationMatchesFreeSpaceEveryCycle) {
   }
 }
 
+// An exploration of a random 140 x 60 map for the kept-answer tests: for 16 cycles the known part
+// grows by 8 columns, a wall closes across it at cycle 7 and opens at cycle 10, and the nodes
+// with id % 11 == cycle % 11 go (they come back the next cycle, as all known nodes do); then a
+// quiet phase where short walls come and go and one node goes per cycle.
+struct ChurnExploration {
+  explicit ChurnExploration(unsigned seed)
+      : rng(seed),
+        truth(testing::randomMap(rng, 140, 60, 24, 0)),
+        all(testing::randomNodes(rng, truth, 260, 0.15)),
+        known(truth.width(), truth.height(), truth.resolution()) {}
+  /// The map change of `cycle` (applied to the oracle), with the nodes that come and go.
+  MapDelta next(int cycle, std::vector<GvdNode>& added, std::vector<int>& removed) {
+    const int reveal = 30 + 8 * std::min(cycle, 15);
+    for (int y = 0; y < truth.height(); ++y) {
+      for (int x = 0; x < std::min(reveal, truth.width()); ++x) known(x, y) = truth(x, y);
+    }
+    for (int y = 1; y < truth.height() - 1; ++y) {
+      if (cycle == 7) known(45, y) = CellState::Occupied;  // closes
+      if (cycle == 10) known(45, y) = truth(45, y);        // opens again
+    }
+    if (cycle >= 16 && cycle % 4 != 3) {
+      const int wx = 20 + 9 * (cycle % 11);
+      for (int y = 5 + cycle % 7; y < 30 + cycle % 13; ++y) known(wx, y) = CellState::Occupied;
+    }
+    const MapDelta md = o.update(known, diff(prev, known));
+    prev = known;
+    added.clear();
+    for (const GvdNode& n : all) {
+      if (n.cell.x < reveal - 3 && !held.count(n.id)) added.push_back(n);
+    }
+    removed.clear();
+    for (const int id : held) {
+      if (cycle < 16 ? id % 11 == cycle % 11 && id > 20 : id == 21 + 7 * cycle) removed.push_back(id);
+    }
+    for (const auto& n : added) held.insert(n.id);
+    for (const int id : removed) held.erase(id);
+    return md;
+  }
+  std::mt19937 rng;
+  OccupancyGrid truth;
+  std::vector<GvdNode> all;
+  ConnectivityOracle o;
+  OccupancyGrid known, prev;
+  std::set<int> held;
+};
+
 TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
   // An exploration that adds nodes, removes some on the routes, closes a door across the known
   // part and opens it again: every cycle the same sources (the oldest vertices still there) ask
   // for random targets, and each answer, kept or searched, must equal a fresh tree's bit for bit.
   std::size_t kept_after_change = 0, searched = 0, finite = 0;
   for (const unsigned seed : {21U, 22U, 23U}) {
-    std::mt19937 rng(seed);
-    const OccupancyGrid truth = testing::randomMap(rng, 140, 60, 24, 0);
-    const std::vector<GvdNode> all = testing::randomNodes(rng, truth, 260, 0.15);
-    ConnectivityOracle o;
-    OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
-    OccupancyGrid prev;
+    ChurnExploration ex(seed);
+    std::mt19937& rng = ex.rng;
+    ConnectivityOracle& o = ex.o;
     MeanShift ms;
     TopoGraph graph;
-    std::set<int> held;
+    std::vector<GvdNode> added;
+    std::vector<int> removed;
     for (int cycle = 0; cycle < 16; ++cycle) {
-      const int reveal = 30 + 8 * cycle;
-      for (int y = 0; y < truth.height(); ++y) {
-        for (int x = 0; x < std::min(reveal, truth.width()); ++x) known(x, y) = truth(x, y);
-      }
-      for (int y = 1; y < truth.height() - 1; ++y) {
-        if (cycle == 7) known(45, y) = CellState::Occupied;  // closes
-        if (cycle == 10) known(45, y) = truth(45, y);        // opens again
-      }
-      const MapDelta md = o.update(known, diff(prev, known));
-      prev = known;
-      std::vector<GvdNode> added;
-      for (const GvdNode& n : all) {
-        if (n.cell.x < reveal - 3 && !held.count(n.id)) added.push_back(n);
-      }
-      std::vector<int> removed;
-      for (const int id : held) {
-        if (id % 11 == cycle % 11 && id > 20) removed.push_back(id);
-      }
+      const MapDelta md = ex.next(cycle, added, removed);
       ms.update(added, removed, md, o);
       graph.update(ms, added, removed, md, o);
-      for (const auto& n : added) held.insert(n.id);
-      for (const int id : removed) held.erase(id);
       std::vector<VertexRef> vertices;
       for (const Edge& e : graph.edges()) vertices.push_back(e.a), vertices.push_back(e.b);
       if (vertices.empty()) continue;
@@ -460,49 +485,22 @@ TEST(TopoGraphTest, FollowingTheClustersChangesGivesTheGraphOfLookingAtEveryCent
   // on the routes): the two must hold the same edges, cycle by cycle.
   std::size_t centre_edges = 0;
   for (const unsigned seed : {31U, 32U}) {
-    std::mt19937 rng(seed);
-    const OccupancyGrid truth = testing::randomMap(rng, 140, 60, 24, 0);
-    const std::vector<GvdNode> all = testing::randomNodes(rng, truth, 260, 0.15);
-    ConnectivityOracle o;
-    OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
-    OccupancyGrid prev;
+    ChurnExploration ex(seed);
+    ConnectivityOracle& o = ex.o;
     MeanShift ms, twin;
     TopoGraph a, b;
-    std::set<int> held;
     const MapDelta none;
-    // 16 cycles of exploration, then 24 quiet ones: a short wall across the map now and then,
-    // and one node removed (it comes back the next cycle).
+    std::vector<GvdNode> added;
+    std::vector<int> removed;
+    // 16 cycles of exploration, then 24 quiet ones.
     for (int cycle = 0; cycle < 40; ++cycle) {
-      const int reveal = 30 + 8 * std::min(cycle, 15);
-      for (int y = 0; y < truth.height(); ++y) {
-        for (int x = 0; x < std::min(reveal, truth.width()); ++x) known(x, y) = truth(x, y);
-      }
-      for (int y = 1; y < truth.height() - 1; ++y) {
-        if (cycle == 7) known(45, y) = CellState::Occupied;
-        if (cycle == 10) known(45, y) = truth(45, y);
-      }
-      if (cycle >= 16 && cycle % 4 != 3) {
-        const int wx = 20 + 9 * (cycle % 11);
-        for (int y = 5 + cycle % 7; y < 30 + cycle % 13; ++y) known(wx, y) = CellState::Occupied;
-      }
-      const MapDelta md = o.update(known, diff(prev, known));
-      prev = known;
-      std::vector<GvdNode> added;
-      for (const GvdNode& n : all) {
-        if (n.cell.x < reveal - 3 && !held.count(n.id)) added.push_back(n);
-      }
-      std::vector<int> removed;
-      for (const int id : held) {
-        if (cycle < 16 ? id % 11 == cycle % 11 && id > 20 : id == 21 + 7 * cycle) removed.push_back(id);
-      }
+      const MapDelta md = ex.next(cycle, added, removed);
       ms.update(added, removed, md, o);
       twin.update({}, {}, none, o);
       twin.update(added, removed, md, o);
       ASSERT_EQ(ms.labels(), twin.labels()) << "cycle " << cycle;
       a.update(ms, added, removed, md, o);
       b.update(twin, added, removed, md, o);
-      for (const auto& n : added) held.insert(n.id);
-      for (const int id : removed) held.erase(id);
       const std::vector<Edge> ea = a.edges(), eb = b.edges();
       ASSERT_EQ(ea.size(), eb.size()) << "seed " << seed << " cycle " << cycle;
       for (std::size_t i = 0; i < ea.size(); ++i) {

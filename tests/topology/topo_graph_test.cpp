@@ -588,20 +588,29 @@ std::size_t expectTreeMatchesReference(const TopoGraph& graph, const ShortestPat
   return ties;
 }
 
-TEST(TopoGraphTest, ShortestPathsParentsFollowTheDistanceKeyOrderOnTies) {
-  // A lattice of equal disks in an open room: many equal-length edges, so many vertices have
-  // several predecessors at exactly the same distance and the parent is decided by the order.
-  OccupancyGrid g = room(60, 60);
-  ConnectivityOracle o;
-  o.reset(g);
-  std::vector<GvdNode> nodes;
-  for (int y = 6; y <= 54; y += 6) {
-    for (int x = 6; x <= 54; x += 6) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, y, 0.16));
+// A lattice of equal disks in an open room: many equal-length edges, so many vertices have
+// several predecessors at exactly the same distance and the parent is decided by the order.
+struct Lattice {
+  Lattice() : g(room(60, 60)), ms(smallBandwidth(0.5)) {
+    o.reset(g);
+    for (int y = 6; y <= 54; y += 6) {
+      for (int x = 6; x <= 54; x += 6) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, y, 0.16));
+    }
+    ms.compute(nodes, o);
+    graph.rebuild(ms, o);
   }
-  MeanShift ms(smallBandwidth(0.5));
-  ms.compute(nodes, o);
+  OccupancyGrid g;
+  ConnectivityOracle o;
+  std::vector<GvdNode> nodes;
+  MeanShift ms;
   TopoGraph graph;
-  graph.rebuild(ms, o);
+};
+
+TEST(TopoGraphTest, ShortestPathsParentsFollowTheDistanceKeyOrderOnTies) {
+  Lattice lat;
+  ConnectivityOracle& o = lat.o;
+  const std::vector<GvdNode>& nodes = lat.nodes;
+  TopoGraph& graph = lat.graph;
   std::size_t ties = 0;
   for (int s = 0; s < static_cast<int>(nodes.size()); s += 7) {
     const ShortestPathTree tree = graph.shortestPaths(nodes[static_cast<std::size_t>(s)].position, o);
@@ -615,17 +624,11 @@ TEST(TopoGraphTest, ShortestPathsEqualTheReferenceWhileTheLatticeChanges) {
   // The same lattice; every cycle a few nodes go (the source's stays) and those of the cycle
   // before come back. Each tree (asked for twice per cycle, as the planner's scratch buffers
   // are reused) must equal the reference Dijkstra, parents on ties included.
-  OccupancyGrid g = room(60, 60);
-  ConnectivityOracle o;
-  o.reset(g);
-  std::vector<GvdNode> nodes;
-  for (int y = 6; y <= 54; y += 6) {
-    for (int x = 6; x <= 54; x += 6) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, y, 0.16));
-  }
-  MeanShift ms(smallBandwidth(0.5));
-  ms.compute(nodes, o);
-  TopoGraph graph;
-  graph.rebuild(ms, o);
+  Lattice lat;
+  ConnectivityOracle& o = lat.o;
+  const std::vector<GvdNode>& nodes = lat.nodes;
+  MeanShift& ms = lat.ms;
+  TopoGraph& graph = lat.graph;
   const Point2 source = nodes[40].position;
   std::mt19937 rng(5);
   std::vector<int> out;

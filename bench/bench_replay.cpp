@@ -126,12 +126,57 @@ planner::GvdtgParams plannerParams(const std::string& config, double radius) {
   return p;
 }
 
+// The plots' shared pieces: the frame (900 x 520, plot area), running medians, x ticks, and the
+// title with both axis labels.
+struct PlotFrame {
+  static constexpr int W = 900, H = 520, L = 70, R = 20, T = 40, B = 55;
+  cv::Mat img{H, W, CV_8UC3, cv::Scalar(255, 255, 255)};
+  cv::Rect area{L, T, W - L - R, H - T - B};
+};
+
+// The median of get(row) over the window of rows i - half .. i + half (clipped), for every i.
+template <class Get>
+std::vector<double> runningMedians(const std::vector<Row>& rows, std::size_t half, Get get) {
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::vector<double> w;
+    for (std::size_t j = i >= half ? i - half : 0; j < std::min(rows.size(), i + half + 1); ++j) w.push_back(get(rows[j]));
+    out.push_back(stats(w).median);
+  }
+  return out;
+}
+
+// Explored-area ticks along the bottom edge; px(x) is the point of area x on that edge.
+template <class Px>
+void drawAreaTicks(cv::Mat& img, double xmax, Px px) {
+  const double xstep = xmax > 4000 ? 1000 : xmax > 400 ? 100 : 50;
+  for (double x = 0; x <= xmax; x += xstep) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+    cv::putText(img, buf, px(x) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+}
+
+void finishPlot(PlotFrame& f, const std::string& title, const std::string& ylabel, const std::string& path) {
+  const cv::Scalar black(0, 0, 0);
+  cv::rectangle(f.img, f.area, black, 1);
+  cv::putText(f.img, title, {PlotFrame::L, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.55, black, 1, cv::LINE_AA);
+  cv::putText(f.img, "explored free area (m^2)", {PlotFrame::L + f.area.width / 2 - 90, PlotFrame::H - 12},
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
+  cv::Mat ylab(20, 240, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::putText(ylab, ylabel, {2, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
+  cv::rotate(ylab, ylab, cv::ROTATE_90_COUNTERCLOCKWISE);
+  ylab.copyTo(f.img(cv::Rect(4, PlotFrame::T + f.area.height / 2 - 120, 20, 240)));
+  cv::imwrite(path, f.img);
+}
+
 // Cycle time against explored area: every incremental cycle (grey), its running median over 51
 // cycles (black), full recomputation (red) and explore-lite BFS (blue) on the sampled cycles. Log y.
 void plot(const std::vector<Row>& rows, const std::string& title, const std::string& path) {
-  const int W = 900, H = 520, L = 70, R = 20, T = 40, B = 55;
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  const cv::Rect area(L, T, W - L - R, H - T - B);
+  PlotFrame f;
+  cv::Mat& img = f.img;
+  const cv::Rect& area = f.area;
   double xmax = 1.0, ymin = 0.1, ymax = 10.0;
   for (const Row& r : rows) {
     xmax = std::max(xmax, r.explored_m2);
@@ -149,33 +194,18 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
     std::snprintf(buf, sizeof buf, y < 1 ? "%.1f" : "%.0f", y);
     cv::putText(img, buf, px(0, y) + cv::Point(-48, 5), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
   }
-  const double xstep = xmax > 4000 ? 1000 : xmax > 400 ? 100 : 50;
-  for (double x = 0; x <= xmax; x += xstep) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.0f", x);
-    cv::putText(img, buf, px(x, ymin) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
-  }
+  drawAreaTicks(img, xmax, [&](double x) { return px(x, ymin); });
   for (const Row& r : rows) cv::circle(img, px(r.explored_m2, r.inc_ms), 1, grey, cv::FILLED);
+  const std::vector<double> running = runningMedians(rows, 25, [](const Row& r) { return r.inc_ms; });
   std::vector<cv::Point> med;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    std::vector<double> w;
-    for (std::size_t j = i >= 25 ? i - 25 : 0; j < std::min(rows.size(), i + 26); ++j) w.push_back(rows[j].inc_ms);
-    med.push_back(px(rows[i].explored_m2, stats(w).median));
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i) med.push_back(px(rows[i].explored_m2, running[i]));
   cv::polylines(img, med, false, black, 2, cv::LINE_AA);
   for (const Row& r : rows) {
     if (r.full_ms >= 0) cv::drawMarker(img, px(r.explored_m2, r.full_ms), red, cv::MARKER_SQUARE, 8, 2);
     if (r.bfs_ms >= 0) cv::drawMarker(img, px(r.explored_m2, r.bfs_ms), blue, cv::MARKER_TRIANGLE_UP, 9, 2);
   }
-  cv::rectangle(img, area, black, 1);
-  cv::putText(img, title, {L, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.55, black, 1, cv::LINE_AA);
-  cv::putText(img, "explored free area (m^2)", {L + area.width / 2 - 90, H - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
-  cv::Mat ylab(20, 200, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::putText(ylab, "planning cycle (ms, log)", {2, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
-  cv::rotate(ylab, ylab, cv::ROTATE_90_COUNTERCLOCKWISE);
-  ylab.copyTo(img(cv::Rect(4, T + area.height / 2 - 100, 20, 200)));
   // Legend.
-  int ly = T + 15;
+  int ly = PlotFrame::T + 15;
   auto legend = [&](const char* text, const cv::Scalar& c, int kind) {
     const cv::Point p(area.x + 15, ly);
     if (kind == 0) cv::line(img, p + cv::Point(-8, 0), p + cv::Point(8, 0), c, 2);
@@ -189,15 +219,15 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
   legend("  running median (51 cycles)", black, 0);
   legend("full recomputation (fresh planner)", red, 2);
   legend("explore-lite full-map frontier BFS", blue, 3);
-  cv::imwrite(path, img);
+  finishPlot(f, title, "planning cycle (ms, log)", path);
 }
 
 // Per-stage running medians (101 cycles) against explored area, linear y: where a cycle's time
 // goes as the map grows.
 void plotStages(const std::vector<Row>& rows, const std::string& title, const std::string& path) {
-  const int W = 900, H = 520, L = 70, R = 20, T = 40, B = 55;
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  const cv::Rect area(L, T, W - L - R, H - T - B);
+  PlotFrame f;
+  cv::Mat& img = f.img;
+  const cv::Rect& area = f.area;
   struct Series {
     const char* name;
     cv::Scalar colour;
@@ -214,12 +244,8 @@ void plotStages(const std::vector<Row>& rows, const std::string& title, const st
   };
   double xmax = 1.0, ymax = 0.5;
   for (Series& s : series) {
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      std::vector<double> w;
-      for (std::size_t j = i >= 50 ? i - 50 : 0; j < std::min(rows.size(), i + 51); ++j) w.push_back(s.get(rows[j]));
-      s.med.push_back(stats(w).median);
-      ymax = std::max(ymax, s.med.back());
-    }
+    s.med = runningMedians(rows, 50, s.get);
+    for (const double m : s.med) ymax = std::max(ymax, m);
   }
   for (const Row& r : rows) xmax = std::max(xmax, r.explored_m2);
   ymax = std::ceil(ymax * 1.25);
@@ -233,13 +259,8 @@ void plotStages(const std::vector<Row>& rows, const std::string& title, const st
     std::snprintf(buf, sizeof buf, "%.0f", y);
     cv::putText(img, buf, px(0, y) + cv::Point(-30, 5), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
   }
-  const double xstep = xmax > 4000 ? 1000 : xmax > 400 ? 100 : 50;
-  for (double x = 0; x <= xmax; x += xstep) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.0f", x);
-    cv::putText(img, buf, px(x, 0) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
-  }
-  int ly = T + 15;
+  drawAreaTicks(img, xmax, [&](double x) { return px(x, 0.0); });
+  int ly = PlotFrame::T + 15;
   for (const Series& s : series) {
     std::vector<cv::Point> line;
     for (std::size_t i = 0; i < rows.size(); ++i) line.push_back(px(rows[i].explored_m2, s.med[i]));
@@ -249,14 +270,7 @@ void plotStages(const std::vector<Row>& rows, const std::string& title, const st
     cv::putText(img, s.name, p + cv::Point(14, 5), cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
     ly += 18;
   }
-  cv::rectangle(img, area, black, 1);
-  cv::putText(img, title, {L, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.55, black, 1, cv::LINE_AA);
-  cv::putText(img, "explored free area (m^2)", {L + area.width / 2 - 90, H - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
-  cv::Mat ylab(20, 240, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::putText(ylab, "running median, 101 cycles (ms)", {2, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
-  cv::rotate(ylab, ylab, cv::ROTATE_90_COUNTERCLOCKWISE);
-  ylab.copyTo(img(cv::Rect(4, T + area.height / 2 - 120, 20, 240)));
-  cv::imwrite(path, img);
+  finishPlot(f, title, "running median, 101 cycles (ms)", path);
 }
 
 }  // namespace

@@ -67,6 +67,7 @@ viewpoint:
   minor_gain_m2: 4  # > 0: stand points seeing less Unknown than this are pockets, deferred [m2]
   minor_range_m: 3.5  # ray length of that visibility count [m]
   minor_grab_m: 1  # a pocket this close to the robot is not deferred [m]
+  route_pockets: false  # also cost the routes of deferred pockets (the same choice; for checks)
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.5  # switch only when cheaper by this fraction
   same_target_m: 0.6  # a candidate this close continues the current target [m]

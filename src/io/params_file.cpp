@@ -93,6 +93,7 @@ void bind(V& v, planner::ViewpointParams& p) {
   v.field("minor_gain_m2", p.minor_gain_m2, "> 0: stand points seeing less Unknown than this are pockets, deferred [m2]");
   v.field("minor_range_m", p.minor_range_m, "ray length of that visibility count [m]");
   v.field("minor_grab_m", p.minor_grab_m, "a pocket this close to the robot is not deferred [m]");
+  v.field("route_pockets", p.route_pockets, "also cost the routes of deferred pockets (the same choice; for checks)");
   v.field("switching", p.switching, "re-evaluate and switch targets every tick");
   v.field("switch_margin", p.switch_margin, "switch only when cheaper by this fraction");
   v.field("same_target_m", p.same_target_m, "a candidate this close continues the current target [m]");

@@ -985,6 +985,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   std::vector<Scored> scored;
   std::vector<Point2> unreachable;
   int skipped_visited = 0;
+  int skipped_pockets = 0;
   Point2 src;
   topology::ShortestPathTree tree;
   std::optional<RouteMemo> routes;  // of `tree`
@@ -1050,6 +1051,18 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       sc.cost.theta_t = headingChange(robot, sum.heading.value_or(sum.last));
       return sc;
     };
+    // Every frontier node, then every uncovered grid frontier: where the robot would stand and
+    // whether it is a pocket.
+    struct Candidate {
+      Point2 stand;
+      int node_id;
+      const GvdNode* node;
+      Point2 where;  // reported when unreachable
+      bool pocket;
+      std::optional<Scored> scored;
+      bool tried;  // costed, or without a stand point
+    };
+    std::vector<Candidate> candidates;
     for (const int id : frontier_ids) {
       const GvdNode* n = sampler_.node(id);
       if (!n) continue;
@@ -1060,15 +1073,11 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       // A frontier node's centre often lies within the robot's clearance of the unknown it
       // touches; the robot then aims at the nearest cell of the disk it can stand on.
       const std::optional<Point2> stand = standPoint(*n);
-      std::optional<Scored> sc = stand ? costed(*stand, id) : std::nullopt;
-      if (!sc) {
-        unreachable.push_back(n->position);
-        continue;
+      if (stand) {
+        candidates.push_back({*stand, id, n, n->position, isPocket(robot, *stand, n), std::nullopt, false});
+      } else {
+        candidates.push_back({n->position, id, n, n->position, false, std::nullopt, true});  // unreachable
       }
-      if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = targetGain(*stand, n);
-      evaluateCost(sc->cost, params_.viewpoint);
-      sc->pocket = isPocket(robot, *stand, n);
-      scored.push_back(std::move(*sc));
     }
     if (params_.explorer.uncovered_frontiers) {
       for (const Point2 stand : uncoveredFrontierStands(frontier_ids)) {
@@ -1076,15 +1085,51 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
           ++skipped_visited;
           continue;
         }
-        std::optional<Scored> sc = costed(stand, -1);
-        if (!sc) {
-          unreachable.push_back(stand);
-          continue;
-        }
-        if (params_.viewpoint.gain_weight > 0.0) sc->cost.unknown_m2 = targetGain(stand, nullptr);
-        evaluateCost(sc->cost, params_.viewpoint);
-        sc->pocket = isPocket(robot, stand, nullptr);
-        scored.push_back(std::move(*sc));
+        candidates.push_back({stand, -1, nullptr, stand, isPocket(robot, stand, nullptr), std::nullopt, false});
+      }
+    }
+    auto cost = [&](Candidate& c) {
+      if (c.tried) return;
+      c.tried = true;
+      c.scored = costed(c.stand, c.node_id);
+      if (!c.scored) return;
+      if (params_.viewpoint.gain_weight > 0.0) c.scored->cost.unknown_m2 = targetGain(c.stand, c.node);
+      evaluateCost(c.scored->cost, params_.viewpoint);
+      c.scored->pocket = c.pocket;
+    };
+    auto eligible = [&](const Candidate& c) { return c.scored && !selector_.isBlacklisted(c.stand); };
+    // Deferred pockets need no route. They stay out of the tour and rank behind every other
+    // candidate (the penalty below), and only the switching test reads a pocket's cost, when
+    // it continues the current target. So the others and the pockets near the current target
+    // are costed first. If no pocket among them is eligible and six others are (the choice and
+    // its five runners-up), the pockets are costed only until one is eligible: the deferral
+    // holds, and the choice, its runners-up and the tour are those of costing them all.
+    const std::optional<Point2> current = selector_.current();
+    bool continuing_pocket = false;
+    std::size_t others = 0;
+    for (Candidate& c : candidates) {
+      const bool near_current = current && distance(c.stand, *current) < params_.viewpoint.same_target_m;
+      if (c.pocket && !near_current) continue;
+      cost(c);
+      if (eligible(c) && c.pocket) continuing_pocket = true;
+      if (eligible(c) && !c.pocket) ++others;
+    }
+    const bool skip = !params_.viewpoint.route_pockets && !continuing_pocket && others >= 6;
+    bool deferral_shown = false;
+    for (Candidate& c : candidates) {
+      if (skip && deferral_shown) {
+        if (!c.tried) ++skipped_pockets;
+        continue;
+      }
+      cost(c);
+      deferral_shown = deferral_shown || (c.pocket && eligible(c));
+    }
+    for (Candidate& c : candidates) {
+      if (!c.tried) continue;
+      if (c.scored) {
+        scored.push_back(std::move(*c.scored));
+      } else {
+        unreachable.push_back(c.where);
       }
     }
   } else if (!frontier_ids.empty()) {
@@ -1126,7 +1171,8 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   if (pick && params_.viewpoint.tour && *pick < tour_orders_.size()) last_tour_ = tour_orders_[*pick];
   const std::string tally = " [" + std::to_string(frontier_ids.size()) + " GVD frontiers: " +
                             std::to_string(scored.size()) + " costed, " + std::to_string(unreachable.size()) +
-                            " unreachable, " + std::to_string(skipped_visited) + " visited]";
+                            " unreachable, " + std::to_string(skipped_visited) + " visited" +
+                            (skipped_pockets > 0 ? ", " + std::to_string(skipped_pockets) + " deferred pockets not costed]" : "]");
   if (!pick) {
     last_path_.clear();
     if (auto fb = gridFallback(robot)) {
@@ -1163,7 +1209,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   plan.debug.chosen = scored[*pick].cost;
   std::vector<std::size_t> order(scored.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a].total < costs[b].total; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a].total < costs[b].total; });
   for (const std::size_t i : order) {
     if (i != *pick && plan.debug.runners_up.size() < 5) plan.debug.runners_up.push_back(costs[i]);
   }

@@ -59,6 +59,10 @@ struct ViewpointParams {
   double minor_gain_m2 = 4.0;
   double minor_range_m = 3.5;       ///< ray length of that visibility count (+ r_max for an open-space frontier node) [m], > 0
   double minor_grab_m = 1.0;        ///< a pocket this close to the robot (straight) counts as usual [m], >= 0
+  /// Also cost the graph routes of deferred pockets. Off (the default) they are costed only
+  /// while they can matter: the choice is the same either way (GvdtgPlanner::selectTarget()),
+  /// only the reason's counts differ. On: for checks and debugging.
+  bool route_pockets = false;
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
   double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]

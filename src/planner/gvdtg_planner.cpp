@@ -177,6 +177,7 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
   t = Clock::now();
   const MapDelta mask_delta = oracle_.update(work, work_delta);
   dropEscapeCache(work, work_delta, mask_delta);
+  dropStandCache(mask_delta);
   timings_.connectivity_ms = msSince(t);
 
   t = Clock::now();
@@ -280,6 +281,17 @@ void GvdtgPlanner::dropEscapeCache(const OccupancyGrid& work, const MapDelta& wo
     const CellIndex c = work.cellOf(entry.first);
     const CellRect window{c.x - r, c.y - r, c.x + r + 1, c.y + r + 1};
     return !window.intersected(work_delta.bbox).empty() || !window.intersected(mask_delta.bbox).empty();
+  });
+}
+
+void GvdtgPlanner::dropStandCache(const MapDelta& mask_delta) {
+  if (mask_delta.full_reset || stand_cache_.size() > 200000) {
+    stand_cache_.clear();
+    return;
+  }
+  std::erase_if(stand_cache_, [&](const auto& entry) {
+    const StandEntry& e = entry.second;
+    return e.used < cycle_ - 1 || !e.box.intersected(mask_delta.bbox).empty();
   });
 }
 
@@ -497,10 +509,20 @@ bool GvdtgPlanner::isPocket(const Pose2& robot, Point2 stand, const GvdNode* n) 
          visibleUnknown(stand, minorCap(), range) < vp.minor_gain_m2;
 }
 
-std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n) const {
-  if (oracle_.passable(n.position)) return n.position;
+std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n, bool cached) const {
   const OccupancyGrid& work = workingMap();
   const int r = static_cast<int>(std::ceil(std::min(n.radius_m, 1.5) / work.resolution()));
+  if (cached) {
+    const auto [it, fresh] = stand_cache_.try_emplace(n.id);
+    it->second.used = cycle_;
+    if (fresh) {
+      const CellIndex c = work.worldToCell(n.position);
+      it->second.box = CellRect{c.x, c.y, c.x + 1, c.y + 1}.united(CellRect{n.cell.x - r, n.cell.y - r, n.cell.x + r + 1, n.cell.y + r + 1});
+      it->second.stand = standPoint(n, false);
+    }
+    return it->second.stand;
+  }
+  if (oracle_.passable(n.position)) return n.position;
   // The nearest passable cell of the disk, the first in row-major order among equally near
   // ones: the disk's offsets sorted by (distance, dy, dx), tried until one is passable.
   if (static_cast<std::size_t>(r) >= stand_offsets_.size()) stand_offsets_.resize(static_cast<std::size_t>(r) + 1);
@@ -1072,7 +1094,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       }
       // A frontier node's centre often lies within the robot's clearance of the unknown it
       // touches; the robot then aims at the nearest cell of the disk it can stand on.
-      const std::optional<Point2> stand = standPoint(*n);
+      const std::optional<Point2> stand = standPoint(*n, true);
       if (stand) {
         candidates.push_back({*stand, id, n, n->position, isPocket(robot, *stand, n), std::nullopt, false});
       } else {

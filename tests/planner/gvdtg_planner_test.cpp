@@ -456,7 +456,8 @@ OccupancyGrid boxWorld(std::mt19937& rng, int w, int h, int boxes, int max_side)
 // nearestNodes() keeps its answers between plan() calls; after every call each frontier's answer
 // must equal the index's own 12-NN answer now, while the map is revealed around a moving robot
 // and random patches flicker (nodes are added and removed near and far from the stand points).
-TEST(GvdtgPlannerTest, KeptNearestNodesEqualTheIndexAnswer) {
+// The stand points and nearest nodes kept between cycles equal fresh answers after every plan().
+TEST(GvdtgPlannerTest, KeptStandPointsAndNearestNodesEqualFreshAnswers) {
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     std::mt19937 rng(seed);
     const OccupancyGrid truth = boxWorld(rng, 200, 160, 40, 9);
@@ -483,6 +484,7 @@ TEST(GvdtgPlannerTest, KeptNearestNodesEqualTheIndexAnswer) {
         const GvdNode* n = planner.sampler().node(id);
         ASSERT_NE(n, nullptr);
         const std::optional<Point2> stand = planner.standPoint(*n);
+        ASSERT_EQ(planner.standPoint(*n, true), stand) << "seed " << seed << " cycle " << cycle << " node " << id;
         if (!stand) continue;
         std::vector<topology::Neighbour> fresh;
         planner.clusters().index().kNearest(*stand, 12, fresh);

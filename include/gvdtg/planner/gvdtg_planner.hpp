@@ -95,8 +95,9 @@ class GvdtgPlanner : public ExplorationPlanner {
   double visibleUnknown(Point2 stand) const;
   /// Where the robot aims for a frontier node: its centre, or the nearest cell (centre) of its
   /// disk, up to 1.5 m, that the oracle finds passable, the first in row-major order among
-  /// equally near ones; nullopt if none.
-  std::optional<Point2> standPoint(const GvdNode& n) const;
+  /// equally near ones; nullopt if none. `cached` (for the sampler's own nodes): the answer kept
+  /// by node id while the mask keeps every cell of the node's disk (the same answer).
+  std::optional<Point2> standPoint(const GvdNode& n, bool cached = false) const;
   /// Stand points of the grid frontier groups no disk of the GVD frontier nodes `frontier_ids`
   /// (ascending) covers (explorer.uncovered_frontiers), one per group, in group order. `cached`:
   /// reuse the verdicts of groups that did not change (the same answer; false recomputes all).
@@ -111,6 +112,17 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::optional<Plan> gridFallback(const Pose2& robot);
   std::vector<Point2> refinePath(std::vector<Point2> path);
   mutable std::vector<std::vector<CellIndex>> stand_offsets_;  // standPoint()'s disks by radius, nearest first
+  /// standPoint()'s kept answers by node id: a node never changes under its id, and the answer
+  /// reads the mask inside `box` only (dropStandCache()).
+  struct StandEntry {
+    std::optional<Point2> stand;
+    CellRect box;
+    int used = 0;  // cycle_ of the last call
+  };
+  mutable std::unordered_map<int, StandEntry> stand_cache_;
+  /// Drops the kept stand points whose box a mask change reaches, and those not asked for
+  /// last cycle (their node left the frontiers or the map).
+  void dropStandCache(const MapDelta& mask_delta);
   /// Unknown area [m²] of frontierMap() within `radius_m` of `centre`.
   double unknownArea(CellIndex centre, double radius_m) const;
   /// The gain term's A_u of a target: unknown area within gain_radius_m of its stand point, or,

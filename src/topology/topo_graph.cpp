@@ -81,6 +81,10 @@ void TopoGraph::addVertex(std::uint32_t k, Point2 p, CellIndex c) {
   s.live = true;
   s.nbrs.clear();
   ++vertex_count_;
+  if (one_component_) {
+    join_added_.push_back(k);
+    join_log_full_ = join_log_full_ || join_added_.size() > 4096;
+  }
   vertex_order_.insert(k);
   vertex_index_.insert(static_cast<int>(k), p);
 }
@@ -157,6 +161,10 @@ void TopoGraph::removeEdge(std::uint32_t a, std::uint32_t b) {
   const auto it = edges_.find(pairKey(a, b));
   if (it == edges_.end()) return;
   logEdgeChange(a, b, it->second.length_m, std::numeric_limits<double>::quiet_NaN());
+  if (one_component_) {
+    join_removed_.emplace_back(a, b);
+    join_log_full_ = join_log_full_ || join_removed_.size() > 4096;
+  }
   const std::uint32_t slot = it->second.box_slot;
   edges_.erase(it);
   if (slot + 1 != edge_boxes_.size()) {
@@ -193,7 +201,7 @@ void TopoGraph::linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& o
     for (const std::uint32_t o : nbrs) removeEdge(k, o);
     return;
   }
-  stranded_.erase(id);
+  if (stranded_.erase(id) > 0 && one_component_) join_added_.push_back(k);  // joinable again: as if new
   std::vector<Neighbour> nb;
   // kTouchEps absorbs rounding for disks that touch exactly.
   constexpr double kTouchEps = 1e-9;
@@ -315,11 +323,95 @@ void TopoGraph::syncCentres(const MeanShift& clusters, ConnectivityOracle& oracl
   }
 }
 
+bool TopoGraph::stillOneComponent() {
+  // At the last call every joinable vertex ("old") was in one component; a stranded vertex is
+  // isolated and never joinable. An old vertex's path to another, if it used a removed edge or
+  // vertex, reaches first a surviving end of a removed edge, a joinable one. So the joinable
+  // vertices are still in one component when those ends are joined to one another and every
+  // added (or no longer stranded) joinable vertex to an old one or to those ends: each is shown
+  // by a search over few vertices.
+  if (!one_component_ || join_log_full_ || vertex_count_ == 0) return false;
+  auto joinable = [&](std::uint32_t k) {
+    const VertexRef r = refOf(k);
+    return r.type == VertexType::Topo || !stranded_.count(r.id);
+  };
+  constexpr std::size_t kMaxVisited = 512;
+  for (auto* m : {&join_added_mark_, &join_proven_mark_, &join_visit_mark_}) {
+    if (m->size() < slots_.size()) m->resize(slots_.size(), 0);
+  }
+  if (join_stamp_ > std::numeric_limits<std::uint32_t>::max() - 8) {
+    for (auto* m : {&join_added_mark_, &join_proven_mark_, &join_visit_mark_}) std::fill(m->begin(), m->end(), 0);
+    join_stamp_ = 0;
+  }
+  const std::uint32_t added = ++join_stamp_;
+  const std::uint32_t proven = ++join_stamp_;
+  for (const std::uint32_t k : join_added_) {
+    if (isVertex(k)) join_added_mark_[k] = added;
+  }
+  // A search from `from` until `done(v)` for a visited v; its vertices are then proven joined.
+  auto search = [&](std::uint32_t from, auto&& done) {
+    const std::uint32_t visit = ++join_stamp_;
+    join_queue_.assign(1, from);
+    join_visit_mark_[from] = visit;
+    for (std::size_t i = 0; i < join_queue_.size(); ++i) {
+      const std::uint32_t v = join_queue_[i];
+      if (done(v)) {
+        for (const std::uint32_t q : join_queue_) join_proven_mark_[q] = proven;
+        return true;
+      }
+      if (join_queue_.size() > kMaxVisited) return false;
+      for (const Nbr& w : slots_[v].nbrs) {
+        if (join_visit_mark_[w.key] != visit) {
+          join_visit_mark_[w.key] = visit;
+          join_queue_.push_back(w.key);
+        }
+      }
+    }
+    return false;
+  };
+  bool first = true;
+  for (const auto& [a, b] : join_removed_) {
+    for (const std::uint32_t e : {a, b}) {
+      if (!isVertex(e) || !joinable(e) || join_proven_mark_[e] == proven) continue;
+      if (first) {
+        join_proven_mark_[e] = proven;
+        first = false;
+        continue;
+      }
+      if (!search(e, [&](std::uint32_t v) { return join_proven_mark_[v] == proven; })) return false;
+    }
+  }
+  for (const std::uint32_t k : join_added_) {
+    if (!isVertex(k) || !joinable(k) || join_proven_mark_[k] == proven) continue;
+    if (!search(k, [&](std::uint32_t v) { return join_proven_mark_[v] == proven || join_added_mark_[v] != added; })) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& oracle) {
   auto joinable = [&](std::uint32_t k) {
     const VertexRef r = refOf(k);
     return r.type == VertexType::Topo || !stranded_.count(r.id);
   };
+  // The joinable vertices still in one component: the flood below would find it and stop with
+  // one counted component (none when no vertex is joinable).
+  const bool still = stillOneComponent();
+  one_component_ = false;
+  join_log_full_ = false;
+  join_removed_.clear();
+  join_added_.clear();
+  if (still) {
+    stats_.components = 0;
+    for (std::size_t w = 0; w < live_bits_.size() && stats_.components == 0; ++w) {
+      for (std::uint64_t b = live_bits_[w]; b != 0 && stats_.components == 0; b &= b - 1) {
+        if (joinable(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(b))))) stats_.components = 1;
+      }
+    }
+    one_component_ = true;
+    return;
+  }
   // Components by a flood over the adjacency. `size` counts every vertex of a component,
   // `members` its joinable vertices, ascending. A join merges two components the way the
   // union-find this replaced did (union by size): the larger survives, the one joined from (x)
@@ -329,6 +421,7 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
     std::size_t size = 0;
     bool separated = false;
   };
+  stats_.components_flooded = true;
   std::vector<Comp> comps;
   std::vector<int> comp(slots_.size(), -1);  // by vertex key
   {
@@ -482,12 +575,17 @@ void TopoGraph::joinComponents(const MeanShift& clusters, ConnectivityOracle& or
     }
     if (!joined) comps[static_cast<std::size_t>(best)].separated = true;
   }
+  one_component_ = stats_.components <= 1;
 }
 
 const GraphStats& TopoGraph::rebuild(const MeanShift& clusters, ConnectivityOracle& oracle) {
   kept_.clear();  // vertex keys start over: no kept search applies
   edge_log_.clear();
   removed_log_.clear();
+  one_component_ = false;  // nor does the last component check
+  join_log_full_ = false;
+  join_removed_.clear();
+  join_added_.clear();
   slots_.clear();
   live_bits_.clear();
   vertex_count_ = 0;

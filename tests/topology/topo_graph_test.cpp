@@ -421,6 +421,62 @@ struct ChurnExploration {
   std::set<int> held;
 };
 
+TEST(TopoGraphTest, ComponentsAreFloodedUnlessTheGraphIsStillOneComponent) {
+  // The exploration that adds and removes nodes and closes a door: whenever an update skips the
+  // component flood (local searches showed the joinable vertices still form one component), a
+  // flood over the whole graph must reach every joinable vertex (all but the GVD nodes on a
+  // blocked cell, which stay isolated) from any one of them.
+  std::size_t skipped = 0, flooded = 0;
+  for (const unsigned seed : {21U, 22U, 23U, 24U}) {
+    ChurnExploration ex(seed);
+    MeanShift ms;
+    TopoGraph graph;
+    std::vector<GvdNode> added;
+    std::vector<int> removed;
+    for (int cycle = 0; cycle < 30; ++cycle) {
+      const MapDelta md = ex.next(cycle, added, removed);
+      ms.update(added, removed, md, ex.o);
+      graph.update(ms, added, removed, md, ex.o);
+      if (graph.stats().components_flooded) {
+        ++flooded;
+        continue;
+      }
+      ++skipped;
+      const std::shared_ptr<const GraphArrays> g = graph.arrays();
+      auto joinable = [&](std::size_t v) {
+        const VertexRef r = TopoGraph::refOf(g->keys[v]);
+        const GvdNode* n = r.type == VertexType::Gvd ? ms.node(r.id) : nullptr;
+        return r.type == VertexType::Topo || (n != nullptr && ex.o.passable(n->cell));
+      };
+      std::size_t start = 0, want = 0;
+      for (std::size_t v = g->keys.size(); v-- > 0;) {
+        if (joinable(v)) start = v, ++want;
+      }
+      ASSERT_GT(want, 0u);
+      std::vector<char> seen(g->keys.size(), 0);
+      std::vector<int> stack{static_cast<int>(start)};
+      seen[start] = 1;
+      std::size_t reached = 1;
+      while (!stack.empty()) {
+        const int v = stack.back();
+        stack.pop_back();
+        for (int e = g->start[static_cast<std::size_t>(v)]; e < g->start[static_cast<std::size_t>(v) + 1]; ++e) {
+          const auto w = static_cast<std::size_t>(g->to[static_cast<std::size_t>(e)]);
+          if (seen[w] == 0) {
+            seen[w] = 1;
+            reached += joinable(w) ? 1 : 0;
+            stack.push_back(static_cast<int>(w));
+          }
+        }
+      }
+      ASSERT_EQ(reached, want) << "seed " << seed << " cycle " << cycle;
+      EXPECT_EQ(graph.stats().components, 1u);
+    }
+  }
+  EXPECT_GT(skipped, 10u);  // the shortcut is taken...
+  EXPECT_GT(flooded, 8u);   // ... and so is the flood
+}
+
 TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
   // An exploration that adds nodes, removes some on the routes, closes a door across the known
   // part and opens it again: every cycle the same sources (the oldest vertices still there) ask

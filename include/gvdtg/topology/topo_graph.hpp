@@ -95,6 +95,8 @@ struct GraphStats {
   std::size_t joins_astar = 0;         ///< A* joins added this cycle
   std::size_t astar_failures = 0;      ///< A* joins impossible this cycle (free space separates them, or the search failed)
   std::size_t edges_rechecked = 0;     ///< edges re-validated because the map changed under them
+  bool components_flooded = false;     ///< the components were found by a flood over the whole graph
+                                       ///< (not shown to be still one by local searches)
 };
 
 class TopoGraph {
@@ -210,6 +212,10 @@ class TopoGraph {
   void linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& oracle);
   void syncCentres(const MeanShift& clusters, ConnectivityOracle& oracle);
   void joinComponents(const MeanShift& clusters, ConnectivityOracle& oracle);
+  /// joinComponents()'s shortcut: the graph was one component at the end of the last call, and
+  /// local searches show the edges and vertices removed since and the vertices added since left
+  /// it one component. False when they cannot show it (within a few hundred vertices each).
+  bool stillOneComponent();
   bool attachSource(Point2 from, ConnectivityOracle& oracle, ShortestPathTree& tree) const;
   /// Vertex keys of the tree's route to `to`, attach first; false when there is none.
   bool routeKeys(const ShortestPathTree& tree, VertexRef to, std::vector<std::uint32_t>& seq) const;
@@ -232,6 +238,15 @@ class TopoGraph {
   std::unordered_set<int> stranded_;            // gvd ids whose cell is blocked
   PointIndex vertex_index_;                     // every vertex, id = vertex key
   std::unordered_set<std::uint64_t> failed_astar_;  // (u, v) pairs A* failed on since the last map change
+  // stillOneComponent()'s inputs: whether the graph was one component at the end of the last
+  // joinComponents(), and the edges removed and vertices added since (logged while it was).
+  bool one_component_ = false;
+  bool join_log_full_ = false;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> join_removed_;
+  std::vector<std::uint32_t> join_added_;
+  std::vector<std::uint32_t> join_added_mark_, join_proven_mark_, join_visit_mark_;  // by key: stamps
+  std::uint32_t join_stamp_ = 0;
+  std::vector<std::uint32_t> join_queue_;
   double max_radius_m_ = 0.0;
   GraphStats stats_;
   std::uint64_t version_ = 0;  // bumped by every update(), the one way the graph changes

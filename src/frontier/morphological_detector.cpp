@@ -117,11 +117,7 @@ FrontierVerdict MorphologicalDetector::verdict(int node_id) const {
   return it->second.verdict;
 }
 
-std::vector<int> MorphologicalDetector::update(const OccupancyGrid& map, const std::vector<GvdNode>& nodes,
-                                               const MapDelta& delta) {
-  last_retested_ = 0;
-  std::unordered_set<int> alive;
-  alive.reserve(nodes.size());
+CellRect MorphologicalDetector::prepareChanges(const OccupancyGrid& map, const MapDelta& delta) {
   // A summed-area table of the changed cells over their box: "did a cell of this crop change"
   // is O(1) per node instead of a scan of every change.
   const CellRect box = delta.bbox.intersected(CellRect{0, 0, map.width(), map.height()});
@@ -140,22 +136,36 @@ std::vector<int> MorphologicalDetector::update(const OccupancyGrid& map, const s
       }
     }
   }
-  auto changedIn = [&](CellRect crop) {
-    const CellRect r = crop.intersected(box);
-    if (r.empty()) return false;
-    const auto x0 = static_cast<std::size_t>(r.x0 - box.x0), x1 = static_cast<std::size_t>(r.x1 - box.x0);
-    const auto y0 = static_cast<std::size_t>(r.y0 - box.y0), y1 = static_cast<std::size_t>(r.y1 - box.y0);
-    return sat_[y1 * bw + x1] + sat_[y0 * bw + x0] != sat_[y0 * bw + x1] + sat_[y1 * bw + x0];
-  };
+  return box;
+}
+
+bool MorphologicalDetector::changedIn(const CellRect& box, const CellRect& crop) const {
+  const CellRect r = crop.intersected(box);
+  if (r.empty()) return false;
+  const auto bw = static_cast<std::size_t>(box.width()) + 1;
+  const auto x0 = static_cast<std::size_t>(r.x0 - box.x0), x1 = static_cast<std::size_t>(r.x1 - box.x0);
+  const auto y0 = static_cast<std::size_t>(r.y0 - box.y0), y1 = static_cast<std::size_t>(r.y1 - box.y0);
+  return sat_[y1 * bw + x1] + sat_[y0 * bw + x0] != sat_[y0 * bw + x1] + sat_[y1 * bw + x0];
+}
+
+void MorphologicalDetector::retest(const OccupancyGrid& map, const GvdNode& n, const CellRect& crop) {
+  ++last_retested_;
+  const double rc = n.radius_m / map.resolution();
+  max_reach_ = std::max(max_reach_, (crop.width() - 1) / 2);
+  entries_[n.id] = Entry{crop, classifyCell(map, n.cell, rc, params_)};
+}
+
+std::vector<int> MorphologicalDetector::update(const OccupancyGrid& map, const std::vector<GvdNode>& nodes,
+                                               const MapDelta& delta) {
+  last_retested_ = 0;
+  std::unordered_set<int> alive;
+  alive.reserve(nodes.size());
+  const CellRect box = prepareChanges(map, delta);
   for (const GvdNode& n : nodes) {
     alive.insert(n.id);
-    const double rc = n.radius_m / map.resolution();
-    const CellRect crop = cropRect(n.cell, rc, params_.crop_margin_cells);
+    const CellRect crop = cropRect(n.cell, n.radius_m / map.resolution(), params_.crop_margin_cells);
     auto it = entries_.find(n.id);
-    const bool retest = it == entries_.end() || it->second.crop != crop || delta.full_reset || changedIn(crop);
-    if (!retest) continue;
-    ++last_retested_;
-    entries_[n.id] = Entry{crop, classifyCell(map, n.cell, rc, params_)};
+    if (it == entries_.end() || it->second.crop != crop || delta.full_reset || changedIn(box, crop)) retest(map, n, crop);
   }
   for (auto it = entries_.begin(); it != entries_.end();) {
     it = alive.count(it->first) ? std::next(it) : entries_.erase(it);
@@ -165,6 +175,34 @@ std::vector<int> MorphologicalDetector::update(const OccupancyGrid& map, const s
     if (isFrontier(e.verdict)) frontiers_.push_back(id);
   }
   std::sort(frontiers_.begin(), frontiers_.end());
+  return frontiers_;
+}
+
+std::vector<int> MorphologicalDetector::update(const OccupancyGrid& map, const std::vector<GvdNode>& added,
+                                               const std::vector<int>& removed, const std::vector<const GvdNode*>& near,
+                                               const MapDelta& delta) {
+  if (delta.full_reset) throw InvalidParamsError("MorphologicalDetector::update(): a full reset needs every node");
+  last_retested_ = 0;
+  // frontiers_ stays sorted: each verdict that changes moves its id in or out.
+  auto setFrontier = [&](int id, bool on) {
+    const auto it = std::lower_bound(frontiers_.begin(), frontiers_.end(), id);
+    const bool in = it != frontiers_.end() && *it == id;
+    if (on && !in) frontiers_.insert(it, id);
+    if (!on && in) frontiers_.erase(it);
+  };
+  for (const int id : removed) {
+    if (entries_.erase(id) > 0) setFrontier(id, false);
+  }
+  const CellRect box = prepareChanges(map, delta);
+  auto visit = [&](const GvdNode& n, bool fresh) {
+    const CellRect crop = cropRect(n.cell, n.radius_m / map.resolution(), params_.crop_margin_cells);
+    const auto it = entries_.find(n.id);
+    if (!fresh && it != entries_.end() && it->second.crop == crop && !changedIn(box, crop)) return;
+    retest(map, n, crop);
+    setFrontier(n.id, isFrontier(entries_.at(n.id).verdict));
+  };
+  for (const GvdNode& n : added) visit(n, true);
+  for (const GvdNode* n : near) visit(*n, false);
   return frontiers_;
 }
 

@@ -181,15 +181,16 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
   timings_.connectivity_ms = msSince(t);
 
   t = Clock::now();
-  const std::vector<GvdNode> nodes = sampler_.nodes();
+  std::vector<GvdNode> added;  // the sampler's new nodes (every node after a reset)
+  std::vector<GvdNode> nodes;  // every node, only when a stage needs them all
   if (reset || mask_delta.full_reset) {
+    nodes = sampler_.nodes();
     clusters_.compute(nodes, oracle_);
     dropNearCache({}, {}, true);
     timings_.clustering_ms = msSince(t);
     t = Clock::now();
     graph_.rebuild(clusters_, oracle_);
   } else {
-    std::vector<GvdNode> added;
     added.reserve(s.added.size());
     for (const int id : s.added) {
       if (const GvdNode* n = sampler_.node(id)) added.push_back(*n);
@@ -204,17 +205,23 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
 
   t = Clock::now();
   const bool on_raw = params_.explorer.frontiers_on_raw && params_.explorer.denoise;
+  // Nodes are re-tested where the frontier map changed. On the raw map that is where either map
+  // changed: a node's disk can hold raw changes the denoiser hid, and newly sampled nodes come
+  // from the working delta.
+  MapDelta both;
   if (on_raw) {
-    // Nodes are re-tested where either map changed: a node's disk can hold raw changes the
-    // denoiser hid, and newly sampled nodes come from the working delta.
-    MapDelta both;
     std::set_union(raw_delta.changed.begin(), raw_delta.changed.end(), work_delta.changed.begin(),
                    work_delta.changed.end(), std::back_inserter(both.changed));
     both.bbox = raw_delta.bbox.united(work_delta.bbox);
     both.full_reset = raw_delta.full_reset || work_delta.full_reset;
-    detector_.update(raw_prev_, nodes, both);
+  }
+  const MapDelta& frontier_delta = on_raw ? both : work_delta;
+  const OccupancyGrid& frontier_map = on_raw ? raw_prev_ : work;
+  if (reset || mask_delta.full_reset || frontier_delta.full_reset) {
+    if (nodes.empty()) nodes = sampler_.nodes();
+    detector_.update(frontier_map, nodes, frontier_delta);
   } else {
-    detector_.update(work, nodes, work_delta);
+    detector_.update(frontier_map, added, s.removed, nodesReaching(frontier_delta.bbox), frontier_delta);
   }
   if (params_.explorer.uncovered_frontiers) {
     grid_frontiers_.update(on_raw ? raw_prev_ : work, on_raw ? raw_delta : work_delta);
@@ -224,6 +231,25 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
   timings_.frontier_ms = msSince(t);
   started_ = true;
   timings_.total_ms = msSince(t_start);
+}
+
+std::vector<const GvdNode*> GvdtgPlanner::nodesReaching(const CellRect& box) const {
+  // Within the box grown by the widest crop the detector has tested (a node's crop is a square
+  // about its cell): a circle about the box's centre through the grown box's corners.
+  std::vector<const GvdNode*> near;
+  const OccupancyGrid& map = frontierMap();
+  const CellRect b = box.intersected(CellRect{0, 0, map.width(), map.height()});
+  if (b.empty()) return near;
+  const double res = map.resolution();
+  const Point2 lo = map.cellToWorld(CellIndex{b.x0, b.y0});
+  const Point2 hi = map.cellToWorld(CellIndex{b.x1 - 1, b.y1 - 1});
+  const double reach = (detector_.maxCropReach() + 2) * res;
+  std::vector<topology::Neighbour> found;
+  clusters_.index().radiusSearch(0.5 * (lo + hi), std::hypot(0.5 * (hi.x - lo.x) + reach, 0.5 * (hi.y - lo.y) + reach), found);
+  for (const topology::Neighbour& q : found) {
+    if (const GvdNode* n = sampler_.node(q.id)) near.push_back(n);
+  }
+  return near;
 }
 
 void GvdtgPlanner::reportFailure(Point2 goal) {

@@ -456,8 +456,9 @@ OccupancyGrid boxWorld(std::mt19937& rng, int w, int h, int boxes, int max_side)
 // nearestNodes() keeps its answers between plan() calls; after every call each frontier's answer
 // must equal the index's own 12-NN answer now, while the map is revealed around a moving robot
 // and random patches flicker (nodes are added and removed near and far from the stand points).
-// The stand points and nearest nodes kept between cycles equal fresh answers after every plan().
-TEST(GvdtgPlannerTest, KeptStandPointsAndNearestNodesEqualFreshAnswers) {
+// The frontier nodes (tested again only near the change), the stand points and nearest nodes
+// kept between cycles equal fresh answers after every plan().
+TEST(GvdtgPlannerTest, KeptFrontiersStandPointsAndNearestNodesEqualFreshAnswers) {
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     std::mt19937 rng(seed);
     const OccupancyGrid truth = boxWorld(rng, 200, 160, 40, 9);
@@ -465,6 +466,7 @@ TEST(GvdtgPlannerTest, KeptStandPointsAndNearestNodesEqualFreshAnswers) {
     OccupancyGrid known(truth.width(), truth.height(), truth.resolution());
     GvdtgPlanner planner({}, seed);
     int rx = 100, ry = 80, checked = 0;
+    std::size_t frontiers = 0, reaching_checked = 0;
     for (int cycle = 0; cycle < 30; ++cycle) {
       rx = std::clamp(rx + step(rng), 10, 189);
       ry = std::clamp(ry + step(rng), 10, 149);
@@ -473,13 +475,32 @@ TEST(GvdtgPlannerTest, KeptStandPointsAndNearestNodesEqualFreshAnswers) {
           if (known.inBounds(x, y) && (x - rx) * (x - rx) + (y - ry) * (y - ry) <= 900) known(x, y) = truth(x, y);
         }
       }
-      for (int k = 0; k < 6; ++k) {  // flicker anywhere in the known part
+      for (int k = 0; k < (cycle % 2 == 0 ? 6 : 0); ++k) {  // flicker anywhere in the known part (odd cycles: only the scan)
         const int x = cx(rng), y = cy(rng);
         if (known(x, y) != CellState::Unknown) known(x, y) = coin(rng) == 0 ? CellState::Occupied : CellState::Free;
       }
       known(rx, ry) = CellState::Free;
       const Point2 robot = known.cellToWorld({rx, ry});
       planner.plan({known, Pose2{robot.x, robot.y, 0.0}, static_cast<double>(cycle)});
+      frontier::MorphologicalDetector fresh(planner.params().frontier);
+      ASSERT_EQ(planner.frontierDetector().frontiers(),
+                fresh.update(planner.frontierMap(), planner.sampler().nodes(), diff(OccupancyGrid{}, planner.frontierMap())))
+          << "seed " << seed << " cycle " << cycle;
+      frontiers += planner.frontierDetector().frontiers().size();
+      // Every node whose crop meets a random box is among nodesReaching(box).
+      for (int q = 0; q < 20; ++q) {
+        const int x0 = cx(rng), y0 = cy(rng);
+        const CellRect box{x0, y0, x0 + 1 + static_cast<int>(rng() % 30), y0 + 1 + static_cast<int>(rng() % 30)};
+        std::set<int> reaching;
+        for (const GvdNode* n : planner.nodesReaching(box)) reaching.insert(n->id);
+        for (const GvdNode& n : planner.sampler().nodes()) {
+          const int r = static_cast<int>(std::ceil(n.radius_m / known.resolution())) + planner.params().frontier.crop_margin_cells;
+          const CellRect crop{n.cell.x - r, n.cell.y - r, n.cell.x + r + 1, n.cell.y + r + 1};
+          if (crop.intersected(box).empty()) continue;
+          ASSERT_TRUE(reaching.count(n.id)) << "seed " << seed << " cycle " << cycle << " node " << n.id;
+          ++reaching_checked;
+        }
+      }
       for (const int id : planner.frontierDetector().frontiers()) {
         const GvdNode* n = planner.sampler().node(id);
         ASSERT_NE(n, nullptr);
@@ -495,6 +516,8 @@ TEST(GvdtgPlannerTest, KeptStandPointsAndNearestNodesEqualFreshAnswers) {
       }
     }
     EXPECT_GT(checked, 100) << "seed " << seed;
+    EXPECT_GT(frontiers, 100u) << "seed " << seed;
+    EXPECT_GT(reaching_checked, 300u) << "seed " << seed;
   }
 }
 

@@ -53,6 +53,13 @@ class MorphologicalDetector {
   /// `nodes`: the current GVD nodes. `delta`: changes of `map` since the previous call.
   /// Returns the ids of the frontier nodes, ascending.
   std::vector<int> update(const OccupancyGrid& map, const std::vector<GvdNode>& nodes, const MapDelta& delta);
+  /// The same answer from the change alone (delta not a full reset): the nodes `added` since the
+  /// previous call, the ids `removed`, and `near`: the current nodes whose crop may hold a cell of
+  /// `delta` (any superset of them will do). O(change), not O(nodes).
+  std::vector<int> update(const OccupancyGrid& map, const std::vector<GvdNode>& added, const std::vector<int>& removed,
+                          const std::vector<const GvdNode*>& near, const MapDelta& delta);
+  /// The largest crop half-width [cells] of any node tested so far (near's reach beyond a change).
+  int maxCropReach() const { return max_reach_; }
 
   const std::vector<int>& frontiers() const { return frontiers_; }
   FrontierVerdict verdict(int node_id) const;
@@ -68,6 +75,12 @@ class MorphologicalDetector {
   FrontierParams params_;
   std::unordered_map<int, Entry> entries_;
   std::vector<std::uint32_t> sat_;  // update() scratch: summed-area table of the changed cells
+  int max_reach_ = 0;
+  /// Fills sat_ for `delta` over its box (clipped to `map`), which it returns.
+  CellRect prepareChanges(const OccupancyGrid& map, const MapDelta& delta);
+  bool changedIn(const CellRect& box, const CellRect& crop) const;
+  /// Tests node `n` again (its verdict and crop replace any kept ones).
+  void retest(const OccupancyGrid& map, const GvdNode& n, const CellRect& crop);
   std::vector<int> frontiers_;
   std::size_t last_retested_ = 0;
 };

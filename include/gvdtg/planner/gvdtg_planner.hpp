@@ -102,6 +102,10 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// (ascending) covers (explorer.uncovered_frontiers), one per group, in group order. `cached`:
   /// reuse the verdicts of groups that did not change (the same answer; false recomputes all).
   std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids, bool cached = true) const;
+  /// The GVD nodes whose frontier-test crop (frontier::MorphologicalDetector) can hold a cell of
+  /// `box` (frontierMap() cells): a superset of those whose crop meets the box. The frontier
+  /// stage re-tests these after a change.
+  std::vector<const GvdNode*> nodesReaching(const CellRect& box) const;
   /// The ids of the 12 GVD nodes nearest `stand` (a cell centre), nearest first, ties by id:
   /// clusters().index()'s answer, kept between cycles while it cannot change. Valid until the
   /// next call.

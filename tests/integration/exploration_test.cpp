@@ -129,7 +129,7 @@ TEST(PocketRoutesTest, SkippingDeferredPocketsPlansLikeCostingThemAll) {
   sp.episode.seed = 1;
   sim::runEpisode(m.grid, *m.meta.start, twin, sp, {"S4", "twin"});
   EXPECT_GT(twin.ticks, 300);
-  EXPECT_GT(twin.pockets_skipped, twin.ticks / 10);  // the shortcut is taken, not only allowed
+  EXPECT_GT(twin.pockets_skipped, twin.ticks / 2);  // the shortcut is taken (404 of 466 ticks), not only allowed
   EXPECT_EQ(twin.differing, 0);
 }
 

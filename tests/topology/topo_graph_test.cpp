@@ -427,7 +427,7 @@ TEST(TopoGraphTest, ComponentsAreFloodedUnlessTheGraphIsStillOneComponent) {
   // flood over the whole graph must reach every joinable vertex (all but the GVD nodes on a
   // blocked cell, which stay isolated) from any one of them.
   std::size_t skipped = 0, flooded = 0;
-  for (const unsigned seed : {21U, 22U, 23U, 24U}) {
+  for (unsigned seed = 21; seed <= 28; ++seed) {
     ChurnExploration ex(seed);
     MeanShift ms;
     TopoGraph graph;
@@ -473,7 +473,9 @@ TEST(TopoGraphTest, ComponentsAreFloodedUnlessTheGraphIsStillOneComponent) {
       EXPECT_EQ(graph.stats().components, 1u);
     }
   }
-  EXPECT_GT(skipped, 10u);  // the shortcut is taken...
+  // The shortcut is taken (in 22 of 240 cycles with GCC, 9 with clang, whose random scenes
+  // differ)...
+  EXPECT_GT(skipped, 3u);
   EXPECT_GT(flooded, 8u);   // ... and so is the flood
 }
 

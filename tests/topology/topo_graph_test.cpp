@@ -413,6 +413,14 @@ struct ChurnExploration {
     for (const int id : removed) held.erase(id);
     return md;
   }
+  /// next(), then `ms` and `graph` follow that change.
+  void step(int cycle, MeanShift& ms, TopoGraph& graph) {
+    std::vector<GvdNode> added;
+    std::vector<int> removed;
+    const MapDelta md = next(cycle, added, removed);
+    ms.update(added, removed, md, o);
+    graph.update(ms, added, removed, md, o);
+  }
   std::mt19937 rng;
   OccupancyGrid truth;
   std::vector<GvdNode> all;
@@ -431,12 +439,8 @@ TEST(TopoGraphTest, ComponentsAreFloodedUnlessTheGraphIsStillOneComponent) {
     ChurnExploration ex(seed);
     MeanShift ms;
     TopoGraph graph;
-    std::vector<GvdNode> added;
-    std::vector<int> removed;
     for (int cycle = 0; cycle < 30; ++cycle) {
-      const MapDelta md = ex.next(cycle, added, removed);
-      ms.update(added, removed, md, ex.o);
-      graph.update(ms, added, removed, md, ex.o);
+      ex.step(cycle, ms, graph);
       if (graph.stats().components_flooded) {
         ++flooded;
         continue;
@@ -490,12 +494,8 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
     ConnectivityOracle& o = ex.o;
     MeanShift ms;
     TopoGraph graph;
-    std::vector<GvdNode> added;
-    std::vector<int> removed;
     for (int cycle = 0; cycle < 16; ++cycle) {
-      const MapDelta md = ex.next(cycle, added, removed);
-      ms.update(added, removed, md, o);
-      graph.update(ms, added, removed, md, o);
+      ex.step(cycle, ms, graph);
       std::vector<VertexRef> vertices;
       for (const Edge& e : graph.edges()) vertices.push_back(e.a), vertices.push_back(e.b);
       if (vertices.empty()) continue;

@@ -29,7 +29,7 @@ printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -L 1 sh -c \
     printf '%s %s %s %s\n' "$1" "$2" "$3" "$(sha256sum < "$work/$1-$2-$3/trajectory.csv" | cut -c1-16)"
   done
   if [[ -x "$build/bench/bench_replay" ]]; then
-    "$build/bench/bench_replay" --map "$root/maps/S4.yaml" --samples 0 2>&1 | grep -Eo '[0-9]+/[0-9]+ (recorded )?decisions[^,;]*' | head -1 | sed 's/^/bench_replay S4 /'
+    "$build/bench/bench_replay" --map "$root/maps/S4.yaml" --samples 0 2>&1 | grep -E '^(recorded|replay):' | sed 's/^/bench_replay S4 /'
   fi
 } > "$out"
 echo "exact-digest: $(wc -l < "$out") lines in $out"

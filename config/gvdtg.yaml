@@ -17,7 +17,6 @@ gvd:
   step_high_cells: 1  # fine step inside M_high [cells]
   step_low_cells: 8  # coarse step outside M_high [cells]
   r_min_m: 0.15  # minimum GVD radius [m]
-  dr_cells: 1  # search radius growth step [cells]
   r_max_m: 3.5  # radius cap (lidar range) [m]
   delta_cells: 1.5  # equidistance tolerance [cells]
   distinct_factor: 1  # obstacles distinct when apart > factor * d_min
@@ -25,7 +24,6 @@ gvd:
   coverage: true  # coverage map M_c on
   open_space_nodes: true  # nodes of radius r_max in open space
   resample_dense_window: true  # revisit uncovered cells of M_high every cycle
-  coarse_first_cells: 1  # > 1: evaluate this coarser lattice first, then the fine cells left uncovered
   threads: 1  # threads evaluating a pass's candidates (the nodes do not depend on it)
 connectivity:
   cache_capacity: 100000  # LRU connectivity cache entries

@@ -31,11 +31,9 @@ void SamplerParams::validate() const {
   if (step_high_cells < 1) bad("step_high_cells", step_high_cells, ">= 1");
   if (step_low_cells < 1) bad("step_low_cells", step_low_cells, ">= 1");
   if (!(r_min_m >= 0.0) || !std::isfinite(r_min_m)) bad("r_min_m", r_min_m, ">= 0");
-  if (dr_cells < 1) bad("dr_cells", dr_cells, ">= 1");
   if (!(r_max_m > r_min_m) || !std::isfinite(r_max_m)) bad("r_max_m", r_max_m, "finite and > r_min_m");
   if (!(delta_cells > 0.0) || !std::isfinite(delta_cells)) bad("delta_cells", delta_cells, "> 0");
   if (!(distinct_factor > 0.0) || !std::isfinite(distinct_factor)) bad("distinct_factor", distinct_factor, "> 0");
-  if (coarse_first_cells < 1) bad("coarse_first_cells", coarse_first_cells, ">= 1");
   if (threads < 1 || threads > 64) bad("threads", threads, "in [1, 64]");
 }
 
@@ -216,18 +214,7 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
     }
   }
   std::shuffle(cands.begin(), cands.end(), rng_);
-  const int coarse = params_.coarse_first_cells;
-  if (coarse <= 1 || !params_.coverage) {
-    evaluateAndAdd(cands, cycle);
-    return;
-  }
-  // Coarse lattice first: its nodes cover most of a newly known or released area, so most fine
-  // candidates are dropped before their (costly) retraction. Both keep the shuffled order.
-  std::vector<CellIndex> first, rest;
-  for (const CellIndex& c : cands) (c.x % coarse == 0 && c.y % coarse == 0 ? first : rest).push_back(c);
-  evaluateAndAdd(first, cycle);
-  std::erase_if(rest, [&](CellIndex c) { return cover_[map_.index(c)] != 0; });
-  evaluateAndAdd(rest, cycle);
+  evaluateAndAdd(cands, cycle);
 }
 
 void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, int cycle) {

@@ -33,7 +33,6 @@ void bind(V& v, gvd::SamplerParams& p) {
   v.field("step_high_cells", p.step_high_cells, "fine step inside M_high [cells]");
   v.field("step_low_cells", p.step_low_cells, "coarse step outside M_high [cells]");
   v.field("r_min_m", p.r_min_m, "minimum GVD radius [m]");
-  v.field("dr_cells", p.dr_cells, "search radius growth step [cells]");
   v.field("r_max_m", p.r_max_m, "radius cap (lidar range) [m]");
   v.field("delta_cells", p.delta_cells, "equidistance tolerance [cells]");
   v.field("distinct_factor", p.distinct_factor, "obstacles distinct when apart > factor * d_min");
@@ -41,7 +40,6 @@ void bind(V& v, gvd::SamplerParams& p) {
   v.field("coverage", p.coverage, "coverage map M_c on");
   v.field("open_space_nodes", p.open_space_nodes, "nodes of radius r_max in open space");
   v.field("resample_dense_window", p.resample_dense_window, "revisit uncovered cells of M_high every cycle");
-  v.field("coarse_first_cells", p.coarse_first_cells, "> 1: evaluate this coarser lattice first, then the fine cells left uncovered");
   v.field("threads", p.threads, "threads evaluating a pass's candidates (the nodes do not depend on it)");
 }
 template <typename V>

@@ -98,11 +98,9 @@ TEST(SamplerParamsTest, RejectsBadValues) {
   EXPECT_THROW(SamplerParams{.step_high_cells = 0}.validate(), InvalidParamsError);
   EXPECT_THROW(SamplerParams{.step_low_cells = 0}.validate(), InvalidParamsError);
   EXPECT_THROW(SamplerParams{.r_min_m = -0.1}.validate(), InvalidParamsError);
-  EXPECT_THROW(SamplerParams{.dr_cells = 0}.validate(), InvalidParamsError);
   EXPECT_THROW((SamplerParams{.r_min_m = 1.0, .r_max_m = 0.5}.validate()), InvalidParamsError);
   EXPECT_THROW(SamplerParams{.delta_cells = 0.0}.validate(), InvalidParamsError);
   EXPECT_THROW(SamplerParams{.distinct_factor = -1.0}.validate(), InvalidParamsError);
-  EXPECT_THROW(SamplerParams{.coarse_first_cells = 0}.validate(), InvalidParamsError);
   EXPECT_THROW(HierarchicalSampler(SamplerParams{.dense_window_m = -1.0}), InvalidParamsError);
   try {
     SamplerParams{.step_low_cells = -3}.validate();
@@ -170,39 +168,6 @@ TEST(SamplerTest, RandomWorldsSatisfyAllProperties) {
       EXPECT_GT(s.size(), 5u);
       expectValidNodes(s, g);
     }
-  }
-}
-
-TEST(SamplerTest, CoarseFirstPassKeepsThePropertiesAndEvaluatesLess) {
-  // The coarse lattice first, then the fine cells left uncovered: the node set has every
-  // property, costs fewer evaluations than one pass over every fine cell, covers as much of the
-  // free space, and is a fixpoint (an update with no change finds nothing new to add in M_high:
-  // every fine cell left uncovered was evaluated in the second pass).
-  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
-    const OccupancyGrid g = randomWorld(seed, 160, 130, 60);
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    auto covered = [&](const HierarchicalSampler& s) {
-      std::size_t n = 0, free = 0;
-      for (std::size_t i = 0; i < g.size(); ++i) {
-        if (g[i] != CellState::Free) continue;
-        ++free;
-        n += s.coverageMap()[i] != 0;
-      }
-      return static_cast<double>(n) / static_cast<double>(free);
-    };
-    SamplerParams one{.dense_window_m = 6.0, .seed = seed};
-    one.coarse_first_cells = 1;
-    SamplerParams two = one;
-    two.coarse_first_cells = 4;
-    HierarchicalSampler a(one), b(two);
-    a.rebuild(g, poseAt(g, 80, 65), 0);
-    b.rebuild(g, poseAt(g, 80, 65), 0);
-    expectValidNodes(b, g);
-    EXPECT_LT(b.lastStats().candidates, a.lastStats().candidates);
-    EXPECT_GT(covered(b), covered(a) - 0.02);
-    b.update(g, MapDelta{}, poseAt(g, 80, 65), 1);
-    EXPECT_TRUE(b.lastStats().added.empty()) << b.lastStats().added.size() << " nodes added without a change";
-    expectValidNodes(b, g);
   }
 }
 

@@ -26,9 +26,6 @@ struct SamplerParams {
   int step_high_cells = 1;        ///< Δs_h: lattice step of candidates inside M_high [cells], >= 1
   int step_low_cells = 8;         ///< Δs_l: lattice step of candidates outside M_high [cells], >= 1
   double r_min_m = 0.15;          ///< nodes need clearance r_g > r_min; the search starts at r_min [m], >= 0
-  /// Δr: growth step of the paper's Chebyshev search window [cells], >= 1. It never changed an
-  /// answer (the window only bounds the exact query), and the sampler now asks that query directly.
-  int dr_cells = 1;
   double r_max_m = 3.5;           ///< radius cap (lidar range) [m], > r_min
   double delta_cells = 1.5;       ///< δ: obstacles with distance < d_min + δ form the set O [cells], > 0
   double distinct_factor = 1.0;   ///< two obstacles of O are distinct when apart > factor · d_min (d_o > r), > 0
@@ -36,10 +33,6 @@ struct SamplerParams {
   bool coverage = true;           ///< false: no coverage map, every candidate is evaluated
   bool open_space_nodes = true;   ///< a candidate with no obstacle within r_max becomes a node of radius r_max
   bool resample_dense_window = true;  ///< revisit uncovered cells of M_high every update
-  /// > 1 (with coverage): a pass first evaluates and adds the candidates on this coarser lattice
-  /// [cells], then only the fine candidates the new disks left uncovered; <= 1: one pass (the
-  /// default: 4 cuts S4's GVD p95 ~8x but explores slower, docs/PERFORMANCE.md "Sessions 8-9").
-  int coarse_first_cells = 1;
   std::uint32_t seed = 0;         ///< seed of the shuffled visiting order
   /// Threads that evaluate a pass's candidates, in [1, 64]. The nodes do not depend on it (the
   /// proposals are taken in candidate order); only SamplerStats::shared does (a memo per thread).

@@ -47,16 +47,7 @@ find_package(Threads REQUIRED)
 
 set(GVDTG_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
-# The library: every module under src/. One target so users link one thing (gvdtg::gvdtg).
-file(GLOB_RECURSE GVDTG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(gvdtg ${GVDTG_SOURCES})
-add_library(gvdtg::gvdtg ALIAS gvdtg)
-target_include_directories(gvdtg
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gvdtg PUBLIC Threads::Threads PRIVATE OpenCVModules::OpenCVModules yaml-cpp nanoflann::nanoflann nlohmann_json::nlohmann_json)
-target_compile_options(gvdtg PRIVATE ${GVDTG_WARNINGS})
-set_target_properties(gvdtg PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_subdirectory(src)
 
 if(GVDTG_BUILD_APPS)
   add_subdirectory(apps/gvdtg)
@@ -83,7 +74,7 @@ endif()
 # Install + package config so another project can find_package(gvdtg).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS gvdtg EXPORT gvdtgTargets
+install(TARGETS ${GVDTG_LIBRARY_TARGETS} EXPORT gvdtgTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/gvdtg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT gvdtgTargets NAMESPACE gvdtg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gvdtg)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build run test bench clean
+.PHONY: deps configure build run test bench clean check lint
 
 deps:
 	@bash scripts/install-deps.sh --ros
@@ -27,6 +27,15 @@ bench: deps
 
 clean:
 	rm -rf $(BUILD) out
+
+# Source checks CI runs after the tests: module arrows against docs/architecture.md, work-log
+# words, clang-tidy on every library source (make lint; scripts/lint.sh --since REF for fewer).
+check: lint
+	@python3 scripts/check-module-arrows.py
+	@bash scripts/check-worklog-words.sh
+
+lint: configure
+	@bash scripts/lint.sh --build $(BUILD)
 
 # Reliability (docs/RELIABILITY.md). One clang tree, $(SAN_BUILD), serves the ASan + UBSan test run
 # and the libFuzzer targets (every object carries both instrumentations).
@@ -56,7 +65,7 @@ test-sanitize-full: san-build
 # ThreadSanitizer on the threaded components: gvdtg bench's worker threads (io::runBench) and
 # WorkerPool with the GVD sampler's threaded passes (gvd.threads > 1).
 # Cheap on purpose (it runs in CI): -O1, no apps, and only the library + gvdtg_tsan_tests
-# (tests/io/bench_runner_test.cpp, tests/common/worker_pool_test.cpp) are built.
+# (tests/experiments/bench_runner_test.cpp, tests/common/worker_pool_test.cpp) are built.
 TSAN_CMAKE = CC=clang CXX=clang++ cmake -S . -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DGVDTG_ROS=OFF -DGVDTG_BUILD_BENCHMARKS=OFF
 test-tsan:
@@ -89,6 +98,6 @@ soak: san-build
 	@grep -q '"success": true' $(SAN_BUILD)/soak/metrics.json && grep -q '"collisions": 0' $(SAN_BUILD)/soak/metrics.json \
 	  || { echo "soak: target missed or collision (see $(SAN_BUILD)/soak/metrics.json)"; exit 1; }
 
-# What CI adds after `make test` (.ci/run): sanitizer tests, both fuzzers, the soak and the TSan
-# run of the bench workers (its own small tree: ~130 s CPU cold, docs/RELIABILITY.md).
+# What CI adds after `make test` and `make check` (.ci/run): sanitizer tests, both fuzzers, the
+# soak and the TSan run of the bench workers (its own small tree, docs/RELIABILITY.md).
 ci-reliability: test-sanitize fuzz soak test-tsan

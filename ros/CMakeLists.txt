@@ -24,24 +24,10 @@ gvdtg_ros_cxx20_compat(${GVDTG_ROS_COMPAT_DIR} /usr/include)
 add_library(gvdtg_ros_conversions STATIC src/conversions.cpp)
 target_include_directories(gvdtg_ros_conversions BEFORE PUBLIC ${GVDTG_ROS_COMPAT_DIR})
 target_include_directories(gvdtg_ros_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gvdtg_ros_conversions PUBLIC gvdtg::gvdtg PkgConfig::GVDTG_ROS_DEPS)
+target_link_libraries(gvdtg_ros_conversions PUBLIC gvdtg::registry PkgConfig::GVDTG_ROS_DEPS)
 target_compile_options(gvdtg_ros_conversions PRIVATE ${GVDTG_WARNINGS})
 
-# Until the library defines makePlanner(), link a test-only factory (nearest-frontier only).
-set(GVDTG_ROS_HAS_FACTORY FALSE)
-file(GLOB_RECURSE _gvdtg_lib_sources ${PROJECT_SOURCE_DIR}/src/*.cpp)
-foreach(_src ${_gvdtg_lib_sources})
-  file(STRINGS ${_src} _hits REGEX "makePlanner\\(const")
-  if(_hits)
-    set(GVDTG_ROS_HAS_FACTORY TRUE)
-  endif()
-endforeach()
 add_executable(gvdtg_explore src/main.cpp src/explore_node.cpp)
-if(NOT GVDTG_ROS_HAS_FACTORY)
-  message(WARNING "gvdtg: the library defines no makePlanner(); gvdtg_explore links the test-only "
-                  "ros/test/fallback_factory.cpp (planner 'nearest-frontier' only)")
-  target_sources(gvdtg_explore PRIVATE test/fallback_factory.cpp)
-endif()
 target_link_libraries(gvdtg_explore PRIVATE gvdtg_ros_conversions)
 # Stage a catkin-free ROS package in <build>/ros/gvdtg so `roslaunch gvdtg explore.launch` works
 # with ROS_PACKAGE_PATH=<build>/ros.
@@ -64,17 +50,12 @@ if(GVDTG_BUILD_TESTS)
 
   find_program(GVDTG_ROSCORE roscore)
   if(GVDTG_ROSCORE)
-    if(GVDTG_ROS_HAS_FACTORY)
-      set(_test_planner gvdtg)
-    else()
-      set(_test_planner nearest-frontier)
-    endif()
     add_executable(gvdtg_ros_node_tests test/node_test.cpp)
     target_link_libraries(gvdtg_ros_node_tests PRIVATE gvdtg_ros_conversions GTest::gtest)
     target_compile_options(gvdtg_ros_node_tests PRIVATE ${GVDTG_WARNINGS})
     target_compile_definitions(gvdtg_ros_node_tests PRIVATE
       GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_ROSCORE="${GVDTG_ROSCORE}"
-      GVDTG_EXPLORE_NODE="$<TARGET_FILE:gvdtg_explore>" GVDTG_ROS_TEST_PLANNER="${_test_planner}")
+      GVDTG_EXPLORE_NODE="$<TARGET_FILE:gvdtg_explore>" GVDTG_ROS_TEST_PLANNER="gvdtg")
     add_dependencies(gvdtg_ros_node_tests gvdtg_explore)
     # One process: one roscore on a free loopback port for all cases; a watchdog bounds it.
     add_test(NAME gvdtg_ros_node_tests COMMAND gvdtg_ros_node_tests)

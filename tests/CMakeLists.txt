@@ -27,11 +27,11 @@ foreach(module ${GVDTG_TEST_MODULES})
   endif()
 endforeach()
 
-# make test-tsan: the threaded parts of gvdtg (io::runBench and the episodes it runs in
+# make test-tsan: the threaded parts of gvdtg (experiments::runBench and the episodes it runs in
 # worker threads; WorkerPool and the sampler passes it runs) in one small executable, so the
 # ThreadSanitizer tree builds the library and these two test files only (docs/RELIABILITY.md). Not registered with ctest: the Makefile runs it.
 if(GVDTG_TSAN)
-  add_executable(gvdtg_tsan_tests io/bench_runner_test.cpp common/worker_pool_test.cpp)
+  add_executable(gvdtg_tsan_tests experiments/bench_runner_test.cpp common/worker_pool_test.cpp)
   target_link_libraries(gvdtg_tsan_tests PRIVATE gvdtg::gvdtg GTest::gtest_main OpenCVModules::OpenCVModules)
   target_include_directories(gvdtg_tsan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(gvdtg_tsan_tests PRIVATE ${GVDTG_WARNINGS})

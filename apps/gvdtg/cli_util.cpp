@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::cli {
 
@@ -36,6 +37,33 @@ std::vector<double> parseNumbers(const std::string& option, const std::string& t
     v.push_back(x);
   }
   return v;
+}
+
+Pose2 startPose(const std::string& start_text, const io::LoadedMap& map, const std::string& map_path, double radius_m) {
+  Pose2 start;
+  if (!start_text.empty()) {
+    const std::vector<double> v = parseNumbers("--start", start_text, 3, "x,y,yaw (metres, metres, radians)");
+    start = {v[0], v[1], v[2]};
+  } else if (map.meta.start) {
+    start = *map.meta.start;
+  } else {
+    throw InvalidParamsError("map '" + map_path + "' has no 'start' key: pass --start x,y,yaw");
+  }
+  const OccupancyGrid& gt = map.grid;
+  if (!gt.inBounds(gt.worldToCell(start.position()))) {
+    std::ostringstream os;
+    os << "start (" << start.x << ", " << start.y << ") lies outside the map '" << map_path << "' ("
+       << gt.width() * gt.resolution() << " m x " << gt.height() * gt.resolution() << " m from origin ("
+       << gt.origin().x << ", " << gt.origin().y << "))";
+    throw InvalidParamsError(os.str());
+  }
+  if (sim::collides(gt, start.position(), radius_m)) {
+    std::ostringstream os;
+    os << "start (" << start.x << ", " << start.y << ") is in or too close to an obstacle: the robot disk of radius "
+       << radius_m << " m overlaps an occupied or unknown cell";
+    throw InvalidParamsError(os.str());
+  }
+  return start;
 }
 
 void prepareOutDir(const std::string& dir) {

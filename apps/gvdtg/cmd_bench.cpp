@@ -15,13 +15,13 @@
 
 #include "commands.hpp"
 #include "gvdtg/common/error.hpp"
-#include "gvdtg/io/bench_report.hpp"
-#include "gvdtg/io/bench_runner.hpp"
+#include "gvdtg/experiments/bench_report.hpp"
+#include "gvdtg/experiments/bench_runner.hpp"
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg/io/params_file.hpp"
-#include "gvdtg/planner/factory.hpp"
+#include "gvdtg/registry/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
-#include "gvdtg/sim/oracle.hpp"
+#include "gvdtg/experiments/reference_tour.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::cli {
@@ -40,7 +40,7 @@ struct BenchOptions {
   std::vector<std::string> merge;
   std::string out;
   bool quiet = false;
-  bool no_oracle = false;
+  bool no_reference = false;
 };
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -64,14 +64,14 @@ std::string formatDuration(double s) {
   return buf;
 }
 
-void printTable(const std::vector<io::TableRow>& rows, const std::string& out) {
-  std::fputs(io::tableMarkdown(rows).c_str(), stdout);
+void printTable(const std::vector<experiments::TableRow>& rows, const std::string& out) {
+  std::fputs(experiments::tableMarkdown(rows).c_str(), stdout);
   std::printf("-> %s (results.csv, table.md, coverage.png, trajectories.png)\n", out.c_str());
 }
 
 int runMerge(const BenchOptions& o) {
   if (o.out.empty()) throw InvalidParamsError("--merge needs --out DIR");
-  printTable(io::mergeBenchDirs(o.merge, o.out), o.out);
+  printTable(experiments::mergeBenchDirs(o.merge, o.out), o.out);
   return 0;
 }
 
@@ -81,10 +81,10 @@ int runBenchCommand(const BenchOptions& o) {
   if (o.out.empty()) throw InvalidParamsError("bench needs --out DIR");
   if (o.runs < 1) throw InvalidParamsError("--runs " + std::to_string(o.runs) + " must be ≥ 1");
   if (o.jobs < 0) throw InvalidParamsError("--jobs " + std::to_string(o.jobs) + " must be ≥ 0 (0 = number of cores)");
-  const io::Shard shard = io::parseShard(o.shard);
+  const experiments::Shard shard = experiments::parseShard(o.shard);
 
   // Load every map once up front: errors surface before any run starts, workers share the grids.
-  io::BenchPlan plan;
+  experiments::BenchPlan plan;
   struct Loaded {
     io::LoadedMap map;
     Pose2 start;
@@ -93,10 +93,10 @@ int runBenchCommand(const BenchOptions& o) {
   for (const std::string& path : splitList(o.maps)) {
     io::LoadedMap map = io::loadMap(path);
     if (!map.meta.start) throw InvalidParamsError("map '" + path + "' has no 'start' key: bench needs one per map");
-    for (const io::BenchMap& m : plan.maps) {
+    for (const experiments::BenchMap& m : plan.maps) {
       if (m.name == map.name) throw InvalidParamsError("two maps named '" + map.name + "' in --maps");
     }
-    const double limit = map.meta.time_limit_s.value_or(io::defaultTimeLimitS(map.grid));
+    const double limit = map.meta.time_limit_s.value_or(experiments::defaultTimeLimitS(map.grid));
     plan.maps.push_back({map.name, fs::absolute(path).lexically_normal().string(), limit});
     const Pose2 start = *map.meta.start;
     loaded.push_back({std::move(map), start});
@@ -109,7 +109,7 @@ int runBenchCommand(const BenchOptions& o) {
   if (o.seeds.empty()) {
     for (int s = 1; s <= o.runs; ++s) plan.seeds.push_back(static_cast<std::uint64_t>(s));
   } else {
-    plan.seeds = io::parseSeeds(o.seeds);
+    plan.seeds = experiments::parseSeeds(o.seeds);
   }
 
   // Simulator params as in `gvdtg explore`: defaults < the params file's sim section < each map's
@@ -121,7 +121,7 @@ int runBenchCommand(const BenchOptions& o) {
     }
   }
 
-  const io::EpisodeRunner runner = [&](const io::BenchJob& job) {
+  const experiments::EpisodeRunner runner = [&](const experiments::BenchJob& job) {
     const Loaded& l = loaded[job.map_index];
     sim::SimParams params = base;
     params.episode.seed = job.seed;
@@ -136,7 +136,7 @@ int runBenchCommand(const BenchOptions& o) {
   };
 
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
-  const io::BenchProgressCallback progress = [&](const io::BenchProgress& p) {
+  const experiments::BenchProgressCallback progress = [&](const experiments::BenchProgress& p) {
     if (o.quiet) return;
     const sim::Metrics& m = *p.metrics;
     if (tty) {
@@ -160,28 +160,28 @@ int runBenchCommand(const BenchOptions& o) {
 
   // The known-map reference of every map (issue 6: each row's distance / reference tour), computed
   // once per output folder and kept in its bench.json, so a resumed sweep does not redo it.
-  if (!o.no_oracle) {
+  if (!o.no_reference) {
     std::map<std::string, double> known;
     if (fs::exists(fs::path(o.out) / "bench.json")) {
-      for (const io::BenchMap& m : io::readBenchPlan(o.out).maps) {
-        if (m.oracle_length_m > 0.0) known[m.yaml_path] = m.oracle_length_m;
+      for (const experiments::BenchMap& m : experiments::readBenchPlan(o.out).maps) {
+        if (m.reference_length_m > 0.0) known[m.yaml_path] = m.reference_length_m;
       }
     }
     for (std::size_t i = 0; i < plan.maps.size(); ++i) {
-      io::BenchMap& m = plan.maps[i];
+      experiments::BenchMap& m = plan.maps[i];
       if (const auto it = known.find(m.yaml_path); it != known.end()) {
-        m.oracle_length_m = it->second;
+        m.reference_length_m = it->second;
         continue;
       }
-      if (!o.quiet) std::fprintf(stderr, "oracle %s: computing the known-map reference tour...", m.name.c_str());
-      const sim::OracleResult r = sim::computeOracle(loaded[i].map.grid, loaded[i].start);
-      m.oracle_length_m = r.tour_length_m;
+      if (!o.quiet) std::fprintf(stderr, "reference %s: computing the known-map reference tour...", m.name.c_str());
+      const experiments::ReferenceTour r = experiments::computeReferenceTour(loaded[i].map.grid, loaded[i].start);
+      m.reference_length_m = r.tour_length_m;
       if (!o.quiet) std::fprintf(stderr, " %.2f m (coverage %.3f)\n", r.tour_length_m, r.coverage);
     }
   }
 
-  io::runBench(plan, shard, o.out, runner, o.jobs, progress);
-  printTable(io::writeBenchReports(o.out), o.out);
+  experiments::runBench(plan, shard, o.out, runner, o.jobs, progress);
+  printTable(experiments::writeBenchReports(o.out), o.out);
   return 0;
 }
 
@@ -204,8 +204,8 @@ void addBenchCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--merge", o->merge, "result folders to combine into --out (no runs)")->expected(1, -1);
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_flag("--quiet", o->quiet, "no progress output");
-  cmd->add_flag("--no-oracle", o->no_oracle,
-                "skip the known-map reference tour per map (the oracle_ratio column stays empty)");
+  cmd->add_flag("--no-reference", o->no_reference,
+                "skip the known-map reference tour per map (the reference_ratio column stays empty)");
   cmd->callback([o, &selected] { selected = [o] { return runBenchCommand(*o); }; });
 }
 

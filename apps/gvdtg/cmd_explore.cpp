@@ -21,7 +21,7 @@
 #include "gvdtg/io/outputs.hpp"
 #include "gvdtg/io/params_file.hpp"
 #include "gvdtg/io/replay.hpp"
-#include "gvdtg/planner/factory.hpp"
+#include "gvdtg/registry/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
 #include "gvdtg/sim/world.hpp"
 
@@ -42,23 +42,10 @@ struct ExploreOptions {
   bool replay = false;
 };
 
-Pose2 parseStart(const std::string& text) {
-  const std::vector<double> v = parseNumbers("--start", text, 3, "x,y,yaw (metres, metres, radians)");
-  return {v[0], v[1], v[2]};
-}
-
 int runExplore(const ExploreOptions& o) {
   const io::LoadedMap map = io::loadMap(o.map);
   const OccupancyGrid& gt = map.grid;
 
-  Pose2 start;
-  if (!o.start.empty()) {
-    start = parseStart(o.start);
-  } else if (map.meta.start) {
-    start = *map.meta.start;
-  } else {
-    throw InvalidParamsError("map '" + o.map + "' has no 'start' key: pass --start x,y,yaw");
-  }
   // Simulator params: defaults < the params file's sim section < the map's time_limit < CLI flags.
   sim::SimParams params = o.config.empty() ? sim::SimParams{} : io::loadParams(o.config).sim;
   params.episode.seed = o.seed;
@@ -80,18 +67,7 @@ int runExplore(const ExploreOptions& o) {
   if (!std::isfinite(params.episode.time_limit_s) || params.episode.time_limit_s <= 0.0) {
     throw InvalidParamsError("time limit " + std::to_string(params.episode.time_limit_s) + " s must be finite and > 0");
   }
-  if (!gt.inBounds(gt.worldToCell(start.position()))) {
-    std::ostringstream os;
-    os << "start (" << start.x << ", " << start.y << ") lies outside the map '" << o.map << "' (" << gt.width() * gt.resolution()
-       << " m x " << gt.height() * gt.resolution() << " m from origin (" << gt.origin().x << ", " << gt.origin().y << "))";
-    throw InvalidParamsError(os.str());
-  }
-  if (sim::collides(gt, start.position(), params.robot.radius_m)) {
-    std::ostringstream os;
-    os << "start (" << start.x << ", " << start.y << ") is in or too close to an obstacle: the robot disk of radius "
-       << params.robot.radius_m << " m overlaps an occupied or unknown cell";
-    throw InvalidParamsError(os.str());
-  }
+  const Pose2 start = startPose(o.start, map, o.map, params.robot.radius_m);
   params.validate();
 
   const std::string planner_name = o.planner.empty() ? plannerNames().front() : o.planner;

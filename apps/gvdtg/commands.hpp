@@ -21,8 +21,8 @@ void addBenchCommand(CLI::App& app, Command& selected);
 /// `gvdtg topo`: the GVD-TG stages on a static map, graph.json and topology.png written into --out.
 void addTopoCommand(CLI::App& app, Command& selected);
 
-/// `gvdtg oracle`: the known-map reference tour of one map, oracle.json written into --out.
-void addOracleCommand(CLI::App& app, Command& selected);
+/// `gvdtg oracle`: the known-map reference tour of one map, reference.json written into --out.
+void addReferenceCommand(CLI::App& app, Command& selected);
 
 /// `gvdtg print-params`: the params file with every default, on stdout.
 void addPrintParamsCommand(CLI::App& app, Command& selected);

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   gvdtg::cli::addExploreCommand(app, selected);
   gvdtg::cli::addBenchCommand(app, selected);
   gvdtg::cli::addTopoCommand(app, selected);
-  gvdtg::cli::addOracleCommand(app, selected);
+  gvdtg::cli::addReferenceCommand(app, selected);
   gvdtg::cli::addPrintParamsCommand(app, selected);
   gvdtg::cli::addViewCommand(app, selected);
   try {

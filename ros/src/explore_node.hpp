@@ -14,7 +14,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "gvdtg/planner/exploration_planner.hpp"
-#include "gvdtg/planner/factory.hpp"
+#include "gvdtg/registry/factory.hpp"
 #include "gvdtg_ros/conversions.hpp"
 
 namespace gvdtg::ros1 {

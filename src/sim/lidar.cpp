@@ -3,14 +3,14 @@
 
 #include <limits>
 
-#include "sim/internal/ray_traversal.hpp"
+#include "gvdtg/grid/ray_traversal.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::sim {
 
 double castRay(const OccupancyGrid& ground_truth, Point2 origin, double angle_rad, double max_range_m) {
   double range = max_range_m;
-  internal::traverseRay(ground_truth, origin, angle_rad, max_range_m,
+  traverseRay(ground_truth, origin, angle_rad, max_range_m,
                         [&](int x, int y, double t_enter, double, bool) {
                           if (!blocksGroundTruth(ground_truth, x, y)) return true;
                           range = t_enter;

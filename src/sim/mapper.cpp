@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/internal/ray_traversal.hpp"
+#include "gvdtg/grid/ray_traversal.hpp"
 
 namespace gvdtg::sim {
 
@@ -42,7 +42,7 @@ std::vector<CellChange> LogOddsMapper::integrate(const Scan& scan) {
     if (!std::isfinite(r)) continue;
     const bool hit = scan.hit[b] != 0;
     const double length = hit ? r + params_.hit_extension_m : r;
-    internal::traverseRay(map_, o, scan.beamAngle(b), length, [&](int x, int y, double, double, bool last) {
+    traverseRay(map_, o, scan.beamAngle(b), length, [&](int x, int y, double, double, bool last) {
       if (!map_.inBounds(x, y)) return false;
       mark(x, y, hit && last);
       return true;

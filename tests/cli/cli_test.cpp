@@ -110,7 +110,7 @@ class CliTest : public ::testing::Test {
 };
 
 TEST_F(CliTest, HelpOnEveryCommandExitsZero) {
-  for (const std::string args : {"--help", "explore --help", "topo --help", "oracle --help", "print-params --help",
+  for (const std::string args : {"--help", "explore --help", "topo --help", "reference --help", "print-params --help",
                                  "view --help"}) {
     const RunResult r = run(args);
     EXPECT_EQ(r.code, 0) << args << ": " << r.err;
@@ -235,7 +235,7 @@ TEST_F(CliTest, BenchParamsFileSimSectionApplies) {
   const fs::path plain = dir_ / "plain";
   const fs::path with = dir_ / "with";
   const fs::path ex = dir_ / "ex";
-  const std::string common = "bench --quiet --no-oracle --planners gvdtg --seeds 1 --jobs 1 --maps " + q(map);
+  const std::string common = "bench --quiet --no-reference --planners gvdtg --seeds 1 --jobs 1 --maps " + q(map);
   ASSERT_EQ(run(common + " --out " + q(plain)).code, 0);
   RunResult r = run(common + " --config " + q(cfg) + " --out " + q(with));
   ASSERT_EQ(r.code, 0) << r.err;
@@ -386,13 +386,13 @@ TEST_F(CliTest, UnwritableOutputFolder) {
   EXPECT_EQ(slurp(dir_ / "plain_file"), "x");
 }
 
-TEST_F(CliTest, OracleTinyRoomWritesReference) {
+TEST_F(CliTest, ReferenceTinyRoomWritesTheTour) {
   const fs::path map = writeRoom();
-  const fs::path out = dir_ / "oracle";
-  const RunResult r = run("oracle --map " + q(map) + " --out " + q(out));
+  const fs::path out = dir_ / "reference";
+  const RunResult r = run("reference --map " + q(map) + " --out " + q(out));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("not a proven optimum"), std::string::npos) << r.out;
-  const auto j = nlohmann::json::parse(slurp(out / "oracle.json"));
+  const auto j = nlohmann::json::parse(slurp(out / "reference.json"));
   EXPECT_EQ(j.at("map"), "room");
   // The half wall hides the far side from the start corner: at least one viewpoint is needed.
   EXPECT_GE(j.at("viewpoints").size(), 1u);
@@ -401,8 +401,11 @@ TEST_F(CliTest, OracleTinyRoomWritesReference) {
   EXPECT_GT(len, 0.0);
   EXPECT_GE(j.at("tour_time_s").get<double>(), len / 0.3 - 1e-9);
   EXPECT_NE(j.at("note").get<std::string>().find("not a proven optimum"), std::string::npos);
-  expectBadInput("oracle --map " + q(map) + " --coverage-target 1.5", {"coverage_target", "1.5"});
-  expectBadInput("oracle --map " + q(map) + " --spacing 0", {"spacing_m"});
+  expectBadInput("reference --map " + q(map) + " --coverage-target 1.5", {"coverage_target", "1.5"});
+  expectBadInput("reference --map " + q(map) + " --spacing 0", {"spacing_m"});
+  expectBadInput("reference --map " + q(map) + " --start 50,50,0", {"start", "outside"});
+  // The command's former name says where it went.
+  expectBadInput("oracle --map " + q(map), {"gvdtg reference"});
 }
 
 }  // namespace

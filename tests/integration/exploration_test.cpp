@@ -8,7 +8,7 @@
 #include <tuple>
 
 #include "gvdtg/io/map_io.hpp"
-#include "gvdtg/planner/factory.hpp"
+#include "gvdtg/registry/factory.hpp"
 #include "gvdtg/planner/gvdtg_planner.hpp"
 #include "gvdtg/sim/episode.hpp"
 

@@ -14,17 +14,17 @@
 #include <string>
 #include <vector>
 
-#include "gvdtg/io/bench_report.hpp"
+#include "gvdtg/experiments/bench_report.hpp"
 #include "gvdtg/sim/episode.hpp"
 
-namespace gvdtg::io {
+namespace gvdtg::experiments {
 
 /// One map of a sweep.
 struct BenchMap {
   std::string name;          ///< folder name and table label (the YAML's file stem)
   std::string yaml_path;     ///< map_server YAML of the ground truth (absolute when written by the CLI)
   double time_limit_s = 0;   ///< exploration time limit of its runs [s], > 0
-  double oracle_length_m = 0;  ///< known-map reference tour length (`gvdtg oracle`) [m]; 0 = not computed
+  double reference_length_m = 0;  ///< known-map reference tour length (`gvdtg reference`) [m]; 0 = not computed
 };
 
 /// A sweep: every map × planner × seed.
@@ -110,4 +110,4 @@ std::vector<TableRow> writeBenchReports(const std::string& dir);
 /// `dirs`. Returns the table rows. @throw IoError for a folder without bench.json.
 std::vector<TableRow> mergeBenchDirs(const std::vector<std::string>& dirs, const std::string& out_dir);
 
-}  // namespace gvdtg::io
+}  // namespace gvdtg::experiments

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Exact grid traversal of a ray (Amanatides & Woo 1987), shared by the lidar and the mapper.
+// Exact grid traversal of a ray (Amanatides & Woo 1987), shared by the lidar, the mapper and the reference tour.
 #pragma once
 
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "gvdtg/grid/occupancy_grid.hpp"
 
-namespace gvdtg::sim::internal {
+namespace gvdtg {
 
 /// Visits, in order, every cell the segment from `origin` along `angle_rad` over `length_m` passes
 /// through, calling `visit(x, y, t_enter_m, t_exit_m, last)`; `last` marks the cell holding the end
@@ -46,4 +46,4 @@ void traverseRay(const OccupancyGrid& g, Point2 origin, double angle_rad, double
   }
 }
 
-}  // namespace gvdtg::sim::internal
+}  // namespace gvdtg

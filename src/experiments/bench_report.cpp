@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/io/bench_report.hpp"
+#include "gvdtg/experiments/bench_report.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +12,7 @@
 
 #include "gvdtg/common/error.hpp"
 
-namespace gvdtg::io {
+namespace gvdtg::experiments {
 namespace {
 
 std::string readText(const std::string& path) {
@@ -187,7 +187,7 @@ std::vector<sim::TrajectorySample> readTrajectoryCsv(const std::string& path) {
   return parseTrajectoryCsv(readText(path), "'" + path + "'");
 }
 
-std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle) {
+std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const ReferenceLengths& reference) {
   // Order: maps by first appearance, planners by first appearance within their map.
   std::vector<std::string> maps;
   std::map<std::string, std::vector<std::string>> planners;
@@ -207,7 +207,7 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
       std::vector<double> times, dists, speeds, planning, turning, rotation_per_m;
       double coverage_sum = 0.0;
       double time_all_sum = 0.0;
-      const auto ref = oracle.find(map);
+      const auto ref = reference.find(map);
       for (const sim::Metrics* m : groups[{map, planner}]) {
         ++r.runs;
         r.time_limit_s = std::max(r.time_limit_s, m->time_limit_s);
@@ -231,7 +231,7 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
         r.distance_mean_m = d.mean;
         r.distance_std_m = d.std;
         r.speed_mean_mps = v.mean;
-        if (ref != oracle.end() && ref->second > 0.0) r.oracle_ratio_mean = d.mean / ref->second;
+        if (ref != reference.end() && ref->second > 0.0) r.reference_ratio_mean = d.mean / ref->second;
       }
       r.coverage_mean = coverage_sum / static_cast<double>(r.runs);
       r.time_all_mean_s = time_all_sum / static_cast<double>(r.runs);
@@ -244,14 +244,14 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
   return rows;
 }
 
-std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle) {
+std::string resultsCsv(const std::vector<sim::Metrics>& runs, const ReferenceLengths& reference) {
   std::string out =
       "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
-      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio,turning_in_place_s,rotation_rad\n";
+      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,turning_in_place_s,rotation_rad\n";
   for (const sim::Metrics& m : runs) {
-    const auto ref = oracle.find(m.map);
+    const auto ref = reference.find(m.map);
     const std::string ratio =
-        ref != oracle.end() && ref->second > 0.0 ? fmtNumber(m.distance_m / ref->second, 3) : std::string();
+        ref != reference.end() && ref->second > 0.0 ? fmtNumber(m.distance_m / ref->second, 3) : std::string();
     out += csvField(m.map) + ',' + csvField(m.planner) + ',' + std::to_string(m.seed) + ',' + (m.success ? "1" : "0") +
            ',' + fmtNumber(m.coverage, 4) + ',' + fmtNumber(m.exploration_time_s, 1) + ',' + fmtNumber(m.distance_m, 2) +
            ',' + fmtNumber(m.average_speed_mps, 3) + ',' + fmtNumber(m.time_limit_s, 1) + ',' +
@@ -276,14 +276,14 @@ std::string tableMarkdown(const std::vector<TableRow>& rows) {
   if (!main_rows.empty() || ablation_rows.empty()) {
     out +=
         "| Scene | Method | Exploration time avg (s) | std (s) | Movement distance avg (m) | std (m) | "
-        "Average speed (m/s) | Time limit (s) | Success number | Distance / oracle |\n"
+        "Average speed (m/s) | Time limit (s) | Success number | Distance / reference |\n"
         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (std::size_t i = 0; i < main_rows.size(); ++i) {
       const TableRow* r = main_rows[i];
       out += "| " + sceneCell(i) + " | " + r->planner + " | " + fmt(r->time_mean_s, 1) +
              " | " + fmt(r->time_std_s, 1) + " | " + fmt(r->distance_mean_m, 2) + " | " + fmt(r->distance_std_m, 2) +
              " | " + fmt(r->speed_mean_mps, 2) + " | " + fmtNumber(r->time_limit_s, 0) + " | " +
-             std::to_string(r->successes) + "/" + std::to_string(r->runs) + " | " + fmt(r->oracle_ratio_mean, 2) +
+             std::to_string(r->successes) + "/" + std::to_string(r->runs) + " | " + fmt(r->reference_ratio_mean, 2) +
              " |\n";
     }
   }
@@ -342,4 +342,4 @@ std::string tableMarkdown(const std::vector<TableRow>& rows) {
   return out;
 }
 
-}  // namespace gvdtg::io
+}  // namespace gvdtg::experiments

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `gvdtg oracle`: the known-map reference (greedy viewpoint cover + NN/2-opt tour) of one map,
-// written to --out/oracle.json. A reference, not a proven optimum.
+// `gvdtg reference`: the known-map reference tour (greedy viewpoint cover + NN/2-opt tour) of one map,
+// written to --out/reference.json. A reference, not a proven optimum.
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -11,8 +11,9 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/experiments/reference_tour.hpp"
 #include "gvdtg/io/map_io.hpp"
-#include "gvdtg/sim/oracle.hpp"
 
 namespace gvdtg::cli {
 namespace {
@@ -21,26 +22,21 @@ constexpr const char* kNote =
     "known-map reference: greedy set cover of candidate viewpoints under a noise-free 360-degree lidar, "
     "then a nearest-neighbour + 2-opt tour over grid path distances; a reference, not a proven optimum";
 
-struct OracleOptions {
+struct ReferenceOptions {
   std::string map;
+  std::string start;  // "x,y,yaw"
   std::string out = "out";
-  sim::OracleParams params;
+  experiments::ReferenceTourParams params;
 };
 
-int runOracle(const OracleOptions& o) {
+int runReference(const ReferenceOptions& o) {
   o.params.validate();
   const io::LoadedMap map = io::loadMap(o.map);
   const OccupancyGrid& grid = map.grid;
-  Pose2 start;
-  if (map.meta.start) {
-    start = *map.meta.start;
-  } else {
-    const Point2 g = grid.origin();
-    start = {g.x + 0.5 * grid.width() * grid.resolution(), g.y + 0.5 * grid.height() * grid.resolution(), 0.0};
-  }
+  const Pose2 start = startPose(o.start, map, o.map, o.params.robot_radius_m);
   prepareOutDir(o.out);
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::OracleResult r = sim::computeOracle(grid, start, o.params);
+  const experiments::ReferenceTour r = experiments::computeReferenceTour(grid, start, o.params);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json j;
@@ -62,29 +58,39 @@ int runOracle(const OracleOptions& o) {
   j["spacing_m"] = o.params.spacing_m;
   j["note"] = kNote;
   const std::filesystem::path out(o.out);
-  io::writeFileAtomic((out / "oracle.json").string(), j.dump(2) + "\n");
+  io::writeFileAtomic((out / "reference.json").string(), j.dump(2) + "\n");
 
   std::printf("%s: %zu viewpoints (of %zu candidates), coverage %.4f (target %.2f), tour %.2f m, "
               "turns %.1f rad, time %.1f s at %.2f m/s and %.2f rad/s [computed in %.1f s] -> %s\n",
               map.name.c_str(), r.viewpoints.size(), r.candidates, r.coverage, o.params.coverage_target,
               r.tour_length_m, r.turn_rad, r.tour_time_s, o.params.v_max_mps, o.params.omega_max_radps, secs,
-              (out / "oracle.json").string().c_str());
+              (out / "reference.json").string().c_str());
   std::printf("note: this is a reference (greedy cover + NN/2-opt tour), not a proven optimum\n");
   return 0;
 }
 
 }  // namespace
 
-void addOracleCommand(CLI::App& app, Command& selected) {
-  auto o = std::make_shared<OracleOptions>();
+void addReferenceCommand(CLI::App& app, Command& selected) {
+  auto o = std::make_shared<ReferenceOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "oracle", "Known-map reference: viewpoints covering the map and a tour through them (not a proven optimum)");
+      "reference", "Known-map reference tour: viewpoints covering the map and a tour through them (not a proven optimum)");
   cmd->add_option("--map", o->map, "map_server YAML (the whole map is used as known)")->required();
+  cmd->add_option("--start", o->start, "start pose x,y,yaw [m, m, rad] (default: the map YAML's start)");
   cmd->add_option("--spacing", o->params.spacing_m, "candidate viewpoint spacing [m]")->capture_default_str();
   cmd->add_option("--coverage-target", o->params.coverage_target, "fraction of reachable free cells to see")
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "output folder (oracle.json)")->capture_default_str();
-  cmd->callback([o, &selected] { selected = [o] { return runOracle(*o); }; });
+  cmd->add_option("--out", o->out, "output folder (reference.json)")->capture_default_str();
+  cmd->callback([o, &selected] { selected = [o] { return runReference(*o); }; });
+  // The command's former name: a clear pointer instead of CLI11's "unknown subcommand".
+  CLI::App* old = app.add_subcommand("oracle", "")->group("");  // hidden from --help
+  old->allow_extras();
+  old->callback([&selected] {
+    selected = [] {
+      throw InvalidParamsError("'gvdtg oracle' is now 'gvdtg reference' (same options, writes reference.json)");
+      return 2;
+    };
+  });
 }
 
 }  // namespace gvdtg::cli

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/sim/oracle.hpp"
+#include "gvdtg/experiments/reference_tour.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,21 +10,21 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
-#include "sim/internal/ray_traversal.hpp"
+#include "gvdtg/grid/ray_traversal.hpp"
 #include "gvdtg/sim/world.hpp"
 
-namespace gvdtg::sim {
+namespace gvdtg::experiments {
 namespace {
 
 void require(bool ok, const char* field, double value, const char* expected) {
-  requireParam(ok, "OracleParams", field, value, expected);
+  requireParam(ok, "ReferenceTourParams", field, value, expected);
 }
 
 bool finite(double v) { return std::isfinite(v); }
 
 }  // namespace
 
-void OracleParams::validate() const {
+void ReferenceTourParams::validate() const {
   require(finite(spacing_m) && spacing_m > 0.0, "spacing_m", spacing_m, "finite and > 0");
   require(finite(coverage_target) && coverage_target > 0.0 && coverage_target <= 1.0, "coverage_target",
           coverage_target, "in (0, 1]");
@@ -47,7 +47,7 @@ struct VisScratch {
 };
 
 std::vector<std::uint32_t> visibleCellsWith(const OccupancyGrid& gt, Point2 p, const std::vector<std::uint8_t>& counted,
-                                            const OracleParams& params, VisScratch& scratch) {
+                                            const ReferenceTourParams& params, VisScratch& scratch) {
   if (scratch.stamp.size() != gt.size()) {
     scratch.stamp.assign(gt.size(), 0);
     scratch.id = 0;
@@ -64,8 +64,8 @@ std::vector<std::uint32_t> visibleCellsWith(const OccupancyGrid& gt, Point2 p, c
     const double angle = -M_PI + static_cast<double>(b) * params.angular_step_rad;
     beam.clear();
     bool dropped = false;
-    internal::traverseRay(gt, p, angle, params.range_max_m, [&](int x, int y, double t_enter, double, bool) {
-      if (blocksGroundTruth(gt, x, y)) {
+    traverseRay(gt, p, angle, params.range_max_m, [&](int x, int y, double t_enter, double, bool) {
+      if (sim::blocksGroundTruth(gt, x, y)) {
         dropped = t_enter < params.range_min_m;
         return false;
       }
@@ -86,7 +86,7 @@ std::vector<std::uint32_t> visibleCellsWith(const OccupancyGrid& gt, Point2 p, c
 }  // namespace
 
 std::vector<std::uint32_t> visibleCells(const OccupancyGrid& gt, Point2 p, const std::vector<std::uint8_t>& counted,
-                                        const OracleParams& params) {
+                                        const ReferenceTourParams& params) {
   VisScratch scratch;
   std::vector<std::uint32_t> out = visibleCellsWith(gt, p, counted, params, scratch);
   std::sort(out.begin(), out.end());
@@ -185,24 +185,24 @@ double tourLength(const std::vector<double>& d, std::size_t n, const std::vector
   return len;
 }
 
-OracleResult computeOracle(const OccupancyGrid& gt, const Pose2& start, const OracleParams& params) {
+ReferenceTour computeReferenceTour(const OccupancyGrid& gt, const Pose2& start, const ReferenceTourParams& params) {
   params.validate();
   const CellIndex sc = gt.worldToCell(start.position());
   if (!gt.inBounds(sc)) {
     std::ostringstream os;
-    os << "computeOracle(): the start (" << start.x << ", " << start.y << ") lies outside the map";
+    os << "computeReferenceTour(): the start (" << start.x << ", " << start.y << ") lies outside the map";
     throw InvalidParamsError(os.str());
   }
-  OracleResult r;
-  const std::vector<std::uint8_t> counted = reachableFreeCells(gt, start.position(), params.robot_radius_m);
+  ReferenceTour r;
+  const std::vector<std::uint8_t> counted = sim::reachableFreeCells(gt, start.position(), params.robot_radius_m);
   r.reachable_cells = static_cast<std::size_t>(std::count(counted.begin(), counted.end(), std::uint8_t{1}));
-  if (r.reachable_cells == 0) throw InvalidParamsError("computeOracle(): no free cell is reachable from the start");
+  if (r.reachable_cells == 0) throw InvalidParamsError("computeReferenceTour(): no free cell is reachable from the start");
 
   const std::vector<std::uint8_t> blocked = inflate(gt, params.robot_radius_m + params.clearance_m, true);
   const Passable passable = passableFromMask(gt, blocked);
   if (!passable(sc.x, sc.y)) {
     std::ostringstream os;
-    os << "computeOracle(): the start (" << start.x << ", " << start.y << ") is closer than radius + clearance ("
+    os << "computeReferenceTour(): the start (" << start.x << ", " << start.y << ") is closer than radius + clearance ("
        << params.robot_radius_m + params.clearance_m << " m) to an obstacle";
     throw InvalidParamsError(os.str());
   }
@@ -271,4 +271,4 @@ OracleResult computeOracle(const OccupancyGrid& gt, const Pose2& start, const Or
   return r;
 }
 
-}  // namespace gvdtg::sim
+}  // namespace gvdtg::experiments

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/io/bench_runner.hpp"
+#include "gvdtg/experiments/bench_runner.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,10 +14,10 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/io/map_io.hpp"
-#include "gvdtg/planner/factory.hpp"
+#include "gvdtg/registry/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
 
-namespace gvdtg::io {
+namespace gvdtg::experiments {
 namespace {
 namespace fs = std::filesystem;
 
@@ -195,17 +195,17 @@ std::string tinyMap(const std::string& dir) {
   for (int x = 0; x < 60; ++x) g(x, 0) = g(x, 39) = CellState::Occupied;
   for (int y = 0; y < 40; ++y) g(0, y) = g(59, y) = CellState::Occupied;
   for (int y = 0; y < 28; ++y) g(30, y) = g(31, y) = CellState::Occupied;  // wall from the south, gap at the top
-  MapMetadata meta;
+  io::MapMetadata meta;
   meta.start = Pose2{0.5, 0.5, 0.0};
   meta.time_limit_s = 40.0;
   const std::string yaml = dir + "/tiny.yaml";
-  saveMap(g, yaml, meta);
+  io::saveMap(g, yaml, meta);
   return yaml;
 }
 
 TEST(RunBench, ShardsMergedEqualOneWholeRun) {
   TempDir tmp;
-  const LoadedMap map = loadMap(tinyMap(tmp / ""));
+  const io::LoadedMap map = io::loadMap(tinyMap(tmp / ""));
   BenchPlan plan;
   plan.maps = {{map.name, map.yaml_path, *map.meta.time_limit_s}};
   plan.planners = {"nearest-frontier", "explore-lite"};
@@ -253,7 +253,7 @@ TEST(RunBench, ShardsMergedEqualOneWholeRun) {
 // difference here and as a race under TSan.
 TEST(RunBench, TwoWorkersEqualOneWorkerForEveryPlannerFamily) {
   TempDir tmp;
-  const LoadedMap map = loadMap(tinyMap(tmp / ""));
+  const io::LoadedMap map = io::loadMap(tinyMap(tmp / ""));
   BenchPlan plan;
   plan.maps = {{map.name, map.yaml_path, *map.meta.time_limit_s}};
   plan.planners = {"gvdtg", "uniform-gvd", "nearest-frontier", "explore-lite"};
@@ -285,4 +285,4 @@ TEST(RunBench, TwoWorkersEqualOneWorkerForEveryPlannerFamily) {
 }
 
 }  // namespace
-}  // namespace gvdtg::io
+}  // namespace gvdtg::experiments

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/planner/factory.hpp"
+#include "gvdtg/registry/factory.hpp"
 
 #include "gvdtg/baselines/explore_lite.hpp"
 #include "gvdtg/baselines/nearest_frontier.hpp"

@@ -11,10 +11,10 @@
 
 #include "gvdtg/grid/occupancy_grid.hpp"
 
-namespace gvdtg::sim {
+namespace gvdtg::experiments {
 
 /// Parameters of the known-map reference.
-struct OracleParams {
+struct ReferenceTourParams {
   double spacing_m = 0.25;            ///< candidate viewpoint lattice spacing [m], > 0
   double coverage_target = 0.95;      ///< stop the set cover once this fraction of the reachable free cells is seen, in (0, 1]
   double robot_radius_m = 0.105;      ///< robot disk radius [m], > 0 (coverage set and footprint)
@@ -32,7 +32,7 @@ struct OracleParams {
 /// marks Free: every cell a beam passes through before its first blocking cell, up to the range.
 /// A beam whose return is closer than range_min marks nothing (as the simulator drops it).
 std::vector<std::uint32_t> visibleCells(const OccupancyGrid& ground_truth, Point2 p,
-                                        const std::vector<std::uint8_t>& counted, const OracleParams& params);
+                                        const std::vector<std::uint8_t>& counted, const ReferenceTourParams& params);
 
 /// Greedy set cover: repeatedly picks the set adding the most not-yet-covered elements (ties: the
 /// lowest index) until `target_count` elements are covered or no set adds anything. `covered` is
@@ -57,7 +57,7 @@ void twoOpt(const std::vector<double>& d, std::size_t n, std::vector<std::size_t
 /// Length of an open tour on `d`.
 double tourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour);
 
-struct OracleResult {
+struct ReferenceTour {
   std::vector<Point2> viewpoints;     ///< chosen viewpoints in tour order (start excluded)
   std::vector<Point2> polyline;       ///< the driven tour: start, shortcut grid paths, each viewpoint
   std::size_t candidates = 0;         ///< candidate viewpoints considered
@@ -73,6 +73,6 @@ struct OracleResult {
 /// `spacing`) in the start's component of the map inflated by radius + clearance (Unknown blocks).
 /// @throw InvalidParamsError when params are invalid, the start lies outside the map or the
 ///        inflated start cell is blocked.
-OracleResult computeOracle(const OccupancyGrid& ground_truth, const Pose2& start, const OracleParams& params = {});
+ReferenceTour computeReferenceTour(const OccupancyGrid& ground_truth, const Pose2& start, const ReferenceTourParams& params = {});
 
-}  // namespace gvdtg::sim
+}  // namespace gvdtg::experiments

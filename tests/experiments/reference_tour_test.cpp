@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/sim/oracle.hpp"
+#include "gvdtg/experiments/reference_tour.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,13 +10,14 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/sim/world.hpp"
-#include "test_worlds.hpp"
+#include "sim/test_worlds.hpp"
 
-namespace gvdtg::sim {
+namespace gvdtg::experiments {
 namespace {
 
-using test::boxWorld;
-using test::fillRect;
+using sim::test::boxWorld;
+using sim::reachableFreeCells;
+using sim::test::fillRect;
 
 // Two 3 m × 3 m rooms (60×60 free cells each) side by side, a 1 m thick wall at x = 61..80
 // (3.05..4.05 m) with a 0.6 m wide door passage in cells y = 25..36 (1.25..1.85 m). No single point
@@ -36,26 +37,26 @@ std::vector<double> euclidean(const std::vector<Point2>& p) {
   return d;
 }
 
-TEST(Oracle, EmptyRoomNeedsOneViewpoint) {
+TEST(ReferenceTour, EmptyRoomNeedsOneViewpoint) {
   const OccupancyGrid g = boxWorld(62, 62);  // 3 m × 3 m inside
-  OracleParams p;
+  ReferenceTourParams p;
   p.count_start_scan = false;
-  const OracleResult r = computeOracle(g, {1.55, 1.55, 0.0}, p);
+  const ReferenceTour r = computeReferenceTour(g, {1.55, 1.55, 0.0}, p);
   EXPECT_EQ(r.viewpoints.size(), 1u);
   EXPECT_GE(r.coverage, 0.95);
   // With the start scan counted, the centre of a convex 3 m room already sees everything in range.
   p.count_start_scan = true;
-  const OracleResult s = computeOracle(g, {1.55, 1.55, 0.0}, p);
+  const ReferenceTour s = computeReferenceTour(g, {1.55, 1.55, 0.0}, p);
   EXPECT_EQ(s.viewpoints.size(), 0u);
   EXPECT_GE(s.coverage, 0.95);
   EXPECT_DOUBLE_EQ(s.tour_length_m, 0.0);
 }
 
-TEST(Oracle, VisibleCellsStopAtWalls) {
+TEST(ReferenceTour, VisibleCellsStopAtWalls) {
   const OccupancyGrid g = twoRooms();
   const std::vector<std::uint8_t> counted = reachableFreeCells(g, {1.5, 1.5}, 0.105);
   const Point2 p{2.525, 1.575};  // cell (50, 31), centred on the passage
-  const std::vector<std::uint32_t> vis = visibleCells(g, p, counted, OracleParams{});
+  const std::vector<std::uint32_t> vis = visibleCells(g, p, counted, ReferenceTourParams{});
   ASSERT_FALSE(vis.empty());
   int in_b = 0;
   for (const std::uint32_t i : vis) {
@@ -73,11 +74,11 @@ TEST(Oracle, VisibleCellsStopAtWalls) {
   EXPECT_GT(in_b, 0);
 }
 
-TEST(Oracle, TwoRoomsNeedTwoViewpointsAndTheTourUsesTheDoor) {
+TEST(ReferenceTour, TwoRoomsNeedTwoViewpointsAndTheTourUsesTheDoor) {
   const OccupancyGrid g = twoRooms();
-  OracleParams p;
+  ReferenceTourParams p;
   p.count_start_scan = false;
-  const OracleResult r = computeOracle(g, {1.0, 1.0, 0.0}, p);
+  const ReferenceTour r = computeReferenceTour(g, {1.0, 1.0, 0.0}, p);
   ASSERT_GE(r.viewpoints.size(), 2u);
   EXPECT_GE(r.coverage, p.coverage_target);
   bool in_a = false, in_b = false;
@@ -104,7 +105,7 @@ TEST(Oracle, TwoRoomsNeedTwoViewpointsAndTheTourUsesTheDoor) {
   EXPECT_GT(r.tour_time_s, r.tour_length_m / p.v_max_mps);
 }
 
-TEST(Oracle, GreedySetCoverPicksLargestGainFirst) {
+TEST(ReferenceTour, GreedySetCoverPicksLargestGainFirst) {
   const std::vector<std::vector<std::uint32_t>> sets{{0, 1}, {0, 1, 2}, {2, 3}, {3, 4, 5}, {0, 5}};
   std::vector<std::uint8_t> covered(6, 0);
   EXPECT_EQ(greedySetCover(sets, covered, 6), (std::vector<std::size_t>{1, 3}));
@@ -116,7 +117,7 @@ TEST(Oracle, GreedySetCoverPicksLargestGainFirst) {
   EXPECT_EQ(greedySetCover(sets, c3, 6), (std::vector<std::size_t>{3}));
 }
 
-TEST(Oracle, OnDemandSetCoverMatchesHeldSets) {
+TEST(ReferenceTour, OnDemandSetCoverMatchesHeldSets) {
   for (std::uint32_t seed = 1; seed <= 20; ++seed) {
     std::mt19937 rng(seed);
     std::uniform_int_distribution<std::uint32_t> elem(0, 49);
@@ -147,7 +148,7 @@ TEST(Oracle, OnDemandSetCoverMatchesHeldSets) {
   }
 }
 
-TEST(Oracle, SetCoverReachesTargetOnRandomWorlds) {
+TEST(ReferenceTour, SetCoverReachesTargetOnRandomWorlds) {
   for (std::uint32_t seed = 1; seed <= 4; ++seed) {
     std::mt19937 rng(seed);
     OccupancyGrid g = boxWorld(100, 100);
@@ -158,9 +159,9 @@ TEST(Oracle, SetCoverReachesTargetOnRandomWorlds) {
     }
     fillRect(g, 1, 1, 12, 12, CellState::Free);  // a clear start corner
     for (const double target : {0.9, 0.99}) {
-      OracleParams p;
+      ReferenceTourParams p;
       p.coverage_target = target;
-      const OracleResult r = computeOracle(g, {0.3, 0.3, 0.0}, p);
+      const ReferenceTour r = computeReferenceTour(g, {0.3, 0.3, 0.0}, p);
       EXPECT_GE(r.coverage, target) << "seed " << seed;
       EXPECT_EQ(r.polyline.front().x, 0.3);
       // Every viewpoint is a polyline vertex (the tour visits it).
@@ -172,7 +173,7 @@ TEST(Oracle, SetCoverReachesTargetOnRandomWorlds) {
   }
 }
 
-TEST(Oracle, TwoOptNeverLengthensTheNearestNeighbourTour) {
+TEST(ReferenceTour, TwoOptNeverLengthensTheNearestNeighbourTour) {
   int improved = 0;
   for (std::uint32_t seed = 1; seed <= 60; ++seed) {
     std::mt19937 rng(seed);
@@ -198,7 +199,7 @@ TEST(Oracle, TwoOptNeverLengthensTheNearestNeighbourTour) {
   EXPECT_GT(improved, 0);
 }
 
-TEST(Oracle, TwoOptUncrossesAHandmadeTour) {
+TEST(ReferenceTour, TwoOptUncrossesAHandmadeTour) {
   // Start 0 at the origin; 1 = (1,0), 2 = (1,1), 3 = (2,0), 4 = (2,1). The tour 0,1,4,2,3 crosses
   // itself between 1→4 and 2→3; the reversal of [4,2] gives 0,1,2,4,3 (1 + 1 + 1 + 1 = 4).
   const std::vector<Point2> pts{{0, 0}, {1, 0}, {1, 1}, {2, 0}, {2, 1}};
@@ -208,10 +209,10 @@ TEST(Oracle, TwoOptUncrossesAHandmadeTour) {
   EXPECT_NEAR(tourLength(d, 5, tour), 4.0, 1e-12);
 }
 
-TEST(Oracle, Deterministic) {
+TEST(ReferenceTour, Deterministic) {
   const OccupancyGrid g = twoRooms();
-  const OracleResult a = computeOracle(g, {1.0, 1.0, 0.3});
-  const OracleResult b = computeOracle(g, {1.0, 1.0, 0.3});
+  const ReferenceTour a = computeReferenceTour(g, {1.0, 1.0, 0.3});
+  const ReferenceTour b = computeReferenceTour(g, {1.0, 1.0, 0.3});
   ASSERT_EQ(a.viewpoints.size(), b.viewpoints.size());
   for (std::size_t i = 0; i < a.viewpoints.size(); ++i) {
     EXPECT_EQ(a.viewpoints[i].x, b.viewpoints[i].x);
@@ -221,14 +222,14 @@ TEST(Oracle, Deterministic) {
   EXPECT_EQ(a.tour_time_s, b.tour_time_s);
 }
 
-TEST(Oracle, RejectsBadInput) {
+TEST(ReferenceTour, RejectsBadInput) {
   const OccupancyGrid g = boxWorld(62, 62);
-  OracleParams p;
+  ReferenceTourParams p;
   p.coverage_target = 1.5;
-  EXPECT_THROW(computeOracle(g, {1.5, 1.5, 0.0}, p), InvalidParamsError);
-  EXPECT_THROW(computeOracle(g, {10.0, 1.5, 0.0}), InvalidParamsError);
-  EXPECT_THROW(computeOracle(g, {0.07, 1.5, 0.0}), InvalidParamsError);  // inside the inflated wall
+  EXPECT_THROW(computeReferenceTour(g, {1.5, 1.5, 0.0}, p), InvalidParamsError);
+  EXPECT_THROW(computeReferenceTour(g, {10.0, 1.5, 0.0}), InvalidParamsError);
+  EXPECT_THROW(computeReferenceTour(g, {0.07, 1.5, 0.0}), InvalidParamsError);  // inside the inflated wall
 }
 
 }  // namespace
-}  // namespace gvdtg::sim
+}  // namespace gvdtg::experiments

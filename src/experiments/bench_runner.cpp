@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/io/bench_runner.hpp"
+#include "gvdtg/experiments/bench_runner.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,7 +21,7 @@
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg/io/outputs.hpp"
 
-namespace gvdtg::io {
+namespace gvdtg::experiments {
 namespace fs = std::filesystem;
 namespace {
 
@@ -122,7 +122,7 @@ std::string benchPlanJson(const BenchPlan& plan) {
   nlohmann::ordered_json maps = nlohmann::ordered_json::array();
   for (const BenchMap& m : plan.maps) {
     maps.push_back({{"name", m.name}, {"yaml", m.yaml_path}, {"time_limit_s", m.time_limit_s},
-                    {"oracle_length_m", m.oracle_length_m}});
+                    {"reference_length_m", m.reference_length_m}});
   }
   j["maps"] = std::move(maps);
   j["planners"] = plan.planners;
@@ -130,13 +130,22 @@ std::string benchPlanJson(const BenchPlan& plan) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+// Folders written before the reference tour had its name keep the length under "oracle_length_m";
+// reading both keeps them resumable and mergeable.
+double referenceLength(const nlohmann::json& map) {
+  if (map.contains("reference_length_m")) return map.at("reference_length_m").get<double>();
+  return map.value("oracle_length_m", 0.0);
+}
+}  // namespace
+
 BenchPlan parseBenchPlan(const std::string& text, const std::string& origin) {
   BenchPlan plan;
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
     for (const auto& m : j.at("maps")) {
       plan.maps.push_back({m.at("name").get<std::string>(), m.at("yaml").get<std::string>(),
-                           m.at("time_limit_s").get<double>(), m.value("oracle_length_m", 0.0)});
+                           m.at("time_limit_s").get<double>(), referenceLength(m)});
     }
     plan.planners = j.at("planners").get<std::vector<std::string>>();
     plan.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
@@ -172,7 +181,7 @@ std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, co
   const std::vector<BenchJob> jobs = benchJobs(plan, shard);
   BenchPlan on_disk = plan;
   if (fs::exists(fs::path(out_dir) / "bench.json")) on_disk = mergeBenchPlans(readBenchPlan(out_dir), plan);
-  writeFileAtomic((fs::path(out_dir) / "bench.json").string(), benchPlanJson(on_disk));
+  io::writeFileAtomic((fs::path(out_dir) / "bench.json").string(), benchPlanJson(on_disk));
 
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -230,8 +239,8 @@ std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, co
       try {
         sim::Metrics m = runner(jobs[i]);
         const std::string dir = runDirectory(out_dir, jobs[i].map, jobs[i].planner, jobs[i].seed);
-        writeTrajectoryCsv((fs::path(dir) / "trajectory.csv").string(), m.trajectory);
-        writeMetricsJson((fs::path(dir) / "metrics.json").string(), m);
+        io::writeTrajectoryCsv((fs::path(dir) / "trajectory.csv").string(), m.trajectory);
+        io::writeMetricsJson((fs::path(dir) / "metrics.json").string(), m);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::lock_guard lock(mutex);
         results[i] = std::move(m);
@@ -269,22 +278,22 @@ std::vector<sim::Metrics> collectRuns(const std::string& dir) {
 std::vector<TableRow> writeBenchReports(const std::string& dir) {
   const BenchPlan plan = readBenchPlan(dir);
   const std::vector<sim::Metrics> runs = collectRuns(dir);
-  OracleLengths oracle;
+  ReferenceLengths reference;
   for (const BenchMap& m : plan.maps) {
-    if (m.oracle_length_m > 0.0) oracle[m.name] = m.oracle_length_m;
+    if (m.reference_length_m > 0.0) reference[m.name] = m.reference_length_m;
   }
-  const std::vector<TableRow> rows = summarizeRuns(runs, oracle);
-  writeFileAtomic((fs::path(dir) / "results.csv").string(), resultsCsv(runs, oracle));
-  writeFileAtomic((fs::path(dir) / "table.md").string(), tableMarkdown(rows));
+  const std::vector<TableRow> rows = summarizeRuns(runs, reference);
+  io::writeFileAtomic((fs::path(dir) / "results.csv").string(), resultsCsv(runs, reference));
+  io::writeFileAtomic((fs::path(dir) / "table.md").string(), tableMarkdown(rows));
 
   // coverage.png: one panel per map that has runs.
-  std::vector<CoveragePanel> panels;
+  std::vector<io::CoveragePanel> panels;
   for (const BenchMap& map : plan.maps) {
-    CoveragePanel panel;
+    io::CoveragePanel panel;
     panel.map = map.name;
     panel.time_limit_s = map.time_limit_s;
     for (const std::string& planner : plan.planners) {
-      CoverageSeries s;
+      io::CoverageSeries s;
       s.planner = planner;
       for (const sim::Metrics& m : runs) {
         if (m.map == map.name && m.planner == planner) s.curves.push_back(m.coverage_curve);
@@ -293,25 +302,25 @@ std::vector<TableRow> writeBenchReports(const std::string& dir) {
     }
     if (!panel.series.empty()) panels.push_back(std::move(panel));
   }
-  writePng((fs::path(dir) / "coverage.png").string(), renderCoverageFigure(panels));
+  io::writePng((fs::path(dir) / "coverage.png").string(), io::renderCoverageFigure(panels));
 
   // trajectories.png: maps × planners, the smallest seed of the sweep.
   if (!plan.seeds.empty() && !plan.maps.empty() && !plan.planners.empty()) {
     const std::uint64_t seed = *std::min_element(plan.seeds.begin(), plan.seeds.end());
     std::vector<std::unique_ptr<OccupancyGrid>> grids;
     std::vector<std::string> row_labels;
-    std::vector<std::vector<TrajectoryCell>> cells;
+    std::vector<std::vector<io::TrajectoryCell>> cells;
     for (const BenchMap& map : plan.maps) {
       auto grid = std::make_unique<OccupancyGrid>();
       try {
-        *grid = loadMap(map.yaml_path).grid;
+        *grid = io::loadMap(map.yaml_path).grid;
       } catch (const Error&) {
         grid.reset();  // a sweep merged from another machine: its maps may live elsewhere
       }
       row_labels.push_back(map.name);
-      std::vector<TrajectoryCell> row;
+      std::vector<io::TrajectoryCell> row;
       for (const std::string& planner : plan.planners) {
-        TrajectoryCell cell;
+        io::TrajectoryCell cell;
         const std::string run_dir = runDirectory(dir, map.name, planner, seed);
         const std::string traj = (fs::path(run_dir) / "trajectory.csv").string();
         if (grid && fs::exists(fs::path(run_dir) / "metrics.json") && fs::exists(traj)) {
@@ -324,7 +333,7 @@ std::vector<TableRow> writeBenchReports(const std::string& dir) {
       grids.push_back(std::move(grid));
     }
     const std::string title = "seed " + std::to_string(seed) + ", blue = start, red = end";
-    writePng((fs::path(dir) / "trajectories.png").string(), renderTrajectoryGrid(row_labels, plan.planners, cells, title));
+    io::writePng((fs::path(dir) / "trajectories.png").string(), io::renderTrajectoryGrid(row_labels, plan.planners, cells, title));
   }
   return rows;
 }
@@ -343,12 +352,12 @@ std::vector<TableRow> mergeBenchDirs(const std::vector<std::string>& dirs, const
       const fs::path dst = runDirectory(out_dir, j.map, j.planner, j.seed);
       if (!fs::exists(src / "metrics.json") || fs::exists(dst / "metrics.json")) continue;
       // trajectory.csv first, metrics.json last: an interrupted merge leaves no half run.
-      if (fs::exists(src / "trajectory.csv")) writeFileAtomic((dst / "trajectory.csv").string(), readText((src / "trajectory.csv").string()));
-      writeFileAtomic((dst / "metrics.json").string(), readText((src / "metrics.json").string()));
+      if (fs::exists(src / "trajectory.csv")) io::writeFileAtomic((dst / "trajectory.csv").string(), readText((src / "trajectory.csv").string()));
+      io::writeFileAtomic((dst / "metrics.json").string(), readText((src / "metrics.json").string()));
     }
   }
-  writeFileAtomic((fs::path(out_dir) / "bench.json").string(), benchPlanJson(merged));
+  io::writeFileAtomic((fs::path(out_dir) / "bench.json").string(), benchPlanJson(merged));
   return writeBenchReports(out_dir);
 }
 
-}  // namespace gvdtg::io
+}  // namespace gvdtg::experiments

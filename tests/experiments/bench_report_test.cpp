@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gvdtg/io/bench_report.hpp"
+#include "gvdtg/experiments/bench_report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/io/outputs.hpp"
 
-namespace gvdtg::io {
+namespace gvdtg::experiments {
 namespace {
 
 sim::Metrics run(const std::string& map, const std::string& planner, std::uint64_t seed, bool success, double time,
@@ -101,25 +101,25 @@ TEST(TableMarkdown, PaperLayoutWithDashesWhereNothingSucceeded) {
   ASSERT_EQ(lines.size(), 6u) << md;
   EXPECT_EQ(lines[0],
             "| Scene | Method | Exploration time avg (s) | std (s) | Movement distance avg (m) | std (m) | "
-            "Average speed (m/s) | Time limit (s) | Success number | Distance / oracle |");
+            "Average speed (m/s) | Time limit (s) | Success number | Distance / reference |");
   EXPECT_EQ(lines[2], "| S1 | gvdtg | 110.0 | 10.0 | 34.00 | 4.58 | 0.31 | 500 | 3/4 | – |");
   EXPECT_EQ(lines[3], "|  | nearest-frontier | – | – | – | – | – | 500 | 0/2 | – |");
   EXPECT_EQ(lines[4], "| S2 | gvdtg | 200.0 | 0.0 | 40.00 | 0.00 | 0.20 | 550 | 1/1 | – |");
   EXPECT_EQ(lines[5], "|  | explore-lite | 350.0 | 70.7 | 80.00 | 28.28 | 0.23 | 550 | 2/2 | – |");
 }
 
-TEST(TableMarkdown, OracleRatioIsTheMeanSuccessfulDistanceOverTheReferenceTour) {
+TEST(TableMarkdown, ReferenceRatioIsTheMeanSuccessfulDistanceOverTheReferenceTour) {
   // S1's reference tour is 20 m: gvdtg's successful runs average 34 m -> 1.70; S2 has no reference.
-  const OracleLengths oracle{{"S1", 20.0}};
-  const std::vector<TableRow> rows = summarizeRuns(handmadeRuns(), oracle);
-  ASSERT_TRUE(rows[0].oracle_ratio_mean.has_value());
-  EXPECT_DOUBLE_EQ(*rows[0].oracle_ratio_mean, 34.0 / 20.0);
-  EXPECT_FALSE(rows[1].oracle_ratio_mean.has_value());  // no success
-  EXPECT_FALSE(rows[2].oracle_ratio_mean.has_value());  // no reference
+  const ReferenceLengths reference{{"S1", 20.0}};
+  const std::vector<TableRow> rows = summarizeRuns(handmadeRuns(), reference);
+  ASSERT_TRUE(rows[0].reference_ratio_mean.has_value());
+  EXPECT_DOUBLE_EQ(*rows[0].reference_ratio_mean, 34.0 / 20.0);
+  EXPECT_FALSE(rows[1].reference_ratio_mean.has_value());  // no success
+  EXPECT_FALSE(rows[2].reference_ratio_mean.has_value());  // no reference
   const std::string md = tableMarkdown(rows);
   EXPECT_NE(md.find("| S1 | gvdtg | 110.0 | 10.0 | 34.00 | 4.58 | 0.31 | 500 | 3/4 | 1.70 |"), std::string::npos) << md;
   // Per run, every run carries its own ratio, failures included.
-  const std::string csv = resultsCsv(handmadeRuns(), oracle);
+  const std::string csv = resultsCsv(handmadeRuns(), reference);
   EXPECT_NE(csv.find("S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,1.500,,\n"),
             std::string::npos) << csv;
   EXPECT_NE(csv.find("S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,4.500,,\n"),
@@ -205,7 +205,7 @@ TEST(ResultsCsv, OneRowPerRunWithTheIssueColumns) {
   ASSERT_EQ(lines.size(), runs.size() + 1);
   EXPECT_EQ(lines[0],
             "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
-            "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio,turning_in_place_s,rotation_rad");
+            "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,turning_in_place_s,rotation_rad");
   EXPECT_EQ(lines[1], "S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,,,");
   EXPECT_EQ(lines[4], "S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,,,");
 }
@@ -221,7 +221,7 @@ TEST(MetricsJsonReader, ReadsBackWhatTheWriterWrote) {
   m.return_home.time_s = 12.0;
   m.return_home.failure = "no path";
   m.motion = sim::MotionBreakdown{40.25, 0.5, 280.75, 30.0, 61.5};
-  const sim::Metrics r = parseMetricsJson(metricsJson(m), "test");
+  const sim::Metrics r = parseMetricsJson(io::metricsJson(m), "test");
   EXPECT_EQ(r.map, "S3");
   EXPECT_EQ(r.planner, "explore-lite");
   EXPECT_EQ(r.seed, 7u);
@@ -261,7 +261,7 @@ TEST(MetricsJsonReader, NamesTheOriginAndKeyOnBadInput) {
 
 TEST(TrajectoryCsvReader, RoundTripsAndRejectsGarbage) {
   const std::vector<sim::TrajectorySample> t{{0.0, 1.0, 2.0, 0.5}, {0.1, 1.03, 2.0, -0.25}};
-  const std::vector<sim::TrajectorySample> r = parseTrajectoryCsv(trajectoryCsv(t), "o");
+  const std::vector<sim::TrajectorySample> r = parseTrajectoryCsv(io::trajectoryCsv(t), "o");
   ASSERT_EQ(r.size(), 2u);
   EXPECT_DOUBLE_EQ(r[1].t, 0.1);
   EXPECT_DOUBLE_EQ(r[1].x, 1.03);
@@ -283,4 +283,4 @@ TEST(DefaultTimeLimit, FloorThenProportionalToFreeArea) {
 }
 
 }  // namespace
-}  // namespace gvdtg::io
+}  // namespace gvdtg::experiments

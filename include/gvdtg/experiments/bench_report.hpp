@@ -12,7 +12,7 @@
 #include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/sim/episode.hpp"
 
-namespace gvdtg::io {
+namespace gvdtg::experiments {
 
 /// Default time limit of a map without `time_limit`: max(kTimeLimitFloorS, kTimeLimitPerFreeM2 ·
 /// free area). k = 2.25 s/m² is the largest limit/area ratio of the built-in scenes (S1 500 s /
@@ -53,7 +53,7 @@ struct TableRow {
   std::optional<double> time_mean_s, time_std_s;          ///< exploration time [s]
   std::optional<double> distance_mean_m, distance_std_m;  ///< movement distance [m]
   std::optional<double> speed_mean_mps;                   ///< mean of the runs' average speeds [m/s]
-  std::optional<double> oracle_ratio_mean;                ///< mean distance / the map's reference tour length
+  std::optional<double> reference_ratio_mean;                ///< mean distance / the map's reference tour length
   // Over all runs (failures included).
   double coverage_mean = 0.0;      ///< mean final coverage, in [0, 1]
   double planning_ms_median = 0.0;  ///< median of the runs' median planning times [ms] (wall clock)
@@ -67,23 +67,23 @@ struct TableRow {
 /// `gvdtg` itself, the baselines and `uniform-gvd` are not.
 bool isAblationPreset(const std::string& planner);
 
-/// Reference tour length per map name (`gvdtg oracle`) [m]; maps without one are absent.
-using OracleLengths = std::map<std::string, double>;
+/// Reference tour length per map name (`gvdtg reference`) [m]; maps without one are absent.
+using ReferenceLengths = std::map<std::string, double>;
 
 /// Groups runs by (map, planner), in the order in which each map, and each planner within it,
 /// first appears in `runs`.
-std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle = {});
+std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const ReferenceLengths& reference = {});
 
 /// results.csv: header `map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,
-/// time_limit_s,collisions,planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,oracle_ratio`,
+/// time_limit_s,collisions,planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio`,
 /// then one row per run in the given order (success as 0/1; coverage to 1e-4, times to 0.1 s,
-/// distances to 0.01 m, speeds to 1e-3 m/s, planning times to 0.01 ms; oracle_ratio = distance /
+/// distances to 0.01 m, speeds to 1e-3 m/s, planning times to 0.01 ms; reference_ratio = distance /
 /// the map's reference tour length, to 1e-3, empty when the map has none).
-std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLengths& oracle = {});
+std::string resultsCsv(const std::vector<sim::Metrics>& runs, const ReferenceLengths& reference = {});
 
 /// table.md: the paper's table layout — Scene | Method | exploration time avg, std (s) |
 /// movement distance avg, std (m) | average speed (m/s) | time limit (s) | success number (k/n) |
-/// distance / oracle (mean over the successful runs).
+/// distance / reference (mean over the successful runs).
 /// The scene name stands on the first row of its group only. "–" where no run succeeded.
 /// Ablation presets (isAblationPreset) are left out of that table and get their own section
 /// "## Ablations of gvdtg" when there are any: per scene, the `gvdtg` row (when present) then each
@@ -91,4 +91,4 @@ std::string resultsCsv(const std::vector<sim::Metrics>& runs, const OracleLength
 /// either has no success), mean final coverage and the median planning time.
 std::string tableMarkdown(const std::vector<TableRow>& rows);
 
-}  // namespace gvdtg::io
+}  // namespace gvdtg::experiments

@@ -65,3 +65,15 @@ if(TARGET gvdtg_cli)
   endif()
   set_tests_properties(gvdtg_viewer_e2e PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+
+# The installed package, as a downstream project uses it: install into the build tree, then
+# configure, build and run tests/package (a planner user who links gvdtg::planners only).
+set(_pkg ${PROJECT_BINARY_DIR}/package_test)
+add_test(NAME gvdtg_package_consumer COMMAND sh -c
+  "set -e; rm -rf '${_pkg}'; \
+   '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_pkg}/prefix' >/dev/null; \
+   '${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/build' -G Ninja \
+     -DCMAKE_PREFIX_PATH='${_pkg}/prefix' -DCMAKE_BUILD_TYPE=Release >/dev/null; \
+   '${CMAKE_COMMAND}' --build '${_pkg}/build' >/dev/null; \
+   '${_pkg}/build/consumer'")
+set_tests_properties(gvdtg_package_consumer PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "consumer: goal")

@@ -19,7 +19,7 @@ endfunction()
 # common, grid, gvd, topology, frontier: the paper's algorithms. Standard library and nanoflann only.
 gvdtg_module(core
   SOURCES
-    common/error.cpp common/worker_pool.cpp
+    common/error.cpp common/motion_model.cpp common/worker_pool.cpp
     grid/grid_algorithms.cpp grid/map_delta.cpp grid/occupancy_grid.cpp
     gvd/denoiser.cpp gvd/hierarchical_sampler.cpp gvd/obstacle_index.cpp
     topology/connectivity_oracle.cpp topology/free_space_probe.cpp topology/mean_shift.cpp

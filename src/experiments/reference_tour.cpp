@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/common/motion_model.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/grid/ray_traversal.hpp"
 #include "gvdtg/sim/world.hpp"
@@ -256,18 +257,10 @@ ReferenceTour computeReferenceTour(const OccupancyGrid& gt, const Pose2& start, 
     for (std::size_t c = 1; c < cut.size(); ++c) r.polyline.push_back(gt.cellToWorld(cut[c]));
     r.viewpoints.push_back(gt.cellToWorld(verts[tour[k]]));
   }
-  double heading = start.yaw;
-  for (std::size_t k = 1; k < r.polyline.size(); ++k) {
-    const double dx = r.polyline[k].x - r.polyline[k - 1].x;
-    const double dy = r.polyline[k].y - r.polyline[k - 1].y;
-    const double len = std::hypot(dx, dy);
-    if (len < 1e-12) continue;
-    const double h = std::atan2(dy, dx);
-    r.turn_rad += std::fabs(wrapAngle(h - heading));
-    heading = h;
-    r.tour_length_m += len;
-  }
-  r.tour_time_s = r.tour_length_m / params.v_max_mps + r.turn_rad / params.omega_max_radps;
+  const PathTime time = pathTime(r.polyline, start.yaw, {params.v_max_mps, params.omega_max_radps});
+  r.tour_length_m = time.length_m;
+  r.turn_rad = time.turn_rad;
+  r.tour_time_s = time.total_s();
   return r;
 }
 

@@ -176,28 +176,27 @@ BenchPlan mergeBenchPlans(const BenchPlan& a, const BenchPlan& b) {
   return out;
 }
 
-std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, const std::string& out_dir,
-                                   const EpisodeRunner& runner, int threads, const BenchProgressCallback& progress) {
-  const std::vector<BenchJob> jobs = benchJobs(plan, shard);
-  BenchPlan on_disk = plan;
-  if (fs::exists(fs::path(out_dir) / "bench.json")) on_disk = mergeBenchPlans(readBenchPlan(out_dir), plan);
-  io::writeFileAtomic((fs::path(out_dir) / "bench.json").string(), benchPlanJson(on_disk));
+namespace {
 
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  std::vector<sim::Metrics> results(jobs.size());
-  std::vector<std::size_t> pending;
+// The counters of one sweep and its progress reports, shared by the worker threads.
+struct Sweep {
+  const std::vector<BenchJob>& jobs;
+  std::vector<sim::Metrics>& results;
+  const BenchProgressCallback& progress;
+  int threads = 1;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   std::mutex mutex;  // guards the counters and the progress callback
   std::size_t done = 0, resumed = 0, fresh = 0;
   double fresh_wall_s = 0.0;  // sum over fresh runs of their wall time, for the ETA
 
-  auto report = [&](std::size_t i, bool was_resumed) {
+  // Call with `mutex` held, after counting run i.
+  void report(std::size_t i, bool was_resumed) const {
     if (!progress) return;
     BenchProgress p;
     p.done = done;
     p.total = jobs.size();
     p.resumed = resumed;
-    p.elapsed_s = elapsed();
+    p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     p.was_resumed = was_resumed;
     p.job = &jobs[i];
     p.metrics = &results[i];
@@ -210,23 +209,31 @@ std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, co
                 static_cast<double>(std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), left)));
     }
     progress(p);
-  };
+  }
+};
 
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const std::string path = metricsPath(out_dir, jobs[i]);
+// Reads back the runs whose metrics.json exists; returns the indices of the others.
+std::vector<std::size_t> resumeRuns(Sweep& sweep, const std::string& out_dir) {
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < sweep.jobs.size(); ++i) {
+    const std::string path = metricsPath(out_dir, sweep.jobs[i]);
     if (fs::exists(path)) {
-      results[i] = readMetricsJson(path);
-      std::lock_guard lock(mutex);
-      ++done;
-      ++resumed;
-      report(i, true);
+      sweep.results[i] = readMetricsJson(path);
+      std::lock_guard lock(sweep.mutex);
+      ++sweep.done;
+      ++sweep.resumed;
+      sweep.report(i, true);
     } else {
       pending.push_back(i);
     }
   }
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(1, pending.size())));
+  return pending;
+}
 
+// Runs the pending jobs on sweep.threads threads (this one included), writing each run's files;
+// stops taking jobs after the first exception, which it rethrows once every thread is done.
+void runPending(Sweep& sweep, const std::vector<std::size_t>& pending, const std::string& out_dir,
+                const EpisodeRunner& runner) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr first_error;
@@ -235,33 +242,50 @@ std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, co
       const std::size_t k = next.fetch_add(1);
       if (k >= pending.size()) return;
       const std::size_t i = pending[k];
+      const BenchJob& job = sweep.jobs[i];
       const auto start = std::chrono::steady_clock::now();
       try {
-        sim::Metrics m = runner(jobs[i]);
-        const std::string dir = runDirectory(out_dir, jobs[i].map, jobs[i].planner, jobs[i].seed);
+        sim::Metrics m = runner(job);
+        const std::string dir = runDirectory(out_dir, job.map, job.planner, job.seed);
         io::writeTrajectoryCsv((fs::path(dir) / "trajectory.csv").string(), m.trajectory);
         io::writeMetricsJson((fs::path(dir) / "metrics.json").string(), m);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::lock_guard lock(mutex);
-        results[i] = std::move(m);
-        ++done;
-        ++fresh;
-        fresh_wall_s += wall;
-        report(i, false);
+        std::lock_guard lock(sweep.mutex);
+        sweep.results[i] = std::move(m);
+        ++sweep.done;
+        ++sweep.fresh;
+        sweep.fresh_wall_s += wall;
+        sweep.report(i, false);
       } catch (...) {
-        std::lock_guard lock(mutex);
+        std::lock_guard lock(sweep.mutex);
         if (!first_error) first_error = std::current_exception();
         failed.store(true);
       }
     }
   };
-  if (!pending.empty()) {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
-  }
+  std::vector<std::thread> pool;
+  for (int t = 1; t < sweep.threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
   if (first_error) std::rethrow_exception(first_error);
+}
+
+}  // namespace
+
+std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, const std::string& out_dir,
+                                   const EpisodeRunner& runner, int threads, const BenchProgressCallback& progress) {
+  const std::vector<BenchJob> jobs = benchJobs(plan, shard);
+  BenchPlan on_disk = plan;
+  if (fs::exists(fs::path(out_dir) / "bench.json")) on_disk = mergeBenchPlans(readBenchPlan(out_dir), plan);
+  io::writeFileAtomic((fs::path(out_dir) / "bench.json").string(), benchPlanJson(on_disk));
+
+  std::vector<sim::Metrics> results(jobs.size());
+  Sweep sweep{jobs, results, progress};
+  const std::vector<std::size_t> pending = resumeRuns(sweep, out_dir);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  sweep.threads =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(1, pending.size())));
+  if (!pending.empty()) runPending(sweep, pending, out_dir, runner);
   return results;
 }
 

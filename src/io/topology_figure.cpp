@@ -27,9 +27,8 @@ std::array<std::uint8_t, 3> edgeColour(topology::EdgeKind k) {
   return tc::kEdgeGvd;
 }
 
-cv::Mat render(const OccupancyGrid& map, const TopologySnapshot& s, const FigureOptions& opts) {
-  // The map itself is what was explored: pass it as both layers so Free is drawn light.
-  internal::MapCanvas canvas = internal::renderMapCanvas(map, map, opts, "renderTopologyFigure()");
+// Draws the disks, edges, nodes and robot of `s` onto the canvas.
+void drawGraph(internal::MapCanvas& canvas, const TopologySnapshot& s) {
   cv::Mat& img = canvas.image;
   const double px_per_cell = canvas.scale;
   const int thin = 1;
@@ -82,8 +81,10 @@ cv::Mat render(const OccupancyGrid& map, const TopologySnapshot& s, const Figure
     cv::rectangle(img, c - cv::Point(r << kShift, r << kShift), c + cv::Point(r << kShift, r << kShift),
                   bgrScalar(tc::kRobot), cv::FILLED, cv::LINE_AA, kShift);
   }
+}
 
-  // Legend strip under the map: one swatch per element, with counts.
+// `img` with a legend strip under it: one swatch per element of `s`, with counts.
+cv::Mat withLegend(const cv::Mat& img, const TopologySnapshot& s) {
   std::size_t n_kind[3] = {0, 0, 0};
   for (const topology::Edge& e : s.edges) ++n_kind[static_cast<int>(e.kind)];
   struct Item {
@@ -148,6 +149,13 @@ cv::Mat render(const OccupancyGrid& map, const TopologySnapshot& s, const Figure
                 cv::LINE_AA);
   }
   return out;
+}
+
+cv::Mat render(const OccupancyGrid& map, const TopologySnapshot& s, const FigureOptions& opts) {
+  // The map itself is what was explored: pass it as both layers so Free is drawn light.
+  internal::MapCanvas canvas = internal::renderMapCanvas(map, map, opts, "renderTopologyFigure()");
+  drawGraph(canvas, s);
+  return withLegend(canvas.image, s);
 }
 
 }  // namespace

@@ -160,17 +160,11 @@ class Episode {
   void run(Metrics& m) {
     const EpisodeParams& e = p_.episode;
     const long scan_every = stepsFor(1.0 / p_.lidar.rate_hz, e.dt_s);
-    const long replan_every = stepsFor(e.replan_period_s, e.dt_s);
     const long sample_every = stepsFor(e.coverage_sample_period_s, e.dt_s);
-    const long window = stepsFor(e.no_progress_window_s, e.dt_s);
     const long limit = static_cast<long>(std::ceil(e.time_limit_s / e.dt_s - 1e-9));
     std::vector<double> plan_ms;
-    long last_plan = std::numeric_limits<long>::min() / 2;
-    bool has_goal = false;
-    bool new_path = false;  // a fresh plan's path is checked against the map once, too
-    Point2 goal{};
-    Point2 watch_pos = pose_.position();
-    long watch_step = 0;
+    GoalState g;
+    g.watch_pos = pose_.position();
     m.trajectory.push_back({0.0, pose_.x, pose_.y, pose_.yaw});
 
     for (;;) {
@@ -188,59 +182,92 @@ class Episode {
         m.end_reason = EndReason::TimeLimit;
         break;
       }
-      bool need = !has_goal || k_ - last_plan >= replan_every || follower_.reached();
-      if (has_goal && (map_changed || new_path) && pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius())) {
-        planner_.reportFailure(goal);
-        need = true;
-      }
-      new_path = false;
-      if (has_goal) {
-        if (distance(pose_.position(), watch_pos) >= e.no_progress_distance_m) {
-          watch_pos = pose_.position();
-          watch_step = k_;
-        } else if (k_ - watch_step >= window) {
-          planner_.reportFailure(goal);
-          need = true;
-          watch_pos = pose_.position();
-          watch_step = k_;
-        }
-      }
-      if (need) {
-        const CellRect changed = mapper_.takeChangedBox();
-        const auto t0 = std::chrono::steady_clock::now();
-        // The map-sized debug layers only when an observer may draw or record them.
-        Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t, changed, static_cast<bool>(observer_)});
-        plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        ++m.replans;
-        m.layer_counts.push_back({t, plan.debug.gvd_node_count, plan.debug.topo_node_count, plan.debug.frontiers.size()});
-        last_plan = k_;
-        if (observer_) observer_(PlanCycle{t, pose_, mapper_.map(), plan, plan_ms.back(), coverage()});
-        if (plan.status == PlanStatus::Done) {
-          m.end_reason = EndReason::NoFrontier;
-          m.end_detail = plan.reason;
-          break;
-        }
-        if (plan.status == PlanStatus::Stuck) {
-          m.end_reason = EndReason::Stuck;
-          m.end_detail = plan.reason;
-          m.unreachable_frontiers = plan.unreachable_frontiers;
-          break;
-        }
-        if (!has_goal || distance(goal, plan.goal) > kSameGoalM) {
-          watch_pos = pose_.position();
-          watch_step = k_;
-        }
-        has_goal = true;
-        goal = plan.goal;
-        if (plan.path.empty()) plan.path.push_back(plan.goal);
-        follower_.setPath(std::move(plan.path));
-        new_path = true;
-      }
+      if (needPlan(g, map_changed) && !replan(m, g, t, plan_ms)) break;
       if (!step(m, m.distance_m)) {
         m.end_reason = EndReason::Collision;
         break;
       }
     }
+    finish(m, std::move(plan_ms));
+  }
+
+  const OccupancyGrid& explored() const { return mapper_.map(); }
+  std::size_t reachableCount() const { return total_; }
+
+ private:
+  // What run() knows of the current goal between steps.
+  struct GoalState {
+    bool has_goal = false;
+    bool new_path = false;  // a fresh plan's path is checked against the map once, too
+    Point2 goal{};
+    Point2 watch_pos;
+    long watch_step = 0;
+    long last_plan = std::numeric_limits<long>::min() / 2;
+  };
+
+  // Whether to plan at this step: no goal yet, the replanning period is over, the goal is
+  // reached, or, reported to the planner as a failure, its path is blocked or the robot made no
+  // progress for a whole window.
+  bool needPlan(GoalState& g, bool map_changed) {
+    const EpisodeParams& e = p_.episode;
+    bool need = !g.has_goal || k_ - g.last_plan >= stepsFor(e.replan_period_s, e.dt_s) || follower_.reached();
+    if (g.has_goal && (map_changed || g.new_path) && pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius())) {
+      planner_.reportFailure(g.goal);
+      need = true;
+    }
+    g.new_path = false;
+    if (g.has_goal) {
+      if (distance(pose_.position(), g.watch_pos) >= e.no_progress_distance_m) {
+        g.watch_pos = pose_.position();
+        g.watch_step = k_;
+      } else if (k_ - g.watch_step >= stepsFor(e.no_progress_window_s, e.dt_s)) {
+        planner_.reportFailure(g.goal);
+        need = true;
+        g.watch_pos = pose_.position();
+        g.watch_step = k_;
+      }
+    }
+    return need;
+  }
+
+  // Plans once and hands the path to the follower; false when the plan ends the episode (Done or
+  // Stuck, recorded in `m`).
+  bool replan(Metrics& m, GoalState& g, double t, std::vector<double>& plan_ms) {
+    const CellRect changed = mapper_.takeChangedBox();
+    const auto t0 = std::chrono::steady_clock::now();
+    // The map-sized debug layers only when an observer may draw or record them.
+    Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t, changed, static_cast<bool>(observer_)});
+    plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ++m.replans;
+    m.layer_counts.push_back({t, plan.debug.gvd_node_count, plan.debug.topo_node_count, plan.debug.frontiers.size()});
+    g.last_plan = k_;
+    if (observer_) observer_(PlanCycle{t, pose_, mapper_.map(), plan, plan_ms.back(), coverage()});
+    if (plan.status == PlanStatus::Done) {
+      m.end_reason = EndReason::NoFrontier;
+      m.end_detail = plan.reason;
+      return false;
+    }
+    if (plan.status == PlanStatus::Stuck) {
+      m.end_reason = EndReason::Stuck;
+      m.end_detail = plan.reason;
+      m.unreachable_frontiers = plan.unreachable_frontiers;
+      return false;
+    }
+    if (!g.has_goal || distance(g.goal, plan.goal) > kSameGoalM) {
+      g.watch_pos = pose_.position();
+      g.watch_step = k_;
+    }
+    g.has_goal = true;
+    g.goal = plan.goal;
+    if (plan.path.empty()) plan.path.push_back(plan.goal);
+    follower_.setPath(std::move(plan.path));
+    g.new_path = true;
+    return true;
+  }
+
+  // The episode's summary metrics, then the return home when asked for.
+  void finish(Metrics& m, std::vector<double> plan_ms) {
+    const EpisodeParams& e = p_.episode;
     m.exploration_time_s = simTime(k_, e.dt_s);
     m.coverage = coverage();
     // The curve ends with the final state, even between two samples.
@@ -254,10 +281,6 @@ class Episode {
     if (e.return_home && m.end_reason != EndReason::Collision) returnHome(m);
   }
 
-  const OccupancyGrid& explored() const { return mapper_.map(); }
-  std::size_t reachableCount() const { return total_; }
-
- private:
   double blockRadius() const { return p_.robot.radius_m - p_.episode.blocked_check_margin_m; }
   double coverage() const { return static_cast<double>(covered_) / static_cast<double>(total_); }
 

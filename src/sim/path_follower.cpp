@@ -242,20 +242,8 @@ double PathFollower::remainingLength(Point2 p) const {
   return len;
 }
 
-Twist PathFollower::command(const Pose2& pose, double dt_s) {
-  if (!(dt_s > 0.0)) throw InvalidParamsError("PathFollower::command(): dt_s must be > 0");
-  if (reached_ || path_.empty()) return {};
+double PathFollower::fitCarrot(const Pose2& pose) {
   const Point2 p = pose.position();
-  advanceProjection(p);
-  const double remaining = remainingLength(p);
-  if (distance(p, path_.back()) < params_.goal_tolerance_m &&
-      remaining < params_.goal_tolerance_m + params_.lookahead_m) {
-    reached_ = true;
-    return {};
-  }
-  if (map_ != nullptr && params_.map_lookahead_m > 0.0 && !recovering_) {
-    if (const auto cmd = mapCommand(pose, remaining)) return *cmd;
-  }
   auto errorTo = [&](Point2 c) { return wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw); };
   carrot_ = chooseCarrot(p, params_.lookahead_m);
   if (distance(p, carrot_) < 1e-6) carrot_ = path_.back();
@@ -273,6 +261,66 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
     carrot_ = c;
     err = errorTo(carrot_);
   }
+  return err;
+}
+
+Twist PathFollower::recoveryCommand(const Pose2& pose, double dt_s) const {
+  // Turn towards the path's closest point, then drive straight at it (the distance to the path
+  // only shrinks along that line).
+  const Point2 p = pose.position();
+  const Point2 q = closestPathPoint(p);
+  const double eq = wrapAngle(std::atan2(q.y - p.y, q.x - p.x) - pose.yaw);
+  const double w_max = robot_.omega_max_radps;
+  Twist back;
+  back.omega = std::clamp(params_.rotate_gain * eq, -w_max, w_max);
+  if (std::abs(eq) < kRecoverAlignRad) {
+    back.omega = 0.0;
+    back.v = std::min(robot_.v_max_mps, distance(p, q) / dt_s);
+    // No straight step onto a seen obstacle either (the robot then waits, and the driver's
+    // no-progress watch asks for a new path).
+    if (stepBlockedByMap(pose, back, dt_s)) back.v = 0.0;
+  }
+  return back;
+}
+
+Twist PathFollower::keepInTube(const Pose2& pose, const Twist& cmd, const Twist& turn, double err, double dt_s) {
+  // The step's end and midpoint must stay within max_deviation_m of the path, or at least not get
+  // farther than the robot is now. Slower candidates turn at least as fast towards the carrot;
+  // turning in place never moves the robot and so always passes.
+  const double w_max = robot_.omega_max_radps;
+  const double bound = std::max(params_.max_deviation_m, distanceToPath(pose.position()));
+  auto inside = [&](const Twist& c) {
+    return distanceToPath(integrateUnicycle(pose, c.v, c.omega, 0.5 * dt_s).position()) <= bound &&
+           distanceToPath(integrateUnicycle(pose, c.v, c.omega, dt_s).position()) <= bound &&
+           !stepBlockedByMap(pose, c, dt_s);
+  };
+  if (inside(cmd)) return cmd;
+  const double w_turn = std::copysign(std::max(std::abs(cmd.omega), std::abs(turn.omega)), err);
+  for (double f = 0.5; f > 0.03; f *= 0.5) {
+    const Twist slower{cmd.v * f, std::clamp(w_turn, -w_max, w_max)};
+    if (inside(slower)) return slower;
+  }
+  // Already facing the carrot but no forward step stays in the tube (the carrot lies beyond a
+  // corner the robot is on the outside of): go back onto the path first instead of waiting.
+  if (std::abs(err) < kRecoverAlignRad) recovering_ = true;
+  return turn;
+}
+
+Twist PathFollower::command(const Pose2& pose, double dt_s) {
+  if (!(dt_s > 0.0)) throw InvalidParamsError("PathFollower::command(): dt_s must be > 0");
+  if (reached_ || path_.empty()) return {};
+  const Point2 p = pose.position();
+  advanceProjection(p);
+  const double remaining = remainingLength(p);
+  if (distance(p, path_.back()) < params_.goal_tolerance_m &&
+      remaining < params_.goal_tolerance_m + params_.lookahead_m) {
+    reached_ = true;
+    return {};
+  }
+  if (map_ != nullptr && params_.map_lookahead_m > 0.0 && !recovering_) {
+    if (const auto cmd = mapCommand(pose, remaining)) return *cmd;
+  }
+  const double err = fitCarrot(pose);
   const double d = distance(p, carrot_);
   const double ae = std::abs(err);
   if (rotating_ && ae < params_.rotate_exit_rad) rotating_ = false;
@@ -280,24 +328,8 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
   const double w_max = robot_.omega_max_radps;
   Twist turn;  // turning in place towards the carrot, the always-safe fallback
   turn.omega = std::clamp(params_.rotate_gain * err, -w_max, w_max);
-  const double dev = distanceToPath(p);
-  if (recovering_ && dev < 0.5 * params_.max_deviation_m) recovering_ = false;
-  if (recovering_) {
-    // Back onto the path: turn towards its closest point, then drive straight at it (the distance
-    // to the path only shrinks along that line).
-    const Point2 q = closestPathPoint(p);
-    const double eq = errorTo(q);
-    Twist back;
-    back.omega = std::clamp(params_.rotate_gain * eq, -w_max, w_max);
-    if (std::abs(eq) < kRecoverAlignRad) {
-      back.omega = 0.0;
-      back.v = std::min(robot_.v_max_mps, distance(p, q) / dt_s);
-      // No straight step onto a seen obstacle either (the robot then waits, and the driver's
-      // no-progress watch asks for a new path).
-      if (stepBlockedByMap(pose, back, dt_s)) back.v = 0.0;
-    }
-    return back;
-  }
+  if (recovering_ && distanceToPath(p) < 0.5 * params_.max_deviation_m) recovering_ = false;
+  if (recovering_) return recoveryCommand(pose, dt_s);
   if (rotating_) return turn;
 
   double v = robot_.v_max_mps;
@@ -310,27 +342,7 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
   Twist cmd;
   cmd.v = std::clamp(v, 0.0, robot_.v_max_mps);
   cmd.omega = std::clamp(cmd.v * kappa, -w_max, w_max);
-
-  // Deviation tube: the step's end and midpoint must stay within max_deviation_m of the path, or
-  // at least not get farther than the robot is now. Slower candidates turn at least as fast
-  // towards the carrot; turning in place never moves the robot and so always passes.
-  const double dt = dt_s;
-  const double bound = std::max(params_.max_deviation_m, dev);
-  auto inside = [&](const Twist& c) {
-    return distanceToPath(integrateUnicycle(pose, c.v, c.omega, 0.5 * dt).position()) <= bound &&
-           distanceToPath(integrateUnicycle(pose, c.v, c.omega, dt).position()) <= bound &&
-           !stepBlockedByMap(pose, c, dt);
-  };
-  if (inside(cmd)) return cmd;
-  const double w_turn = std::copysign(std::max(std::abs(cmd.omega), std::abs(turn.omega)), err);
-  for (double f = 0.5; f > 0.03; f *= 0.5) {
-    const Twist slower{cmd.v * f, std::clamp(w_turn, -w_max, w_max)};
-    if (inside(slower)) return slower;
-  }
-  // Already facing the carrot but no forward step stays in the tube (the carrot lies beyond a
-  // corner the robot is on the outside of): go back onto the path first instead of waiting.
-  if (std::abs(err) < kRecoverAlignRad) recovering_ = true;
-  return turn;
+  return keepInTube(pose, cmd, turn, err, dt_s);
 }
 
 }  // namespace gvdtg::sim

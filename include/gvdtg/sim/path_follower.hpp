@@ -81,6 +81,14 @@ class PathFollower {
   bool stepBlockedByMap(const Pose2& pose, const Twist& c, double dt_s) const;
   // The map-aware command, or nothing when no clear carrot / arc exists.
   std::optional<Twist> mapCommand(const Pose2& pose, double remaining);
+  /// Sets carrot_ for the robot at `pose` (the arc through it bulges at most arc_sagitta_m) and
+  /// returns the heading error towards it [rad].
+  double fitCarrot(const Pose2& pose);
+  /// The command that brings a robot that left the tube back onto the path.
+  Twist recoveryCommand(const Pose2& pose, double dt_s) const;
+  /// `cmd` if its step stays in the deviation tube (and clear of the map), else a slower one
+  /// turning harder, else `turn` (turning in place towards the carrot, heading error `err`).
+  Twist keepInTube(const Pose2& pose, const Twist& cmd, const Twist& turn, double err, double dt_s);
 
   RobotParams robot_;
   FollowerParams params_;

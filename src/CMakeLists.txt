@@ -43,7 +43,7 @@ gvdtg_module(sim
 gvdtg_module(io
   SOURCES
     io/bench_figures.cpp io/figures.cpp io/graph_output.cpp io/map_io.cpp io/outputs.cpp
-    io/params_file.cpp io/replay.cpp io/topology_figure.cpp
+    io/params_file.cpp io/replay.cpp io/suite_file.cpp io/topology_figure.cpp
   PUBLIC_DEPS gvdtg::sim
   PRIVATE_DEPS OpenCVModules::OpenCVModules yaml-cpp nlohmann_json::nlohmann_json)
 
@@ -53,6 +53,7 @@ gvdtg_module(registry SOURCES registry/factory.cpp PUBLIC_DEPS gvdtg::io)
 # The bench runner, its reports and the known-map reference tour.
 gvdtg_module(experiments
   SOURCES experiments/bench_report.cpp experiments/bench_runner.cpp experiments/reference_tour.cpp
+           experiments/suite_report.cpp
   PUBLIC_DEPS gvdtg::registry
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/experiments/suite_report.hpp"
 #include "gvdtg/io/bench_figures.hpp"
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg/io/outputs.hpp"
@@ -122,7 +123,7 @@ std::string benchPlanJson(const BenchPlan& plan) {
   nlohmann::ordered_json maps = nlohmann::ordered_json::array();
   for (const BenchMap& m : plan.maps) {
     maps.push_back({{"name", m.name}, {"yaml", m.yaml_path}, {"time_limit_s", m.time_limit_s},
-                    {"reference_length_m", m.reference_length_m}});
+                    {"reference_length_m", m.reference_length_m}, {"family", m.family}});
   }
   j["maps"] = std::move(maps);
   j["planners"] = plan.planners;
@@ -145,7 +146,7 @@ BenchPlan parseBenchPlan(const std::string& text, const std::string& origin) {
     const nlohmann::json j = nlohmann::json::parse(text);
     for (const auto& m : j.at("maps")) {
       plan.maps.push_back({m.at("name").get<std::string>(), m.at("yaml").get<std::string>(),
-                           m.at("time_limit_s").get<double>(), referenceLength(m)});
+                           m.at("time_limit_s").get<double>(), referenceLength(m), m.value("family", "")});
     }
     plan.planners = j.at("planners").get<std::vector<std::string>>();
     plan.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
@@ -183,6 +184,7 @@ struct Sweep {
   const std::vector<BenchJob>& jobs;
   std::vector<sim::Metrics>& results;
   const BenchProgressCallback& progress;
+  const RunKey& key;
   int threads = 1;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   std::mutex mutex;  // guards the counters and the progress callback
@@ -212,12 +214,25 @@ struct Sweep {
   }
 };
 
-// Reads back the runs whose metrics.json exists; returns the indices of the others.
+std::string keyPath(const std::string& out_dir, const BenchJob& j) {
+  return (fs::path(runDirectory(out_dir, j.map, j.planner, j.seed)) / "key.txt").string();
+}
+
+// Without a key function every finished run is kept; with one, only those run under the same key.
+bool keyMatches(const Sweep& sweep, const std::string& out_dir, const BenchJob& job) {
+  if (!sweep.key) return true;
+  std::ifstream in(keyPath(out_dir, job));
+  std::stringstream text;
+  text << in.rdbuf();
+  return in && text.str() == sweep.key(job);
+}
+
+// Reads back the finished runs (same key, when keyed); returns the indices of the others.
 std::vector<std::size_t> resumeRuns(Sweep& sweep, const std::string& out_dir) {
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < sweep.jobs.size(); ++i) {
     const std::string path = metricsPath(out_dir, sweep.jobs[i]);
-    if (fs::exists(path)) {
+    if (fs::exists(path) && keyMatches(sweep, out_dir, sweep.jobs[i])) {
       sweep.results[i] = readMetricsJson(path);
       std::lock_guard lock(sweep.mutex);
       ++sweep.done;
@@ -248,6 +263,7 @@ void runPending(Sweep& sweep, const std::vector<std::size_t>& pending, const std
         sim::Metrics m = runner(job);
         const std::string dir = runDirectory(out_dir, job.map, job.planner, job.seed);
         io::writeTrajectoryCsv((fs::path(dir) / "trajectory.csv").string(), m.trajectory);
+        if (sweep.key) io::writeFileAtomic(keyPath(out_dir, job), sweep.key(job));
         io::writeMetricsJson((fs::path(dir) / "metrics.json").string(), m);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::lock_guard lock(sweep.mutex);
@@ -273,14 +289,15 @@ void runPending(Sweep& sweep, const std::vector<std::size_t>& pending, const std
 }  // namespace
 
 std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, const std::string& out_dir,
-                                   const EpisodeRunner& runner, int threads, const BenchProgressCallback& progress) {
+                                   const EpisodeRunner& runner, int threads, const BenchProgressCallback& progress,
+                                   const RunKey& key) {
   const std::vector<BenchJob> jobs = benchJobs(plan, shard);
   BenchPlan on_disk = plan;
   if (fs::exists(fs::path(out_dir) / "bench.json")) on_disk = mergeBenchPlans(readBenchPlan(out_dir), plan);
   io::writeFileAtomic((fs::path(out_dir) / "bench.json").string(), benchPlanJson(on_disk));
 
   std::vector<sim::Metrics> results(jobs.size());
-  Sweep sweep{jobs, results, progress};
+  Sweep sweep{jobs, results, progress, key};
   const std::vector<std::size_t> pending = resumeRuns(sweep, out_dir);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   sweep.threads =
@@ -299,6 +316,34 @@ std::vector<sim::Metrics> collectRuns(const std::string& dir) {
   return runs;
 }
 
+namespace {
+
+// suite.json and ratios.png of DIR; returns the suite's markdown, or "" when no baseline ran
+// (there is nothing to compare with).
+std::string writeSuiteReport(const std::string& dir, const BenchPlan& plan, const std::vector<sim::Metrics>& runs) {
+  std::vector<SuiteMapInfo> maps;
+  for (const BenchMap& m : plan.maps) {
+    maps.push_back({m.name, m.family.empty() ? "maps" : m.family, m.time_limit_s, m.reference_length_m});
+  }
+  const SuiteSummary s = summarizeSuite(runs, maps, plan.planners);
+  if (s.baselines.empty()) return "";
+  io::writeFileAtomic((fs::path(dir) / "suite.json").string(), suiteJson(s));
+  std::vector<io::RatioSeries> series;
+  for (const std::string& p : plan.planners) {
+    io::RatioSeries r{p, {}};
+    for (const SuiteMapRow& row : s.maps) {
+      const auto it = row.planners.find(p);
+      if (row.counted && it != row.planners.end()) r.ratios.push_back(it->second.ratio);
+    }
+    series.push_back(std::move(r));
+  }
+  io::writePng((fs::path(dir) / "ratios.png").string(),
+               io::renderRatioFigure(series, "time / best baseline per map (" + std::to_string(s.maps.size()) + " maps)"));
+  return "\n" + suiteMarkdown(s);
+}
+
+}  // namespace
+
 std::vector<TableRow> writeBenchReports(const std::string& dir) {
   const BenchPlan plan = readBenchPlan(dir);
   const std::vector<sim::Metrics> runs = collectRuns(dir);
@@ -308,7 +353,8 @@ std::vector<TableRow> writeBenchReports(const std::string& dir) {
   }
   const std::vector<TableRow> rows = summarizeRuns(runs, reference);
   io::writeFileAtomic((fs::path(dir) / "results.csv").string(), resultsCsv(runs, reference));
-  io::writeFileAtomic((fs::path(dir) / "table.md").string(), tableMarkdown(rows));
+  const std::string suite_md = writeSuiteReport(dir, plan, runs);
+  io::writeFileAtomic((fs::path(dir) / "table.md").string(), tableMarkdown(rows) + suite_md);
 
   // coverage.png: one panel per map that has runs.
   std::vector<io::CoveragePanel> panels;

@@ -191,6 +191,56 @@ RgbImage renderCoverageFigure(const std::vector<CoveragePanel>& panels) {
   return internal::toRgbImage(img);
 }
 
+RgbImage renderRatioFigure(const std::vector<RatioSeries>& series, const std::string& title) {
+  const int w = 900, h = 520, left = 70, right = 20, top = 40, bottom = 70;
+  cv::Mat img(h, w, CV_8UC3, kWhite);
+  const cv::Rect plot(left, top, w - left - right, h - top - bottom);
+  double lo = 0.9, hi = 1.1;
+  std::size_t n_max = 1;
+  for (const RatioSeries& s : series) {
+    for (double r : s.ratios) {
+      if (r > 0.0) lo = std::min(lo, r), hi = std::max(hi, r);
+    }
+    n_max = std::max(n_max, s.ratios.size());
+  }
+  lo /= 1.1;
+  hi *= 1.1;
+  auto py = [&](double r) { return plot.y + plot.height * (std::log(hi) - std::log(r)) / (std::log(hi) - std::log(lo)); };
+  auto px = [&](std::size_t k) {
+    return plot.x + (n_max > 1 ? static_cast<double>(k) / static_cast<double>(n_max - 1) : 0.5) * plot.width;
+  };
+  for (double r : {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 3.0, 4.0}) {
+    if (r < lo || r > hi) continue;
+    const int y = static_cast<int>(std::lround(py(r)));
+    cv::line(img, {plot.x, y}, {plot.x + plot.width, y}, r == 1.0 ? kBlack : cv::Scalar(225, 225, 225), 1);
+    cv::putText(img, fmtTick(r), {8, y + 5}, kFont, 0.45, kBlack, 1, cv::LINE_AA);
+  }
+  const int y_win = static_cast<int>(std::lround(py(0.97)));
+  for (int x = plot.x; x < plot.x + plot.width; x += 12) cv::line(img, {x, y_win}, {x + 6, y_win}, {120, 120, 120}, 1);
+  cv::rectangle(img, plot, kBlack, 1);
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    std::vector<double> r;
+    for (double v : series[i].ratios) {
+      if (v > 0.0) r.push_back(v);
+    }
+    std::sort(r.begin(), r.end());
+    const cv::Scalar col = kPalette[i % kPaletteSize];
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const cv::Point p(static_cast<int>(std::lround(px(k))), static_cast<int>(std::lround(py(r[k]))));
+      if (k > 0) {
+        cv::line(img, {static_cast<int>(std::lround(px(k - 1))), static_cast<int>(std::lround(py(r[k - 1])))}, p, col, 2,
+                 cv::LINE_AA);
+      }
+      cv::circle(img, p, 3, col, cv::FILLED, cv::LINE_AA);
+    }
+    cv::putText(img, series[i].planner, {plot.x + 10 + 200 * static_cast<int>(i), h - 20}, kFont, 0.5, col, 1,
+                cv::LINE_AA);
+  }
+  putCentred(img, title, {w / 2, 18}, 0.55);
+  putCentred(img, "maps, sorted by ratio (dashed: 0.97, a win below it)", {w / 2, h - 48}, 0.45);
+  return internal::toRgbImage(img);
+}
+
 RgbImage renderTrajectoryGrid(const std::vector<std::string>& row_labels, const std::vector<std::string>& col_labels,
                               const std::vector<std::vector<TrajectoryCell>>& cells, const std::string& title,
                               int panel_px) {

@@ -25,6 +25,7 @@ struct BenchMap {
   std::string yaml_path;     ///< map_server YAML of the ground truth (absolute when written by the CLI)
   double time_limit_s = 0;   ///< exploration time limit of its runs [s], > 0
   double reference_length_m = 0;  ///< known-map reference tour length (`gvdtg reference`) [m]; 0 = not computed
+  std::string family;        ///< suite family of the map ("real" for map files), empty outside a suite
 };
 
 /// A sweep: every map × planner × seed.
@@ -79,15 +80,20 @@ struct BenchProgress {
 };
 using BenchProgressCallback = std::function<void(const BenchProgress&)>;
 
-/// Runs the jobs of `plan` in `shard` into `out_dir`: a run whose metrics.json exists is read back
-/// and not run again; the others are given to `threads` worker threads (0 = the hardware's
+/// The cache key of a run: a text that changes whenever what the run depends on changes (simulator
+/// params, planner name and params, map content, seed, time limit). See runBench().
+using RunKey = std::function<std::string(const BenchJob&)>;
+
+/// Runs the jobs of `plan` in `shard` into `out_dir`: a run whose metrics.json exists (and, when
+/// `key` is given, whose key.txt holds key(job)) is read back and not run again; the others are given to `threads` worker threads (0 = the hardware's
 /// concurrency), each writing trajectory.csv then metrics.json. Merges `plan` into the folder's
 /// bench.json first. Returns the metrics of the shard's jobs in job order (trajectories empty for
 /// resumed runs). If a runner throws, no new job starts and the first error is rethrown after the
-/// workers stop; finished runs stay on disk.
+/// workers stop; finished runs stay on disk. With `key`, a run also writes key.txt before its
+/// metrics.json, and a run without key.txt is run again.
 std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, const std::string& out_dir,
                                    const EpisodeRunner& runner, int threads = 0,
-                                   const BenchProgressCallback& progress = {});
+                                   const BenchProgressCallback& progress = {}, const RunKey& key = {});
 
 /// bench.json text / file. The folder's existing sweep is extended, never shrunk, by writeBenchPlan.
 std::string benchPlanJson(const BenchPlan& plan);

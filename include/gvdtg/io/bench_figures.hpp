@@ -46,6 +46,16 @@ struct CoveragePanel {
 /// colour (same colour across panels), its mean drawn as a line over the min–max band shaded.
 RgbImage renderCoverageFigure(const std::vector<CoveragePanel>& panels);
 
+/// A planner's time ratios to the best baseline, one per map (any order).
+struct RatioSeries {
+  std::string planner;
+  std::vector<double> ratios;
+};
+
+/// The per-map time ratios of each planner, sorted ascending, on a log axis, with the parity line
+/// (1) and the win line (0.97); `title` above. Ratios <= 0 are left out.
+RgbImage renderRatioFigure(const std::vector<RatioSeries>& series, const std::string& title);
+
 /// One panel of the trajectory grid; `ground_truth` null = blank panel.
 struct TrajectoryCell {
   const OccupancyGrid* ground_truth = nullptr;

@@ -158,7 +158,7 @@ int runBenchCommand(const BenchOptions& o) {
     std::fflush(stderr);
   };
 
-  // The known-map reference of every map (issue 6: each row's distance / reference tour), computed
+  // The known-map reference of every map (each row's distance / reference tour), computed
   // once per output folder and kept in its bench.json, so a resumed sweep does not redo it.
   if (!o.no_oracle) {
     std::map<std::string, double> known;

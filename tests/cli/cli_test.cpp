@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // End-to-end tests of the gvdtg binary: help, explore and topo on tiny handmade maps, print-params,
-// and the bad-input matrix of issue 8 (exit 2, a message naming the culprit, nothing written).
+// and the bad-input matrix (exit 2, a message naming the culprit, nothing written).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -266,7 +266,7 @@ TEST_F(CliTest, TopoTinyRoomWritesGraphAndFigure) {
   EXPECT_TRUE(j.at("stats").contains("cache_hit_rate"));
 }
 
-// ---- the bad-input matrix (issue 8) ----
+// ---- the bad-input matrix (docs/RELIABILITY.md) ----
 
 TEST_F(CliTest, BadMapFiles) {
   expectBadInput("explore --map " + q(dir_ / "missing.yaml"), {"missing.yaml"});

@@ -158,7 +158,7 @@ TEST(MorphologicalDetectorTest, IncrementalEqualsFromScratchOnRandomMaps) {
   }
 }
 
-// The paper's test written with OpenCV's dilation (as it was before session 11), the reference
+// The paper's test written with OpenCV's dilation, the reference
 // for classifyCell()'s one-pass 3 x 3 version.
 FrontierVerdict referenceVerdict(const OccupancyGrid& map, CellIndex centre, double radius_cells,
                                  const FrontierParams& params) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Closed-loop explorations on the built-in maps: the simulator drives each planner until the
-// episode ends. S1 must reach the 95 % target within the paper's time limit (issue 5); S2-S4 have
+// episode ends. S1 must reach the 95 % target within the paper's time limit; S2-S4 have
 // regression guards below what the planner reaches today. Figures: docs/RESULTS.md.
 #include <gtest/gtest.h>
 
@@ -65,14 +65,14 @@ INSTANTIATE_TEST_SUITE_P(BuiltInMaps, GvdtgExplorationTest,
                                            Case{"S3", 1, 0.95}, Case{"S3", 2, 0.95}, Case{"S3", 3, 0.95},
                                            Case{"S2", 1, 0.95}, Case{"S2", 3, 0.95}, Case{"S4", 1, 0.95},
                                            Case{"S4", 2, 0.95},
-                                           // Two runs miss the 95 % target today (issue 5, docs/RESULTS.md):
+                                           // Two runs miss the 95 % target (docs/RESULTS.md):
                                            // S2 seed 2 ends at 0.894, S4 seed 3 at 0.941. Regression guards.
                                            Case{"S2", 2, 0.87}, Case{"S4", 3, 0.9}),
                          [](const auto& test_info) { return test_info.param.map + "_seed" + std::to_string(test_info.param.seed); });
 
 class BaselineExplorationTest : public ::testing::TestWithParam<std::string> {};
 
-// Issues 2 and 6: each baseline explores S1 to the 95 % target within its time limit.
+// Each baseline explores S1 to the 95 % target within its time limit.
 TEST_P(BaselineExplorationTest, ExploresS1ToTheTargetWithoutCollision) {
   const sim::EpisodeResult r = explore("S1", GetParam(), 1);
   std::printf("[ %s S1 seed 1 ] coverage %.3f time %.1f s distance %.1f m\n", GetParam().c_str(), r.metrics.coverage,

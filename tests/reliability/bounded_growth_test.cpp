@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Issue 8: nothing grows without bound across 10 000 planning cycles of a static map — GVD nodes,
+// Nothing grows without bound across 10 000 planning cycles of a static map — GVD nodes,
 // topological centres, graph edges, the connectivity cache, the planner's own bookkeeping and
 // the process memory.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Property tests of issue 8: thousands of seeded random and adversarial explored maps through the
+// Property tests: thousands of seeded random and adversarial explored maps through the
 // GVD-TG planner and the baselines, every cycle checked against the safety and termination
 // invariants (docs/RELIABILITY.md, "Invariants").
 #include <gtest/gtest.h>

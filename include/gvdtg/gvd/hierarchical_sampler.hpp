@@ -38,7 +38,7 @@ struct SamplerParams {
   bool resample_dense_window = true;  ///< revisit uncovered cells of M_high every update
   /// > 1 (with coverage): a pass first evaluates and adds the candidates on this coarser lattice
   /// [cells], then only the fine candidates the new disks left uncovered; <= 1: one pass (the
-  /// default: 4 cuts S4's GVD p95 ~8x but explores slower, docs/PERFORMANCE.md "Sessions 8-9").
+  /// default: 4 cuts S4's GVD p95 ~8x but explores slower).
   int coarse_first_cells = 1;
   std::uint32_t seed = 0;         ///< seed of the shuffled visiting order
   /// Threads that evaluate a pass's candidates, in [1, 64]. The nodes do not depend on it (the

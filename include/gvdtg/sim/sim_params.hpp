@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Parameters of the 2D exploration simulator. The in-class initialisers ARE the project defaults
-// (DESIGN.md "Simulator model": turtlebot3-burger + LDS-01, the paper's setup).
+// (docs/simulator.md: turtlebot3-burger + LDS-01, the paper's setup).
 #pragma once
 
 #include <cstdint>

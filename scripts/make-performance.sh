@@ -31,8 +31,8 @@ bin=${bin:-build/bench/bench_replay}
 [[ -x "$bin" ]] || { echo "error: bench_replay binary '$bin' not found or not executable (configure with -DGVDTG_BUILD_BENCHMARKS=ON, then ninja -C build bench_replay)" >&2; exit 2; }
 
 work=$(mktemp -d)
-tmp_md=$(mktemp "$root/docs/.PERFORMANCE.md.XXXXXX")
-trap 'rm -rf "$work" "$tmp_md"' EXIT
+tmp_md="$root/docs/.PERFORMANCE.md.tmp.$$"  # created only at the end, beside its target (atomic mv)
+trap 'rm -rf "$work"; rm -f "$tmp_md" "$root"/docs/img/performance/.*.png.tmp' EXIT
 
 commit=$(git rev-parse --short HEAD)
 [[ -z "$(git status --porcelain --untracked-files=no)" ]] || commit="$commit-dirty"
@@ -122,7 +122,7 @@ incremental GVD sampling, the denoiser), \`bench_topology\` (KD-tree queries, cl
 \`bench_baselines\` (one \`plan()\` of each baseline) and \`bench_sim\` (lidar, mapper, episode).
 Their figures are not recorded here.
 EOF
-} > "$tmp_md"
+} > "$work/PERFORMANCE.md"
 
 mkdir -p docs/img/performance
 for n in s4 o1; do
@@ -131,5 +131,6 @@ for n in s4 o1; do
     mv "docs/img/performance/.${n}_$k.png.tmp" "docs/img/performance/${n}_$k.png"
   done
 done
+cp "$work/PERFORMANCE.md" "$tmp_md"
 mv "$tmp_md" docs/PERFORMANCE.md
 echo "make-performance: wrote docs/PERFORMANCE.md and docs/img/performance/ (commit $commit)" >&2

@@ -39,8 +39,8 @@ if [[ -z "$work" ]]; then
   cleanup=$work
 fi
 mkdir -p "$work"
-tmp_md=$(mktemp "$root/docs/.RESULTS.md.XXXXXX")
-trap 'rm -f "$tmp_md" "$root"/docs/img/results/.*.png.tmp; [[ -z "$cleanup" ]] || rm -rf "$cleanup"' EXIT
+tmp_md="$root/docs/.RESULTS.md.tmp.$$"  # created only at the end, beside its target (atomic mv)
+trap 'rm -f "$tmp_md" "$work/RESULTS.md" "$root"/docs/img/results/.*.png.tmp; [[ -z "$cleanup" ]] || rm -rf "$cleanup"' EXIT
 
 commit=$(git rev-parse --short HEAD)
 [[ -z "$(git status --porcelain --untracked-files=no)" ]] || commit="$commit-dirty"
@@ -71,15 +71,29 @@ done
 
 # Motion summary from results.csv (columns looked up by name): per map and planner, over all runs,
 # the mean average speed and the mean share of the run's time spent turning in place.
+# With ALL=1 the runs of all maps are pooled per planner.
 motion() {
-  awk -F, '
-    NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
-    { k = $c["map"] " | " $c["planner"]
+  awk -F, -v all="${ALL:-0}" '
+    FNR == 1 { delete c; for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    { k = (all ? "all maps" : $c["map"]) " | " $c["planner"]
       if (!(k in n)) order[++m] = k
       n[k]++; v[k] += $c["average_speed_mps"]
       if ($c["time_s"] > 0 && $c["turning_in_place_s"] != "") { tn[k]++; t[k] += $c["turning_in_place_s"] / $c["time_s"] } }
     END { for (j = 1; j <= m; ++j) { k = order[j]
             printf "| %s | %d | %.2f | %s |\n", k, n[k], v[k] / n[k], tn[k] ? sprintf("%.1f %%", 100 * t[k] / tn[k]) : "–" } }
+  ' "$@"
+}
+# End reasons per map and planner, over all runs.
+ends() {
+  awk -F, '
+    NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    { k = $c["map"] " | " $c["planner"]
+      if (!(k in n)) order[++m] = k
+      n[k]++; e[k, $c["end_reason"]]++ }
+    END { split("coverage_reached time_limit stuck no_frontier collision", r, " ")
+          for (j = 1; j <= m; ++j) { k = order[j]; printf "| %s |", k
+            for (x = 1; x <= 5; ++x) printf " %d |", e[k, r[x]]
+            printf "\n" } }
   ' "$1"
 }
 demote() { sed 's/^## /### /' "$1"; }
@@ -145,13 +159,26 @@ spent turning in place.
 |---|---|---:|---:|---:|
 $(motion "$work/sim/results.csv")
 $(motion "$work/real/results.csv")
+$(ALL=1 motion "$work/sim/results.csv" "$work/real/results.csv")
+
+## End reasons
+
+Over all runs of both sweeps, from results.csv (docs/simulator.md): \`stuck\` means frontiers were
+left that the planner could not reach, \`no_frontier\` that it found none left before the
+coverage target.
+
+| Map | Planner | coverage_reached | time_limit | stuck | no_frontier | collision |
+|---|---|---:|---:|---:|---:|---:|
+$(ends "$work/sim/results.csv")
+$(ends "$work/real/results.csv")
 EOF
-} > "$tmp_md"
+} > "$work/RESULTS.md"
 
 for s in sim real; do
   for f in coverage trajectories; do
     mv "docs/img/results/.${s}_$f.png.tmp" "docs/img/results/${s}_$f.png"
   done
 done
+cp "$work/RESULTS.md" "$tmp_md"
 mv "$tmp_md" docs/RESULTS.md
 echo "make-results: wrote docs/RESULTS.md and docs/img/results/ (commit $commit)" >&2

@@ -1,0 +1,184 @@
+#!/usr/bin/env bash
+# Regenerates docs/RESULTS.md and its figures in docs/img/results/ from two benchmark sweeps.
+#
+# Usage: scripts/make-results.sh [--work DIR] [GVDTG_BINARY]
+#
+#   GVDTG_BINARY  the gvdtg command line to run (default: build/apps/gvdtg/gvdtg); nothing is built
+#   --work DIR    keep the sweeps' output folders in DIR (default: a temporary folder, removed at
+#                 the end). A DIR that already holds runs is resumed, so use a fresh one per commit.
+#
+# Runs, from the repository root:
+#   gvdtg bench --maps maps/S1.yaml,maps/S2.yaml,maps/S3.yaml,maps/S4.yaml \
+#     --planners gvdtg,nearest-frontier,explore-lite --seeds 1-10 --jobs 2 --out DIR/sim
+#   gvdtg bench --maps maps/houseexpo_0a1b29.yaml,maps/tuw_cave.yaml,maps/aws_small_warehouse.yaml \
+#     --planners gvdtg,nearest-frontier,explore-lite --seeds 1-5 --jobs 2 --out DIR/real
+# then writes docs/RESULTS.md (the tables, a motion summary from results.csv, and a header with the
+# commit, the commands, the machine and the date) and copies the figures. Progress goes to stderr.
+set -euo pipefail
+
+usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
+work="" bin=""
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    -h|--help) usage; exit 0 ;;
+    --work) [[ $# -ge 2 ]] || { echo "error: --work needs a folder" >&2; exit 2; }; work=$2; shift 2 ;;
+    -*) echo "error: unknown option '$1' (see --help)" >&2; exit 2 ;;
+    *) [[ -z "$bin" ]] || { echo "error: more than one binary given (see --help)" >&2; exit 2; }; bin=$1; shift ;;
+  esac
+done
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+bin=${bin:-build/apps/gvdtg/gvdtg}
+[[ -x "$bin" ]] || { echo "error: gvdtg binary '$bin' not found or not executable (build it: ninja -C build gvdtg_cli)" >&2; exit 2; }
+bin=$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")
+
+cleanup=""
+if [[ -z "$work" ]]; then
+  work=$(mktemp -d)
+  cleanup=$work
+fi
+mkdir -p "$work"
+tmp_md="$root/docs/.RESULTS.md.tmp.$$"  # created only at the end, beside its target (atomic mv)
+trap 'rm -f "$tmp_md" "$work/RESULTS.md" "$root"/docs/img/results/.*.png.tmp; [[ -z "$cleanup" ]] || rm -rf "$cleanup"' EXIT
+
+commit=$(git rev-parse --short HEAD)
+[[ -z "$(git status --porcelain --untracked-files=no)" ]] || commit="$commit-dirty"
+started=$(date -u '+%Y-%m-%d %H:%M UTC')
+cpu=$(grep -m1 '^model name' /proc/cpuinfo | sed 's/^model name[[:space:]]*:[[:space:]]*//' || echo unknown)
+machine="$(uname -m), $(nproc) cores, $cpu"
+
+planners=gvdtg,nearest-frontier,explore-lite
+sim_maps=maps/S1.yaml,maps/S2.yaml,maps/S3.yaml,maps/S4.yaml
+real_maps=maps/houseexpo_0a1b29.yaml,maps/tuw_cave.yaml,maps/aws_small_warehouse.yaml
+sim_cmd="gvdtg bench --maps $sim_maps --planners $planners --seeds 1-10 --jobs 2 --out DIR/sim"
+real_cmd="gvdtg bench --maps $real_maps --planners $planners --seeds 1-5 --jobs 2 --out DIR/real"
+
+sweep() {  # name maps seeds
+  local t0=$SECONDS
+  echo "make-results: sweep '$1' ($2, seeds $3) into $work/$1" >&2
+  "$bin" bench --maps "$2" --planners "$planners" --seeds "$3" --jobs 2 --out "$work/$1" >&2
+  echo "make-results: sweep '$1' done in $((SECONDS - t0)) s" >&2
+  eval "wall_$1=$((SECONDS - t0))"
+}
+sweep sim "$sim_maps" 1-10
+sweep real "$real_maps" 1-5
+for s in sim real; do
+  for f in table.md results.csv coverage.png trajectories.png; do
+    [[ -s "$work/$s/$f" ]] || { echo "error: the '$s' sweep wrote no $f" >&2; exit 1; }
+  done
+done
+
+# Motion summary from results.csv (columns looked up by name): per map and planner, over all runs,
+# the mean average speed and the mean share of the run's time spent turning in place.
+# With ALL=1 the runs of all maps are pooled per planner.
+motion() {
+  awk -F, -v all="${ALL:-0}" '
+    FNR == 1 { delete c; for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    { k = (all ? "all maps" : $c["map"]) " | " $c["planner"]
+      if (!(k in n)) order[++m] = k
+      n[k]++; v[k] += $c["average_speed_mps"]
+      if ($c["time_s"] > 0 && $c["turning_in_place_s"] != "") { tn[k]++; t[k] += $c["turning_in_place_s"] / $c["time_s"] } }
+    END { for (j = 1; j <= m; ++j) { k = order[j]
+            printf "| %s | %d | %.2f | %s |\n", k, n[k], v[k] / n[k], tn[k] ? sprintf("%.1f %%", 100 * t[k] / tn[k]) : "–" } }
+  ' "$@"
+}
+# End reasons per map and planner, over all runs.
+ends() {
+  awk -F, '
+    NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    { k = $c["map"] " | " $c["planner"]
+      if (!(k in n)) order[++m] = k
+      n[k]++; e[k, $c["end_reason"]]++ }
+    END { split("coverage_reached time_limit stuck no_frontier collision", r, " ")
+          for (j = 1; j <= m; ++j) { k = order[j]; printf "| %s |", k
+            for (x = 1; x <= 5; ++x) printf " %d |", e[k, r[x]]
+            printf "\n" } }
+  ' "$1"
+}
+demote() { sed 's/^## /### /' "$1"; }
+ratio_col=$(grep -o -m1 'Distance / [a-z]*' "$work/sim/table.md" || echo "Distance / reference")
+
+mkdir -p docs/img/results
+for s in sim real; do
+  for f in coverage trajectories; do
+    cp "$work/$s/$f.png" "docs/img/results/.${s}_$f.png.tmp"
+  done
+done
+
+{
+  cat <<EOF
+# Results
+
+Generated by \`scripts/make-results.sh\`; do not edit by hand, run the script again.
+
+- commit: \`$commit\`
+- machine: $machine
+- date: $started; wall time: $wall_sim s (S1–S4), $wall_real s (real maps)
+- commands (from the repository root; DIR a fresh folder):
+
+\`\`\`sh
+$sim_cmd
+$real_cmd
+\`\`\`
+
+Every run is one simulated episode (docs/simulator.md) with default parameters; the seed also
+seeds the lidar noise. A run succeeds when it reaches the coverage target (95 % of the reachable
+free cells) within the map's time limit without a collision. Time and distance are means over the
+successful runs; "$ratio_col" is the mean distance of the successful runs divided by the
+length of the known-map reference tour (docs/bench.md), which is a heuristic reference, not a
+lower bound. Planning times are wall-clock and depend on the machine;
+everything else is deterministic.
+
+## S1–S4 (seeds 1–10)
+
+$(demote "$work/sim/table.md")
+
+![coverage over time, S1–S4](img/results/sim_coverage.png)
+
+![trajectories, seed 1](img/results/sim_trajectories.png)
+
+## Shared real maps (seeds 1–5)
+
+houseexpo_0a1b29, tuw_cave and aws_small_warehouse (maps/SOURCES.md); their time limit is
+computed from their free area (docs/bench.md).
+
+$(demote "$work/real/table.md")
+
+![coverage over time, real maps](img/results/real_coverage.png)
+
+![trajectories, seed 1](img/results/real_trajectories.png)
+
+## Motion
+
+Over all runs of both sweeps (failures included), from results.csv: the mean of each run's
+average speed (the simulated robot's top speed is 0.30 m/s) and the mean share of each run's time
+spent turning in place.
+
+| Map | Planner | Runs | Average speed (m/s) | Time turning in place |
+|---|---|---:|---:|---:|
+$(motion "$work/sim/results.csv")
+$(motion "$work/real/results.csv")
+$(ALL=1 motion "$work/sim/results.csv" "$work/real/results.csv")
+
+## End reasons
+
+Over all runs of both sweeps, from results.csv (docs/simulator.md): \`stuck\` means frontiers were
+left that the planner could not reach, \`no_frontier\` that it found none left before the
+coverage target.
+
+| Map | Planner | coverage_reached | time_limit | stuck | no_frontier | collision |
+|---|---|---:|---:|---:|---:|---:|
+$(ends "$work/sim/results.csv")
+$(ends "$work/real/results.csv")
+EOF
+} > "$work/RESULTS.md"
+
+for s in sim real; do
+  for f in coverage trajectories; do
+    mv "docs/img/results/.${s}_$f.png.tmp" "docs/img/results/${s}_$f.png"
+  done
+done
+cp "$work/RESULTS.md" "$tmp_md"
+mv "$tmp_md" docs/RESULTS.md
+echo "make-results: wrote docs/RESULTS.md and docs/img/results/ (commit $commit)" >&2

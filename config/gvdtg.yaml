@@ -55,19 +55,13 @@ frontier:
 viewpoint:
   alpha: 1  # weight of heading (direct) / node count (topological) terms
   beta: 1  # weight of the heading term on D_e
-  gain_weight: 0  # extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper
-  gain_radius_m: 0  # > 0: that unknown area is counted within this radius of the stand point [m]
-  turn_weight_m: 0  # extension: add w * heading change to C [m/rad]; 0 = paper
   selection: cost
   tour: true  # extension: first target minimises C + tour_weight * onward tour through the other candidates
   tour_weight: 1  # weight of the onward tour length
   tour_max_candidates: 40  # only the cheapest this many candidates (by C) enter the tour
-  tour_warm_start: false  # last cycle's tour, matched and completed, also estimates its first stop's tour
-  tour_region_m: 0  # > 0: the tour visits square regions of this side, not single candidates [m]
-  minor_gain_m2: 4  # > 0: stand points seeing less Unknown than this are pockets, deferred [m2]
-  minor_range_m: 3.5  # ray length of that visibility count [m]
-  minor_grab_m: 1  # a pocket this close to the robot is not deferred [m]
-  route_pockets: false  # also cost the routes of deferred pockets (the same choice; for checks)
+  pocket_gain_m2: 4  # > 0: stand points seeing less Unknown than this are pockets, deferred [m2]
+  pocket_range_m: 3.5  # ray length of that visibility count [m]
+  pocket_grab_m: 1  # a pocket this close to the robot is not deferred [m]
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.5  # switch only when cheaper by this fraction
   same_target_m: 0.6  # a candidate this close continues the current target [m]

@@ -81,19 +81,13 @@ template <typename V>
 void bind(V& v, planner::ViewpointParams& p) {
   v.field("alpha", p.alpha, "weight of heading (direct) / node count (topological) terms");
   v.field("beta", p.beta, "weight of the heading term on D_e");
-  v.field("gain_weight", p.gain_weight, "extension: divide C by 1 + w * unknown area of the disk [1/m2]; 0 = paper");
-  v.field("gain_radius_m", p.gain_radius_m, "> 0: that unknown area is counted within this radius of the stand point [m]");
-  v.field("turn_weight_m", p.turn_weight_m, "extension: add w * heading change to C [m/rad]; 0 = paper");
   v.choice("selection", p.selection, {{"cost", planner::Selection::CostFunction}, {"nearest", planner::Selection::Nearest}});
   v.field("tour", p.tour, "extension: first target minimises C + tour_weight * onward tour through the other candidates");
   v.field("tour_weight", p.tour_weight, "weight of the onward tour length");
   v.field("tour_max_candidates", p.tour_max_candidates, "only the cheapest this many candidates (by C) enter the tour");
-  v.field("tour_warm_start", p.tour_warm_start, "last cycle's tour, matched and completed, also estimates its first stop's tour");
-  v.field("tour_region_m", p.tour_region_m, "> 0: the tour visits square regions of this side, not single candidates [m]");
-  v.field("minor_gain_m2", p.minor_gain_m2, "> 0: stand points seeing less Unknown than this are pockets, deferred [m2]");
-  v.field("minor_range_m", p.minor_range_m, "ray length of that visibility count [m]");
-  v.field("minor_grab_m", p.minor_grab_m, "a pocket this close to the robot is not deferred [m]");
-  v.field("route_pockets", p.route_pockets, "also cost the routes of deferred pockets (the same choice; for checks)");
+  v.field("pocket_gain_m2", p.pocket_gain_m2, "> 0: stand points seeing less Unknown than this are pockets, deferred [m2]");
+  v.field("pocket_range_m", p.pocket_range_m, "ray length of that visibility count [m]");
+  v.field("pocket_grab_m", p.pocket_grab_m, "a pocket this close to the robot is not deferred [m]");
   v.field("switching", p.switching, "re-evaluate and switch targets every tick");
   v.field("switch_margin", p.switch_margin, "switch only when cheaper by this fraction");
   v.field("same_target_m", p.same_target_m, "a candidate this close continues the current target [m]");

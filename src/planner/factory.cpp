@@ -29,7 +29,7 @@ const Variant kVariants[] = {
        p.frontier.test = frontier::FrontierTest::Naive;
        p.viewpoint.selection = planner::Selection::Nearest;
        p.viewpoint.tour = false;
-       p.viewpoint.minor_gain_m2 = 0.0;
+       p.viewpoint.pocket_gain_m2 = 0.0;
      }},
     // The paper's selection alone: none of the extensions (tour ordering, deferred pockets,
     // uncovered grid frontiers, frontier tests on the raw map, the bandwidth cap).
@@ -37,12 +37,12 @@ const Variant kVariants[] = {
      [](planner::GvdtgParams& p) {
        p.viewpoint.tour = false;
        p.mean_shift.bandwidth_max_m = 0.0;
-       p.viewpoint.minor_gain_m2 = 0.0;
+       p.viewpoint.pocket_gain_m2 = 0.0;
        p.explorer.uncovered_frontiers = false;
        p.explorer.frontiers_on_raw = false;
      }},
     {"gvdtg-no-tour", [](planner::GvdtgParams& p) { p.viewpoint.tour = false; }},
-    {"gvdtg-no-pockets", [](planner::GvdtgParams& p) { p.viewpoint.minor_gain_m2 = 0.0; }},
+    {"gvdtg-no-pockets", [](planner::GvdtgParams& p) { p.viewpoint.pocket_gain_m2 = 0.0; }},
     {"gvdtg-uncapped-bandwidth", [](planner::GvdtgParams& p) { p.mean_shift.bandwidth_max_m = 0.0; }},
     {"gvdtg-no-denoise", [](planner::GvdtgParams& p) { p.explorer.denoise = false; }},
     {"gvdtg-denoised-frontiers", [](planner::GvdtgParams& p) { p.explorer.frontiers_on_raw = false; }},

@@ -397,27 +397,8 @@ std::vector<Point2> GvdtgPlanner::refinePath(std::vector<Point2> path) {
   return out;
 }
 
-double GvdtgPlanner::unknownArea(CellIndex centre, double radius_m) const {
-  const OccupancyGrid& work = frontierMap();
-  const double rc = radius_m / work.resolution();
-  const int r = static_cast<int>(std::ceil(rc));
-  std::size_t count = 0;
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      if (dx * dx + dy * dy <= rc * rc && work.isUnknown(centre.x + dx, centre.y + dy)) ++count;
-    }
-  }
-  return static_cast<double>(count) * work.resolution() * work.resolution();
-}
-
-double GvdtgPlanner::targetGain(Point2 stand, const GvdNode* n) const {
-  const double r = params_.viewpoint.gain_radius_m;
-  if (r > 0.0) return unknownArea(workingMap().worldToCell(stand), r);
-  return n ? unknownArea(n->cell, n->radius_m) : 0.0;
-}
-
 double GvdtgPlanner::visibleUnknown(Point2 stand) const {
-  return visibleUnknown(stand, std::numeric_limits<std::size_t>::max(), params_.viewpoint.minor_range_m);
+  return visibleUnknown(stand, std::numeric_limits<std::size_t>::max(), params_.viewpoint.pocket_range_m);
 }
 
 double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_m) const {
@@ -520,9 +501,9 @@ double GvdtgPlanner::visibleUnknown(Point2 stand, std::size_t cap, double range_
   return done();
 }
 
-std::size_t GvdtgPlanner::minorCap() const {
+std::size_t GvdtgPlanner::pocketCap() const {
   const double cell = frontierMap().resolution();
-  return static_cast<std::size_t>(std::ceil(params_.viewpoint.minor_gain_m2 / (cell * cell) - 1e-9));
+  return static_cast<std::size_t>(std::ceil(params_.viewpoint.pocket_gain_m2 / (cell * cell) - 1e-9));
 }
 
 bool GvdtgPlanner::isPocket(const Pose2& robot, Point2 stand, const GvdNode* n) const {
@@ -530,9 +511,9 @@ bool GvdtgPlanner::isPocket(const Pose2& robot, Point2 stand, const GvdNode* n) 
   // An open-space node (radius r_max) touches its Unknown only at its rim: its rays reach r_max
   // farther, what the robot would see from that rim.
   const bool open = n != nullptr && n->radius_m >= params_.gvd.r_max_m - 1e-9;
-  const double range = vp.minor_range_m + (open ? n->radius_m : 0.0);
-  return vp.minor_gain_m2 > 0.0 && distance(robot.position(), stand) > vp.minor_grab_m &&
-         visibleUnknown(stand, minorCap(), range) < vp.minor_gain_m2;
+  const double range = vp.pocket_range_m + (open ? n->radius_m : 0.0);
+  return vp.pocket_gain_m2 > 0.0 && distance(robot.position(), stand) > vp.pocket_grab_m &&
+         visibleUnknown(stand, pocketCap(), range) < vp.pocket_gain_m2;
 }
 
 std::optional<Point2> GvdtgPlanner::standPoint(const GvdNode& n, bool cached) const {
@@ -909,18 +890,16 @@ std::vector<double> GvdtgPlanner::onwardTours(const std::vector<TourStop>& stops
   std::vector<std::size_t> order(stops.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return stops[a].cost < stops[b].cost; });
-  // With regions, every eligible stop is a member and the limit counts regions instead.
-  const bool regions = vp.tour_region_m > 0.0;
   // Deferred pockets (deferPockets()) stay out of the tour.
   const bool defer = deferPockets(stops);
   std::vector<std::size_t> members;
   for (const std::size_t i : order) {
-    if ((regions || members.size() < static_cast<std::size_t>(vp.tour_max_candidates)) &&
-        !selector_.isBlacklisted(stops[i].target) && !(defer && stops[i].pocket)) {
+    if (members.size() < static_cast<std::size_t>(vp.tour_max_candidates) && !selector_.isBlacklisted(stops[i].target) &&
+        !(defer && stops[i].pocket)) {
       members.push_back(i);
     }
   }
-  return regions ? regionTours(stops, members) : memberTours(stops, members);
+  return memberTours(stops, members);
 }
 
 bool GvdtgPlanner::deferPockets(const std::vector<TourStop>& stops) const {
@@ -932,82 +911,14 @@ bool GvdtgPlanner::deferPockets(const std::vector<TourStop>& stops) const {
 }
 
 std::vector<double> GvdtgPlanner::memberTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members) {
-  const ViewpointParams& vp = params_.viewpoint;
   std::vector<double> out(stops.size(), 0.0);
   const std::size_t n = members.size();
   if (n < 2) return out;
-  const std::vector<double> d = tourDistances(stops, members);
-  std::vector<double> tours;
-  if (vp.tour_warm_start) {
-    tour_orders_.assign(stops.size(), {});
-    tours = warmStartedTours(stops, members, d);
-  } else {
-    tours = onwardTourLengths(d, n);
-  }
+  const std::vector<double> tours = onwardTourLengths(tourDistances(stops, members), n);
   const double longest = *std::max_element(tours.begin(), tours.end());
   std::fill(out.begin(), out.end(), longest);
   for (std::size_t k = 0; k < n; ++k) out[members[k]] = tours[k];
   return out;
-}
-
-std::vector<double> GvdtgPlanner::regionTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members) {
-  // `members` are sorted by C, so a region's first member is its cheapest: its representative.
-  std::vector<Point2> points;
-  points.reserve(members.size());
-  for (const std::size_t i : members) points.push_back(stops[i].target);
-  const std::vector<std::size_t> group = regionGroups(points, params_.viewpoint.tour_region_m);
-  // Regions are numbered in order of their cheapest member; the first tour_max_candidates of
-  // them make the tour, the members of the others get the longest tour (as non-members do).
-  const std::size_t limit = static_cast<std::size_t>(params_.viewpoint.tour_max_candidates);
-  std::vector<std::size_t> reps;
-  for (std::size_t k = 0; k < members.size(); ++k) {
-    if (group[k] == reps.size() && reps.size() < limit) reps.push_back(members[k]);
-  }
-  std::vector<double> out(stops.size(), 0.0);
-  if (reps.size() < 2) return out;
-  const std::vector<double> tours = onwardTourLengths(tourDistances(stops, reps), reps.size());
-  std::fill(out.begin(), out.end(), *std::max_element(tours.begin(), tours.end()));
-  for (std::size_t k = 0; k < members.size(); ++k) {
-    if (group[k] < reps.size()) out[members[k]] = tours[group[k]];
-  }
-  return out;
-}
-
-std::vector<double> GvdtgPlanner::warmStartedTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members,
-                                                   const std::vector<double>& d) {
-  const std::size_t n = members.size();
-  std::vector<std::vector<std::size_t>> orders = onwardTourOrders(d, n);
-  std::vector<double> tours(n, 0.0);
-  for (std::size_t k = 0; k < n; ++k) tours[k] = openTourLength(d, n, orders[k]);
-  // Match the last chosen tour's stops, in order, to the nearest unmatched member each.
-  std::vector<std::size_t> warm;
-  std::vector<char> taken(n, 0);
-  for (const Point2 p : last_tour_) {
-    std::size_t best = n;
-    double best_d = params_.viewpoint.same_target_m;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double e = distance(p, stops[members[k]].target);
-      if (!taken[k] && e < best_d) {
-        best = k;
-        best_d = e;
-      }
-    }
-    if (best == n) continue;
-    taken[best] = 1;
-    warm.push_back(best);
-  }
-  if (!warm.empty()) {
-    const std::size_t first = warm.front();
-    const double len = warmTour(d, n, warm);
-    if (len < tours[first] - 1e-9) {
-      tours[first] = len;
-      orders[first] = std::move(warm);
-    }
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    for (const std::size_t j : orders[k]) tour_orders_[members[k]].push_back(stops[members[j]].target);
-  }
-  return tours;
 }
 
 std::optional<Plan> GvdtgPlanner::gridFallback(const Pose2& robot) {
@@ -1028,7 +939,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
     std::vector<Point2> route;
     std::optional<topology::VertexRef> anchor;  // last graph vertex of a graph route to the target
     std::optional<RouteEnd> end;                // a graph route's end; `route` is then built for the pick only
-    bool pocket = false;                        // deferred, see ViewpointParams::minor_gain_m2
+    bool pocket = false;                        // deferred, see ViewpointParams::pocket_gain_m2
   };
   std::vector<Scored> scored;
   std::vector<Point2> unreachable;
@@ -1141,7 +1052,6 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       c.tried = true;
       c.scored = costed(c.stand, c.node_id);
       if (!c.scored) return;
-      if (params_.viewpoint.gain_weight > 0.0) c.scored->cost.unknown_m2 = targetGain(c.stand, c.node);
       evaluateCost(c.scored->cost, params_.viewpoint);
       c.scored->pocket = c.pocket;
     };
@@ -1162,7 +1072,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       if (eligible(c) && c.pocket) continuing_pocket = true;
       if (eligible(c) && !c.pocket) ++others;
     }
-    const bool skip = !params_.viewpoint.route_pockets && !continuing_pocket && others >= 6;
+    const bool skip = !continuing_pocket && others >= 6;
     bool deferral_shown = false;
     for (Candidate& c : candidates) {
       if (skip && deferral_shown) {
@@ -1186,7 +1096,6 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
     }
   }
 
-  tour_orders_.clear();
   if (params_.viewpoint.tour && scored.size() >= 2) {
     std::vector<TourStop> stops;
     stops.reserve(scored.size());
@@ -1197,7 +1106,7 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
       scored[i].cost.total += params_.viewpoint.tour_weight * tour[i];
     }
   }
-  if (params_.viewpoint.minor_gain_m2 > 0.0) {
+  if (params_.viewpoint.pocket_gain_m2 > 0.0) {
     // Deferred pockets rank behind every other candidate: a penalty above every total.
     std::vector<TourStop> stops;
     double penalty = 0.0;
@@ -1215,8 +1124,6 @@ Plan GvdtgPlanner::selectTarget(const Pose2& robot) {
   costs.reserve(scored.size());
   for (const auto& s : scored) costs.push_back(s.cost);
   const std::optional<std::size_t> pick = selector_.choose(costs);
-  last_tour_.clear();
-  if (pick && params_.viewpoint.tour && *pick < tour_orders_.size()) last_tour_ = tour_orders_[*pick];
   const std::string tally = " [" + std::to_string(frontier_ids.size()) + " GVD frontiers: " +
                             std::to_string(scored.size()) + " costed, " + std::to_string(unreachable.size()) +
                             " unreachable, " + std::to_string(skipped_visited) + " visited" +

@@ -16,14 +16,10 @@ void ViewpointParams::validate() const {
   };
   if (!(alpha >= 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, ">= 0");
   if (!(beta >= 0.0) || !std::isfinite(beta)) bad("beta", beta, ">= 0");
-  if (!(gain_weight >= 0.0) || !std::isfinite(gain_weight)) bad("gain_weight", gain_weight, ">= 0");
-  if (!(turn_weight_m >= 0.0) || !std::isfinite(turn_weight_m)) bad("turn_weight_m", turn_weight_m, ">= 0");
-  if (!(gain_radius_m >= 0.0) || !std::isfinite(gain_radius_m)) bad("gain_radius_m", gain_radius_m, ">= 0");
   if (!(tour_weight >= 0.0) || !std::isfinite(tour_weight)) bad("tour_weight", tour_weight, ">= 0");
-  if (!(tour_region_m >= 0.0) || !std::isfinite(tour_region_m)) bad("tour_region_m", tour_region_m, ">= 0");
-  if (!(minor_gain_m2 >= 0.0) || !std::isfinite(minor_gain_m2)) bad("minor_gain_m2", minor_gain_m2, ">= 0");
-  if (!(minor_range_m > 0.0) || !std::isfinite(minor_range_m)) bad("minor_range_m", minor_range_m, "> 0");
-  if (!(minor_grab_m >= 0.0) || !std::isfinite(minor_grab_m)) bad("minor_grab_m", minor_grab_m, ">= 0");
+  if (!(pocket_gain_m2 >= 0.0) || !std::isfinite(pocket_gain_m2)) bad("pocket_gain_m2", pocket_gain_m2, ">= 0");
+  if (!(pocket_range_m > 0.0) || !std::isfinite(pocket_range_m)) bad("pocket_range_m", pocket_range_m, "> 0");
+  if (!(pocket_grab_m >= 0.0) || !std::isfinite(pocket_grab_m)) bad("pocket_grab_m", pocket_grab_m, ">= 0");
   if (tour_max_candidates < 2) bad("tour_max_candidates", tour_max_candidates, ">= 2");
   if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");
   if (!(same_target_m >= 0.0)) bad("same_target_m", same_target_m, ">= 0");
@@ -71,21 +67,6 @@ void checkSquare(const std::vector<double>& d, std::size_t n, const char* who) {
 
 }  // namespace
 
-std::vector<std::size_t> regionGroups(const std::vector<Point2>& points, double cell_m) {
-  if (!(cell_m > 0.0) || !std::isfinite(cell_m)) throw InvalidParamsError("regionGroups(): cell_m must be > 0");
-  std::vector<std::pair<long long, long long>> cells;  // one per group, in order of first point
-  std::vector<std::size_t> out;
-  out.reserve(points.size());
-  for (const Point2 p : points) {
-    const std::pair<long long, long long> c{static_cast<long long>(std::floor(p.x / cell_m)),
-                                            static_cast<long long>(std::floor(p.y / cell_m))};
-    const auto it = std::find(cells.begin(), cells.end(), c);
-    out.push_back(static_cast<std::size_t>(it - cells.begin()));
-    if (it == cells.end()) cells.push_back(c);
-  }
-  return out;
-}
-
 double openTourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour) {
   double len = 0.0;
   for (std::size_t k = 1; k < tour.size(); ++k) len += d[tour[k - 1] * n + tour[k]];
@@ -122,33 +103,6 @@ std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t 
   return out;
 }
 
-double warmTour(const std::vector<double>& d, std::size_t n, std::vector<std::size_t>& order) {
-  checkSquare(d, n, "warmTour");
-  std::vector<char> used(n);
-  for (const std::size_t k : order) {
-    if (k >= n || used[k]) throw InvalidParamsError("warmTour(): order holds an index twice or out of range");
-    used[k] = 1;
-  }
-  if (order.empty()) return 0.0;
-  auto at = [&](std::size_t a, std::size_t b) { return d[a * n + b]; };
-  for (std::size_t j = 0; j < n; ++j) {
-    if (used[j]) continue;
-    // Cheapest insertion after position p (p = last: appended), never before the fixed first.
-    std::size_t best_p = order.size() - 1;
-    double best = at(order.back(), j);
-    for (std::size_t p = 0; p + 1 < order.size(); ++p) {
-      const double extra = at(order[p], j) + at(j, order[p + 1]) - at(order[p], order[p + 1]);
-      if (extra < best) {
-        best = extra;
-        best_p = p;
-      }
-    }
-    order.insert(order.begin() + static_cast<std::ptrdiff_t>(best_p) + 1, j);
-  }
-  twoOpt(d, n, order);
-  return openTourLength(d, n, order);
-}
-
 void evaluateCost(TargetCost& c, const ViewpointParams& p) {
   if (p.selection == Selection::Nearest) {
     c.total = c.direct ? c.d_t : c.t;
@@ -157,8 +111,6 @@ void evaluateCost(TargetCost& c, const ViewpointParams& p) {
   } else {
     c.total = c.t + p.alpha * c.n * c.t + p.beta * c.theta_t * c.d_e;
   }
-  if (p.selection != Selection::Nearest) c.total += p.turn_weight_m * c.theta_t;
-  if (p.gain_weight > 0.0) c.total /= 1.0 + p.gain_weight * c.unknown_m2;
 }
 
 ViewpointSelector::ViewpointSelector(ViewpointParams params) : params_(params) { params_.validate(); }

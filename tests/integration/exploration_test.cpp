@@ -90,49 +90,6 @@ INSTANTIATE_TEST_SUITE_P(Baselines, BaselineExplorationTest, ::testing::Values("
                            return n;
                          });
 
-// Drives with planner `a`, asking planner `b` the same every tick, and counts the ticks whose
-// plans differ in status, goal, path or the costs of the choice and its runners-up.
-class TwinPlanner : public ExplorationPlanner {
- public:
-  TwinPlanner(const planner::GvdtgParams& a, const planner::GvdtgParams& b) : a_(a, 1), b_(b, 1) {}
-  Plan plan(const PlanRequest& request) override {
-    Plan p = a_.plan(request);
-    const Plan q = b_.plan(request);
-    ++ticks;
-    if (p.status != q.status || p.goal != q.goal || p.path != q.path || p.debug.chosen != q.debug.chosen ||
-        p.debug.runners_up != q.debug.runners_up) {
-      ++differing;
-    }
-    if (p.reason.find("deferred pockets not costed") != std::string::npos) ++pockets_skipped;
-    return p;
-  }
-  void reportFailure(Point2 goal) override {
-    a_.reportFailure(goal);
-    b_.reportFailure(goal);
-  }
-  std::string_view name() const override { return "twin"; }
-  int ticks = 0, differing = 0, pockets_skipped = 0;
-
- private:
-  planner::GvdtgPlanner a_, b_;
-};
-
-// Deferred pockets are costed only while they can matter (ViewpointParams::route_pockets): over
-// a whole exploration of S4 every plan equals the plan of costing every pocket's route.
-TEST(PocketRoutesTest, SkippingDeferredPocketsPlansLikeCostingThemAll) {
-  const io::LoadedMap m = io::loadMap(std::string(GVDTG_SOURCE_DIR) + "/maps/S4.yaml");
-  planner::GvdtgParams all;
-  all.viewpoint.route_pockets = true;
-  TwinPlanner twin({}, all);
-  sim::SimParams sp;
-  sp.episode.time_limit_s = *m.meta.time_limit_s;
-  sp.episode.seed = 1;
-  sim::runEpisode(m.grid, *m.meta.start, twin, sp, {"S4", "twin"});
-  EXPECT_GT(twin.ticks, 300);
-  EXPECT_GT(twin.pockets_skipped, twin.ticks / 2);  // the shortcut is taken (404 of 466 ticks), not only allowed
-  EXPECT_EQ(twin.differing, 0);
-}
-
 TEST(DeterminismTest, SameSeedSameTrajectory) {
   const auto a = explore("S1", "gvdtg", 4).metrics;
   const auto b = explore("S1", "gvdtg", 4).metrics;

@@ -159,88 +159,6 @@ TEST(GvdtgPlannerTest, TourLengthsDoNotDependOnWhereTheRobotStands) {
   }
 }
 
-TEST(GvdtgPlannerTest, WarmStartNeverLengthensTheKeptTour) {
-  // viewpoint.tour_warm_start: on an unchanged map the second cycle's candidates are the first
-  // one's, so the kept tour matches every stop; its first stop's tour is then at most the cold
-  // estimate, and no other candidate's tour changes.
-  const OccupancyGrid map = boxesAndCorridors();
-  GvdtgParams params;
-  params.gvd.hierarchy = false;
-  params.viewpoint.tour_warm_start = true;
-  GvdtgPlanner warm(params);
-  params.viewpoint.tour_warm_start = false;
-  GvdtgPlanner cold(params);
-  const Pose2 robot{1.0, 3.0, 0.0};
-  const Plan w1 = warm.plan({map, robot, 0.0});
-  const Plan c1 = cold.plan({map, robot, 0.0});
-  ASSERT_TRUE(w1.debug.chosen && c1.debug.chosen);
-  EXPECT_EQ(w1.debug.chosen->target, c1.debug.chosen->target);  // no kept tour yet: same cycle
-  EXPECT_DOUBLE_EQ(w1.debug.chosen->tour_m, c1.debug.chosen->tour_m);
-  const Plan w2 = warm.plan({map, robot, 1.0});
-  const Plan c2 = cold.plan({map, robot, 1.0});
-  ASSERT_TRUE(w2.debug.chosen && c2.debug.chosen);
-  EXPECT_EQ(w2.debug.chosen->target, w1.debug.chosen->target);
-  EXPECT_LE(w2.debug.chosen->tour_m, c2.debug.chosen->tour_m + 1e-9);
-  ASSERT_EQ(w2.debug.runners_up.size(), c2.debug.runners_up.size());
-  for (const TargetCost& r : w2.debug.runners_up) {
-    const auto same = std::find_if(c2.debug.runners_up.begin(), c2.debug.runners_up.end(),
-                                   [&](const TargetCost& c) { return c.target == r.target; });
-    ASSERT_NE(same, c2.debug.runners_up.end());
-    EXPECT_DOUBLE_EQ(r.tour_m, same->tour_m);
-  }
-}
-
-TEST(GvdtgPlannerTest, RegionToursShareOneTourPerRegion) {
-  // viewpoint.tour_region_m: candidates in one region share its tour; regions of 1 mm hold one
-  // candidate each and give the per-candidate tours; one region over the whole map leaves no
-  // tour to make (every tour term 0).
-  const OccupancyGrid map = boxesAndCorridors();
-  GvdtgParams params;
-  params.gvd.hierarchy = false;
-  params.viewpoint.minor_gain_m2 = 0.0;  // no deferred pockets: every candidate may join the tour
-  const Pose2 robot{1.0, 3.0, 0.0};
-  auto candidates = [&](double region_m) {
-    params.viewpoint.tour_region_m = region_m;
-    GvdtgPlanner planner(params);
-    const Plan p = planner.plan({map, robot, 0.0});
-    std::vector<TargetCost> out;
-    if (p.debug.chosen) out.push_back(*p.debug.chosen);
-    out.insert(out.end(), p.debug.runners_up.begin(), p.debug.runners_up.end());
-    std::sort(out.begin(), out.end(), [](const TargetCost& a, const TargetCost& b) {
-      return std::tie(a.target.x, a.target.y) < std::tie(b.target.x, b.target.y);
-    });
-    return out;
-  };
-  const std::vector<TargetCost> single = candidates(0.0);
-  const std::vector<TargetCost> tiny = candidates(0.001);
-  ASSERT_GE(single.size(), 3u);
-  ASSERT_EQ(single.size(), tiny.size());
-  for (std::size_t i = 0; i < single.size(); ++i) {
-    EXPECT_EQ(single[i].target, tiny[i].target);
-    EXPECT_DOUBLE_EQ(single[i].tour_m, tiny[i].tour_m) << "candidate " << i;
-  }
-  for (const TargetCost& c : candidates(1000.0)) EXPECT_EQ(c.tour_m, 0.0);
-  const double cell = 3.0;
-  const std::vector<TargetCost> coarse = candidates(cell);
-  ASSERT_EQ(coarse.size(), single.size());
-  const std::vector<std::size_t> group = [&] {
-    std::vector<Point2> pts;
-    for (const TargetCost& c : coarse) pts.push_back(c.target);
-    return regionGroups(pts, cell);
-  }();
-  ASSERT_LT(*std::max_element(group.begin(), group.end()) + 1, coarse.size()) << "no two candidates share a region";
-  bool some_tour = false;
-  for (std::size_t i = 0; i < coarse.size(); ++i) {
-    some_tour = some_tour || coarse[i].tour_m > 0.0;
-    for (std::size_t j = i + 1; j < coarse.size(); ++j) {
-      if (group[i] == group[j]) {
-        EXPECT_DOUBLE_EQ(coarse[i].tour_m, coarse[j].tour_m) << i << " and " << j;
-      }
-    }
-  }
-  EXPECT_TRUE(some_tour);
-}
-
 TEST(GvdtgPlannerTest, VisibleUnknownByHand) {
   // A known room (0.05 m cells) with a 10 x 10 cell Unknown square (0.25 m^2), cells x 50-59,
   // y 25-34, seen from cell (30, 30): its near edge is 0.975 m away, its far edge 1.475 m, where
@@ -255,7 +173,7 @@ TEST(GvdtgPlannerTest, VisibleUnknownByHand) {
   const Point2 stand = map.cellToWorld({30, 30});
   auto visible = [](const OccupancyGrid& m, Point2 at, double range) {
     GvdtgParams params;
-    params.viewpoint.minor_range_m = range;
+    params.viewpoint.pocket_range_m = range;
     GvdtgPlanner planner(params);
     planner.plan({m, Pose2{at.x, at.y, 0.0}, 0.0});
     return planner.visibleUnknown(at);
@@ -303,13 +221,13 @@ TEST(GvdtgPlannerTest, VisibleUnknownEqualsTheRayByRayDefinition) {
       }
     }
     GvdtgParams params;
-    params.viewpoint.minor_range_m = trial % 2 ? 1.0 : 2.2;
+    params.viewpoint.pocket_range_m = trial % 2 ? 1.0 : 2.2;
     GvdtgPlanner planner(params);
     planner.plan({map, Pose2{3.7, 3.2, 0.0}, 0.0});
     const std::vector<CellIndex> stands{{75, 65}, {0, 0}, {3, 60}, {149, 129}, {146, 2}, {70, 127}, {40, 6}};
     for (const CellIndex& c : stands) {
       EXPECT_EQ(planner.visibleUnknown(map.cellToWorld(c)),
-                visibleUnknownReference(planner.frontierMap(), c, params.viewpoint.minor_range_m))
+                visibleUnknownReference(planner.frontierMap(), c, params.viewpoint.pocket_range_m))
           << "trial " << trial << " stand " << c.x << "," << c.y;
     }
   }
@@ -373,7 +291,7 @@ TEST(GvdtgPlannerTest, VisibleUnknownNeverExceedsTheUnknownInRangeOnRandomMaps) 
     const CellIndex c{30, 30};
     map(c.x, c.y) = CellState::Free;
     GvdtgParams params;
-    params.viewpoint.minor_range_m = 1.0;
+    params.viewpoint.pocket_range_m = 1.0;
     GvdtgPlanner planner(params);
     planner.plan({map, Pose2{map.cellToWorld(c).x, map.cellToWorld(c).y, 0.0}, 0.0});
     const double v = planner.visibleUnknown(map.cellToWorld(c));
@@ -410,7 +328,7 @@ TEST(GvdtgPlannerTest, VisibleUnknownCacheFollowsTheMap) {
   const std::vector<CellIndex> stands{{30, 30}, {60, 60}, {90, 40}, {40, 95}};
   for (const CellIndex& c : stands) map(c.x, c.y) = CellState::Free;
   GvdtgParams params;
-  params.viewpoint.minor_range_m = 1.5;
+  params.viewpoint.pocket_range_m = 1.5;
   GvdtgPlanner cached(params);
   const Pose2 robot{map.cellToWorld({60, 60}).x, map.cellToWorld({60, 60}).y, 0.0};
   int changed_answers = 0;
@@ -569,9 +487,9 @@ TEST(GvdtgPlannerTest, PocketsRankBehindOpenings) {
     for (int x = 58; x < 66; ++x) map(x, y) = CellState::Unknown;
   }
   const Pose2 robot{1.0, 3.5, 0.0};
-  auto goal = [&](const OccupancyGrid& m, double minor) {
+  auto goal = [&](const OccupancyGrid& m, double pocket_gain) {
     GvdtgParams params;
-    params.viewpoint.minor_gain_m2 = minor;
+    params.viewpoint.pocket_gain_m2 = pocket_gain;
     GvdtgPlanner planner(params);
     const Plan p = planner.plan({m, robot, 0.0});
     EXPECT_EQ(p.status, PlanStatus::Goal) << p.reason;

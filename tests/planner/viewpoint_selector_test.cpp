@@ -36,12 +36,6 @@ TEST(ViewpointCostTest, DirectAndTopologicalFormulas) {
   t.theta_t = 1.0;
   evaluateCost(t, p);
   EXPECT_NEAR(t.total, 10.0 + 0.5 * 3 * 10.0 + 2.0 * 1.0 * 1.5, 1e-12);
-  // turn_weight_m adds the turn at its metres-per-radian rate to either form, not to Nearest.
-  p.turn_weight_m = 1.5;
-  evaluateCost(d, p);
-  EXPECT_NEAR(d.total, 4.0 + 0.5 * (M_PI / 2) * 4.0 + 1.5 * (M_PI / 2), 1e-12);
-  evaluateCost(t, p);
-  EXPECT_NEAR(t.total, 10.0 + 0.5 * 3 * 10.0 + 2.0 * 1.0 * 1.5 + 1.5 * 1.0, 1e-12);
   p.selection = Selection::Nearest;
   evaluateCost(t, p);
   EXPECT_DOUBLE_EQ(t.total, 10.0);
@@ -216,75 +210,6 @@ TEST(OnwardTourTest, BetweenOptimumAndNearestNeighbourOnRandomPoints) {
   }
 }
 
-TEST(OnwardTourTest, WarmTourByHand) {
-  // A = 0, B = 1, C = 2, D = 10 on a line.
-  const std::vector<double> d = lineMatrix({0, 1, 2, 10});
-  // Kept order B, D: A and C are inserted at their cheapest places (A between B and D costs
-  // 1 + 10 - 9 = 2, C there 1 + 8 - 9 = 0), 2-opt then finds B A C D = 11, the optimum from B.
-  std::vector<std::size_t> order{1, 3};
-  EXPECT_DOUBLE_EQ(warmTour(d, 4, order), 11.0);
-  EXPECT_EQ(order, (std::vector<std::size_t>{1, 0, 2, 3}));
-  // A kept order that is already best stays as it is; the first stop never moves.
-  order = {3, 2, 1, 0};
-  EXPECT_DOUBLE_EQ(warmTour(d, 4, order), 10.0);
-  EXPECT_EQ(order, (std::vector<std::size_t>{3, 2, 1, 0}));
-  order = {2};
-  EXPECT_DOUBLE_EQ(warmTour(d, 4, order), 12.0);  // C B A D, as onwardTourLengths() from C
-  EXPECT_EQ(order.front(), 2u);
-  std::vector<std::size_t> none;
-  EXPECT_DOUBLE_EQ(warmTour(d, 4, none), 0.0);
-  std::vector<std::size_t> twice{1, 1};
-  EXPECT_THROW(warmTour(d, 4, twice), InvalidParamsError);
-  std::vector<std::size_t> outside{4};
-  EXPECT_THROW(warmTour(d, 4, outside), InvalidParamsError);
-}
-
-TEST(OnwardTourTest, RegionGroupsByHand) {
-  // 4 m cells from the world origin: [0, 4) x [0, 4) holds the first, second and fifth point;
-  // x = 4.1 starts the next cell; x = -0.1 lies in the cell left of the origin.
-  const std::vector<Point2> pts{{0.5, 0.5}, {3.9, 0.1}, {4.1, 0.0}, {-0.1, 2.0}, {1.0, 3.0}, {4.0, 3.99}};
-  EXPECT_EQ(regionGroups(pts, 4.0), (std::vector<std::size_t>{0, 0, 1, 2, 0, 1}));
-  EXPECT_EQ(regionGroups(pts, 100.0), (std::vector<std::size_t>{0, 0, 0, 1, 0, 0}));  // -0.1: left of 0
-  EXPECT_EQ(regionGroups(pts, 0.01), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
-  EXPECT_TRUE(regionGroups({}, 1.0).empty());
-  EXPECT_THROW(regionGroups(pts, 0.0), InvalidParamsError);
-  ViewpointParams p;
-  p.tour_region_m = -1.0;
-  EXPECT_THROW(p.validate(), InvalidParamsError);
-}
-
-TEST(OnwardTourTest, WarmTourVisitsEveryStopOnceOnRandomPoints) {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(0.0, 10.0);
-  for (int trial = 0; trial < 100; ++trial) {
-    const std::size_t n = 2 + trial % 9;
-    std::vector<Point2> pts(n);
-    for (auto& q : pts) q = {u(rng), u(rng)};
-    std::vector<double> d(n * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) d[i * n + j] = distance(pts[i], pts[j]);
-    }
-    // A kept order: a random subset in random order.
-    std::vector<std::size_t> all(n);
-    for (std::size_t i = 0; i < n; ++i) all[i] = i;
-    std::shuffle(all.begin(), all.end(), rng);
-    std::vector<std::size_t> order(all.begin(), all.begin() + 1 + static_cast<std::ptrdiff_t>(trial % n));
-    const std::size_t first = order.front();
-    const double len = warmTour(d, n, order);
-    ASSERT_EQ(order.size(), n) << "trial " << trial;
-    EXPECT_EQ(order.front(), first);
-    std::vector<std::size_t> sorted = order;
-    std::sort(sorted.begin(), sorted.end());
-    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(sorted[i], i) << "trial " << trial;
-    double sum = 0.0;
-    for (std::size_t k = 1; k < n; ++k) sum += d[order[k - 1] * n + order[k]];
-    EXPECT_NEAR(len, sum, 1e-9);
-    // No 2-opt move improves the result (it is a local optimum of the same neighbourhood).
-    std::vector<std::size_t> again = order;
-    EXPECT_NEAR(warmTour(d, n, again), len, 1e-9);
-  }
-}
-
 TEST(ViewpointSelectorTest, ParamsValidated) {
   ViewpointParams p;
   p.switch_margin = 1.0;
@@ -296,10 +221,7 @@ TEST(ViewpointSelectorTest, ParamsValidated) {
   p.tour_max_candidates = 1;
   EXPECT_THROW(p.validate(), InvalidParamsError);
   p = {};
-  p.gain_radius_m = -1.0;
-  EXPECT_THROW(p.validate(), InvalidParamsError);
-  p = {};
-  p.turn_weight_m = -0.1;
+  p.pocket_range_m = 0.0;
   EXPECT_THROW(p.validate(), InvalidParamsError);
   p = {};
   p.alpha = -1;

@@ -90,8 +90,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// Frontier targets the robot came within reached_m of (never targets again), distinct.
   const std::vector<Point2>& visitedFrontiers() const { return visited_; }
   /// Unknown cells of frontierMap() [m² of cells] that rays from `stand` cross: 180 rays (every
-  /// 2°) of viewpoint.minor_range_m, through Unknown, stopped by Occupied and the map edge. The
-  /// pocket test of viewpoint.minor_gain_m2; far cells between two rays are not counted.
+  /// 2°) of viewpoint.pocket_range_m, through Unknown, stopped by Occupied and the map edge. The
+  /// pocket test of viewpoint.pocket_gain_m2; far cells between two rays are not counted.
   double visibleUnknown(Point2 stand) const;
   /// Where the robot aims for a frontier node: its centre, or the nearest cell (centre) of its
   /// disk, up to 1.5 m, that the oracle finds passable, the first in row-major order among
@@ -127,11 +127,6 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// Drops the kept stand points whose box a mask change reaches, and those not asked for
   /// last cycle (their node left the frontiers or the map).
   void dropStandCache(const MapDelta& mask_delta);
-  /// Unknown area [m²] of frontierMap() within `radius_m` of `centre`.
-  double unknownArea(CellIndex centre, double radius_m) const;
-  /// The gain term's A_u of a target: unknown area within gain_radius_m of its stand point, or,
-  /// when that is 0, inside its GVD node's disk (0 for a grid frontier).
-  double targetGain(Point2 stand, const GvdNode* n) const;
   /// Vertices a stand point may attach to: its node's topological centre, its 12 nearest GVD nodes.
   std::vector<topology::VertexRef> attachOptions(int node_id, Point2 stand) const;
   /// A kept answer of nearestNodes(): valid while no node it holds is removed and no node is
@@ -190,19 +185,19 @@ class GvdtgPlanner : public ExplorationPlanner {
     Point2 target;
     std::optional<topology::VertexRef> anchor;  ///< graph vertex it is reached from, if any
     double cost = 0.0;                          ///< its C
-    bool pocket = false;                        ///< deferred (ViewpointParams::minor_gain_m2)
+    bool pocket = false;                        ///< deferred (ViewpointParams::pocket_gain_m2)
   };
   /// Per stop: the onward tour length from it through the other stops [m] (see ViewpointParams::tour).
   std::vector<double> onwardTours(const std::vector<TourStop>& stops);
   /// There are pocket stops to defer: some eligible (not blacklisted) stop is a pocket, another is not.
   bool deferPockets(const std::vector<TourStop>& stops) const;
   /// A candidate at `stand` (of frontier node `n`, nullptr for a grid frontier) is a deferred
-  /// pocket (ViewpointParams::minor_gain_m2). An open-space node (radius r_max) sees r_max farther.
+  /// pocket (ViewpointParams::pocket_gain_m2). An open-space node (radius r_max) sees r_max farther.
   bool isPocket(const Pose2& robot, Point2 stand, const GvdNode* n) const;
   /// visibleUnknown() with rays of `range_m`, counting up to `cap` cells (the pocket test needs no more).
   double visibleUnknown(Point2 stand, std::size_t cap, double range_m) const;
-  /// The cell count at which a stand point sees minor_gain_m2 of Unknown.
-  std::size_t minorCap() const;
+  /// The cell count at which a stand point sees pocket_gain_m2 of Unknown.
+  std::size_t pocketCap() const;
   mutable int ray_range_ = -1;                 // visibleUnknown()'s ray table, built up to this range [cells]
   mutable std::vector<CellIndex> ray_cells_;   // ... cells of all rays, as offsets
   mutable std::vector<int> ray_steps_;           // ... the half-cell step first reaching each
@@ -223,13 +218,6 @@ class GvdtgPlanner : public ExplorationPlanner {
   void dropVisibleCache(const MapDelta& raw_delta, const MapDelta& work_delta);
   /// onwardTours() over the chosen members (not regions): the others get the longest tour.
   std::vector<double> memberTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
-  /// viewpoint.tour_warm_start: onwardTourLengths() over `d`, with the first stop of last_tour_'s
-  /// match taking the warm-started tour when shorter; fills tour_orders_ for the members.
-  std::vector<double> warmStartedTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members,
-                                       const std::vector<double>& d);
-  /// viewpoint.tour_region_m > 0: the onward tours over the members' regions (regionGroups()),
-  /// represented by their cheapest member; each member gets its region's tour.
-  std::vector<double> regionTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   /// The tour's n x n distance matrix (row-major) between stops[members[k]].
   std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   void fillDebug(Plan& plan, bool layers) const;
@@ -249,8 +237,6 @@ class GvdtgPlanner : public ExplorationPlanner {
   OccupancyGrid raw_prev_;
   OccupancyGrid working_prev_;
   std::vector<Point2> last_path_;  ///< path of the last Goal plan
-  std::vector<Point2> last_tour_;  ///< onward tour of the last chosen target, its stops in order (viewpoint.tour_warm_start)
-  std::vector<std::vector<Point2>> tour_orders_;  ///< per stop of the last onwardTours() call: its tour's stops, empty for non-members
   std::vector<Point2> visited_;  ///< frontiers reached that stayed frontiers: not targets again
   std::unique_ptr<Fallback> fallback_;
   CycleTimings timings_;

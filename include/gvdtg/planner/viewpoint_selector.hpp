@@ -20,49 +20,21 @@ struct ViewpointParams {
   double alpha = 1.0;               ///< weight of heading (direct) and node count (topological) terms [-], >= 0
   double beta = 1.0;                ///< weight of the heading term on D_e (topological) [-], >= 0
   Selection selection = Selection::CostFunction;  ///< cost function or nearest target
-  /// Extension beyond the paper (0 = the paper's cost): C is divided by (1 + gain_weight·A_u),
-  /// A_u = unknown area inside the frontier's GVD disk [m²], so that large openings beat
-  /// leftover pockets [1/m²], >= 0.
-  double gain_weight = 0.0;
-  /// A_u counted within this radius of the stand point (e.g. the lidar range) instead of inside
-  /// the frontier's GVD disk when > 0 [m], >= 0.
-  double gain_radius_m = 0.0;
-  /// Extension beyond the paper (0 = the paper's cost): turn_weight_m·θ_t is added to C, the
-  /// turn's time in metres of driving (v_max / ω_max = 1 m/rad on the paper's robot), which the
-  /// paper's θ terms scale by D_t or D_e instead [m/rad], >= 0.
-  double turn_weight_m = 0.0;
   /// Extension beyond the paper: the first target is the one minimising C + tour_weight·(length
   /// of a short open tour from it through every other candidate, nearest neighbour + 2-opt over
   /// graph distances), so the robot clears a pocket on its way instead of coming back for it.
   bool tour = true;
   double tour_weight = 1.0;         ///< weight of the onward tour length [-], >= 0
   int tour_max_candidates = 40;     ///< only the cheapest this many (by C) enter the tour, >= 2
-  /// The last cycle's chosen tour, its stops matched to this cycle's candidates (within
-  /// same_target_m) and the new ones inserted, is a second estimate of its first stop's onward
-  /// tour; the shorter of the two counts. Meant to damp target flips from the heuristic's noise;
-  /// off: not shown to help over S2 + S4 × seeds 1-40 (docs/planner.md, "Session 5").
-  bool tour_warm_start = false;
-  /// Region-level ordering (extension, 0 = off): the candidates are grouped by the square cell of
-  /// this side (aligned with the world origin) their target lies in, the tour visits the groups
-  /// (each represented by its cheapest member by C) instead of the candidates, and every member
-  /// of a group gets its group's onward tour. Every eligible candidate is grouped (the tour
-  /// reaches the far regions too) and tour_max_candidates counts regions. Fewer, coarser stops:
-  /// the tour term moves less from tick to tick. The warm start does not apply here. Off: not
-  /// shown to help over S2 + S4 x seeds 1-40 (docs/planner.md, "Session 6") [m], >= 0.
-  double tour_region_m = 0.0;
   /// Deferred pockets (extension beyond the paper; 0 = off, the paper's choice) [m²], >= 0: a
   /// candidate whose stand point sees less than this much Unknown (GvdtgPlanner::visibleUnknown())
-  /// and lies farther than minor_grab_m from the robot is a pocket. While any other candidate
+  /// and lies farther than pocket_grab_m from the robot is a pocket. While any other candidate
   /// exists, pockets stay out of the onward tour and rank behind every other candidate, so the
   /// leftover shadows behind boxes do not outbid the doors to unexplored rooms. Default 4 from the
-  /// sweep over S2 + S4 × seeds 1-40 (docs/planner.md, "Session 7").
-  double minor_gain_m2 = 4.0;
-  double minor_range_m = 3.5;       ///< ray length of that visibility count (+ r_max for an open-space frontier node) [m], > 0
-  double minor_grab_m = 1.0;        ///< a pocket this close to the robot (straight) counts as usual [m], >= 0
-  /// Also cost the graph routes of deferred pockets. Off (the default) they are costed only
-  /// while they can matter: the choice is the same either way (GvdtgPlanner::selectTarget()),
-  /// only the reason's counts differ. On: for checks and debugging.
-  bool route_pockets = false;
+  /// sweep over S2 + S4 × seeds 1-40 (docs/planner.md, deferred pockets).
+  double pocket_gain_m2 = 4.0;
+  double pocket_range_m = 3.5;      ///< ray length of that visibility count (+ r_max for an open-space frontier node) [m], > 0
+  double pocket_grab_m = 1.0;       ///< a pocket this close to the robot (straight) counts as usual [m], >= 0
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
   double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]
@@ -81,24 +53,13 @@ double headingChange(const Pose2& robot, Point2 toward);
 /// the start. A heuristic (not the optimum); result[i] = the tour length starting at i [m].
 std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t n);
 
-/// The square cell of side `cell_m` (> 0, aligned with the world origin) each point lies in,
-/// numbered in the order of the cells' first points: result[i] = the group of points[i].
-std::vector<std::size_t> regionGroups(const std::vector<Point2>& points, double cell_m);
-
 /// Length of the open path visiting `tour` (indices into the n × n matrix `d`) in order [m].
 double openTourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour);
 
 /// The orders behind onwardTourLengths(): result[i] starts at i and lists every index once.
 std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>& d, std::size_t n);
 
-/// Warm start of a tour kept from the previous cycle: `order` (distinct indices < n, its first
-/// fixed) is completed with every missing index at its cheapest insertion position, never before
-/// the first, then improved by the same 2-opt. Rewrites `order`; returns the tour's length [m]
-/// (0 for an empty order). @throw InvalidParamsError on a repeated or out-of-range index.
-double warmTour(const std::vector<double>& d, std::size_t n, std::vector<std::size_t>& order);
-
-/// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e;
-/// then + turn_weight_m·θ_t, then divided by the gain factor.
+/// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e.
 /// With Selection::Nearest, total = D_t or T.
 void evaluateCost(TargetCost& c, const ViewpointParams& p);
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "baselines/internal/robot_reach.hpp"
+#include "grid/internal/robot_reach.hpp"
 #include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/common/error.hpp"
 

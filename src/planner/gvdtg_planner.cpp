@@ -10,10 +10,10 @@
 #include <string>
 #include <unordered_map>
 
-#include "gvdtg/baselines/nearest_frontier.hpp"
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "planner/internal/grid_frontier_planner.hpp"
 #include "planner/internal/route_memo.hpp"
 
 namespace gvdtg::planner {
@@ -105,10 +105,6 @@ GvdtgParams prepared(GvdtgParams p, std::uint64_t seed) {
 }
 }  // namespace
 
-struct GvdtgPlanner::Fallback {
-  baselines::NearestFrontier planner;
-};
-
 GvdtgPlanner::GvdtgPlanner(GvdtgParams params, std::uint64_t seed, std::string name)
     : params_(prepared(params, seed)),
       name_(std::move(name)),
@@ -119,10 +115,14 @@ GvdtgPlanner::GvdtgPlanner(GvdtgParams params, std::uint64_t seed, std::string n
       graph_(params_.graph),
       detector_(params_.frontier),
       selector_(params_.viewpoint) {
-  baselines::NearestFrontierParams nf;
-  nf.robot_radius_m = params_.explorer.robot_radius_m;
+  // The nearest-frontier baseline's search with its default clearance and blacklist radius, and
+  // no near-target deferral (min_target_distance_m 0).
+  frontier::NearestTargetParams nf;
+  nf.inflation_m = params_.explorer.robot_radius_m + 0.05;
   nf.min_frontier_size_m = params_.explorer.fallback_min_frontier_m;
-  fallback_ = std::make_unique<Fallback>(Fallback{baselines::NearestFrontier(nf)});
+  nf.blacklist_radius_m = 0.3;
+  nf.min_target_distance_m = 0.0;
+  fallback_ = std::make_unique<internal::GridFrontierPlanner>(nf);
 }
 
 GvdtgPlanner::~GvdtgPlanner() = default;
@@ -254,7 +254,7 @@ std::vector<const GvdNode*> GvdtgPlanner::nodesReaching(const CellRect& box) con
 
 void GvdtgPlanner::reportFailure(Point2 goal) {
   selector_.reportFailure(goal);
-  fallback_->planner.reportFailure(goal);
+  fallback_->reportFailure(goal);
 }
 
 std::optional<CellIndex> GvdtgPlanner::escapeCell(Point2 p) const {
@@ -923,7 +923,7 @@ std::vector<double> GvdtgPlanner::memberTours(const std::vector<TourStop>& stops
 
 std::optional<Plan> GvdtgPlanner::gridFallback(const Pose2& robot) {
   if (!params_.explorer.grid_fallback) return std::nullopt;
-  Plan p = fallback_->planner.plan(PlanRequest{workingMap(), robot, 0.0});
+  Plan p = fallback_->plan(workingMap(), robot.position());
   p.reason = "grid fallback: " + p.reason;
   return p;
 }

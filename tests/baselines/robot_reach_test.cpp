@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "baselines/internal/robot_reach.hpp"
+#include "grid/internal/robot_reach.hpp"
 
 #include <gtest/gtest.h>
 
 #include "baselines/grid_text.hpp"
 #include "gvdtg/common/error.hpp"
 
-namespace gvdtg::baselines::internal {
+namespace gvdtg::internal {
 namespace {
 
 using test::fillRect;
@@ -79,4 +79,4 @@ TEST(RobotReachTest, RejectsNegativeInflation) {
 }
 
 }  // namespace
-}  // namespace gvdtg::baselines::internal
+}  // namespace gvdtg::internal

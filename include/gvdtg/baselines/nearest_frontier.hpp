@@ -2,11 +2,15 @@
 // Nearest-frontier exploration (Yamauchi 1997): go to the frontier cell with the shortest path.
 #pragma once
 
-#include <optional>
+#include <memory>
 #include <string_view>
 #include <vector>
 
 #include "gvdtg/planner/exploration_planner.hpp"
+
+namespace gvdtg::planner::internal {
+class GridFrontierPlanner;
+}  // namespace gvdtg::planner::internal
 
 namespace gvdtg::baselines {
 
@@ -39,6 +43,9 @@ class NearestFrontier final : public ExplorationPlanner {
  public:
   /// @throw InvalidParamsError if params are invalid.
   explicit NearestFrontier(const NearestFrontierParams& params = {});
+  ~NearestFrontier() override;
+  NearestFrontier(NearestFrontier&&) noexcept;
+  NearestFrontier& operator=(NearestFrontier&&) noexcept;
 
   Plan plan(const PlanRequest& request) override;
   std::string_view name() const override { return "nearest-frontier"; }
@@ -47,15 +54,11 @@ class NearestFrontier final : public ExplorationPlanner {
   void reportFailure(Point2 goal) override;
 
   const NearestFrontierParams& params() const { return params_; }
-  const std::vector<Point2>& blacklist() const { return blacklist_; }
+  const std::vector<Point2>& blacklist() const;
 
  private:
-  bool blacklisted(Point2 p) const;
-
   NearestFrontierParams params_;
-  std::vector<Point2> blacklist_;
-  std::optional<Point2> last_goal_;  ///< goal of the last Goal plan (where the robot stands)
-  Point2 last_target_{};              ///< the frontier cell that plan was for
+  std::unique_ptr<planner::internal::GridFrontierPlanner> search_;  ///< frontier::nearestFrontierTarget() with its blacklist
 };
 
 }  // namespace gvdtg::baselines

@@ -21,6 +21,9 @@
 #include "gvdtg/topology/topo_graph.hpp"
 
 namespace gvdtg::planner {
+namespace internal {
+class GridFrontierPlanner;
+}  // namespace internal
 
 /// Explorer-level switches; the stage params live in their own structs.
 struct ExplorerParams {
@@ -222,7 +225,6 @@ class GvdtgPlanner : public ExplorationPlanner {
   std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
   void fillDebug(Plan& plan, bool layers) const;
 
-  struct Fallback;  ///< the grid frontier planner used when no GVD cell is a frontier
 
   GvdtgParams params_;
   std::string name_;
@@ -238,7 +240,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   OccupancyGrid working_prev_;
   std::vector<Point2> last_path_;  ///< path of the last Goal plan
   std::vector<Point2> visited_;  ///< frontiers reached that stayed frontiers: not targets again
-  std::unique_ptr<Fallback> fallback_;
+  std::unique_ptr<internal::GridFrontierPlanner> fallback_;  ///< used when no GVD cell is a frontier
   CycleTimings timings_;
   int cycle_ = 0;
   bool started_ = false;

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "baselines/internal/robot_reach.hpp"
+#include "grid/internal/robot_reach.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "gvdtg/common/error.hpp"
 
-namespace gvdtg::baselines::internal {
+namespace gvdtg::internal {
 
 RobotReach::RobotReach(const OccupancyGrid& map, Point2 robot, double inflation_m) : map_(&map) {
   if (!std::isfinite(inflation_m) || inflation_m < 0.0) {
@@ -62,4 +62,4 @@ std::vector<Point2> RobotReach::worldPath(CellIndex goal) const {
   return toWorld(*map_, shortcutPath(p.cells, pass));
 }
 
-}  // namespace gvdtg::baselines::internal
+}  // namespace gvdtg::internal

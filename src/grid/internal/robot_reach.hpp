@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Where the robot disk can go on the explored map: shared by the grid baselines.
+// Where the robot disk can go on the explored map: the grid frontier search and the explore_lite baseline.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +9,7 @@
 
 #include "gvdtg/grid/grid_algorithms.hpp"
 
-namespace gvdtg::baselines::internal {
+namespace gvdtg::internal {
 
 /// Where the robot should stand to reach `target`, and the path length of getting there.
 struct Approach {
@@ -55,4 +55,4 @@ class RobotReach {
   std::vector<CellIndex> approach_offsets_;
 };
 
-}  // namespace gvdtg::baselines::internal
+}  // namespace gvdtg::internal

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "planner/internal/grid_frontier_planner.hpp"
+
+#include <string>
+
+namespace gvdtg::planner::internal {
+
+void GridFrontierPlanner::reportFailure(Point2 goal) {
+  blacklist_.push_back(goal);
+  // The goal is where the robot stands; the frontier cell it was sent to see is blacklisted too.
+  if (last_goal_ && *last_goal_ == goal) blacklist_.push_back(last_target_);
+}
+
+Plan GridFrontierPlanner::plan(const OccupancyGrid& map, Point2 robot) {
+  Plan plan;
+  plan.debug.blacklisted = blacklist_;
+  const frontier::NearestTarget t = frontier::nearestFrontierTarget(map, robot, params_, blacklist_);
+  for (const auto& g : t.groups)
+    for (const auto& c : g.cells) plan.debug.frontiers.push_back(map.cellToWorld(c));
+  if (t.groups.empty()) {
+    plan.status = PlanStatus::Done;
+    plan.reason = "no frontier left";
+    return plan;
+  }
+  if (!t.found) {
+    plan.status = PlanStatus::Stuck;
+    plan.reason = t.robot_in_bounds ? std::to_string(t.groups.size()) + " frontier group(s), none reachable"
+                                    : "robot outside the map";
+    for (const auto& g : t.groups) plan.unreachable_frontiers.push_back(g.centroid);
+    return plan;
+  }
+  plan.status = PlanStatus::Goal;
+  plan.goal = map.cellToWorld(t.stand);
+  plan.path = t.path;
+  TargetCost chosen;
+  chosen.target = map.cellToWorld(t.frontier);
+  chosen.t = t.distance_cells * map.resolution();
+  chosen.total = chosen.t;
+  plan.debug.chosen = chosen;
+  last_goal_ = plan.goal;
+  last_target_ = chosen.target;
+  plan.reason = "nearest frontier at " + std::to_string(chosen.t) + " m";
+  return plan;
+}
+
+}  // namespace gvdtg::planner::internal

@@ -425,10 +425,10 @@ TEST(GvdtgPlannerTest, KeptFrontiersStandPointsAndNearestNodesEqualFreshAnswers)
         const std::optional<Point2> stand = planner.standPoint(*n);
         ASSERT_EQ(planner.standPoint(*n, true), stand) << "seed " << seed << " cycle " << cycle << " node " << id;
         if (!stand) continue;
-        std::vector<topology::Neighbour> fresh;
-        planner.clusters().index().kNearest(*stand, 12, fresh);
+        std::vector<topology::Neighbour> near;
+        planner.clusters().index().kNearest(*stand, 12, near);
         std::vector<int> ids;
-        for (const auto& nb : fresh) ids.push_back(nb.id);
+        for (const auto& nb : near) ids.push_back(nb.id);
         ASSERT_EQ(planner.nearestNodes(*stand), ids) << "seed " << seed << " cycle " << cycle << " node " << id;
         ++checked;
       }

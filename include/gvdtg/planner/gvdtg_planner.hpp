@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The GVD-TG explorer: one facade over the stages of DESIGN.md's planning cycle.
+// The GVD-TG explorer: one facade over the stages of the planning cycle (docs/planner.md).
 #pragma once
 
 #include <cstdint>
@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "gvdtg/frontier/grid_frontiers.hpp"
@@ -22,7 +21,7 @@
 
 namespace gvdtg::planner {
 namespace internal {
-class GridFrontierPlanner;
+class PlannerCore;
 }  // namespace internal
 
 /// Explorer-level switches; the stage params live in their own structs.
@@ -43,7 +42,7 @@ struct ExplorerParams {
   void validate() const;
 };
 
-/// Every parameter of the GVD-TG planner. Defaults are the struct initialisers (DESIGN.md).
+/// Every parameter of the GVD-TG planner. Defaults are the struct initialisers (docs/planner.md).
 struct GvdtgParams {
   ExplorerParams explorer;
   gvd::DenoiseParams denoise;
@@ -79,19 +78,19 @@ class GvdtgPlanner : public ExplorationPlanner {
   /// bounds every cell that changed since the previous call (see PlanRequest::changed).
   void updateStages(const OccupancyGrid& map, const Pose2& robot, std::optional<CellRect> changed = std::nullopt);
 
-  const CycleTimings& lastTimings() const { return timings_; }
+  const CycleTimings& lastTimings() const;
   const OccupancyGrid& workingMap() const;
   /// The map frontier tests read: the raw explored map when `frontiers_on_raw`, else workingMap().
   const OccupancyGrid& frontierMap() const;
-  const gvd::HierarchicalSampler& sampler() const { return sampler_; }
-  const topology::MeanShift& clusters() const { return clusters_; }
-  const topology::TopoGraph& graph() const { return graph_; }
-  const topology::ConnectivityOracle& oracle() const { return oracle_; }
-  const frontier::MorphologicalDetector& frontierDetector() const { return detector_; }
-  const GvdtgParams& params() const { return params_; }
-  int cycle() const { return cycle_; }
+  const gvd::HierarchicalSampler& sampler() const;
+  const topology::MeanShift& clusters() const;
+  const topology::TopoGraph& graph() const;
+  const topology::ConnectivityOracle& oracle() const;
+  const frontier::MorphologicalDetector& frontierDetector() const;
+  const GvdtgParams& params() const;
+  int cycle() const;
   /// Frontier targets the robot came within reached_m of (never targets again), distinct.
-  const std::vector<Point2>& visitedFrontiers() const { return visited_; }
+  const std::vector<Point2>& visitedFrontiers() const;
   /// Unknown cells of frontierMap() [m² of cells] that rays from `stand` cross: 180 rays (every
   /// 2°) of viewpoint.pocket_range_m, through Unknown, stopped by Occupied and the map edge. The
   /// pocket test of viewpoint.pocket_gain_m2; far cells between two rays are not counted.
@@ -115,135 +114,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   const std::vector<int>& nearestNodes(Point2 stand) const;
 
  private:
-  Plan selectTarget(const Pose2& robot);
-  std::optional<Plan> gridFallback(const Pose2& robot);
-  std::vector<Point2> refinePath(std::vector<Point2> path);
-  mutable std::vector<std::vector<CellIndex>> stand_offsets_;  // standPoint()'s disks by radius, nearest first
-  /// standPoint()'s kept answers by node id: a node never changes under its id, and the answer
-  /// reads the mask inside `box` only (dropStandCache()).
-  struct StandEntry {
-    std::optional<Point2> stand;
-    CellRect box;
-    int used = 0;  // cycle_ of the last call
-  };
-  mutable std::unordered_map<int, StandEntry> stand_cache_;
-  /// Drops the kept stand points whose box a mask change reaches, and those not asked for
-  /// last cycle (their node left the frontiers or the map).
-  void dropStandCache(const MapDelta& mask_delta);
-  /// Vertices a stand point may attach to: its node's topological centre, its 12 nearest GVD nodes.
-  std::vector<topology::VertexRef> attachOptions(int node_id, Point2 stand) const;
-  /// A kept answer of nearestNodes(): valid while no node it holds is removed and no node is
-  /// added within its 12th distance. Answers with a tie at that distance are never kept (which
-  /// of the tied nodes the index returns can depend on its history).
-  struct NearEntry {
-    Point2 stand;
-    std::vector<int> ids;
-    double reach_sq = 0.0;  // squared distance of the last of `ids`
-    int used = 0;           // the last cycle that asked
-  };
-  /// Drops the kept nearestNodes() answers the GVD change can alter, and those not asked for
-  /// in the last cycle.
-  void dropNearCache(const std::vector<GvdNode>& added, const std::vector<int>& removed, bool reset);
-  mutable std::unordered_map<std::size_t, NearEntry> near_cache_;  // by the stand point's cell index
-  mutable std::vector<int> near_scratch_;                          // an answer that is not kept
-  /// The tour's anchor of a stop: the reachable vertex nearest `stand` joined to it by a
-  /// connected leg (node_id's own vertex when `stand` is on it); independent of the robot.
-  /// `options` = attachOptions(node_id, stand).
-  std::optional<topology::VertexRef> tourAnchor(const topology::ShortestPathTree& tree, int node_id, Point2 stand,
-                                                const std::vector<topology::VertexRef>& options);
-  /// Where a graph route from the tree's source to `stand` (the stand point of GVD node
-  /// `node_id`) leaves the graph: node_id's own vertex when `stand` is on it (`own`), else the
-  /// reachable option minimising route + straight connected leg. nullopt when none.
-  struct RouteEnd {
-    topology::VertexRef vertex;
-    bool own = false;
-  };
-  std::optional<RouteEnd> routeEnd(const topology::ShortestPathTree& tree, int node_id, Point2 stand,
-                                   const std::vector<topology::VertexRef>& options);
-  std::optional<std::vector<Point2>> trimmedLastPath(Point2 robot, Point2 goal);
-  std::optional<CellIndex> escapeCell(Point2 p) const;
-  mutable std::vector<CellIndex> escape_offsets_;  // escapeCell()'s window, nearest first
-  mutable int escape_radius_ = -1;
-  std::optional<CellIndex> escapeSearch(CellIndex c) const;  // escapeCell() for a blocked cell, uncached
-  /// Drops the escapeCell() answers whose window a working-map or mask change reaches.
-  void dropEscapeCache(const OccupancyGrid& work, const MapDelta& work_delta, const MapDelta& mask_delta);
-  mutable std::unordered_map<std::size_t, std::optional<CellIndex>> escape_cache_;  // by cell index
-  /// A grid frontier group's verdict in uncoveredFrontierStands(), kept while its group keeps
-  /// its stamp (FrontierCells::groupStamps()) and no covering node near it changes: covered, or
-  /// the cells to try escapeCell() on, in order (the escapes are asked again every call).
-  struct UncoveredEntry {
-    bool covered = false;
-    std::vector<CellIndex> tries;
-    Point2 lo, hi;  // box of the group's cell centres
-    bool used = false;
-  };
-  mutable std::unordered_map<std::uint64_t, UncoveredEntry> uncovered_cache_;  // by group stamp
-  mutable std::vector<GvdNode> uncovered_covering_;  // the covering nodes of the last call, by id
-  /// The nodes of `covering` whose disk (grown by 2 cells) can hold a cell of `g`, in order;
-  /// `box_lo`/`box_hi`, if given, receive the box of g's cell centres.
-  void nearCoveringNodes(const frontier::FrontierGroup& g, const std::vector<const GvdNode*>& covering,
-                         std::vector<const GvdNode*>& near, Point2* box_lo = nullptr, Point2* box_hi = nullptr) const;
-  /// A candidate as the tour ordering sees it (viewpoint.tour).
-  struct TourStop {
-    Point2 target;
-    std::optional<topology::VertexRef> anchor;  ///< graph vertex it is reached from, if any
-    double cost = 0.0;                          ///< its C
-    bool pocket = false;                        ///< deferred (ViewpointParams::pocket_gain_m2)
-  };
-  /// Per stop: the onward tour length from it through the other stops [m] (see ViewpointParams::tour).
-  std::vector<double> onwardTours(const std::vector<TourStop>& stops);
-  /// There are pocket stops to defer: some eligible (not blacklisted) stop is a pocket, another is not.
-  bool deferPockets(const std::vector<TourStop>& stops) const;
-  /// A candidate at `stand` (of frontier node `n`, nullptr for a grid frontier) is a deferred
-  /// pocket (ViewpointParams::pocket_gain_m2). An open-space node (radius r_max) sees r_max farther.
-  bool isPocket(const Pose2& robot, Point2 stand, const GvdNode* n) const;
-  /// visibleUnknown() with rays of `range_m`, counting up to `cap` cells (the pocket test needs no more).
-  double visibleUnknown(Point2 stand, std::size_t cap, double range_m) const;
-  /// The cell count at which a stand point sees pocket_gain_m2 of Unknown.
-  std::size_t pocketCap() const;
-  mutable int ray_range_ = -1;                 // visibleUnknown()'s ray table, built up to this range [cells]
-  mutable std::vector<CellIndex> ray_cells_;   // ... cells of all rays, as offsets
-  mutable std::vector<int> ray_steps_;           // ... the half-cell step first reaching each
-  mutable std::vector<std::size_t> ray_starts_;  // ... ray k is [starts[k], starts[k + 1])
-  mutable std::vector<std::uint32_t> ray_seen_;  // ... cells counted in call ray_stamp_, over the (2 range + 1)^2 window
-  mutable std::uint32_t ray_stamp_ = 0;
-  mutable std::vector<std::uint32_t> ray_slot_;  // ... each cell's slot in ray_seen_
-  mutable std::vector<std::ptrdiff_t> ray_lin_;  // ... each cell's offset in a map of width ray_width_
-  mutable int ray_width_ = -1;
-  mutable std::vector<std::size_t> ray_ends_;    // ... ray k read over [starts[k], ends[k]) at range ray_ends_r_
-  mutable int ray_ends_r_ = -1;
-  /// The pocket test's counts by (stand cell, range): valid while frontierMap() keeps every cell
-  /// of the entry's (2 range + 1)^2 window (dropVisibleCache()).
-  struct VisibleEntry {
-    std::size_t cap = 0, count = 0;
-  };
-  mutable std::unordered_map<std::uint64_t, VisibleEntry> visible_cache_;
-  void dropVisibleCache(const MapDelta& raw_delta, const MapDelta& work_delta);
-  /// onwardTours() over the chosen members (not regions): the others get the longest tour.
-  std::vector<double> memberTours(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
-  /// The tour's n x n distance matrix (row-major) between stops[members[k]].
-  std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members);
-  void fillDebug(Plan& plan, bool layers) const;
-
-
-  GvdtgParams params_;
   std::string name_;
-  gvd::Denoiser denoiser_;
-  gvd::HierarchicalSampler sampler_;
-  topology::ConnectivityOracle oracle_;
-  topology::MeanShift clusters_;
-  topology::TopoGraph graph_;
-  frontier::MorphologicalDetector detector_;
-  frontier::FrontierCells grid_frontiers_;  ///< frontierMap()'s grid frontier cells (explorer.uncovered_frontiers)
-  ViewpointSelector selector_;
-  OccupancyGrid raw_prev_;
-  OccupancyGrid working_prev_;
-  std::vector<Point2> last_path_;  ///< path of the last Goal plan
-  std::vector<Point2> visited_;  ///< frontiers reached that stayed frontiers: not targets again
-  std::unique_ptr<internal::GridFrontierPlanner> fallback_;  ///< used when no GVD cell is a frontier
-  CycleTimings timings_;
-  int cycle_ = 0;
-  bool started_ = false;
+  std::unique_ptr<internal::PlannerCore> core_;  ///< the stages, the target choice's components and their caches
 };
 
 }  // namespace gvdtg::planner

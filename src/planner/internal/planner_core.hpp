@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The state of a GvdtgPlanner: the perception stages of the planning cycle (docs/planner.md),
+// the components the target choice asks, and what it keeps between cycles.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "gvdtg/frontier/grid_frontiers.hpp"
+#include "gvdtg/frontier/morphological_detector.hpp"
+#include "gvdtg/gvd/denoiser.hpp"
+#include "gvdtg/gvd/hierarchical_sampler.hpp"
+#include "gvdtg/planner/gvdtg_planner.hpp"
+#include "gvdtg/planner/viewpoint_selector.hpp"
+#include "gvdtg/topology/connectivity_oracle.hpp"
+#include "gvdtg/topology/mean_shift.hpp"
+#include "gvdtg/topology/topo_graph.hpp"
+#include "planner/internal/cycle_delta.hpp"
+#include "planner/internal/frontier_neighbours.hpp"
+#include "planner/internal/grid_frontier_planner.hpp"
+#include "planner/internal/ray_visibility.hpp"
+#include "planner/internal/stand_points.hpp"
+
+namespace gvdtg::planner::internal {
+
+class PlannerCore {
+ public:
+  explicit PlannerCore(const GvdtgParams& params);
+
+  /// GvdtgPlanner::updateStages(): denoise, GVD, connectivity, clustering, graph, frontiers.
+  void updateStages(const OccupancyGrid& map, const Pose2& robot, std::optional<CellRect> changed);
+
+  const OccupancyGrid& workingMap() const { return params.explorer.denoise ? denoiser.map() : maps.raw(); }
+  /// The map frontier tests read: the raw explored map when `frontiers_on_raw`, else workingMap().
+  const OccupancyGrid& frontierMap() const { return params.explorer.frontiers_on_raw ? maps.raw() : workingMap(); }
+  /// The GVD nodes whose frontier-test crop can hold a cell of `box` (GvdtgPlanner::nodesReaching()).
+  std::vector<const GvdNode*> nodesReaching(const CellRect& box) const;
+  std::optional<CellIndex> escapeCell(Point2 p) { return escapes.find(workingMap(), oracle, p); }
+  std::optional<Point2> standPoint(const GvdNode& n, bool cached) {
+    return stands.find(workingMap(), oracle, n, cached, cycle);
+  }
+  const std::vector<int>& nearestNodes(Point2 stand) {
+    const OccupancyGrid& work = workingMap();
+    return nearest.find(clusters.index(), work.index(work.worldToCell(stand)), stand, cycle);
+  }
+  std::vector<Point2> uncoveredFrontierStands(const std::vector<int>& frontier_ids, bool cached);
+  double visibleUnknown(Point2 stand, std::size_t cap, double range_m) {
+    return rays.visibleUnknown(frontierMap(), stand, cap, range_m);
+  }
+  bool isPocket(Point2 robot, Point2 stand, const GvdNode* n) {
+    return internal::isPocket(rays, frontierMap(), params.viewpoint, params.gvd.r_max_m, robot, stand, n);
+  }
+  /// The debug layers and stage times of a plan.
+  void fillDebug(Plan& plan, bool layers) const;
+
+  GvdtgParams params;
+  gvd::Denoiser denoiser;
+  gvd::HierarchicalSampler sampler;
+  topology::ConnectivityOracle oracle;
+  topology::MeanShift clusters;
+  topology::TopoGraph graph;
+  frontier::MorphologicalDetector detector;
+  frontier::FrontierCells grid_frontiers;  ///< frontierMap()'s grid frontier cells (explorer.uncovered_frontiers)
+  ViewpointSelector selector;
+  GridFrontierPlanner fallback;            ///< the target when no GVD cell is a frontier (explorer.grid_fallback)
+  MapHistory maps;
+  StandPoints stands;
+  EscapeCells escapes;
+  RayVisibility rays;
+  NearestNodes nearest;
+  UncoveredFrontiers uncovered;
+  std::vector<Point2> last_path;  ///< path of the last Goal plan
+  std::vector<Point2> visited;    ///< frontiers reached that stayed frontiers: not targets again
+  CycleTimings timings;
+  int cycle = 0;
+  bool started = false;
+
+ private:
+  /// The GVD, clustering and graph stages after a map change; fills `added` (the sampler's new
+  /// nodes) or, after a reset, `nodes` (every node).
+  void updateTopology(const CycleDelta& d, bool reset, std::vector<GvdNode>& added, std::vector<GvdNode>& nodes);
+  void updateFrontiers(const OccupancyGrid& map, const CycleDelta& d, bool reset, const std::vector<GvdNode>& added,
+                       std::vector<GvdNode>& nodes);
+};
+
+}  // namespace gvdtg::planner::internal

@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "planner/internal/planner_core.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace gvdtg::planner::internal {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The grid fallback is the nearest-frontier baseline's search with that baseline's default
+// clearance margin and blacklist radius, without its deferral of frontiers next to the robot.
+frontier::NearestTargetParams fallbackParams(const ExplorerParams& e) {
+  constexpr double kClearanceMarginM = 0.05;
+  constexpr double kBlacklistRadiusM = 0.3;
+  frontier::NearestTargetParams p;
+  p.inflation_m = e.robot_radius_m + kClearanceMarginM;
+  p.min_frontier_size_m = e.fallback_min_frontier_m;
+  p.blacklist_radius_m = kBlacklistRadiusM;
+  p.min_target_distance_m = 0.0;
+  return p;
+}
+
+}  // namespace
+
+PlannerCore::PlannerCore(const GvdtgParams& p)
+    : params(p),
+      denoiser(params.denoise),
+      sampler(params.gvd),
+      oracle(params.connectivity),
+      clusters(params.mean_shift),
+      graph(params.graph),
+      detector(params.frontier),
+      selector(params.viewpoint),
+      fallback(fallbackParams(params.explorer)) {}
+
+void PlannerCore::updateStages(const OccupancyGrid& map, const Pose2& robot, std::optional<CellRect> changed) {
+  const auto t_start = Clock::now();
+  ++cycle;
+  auto t = Clock::now();
+  CycleDelta d;
+  d.raw = maps.updateRaw(map, changed);
+  timings.diff_ms = msSince(t);
+
+  t = Clock::now();
+  if (params.explorer.denoise) {
+    const CellRect rect = denoiser.update(map, d.raw);
+    d.work = maps.updateWorking(denoiser.map(), d.raw, rect);
+  } else {
+    d.work = d.raw;
+  }
+  const OccupancyGrid& work = workingMap();
+  timings.denoise_ms = msSince(t);
+
+  t = Clock::now();
+  const bool reset = !started || d.work.full_reset;
+  sampler.update(work, d.work, robot, cycle);
+  timings.gvd_ms = msSince(t);
+
+  t = Clock::now();
+  d.mask = oracle.update(work, d.work);
+  escapes.onMapChange(d.work, d.mask);
+  stands.onMaskChange(d.mask, cycle);
+  timings.connectivity_ms = msSince(t);
+
+  std::vector<GvdNode> added;  // the sampler's new nodes (every node after a reset)
+  std::vector<GvdNode> nodes;  // every node, only when a stage needs them all
+  updateTopology(d, reset, added, nodes);
+
+  t = Clock::now();
+  updateFrontiers(map, d, reset, added, nodes);
+  timings.frontier_ms = msSince(t);
+  started = true;
+  timings.total_ms = msSince(t_start);
+}
+
+void PlannerCore::updateTopology(const CycleDelta& d, bool reset, std::vector<GvdNode>& added,
+                                 std::vector<GvdNode>& nodes) {
+  auto t = Clock::now();
+  const gvd::SamplerStats& s = sampler.lastStats();
+  if (reset || d.mask.full_reset) {
+    nodes = sampler.nodes();
+    clusters.compute(nodes, oracle);
+    nearest.onGvdChange({}, {}, true, cycle);
+    timings.clustering_ms = msSince(t);
+    t = Clock::now();
+    graph.rebuild(clusters, oracle);
+  } else {
+    added.reserve(s.added.size());
+    for (const int id : s.added) {
+      if (const GvdNode* n = sampler.node(id)) added.push_back(*n);
+    }
+    clusters.update(added, s.removed, d.mask, oracle);
+    nearest.onGvdChange(added, s.removed, false, cycle);
+    timings.clustering_ms = msSince(t);
+    t = Clock::now();
+    graph.update(clusters, added, s.removed, d.mask, oracle);
+  }
+  timings.graph_ms = msSince(t);
+}
+
+void PlannerCore::updateFrontiers(const OccupancyGrid& map, const CycleDelta& d, bool reset,
+                                  const std::vector<GvdNode>& added, std::vector<GvdNode>& nodes) {
+  const bool on_raw = params.explorer.frontiers_on_raw && params.explorer.denoise;
+  // Nodes are re-tested where the frontier map changed. On the raw map that is where either map
+  // changed: a node's disk can hold raw changes the denoiser hid, and newly sampled nodes come
+  // from the working delta.
+  const MapDelta frontier_delta = on_raw ? unitedDelta(d.raw, d.work) : d.work;
+  const OccupancyGrid& frontier_map = on_raw ? maps.raw() : workingMap();
+  if (reset || d.mask.full_reset || frontier_delta.full_reset) {
+    if (nodes.empty()) nodes = sampler.nodes();
+    detector.update(frontier_map, nodes, frontier_delta);
+  } else {
+    detector.update(frontier_map, added, sampler.lastStats().removed, nodesReaching(frontier_delta.bbox),
+                    frontier_delta);
+  }
+  if (params.explorer.uncovered_frontiers) grid_frontiers.update(frontier_map, on_raw ? d.raw : d.work);
+  selector.onMapChange(map, d.raw);
+  rays.onMapChange(d.raw, d.work);
+}
+
+std::vector<const GvdNode*> PlannerCore::nodesReaching(const CellRect& box) const {
+  // Within the box grown by the widest crop the detector has tested (a node's crop is a square
+  // about its cell): a circle about the box's centre through the grown box's corners.
+  std::vector<const GvdNode*> near;
+  const OccupancyGrid& map = frontierMap();
+  const CellRect b = box.intersected(CellRect{0, 0, map.width(), map.height()});
+  if (b.empty()) return near;
+  const double res = map.resolution();
+  const Point2 lo = map.cellToWorld(CellIndex{b.x0, b.y0});
+  const Point2 hi = map.cellToWorld(CellIndex{b.x1 - 1, b.y1 - 1});
+  const double reach = (detector.maxCropReach() + 2) * res;
+  std::vector<topology::Neighbour> found;
+  clusters.index().radiusSearch(0.5 * (lo + hi), std::hypot(0.5 * (hi.x - lo.x) + reach, 0.5 * (hi.y - lo.y) + reach),
+                                found);
+  for (const topology::Neighbour& q : found) {
+    if (const GvdNode* n = sampler.node(q.id)) near.push_back(n);
+  }
+  return near;
+}
+
+std::vector<Point2> PlannerCore::uncoveredFrontierStands(const std::vector<int>& frontier_ids, bool cached) {
+  const OccupancyGrid& map = frontierMap();
+  std::vector<const GvdNode*> covering;
+  for (const int id : frontier_ids) {
+    if (const GvdNode* n = sampler.node(id)) covering.push_back(n);
+  }
+  // The groups of findFrontierGroups(map), kept up to date from the map deltas.
+  const std::vector<frontier::FrontierGroup> groups = grid_frontiers.groups(map, params.explorer.uncovered_min_frontier_m);
+  return uncovered.stands(map, workingMap(), groups, grid_frontiers.groupStamps(), covering,
+                          [this](Point2 p) { return escapeCell(p); }, cached);
+}
+
+void PlannerCore::fillDebug(Plan& plan, bool layers) const {
+  DebugLayers& d = plan.debug;
+  d.gvd_node_count = sampler.size();
+  d.topo_node_count = clusters.centreCount();
+  if (layers) {
+    for (const GvdNode& n : sampler.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
+    for (const topology::TopoNode& t : clusters.topoNodes(false)) d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
+    std::vector<topology::Edge> edges = graph.edges();
+    d.edges.reserve(edges.size());
+    for (topology::Edge& e : edges) d.edges.push_back(std::move(e.path));  // one copy of each path, not two
+  }
+  for (const int id : detector.frontiers()) {
+    if (const GvdNode* n = sampler.node(id)) d.frontiers.push_back(n->position);
+  }
+  d.blacklisted = selector.blacklisted();
+  const CycleTimings& t = timings;
+  d.stage_ms = {{"diff", t.diff_ms},           {"denoise", t.denoise_ms},       {"gvd", t.gvd_ms},
+                {"connectivity", t.connectivity_ms}, {"clustering", t.clustering_ms}, {"graph", t.graph_ms},
+                {"frontier", t.frontier_ms},   {"selection", t.selection_ms}};
+}
+
+}  // namespace gvdtg::planner::internal

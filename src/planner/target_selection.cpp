@@ -1,0 +1,380 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "planner/internal/target_selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/internal/path_refinement.hpp"
+#include "planner/internal/route_memo.hpp"
+#include "planner/internal/tour_ordering.hpp"
+
+namespace gvdtg::planner::internal {
+namespace {
+
+using topology::VertexRef;
+using topology::VertexType;
+
+// Where a graph route from the tree's source to a stand point leaves the graph: the frontier
+// node's own vertex when the stand point is on it (`own`), else an attach option.
+struct RouteEnd {
+  VertexRef vertex;
+  bool own = false;
+};
+
+struct Scored {
+  TargetCost cost;
+  std::vector<Point2> route;
+  std::optional<VertexRef> anchor;  // last graph vertex of a graph route to the target
+  std::optional<RouteEnd> end;      // a graph route's end; `route` is then built for the pick only
+  bool pocket = false;              // deferred, see ViewpointParams::pocket_gain_m2
+};
+
+// Every frontier node, then every uncovered grid frontier: where the robot would stand and
+// whether it is a pocket.
+struct Candidate {
+  Point2 stand;
+  int node_id;
+  Point2 where;  // reported when unreachable
+  bool pocket;
+  std::optional<Scored> scored;
+  bool tried;  // costed, or without a stand point
+};
+
+class Selection {
+ public:
+  Selection(PlannerCore& core, const Pose2& robot) : c_(core), robot_(robot), frontier_ids_(core.detector.frontiers()) {}
+
+  Plan run() {
+    const std::optional<CellIndex> src_cell = c_.escapeCell(robot_.position());
+    if (!frontier_ids_.empty() && src_cell) {
+      const OccupancyGrid& work = c_.workingMap();
+      src_ = *src_cell == work.worldToCell(robot_.position()) ? robot_.position() : work.cellToWorld(*src_cell);
+      tree_ = c_.graph.shortestPaths(src_, c_.oracle);
+      routes_.emplace(c_.graph, tree_, robot_.position(), src_);
+      std::vector<Candidate> candidates = gatherCandidates();
+      costCandidates(candidates);
+    } else if (!frontier_ids_.empty()) {
+      for (const int id : frontier_ids_) {
+        if (const GvdNode* n = c_.sampler.node(id)) unreachable_.push_back(n->position);
+      }
+    }
+    addTourTerms();
+    rankPocketsLast();
+    std::vector<TargetCost> costs;
+    costs.reserve(scored_.size());
+    for (const auto& s : scored_) costs.push_back(s.cost);
+    const std::optional<std::size_t> pick = c_.selector.choose(costs);
+    return pick ? goalPlan(*pick, costs) : noTargetPlan();
+  }
+
+ private:
+  bool visited(Point2 target);
+  std::vector<VertexRef> attachOptions(int node_id, Point2 stand);
+  std::optional<VertexRef> tourAnchor(int node_id, Point2 stand, const std::vector<VertexRef>& options);
+  std::optional<RouteEnd> routeEnd(int node_id, Point2 stand, const std::vector<VertexRef>& options);
+  std::optional<Scored> costed(Point2 stand, int node_id);
+  std::vector<Candidate> gatherCandidates();
+  void costCandidates(std::vector<Candidate>& candidates);
+  void addTourTerms();
+  void rankPocketsLast();
+  std::string tally() const;
+  Plan noTargetPlan();
+  Plan goalPlan(std::size_t pick, const std::vector<TargetCost>& costs);
+
+  // The points of a graph route to `stand`, in order: the robot when it plans from an escape
+  // cell, the tree's route to the end vertex, then `stand` unless the route ends on it.
+  template <typename F>
+  void walkRoute(const RouteEnd& end, Point2 stand, F&& f) {
+    if (src_ != robot_.position()) f(robot_.position());
+    c_.graph.forEachPathPoint(tree_, end.vertex, f);
+    if (!end.own) f(stand);
+  }
+
+  PlannerCore& c_;
+  const Pose2 robot_;
+  const std::vector<int>& frontier_ids_;
+  std::vector<Scored> scored_;
+  std::vector<Point2> unreachable_;
+  int skipped_visited_ = 0;
+  int skipped_pockets_ = 0;
+  Point2 src_;  // where the routes start: the robot, or its escape cell
+  topology::ShortestPathTree tree_;
+  std::optional<RouteMemo> routes_;  // of `tree_`
+};
+
+bool Selection::visited(Point2 target) {
+  // A target the robot stands at is visited (recorded once per point: a robot parked at a
+  // frontier would add it every cycle); one near a visited point is not a target again.
+  const double reached = c_.params.explorer.reached_m;
+  std::vector<Point2>& v = c_.visited;
+  if (distance(robot_.position(), target) < reached) {
+    if (std::find(v.begin(), v.end(), target) == v.end()) v.push_back(target);
+    return true;
+  }
+  return std::any_of(v.begin(), v.end(), [&](Point2 p) { return distance(p, target) < reached; });
+}
+
+std::vector<VertexRef> Selection::attachOptions(int node_id, Point2 stand) {
+  // The frontier's own topological centre and the GVD nodes nearest the stand point.
+  std::vector<VertexRef> options;
+  const int label = c_.clusters.labelOf(node_id);
+  if (label >= 0) options.push_back({VertexType::Topo, label});
+  for (const int id : c_.nearestNodes(stand)) options.push_back({VertexType::Gvd, id});
+  return options;
+}
+
+std::optional<VertexRef> Selection::tourAnchor(int node_id, Point2 stand, const std::vector<VertexRef>& options) {
+  const topology::TopoGraph& g = c_.graph;
+  const VertexRef own{VertexType::Gvd, node_id};
+  if (g.hasVertex(own) && std::isfinite(tree_.distanceTo(own)) && distance(g.position(own), stand) < 1e-9) return own;
+  // The reachable option nearest the stand point by a connected straight leg: unlike the
+  // route's last vertex, it does not depend on where the robot is, so tour distances between
+  // stops stay put from one tick to the next.
+  std::optional<VertexRef> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const VertexRef& v : options) {
+    if (!g.hasVertex(v) || !std::isfinite(tree_.distanceTo(v))) continue;
+    const double d = distance(g.position(v), stand);
+    if (d < best_d && c_.oracle.connected(g.position(v), stand)) {
+      best = v;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+std::optional<RouteEnd> Selection::routeEnd(int node_id, Point2 stand, const std::vector<VertexRef>& options) {
+  const topology::TopoGraph& g = c_.graph;
+  const VertexRef own{VertexType::Gvd, node_id};
+  if (g.hasVertex(own) && std::isfinite(tree_.distanceTo(own)) && distance(g.position(own), stand) < 1e-9) {
+    return RouteEnd{own, true};
+  }
+  // Attach the stand point to the reachable graph vertex that minimises route + final leg:
+  // its own topological centre or one of the nearest GVD nodes, by a connected straight leg.
+  std::optional<VertexRef> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (const VertexRef& v : options) {
+    if (!g.hasVertex(v)) continue;
+    const double d = tree_.distanceTo(v);
+    if (!std::isfinite(d)) continue;
+    const double cost = d + distance(g.position(v), stand);
+    if (cost < best_cost && c_.oracle.connected(g.position(v), stand)) {
+      best = v;
+      best_cost = cost;
+    }
+  }
+  if (!best) return std::nullopt;
+  return RouteEnd{*best, false};
+}
+
+std::optional<Scored> Selection::costed(Point2 stand, int node_id) {
+  // The paper's cost of going to `stand`: direct when the oracle connects it to the robot, else
+  // by the topological graph (`node_id` = the frontier's GVD node, -1 for a grid frontier, whose
+  // D_e is then the final leg). Nothing when the graph does not reach it.
+  const bool tour = c_.params.viewpoint.tour;
+  Scored sc;
+  sc.cost.target = stand;
+  sc.cost.node_id = node_id;
+  if (c_.oracle.connected(src_, stand)) {
+    sc.cost.direct = true;
+    sc.cost.d_t = distance(robot_.position(), stand);
+    sc.cost.theta_t = headingChange(robot_, stand);
+    sc.route = {robot_.position(), stand};
+    if (src_ != robot_.position()) sc.route.insert(sc.route.begin() + 1, src_);
+    if (tour) sc.anchor = tourAnchor(node_id, stand, attachOptions(node_id, stand));
+    return sc;
+  }
+  const std::vector<VertexRef> options = attachOptions(node_id, stand);
+  sc.end = routeEnd(node_id, stand, options);
+  if (!sc.end) return std::nullopt;
+  if (tour) sc.anchor = tourAnchor(node_id, stand, options);
+  // The route's length, last leg and heading point, summed point by point as over the built
+  // polyline (the same additions in the same order; walkRoute() with the memo's summary of the
+  // route to the end vertex).
+  const RouteMemo::State& to_end = routes_->to(sc.end->vertex);
+  RouteSummary sum = to_end.sum;
+  if (!sc.end->own) sum(stand);
+  sc.cost.n = to_end.topo;
+  sc.cost.t = sum.length_m;
+  if (node_id < 0) {
+    sc.cost.d_e = sum.points >= 2 ? distance(sum.before_last, stand) : 0.0;
+  } else {
+    Point2 centre;
+    CellIndex centre_cell;
+    const int label = c_.clusters.labelOf(node_id);
+    sc.cost.d_e = label >= 0 && c_.clusters.centre(label, centre, centre_cell) ? distance(centre, stand) : 0.0;
+  }
+  sc.cost.theta_t = headingChange(robot_, sum.heading.value_or(sum.last));
+  return sc;
+}
+
+std::vector<Candidate> Selection::gatherCandidates() {
+  std::vector<Candidate> out;
+  const Point2 robot = robot_.position();
+  for (const int id : frontier_ids_) {
+    const GvdNode* n = c_.sampler.node(id);
+    if (!n) continue;
+    if (visited(n->position)) {
+      ++skipped_visited_;
+      continue;
+    }
+    // A frontier node's centre often lies within the robot's clearance of the unknown it
+    // touches; the robot then aims at the nearest cell of the disk it can stand on.
+    if (const std::optional<Point2> stand = c_.standPoint(*n, true)) {
+      out.push_back({*stand, id, n->position, c_.isPocket(robot, *stand, n), std::nullopt, false});
+    } else {
+      out.push_back({n->position, id, n->position, false, std::nullopt, true});  // unreachable
+    }
+  }
+  if (c_.params.explorer.uncovered_frontiers) {
+    for (const Point2 stand : c_.uncoveredFrontierStands(frontier_ids_, true)) {
+      if (visited(stand)) {
+        ++skipped_visited_;
+        continue;
+      }
+      out.push_back({stand, -1, stand, c_.isPocket(robot, stand, nullptr), std::nullopt, false});
+    }
+  }
+  return out;
+}
+
+void Selection::costCandidates(std::vector<Candidate>& candidates) {
+  auto cost = [&](Candidate& c) {
+    if (c.tried) return;
+    c.tried = true;
+    c.scored = costed(c.stand, c.node_id);
+    if (!c.scored) return;
+    evaluateCost(c.scored->cost, c_.params.viewpoint);
+    c.scored->pocket = c.pocket;
+  };
+  auto eligible = [&](const Candidate& c) { return c.scored && !c_.selector.isBlacklisted(c.stand); };
+  // Deferred pockets need no route. They stay out of the tour and rank behind every other
+  // candidate (rankPocketsLast()), and only the switching test reads a pocket's cost, when it
+  // continues the current target. So the others and the pockets near the current target are
+  // costed first. If no pocket among them is eligible and the choice and its kRunnersUp
+  // runners-up can all be others, the pockets are costed only until one is eligible: the
+  // deferral holds, and the choice, its runners-up and the tour are those of costing them all.
+  const std::optional<Point2> current = c_.selector.current();
+  bool continuing_pocket = false;
+  std::size_t others = 0;
+  for (Candidate& c : candidates) {
+    const bool near_current = current && distance(c.stand, *current) < c_.params.viewpoint.same_target_m;
+    if (c.pocket && !near_current) continue;
+    cost(c);
+    if (eligible(c) && c.pocket) continuing_pocket = true;
+    if (eligible(c) && !c.pocket) ++others;
+  }
+  const bool skip = !continuing_pocket && others >= kRunnersUp + 1;
+  bool deferral_shown = false;
+  for (Candidate& c : candidates) {
+    if (skip && deferral_shown) {
+      if (!c.tried) ++skipped_pockets_;
+      continue;
+    }
+    cost(c);
+    deferral_shown = deferral_shown || (c.pocket && eligible(c));
+  }
+  for (Candidate& c : candidates) {
+    if (!c.tried) continue;
+    if (c.scored) {
+      scored_.push_back(std::move(*c.scored));
+    } else {
+      unreachable_.push_back(c.where);
+    }
+  }
+}
+
+void Selection::addTourTerms() {
+  const ViewpointParams& vp = c_.params.viewpoint;
+  if (!vp.tour || scored_.size() < 2) return;
+  std::vector<TourStop> stops;
+  stops.reserve(scored_.size());
+  for (const Scored& sc : scored_) stops.push_back({sc.cost.target, sc.anchor, sc.cost.total, sc.pocket});
+  const std::vector<double> tour = onwardTours(stops, c_.graph, c_.oracle, c_.selector, vp);
+  for (std::size_t i = 0; i < scored_.size(); ++i) {
+    scored_[i].cost.tour_m = tour[i];
+    scored_[i].cost.total += vp.tour_weight * tour[i];
+  }
+}
+
+void Selection::rankPocketsLast() {
+  if (!(c_.params.viewpoint.pocket_gain_m2 > 0.0)) return;
+  // Deferred pockets rank behind every other candidate: a penalty above every total.
+  std::vector<TourStop> stops;
+  double penalty = 0.0;
+  for (const Scored& sc : scored_) {
+    stops.push_back({sc.cost.target, sc.anchor, sc.cost.total, sc.pocket});
+    penalty = std::max(penalty, sc.cost.total + 1.0);
+  }
+  if (!deferPockets(stops, c_.selector)) return;
+  for (Scored& sc : scored_) {
+    if (sc.pocket) sc.cost.total += penalty;
+  }
+}
+
+std::string Selection::tally() const {
+  return " [" + std::to_string(frontier_ids_.size()) + " GVD frontiers: " + std::to_string(scored_.size()) +
+         " costed, " + std::to_string(unreachable_.size()) + " unreachable, " + std::to_string(skipped_visited_) +
+         " visited" +
+         (skipped_pockets_ > 0 ? ", " + std::to_string(skipped_pockets_) + " deferred pockets not costed]" : "]");
+}
+
+Plan Selection::noTargetPlan() {
+  c_.last_path.clear();
+  if (c_.params.explorer.grid_fallback) {
+    Plan fb = c_.fallback.plan(c_.workingMap(), robot_.position());
+    fb.reason = "grid fallback: " + fb.reason + tally();
+    if (fb.status == PlanStatus::Stuck) {
+      fb.unreachable_frontiers.insert(fb.unreachable_frontiers.end(), unreachable_.begin(), unreachable_.end());
+    }
+    return fb;
+  }
+  Plan plan;
+  if (frontier_ids_.empty()) {
+    plan.status = PlanStatus::Done;
+    plan.reason = "no frontier left";
+  } else {
+    plan.status = PlanStatus::Stuck;
+    plan.reason = std::to_string(frontier_ids_.size()) + " frontier(s), none reachable";
+    plan.unreachable_frontiers = unreachable_;
+  }
+  return plan;
+}
+
+Plan Selection::goalPlan(std::size_t pick, const std::vector<TargetCost>& costs) {
+  Plan plan;
+  Scored& chosen = scored_[pick];
+  plan.status = PlanStatus::Goal;
+  plan.goal = chosen.cost.target;
+  // Continuing the same target: keep the path the robot is already following while it is still
+  // collision-free, so that re-planning every tick does not make the heading flicker.
+  const double radius = c_.params.explorer.robot_radius_m;
+  std::optional<std::vector<Point2>> kept;
+  if (!c_.last_path.empty() && distance(c_.last_path.back(), plan.goal) < c_.params.viewpoint.same_target_m) {
+    kept = trimmedLastPath(c_.last_path, robot_.position(), plan.goal, c_.workingMap(), c_.oracle, radius);
+  }
+  if (!kept && chosen.end) walkRoute(*chosen.end, plan.goal, [&](Point2 p) { chosen.route.push_back(p); });
+  plan.path = kept ? *kept
+                   : refinePath(chosen.route, c_.workingMap(), c_.oracle, radius,
+                                [this](Point2 p) { return c_.escapeCell(p); });
+  c_.last_path = plan.path;
+  plan.reason = std::string(chosen.cost.direct ? "direct frontier" : "frontier via topological graph") + tally();
+  plan.debug.chosen = chosen.cost;
+  std::vector<std::size_t> order(scored_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a].total < costs[b].total; });
+  for (const std::size_t i : order) {
+    if (i != pick && plan.debug.runners_up.size() < kRunnersUp) plan.debug.runners_up.push_back(costs[i]);
+  }
+  return plan;
+}
+
+}  // namespace
+
+Plan selectTarget(PlannerCore& core, const Pose2& robot) { return Selection(core, robot).run(); }
+
+}  // namespace gvdtg::planner::internal

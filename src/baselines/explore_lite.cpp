@@ -106,26 +106,51 @@ bool ExploreLite::blacklisted(Point2 goal, double resolution) const {
   return false;
 }
 
-Plan ExploreLite::plan(const PlanRequest& request) {
-  const OccupancyGrid& map = request.map;
+namespace {
+
+// The frontier groups the search reaches from the robot, big enough, cheapest first (ties in
+// search order).
+std::vector<Candidate> rankedCandidates(const OccupancyGrid& map, Point2 robot, const ExploreLiteParams& p) {
   const double res = map.resolution();
-  Plan plan;
-  const CellIndex robot_cell = map.worldToCell(request.robot.position());
-  const Point2 reference = map.inBounds(robot_cell) ? map.cellToWorld(robot_cell) : request.robot.position();
+  const CellIndex robot_cell = map.worldToCell(robot);
+  const Point2 reference = map.inBounds(robot_cell) ? map.cellToWorld(robot_cell) : robot;
   std::vector<Candidate> cands;
   for (auto& g : searchFrom(map, robot_cell)) {
-    if (g.size_m + 1e-9 < params_.min_frontier_size_m) continue;
+    if (g.size_m + 1e-9 < p.min_frontier_size_m) continue;
     Candidate c;
     c.min_distance_m = std::numeric_limits<double>::infinity();
     for (const auto& cell : g.cells) c.min_distance_m = std::min(c.min_distance_m, distance(reference, map.cellToWorld(cell)));
     const double n_cells = static_cast<double>(g.cells.size());
-    c.cost = params_.explore_lite_units
-                 ? params_.potential_scale * c.min_distance_m * res - params_.gain_scale * n_cells * res
-                 : params_.potential_scale * c.min_distance_m - params_.gain_scale * g.size_m;
+    c.cost = p.explore_lite_units ? p.potential_scale * c.min_distance_m * res - p.gain_scale * n_cells * res
+                                  : p.potential_scale * c.min_distance_m - p.gain_scale * g.size_m;
     c.group = std::move(g);
     cands.push_back(std::move(c));
   }
   std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  return cands;
+}
+
+// Goal: the centroid when the robot disk can get to it, else the frontier's reachable cell
+// nearest the centroid (reachable = approachable, see RobotReach).
+std::optional<internal::Approach> approachOf(const internal::RobotReach& reach, const OccupancyGrid& map,
+                                            const FrontierGroup& g) {
+  std::optional<internal::Approach> a = reach.approach(map.worldToCell(g.centroid));
+  if (a) return a;
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t i = 0; i < g.cells.size(); ++i) order.push_back({distance(map.cellToWorld(g.cells[i]), g.centroid), i});
+  std::stable_sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+  for (const auto& [d, i] : order)
+    if ((a = reach.approach(g.cells[i]))) break;
+  return a;
+}
+
+}  // namespace
+
+Plan ExploreLite::plan(const PlanRequest& request) {
+  const OccupancyGrid& map = request.map;
+  const double res = map.resolution();
+  Plan plan;
+  const std::vector<Candidate> cands = rankedCandidates(map, request.robot.position(), params_);
   for (const auto& c : cands)
     for (const auto& cell : c.group.cells) plan.debug.frontiers.push_back(map.cellToWorld(cell));
   if (cands.empty()) {
@@ -137,18 +162,7 @@ Plan ExploreLite::plan(const PlanRequest& request) {
   const internal::RobotReach reach(map, request.robot.position(), params_.robot_radius_m + params_.clearance_margin_m);
   for (const auto& c : cands) {
     if (blacklisted(c.group.centroid, res)) continue;
-    // Goal: the centroid when the robot disk can get to it, else the frontier's reachable cell
-    // nearest the centroid (reachable = approachable, see RobotReach).
-    std::optional<internal::Approach> a = reach.approach(map.worldToCell(c.group.centroid));
-    if (!a) {
-      std::vector<std::pair<double, std::size_t>> order;
-      for (std::size_t i = 0; i < c.group.cells.size(); ++i)
-        order.push_back({distance(map.cellToWorld(c.group.cells[i]), c.group.centroid), i});
-      std::stable_sort(order.begin(), order.end(),
-                       [](const auto& l, const auto& r) { return l.first < r.first; });
-      for (const auto& [d, i] : order)
-        if ((a = reach.approach(c.group.cells[i]))) break;
-    }
+    const std::optional<internal::Approach> a = approachOf(reach, map, c.group);
     if (!a) {
       plan.unreachable_frontiers.push_back(c.group.centroid);
       continue;

@@ -20,18 +20,21 @@ endfunction()
 gvdtg_module(core
   SOURCES
     common/error.cpp common/motion_model.cpp common/worker_pool.cpp
-    grid/grid_algorithms.cpp grid/map_delta.cpp grid/occupancy_grid.cpp
+    grid/grid_algorithms.cpp grid/map_delta.cpp grid/occupancy_grid.cpp grid/robot_reach.cpp
     gvd/denoiser.cpp gvd/hierarchical_sampler.cpp gvd/obstacle_index.cpp
     topology/connectivity_oracle.cpp topology/free_space_probe.cpp topology/mean_shift.cpp
     topology/point_index.cpp topology/topo_graph.cpp
-    frontier/grid_frontiers.cpp frontier/morphological_detector.cpp
+    frontier/grid_frontiers.cpp frontier/morphological_detector.cpp frontier/nearest_frontier_target.cpp
   PUBLIC_DEPS Threads::Threads nanoflann::nanoflann)
 
 # The planner interface, the GVD-TG planner and the baselines.
 gvdtg_module(planners
   SOURCES
-    planner/exploration_planner.cpp planner/gvdtg_planner.cpp planner/viewpoint_selector.cpp
-    baselines/explore_lite.cpp baselines/nearest_frontier.cpp baselines/robot_reach.cpp
+    planner/exploration_planner.cpp planner/gvdtg_planner.cpp planner/planner_core.cpp planner/cycle_delta.cpp
+    planner/stand_points.cpp planner/ray_visibility.cpp planner/frontier_neighbours.cpp planner/tour_ordering.cpp
+    planner/target_selection.cpp planner/path_refinement.cpp planner/grid_frontier_planner.cpp
+    planner/viewpoint_selector.cpp
+    baselines/explore_lite.cpp baselines/nearest_frontier.cpp
   PUBLIC_DEPS gvdtg::core)
 
 # The simulator: world, lidar, mapper, path follower, episode.

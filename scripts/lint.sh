@@ -22,7 +22,7 @@ if [[ -n "$since" ]]; then
 else
   mapfile -t files < <(git ls-files 'src/*.cpp')
 fi
-exceptions=$(git grep -c 'NOLINT(readability-function-size)' -- src include | awk -F: '{s += $2} END {print s + 0}')
+exceptions=$({ git grep -c 'NOLINT(readability-function-size)' -- src include || true; } | awk -F: '{s += $2} END {print s + 0}')
 if (( exceptions > 5 )); then
   echo "lint: $exceptions function-size exceptions (NOLINT(readability-function-size)); at most 5 are allowed:" >&2
   git grep -n 'NOLINT(readability-function-size)' -- src include >&2

@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -318,6 +319,41 @@ std::vector<sim::Metrics> collectRuns(const std::string& dir) {
 
 namespace {
 
+// A coverage panel titled `title`: per planner, the coverage curves of the runs `take` accepts.
+template <typename Take>
+io::CoveragePanel coveragePanel(const std::string& title, double time_limit_s, const std::vector<std::string>& planners,
+                                const std::vector<sim::Metrics>& runs, Take take) {
+  io::CoveragePanel panel;
+  panel.map = title;
+  panel.time_limit_s = time_limit_s;
+  for (const std::string& planner : planners) {
+    io::CoverageSeries s;
+    s.planner = planner;
+    for (const sim::Metrics& m : runs) {
+      if (m.planner == planner && take(m)) s.curves.push_back(m.coverage_curve);
+    }
+    if (!s.curves.empty()) panel.series.push_back(std::move(s));
+  }
+  return panel;
+}
+
+// coverage_families.png: a panel per family, each planner's coverage over all runs of its maps.
+void writeFamilyCoverage(const std::string& dir, const BenchPlan& plan, const std::vector<sim::Metrics>& runs) {
+  std::map<std::string, std::pair<std::set<std::string>, double>> families;  // family -> (maps, largest limit)
+  for (const BenchMap& m : plan.maps) {
+    auto& f = families[m.family.empty() ? "maps" : m.family];
+    f.first.insert(m.name);
+    f.second = std::max(f.second, m.time_limit_s);
+  }
+  std::vector<io::CoveragePanel> panels;
+  for (const auto& [family, f] : families) {
+    io::CoveragePanel panel = coveragePanel(family + " (" + std::to_string(f.first.size()) + " maps)", f.second,
+                                            plan.planners, runs, [&](const sim::Metrics& m) { return f.first.count(m.map) > 0; });
+    if (!panel.series.empty()) panels.push_back(std::move(panel));
+  }
+  io::writePng((fs::path(dir) / "coverage_families.png").string(), io::renderCoverageFigure(panels));
+}
+
 // suite.json and ratios.png of DIR; returns the suite's markdown, or "" when no baseline ran
 // (there is nothing to compare with).
 std::string writeSuiteReport(const std::string& dir, const BenchPlan& plan, const std::vector<sim::Metrics>& runs) {
@@ -339,6 +375,7 @@ std::string writeSuiteReport(const std::string& dir, const BenchPlan& plan, cons
   }
   io::writePng((fs::path(dir) / "ratios.png").string(),
                io::renderRatioFigure(series, "time / best baseline per map (" + std::to_string(s.maps.size()) + " maps)"));
+  writeFamilyCoverage(dir, plan, runs);
   return "\n" + suiteMarkdown(s);
 }
 
@@ -359,17 +396,8 @@ std::vector<TableRow> writeBenchReports(const std::string& dir) {
   // coverage.png: one panel per map that has runs.
   std::vector<io::CoveragePanel> panels;
   for (const BenchMap& map : plan.maps) {
-    io::CoveragePanel panel;
-    panel.map = map.name;
-    panel.time_limit_s = map.time_limit_s;
-    for (const std::string& planner : plan.planners) {
-      io::CoverageSeries s;
-      s.planner = planner;
-      for (const sim::Metrics& m : runs) {
-        if (m.map == map.name && m.planner == planner) s.curves.push_back(m.coverage_curve);
-      }
-      if (!s.curves.empty()) panel.series.push_back(std::move(s));
-    }
+    io::CoveragePanel panel =
+        coveragePanel(map.name, map.time_limit_s, plan.planners, runs, [&](const sim::Metrics& m) { return m.map == map.name; });
     if (!panel.series.empty()) panels.push_back(std::move(panel));
   }
   io::writePng((fs::path(dir) / "coverage.png").string(), io::renderCoverageFigure(panels));

@@ -53,6 +53,8 @@ gvdtg_module(registry SOURCES registry/factory.cpp PUBLIC_DEPS gvdtg::io)
 # The bench runner, its reports and the known-map reference tour.
 gvdtg_module(experiments
   SOURCES experiments/bench_report.cpp experiments/bench_runner.cpp experiments/reference_tour.cpp
+    experiments/map_canvas.cpp experiments/map_checks.cpp experiments/map_families.cpp
+    experiments/map_families_open.cpp experiments/map_families_rooms.cpp experiments/map_variants.cpp
   PUBLIC_DEPS gvdtg::registry
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 

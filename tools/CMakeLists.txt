@@ -13,3 +13,8 @@ endif()
 add_executable(make_families make_families.cpp)
 target_link_libraries(make_families PRIVATE gvdtg::gvdtg OpenCVModules::OpenCVModules)
 target_compile_options(make_families PRIVATE ${GVDTG_WARNINGS})
+
+# make_suites writes the benchmark suite files:  build/tools/make_suites --root . --out bench/suites
+add_executable(make_suites make_suites.cpp)
+target_link_libraries(make_suites PRIVATE gvdtg::experiments)
+target_compile_options(make_suites PRIVATE ${GVDTG_WARNINGS})

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `gvdtg bench`: runs maps × planners × seeds in worker threads into --out (resumable, shardable),
-// then writes results.csv, table.md, coverage.png and trajectories.png; `--merge` combines folders.
+// then writes results.csv, table.md (with the suite summary), suite.json, coverage.png, ratios.png
+// and trajectories.png; `--suite NAME` takes maps, planners and seeds from bench/suites/NAME.yaml;
+// `--merge` combines folders.
 #include <unistd.h>
 
 #include <cmath>
@@ -17,11 +19,15 @@
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/experiments/bench_report.hpp"
 #include "gvdtg/experiments/bench_runner.hpp"
+#include "gvdtg/experiments/map_families.hpp"
+#include "gvdtg/experiments/reference_tour.hpp"
+#include "gvdtg/experiments/suite.hpp"
 #include "gvdtg/io/map_io.hpp"
+#include "gvdtg/io/outputs.hpp"
 #include "gvdtg/io/params_file.hpp"
+#include "gvdtg/io/suite_file.hpp"
 #include "gvdtg/registry/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
-#include "gvdtg/experiments/reference_tour.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::cli {
@@ -31,7 +37,9 @@ namespace fs = std::filesystem;
 
 struct BenchOptions {
   std::string maps;
+  std::string suite;
   std::string planners = "gvdtg,nearest-frontier,explore-lite";
+  std::string planners_given;  // --planners as typed; empty = the default or the suite's
   int runs = 10;
   std::string seeds;
   int jobs = 0;
@@ -75,22 +83,14 @@ int runMerge(const BenchOptions& o) {
   return 0;
 }
 
-int runBenchCommand(const BenchOptions& o) {
-  if (!o.merge.empty()) return runMerge(o);
-  if (o.maps.empty()) throw InvalidParamsError("bench needs --maps a.yaml,b.yaml,… (or --merge DIR…)");
-  if (o.out.empty()) throw InvalidParamsError("bench needs --out DIR");
-  if (o.runs < 1) throw InvalidParamsError("--runs " + std::to_string(o.runs) + " must be ≥ 1");
-  if (o.jobs < 0) throw InvalidParamsError("--jobs " + std::to_string(o.jobs) + " must be ≥ 0 (0 = number of cores)");
-  const experiments::Shard shard = experiments::parseShard(o.shard);
+struct Loaded {
+  io::LoadedMap map;
+  Pose2 start;
+};
 
-  // Load every map once up front: errors surface before any run starts, workers share the grids.
-  experiments::BenchPlan plan;
-  struct Loaded {
-    io::LoadedMap map;
-    Pose2 start;
-  };
-  std::vector<Loaded> loaded;
-  for (const std::string& path : splitList(o.maps)) {
+// The maps of --maps, each with its start and time limit, into plan.maps and `loaded`.
+void loadMapList(const std::string& list, experiments::BenchPlan& plan, std::vector<Loaded>& loaded) {
+  for (const std::string& path : splitList(list)) {
     io::LoadedMap map = io::loadMap(path);
     if (!map.meta.start) throw InvalidParamsError("map '" + path + "' has no 'start' key: bench needs one per map");
     for (const experiments::BenchMap& m : plan.maps) {
@@ -101,42 +101,64 @@ int runBenchCommand(const BenchOptions& o) {
     const Pose2 start = *map.meta.start;
     loaded.push_back({std::move(map), start});
   }
-  plan.planners = splitList(o.planners);
-  if (plan.planners.empty()) throw InvalidParamsError("--planners is empty");
-  PlannerConfig check_cfg;
-  check_cfg.params_file = o.config;
-  for (const std::string& p : plan.planners) (void)makePlanner(p, check_cfg);  // unknown names and bad params fail now
-  if (o.seeds.empty()) {
-    for (int s = 1; s <= o.runs; ++s) plan.seeds.push_back(static_cast<std::uint64_t>(s));
-  } else {
-    plan.seeds = experiments::parseSeeds(o.seeds);
+}
+
+// `name` as a suite file: a path, else bench/suites/NAME.yaml here or in the source tree.
+std::string suitePath(const std::string& name) {
+  if (fs::is_regular_file(name)) return name;
+  for (const fs::path dir : {fs::path("bench/suites"), fs::path(GVDTG_SUITES_DIR)}) {
+    if (fs::is_regular_file(dir / (name + ".yaml"))) return (dir / (name + ".yaml")).string();
   }
+  throw InvalidParamsError("--suite '" + name + "': no such file, and no bench/suites/" + name +
+                           ".yaml (suites: dev, smoke, standard, holdout, large)");
+}
 
-  // Simulator params as in `gvdtg explore`: defaults < the params file's sim section < each map's
-  // time_limit (or the default that grows with its free area).
-  const sim::SimParams base = o.config.empty() ? sim::SimParams{} : io::loadParams(o.config).sim;
-  for (const Loaded& l : loaded) {
-    if (sim::collides(l.map.grid, l.start.position(), base.robot.radius_m)) {
-      throw InvalidParamsError("map '" + l.map.yaml_path + "': its start is in or too close to an obstacle");
-    }
+// The maps of a suite, made and checked before any run, written to OUT/maps/ (YAML + PGM and the
+// labels of generated maps) so that every run, figure and later resume reads them as files.
+void loadSuite(const BenchOptions& o, experiments::BenchPlan& plan, std::vector<Loaded>& loaded, double radius_m) {
+  const io::SuiteFile suite = io::loadSuiteFile(suitePath(o.suite));
+  const std::vector<experiments::SuiteMap> maps = experiments::resolveSuite(suite, plannerNames(), radius_m);
+  const fs::path dir = fs::path(o.out) / "maps";
+  fs::create_directories(dir);
+  for (const experiments::SuiteMap& m : maps) {
+    io::MapMetadata meta;
+    meta.start = m.entry.start;
+    meta.time_limit_s = m.entry.time_limit_s;
+    const std::string yaml = fs::absolute(dir / (m.entry.name + ".yaml")).lexically_normal().string();
+    io::saveMap(m.grid, yaml, meta);
+    if (!m.labels_json.empty()) io::writeFileAtomic((dir / (m.entry.name + ".labels.json")).string(), m.labels_json);
+    plan.maps.push_back({m.entry.name, yaml, m.entry.time_limit_s, m.entry.reference_length_m, m.family});
+    loaded.push_back({io::loadMap(yaml), m.entry.start});
   }
+  if (o.planners_given.empty()) plan.planners = suite.planners;
+  if (o.seeds.empty()) plan.seeds = experiments::parseSeeds(suite.seeds);
+  if (!o.quiet) {
+    std::fprintf(stderr, "suite %s: %zu maps, planners %s, seeds %s\n", suite.name.c_str(), maps.size(),
+                 o.planners_given.empty() ? "of the suite" : o.planners_given.c_str(),
+                 o.seeds.empty() ? suite.seeds.c_str() : o.seeds.c_str());
+  }
+}
 
-  const experiments::EpisodeRunner runner = [&](const experiments::BenchJob& job) {
-    const Loaded& l = loaded[job.map_index];
-    sim::SimParams params = base;
-    params.episode.seed = job.seed;
-    params.episode.time_limit_s = job.time_limit_s;
-    params.validate();
-    PlannerConfig cfg;
-    cfg.params_file = o.config;
-    cfg.seed = job.seed;
-    cfg.robot_radius_m = params.robot.radius_m;
-    std::unique_ptr<ExplorationPlanner> planner = makePlanner(job.planner, cfg);
-    return sim::runEpisode(l.map.grid, l.start, *planner, params, {l.map.name, job.planner}).metrics;
-  };
+// The cache key of a run: everything its result depends on that the folder cannot tell by name.
+// Only the planner's own params section counts, so a change to gvdtg's params re-runs gvdtg only.
+std::string runKey(const experiments::BenchJob& job, const io::ParamsFile& params, const std::vector<Loaded>& loaded) {
+  io::ParamsFile k;
+  k.sim = params.sim;
+  if (job.planner.rfind("gvdtg", 0) == 0) k.gvdtg = params.gvdtg;
+  if (job.planner == "nearest-frontier") k.nearest_frontier = params.nearest_frontier;
+  if (job.planner == "explore-lite") k.explore_lite = params.explore_lite;
+  std::ostringstream os;
+  const Pose2& s = loaded[job.map_index].start;
+  os << "planner " << job.planner << "\nseed " << job.seed << "\ntime_limit " << job.time_limit_s << "\nmap "
+     << experiments::contentHash(loaded[job.map_index].map.grid) << "\nstart " << s.x << " " << s.y << " " << s.yaw
+     << "\n"
+     << io::dumpParams(k);
+  return os.str();
+}
 
+experiments::BenchProgressCallback progressPrinter(const BenchOptions& o) {
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
-  const experiments::BenchProgressCallback progress = [&](const experiments::BenchProgress& p) {
+  return [&o, tty](const experiments::BenchProgress& p) {
     if (o.quiet) return;
     const sim::Metrics& m = *p.metrics;
     if (tty) {
@@ -157,30 +179,79 @@ int runBenchCommand(const BenchOptions& o) {
     }
     std::fflush(stderr);
   };
+}
 
-  // The known-map reference of every map (each row's distance / reference tour), computed
-  // once per output folder and kept in its bench.json, so a resumed sweep does not redo it.
-  if (!o.no_reference) {
-    std::map<std::string, double> known;
-    if (fs::exists(fs::path(o.out) / "bench.json")) {
-      for (const experiments::BenchMap& m : experiments::readBenchPlan(o.out).maps) {
-        if (m.reference_length_m > 0.0) known[m.yaml_path] = m.reference_length_m;
-      }
-    }
-    for (std::size_t i = 0; i < plan.maps.size(); ++i) {
-      experiments::BenchMap& m = plan.maps[i];
-      if (const auto it = known.find(m.yaml_path); it != known.end()) {
-        m.reference_length_m = it->second;
-        continue;
-      }
-      if (!o.quiet) std::fprintf(stderr, "reference %s: computing the known-map reference tour...", m.name.c_str());
-      const experiments::ReferenceTour r = experiments::computeReferenceTour(loaded[i].map.grid, loaded[i].start);
-      m.reference_length_m = r.tour_length_m;
-      if (!o.quiet) std::fprintf(stderr, " %.2f m (coverage %.3f)\n", r.tour_length_m, r.coverage);
+// The known-map reference tour of every map without one (each row's distance / reference tour),
+// kept in the folder's bench.json so that a resumed sweep does not compute it again.
+void addReferenceTours(const BenchOptions& o, experiments::BenchPlan& plan, const std::vector<Loaded>& loaded) {
+  std::map<std::string, double> known;
+  if (fs::exists(fs::path(o.out) / "bench.json")) {
+    for (const experiments::BenchMap& m : experiments::readBenchPlan(o.out).maps) {
+      if (m.reference_length_m > 0.0) known[m.yaml_path] = m.reference_length_m;
     }
   }
+  for (std::size_t i = 0; i < plan.maps.size(); ++i) {
+    experiments::BenchMap& m = plan.maps[i];
+    if (m.reference_length_m > 0.0) continue;
+    if (const auto it = known.find(m.yaml_path); it != known.end()) {
+      m.reference_length_m = it->second;
+      continue;
+    }
+    if (!o.quiet) std::fprintf(stderr, "reference %s: computing the known-map reference tour...", m.name.c_str());
+    const experiments::ReferenceTour r = experiments::computeReferenceTour(loaded[i].map.grid, loaded[i].start);
+    m.reference_length_m = r.tour_length_m;
+    if (!o.quiet) std::fprintf(stderr, " %.2f m (coverage %.3f)\n", r.tour_length_m, r.coverage);
+  }
+}
 
-  experiments::runBench(plan, shard, o.out, runner, o.jobs, progress);
+int runBenchCommand(const BenchOptions& o) {
+  if (!o.merge.empty()) return runMerge(o);
+  if (o.maps.empty() == o.suite.empty()) {
+    throw InvalidParamsError("bench needs exactly one of --maps a.yaml,b.yaml,… and --suite NAME (or --merge DIR…)");
+  }
+  if (o.out.empty()) throw InvalidParamsError("bench needs --out DIR");
+  if (o.runs < 1) throw InvalidParamsError("--runs " + std::to_string(o.runs) + " must be ≥ 1");
+  if (o.jobs < 0) throw InvalidParamsError("--jobs " + std::to_string(o.jobs) + " must be ≥ 0 (0 = number of cores)");
+  const experiments::Shard shard = experiments::parseShard(o.shard);
+  // Simulator params as in `gvdtg explore`: defaults < the params file's sim section < each map's
+  // time_limit (or the default that grows with its free area).
+  const io::ParamsFile params = o.config.empty() ? io::ParamsFile{} : io::loadParams(o.config);
+
+  // Every map up front: errors surface before any run starts, and the workers share the grids.
+  experiments::BenchPlan plan;
+  std::vector<Loaded> loaded;
+  plan.planners = splitList(o.planners_given.empty() ? o.planners : o.planners_given);
+  plan.seeds = experiments::parseSeeds(o.seeds.empty() ? "1-" + std::to_string(o.runs) : o.seeds);
+  if (o.suite.empty()) {
+    loadMapList(o.maps, plan, loaded);
+  } else {
+    loadSuite(o, plan, loaded, params.sim.robot.radius_m);
+  }
+  if (plan.planners.empty()) throw InvalidParamsError("--planners is empty");
+  PlannerConfig check_cfg;
+  check_cfg.params_file = o.config;
+  for (const std::string& p : plan.planners) (void)makePlanner(p, check_cfg);  // unknown names and bad params fail now
+  for (const Loaded& l : loaded) {
+    if (sim::collides(l.map.grid, l.start.position(), params.sim.robot.radius_m)) {
+      throw InvalidParamsError("map '" + l.map.yaml_path + "': its start is in or too close to an obstacle");
+    }
+  }
+  const experiments::EpisodeRunner runner = [&](const experiments::BenchJob& job) {
+    const Loaded& l = loaded[job.map_index];
+    sim::SimParams sp = params.sim;
+    sp.episode.seed = job.seed;
+    sp.episode.time_limit_s = job.time_limit_s;
+    sp.validate();
+    PlannerConfig cfg;
+    cfg.params_file = o.config;
+    cfg.seed = job.seed;
+    cfg.robot_radius_m = sp.robot.radius_m;
+    std::unique_ptr<ExplorationPlanner> planner = makePlanner(job.planner, cfg);
+    return sim::runEpisode(l.map.grid, l.start, *planner, sp, {l.map.name, job.planner}).metrics;
+  };
+  if (!o.no_reference) addReferenceTours(o, plan, loaded);
+  const experiments::RunKey key = [&](const experiments::BenchJob& job) { return runKey(job, params, loaded); };
+  experiments::runBench(plan, shard, o.out, runner, o.jobs, progressPrinter(o), key);
   printTable(experiments::writeBenchReports(o.out), o.out);
   return 0;
 }
@@ -195,7 +266,11 @@ void addBenchCommand(CLI::App& app, Command& selected) {
       "trajectories.png; or --merge result folders");
   cmd->add_option("--maps", o->maps,
                   "comma-separated map YAMLs; a map without 'time_limit' gets max(300 s, 2.25 s/m^2 x free area)");
-  cmd->add_option("--planners", o->planners, "comma-separated planner names")->capture_default_str();
+  cmd->add_option("--suite", o->suite,
+                  "a suite file, or NAME of bench/suites/NAME.yaml (dev, smoke, standard, holdout, large): its maps, "
+                  "planners and seeds (--planners and --seeds override them)");
+  cmd->add_option("--planners", o->planners_given,
+                  "comma-separated planner names (default: gvdtg,nearest-frontier,explore-lite, or the suite's)");
   cmd->add_option("--runs", o->runs, "seeds 1..runs (ignored when --seeds is given)")->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "seed list, e.g. 1-10 or 1,3,5");
   cmd->add_option("--jobs", o->jobs, "worker threads (0 = number of cores)")->capture_default_str();

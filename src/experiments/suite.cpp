@@ -75,13 +75,20 @@ double suiteTimeLimit(double free_area_m2, double reference_time_s) {
   return std::max({300.0, 2.25 * free_area_m2, 1.5 * reference_time_s});
 }
 
-io::SuiteMapEntry completeSuiteEntry(io::SuiteMapEntry entry, const OccupancyGrid& grid, const Pose2& start) {
+io::SuiteMapEntry completeSuiteEntry(io::SuiteMapEntry entry, const OccupancyGrid& grid, const Pose2& start,
+                                     bool reference, double robot_radius_m) {
   entry.hash = contentHash(grid);
   entry.start = start;
-  const ReferenceTour r = computeReferenceTour(grid, start);
-  entry.reference_length_m = r.tour_length_m;
-  entry.free_area_m2 = static_cast<double>(r.reachable_cells) * grid.resolution() * grid.resolution();
-  entry.time_limit_s = std::ceil(suiteTimeLimit(entry.free_area_m2, r.tour_time_s));
+  const std::vector<std::uint8_t> reach = sim::reachableFreeCells(grid, start.position(), robot_radius_m);
+  const double cells = static_cast<double>(std::count(reach.begin(), reach.end(), std::uint8_t{1}));
+  entry.free_area_m2 = cells * grid.resolution() * grid.resolution();
+  double reference_time_s = 0.0;
+  if (reference) {
+    const ReferenceTour r = computeReferenceTour(grid, start);
+    entry.reference_length_m = r.tour_length_m;
+    reference_time_s = r.tour_time_s;
+  }
+  entry.time_limit_s = std::ceil(suiteTimeLimit(entry.free_area_m2, reference_time_s));
   return entry;
 }
 

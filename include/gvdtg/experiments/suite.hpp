@@ -31,8 +31,10 @@ std::vector<SuiteMap> resolveSuite(const io::SuiteFile& suite, const std::vector
 /// The time limit of a suite map: max(300 s, 2.25 s/m² × free area, 1.5 × the reference tour's time).
 double suiteTimeLimit(double free_area_m2, double reference_time_s);
 
-/// The suite entry of a ground truth: its hash, the start, the reference tour (computed here) and
-/// the time limit from them. `entry` holds name and either file or family/seed/variant.
-io::SuiteMapEntry completeSuiteEntry(io::SuiteMapEntry entry, const OccupancyGrid& grid, const Pose2& start);
+/// The suite entry of a ground truth: its hash, the start, the free area reachable by a disk of
+/// `robot_radius_m`, the reference tour (computed here when `reference`; building-sized maps skip
+/// it) and the time limit from them. `entry` holds name and either file or family/seed/variant.
+io::SuiteMapEntry completeSuiteEntry(io::SuiteMapEntry entry, const OccupancyGrid& grid, const Pose2& start,
+                                     bool reference = true, double robot_radius_m = 0.105);
 
 }  // namespace gvdtg::experiments

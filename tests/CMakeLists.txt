@@ -77,3 +77,18 @@ add_test(NAME gvdtg_package_consumer COMMAND sh -c
    '${CMAKE_COMMAND}' --build '${_pkg}/build' >/dev/null; \
    '${_pkg}/build/consumer'")
 set_tests_properties(gvdtg_package_consumer PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "consumer: goal")
+
+# The smoke suite end to end (bench/suites/smoke.yaml: two maps, three planners, one seed): the
+# suite summary exists and parses. No performance threshold: the suite is the instrument.
+if(TARGET gvdtg_cli)
+  set(_suite_dir ${PROJECT_BINARY_DIR}/suite_smoke)
+  add_test(NAME gvdtg_cli_suite_smoke COMMAND sh -c
+    "set -e; rm -rf '${_suite_dir}'; \
+     $<TARGET_FILE:gvdtg_cli> bench --suite '${PROJECT_SOURCE_DIR}/bench/suites/smoke.yaml' --jobs 2 --quiet --out '${_suite_dir}' >/dev/null; \
+     python3 -c \"import json, sys; s = json.load(open(sys.argv[1])); \
+assert [p['planner'] for p in s['overall']] == ['gvdtg', 'nearest-frontier', 'explore-lite'], s['overall']; \
+assert len(s['maps']) == 2 and all(p['maps'] + len(s['unsolved']) == 2 for p in s['overall']); \
+print('suite smoke:', [(p['planner'], round(p['median_ratio'], 3)) for p in s['overall']])\" '${_suite_dir}/suite.json'; \
+     test -s '${_suite_dir}/ratios.png' && test -s '${_suite_dir}/coverage_families.png' && grep -q '^## Suite' '${_suite_dir}/table.md'")
+  set_tests_properties(gvdtg_cli_suite_smoke PROPERTIES TIMEOUT 600)
+endif()

@@ -213,7 +213,9 @@ RgbImage renderRatioFigure(const std::vector<RatioSeries>& series, const std::st
     if (r < lo || r > hi) continue;
     const int y = static_cast<int>(std::lround(py(r)));
     cv::line(img, {plot.x, y}, {plot.x + plot.width, y}, r == 1.0 ? kBlack : cv::Scalar(225, 225, 225), 1);
-    cv::putText(img, fmtTick(r), {8, y + 5}, kFont, 0.45, kBlack, 1, cv::LINE_AA);
+    char label[16];
+    std::snprintf(label, sizeof label, "%.2f", r);
+    cv::putText(img, label, {8, y + 5}, kFont, 0.45, kBlack, 1, cv::LINE_AA);
   }
   const int y_win = static_cast<int>(std::lround(py(0.97)));
   for (int x = plot.x; x < plot.x + plot.width; x += 12) cv::line(img, {x, y_win}, {x + 6, y_win}, {120, 120, 120}, 1);

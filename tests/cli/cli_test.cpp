@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/experiments/map_families.hpp"
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg/io/replay.hpp"
 
@@ -406,6 +407,28 @@ TEST_F(CliTest, ReferenceTinyRoomWritesTheTour) {
   expectBadInput("reference --map " + q(map) + " --start 50,50,0", {"start", "outside"});
   // The command's former name says where it went.
   expectBadInput("oracle --map " + q(map), {"gvdtg reference"});
+}
+
+TEST_F(CliTest, SuiteErrorsNameTheFileAndLineBeforeAnyRun) {
+  const fs::path map = writeRoom();
+  const std::string hash = gvdtg::experiments::contentHash(gvdtg::io::loadMap(map.string()).grid);
+  auto suite = [&](const std::string& planners, const std::string& file, const std::string& h) {
+    const fs::path p = dir_ / "suite.yaml";
+    spit(p, "name: t\nplanners: [" + planners + "]\nseeds: \"1\"\nmaps:\n  - {name: room, file: " + file +
+                ", hash: " + h + ", start: [0.75, 0.75, 0], time_limit: 200}\n");
+    return "bench --quiet --suite " + q(p);
+  };
+  expectBadInput(suite("nearest-frontier", "room.yaml", "0123456789abcdef"),
+                 {"suite.yaml:5: map 'room'", "hashes to " + hash, "0123456789abcdef"});
+  expectBadInput(suite("nearest-frontier", "missing.yaml", hash), {"suite.yaml:5: map 'room'", "missing.yaml"});
+  expectBadInput(suite("no-such-planner", "room.yaml", hash), {"suite.yaml", "unknown planner 'no-such-planner'"});
+  expectBadInput("bench --quiet --suite no-such-suite", {"--suite 'no-such-suite'", "bench/suites/no-such-suite.yaml"});
+  // A good suite runs: its one run and the suite files appear.
+  const fs::path out = dir_ / "suite_out";
+  const RunResult r = run(suite("nearest-frontier", "room.yaml", hash) + " --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "room" / "nearest-frontier" / "1" / "key.txt"));
+  EXPECT_TRUE(fs::exists(out / "maps" / "room.yaml"));
 }
 
 }  // namespace

@@ -34,7 +34,6 @@ mean_shift:
   quantile: 0.3  # bandwidth quantile q of pairwise distances
   exact_bandwidth_max_nodes: 2000  # exact bandwidth up to this many nodes
   bandwidth_sample_pairs: 200000  # pairs sampled above that
-  bandwidth_override_m: 0  # > 0: fixed bandwidth [m]
   bandwidth_max_m: 3  # > 0: cap of the quantile bandwidth [m]; 0 = uncapped (paper)
   bandwidth_tolerance: 0.25  # relative drift that triggers a full re-cluster
   bandwidth_recheck_growth: 0.25  # node count growth that triggers a re-estimate
@@ -45,7 +44,6 @@ mean_shift:
   use_kdtree: true  # KD-tree neighbour search (off: linear scan)
 graph:
   join_search_radius_m: 5  # longest straight link joining components [m]
-  disk_touch_tolerance_m: 0  # GVD disks touch within this slack [m]
   astar_fallback: true  # bidirectional A* when no GVD link joins components
 frontier:
   test: morphological

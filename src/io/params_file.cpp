@@ -54,7 +54,6 @@ void bind(V& v, topology::MeanShiftParams& p) {
   v.field("quantile", p.quantile, "bandwidth quantile q of pairwise distances");
   v.field("exact_bandwidth_max_nodes", p.exact_bandwidth_max_nodes, "exact bandwidth up to this many nodes");
   v.field("bandwidth_sample_pairs", p.bandwidth_sample_pairs, "pairs sampled above that");
-  v.field("bandwidth_override_m", p.bandwidth_override_m, "> 0: fixed bandwidth [m]");
   v.field("bandwidth_max_m", p.bandwidth_max_m, "> 0: cap of the quantile bandwidth [m]; 0 = uncapped (paper)");
   v.field("bandwidth_tolerance", p.bandwidth_tolerance, "relative drift that triggers a full re-cluster");
   v.field("bandwidth_recheck_growth", p.bandwidth_recheck_growth, "node count growth that triggers a re-estimate");
@@ -67,7 +66,6 @@ void bind(V& v, topology::MeanShiftParams& p) {
 template <typename V>
 void bind(V& v, topology::TopoGraphParams& p) {
   v.field("join_search_radius_m", p.join_search_radius_m, "longest straight link joining components [m]");
-  v.field("disk_touch_tolerance_m", p.disk_touch_tolerance_m, "GVD disks touch within this slack [m]");
   v.field("astar_fallback", p.astar_fallback, "bidirectional A* when no GVD link joins components");
 }
 template <typename V>

@@ -35,9 +35,6 @@ void MeanShiftParams::validate() const {
   if (!(quantile > 0.0 && quantile < 1.0)) bad("quantile", quantile, "a value in (0, 1)");
   if (exact_bandwidth_max_nodes < 2) bad("exact_bandwidth_max_nodes", static_cast<double>(exact_bandwidth_max_nodes), ">= 2");
   if (bandwidth_sample_pairs < 100) bad("bandwidth_sample_pairs", static_cast<double>(bandwidth_sample_pairs), ">= 100");
-  if (!(bandwidth_override_m >= 0.0) || !std::isfinite(bandwidth_override_m)) {
-    bad("bandwidth_override_m", bandwidth_override_m, "a finite value >= 0");
-  }
   if (!(bandwidth_max_m >= 0.0) || !std::isfinite(bandwidth_max_m)) bad("bandwidth_max_m", bandwidth_max_m, "a finite value >= 0");
   if (!(bandwidth_tolerance > 0.0)) bad("bandwidth_tolerance", bandwidth_tolerance, "> 0");
   if (!(bandwidth_recheck_growth > 0.0)) bad("bandwidth_recheck_growth", bandwidth_recheck_growth, "> 0");
@@ -117,10 +114,6 @@ std::optional<TopoNode> MeanShift::topoNode(int id) const {
 }
 
 void MeanShift::estimateBandwidth() {
-  if (params_.bandwidth_override_m > 0.0) {
-    bandwidth_ = params_.bandwidth_override_m;
-    return;
-  }
   std::vector<int> ids;
   ids.reserve(nodes_.size());
   for (const auto& [id, n] : nodes_) ids.push_back(id);
@@ -469,10 +462,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
   // Bandwidth: fixed between cycles; re-estimated when the node count drifted, adopted (with a
   // full re-cluster) only when it moved by more than the tolerance.
   bool full = mask_delta.full_reset || bandwidth_ <= 0.0;
-  if (params_.bandwidth_override_m > 0.0) {
-    if (bandwidth_ != params_.bandwidth_override_m) full = true;
-    bandwidth_ = params_.bandwidth_override_m;
-  } else if (full) {
+  if (full) {
     estimateBandwidth();
   } else {
     const double n = static_cast<double>(nodes_.size());

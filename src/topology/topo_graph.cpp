@@ -42,10 +42,6 @@ void TopoGraphParams::validate() const {
     throw InvalidParamsError("TopoGraphParams: join_search_radius_m = " + std::to_string(join_search_radius_m) +
                              "; expected a finite value > 0");
   }
-  if (!(disk_touch_tolerance_m >= 0.0) || !std::isfinite(disk_touch_tolerance_m)) {
-    throw InvalidParamsError("TopoGraphParams: disk_touch_tolerance_m = " + std::to_string(disk_touch_tolerance_m) +
-                             "; expected a finite value >= 0");
-  }
 }
 
 double ShortestPathTree::distanceTo(VertexRef v) const {
@@ -205,12 +201,12 @@ void TopoGraph::linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& o
   std::vector<Neighbour> nb;
   // kTouchEps absorbs rounding for disks that touch exactly.
   constexpr double kTouchEps = 1e-9;
-  clusters.index().radiusSearch(n->position, n->radius_m + max_radius_m_ + params_.disk_touch_tolerance_m + kTouchEps, nb);
+  clusters.index().radiusSearch(n->position, n->radius_m + max_radius_m_ + kTouchEps, nb);
   for (const Neighbour& q : nb) {
     if (q.id == id) continue;
     const GvdNode* m = clusters.node(q.id);
     if (m == nullptr || stranded_.count(q.id)) continue;
-    const double reach = n->radius_m + m->radius_m + params_.disk_touch_tolerance_m + kTouchEps;
+    const double reach = n->radius_m + m->radius_m + kTouchEps;
     if (q.distance_sq > reach * reach) continue;
     const std::uint32_t o = keyOf({VertexType::Gvd, q.id});
     if (!isVertex(o)) continue;
@@ -685,7 +681,7 @@ const GraphStats& TopoGraph::update(const MeanShift& clusters, const std::vector
     const Point2 mid{(lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0};
     const double half_diag = distance(lo, hi) / 2.0 + res;
     std::vector<Neighbour> nb;
-    clusters.index().radiusSearch(mid, half_diag + 2.0 * max_radius_m_ + params_.disk_touch_tolerance_m, nb);
+    clusters.index().radiusSearch(mid, half_diag + 2.0 * max_radius_m_, nb);
     for (const Neighbour& q : nb) relink.insert(q.id);
   }
   std::vector<int> order(relink.begin(), relink.end());

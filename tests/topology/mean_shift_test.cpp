@@ -25,9 +25,12 @@ ConnectivityOracle plainOracle(const OccupancyGrid& g) {
   return o;
 }
 
+// r_m = r_m: these scenes span more than r_m, so the 0.99-quantile of their pairwise distances
+// exceeds it and the cap binds.
 MeanShiftParams fixedBandwidth(double r_m, bool constrained) {
   MeanShiftParams p;
-  p.bandwidth_override_m = r_m;
+  p.quantile = 0.99;
+  p.bandwidth_max_m = r_m;
   p.constrained = constrained;
   return p;
 }

@@ -20,7 +20,6 @@ struct MeanShiftParams {
   double quantile = 0.3;                          ///< q of eq. (bandwith): r_m = q-quantile of pairwise distances, (0, 1)
   std::size_t exact_bandwidth_max_nodes = 2000;   ///< up to this many nodes r_m is exact (all pairs); above, sampled, >= 2
   std::size_t bandwidth_sample_pairs = 200000;    ///< pairs drawn (seeded) when sampling r_m, >= 100
-  double bandwidth_override_m = 0.0;              ///< > 0: use this fixed r_m [m] instead of the quantile; >= 0
   double bandwidth_max_m = 3.0;                   ///< > 0: the quantile r_m is capped at this [m] (bounds the cost; chosen on S1-S4, docs/planner.md); 0 = uncapped (paper); >= 0
   double bandwidth_tolerance = 0.25;              ///< relative drift of the re-estimated r_m that triggers a full re-cluster, > 0
   double bandwidth_recheck_growth = 0.25;         ///< relative change of the node count since the last estimate that triggers a re-estimate, > 0

@@ -22,7 +22,6 @@ namespace gvdtg::topology {
 
 struct TopoGraphParams {
   double join_search_radius_m = 5.0;       ///< longest straight "gvd" link bridging two components [m], > 0
-  double disk_touch_tolerance_m = 0.0;     ///< GVD disks "touch" when |a-b| <= r_a + r_b + this [m], >= 0
   bool astar_fallback = true;              ///< run bidirectional A* when no straight link exists
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;

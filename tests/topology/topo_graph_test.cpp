@@ -10,10 +10,12 @@
 #include <queue>
 #include <random>
 #include <set>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/topology/distance_cache.hpp"
 #include "topology/topology_test_util.hpp"
 
 namespace gvdtg::topology {
@@ -310,7 +312,8 @@ TEST(TopoGraphTest, DistancesFromEqualTheFullTreesBitForBit) {
       t.push_back(t.back());
       targets.push_back(t);
     }
-    const auto got = graph.distancesFrom(sources, targets, o);
+    DistanceCache cache;
+    const auto got = cache.distancesFrom(graph, sources, targets, o);
     ASSERT_EQ(got.size(), sources.size());
     for (std::size_t s = 0; s < sources.size(); ++s) {
       const ShortestPathTree tree = graph.shortestPaths(sources[s], o);
@@ -326,7 +329,7 @@ TEST(TopoGraphTest, DistancesFromEqualTheFullTreesBitForBit) {
   EXPECT_GT(infinite, 12u);  // more than the missing vertex and the blocked source alone
   ConnectivityOracle o;
   o.reset(room(10, 10));
-  EXPECT_THROW(TopoGraph().distancesFrom({Point2{}}, {}, o), InvalidParamsError);
+  EXPECT_THROW(DistanceCache().distancesFrom(TopoGraph(), {Point2{}}, {}, o), InvalidParamsError);
 }
 
 TEST(TopoGraphTest, IncrementalExplorationMatchesFreeSpaceEveryCycle) {
@@ -496,6 +499,7 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
     ConnectivityOracle& o = ex.o;
     MeanShift ms;
     TopoGraph graph;
+    DistanceCache cache;
     for (int cycle = 0; cycle < 16; ++cycle) {
       ex.step(cycle, ms, graph);
       std::vector<VertexRef> vertices;
@@ -514,11 +518,11 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
         targets.push_back(t);
       }
       for (int ask = 0; ask < 2; ++ask) {  // the second call, on the same graph, is all kept answers
-        const TopoGraph::SearchCounts before = graph.searchCounts();
-        const auto got = graph.distancesFrom(sources, targets, o);
-        if (ask == 0) kept_after_change += graph.searchCounts().reused - before.reused;
+        const DistanceCache::SearchCounts before = cache.searchCounts();
+        const auto got = cache.distancesFrom(graph, sources, targets, o);
+        if (ask == 0) kept_after_change += cache.searchCounts().reused - before.reused;
         if (ask == 1) {
-          EXPECT_EQ(graph.searchCounts().searched, before.searched) << "cycle " << cycle;
+          EXPECT_EQ(cache.searchCounts().searched, before.searched) << "cycle " << cycle;
         }
         for (std::size_t s = 0; s < sources.size(); ++s) {
           const ShortestPathTree tree = graph.shortestPaths(sources[s], o);
@@ -530,12 +534,88 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
         }
       }
     }
-    searched += graph.searchCounts().searched;
+    searched += cache.searchCounts().searched;
   }
   EXPECT_GT(finite, 300u);
   // Kept searches answered after changes (221 here), and searches ran (163).
   EXPECT_GT(kept_after_change, 150u);
   EXPECT_GT(searched, 30u);
+}
+
+TEST(DistanceCacheTest, ARebuiltOrAnotherGraphIsSearchedAfresh) {
+  ChurnExploration ex(31);
+  MeanShift ms;
+  TopoGraph graph;
+  for (int cycle = 0; cycle < 6; ++cycle) ex.step(cycle, ms, graph);
+  std::vector<VertexRef> vertices;
+  for (const Edge& e : graph.edges()) vertices.push_back(e.a), vertices.push_back(e.b);
+  ASSERT_GT(vertices.size(), 8u);
+  std::vector<Point2> sources;
+  std::vector<std::vector<VertexRef>> targets;
+  for (std::size_t s = 0; s < 4; ++s) {
+    sources.push_back(graph.position(vertices[2 * s]));
+    targets.push_back({vertices[vertices.size() - 1 - s], vertices[s + 1]});
+  }
+  auto expectFresh = [&](const TopoGraph& g, const std::vector<std::vector<double>>& got) {
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const ShortestPathTree tree = g.shortestPaths(sources[s], ex.o);
+      for (std::size_t t = 0; t < targets[s].size(); ++t) EXPECT_EQ(got[s][t], tree.distanceTo(targets[s][t]));
+    }
+  };
+  DistanceCache cache;
+  expectFresh(graph, cache.distancesFrom(graph, sources, targets, ex.o));
+  const DistanceCache::SearchCounts first = cache.searchCounts();
+  EXPECT_EQ(first.searched + first.reused, sources.size());
+  expectFresh(graph, cache.distancesFrom(graph, sources, targets, ex.o));
+  EXPECT_EQ(cache.searchCounts().searched, first.searched);  // kept: the graph did not change
+  // The same vertices after a rebuild, and on another graph: the kept searches do not apply.
+  graph.rebuild(ms, ex.o);
+  const std::size_t before_rebuild = cache.searchCounts().searched;
+  expectFresh(graph, cache.distancesFrom(graph, sources, targets, ex.o));
+  EXPECT_EQ(cache.searchCounts().searched, before_rebuild + first.searched);
+  TopoGraph other;
+  other.rebuild(ms, ex.o);
+  expectFresh(other, cache.distancesFrom(other, sources, targets, ex.o));
+  EXPECT_EQ(cache.searchCounts().searched, before_rebuild + 2 * first.searched);
+  // A second cache on the first graph keeps its own searches.
+  DistanceCache second;
+  expectFresh(graph, second.distancesFrom(graph, sources, targets, ex.o));
+  EXPECT_EQ(second.searchCounts().searched, first.searched);
+}
+
+TEST(TopoGraphTest, ConstQueriesRunConcurrentlyLikeSerialOnes) {
+  // The graph's queries only read it (each thread has its own oracle, whose cache they fill).
+  ChurnExploration ex(32);
+  MeanShift ms;
+  TopoGraph graph;
+  for (int cycle = 0; cycle < 10; ++cycle) ex.step(cycle, ms, graph);
+  const std::shared_ptr<const GraphArrays> arr = graph.arrays();
+  ASSERT_GT(arr->keys.size(), 20u);
+  std::vector<Point2> sources;
+  for (std::size_t v = 0; v < arr->keys.size(); v += 7) sources.push_back(graph.position(TopoGraph::refOf(arr->keys[v])));
+  auto run = [&](ConnectivityOracle& o, std::vector<std::vector<double>>& out) {
+    for (const Point2& s : sources) {
+      const ShortestPathTree tree = graph.shortestPaths(s, o);
+      out.push_back(tree.dist);
+      std::size_t points = 0;
+      for (std::size_t v = 0; v < arr->keys.size(); v += 5) {
+        graph.forEachPathPoint(tree, TopoGraph::refOf(arr->keys[v]), [&](Point2) { ++points; });
+      }
+      out.back().push_back(static_cast<double>(points));
+    }
+  };
+  std::vector<std::vector<double>> serial, a, b;
+  run(ex.o, serial);
+  ConnectivityOracle oa, ob;
+  oa.reset(ex.known);
+  ob.reset(ex.known);
+  std::thread ta([&] { run(oa, a); });
+  std::thread tb([&] { run(ob, b); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, serial);
+  EXPECT_EQ(b, serial);
+  EXPECT_EQ(graph.arrays(), arr);  // the queries left the graph as it was
 }
 
 TEST(TopoGraphTest, FollowingTheClustersChangesGivesTheGraphOfLookingAtEveryCentre) {

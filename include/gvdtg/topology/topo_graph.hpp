@@ -3,14 +3,10 @@
 // paper's switching connection (straight GVD link, else bidirectional A* on the inflated grid).
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <memory>
-#include <tuple>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "gvdtg/grid/map_delta.hpp"
@@ -57,8 +53,7 @@ struct GraphPath {
 
 /// The graph's adjacency as arrays: dense vertex numbers in ascending vertex-key order (so comparing
 /// dense numbers compares keys), each vertex's neighbours in the order its edges were added, with
-/// the edge lengths.
-/// TopoGraph builds it lazily and keeps it until the next update().
+/// the edge lengths. TopoGraph builds them at every update() and shares them until the next.
 struct GraphArrays {
   std::vector<std::uint32_t> keys;   ///< dense number -> vertex key
   std::vector<int> dense_of_key;     ///< vertex key -> dense number, -1 when not a vertex
@@ -98,14 +93,20 @@ struct GraphStats {
                                        ///< (not shown to be still one by local searches)
 };
 
+/// The topological graph (docs/topology.md): a vertex/edge store that follows the clustering and
+/// the robot's mask, joins its components, and answers route queries. Const queries read the
+/// graph only, so they may run concurrently; the tour's repaired distance searches are the
+/// caller's (DistanceCache).
 class TopoGraph {
  public:
   /// @throw InvalidParamsError if params are invalid.
   explicit TopoGraph(TopoGraphParams params = {});
+  TopoGraph(TopoGraph&&) noexcept;             ///< the moved-from graph may only be assigned or destroyed
+  TopoGraph& operator=(TopoGraph&&) noexcept;
+  ~TopoGraph();
 
   /// Rebuilds from scratch from the clusters' nodes and labels.
   const GraphStats& rebuild(const MeanShift& clusters, ConnectivityOracle& oracle);
-
   /// One cycle: GVD nodes `added`/`removed` (same lists as given to MeanShift::update, which must
   /// already have run), and the oracle's mask delta. Re-validates edges the change touches,
   /// follows label changes, then re-joins components.
@@ -114,35 +115,18 @@ class TopoGraph {
                            ConnectivityOracle& oracle);
 
   std::vector<Edge> edges() const;  ///< sorted by (a, b)
-  std::size_t edgeCount() const { return edges_.size(); }
-  bool hasVertex(VertexRef v) const { return isVertex(keyOf(v)); }
+  std::size_t edgeCount() const;
+  bool hasVertex(VertexRef v) const;
   Point2 position(VertexRef v) const;
   /// Component label of every vertex key (labels are the smallest key of the component).
   std::unordered_map<std::uint32_t, std::uint32_t> components() const;
-  const GraphStats& stats() const { return stats_; }
+  const GraphStats& stats() const;
 
   /// Shortest route from `from` (attached to the nearest vertex it has a connected straight segment
   /// to) to `to`. found = false when `to` is unknown, the source cannot attach, or no route exists.
   GraphPath shortestPath(Point2 from, VertexRef to, ConnectivityOracle& oracle) const;
-  /// Dijkstra from `from` to every vertex. shortestPaths() and distancesFrom() reuse heap buffers
-  /// of this object (as they use the oracle's cache): not for concurrent calls on one graph.
+  /// Dijkstra from `from` to every vertex.
   ShortestPathTree shortestPaths(Point2 from, ConnectivityOracle& oracle) const;
-  /// Route lengths [m] from each of `sources` to each of its `targets`: result[s][t] ==
-  /// shortestPaths(sources[s], oracle).distanceTo(targets[s][t]) (+inf when unreachable or not a
-  /// vertex), bit for bit. One array snapshot of the graph serves every source, and each search
-  /// stops once all its targets are settled. A search is kept for the next calls (per source
-  /// vertex, while its source is asked for) and answers again when it settled the targets asked
-  /// and no graph change since can alter a distance it settled (see searchCounts()).
-  /// @throw InvalidParamsError if the two sizes differ.
-  std::vector<std::vector<double>> distancesFrom(const std::vector<Point2>& sources,
-                                                 const std::vector<std::vector<VertexRef>>& targets,
-                                                 ConnectivityOracle& oracle) const;
-  /// distancesFrom()'s sources so far: answered by a new search, or by a kept one.
-  struct SearchCounts {
-    std::size_t searched = 0;
-    std::size_t reused = 0;
-  };
-  const SearchCounts& searchCounts() const { return search_counts_; }
   /// Route to `to` read from a tree computed by shortestPaths().
   GraphPath pathTo(const ShortestPathTree& tree, VertexRef to) const;
   /// Calls f(p) for every point of pathTo(tree, to).polyline, in order, without building it.
@@ -154,8 +138,24 @@ class TopoGraph {
   /// @throw std::out_of_range when there is no such edge.
   template <class F>
   void forEachEdgePoint(std::uint32_t from, std::uint32_t to, F&& f) const;
-  /// The arrays of the current graph (rebuilt here when the graph changed since the last call).
+  /// The points of the edge between vertex keys `a` and `b`, from the smaller key to the larger.
+  /// @throw std::out_of_range when there is no such edge.
+  const std::vector<Point2>& edgePath(std::uint32_t a, std::uint32_t b) const;
+  /// The arrays of the current graph (built by every update()).
   std::shared_ptr<const GraphArrays> arrays() const;
+  /// distancesFrom()'s sources so far: answered by a new search, or by a kept one.
+  struct SearchCounts {
+    std::size_t searched = 0;
+    std::size_t reused = 0;
+  };
+  /// Transitional, for callers that hold no DistanceCache yet: DistanceCache::distancesFrom() on a
+  /// cache this graph holds (so not for concurrent calls), and its searchCounts().
+  std::vector<std::vector<double>> distancesFrom(const std::vector<Point2>& sources,
+                                                 const std::vector<std::vector<VertexRef>>& targets,
+                                                 ConnectivityOracle& oracle) const;
+  const SearchCounts& searchCounts() const;
+  /// Vertex keys of the tree's route to `to`, attach first; false when there is none.
+  static bool routeKeys(const ShortestPathTree& tree, VertexRef to, std::vector<std::uint32_t>& seq);
 
   static std::uint32_t keyOf(VertexRef v) {
     return (static_cast<std::uint32_t>(v.id) << 1) | static_cast<std::uint32_t>(v.type);
@@ -165,150 +165,14 @@ class TopoGraph {
   }
 
  private:
-  struct EdgeData {
-    EdgeKind kind;
-    double length_m;
-    std::vector<Point2> path;  // from the smaller key to the larger key
-    std::uint32_t box_slot;    // this edge's entry in edge_boxes_
-  };
-  // Every edge's bounding box of the cells of its path's points, in one flat array that
-  // update()'s mask-change test scans (instead of walking the edge map's nodes).
-  struct EdgeBox {
-    CellRect cells;
-    std::uint64_t pair;
-  };
-  static std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
-    return a < b ? (static_cast<std::uint64_t>(a) << 32) | b : (static_cast<std::uint64_t>(b) << 32) | a;
-  }
-  /// A vertex: slots_ is indexed by vertex key (keys are small: ids count up), live = a vertex.
-  struct Nbr {
-    std::uint32_t key;
-    double length_m;  // == edges_.at(pairKey(this vertex, key)).length_m
-  };
-  struct Slot {
-    Point2 position;
-    CellIndex cell;
-    bool live = false;
-    std::vector<Nbr> nbrs;  // one per edge
-  };
-  bool isVertex(std::uint32_t k) const { return k < slots_.size() && slots_[k].live; }
-  /// Calls f(key) for every vertex, ascending key (O(vertices + largest key / 64)).
-  template <class F>
-  void forEachVertexKey(F&& f) const {
-    for (std::size_t w = 0; w < live_bits_.size(); ++w) {
-      for (std::uint64_t b = live_bits_[w]; b != 0; b &= b - 1) {
-        f(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(b))));
-      }
-    }
-  }
-  /// @throw std::out_of_range when `k` is not a vertex.
-  const Slot& vertex(std::uint32_t k) const;
-  void addVertex(std::uint32_t k, Point2 p, CellIndex c);
-  void removeVertex(std::uint32_t k);
-  void addEdge(std::uint32_t a, std::uint32_t b, EdgeKind kind, std::vector<Point2> path, const OccupancyGrid& grid);
-  void removeEdge(std::uint32_t a, std::uint32_t b);
-  std::vector<Point2> straightPath(std::uint32_t a, std::uint32_t b, const ConnectivityOracle& oracle) const;
-  void linkGvd(int id, const MeanShift& clusters, ConnectivityOracle& oracle);
-  void syncCentres(const MeanShift& clusters, ConnectivityOracle& oracle);
-  void joinComponents(const MeanShift& clusters, ConnectivityOracle& oracle);
-  /// joinComponents()'s shortcut: the graph was one component at the end of the last call, and
-  /// local searches show the edges and vertices removed since and the vertices added since left
-  /// it one component. False when they cannot show it (within a few hundred vertices each).
-  bool stillOneComponent();
-  bool attachSource(Point2 from, ConnectivityOracle& oracle, ShortestPathTree& tree) const;
-  /// Vertex keys of the tree's route to `to`, attach first; false when there is none.
-  bool routeKeys(const ShortestPathTree& tree, VertexRef to, std::vector<std::uint32_t>& seq) const;
-  const std::vector<Point2>& edgePath(std::uint32_t a, std::uint32_t b) const { return edges_.at(pairKey(a, b)).path; }
-
-  TopoGraphParams params_;
-  std::vector<Slot> slots_;
-  std::size_t vertex_count_ = 0;
-  std::vector<std::uint64_t> live_bits_;  // bit k = slots_[k].live
-  // The vertex keys, inserted and erased as vertices come and go: its iteration order is the one
-  // the hash map of vertices this replaced had, which syncCentres() removes dead centres in (the
-  // order reaches the vertex KD-tree, whose structure depends on it).
-  std::unordered_set<std::uint32_t> vertex_order_;
-  std::unordered_map<std::uint64_t, EdgeData> edges_;
-  std::vector<EdgeBox> edge_boxes_;
-  std::unordered_map<int, int> centre_of_;      // gvd id -> centre id of its "center" edge
-  std::unordered_set<int> unlinked_;            // labelled gvd ids without a "center" edge
-  std::uint64_t synced_update_ = 0;             // the MeanShift update syncCentres() followed last
-  bool sync_all_ = true;                        // syncCentres() looks at every centre and label next time
-  std::unordered_set<int> stranded_;            // gvd ids whose cell is blocked
-  PointIndex vertex_index_;                     // every vertex, id = vertex key
-  std::unordered_set<std::uint64_t> failed_astar_;  // (u, v) pairs A* failed on since the last map change
-  // stillOneComponent()'s inputs: whether the graph was one component at the end of the last
-  // joinComponents(), and the edges removed and vertices added since (logged while it was).
-  bool one_component_ = false;
-  bool join_log_full_ = false;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> join_removed_;
-  std::vector<std::uint32_t> join_added_;
-  std::vector<std::uint32_t> join_added_mark_, join_proven_mark_, join_visit_mark_;  // by key: stamps
-  std::uint32_t join_stamp_ = 0;
-  std::vector<std::uint32_t> join_queue_;
-  double max_radius_m_ = 0.0;
-  GraphStats stats_;
-  std::uint64_t version_ = 0;  // bumped by every update(), the one way the graph changes
-  mutable std::shared_ptr<const GraphArrays> arrays_;  // of version arrays_version_
-  mutable std::uint64_t arrays_version_ = 0;
-  mutable std::vector<std::uint32_t> route_scratch_;   // forEachPathPoint()
-  // distancesFrom()'s per-vertex buffers, kept between calls.
-  mutable std::vector<double> search_dist_;
-  mutable std::vector<std::uint8_t> search_done_;
-  mutable std::vector<int> search_wanted_;
-  mutable std::vector<int> search_touched_;
-  mutable std::vector<int> heap_;      // Dijkstra's open set: a binary heap of dense numbers
-  mutable std::vector<int> heap_pos_;  // by dense number: place in heap_, -1 when absent
-  mutable std::vector<int> search_parent_;  // by dense number, set when a vertex is improved
-  mutable std::vector<int> search_settled_;  // dense numbers settled by the current search
-  mutable std::vector<int> search_order_;    // by dense number: index in the search's settling order
-
-  // distancesFrom()'s kept searches, and the graph changes they have not seen yet.
-  struct KeptSearch {
-    // kExact: the kept distance is the graph's; kUnsettled: the vertex was removed, or a change
-    // left its distance unknown (the vertex is at least `bound` away, as if never settled).
-    enum State : std::uint8_t { kExact, kUnsettled };
-    std::uint32_t source = 0;            // the attach vertex's key
-    std::vector<std::uint32_t> keys;     // the settled vertices (and some that are no more)
-    std::vector<double> dist;            // parallel to keys: settled distance from source
-    std::vector<int> parent;             // the tree parent's index, -1 for the source
-    // Each entry's children (entries whose parent it is, settled or not) as a doubly linked list.
-    std::vector<int> first_child, next_sibling, prev_sibling;
-    std::vector<State> state;
-    std::vector<int> table;              // open addressing, key -> index, -1 empty; size a power of 2
-    double bound = 0.0;                  // every unsettled vertex is at least this far (+inf: unreachable)
-    std::uint64_t used = 0;              // the distancesFrom() call that last used it
-    void index();                        // builds `table` from `keys`
-    int find(std::uint32_t key) const;   // index, or -1 when never settled
-    int add(std::uint32_t key);          // a new entry for a key never settled
-    void setParent(int i, int p);        // parent[i] = p, keeping the children lists
-    bool exact(int i) const { return i >= 0 && state[static_cast<std::size_t>(i)] == kExact; }
-    /// A lower bound on the graph's distance to entry i (-1: never settled): its distance, or
-    /// `bound` when it is unsettled.
-    double lowerBound(int i) const { return exact(i) ? dist[static_cast<std::size_t>(i)] : bound; }
-  };
-  struct EdgeChange {
-    std::uint32_t a, b;
-    double before, after;  // length [m], NaN when there was / is no edge
-  };
-  void logEdgeChange(std::uint32_t a, std::uint32_t b, double before, double after);
-  /// Fills `k` from the search just run (search_settled_, search_dist_, search_parent_).
-  void keepSearch(KeptSearch& k, std::uint32_t source, std::uint64_t call, bool exhausted, const GraphArrays& arr) const;
-  /// Applies the logged changes to the kept searches and clears the log (see applyChanges()).
-  void applyChangeLog() const;
-  /// Dijkstra over the current graph from the `seeds` (distance, key, parent index), through the
-  /// vertices it brings below their lowerBound(), which it settles at their new distance.
-  void repair(KeptSearch& k, std::vector<std::tuple<double, std::uint32_t, int>>& seeds) const;
-  mutable std::vector<KeptSearch> kept_;
-  mutable std::vector<EdgeChange> edge_log_;        // edges changed since the last distancesFrom()
-  mutable std::vector<std::uint32_t> removed_log_;  // vertex keys removed since then
-  mutable std::uint64_t search_calls_ = 0;
-  mutable SearchCounts search_counts_;
+  friend class DistanceCache;  // reads the store and its change journal
+  struct Impl;                 // src/topology/internal/topo_graph_impl.hpp
+  std::unique_ptr<Impl> impl_;
 };
 
 template <class F>
 int TopoGraph::forEachPathPoint(const ShortestPathTree& tree, VertexRef to, F&& f) const {
-  std::vector<std::uint32_t>& seq = route_scratch_;
+  std::vector<std::uint32_t> seq;
   if (!routeKeys(tree, to, seq)) return -1;
   // pathTo(): the attach path, then each edge's points in travel order, a point equal to the
   // previous one dropped.

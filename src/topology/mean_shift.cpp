@@ -10,6 +10,7 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "topology/internal/changed_cells.hpp"
 
 namespace gvdtg::topology {
 namespace {
@@ -136,13 +137,30 @@ std::pair<Point2, std::size_t> MeanShift::shiftFrom(Point2 start, ConnectivityOr
   return shift(start, oracle, nullptr);
 }
 
+void MeanShift::gatherWindow(Point2 p) const {
+  std::vector<Neighbour>& nb = scratch_.nb;
+  index_.radiusSearch(p, bandwidth_, nb);
+  scratch_.window.clear();
+  scratch_.cells.clear();
+  for (const Neighbour& n : nb) {
+    if (n.id >= 0 && static_cast<std::size_t>(n.id) < dense_.size() && dense_[static_cast<std::size_t>(n.id)].live) {
+      const Held& h = dense_[static_cast<std::size_t>(n.id)];
+      scratch_.window.push_back(h.position);
+      scratch_.cells.push_back(h.cell);
+    } else {
+      const GvdNode& q = heldNode(n.id);
+      scratch_.window.push_back(q.position);
+      scratch_.cells.push_back(q.cell);
+    }
+  }
+}
+
 std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle& oracle, Memo* memo) const {
   Point2 p = start;
   CellIndex cp = oracle.cellOf(p);
   std::size_t support = 0;
-  std::vector<Neighbour>& nb = scratch_.nb;
-  std::vector<Point2>& window = scratch_.window;
-  std::vector<CellIndex>& cells = scratch_.cells;
+  const std::vector<Point2>& window = scratch_.window;
+  const std::vector<CellIndex>& cells = scratch_.cells;
   std::vector<std::uint8_t>& linked = scratch_.linked;
   const bool constrained = params_.constrained;
   const OccupancyGrid& g = oracle.grid();
@@ -168,23 +186,10 @@ std::pair<Point2, std::size_t> MeanShift::shift(Point2 start, ConnectivityOracle
       }
       visited.push_back(ci);
     }
-    index_.radiusSearch(p, bandwidth_, nb);
+    gatherWindow(p);
     double sx = 0.0;
     double sy = 0.0;
     std::size_t cnt = 0;
-    window.clear();
-    cells.clear();
-    for (const Neighbour& n : nb) {
-      if (n.id >= 0 && static_cast<std::size_t>(n.id) < dense_.size() && dense_[static_cast<std::size_t>(n.id)].live) {
-        const Held& h = dense_[static_cast<std::size_t>(n.id)];
-        window.push_back(h.position);
-        cells.push_back(h.cell);
-      } else {
-        const GvdNode& q = heldNode(n.id);
-        window.push_back(q.position);
-        cells.push_back(q.cell);
-      }
-    }
     // eq. points_connectable, asked in window order (as one connected() call per node would).
     if (constrained) {
       linked.resize(cells.size());
@@ -294,16 +299,16 @@ int MeanShift::nearestCentre(const GvdNode& n, ConnectivityOracle& oracle) const
   }
 }
 
-void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& oracle,
-                          const std::unordered_map<int, int>& previous_label) {
-  struct Mode {
-    Point2 p;
-    CellIndex c;
-    std::size_t support;
-    int seed;
-  };
+struct MeanShift::Mode {
+  Point2 p;
+  CellIndex c;
+  std::size_t support;
+  int seed;
+};
+
+std::vector<MeanShift::Mode> MeanShift::shiftSeeds(const std::vector<int>& seeds, ConnectivityOracle& oracle,
+                                                   std::vector<int>& live_seeds) {
   std::vector<Mode> modes;
-  std::vector<int> live_seeds;
   modes.reserve(seeds.size());
   Memo memo;
   for (const int s : seeds) {
@@ -319,10 +324,13 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
   std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) {
     return a.support > b.support || (a.support == b.support && a.seed < b.seed);
   });
-  // Merge: a mode joins an existing (or earlier accepted) centre closer than the merge distance
-  // and connected to it; otherwise it becomes a new centre.
+  return modes;
+}
+
+void MeanShift::mergeModes(const std::vector<Mode>& modes, ConnectivityOracle& oracle) {
+  // A mode joins an existing (or earlier accepted) centre closer than the merge distance and
+  // connected to it; otherwise it becomes a new centre.
   const double merge_d = params_.merge_fraction * bandwidth_;
-  const int first_new = next_centre_id_;
   for (const Mode& m : modes) {
     // (any such centre: the index's candidates within merge_d, plus slack for its rounding)
     bool merged = false;
@@ -336,7 +344,9 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
     }
     if (!merged) newCentre(m.p, m.c);
   }
-  // Labels of the seeds.
+}
+
+void MeanShift::labelSeeds(const std::vector<int>& live_seeds, ConnectivityOracle& oracle) {
   std::vector<int> orphans;
   for (const int s : live_seeds) {
     const int c = nearestCentre(nodes_.at(s), oracle);
@@ -353,51 +363,61 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
     if (c < 0) c = newCentre(n.position, n.cell);
     attach(s, c);
   }
-  if (!orphans.empty()) {
-    // Orphan centres appeared after the first labels: re-apply the rule to every seed.
-    for (const int s : live_seeds) {
-      const int c = nearestCentre(nodes_.at(s), oracle);
-      if (c != label_.at(s)) {
-        detach(s);
-        attach(s, c);
+  if (orphans.empty()) return;
+  // Orphan centres appeared after the first labels: re-apply the rule to every seed.
+  for (const int s : live_seeds) {
+    const int c = nearestCentre(nodes_.at(s), oracle);
+    if (c != label_.at(s)) {
+      detach(s);
+      attach(s, c);
+    }
+  }
+}
+
+void MeanShift::preferNewCentres(const std::unordered_set<int>& seed_set, int first_new, ConnectivityOracle& oracle) {
+  // Only nodes within the largest node-to-centre distance of a new centre can prefer it.
+  double d_max = 0.0;
+  for (const auto& [gid, cid] : label_) {
+    if (!seed_set.count(gid)) d_max = std::max(d_max, distance(nodes_.at(gid).position, centres_.at(cid).position));
+  }
+  std::unordered_map<int, std::pair<double, int>> better;  // gvd id -> (distance, centre)
+  std::vector<Neighbour> nb;
+  for (int cid = first_new; cid < next_centre_id_; ++cid) {
+    auto cit = centres_.find(cid);
+    if (cit == centres_.end()) continue;
+    index_.radiusSearch(cit->second.position, d_max, nb);
+    for (const Neighbour& q : nb) {
+      if (seed_set.count(q.id)) continue;
+      auto lit = label_.find(q.id);
+      if (lit == label_.end()) continue;
+      const GvdNode& n = nodes_.at(q.id);
+      const double d = std::sqrt(q.distance_sq);
+      auto bit = better.find(q.id);
+      const double current = bit != better.end() ? bit->second.first
+                                                 : distance(n.position, centres_.at(lit->second).position);
+      if (d < current && (!params_.constrained || oracle.connected(n.cell, cit->second.cell))) {
+        better[q.id] = {d, cid};
       }
     }
   }
+  for (const auto& [gid, dc] : better) {
+    detach(gid);
+    attach(gid, dc.second);
+    ++stats_.labels_changed;
+  }
+}
+
+void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& oracle,
+                          const std::unordered_map<int, int>& previous_label) {
+  std::vector<int> live_seeds;
+  const std::vector<Mode> modes = shiftSeeds(seeds, oracle, live_seeds);
+  const int first_new = next_centre_id_;
+  mergeModes(modes, oracle);
+  labelSeeds(live_seeds, oracle);
   // Untouched nodes closer to a centre created this cycle (and connected to it) move to it, so the
-  // label rule holds for every node. Only nodes within the largest node-to-centre distance of a
-  // new centre can prefer it.
+  // label rule holds for every node.
   std::unordered_set<int> seed_set(seeds.begin(), seeds.end());
-  if (next_centre_id_ > first_new) {
-    double d_max = 0.0;
-    for (const auto& [gid, cid] : label_) {
-      if (!seed_set.count(gid)) d_max = std::max(d_max, distance(nodes_.at(gid).position, centres_.at(cid).position));
-    }
-    std::unordered_map<int, std::pair<double, int>> better;  // gvd id -> (distance, centre)
-    std::vector<Neighbour> nb;
-    for (int cid = first_new; cid < next_centre_id_; ++cid) {
-      auto cit = centres_.find(cid);
-      if (cit == centres_.end()) continue;
-      index_.radiusSearch(cit->second.position, d_max, nb);
-      for (const Neighbour& q : nb) {
-        if (seed_set.count(q.id)) continue;
-        auto lit = label_.find(q.id);
-        if (lit == label_.end()) continue;
-        const GvdNode& n = nodes_.at(q.id);
-        const double d = std::sqrt(q.distance_sq);
-        auto bit = better.find(q.id);
-        const double current = bit != better.end() ? bit->second.first
-                                                   : distance(n.position, centres_.at(lit->second).position);
-        if (d < current && (!params_.constrained || oracle.connected(n.cell, cit->second.cell))) {
-          better[q.id] = {d, cid};
-        }
-      }
-    }
-    for (const auto& [gid, dc] : better) {
-      detach(gid);
-      attach(gid, dc.second);
-      ++stats_.labels_changed;
-    }
-  }
+  if (next_centre_id_ > first_new) preferNewCentres(seed_set, first_new, oracle);
   for (const int s : live_seeds) {
     auto pit = previous_label.find(s);
     if (pit == previous_label.end() || pit->second != label_.at(s)) ++stats_.labels_changed;
@@ -428,21 +448,8 @@ const MeanShiftStats& MeanShift::compute(const std::vector<GvdNode>& nodes, Conn
   return update(nodes, {}, reset, oracle);
 }
 
-const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const std::vector<int>& removed,
-                                        const MapDelta& mask_delta, ConnectivityOracle& oracle) {
-  stats_ = {};
-  ++changes_.update;
-  changes_.full = false;
-  changes_.centres_created.clear();
-  changes_.centres_erased.clear();
-  changes_.relabelled.clear();
-  for (const GvdNode& n : added) {
-    if (nodes_.count(n.id)) {
-      throw InvalidParamsError("MeanShift::update(): added GVD node id " + std::to_string(n.id) + " is already held");
-    }
-  }
-  std::unordered_set<int> touched;
-  std::unordered_map<int, int> previous;
+std::vector<Point2> MeanShift::followNodes(const std::vector<GvdNode>& added, const std::vector<int>& removed,
+                                           std::unordered_set<int>& touched) {
   std::vector<Point2> removed_pos;
   for (const int id : removed) {
     auto it = nodes_.find(id);
@@ -459,29 +466,97 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
     index_.insert(n.id, n.position);
     touched.insert(n.id);
   }
-  // Bandwidth: fixed between cycles; re-estimated when the node count drifted, adopted (with a
-  // full re-cluster) only when it moved by more than the tolerance.
-  bool full = mask_delta.full_reset || bandwidth_ <= 0.0;
-  if (full) {
+  return removed_pos;
+}
+
+bool MeanShift::followBandwidth(bool full_reset) {
+  // Fixed between cycles; re-estimated when the node count drifted, adopted (with a full
+  // re-cluster) only when it moved by more than the tolerance.
+  if (full_reset || bandwidth_ <= 0.0) {
     estimateBandwidth();
-  } else {
-    const double n = static_cast<double>(nodes_.size());
-    const double n0 = static_cast<double>(nodes_at_estimate_);
-    if (std::abs(n - n0) > params_.bandwidth_recheck_growth * n0) {
-      const double old = bandwidth_;
-      estimateBandwidth();
-      if (std::abs(bandwidth_ - old) <= params_.bandwidth_tolerance * old) {
-        bandwidth_ = old;
-      } else {
-        full = true;
-      }
+    return true;
+  }
+  const double n = static_cast<double>(nodes_.size());
+  const double n0 = static_cast<double>(nodes_at_estimate_);
+  if (std::abs(n - n0) > params_.bandwidth_recheck_growth * n0) {
+    const double old = bandwidth_;
+    estimateBandwidth();
+    if (std::abs(bandwidth_ - old) <= params_.bandwidth_tolerance * old) {
+      bandwidth_ = old;
+    } else {
+      return true;
     }
   }
+  return false;
+}
+
+void MeanShift::touchMaskChange(const MapDelta& mask_delta, ConnectivityOracle& oracle,
+                                std::unordered_set<int>& touched) const {
+  const OccupancyGrid& g = oracle.grid();
+  const internal::ChangedCells changed(g, mask_delta.changed);
+  const CellRect box = mask_delta.bbox;
+  auto crosses = [&](CellIndex a, CellIndex b) {
+    const CellRect sb{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1};
+    if (sb.intersected(box).empty()) return false;
+    return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changed.contains(x, y)); });
+  };
+  // A member's segment to its centre lies within reach_m (plus the cells' rounding) of the
+  // centre: a centre that far from the changed box has no member to look at.
+  const double res = g.resolution();
+  auto nearBox = [&](CellIndex c, double reach_m) {
+    const double dx = std::max({0.0, static_cast<double>(box.x0 - c.x), static_cast<double>(c.x - (box.x1 - 1))});
+    const double dy = std::max({0.0, static_cast<double>(box.y0 - c.y), static_cast<double>(c.y - (box.y1 - 1))});
+    const double reach = reach_m / res + 3.0;
+    return dx * dx + dy * dy <= reach * reach;
+  };
+  std::vector<int> dissolve;
+  for (auto& [cid, c] : centres_) {
+    if (changed.contains(c.cell.x, c.cell.y) && !oracle.passable(c.cell)) {
+      dissolve.push_back(cid);
+      continue;
+    }
+    if (!nearBox(c.cell, c.reach_m)) continue;
+    for (const int m : c.members) {
+      if (crosses(heldCell(m), c.cell)) touched.insert(m);
+    }
+  }
+  for (const int cid : dissolve) {
+    for (const int m : centres_.at(cid).members) touched.insert(m);
+  }
+  // Stranded nodes whose cell changed may have become passable (the nodes within the box's
+  // circumcircle, plus a cell).
+  const Point2 lo = g.cellToWorld(CellIndex{box.x0, box.y0});
+  const Point2 hi = g.cellToWorld(CellIndex{box.x1 - 1, box.y1 - 1});
+  std::vector<Neighbour> nb;
+  index_.radiusSearch(Point2{(lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0}, distance(lo, hi) / 2.0 + 2.0 * res, nb);
+  for (const Neighbour& q : nb) {
+    const CellIndex c = heldCell(q.id);
+    if (g.inBounds(c) && changed.contains(c.x, c.y) && !label_.count(q.id)) touched.insert(q.id);
+  }
+}
+
+const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const std::vector<int>& removed,
+                                        const MapDelta& mask_delta, ConnectivityOracle& oracle) {
+  stats_ = {};
+  ++changes_.update;
+  changes_.full = false;
+  changes_.centres_created.clear();
+  changes_.centres_erased.clear();
+  changes_.relabelled.clear();
+  for (const GvdNode& n : added) {
+    if (nodes_.count(n.id)) {
+      throw InvalidParamsError("MeanShift::update(): added GVD node id " + std::to_string(n.id) + " is already held");
+    }
+  }
+  std::unordered_set<int> touched;
+  std::unordered_map<int, int> previous;
+  const std::vector<Point2> removed_pos = followNodes(added, removed, touched);
+  const bool full = followBandwidth(mask_delta.full_reset);
   if (full) {
     changes_.full = true;
     changes_.relabelled.clear();  // (the removals above)
     centres_.clear();
-  centre_index_.clear();
+    centre_index_.clear();
     label_.clear();
     touched.clear();
     for (const auto& [id, n] : nodes_) touched.insert(id);
@@ -493,63 +568,7 @@ const MeanShiftStats& MeanShift::update(const std::vector<GvdNode>& added, const
     };
     for (const GvdNode& n : added) touchAround(n.position);
     for (const Point2& p : removed_pos) touchAround(p);
-    if (!mask_delta.changed.empty()) {
-      const OccupancyGrid& g = oracle.grid();
-      // The changed cells as one byte per cell of their bounding box (instead of a hash set
-      // probed for every supercover cell below).
-      CellRect cbox;
-      for (const std::size_t i : mask_delta.changed) {
-        const CellIndex c = g.cellOf(i);
-        cbox = cbox.united(CellRect{c.x, c.y, c.x + 1, c.y + 1});
-      }
-      std::vector<std::uint8_t> in_delta(static_cast<std::size_t>(cbox.width()) * static_cast<std::size_t>(cbox.height()), 0);
-      for (const std::size_t i : mask_delta.changed) {
-        const CellIndex c = g.cellOf(i);
-        in_delta[static_cast<std::size_t>(c.y - cbox.y0) * static_cast<std::size_t>(cbox.width()) + static_cast<std::size_t>(c.x - cbox.x0)] = 1;
-      }
-      auto changedAt = [&](int x, int y) {
-        return cbox.contains(x, y) &&
-               in_delta[static_cast<std::size_t>(y - cbox.y0) * static_cast<std::size_t>(cbox.width()) + static_cast<std::size_t>(x - cbox.x0)] != 0;
-      };
-      const CellRect box = mask_delta.bbox;
-      auto crosses = [&](CellIndex a, CellIndex b) {
-        const CellRect sb{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1};
-        if (sb.intersected(box).empty()) return false;
-        return !forEachSupercoverCell(a, b, [&](int x, int y) { return !(g.inBounds(x, y) && changedAt(x, y)); });
-      };
-      // A member's segment to its centre lies within reach_m (plus the cells' rounding) of the
-      // centre: a centre that far from the changed box has no member to look at.
-      const double res = g.resolution();
-      auto nearBox = [&](CellIndex c, double reach_m) {
-        const double dx = std::max({0.0, static_cast<double>(box.x0 - c.x), static_cast<double>(c.x - (box.x1 - 1))});
-        const double dy = std::max({0.0, static_cast<double>(box.y0 - c.y), static_cast<double>(c.y - (box.y1 - 1))});
-        const double reach = reach_m / res + 3.0;
-        return dx * dx + dy * dy <= reach * reach;
-      };
-      std::vector<int> dissolve;
-      for (auto& [cid, c] : centres_) {
-        if (changedAt(c.cell.x, c.cell.y) && !oracle.passable(c.cell)) {
-          dissolve.push_back(cid);
-          continue;
-        }
-        if (!nearBox(c.cell, c.reach_m)) continue;
-        for (const int m : c.members) {
-          if (crosses(heldCell(m), c.cell)) touched.insert(m);
-        }
-      }
-      for (const int cid : dissolve) {
-        for (const int m : centres_.at(cid).members) touched.insert(m);
-      }
-      // Stranded nodes whose cell changed may have become passable (the nodes within the box's
-      // circumcircle, plus a cell).
-      const Point2 lo = g.cellToWorld(CellIndex{box.x0, box.y0});
-      const Point2 hi = g.cellToWorld(CellIndex{box.x1 - 1, box.y1 - 1});
-      index_.radiusSearch(Point2{(lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0}, distance(lo, hi) / 2.0 + 2.0 * res, nb);
-      for (const Neighbour& q : nb) {
-        const CellIndex c = heldCell(q.id);
-        if (g.inBounds(c) && changedAt(c.x, c.y) && !label_.count(q.id)) touched.insert(q.id);
-      }
-    }
+    if (!mask_delta.changed.empty()) touchMaskChange(mask_delta, oracle, touched);
     // Nodes never labelled (stranded) stay candidates when nothing touches them: cheap to skip.
   }
   std::vector<int> seeds(touched.begin(), touched.end());

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "gvdtg/grid/map_delta.hpp"
@@ -129,6 +130,21 @@ class MeanShift {
   };
   struct Memo;  // cell -> converged mode of an earlier trajectory in the same recluster()
   std::pair<Point2, std::size_t> shift(Point2 start, ConnectivityOracle& oracle, Memo* memo) const;
+  /// The window of `p` (the held nodes within the bandwidth) into scratch_.window / cells.
+  void gatherWindow(Point2 p) const;
+  /// update()'s steps: the held nodes (returns the removed positions; added ids are touched), the
+  /// bandwidth (returns whether every node is re-clustered), the nodes a mask change touches.
+  std::vector<Point2> followNodes(const std::vector<GvdNode>& added, const std::vector<int>& removed,
+                                  std::unordered_set<int>& touched);
+  bool followBandwidth(bool full_reset);
+  void touchMaskChange(const MapDelta& mask_delta, ConnectivityOracle& oracle, std::unordered_set<int>& touched) const;
+  /// recluster()'s steps: the seeds' modes (the passable seeds into live_seeds), strongest first;
+  /// the modes merged into centres; the seeds' labels; untouched nodes moved to a closer new centre.
+  struct Mode;
+  std::vector<Mode> shiftSeeds(const std::vector<int>& seeds, ConnectivityOracle& oracle, std::vector<int>& live_seeds);
+  void mergeModes(const std::vector<Mode>& modes, ConnectivityOracle& oracle);
+  void labelSeeds(const std::vector<int>& live_seeds, ConnectivityOracle& oracle);
+  void preferNewCentres(const std::unordered_set<int>& seed_set, int first_new, ConnectivityOracle& oracle);
   void estimateBandwidth();
   void detach(int gvd_id);
   void attach(int gvd_id, int centre_id);

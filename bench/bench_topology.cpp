@@ -183,6 +183,18 @@ BENCHMARK(BM_MeanShiftCompute)
     ->Args({0, 1000})->Args({1, 1000})
     ->Unit(benchmark::kMillisecond);
 
+// The robot's stops: a serpentine through the four rows of rooms.
+std::vector<Point2> serpentineRoute() {
+  std::vector<Point2> route;
+  for (int ry = 0; ry < 4; ++ry) {
+    for (int k = 0; k <= 18; ++k) {
+      const double x = ry % 2 == 0 ? 0.5 + k : 18.5 - k;
+      route.push_back({x + 0.5, 2.5 + 5.0 * ry});
+    }
+  }
+  return route;
+}
+
 // A simulated exploration of the S4-like world: the robot sweeps the rooms in a serpentine, each
 // cycle reveals a 3.5 m disk (lidar range) around it; nodes appear when their cell is known.
 // arg 0: incremental updates (MeanShift::update + TopoGraph::update); arg 1: both rebuilt from
@@ -191,13 +203,7 @@ void BM_ExplorationCycle(benchmark::State& state) {
   const bool rebuild = state.range(0) != 0;
   const OccupancyGrid truth = s4Like();
   const std::vector<GvdNode> all = coverageNodes(truth);
-  std::vector<Point2> route;
-  for (int ry = 0; ry < 4; ++ry) {
-    for (int k = 0; k <= 18; ++k) {
-      const double x = ry % 2 == 0 ? 0.5 + k : 18.5 - k;
-      route.push_back({x + 0.5, 2.5 + 5.0 * ry});
-    }
-  }
+  const std::vector<Point2> route = serpentineRoute();
   double total_ms = 0.0;
   double seeds = 0.0;
   double hit_rate = 0.0;

@@ -797,6 +797,35 @@ TEST(TopoGraphTest, ShortestPathsEqualTheReferenceWhileTheLatticeChanges) {
   EXPECT_GT(ties, 100u);
 }
 
+// Components from the edge list (label = smallest key), over the vertices that exist: the
+// clusters' GVD nodes and the centres the graph holds.
+void componentsFromEdgeList(const TopoGraph& graph, const MeanShift& ms, std::set<std::uint32_t>& keys,
+                            std::map<std::uint32_t, std::uint32_t>& label) {
+  std::map<std::uint32_t, std::set<std::uint32_t>> adj;
+  for (const auto& [id, n] : ms.nodes()) keys.insert(TopoGraph::keyOf({VertexType::Gvd, id}));
+  for (const TopoNode& t : ms.topoNodes(false)) {
+    if (graph.hasVertex({VertexType::Topo, t.id})) keys.insert(TopoGraph::keyOf({VertexType::Topo, t.id}));
+  }
+  for (const Edge& e : graph.edges()) {
+    const auto a = TopoGraph::keyOf(e.a), b = TopoGraph::keyOf(e.b);
+    adj[a].insert(b);
+    adj[b].insert(a);
+    EXPECT_TRUE(keys.count(a) && keys.count(b)) << "an edge end is not a vertex";
+  }
+  for (const std::uint32_t s : keys) {
+    if (label.count(s)) continue;
+    std::vector<std::uint32_t> stack{s};
+    label[s] = s;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      for (const std::uint32_t w : adj[v]) {
+        if (label.emplace(w, s).second) stack.push_back(w);
+      }
+    }
+  }
+}
+
 // components(), arrays() and the stats follow random incremental sequences (nodes added and
 // removed, walls appearing and disappearing) exactly as a from-scratch reading of edges() does.
 TEST(TopoGraphTest, AdjacencyBookkeepingMatchesTheEdgeListOnRandomSequences) {
@@ -841,32 +870,9 @@ TEST(TopoGraphTest, AdjacencyBookkeepingMatchesTheEdgeListOnRandomSequences) {
       for (const auto& n : added) held.insert(n.id);
       for (const int id : removed) held.erase(id);
       expectArraysMatchGraph(graph);
-      // Components from the edge list (label = smallest key), over the vertices that exist.
-      std::map<std::uint32_t, std::set<std::uint32_t>> adj;
       std::set<std::uint32_t> keys;
-      for (const auto& [id, n] : ms.nodes()) keys.insert(TopoGraph::keyOf({VertexType::Gvd, id}));
-      for (const TopoNode& t : ms.topoNodes(false)) {
-        if (graph.hasVertex({VertexType::Topo, t.id})) keys.insert(TopoGraph::keyOf({VertexType::Topo, t.id}));
-      }
-      for (const Edge& e : graph.edges()) {
-        const auto a = TopoGraph::keyOf(e.a), b = TopoGraph::keyOf(e.b);
-        adj[a].insert(b);
-        adj[b].insert(a);
-        ASSERT_TRUE(keys.count(a) && keys.count(b));
-      }
       std::map<std::uint32_t, std::uint32_t> want;
-      for (const std::uint32_t s : keys) {
-        if (want.count(s)) continue;
-        std::vector<std::uint32_t> stack{s};
-        want[s] = s;
-        while (!stack.empty()) {
-          const std::uint32_t v = stack.back();
-          stack.pop_back();
-          for (const std::uint32_t w : adj[v]) {
-            if (want.emplace(w, s).second) stack.push_back(w);
-          }
-        }
-      }
+      componentsFromEdgeList(graph, ms, keys, want);
       const auto got = graph.components();
       const std::map<std::uint32_t, std::uint32_t> got_sorted(got.begin(), got.end());
       EXPECT_EQ(got_sorted, want) << "seed " << seed << " cycle " << cycle;

@@ -173,8 +173,8 @@ void GraphMaintainer::syncCentreVertices(GraphStore& store, const MeanShift& clu
     if (store.isVertex(k) && !(store.slot(k).position == t.position)) store.removeVertex(k);
     store.addVertex(k, t.position, t.cell);
   }
-  // Centres that are gone, removed in vertexOrder()'s order (it reaches the vertex index). Only
-  // an erased centre can be one when the graph followed every update.
+  // Centres that are gone, removed in ascending key order (the order reaches the vertex index's
+  // structure). Only an erased centre can be one when the graph followed every update.
   std::vector<std::uint32_t> dead;
   std::vector<std::uint32_t> erased;
   if (!all) {
@@ -184,10 +184,10 @@ void GraphMaintainer::syncCentreVertices(GraphStore& store, const MeanShift& clu
     }
   }
   if (all || erased.size() > 1) {
-    for (const std::uint32_t k : store.vertexOrder()) {
+    store.forEachVertexKey([&](std::uint32_t k) {
       const VertexRef r = TopoGraph::refOf(k);
       if (r.type == VertexType::Topo && !clusters.hasCentre(r.id)) dead.push_back(k);
-    }
+    });
   } else {
     dead = erased;
   }
@@ -216,6 +216,7 @@ void GraphMaintainer::syncLabels(GraphStore& store, const MeanShift& clusters, C
     for (const auto& [gid, cid] : centre_of_) gone.push_back(gid);
     for (const int gid : gone) unlinkIfChanged(store, clusters, gid);
     for (const auto& [gid, cid] : clusters.labels()) tries.push_back(gid);
+    std::sort(tries.begin(), tries.end());  // the labels' map has no order of its own
     unlinked_.clear();
   } else {
     for (const int gid : ch.relabelled) unlinkIfChanged(store, clusters, gid);

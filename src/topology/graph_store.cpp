@@ -72,7 +72,6 @@ void GraphStore::clear() {
   slots_.clear();
   live_bits_.clear();
   vertex_count_ = 0;
-  vertex_order_.clear();
   edges_.clear();
   edge_boxes_.clear();
   vertex_index_.clear();
@@ -102,7 +101,6 @@ void GraphStore::addVertex(std::uint32_t k, Point2 p, CellIndex c) {
     join_log_.added.push_back(k);
     join_log_.full = join_log_.full || join_log_.added.size() > JoinLog::kMaxEntries;
   }
-  vertex_order_.insert(k);
   vertex_index_.insert(static_cast<int>(k), p);
 }
 
@@ -117,7 +115,6 @@ void GraphStore::removeVertex(std::uint32_t k) {
   live_bits_[k / 64] &= ~(std::uint64_t{1} << (k % 64));
   --vertex_count_;
   journal_.logRemoved(k);
-  vertex_order_.erase(k);
   vertex_index_.erase(static_cast<int>(k));
 }
 

@@ -12,7 +12,6 @@
 #include <set>
 #include <thread>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/topology/distance_cache.hpp"
@@ -953,37 +952,6 @@ TEST(TopoGraphTest, WallAcrossTheMiddleOfALongEdgeDropsIt) {
   EXPECT_EQ(s.components, 2u);
   expectEdgesSafe(graph, walled);
   expectArraysMatchGraph(graph);
-}
-
-// TopoGraph removes dead centres in the iteration order of its vertex-key set, standing in for the
-// hash map of vertices (key -> neighbour set) it replaced: the two containers, given the same
-// inserts, erases and clears, iterate in the same order.
-TEST(TopoGraphTest, VertexKeySetIteratesLikeTheVertexMapItReplaced) {
-  std::mt19937 rng(21);
-  std::unordered_map<std::uint32_t, std::unordered_set<std::uint32_t>> map;
-  std::unordered_set<std::uint32_t> set;
-  for (int op = 0; op < 20000; ++op) {
-    const std::uint32_t k = static_cast<std::uint32_t>(rng() % 3000);
-    const unsigned r = rng() % 1000;
-    if (r == 0) {
-      map.clear();
-      set.clear();
-    } else if (r < 600) {
-      if (!map.count(k)) {
-        map.emplace(k, std::unordered_set<std::uint32_t>{});
-        set.insert(k);
-      }
-    } else {
-      map.erase(k);
-      set.erase(k);
-    }
-    if (op % 97 == 0) {
-      std::vector<std::uint32_t> a, b;
-      for (const auto& [key, adj] : map) a.push_back(key);
-      for (const std::uint32_t key : set) b.push_back(key);
-      ASSERT_EQ(a, b) << "op " << op;
-    }
-  }
 }
 
 TEST(TopoGraphTest, InvalidParamsThrow) {

@@ -39,7 +39,8 @@ class ComponentJoiner {
   bool joinByAStar(GraphStore& store, Components& comps, int x, ConnectivityOracle& oracle, FreeSpaceProbe& space,
                    GraphStats& stats);
 
-  std::unordered_set<std::uint64_t> failed_astar_;  // (u, v) pairs A* failed on since the last mask change
+  // (u, v) pairs A* failed on since the last mask change (only asked for membership).
+  std::unordered_set<std::uint64_t> failed_astar_;
   // stillOneComponent()'s per-key stamps and search queue, kept between calls.
   std::vector<std::uint32_t> added_mark_, proven_mark_, visit_mark_;
   std::uint32_t stamp_ = 0;

@@ -5,7 +5,8 @@
 #pragma once
 
 #include <cstdint>
-#include <unordered_map>
+#include <map>
+#include <set>
 #include <unordered_set>
 #include <vector>
 
@@ -39,8 +40,10 @@ class GraphMaintainer {
   /// Drops gid's "center" edge when its label or its centre changed.
   void unlinkIfChanged(GraphStore& store, const MeanShift& clusters, int gid);
 
-  std::unordered_map<int, int> centre_of_;  // gvd id -> centre id of its "center" edge
-  std::unordered_set<int> unlinked_;        // labelled gvd ids without a "center" edge
+  // Ordered containers where the graph iterates: the order edges come and go in shapes the
+  // adjacency lists. The hash sets are only asked for membership.
+  std::map<int, int> centre_of_;            // gvd id -> centre id of its "center" edge
+  std::set<int> unlinked_;                  // labelled gvd ids without a "center" edge
   std::uint64_t synced_update_ = 0;         // the MeanShift update syncCentres() followed last
   bool sync_all_ = true;                    // syncCentres() looks at every centre and label next time
   std::unordered_set<int> stranded_;        // gvd ids whose cell is blocked

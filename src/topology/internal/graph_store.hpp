@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <deque>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -108,9 +107,6 @@ class GraphStore {
       }
     }
   }
-  /// The vertex keys, in the order of a hash set they are inserted into and erased from as vertices
-  /// come and go (the order dead centres are removed in, which reaches the vertex index).
-  const std::unordered_set<std::uint32_t>& vertexOrder() const { return vertex_order_; }
   const PointIndex& vertexIndex() const { return vertex_index_; }
 
   void addVertex(std::uint32_t k, Point2 p, CellIndex c);
@@ -139,7 +135,6 @@ class GraphStore {
   std::vector<Slot> slots_;
   std::size_t vertex_count_ = 0;
   std::vector<std::uint64_t> live_bits_;  // bit k = slots_[k].live
-  std::unordered_set<std::uint32_t> vertex_order_;
   std::unordered_map<std::uint64_t, EdgeData> edges_;
   std::vector<EdgeBox> edge_boxes_;
   PointIndex vertex_index_;  // every vertex, id = vertex key

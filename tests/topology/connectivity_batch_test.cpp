@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Session-7 structures of the clustering stage: the per-bucket segment test behind the cache's
+// Structures of the clustering stage: the per-bucket segment test behind the cache's
 // freshness check, the batched lookups of ConnectivityOracle::connectedMany(), long miss walks,
 // and the mean shift's dense node table (checked against a plain re-implementation of one
 // shift).
@@ -182,8 +182,8 @@ TEST(ConnectedManyTest, SameAnswersCacheAndCountersAsOneCallPerPair) {
 
 TEST(MissWalkTest, OneBlockedCellAnywhereOnTheWalkIsFound) {
   // A single blocked cell at any position along a 40-cell row (the first and the last cell
-  // included) answers false, in both directions; with none blocked, true. (Written for a
-  // chunked walk that ORs 16 cells before testing, tried and dropped in session 7.)
+  // included) answers false, in both directions; with none blocked, true (a walk that tests
+  // cells in chunks must not skip one).
   for (int k = -1; k < 40; ++k) {
     OccupancyGrid g(40, 3, 0.05, {}, CellState::Free);
     if (k >= 0) g(k, 1) = CellState::Occupied;

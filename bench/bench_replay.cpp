@@ -388,7 +388,7 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(cs.invalidations), static_cast<unsigned long long>(cs.lru_evictions));
   }
   {
-    const topology::TopoGraph::SearchCounts& sc = inc->graph().searchCounts();
+    const topology::DistanceCache::SearchCounts& sc = inc->tourDistanceCache().searchCounts();
     std::printf("tour distance searches over the replay: %zu run, %zu answered by a kept search (%.1f %%)\n", sc.searched,
                 sc.reused, 100.0 * static_cast<double>(sc.reused) / std::max<double>(1, static_cast<double>(sc.searched + sc.reused)));
   }

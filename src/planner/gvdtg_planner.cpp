@@ -857,7 +857,7 @@ std::vector<double> GvdtgPlanner::tourDistances(const std::vector<TourStop>& sto
                                                 const std::vector<std::size_t>& members) {
   // Distances between stops: straight when short and connected, else through the graph between
   // their anchors plus both final legs; 1.5 x straight when a stop has no anchor or the graph
-  // does not join them. The graph distances of all pairs come from one TopoGraph::distancesFrom()
+  // does not join them. The graph distances of all pairs come from one DistanceCache::distancesFrom()
   // call (one search per distinct first anchor, stopped once its targets are settled).
   const std::size_t n = members.size();
   std::vector<double> d(n * n, 0.0);
@@ -890,7 +890,7 @@ std::vector<double> GvdtgPlanner::tourDistances(const std::vector<TourStop>& sto
       targets[it->second].push_back(*b.anchor);
     }
   }
-  const std::vector<std::vector<double>> through = graph_.distancesFrom(sources, targets, oracle_);
+  const std::vector<std::vector<double>> through = tour_distances_.distancesFrom(graph_, sources, targets, oracle_);
   for (const Need& nd : needs) {
     const TourStop& a = stops[members[nd.i]];
     const TourStop& b = stops[members[nd.j]];

@@ -17,6 +17,7 @@
 #include "gvdtg/planner/exploration_planner.hpp"
 #include "gvdtg/planner/viewpoint_selector.hpp"
 #include "gvdtg/topology/connectivity_oracle.hpp"
+#include "gvdtg/topology/distance_cache.hpp"
 #include "gvdtg/topology/mean_shift.hpp"
 #include "gvdtg/topology/topo_graph.hpp"
 
@@ -83,6 +84,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   const gvd::HierarchicalSampler& sampler() const { return sampler_; }
   const topology::MeanShift& clusters() const { return clusters_; }
   const topology::TopoGraph& graph() const { return graph_; }
+  const topology::DistanceCache& tourDistanceCache() const { return tour_distances_; }
   const topology::ConnectivityOracle& oracle() const { return oracle_; }
   const frontier::MorphologicalDetector& frontierDetector() const { return detector_; }
   const GvdtgParams& params() const { return params_; }
@@ -243,6 +245,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   topology::ConnectivityOracle oracle_;
   topology::MeanShift clusters_;
   topology::TopoGraph graph_;
+  topology::DistanceCache tour_distances_;  ///< tourDistances()'s graph searches, kept between cycles
   frontier::MorphologicalDetector detector_;
   frontier::FrontierCells grid_frontiers_;  ///< frontierMap()'s grid frontier cells (explorer.uncovered_frontiers)
   ViewpointSelector selector_;

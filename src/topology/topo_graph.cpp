@@ -88,18 +88,6 @@ std::vector<Edge> TopoGraph::edges() const {
   return out;
 }
 
-std::vector<std::vector<double>> TopoGraph::distancesFrom(const std::vector<Point2>& sources,
-                                                          const std::vector<std::vector<VertexRef>>& targets,
-                                                          ConnectivityOracle& oracle) const {
-  if (!impl_->cache) impl_->cache = std::make_unique<DistanceCache>();
-  return impl_->cache->distancesFrom(*this, sources, targets, oracle);
-}
-
-const TopoGraph::SearchCounts& TopoGraph::searchCounts() const {
-  static const SearchCounts none;
-  return impl_->cache ? impl_->cache->searchCounts() : none;
-}
-
 std::size_t TopoGraph::edgeCount() const { return impl_->store.edgeCount(); }
 bool TopoGraph::hasVertex(VertexRef v) const { return impl_->store.isVertex(keyOf(v)); }
 const GraphStats& TopoGraph::stats() const { return impl_->stats; }

@@ -33,7 +33,10 @@ class DistanceCache {
                                                  const std::vector<std::vector<VertexRef>>& targets,
                                                  ConnectivityOracle& oracle);
   /// distancesFrom()'s sources so far: answered by a new search, or by a kept one.
-  using SearchCounts = TopoGraph::SearchCounts;
+  struct SearchCounts {
+    std::size_t searched = 0;
+    std::size_t reused = 0;
+  };
   const SearchCounts& searchCounts() const;
 
   struct State;  ///< opaque: the kept searches and buffers (src/topology/internal/kept_search.hpp)

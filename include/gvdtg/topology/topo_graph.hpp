@@ -95,8 +95,8 @@ struct GraphStats {
 
 /// The topological graph (docs/topology.md): a vertex/edge store that follows the clustering and
 /// the robot's mask, joins its components, and answers route queries. Const queries read the
-/// graph only, so they may run concurrently; the tour's repaired distance searches are the
-/// caller's (DistanceCache).
+/// graph only, so they may run concurrently (each with its own oracle, whose cache they fill);
+/// searches kept between calls belong to the caller (DistanceCache).
 class TopoGraph {
  public:
   /// @throw InvalidParamsError if params are invalid.
@@ -143,17 +143,6 @@ class TopoGraph {
   const std::vector<Point2>& edgePath(std::uint32_t a, std::uint32_t b) const;
   /// The arrays of the current graph (built by every update()).
   std::shared_ptr<const GraphArrays> arrays() const;
-  /// distancesFrom()'s sources so far: answered by a new search, or by a kept one.
-  struct SearchCounts {
-    std::size_t searched = 0;
-    std::size_t reused = 0;
-  };
-  /// Transitional, for callers that hold no DistanceCache yet: DistanceCache::distancesFrom() on a
-  /// cache this graph holds (so not for concurrent calls), and its searchCounts().
-  std::vector<std::vector<double>> distancesFrom(const std::vector<Point2>& sources,
-                                                 const std::vector<std::vector<VertexRef>>& targets,
-                                                 ConnectivityOracle& oracle) const;
-  const SearchCounts& searchCounts() const;
   /// Vertex keys of the tree's route to `to`, attach first; false when there is none.
   static bool routeKeys(const ShortestPathTree& tree, VertexRef to, std::vector<std::uint32_t>& seq);
 

@@ -5,7 +5,6 @@
 
 #include <memory>
 
-#include "gvdtg/topology/distance_cache.hpp"
 #include "gvdtg/topology/topo_graph.hpp"
 #include "topology/internal/component_joiner.hpp"
 #include "topology/internal/graph_maintainer.hpp"
@@ -20,7 +19,6 @@ struct TopoGraph::Impl {
   internal::ComponentJoiner joiner;
   GraphStats stats;
   std::shared_ptr<const GraphArrays> arrays;  // of the graph as it is
-  mutable std::unique_ptr<DistanceCache> cache;  // TopoGraph::distancesFrom()'s, made on first use
 };
 
 namespace internal {

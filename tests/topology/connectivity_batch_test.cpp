@@ -286,7 +286,7 @@ TEST(MeanShiftDenseTableTest, ShiftsEqualAPlainShiftForDenseAndOutlyingIds) {
       nodes.push_back(n);
     }
     MeanShiftParams mp;
-    mp.quantile = 0.99;  // the cap binds: a bandwidth per trial
+    mp.quantile = 0.99;  // a bandwidth per trial (the cap, unless the quantile is smaller)
     mp.bandwidth_max_m = 0.6 + 0.1 * trial;
     mp.use_kdtree = false;  // a linear index: neighbours in insertion order
     MeanShift ms(mp);

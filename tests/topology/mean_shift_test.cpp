@@ -25,8 +25,8 @@ ConnectivityOracle plainOracle(const OccupancyGrid& g) {
   return o;
 }
 
-// r_m = r_m: these scenes span more than r_m, so the 0.99-quantile of their pairwise distances
-// exceeds it and the cap binds.
+// r_m capped at r_m over the 0.99-quantile of the pairwise distances: r_m itself in a scene that
+// spans more (the tests assert it), else about the scene's extent.
 MeanShiftParams fixedBandwidth(double r_m, bool constrained) {
   MeanShiftParams p;
   p.quantile = 0.99;
@@ -113,6 +113,8 @@ TEST(MeanShiftTest, ThinWallCasePlainAveragesOntoWallConstrainedDoesNot) {
   const std::vector<GvdNode> nodes{nodeAt(g, 0, 8, 5, 0.1), nodeAt(g, 1, 12, 5, 0.1)};
   MeanShift plain(fixedBandwidth(0.3, false));
   plain.compute(nodes, o);
+  // One pair: r_m is its distance, so each node's window holds the other.
+  ASSERT_DOUBLE_EQ(plain.bandwidth(), distance(nodes[0].position, nodes[1].position));
   const auto pc = plain.topoNodes();
   ASSERT_EQ(pc.size(), 1u);
   EXPECT_EQ(g.at(pc[0].cell), CellState::Occupied) << "plain mean shift should land on the wall";
@@ -120,6 +122,7 @@ TEST(MeanShiftTest, ThinWallCasePlainAveragesOntoWallConstrainedDoesNot) {
 
   MeanShift cons(fixedBandwidth(0.3, true));
   cons.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(cons.bandwidth(), plain.bandwidth());
   const auto cc = cons.topoNodes();
   ASSERT_EQ(cc.size(), 2u);
   for (const auto& t : cc) EXPECT_EQ(g.at(t.cell), CellState::Free);
@@ -144,12 +147,14 @@ TEST(MeanShiftTest, RoomCasePlainPullsAcrossWallConstrainedKeepsRoomsApart) {
 
   MeanShift plain(fixedBandwidth(0.5, false));
   plain.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(plain.bandwidth(), 0.5);
   int pulled = 0;
   for (int b = first_b; b < id; ++b) pulled += roomOf(*plain.topoNode(plain.labelOf(b))) == 'A' ? 1 : 0;
   EXPECT_EQ(pulled, 3) << "plain mean shift should attract room B's nodes into room A";
 
   MeanShift cons(fixedBandwidth(0.5, true));
   cons.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(cons.bandwidth(), 0.5);
   expectInvariants(cons, o, true);
   std::set<int> a_labels;
   std::set<int> b_labels;
@@ -201,6 +206,7 @@ TEST(MeanShiftTest, FarAdditionTouchesOnlyItsNeighbourhood) {
   for (int x = 5; x < 60; x += 3) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 10, 0.4));
   MeanShift ms(fixedBandwidth(0.5, true));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.5);
   const auto before = ms.topoNodes();
   const MeanShiftStats& s = ms.update({nodeAt(g, 500, 150, 10, 0.4)}, {}, MapDelta{}, o);
   EXPECT_FALSE(s.full_recluster);
@@ -231,6 +237,7 @@ TEST(MeanShiftTest, WallAppearingBetweenNodeAndCentreRelabels) {
   for (int x = 20; x <= 40; x += 2) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 10, 0.3));
   MeanShift ms(fixedBandwidth(1.0, true));
   ms.compute(nodes, o);
+  ASSERT_GT(ms.bandwidth(), 0.9);  // about the row's length (1 m)
   ASSERT_EQ(ms.topoNodes().size(), 1u);  // one open room: one centre near x = 30
   OccupancyGrid walled = g;
   for (int y = 0; y < 20; ++y) walled(31, y) = CellState::Occupied;
@@ -262,6 +269,7 @@ TEST(MeanShiftTest, MaskChangesFarFromCentresReachTheNodesTheyConcern) {
   for (int x = 10; x <= 230; x += 4) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 15, 0.3));
   MeanShift ms(fixedBandwidth(4.0, true));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 4.0);
   expectInvariants(ms, o, false);
   const auto centres = ms.topoNodes();
   ASSERT_LE(centres.size(), 3u);

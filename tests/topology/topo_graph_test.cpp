@@ -133,6 +133,7 @@ TEST(TopoGraphTest, GapInOpenSpaceIsJoinedByStraightGvdLink) {
   for (int x = 60; x <= 70; x += 2) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 15, 0.06));
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   const GraphStats& s = graph.rebuild(ms, o);
   EXPECT_EQ(s.components, 1u);
@@ -162,6 +163,7 @@ TEST(TopoGraphTest, NoLineOfSightFallsBackToAStarThroughTheDoor) {
   for (int x = 40; x <= 50; x += 2) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 8, 0.06));
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   const GraphStats& s = graph.rebuild(ms, o);
   EXPECT_EQ(s.components, 1u);
@@ -193,6 +195,7 @@ TEST(TopoGraphTest, FreeSpaceSeparatedRoomsStaySeparate) {
   for (int x = 40; x <= 50; x += 2) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 15, 0.06));
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   const GraphStats& s = graph.rebuild(ms, o);
   EXPECT_EQ(s.components, 2u);
@@ -901,6 +904,7 @@ TEST(TopoGraphTest, ReplacedEdgeKeepsTheArraysLengthInStep) {
   const std::vector<GvdNode> nodes{nodeAt(g, 0, 26, 8, 0.25), nodeAt(g, 1, 34, 8, 0.25)};
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   const GraphStats& s = graph.rebuild(ms, o);
   ASSERT_EQ(s.joins_astar, 1u);
@@ -933,6 +937,7 @@ TEST(TopoGraphTest, WallAcrossTheMiddleOfALongEdgeDropsIt) {
   const std::vector<GvdNode> nodes{nodeAt(g, 0, 20, 15, 1.0), nodeAt(g, 1, 60, 15, 1.0)};  // touching disks, 2 m apart
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   graph.rebuild(ms, o);
   auto linked = [&]() {

@@ -23,7 +23,8 @@ gvdtg_module(core
     grid/grid_algorithms.cpp grid/map_delta.cpp grid/occupancy_grid.cpp grid/robot_reach.cpp
     gvd/denoiser.cpp gvd/hierarchical_sampler.cpp gvd/obstacle_index.cpp
     topology/connectivity_oracle.cpp topology/free_space_probe.cpp topology/mean_shift.cpp
-    topology/point_index.cpp topology/topo_graph.cpp
+    topology/point_index.cpp topology/topo_graph.cpp topology/graph_store.cpp topology/graph_maintainer.cpp
+    topology/component_joiner.cpp topology/graph_search.cpp topology/distance_cache.cpp topology/kept_search.cpp
     frontier/grid_frontiers.cpp frontier/morphological_detector.cpp frontier/nearest_frontier_target.cpp
   PUBLIC_DEPS Threads::Threads nanoflann::nanoflann)
 

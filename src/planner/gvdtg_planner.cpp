@@ -82,6 +82,7 @@ const OccupancyGrid& GvdtgPlanner::frontierMap() const { return core_->frontierM
 const gvd::HierarchicalSampler& GvdtgPlanner::sampler() const { return core_->sampler; }
 const topology::MeanShift& GvdtgPlanner::clusters() const { return core_->clusters; }
 const topology::TopoGraph& GvdtgPlanner::graph() const { return core_->graph; }
+const topology::DistanceCache& GvdtgPlanner::tourDistanceCache() const { return core_->tour_distances; }
 const topology::ConnectivityOracle& GvdtgPlanner::oracle() const { return core_->oracle; }
 const frontier::MorphologicalDetector& GvdtgPlanner::frontierDetector() const { return core_->detector; }
 const GvdtgParams& GvdtgPlanner::params() const { return core_->params; }

@@ -294,7 +294,7 @@ void Selection::addTourTerms() {
   std::vector<TourStop> stops;
   stops.reserve(scored_.size());
   for (const Scored& sc : scored_) stops.push_back({sc.cost.target, sc.anchor, sc.cost.total, sc.pocket});
-  const std::vector<double> tour = onwardTours(stops, c_.graph, c_.oracle, c_.selector, vp);
+  const std::vector<double> tour = onwardTours(stops, c_.graph, c_.tour_distances, c_.oracle, c_.selector, vp);
   for (std::size_t i = 0; i < scored_.size(); ++i) {
     scored_[i].cost.tour_m = tour[i];
     scored_[i].cost.total += vp.tour_weight * tour[i];

@@ -15,8 +15,9 @@ constexpr double kTourStraightM = 3.0;
 }  // namespace
 
 std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members,
-                                  const topology::TopoGraph& graph, topology::ConnectivityOracle& oracle) {
-  // The graph distances of all pairs come from one TopoGraph::distancesFrom() call (one search
+                                  const topology::TopoGraph& graph, topology::DistanceCache& distances,
+                                  topology::ConnectivityOracle& oracle) {
+  // The graph distances of all pairs come from one DistanceCache::distancesFrom() call (one search
   // per distinct first anchor, stopped once its targets are settled).
   const std::size_t n = members.size();
   std::vector<double> d(n * n, 0.0);
@@ -49,7 +50,7 @@ std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std:
       targets[it->second].push_back(*b.anchor);
     }
   }
-  const std::vector<std::vector<double>> through = graph.distancesFrom(sources, targets, oracle);
+  const std::vector<std::vector<double>> through = distances.distancesFrom(graph, sources, targets, oracle);
   for (const Need& nd : needs) {
     const TourStop& a = stops[members[nd.i]];
     const TourStop& b = stops[members[nd.j]];
@@ -70,7 +71,8 @@ bool deferPockets(const std::vector<TourStop>& stops, const ViewpointSelector& s
 }
 
 std::vector<double> onwardTours(const std::vector<TourStop>& stops, const topology::TopoGraph& graph,
-                                topology::ConnectivityOracle& oracle, const ViewpointSelector& selector,
+                                topology::DistanceCache& distances, topology::ConnectivityOracle& oracle,
+                                const ViewpointSelector& selector,
                                 const ViewpointParams& vp) {
   std::vector<std::size_t> order(stops.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -87,7 +89,7 @@ std::vector<double> onwardTours(const std::vector<TourStop>& stops, const topolo
   std::vector<double> out(stops.size(), 0.0);
   const std::size_t n = members.size();
   if (n < 2) return out;
-  const std::vector<double> tours = onwardTourLengths(tourDistances(stops, members, graph, oracle), n);
+  const std::vector<double> tours = onwardTourLengths(tourDistances(stops, members, graph, distances, oracle), n);
   const double longest = *std::max_element(tours.begin(), tours.end());
   std::fill(out.begin(), out.end(), longest);
   for (std::size_t k = 0; k < n; ++k) out[members[k]] = tours[k];

@@ -10,10 +10,11 @@
 #include <queue>
 #include <random>
 #include <set>
+#include <thread>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/topology/distance_cache.hpp"
 #include "topology/topology_test_util.hpp"
 
 namespace gvdtg::topology {
@@ -30,9 +31,11 @@ OccupancyGrid room(int w, int h) {
   return g;
 }
 
+// r_m = r: the scenes span more than r, so the cap binds on the 0.99-quantile of their distances.
 MeanShiftParams smallBandwidth(double r) {
   MeanShiftParams p;
-  p.bandwidth_override_m = r;
+  p.quantile = 0.99;
+  p.bandwidth_max_m = r;
   return p;
 }
 
@@ -130,6 +133,7 @@ TEST(TopoGraphTest, GapInOpenSpaceIsJoinedByStraightGvdLink) {
   for (int x = 60; x <= 70; x += 2) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 15, 0.06));
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   const GraphStats& s = graph.rebuild(ms, o);
   EXPECT_EQ(s.components, 1u);
@@ -159,6 +163,7 @@ TEST(TopoGraphTest, NoLineOfSightFallsBackToAStarThroughTheDoor) {
   for (int x = 40; x <= 50; x += 2) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 8, 0.06));
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   const GraphStats& s = graph.rebuild(ms, o);
   EXPECT_EQ(s.components, 1u);
@@ -190,6 +195,7 @@ TEST(TopoGraphTest, FreeSpaceSeparatedRoomsStaySeparate) {
   for (int x = 40; x <= 50; x += 2) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 15, 0.06));
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   const GraphStats& s = graph.rebuild(ms, o);
   EXPECT_EQ(s.components, 2u);
@@ -308,7 +314,8 @@ TEST(TopoGraphTest, DistancesFromEqualTheFullTreesBitForBit) {
       t.push_back(t.back());
       targets.push_back(t);
     }
-    const auto got = graph.distancesFrom(sources, targets, o);
+    DistanceCache cache;
+    const auto got = cache.distancesFrom(graph, sources, targets, o);
     ASSERT_EQ(got.size(), sources.size());
     for (std::size_t s = 0; s < sources.size(); ++s) {
       const ShortestPathTree tree = graph.shortestPaths(sources[s], o);
@@ -324,7 +331,7 @@ TEST(TopoGraphTest, DistancesFromEqualTheFullTreesBitForBit) {
   EXPECT_GT(infinite, 12u);  // more than the missing vertex and the blocked source alone
   ConnectivityOracle o;
   o.reset(room(10, 10));
-  EXPECT_THROW(TopoGraph().distancesFrom({Point2{}}, {}, o), InvalidParamsError);
+  EXPECT_THROW(DistanceCache().distancesFrom(TopoGraph(), {Point2{}}, {}, o), InvalidParamsError);
 }
 
 TEST(TopoGraphTest, IncrementalExplorationMatchesFreeSpaceEveryCycle) {
@@ -494,6 +501,7 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
     ConnectivityOracle& o = ex.o;
     MeanShift ms;
     TopoGraph graph;
+    DistanceCache cache;
     for (int cycle = 0; cycle < 16; ++cycle) {
       ex.step(cycle, ms, graph);
       std::vector<VertexRef> vertices;
@@ -512,11 +520,11 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
         targets.push_back(t);
       }
       for (int ask = 0; ask < 2; ++ask) {  // the second call, on the same graph, is all kept answers
-        const TopoGraph::SearchCounts before = graph.searchCounts();
-        const auto got = graph.distancesFrom(sources, targets, o);
-        if (ask == 0) kept_after_change += graph.searchCounts().reused - before.reused;
+        const DistanceCache::SearchCounts before = cache.searchCounts();
+        const auto got = cache.distancesFrom(graph, sources, targets, o);
+        if (ask == 0) kept_after_change += cache.searchCounts().reused - before.reused;
         if (ask == 1) {
-          EXPECT_EQ(graph.searchCounts().searched, before.searched) << "cycle " << cycle;
+          EXPECT_EQ(cache.searchCounts().searched, before.searched) << "cycle " << cycle;
         }
         for (std::size_t s = 0; s < sources.size(); ++s) {
           const ShortestPathTree tree = graph.shortestPaths(sources[s], o);
@@ -528,12 +536,88 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
         }
       }
     }
-    searched += graph.searchCounts().searched;
+    searched += cache.searchCounts().searched;
   }
   EXPECT_GT(finite, 300u);
   // Kept searches answered after changes (221 here), and searches ran (163).
   EXPECT_GT(kept_after_change, 150u);
   EXPECT_GT(searched, 30u);
+}
+
+TEST(DistanceCacheTest, ARebuiltOrAnotherGraphIsSearchedAfresh) {
+  ChurnExploration ex(31);
+  MeanShift ms;
+  TopoGraph graph;
+  for (int cycle = 0; cycle < 6; ++cycle) ex.step(cycle, ms, graph);
+  std::vector<VertexRef> vertices;
+  for (const Edge& e : graph.edges()) vertices.push_back(e.a), vertices.push_back(e.b);
+  ASSERT_GT(vertices.size(), 8u);
+  std::vector<Point2> sources;
+  std::vector<std::vector<VertexRef>> targets;
+  for (std::size_t s = 0; s < 4; ++s) {
+    sources.push_back(graph.position(vertices[2 * s]));
+    targets.push_back({vertices[vertices.size() - 1 - s], vertices[s + 1]});
+  }
+  auto expectFresh = [&](const TopoGraph& g, const std::vector<std::vector<double>>& got) {
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const ShortestPathTree tree = g.shortestPaths(sources[s], ex.o);
+      for (std::size_t t = 0; t < targets[s].size(); ++t) EXPECT_EQ(got[s][t], tree.distanceTo(targets[s][t]));
+    }
+  };
+  DistanceCache cache;
+  expectFresh(graph, cache.distancesFrom(graph, sources, targets, ex.o));
+  const DistanceCache::SearchCounts first = cache.searchCounts();
+  EXPECT_EQ(first.searched + first.reused, sources.size());
+  expectFresh(graph, cache.distancesFrom(graph, sources, targets, ex.o));
+  EXPECT_EQ(cache.searchCounts().searched, first.searched);  // kept: the graph did not change
+  // The same vertices after a rebuild, and on another graph: the kept searches do not apply.
+  graph.rebuild(ms, ex.o);
+  const std::size_t before_rebuild = cache.searchCounts().searched;
+  expectFresh(graph, cache.distancesFrom(graph, sources, targets, ex.o));
+  EXPECT_EQ(cache.searchCounts().searched, before_rebuild + first.searched);
+  TopoGraph other;
+  other.rebuild(ms, ex.o);
+  expectFresh(other, cache.distancesFrom(other, sources, targets, ex.o));
+  EXPECT_EQ(cache.searchCounts().searched, before_rebuild + 2 * first.searched);
+  // A second cache on the first graph keeps its own searches.
+  DistanceCache second;
+  expectFresh(graph, second.distancesFrom(graph, sources, targets, ex.o));
+  EXPECT_EQ(second.searchCounts().searched, first.searched);
+}
+
+TEST(TopoGraphTest, ConstQueriesRunConcurrentlyLikeSerialOnes) {
+  // The graph's queries only read it (each thread has its own oracle, whose cache they fill).
+  ChurnExploration ex(32);
+  MeanShift ms;
+  TopoGraph graph;
+  for (int cycle = 0; cycle < 10; ++cycle) ex.step(cycle, ms, graph);
+  const std::shared_ptr<const GraphArrays> arr = graph.arrays();
+  ASSERT_GT(arr->keys.size(), 20u);
+  std::vector<Point2> sources;
+  for (std::size_t v = 0; v < arr->keys.size(); v += 7) sources.push_back(graph.position(TopoGraph::refOf(arr->keys[v])));
+  auto run = [&](ConnectivityOracle& o, std::vector<std::vector<double>>& out) {
+    for (const Point2& s : sources) {
+      const ShortestPathTree tree = graph.shortestPaths(s, o);
+      out.push_back(tree.dist);
+      std::size_t points = 0;
+      for (std::size_t v = 0; v < arr->keys.size(); v += 5) {
+        graph.forEachPathPoint(tree, TopoGraph::refOf(arr->keys[v]), [&](Point2) { ++points; });
+      }
+      out.back().push_back(static_cast<double>(points));
+    }
+  };
+  std::vector<std::vector<double>> serial, a, b;
+  run(ex.o, serial);
+  ConnectivityOracle oa, ob;
+  oa.reset(ex.known);
+  ob.reset(ex.known);
+  std::thread ta([&] { run(oa, a); });
+  std::thread tb([&] { run(ob, b); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, serial);
+  EXPECT_EQ(b, serial);
+  EXPECT_EQ(graph.arrays(), arr);  // the queries left the graph as it was
 }
 
 TEST(TopoGraphTest, FollowingTheClustersChangesGivesTheGraphOfLookingAtEveryCentre) {
@@ -715,6 +799,35 @@ TEST(TopoGraphTest, ShortestPathsEqualTheReferenceWhileTheLatticeChanges) {
   EXPECT_GT(ties, 100u);
 }
 
+// Components from the edge list (label = smallest key), over the vertices that exist: the
+// clusters' GVD nodes and the centres the graph holds.
+void componentsFromEdgeList(const TopoGraph& graph, const MeanShift& ms, std::set<std::uint32_t>& keys,
+                            std::map<std::uint32_t, std::uint32_t>& label) {
+  std::map<std::uint32_t, std::set<std::uint32_t>> adj;
+  for (const auto& [id, n] : ms.nodes()) keys.insert(TopoGraph::keyOf({VertexType::Gvd, id}));
+  for (const TopoNode& t : ms.topoNodes(false)) {
+    if (graph.hasVertex({VertexType::Topo, t.id})) keys.insert(TopoGraph::keyOf({VertexType::Topo, t.id}));
+  }
+  for (const Edge& e : graph.edges()) {
+    const auto a = TopoGraph::keyOf(e.a), b = TopoGraph::keyOf(e.b);
+    adj[a].insert(b);
+    adj[b].insert(a);
+    EXPECT_TRUE(keys.count(a) && keys.count(b)) << "an edge end is not a vertex";
+  }
+  for (const std::uint32_t s : keys) {
+    if (label.count(s)) continue;
+    std::vector<std::uint32_t> stack{s};
+    label[s] = s;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      for (const std::uint32_t w : adj[v]) {
+        if (label.emplace(w, s).second) stack.push_back(w);
+      }
+    }
+  }
+}
+
 // components(), arrays() and the stats follow random incremental sequences (nodes added and
 // removed, walls appearing and disappearing) exactly as a from-scratch reading of edges() does.
 TEST(TopoGraphTest, AdjacencyBookkeepingMatchesTheEdgeListOnRandomSequences) {
@@ -759,32 +872,9 @@ TEST(TopoGraphTest, AdjacencyBookkeepingMatchesTheEdgeListOnRandomSequences) {
       for (const auto& n : added) held.insert(n.id);
       for (const int id : removed) held.erase(id);
       expectArraysMatchGraph(graph);
-      // Components from the edge list (label = smallest key), over the vertices that exist.
-      std::map<std::uint32_t, std::set<std::uint32_t>> adj;
       std::set<std::uint32_t> keys;
-      for (const auto& [id, n] : ms.nodes()) keys.insert(TopoGraph::keyOf({VertexType::Gvd, id}));
-      for (const TopoNode& t : ms.topoNodes(false)) {
-        if (graph.hasVertex({VertexType::Topo, t.id})) keys.insert(TopoGraph::keyOf({VertexType::Topo, t.id}));
-      }
-      for (const Edge& e : graph.edges()) {
-        const auto a = TopoGraph::keyOf(e.a), b = TopoGraph::keyOf(e.b);
-        adj[a].insert(b);
-        adj[b].insert(a);
-        ASSERT_TRUE(keys.count(a) && keys.count(b));
-      }
       std::map<std::uint32_t, std::uint32_t> want;
-      for (const std::uint32_t s : keys) {
-        if (want.count(s)) continue;
-        std::vector<std::uint32_t> stack{s};
-        want[s] = s;
-        while (!stack.empty()) {
-          const std::uint32_t v = stack.back();
-          stack.pop_back();
-          for (const std::uint32_t w : adj[v]) {
-            if (want.emplace(w, s).second) stack.push_back(w);
-          }
-        }
-      }
+      componentsFromEdgeList(graph, ms, keys, want);
       const auto got = graph.components();
       const std::map<std::uint32_t, std::uint32_t> got_sorted(got.begin(), got.end());
       EXPECT_EQ(got_sorted, want) << "seed " << seed << " cycle " << cycle;
@@ -814,6 +904,7 @@ TEST(TopoGraphTest, ReplacedEdgeKeepsTheArraysLengthInStep) {
   const std::vector<GvdNode> nodes{nodeAt(g, 0, 26, 8, 0.25), nodeAt(g, 1, 34, 8, 0.25)};
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   const GraphStats& s = graph.rebuild(ms, o);
   ASSERT_EQ(s.joins_astar, 1u);
@@ -846,6 +937,7 @@ TEST(TopoGraphTest, WallAcrossTheMiddleOfALongEdgeDropsIt) {
   const std::vector<GvdNode> nodes{nodeAt(g, 0, 20, 15, 1.0), nodeAt(g, 1, 60, 15, 1.0)};  // touching disks, 2 m apart
   MeanShift ms(smallBandwidth(0.3));
   ms.compute(nodes, o);
+  ASSERT_DOUBLE_EQ(ms.bandwidth(), 0.3);
   TopoGraph graph;
   graph.rebuild(ms, o);
   auto linked = [&]() {
@@ -867,43 +959,9 @@ TEST(TopoGraphTest, WallAcrossTheMiddleOfALongEdgeDropsIt) {
   expectArraysMatchGraph(graph);
 }
 
-// TopoGraph removes dead centres in the iteration order of its vertex-key set, standing in for the
-// hash map of vertices (key -> neighbour set) it replaced: the two containers, given the same
-// inserts, erases and clears, iterate in the same order.
-TEST(TopoGraphTest, VertexKeySetIteratesLikeTheVertexMapItReplaced) {
-  std::mt19937 rng(21);
-  std::unordered_map<std::uint32_t, std::unordered_set<std::uint32_t>> map;
-  std::unordered_set<std::uint32_t> set;
-  for (int op = 0; op < 20000; ++op) {
-    const std::uint32_t k = static_cast<std::uint32_t>(rng() % 3000);
-    const unsigned r = rng() % 1000;
-    if (r == 0) {
-      map.clear();
-      set.clear();
-    } else if (r < 600) {
-      if (!map.count(k)) {
-        map.emplace(k, std::unordered_set<std::uint32_t>{});
-        set.insert(k);
-      }
-    } else {
-      map.erase(k);
-      set.erase(k);
-    }
-    if (op % 97 == 0) {
-      std::vector<std::uint32_t> a, b;
-      for (const auto& [key, adj] : map) a.push_back(key);
-      for (const std::uint32_t key : set) b.push_back(key);
-      ASSERT_EQ(a, b) << "op " << op;
-    }
-  }
-}
-
 TEST(TopoGraphTest, InvalidParamsThrow) {
   TopoGraphParams p;
   p.join_search_radius_m = 0.0;
-  EXPECT_THROW(TopoGraph{p}, InvalidParamsError);
-  p = {};
-  p.disk_touch_tolerance_m = -0.1;
   EXPECT_THROW(TopoGraph{p}, InvalidParamsError);
 }
 

@@ -16,6 +16,7 @@
 #include "gvdtg/planner/exploration_planner.hpp"
 #include "gvdtg/planner/viewpoint_selector.hpp"
 #include "gvdtg/topology/connectivity_oracle.hpp"
+#include "gvdtg/topology/distance_cache.hpp"
 #include "gvdtg/topology/mean_shift.hpp"
 #include "gvdtg/topology/topo_graph.hpp"
 
@@ -85,6 +86,8 @@ class GvdtgPlanner : public ExplorationPlanner {
   const gvd::HierarchicalSampler& sampler() const;
   const topology::MeanShift& clusters() const;
   const topology::TopoGraph& graph() const;
+  /// The tour ordering's kept graph searches (their counts, for bench_replay).
+  const topology::DistanceCache& tourDistanceCache() const;
   const topology::ConnectivityOracle& oracle() const;
   const frontier::MorphologicalDetector& frontierDetector() const;
   const GvdtgParams& params() const;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "gvdtg/grid/map_delta.hpp"
@@ -20,7 +21,6 @@ struct MeanShiftParams {
   double quantile = 0.3;                          ///< q of eq. (bandwith): r_m = q-quantile of pairwise distances, (0, 1)
   std::size_t exact_bandwidth_max_nodes = 2000;   ///< up to this many nodes r_m is exact (all pairs); above, sampled, >= 2
   std::size_t bandwidth_sample_pairs = 200000;    ///< pairs drawn (seeded) when sampling r_m, >= 100
-  double bandwidth_override_m = 0.0;              ///< > 0: use this fixed r_m [m] instead of the quantile; >= 0
   double bandwidth_max_m = 3.0;                   ///< > 0: the quantile r_m is capped at this [m] (bounds the cost; chosen on S1-S4, docs/planner.md); 0 = uncapped (paper); >= 0
   double bandwidth_tolerance = 0.25;              ///< relative drift of the re-estimated r_m that triggers a full re-cluster, > 0
   double bandwidth_recheck_growth = 0.25;         ///< relative change of the node count since the last estimate that triggers a re-estimate, > 0
@@ -130,6 +130,21 @@ class MeanShift {
   };
   struct Memo;  // cell -> converged mode of an earlier trajectory in the same recluster()
   std::pair<Point2, std::size_t> shift(Point2 start, ConnectivityOracle& oracle, Memo* memo) const;
+  /// The window of `p` (the held nodes within the bandwidth) into scratch_.window / cells.
+  void gatherWindow(Point2 p) const;
+  /// update()'s steps: the held nodes (returns the removed positions; added ids are touched), the
+  /// bandwidth (returns whether every node is re-clustered), the nodes a mask change touches.
+  std::vector<Point2> followNodes(const std::vector<GvdNode>& added, const std::vector<int>& removed,
+                                  std::unordered_set<int>& touched);
+  bool followBandwidth(bool full_reset);
+  void touchMaskChange(const MapDelta& mask_delta, ConnectivityOracle& oracle, std::unordered_set<int>& touched) const;
+  /// recluster()'s steps: the seeds' modes (the passable seeds into live_seeds), strongest first;
+  /// the modes merged into centres; the seeds' labels; untouched nodes moved to a closer new centre.
+  struct Mode;
+  std::vector<Mode> shiftSeeds(const std::vector<int>& seeds, ConnectivityOracle& oracle, std::vector<int>& live_seeds);
+  void mergeModes(const std::vector<Mode>& modes, ConnectivityOracle& oracle);
+  void labelSeeds(const std::vector<int>& live_seeds, ConnectivityOracle& oracle);
+  void preferNewCentres(const std::unordered_set<int>& seed_set, int first_new, ConnectivityOracle& oracle);
   void estimateBandwidth();
   void detach(int gvd_id);
   void attach(int gvd_id, int centre_id);

@@ -13,6 +13,7 @@
 #include "gvdtg/planner/gvdtg_planner.hpp"
 #include "gvdtg/planner/viewpoint_selector.hpp"
 #include "gvdtg/topology/connectivity_oracle.hpp"
+#include "gvdtg/topology/distance_cache.hpp"
 #include "gvdtg/topology/mean_shift.hpp"
 #include "gvdtg/topology/topo_graph.hpp"
 #include "planner/internal/cycle_delta.hpp"
@@ -59,6 +60,7 @@ class PlannerCore {
   topology::ConnectivityOracle oracle;
   topology::MeanShift clusters;
   topology::TopoGraph graph;
+  topology::DistanceCache tour_distances;  ///< the tour ordering's graph searches, kept between cycles
   frontier::MorphologicalDetector detector;
   frontier::FrontierCells grid_frontiers;  ///< frontierMap()'s grid frontier cells (explorer.uncovered_frontiers)
   ViewpointSelector selector;

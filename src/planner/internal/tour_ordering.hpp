@@ -8,6 +8,7 @@
 
 #include "gvdtg/planner/viewpoint_selector.hpp"
 #include "gvdtg/topology/connectivity_oracle.hpp"
+#include "gvdtg/topology/distance_cache.hpp"
 #include "gvdtg/topology/topo_graph.hpp"
 
 namespace gvdtg::planner::internal {
@@ -27,13 +28,15 @@ bool deferPockets(const std::vector<TourStop>& stops, const ViewpointSelector& s
 /// tour_max_candidates stops by C (blacklisted and deferred ones left out) make the tour; the
 /// others get the longest member's tour, so they rank behind the members and among themselves by C.
 std::vector<double> onwardTours(const std::vector<TourStop>& stops, const topology::TopoGraph& graph,
-                                topology::ConnectivityOracle& oracle, const ViewpointSelector& selector,
+                                topology::DistanceCache& distances, topology::ConnectivityOracle& oracle, const ViewpointSelector& selector,
                                 const ViewpointParams& vp);
 
 /// The tour's n x n distance matrix (row-major) between stops[members[k]]: straight when short
 /// and connected, else through the graph between their anchors plus both final legs; 1.5 x
 /// straight when a stop has no anchor or the graph does not join them.
+/// `distances` keeps the graph searches between cycles.
 std::vector<double> tourDistances(const std::vector<TourStop>& stops, const std::vector<std::size_t>& members,
-                                  const topology::TopoGraph& graph, topology::ConnectivityOracle& oracle);
+                                  const topology::TopoGraph& graph, topology::DistanceCache& distances,
+                                  topology::ConnectivityOracle& oracle);
 
 }  // namespace gvdtg::planner::internal

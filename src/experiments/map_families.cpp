@@ -132,7 +132,8 @@ GeneratedMap finishDraft(Draft d, const std::string& family, const std::string& 
   for (const DraftDoor& dd : d.doors) m.doors.push_back(toDoor(dd));
   relabel(m);
   m.free_area_m2 = reachableFreeArea(m.grid, m.start.position(), 0.105);
-  m.time_limit_s = 50.0 * std::ceil((300.0 + 2.0 * m.free_area_m2) / 50.0);
+  // Generous: the default planner needs about 2 s per m² on room-heavy floors.
+  m.time_limit_s = 50.0 * std::ceil((300.0 + 3.0 * m.free_area_m2) / 50.0);
   const std::vector<std::string> bad = checkMap(m);
   if (!bad.empty()) throw Error(bad.front());
   return m;

@@ -3,6 +3,7 @@
 // used as worlds look like. Edits never touch the start's surroundings or a door's opening
 // (except the narrowing edit itself), and the result is checked like a generated map.
 #include <algorithm>
+#include <cstdlib>
 
 #include "experiments/internal/map_canvas.hpp"
 #include "gvdtg/common/error.hpp"
@@ -37,6 +38,33 @@ std::vector<std::uint8_t> keepMask(const GeneratedMap& m, const Canvas& c, CellI
   return keep;
 }
 
+// No corner-only free pair (and with `walls` no 1-cell wall) in [x0, x1] × [y0, y1] grown by 2.
+// Every edit is checked so, and undone if it fails: a repair afterwards could fill a whole region.
+bool locallyClean(const Canvas& c, int x0, int y0, int x1, int y1, bool walls) {
+  for (int y = std::max(1, y0 - 2); y <= std::min(c.height() - 2, y1 + 2); ++y)
+    for (int x = std::max(1, x0 - 2); x <= std::min(c.width() - 2, x1 + 2); ++x) {
+      const bool a = c.freeAt(x, y), b = c.freeAt(x + 1, y), d = c.freeAt(x, y + 1), f = c.freeAt(x + 1, y + 1);
+      if ((a && f && !b && !d) || (b && d && !a && !f)) return false;
+      if (walls && !a && ((c.freeAt(x - 1, y) && b) || (c.freeAt(x, y - 1) && d))) return false;
+    }
+  return true;
+}
+
+// Sets cells to `v`, and restores them unless the neighbourhood stays clean.
+bool tryEdit(Canvas& c, const std::vector<CellIndex>& cells, std::uint8_t v, bool walls) {
+  if (cells.empty()) return false;
+  std::vector<std::uint8_t> old;
+  int x0 = cells[0].x, x1 = x0, y0 = cells[0].y, y1 = y0;
+  for (const CellIndex& q : cells) {
+    old.push_back(c.data()[c.idx(q.x, q.y)]);
+    c.set(q.x, q.y, v);
+    x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+  }
+  if (locallyClean(c, x0, y0, x1, y1, walls)) return true;
+  for (std::size_t i = 0; i < cells.size(); ++i) c.data()[c.idx(cells[i].x, cells[i].y)] = old[i];
+  return false;
+}
+
 // Obstacle blobs of 1-3 cells on free cells anywhere but the kept ones.
 void speckle(Edit& e, double area_m2) {
   const int n = static_cast<int>(area_m2 * e.rng.uniform(3, 8) / 10.0);
@@ -53,8 +81,7 @@ void speckle(Edit& e, double area_m2) {
     }
     bool ok = true;
     for (const CellIndex& b : blob) ok = ok && e.c.freeAt(b.x, b.y) && !e.kept(b.x, b.y);
-    if (!ok) continue;
-    for (const CellIndex& b : blob) e.c.set(b.x, b.y, 1);
+    if (ok) tryEdit(e.c, blob, 1, false);
   }
 }
 
@@ -91,19 +118,21 @@ void ragged(Edit& e) {
     const int len = e.rng.uniform(4, 20), depth = e.rng.uniform(1, 2);
     const bool grow = e.rng.chance(1, 2);
     const int tx = -ny, ty = nx;  // along the face
+    std::vector<CellIndex> cells;
     for (int i = 0; i < len; ++i) {
       const int qx = p.x + i * tx, qy = p.y + i * ty;
       if (!e.c.in(qx, qy) || e.c.freeAt(qx, qy) || e.c.occ(qx + nx, qy + ny)) break;  // the face ends
       if (grow) {
         for (int k = 1; k <= depth; ++k)
-          if (!e.kept(qx + k * nx, qy + k * ny)) e.c.set(qx + k * nx, qy + k * ny, 1);
+          if (!e.kept(qx + k * nx, qy + k * ny) && e.c.freeAt(qx + k * nx, qy + k * ny)) cells.push_back({qx + k * nx, qy + k * ny});
         continue;
       }
       const int bx = qx - depth * nx, by = qy - depth * ny;
       const bool inner = bx > 0 && by > 0 && bx < e.c.width() - 1 && by < e.c.height() - 1;
       if (!inner || e.c.freeAt(bx, by) || e.c.freeAt(bx - nx, by - ny)) continue;
-      for (int k = 0; k < depth; ++k) e.c.set(qx - k * nx, qy - k * ny, 0);
+      for (int k = 0; k < depth; ++k) cells.push_back({qx - k * nx, qy - k * ny});
     }
+    tryEdit(e.c, cells, grow ? 1 : 0, true);
   }
 }
 
@@ -125,24 +154,33 @@ void pillars(Edit& e, double area_m2) {
   }
 }
 
-// No corner-only free pair and no 1-cell wall in the window [x0, x1] × [y0, y1] grown by 2.
-bool locallyClean(const Canvas& c, int x0, int y0, int x1, int y1) {
-  for (int y = std::max(1, y0 - 2); y <= std::min(c.height() - 2, y1 + 2); ++y)
-    for (int x = std::max(1, x0 - 2); x <= std::min(c.width() - 2, x1 + 2); ++x) {
-      const bool a = c.freeAt(x, y), b = c.freeAt(x + 1, y), d = c.freeAt(x, y + 1), f = c.freeAt(x + 1, y + 1);
-      if ((a && f && !b && !d) || (b && d && !a && !f)) return false;
-      if (!a && ((c.freeAt(x - 1, y) && b) || (c.freeAt(x, y - 1) && d))) return false;
+// The 4-connected cells of a line from a to b (at an exact corner it steps along x first), so a
+// slit cut along it is never two cells wide.
+std::vector<CellIndex> line4(CellIndex a, CellIndex b) {
+  const int dx = std::abs(b.x - a.x), dy = std::abs(b.y - a.y), sx = b.x > a.x ? 1 : -1, sy = b.y > a.y ? 1 : -1;
+  std::vector<CellIndex> out{a};
+  int error = dx - dy;
+  for (int x = a.x, y = a.y, n = dx + dy; n > 0; --n) {
+    if (error >= 0 && x != b.x) {
+      x += sx;
+      error -= 2 * dy;
+    } else {
+      y += sy;
+      error += 2 * dx;
     }
-  return true;
+    out.push_back({x, y});
+  }
+  return out;
 }
 
 // A ray from `from` towards `to` that leaked into the first obstacle it meets: its cells there
 // turn free while two more obstacle cells follow on the ray, up to `len` cells. A slit one cell
-// wide that never goes through; undone where it would break a cell rule.
-void leakRay(Edit& e, CellIndex from, CellIndex to, int len) {
+// wide that never goes through and never touches an earlier slit (`before` is the map without
+// any); undone where it would break a cell rule.
+void leakRay(Edit& e, const Canvas& before, CellIndex from, CellIndex to, int len) {
   to.x = std::clamp(to.x, 0, e.c.width() - 1);
   to.y = std::clamp(to.y, 0, e.c.height() - 1);
-  const std::vector<CellIndex> ray = supercoverLine(from, to);
+  const std::vector<CellIndex> ray = line4(from, to);
   std::size_t i = 0;
   while (i < ray.size() && e.c.freeAt(ray[i].x, ray[i].y)) ++i;
   std::vector<CellIndex> slit;
@@ -153,34 +191,33 @@ void leakRay(Edit& e, CellIndex from, CellIndex to, int len) {
     if (!solid(ray[i + 1]) || !solid(ray[i + 2])) break;
     slit.push_back(q);
   }
-  if (slit.empty()) return;
-  int x0 = slit[0].x, x1 = x0, y0 = slit[0].y, y1 = y0;
   for (const CellIndex& q : slit) {
-    e.c.set(q.x, q.y, 0);
-    x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+    const CellIndex nb[4] = {{q.x + 1, q.y}, {q.x - 1, q.y}, {q.x, q.y + 1}, {q.x, q.y - 1}};
+    for (const CellIndex& n : nb)
+      if (e.c.freeAt(n.x, n.y) && before.occ(n.x, n.y) && std::find(slit.begin(), slit.end(), n) == slit.end()) return;
   }
-  if (!locallyClean(e.c, x0, y0, x1, y1))
-    for (const CellIndex& q : slit) e.c.set(q.x, q.y, 1);
+  tryEdit(e.c, slit, 0, true);
 }
 
 // Rays through every door into the walls beyond it, and rays from random free cells.
 void leaks(Edit& e, const GeneratedMap& m, double area_m2) {
+  const Canvas before = e.c;
   for (const Door& d : m.doors) {
     const DoorCells dc = doorCells(m.grid, d);
     const int mid = (dc.s0 + dc.s1) / 2;
     const CellIndex from = dc.vertical ? CellIndex{dc.line, mid} : CellIndex{mid, dc.line};
     if (!e.c.freeAt(from.x, from.y)) continue;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 6; ++k) {
       const int side = e.rng.chance(1, 2) ? 1 : -1, across = side * 120, along = e.rng.uniform(-120, 120);
       const CellIndex to = dc.vertical ? CellIndex{from.x + across, from.y + along} : CellIndex{from.x + along, from.y + across};
-      leakRay(e, from, to, e.rng.uniform(3, 12));
+      leakRay(e, before, from, to, e.rng.uniform(3, 12));
     }
   }
-  const int n = 20 + static_cast<int>(area_m2 / 20.0);
+  const int n = 40 + static_cast<int>(area_m2 / 8.0);
   for (int k = 0; k < n; ++k) {
     const CellIndex p = e.randomCell();
     if (!e.c.freeAt(p.x, p.y)) continue;
-    leakRay(e, p, {p.x + e.rng.uniform(-150, 150), p.y + e.rng.uniform(-150, 150)}, e.rng.uniform(3, 12));
+    leakRay(e, before, p, {p.x + e.rng.uniform(-150, 150), p.y + e.rng.uniform(-150, 150)}, e.rng.uniform(3, 12));
   }
 }
 

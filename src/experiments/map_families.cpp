@@ -128,7 +128,7 @@ GeneratedMap finishDraft(Draft d, const std::string& family, const std::string& 
   m.grid = toGrid(c);
   const Point2 p = m.grid.cellToWorld(s);
   m.start = {p.x, p.y, d.start_yaw};
-  for (std::size_t i = 0; i < d.rooms.size(); ++i) m.rooms.push_back({static_cast<int>(i), d.rooms[i].kind, {}, d.rooms[i].rect, {}, 0.0});
+  for (std::size_t i = 0; i < d.rooms.size(); ++i) m.rooms.push_back({static_cast<int>(i), d.rooms[i].kind, {}, {}, 0.0, d.rooms[i].rect});
   for (const DraftDoor& dd : d.doors) m.doors.push_back(toDoor(dd));
   relabel(m);
   m.free_area_m2 = reachableFreeArea(m.grid, m.start.position(), 0.105);

@@ -30,9 +30,9 @@ struct Room {
   int id = 0;
   std::string kind;                   ///< "office", "bedroom", "chamber", "hall", ...
   std::vector<CellIndex> cells_sample;  ///< up to 9 free cells spread over the room
-  CellRect bbox;                      ///< the room's interior [cells]
   Point2 centre;                      ///< a free cell centre near the middle [m]
   double area_m2 = 0.0;               ///< free cells inside bbox [m²]
+  CellRect bbox;                      ///< the room's interior [cells]
 };
 
 struct GeneratedMap {

@@ -96,9 +96,6 @@ Draft newDraft(Rng& rng, int min_w_m, int max_w_m, int min_h_m, int max_h_m);
 /// The free interior of a draft: inside the border.
 CellRect interior(const Draft& d);
 
-/// Cells of metres, rounded down.
-inline int cells(double m) { return static_cast<int>(m / kRes + 1e-9); }
-
 /// Carves a door `width` cells wide through the wall [across0, across0 + thick) between the two
 /// free sides, somewhere in [span_lo, span_hi), where both sides are free over the door and two
 /// cells beyond it; labels it with the rooms found on both sides. False when no place fits.

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/io/map_io.hpp"
 
 namespace gvdtg::experiments {
 namespace {
@@ -219,6 +222,23 @@ TEST(MapFamilies, LeaksAreThinSlitsOnly) {
   EXPECT_EQ(blocks, 0);
   // The robot reaches no more than it did: the slits open no passage.
   EXPECT_LE(m.free_area_m2, clean.free_area_m2 + 1.0);
+}
+
+TEST(MapFamilies, SavedFilesLoadBackToTheSameHash) {
+  const GeneratedMap m = applyVariant(generateMap("maze", 2), SlamVariant::All, 2);
+  const std::filesystem::path dir = std::filesystem::path(GVDTG_BINARY_DIR) / "map_families_test";
+  std::filesystem::create_directories(dir);
+  saveGeneratedMap(m, dir.string());
+  const io::LoadedMap back = io::loadMap((dir / (m.name + ".yaml")).string());
+  EXPECT_EQ(contentHash(back.grid), contentHash(m.grid));
+  ASSERT_TRUE(back.meta.start.has_value());
+  EXPECT_NEAR(back.meta.start->x, m.start.x, 1e-12);
+  EXPECT_NEAR(back.meta.start->y, m.start.y, 1e-12);
+  ASSERT_TRUE(back.meta.time_limit_s.has_value());
+  EXPECT_EQ(*back.meta.time_limit_s, m.time_limit_s);
+  std::ifstream labels(dir / (m.name + ".labels.json"));
+  const nlohmann::json j = nlohmann::json::parse(labels);
+  EXPECT_EQ(j.at("hash"), contentHash(m.grid));
 }
 
 }  // namespace

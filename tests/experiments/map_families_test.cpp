@@ -118,11 +118,26 @@ TEST(MapFamilies, CheckMapNamesTheBrokenRules) {
   EXPECT_NE(checkMap(m).front().find("border"), std::string::npos);
 }
 
+// Independent of checkMap(): the border is closed and the free cells form one component
+// (8-connected without cutting corners, which joins exactly the 4-connected cells).
+void expectClosedAndConnected(const GeneratedMap& m) {
+  const OccupancyGrid& g = m.grid;
+  int open = 0;
+  for (int x = 0; x < g.width(); ++x) open += g.isFree(x, 0) + g.isFree(x, g.height() - 1);
+  for (int y = 0; y < g.height(); ++y) open += g.isFree(0, y) + g.isFree(g.width() - 1, y);
+  EXPECT_EQ(open, 0) << m.name << ": open border cells";
+  const std::vector<int> label = labelComponents(g, [&g](int x, int y) { return g.isFree(x, y); });
+  std::set<int> labels(label.begin(), label.end());
+  labels.erase(-1);
+  EXPECT_EQ(labels.size(), 1u) << m.name << ": free components";
+}
+
 // The guarantees every generated map keeps, checked on the grid with the library's checker and
 // a few independent looks.
 void expectCleanGuarantees(const GeneratedMap& m) {
   const std::vector<std::string> bad = checkMap(m);
   EXPECT_TRUE(bad.empty()) << bad.front();
+  expectClosedAndConnected(m);
   const OccupancyGrid& g = m.grid;
   EXPECT_GE(g.width(), 400);
   EXPECT_LE(g.width(), 800);
@@ -168,6 +183,7 @@ TEST_P(EveryFamily, VariantsKeepTheirGuaranteesAndNinetyPercentOfTheArea) {
       checks.min_door_width_m = 0.55;
       const std::vector<std::string> bad = checkMap(m, checks);
       EXPECT_TRUE(bad.empty()) << bad.front();
+      expectClosedAndConnected(m);
       EXPECT_GE(m.free_area_m2, 0.9 * clean.free_area_m2) << m.name;
       EXPECT_EQ(m.start, clean.start);
       EXPECT_EQ(m.doors.size(), clean.doors.size()) << m.name;

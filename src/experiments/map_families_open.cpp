@@ -177,7 +177,7 @@ std::vector<std::uint8_t> caveAutomaton(Rng& rng, int gw, int gh) {
 }
 
 // Joins every open pocket of >= 10 coarse cells to the largest one by an L-shaped tunnel two
-// cells wide; smaller pockets are filled. Returns a coarse cell of the largest pocket.
+// cells wide; smaller pockets are filled. Returns the cell of the largest pocket nearest the middle.
 CellIndex caveConnect(std::vector<std::uint8_t>& g, int gw, int gh) {
   Canvas c(gw, gh, 1);
   c.data() = g;
@@ -213,7 +213,14 @@ CellIndex caveConnect(std::vector<std::uint8_t>& g, int gw, int gh) {
     for (; x != tx; x += tx > x ? 1 : -1) open(x, y);
     for (; y != ty; y += ty > y ? 1 : -1) open(x, y);
   }
-  return {first[static_cast<std::size_t>(big)] % gw, first[static_cast<std::size_t>(big)] / gw};
+  // Start near the middle of the cave rather than at its edge.
+  int best = first[static_cast<std::size_t>(big)];
+  long long best_d = -1;
+  for (std::size_t i = 0; i < label.size(); ++i) {
+    const long long dx = static_cast<int>(i) % gw - gw / 2, dy = static_cast<int>(i) / gw - gh / 2, dd = dx * dx + dy * dy;
+    if (label[i] == big && (best_d < 0 || dd < best_d)) best = static_cast<int>(i), best_d = dd;
+  }
+  return {best % gw, best / gw};
 }
 
 // Majority filter over a (2r+1)² window: rounds the coarse steps into organic walls.

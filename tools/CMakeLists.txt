@@ -9,7 +9,7 @@ if(TARGET gvdtg_maps_tests)
   target_compile_definitions(gvdtg_maps_tests PRIVATE GVDTG_MAKE_MAPS_EXE="$<TARGET_FILE:make_maps>")
 endif()
 # make_families writes the generated benchmark worlds (experiments/map_families.hpp):
-#   build/tools/make_families --out /tmp/families --seeds 1-3 --preview /tmp/families/preview.png
+#   build/tools/make_families --out DIR --seeds 1-3 --preview DIR/preview.png
 add_executable(make_families make_families.cpp)
 target_link_libraries(make_families PRIVATE gvdtg::gvdtg OpenCVModules::OpenCVModules)
 target_compile_options(make_families PRIVATE ${GVDTG_WARNINGS})

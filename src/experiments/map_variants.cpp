@@ -61,7 +61,8 @@ bool tryEdit(Canvas& c, const std::vector<CellIndex>& cells, std::uint8_t v, boo
     x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
   }
   if (locallyClean(c, x0, y0, x1, y1, walls)) return true;
-  for (std::size_t i = 0; i < cells.size(); ++i) c.data()[c.idx(cells[i].x, cells[i].y)] = old[i];
+  // Backwards, so a cell listed twice gets its first value back.
+  for (std::size_t i = cells.size(); i-- > 0;) c.data()[c.idx(cells[i].x, cells[i].y)] = old[i];
   return false;
 }
 

@@ -132,8 +132,8 @@ GeneratedMap finishDraft(Draft d, const std::string& family, const std::string& 
   for (const DraftDoor& dd : d.doors) m.doors.push_back(toDoor(dd));
   relabel(m);
   m.free_area_m2 = reachableFreeArea(m.grid, m.start.position(), 0.105);
-  // Generous: the default planner needs about 2 s per m² on room-heavy floors.
-  m.time_limit_s = 50.0 * std::ceil((300.0 + 3.0 * m.free_area_m2) / 50.0);
+  // Generous: the default planner needs up to about 3.5 s per m² on room-heavy SLAM variants.
+  m.time_limit_s = 50.0 * std::ceil((300.0 + 4.0 * m.free_area_m2) / 50.0);
   const std::vector<std::string> bad = checkMap(m);
   if (!bad.empty()) throw Error(bad.front());
   return m;
@@ -228,7 +228,7 @@ std::string labelsJson(const GeneratedMap& m) {
   }
   for (const Door& d : m.doors)
     doors.push_back({{"a", {d.a.x, d.a.y}}, {"b", {d.b.x, d.b.y}}, {"width_m", d.width_m}, {"room_a", d.room_a}, {"room_b", d.room_b}});
-  J j{{"family", m.family}, {"name", m.name}, {"hash", contentHash(m.grid)},
+  J j{{"family", m.family}, {"name", m.name}, {"variant", m.variant}, {"hash", contentHash(m.grid)},
       {"size_cells", {m.grid.width(), m.grid.height()}}, {"resolution", m.grid.resolution()},
       {"start", {m.start.x, m.start.y, m.start.yaw}}, {"free_area_m2", m.free_area_m2},
       {"time_limit_s", m.time_limit_s}, {"rooms", rooms}, {"doors", doors}};

@@ -311,6 +311,7 @@ GeneratedMap applyVariant(const GeneratedMap& clean, SlamVariant v, std::uint64_
     if (!drawVariant(clean, v, Rng(mixSeed(tag, seed, sub)), c, why)) continue;
     GeneratedMap out = clean;
     out.name = clean.name + "-" + variantName(v);
+    out.variant = variantName(v);
     out.grid = toGrid(c);
     relabel(out);
     out.free_area_m2 = reachableFreeArea(out.grid, out.start.position(), 0.105);

@@ -188,6 +188,8 @@ TEST_P(EveryFamily, VariantsKeepTheirGuaranteesAndNinetyPercentOfTheArea) {
       EXPECT_EQ(m.start, clean.start);
       EXPECT_EQ(m.doors.size(), clean.doors.size()) << m.name;
       if (v != SlamVariant::Clean) { EXPECT_EQ(m.name, clean.name + "-" + variantName(v)); }
+      EXPECT_EQ(m.variant, variantName(v));
+      EXPECT_EQ(nlohmann::json::parse(labelsJson(m)).at("variant"), variantName(v));
       if (seed == 1) { EXPECT_EQ(contentHash(applyVariant(clean, v, seed).grid), contentHash(m.grid)) << m.name; }
       const bool edits_always = v == SlamVariant::Speckle || v == SlamVariant::Pillars || v == SlamVariant::All;
       if (edits_always) { EXPECT_NE(contentHash(m.grid), contentHash(clean.grid)) << m.name; }

@@ -43,6 +43,7 @@ struct GeneratedMap {
   std::vector<Door> doors;
   double free_area_m2 = 0.0;          ///< free area reachable from the start by a 0.105 m disk
   double time_limit_s = 0.0;          ///< a generous exploration time limit for the map [s]
+  std::string variant = "clean";      ///< variantName() of the SLAM edits applied
 };
 
 /// The families, in a fixed order.
@@ -71,7 +72,8 @@ GeneratedMap applyVariant(const GeneratedMap& clean, SlamVariant v, std::uint64_
 /// Hex FNV-1a 64 over width, height, resolution, origin and the cells (16 lowercase hex digits).
 std::string contentHash(const OccupancyGrid& g);
 
-/// The rooms and doors as JSON: {"family", "name", "start", "free_area_m2", "rooms": [...], "doors": [...]}.
+/// The rooms and doors as JSON: {"family", "name", "variant", "hash", "start", "free_area_m2", ...,
+/// "rooms": [...], "doors": [...]}.
 std::string labelsJson(const GeneratedMap& m);
 
 /// Writes `<dir>/<name>.yaml` + `.pgm` (map_server, with the start and time limit) and

@@ -128,11 +128,12 @@ GeneratedMap finishDraft(Draft d, const std::string& family, const std::string& 
   m.grid = toGrid(c);
   const Point2 p = m.grid.cellToWorld(s);
   m.start = {p.x, p.y, d.start_yaw};
-  for (std::size_t i = 0; i < d.rooms.size(); ++i) m.rooms.push_back({static_cast<int>(i), d.rooms[i].kind, {}, d.rooms[i].rect, {}, 0.0});
+  for (std::size_t i = 0; i < d.rooms.size(); ++i) m.rooms.push_back({static_cast<int>(i), d.rooms[i].kind, {}, {}, 0.0, d.rooms[i].rect});
   for (const DraftDoor& dd : d.doors) m.doors.push_back(toDoor(dd));
   relabel(m);
   m.free_area_m2 = reachableFreeArea(m.grid, m.start.position(), 0.105);
-  m.time_limit_s = 50.0 * std::ceil((300.0 + 2.0 * m.free_area_m2) / 50.0);
+  // Generous: the default planner needs up to about 3.5 s per m² on room-heavy SLAM variants.
+  m.time_limit_s = 50.0 * std::ceil((300.0 + 4.0 * m.free_area_m2) / 50.0);
   const std::vector<std::string> bad = checkMap(m);
   if (!bad.empty()) throw Error(bad.front());
   return m;
@@ -227,7 +228,7 @@ std::string labelsJson(const GeneratedMap& m) {
   }
   for (const Door& d : m.doors)
     doors.push_back({{"a", {d.a.x, d.a.y}}, {"b", {d.b.x, d.b.y}}, {"width_m", d.width_m}, {"room_a", d.room_a}, {"room_b", d.room_b}});
-  J j{{"family", m.family}, {"name", m.name}, {"hash", contentHash(m.grid)},
+  J j{{"family", m.family}, {"name", m.name}, {"variant", m.variant}, {"hash", contentHash(m.grid)},
       {"size_cells", {m.grid.width(), m.grid.height()}}, {"resolution", m.grid.resolution()},
       {"start", {m.start.x, m.start.y, m.start.yaw}}, {"free_area_m2", m.free_area_m2},
       {"time_limit_s", m.time_limit_s}, {"rooms", rooms}, {"doors", doors}};

@@ -346,9 +346,10 @@ void writeFamilyCoverage(const std::string& dir, const BenchPlan& plan, const st
     f.second = std::max(f.second, m.time_limit_s);
   }
   std::vector<io::CoveragePanel> panels;
-  for (const auto& [family, f] : families) {
-    io::CoveragePanel panel = coveragePanel(family + " (" + std::to_string(f.first.size()) + " maps)", f.second,
-                                            plan.planners, runs, [&](const sim::Metrics& m) { return f.first.count(m.map) > 0; });
+  for (const auto& family : families) {
+    const std::set<std::string>& names = family.second.first;
+    io::CoveragePanel panel = coveragePanel(family.first + " (" + std::to_string(names.size()) + " maps)", family.second.second,
+                                            plan.planners, runs, [&](const sim::Metrics& m) { return names.count(m.map) > 0; });
     if (!panel.series.empty()) panels.push_back(std::move(panel));
   }
   io::writePng((fs::path(dir) / "coverage_families.png").string(), io::renderCoverageFigure(panels));

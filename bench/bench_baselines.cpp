@@ -17,8 +17,7 @@ OccupancyGrid halfExplored() {
   OccupancyGrid g(400, 400, 0.05, {}, CellState::Unknown);
   std::mt19937 rng(7);
   for (int y = 0; y < 400; ++y)
-    for (int x = 0; x < 200; ++x)
-      g(x, y) = (x < 4 || y < 4 || y >= 396) ? CellState::Occupied : CellState::Free;
+    for (int x = 0; x < 200; ++x) g(x, y) = (x < 4 || y < 4 || y >= 396) ? CellState::Occupied : CellState::Free;
   for (int k = 0; k < 40; ++k) {
     const int x0 = 10 + static_cast<int>(rng() % 170), y0 = 10 + static_cast<int>(rng() % 370);
     const int w = 5 + static_cast<int>(rng() % 30), h = 5 + static_cast<int>(rng() % 30);

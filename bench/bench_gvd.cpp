@@ -73,7 +73,9 @@ const OccupancyGrid& world() {
   return g;
 }
 
-Pose2 centre() { return {kSize * kRes / 2, kSize * kRes / 2, 0.0}; }
+Pose2 centre() {
+  return {kSize * kRes / 2, kSize * kRes / 2, 0.0};
+}
 
 gvd::SamplerParams uniformDense() {
   gvd::SamplerParams p;

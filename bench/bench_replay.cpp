@@ -8,7 +8,8 @@
 // frontier BFS. Reports median / p95 / max, the ratios, the simulator speed of the recording run,
 // and the heap held by the replayed planner at the end.
 //
-//   bench_replay --map maps/S4.yaml [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--stage-plot PNG] [--no-hint]
+//   bench_replay --map maps/S4.yaml [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--stage-plot PNG]
+//   [--no-hint]
 #include <malloc.h>
 
 #include <algorithm>
@@ -37,14 +38,16 @@ namespace {
 
 using namespace gvdtg;
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 struct Cycle {
   Pose2 robot;
   double t_s = 0.0;
   std::optional<CellRect> changed;
   std::vector<std::pair<std::uint32_t, CellState>> delta;  // cells changed since the previous call
-  std::vector<Point2> failures;                             // reportFailure() calls before this one
+  std::vector<Point2> failures;                            // reportFailure() calls before this one
   PlanStatus status = PlanStatus::Done;
   Point2 goal{};
 };
@@ -59,7 +62,8 @@ class Recorder final : public ExplorationPlanner {
     c.robot = req.robot;
     c.t_s = req.time_s;
     c.changed = req.changed;
-    const MapDelta d = (req.changed && !prev_.empty()) ? diffWithin(prev_, req.map, *req.changed) : diff(prev_, req.map);
+    const MapDelta d =
+        (req.changed && !prev_.empty()) ? diffWithin(prev_, req.map, *req.changed) : diff(prev_, req.map);
     if (prev_.empty()) prev_ = OccupancyGrid(req.map.width(), req.map.height(), req.map.resolution(), req.map.origin());
     for (const std::size_t i : d.changed) {
       c.delta.emplace_back(static_cast<std::uint32_t>(i), req.map[i]);
@@ -114,7 +118,7 @@ struct Row {
   double explored_m2 = 0;     // explored free area
   std::size_t gvd_nodes = 0;
   std::size_t candidates = 0, proposals = 0;  // GVD sampler: lattice cells evaluated, proposals
-  double full_ms = -1;        // sampled cycles only
+  double full_ms = -1;                        // sampled cycles only
   planner::CycleTimings full;
   double bfs_ms = -1;
 };
@@ -141,7 +145,8 @@ std::vector<double> runningMedians(const std::vector<Row>& rows, std::size_t hal
   out.reserve(rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     std::vector<double> w;
-    for (std::size_t j = i >= half ? i - half : 0; j < std::min(rows.size(), i + half + 1); ++j) w.push_back(get(rows[j]));
+    for (std::size_t j = i >= half ? i - half : 0; j < std::min(rows.size(), i + half + 1); ++j)
+      w.push_back(get(rows[j]));
     out.push_back(stats(w).median);
   }
   return out;
@@ -154,7 +159,8 @@ void drawAreaTicks(cv::Mat& img, double xmax, Px px) {
   for (double x = 0; x <= xmax; x += xstep) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.0f", x);
-    cv::putText(img, buf, px(x) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    cv::putText(img, buf, px(x) + cv::Point(-12, 18), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1,
+                cv::LINE_AA);
   }
 }
 
@@ -185,7 +191,8 @@ void plot(const std::vector<Row>& rows, const std::string& title, const std::str
   ymax = std::pow(10.0, std::ceil(std::log10(ymax)));
   auto px = [&](double x, double y) {
     const double fy = (std::log10(std::max(y, ymin)) - std::log10(ymin)) / (std::log10(ymax) - std::log10(ymin));
-    return cv::Point(area.x + static_cast<int>(x / xmax * area.width), area.y + area.height - static_cast<int>(fy * area.height));
+    return cv::Point(area.x + static_cast<int>(x / xmax * area.width),
+                     area.y + area.height - static_cast<int>(fy * area.height));
   };
   const cv::Scalar black(0, 0, 0), grey(170, 170, 170), red(40, 40, 220), blue(200, 90, 20);
   for (double y = ymin; y <= ymax * 1.001; y *= 10) {
@@ -250,7 +257,8 @@ void plotStages(const std::vector<Row>& rows, const std::string& title, const st
   for (const Row& r : rows) xmax = std::max(xmax, r.explored_m2);
   ymax = std::ceil(ymax * 1.25);
   auto px = [&](double x, double y) {
-    return cv::Point(area.x + static_cast<int>(x / xmax * area.width), area.y + area.height - static_cast<int>(y / ymax * area.height));
+    return cv::Point(area.x + static_cast<int>(x / xmax * area.width),
+                     area.y + area.height - static_cast<int>(y / ymax * area.height));
   };
   const cv::Scalar black(0, 0, 0);
   for (double y = 0; y <= ymax + 1e-9; y += ymax > 8 ? 2.0 : 1.0) {
@@ -283,17 +291,26 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-    if (a == "--map") map_path = next();
-    else if (a == "--time-limit") time_limit = std::stod(next());
-    else if (a == "--samples") samples = std::stoi(next());
-    else if (a == "--csv") csv = next();
-    else if (a == "--plot") plot_path = next();
-    else if (a == "--stage-plot") stage_plot_path = next();
-    else if (a == "--no-hint") hint = false;
-    else if (a == "--config") config = next();
+    if (a == "--map")
+      map_path = next();
+    else if (a == "--time-limit")
+      time_limit = std::stod(next());
+    else if (a == "--samples")
+      samples = std::stoi(next());
+    else if (a == "--csv")
+      csv = next();
+    else if (a == "--plot")
+      plot_path = next();
+    else if (a == "--stage-plot")
+      stage_plot_path = next();
+    else if (a == "--no-hint")
+      hint = false;
+    else if (a == "--config")
+      config = next();
     else {
       std::fprintf(stderr,
-                   "usage: bench_replay --map YAML [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] [--stage-plot PNG] [--no-hint]"
+                   "usage: bench_replay --map YAML [--time-limit S] [--samples N] [--csv FILE] [--plot PNG] "
+                   "[--stage-plot PNG] [--no-hint]"
                    " [--config PARAMS_YAML]\n");
       return 2;
     }
@@ -326,8 +343,9 @@ int main(int argc, char** argv) {
                 cycles.size(), sim_s, 100 * coverage, sim::toString(r.metrics.end_reason));
   }
   const double sim_wall = wall_s - rec_overhead_ms / 1000.0;
-  std::printf("simulator: %.1f s wall (recorder overhead %.2f s excluded), %.1f simulated s per wall s; planner %.1f%% of it\n",
-              sim_wall, rec_overhead_ms / 1000.0, sim_s / sim_wall, 100.0 * live_planner_ms / 1000.0 / sim_wall);
+  std::printf(
+      "simulator: %.1f s wall (recorder overhead %.2f s excluded), %.1f simulated s per wall s; planner %.1f%% of it\n",
+      sim_wall, rec_overhead_ms / 1000.0, sim_s / sim_wall, 100.0 * live_planner_ms / 1000.0 / sim_wall);
 
   // 2. Replay.
   const std::size_t n = cycles.size();
@@ -389,8 +407,10 @@ int main(int argc, char** argv) {
   }
   {
     const topology::DistanceCache::SearchCounts& sc = inc->tourDistanceCache().searchCounts();
-    std::printf("tour distance searches over the replay: %zu run, %zu answered by a kept search (%.1f %%)\n", sc.searched,
-                sc.reused, 100.0 * static_cast<double>(sc.reused) / std::max<double>(1, static_cast<double>(sc.searched + sc.reused)));
+    std::printf(
+        "tour distance searches over the replay: %zu run, %zu answered by a kept search (%.1f %%)\n", sc.searched,
+        sc.reused,
+        100.0 * static_cast<double>(sc.reused) / std::max<double>(1, static_cast<double>(sc.searched + sc.reused)));
   }
   const std::size_t explored_free = free_cells;
   const std::size_t known = m.size() - m.count(CellState::Unknown);
@@ -441,21 +461,25 @@ int main(int argc, char** argv) {
   std::printf("| incremental gvdtg | %.3f | %.3f | %.3f |\n", inc_s.median, inc_s.p95, inc_s.max);
   std::printf("| full recomputation | %.3f | %.3f | %.3f |\n", full_s.median, full_s.p95, full_s.max);
   std::printf("| explore-lite BFS | %.3f | %.3f | %.3f |\n\n", bfs_s.median, bfs_s.p95, bfs_s.max);
-  std::printf("ratio full / incremental: median %.1f (min over samples of the per-cycle ratio: see csv)\n", r_full.median);
+  std::printf("ratio full / incremental: median %.1f (min over samples of the per-cycle ratio: see csv)\n",
+              r_full.median);
   std::printf("ratio BFS / incremental:  median %.1f\n", r_bfs.median);
   const double held = static_cast<double>(heap1) - static_cast<double>(heap0);
-  std::printf("planner heap at the end: %.1f MB = %.1f B per explored free cell (%zu free, %zu known of %zu cells), %.1f B per map cell\n",
-              held / 1e6, held / std::max<double>(1, static_cast<double>(explored_free)), explored_free, known, m.size(),
-              held / static_cast<double>(m.size()));
+  std::printf(
+      "planner heap at the end: %.1f MB = %.1f B per explored free cell (%zu free, %zu known of %zu cells), %.1f B per "
+      "map cell\n",
+      held / 1e6, held / std::max<double>(1, static_cast<double>(explored_free)), explored_free, known, m.size(),
+      held / static_cast<double>(m.size()));
   if (!csv.empty()) {
     std::ofstream out(csv);
-    out << "cycle,t_s,explored_m2,gvd_nodes,diff_ms,denoise_ms,gvd_ms,connectivity_ms,clustering_ms,graph_ms,frontier_ms,"
+    out << "cycle,t_s,explored_m2,gvd_nodes,diff_ms,denoise_ms,gvd_ms,connectivity_ms,clustering_ms,graph_ms,frontier_"
+           "ms,"
            "selection_ms,plan_ms,full_ms,bfs_ms,candidates,proposals\n";
     for (std::size_t i = 0; i < n; ++i) {
       const Row& r = rows[i];
       out << i << ',' << cycles[i].t_s << ',' << r.explored_m2 << ',' << r.gvd_nodes << ',' << r.inc.diff_ms << ','
-          << r.inc.denoise_ms << ',' << r.inc.gvd_ms << ',' << r.inc.connectivity_ms << ',' << r.inc.clustering_ms << ','
-          << r.inc.graph_ms << ',' << r.inc.frontier_ms << ',' << r.inc.selection_ms << ',' << r.inc_ms << ','
+          << r.inc.denoise_ms << ',' << r.inc.gvd_ms << ',' << r.inc.connectivity_ms << ',' << r.inc.clustering_ms
+          << ',' << r.inc.graph_ms << ',' << r.inc.frontier_ms << ',' << r.inc.selection_ms << ',' << r.inc_ms << ','
           << r.full_ms << ',' << r.bfs_ms << ',' << r.candidates << ',' << r.proposals << '\n';
     }
   }
@@ -463,7 +487,8 @@ int main(int argc, char** argv) {
     plot(rows, map.name + ": planning cycle against explored area (" + std::to_string(n) + " cycles)", plot_path);
   }
   if (!stage_plot_path.empty()) {
-    plotStages(rows, map.name + ": where the cycle goes as the map grows (" + std::to_string(n) + " cycles)", stage_plot_path);
+    plotStages(rows, map.name + ": where the cycle goes as the map grows (" + std::to_string(n) + " cycles)",
+               stage_plot_path);
   }
   return 0;
 }

@@ -73,7 +73,8 @@ std::vector<double> clearance(const OccupancyGrid& g) {
   cv::distanceTransform(free, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   std::vector<double> out(g.size());
   for (int y = 0; y < g.height(); ++y) {
-    for (int x = 0; x < g.width(); ++x) out[g.index(x, y)] = std::max(0.0, (dist.at<float>(y, x) - 0.5) * g.resolution());
+    for (int x = 0; x < g.width(); ++x)
+      out[g.index(x, y)] = std::max(0.0, (dist.at<float>(y, x) - 0.5) * g.resolution());
   }
   return out;
 }
@@ -134,14 +135,18 @@ void BM_NeighbourSearch(benchmark::State& state) {
     found += out.size();
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["queries/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["queries/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["neighbours"] = static_cast<double>(found) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_NeighbourSearch)
     ->ArgNames({"linear", "nodes"})
-    ->Args({0, 1000})->Args({1, 1000})       // 1k nodes
-    ->Args({0, 10000})->Args({1, 10000})     // 10k nodes
-    ->Args({0, 100000})->Args({1, 100000});  // 100k nodes
+    ->Args({0, 1000})
+    ->Args({1, 1000})  // 1k nodes
+    ->Args({0, 10000})
+    ->Args({1, 10000})  // 10k nodes
+    ->Args({0, 100000})
+    ->Args({1, 100000});  // 100k nodes
 
 // Full constrained clustering of n random free-cell nodes in the S4-like world, KD vs linear.
 void BM_MeanShiftCompute(benchmark::State& state) {
@@ -179,8 +184,10 @@ void BM_MeanShiftCompute(benchmark::State& state) {
 }
 BENCHMARK(BM_MeanShiftCompute)
     ->ArgNames({"linear", "nodes"})
-    ->Args({0, 500})->Args({1, 500})
-    ->Args({0, 1000})->Args({1, 1000})
+    ->Args({0, 500})
+    ->Args({1, 500})
+    ->Args({0, 1000})
+    ->Args({1, 1000})
     ->Unit(benchmark::kMillisecond);
 
 // The robot's stops: a serpentine through the four rows of rooms.

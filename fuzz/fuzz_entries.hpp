@@ -52,11 +52,13 @@ inline bool fuzzMapLoader(const std::uint8_t* data, std::size_t size) {
   const std::string_view in(reinterpret_cast<const char*>(data), size);
   const std::size_t cut = in.find(kImageMarker);
   const std::string_view yaml = in.substr(0, cut);
-  const std::string_view image = cut == std::string_view::npos ? std::string_view{} : in.substr(cut + kImageMarker.size());
+  const std::string_view image =
+      cut == std::string_view::npos ? std::string_view{} : in.substr(cut + kImageMarker.size());
   const auto dir = scratchDir();
   const auto yaml_path = dir / "map.yaml";
   {
-    std::ofstream(yaml_path, std::ios::binary | std::ios::trunc).write(yaml.data(), static_cast<std::streamsize>(yaml.size()));
+    std::ofstream(yaml_path, std::ios::binary | std::ios::trunc)
+        .write(yaml.data(), static_cast<std::streamsize>(yaml.size()));
     std::ofstream(dir / kImageName, std::ios::binary | std::ios::trunc)
         .write(image.data(), static_cast<std::streamsize>(image.size()));
   }
@@ -93,9 +95,12 @@ class ByteReader {
 
 inline CellState cellFromBits(unsigned b) {
   switch (b & 3U) {
-    case 0: return CellState::Unknown;
-    case 3: return CellState::Occupied;
-    default: return CellState::Free;
+    case 0:
+      return CellState::Unknown;
+    case 3:
+      return CellState::Occupied;
+    default:
+      return CellState::Free;
   }
 }
 

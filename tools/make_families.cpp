@@ -64,18 +64,24 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw gvdtg::InvalidParamsError(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--out") o.out = value();
-    else if (a == "--preview") o.preview = value();
-    else if (a == "--families") o.families = split(value());
-    else if (a == "--seeds") o.seeds = parseSeeds(value());
+    if (a == "--out")
+      o.out = value();
+    else if (a == "--preview")
+      o.preview = value();
+    else if (a == "--families")
+      o.families = split(value());
+    else if (a == "--seeds")
+      o.seeds = parseSeeds(value());
     else if (a == "--variants") {
       const std::string v = value();
       o.variants.clear();
-      if (v == "all") o.variants = ex::allVariants();
+      if (v == "all")
+        o.variants = ex::allVariants();
       else
         for (const std::string& n : split(v)) o.variants.push_back(ex::parseVariant(n));
     } else if (a == "--help" || a == "-h") {
-      std::cout << "usage: make_families --out DIR [--families a,b] [--seeds 1-3] [--variants clean,slam|all] [--preview PNG]\n"
+      std::cout << "usage: make_families --out DIR [--families a,b] [--seeds 1-3] [--variants clean,slam|all] "
+                   "[--preview PNG]\n"
                    "families: ";
       for (const std::string& f : ex::familyNames()) std::cout << f << " ";
       std::cout << "\nvariants: clean speckle ragged pillars leaks narrow-doors slam\n";
@@ -98,7 +104,9 @@ cv::Mat tile(const ex::GeneratedMap& m, int px) {
       const std::uint8_t v = g(x, y) == gvdtg::CellState::Free ? 255 : 40;
       img.at<cv::Vec3b>(g.height() - 1 - y, x) = cv::Vec3b(v, v, v);
     }
-  const auto pix = [&](gvdtg::Point2 p) { return cv::Point(static_cast<int>(p.x / g.resolution()), g.height() - 1 - static_cast<int>(p.y / g.resolution())); };
+  const auto pix = [&](gvdtg::Point2 p) {
+    return cv::Point(static_cast<int>(p.x / g.resolution()), g.height() - 1 - static_cast<int>(p.y / g.resolution()));
+  };
   for (const auto& d : m.doors) cv::line(img, pix(d.a), pix(d.b), cv::Scalar(0, 170, 0), 5);
   for (const auto& r : m.rooms) cv::circle(img, pix(r.centre), 6, cv::Scalar(220, 120, 0), cv::FILLED);
   cv::circle(img, pix(m.start.position()), 12, cv::Scalar(0, 0, 230), cv::FILLED);
@@ -118,7 +126,8 @@ void writePreview(const std::vector<ex::GeneratedMap>& maps, int columns, const 
     const cv::Mat t = tile(maps[k], px);
     t.copyTo(img(cv::Rect(ox, oy, t.cols, t.rows)));
     std::ostringstream label;
-    label << maps[k].name << " " << std::lround(maps[k].grid.width() * 0.05) << "x" << std::lround(maps[k].grid.height() * 0.05) << "m";
+    label << maps[k].name << " " << std::lround(maps[k].grid.width() * 0.05) << "x"
+          << std::lround(maps[k].grid.height() * 0.05) << "m";
     cv::putText(img, label.str(), {ox, oy - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   if (!cv::imwrite(path, img)) throw gvdtg::IoError("cannot write " + path);
@@ -144,14 +153,15 @@ int main(int argc, char** argv) {
           for (const std::string& b : bad) std::cerr << "make_families: " << b << "\n";
           if (!bad.empty()) return 1;
           ex::saveGeneratedMap(m, o.out);
-          std::cout << m.name << ": " << m.grid.width() << "x" << m.grid.height() << " cells, free " << std::lround(m.free_area_m2)
-                    << " m^2, " << m.rooms.size() << " rooms, " << m.doors.size() << " doors, limit " << m.time_limit_s
-                    << " s, hash " << ex::contentHash(m.grid) << "\n";
+          std::cout << m.name << ": " << m.grid.width() << "x" << m.grid.height() << " cells, free "
+                    << std::lround(m.free_area_m2) << " m^2, " << m.rooms.size() << " rooms, " << m.doors.size()
+                    << " doors, limit " << m.time_limit_s << " s, hash " << ex::contentHash(m.grid) << "\n";
           written.push_back(m);
         }
       }
     if (!o.preview.empty()) {
-      const int columns = o.variants.size() > 1 ? static_cast<int>(o.variants.size()) : static_cast<int>(o.seeds.size()) * 3;
+      const int columns =
+          o.variants.size() > 1 ? static_cast<int>(o.variants.size()) : static_cast<int>(o.seeds.size()) * 3;
       writePreview(written, columns, o.preview);
     }
     return 0;

@@ -29,15 +29,17 @@
 
 namespace {
 
-constexpr int kSize = 400;           // cells per side
-constexpr double kRes = 0.05;        // m/cell
-constexpr double kBorderM = 0.20;    // outer wall thickness [m]
-constexpr double kWallM = 0.15;      // inner wall thickness [m]
-constexpr double kReachRadiusM = 0.25;  // disk that must reach every free region (passages >= 0.55 m)
+constexpr int kSize = 400;                // cells per side
+constexpr double kRes = 0.05;             // m/cell
+constexpr double kBorderM = 0.20;         // outer wall thickness [m]
+constexpr double kWallM = 0.15;           // inner wall thickness [m]
+constexpr double kReachRadiusM = 0.25;    // disk that must reach every free region (passages >= 0.55 m)
 constexpr double kStartClearanceM = 0.6;  // wanted clearance at the start (>= 0.5 m required)
-constexpr int kMaxUnreachedBlob = 40;  // free cells the reach disk may miss per corner blob
+constexpr int kMaxUnreachedBlob = 40;     // free cells the reach disk may miss per corner blob
 
-int toCell(double m) { return static_cast<int>(std::lround(m / kRes)); }
+int toCell(double m) {
+  return static_cast<int>(std::lround(m / kRes));
+}
 
 // A map under construction: 1 = occupied, 0 = free. Row 0 is the bottom (y up).
 class Canvas {
@@ -45,8 +47,12 @@ class Canvas {
   Canvas() : Canvas(kSize) {}
   explicit Canvas(int size) : n_(size), occ_(static_cast<std::size_t>(size) * static_cast<std::size_t>(size), 0) {}
   int size() const { return n_; }
-  std::uint8_t& at(int x, int y) { return occ_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)]; }
-  std::uint8_t at(int x, int y) const { return occ_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)]; }
+  std::uint8_t& at(int x, int y) {
+    return occ_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)];
+  }
+  std::uint8_t at(int x, int y) const {
+    return occ_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)];
+  }
   bool occupied(int x, int y) const { return x < 0 || y < 0 || x >= n_ || y >= n_ || at(x, y) != 0; }
 
   // Fills the cells of [x0, x1) x [y0, y1) metres (rounded to the grid) with `v`.
@@ -102,7 +108,7 @@ struct MapSpec {
   double start_hint_x = 0, start_hint_y = 0, start_yaw = 0;
   int time_limit_s = 0;
   Canvas canvas;
-  int obstacles = 0;  // randomly placed clutter (S4, O1)
+  int obstacles = 0;               // randomly placed clutter (S4, O1)
   std::string image_ext = ".pgm";  // O1 is stored as PNG: 4 MB as PGM, a few tens of kB compressed
 };
 
@@ -114,14 +120,14 @@ MapSpec makeS1() {
   MapSpec m{"S1", "a few obstacles in an open 20 m x 20 m room", 1.5, 1.5, 0.0, 500, {}};
   Canvas& c = m.canvas;
   c.border();
-  c.rect(3.5, 4.0, 5.5, 7.0);            // box
-  c.disk(10.0, 6.5, 1.0);                // round pillar
-  c.rect(14.0, 2.5, 17.0, 4.0);          // low bench
-  c.rect(8.0, 12.0, 12.5, 13.0);         // long bar
-  c.rect(3.0, 14.0, 4.0, 18.0);          // L-shape, vertical leg
-  c.rect(3.0, 14.0, 7.0, 15.0);          //          horizontal leg
-  c.disk(15.5, 9.5, 1.3);                // large round obstacle
-  c.rect(15.0, 15.0, 17.5, 17.5);        // box near the far corner
+  c.rect(3.5, 4.0, 5.5, 7.0);      // box
+  c.disk(10.0, 6.5, 1.0);          // round pillar
+  c.rect(14.0, 2.5, 17.0, 4.0);    // low bench
+  c.rect(8.0, 12.0, 12.5, 13.0);   // long bar
+  c.rect(3.0, 14.0, 4.0, 18.0);    // L-shape, vertical leg
+  c.rect(3.0, 14.0, 7.0, 15.0);    //          horizontal leg
+  c.disk(15.5, 9.5, 1.3);          // large round obstacle
+  c.rect(15.0, 15.0, 17.5, 17.5);  // box near the far corner
   return m;
 }
 
@@ -159,7 +165,8 @@ MapSpec makeS2() {
 // two passages at opposite ends ("bidirectional passage"), so leaving one half unfinished costs a
 // long return. Each half has its own structure.
 MapSpec makeS3() {
-  MapSpec m{"S3", "a partition wall with two passages at opposite ends joining two halves", 10.0, 2.0, M_PI / 2, 600, {}};
+  MapSpec m{"S3", "a partition wall with two passages at opposite ends joining two halves", 10.0, 2.0, M_PI / 2, 600,
+            {}};
   Canvas& c = m.canvas;
   c.border();
   // The partition at y = 10 (thicker: 0.25 m), passages 0.8 m near both ends.
@@ -253,16 +260,20 @@ MapSpec makeS4() {
       const W w = vwall[static_cast<std::size_t>(vIdx(i, j))];
       if (w == W::Open) continue;
       const double x = (i + 1) * kRoomM, y0 = j * kRoomM, y1 = (j + 1) * kRoomM;
-      if (w == W::Door) c.wallV(x, y0 - kWallM / 2, y1 + kWallM / 2, {doorSpan(y0)});
-      else c.wallV(x, y0 - kWallM / 2, y1 + kWallM / 2);
+      if (w == W::Door)
+        c.wallV(x, y0 - kWallM / 2, y1 + kWallM / 2, {doorSpan(y0)});
+      else
+        c.wallV(x, y0 - kWallM / 2, y1 + kWallM / 2);
     }
   for (int j = 0; j < kRooms - 1; ++j)
     for (int i = 0; i < kRooms; ++i) {
       const W w = hwall[static_cast<std::size_t>(hIdx(i, j))];
       if (w == W::Open) continue;
       const double y = (j + 1) * kRoomM, x0 = i * kRoomM, x1 = (i + 1) * kRoomM;
-      if (w == W::Door) c.wallH(y, x0 - kWallM / 2, x1 + kWallM / 2, {doorSpan(x0)});
-      else c.wallH(y, x0 - kWallM / 2, x1 + kWallM / 2);
+      if (w == W::Door)
+        c.wallH(y, x0 - kWallM / 2, x1 + kWallM / 2, {doorSpan(x0)});
+      else
+        c.wallH(y, x0 - kWallM / 2, x1 + kWallM / 2);
     }
   // Wall stubs: in about half of the rooms a partial wall 1.5-2.5 m long juts from the middle of a
   // solid side (the border counts), making alcoves and dead ends.
@@ -300,8 +311,10 @@ MapSpec makeS4() {
     if (x < 4.0 && y < 4.0) continue;  // open space around the start
     const int cx0 = toCell(x), cy0 = toCell(y), cx1 = toCell(x + w), cy1 = toCell(y + h);
     if (!fits(cx0, cy0, cx1, cy1)) continue;
-    if (round) c.disk(x + w / 2, y + w / 2, w / 2);
-    else c.rect(x, y, x + w, y + h);
+    if (round)
+      c.disk(x + w / 2, y + w / 2, w / 2);
+    else
+      c.rect(x, y, x + w, y + h);
     ++m.obstacles;
   }
   return m;
@@ -327,8 +340,10 @@ int clutter(Canvas& c, std::mt19937& rng, double x0, double y0, double x1, doubl
     const double x = uniformReal(rng, x0, x1 - w);
     const double y = uniformReal(rng, y0, y1 - h);
     if (!fits(toCell(x), toCell(y), toCell(x + w), toCell(y + h))) continue;
-    if (round) c.disk(x + w / 2, y + w / 2, w / 2);
-    else c.rect(x, y, x + w, y + h);
+    if (round)
+      c.disk(x + w / 2, y + w / 2, w / 2);
+    else
+      c.rect(x, y, x + w, y + h);
     ++placed;
   }
   return placed;
@@ -342,8 +357,15 @@ int clutter(Canvas& c, std::mt19937& rng, double x0, double y0, double x1, doubl
 // the vertical corridor they touch, so every room is reachable. Rooms are cluttered like S4.
 MapSpec makeO1() {
   constexpr int kCells = 2000;
-  MapSpec m{"O1", "a 100 m x 100 m office floor: 4 corridors, 3 x 3 blocks of rooms and an open-plan hall",
-            33.3, 33.3, 0.0, 20000, Canvas(kCells), 0, ".png"};
+  MapSpec m{"O1",
+            "a 100 m x 100 m office floor: 4 corridors, 3 x 3 blocks of rooms and an open-plan hall",
+            33.3,
+            33.3,
+            0.0,
+            20000,
+            Canvas(kCells),
+            0,
+            ".png"};
   Canvas& c = m.canvas;
   c.border();
   std::mt19937 rng(20261213u);
@@ -355,7 +377,8 @@ MapSpec makeO1() {
   auto blockHi = [&](int b) { return b == 2 ? kSide - kBorderM : lines[b] - kCorridorM / 2; };
   auto door = [&](double lo, double hi) {
     const double width = 0.8 + 0.1 * uniformInt(rng, 0, 4);  // 0.8 .. 1.2 m
-    const double a = lo + 0.6 + 0.05 * uniformInt(rng, 0, std::max(0, static_cast<int>((hi - lo - 1.2 - width) / 0.05)));
+    const double a =
+        lo + 0.6 + 0.05 * uniformInt(rng, 0, std::max(0, static_cast<int>((hi - lo - 1.2 - width) / 0.05)));
     return std::pair<double, double>{a, a + width};
   };
   for (int bj = 0; bj < 3; ++bj)
@@ -535,7 +558,8 @@ Finished finish(MapSpec& m) {
   fixDiagonals(c);
   // Checks.
   for (int i = 0; i < c.size(); ++i)
-    if (!c.at(i, 0) || !c.at(i, c.size() - 1) || !c.at(0, i) || !c.at(c.size() - 1, i)) fail(m.name, "border not closed");
+    if (!c.at(i, 0) || !c.at(i, c.size() - 1) || !c.at(0, i) || !c.at(c.size() - 1, i))
+      fail(m.name, "border not closed");
   label = freeComponents(c, &n);
   if (n != 1) fail(m.name, "free space is not one 4-connected component");
   for (int y = 1; y + 1 < c.size(); ++y)
@@ -556,14 +580,16 @@ Finished finish(MapSpec& m) {
     }
   // Unreached free cells must form only small blobs (corners a disk cannot fill).
   Canvas unreached(c.size());  // 0 = free and unreached (component search treats 0 as free)
-  for (std::size_t i = 0; i < c.data().size(); ++i) unreached.data()[i] = (c.data()[i] == 0 && !reached.data()[i]) ? 0 : 1;
+  for (std::size_t i = 0; i < c.data().size(); ++i)
+    unreached.data()[i] = (c.data()[i] == 0 && !reached.data()[i]) ? 0 : 1;
   int nu = 0;
   const auto ul = freeComponents(unreached, &nu);
   std::vector<int> sizes(static_cast<std::size_t>(nu), 0);
   for (int l : ul)
     if (l >= 0) ++sizes[static_cast<std::size_t>(l)], ++f.unreached_cells;
   for (int s : sizes)
-    if (s > kMaxUnreachedBlob) fail(m.name, "a free region of " + std::to_string(s) + " cells is not reachable by the 0.25 m disk");
+    if (s > kMaxUnreachedBlob)
+      fail(m.name, "a free region of " + std::to_string(s) + " cells is not reachable by the 0.25 m disk");
   f.start_x = (sx + 0.5) * kRes;
   f.start_y = (sy + 0.5) * kRes;
   f.start_clearance = clearance(c, sx, sy, 40);
@@ -663,8 +689,10 @@ int main(int argc, char** argv) {
   std::string out_dir, preview;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
-    else if (a == "--preview" && i + 1 < argc) preview = argv[++i];
+    if (a == "--out" && i + 1 < argc)
+      out_dir = argv[++i];
+    else if (a == "--preview" && i + 1 < argc)
+      preview = argv[++i];
     else if (a == "--help" || a == "-h") {
       std::cout << "usage: make_maps --out DIR [--preview PNG]\n"
                    "Writes S1..S4 (.yaml + .pgm) and the 100 m office floor O1 (.yaml + .png) into DIR;\n"
@@ -688,8 +716,10 @@ int main(int argc, char** argv) {
   std::vector<Finished> fin;
   for (auto& m : maps) {
     fin.push_back(finish(m));
-    if (m.image_ext == ".png") writePng(m.canvas, out_dir + "/" + m.name + ".png");
-    else writeFile(out_dir + "/" + m.name + ".pgm", pgmBytes(m.canvas));
+    if (m.image_ext == ".png")
+      writePng(m.canvas, out_dir + "/" + m.name + ".png");
+    else
+      writeFile(out_dir + "/" + m.name + ".pgm", pgmBytes(m.canvas));
     writeFile(out_dir + "/" + m.name + ".yaml", yamlText(m, fin.back()));
     std::cout << m.name << ": start (" << fin.back().start_x << ", " << fin.back().start_y << "), clearance "
               << fin.back().start_clearance << " m, free " << fin.back().free_area_m2 << " m^2, "

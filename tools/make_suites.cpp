@@ -82,21 +82,26 @@ SuiteFile makeSuite(const std::string& name, const fs::path& root) {
     return s;
   }
   if (name == "standard") {
-    SuiteFile s = suite("standard", "every family with five layouts, each with one SLAM-style variant, and the real "
-                                    "maps up to 2000 m^2; three seeds", "1-3");
+    SuiteFile s = suite("standard",
+                        "every family with five layouts, each with one SLAM-style variant, and the real "
+                        "maps up to 2000 m^2; three seeds",
+                        "1-3");
     for (const std::string& f : families) {
-      for (std::uint64_t k = 1; k <= kStandardVariants.size(); ++k) s.maps.push_back(generated(f, k, kStandardVariants[k - 1]));
+      for (std::uint64_t k = 1; k <= kStandardVariants.size(); ++k)
+        s.maps.push_back(generated(f, k, kStandardVariants[k - 1]));
     }
-    for (const char* file : {"maps/S1.yaml", "maps/S2.yaml", "maps/S3.yaml", "maps/S4.yaml", "maps/houseexpo_0a1b29.yaml",
-                             "maps/tuw_cave.yaml", "maps/aws_small_warehouse.yaml", "maps/kth/kth_50052751.yaml",
-                             "maps/kth/kth_50052754.yaml"}) {
+    for (const char* file : {"maps/S1.yaml", "maps/S2.yaml", "maps/S3.yaml", "maps/S4.yaml",
+                             "maps/houseexpo_0a1b29.yaml", "maps/tuw_cave.yaml", "maps/aws_small_warehouse.yaml",
+                             "maps/kth/kth_50052751.yaml", "maps/kth/kth_50052754.yaml"}) {
       s.maps.push_back(fromFile(root, file, true));
     }
     return s;
   }
   if (name == "holdout") {
-    SuiteFile s = suite("holdout", "maps of the same families from generator seeds used for nothing else: accepts "
-                                   "exploration changes, never chooses a default", "1-3");
+    SuiteFile s = suite("holdout",
+                        "maps of the same families from generator seeds used for nothing else: accepts "
+                        "exploration changes, never chooses a default",
+                        "1-3");
     for (const std::string& f : families) {
       s.maps.push_back(generated(f, 1001, "clean"));
       s.maps.push_back(generated(f, 1002, "slam"));
@@ -112,7 +117,8 @@ SuiteFile makeSuite(const std::string& name, const fs::path& root) {
         s.maps.push_back(fromFile(root, "maps/kth/" + entry.path().filename().string(), false));
       }
     }
-    std::sort(s.maps.begin() + 2, s.maps.end(), [](const SuiteMapEntry& a, const SuiteMapEntry& b) { return a.name < b.name; });
+    std::sort(s.maps.begin() + 2, s.maps.end(),
+              [](const SuiteMapEntry& a, const SuiteMapEntry& b) { return a.name < b.name; });
     return s;
   }
   throw gvdtg::InvalidParamsError("unknown suite '" + name + "' (dev, smoke, standard, holdout, large)");

@@ -171,11 +171,11 @@ experiments::BenchProgressCallback progressPrinter(const BenchOptions& o) {
                    p.job->planner.c_str(), static_cast<unsigned long long>(p.job->seed), m.success ? "ok" : "FAIL");
       if (p.done == p.total) std::fputc('\n', stderr);
     } else {
-      std::fprintf(stderr, "[%zu/%zu] %s %s seed %llu: %s coverage %.1f%% time %.1f s distance %.2f m end %s%s (ETA %s)\n",
-                   p.done, p.total, p.job->map.c_str(), p.job->planner.c_str(),
-                   static_cast<unsigned long long>(p.job->seed), m.success ? "success" : "failure", 100.0 * m.coverage,
-                   m.exploration_time_s, m.distance_m, sim::toString(m.end_reason), p.was_resumed ? " (resumed)" : "",
-                   formatDuration(p.eta_s).c_str());
+      std::fprintf(
+          stderr, "[%zu/%zu] %s %s seed %llu: %s coverage %.1f%% time %.1f s distance %.2f m end %s%s (ETA %s)\n",
+          p.done, p.total, p.job->map.c_str(), p.job->planner.c_str(), static_cast<unsigned long long>(p.job->seed),
+          m.success ? "success" : "failure", 100.0 * m.coverage, m.exploration_time_s, m.distance_m,
+          sim::toString(m.end_reason), p.was_resumed ? " (resumed)" : "", formatDuration(p.eta_s).c_str());
     }
     std::fflush(stderr);
   };
@@ -275,7 +275,8 @@ void addBenchCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--seeds", o->seeds, "seed list, e.g. 1-10 or 1,3,5");
   cmd->add_option("--jobs", o->jobs, "worker threads (0 = number of cores)")->capture_default_str();
   cmd->add_option("--config", o->config, "params YAML: planner sections and sim (see gvdtg print-params)");
-  cmd->add_option("--shard", o->shard, "run share i of n (every n-th run starting at i), e.g. 0/2")->capture_default_str();
+  cmd->add_option("--shard", o->shard, "run share i of n (every n-th run starting at i), e.g. 0/2")
+      ->capture_default_str();
   cmd->add_option("--merge", o->merge, "result folders to combine into --out (no runs)")->expected(1, -1);
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_flag("--quiet", o->quiet, "no progress output");

@@ -83,8 +83,8 @@ int runExplore(const ExploreOptions& o) {
   if (show) {
     const double limit = params.episode.time_limit_s;
     progress = [&map, &planner_name, limit](double t, double coverage) {
-      std::fprintf(stderr, "\r%s %s: t = %4.0f / %.0f s, coverage %5.1f %%   ", map.name.c_str(),
-                   planner_name.c_str(), t, limit, 100.0 * coverage);
+      std::fprintf(stderr, "\r%s %s: t = %4.0f / %.0f s, coverage %5.1f %%   ", map.name.c_str(), planner_name.c_str(),
+                   t, limit, 100.0 * coverage);
       std::fflush(stderr);
     };
   }
@@ -129,14 +129,20 @@ void addExploreCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--planner", o->planner, "planner name (default: the first of the registered planners)");
   cmd->add_option("--start", o->start, "start pose x,y,yaw [m,m,rad] (default: the map's 'start' key)");
   cmd->add_option("--seed", o->seed, "random seed of the lidar noise and the planner")->capture_default_str();
-  cmd->add_option("--time-limit", o->time_limit_s, "exploration time limit [s] (default: the map's 'time_limit', else the params file's sim.episode.time_limit_s)");
+  cmd->add_option(
+      "--time-limit", o->time_limit_s,
+      "exploration time limit [s] (default: the map's 'time_limit', else the params file's sim.episode.time_limit_s)");
   cmd->add_option("--coverage-target", o->coverage_target,
-                  "success when this share of the reachable free cells is explored, in (0,1] (default: sim.episode.coverage_target, 0.95)");
-  cmd->add_option("--config", o->config, "params YAML (planner sections and sim; see gvdtg print-params); flags override it");
+                  "success when this share of the reachable free cells is explored, in (0,1] (default: "
+                  "sim.episode.coverage_target, 0.95)");
+  cmd->add_option("--config", o->config,
+                  "params YAML (planner sections and sim; see gvdtg print-params); flags override it");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "no progress display");
-  cmd->add_flag("--return-home", o->return_home, "drive back to the start after exploring (time reported apart; or sim.episode.return_home)");
-  cmd->add_flag("--replay", o->replay, "also write replay.jsonl, every planning cycle for the replay viewer (gvdtg view DIR)");
+  cmd->add_flag("--return-home", o->return_home,
+                "drive back to the start after exploring (time reported apart; or sim.episode.return_home)");
+  cmd->add_flag("--replay", o->replay,
+                "also write replay.jsonl, every planning cycle for the replay viewer (gvdtg view DIR)");
   cmd->callback([o, &selected] { selected = [o] { return runExplore(*o); }; });
 }
 

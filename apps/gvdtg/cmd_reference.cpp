@@ -60,11 +60,12 @@ int runReference(const ReferenceOptions& o) {
   const std::filesystem::path out(o.out);
   io::writeFileAtomic((out / "reference.json").string(), j.dump(2) + "\n");
 
-  std::printf("%s: %zu viewpoints (of %zu candidates), coverage %.4f (target %.2f), tour %.2f m, "
-              "turns %.1f rad, time %.1f s at %.2f m/s and %.2f rad/s [computed in %.1f s] -> %s\n",
-              map.name.c_str(), r.viewpoints.size(), r.candidates, r.coverage, o.params.coverage_target,
-              r.tour_length_m, r.turn_rad, r.tour_time_s, o.params.v_max_mps, o.params.omega_max_radps, secs,
-              (out / "reference.json").string().c_str());
+  std::printf(
+      "%s: %zu viewpoints (of %zu candidates), coverage %.4f (target %.2f), tour %.2f m, "
+      "turns %.1f rad, time %.1f s at %.2f m/s and %.2f rad/s [computed in %.1f s] -> %s\n",
+      map.name.c_str(), r.viewpoints.size(), r.candidates, r.coverage, o.params.coverage_target, r.tour_length_m,
+      r.turn_rad, r.tour_time_s, o.params.v_max_mps, o.params.omega_max_radps, secs,
+      (out / "reference.json").string().c_str());
   std::printf("note: this is a reference (greedy cover + NN/2-opt tour), not a proven optimum\n");
   return 0;
 }
@@ -74,7 +75,8 @@ int runReference(const ReferenceOptions& o) {
 void addReferenceCommand(CLI::App& app, Command& selected) {
   auto o = std::make_shared<ReferenceOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "reference", "Known-map reference tour: viewpoints covering the map and a tour through them (not a proven optimum)");
+      "reference",
+      "Known-map reference tour: viewpoints covering the map and a tour through them (not a proven optimum)");
   cmd->add_option("--map", o->map, "map_server YAML (the whole map is used as known)")->required();
   cmd->add_option("--start", o->start, "start pose x,y,yaw [m, m, rad] (default: the map YAML's start)");
   cmd->add_option("--spacing", o->params.spacing_m, "candidate viewpoint spacing [m]")->capture_default_str();

@@ -71,9 +71,11 @@ int runTopo(const TopoOptions& o) {
 
 void addTopoCommand(CLI::App& app, Command& selected) {
   auto o = std::make_shared<TopoOptions>();
-  CLI::App* cmd = app.add_subcommand("topo", "Run the GVD-TG stages on a static map; write graph.json and topology.png");
+  CLI::App* cmd =
+      app.add_subcommand("topo", "Run the GVD-TG stages on a static map; write graph.json and topology.png");
   cmd->add_option("--map", o->map, "map_server YAML (all known, or with unknown cells as in the file)")->required();
-  cmd->add_option("--robot", o->robot, "robot position x,y [m] placing the dense window (default: the map's start, else its centre)");
+  cmd->add_option("--robot", o->robot,
+                  "robot position x,y [m] placing the dense window (default: the map's start, else its centre)");
   cmd->add_option("--config", o->config, "params YAML (see gvdtg print-params)");
   cmd->add_option("--seed", o->seed, "seed of the GVD sampling order")->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
@@ -81,7 +83,8 @@ void addTopoCommand(CLI::App& app, Command& selected) {
 }
 
 void addPrintParamsCommand(CLI::App& app, Command& selected) {
-  CLI::App* cmd = app.add_subcommand("print-params", "Print the params file with every default (the content of config/gvdtg.yaml)");
+  CLI::App* cmd =
+      app.add_subcommand("print-params", "Print the params file with every default (the content of config/gvdtg.yaml)");
   cmd->callback([&selected] {
     selected = [] {
       const std::string text = io::dumpParams();

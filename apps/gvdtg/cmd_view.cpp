@@ -108,7 +108,8 @@ void respond(int fd, int code, const char* status, const char* type, const std::
 
 class Server {
  public:
-  Server(fs::path replay_dir, fs::path viewer_dir) : replay_dir_(std::move(replay_dir)), viewer_dir_(std::move(viewer_dir)) {
+  Server(fs::path replay_dir, fs::path viewer_dir)
+      : replay_dir_(std::move(replay_dir)), viewer_dir_(std::move(viewer_dir)) {
     // The URL path → file served. The set is fixed: nothing outside it is reachable.
     for (const auto& e : fs::directory_iterator(viewer_dir_)) {
       if (e.is_regular_file()) routes_["/" + e.path().filename().string()] = e.path();
@@ -182,8 +183,10 @@ int runView(const ViewOptions& o) {
   if (!fs::is_regular_file(dir / "replay.jsonl", ec)) {
     throw IoError("'" + o.dir + "' holds no replay.jsonl: write one with gvdtg explore --replay --out " + o.dir);
   }
-  if (o.max_requests < 0) throw InvalidParamsError("--max-requests " + std::to_string(o.max_requests) + " must be >= 0");
-  if (o.port < 0 || o.port > 65535) throw InvalidParamsError("--port " + std::to_string(o.port) + " must be in [0, 65535]");
+  if (o.max_requests < 0)
+    throw InvalidParamsError("--max-requests " + std::to_string(o.max_requests) + " must be >= 0");
+  if (o.port < 0 || o.port > 65535)
+    throw InvalidParamsError("--port " + std::to_string(o.port) + " must be in [0, 65535]");
   const Server server(dir, findViewerDir(o.viewer_dir));
 
   const Socket listener(::socket(AF_INET, SOCK_STREAM, 0));
@@ -221,11 +224,13 @@ int runView(const ViewOptions& o) {
 void addViewCommand(CLI::App& app, Command& selected) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "view", "Serve DIR/replay.jsonl (from gvdtg explore --replay) and the replay viewer on 127.0.0.1; prints the URL");
+      "view",
+      "Serve DIR/replay.jsonl (from gvdtg explore --replay) and the replay viewer on 127.0.0.1; prints the URL");
   cmd->add_option("dir", o->dir, "folder holding replay.jsonl")->required();
   cmd->add_option("--port", o->port, "TCP port on 127.0.0.1 (0: a free port)")->capture_default_str();
-  cmd->add_option("--viewer-dir", o->viewer_dir,
-                  "folder of the viewer's files (default: $GVDTG_VIEWER_DIR, <prefix>/share/gvdtg/viewer, then the source tree)");
+  cmd->add_option(
+      "--viewer-dir", o->viewer_dir,
+      "folder of the viewer's files (default: $GVDTG_VIEWER_DIR, <prefix>/share/gvdtg/viewer, then the source tree)");
   cmd->add_option("--max-requests", o->max_requests, "stop after this many requests (0: never; for scripts)")
       ->capture_default_str();
   cmd->callback([o, &selected] { selected = [o] { return runView(*o); }; });

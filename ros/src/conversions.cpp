@@ -83,20 +83,19 @@ OccupancyGrid fromMessage(const nav_msgs::OccupancyGrid& msg, const GridConversi
   return grid;
 }
 
-void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params,
-                 OccupancyGrid& grid) {
+void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params, OccupancyGrid& grid) {
   const std::size_t expected = static_cast<std::size_t>(update.width) * update.height;
   if (update.data.size() != expected) {
-    throw InvalidMapError("applyUpdate(): update data has " + std::to_string(update.data.size()) +
-                          " cells, expected " + std::to_string(update.width) + "x" +
-                          std::to_string(update.height) + " = " + std::to_string(expected));
+    throw InvalidMapError("applyUpdate(): update data has " + std::to_string(update.data.size()) + " cells, expected " +
+                          std::to_string(update.width) + "x" + std::to_string(update.height) + " = " +
+                          std::to_string(expected));
   }
   const long long x1 = static_cast<long long>(update.x) + update.width;
   const long long y1 = static_cast<long long>(update.y) + update.height;
   if (update.x < 0 || update.y < 0 || x1 > grid.width() || y1 > grid.height()) {
     std::ostringstream os;
-    os << "applyUpdate(): patch [" << update.x << ", " << x1 << ") x [" << update.y << ", " << y1
-       << ") leaves the " << grid.width() << "x" << grid.height() << " map";
+    os << "applyUpdate(): patch [" << update.x << ", " << x1 << ") x [" << update.y << ", " << y1 << ") leaves the "
+       << grid.width() << "x" << grid.height() << " map";
     throw InvalidMapError(os.str());
   }
   for (unsigned r = 0; r < update.height; ++r) {
@@ -138,7 +137,8 @@ nav_msgs::Path toPath(const std::vector<Point2>& path, const std::string& frame,
   return msg;
 }
 
-geometry_msgs::PoseArray toPoseArray(const std::vector<Point2>& points, const std::string& frame, const ros::Time& stamp) {
+geometry_msgs::PoseArray toPoseArray(const std::vector<Point2>& points, const std::string& frame,
+                                     const ros::Time& stamp) {
   geometry_msgs::PoseArray msg;
   msg.header.frame_id = frame;
   msg.header.stamp = stamp;
@@ -243,8 +243,10 @@ visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::s
       std::ostringstream os;
       os.precision(3);
       os << "C=" << c.total;
-      if (c.direct) os << " direct d_t=" << c.d_t;
-      else os << " t=" << c.t << " n=" << c.n << " d_e=" << c.d_e;
+      if (c.direct)
+        os << " direct d_t=" << c.d_t;
+      else
+        os << " t=" << c.t << " n=" << c.n << " d_e=" << c.d_e;
       os << " theta=" << c.theta_t;
       m.text = os.str();
       m.pose.position = pointOf(c.target, 0.5);

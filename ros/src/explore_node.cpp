@@ -17,8 +17,7 @@ namespace {
 template <typename T>
 void read(const ros::NodeHandle& nh, const std::string& name, T& value, const char* type) {
   if (!nh.hasParam(name)) return;
-  if (!nh.getParam(name, value))
-    throw InvalidParamsError("~" + name + " has the wrong type; expected " + type);
+  if (!nh.getParam(name, value)) throw InvalidParamsError("~" + name + " has the wrong type; expected " + type);
 }
 
 std::string num(double v) {
@@ -27,16 +26,29 @@ std::string num(double v) {
   return os.str();
 }
 
-const std::set<std::string> kKnownParams = {
-    "planner", "params_file", "seed", "robot_radius", "global_frame", "robot_base_frame",
-    "transform_tolerance", "planner_frequency", "progress_timeout", "visualize", "goal_topic",
-    "planner_only", "return_home", "progress_distance", "occupied_threshold", "free_threshold"};
+const std::set<std::string> kKnownParams = {"planner",
+                                            "params_file",
+                                            "seed",
+                                            "robot_radius",
+                                            "global_frame",
+                                            "robot_base_frame",
+                                            "transform_tolerance",
+                                            "planner_frequency",
+                                            "progress_timeout",
+                                            "visualize",
+                                            "goal_topic",
+                                            "planner_only",
+                                            "return_home",
+                                            "progress_distance",
+                                            "occupied_threshold",
+                                            "free_threshold"};
 
 }  // namespace
 
 void NodeParams::validate() const {
   auto positive = [](const char* name, double v) {
-    if (!std::isfinite(v) || v <= 0.0) throw InvalidParamsError(std::string("~") + name + " = " + num(v) + "; must be > 0");
+    if (!std::isfinite(v) || v <= 0.0)
+      throw InvalidParamsError(std::string("~") + name + " = " + num(v) + "; must be > 0");
   };
   if (planner.empty()) throw InvalidParamsError("~planner is empty; give a planner name (e.g. gvdtg)");
   if (seed < 0) throw InvalidParamsError("~seed = " + std::to_string(seed) + "; must be >= 0");
@@ -112,8 +124,8 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   resume_sub_ = nh_.subscribe("gvdtg/resume", 1, &ExploreNode::onResume, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / params_.planner_frequency), &ExploreNode::tick, this);
   publishStatus("waiting: no map yet");
-  ROS_INFO("gvdtg_explore: planner '%s', %s -> %s, %.2f Hz%s", params_.planner.c_str(),
-           params_.global_frame.c_str(), params_.robot_base_frame.c_str(), params_.planner_frequency,
+  ROS_INFO("gvdtg_explore: planner '%s', %s -> %s, %.2f Hz%s", params_.planner.c_str(), params_.global_frame.c_str(),
+           params_.robot_base_frame.c_str(), params_.planner_frequency,
            params_.planner_only ? ", planner-only mode" : "");
 }
 
@@ -128,10 +140,11 @@ void ExploreNode::publishStatus(const std::string& text) {
 
 void ExploreNode::installMap(OccupancyGrid map) {
   if (needsReanchor(map_, map)) {
-    ROS_INFO("gvdtg_explore: map geometry changed (%dx%d @ %.3f m, origin %.2f,%.2f -> %dx%d @ %.3f m, "
-             "origin %.2f,%.2f); re-anchoring the planner",
-             map_.width(), map_.height(), map_.resolution(), map_.origin().x, map_.origin().y, map.width(),
-             map.height(), map.resolution(), map.origin().x, map.origin().y);
+    ROS_INFO(
+        "gvdtg_explore: map geometry changed (%dx%d @ %.3f m, origin %.2f,%.2f -> %dx%d @ %.3f m, "
+        "origin %.2f,%.2f); re-anchoring the planner",
+        map_.width(), map_.height(), map_.resolution(), map_.origin().x, map_.origin().y, map.width(), map.height(),
+        map.resolution(), map.origin().x, map.origin().y);
     planner_.reset();  // re-created on the next tick, anchored to the new geometry
     last_goal_.reset();
   }

@@ -21,21 +21,21 @@ namespace gvdtg::ros1 {
 
 /// Node parameters (private namespace ~). Names follow explore_lite where it has an equivalent.
 struct NodeParams {
-  std::string planner = "gvdtg";                 ///< planner name for makePlanner()
-  std::string params_file;                       ///< library YAML params file ("" = defaults)
-  int seed = 1;                                  ///< seed of every random choice, >= 0
-  double robot_radius = 0.105;                   ///< robot disk radius [m], > 0
-  std::string global_frame = "map";              ///< frame of the map and of published goals
-  std::string robot_base_frame = "base_link";    ///< robot frame looked up in TF
-  double transform_tolerance = 0.3;              ///< max age of the robot pose transform [s], > 0
-  double planner_frequency = 1.0;                ///< replanning rate [Hz], > 0
-  double progress_timeout = 30.0;                ///< no progress towards a goal this long -> blacklist [s], > 0
-  bool visualize = true;                         ///< publish gvdtg/markers
+  std::string planner = "gvdtg";                     ///< planner name for makePlanner()
+  std::string params_file;                           ///< library YAML params file ("" = defaults)
+  int seed = 1;                                      ///< seed of every random choice, >= 0
+  double robot_radius = 0.105;                       ///< robot disk radius [m], > 0
+  std::string global_frame = "map";                  ///< frame of the map and of published goals
+  std::string robot_base_frame = "base_link";        ///< robot frame looked up in TF
+  double transform_tolerance = 0.3;                  ///< max age of the robot pose transform [s], > 0
+  double planner_frequency = 1.0;                    ///< replanning rate [Hz], > 0
+  double progress_timeout = 30.0;                    ///< no progress towards a goal this long -> blacklist [s], > 0
+  bool visualize = true;                             ///< publish gvdtg/markers
   std::string goal_topic = "move_base_simple/goal";  ///< where goals go (geometry_msgs/PoseStamped)
-  bool planner_only = false;                     ///< publish goal and path only; nobody drives them
-  bool return_home = false;                      ///< when done, send the start pose as the last goal
-  double progress_distance = 0.1;                ///< getting this much closer to the goal counts as progress [m], > 0
-  GridConversionParams grid;                     ///< occupied_threshold / free_threshold
+  bool planner_only = false;                         ///< publish goal and path only; nobody drives them
+  bool return_home = false;                          ///< when done, send the start pose as the last goal
+  double progress_distance = 0.1;  ///< getting this much closer to the goal counts as progress [m], > 0
+  GridConversionParams grid;       ///< occupied_threshold / free_threshold
 
   /// @throw InvalidParamsError naming the parameter and its value.
   void validate() const;

@@ -108,7 +108,7 @@ TEST(FromMessage, SeededRandomMapsMatchCellByCell) {
     for (unsigned y = 0; y < h; ++y) {
       for (unsigned x = 0; x < w; ++x) {
         const int v = data[y * w + x];
-        const CellState want = v < 0 ? CellState::Unknown
+        const CellState want = v < 0     ? CellState::Unknown
                                : v >= 70 ? CellState::Occupied
                                : v < 10  ? CellState::Free
                                          : CellState::Unknown;

@@ -268,7 +268,8 @@ gvdtg::OccupancyGrid padded(const gvdtg::OccupancyGrid& g, int pad) {
       if (std::hypot(dx, dy) * map.resolution() <= tol_m && map.inBounds(c.x + dx, c.y + dy) &&
           gvdtg::frontier::isFrontierCell(map, c.x + dx, c.y + dy))
         return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "no frontier cell within " << tol_m << " m of the goal (" << gx << ", " << gy << ")";
+  return ::testing::AssertionFailure() << "no frontier cell within " << tol_m << " m of the goal (" << gx << ", " << gy
+                                       << ")";
 }
 
 // ---- the node under test and what it publishes ----------------------------------------------
@@ -369,7 +370,8 @@ TEST(ExploreNode, PublishesAFrontierGoalMarkersAndDoneOnS1) {
   NodeUnderTest node("/s1");
   node.publishMap(toMsg(maps().partial));
   ASSERT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); }))
-      << "no goal; statuses " << node.statusList() << "\nnode log:\n" << node.process().log();
+      << "no goal; statuses " << node.statusList() << "\nnode log:\n"
+      << node.process().log();
   {
     std::lock_guard lock(node.mutex_);
     const auto& g = node.goals_.front();
@@ -386,7 +388,8 @@ TEST(ExploreNode, PublishesAFrontierGoalMarkersAndDoneOnS1) {
 
   node.publishMap(toMsg(maps().full));
   EXPECT_TRUE(node.waitFor(15.0, [&] { return node.sawStatus("done"); }))
-      << "statuses " << node.statusList() << "\nnode log:\n" << node.process().log();
+      << "statuses " << node.statusList() << "\nnode log:\n"
+      << node.process().log();
   EXPECT_TRUE(node.process().running());
 }
 
@@ -402,7 +405,8 @@ TEST(ExploreNode, ReanchorsWhenTheMapOriginAndSizeChange) {
   }
   node.publishMap(toMsg(bigger));
   ASSERT_TRUE(node.waitFor(15.0, [&] { return node.goals_.size() > before; }))
-      << "no goal after the map grew; statuses " << node.statusList() << "\n" << node.process().log();
+      << "no goal after the map grew; statuses " << node.statusList() << "\n"
+      << node.process().log();
   {
     std::lock_guard lock(node.mutex_);
     const auto& g = node.goals_.back();
@@ -418,7 +422,8 @@ TEST(ExploreNode, RejectsAMapWithInconsistentDataSizeAndKeepsRunning) {
   bad.data.resize(bad.data.size() - 7);
   node.publishMap(bad);
   EXPECT_TRUE(node.waitFor(10.0, [&] { return node.sawStatus("error: map rejected"); }))
-      << "statuses " << node.statusList() << "\n" << node.process().log();
+      << "statuses " << node.statusList() << "\n"
+      << node.process().log();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_TRUE(node.process().running()) << node.process().log();
   EXPECT_NE(node.process().log().find("map rejected"), std::string::npos);

@@ -9,12 +9,12 @@
 #include <utility>
 
 #include "grid/internal/robot_reach.hpp"
-#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 
 namespace gvdtg::baselines {
-using frontier::FrontierGroup;
 using frontier::findFrontierGroups;
+using frontier::FrontierGroup;
 using frontier::growFrontierGroup;
 using frontier::isFrontierCell;
 namespace {
@@ -79,7 +79,8 @@ std::vector<FrontierGroup> searchFrom(const OccupancyGrid& map, CellIndex robot)
 }  // namespace
 
 void ExploreLiteParams::validate() const {
-  check(std::isfinite(potential_scale) && potential_scale >= 0.0, "potential_scale", potential_scale, "finite and >= 0");
+  check(std::isfinite(potential_scale) && potential_scale >= 0.0, "potential_scale", potential_scale,
+        "finite and >= 0");
   check(std::isfinite(gain_scale) && gain_scale >= 0.0, "gain_scale", gain_scale, "finite and >= 0");
   check(std::isfinite(min_frontier_size_m) && min_frontier_size_m >= 0.0, "min_frontier_size_m", min_frontier_size_m,
         "finite and >= 0");
@@ -91,7 +92,9 @@ void ExploreLiteParams::validate() const {
         "finite and >= 0");
 }
 
-ExploreLite::ExploreLite(const ExploreLiteParams& params) : params_(params) { params_.validate(); }
+ExploreLite::ExploreLite(const ExploreLiteParams& params) : params_(params) {
+  params_.validate();
+}
 
 void ExploreLite::reportFailure(Point2 goal) {
   blacklist_.push_back(goal);
@@ -119,7 +122,8 @@ std::vector<Candidate> rankedCandidates(const OccupancyGrid& map, Point2 robot, 
     if (g.size_m + 1e-9 < p.min_frontier_size_m) continue;
     Candidate c;
     c.min_distance_m = std::numeric_limits<double>::infinity();
-    for (const auto& cell : g.cells) c.min_distance_m = std::min(c.min_distance_m, distance(reference, map.cellToWorld(cell)));
+    for (const auto& cell : g.cells)
+      c.min_distance_m = std::min(c.min_distance_m, distance(reference, map.cellToWorld(cell)));
     const double n_cells = static_cast<double>(g.cells.size());
     c.cost = p.explore_lite_units ? p.potential_scale * c.min_distance_m * res - p.gain_scale * n_cells * res
                                   : p.potential_scale * c.min_distance_m - p.gain_scale * g.size_m;
@@ -133,11 +137,12 @@ std::vector<Candidate> rankedCandidates(const OccupancyGrid& map, Point2 robot, 
 // Goal: the centroid when the robot disk can get to it, else the frontier's reachable cell
 // nearest the centroid (reachable = approachable, see RobotReach).
 std::optional<internal::Approach> approachOf(const internal::RobotReach& reach, const OccupancyGrid& map,
-                                            const FrontierGroup& g) {
+                                             const FrontierGroup& g) {
   std::optional<internal::Approach> a = reach.approach(map.worldToCell(g.centroid));
   if (a) return a;
   std::vector<std::pair<double, std::size_t>> order;
-  for (std::size_t i = 0; i < g.cells.size(); ++i) order.push_back({distance(map.cellToWorld(g.cells[i]), g.centroid), i});
+  for (std::size_t i = 0; i < g.cells.size(); ++i)
+    order.push_back({distance(map.cellToWorld(g.cells[i]), g.centroid), i});
   std::stable_sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
   for (const auto& [d, i] : order)
     if ((a = reach.approach(g.cells[i]))) break;

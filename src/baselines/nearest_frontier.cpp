@@ -41,10 +41,16 @@ NearestFrontier::~NearestFrontier() = default;
 NearestFrontier::NearestFrontier(NearestFrontier&&) noexcept = default;
 NearestFrontier& NearestFrontier::operator=(NearestFrontier&&) noexcept = default;
 
-void NearestFrontier::reportFailure(Point2 goal) { search_->reportFailure(goal); }
+void NearestFrontier::reportFailure(Point2 goal) {
+  search_->reportFailure(goal);
+}
 
-const std::vector<Point2>& NearestFrontier::blacklist() const { return search_->blacklist(); }
+const std::vector<Point2>& NearestFrontier::blacklist() const {
+  return search_->blacklist();
+}
 
-Plan NearestFrontier::plan(const PlanRequest& request) { return search_->plan(request.map, request.robot.position()); }
+Plan NearestFrontier::plan(const PlanRequest& request) {
+  return search_->plan(request.map, request.robot.position());
+}
 
 }  // namespace gvdtg::baselines

@@ -143,9 +143,10 @@ sim::Metrics parseMetricsJson(const std::string& text, const std::string& origin
   if (j.contains("motion")) {
     const auto mo = field<nlohmann::json>(j, "motion", origin);
     const std::string mo_origin = origin + " motion";
-    m.motion = sim::MotionBreakdown{field<double>(mo, "turning_in_place_s", mo_origin),
-                                    field<double>(mo, "stopped_s", mo_origin), field<double>(mo, "moving_s", mo_origin),
-                                    field<double>(mo, "slow_s", mo_origin), field<double>(mo, "rotation_rad", mo_origin)};
+    m.motion =
+        sim::MotionBreakdown{field<double>(mo, "turning_in_place_s", mo_origin),
+                             field<double>(mo, "stopped_s", mo_origin), field<double>(mo, "moving_s", mo_origin),
+                             field<double>(mo, "slow_s", mo_origin), field<double>(mo, "rotation_rad", mo_origin)};
   }
   if (j.contains("return_home")) {
     const auto rh = field<nlohmann::json>(j, "return_home", origin);
@@ -159,7 +160,9 @@ sim::Metrics parseMetricsJson(const std::string& text, const std::string& origin
   return m;
 }
 
-sim::Metrics readMetricsJson(const std::string& path) { return parseMetricsJson(readText(path), "'" + path + "'"); }
+sim::Metrics readMetricsJson(const std::string& path) {
+  return parseMetricsJson(readText(path), "'" + path + "'");
+}
 
 std::vector<sim::TrajectorySample> parseTrajectoryCsv(const std::string& text, const std::string& origin) {
   std::istringstream in(text);
@@ -253,9 +256,9 @@ std::string resultsCsv(const std::vector<sim::Metrics>& runs, const ReferenceLen
     const std::string ratio =
         ref != reference.end() && ref->second > 0.0 ? fmtNumber(m.distance_m / ref->second, 3) : std::string();
     out += csvField(m.map) + ',' + csvField(m.planner) + ',' + std::to_string(m.seed) + ',' + (m.success ? "1" : "0") +
-           ',' + fmtNumber(m.coverage, 4) + ',' + fmtNumber(m.exploration_time_s, 1) + ',' + fmtNumber(m.distance_m, 2) +
-           ',' + fmtNumber(m.average_speed_mps, 3) + ',' + fmtNumber(m.time_limit_s, 1) + ',' +
-           std::to_string(m.collisions) + ',' + fmtNumber(m.planning_ms.median, 2) + ',' +
+           ',' + fmtNumber(m.coverage, 4) + ',' + fmtNumber(m.exploration_time_s, 1) + ',' +
+           fmtNumber(m.distance_m, 2) + ',' + fmtNumber(m.average_speed_mps, 3) + ',' + fmtNumber(m.time_limit_s, 1) +
+           ',' + std::to_string(m.collisions) + ',' + fmtNumber(m.planning_ms.median, 2) + ',' +
            fmtNumber(m.planning_ms.p95, 2) + ',' + fmtNumber(m.planning_ms.max, 2) + ',' + sim::toString(m.end_reason) +
            ',' + ratio + ',' + (m.motion ? fmtNumber(m.motion->turning_in_place_s, 1) : std::string()) + ',' +
            (m.motion ? fmtNumber(m.motion->rotation_rad, 1) : std::string()) + '\n';
@@ -263,7 +266,9 @@ std::string resultsCsv(const std::vector<sim::Metrics>& runs, const ReferenceLen
   return out;
 }
 
-bool isAblationPreset(const std::string& planner) { return planner.rfind("gvdtg-", 0) == 0; }
+bool isAblationPreset(const std::string& planner) {
+  return planner.rfind("gvdtg-", 0) == 0;
+}
 
 std::string tableMarkdown(const std::vector<TableRow>& rows) {
   std::vector<const TableRow*> main_rows, ablation_rows;
@@ -280,11 +285,10 @@ std::string tableMarkdown(const std::vector<TableRow>& rows) {
         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (std::size_t i = 0; i < main_rows.size(); ++i) {
       const TableRow* r = main_rows[i];
-      out += "| " + sceneCell(i) + " | " + r->planner + " | " + fmt(r->time_mean_s, 1) +
-             " | " + fmt(r->time_std_s, 1) + " | " + fmt(r->distance_mean_m, 2) + " | " + fmt(r->distance_std_m, 2) +
-             " | " + fmt(r->speed_mean_mps, 2) + " | " + fmtNumber(r->time_limit_s, 0) + " | " +
-             std::to_string(r->successes) + "/" + std::to_string(r->runs) + " | " + fmt(r->reference_ratio_mean, 2) +
-             " |\n";
+      out += "| " + sceneCell(i) + " | " + r->planner + " | " + fmt(r->time_mean_s, 1) + " | " + fmt(r->time_std_s, 1) +
+             " | " + fmt(r->distance_mean_m, 2) + " | " + fmt(r->distance_std_m, 2) + " | " +
+             fmt(r->speed_mean_mps, 2) + " | " + fmtNumber(r->time_limit_s, 0) + " | " + std::to_string(r->successes) +
+             "/" + std::to_string(r->runs) + " | " + fmt(r->reference_ratio_mean, 2) + " |\n";
     }
   }
   const bool motion = std::any_of(main_rows.begin(), main_rows.end(),
@@ -298,8 +302,8 @@ std::string tableMarkdown(const std::vector<TableRow>& rows) {
         "|---|---|---:|---:|---:|---:|\n";
     for (std::size_t i = 0; i < main_rows.size(); ++i) {
       const TableRow* r = main_rows[i];
-      out += "| " + sceneCell(i) + " | " + r->planner + " | " + fmtNumber(r->time_all_mean_s, 1) +
-             " | " + fmtNumber(r->coverage_mean, 3) + " | " + fmt(r->turning_in_place_mean_s, 1) + " | " +
+      out += "| " + sceneCell(i) + " | " + r->planner + " | " + fmtNumber(r->time_all_mean_s, 1) + " | " +
+             fmtNumber(r->coverage_mean, 3) + " | " + fmt(r->turning_in_place_mean_s, 1) + " | " +
              fmt(r->rotation_per_m_mean, 2) + " |\n";
     }
   }

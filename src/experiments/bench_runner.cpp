@@ -95,7 +95,8 @@ std::vector<std::uint64_t> parseSeeds(const std::string& text) {
     if (b - a > 100000) throw InvalidParamsError("--seeds '" + text + "': range '" + part + "' is too long");
     for (std::uint64_t s = a; s <= b; ++s) addUnique(seeds, s);
   }
-  if (!any || text.empty() || text.back() == ',') throw InvalidParamsError("--seeds '" + text + "': expected e.g. 1-10 or 1,3,5");
+  if (!any || text.empty() || text.back() == ',')
+    throw InvalidParamsError("--seeds '" + text + "': expected e.g. 1-10 or 1,3,5");
   return seeds;
 }
 
@@ -123,8 +124,11 @@ std::string benchPlanJson(const BenchPlan& plan) {
   nlohmann::ordered_json j;
   nlohmann::ordered_json maps = nlohmann::ordered_json::array();
   for (const BenchMap& m : plan.maps) {
-    maps.push_back({{"name", m.name}, {"yaml", m.yaml_path}, {"time_limit_s", m.time_limit_s},
-                    {"reference_length_m", m.reference_length_m}, {"family", m.family}});
+    maps.push_back({{"name", m.name},
+                    {"yaml", m.yaml_path},
+                    {"time_limit_s", m.time_limit_s},
+                    {"reference_length_m", m.reference_length_m},
+                    {"family", m.family}});
   }
   j["maps"] = std::move(maps);
   j["planners"] = plan.planners;
@@ -208,8 +212,9 @@ struct Sweep {
       p.eta_s = 0.0;
     } else if (fresh > 0) {
       // Wall time per fresh run, shared by the workers that run in parallel.
-      p.eta_s = fresh_wall_s / static_cast<double>(fresh) * static_cast<double>(left) /
-                static_cast<double>(std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), left)));
+      p.eta_s =
+          fresh_wall_s / static_cast<double>(fresh) * static_cast<double>(left) /
+          static_cast<double>(std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), left)));
     }
     progress(p);
   }
@@ -301,8 +306,8 @@ std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, co
   Sweep sweep{jobs, results, progress, key};
   const std::vector<std::size_t> pending = resumeRuns(sweep, out_dir);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  sweep.threads =
-      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(1, pending.size())));
+  sweep.threads = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(1, pending.size())));
   if (!pending.empty()) runPending(sweep, pending, out_dir, runner);
   return results;
 }
@@ -348,8 +353,9 @@ void writeFamilyCoverage(const std::string& dir, const BenchPlan& plan, const st
   std::vector<io::CoveragePanel> panels;
   for (const auto& family : families) {
     const std::set<std::string>& names = family.second.first;
-    io::CoveragePanel panel = coveragePanel(family.first + " (" + std::to_string(names.size()) + " maps)", family.second.second,
-                                            plan.planners, runs, [&](const sim::Metrics& m) { return names.count(m.map) > 0; });
+    io::CoveragePanel panel =
+        coveragePanel(family.first + " (" + std::to_string(names.size()) + " maps)", family.second.second,
+                      plan.planners, runs, [&](const sim::Metrics& m) { return names.count(m.map) > 0; });
     if (!panel.series.empty()) panels.push_back(std::move(panel));
   }
   io::writePng((fs::path(dir) / "coverage_families.png").string(), io::renderCoverageFigure(panels));
@@ -374,8 +380,9 @@ std::string writeSuiteReport(const std::string& dir, const BenchPlan& plan, cons
     }
     series.push_back(std::move(r));
   }
-  io::writePng((fs::path(dir) / "ratios.png").string(),
-               io::renderRatioFigure(series, "time / best baseline per map (" + std::to_string(s.maps.size()) + " maps)"));
+  io::writePng(
+      (fs::path(dir) / "ratios.png").string(),
+      io::renderRatioFigure(series, "time / best baseline per map (" + std::to_string(s.maps.size()) + " maps)"));
   writeFamilyCoverage(dir, plan, runs);
   return "\n" + suiteMarkdown(s);
 }
@@ -397,8 +404,8 @@ std::vector<TableRow> writeBenchReports(const std::string& dir) {
   // coverage.png: one panel per map that has runs.
   std::vector<io::CoveragePanel> panels;
   for (const BenchMap& map : plan.maps) {
-    io::CoveragePanel panel =
-        coveragePanel(map.name, map.time_limit_s, plan.planners, runs, [&](const sim::Metrics& m) { return m.map == map.name; });
+    io::CoveragePanel panel = coveragePanel(map.name, map.time_limit_s, plan.planners, runs,
+                                            [&](const sim::Metrics& m) { return m.map == map.name; });
     if (!panel.series.empty()) panels.push_back(std::move(panel));
   }
   io::writePng((fs::path(dir) / "coverage.png").string(), io::renderCoverageFigure(panels));
@@ -432,7 +439,8 @@ std::vector<TableRow> writeBenchReports(const std::string& dir) {
       grids.push_back(std::move(grid));
     }
     const std::string title = "seed " + std::to_string(seed) + ", blue = start, red = end";
-    io::writePng((fs::path(dir) / "trajectories.png").string(), io::renderTrajectoryGrid(row_labels, plan.planners, cells, title));
+    io::writePng((fs::path(dir) / "trajectories.png").string(),
+                 io::renderTrajectoryGrid(row_labels, plan.planners, cells, title));
   }
   return rows;
 }
@@ -451,7 +459,8 @@ std::vector<TableRow> mergeBenchDirs(const std::vector<std::string>& dirs, const
       const fs::path dst = runDirectory(out_dir, j.map, j.planner, j.seed);
       if (!fs::exists(src / "metrics.json") || fs::exists(dst / "metrics.json")) continue;
       // trajectory.csv first, metrics.json last: an interrupted merge leaves no half run.
-      if (fs::exists(src / "trajectory.csv")) io::writeFileAtomic((dst / "trajectory.csv").string(), readText((src / "trajectory.csv").string()));
+      if (fs::exists(src / "trajectory.csv"))
+        io::writeFileAtomic((dst / "trajectory.csv").string(), readText((src / "trajectory.csv").string()));
       io::writeFileAtomic((dst / "metrics.json").string(), readText((src / "metrics.json").string()));
     }
   }

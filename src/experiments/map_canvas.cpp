@@ -74,7 +74,9 @@ Draft newDraft(Rng& rng, int min_w_m, int max_w_m, int min_h_m, int max_h_m) {
   return d;
 }
 
-CellRect interior(const Draft& d) { return {kBorder, kBorder, d.c.width() - kBorder, d.c.height() - kBorder}; }
+CellRect interior(const Draft& d) {
+  return {kBorder, kBorder, d.c.width() - kBorder, d.c.height() - kBorder};
+}
 
 int Draft::addRoom(const std::string& kind, const CellRect& r) {
   c.carve(r);
@@ -130,8 +132,10 @@ int clutter(Canvas& c, Rng& rng, const CellRect& area, int attempts, int min_sid
     const int x = rng.uniform(area.x0, area.x1 - w), y = rng.uniform(area.y0, area.y1 - h);
     const CellRect r{x, y, x + w, y + h};
     if (!c.allFree(r, keep)) continue;
-    if (round) c.disk(x + w / 2, y + w / 2, w / 2);
-    else c.block(r);
+    if (round)
+      c.disk(x + w / 2, y + w / 2, w / 2);
+    else
+      c.block(r);
     ++placed;
   }
   return placed;
@@ -210,7 +214,9 @@ Canvas fromGrid(const OccupancyGrid& g) {
   return c;
 }
 
-std::vector<std::uint8_t> blockedMask(const Canvas& c, double radius_m) { return inflate(toGrid(c), radius_m, true); }
+std::vector<std::uint8_t> blockedMask(const Canvas& c, double radius_m) {
+  return inflate(toGrid(c), radius_m, true);
+}
 
 std::vector<std::uint8_t> reachCentres(const Canvas& c, CellIndex start, double radius_m) {
   const std::vector<std::uint8_t> blocked = blockedMask(c, radius_m);

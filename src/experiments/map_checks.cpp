@@ -12,7 +12,9 @@ using namespace detail;
 
 namespace {
 
-std::string at(int x, int y) { return " at (" + std::to_string(x) + ", " + std::to_string(y) + ")"; }
+std::string at(int x, int y) {
+  return " at (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+}
 
 // Cell-level rules: Free/Occupied only, closed border, no corner-only free pairs, walls >= 2 cells.
 void checkCells(const OccupancyGrid& g, const MapChecks& ch, std::vector<std::string>& bad) {
@@ -35,7 +37,8 @@ void checkCells(const OccupancyGrid& g, const MapChecks& ch, std::vector<std::st
         bad.push_back("diagonal-only gap" + at(x, y));
         return;
       }
-      if (ch.wall_thickness && x > 0 && y > 0 && !f(x, y) && ((f(x - 1, y) && f(x + 1, y)) || (f(x, y - 1) && f(x, y + 1)))) {
+      if (ch.wall_thickness && x > 0 && y > 0 && !f(x, y) &&
+          ((f(x - 1, y) && f(x + 1, y)) || (f(x, y - 1) && f(x, y + 1)))) {
         bad.push_back("1-cell wall" + at(x, y));
         return;
       }
@@ -58,10 +61,12 @@ void checkReach(const GeneratedMap& m, const MapChecks& ch, std::vector<std::str
     std::vector<int> size;
     unreachedBlobs(c, s, &size);
     const int worst = size.empty() ? 0 : *std::max_element(size.begin(), size.end());
-    if (worst > 40) bad.push_back("a free region of " + std::to_string(worst) + " cells is out of reach of a 0.25 m disk");
+    if (worst > 40)
+      bad.push_back("a free region of " + std::to_string(worst) + " cells is out of reach of a 0.25 m disk");
   }
   const double area = reachableFreeArea(m.grid, m.start.position(), 0.105);
-  if (std::abs(area - m.free_area_m2) > 1e-6) bad.push_back("free_area_m2 " + std::to_string(m.free_area_m2) + " != " + std::to_string(area));
+  if (std::abs(area - m.free_area_m2) > 1e-6)
+    bad.push_back("free_area_m2 " + std::to_string(m.free_area_m2) + " != " + std::to_string(area));
 }
 
 }  // namespace
@@ -72,7 +77,8 @@ std::vector<std::string> checkMap(const GeneratedMap& m, const MapChecks& ch) {
   if (g.empty()) {
     bad.push_back("empty grid");
   } else {
-    if (std::abs(g.resolution() - kRes) > 1e-12) bad.push_back("resolution " + std::to_string(g.resolution()) + " != 0.05");
+    if (std::abs(g.resolution() - kRes) > 1e-12)
+      bad.push_back("resolution " + std::to_string(g.resolution()) + " != 0.05");
     const double w = g.width() * g.resolution(), h = g.height() * g.resolution();
     if (w < 20.0 - 1e-9 || w > 40.0 + 1e-9 || h < 20.0 - 1e-9 || h > 40.0 + 1e-9)
       bad.push_back("size " + std::to_string(w) + " x " + std::to_string(h) + " m outside 20-40 m");
@@ -81,7 +87,8 @@ std::vector<std::string> checkMap(const GeneratedMap& m, const MapChecks& ch) {
     for (const Door& d : m.doors) {
       const double cw = doorClearWidth(g, d);
       if (cw < ch.min_door_width_m - 1e-9)
-        bad.push_back("door at (" + std::to_string(d.a.x) + ", " + std::to_string(d.a.y) + ") " + std::to_string(cw) + " m wide");
+        bad.push_back("door at (" + std::to_string(d.a.x) + ", " + std::to_string(d.a.y) + ") " + std::to_string(cw) +
+                      " m wide");
     }
   }
   for (std::string& s : bad) s = m.name + ": " + s;

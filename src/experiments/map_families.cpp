@@ -86,12 +86,14 @@ void relabel(GeneratedMap& m) {
     r.area_m2 = static_cast<double>(n) * kRes * kRes;
     std::vector<CellIndex> targets{{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2}};
     for (int j = 1; j <= 3; ++j)
-      for (int i = 1; i <= 3; ++i) targets.push_back({b.x0 + b.width() * (2 * i - 1) / 6, b.y0 + b.height() * (2 * j - 1) / 6});
+      for (int i = 1; i <= 3; ++i)
+        targets.push_back({b.x0 + b.width() * (2 * i - 1) / 6, b.y0 + b.height() * (2 * j - 1) / 6});
     const std::vector<CellIndex> near = nearestFree(m.grid, b, targets);
     r.centre = m.grid.cellToWorld(near[0]);
     r.cells_sample.clear();
     for (std::size_t k = 1; k < near.size(); ++k)
-      if (std::find(r.cells_sample.begin(), r.cells_sample.end(), near[k]) == r.cells_sample.end()) r.cells_sample.push_back(near[k]);
+      if (std::find(r.cells_sample.begin(), r.cells_sample.end(), near[k]) == r.cells_sample.end())
+        r.cells_sample.push_back(near[k]);
     kept.push_back(r);
   }
   m.rooms = kept;
@@ -128,7 +130,8 @@ GeneratedMap finishDraft(Draft d, const std::string& family, const std::string& 
   m.grid = toGrid(c);
   const Point2 p = m.grid.cellToWorld(s);
   m.start = {p.x, p.y, d.start_yaw};
-  for (std::size_t i = 0; i < d.rooms.size(); ++i) m.rooms.push_back({static_cast<int>(i), d.rooms[i].kind, {}, {}, 0.0, d.rooms[i].rect});
+  for (std::size_t i = 0; i < d.rooms.size(); ++i)
+    m.rooms.push_back({static_cast<int>(i), d.rooms[i].kind, {}, {}, 0.0, d.rooms[i].rect});
   for (const DraftDoor& dd : d.doors) m.doors.push_back(toDoor(dd));
   relabel(m);
   m.free_area_m2 = reachableFreeArea(m.grid, m.start.position(), 0.105);
@@ -176,12 +179,13 @@ GeneratedMap generateMap(const std::string& family, std::uint64_t seed) {
 }
 
 std::vector<SlamVariant> allVariants() {
-  return {SlamVariant::Clean, SlamVariant::Speckle, SlamVariant::Ragged, SlamVariant::Pillars,
+  return {SlamVariant::Clean, SlamVariant::Speckle,     SlamVariant::Ragged, SlamVariant::Pillars,
           SlamVariant::Leaks, SlamVariant::NarrowDoors, SlamVariant::All};
 }
 
 std::string variantName(SlamVariant v) {
-  static const std::array<const char*, 7> names{"clean", "speckle", "ragged", "pillars", "leaks", "narrow-doors", "slam"};
+  static const std::array<const char*, 7> names{"clean", "speckle",      "ragged", "pillars",
+                                                "leaks", "narrow-doors", "slam"};
   return names.at(static_cast<std::size_t>(v));
 }
 
@@ -223,15 +227,30 @@ std::string labelsJson(const GeneratedMap& m) {
   for (const Room& r : m.rooms) {
     J cells = J::array();
     for (const CellIndex& c : r.cells_sample) cells.push_back({c.x, c.y});
-    rooms.push_back({{"id", r.id}, {"kind", r.kind}, {"bbox", {r.bbox.x0, r.bbox.y0, r.bbox.x1, r.bbox.y1}},
-                     {"centre", {r.centre.x, r.centre.y}}, {"area_m2", r.area_m2}, {"cells_sample", cells}});
+    rooms.push_back({{"id", r.id},
+                     {"kind", r.kind},
+                     {"bbox", {r.bbox.x0, r.bbox.y0, r.bbox.x1, r.bbox.y1}},
+                     {"centre", {r.centre.x, r.centre.y}},
+                     {"area_m2", r.area_m2},
+                     {"cells_sample", cells}});
   }
   for (const Door& d : m.doors)
-    doors.push_back({{"a", {d.a.x, d.a.y}}, {"b", {d.b.x, d.b.y}}, {"width_m", d.width_m}, {"room_a", d.room_a}, {"room_b", d.room_b}});
-  J j{{"family", m.family}, {"name", m.name}, {"variant", m.variant}, {"hash", contentHash(m.grid)},
-      {"size_cells", {m.grid.width(), m.grid.height()}}, {"resolution", m.grid.resolution()},
-      {"start", {m.start.x, m.start.y, m.start.yaw}}, {"free_area_m2", m.free_area_m2},
-      {"time_limit_s", m.time_limit_s}, {"rooms", rooms}, {"doors", doors}};
+    doors.push_back({{"a", {d.a.x, d.a.y}},
+                     {"b", {d.b.x, d.b.y}},
+                     {"width_m", d.width_m},
+                     {"room_a", d.room_a},
+                     {"room_b", d.room_b}});
+  J j{{"family", m.family},
+      {"name", m.name},
+      {"variant", m.variant},
+      {"hash", contentHash(m.grid)},
+      {"size_cells", {m.grid.width(), m.grid.height()}},
+      {"resolution", m.grid.resolution()},
+      {"start", {m.start.x, m.start.y, m.start.yaw}},
+      {"free_area_m2", m.free_area_m2},
+      {"time_limit_s", m.time_limit_s},
+      {"rooms", rooms},
+      {"doors", doors}};
   return j.dump(2) + "\n";
 }
 

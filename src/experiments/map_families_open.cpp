@@ -35,8 +35,10 @@ void hallBlock(Draft& d, Rng& rng, const CellRect& area, int attempts, int keep)
 Draft buildHall(Rng& rng, bool dense) {
   Draft d = newDraft(rng, 20, 36, 20, 36);
   const CellRect a = interior(d);
-  if (dense) hallBlock(d, rng, a, 3000, rng.uniform(12, 15));
-  else hallBlock(d, rng, a, rng.uniform(20, 60), rng.uniform(16, 30));
+  if (dense)
+    hallBlock(d, rng, a, 3000, rng.uniform(12, 15));
+  else
+    hallBlock(d, rng, a, rng.uniform(20, 60), rng.uniform(16, 30));
   const int corner = rng.uniform(0, 3);
   d.start_hint = {corner & 1 ? a.x1 - 30 : a.x0 + 30, corner & 2 ? a.y1 - 30 : a.y0 + 30};
   return d;
@@ -47,7 +49,9 @@ namespace {
 // (u, v) coordinates of a warehouse: u along the racks, v across them.
 struct UV {
   bool transposed;
-  CellRect rect(int u0, int v0, int u1, int v1) const { return transposed ? CellRect{v0, u0, v1, u1} : CellRect{u0, v0, u1, v1}; }
+  CellRect rect(int u0, int v0, int u1, int v1) const {
+    return transposed ? CellRect{v0, u0, v1, u1} : CellRect{u0, v0, u1, v1};
+  }
 };
 
 // Rows of racks across [v0, v1): single or back-to-back racks 0.8-2.2 m deep, 4-10 m long, with
@@ -77,7 +81,7 @@ Draft buildWarehouse(Rng& rng) {
   const int u0 = uv.transposed ? a.y0 : a.x0, u1 = uv.transposed ? a.y1 : a.x1;
   const int v0 = uv.transposed ? a.x0 : a.y0, v1 = uv.transposed ? a.x1 : a.y1;
   const int dock = rng.uniform(100, 140);  // an open loading area along one side
-  if (rng.chance(2, 3)) {  // a site office in a corner of the loading area
+  if (rng.chance(2, 3)) {                  // a site office in a corner of the loading area
     const int ow = rng.uniform(80, 120), oh = rng.uniform(60, 80);
     d.c.block(uv.rect(u1 - ow - kWall, v0, u1 - ow, v0 + oh + kWall));
     d.c.block(uv.rect(u1 - ow - kWall, v0 + oh, u1, v0 + oh + kWall));
@@ -95,8 +99,11 @@ void mazeBlock(Draft& d, Rng& rng, const CellRect& area, int pitch) {
   const int nc = (area.width() + kWall) / pitch, nr = (area.height() + kWall) / pitch, cw = pitch - kWall;
   if (nc < 1 || nr < 1) return;
   // What is left over of the area becomes thicker outer walls, shared out on both sides.
-  const int x0 = area.x0 + (area.width() + kWall - nc * pitch) / 2, y0 = area.y0 + (area.height() + kWall - nr * pitch) / 2;
-  const auto cell = [&](int i, int j) { return CellRect{x0 + i * pitch, y0 + j * pitch, x0 + i * pitch + cw, y0 + j * pitch + cw}; };
+  const int x0 = area.x0 + (area.width() + kWall - nc * pitch) / 2,
+            y0 = area.y0 + (area.height() + kWall - nr * pitch) / 2;
+  const auto cell = [&](int i, int j) {
+    return CellRect{x0 + i * pitch, y0 + j * pitch, x0 + i * pitch + cw, y0 + j * pitch + cw};
+  };
   // The wall between cell (i, j) and its east (dir 0) or north (dir 1) neighbour.
   const auto gap = [&](int i, int j, int dir) {
     const CellRect c = cell(i, j);
@@ -185,7 +192,8 @@ CellIndex caveConnect(std::vector<std::uint8_t>& g, int gw, int gh) {
   const std::vector<int> label = freeComponents(c, &n);
   std::vector<int> size(static_cast<std::size_t>(n), 0), first(static_cast<std::size_t>(n), -1);
   for (std::size_t i = 0; i < label.size(); ++i)
-    if (label[i] >= 0 && size[static_cast<std::size_t>(label[i])]++ == 0) first[static_cast<std::size_t>(label[i])] = static_cast<int>(i);
+    if (label[i] >= 0 && size[static_cast<std::size_t>(label[i])]++ == 0)
+      first[static_cast<std::size_t>(label[i])] = static_cast<int>(i);
   if (n == 0) return {gw / 2, gh / 2};
   const int big = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
   for (int k = 0; k < n; ++k) {
@@ -208,7 +216,8 @@ CellIndex caveConnect(std::vector<std::uint8_t>& g, int gw, int gh) {
     const auto open = [&](int cx, int cy) {
       for (int dy = 0; dy < 2; ++dy)
         for (int dx = 0; dx < 2; ++dx)
-          if (cx + dx > 0 && cy + dy > 0 && cx + dx < gw - 1 && cy + dy < gh - 1) g[static_cast<std::size_t>((cy + dy) * gw + cx + dx)] = 0;
+          if (cx + dx > 0 && cy + dy > 0 && cx + dx < gw - 1 && cy + dy < gh - 1)
+            g[static_cast<std::size_t>((cy + dy) * gw + cx + dx)] = 0;
     };
     for (; x != tx; x += tx > x ? 1 : -1) open(x, y);
     for (; y != ty; y += ty > y ? 1 : -1) open(x, y);
@@ -217,7 +226,8 @@ CellIndex caveConnect(std::vector<std::uint8_t>& g, int gw, int gh) {
   int best = first[static_cast<std::size_t>(big)];
   long long best_d = -1;
   for (std::size_t i = 0; i < label.size(); ++i) {
-    const long long dx = static_cast<int>(i) % gw - gw / 2, dy = static_cast<int>(i) / gw - gh / 2, dd = dx * dx + dy * dy;
+    const long long dx = static_cast<int>(i) % gw - gw / 2, dy = static_cast<int>(i) / gw - gh / 2,
+                    dd = dx * dx + dy * dy;
     if (label[i] == big && (best_d < 0 || dd < best_d)) best = static_cast<int>(i), best_d = dd;
   }
   return {best % gw, best / gw};
@@ -229,8 +239,9 @@ void smooth(Canvas& c, int r) {
   std::vector<int> sum(static_cast<std::size_t>((w + 1) * (h + 1)), 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      sum[static_cast<std::size_t>((y + 1) * (w + 1) + x + 1)] = c.data()[c.idx(x, y)] + sum[static_cast<std::size_t>(y * (w + 1) + x + 1)] +
-                                                                sum[static_cast<std::size_t>((y + 1) * (w + 1) + x)] - sum[static_cast<std::size_t>(y * (w + 1) + x)];
+      sum[static_cast<std::size_t>((y + 1) * (w + 1) + x + 1)] =
+          c.data()[c.idx(x, y)] + sum[static_cast<std::size_t>(y * (w + 1) + x + 1)] +
+          sum[static_cast<std::size_t>((y + 1) * (w + 1) + x)] - sum[static_cast<std::size_t>(y * (w + 1) + x)];
   const auto at = [&](int x, int y) { return sum[static_cast<std::size_t>(y * (w + 1) + x)]; };
   for (int y = r; y < h - r; ++y)
     for (int x = r; x < w - r; ++x) {
@@ -248,7 +259,8 @@ Draft buildCave(Rng& rng) {
   std::vector<std::uint8_t> g = caveAutomaton(rng, gw, gh);
   const CellIndex seed = caveConnect(g, gw, gh);
   for (int y = kBorder; y < kBorder + gh * k; ++y)
-    for (int x = kBorder; x < kBorder + gw * k; ++x) d.c.set(x, y, g[static_cast<std::size_t>(((y - kBorder) / k) * gw + (x - kBorder) / k)]);
+    for (int x = kBorder; x < kBorder + gw * k; ++x)
+      d.c.set(x, y, g[static_cast<std::size_t>(((y - kBorder) / k) * gw + (x - kBorder) / k)]);
   smooth(d.c, 3);
   smooth(d.c, 3);
   d.c.border();

@@ -68,7 +68,7 @@ std::vector<CellRect> connectors(Rng& rng, const CellRect& a, const std::vector<
   const int cw = corr.front()->y1 - corr.front()->y0;
   const int n = a.width() > 560 ? 2 : 1;
   for (int k = 0; k < n; ++k) {
-    const int lo = a.x0 + a.width() * (2 * k + 1) / (4 * n) , hi = a.x0 + a.width() * (2 * k + 3) / (4 * n) - cw;
+    const int lo = a.x0 + a.width() * (2 * k + 1) / (4 * n), hi = a.x0 + a.width() * (2 * k + 3) / (4 * n) - cw;
     const int x = rng.uniform(lo, std::max(lo, hi));
     out.push_back({x, corr.front()->y0, x + cw, corr.back()->y1});
   }
@@ -104,8 +104,10 @@ std::vector<CellRect> officeWing(Draft& d, Rng& rng, const CellRect& a) {
     if (c.width() > c.height()) continue;
     for (int k = 0; k < 4; ++k) {
       const int y = rng.uniform(c.y0, c.y1 - 30);
-      if (rng.chance(1, 2)) carveDoor(d, rng, true, c.x0 - kWall, kWall, y, y + 30, 16);
-      else carveDoor(d, rng, true, c.x1, kWall, y, y + 30, 16);
+      if (rng.chance(1, 2))
+        carveDoor(d, rng, true, c.x0 - kWall, kWall, y, y + 30, 16);
+      else
+        carveDoor(d, rng, true, c.x1, kWall, y, y + 30, 16);
     }
   }
   return corridors;
@@ -115,7 +117,8 @@ Draft buildOffice(Rng& rng) {
   Draft d = newDraft(rng, 24, 40, 24, 40);
   const std::vector<CellRect> corridors = officeWing(d, rng, interior(d));
   // Start in the lowest horizontal corridor (connectors come first in the list, rows bottom up).
-  const CellRect& first = *std::find_if(corridors.begin(), corridors.end(), [](const CellRect& r) { return r.width() > r.height(); });
+  const CellRect& first =
+      *std::find_if(corridors.begin(), corridors.end(), [](const CellRect& r) { return r.width() > r.height(); });
   d.start_hint = {rng.uniform(first.x0 + 20, first.x1 - 20), (first.y0 + first.y1) / 2};
   return d;
 }
@@ -126,10 +129,10 @@ namespace {
 // max_side (and at random near the top), doors of door_lo..door_hi cells.
 struct BspStyle {
   int min_side, max_side, door_lo, door_hi;
-  bool always_door;        // a door across every split (else only where needed)
-  int extra_door_pct;      // chance of a second door across a split
+  bool always_door;    // a door across every split (else only where needed)
+  int extra_door_pct;  // chance of a second door across a split
   int clutter_attempts;
-  bool apartment;          // room kinds by size
+  bool apartment;  // room kinds by size
 };
 
 const char* apartmentKind(const CellRect& r) {
@@ -140,13 +143,16 @@ const char* apartmentKind(const CellRect& r) {
 // A room; with a hallway along one side (1 below, 2 above) it gets a door onto it.
 void bspLeaf(Draft& d, Rng& rng, const BspStyle& st, const CellRect& r, int hall_side) {
   d.addRoom(st.apartment ? apartmentKind(r) : "room", r);
-  if (hall_side != 0) carveDoor(d, rng, false, hall_side == 1 ? r.y0 - kWall : r.y1, kWall, r.x0 + 4, r.x1 - 4, rng.uniform(st.door_lo, st.door_hi));
+  if (hall_side != 0)
+    carveDoor(d, rng, false, hall_side == 1 ? r.y0 - kWall : r.y1, kWall, r.x0 + 4, r.x1 - 4,
+              rng.uniform(st.door_lo, st.door_hi));
   clutter(d.c, rng, r, st.clutter_attempts, 12, 36, kKeep);
 }
 
 void doorsAcross(Draft& d, Rng& rng, const BspStyle& st, bool vertical, int wall, int lo, int hi) {
   carveDoor(d, rng, vertical, wall, kWall, lo + 2, hi - 2, rng.uniform(st.door_lo, st.door_hi));
-  if (rng.uniform(0, 99) < st.extra_door_pct) carveDoor(d, rng, vertical, wall, kWall, lo + 2, hi - 2, rng.uniform(st.door_lo, st.door_hi));
+  if (rng.uniform(0, 99) < st.extra_door_pct)
+    carveDoor(d, rng, vertical, wall, kWall, lo + 2, hi - 2, rng.uniform(st.door_lo, st.door_hi));
 }
 
 // Binary space partition of r into rooms. Doors are cut after both halves exist, so they join
@@ -229,7 +235,8 @@ Draft buildMixed(Rng& rng) {
   hallBlock(d, rng, hall, 200, rng.uniform(14, 20));
   // Every corridor of the wing that reaches the hall opens into it; the maze has two entrances.
   for (const CellRect& c : corridors)
-    if (c.x1 == wing.x1 && c.width() > c.height()) carveDoor(d, rng, true, wing.x1, kWall, c.y0, c.y1, std::min(c.height() - 4, 28));
+    if (c.x1 == wing.x1 && c.width() > c.height())
+      carveDoor(d, rng, true, wing.x1, kWall, c.y0, c.y1, std::min(c.height() - 4, 28));
   for (int k = 0; k < 2; ++k) {
     const int h = a.height() / 2;
     carveDoor(d, rng, true, hall.x1, kWall, a.y0 + k * h, a.y0 + (k + 1) * h, 20);

@@ -110,7 +110,9 @@ void ragged(Edit& e) {
   std::size_t faces = 0;
   for (int y = 1; y + 1 < e.c.height(); ++y)
     for (int x = 1; x + 1 < e.c.width(); ++x)
-      if (e.c.occ(x, y) && (e.c.freeAt(x + 1, y) || e.c.freeAt(x - 1, y) || e.c.freeAt(x, y + 1) || e.c.freeAt(x, y - 1))) ++faces;
+      if (e.c.occ(x, y) &&
+          (e.c.freeAt(x + 1, y) || e.c.freeAt(x - 1, y) || e.c.freeAt(x, y + 1) || e.c.freeAt(x, y - 1)))
+        ++faces;
   const int bumps = static_cast<int>(faces / 40);
   for (int b = 0; b < bumps; ++b) {
     CellIndex p;
@@ -125,7 +127,8 @@ void ragged(Edit& e) {
       if (!e.c.in(qx, qy) || e.c.freeAt(qx, qy) || e.c.occ(qx + nx, qy + ny)) break;  // the face ends
       if (grow) {
         for (int k = 1; k <= depth; ++k)
-          if (!e.kept(qx + k * nx, qy + k * ny) && e.c.freeAt(qx + k * nx, qy + k * ny)) cells.push_back({qx + k * nx, qy + k * ny});
+          if (!e.kept(qx + k * nx, qy + k * ny) && e.c.freeAt(qx + k * nx, qy + k * ny))
+            cells.push_back({qx + k * nx, qy + k * ny});
         continue;
       }
       const int bx = qx - depth * nx, by = qy - depth * ny;
@@ -149,8 +152,10 @@ void pillars(Edit& e, double area_m2) {
     for (int y = r.y0; y < r.y1 && !kept; ++y)
       for (int x = r.x0; x < r.x1 && !kept; ++x) kept = e.kept(x, y);
     if (kept) continue;
-    if (e.rng.chance(1, 2)) e.c.disk(p.x + side / 2, p.y + side / 2, side / 2);
-    else e.c.block(r);
+    if (e.rng.chance(1, 2))
+      e.c.disk(p.x + side / 2, p.y + side / 2, side / 2);
+    else
+      e.c.block(r);
     ++placed;
   }
 }
@@ -210,7 +215,8 @@ void leaks(Edit& e, const GeneratedMap& m, double area_m2) {
     if (!e.c.freeAt(from.x, from.y)) continue;
     for (int k = 0; k < 6; ++k) {
       const int side = e.rng.chance(1, 2) ? 1 : -1, across = side * 120, along = e.rng.uniform(-120, 120);
-      const CellIndex to = dc.vertical ? CellIndex{from.x + across, from.y + along} : CellIndex{from.x + along, from.y + across};
+      const CellIndex to =
+          dc.vertical ? CellIndex{from.x + across, from.y + along} : CellIndex{from.x + along, from.y + across};
       leakRay(e, before, from, to, e.rng.uniform(3, 12));
     }
   }
@@ -227,8 +233,13 @@ void narrowDoors(Edit& e, const GeneratedMap& m) {
   for (const Door& d : m.doors) {
     if (!e.rng.chance(3, 4)) continue;
     const DoorCells dc = doorCells(m.grid, d);
-    const auto at = [&](int across, int along) { return dc.vertical ? CellIndex{across, along} : CellIndex{along, across}; };
-    const auto isFree = [&](int across, int along) { const CellIndex q = at(across, along); return e.c.freeAt(q.x, q.y); };
+    const auto at = [&](int across, int along) {
+      return dc.vertical ? CellIndex{across, along} : CellIndex{along, across};
+    };
+    const auto isFree = [&](int across, int along) {
+      const CellIndex q = at(across, along);
+      return e.c.freeAt(q.x, q.y);
+    };
     const int mid = (dc.s0 + dc.s1) / 2;
     if (!isFree(dc.line, mid)) continue;
     int ra = mid, rb = mid;
@@ -265,7 +276,9 @@ void repair(Canvas& c, CellIndex s, bool thicken) {
   keepComponent(c, s);
 }
 
-bool hasSpeckle(SlamVariant v) { return v == SlamVariant::Speckle || v == SlamVariant::All; }
+bool hasSpeckle(SlamVariant v) {
+  return v == SlamVariant::Speckle || v == SlamVariant::All;
+}
 
 // One draw of the edits of `v`; false (with the reason) when the leaks opened a passage.
 bool drawVariant(const GeneratedMap& clean, SlamVariant v, Rng rng, Canvas& out, std::string& why) {
@@ -299,7 +312,8 @@ GeneratedMap applyVariant(const GeneratedMap& clean, SlamVariant v, std::uint64_
   const auto where = [&] { return "applyVariant(" + tag + ", seed " + std::to_string(seed) + "): "; };
   if (clean.grid.empty()) throw InvalidParamsError(where() + "the map is empty");
   const CellIndex s = clean.grid.worldToCell(clean.start.position());
-  if (!clean.grid.inBounds(s) || clean.grid(s.x, s.y) != CellState::Free) throw InvalidParamsError(where() + "the start is not free");
+  if (!clean.grid.inBounds(s) || clean.grid(s.x, s.y) != CellState::Free)
+    throw InvalidParamsError(where() + "the start is not free");
   if (v == SlamVariant::Clean) return clean;
   MapChecks checks;
   checks.wall_thickness = !hasSpeckle(v);
@@ -316,7 +330,8 @@ GeneratedMap applyVariant(const GeneratedMap& clean, SlamVariant v, std::uint64_
     relabel(out);
     out.free_area_m2 = reachableFreeArea(out.grid, out.start.position(), 0.105);
     if (out.free_area_m2 < 0.9 * clean.free_area_m2) {
-      why = "reachable area " + std::to_string(out.free_area_m2) + " m^2 < 90 % of " + std::to_string(clean.free_area_m2);
+      why =
+          "reachable area " + std::to_string(out.free_area_m2) + " m^2 < 90 % of " + std::to_string(clean.free_area_m2);
       continue;
     }
     const std::vector<std::string> bad = checkMap(out, checks);

@@ -21,7 +21,9 @@ void require(bool ok, const char* field, double value, const char* expected) {
   requireParam(ok, "ReferenceTourParams", field, value, expected);
 }
 
-bool finite(double v) { return std::isfinite(v); }
+bool finite(double v) {
+  return std::isfinite(v);
+}
 
 }  // namespace
 
@@ -197,7 +199,8 @@ ReferenceTour computeReferenceTour(const OccupancyGrid& gt, const Pose2& start, 
   ReferenceTour r;
   const std::vector<std::uint8_t> counted = sim::reachableFreeCells(gt, start.position(), params.robot_radius_m);
   r.reachable_cells = static_cast<std::size_t>(std::count(counted.begin(), counted.end(), std::uint8_t{1}));
-  if (r.reachable_cells == 0) throw InvalidParamsError("computeReferenceTour(): no free cell is reachable from the start");
+  if (r.reachable_cells == 0)
+    throw InvalidParamsError("computeReferenceTour(): no free cell is reachable from the start");
 
   const std::vector<std::uint8_t> blocked = inflate(gt, params.robot_radius_m + params.clearance_m, true);
   const Passable passable = passableFromMask(gt, blocked);
@@ -220,7 +223,9 @@ ReferenceTour computeReferenceTour(const OccupancyGrid& gt, const Pose2& start, 
   // Visibility sets are recomputed on demand (lazy greedy needs few re-evaluations) instead of
   // being held: all of them would take ~0.6 GB on a 400×400 map.
   VisScratch scratch;
-  const SetOf set_of = [&](std::size_t i) { return visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch); };
+  const SetOf set_of = [&](std::size_t i) {
+    return visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch);
+  };
 
   std::vector<std::uint8_t> covered(gt.size(), 0);
   if (params.count_start_scan)

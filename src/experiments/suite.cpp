@@ -59,8 +59,9 @@ std::vector<SuiteMap> resolveSuite(const io::SuiteFile& suite, const std::vector
     SuiteMap m = makeMap(suite, e);
     const std::string hash = contentHash(m.grid);
     if (hash != e.hash) {
-      fail(suite, e, "its ground truth hashes to " + hash + ", the suite file says " + e.hash +
-                         " (the generator or the map file changed: a suite is frozen, see docs/bench.md)");
+      fail(suite, e,
+           "its ground truth hashes to " + hash + ", the suite file says " + e.hash +
+               " (the generator or the map file changed: a suite is frozen, see docs/bench.md)");
     }
     if (!m.grid.inBounds(m.grid.worldToCell(e.start.position())) ||
         sim::collides(m.grid, e.start.position(), robot_radius_m)) {

@@ -206,8 +206,8 @@ void figuresTable(std::ostringstream& os, const std::vector<PlannerFigures>& row
   for (const PlannerFigures& f : rows) {
     os << "| " << f.planner << " | " << f.maps << " | " << f.successes << "/" << f.runs << " | "
        << fmt(f.median_ratio, 3) << " [" << fmt(f.median_ratio_lo, 3) << ", " << fmt(f.median_ratio_hi, 3) << "] | "
-       << fmt(f.geomean_ratio, 3) << " [" << fmt(f.geomean_ratio_lo, 3) << ", " << fmt(f.geomean_ratio_hi, 3)
-       << "] | " << fmt(100.0 * f.win_rate, 0) << " % | "
+       << fmt(f.geomean_ratio, 3) << " [" << fmt(f.geomean_ratio_lo, 3) << ", " << fmt(f.geomean_ratio_hi, 3) << "] | "
+       << fmt(100.0 * f.win_rate, 0) << " % | "
        << (f.distance_over_reference > 0.0 ? fmt(f.distance_over_reference, 2) : std::string("-")) << " | "
        << fmt(f.mean_speed_mps, 3) << " | " << fmt(100.0 * f.turning_share, 1) << " % |\n";
   }
@@ -235,12 +235,18 @@ std::string suiteJson(const SuiteSummary& s) {
   j["families"] = std::move(fams);
   nlohmann::ordered_json maps = nlohmann::ordered_json::array();
   for (const SuiteMapRow& row : s.maps) {
-    nlohmann::ordered_json m = {{"map", row.map.name}, {"family", row.map.family}, {"counted", row.counted},
-                                {"time_limit_s", row.map.time_limit_s}, {"best_baseline_s", row.best_baseline_s}};
+    nlohmann::ordered_json m = {{"map", row.map.name},
+                                {"family", row.map.family},
+                                {"counted", row.counted},
+                                {"time_limit_s", row.map.time_limit_s},
+                                {"best_baseline_s", row.best_baseline_s}};
     nlohmann::ordered_json ps = nlohmann::ordered_json::object();
     for (const auto& [p, c] : row.planners) {
-      ps[p] = {{"runs", c.runs}, {"successes", c.successes}, {"median_time_s", c.median_time_s},
-               {"median_distance_m", c.median_distance_m}, {"ratio", c.ratio}};
+      ps[p] = {{"runs", c.runs},
+               {"successes", c.successes},
+               {"median_time_s", c.median_time_s},
+               {"median_distance_m", c.median_distance_m},
+               {"ratio", c.ratio}};
     }
     m["planners"] = std::move(ps);
     maps.push_back(std::move(m));

@@ -120,7 +120,8 @@ std::int64_t FrontierCells::slotOf(int x, int y) const {
   return it != e && *it == i ? it - cells_.begin() : -1;
 }
 
-FrontierCells::Held FrontierCells::grow(const OccupancyGrid& map, std::size_t k, std::vector<std::uint8_t>& taken) const {
+FrontierCells::Held FrontierCells::grow(const OccupancyGrid& map, std::size_t k,
+                                        std::vector<std::uint8_t>& taken) const {
   // findFrontierGroups()'s growth: breadth-first, neighbours in (dy, dx) order, the centroid
   // summed in discovery order.
   Held h{{}, cells_[k], {}, next_stamp_++};

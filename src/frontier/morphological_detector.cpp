@@ -27,12 +27,18 @@ void FrontierParams::validate() const {
 
 const char* toString(FrontierVerdict v) {
   switch (v) {
-    case FrontierVerdict::NoUnknown: return "no_unknown";
-    case FrontierVerdict::OpenFrontier: return "open_frontier";
-    case FrontierVerdict::SmallContact: return "small_contact";
-    case FrontierVerdict::ObstacleEdge: return "obstacle_edge";
-    case FrontierVerdict::Frontier: return "frontier";
-    case FrontierVerdict::NaiveFrontier: return "naive_frontier";
+    case FrontierVerdict::NoUnknown:
+      return "no_unknown";
+    case FrontierVerdict::OpenFrontier:
+      return "open_frontier";
+    case FrontierVerdict::SmallContact:
+      return "small_contact";
+    case FrontierVerdict::ObstacleEdge:
+      return "obstacle_edge";
+    case FrontierVerdict::Frontier:
+      return "frontier";
+    case FrontierVerdict::NaiveFrontier:
+      return "naive_frontier";
   }
   return "?";
 }
@@ -72,7 +78,9 @@ FrontierVerdict classifyCell(const OccupancyGrid& map, CellIndex centre, double 
           row[x - rect.x0] = kUnknown;
           ++n_unknown;
           break;
-        case CellState::Free: row[x - rect.x0] = kFree; break;
+        case CellState::Free:
+          row[x - rect.x0] = kFree;
+          break;
         case CellState::Occupied:
           row[x - rect.x0] = kObstacle;
           ++n_obstacle;
@@ -94,8 +102,8 @@ FrontierVerdict classifyCell(const OccupancyGrid& map, CellIndex centre, double 
     const std::uint8_t* mid = up + fw;
     const std::uint8_t* down = mid + fw;
     for (int x = 1; x <= w; ++x) {
-      const std::uint8_t any = up[x - 1] | up[x] | up[x + 1] | mid[x - 1] | mid[x] | mid[x + 1] | down[x - 1] |
-                               down[x] | down[x + 1];
+      const std::uint8_t any =
+          up[x - 1] | up[x] | up[x + 1] | mid[x - 1] | mid[x] | mid[x + 1] | down[x - 1] | down[x] | down[x + 1];
       if ((any & (kUnknown | kFree)) != (kUnknown | kFree)) continue;
       ++n_contact;
       n_edge += (any & kObstacle) != 0 ? 1 : 0;
@@ -107,7 +115,9 @@ FrontierVerdict classifyCell(const OccupancyGrid& map, CellIndex centre, double 
   return FrontierVerdict::Frontier;
 }
 
-MorphologicalDetector::MorphologicalDetector(FrontierParams params) : params_(params) { params_.validate(); }
+MorphologicalDetector::MorphologicalDetector(FrontierParams params) : params_(params) {
+  params_.validate();
+}
 
 FrontierVerdict MorphologicalDetector::verdict(int node_id) const {
   const auto it = entries_.find(node_id);
@@ -126,7 +136,8 @@ CellRect MorphologicalDetector::prepareChanges(const OccupancyGrid& map, const M
     sat_.assign(bw * (static_cast<std::size_t>(box.height()) + 1), 0);
     for (const std::size_t i : delta.changed) {
       const CellIndex c = map.cellOf(i);
-      if (box.contains(c.x, c.y)) ++sat_[static_cast<std::size_t>(c.y - box.y0 + 1) * bw + static_cast<std::size_t>(c.x - box.x0 + 1)];
+      if (box.contains(c.x, c.y))
+        ++sat_[static_cast<std::size_t>(c.y - box.y0 + 1) * bw + static_cast<std::size_t>(c.x - box.x0 + 1)];
     }
     for (std::size_t y = 1; y <= static_cast<std::size_t>(box.height()); ++y) {
       std::uint32_t row = 0;
@@ -165,7 +176,8 @@ std::vector<int> MorphologicalDetector::update(const OccupancyGrid& map, const s
     alive.insert(n.id);
     const CellRect crop = cropRect(n.cell, n.radius_m / map.resolution(), params_.crop_margin_cells);
     auto it = entries_.find(n.id);
-    if (it == entries_.end() || it->second.crop != crop || delta.full_reset || changedIn(box, crop)) retest(map, n, crop);
+    if (it == entries_.end() || it->second.crop != crop || delta.full_reset || changedIn(box, crop))
+      retest(map, n, crop);
   }
   for (auto it = entries_.begin(); it != entries_.end();) {
     it = alive.count(it->first) ? std::next(it) : entries_.erase(it);

@@ -28,7 +28,9 @@ bool stepAllowed(const OccupancyGrid& g, const Passable& passable, int x, int y,
   return true;
 }
 
-double stepCost(int k) { return k >= 4 ? kSqrt2 : 1.0; }
+double stepCost(int k) {
+  return k >= 4 ? kSqrt2 : 1.0;
+}
 
 struct QueueEntry {
   double f;
@@ -399,7 +401,8 @@ int LazyComponents::of(CellIndex c) {
   while (!stack_.empty()) {
     const std::size_t i = stack_.back();
     stack_.pop_back();
-    const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
+    const int x = static_cast<int>(i % static_cast<std::size_t>(w)),
+              y = static_cast<int>(i / static_cast<std::size_t>(w));
     // labelComponents()'s moves: 4 straight, 4 diagonal when both straight neighbours are passable.
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];

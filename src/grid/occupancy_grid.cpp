@@ -11,9 +11,12 @@ namespace gvdtg {
 
 const char* toString(CellState s) {
   switch (s) {
-    case CellState::Unknown: return "unknown";
-    case CellState::Free: return "free";
-    case CellState::Occupied: return "occupied";
+    case CellState::Unknown:
+      return "unknown";
+    case CellState::Free:
+      return "free";
+    case CellState::Occupied:
+      return "occupied";
   }
   return "?";
 }
@@ -25,8 +28,7 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, Point2 
                           " is negative");
   }
   if (!std::isfinite(resolution_m) || resolution_m <= 0.0) {
-    throw InvalidMapError("OccupancyGrid(): resolution " + std::to_string(resolution_m) +
-                          " must be finite and > 0");
+    throw InvalidMapError("OccupancyGrid(): resolution " + std::to_string(resolution_m) + " must be finite and > 0");
   }
   cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
 }

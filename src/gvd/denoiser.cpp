@@ -14,7 +14,9 @@ VoteCount voteCountFromString(std::string_view s) {
   throw InvalidParamsError("denoise.count: '" + std::string(s) + "' is not one of free | known");
 }
 
-const char* toString(VoteCount c) { return c == VoteCount::Free ? "free" : "known"; }
+const char* toString(VoteCount c) {
+  return c == VoteCount::Free ? "free" : "known";
+}
 
 void DenoiseParams::validate() const {
   if (window < 3 || window > 15 || window % 2 == 0) {
@@ -26,7 +28,9 @@ void DenoiseParams::validate() const {
   }
 }
 
-Denoiser::Denoiser(DenoiseParams params) : params_(params) { params_.validate(); }
+Denoiser::Denoiser(DenoiseParams params) : params_(params) {
+  params_.validate();
+}
 
 CellRect Denoiser::update(const OccupancyGrid& explored, const MapDelta& delta) {
   for (std::size_t i : delta.changed) {

@@ -64,7 +64,8 @@ int HierarchicalSampler::coverageCount(CellIndex c) const {
 }
 
 const std::vector<CellIndex>& HierarchicalSampler::disk(int radius_cells) {
-  if (static_cast<std::size_t>(radius_cells) >= disks_.size()) disks_.resize(static_cast<std::size_t>(radius_cells) + 1);
+  if (static_cast<std::size_t>(radius_cells) >= disks_.size())
+    disks_.resize(static_cast<std::size_t>(radius_cells) + 1);
   auto& d = disks_[static_cast<std::size_t>(radius_cells)];
   if (d.empty()) d = diskOffsets(radius_cells);
   return d;
@@ -75,7 +76,9 @@ int HierarchicalSampler::nodeAt(std::size_t i) const {
   return it == node_at_.end() ? -1 : it->second;
 }
 
-int HierarchicalSampler::nodeBucketOf(CellIndex c) const { return (c.y / kNodeBucket) * nbx_ + c.x / kNodeBucket; }
+int HierarchicalSampler::nodeBucketOf(CellIndex c) const {
+  return (c.y / kNodeBucket) * nbx_ + c.x / kNodeBucket;
+}
 
 int HierarchicalSampler::denseHalf() const {
   return static_cast<int>(std::floor(params_.dense_window_m / (2.0 * res_) + kEps));
@@ -205,7 +208,8 @@ void HierarchicalSampler::sampleRects(const std::vector<CellRect>& rects, int cy
                                       static_cast<std::size_t>(x - box.x0)];
         if (was_seen) continue;
         was_seen = 1;
-        const int step = (params_.hierarchy && !dense_.contains(x, y)) ? params_.step_low_cells : params_.step_high_cells;
+        const int step =
+            (params_.hierarchy && !dense_.contains(x, y)) ? params_.step_low_cells : params_.step_high_cells;
         if (step != 1 && (x % step != 0 || y % step != 0)) continue;
         if (map_[i] != CellState::Free) continue;
         if (params_.coverage ? cover_[i] != 0 : nodeAt(i) >= 0) continue;
@@ -277,7 +281,8 @@ void HierarchicalSampler::evaluateAndAdd(const std::vector<CellIndex>& cands, in
     w.memo.retracted.forEach([&](const RetractedAnswer& a) { stats_.shared += a.uses - 1; });
   }
   // Largest radius first (paper: "according to radius priority"); ties keep the shuffled order.
-  std::stable_sort(props.begin(), props.end(), [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
+  std::stable_sort(props.begin(), props.end(),
+                   [](const Proposal& a, const Proposal& b) { return a.r_cells > b.r_cells; });
   for (const Proposal& p : props) {
     const std::size_t i = map_.index(p.cell);
     if (nodeAt(i) >= 0) continue;
@@ -324,7 +329,8 @@ HierarchicalSampler::Eval HierarchicalSampler::evaluate(CellIndex c, Proposal& o
     const CellIndex qc = roundCell(qx, qy);
     readCell(qc);
     if (!map_.isFree(qc.x, qc.y)) break;
-    reads.obstacles = reads.obstacles.united(ObstacleIndex::queryBoxAt(qc.x, qc.y, dq + 1.0 + 1e-6));  // qc: (qx, qy) rounded
+    reads.obstacles =
+        reads.obstacles.united(ObstacleIndex::queryBoxAt(qc.x, qc.y, dq + 1.0 + 1e-6));  // qc: (qx, qy) rounded
     const double nq = memo != nullptr && qx == qc.x && qy == qc.y
                           ? stepClearance(qc, dq + 1.0 + 1e-6, *memo)
                           : obstacles_->nearest(qx, qy, dq + 1.0 + 1e-6).distance;
@@ -415,9 +421,11 @@ bool HierarchicalSampler::isGvdPoint(CellIndex g, double d_min, Reads& reads) co
     return dx * dx + dy * dy;
   };
   auto dist2g = [&](CellIndex a) { return d2(a, g); };
-  const auto a_it = std::min_element(o.begin(), o.end(), [&](CellIndex p, CellIndex q) { return dist2g(p) < dist2g(q); });
+  const auto a_it =
+      std::min_element(o.begin(), o.end(), [&](CellIndex p, CellIndex q) { return dist2g(p) < dist2g(q); });
   const CellIndex a = *a_it;
-  const CellIndex b = *std::max_element(o.begin(), o.end(), [&](CellIndex p, CellIndex q) { return d2(p, a) < d2(q, a); });
+  const CellIndex b =
+      *std::max_element(o.begin(), o.end(), [&](CellIndex p, CellIndex q) { return d2(p, a) < d2(q, a); });
   const double thr = params_.distinct_factor * d_min;
   struct Pair {
     CellIndex p, q;
@@ -479,7 +487,8 @@ void HierarchicalSampler::invalidateEvals(CellRect rect, const std::vector<CellI
   if (changes) {
     auto build = [&](std::vector<std::uint32_t>& sat, const std::vector<CellIndex>& cells) {
       sat.assign(static_cast<std::size_t>(w + 1) * static_cast<std::size_t>(h + 1), 0);
-      for (const CellIndex& c : cells) ++sat[static_cast<std::size_t>(c.y - rect.y0 + 1) * (w + 1) + (c.x - rect.x0 + 1)];
+      for (const CellIndex& c : cells)
+        ++sat[static_cast<std::size_t>(c.y - rect.y0 + 1) * (w + 1) + (c.x - rect.x0 + 1)];
       for (int y = 1; y <= h; ++y) {
         std::uint32_t row = 0;
         for (int x = 1; x <= w; ++x) {

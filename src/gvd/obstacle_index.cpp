@@ -53,9 +53,11 @@ void ObstacleIndex::insert(int x, int y) {
   auto& b = buckets_[static_cast<std::size_t>(bi)];
   b.push_back({x, y});
   Box& box = boxes_[static_cast<std::size_t>(bi)];
-  box = b.size() == 1 ? Box{x, y, x, y} : Box{std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x), std::max(box.y1, y)};
+  box = b.size() == 1 ? Box{x, y, x, y}
+                      : Box{std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x), std::max(box.y1, y)};
   const int by = bi / nbx_, bx = bi % nbx_;
-  nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] |= std::uint64_t{1} << (bx & 63);
+  nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] |=
+      std::uint64_t{1} << (bx & 63);
   setBit(x, y, true);
   ++count_;
 }
@@ -70,7 +72,8 @@ void ObstacleIndex::erase(int x, int y) {
   Box& box = boxes_[static_cast<std::size_t>(bi)];
   if (!b.empty() && (x == box.x0 || x == box.x1 || y == box.y0 || y == box.y1)) {  // it may have been extreme
     box = {b[0].x, b[0].y, b[0].x, b[0].y};
-    for (const CellIndex& o : b) box = {std::min(box.x0, o.x), std::min(box.y0, o.y), std::max(box.x1, o.x), std::max(box.y1, o.y)};
+    for (const CellIndex& o : b)
+      box = {std::min(box.x0, o.x), std::min(box.y0, o.y), std::max(box.x1, o.x), std::max(box.y1, o.y)};
   }
   if (b.empty()) {
     const int by = bi / nbx_, bx = bi % nbx_;
@@ -106,7 +109,8 @@ bool ObstacleIndex::contains(int x, int y) const {
 }
 
 template <class F>
-void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, double px, double py, const double& max_d2, F&& f) const {
+void ObstacleIndex::forEachInBox(int x0, int y0, int x1, int y1, double px, double py, const double& max_d2,
+                                 F&& f) const {
   // Inclusive cell box, clipped to the indexed extent [-1, w] × [-1, h]. Buckets run row by row
   // (the order decides ties); a bucket whose cell extent lies farther than sqrt(max_d2) from
   // (px, py) is skipped (its obstacles could not pass the callers' distance tests). `max_d2` is
@@ -199,11 +203,11 @@ inline double bucketMin2(const CellIndex* o, std::size_t n, double px, double py
   std::size_t k = 0;
   double m = std::numeric_limits<double>::infinity();
 #if defined(__SSE2__) && !defined(__FMA__)  // with FMA the compiler may fuse the scalar sums differently
-  const __m128d p = _mm_set_pd(py, px);  // (px, py)
+  const __m128d p = _mm_set_pd(py, px);     // (px, py)
   __m128d mv = _mm_set1_pd(m);
   for (; k + 2 <= n; k += 2) {
-    const __m128i xy = _mm_loadu_si128(reinterpret_cast<const __m128i*>(o + k));  // x0 y0 x1 y1
-    const __m128d a = _mm_sub_pd(_mm_cvtepi32_pd(xy), p);                          // (dx0, dy0)
+    const __m128i xy = _mm_loadu_si128(reinterpret_cast<const __m128i*>(o + k));    // x0 y0 x1 y1
+    const __m128d a = _mm_sub_pd(_mm_cvtepi32_pd(xy), p);                           // (dx0, dy0)
     const __m128d b = _mm_sub_pd(_mm_cvtepi32_pd(_mm_shuffle_epi32(xy, 0x0E)), p);  // (dx1, dy1)
     const __m128d a2 = _mm_mul_pd(a, a), b2 = _mm_mul_pd(b, b);
     const __m128d s = _mm_add_pd(_mm_unpacklo_pd(a2, b2), _mm_unpackhi_pd(a2, b2));  // (d2_0, d2_1)
@@ -268,14 +272,13 @@ ObstacleIndex::Nearest ObstacleIndex::nearest(double px, double py, double bound
 }
 
 ObstacleIndex::Nearest ObstacleIndex::nearestRings(double px, double py, double bound) const {
-  // The answer of nearest() (= nearestReference()). nearestReference() takes, among the obstacles with d2 <= bound², the smallest d2 and, among
-  // equal ones, the first in bucket order (bucket row, bucket column, list position). Here the
-  // buckets are visited in rings around the query point's bucket, nearest first, so the bound
-  // shrinks fast; the tie rule is kept by comparing bucket indices (row-major, so ascending
-  // index is bucket order) when a bucket's minimum equals the best so far, and within a bucket
-  // the first cell at its minimum is taken. A bucket whose cell extent lies farther than the
-  // best is skipped (it holds only d2 > best2), and the rings stop once every further bucket
-  // does. Obstacles outside the query box lie farther than the bound, so they never pass.
+  // The answer of nearest() (= nearestReference()). nearestReference() takes, among the obstacles with d2 <= bound²,
+  // the smallest d2 and, among equal ones, the first in bucket order (bucket row, bucket column, list position). Here
+  // the buckets are visited in rings around the query point's bucket, nearest first, so the bound shrinks fast; the tie
+  // rule is kept by comparing bucket indices (row-major, so ascending index is bucket order) when a bucket's minimum
+  // equals the best so far, and within a bucket the first cell at its minimum is taken. A bucket whose cell extent lies
+  // farther than the best is skipped (it holds only d2 > best2), and the rings stop once every further bucket does.
+  // Obstacles outside the query box lie farther than the bound, so they never pass.
   Nearest best;
   best.distance = std::numeric_limits<double>::infinity();
   double best2 = bound * bound;
@@ -300,8 +303,10 @@ ObstacleIndex::Nearest ObstacleIndex::nearestRings(double px, double py, double 
     }
   };
   auto occupied = [&](int by, int bx) {
-    return ((nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) + static_cast<std::size_t>(bx >> 6)] >>
-             (bx & 63)) & 1u) != 0;
+    return ((nonempty_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nwords_) +
+                       static_cast<std::size_t>(bx >> 6)] >>
+             (bx & 63)) &
+            1u) != 0;
   };
   const int kmax = std::max({pbx - bx0, bx1 - pbx, pby - by0, by1 - pby});
   for (int k = 0; k <= kmax; ++k) {

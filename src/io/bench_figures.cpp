@@ -15,7 +15,7 @@ namespace gvdtg::io {
 namespace {
 
 // tab10 colours as BGR.
-const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},  {189, 103, 148},
+const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255},  {44, 160, 44},   {40, 39, 214},  {189, 103, 148},
                                {75, 86, 140},  {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}};
 constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 const cv::Scalar kBlack(0, 0, 0);
@@ -68,7 +68,8 @@ void drawCoveragePanel(cv::Mat& img, cv::Rect area, const CoveragePanel& panel,
   };
   constexpr int kShift = 4;
   auto fixed = [](cv::Point2d p) {
-    return cv::Point(static_cast<int>(std::lround(p.x * (1 << kShift))), static_cast<int>(std::lround(p.y * (1 << kShift))));
+    return cv::Point(static_cast<int>(std::lround(p.x * (1 << kShift))),
+                     static_cast<int>(std::lround(p.y * (1 << kShift))));
   };
   // Grid and axes.
   const cv::Scalar grid(225, 225, 225);
@@ -110,7 +111,8 @@ void drawCoveragePanel(cv::Mat& img, cv::Rect area, const CoveragePanel& panel,
     for (std::size_t i = 0; i < band.t.size(); ++i) poly.push_back(fixed(px(band.t[i], band.max[i])));
     for (std::size_t i = band.t.size(); i-- > 0;) poly.push_back(fixed(px(band.t[i], band.min[i])));
     cv::Mat overlay = img.clone();
-    cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{poly}, kPalette[colour % kPaletteSize], cv::LINE_AA, kShift);
+    cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{poly}, kPalette[colour % kPaletteSize], cv::LINE_AA,
+                 kShift);
     cv::addWeighted(overlay, 0.22, img, 0.78, 0.0, img);
   }
   for (const auto& [colour, band] : bands) {
@@ -205,7 +207,9 @@ RgbImage renderRatioFigure(const std::vector<RatioSeries>& series, const std::st
   }
   lo /= 1.1;
   hi *= 1.1;
-  auto py = [&](double r) { return plot.y + plot.height * (std::log(hi) - std::log(r)) / (std::log(hi) - std::log(lo)); };
+  auto py = [&](double r) {
+    return plot.y + plot.height * (std::log(hi) - std::log(r)) / (std::log(hi) - std::log(lo));
+  };
   auto px = [&](std::size_t k) {
     return plot.x + (n_max > 1 ? static_cast<double>(k) / static_cast<double>(n_max - 1) : 0.5) * plot.width;
   };
@@ -230,8 +234,8 @@ RgbImage renderRatioFigure(const std::vector<RatioSeries>& series, const std::st
     for (std::size_t k = 0; k < r.size(); ++k) {
       const cv::Point p(static_cast<int>(std::lround(px(k))), static_cast<int>(std::lround(py(r[k]))));
       if (k > 0) {
-        cv::line(img, {static_cast<int>(std::lround(px(k - 1))), static_cast<int>(std::lround(py(r[k - 1])))}, p, col, 2,
-                 cv::LINE_AA);
+        cv::line(img, {static_cast<int>(std::lround(px(k - 1))), static_cast<int>(std::lround(py(r[k - 1])))}, p, col,
+                 2, cv::LINE_AA);
       }
       cv::circle(img, p, 3, col, cv::FILLED, cv::LINE_AA);
     }
@@ -246,7 +250,8 @@ RgbImage renderRatioFigure(const std::vector<RatioSeries>& series, const std::st
 RgbImage renderTrajectoryGrid(const std::vector<std::string>& row_labels, const std::vector<std::string>& col_labels,
                               const std::vector<std::vector<TrajectoryCell>>& cells, const std::string& title,
                               int panel_px) {
-  if (panel_px < 32) throw InvalidParamsError("renderTrajectoryGrid(): panel_px " + std::to_string(panel_px) + " must be ≥ 32");
+  if (panel_px < 32)
+    throw InvalidParamsError("renderTrajectoryGrid(): panel_px " + std::to_string(panel_px) + " must be ≥ 32");
   if (cells.size() != row_labels.size()) {
     throw InvalidParamsError("renderTrajectoryGrid(): " + std::to_string(cells.size()) + " rows of cells for " +
                              std::to_string(row_labels.size()) + " row labels");
@@ -275,7 +280,8 @@ RgbImage renderTrajectoryGrid(const std::vector<std::string>& row_labels, const 
   opts.min_size_px = panel_px;
   opts.colour_bar = false;
   for (int c = 0; c < cols; ++c) {
-    putCentred(img, col_labels[static_cast<std::size_t>(c)], {label_w + gap + c * (panel_px + gap) + panel_px / 2, title_h + header_h / 2}, 0.55);
+    putCentred(img, col_labels[static_cast<std::size_t>(c)],
+               {label_w + gap + c * (panel_px + gap) + panel_px / 2, title_h + header_h / 2}, 0.55);
   }
   for (int r = 0; r < rows; ++r) {
     const int y0 = title_h + header_h + r * (panel_px + gap);
@@ -292,9 +298,11 @@ RgbImage renderTrajectoryGrid(const std::vector<std::string>& row_labels, const 
       const cv::Mat fig = toMat(renderTrajectoryFigure(*cell.ground_truth, OccupancyGrid(), cell.trajectory, opts));
       const double s = std::min(static_cast<double>(panel_px) / fig.cols, static_cast<double>(panel_px) / fig.rows);
       cv::Mat fitted;
-      cv::resize(fig, fitted, cv::Size(std::max(1, static_cast<int>(fig.cols * s)), std::max(1, static_cast<int>(fig.rows * s))), 0, 0,
-                 cv::INTER_AREA);
-      fitted.copyTo(img(cv::Rect(x0 + (panel_px - fitted.cols) / 2, y0 + (panel_px - fitted.rows) / 2, fitted.cols, fitted.rows)));
+      cv::resize(fig, fitted,
+                 cv::Size(std::max(1, static_cast<int>(fig.cols * s)), std::max(1, static_cast<int>(fig.rows * s))), 0,
+                 0, cv::INTER_AREA);
+      fitted.copyTo(img(
+          cv::Rect(x0 + (panel_px - fitted.cols) / 2, y0 + (panel_px - fitted.rows) / 2, fitted.cols, fitted.rows)));
     }
   }
   return internal::toRgbImage(img);

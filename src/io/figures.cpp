@@ -36,8 +36,12 @@ MapCanvas renderMapCanvas(const OccupancyGrid& gt, const OccupancyGrid& explored
     for (int x = 0; x < w; ++x) {
       std::array<std::uint8_t, 3> c = fc::kOutside;
       switch (gt(x, y)) {
-        case CellState::Occupied: c = fc::kObstacle; break;
-        case CellState::Unknown: c = fc::kOutside; break;
+        case CellState::Occupied:
+          c = fc::kObstacle;
+          break;
+        case CellState::Unknown:
+          c = fc::kOutside;
+          break;
         case CellState::Free:
           c = !explored.empty() && explored(x, y) == CellState::Free ? fc::kExploredFree : fc::kUnexploredFree;
           break;
@@ -87,7 +91,8 @@ std::vector<cv::Point> starPolygon(cv::Point2d c, double r_outer) {
   for (int i = 0; i < 10; ++i) {
     const double r = i % 2 == 0 ? r_outer : 0.45 * r_outer;
     const double a = -M_PI / 2 + i * M_PI / 5;  // first tip up
-    pts.emplace_back(static_cast<int>(std::lround(c.x + r * std::cos(a))), static_cast<int>(std::lround(c.y + r * std::sin(a))));
+    pts.emplace_back(static_cast<int>(std::lround(c.x + r * std::cos(a))),
+                     static_cast<int>(std::lround(c.y + r * std::sin(a))));
   }
   return pts;
 }
@@ -134,7 +139,8 @@ cv::Mat render(const OccupancyGrid& gt, const OccupancyGrid& explored, const std
   const int bar_w = std::max(10, out.cols - 2 * margin);
   for (int u = 0; u < bar_w; ++u) {
     const int idx = std::clamp(u * 255 / std::max(1, bar_w - 1), 0, 255);
-    cv::line(out, {margin + u, map_img.rows + 8}, {margin + u, map_img.rows + 22}, cv::Scalar(lut.at<cv::Vec3b>(0, idx)), 1);
+    cv::line(out, {margin + u, map_img.rows + 8}, {margin + u, map_img.rows + 22},
+             cv::Scalar(lut.at<cv::Vec3b>(0, idx)), 1);
   }
   char label[64];
   std::snprintf(label, sizeof label, "t = %.0f s", t0);

@@ -100,6 +100,8 @@ std::string graphJson(const TopologySnapshot& s) {
   return j.dump(1) + "\n";
 }
 
-void writeGraphJson(const std::string& path, const TopologySnapshot& s) { writeFileAtomic(path, graphJson(s)); }
+void writeGraphJson(const std::string& path, const TopologySnapshot& s) {
+  writeFileAtomic(path, graphJson(s));
+}
 
 }  // namespace gvdtg::io

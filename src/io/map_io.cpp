@@ -36,8 +36,7 @@ std::string readWholeFile(const std::string& path, const char* what) {
 
 void checkDimensions(const std::string& path, long long w, long long h) {
   if (w <= 0 || h <= 0) {
-    throw InvalidMapError("image '" + path + "': size " + std::to_string(w) + "x" + std::to_string(h) +
-                          " is empty");
+    throw InvalidMapError("image '" + path + "': size " + std::to_string(w) + "x" + std::to_string(h) + " is empty");
   }
   if (w > kMaxMapDimension || h > kMaxMapDimension) {
     throw InvalidMapError("image '" + path + "': size " + std::to_string(w) + "x" + std::to_string(h) +
@@ -112,8 +111,8 @@ GrayImage readPgm(const std::string& path, const std::string& bytes) {
     for (std::size_t i = 0; i < n; ++i) {
       skipSpaceAndComments();
       if (pos >= bytes.size()) {
-        throw InvalidMapError("image '" + path + "': truncated PGM: " + std::to_string(i) + " of " +
-                              std::to_string(n) + " pixels present");
+        throw InvalidMapError("image '" + path + "': truncated PGM: " + std::to_string(i) + " of " + std::to_string(n) +
+                              " pixels present");
       }
       img.value[i] = static_cast<double>(std::min(readInt("pixel"), maxval)) * scale;
     }
@@ -184,8 +183,8 @@ std::vector<double> getNumberList(const YAML::Node& root, const std::string& fil
                                   std::size_t min_len, std::size_t max_len) {
   const YAML::Node n = root[key];
   if (!n) throw InvalidMapError(file + ": missing key '" + key + "'");
-  const std::string expect = "a list of " + std::to_string(min_len) +
-                             (min_len == max_len ? "" : "-" + std::to_string(max_len)) + " numbers";
+  const std::string expect =
+      "a list of " + std::to_string(min_len) + (min_len == max_len ? "" : "-" + std::to_string(max_len)) + " numbers";
   if (!n.IsSequence() || n.size() < min_len || n.size() > max_len) {
     throw InvalidMapError(file + ": key '" + key + "' must be " + expect);
   }
@@ -232,8 +231,7 @@ LoadedMap loadMap(const std::string& yaml_path) {
   meta.image = getScalar<std::string>(root, yaml_path, "image", "a file name");
   const double resolution = getScalar<double>(root, yaml_path, "resolution", "a number");
   if (!std::isfinite(resolution) || resolution <= 0.0) {
-    throw InvalidMapError(yaml_path + ": key 'resolution' = " + std::to_string(resolution) +
-                          " must be finite and > 0");
+    throw InvalidMapError(yaml_path + ": key 'resolution' = " + std::to_string(resolution) + " must be finite and > 0");
   }
   if (resolution > 100.0) {
     throw InvalidMapError(yaml_path + ": key 'resolution' = " + std::to_string(resolution) +
@@ -277,8 +275,8 @@ LoadedMap loadMap(const std::string& yaml_path) {
   for (int r = 0; r < img.height; ++r) {
     const int y = img.height - 1 - r;  // image row 0 is the top of the map
     for (int x = 0; x < img.width; ++x) {
-      const double v = img.value[static_cast<std::size_t>(r) * static_cast<std::size_t>(img.width) +
-                                 static_cast<std::size_t>(x)];
+      const double v =
+          img.value[static_cast<std::size_t>(r) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)];
       const double p = meta.negate ? v / 255.0 : (255.0 - v) / 255.0;
       CellState s = CellState::Unknown;
       if (p > meta.occupied_thresh) {
@@ -331,8 +329,8 @@ void saveMap(const OccupancyGrid& grid, const std::string& yaml_path, const MapM
     for (int x = 0; x < grid.width(); ++x) {
       const CellState s = grid(x, y);
       const unsigned char v = s == CellState::Free ? 254 : s == CellState::Occupied ? 0 : 205;
-      pgm[header + static_cast<std::size_t>(r) * static_cast<std::size_t>(grid.width()) +
-          static_cast<std::size_t>(x)] = static_cast<char>(v);
+      pgm[header + static_cast<std::size_t>(r) * static_cast<std::size_t>(grid.width()) + static_cast<std::size_t>(x)] =
+          static_cast<char>(v);
     }
   }
   YAML::Emitter y;
@@ -340,8 +338,8 @@ void saveMap(const OccupancyGrid& grid, const std::string& yaml_path, const MapM
   y << YAML::Key << "image" << YAML::Value << image_name;
   y << YAML::Key << "mode" << YAML::Value << "trinary";
   y << YAML::Key << "resolution" << YAML::Value << grid.resolution();
-  y << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginSeq << grid.origin().x << grid.origin().y
-    << 0.0 << YAML::EndSeq;
+  y << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginSeq << grid.origin().x << grid.origin().y << 0.0
+    << YAML::EndSeq;
   y << YAML::Key << "negate" << YAML::Value << 0;
   y << YAML::Key << "occupied_thresh" << YAML::Value << 0.65;
   y << YAML::Key << "free_thresh" << YAML::Value << 0.196;

@@ -104,7 +104,9 @@ std::string trajectoryCsv(const std::vector<sim::TrajectorySample>& trajectory) 
   return out;
 }
 
-void writeMetricsJson(const std::string& path, const sim::Metrics& m) { writeFileAtomic(path, metricsJson(m)); }
+void writeMetricsJson(const std::string& path, const sim::Metrics& m) {
+  writeFileAtomic(path, metricsJson(m));
+}
 
 void writeTrajectoryCsv(const std::string& path, const std::vector<sim::TrajectorySample>& trajectory) {
   writeFileAtomic(path, trajectoryCsv(trajectory));

@@ -68,7 +68,8 @@ void bind(V& v, topology::TopoGraphParams& p) {
 }
 template <typename V>
 void bind(V& v, frontier::FrontierParams& p) {
-  v.choice("test", p.test, {{"morphological", frontier::FrontierTest::Morphological}, {"naive", frontier::FrontierTest::Naive}});
+  v.choice("test", p.test,
+           {{"morphological", frontier::FrontierTest::Morphological}, {"naive", frontier::FrontierTest::Naive}});
   v.field("min_overlap_pixels", p.min_overlap_pixels, "unknown/free contact below this: not a frontier");
   v.field("max_obstacle_ratio", p.max_obstacle_ratio, "contact share next to obstacles above this: not a frontier");
   v.field("crop_margin_cells", p.crop_margin_cells, "crop = GVD disk + this margin [cells]");
@@ -77,11 +78,14 @@ template <typename V>
 void bind(V& v, planner::ViewpointParams& p) {
   v.field("alpha", p.alpha, "weight of heading (direct) / node count (topological) terms");
   v.field("beta", p.beta, "weight of the heading term on D_e");
-  v.choice("selection", p.selection, {{"cost", planner::Selection::CostFunction}, {"nearest", planner::Selection::Nearest}});
-  v.field("tour", p.tour, "extension: first target minimises C + tour_weight * onward tour through the other candidates");
+  v.choice("selection", p.selection,
+           {{"cost", planner::Selection::CostFunction}, {"nearest", planner::Selection::Nearest}});
+  v.field("tour", p.tour,
+          "extension: first target minimises C + tour_weight * onward tour through the other candidates");
   v.field("tour_weight", p.tour_weight, "weight of the onward tour length");
   v.field("tour_max_candidates", p.tour_max_candidates, "only the cheapest this many candidates (by C) enter the tour");
-  v.field("pocket_gain_m2", p.pocket_gain_m2, "> 0: stand points seeing less Unknown than this are pockets, deferred [m2]");
+  v.field("pocket_gain_m2", p.pocket_gain_m2,
+          "> 0: stand points seeing less Unknown than this are pockets, deferred [m2]");
   v.field("pocket_range_m", p.pocket_range_m, "ray length of that visibility count [m]");
   v.field("pocket_grab_m", p.pocket_grab_m, "a pocket this close to the robot is not deferred [m]");
   v.field("switching", p.switching, "re-evaluate and switch targets every tick");
@@ -97,7 +101,8 @@ void bind(V& v, baselines::NearestFrontierParams& p) {
   v.field("clearance_margin_m", p.clearance_margin_m, "extra inflation beyond the robot radius [m]");
   v.field("min_frontier_size_m", p.min_frontier_size_m, "smallest frontier group [m]");
   v.field("blacklist_radius_m", p.blacklist_radius_m, "blacklist radius around failed goals [m]");
-  v.field("min_target_distance_m", p.min_target_distance_m, "frontier cells nearer the robot only when no other is left [m]");
+  v.field("min_target_distance_m", p.min_target_distance_m,
+          "frontier cells nearer the robot only when no other is left [m]");
 }
 template <typename V>
 void bind(V& v, baselines::ExploreLiteParams& p) {

@@ -19,16 +19,22 @@ using Json = nlohmann::ordered_json;
 // Precision of the written values as 1/step (docs/replay.md). The recorder rounds before storing,
 // so that what is parsed back equals what was recorded: k / scale is the double nearest the
 // decimal k·10⁻ⁿ, whose shortest text (what the writer prints) is that decimal.
-constexpr double kMetre = 1e3;   // positions, radii [m]: 1 mm
-constexpr double kAngle = 1e4;   // yaw, heading change [rad]
-constexpr double kTime = 1e3;    // simulated time [s]
-constexpr double kMs = 1e3;      // wall-clock times [ms]
-constexpr double kRatio = 1e5;   // coverage
-constexpr double kCost = 1e4;    // cost terms and total
+constexpr double kMetre = 1e3;  // positions, radii [m]: 1 mm
+constexpr double kAngle = 1e4;  // yaw, heading change [rad]
+constexpr double kTime = 1e3;   // simulated time [s]
+constexpr double kMs = 1e3;     // wall-clock times [ms]
+constexpr double kRatio = 1e5;  // coverage
+constexpr double kCost = 1e4;   // cost terms and total
 
-double q(double v, double scale) { return std::isfinite(v) ? std::round(v * scale) / scale : 0.0; }
-std::int64_t qi(double v, double scale) { return std::isfinite(v) ? std::llround(v * scale) : 0; }
-Point2 qp(Point2 p) { return {q(p.x, kMetre), q(p.y, kMetre)}; }
+double q(double v, double scale) {
+  return std::isfinite(v) ? std::round(v * scale) / scale : 0.0;
+}
+std::int64_t qi(double v, double scale) {
+  return std::isfinite(v) ? std::llround(v * scale) : 0;
+}
+Point2 qp(Point2 p) {
+  return {q(p.x, kMetre), q(p.y, kMetre)};
+}
 
 std::vector<Point2> qpoints(const std::vector<Point2>& pts) {
   std::vector<Point2> out;
@@ -37,7 +43,9 @@ std::vector<Point2> qpoints(const std::vector<Point2>& pts) {
   return out;
 }
 
-DebugCircle qcircle(const DebugCircle& c) { return {q(c.x, kMetre), q(c.y, kMetre), q(c.r, kMetre), c.id}; }
+DebugCircle qcircle(const DebugCircle& c) {
+  return {q(c.x, kMetre), q(c.y, kMetre), q(c.r, kMetre), c.id};
+}
 
 TargetCost qcost(const TargetCost& c) {
   TargetCost o = c;
@@ -68,7 +76,9 @@ void circleDelta(std::map<int, DebugCircle>& prev, const std::vector<DebugCircle
   prev = std::move(now);
 }
 
-const char* stateName(PlanStatus s) { return toString(s); }
+const char* stateName(PlanStatus s) {
+  return toString(s);
+}
 
 // ---- writing ----
 
@@ -82,9 +92,18 @@ Json flat(const std::vector<Point2>& pts) {
 }
 
 Json costJson(const TargetCost& c) {
-  return Json{{"x", c.target.x}, {"y", c.target.y}, {"node", c.node_id},   {"direct", c.direct},
-              {"d_t", c.d_t},    {"t", c.t},        {"n", c.n},            {"d_e", c.d_e},
-              {"theta_t", c.theta_t}, {"unknown_m2", c.unknown_m2}, {"tour_m", c.tour_m}, {"total", c.total}};
+  return Json{{"x", c.target.x},
+              {"y", c.target.y},
+              {"node", c.node_id},
+              {"direct", c.direct},
+              {"d_t", c.d_t},
+              {"t", c.t},
+              {"n", c.n},
+              {"d_e", c.d_e},
+              {"theta_t", c.theta_t},
+              {"unknown_m2", c.unknown_m2},
+              {"tour_m", c.tour_m},
+              {"total", c.total}};
 }
 
 Json circlesJson(const std::vector<DebugCircle>& added, const std::vector<int>& removed, bool radius) {
@@ -115,7 +134,7 @@ Json headerJson(const ReplayInfo& i) {
 }
 
 Json cycleJson(const ReplayCycle& c) {
-  Json j{{"type", "cycle"}, {"i", c.index}, {"t", c.t_s}, {"pose", {c.pose.x, c.pose.y, c.pose.yaw}},
+  Json j{{"type", "cycle"},        {"i", c.index},        {"t", c.t_s}, {"pose", {c.pose.x, c.pose.y, c.pose.yaw}},
          {"coverage", c.coverage}, {"plan_ms", c.plan_ms}};
   Json stages = Json::object();
   for (const auto& [name, ms] : c.stage_ms) stages[name] = ms;
@@ -251,7 +270,8 @@ class LineReader {
     const Json& add = array(*it, "add");
     const std::size_t width = radius ? 4 : 3;
     for (const Json& e : add) {
-      if (!e.is_array() || e.size() != width) fail(std::string("'") + key + ".add' entries must be [id, x, y" + (radius ? ", r]" : "]"));
+      if (!e.is_array() || e.size() != width)
+        fail(std::string("'") + key + ".add' entries must be [id, x, y" + (radius ? ", r]" : "]"));
       DebugCircle c;
       c.id = static_cast<int>(integer(e[0], key));
       c.x = number(e[1], key);
@@ -286,7 +306,8 @@ ReplayInfo parseHeader(const LineReader& r, const Json& j) {
   i.map = r.str(j, "map");
   i.planner = r.str(j, "planner");
   const Json& seed = r.at(j, "seed");
-  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0)) r.fail("'seed' must be a non-negative integer");
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
+    r.fail("'seed' must be a non-negative integer");
   i.seed = seed.get<std::uint64_t>();
   i.width = static_cast<int>(r.integer(r.at(j, "width"), "width"));
   i.height = static_cast<int>(r.integer(r.at(j, "height"), "height"));
@@ -328,7 +349,8 @@ ReplayCycle parseCycle(const LineReader& r, const Json& j, const ReplayInfo& inf
     if (gap < 0 || len <= 0) r.fail("'map' runs need gap >= 0 and length > 0");
     if (st < 0 || st > 2) r.fail("'map' cell state " + std::to_string(st) + " is not 0, 1 or 2");
     const std::size_t index = end + static_cast<std::size_t>(gap);
-    if (index + static_cast<std::size_t>(len) > cells) r.fail("'map' run leaves the grid of " + std::to_string(cells) + " cells");
+    if (index + static_cast<std::size_t>(len) > cells)
+      r.fail("'map' run leaves the grid of " + std::to_string(cells) + " cells");
     c.map_runs.push_back({index, static_cast<std::size_t>(len), static_cast<CellState>(st)});
     end = index + static_cast<std::size_t>(len);
   }
@@ -339,7 +361,8 @@ ReplayCycle parseCycle(const LineReader& r, const Json& j, const ReplayInfo& inf
       if (!e.is_array() || e.size() % 2 != 1) r.fail("'edges.add' entries must be [id, x0, y0, x1, y1, …]");
       ReplayEdge edge;
       edge.id = static_cast<int>(r.integer(e[0], "edges"));
-      for (std::size_t k = 1; k < e.size(); k += 2) edge.polyline.push_back({r.number(e[k], "edges"), r.number(e[k + 1], "edges")});
+      for (std::size_t k = 1; k < e.size(); k += 2)
+        edge.polyline.push_back({r.number(e[k], "edges"), r.number(e[k + 1], "edges")});
       c.edges_added.push_back(std::move(edge));
     }
     for (const Json& id : r.array(*it, "del")) c.edges_removed.push_back(static_cast<int>(r.integer(id, "edges")));
@@ -526,7 +549,9 @@ Replay parseReplay(std::string_view text, const std::string& source) {
   return replay;
 }
 
-void writeReplay(const std::string& path, const Replay& replay) { writeFileAtomic(path, replayText(replay)); }
+void writeReplay(const std::string& path, const Replay& replay) {
+  writeFileAtomic(path, replayText(replay));
+}
 
 Replay readReplay(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -542,7 +567,8 @@ ReplayState::ReplayState(const ReplayInfo& info) : map_(info.width, info.height,
 void ReplayState::apply(const ReplayCycle& c) {
   std::vector<CellState>& cells = map_.data();
   for (const CellRun& r : c.map_runs) {
-    if (r.index + r.length > cells.size()) throw IoError("replay cycle " + std::to_string(c.index) + ": a map run leaves the grid");
+    if (r.index + r.length > cells.size())
+      throw IoError("replay cycle " + std::to_string(c.index) + ": a map run leaves the grid");
     std::fill_n(cells.begin() + static_cast<std::ptrdiff_t>(r.index), r.length, r.state);
   }
   for (const int id : c.gvd_removed) gvd_.erase(id);

@@ -35,8 +35,9 @@ void checkKeys(const std::string& path, const YAML::Node& node, const std::set<s
 
 SuiteMapEntry readMap(const std::string& path, const YAML::Node& m) {
   if (!m.IsMap()) fail(path, m, "a map entry must be a mapping {name: …, …}");
-  checkKeys(path, m, {"name", "file", "family", "seed", "variant", "hash", "start", "time_limit",
-                      "reference_length", "free_area"});
+  checkKeys(
+      path, m,
+      {"name", "file", "family", "seed", "variant", "hash", "start", "time_limit", "reference_length", "free_area"});
   SuiteMapEntry e;
   e.line = m.Mark().line + 1;
   for (const char* key : {"name", "hash", "start", "time_limit"}) {
@@ -89,7 +90,8 @@ SuiteFile loadSuiteFile(const std::string& path) {
   if (root["description"]) s.description = read<std::string>(path, root, "description", "a string");
   s.planners = read<std::vector<std::string>>(path, root, "planners", "a list of planner names");
   s.seeds = read<std::string>(path, root, "seeds", "a seed list such as 1-3");
-  if (!root["maps"].IsSequence() || root["maps"].size() == 0) fail(path, root["maps"], "'maps' must be a non-empty list");
+  if (!root["maps"].IsSequence() || root["maps"].size() == 0)
+    fail(path, root["maps"], "'maps' must be a non-empty list");
   std::set<std::string> names;
   for (const YAML::Node& m : root["maps"]) {
     SuiteMapEntry e = readMap(path, m);

@@ -20,9 +20,12 @@ namespace tc = topology_colours;
 
 std::array<std::uint8_t, 3> edgeColour(topology::EdgeKind k) {
   switch (k) {
-    case topology::EdgeKind::Gvd: return tc::kEdgeGvd;
-    case topology::EdgeKind::Center: return tc::kEdgeCenter;
-    case topology::EdgeKind::AStar: return tc::kEdgeAStar;
+    case topology::EdgeKind::Gvd:
+      return tc::kEdgeGvd;
+    case topology::EdgeKind::Center:
+      return tc::kEdgeCenter;
+    case topology::EdgeKind::AStar:
+      return tc::kEdgeAStar;
   }
   return tc::kEdgeGvd;
 }
@@ -38,8 +41,9 @@ void drawGraph(internal::MapCanvas& canvas, const TopologySnapshot& s) {
   // GVD disks: thin outlines, blended so that overlapping disks stay readable.
   cv::Mat disks = img.clone();
   for (const GvdNode& n : s.gvd_nodes) {
-    cv::circle(disks, canvas.fixed(n.position), static_cast<int>(std::lround(canvas.metresToPx(n.radius_m) * (1 << kShift))),
-               bgrScalar(tc::kGvdDisk), thin, cv::LINE_AA, kShift);
+    cv::circle(disks, canvas.fixed(n.position),
+               static_cast<int>(std::lround(canvas.metresToPx(n.radius_m) * (1 << kShift))), bgrScalar(tc::kGvdDisk),
+               thin, cv::LINE_AA, kShift);
   }
   cv::addWeighted(disks, 0.55, img, 0.45, 0.0, img);
 
@@ -76,8 +80,9 @@ void drawGraph(internal::MapCanvas& canvas, const TopologySnapshot& s) {
   if (s.robot) {
     const cv::Point c = canvas.fixed(*s.robot);
     const int r = topo_r + 1;
-    cv::rectangle(img, c - cv::Point((r + 2) << kShift, (r + 2) << kShift), c + cv::Point((r + 2) << kShift, (r + 2) << kShift),
-                  cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA, kShift);
+    cv::rectangle(img, c - cv::Point((r + 2) << kShift, (r + 2) << kShift),
+                  c + cv::Point((r + 2) << kShift, (r + 2) << kShift), cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA,
+                  kShift);
     cv::rectangle(img, c - cv::Point(r << kShift, r << kShift), c + cv::Point(r << kShift, r << kShift),
                   bgrScalar(tc::kRobot), cv::FILLED, cv::LINE_AA, kShift);
   }
@@ -99,7 +104,8 @@ cv::Mat withLegend(const cv::Mat& img, const TopologySnapshot& s) {
       {"topological node (" + std::to_string(s.topo_nodes.size()) + ")", 2, tc::kTopoNode, 0},
       {"frontier node (" + std::to_string(s.frontiers.size()) + ")", 4, tc::kFrontier, 0},
       {"edge gvd (" + std::to_string(n_kind[static_cast<int>(topology::EdgeKind::Gvd)]) + ")", 3, tc::kEdgeGvd, 2},
-      {"edge center (" + std::to_string(n_kind[static_cast<int>(topology::EdgeKind::Center)]) + ")", 3, tc::kEdgeCenter, 1},
+      {"edge center (" + std::to_string(n_kind[static_cast<int>(topology::EdgeKind::Center)]) + ")", 3, tc::kEdgeCenter,
+       1},
       {"edge A* (" + std::to_string(n_kind[static_cast<int>(topology::EdgeKind::AStar)]) + ")", 3, tc::kEdgeAStar, 3},
       {"robot", 5, tc::kRobot, 0},
   };
@@ -128,13 +134,19 @@ cv::Mat withLegend(const cv::Mat& img, const TopologySnapshot& s) {
     const cv::Point mid(tl.x + swatch_w / 2, tl.y + row_h / 2);
     const cv::Scalar col = bgrScalar(it.colour);
     switch (it.shape) {
-      case 0: cv::circle(out, mid, 9, col, 1, cv::LINE_AA); break;
-      case 1: cv::circle(out, mid, 3, col, cv::FILLED, cv::LINE_AA); break;
+      case 0:
+        cv::circle(out, mid, 9, col, 1, cv::LINE_AA);
+        break;
+      case 1:
+        cv::circle(out, mid, 3, col, cv::FILLED, cv::LINE_AA);
+        break;
       case 2:
         cv::circle(out, mid, 8, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA);
         cv::circle(out, mid, 6, col, cv::FILLED, cv::LINE_AA);
         break;
-      case 3: cv::line(out, {tl.x, mid.y}, {tl.x + swatch_w, mid.y}, col, it.thickness, cv::LINE_AA); break;
+      case 3:
+        cv::line(out, {tl.x, mid.y}, {tl.x + swatch_w, mid.y}, col, it.thickness, cv::LINE_AA);
+        break;
       case 4:
         cv::circle(out, mid, 8, col, 2, cv::LINE_AA);
         cv::circle(out, mid, 4, col, cv::FILLED, cv::LINE_AA);
@@ -143,7 +155,8 @@ cv::Mat withLegend(const cv::Mat& img, const TopologySnapshot& s) {
         cv::rectangle(out, mid - cv::Point(7, 7), mid + cv::Point(7, 7), cv::Scalar(0, 0, 0), cv::FILLED);
         cv::rectangle(out, mid - cv::Point(5, 5), mid + cv::Point(5, 5), col, cv::FILLED);
         break;
-      default: break;
+      default:
+        break;
     }
     cv::putText(out, it.label, {tl.x + swatch_w + 6, mid.y + 5}, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0), 1,
                 cv::LINE_AA);

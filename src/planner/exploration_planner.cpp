@@ -5,9 +5,12 @@ namespace gvdtg {
 
 const char* toString(PlanStatus s) {
   switch (s) {
-    case PlanStatus::Goal: return "goal";
-    case PlanStatus::Done: return "done";
-    case PlanStatus::Stuck: return "stuck";
+    case PlanStatus::Goal:
+      return "goal";
+    case PlanStatus::Done:
+      return "done";
+    case PlanStatus::Stuck:
+      return "stuck";
   }
   return "?";
 }

@@ -16,7 +16,8 @@ void ExplorerParams::validate() const {
   if (!(robot_radius_m > 0.0) || !std::isfinite(robot_radius_m)) {
     throw InvalidParamsError("explorer.robot_radius_m = " + std::to_string(robot_radius_m) + " must be > 0");
   }
-  if (!(reached_m > 0.0)) throw InvalidParamsError("explorer.reached_m = " + std::to_string(reached_m) + " must be > 0");
+  if (!(reached_m > 0.0))
+    throw InvalidParamsError("explorer.reached_m = " + std::to_string(reached_m) + " must be > 0");
   if (!(uncovered_min_frontier_m >= 0.0)) {
     throw InvalidParamsError("explorer.uncovered_min_frontier_m = " + std::to_string(uncovered_min_frontier_m) +
                              " must be >= 0");
@@ -76,18 +77,42 @@ void GvdtgPlanner::reportFailure(Point2 goal) {
   core_->fallback.reportFailure(goal);
 }
 
-const CycleTimings& GvdtgPlanner::lastTimings() const { return core_->timings; }
-const OccupancyGrid& GvdtgPlanner::workingMap() const { return core_->workingMap(); }
-const OccupancyGrid& GvdtgPlanner::frontierMap() const { return core_->frontierMap(); }
-const gvd::HierarchicalSampler& GvdtgPlanner::sampler() const { return core_->sampler; }
-const topology::MeanShift& GvdtgPlanner::clusters() const { return core_->clusters; }
-const topology::TopoGraph& GvdtgPlanner::graph() const { return core_->graph; }
-const topology::DistanceCache& GvdtgPlanner::tourDistanceCache() const { return core_->tour_distances; }
-const topology::ConnectivityOracle& GvdtgPlanner::oracle() const { return core_->oracle; }
-const frontier::MorphologicalDetector& GvdtgPlanner::frontierDetector() const { return core_->detector; }
-const GvdtgParams& GvdtgPlanner::params() const { return core_->params; }
-int GvdtgPlanner::cycle() const { return core_->cycle; }
-const std::vector<Point2>& GvdtgPlanner::visitedFrontiers() const { return core_->visited; }
+const CycleTimings& GvdtgPlanner::lastTimings() const {
+  return core_->timings;
+}
+const OccupancyGrid& GvdtgPlanner::workingMap() const {
+  return core_->workingMap();
+}
+const OccupancyGrid& GvdtgPlanner::frontierMap() const {
+  return core_->frontierMap();
+}
+const gvd::HierarchicalSampler& GvdtgPlanner::sampler() const {
+  return core_->sampler;
+}
+const topology::MeanShift& GvdtgPlanner::clusters() const {
+  return core_->clusters;
+}
+const topology::TopoGraph& GvdtgPlanner::graph() const {
+  return core_->graph;
+}
+const topology::DistanceCache& GvdtgPlanner::tourDistanceCache() const {
+  return core_->tour_distances;
+}
+const topology::ConnectivityOracle& GvdtgPlanner::oracle() const {
+  return core_->oracle;
+}
+const frontier::MorphologicalDetector& GvdtgPlanner::frontierDetector() const {
+  return core_->detector;
+}
+const GvdtgParams& GvdtgPlanner::params() const {
+  return core_->params;
+}
+int GvdtgPlanner::cycle() const {
+  return core_->cycle;
+}
+const std::vector<Point2>& GvdtgPlanner::visitedFrontiers() const {
+  return core_->visited;
+}
 
 double GvdtgPlanner::visibleUnknown(Point2 stand) const {
   return core_->visibleUnknown(stand, std::numeric_limits<std::size_t>::max(), core_->params.viewpoint.pocket_range_m);
@@ -105,6 +130,8 @@ std::vector<const GvdNode*> GvdtgPlanner::nodesReaching(const CellRect& box) con
   return core_->nodesReaching(box);
 }
 
-const std::vector<int>& GvdtgPlanner::nearestNodes(Point2 stand) const { return core_->nearestNodes(stand); }
+const std::vector<int>& GvdtgPlanner::nearestNodes(Point2 stand) const {
+  return core_->nearestNodes(stand);
+}
 
 }  // namespace gvdtg::planner

@@ -9,7 +9,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 // The grid fallback is the nearest-frontier baseline's search with that baseline's default
 // clearance margin and blacklist radius, without its deferral of frontiers next to the robot.
@@ -149,9 +151,11 @@ std::vector<Point2> PlannerCore::uncoveredFrontierStands(const std::vector<int>&
     if (const GvdNode* n = sampler.node(id)) covering.push_back(n);
   }
   // The groups of findFrontierGroups(map), kept up to date from the map deltas.
-  const std::vector<frontier::FrontierGroup> groups = grid_frontiers.groups(map, params.explorer.uncovered_min_frontier_m);
-  return uncovered.stands(map, workingMap(), groups, grid_frontiers.groupStamps(), covering,
-                          [this](Point2 p) { return escapeCell(p); }, cached);
+  const std::vector<frontier::FrontierGroup> groups =
+      grid_frontiers.groups(map, params.explorer.uncovered_min_frontier_m);
+  return uncovered.stands(
+      map, workingMap(), groups, grid_frontiers.groupStamps(), covering, [this](Point2 p) { return escapeCell(p); },
+      cached);
 }
 
 void PlannerCore::fillDebug(Plan& plan, bool layers) const {
@@ -160,7 +164,8 @@ void PlannerCore::fillDebug(Plan& plan, bool layers) const {
   d.topo_node_count = clusters.centreCount();
   if (layers) {
     for (const GvdNode& n : sampler.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
-    for (const topology::TopoNode& t : clusters.topoNodes(false)) d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
+    for (const topology::TopoNode& t : clusters.topoNodes(false))
+      d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
     std::vector<topology::Edge> edges = graph.edges();
     d.edges.reserve(edges.size());
     for (topology::Edge& e : edges) d.edges.push_back(std::move(e.path));  // one copy of each path, not two
@@ -170,9 +175,14 @@ void PlannerCore::fillDebug(Plan& plan, bool layers) const {
   }
   d.blacklisted = selector.blacklisted();
   const CycleTimings& t = timings;
-  d.stage_ms = {{"diff", t.diff_ms},           {"denoise", t.denoise_ms},       {"gvd", t.gvd_ms},
-                {"connectivity", t.connectivity_ms}, {"clustering", t.clustering_ms}, {"graph", t.graph_ms},
-                {"frontier", t.frontier_ms},   {"selection", t.selection_ms}};
+  d.stage_ms = {{"diff", t.diff_ms},
+                {"denoise", t.denoise_ms},
+                {"gvd", t.gvd_ms},
+                {"connectivity", t.connectivity_ms},
+                {"clustering", t.clustering_ms},
+                {"graph", t.graph_ms},
+                {"frontier", t.frontier_ms},
+                {"selection", t.selection_ms}};
 }
 
 }  // namespace gvdtg::planner::internal

@@ -50,7 +50,8 @@ void RayVisibility::deriveTables(int map_width, int r) {
   if (width_ != map_width) {
     width_ = map_width;
     lin_.resize(cells_.size());
-    for (std::size_t j = 0; j < cells_.size(); ++j) lin_[j] = static_cast<std::ptrdiff_t>(cells_[j].y) * width_ + cells_[j].x;
+    for (std::size_t j = 0; j < cells_.size(); ++j)
+      lin_[j] = static_cast<std::ptrdiff_t>(cells_[j].y) * width_ + cells_[j].x;
   }
   if (ends_r_ != r) {
     ends_r_ = r;

@@ -36,9 +36,8 @@ std::optional<Point2> StandPoints::search(const OccupancyGrid& work, const topol
         if (dx * dx + dy * dy <= r * r) offsets.push_back({dx, dy});
       }
     }
-    std::stable_sort(offsets.begin(), offsets.end(), [](CellIndex a, CellIndex b) {
-      return a.x * a.x + a.y * a.y < b.x * b.x + b.y * b.y;
-    });
+    std::stable_sort(offsets.begin(), offsets.end(),
+                     [](CellIndex a, CellIndex b) { return a.x * a.x + a.y * a.y < b.x * b.x + b.y * b.y; });
   }
   for (const CellIndex& o : offsets) {
     const CellIndex c{n.cell.x + o.x, n.cell.y + o.y};

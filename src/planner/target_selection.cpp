@@ -46,7 +46,8 @@ struct Candidate {
 
 class Selection {
  public:
-  Selection(PlannerCore& core, const Pose2& robot) : c_(core), robot_(robot), frontier_ids_(core.detector.frontiers()) {}
+  Selection(PlannerCore& core, const Pose2& robot)
+      : c_(core), robot_(robot), frontier_ids_(core.detector.frontiers()) {}
 
   Plan run() {
     const std::optional<CellIndex> src_cell = c_.escapeCell(robot_.position());
@@ -358,15 +359,16 @@ Plan Selection::goalPlan(std::size_t pick, const std::vector<TargetCost>& costs)
     kept = trimmedLastPath(c_.last_path, robot_.position(), plan.goal, c_.workingMap(), c_.oracle, radius);
   }
   if (!kept && chosen.end) walkRoute(*chosen.end, plan.goal, [&](Point2 p) { chosen.route.push_back(p); });
-  plan.path = kept ? *kept
-                   : refinePath(chosen.route, c_.workingMap(), c_.oracle, radius,
-                                [this](Point2 p) { return c_.escapeCell(p); });
+  plan.path = kept ? *kept : refinePath(chosen.route, c_.workingMap(), c_.oracle, radius, [this](Point2 p) {
+    return c_.escapeCell(p);
+  });
   c_.last_path = plan.path;
   plan.reason = std::string(chosen.cost.direct ? "direct frontier" : "frontier via topological graph") + tally();
   plan.debug.chosen = chosen.cost;
   std::vector<std::size_t> order(scored_.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return costs[a].total < costs[b].total; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return costs[a].total < costs[b].total; });
   for (const std::size_t i : order) {
     if (i != pick && plan.debug.runners_up.size() < kRunnersUp) plan.debug.runners_up.push_back(costs[i]);
   }
@@ -375,6 +377,8 @@ Plan Selection::goalPlan(std::size_t pick, const std::vector<TargetCost>& costs)
 
 }  // namespace
 
-Plan selectTarget(PlannerCore& core, const Pose2& robot) { return Selection(core, robot).run(); }
+Plan selectTarget(PlannerCore& core, const Pose2& robot) {
+  return Selection(core, robot).run();
+}
 
 }  // namespace gvdtg::planner::internal

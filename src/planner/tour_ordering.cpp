@@ -72,11 +72,11 @@ bool deferPockets(const std::vector<TourStop>& stops, const ViewpointSelector& s
 
 std::vector<double> onwardTours(const std::vector<TourStop>& stops, const topology::TopoGraph& graph,
                                 topology::DistanceCache& distances, topology::ConnectivityOracle& oracle,
-                                const ViewpointSelector& selector,
-                                const ViewpointParams& vp) {
+                                const ViewpointSelector& selector, const ViewpointParams& vp) {
   std::vector<std::size_t> order(stops.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return stops[a].cost < stops[b].cost; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return stops[a].cost < stops[b].cost; });
   // Deferred pockets stay out of the tour.
   const bool defer = deferPockets(stops, selector);
   std::vector<std::size_t> members;

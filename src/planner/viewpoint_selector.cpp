@@ -52,7 +52,8 @@ void twoOpt(const std::vector<double>& d, std::size_t n, std::vector<std::size_t
         const double before = prev[tour[i]] + (j + 1 < m ? d[tour[j] * n + tour[j + 1]] : 0.0);
         const double after = prev[tour[j]] + (j + 1 < m ? first[tour[j + 1]] : 0.0);
         if (after < before - 1e-9) {
-          std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i), tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+          std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i),
+                       tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
           first = &d[tour[i] * n];
           improved = true;
         }
@@ -113,7 +114,9 @@ void evaluateCost(TargetCost& c, const ViewpointParams& p) {
   }
 }
 
-ViewpointSelector::ViewpointSelector(ViewpointParams params) : params_(params) { params_.validate(); }
+ViewpointSelector::ViewpointSelector(ViewpointParams params) : params_(params) {
+  params_.validate();
+}
 
 bool ViewpointSelector::isBlacklisted(Point2 p) const {
   for (const auto& b : blacklist_) {

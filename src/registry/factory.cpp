@@ -46,7 +46,11 @@ const Variant kVariants[] = {
     {"gvdtg-uncapped-bandwidth", [](planner::GvdtgParams& p) { p.mean_shift.bandwidth_max_m = 0.0; }},
     {"gvdtg-no-denoise", [](planner::GvdtgParams& p) { p.explorer.denoise = false; }},
     {"gvdtg-denoised-frontiers", [](planner::GvdtgParams& p) { p.explorer.frontiers_on_raw = false; }},
-    {"gvdtg-no-hierarchy", [](planner::GvdtgParams& p) { p.gvd.hierarchy = false; p.gvd.step_high_cells = p.gvd.step_low_cells; }},
+    {"gvdtg-no-hierarchy",
+     [](planner::GvdtgParams& p) {
+       p.gvd.hierarchy = false;
+       p.gvd.step_high_cells = p.gvd.step_low_cells;
+     }},
     {"gvdtg-no-coverage", [](planner::GvdtgParams& p) { p.gvd.coverage = false; }},
     {"gvdtg-no-constraint", [](planner::GvdtgParams& p) { p.mean_shift.constrained = false; }},
     {"gvdtg-naive-frontier", [](planner::GvdtgParams& p) { p.frontier.test = frontier::FrontierTest::Naive; }},

@@ -20,11 +20,16 @@ namespace gvdtg::sim {
 
 const char* toString(EndReason r) {
   switch (r) {
-    case EndReason::CoverageReached: return "coverage_reached";
-    case EndReason::NoFrontier: return "no_frontier";
-    case EndReason::Stuck: return "stuck";
-    case EndReason::TimeLimit: return "time_limit";
-    case EndReason::Collision: return "collision";
+    case EndReason::CoverageReached:
+      return "coverage_reached";
+    case EndReason::NoFrontier:
+      return "no_frontier";
+    case EndReason::Stuck:
+      return "stuck";
+    case EndReason::TimeLimit:
+      return "time_limit";
+    case EndReason::Collision:
+      return "collision";
   }
   return "?";
 }
@@ -56,9 +61,13 @@ namespace {
 constexpr double kSameGoalM = 0.25;
 
 // Simulated time of step k [s], rounded to 1 ns so that 2376 · 0.1 prints as 237.6.
-double simTime(long k, double dt) { return std::round(static_cast<double>(k) * dt * 1e9) / 1e9; }
+double simTime(long k, double dt) {
+  return std::round(static_cast<double>(k) * dt * 1e9) / 1e9;
+}
 
-long stepsFor(double seconds, double dt) { return std::max(1L, std::lround(seconds / dt)); }
+long stepsFor(double seconds, double dt) {
+  return std::max(1L, std::lround(seconds / dt));
+}
 
 PlanningStats planningStats(std::vector<double> ms) {
   PlanningStats s;
@@ -211,7 +220,8 @@ class Episode {
   bool needPlan(GoalState& g, bool map_changed) {
     const EpisodeParams& e = p_.episode;
     bool need = !g.has_goal || k_ - g.last_plan >= stepsFor(e.replan_period_s, e.dt_s) || follower_.reached();
-    if (g.has_goal && (map_changed || g.new_path) && pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius())) {
+    if (g.has_goal && (map_changed || g.new_path) &&
+        pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius())) {
       planner_.reportFailure(g.goal);
       need = true;
     }
@@ -389,8 +399,8 @@ EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, 
   }
   if (collides(ground_truth, start.position(), params.robot.radius_m)) {
     std::ostringstream os;
-    os << "runEpisode(): the robot disk (radius " << params.robot.radius_m << " m) at the start (" << start.x
-       << ", " << start.y << ") overlaps an obstacle or unknown cell of the ground truth";
+    os << "runEpisode(): the robot disk (radius " << params.robot.radius_m << " m) at the start (" << start.x << ", "
+       << start.y << ") overlaps an obstacle or unknown cell of the ground truth";
     throw InvalidParamsError(os.str());
   }
   Episode episode(ground_truth, start, planner, params, progress, observer);

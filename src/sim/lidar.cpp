@@ -10,12 +10,11 @@ namespace gvdtg::sim {
 
 double castRay(const OccupancyGrid& ground_truth, Point2 origin, double angle_rad, double max_range_m) {
   double range = max_range_m;
-  traverseRay(ground_truth, origin, angle_rad, max_range_m,
-                        [&](int x, int y, double t_enter, double, bool) {
-                          if (!blocksGroundTruth(ground_truth, x, y)) return true;
-                          range = t_enter;
-                          return false;
-                        });
+  traverseRay(ground_truth, origin, angle_rad, max_range_m, [&](int x, int y, double t_enter, double, bool) {
+    if (!blocksGroundTruth(ground_truth, x, y)) return true;
+    range = t_enter;
+    return false;
+  });
   return range;
 }
 
@@ -50,8 +49,8 @@ Scan Lidar::scan(const OccupancyGrid& ground_truth, const Pose2& pose) {
       continue;
     }
     const double measured = std::min(truth + n, params_.range_max_m);
-    s.ranges[i] = measured < params_.range_min_m ? std::numeric_limits<float>::quiet_NaN()
-                                                 : static_cast<float>(measured);
+    s.ranges[i] =
+        measured < params_.range_min_m ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(measured);
     s.hit[i] = 1;
   }
   return s;

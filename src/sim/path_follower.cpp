@@ -23,9 +23,13 @@ double projectParam(Point2 p, Point2 a, Point2 b) {
 // Heading error below which the robot counts as facing a target [rad].
 constexpr double kRecoverAlignRad = 0.05;
 
-Point2 lerp(Point2 a, Point2 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
+Point2 lerp(Point2 a, Point2 b, double t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+}
 
-double distToSegment(Point2 p, Point2 a, Point2 b) { return distance(p, lerp(a, b, projectParam(p, a, b))); }
+double distToSegment(Point2 p, Point2 a, Point2 b) {
+  return distance(p, lerp(a, b, projectParam(p, a, b)));
+}
 
 }  // namespace
 
@@ -103,7 +107,8 @@ std::optional<Twist> PathFollower::mapCommand(const Pose2& pose, double remainin
     const bool beyond = travelled + seg >= look;
     const Point2 c = beyond && seg > 0.0 ? lerp(from, path_[j], (look - travelled) / seg) : path_[j];
     bool ok = chordClear(p, c);
-    for (std::size_t k = 0; ok && k < between.size(); ++k) ok = distToSegment(between[k], p, c) <= params_.map_corridor_m;
+    for (std::size_t k = 0; ok && k < between.size(); ++k)
+      ok = distToSegment(between[k], p, c) <= params_.map_corridor_m;
     if (!ok) break;
     best = c;
     if (beyond) break;
@@ -182,7 +187,9 @@ Point2 PathFollower::closestPathPoint(Point2 p) const {
   return out;
 }
 
-double PathFollower::distanceToPath(Point2 p) const { return distance(p, closestPathPoint(p)); }
+double PathFollower::distanceToPath(Point2 p) const {
+  return distance(p, closestPathPoint(p));
+}
 
 void PathFollower::advanceProjection(Point2 p) {
   if (path_.size() < 2) return;

@@ -15,21 +15,22 @@ void require(bool ok, const char* field, double value, const char* expected) {
   requireParam(ok, "SimParams", field, value, expected);
 }
 
-bool finite(double v) { return std::isfinite(v); }
+bool finite(double v) {
+  return std::isfinite(v);
+}
 
 }  // namespace
 
 void RobotParams::validate() const {
   require(finite(radius_m) && radius_m > 0.0, "robot.radius_m", radius_m, "finite and > 0");
   require(finite(v_max_mps) && v_max_mps > 0.0, "robot.v_max_mps", v_max_mps, "finite and > 0");
-  require(finite(omega_max_radps) && omega_max_radps > 0.0, "robot.omega_max_radps", omega_max_radps,
-          "finite and > 0");
+  require(finite(omega_max_radps) && omega_max_radps > 0.0, "robot.omega_max_radps", omega_max_radps, "finite and > 0");
 }
 
 void LidarParams::validate() const {
   require(finite(fov_rad) && fov_rad > 0.0 && fov_rad <= 2.0 * M_PI + 1e-12, "lidar.fov_rad", fov_rad, "in (0, 2π]");
-  require(finite(angular_step_rad) && angular_step_rad > 0.0 && angular_step_rad <= fov_rad,
-          "lidar.angular_step_rad", angular_step_rad, "in (0, fov_rad]");
+  require(finite(angular_step_rad) && angular_step_rad > 0.0 && angular_step_rad <= fov_rad, "lidar.angular_step_rad",
+          angular_step_rad, "in (0, fov_rad]");
   require(finite(range_min_m) && range_min_m >= 0.0, "lidar.range_min_m", range_min_m, "finite and >= 0");
   require(finite(range_max_m) && range_max_m > range_min_m, "lidar.range_max_m", range_max_m,
           "finite and > range_min_m");
@@ -57,8 +58,8 @@ void FollowerParams::validate() const {
           "finite and > 0");
   require(finite(corridor_tolerance_m) && corridor_tolerance_m > 0.0, "follower.corridor_tolerance_m",
           corridor_tolerance_m, "finite and > 0");
-  require(finite(rotate_enter_rad) && rotate_enter_rad > 0.0 && rotate_enter_rad <= M_PI,
-          "follower.rotate_enter_rad", rotate_enter_rad, "in (0, π]");
+  require(finite(rotate_enter_rad) && rotate_enter_rad > 0.0 && rotate_enter_rad <= M_PI, "follower.rotate_enter_rad",
+          rotate_enter_rad, "in (0, π]");
   require(finite(rotate_exit_rad) && rotate_exit_rad > 0.0 && rotate_exit_rad <= rotate_enter_rad,
           "follower.rotate_exit_rad", rotate_exit_rad, "in (0, rotate_enter_rad]");
   require(finite(rotate_gain) && rotate_gain > 0.0, "follower.rotate_gain", rotate_gain, "finite and > 0");
@@ -87,10 +88,10 @@ void EpisodeParams::validate() const {
           no_progress_distance_m, "finite and > 0");
   require(finite(coverage_sample_period_s) && coverage_sample_period_s >= dt_s, "episode.coverage_sample_period_s",
           coverage_sample_period_s, "finite and >= dt_s");
-  require(finite(return_time_limit_s) && return_time_limit_s > 0.0, "episode.return_time_limit_s",
-          return_time_limit_s, "finite and > 0");
-  require(finite(return_clearance_m) && return_clearance_m >= 0.0, "episode.return_clearance_m",
-          return_clearance_m, "finite and >= 0");
+  require(finite(return_time_limit_s) && return_time_limit_s > 0.0, "episode.return_time_limit_s", return_time_limit_s,
+          "finite and > 0");
+  require(finite(return_clearance_m) && return_clearance_m >= 0.0, "episode.return_clearance_m", return_clearance_m,
+          "finite and >= 0");
 }
 
 void SimParams::validate() const {

@@ -9,8 +9,7 @@
 namespace gvdtg::sim {
 
 bool collides(const OccupancyGrid& ground_truth, Point2 p, double radius_m) {
-  return diskOverlaps(ground_truth, p, radius_m,
-                      [&](int x, int y) { return blocksGroundTruth(ground_truth, x, y); });
+  return diskOverlaps(ground_truth, p, radius_m, [&](int x, int y) { return blocksGroundTruth(ground_truth, x, y); });
 }
 
 Pose2 integrateUnicycle(const Pose2& pose, double v_mps, double omega_radps, double dt_s) {

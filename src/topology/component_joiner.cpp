@@ -101,7 +101,8 @@ struct ComponentJoiner::Components {
         continue;
       }
       const Comp& b = comps[static_cast<std::size_t>(best)];
-      if (k.members.size() < b.members.size() || (k.members.size() == b.members.size() && k.members.front() < b.members.front())) {
+      if (k.members.size() < b.members.size() ||
+          (k.members.size() == b.members.size() && k.members.front() < b.members.front())) {
         best = static_cast<int>(c);
       }
     }

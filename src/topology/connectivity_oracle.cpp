@@ -20,7 +20,9 @@ void ConnectivityParams::validate() const {
   }
 }
 
-ConnectivityOracle::ConnectivityOracle(ConnectivityParams params) : params_(params) { params_.validate(); }
+ConnectivityOracle::ConnectivityOracle(ConnectivityParams params) : params_(params) {
+  params_.validate();
+}
 
 double ConnectivityOracle::inflationRadius() const {
   if (params_.robot_radius_m <= 0.0) return 0.0;
@@ -110,7 +112,8 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
   listed.clear();
   for (const std::size_t i : out.changed) {
     const CellIndex c = grid_.cellOf(i);
-    const std::size_t bi = static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells;
+    const std::size_t bi =
+        static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells;
     if (stamps_[bi] != epoch_) {  // the first changed cell of this bucket in this epoch
       listed.push_back(static_cast<std::uint32_t>(c.y / params_.bucket_cells) << 16 |
                        static_cast<std::uint32_t>(c.x / params_.bucket_cells));
@@ -221,7 +224,7 @@ bool ConnectivityOracle::clearSupercover(CellIndex a, CellIndex b) const {
       error += ddx;
       --n;
     } else {
-      if (n == 1) break;  // at b
+      if (n == 1) break;                           // at b
       if (p[sx] != 0 || p[sy] != 0) return false;  // through a corner: both side cells
       p += sx + sy;
       error += ddx - ddy;

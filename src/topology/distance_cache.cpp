@@ -117,7 +117,8 @@ bool search(DistanceCache::State& s, const GraphArrays& arr, int src, const std:
   }
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const int tk = arr.denseOf(TopoGraph::keyOf(targets[t]));
-    if (tk >= 0 && s.done[static_cast<std::size_t>(tk)]) out[t] = attach_length_m + s.dist[static_cast<std::size_t>(tk)];
+    if (tk >= 0 && s.done[static_cast<std::size_t>(tk)])
+      out[t] = attach_length_m + s.dist[static_cast<std::size_t>(tk)];
   }
   const bool exhausted = open.empty();
   open.clear();
@@ -150,9 +151,12 @@ DistanceCache::DistanceCache(DistanceCache&&) noexcept = default;
 DistanceCache& DistanceCache::operator=(DistanceCache&&) noexcept = default;
 DistanceCache::~DistanceCache() = default;
 
-const DistanceCache::SearchCounts& DistanceCache::searchCounts() const { return state_->counts; }
+const DistanceCache::SearchCounts& DistanceCache::searchCounts() const {
+  return state_->counts;
+}
 
-std::vector<std::vector<double>> DistanceCache::distancesFrom(const TopoGraph& graph, const std::vector<Point2>& sources,
+std::vector<std::vector<double>> DistanceCache::distancesFrom(const TopoGraph& graph,
+                                                              const std::vector<Point2>& sources,
                                                               const std::vector<std::vector<VertexRef>>& targets,
                                                               ConnectivityOracle& oracle) {
   if (sources.size() != targets.size()) {
@@ -182,7 +186,8 @@ std::vector<std::vector<double>> DistanceCache::distancesFrom(const TopoGraph& g
     ShortestPathTree tree;
     if (!internal::attachSource(store, sources[s], oracle, tree)) continue;
     const std::uint32_t src_key = TopoGraph::keyOf(tree.attach);
-    auto kept = std::find_if(st.kept.begin(), st.kept.end(), [&](const internal::KeptSearch& k) { return k.source == src_key; });
+    auto kept = std::find_if(st.kept.begin(), st.kept.end(),
+                             [&](const internal::KeptSearch& k) { return k.source == src_key; });
     if (kept != st.kept.end() && answer(*kept, *arr, targets[s], tree.attach_length_m, out[s])) {
       kept->used = call;
       ++st.counts.reused;

@@ -32,7 +32,8 @@ bool FreeSpaceProbe::sameComponent(CellIndex a, CellIndex b) {
   }
 }
 
-bool FreeSpaceProbe::expand(std::uint32_t i, std::uint32_t own, std::uint32_t other, std::vector<std::uint32_t>& queue) {
+bool FreeSpaceProbe::expand(std::uint32_t i, std::uint32_t own, std::uint32_t other,
+                            std::vector<std::uint32_t>& queue) {
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   ++visited_;

@@ -9,8 +9,12 @@
 namespace gvdtg::topology::internal {
 namespace {
 
-std::uint32_t gvdKey(int id) { return TopoGraph::keyOf({VertexType::Gvd, id}); }
-std::uint32_t topoKey(int id) { return TopoGraph::keyOf({VertexType::Topo, id}); }
+std::uint32_t gvdKey(int id) {
+  return TopoGraph::keyOf({VertexType::Gvd, id});
+}
+std::uint32_t topoKey(int id) {
+  return TopoGraph::keyOf({VertexType::Topo, id});
+}
 
 // The edges whose path crosses a changed cell and is no longer connected; `rechecked` counts the
 // edges that cross one.
@@ -125,7 +129,8 @@ void GraphMaintainer::linkGvd(GraphStore& store, int id, const MeanShift& cluste
     if (!store.isVertex(o)) continue;
     if (oracle.connected(n->cell, m->cell)) {
       const EdgeData* e = store.findEdge(k, o);
-      if (e == nullptr || e->kind != EdgeKind::Gvd) store.addEdge(k, o, EdgeKind::Gvd, store.straightPath(k, o, oracle), oracle.grid());
+      if (e == nullptr || e->kind != EdgeKind::Gvd)
+        store.addEdge(k, o, EdgeKind::Gvd, store.straightPath(k, o, oracle), oracle.grid());
     } else {
       store.removeEdge(k, o);
     }

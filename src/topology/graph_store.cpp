@@ -66,7 +66,9 @@ void ChangeJournal::logRemoved(std::uint32_t key) {
   ++removed_end;
 }
 
-GraphStore::GraphStore() { journal_.restart(); }
+GraphStore::GraphStore() {
+  journal_.restart();
+}
 
 void GraphStore::clear() {
   slots_.clear();

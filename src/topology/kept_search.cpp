@@ -54,7 +54,8 @@ bool changedRoots(const KeptSearch& k, const PendingChanges& changes, std::vecto
     if (c.before == c.after) continue;  // (false when either is NaN)
     for (const auto& [x, y] : {std::pair{c.a, c.b}, std::pair{c.b, c.a}}) {
       const int iy = k.find(y);
-      if (k.exact(iy) && k.parent[static_cast<std::size_t>(iy)] >= 0 && k.parent[static_cast<std::size_t>(iy)] == k.find(x)) {
+      if (k.exact(iy) && k.parent[static_cast<std::size_t>(iy)] >= 0 &&
+          k.parent[static_cast<std::size_t>(iy)] == k.find(x)) {
         roots.push_back(iy);
       }
     }
@@ -72,7 +73,8 @@ void unsettleSubtrees(KeptSearch& k, const GraphStore& store, const std::vector<
     queue.push_back(r);
   }
   for (std::size_t q = 0; q < queue.size(); ++q) {
-    for (int c = k.first_child[static_cast<std::size_t>(queue[q])]; c >= 0; c = k.next_sibling[static_cast<std::size_t>(c)]) {
+    for (int c = k.first_child[static_cast<std::size_t>(queue[q])]; c >= 0;
+         c = k.next_sibling[static_cast<std::size_t>(c)]) {
       if (!k.exact(c)) continue;
       k.state[static_cast<std::size_t>(c)] = KeptSearch::kUnsettled;
       queue.push_back(c);

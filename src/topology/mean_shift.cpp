@@ -34,9 +34,12 @@ double quantileOf(std::vector<double>& v, double q) {
 
 void MeanShiftParams::validate() const {
   if (!(quantile > 0.0 && quantile < 1.0)) bad("quantile", quantile, "a value in (0, 1)");
-  if (exact_bandwidth_max_nodes < 2) bad("exact_bandwidth_max_nodes", static_cast<double>(exact_bandwidth_max_nodes), ">= 2");
-  if (bandwidth_sample_pairs < 100) bad("bandwidth_sample_pairs", static_cast<double>(bandwidth_sample_pairs), ">= 100");
-  if (!(bandwidth_max_m >= 0.0) || !std::isfinite(bandwidth_max_m)) bad("bandwidth_max_m", bandwidth_max_m, "a finite value >= 0");
+  if (exact_bandwidth_max_nodes < 2)
+    bad("exact_bandwidth_max_nodes", static_cast<double>(exact_bandwidth_max_nodes), ">= 2");
+  if (bandwidth_sample_pairs < 100)
+    bad("bandwidth_sample_pairs", static_cast<double>(bandwidth_sample_pairs), ">= 100");
+  if (!(bandwidth_max_m >= 0.0) || !std::isfinite(bandwidth_max_m))
+    bad("bandwidth_max_m", bandwidth_max_m, "a finite value >= 0");
   if (!(bandwidth_tolerance > 0.0)) bad("bandwidth_tolerance", bandwidth_tolerance, "> 0");
   if (!(bandwidth_recheck_growth > 0.0)) bad("bandwidth_recheck_growth", bandwidth_recheck_growth, "> 0");
   if (max_iterations < 1) bad("max_iterations", max_iterations, ">= 1");
@@ -393,8 +396,8 @@ void MeanShift::preferNewCentres(const std::unordered_set<int>& seed_set, int fi
       const GvdNode& n = nodes_.at(q.id);
       const double d = std::sqrt(q.distance_sq);
       auto bit = better.find(q.id);
-      const double current = bit != better.end() ? bit->second.first
-                                                 : distance(n.position, centres_.at(lit->second).position);
+      const double current =
+          bit != better.end() ? bit->second.first : distance(n.position, centres_.at(lit->second).position);
       if (d < current && (!params_.constrained || oracle.connected(n.cell, cit->second.cell))) {
         better[q.id] = {d, cid};
       }

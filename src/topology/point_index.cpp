@@ -26,8 +26,9 @@ struct SlotCloud {
   }
 };
 
-using KdTree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, SlotCloud, double, std::size_t>, SlotCloud,
-                                                           2, std::size_t>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, SlotCloud, double, std::size_t>,
+                                               SlotCloud, 2, std::size_t>;
 
 // Radius result set writing straight into Neighbour, the slot translated to its id on the way
 // (the order of the results is nanoflann's visiting order).
@@ -207,12 +208,20 @@ bool PointIndex::erase(int id) {
   impl_->erase(id);
   return true;
 }
-bool PointIndex::contains(int id) const { return impl_->slot_of.count(id) > 0; }
-std::size_t PointIndex::size() const { return impl_->slot_of.size(); }
-void PointIndex::clear() { impl_->clear(); }
+bool PointIndex::contains(int id) const {
+  return impl_->slot_of.count(id) > 0;
+}
+std::size_t PointIndex::size() const {
+  return impl_->slot_of.size();
+}
+void PointIndex::clear() {
+  impl_->clear();
+}
 void PointIndex::radiusSearch(Point2 q, double radius_m, std::vector<Neighbour>& out) const {
   impl_->radius(q, radius_m, out);
 }
-void PointIndex::kNearest(Point2 q, std::size_t k, std::vector<Neighbour>& out) const { impl_->knn(q, k, out); }
+void PointIndex::kNearest(Point2 q, std::size_t k, std::vector<Neighbour>& out) const {
+  impl_->knn(q, k, out);
+}
 
 }  // namespace gvdtg::topology

@@ -13,9 +13,12 @@ namespace gvdtg::topology {
 
 const char* toString(EdgeKind k) {
   switch (k) {
-    case EdgeKind::Center: return "center";
-    case EdgeKind::Gvd: return "gvd";
-    case EdgeKind::AStar: return "astar";
+    case EdgeKind::Center:
+      return "center";
+    case EdgeKind::Gvd:
+      return "gvd";
+    case EdgeKind::AStar:
+      return "astar";
   }
   return "?";
 }
@@ -83,23 +86,32 @@ std::vector<Edge> TopoGraph::edges() const {
   out.reserve(keys.size());
   for (const std::uint64_t pk : keys) {
     const internal::EdgeData& e = impl_->store.edge(pk);
-    out.push_back({refOf(static_cast<std::uint32_t>(pk >> 32)), refOf(static_cast<std::uint32_t>(pk)), e.kind, e.length_m, e.path});
+    out.push_back({refOf(static_cast<std::uint32_t>(pk >> 32)), refOf(static_cast<std::uint32_t>(pk)), e.kind,
+                   e.length_m, e.path});
   }
   return out;
 }
 
-std::size_t TopoGraph::edgeCount() const { return impl_->store.edgeCount(); }
-bool TopoGraph::hasVertex(VertexRef v) const { return impl_->store.isVertex(keyOf(v)); }
-const GraphStats& TopoGraph::stats() const { return impl_->stats; }
-std::shared_ptr<const GraphArrays> TopoGraph::arrays() const { return impl_->arrays; }
+std::size_t TopoGraph::edgeCount() const {
+  return impl_->store.edgeCount();
+}
+bool TopoGraph::hasVertex(VertexRef v) const {
+  return impl_->store.isVertex(keyOf(v));
+}
+const GraphStats& TopoGraph::stats() const {
+  return impl_->stats;
+}
+std::shared_ptr<const GraphArrays> TopoGraph::arrays() const {
+  return impl_->arrays;
+}
 const std::vector<Point2>& TopoGraph::edgePath(std::uint32_t a, std::uint32_t b) const {
   return impl_->store.edge(internal::pairKey(a, b)).path;
 }
 
 Point2 TopoGraph::position(VertexRef v) const {
   if (!impl_->store.isVertex(keyOf(v))) {
-    throw InvalidParamsError("TopoGraph::position(): no vertex " + std::string(v.type == VertexType::Topo ? "topo " : "gvd ") +
-                             std::to_string(v.id));
+    throw InvalidParamsError("TopoGraph::position(): no vertex " +
+                             std::string(v.type == VertexType::Topo ? "topo " : "gvd ") + std::to_string(v.id));
   }
   return impl_->store.slot(keyOf(v)).position;
 }

@@ -65,8 +65,8 @@ inline ::testing::AssertionResult pathClear(const OccupancyGrid& g, const std::v
     for (int k = 0; k <= n; ++k) {
       const Point2 p = path[i] + (static_cast<double>(k) / n) * (path[i + 1] - path[i]);
       if (!diskClear(g, p, radius_m))
-        return ::testing::AssertionFailure() << "disk touches an obstacle or unknown at (" << p.x << ", " << p.y
-                                             << ") on segment " << i;
+        return ::testing::AssertionFailure()
+               << "disk touches an obstacle or unknown at (" << p.x << ", " << p.y << ") on segment " << i;
     }
   }
   return ::testing::AssertionSuccess();

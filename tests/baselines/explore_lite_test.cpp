@@ -7,12 +7,12 @@
 
 #include "baselines/baseline_properties.hpp"
 #include "baselines/grid_text.hpp"
-#include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/frontier/grid_frontiers.hpp"
 
 namespace gvdtg::baselines {
-using frontier::FrontierGroup;
 using frontier::findFrontierGroups;
+using frontier::FrontierGroup;
 using frontier::growFrontierGroup;
 using frontier::isFrontierCell;
 namespace {

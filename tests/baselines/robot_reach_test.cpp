@@ -43,7 +43,7 @@ TEST(RobotReachTest, FrontierCellIsApproachedFromAClearCellThatSeesIt) {
   ASSERT_TRUE(a.has_value());
   EXPECT_TRUE(r.reachable(a->stand));
   EXPECT_LE(std::hypot(a->stand.x - 19, a->stand.y - 15), 0.155 / 0.05 + 1.5);
-  EXPECT_EQ(a->stand.y, 15);  // straight approach along the row is the shortest
+  EXPECT_EQ(a->stand.y, 15);                   // straight approach along the row is the shortest
   EXPECT_NEAR(a->distance_cells, 14.0, 1e-5);  // 5 -> stand, then stand -> 19
 }
 
@@ -53,12 +53,12 @@ TEST(RobotReachTest, EscapeCellsAreNeverStandCells) {
   // are escape cells (known-free, within inflation + 1 cell of the robot), and approach() used to
   // return one of them as the stand cell: a goal 0.5 cell from the unknown, the disk touching it.
   OccupancyGrid g = walledGrid(30, 30);
-  fillRect(g, 1, 10, 3, 20, CellState::Occupied);  // west wall 3 cells thick: free from x = 3
+  fillRect(g, 1, 10, 3, 20, CellState::Occupied);   // west wall 3 cells thick: free from x = 3
   fillRect(g, 10, 14, 13, 17, CellState::Unknown);  // pocket: x = 9 is its frontier column
   const CellIndex robot{5, 15};
   const RobotReach r(g, g.cellToWorld(robot), 0.155);
-  ASSERT_FALSE(r.clear(robot.x, robot.y));   // 0.125 m from the wall face < 0.155
-  ASSERT_TRUE(r.passable(9, 15));            // an escape cell: 4 cells <= 0.155/0.05 + 1
+  ASSERT_FALSE(r.clear(robot.x, robot.y));  // 0.125 m from the wall face < 0.155
+  ASSERT_TRUE(r.passable(9, 15));           // an escape cell: 4 cells <= 0.155/0.05 + 1
   const auto a = r.approach({9, 15});
   ASSERT_TRUE(a.has_value());  // from a clear cell farther out (the east side of the room)
   EXPECT_TRUE(r.clear(a->stand.x, a->stand.y)) << "stand (" << a->stand.x << ", " << a->stand.y << ")";

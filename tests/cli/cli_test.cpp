@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/experiments/map_families.hpp"
+#include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/io/map_io.hpp"
 #include "gvdtg/io/replay.hpp"
 
@@ -55,7 +55,8 @@ class CliTest : public ::testing::Test {
   RunResult run(const std::string& args) const {
     const fs::path so = dir_ / "stdout.txt";
     const fs::path se = dir_ / "stderr.txt";
-    const std::string cmd = std::string("'") + GVDTG_CLI_PATH + "' " + args + " >'" + so.string() + "' 2>'" + se.string() + "'";
+    const std::string cmd =
+        std::string("'") + GVDTG_CLI_PATH + "' " + args + " >'" + so.string() + "' 2>'" + se.string() + "'";
     const int status = std::system(cmd.c_str());
     RunResult r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -101,7 +102,8 @@ class CliTest : public ::testing::Test {
     fs::remove_all(out);
     const RunResult r = run(args + " --out " + q(out));
     EXPECT_EQ(r.code, 2) << args << "\nstderr: " << r.err;
-    for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << args << "\nmissing '" << f << "' in: " << r.err;
+    for (const auto& f : fragments)
+      EXPECT_NE(r.err.find(f), std::string::npos) << args << "\nmissing '" << f << "' in: " << r.err;
     if (fs::exists(out)) {
       EXPECT_TRUE(fs::is_directory(out) && fs::is_empty(out)) << args << ": files left in --out";
     }
@@ -111,13 +113,13 @@ class CliTest : public ::testing::Test {
 };
 
 TEST_F(CliTest, HelpOnEveryCommandExitsZero) {
-  for (const std::string args : {"--help", "explore --help", "topo --help", "reference --help", "print-params --help",
-                                 "view --help"}) {
+  for (const std::string args :
+       {"--help", "explore --help", "topo --help", "reference --help", "print-params --help", "view --help"}) {
     const RunResult r = run(args);
     EXPECT_EQ(r.code, 0) << args << ": " << r.err;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
   }
-  EXPECT_EQ(run("").code, 2);            // a sub-command is required
+  EXPECT_EQ(run("").code, 2);  // a sub-command is required
   EXPECT_EQ(run("no-such-command").code, 2);
 }
 
@@ -178,7 +180,8 @@ TEST_F(CliTest, ExploreReplayHoldsEveryPlanningCycle) {
   gvdtg::io::ReplayState state(replay.info);
   for (const auto& c : replay.cycles) state.apply(c);
   const auto known = [](const gvdtg::OccupancyGrid& g) {
-    return std::count_if(g.data().begin(), g.data().end(), [](gvdtg::CellState s) { return s != gvdtg::CellState::Unknown; });
+    return std::count_if(g.data().begin(), g.data().end(),
+                         [](gvdtg::CellState s) { return s != gvdtg::CellState::Unknown; });
   };
   gvdtg::io::ReplayState first(replay.info);
   first.apply(replay.cycles[0]);
@@ -226,7 +229,6 @@ TEST_F(CliTest, ExploreParamsFileSimSectionAndFlagsOverride) {
   EXPECT_GT(m.at("exploration_time_s").get<double>(), t_low_target);
 }
 
-
 TEST_F(CliTest, BenchParamsFileSimSectionApplies) {
   // gvdtg bench once read only the planner sections of --config; its sim section must apply as
   // in explore, and the same seed must give the same episode in both commands.
@@ -271,21 +273,27 @@ TEST_F(CliTest, TopoTinyRoomWritesGraphAndFigure) {
 
 TEST_F(CliTest, BadMapFiles) {
   expectBadInput("explore --map " + q(dir_ / "missing.yaml"), {"missing.yaml"});
-  expectBadInput("explore --map " + q(writeYaml("noimg.yaml", keys() + "image: nothere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
+  expectBadInput("explore --map " +
+                     q(writeYaml("noimg.yaml", keys() + "image: nothere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
                  {"nothere.pgm"});
   expectBadInput("explore --map " + q(writeYaml("list.yaml", "- a\n- b\n")), {"list.yaml", "mapping"});
-  expectBadInput("explore --map " + q(writeYaml("nores.yaml", keys() + "image: ok.pgm\norigin: [0, 0, 0]\n")), {"resolution"});
+  expectBadInput("explore --map " + q(writeYaml("nores.yaml", keys() + "image: ok.pgm\norigin: [0, 0, 0]\n")),
+                 {"resolution"});
   for (const std::string res : {"-0.05", "0", ".nan", "1e12"}) {
-    expectBadInput("explore --map " + q(writeYaml("res.yaml", keys() + "image: ok.pgm\nresolution: " + res + "\norigin: [0, 0, 0]\n")),
+    expectBadInput("explore --map " +
+                       q(writeYaml("res.yaml", keys() + "image: ok.pgm\nresolution: " + res + "\norigin: [0, 0, 0]\n")),
                    {"res.yaml", "resolution"});
   }
-  expectBadInput("explore --map " +
-                     q(writeYaml("occ.yaml", "mode: trinary\nnegate: 0\nfree_thresh: 0.196\nimage: ok.pgm\nresolution: 0.05\n"
-                                               "origin: [0, 0, 0]\noccupied_thresh: 1.5\n")),
-                 {"occupied_thresh"});
-  expectBadInput("explore --map " + q(writeYaml("free.yaml", "mode: trinary\nnegate: 0\nimage: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
-                                                               "occupied_thresh: 0.3\nfree_thresh: 0.6\n")),
-                 {"free_thresh"});
+  expectBadInput(
+      "explore --map " + q(writeYaml("occ.yaml",
+                                     "mode: trinary\nnegate: 0\nfree_thresh: 0.196\nimage: ok.pgm\nresolution: 0.05\n"
+                                     "origin: [0, 0, 0]\noccupied_thresh: 1.5\n")),
+      {"occupied_thresh"});
+  expectBadInput(
+      "explore --map " + q(writeYaml("free.yaml",
+                                     "mode: trinary\nnegate: 0\nimage: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                                     "occupied_thresh: 0.3\nfree_thresh: 0.6\n")),
+      {"free_thresh"});
   // Image over the dimension limit, and a truncated PGM.
   spit(dir_ / "wide.pgm", "P5\n20001 1\n255\n" + std::string(20001, static_cast<char>(254)));
   spit(dir_ / "wide.yaml", keys() + "image: wide.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
@@ -302,17 +310,21 @@ TEST_F(CliTest, UnreadableMapFiles) {
   fs::create_directories(dir_ / "dir.yaml");
   expectBadInput("explore --map " + q(dir_ / "dir.yaml"), {"dir.yaml", "folder"});
   fs::create_directories(dir_ / "img_dir.pgm");
-  expectBadInput("explore --map " + q(writeYaml("imgdir.yaml", keys() + "image: img_dir.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
+  expectBadInput("explore --map " +
+                     q(writeYaml("imgdir.yaml", keys() + "image: img_dir.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
                  {"img_dir.pgm", "folder"});
   // Bytes that are no image format at all, and an empty image file.
   spit(dir_ / "junk.png", "this is not an image\n");
-  expectBadInput("explore --map " + q(writeYaml("junk.yaml", keys() + "image: junk.png\nresolution: 0.05\norigin: [0, 0, 0]\n")),
-                 {"junk.png"});
+  expectBadInput(
+      "explore --map " + q(writeYaml("junk.yaml", keys() + "image: junk.png\nresolution: 0.05\norigin: [0, 0, 0]\n")),
+      {"junk.png"});
   spit(dir_ / "empty.pgm", "");
-  expectBadInput("explore --map " + q(writeYaml("empty.yaml", keys() + "image: empty.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
-                 {"empty.pgm", "empty"});
+  expectBadInput(
+      "explore --map " + q(writeYaml("empty.yaml", keys() + "image: empty.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")),
+      {"empty.pgm", "empty"});
   // YAML that does not parse.
-  expectBadInput("explore --map " + q(writeYaml("broken.yaml", "image: [ok.pgm\nresolution: 0.05\n")), {"broken.yaml", "YAML"});
+  expectBadInput("explore --map " + q(writeYaml("broken.yaml", "image: [ok.pgm\nresolution: 0.05\n")),
+                 {"broken.yaml", "YAML"});
   // The PGM header claims more than the dimension limit in the other axis, and a 16-bit cut.
   spit(dir_ / "tall.pgm", "P5\n1 20001\n255\n");
   spit(dir_ / "tall.yaml", keys() + "image: tall.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
@@ -328,10 +340,11 @@ TEST_F(CliTest, MoreBadStartsAndThresholds) {
   expectBadInput(map + " --start 1,inf,0", {"--start"});
   expectBadInput(map + " --time-limit nan", {"--time-limit"});
   for (const std::string t : {"-0.1", ".nan"}) {
-    expectBadInput("explore --map " + q(writeYaml("thr.yaml", "mode: trinary\nnegate: 0\nfree_thresh: " + t +
-                                                                   "\nimage: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
-                                                                   "occupied_thresh: 0.65\n")),
-                   {"thr.yaml", "free_thresh"});
+    expectBadInput(
+        "explore --map " + q(writeYaml("thr.yaml", "mode: trinary\nnegate: 0\nfree_thresh: " + t +
+                                                       "\nimage: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                                                       "occupied_thresh: 0.65\n")),
+        {"thr.yaml", "free_thresh"});
   }
   // A params file with a section of the wrong shape, and a negative radius.
   spit(dir_ / "shape.yaml", "gvd: 3\n");
@@ -346,7 +359,8 @@ TEST_F(CliTest, BadStartsAndEpisodeFlags) {
   expectBadInput(map + " --start 0.01,0.01,0", {"start", "obstacle"});
   expectBadInput(map + " --start nan,1,0", {"--start"});
   expectBadInput(map + " --start 1,1", {"--start"});
-  for (const std::string c : {"0", "1.5", "-0.2", "nan"}) expectBadInput(map + " --coverage-target " + c, {"--coverage-target"});
+  for (const std::string c : {"0", "1.5", "-0.2", "nan"})
+    expectBadInput(map + " --coverage-target " + c, {"--coverage-target"});
   expectBadInput(map + " --time-limit -5", {"--time-limit"});
   expectBadInput(map + " --planner magic", {"magic", "gvdtg"});
   const std::string topo = "topo --map " + q(writeRoom());
@@ -357,10 +371,12 @@ TEST_F(CliTest, BadStartsAndEpisodeFlags) {
 TEST_F(CliTest, BadParamsFiles) {
   const std::string map = q(writeRoom());
   spit(dir_ / "key.yaml", "gvd: {step_lo_cells: 4}\n");
-  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "key.yaml"), {"key.yaml", "gvd.step_lo_cells"});
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "key.yaml"),
+                 {"key.yaml", "gvd.step_lo_cells"});
   expectBadInput("topo --map " + map + " --config " + q(dir_ / "key.yaml"), {"key.yaml", "gvd.step_lo_cells"});
   spit(dir_ / "type.yaml", "viewpoint: {alpha: lots}\n");
-  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "type.yaml"), {"type.yaml", "viewpoint.alpha", "number"});
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "type.yaml"),
+                 {"type.yaml", "viewpoint.alpha", "number"});
   spit(dir_ / "simkey.yaml", "sim: {robot: {radius: 0.2}}\n");
   expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "simkey.yaml"), {"sim.robot.radius"});
   spit(dir_ / "seed.yaml", "sim: {episode: {seed: 4}}\n");

@@ -121,9 +121,11 @@ TEST(TableMarkdown, ReferenceRatioIsTheMeanSuccessfulDistanceOverTheReferenceTou
   // Per run, every run carries its own ratio, failures included.
   const std::string csv = resultsCsv(handmadeRuns(), reference);
   EXPECT_NE(csv.find("S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,1.500,,\n"),
-            std::string::npos) << csv;
+            std::string::npos)
+      << csv;
   EXPECT_NE(csv.find("S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,4.500,,\n"),
-            std::string::npos) << csv;
+            std::string::npos)
+      << csv;
 }
 
 TEST(TableMarkdown, WhereTheTimeWentOverAllRunsWhenRunsCarryMotion) {
@@ -193,7 +195,8 @@ TEST(TableMarkdown, AblationPresetsGetTheirOwnSectionAgainstGvdtg) {
   const std::string md2 = tableMarkdown(summarizeRuns(only));
   EXPECT_EQ(md2.rfind("## Ablations of gvdtg", 0), 0u) << md2;
   EXPECT_NE(md2.find("| S1 | gvdtg-no-switching | 1/1 | 90.0 | 0.0 | 30.00 | 0.00 | – | 0.960 | 1.0 | 500 |"),
-            std::string::npos) << md2;
+            std::string::npos)
+      << md2;
 }
 
 TEST(ResultsCsv, OneRowPerRunWithTheIssueColumns) {
@@ -203,9 +206,10 @@ TEST(ResultsCsv, OneRowPerRunWithTheIssueColumns) {
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   ASSERT_EQ(lines.size(), runs.size() + 1);
-  EXPECT_EQ(lines[0],
-            "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
-            "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,turning_in_place_s,rotation_rad");
+  EXPECT_EQ(
+      lines[0],
+      "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
+      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,turning_in_place_s,rotation_rad");
   EXPECT_EQ(lines[1], "S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,,,");
   EXPECT_EQ(lines[4], "S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,,,");
 }
@@ -278,7 +282,8 @@ TEST(DefaultTimeLimit, FloorThenProportionalToFreeArea) {
   // 400 × 400 cells, half Free (rows 0–199) = 200 m² → 450 s; Unknown and Occupied do not count.
   OccupancyGrid big(400, 400, 0.05, {}, CellState::Unknown);
   for (int y = 0; y < 400; ++y)
-    for (int x = 0; x < 400; ++x) big(x, y) = y < 200 ? CellState::Free : (x % 2 ? CellState::Occupied : CellState::Unknown);
+    for (int x = 0; x < 400; ++x)
+      big(x, y) = y < 200 ? CellState::Free : (x % 2 ? CellState::Occupied : CellState::Unknown);
   EXPECT_NEAR(defaultTimeLimitS(big), 450.0, 1e-9);
 }
 

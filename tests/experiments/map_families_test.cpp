@@ -30,7 +30,8 @@ void expectThrowsNaming(const std::function<void()>& f, const std::vector<std::s
     f();
     ADD_FAILURE() << "no InvalidParamsError";
   } catch (const InvalidParamsError& e) {
-    for (const std::string& w : words) EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what() << " lacks " << w;
+    for (const std::string& w : words)
+      EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what() << " lacks " << w;
   }
 }
 
@@ -187,12 +188,18 @@ TEST_P(EveryFamily, VariantsKeepTheirGuaranteesAndNinetyPercentOfTheArea) {
       EXPECT_GE(m.free_area_m2, 0.9 * clean.free_area_m2) << m.name;
       EXPECT_EQ(m.start, clean.start);
       EXPECT_EQ(m.doors.size(), clean.doors.size()) << m.name;
-      if (v != SlamVariant::Clean) { EXPECT_EQ(m.name, clean.name + "-" + variantName(v)); }
+      if (v != SlamVariant::Clean) {
+        EXPECT_EQ(m.name, clean.name + "-" + variantName(v));
+      }
       EXPECT_EQ(m.variant, variantName(v));
       EXPECT_EQ(nlohmann::json::parse(labelsJson(m)).at("variant"), variantName(v));
-      if (seed == 1) { EXPECT_EQ(contentHash(applyVariant(clean, v, seed).grid), contentHash(m.grid)) << m.name; }
+      if (seed == 1) {
+        EXPECT_EQ(contentHash(applyVariant(clean, v, seed).grid), contentHash(m.grid)) << m.name;
+      }
       const bool edits_always = v == SlamVariant::Speckle || v == SlamVariant::Pillars || v == SlamVariant::All;
-      if (edits_always) { EXPECT_NE(contentHash(m.grid), contentHash(clean.grid)) << m.name; }
+      if (edits_always) {
+        EXPECT_NE(contentHash(m.grid), contentHash(clean.grid)) << m.name;
+      }
     }
   }
 }

@@ -15,8 +15,8 @@
 namespace gvdtg::experiments {
 namespace {
 
-using sim::test::boxWorld;
 using sim::reachableFreeCells;
+using sim::test::boxWorld;
 using sim::test::fillRect;
 
 // Two 3 m × 3 m rooms (60×60 free cells each) side by side, a 1 m thick wall at x = 61..80
@@ -129,11 +129,14 @@ TEST(ReferenceTour, OnDemandSetCoverMatchesHeldSets) {
     }
     std::vector<std::uint8_t> a(50, 0), b(50, 0);
     const auto held = greedySetCover(sets, a, 45);
-    const auto lazy = greedySetCover(sets.size(), [&](std::size_t i) {
-      std::vector<std::uint32_t> r = sets[i];
-      std::reverse(r.begin(), r.end());  // order must not matter
-      return r;
-    }, b, 45);
+    const auto lazy = greedySetCover(
+        sets.size(),
+        [&](std::size_t i) {
+          std::vector<std::uint32_t> r = sets[i];
+          std::reverse(r.begin(), r.end());  // order must not matter
+          return r;
+        },
+        b, 45);
     EXPECT_EQ(held, lazy) << "seed " << seed;
     EXPECT_EQ(a, b);
     // Greedy: each pick's gain is at least the gain any other set would have had at that moment.

@@ -27,11 +27,10 @@ const std::vector<std::string> kPlanners{"gvdtg", "nearest-frontier", "explore-l
 // A: gvdtg 50 s, baselines 100 and 80 s -> best 80, ratio 0.625. B: gvdtg fails at 150 s of a
 // 200 s limit (counts 200), baselines 100 and 120 -> best 100, ratio 2. C: nobody succeeds.
 std::vector<sim::Metrics> handmade() {
-  return {run("A", "gvdtg", true, 50, 20),       run("A", "nearest-frontier", true, 100),
-          run("A", "explore-lite", true, 80),    run("B", "gvdtg", false, 150),
-          run("B", "nearest-frontier", true, 100), run("B", "explore-lite", true, 120),
-          run("C", "gvdtg", false, 300),         run("C", "nearest-frontier", false, 300),
-          run("C", "explore-lite", false, 300)};
+  return {
+      run("A", "gvdtg", true, 50, 20), run("A", "nearest-frontier", true, 100),  run("A", "explore-lite", true, 80),
+      run("B", "gvdtg", false, 150),   run("B", "nearest-frontier", true, 100),  run("B", "explore-lite", true, 120),
+      run("C", "gvdtg", false, 300),   run("C", "nearest-frontier", false, 300), run("C", "explore-lite", false, 300)};
 }
 const std::vector<SuiteMapInfo> kMaps{{"A", "office", 100, 10.0}, {"B", "maze", 200, 0.0}, {"C", "maze", 300, 0.0}};
 

@@ -46,7 +46,7 @@ TEST(FrontiersTest, GroupsSplitAndSizeFilter) {
   ASSERT_EQ(all.size(), 2u);
   // Row-major order of first cells: the strip's starts at y = 1, the ring's at y = 4.
   EXPECT_EQ(all[0].cells.size(), 12u);
-  EXPECT_EQ(all[1].cells.size(), 8u);   // ring around (5, 5)
+  EXPECT_EQ(all[1].cells.size(), 8u);                 // ring around (5, 5)
   EXPECT_EQ(findFrontierGroups(g, 0.4).size(), 2u);   // 8 cells = 0.40 m kept at 0.40
   EXPECT_EQ(findFrontierGroups(g, 0.45).size(), 1u);  // ring dropped, strip (0.6 m) kept
   EXPECT_EQ(findFrontierGroups(g, 0.6).size(), 1u);

@@ -218,8 +218,9 @@ TEST(FrontierTest, VerdictsEqualTheOpenCvDilationOnRandomCrops) {
       ++seen[want];
     }
   }
-  for (const FrontierVerdict v : {FrontierVerdict::NoUnknown, FrontierVerdict::OpenFrontier, FrontierVerdict::SmallContact,
-                                  FrontierVerdict::ObstacleEdge, FrontierVerdict::Frontier}) {
+  for (const FrontierVerdict v :
+       {FrontierVerdict::NoUnknown, FrontierVerdict::OpenFrontier, FrontierVerdict::SmallContact,
+        FrontierVerdict::ObstacleEdge, FrontierVerdict::Frontier}) {
     EXPECT_GT(seen[v], 5) << toString(v);  // every verdict was compared
   }
 }

@@ -33,7 +33,9 @@ std::vector<fs::path> inputs(const std::string& target) {
   return out;
 }
 
-std::vector<std::uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
+std::vector<std::uint8_t> bytesOf(const std::string& s) {
+  return {s.begin(), s.end()};
+}
 
 TEST(FuzzMapLoader, SeedMapsLoad) {
   // Every checked-in seed is a valid map: the fuzzer starts from inputs that reach the decoder.
@@ -47,7 +49,8 @@ TEST(FuzzMapLoader, SeedMapsLoad) {
 }
 
 TEST(FuzzMapLoader, RejectsWithGvdtgErrorOnly) {
-  const std::string yaml = "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  const std::string yaml =
+      "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   // Truncated pixels, a header claiming the maximum size with no pixels, no image at all, not a mapping.
   for (const std::string& in : {yaml + "\n#IMAGE\nP5\n4 3\n255\n\x01\x02", yaml + "\n#IMAGE\nP5\n20000 20000\n255\n",
                                 yaml, std::string("- a\n- b\n"), std::string("\x89PNG garbage")}) {

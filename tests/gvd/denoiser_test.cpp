@@ -91,7 +91,7 @@ TEST(DenoiserTest, GapBetweenConsecutiveScansIsClosed) {
   OccupancyGrid prev(20, 20, 0.05);
   fill(prev, {0, 0, 10, 20}, F);  // first scan: x 0..9
   OccupancyGrid cur = prev;
-  fill(cur, {11, 0, 20, 20}, F);  // second scan: x 11..19 ...
+  fill(cur, {11, 0, 20, 20}, F);   // second scan: x 11..19 ...
   fill(cur, {10, 15, 11, 20}, F);  // ... reaching over the top; column 10, rows 0..14 stay unknown
   Denoiser dn;
   dn.update(prev, diff(OccupancyGrid(), prev));

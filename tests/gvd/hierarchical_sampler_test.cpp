@@ -29,7 +29,9 @@ cv::Mat exactClearance(const OccupancyGrid& g) {
   cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   return dist;
 }
-double clearanceAt(const cv::Mat& dist, CellIndex c) { return dist.at<float>(c.y + 1, c.x + 1); }
+double clearanceAt(const cv::Mat& dist, CellIndex c) {
+  return dist.at<float>(c.y + 1, c.x + 1);
+}
 
 void stamp(OccupancyGrid& g, CellRect r, CellState s) {
   r = r.intersected(g.bounds());
@@ -155,7 +157,7 @@ TEST_P(CorridorTest, NodesOnCentreLineWithHalfWidthRadius) {
 }
 
 INSTANTIATE_TEST_SUITE_P(WidthsAndRobot, CorridorTest,
-                         ::testing::Combine(::testing::Values(9, 20, 21, 30),   // free rows
+                         ::testing::Combine(::testing::Values(9, 20, 21, 30),  // free rows
                                             ::testing::Values(120, -500)));    // robot inside / far away
 
 TEST(SamplerTest, RandomWorldsSatisfyAllProperties) {

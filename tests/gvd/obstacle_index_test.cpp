@@ -16,7 +16,8 @@ double bruteNearest(const OccupancyGrid& g, double px, double py) {
   double best = std::numeric_limits<double>::infinity();
   for (int y = -1; y <= g.height(); ++y)
     for (int x = -1; x <= g.width(); ++x)
-      if (!g.inBounds(x, y) ? (x == -1 || y == -1 || x == g.width() || y == g.height()) : g(x, y) == CellState::Occupied)
+      if (!g.inBounds(x, y) ? (x == -1 || y == -1 || x == g.width() || y == g.height())
+                            : g(x, y) == CellState::Occupied)
         best = std::min(best, std::hypot(x - px, y - py));
   return best;
 }
@@ -25,7 +26,8 @@ int bruteChebyshev(const OccupancyGrid& g, int cx, int cy) {
   int best = std::numeric_limits<int>::max();
   for (int y = -1; y <= g.height(); ++y)
     for (int x = -1; x <= g.width(); ++x)
-      if (!g.inBounds(x, y) || g(x, y) == CellState::Occupied) best = std::min(best, std::max(std::abs(x - cx), std::abs(y - cy)));
+      if (!g.inBounds(x, y) || g(x, y) == CellState::Occupied)
+        best = std::min(best, std::max(std::abs(x - cx), std::abs(y - cy)));
   return best;
 }
 
@@ -130,8 +132,9 @@ TEST(ObstacleIndexTest, QueriesMatchBruteForceUnderIncrementalChanges) {
 
 TEST(ObstacleIndexTest, RoundHalfAwayEqualsLround) {
   // Halves, their neighbours one ulp away, negatives, and random values over the map range.
-  std::vector<double> vs{0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 0.49999999999999994, -0.49999999999999994,
-                         1e9 + 0.5, -1e9 - 0.5, 2147483646.4};
+  std::vector<double> vs{
+      0.0,       -0.0,       0.5,         -0.5, 1.5, -1.5, 2.5, -2.5, 0.49999999999999994, -0.49999999999999994,
+      1e9 + 0.5, -1e9 - 0.5, 2147483646.4};
   for (int k = -300; k <= 300; ++k) {
     const double h = k + 0.5;
     vs.insert(vs.end(), {h, std::nextafter(h, 1e300), std::nextafter(h, -1e300), static_cast<double>(k)});
@@ -204,7 +207,8 @@ TEST(ObstacleIndexTest, BitmapChebyshevReachAndMembershipEqualTheWindowScan) {
       const int r0 = start(rng), dr = step(rng);
       for (const int cap : {0, 3, 10, 40, 200}) {
         const auto want = bucketChebyshevReach(g, cx, cy, r0, dr, cap);
-        ASSERT_EQ(idx.chebyshevReach(cx, cy, r0, dr, cap), want) << cx << "," << cy << " r0 " << r0 << " dr " << dr << " cap " << cap;
+        ASSERT_EQ(idx.chebyshevReach(cx, cy, r0, dr, cap), want)
+            << cx << "," << cy << " r0 " << r0 << " dr " << dr << " cap " << cap;
         ++(want ? hits : none);
       }
     }

@@ -8,8 +8,8 @@
 #include <tuple>
 
 #include "gvdtg/io/map_io.hpp"
-#include "gvdtg/registry/factory.hpp"
 #include "gvdtg/planner/gvdtg_planner.hpp"
+#include "gvdtg/registry/factory.hpp"
 #include "gvdtg/sim/episode.hpp"
 
 namespace gvdtg {
@@ -52,7 +52,8 @@ TEST_P(GvdtgExplorationTest, ExploresWithoutCollision) {
     EXPECT_TRUE(m.success);
     EXPECT_EQ(m.end_reason, sim::EndReason::CoverageReached);
   }
-  EXPECT_LE(m.exploration_time_s, *io::loadMap(std::string(GVDTG_SOURCE_DIR) + "/maps/" + c.map + ".yaml").meta.time_limit_s + 1e-6);
+  EXPECT_LE(m.exploration_time_s,
+            *io::loadMap(std::string(GVDTG_SOURCE_DIR) + "/maps/" + c.map + ".yaml").meta.time_limit_s + 1e-6);
   // Coverage only grows, up to log-odds flicker of a few cells (a free cell a noisy beam turns
   // occupied again).
   for (std::size_t i = 1; i < m.coverage_curve.size(); ++i) {
@@ -68,7 +69,9 @@ INSTANTIATE_TEST_SUITE_P(BuiltInMaps, GvdtgExplorationTest,
                                            // Two runs miss the 95 % target (docs/RESULTS.md):
                                            // S2 seed 2 ends at 0.894, S4 seed 3 at 0.941. Regression guards.
                                            Case{"S2", 2, 0.87}, Case{"S4", 3, 0.9}),
-                         [](const auto& test_info) { return test_info.param.map + "_seed" + std::to_string(test_info.param.seed); });
+                         [](const auto& test_info) {
+                           return test_info.param.map + "_seed" + std::to_string(test_info.param.seed);
+                         });
 
 class BaselineExplorationTest : public ::testing::TestWithParam<std::string> {};
 

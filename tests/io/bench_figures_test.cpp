@@ -33,7 +33,8 @@ TEST(CoverageBand, StepHoldsLastValueAndAveragesByHand) {
 }
 
 TEST(CoverageFigure, OnePanelPerMapAndPlannerColoursDrawn) {
-  CoveragePanel p1{"S1", 100.0, {{"gvdtg", {{{0.0, 0.1}, {50.0, 0.96}}}}, {"explore-lite", {{{0.0, 0.1}, {100.0, 0.7}}}}}};
+  CoveragePanel p1{
+      "S1", 100.0, {{"gvdtg", {{{0.0, 0.1}, {50.0, 0.96}}}}, {"explore-lite", {{{0.0, 0.1}, {100.0, 0.7}}}}}};
   CoveragePanel p2{"S2", 100.0, {{"gvdtg", {{{0.0, 0.1}, {80.0, 0.9}}}}}};
   const RgbImage one = renderCoverageFigure({p1});
   const RgbImage two = renderCoverageFigure({p1, p2});

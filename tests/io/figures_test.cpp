@@ -15,7 +15,7 @@ namespace fc = figure_colours;
 
 TEST(TrajectoryFigure, A400CellMapGivesAtLeast800PxAndRowZeroIsAtTheBottom) {
   OccupancyGrid gt(400, 400, 0.05, {}, CellState::Free);
-  for (int x = 0; x < 400; ++x) gt(x, 0) = CellState::Occupied;  // bottom row of the map
+  for (int x = 0; x < 400; ++x) gt(x, 0) = CellState::Occupied;   // bottom row of the map
   for (int x = 0; x < 400; ++x) gt(x, 399) = CellState::Unknown;  // top row
   OccupancyGrid explored(400, 400, 0.05, {}, CellState::Unknown);
   for (int y = 100; y < 200; ++y)
@@ -26,9 +26,9 @@ TEST(TrajectoryFigure, A400CellMapGivesAtLeast800PxAndRowZeroIsAtTheBottom) {
   const RgbImage img = renderTrajectoryFigure(gt, explored, traj, opts);
   EXPECT_EQ(img.width, 800);
   EXPECT_EQ(img.height, 800);
-  EXPECT_EQ(img.at(400, 799), fc::kObstacle);       // map row 0 → image bottom (scale 2)
-  EXPECT_EQ(img.at(400, 0), fc::kOutside);          // map row 399 → image top
-  EXPECT_EQ(img.at(50, 800 - 2 * 150), fc::kExploredFree);   // explored cell (25, 150)
+  EXPECT_EQ(img.at(400, 799), fc::kObstacle);               // map row 0 → image bottom (scale 2)
+  EXPECT_EQ(img.at(400, 0), fc::kOutside);                  // map row 399 → image top
+  EXPECT_EQ(img.at(50, 800 - 2 * 150), fc::kExploredFree);  // explored cell (25, 150)
   EXPECT_EQ(img.at(600, 800 - 2 * 150), fc::kUnexploredFree);
   // Start dot at (15 m, 15 m) = pixel (600, 200); the end star at (18, 17) = (720, 120).
   EXPECT_EQ(img.at(600, 200), fc::kStart);

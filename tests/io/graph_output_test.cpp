@@ -49,7 +49,9 @@ TopologySnapshot runStages(const OccupancyGrid& g, Point2 robot, OccupancyGrid* 
 }
 
 // Identifies a vertex as "topo:3" / "gvd:7".
-std::string vertexName(const Json& v) { return v.at("type").get<std::string>() + ":" + std::to_string(v.at("id").get<int>()); }
+std::string vertexName(const Json& v) {
+  return v.at("type").get<std::string>() + ":" + std::to_string(v.at("id").get<int>());
+}
 
 TEST(GraphOutputTest, JsonOfTheStagesIsSelfConsistent) {
   const OccupancyGrid g = twoRooms(true);

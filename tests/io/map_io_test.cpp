@@ -34,7 +34,8 @@ class MapIoTest : public ::testing::Test {
     return write("m.pgm", s);
   }
   static constexpr const char* kKeys =
-      "image: m.pgm\nresolution: 0.05\norigin: [1.0, -2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+      "image: m.pgm\nresolution: 0.05\norigin: [1.0, -2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: "
+      "0.196\n";
   // Expects loadMap to throw E with a message containing every fragment.
   template <typename E>
   void expectError(const std::string& path, std::initializer_list<std::string> fragments) {

@@ -34,9 +34,20 @@ TEST(MetricsJson, HasExactlyTheIssueKeysInOrder) {
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(metricsJson(sampleMetrics()));
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  const std::vector<std::string> expected{"map", "planner", "seed", "success", "coverage", "exploration_time_s",
-                                          "distance_m", "average_speed_mps", "time_limit_s", "collisions",
-                                          "replans", "planning_ms", "coverage_curve", "end_reason"};
+  const std::vector<std::string> expected{"map",
+                                          "planner",
+                                          "seed",
+                                          "success",
+                                          "coverage",
+                                          "exploration_time_s",
+                                          "distance_m",
+                                          "average_speed_mps",
+                                          "time_limit_s",
+                                          "collisions",
+                                          "replans",
+                                          "planning_ms",
+                                          "coverage_curve",
+                                          "end_reason"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["map"], "S1");
   EXPECT_EQ(j["seed"], 3);

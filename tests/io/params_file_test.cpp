@@ -83,7 +83,8 @@ TEST(ParamsFileTest, DumpRoundTripsAndShippedConfigLoads) {
   const auto shipped = std::filesystem::path(GVDTG_SOURCE_DIR) / "config" / "gvdtg.yaml";
   ASSERT_TRUE(std::filesystem::exists(shipped));
   const ParamsFile q = loadParams(shipped.string());
-  EXPECT_EQ(dumpParams(q), dumped) << "config/gvdtg.yaml drifted from the defaults: regenerate it with gvdtg print-params";
+  EXPECT_EQ(dumpParams(q), dumped)
+      << "config/gvdtg.yaml drifted from the defaults: regenerate it with gvdtg print-params";
   EXPECT_THROW(loadParams("/nonexistent/params.yaml"), IoError);
 }
 

@@ -28,7 +28,9 @@ ReplayInfo smallInfo() {
   return i;
 }
 
-OccupancyGrid grid(const ReplayInfo& i) { return OccupancyGrid(i.width, i.height, i.resolution, i.origin); }
+OccupancyGrid grid(const ReplayInfo& i) {
+  return OccupancyGrid(i.width, i.height, i.resolution, i.origin);
+}
 
 void record(ReplayRecorder& rec, double t, const OccupancyGrid& map, const Plan& plan) {
   rec.addCycle(sim::PlanCycle{t, Pose2{0.25, 2.75, 0.5}, map, plan, 1.5, 0.25});
@@ -141,7 +143,7 @@ TEST(ReplayRecorder, DeltasAreTheChangedCellsAndLayers) {
 TEST(ReplayRecorder, RoundsToThePrecisionOfTheFile) {
   const HandRun run;
   const TargetCost& c = *run.replay.cycles[0].chosen;
-  EXPECT_EQ(c.d_t, 0.7906);     // 1e-4
+  EXPECT_EQ(c.d_t, 0.7906);      // 1e-4
   EXPECT_EQ(c.theta_t, 0.1235);  // 1e-4 rad
   const std::string text = replayText(run.replay);
   EXPECT_NE(text.find("\"d_t\":0.7906"), std::string::npos);
@@ -210,7 +212,8 @@ TEST(Replay, RandomEpisodesRebuildExactly) {
     std::uniform_real_distribution<double> coord(-5.0, 5.0);
     auto mm = [&] { return std::round(coord(rng) * 1000.0) / 1000.0; };
     for (int k = 0; k < 40; ++k) {
-      for (int n = count(rng); n > 0; --n) m.data()[static_cast<std::size_t>(cell(rng))] = static_cast<CellState>(state(rng));
+      for (int n = count(rng); n > 0; --n)
+        m.data()[static_cast<std::size_t>(cell(rng))] = static_cast<CellState>(state(rng));
       Plan p;
       p.status = PlanStatus::Goal;
       std::map<int, DebugCircle> nodes;

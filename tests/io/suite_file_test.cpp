@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "gvdtg/common/error.hpp"
 
@@ -17,9 +17,9 @@ namespace fs = std::filesystem;
 class SuiteFileTest : public ::testing::Test {
  protected:
   fs::path write(const std::string& text) {
-    const fs::path p = fs::temp_directory_path() / ("gvdtg_suite_" + std::to_string(::getpid()) + "_" +
-                                                    ::testing::UnitTest::GetInstance()->current_test_info()->name() +
-                                                    ".yaml");
+    const fs::path p =
+        fs::temp_directory_path() / ("gvdtg_suite_" + std::to_string(::getpid()) + "_" +
+                                     ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml");
     std::ofstream(p) << text;
     paths_.push_back(p);
     return p;

@@ -75,7 +75,8 @@ OccupancyGrid toGrid(const Pgm& pgm, double res, gvdtg::Point2 origin) {
   OccupancyGrid g(pgm.width, pgm.height, res, origin);
   for (int r = 0; r < pgm.height; ++r)
     for (int c = 0; c < pgm.width; ++c) {
-      const std::uint8_t v = pgm.pixels[static_cast<std::size_t>(r) * static_cast<std::size_t>(pgm.width) + static_cast<std::size_t>(c)];
+      const std::uint8_t v =
+          pgm.pixels[static_cast<std::size_t>(r) * static_cast<std::size_t>(pgm.width) + static_cast<std::size_t>(c)];
       g(c, pgm.height - 1 - r) = v == 254 ? CellState::Free : v == 0 ? CellState::Occupied : CellState::Unknown;
     }
   return g;
@@ -183,7 +184,9 @@ struct BuiltIn {
   const char* name;
   int time_limit;
 };
-void PrintTo(const BuiltIn& b, std::ostream* os) { *os << b.name; }
+void PrintTo(const BuiltIn& b, std::ostream* os) {
+  *os << b.name;
+}
 constexpr BuiltIn kBuiltIn[] = {{"S1", 500}, {"S2", 550}, {"S3", 600}, {"S4", 750}};
 
 class BuiltInMapTest : public ::testing::TestWithParam<BuiltIn> {};
@@ -312,7 +315,8 @@ TEST(MakeMapsTest, RegeneratesCommittedMapsByteForByte) {
     }
   }
   // O1 is a PNG: its bytes depend on the zlib build, so the decoded cells and the YAML are compared.
-  EXPECT_TRUE(readBytes(tmp / "O1.yaml") == readBytes(kMaps / "O1.yaml")) << "O1.yaml differs from the generator's output";
+  EXPECT_TRUE(readBytes(tmp / "O1.yaml") == readBytes(kMaps / "O1.yaml"))
+      << "O1.yaml differs from the generator's output";
   const gvdtg::io::LoadedMap fresh = gvdtg::io::loadMap((tmp / "O1.yaml").string());
   const gvdtg::io::LoadedMap committed = gvdtg::io::loadMap((kMaps / "O1.yaml").string());
   EXPECT_TRUE(fresh.grid == committed.grid) << "O1.png decodes to other cells than the generator's output";

@@ -6,10 +6,10 @@
 #include <limits>
 #include <set>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <tuple>
-#include <algorithm>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
@@ -63,7 +63,8 @@ TEST(GvdtgPlannerTest, GoalIsKnownFreeAndPathClearInHalfKnownRoom) {
   EXPECT_FALSE(p.debug.frontiers.empty());
   ASSERT_TRUE(p.debug.chosen.has_value());
   EXPECT_GT(p.debug.chosen->total, 0.0);
-  for (const auto& n : p.debug.gvd_nodes) EXPECT_EQ(map.get(map.worldToCell({n.x, n.y}).x, map.worldToCell({n.x, n.y}).y), CellState::Free);
+  for (const auto& n : p.debug.gvd_nodes)
+    EXPECT_EQ(map.get(map.worldToCell({n.x, n.y}).x, map.worldToCell({n.x, n.y}).y), CellState::Free);
 }
 
 TEST(GvdtgPlannerTest, DoneInFullyKnownRoom) {
@@ -265,7 +266,8 @@ TEST(GvdtgPlannerTest, StandPointIsTheNearestPassableCellOfTheDisk) {
           for (int dx = -r; dx <= r; ++dx) {
             const CellIndex c{n.cell.x + dx, n.cell.y + dy};
             const int d2 = dx * dx + dy * dy;
-            if (d2 > r * r || d2 >= best || !work.inBounds(c) || !planner.oracle().passable(work.cellToWorld(c))) continue;
+            if (d2 > r * r || d2 >= best || !work.inBounds(c) || !planner.oracle().passable(work.cellToWorld(c)))
+              continue;
             best = d2;
             want = work.cellToWorld(c);
           }
@@ -393,7 +395,8 @@ TEST(GvdtgPlannerTest, KeptFrontiersStandPointsAndNearestNodesEqualFreshAnswers)
           if (known.inBounds(x, y) && (x - rx) * (x - rx) + (y - ry) * (y - ry) <= 900) known(x, y) = truth(x, y);
         }
       }
-      for (int k = 0; k < (cycle % 2 == 0 ? 6 : 0); ++k) {  // flicker anywhere in the known part (odd cycles: only the scan)
+      for (int k = 0; k < (cycle % 2 == 0 ? 6 : 0);
+           ++k) {  // flicker anywhere in the known part (odd cycles: only the scan)
         const int x = cx(rng), y = cy(rng);
         if (known(x, y) != CellState::Unknown) known(x, y) = coin(rng) == 0 ? CellState::Occupied : CellState::Free;
       }
@@ -401,8 +404,8 @@ TEST(GvdtgPlannerTest, KeptFrontiersStandPointsAndNearestNodesEqualFreshAnswers)
       const Point2 robot = known.cellToWorld({rx, ry});
       planner.plan({known, Pose2{robot.x, robot.y, 0.0}, static_cast<double>(cycle)});
       frontier::MorphologicalDetector fresh(planner.params().frontier);
-      ASSERT_EQ(planner.frontierDetector().frontiers(),
-                fresh.update(planner.frontierMap(), planner.sampler().nodes(), diff(OccupancyGrid{}, planner.frontierMap())))
+      ASSERT_EQ(planner.frontierDetector().frontiers(), fresh.update(planner.frontierMap(), planner.sampler().nodes(),
+                                                                     diff(OccupancyGrid{}, planner.frontierMap())))
           << "seed " << seed << " cycle " << cycle;
       frontiers += planner.frontierDetector().frontiers().size();
       // Every node whose crop meets a random box is among nodesReaching(box).
@@ -412,7 +415,8 @@ TEST(GvdtgPlannerTest, KeptFrontiersStandPointsAndNearestNodesEqualFreshAnswers)
         std::set<int> reaching;
         for (const GvdNode* n : planner.nodesReaching(box)) reaching.insert(n->id);
         for (const GvdNode& n : planner.sampler().nodes()) {
-          const int r = static_cast<int>(std::ceil(n.radius_m / known.resolution())) + planner.params().frontier.crop_margin_cells;
+          const int r = static_cast<int>(std::ceil(n.radius_m / known.resolution())) +
+                        planner.params().frontier.crop_margin_cells;
           const CellRect crop{n.cell.x - r, n.cell.y - r, n.cell.x + r + 1, n.cell.y + r + 1};
           if (crop.intersected(box).empty()) continue;
           ASSERT_TRUE(reaching.count(n.id)) << "seed " << seed << " cycle " << cycle << " node " << n.id;
@@ -451,8 +455,8 @@ TEST(GvdtgPlannerTest, KeptUncoveredStandsEqualARecomputation) {
     GvdtgParams params;
     params.explorer.uncovered_frontiers = true;
     params.explorer.uncovered_min_frontier_m = 0.1;
-    params.frontier.min_overlap_pixels = 40;  // fewer GVD frontiers: many groups uncovered, and
-    params.frontier.max_obstacle_ratio = 0.3; // groups change verdict as frontier nodes come and go
+    params.frontier.min_overlap_pixels = 40;   // fewer GVD frontiers: many groups uncovered, and
+    params.frontier.max_obstacle_ratio = 0.3;  // groups change verdict as frontier nodes come and go
     GvdtgPlanner planner(params, seed);
     int rx = 110, ry = 80;
     for (int cycle = 0; cycle < 30; ++cycle) {
@@ -498,7 +502,8 @@ TEST(GvdtgPlannerTest, PocketsRankBehindOpenings) {
   const Point2 pocket = map.cellToWorld({62, 70});
   EXPECT_LT(distance(goal(map, 0.0), pocket), 1.0) << "the paper's cost: the near pocket first";
   const Point2 deferred = goal(map, 4.0);
-  EXPECT_GT(deferred.x, 5.5) << "deferred: the opening (x = 8 m) first, not (" << deferred.x << ", " << deferred.y << ")";
+  EXPECT_GT(deferred.x, 5.5) << "deferred: the opening (x = 8 m) first, not (" << deferred.x << ", " << deferred.y
+                             << ")";
   OccupancyGrid explored = room(200, 140, 1000);  // the opening explored: only the pocket is left
   for (int y = 66; y < 74; ++y) {
     for (int x = 58; x < 66; ++x) explored(x, y) = CellState::Unknown;
@@ -551,8 +556,10 @@ TEST(GvdtgPlannerTest, RandomMapsKeepInvariants) {
       const int x0 = x(rng), y0 = y(rng), l = len(rng);
       const CellState s = st(rng) == 0 ? CellState::Unknown : CellState::Occupied;
       for (int i = 0; i < l; ++i) {
-        if (k % 2) map.set({std::min(x0 + i, 87), y0}, s);
-        else map.set({x0, std::min(y0 + i, 67)}, s);
+        if (k % 2)
+          map.set({std::min(x0 + i, 87), y0}, s);
+        else
+          map.set({x0, std::min(y0 + i, 67)}, s);
       }
     }
     for (int yy = 2; yy < 68; ++yy)

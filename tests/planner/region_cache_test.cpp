@@ -18,8 +18,8 @@ void put(Cache& c, int key, double value, CellRect box, int cycle) {
 
 TEST(RegionCacheTest, DropsTheEntriesAChangedBoxMeets) {
   Cache c(100);
-  put(c, 1, 1.5, CellRect{0, 0, 2, 2}, 1);     // cells x, y in [0, 2)
-  put(c, 2, 2.5, CellRect{5, 5, 7, 7}, 1);     // cells x, y in [5, 7)
+  put(c, 1, 1.5, CellRect{0, 0, 2, 2}, 1);      // cells x, y in [0, 2)
+  put(c, 2, 2.5, CellRect{5, 5, 7, 7}, 1);      // cells x, y in [5, 7)
   put(c, 3, 3.5, CellRect{10, 10, 11, 11}, 1);  // cell (10, 10)
   // [2, 4) x [0, 2) touches entry 1's box along x = 2 but holds none of its cells: nothing drops.
   c.dropReaching(false, {CellRect{2, 0, 4, 2}});

@@ -255,7 +255,8 @@ std::vector<std::vector<std::size_t>> referenceTourOrders(const std::vector<doub
           const double before = at(tour[i - 1], tour[i]) + (j + 1 < m ? at(tour[j], tour[j + 1]) : 0.0);
           const double after = at(tour[i - 1], tour[j]) + (j + 1 < m ? at(tour[i], tour[j + 1]) : 0.0);
           if (after < before - 1e-9) {
-            std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i), tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+            std::reverse(tour.begin() + static_cast<std::ptrdiff_t>(i),
+                         tour.begin() + static_cast<std::ptrdiff_t>(j) + 1);
             improved = true;
           }
         }
@@ -268,7 +269,8 @@ std::vector<std::vector<std::size_t>> referenceTourOrders(const std::vector<doub
 TEST(OnwardTourTest, OrdersEqualTheReferenceOnRandomMatrices) {
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> u(0.0, 30.0);
-  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{7}, std::size_t{20}, std::size_t{40}}) {
+  for (const std::size_t n :
+       {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{7}, std::size_t{20}, std::size_t{40}}) {
     for (int trial = 0; trial < 4; ++trial) {
       // Points in the plane (ties and near-ties when snapped to a coarse grid), and asymmetric
       // detour factors as graph distances give.
@@ -277,7 +279,9 @@ TEST(OnwardTourTest, OrdersEqualTheReferenceOnRandomMatrices) {
       for (auto& q : p) q = {trial % 2 ? std::round(u(rng)) : u(rng), trial % 2 ? std::round(u(rng)) : u(rng)};
       for (std::size_t a = 0; a < n; ++a) {
         for (std::size_t b = 0; b < n; ++b) {
-          if (a != b) d[a * n + b] = std::hypot(p[a].first - p[b].first, p[a].second - p[b].second) * (trial < 2 ? 1.0 : 1.0 + 0.01 * static_cast<double>((a * 7 + b) % 5));
+          if (a != b)
+            d[a * n + b] = std::hypot(p[a].first - p[b].first, p[a].second - p[b].second) *
+                           (trial < 2 ? 1.0 : 1.0 + 0.01 * static_cast<double>((a * 7 + b) % 5));
         }
       }
       ASSERT_EQ(onwardTourOrders(d, n), referenceTourOrders(d, n)) << "n " << n << " trial " << trial;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,7 +13,6 @@
 #include <fstream>
 #include <random>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "baselines/baseline_properties.hpp"
@@ -36,7 +36,9 @@ inline constexpr bool kSanitized = false;
 #endif
 
 /// `n` cases in Release, n / 10 (at least 1) under a sanitizer.
-inline int scaledCount(int n) { return kSanitized ? std::max(1, n / 10) : n; }
+inline int scaledCount(int n) {
+  return kSanitized ? std::max(1, n / 10) : n;
+}
 
 /// Resident set size of this process [bytes] (Linux /proc/self/statm), 0 if unreadable.
 inline std::size_t residentBytes() {
@@ -48,12 +50,23 @@ inline std::size_t residentBytes() {
 
 /// The family of a generated grid (names appear in failure messages).
 enum class GridKind {
-  RandomRects, Noise, Checkerboard, Corridors, Spiral, AllUnknown, AllOccupied, AllFree, BoxedIn,
-  RobotInWall, Tiny, Strip,
+  RandomRects,
+  Noise,
+  Checkerboard,
+  Corridors,
+  Spiral,
+  AllUnknown,
+  AllOccupied,
+  AllFree,
+  BoxedIn,
+  RobotInWall,
+  Tiny,
+  Strip,
 };
 inline const char* toString(GridKind k) {
-  static const char* const names[] = {"random-rects", "noise", "checkerboard", "corridors", "spiral", "all-unknown",
-                                      "all-occupied", "all-free", "boxed-in", "robot-in-wall", "1x1", "1x20000"};
+  static const char* const names[] = {"random-rects", "noise",         "checkerboard", "corridors",
+                                      "spiral",       "all-unknown",   "all-occupied", "all-free",
+                                      "boxed-in",     "robot-in-wall", "1x1",          "1x20000"};
   return names[static_cast<int>(k)];
 }
 inline constexpr int kGridKinds = 12;
@@ -66,7 +79,8 @@ struct Scenario {
   Pose2 robot;
   std::string describe() const {
     return std::string(toString(kind)) + " " + std::to_string(explored.width()) + "x" +
-           std::to_string(explored.height()) + " robot (" + std::to_string(robot.x) + ", " + std::to_string(robot.y) + ")";
+           std::to_string(explored.height()) + " robot (" + std::to_string(robot.x) + ", " + std::to_string(robot.y) +
+           ")";
   }
 };
 
@@ -83,7 +97,9 @@ class ScenarioGenerator {
     s.kind = kind;
     const double res = unit() < 0.5 ? 0.05 : 0.1;
     switch (kind) {
-      case GridKind::RandomRects: s.truth = randomExploredMap(rng_, uni(20, 64), uni(20, 64)); break;
+      case GridKind::RandomRects:
+        s.truth = randomExploredMap(rng_, uni(20, 64), uni(20, 64));
+        break;
       case GridKind::Noise: {
         s.truth = OccupancyGrid(uni(8, 48), uni(8, 48), res, {}, CellState::Free);
         const double p_occ = 0.05 + 0.4 * unit();
@@ -100,11 +116,21 @@ class ScenarioGenerator {
             if (((x / period) + (y / period)) % 2 == 1) s.truth(x, y) = CellState::Occupied;
         break;
       }
-      case GridKind::Corridors: s.truth = corridorMaze(res); break;
-      case GridKind::Spiral: s.truth = spiral(res); break;
-      case GridKind::AllUnknown: s.truth = OccupancyGrid(uni(1, 40), uni(1, 40), res, {}, CellState::Unknown); break;
-      case GridKind::AllOccupied: s.truth = OccupancyGrid(uni(1, 40), uni(1, 40), res, {}, CellState::Occupied); break;
-      case GridKind::AllFree: s.truth = OccupancyGrid(uni(1, 40), uni(1, 40), res, {}, CellState::Free); break;
+      case GridKind::Corridors:
+        s.truth = corridorMaze(res);
+        break;
+      case GridKind::Spiral:
+        s.truth = spiral(res);
+        break;
+      case GridKind::AllUnknown:
+        s.truth = OccupancyGrid(uni(1, 40), uni(1, 40), res, {}, CellState::Unknown);
+        break;
+      case GridKind::AllOccupied:
+        s.truth = OccupancyGrid(uni(1, 40), uni(1, 40), res, {}, CellState::Occupied);
+        break;
+      case GridKind::AllFree:
+        s.truth = OccupancyGrid(uni(1, 40), uni(1, 40), res, {}, CellState::Free);
+        break;
       case GridKind::BoxedIn: {
         s.truth = walledGrid(uni(16, 48), uni(16, 48), res);
         fillRect(s.truth, 1, 1, s.truth.width() / 3, s.truth.height() / 3, CellState::Unknown);
@@ -125,7 +151,9 @@ class ScenarioGenerator {
         s.robot = {p.x, p.y, 0.0};
         return s;
       }
-      case GridKind::Tiny: s.truth = OccupancyGrid(1, 1, res, {}, static_cast<CellState>(uni(0, 2))); break;
+      case GridKind::Tiny:
+        s.truth = OccupancyGrid(1, 1, res, {}, static_cast<CellState>(uni(0, 2)));
+        break;
       case GridKind::Strip: {
         const bool wide = unit() < 0.5;
         s.truth = OccupancyGrid(wide ? 20000 : 1, wide ? 1 : 20000, 0.05, {}, CellState::Free);
@@ -137,7 +165,8 @@ class ScenarioGenerator {
     }
     s.explored = s.truth;
     // Hide part of the truth: a few unknown rectangles (none for the all-* maps).
-    if (kind != GridKind::AllUnknown && kind != GridKind::AllOccupied && kind != GridKind::AllFree && s.truth.size() > 1) {
+    if (kind != GridKind::AllUnknown && kind != GridKind::AllOccupied && kind != GridKind::AllFree &&
+        s.truth.size() > 1) {
       const int holes = uni(0, 4);
       for (int k = 0; k < holes; ++k) {
         const int x = uni(0, s.truth.width() - 1), y = uni(0, s.truth.height() - 1);
@@ -193,8 +222,10 @@ class ScenarioGenerator {
       fillRect(g, d, d, d + 1, n - d, CellState::Occupied);
       fillRect(g, n - d - 1, d, n - d, n - d, CellState::Occupied);
       const int mid = n / 2;
-      if (k % 2 == 0) fillRect(g, d, mid, d + 1, mid + gap, CellState::Free);
-      else fillRect(g, n - d - 1, mid - gap, n - d, mid, CellState::Free);
+      if (k % 2 == 0)
+        fillRect(g, d, mid, d + 1, mid + gap, CellState::Free);
+      else
+        fillRect(g, n - d - 1, mid - gap, n - d, mid, CellState::Free);
     }
     return g;
   }
@@ -224,9 +255,9 @@ inline ::testing::AssertionResult robotPathSafe(const OccupancyGrid& g, const st
       return CellIndex{x, y} == start || g.isFree(x, y);
     });
     if (!ok) {
-      return ::testing::AssertionFailure() << "segment " << i << " (" << path[i].x << ", " << path[i].y << ") -> ("
-                                           << path[i + 1].x << ", " << path[i + 1].y
-                                           << ") crosses a non-free cell while leaving the clearance band";
+      return ::testing::AssertionFailure()
+             << "segment " << i << " (" << path[i].x << ", " << path[i].y << ") -> (" << path[i + 1].x << ", "
+             << path[i + 1].y << ") crosses a non-free cell while leaving the clearance band";
     }
   }
   if (first_clear >= path.size()) return ::testing::AssertionSuccess();
@@ -283,7 +314,10 @@ inline std::string asciiAround(const OccupancyGrid& g, Point2 p, int rad, const 
   std::string out;
   for (int y = c.y + rad; y >= c.y - rad; --y) {
     for (int x = c.x - rad; x <= c.x + rad; ++x) {
-      char ch = !g.inBounds(x, y) ? ' ' : g(x, y) == CellState::Occupied ? '#' : g(x, y) == CellState::Unknown ? '?' : '.';
+      char ch = !g.inBounds(x, y)                ? ' '
+                : g(x, y) == CellState::Occupied ? '#'
+                : g(x, y) == CellState::Unknown  ? '?'
+                                                 : '.';
       for (std::size_t i = 0; i < path.size(); ++i)
         if (g.worldToCell(path[i]) == CellIndex{x, y}) ch = static_cast<char>('0' + i % 10);
       if (CellIndex{x, y} == c) ch = 'R';

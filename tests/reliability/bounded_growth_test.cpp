@@ -17,8 +17,8 @@ struct Sizes {
 };
 
 Sizes sizesOf(const planner::GvdtgPlanner& pl) {
-  return {pl.sampler().size(), pl.clusters().topoNodes(false).size(), pl.graph().edgeCount(),
-          pl.oracle().cacheSize(), pl.visitedFrontiers().size(), residentBytes()};
+  return {pl.sampler().size(),     pl.clusters().topoNodes(false).size(), pl.graph().edgeCount(),
+          pl.oracle().cacheSize(), pl.visitedFrontiers().size(),          residentBytes()};
 }
 
 // A walled 60 x 40 room (3 m x 2 m), a pillar, the right third unknown: frontiers stay forever.
@@ -72,9 +72,13 @@ void runStatic(bool follow_goals, int cycles) {
   }
 }
 
-TEST(BoundedGrowth, TenThousandCyclesRobotStill) { runStatic(false, scaledCount(10000)); }
+TEST(BoundedGrowth, TenThousandCyclesRobotStill) {
+  runStatic(false, scaledCount(10000));
+}
 
-TEST(BoundedGrowth, TenThousandCyclesRobotFollowsGoals) { runStatic(true, scaledCount(10000)); }
+TEST(BoundedGrowth, TenThousandCyclesRobotFollowsGoals) {
+  runStatic(true, scaledCount(10000));
+}
 
 }  // namespace
 }  // namespace gvdtg::test

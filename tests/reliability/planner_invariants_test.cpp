@@ -16,12 +16,14 @@
 namespace gvdtg::test {
 namespace {
 
-constexpr double kRadius = 0.105;     // every planner's default robot_radius_m
-constexpr double kNfMargin = 0.05;    // NearestFrontierParams::clearance_margin_m default
-constexpr int kCycles = 3;            // planning cycles per scenario (reveal between them)
+constexpr double kRadius = 0.105;   // every planner's default robot_radius_m
+constexpr double kNfMargin = 0.05;  // NearestFrontierParams::clearance_margin_m default
+constexpr int kCycles = 3;          // planning cycles per scenario (reveal between them)
 
 // GVD-TG's clearance: the oracle's r + res·√2/2, or its grid fallback's r + kNfMargin.
-double gvdtgBand(const OccupancyGrid& map) { return kRadius + std::max(kNfMargin, map.resolution() * std::sqrt(0.5)); }
+double gvdtgBand(const OccupancyGrid& map) {
+  return kRadius + std::max(kNfMargin, map.resolution() * std::sqrt(0.5));
+}
 constexpr double kBaselineBand = kRadius + kNfMargin;
 
 /// Checks common to every planner: a Goal's goal is a Free cell of `map` and the path ends there
@@ -46,12 +48,14 @@ constexpr double kBaselineBand = kRadius + kNfMargin;
   const OccupancyGrid& work = pl.workingMap();
   for (const GvdNode& n : pl.sampler().nodes()) {
     if (!work.isFree(n.cell.x, n.cell.y))
-      return ::testing::AssertionFailure() << "GVD node " << n.id << " on a non-free cell (" << n.cell.x << ", " << n.cell.y << ")";
+      return ::testing::AssertionFailure()
+             << "GVD node " << n.id << " on a non-free cell (" << n.cell.x << ", " << n.cell.y << ")";
   }
   for (const topology::TopoNode& t : pl.clusters().topoNodes(false)) {
     const CellIndex c = work.worldToCell(t.position);
     if (!work.isFree(c.x, c.y))
-      return ::testing::AssertionFailure() << "topological centre " << t.id << " on a non-free cell (" << c.x << ", " << c.y << ")";
+      return ::testing::AssertionFailure()
+             << "topological centre " << t.id << " on a non-free cell (" << c.x << ", " << c.y << ")";
   }
   for (const topology::Edge& e : pl.graph().edges()) {
     const auto ok = pathClear(work, e.path, kRadius);
@@ -67,17 +71,18 @@ constexpr double kBaselineBand = kRadius + kNfMargin;
   if (p.status == PlanStatus::Done) {
     const auto groups = frontier::findFrontierGroups(map, min_size_m);
     if (!groups.empty()) {
-      return ::testing::AssertionFailure() << "Done (" << p.reason << ") but " << groups.size()
-                                           << " frontier group(s) remain, e.g. at (" << groups[0].centroid.x << ", "
-                                           << groups[0].centroid.y << ")";
+      return ::testing::AssertionFailure()
+             << "Done (" << p.reason << ") but " << groups.size() << " frontier group(s) remain, e.g. at ("
+             << groups[0].centroid.x << ", " << groups[0].centroid.y << ")";
     }
   }
   if (p.status == PlanStatus::Stuck) {
     const FrontierReach reach(map, robot, inflation_m);
     const CellIndex f = reach.anyReachableFrontier(min_size_m);
     if (f.x >= 0) {
-      return ::testing::AssertionFailure() << "Stuck (" << p.reason << ") while frontier cell (" << f.x << ", " << f.y
-                                           << ") is reachable\n" << asciiAround(map, robot, 10, {map.cellToWorld(f)});
+      return ::testing::AssertionFailure()
+             << "Stuck (" << p.reason << ") while frontier cell (" << f.x << ", " << f.y << ") is reachable\n"
+             << asciiAround(map, robot, 10, {map.cellToWorld(f)});
     }
   }
   return ::testing::AssertionSuccess();
@@ -92,7 +97,8 @@ constexpr double kBaselineBand = kRadius + kNfMargin;
   for (const auto& g : frontier::findFrontierGroups(map, min_size_m))
     for (const CellIndex& c : g.cells)
       if (labels[map.index(c)] == labels[map.index(rc)])
-        return ::testing::AssertionFailure() << "Done but frontier cell (" << c.x << ", " << c.y << ") is in the robot's free component";
+        return ::testing::AssertionFailure()
+               << "Done but frontier cell (" << c.x << ", " << c.y << ") is in the robot's free component";
   return ::testing::AssertionSuccess();
 }
 

@@ -134,8 +134,8 @@ TEST(Episode, TestPlannerExploresAHandmadeRoom) {
   const EpisodeResult r = runEpisode(gt, {0.6, 0.6, 0.0}, planner, roomParams(), {"room", ""},
                                      [&](double t, double) { progress_t.push_back(t); });
   const Metrics& m = r.metrics;
-  std::printf("room: time %.1f s, distance %.2f m, coverage %.4f, replans %d, reachable %zu\n",
-              m.exploration_time_s, m.distance_m, m.coverage, m.replans, m.reachable_free_cells);
+  std::printf("room: time %.1f s, distance %.2f m, coverage %.4f, replans %d, reachable %zu\n", m.exploration_time_s,
+              m.distance_m, m.coverage, m.replans, m.reachable_free_cells);
   EXPECT_EQ(m.end_reason, EndReason::CoverageReached) << m.end_detail;
   EXPECT_TRUE(m.success);
   EXPECT_EQ(m.collisions, 0);
@@ -304,7 +304,7 @@ TEST(Episode, NoProgressReportsFailureEveryWindowAndTimeLimitEnds) {
 }
 
 TEST(Episode, PathThroughASeenObstacleIsReportedBlocked) {
-  OccupancyGrid gt = test::boxWorld(80, 40);  // 4 m × 2 m
+  OccupancyGrid gt = test::boxWorld(80, 40);                // 4 m × 2 m
   test::fillRect(gt, 40, 10, 44, 30, CellState::Occupied);  // pillar at x ∈ [2.0, 2.2)
   Plan p;
   p.status = PlanStatus::Goal;
@@ -341,8 +341,8 @@ TEST(Episode, RejectsBadStartsAndParams) {
   const OccupancyGrid gt = test::boxWorld(40, 40);
   Plan done;
   ScriptedPlanner planner(done);
-  EXPECT_THROW(runEpisode(gt, {5.0, 1.0, 0.0}, planner, SimParams{}), InvalidParamsError);   // outside
-  EXPECT_THROW(runEpisode(gt, {0.1, 1.0, 0.0}, planner, SimParams{}), InvalidParamsError);   // in the wall
+  EXPECT_THROW(runEpisode(gt, {5.0, 1.0, 0.0}, planner, SimParams{}), InvalidParamsError);  // outside
+  EXPECT_THROW(runEpisode(gt, {0.1, 1.0, 0.0}, planner, SimParams{}), InvalidParamsError);  // in the wall
   EXPECT_THROW(runEpisode(gt, {NAN, 1.0, 0.0}, planner, SimParams{}), InvalidParamsError);
   SimParams bad;
   bad.episode.coverage_target = 1.5;

@@ -46,12 +46,12 @@ TEST(CastRay, AxisAlignedFromCentre) {
 }
 
 TEST(CastRay, UnknownAndOutOfBoundsBlockMaxRangeIsReturned) {
-  OccupancyGrid g(100, 10, 0.05, {}, CellState::Free);  // 5 m × 0.5 m, no walls
-  EXPECT_DOUBLE_EQ(castRay(g, {0.5, 0.25}, 0.0, 3.5), 3.5);          // nothing within range
-  EXPECT_NEAR(castRay(g, {4.0, 0.25}, 0.0, 3.5), 1.0, 1e-12);        // map edge at x = 5
-  g(50, 5) = CellState::Unknown;                                      // [2.5, 2.55) × [0.25, 0.3)
+  OccupancyGrid g(100, 10, 0.05, {}, CellState::Free);         // 5 m × 0.5 m, no walls
+  EXPECT_DOUBLE_EQ(castRay(g, {0.5, 0.25}, 0.0, 3.5), 3.5);    // nothing within range
+  EXPECT_NEAR(castRay(g, {4.0, 0.25}, 0.0, 3.5), 1.0, 1e-12);  // map edge at x = 5
+  g(50, 5) = CellState::Unknown;                               // [2.5, 2.55) × [0.25, 0.3)
   EXPECT_NEAR(castRay(g, {0.5, 0.26}, 0.0, 3.5), 2.0, 1e-12);
-  EXPECT_DOUBLE_EQ(castRay(g, {2.52, 0.27}, 0.0, 3.5), 0.0);          // origin inside a blocking cell
+  EXPECT_DOUBLE_EQ(castRay(g, {2.52, 0.27}, 0.0, 3.5), 0.0);  // origin inside a blocking cell
 }
 
 TEST(Lidar, BeamLayout270And360) {

@@ -188,11 +188,13 @@ TEST(PathFollower, StaysWithinTheDeviationBoundOnRandomAndSharpCorneredPaths) {
       }
     }
     const DriveResult r = drive(f, pose, path, 4000);
-    if (r.reached) ++reached;
+    if (r.reached)
+      ++reached;
     else {
       std::ostringstream os;
       for (const Point2& q : path) os << " (" << q.x << ", " << q.y << ")";
-      ADD_FAILURE() << "trial " << trial << " not reached after " << r.steps << " steps; yaw " << pose.yaw << " path" << os.str();
+      ADD_FAILURE() << "trial " << trial << " not reached after " << r.steps << " steps; yaw " << pose.yaw << " path"
+                    << os.str();
     }
     worst = std::max(worst, r.worst);
   }

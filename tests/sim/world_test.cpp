@@ -11,7 +11,7 @@ namespace {
 
 TEST(Collides, DiskAgainstCellSquares) {
   OccupancyGrid g(20, 20, 0.05, {}, CellState::Free);
-  g(5, 5) = CellState::Occupied;  // [0.25, 0.30]²
+  g(5, 5) = CellState::Occupied;                    // [0.25, 0.30]²
   EXPECT_TRUE(collides(g, {0.2, 0.275}, 0.105));    // 0.05 m from the square
   EXPECT_FALSE(collides(g, {0.14, 0.275}, 0.105));  // 0.11 m
   EXPECT_FALSE(collides(g, {0.17, 0.17}, 0.105));   // corner 0.08·√2 = 0.113 m away
@@ -20,7 +20,7 @@ TEST(Collides, DiskAgainstCellSquares) {
   EXPECT_TRUE(collides(g, {0.2, 0.275}, 0.105));
   g(5, 5) = CellState::Free;
   EXPECT_FALSE(collides(g, {0.5, 0.5}, 0.105));
-  EXPECT_TRUE(collides(g, {0.05, 0.5}, 0.105));     // the map edge is a wall
+  EXPECT_TRUE(collides(g, {0.05, 0.5}, 0.105));  // the map edge is a wall
 }
 
 TEST(IntegrateUnicycle, StraightAndArc) {

@@ -126,8 +126,8 @@ TEST(ConnectivityFreshnessTest, AnEntryIsStaleExactlyWhenABucketOfItsSegmentChan
       if (a == b) continue;
       bool touched = false;
       for (const auto& bk : walkedBuckets(o, a, b)) touched = touched || changed_buckets.count(bk) == 1;
-      ASSERT_EQ(o.isCached(a, b), !touched) << "round " << round << " (" << a.x << "," << a.y << ")-(" << b.x << ","
-                                            << b.y << ")";
+      ASSERT_EQ(o.isCached(a, b), !touched)
+          << "round " << round << " (" << a.x << "," << a.y << ")-(" << b.x << "," << b.y << ")";
       ++(touched ? stale_seen : fresh_seen);
     }
   }
@@ -194,7 +194,8 @@ TEST(MissWalkTest, OneBlockedCellAnywhereOnTheWalkIsFound) {
   }
   // Through exact corners: the diagonal (0,0)-(5,5) also needs both side cells of every corner
   // it passes, e.g. (1,0) and (0,1), but not (2,0).
-  for (const CellIndex blocked : {CellIndex{1, 0}, CellIndex{0, 1}, CellIndex{5, 4}, CellIndex{2, 0}, CellIndex{5, 5}}) {
+  for (const CellIndex blocked :
+       {CellIndex{1, 0}, CellIndex{0, 1}, CellIndex{5, 4}, CellIndex{2, 0}, CellIndex{5, 5}}) {
     OccupancyGrid g(6, 6, 0.05, {}, CellState::Free);
     g(blocked.x, blocked.y) = CellState::Occupied;
     ConnectivityOracle o(plainParams(1, 8));

@@ -167,8 +167,8 @@ TEST(ConnectivityOracleTest, SegmentBucketsHoldEverySupercoverCell) {
     std::set<std::pair<int, int>> buckets;
     o.forEachSegmentBucket(a, b, [&](int bx, int by) { buckets.insert({bx, by}); });
     forEachSupercoverCell(a, b, [&](int x, int y) {
-      EXPECT_TRUE(buckets.count({x / 4, y / 4})) << "cell (" << x << "," << y << ") of (" << a.x << "," << a.y
-                                                 << ")-(" << b.x << "," << b.y << ")";
+      EXPECT_TRUE(buckets.count({x / 4, y / 4}))
+          << "cell (" << x << "," << y << ") of (" << a.x << "," << a.y << ")-(" << b.x << "," << b.y << ")";
       return true;
     });
   }
@@ -203,12 +203,11 @@ TEST(ConnectivityOracleTest, DeltaInvalidatesTheEntriesWhoseCellsChanged) {
       std::vector<bool> cached_before;
       for (const auto& [a, b] : pairs) cached_before.push_back(o.isCached(a, b));
       const MapDelta mask_delta = o.update(next, diff(g, next));
-      const std::vector<std::uint8_t> full =
-          radius > 0.0 ? inflate(next, o.inflationRadius(), true) : [&] {
-            std::vector<std::uint8_t> m(next.size());
-            for (std::size_t i = 0; i < next.size(); ++i) m[i] = next[i] == CellState::Free ? 0 : 1;
-            return m;
-          }();
+      const std::vector<std::uint8_t> full = radius > 0.0 ? inflate(next, o.inflationRadius(), true) : [&] {
+        std::vector<std::uint8_t> m(next.size());
+        for (std::size_t i = 0; i < next.size(); ++i) m[i] = next[i] == CellState::Free ? 0 : 1;
+        return m;
+      }();
       ASSERT_EQ(o.blockedMask(), full) << "incremental mask differs from a full inflation, cycle " << cycle;
       std::size_t expect_changed = 0;
       for (std::size_t i = 0; i < full.size(); ++i) expect_changed += old_mask[i] != full[i] ? 1 : 0;
@@ -257,8 +256,9 @@ TEST(ConnectivityOracleTest, MissWalksEqualTheGenericSupercoverAfterDeltas) {
         const CellIndex a{px(rng), py(rng)};
         const int e = d(rng);
         // A third of the pairs exactly diagonal (the corner rule at every step).
-        const CellIndex b = k % 3 == 0 ? CellIndex{std::clamp(a.x + e, 0, 60), std::clamp(a.y + (k % 2 ? e : -e), 0, 44)}
-                                       : CellIndex{px(rng), py(rng)};
+        const CellIndex b = k % 3 == 0
+                                ? CellIndex{std::clamp(a.x + e, 0, 60), std::clamp(a.y + (k % 2 ? e : -e), 0, 44)}
+                                : CellIndex{px(rng), py(rng)};
         const bool want = o.connectedUncached(a, b);
         ASSERT_EQ(o.connected(a, b), want) << a.x << "," << a.y << " -> " << b.x << "," << b.y;
         ++(want ? yes : no);

@@ -34,8 +34,8 @@ TEST(FreeSpaceProbeTest, MatchesLazyComponentsOnRandomMasksAndQuerySequences) {
       const CellIndex a{px(rng), py(rng)}, b{px(rng), py(rng)};
       const int la = ref.of(a), lb = ref.of(b);
       const bool want = la >= 0 && la == lb;
-      ASSERT_EQ(probe.sameComponent(a, b), want) << "trial " << trial << " query " << q << " (" << a.x << "," << a.y
-                                                 << ") (" << b.x << "," << b.y << ")";
+      ASSERT_EQ(probe.sameComponent(a, b), want)
+          << "trial " << trial << " query " << q << " (" << a.x << "," << a.y << ") (" << b.x << "," << b.y << ")";
     }
   }
 }

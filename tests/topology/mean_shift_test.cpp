@@ -76,9 +76,9 @@ void expectInvariants(const MeanShift& ms, ConnectivityOracle& o, bool exact_lab
 TEST(BandwidthTest, ExactQuantileOfHandComputedDistances) {
   // Points at x = 0, 1, 2, 3: distances {1,1,1,2,2,3}.
   const std::vector<Point2> pts{{0, 0}, {1, 0}, {2, 0}, {3, 0}};
-  EXPECT_DOUBLE_EQ(pairwiseDistanceQuantile(pts, 0.3, 100, 1000, 1), 1.0);   // rank 1.5 between 1 and 1
-  EXPECT_DOUBLE_EQ(pairwiseDistanceQuantile(pts, 0.5, 100, 1000, 1), 1.5);   // rank 2.5 between 1 and 2
-  EXPECT_DOUBLE_EQ(pairwiseDistanceQuantile(pts, 0.9, 100, 1000, 1), 2.5);   // rank 4.5 between 2 and 3
+  EXPECT_DOUBLE_EQ(pairwiseDistanceQuantile(pts, 0.3, 100, 1000, 1), 1.0);  // rank 1.5 between 1 and 1
+  EXPECT_DOUBLE_EQ(pairwiseDistanceQuantile(pts, 0.5, 100, 1000, 1), 1.5);  // rank 2.5 between 1 and 2
+  EXPECT_DOUBLE_EQ(pairwiseDistanceQuantile(pts, 0.9, 100, 1000, 1), 2.5);  // rank 4.5 between 2 and 3
   EXPECT_DOUBLE_EQ(pairwiseDistanceQuantile({{1, 1}}, 0.3, 100, 1000, 1), 0.0);
   EXPECT_THROW(pairwiseDistanceQuantile(pts, 1.0, 100, 1000, 1), InvalidParamsError);
 }
@@ -237,7 +237,7 @@ TEST(MeanShiftTest, WallAppearingBetweenNodeAndCentreRelabels) {
   for (int x = 20; x <= 40; x += 2) nodes.push_back(nodeAt(g, static_cast<int>(nodes.size()), x, 10, 0.3));
   MeanShift ms(fixedBandwidth(1.0, true));
   ms.compute(nodes, o);
-  ASSERT_GT(ms.bandwidth(), 0.9);  // about the row's length (1 m)
+  ASSERT_GT(ms.bandwidth(), 0.9);        // about the row's length (1 m)
   ASSERT_EQ(ms.topoNodes().size(), 1u);  // one open room: one centre near x = 30
   OccupancyGrid walled = g;
   for (int y = 0; y < 20; ++y) walled(31, y) = CellState::Occupied;

@@ -55,7 +55,8 @@ void expectArraysMatchGraph(const TopoGraph& graph) {
     EXPECT_EQ(a->denseOf(a->keys[v]), static_cast<int>(v));
     vertices.insert(a->keys[v]);
     for (int e = a->start[v]; e < a->start[v + 1]; ++e) {
-      got[{a->keys[v], a->keys[static_cast<std::size_t>(a->to[static_cast<std::size_t>(e)])]}] = a->len[static_cast<std::size_t>(e)];
+      got[{a->keys[v], a->keys[static_cast<std::size_t>(a->to[static_cast<std::size_t>(e)])]}] =
+          a->len[static_cast<std::size_t>(e)];
     }
   }
   EXPECT_EQ(vertices.size(), a->keys.size());
@@ -118,7 +119,8 @@ TEST(TopoGraphTest, CorridorNodesWithOverlappingDisksFormOneComponent) {
   // Disks of 0.4 m spaced 0.2 m: each node touches the ones up to 0.8 m away (4 on each side).
   std::size_t expect = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    for (std::size_t j = i + 1; j < nodes.size(); ++j) expect += distance(nodes[i].position, nodes[j].position) <= 0.8 + 1e-9;
+    for (std::size_t j = i + 1; j < nodes.size(); ++j)
+      expect += distance(nodes[i].position, nodes[j].position) <= 0.8 + 1e-9;
   }
   EXPECT_EQ(gvd_edges, expect);
   expectEdgesSafe(graph, g);
@@ -279,7 +281,8 @@ TEST(TopoGraphTest, DijkstraMatchesBellmanFordAndPathsAreConsistent) {
     EXPECT_TRUE(testing::diskPathCollisionFree(g, p.polyline, kRobot));
     // Streaming the route gives the polyline's points, and the same count of centres.
     std::vector<Point2> streamed;
-    EXPECT_EQ(graph.forEachPathPoint(tree, TopoGraph::refOf(k), [&](Point2 q) { streamed.push_back(q); }), p.topo_nodes);
+    EXPECT_EQ(graph.forEachPathPoint(tree, TopoGraph::refOf(k), [&](Point2 q) { streamed.push_back(q); }),
+              p.topo_nodes);
     EXPECT_EQ(streamed, p.polyline);
   }
   EXPECT_EQ(graph.forEachPathPoint(tree, {VertexType::Gvd, 99999}, [](Point2) {}), -1);
@@ -487,7 +490,7 @@ TEST(TopoGraphTest, ComponentsAreFloodedUnlessTheGraphIsStillOneComponent) {
   // The shortcut is taken (in 22 of 240 cycles with GCC, 9 with clang, whose random scenes
   // differ)...
   EXPECT_GT(skipped, 3u);
-  EXPECT_GT(flooded, 8u);   // ... and so is the flood
+  EXPECT_GT(flooded, 8u);  // ... and so is the flood
 }
 
 TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
@@ -507,9 +510,8 @@ TEST(TopoGraphTest, KeptSearchesAnswerLikeFreshSearchesWhileTheGraphChanges) {
       std::vector<VertexRef> vertices;
       for (const Edge& e : graph.edges()) vertices.push_back(e.a), vertices.push_back(e.b);
       if (vertices.empty()) continue;
-      std::sort(vertices.begin(), vertices.end(), [](const VertexRef& a, const VertexRef& b) {
-        return TopoGraph::keyOf(a) < TopoGraph::keyOf(b);
-      });
+      std::sort(vertices.begin(), vertices.end(),
+                [](const VertexRef& a, const VertexRef& b) { return TopoGraph::keyOf(a) < TopoGraph::keyOf(b); });
       vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
       std::vector<Point2> sources;
       std::vector<std::vector<VertexRef>> targets;
@@ -594,7 +596,8 @@ TEST(TopoGraphTest, ConstQueriesRunConcurrentlyLikeSerialOnes) {
   const std::shared_ptr<const GraphArrays> arr = graph.arrays();
   ASSERT_GT(arr->keys.size(), 20u);
   std::vector<Point2> sources;
-  for (std::size_t v = 0; v < arr->keys.size(); v += 7) sources.push_back(graph.position(TopoGraph::refOf(arr->keys[v])));
+  for (std::size_t v = 0; v < arr->keys.size(); v += 7)
+    sources.push_back(graph.position(TopoGraph::refOf(arr->keys[v])));
   auto run = [&](ConnectivityOracle& o, std::vector<std::vector<double>>& out) {
     for (const Point2& s : sources) {
       const ShortestPathTree tree = graph.shortestPaths(s, o);
@@ -849,7 +852,8 @@ TEST(TopoGraphTest, AdjacencyBookkeepingMatchesTheEdgeListOnRandomSequences) {
         const int x = 10 + static_cast<int>(rng() % 70);
         const int y0 = 1 + static_cast<int>(rng() % 40);
         const bool block = rng() % 2 == 0;
-        for (int y = y0; y < std::min(y0 + 18, known.height() - 1); ++y) known(x, y) = block ? CellState::Occupied : truth(x, y);
+        for (int y = y0; y < std::min(y0 + 18, known.height() - 1); ++y)
+          known(x, y) = block ? CellState::Occupied : truth(x, y);
       }
       const MapDelta md = o.update(known, diff(prev, known));
       prev = known;

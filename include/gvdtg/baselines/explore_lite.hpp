@@ -13,11 +13,13 @@ namespace gvdtg::baselines {
 /// Defaults are those of explore_lite's shipped explore.launch. planner_frequency (0.33 Hz there)
 /// is the driver's business: this planner answers whenever it is called.
 struct ExploreLiteParams {
-  double potential_scale = 3.0;      ///< weight of the distance term, >= 0
-  double gain_scale = 1.0;           ///< weight of the frontier size term, >= 0
-  double min_frontier_size_m = 0.75; ///< groups shorter than this (cells x resolution) are dropped [m], >= 0
-  double progress_timeout_s = 30.0;  ///< a goal whose frontier distance has not shrunk for this long is blacklisted [s], > 0
-  int blacklist_tolerance_cells = 5; ///< a goal within this many cells (per axis) of a blacklisted one is skipped, >= 1
+  double potential_scale = 3.0;       ///< weight of the distance term, >= 0
+  double gain_scale = 1.0;            ///< weight of the frontier size term, >= 0
+  double min_frontier_size_m = 0.75;  ///< groups shorter than this (cells x resolution) are dropped [m], >= 0
+  double progress_timeout_s =
+      30.0;  ///< a goal whose frontier distance has not shrunk for this long is blacklisted [s], > 0
+  int blacklist_tolerance_cells =
+      5;  ///< a goal within this many cells (per axis) of a blacklisted one is skipped, >= 1
   /// true: explore_lite's own units, cost = potential_scale * d[m] * res - gain_scale * n_cells * res
   /// (the distance, already in metres, is multiplied by the resolution once more); false: both
   /// terms in metres, cost = potential_scale * d[m] - gain_scale * size[m].
@@ -62,7 +64,7 @@ class ExploreLite final : public ExplorationPlanner {
   double prev_distance_m_ = 0.0;
   double last_progress_s_ = 0.0;
   std::optional<Point2> last_goal_;  ///< goal of the last Goal plan (where the robot stands)
-  Point2 last_centroid_{};            ///< its frontier's centroid
+  Point2 last_centroid_{};           ///< its frontier's centroid
 };
 
 }  // namespace gvdtg::baselines

@@ -20,8 +20,9 @@ struct NearestFrontierParams {
                                      ///< diagonal keeps the whole disk clear between cell centres
   double min_frontier_size_m = 0.3;  ///< groups shorter than this (cells x resolution) are dropped [m], >= 0
   double blacklist_radius_m = 0.3;   ///< frontier cells this close to a failed goal are skipped [m], >= 0
-  double min_target_distance_m = 0.0;  ///< frontier cells nearer the robot are targets only when no other is left [m], >= 0;
-                                       ///< 0 = off (the GVD-TG grid fallback); the baseline gets 0.3 (io::ParamsFile)
+  double min_target_distance_m =
+      0.0;  ///< frontier cells nearer the robot are targets only when no other is left [m], >= 0;
+            ///< 0 = off (the GVD-TG grid fallback); the baseline gets 0.3 (io::ParamsFile)
 
   /// @throw InvalidParamsError naming the field and its value.
   void validate() const;
@@ -32,13 +33,11 @@ struct NearestFrontierParams {
 /// inflated by robot_radius_m + clearance_margin_m (unknown blocks); a frontier cell, always
 /// inside that inflation, counts as reached from a reached cell within the inflation radius + 1.5
 /// cells that sees it. Plan::goal is that standing cell (the path's last point), the frontier cell
-/// is in debug.chosen->target; path = the grid path shortcut by line of sight. Done when no group is left; Stuck when groups exist but no
-/// non-blacklisted cell of them is reachable.
-/// Frontier cells within min_target_distance_m (straight line) of the robot, or whose standing
-/// cell is, are chosen only when no other is reachable: the robot already stands there without
-/// having revealed them (the lidar's dead zone below its minimum range, its blind sector behind),
-/// so driving "to" them
-/// changes nothing until the no-progress watch gives up (10 s lost at every start).
+/// is in debug.chosen->target; path = the grid path shortcut by line of sight. Done when no group is left; Stuck when
+/// groups exist but no non-blacklisted cell of them is reachable. Frontier cells within min_target_distance_m (straight
+/// line) of the robot, or whose standing cell is, are chosen only when no other is reachable: the robot already stands
+/// there without having revealed them (the lidar's dead zone below its minimum range, its blind sector behind), so
+/// driving "to" them changes nothing until the no-progress watch gives up (10 s lost at every start).
 class NearestFrontier final : public ExplorationPlanner {
  public:
   /// @throw InvalidParamsError if params are invalid.
@@ -58,7 +57,8 @@ class NearestFrontier final : public ExplorationPlanner {
 
  private:
   NearestFrontierParams params_;
-  std::unique_ptr<planner::internal::GridFrontierPlanner> search_;  ///< frontier::nearestFrontierTarget() with its blacklist
+  std::unique_ptr<planner::internal::GridFrontierPlanner>
+      search_;  ///< frontier::nearestFrontierTarget() with its blacklist
 };
 
 }  // namespace gvdtg::baselines

@@ -15,11 +15,21 @@ struct Point2 {
   friend bool operator==(const Point2&, const Point2&) = default;
 };
 
-inline Point2 operator+(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
-inline Point2 operator-(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
-inline Point2 operator*(double s, Point2 a) { return {s * a.x, s * a.y}; }
-inline double norm(Point2 a) { return std::hypot(a.x, a.y); }
-inline double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+inline Point2 operator+(Point2 a, Point2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+inline Point2 operator-(Point2 a, Point2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+inline Point2 operator*(double s, Point2 a) {
+  return {s * a.x, s * a.y};
+}
+inline double norm(Point2 a) {
+  return std::hypot(a.x, a.y);
+}
+inline double distance(Point2 a, Point2 b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 /// A planar pose in the map frame: position [m] and heading [rad], yaw measured from +x.
 struct Pose2 {

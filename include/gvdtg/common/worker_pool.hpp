@@ -39,7 +39,7 @@ class WorkerPool {
   std::condition_variable wake_, finished_;
   std::size_t generation_ = 0;  // incremented per forEach(); workers wait for a new one
   bool stop_ = false;
-  int busy_ = 0;                // workers still in the current forEach()
+  int busy_ = 0;  // workers still in the current forEach()
   // The current loop (valid while busy_ > 0 or the caller runs chunks).
   const std::function<void(std::size_t, int)>* body_ = nullptr;
   std::size_t n_ = 0, chunk_ = 1, next_ = 0;  // next_ guarded by mutex_

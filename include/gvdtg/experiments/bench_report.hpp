@@ -53,9 +53,9 @@ struct TableRow {
   std::optional<double> time_mean_s, time_std_s;          ///< exploration time [s]
   std::optional<double> distance_mean_m, distance_std_m;  ///< movement distance [m]
   std::optional<double> speed_mean_mps;                   ///< mean of the runs' average speeds [m/s]
-  std::optional<double> reference_ratio_mean;                ///< mean distance / the map's reference tour length
+  std::optional<double> reference_ratio_mean;             ///< mean distance / the map's reference tour length
   // Over all runs (failures included).
-  double coverage_mean = 0.0;      ///< mean final coverage, in [0, 1]
+  double coverage_mean = 0.0;       ///< mean final coverage, in [0, 1]
   double planning_ms_median = 0.0;  ///< median of the runs' median planning times [ms] (wall clock)
   double time_all_mean_s = 0.0;     ///< mean exploration time, failures at their end [s]
   // Over the runs that carry a motion breakdown (metrics.json "motion"); empty when none does.

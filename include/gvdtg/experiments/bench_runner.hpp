@@ -21,11 +21,11 @@ namespace gvdtg::experiments {
 
 /// One map of a sweep.
 struct BenchMap {
-  std::string name;          ///< folder name and table label (the YAML's file stem)
-  std::string yaml_path;     ///< map_server YAML of the ground truth (absolute when written by the CLI)
-  double time_limit_s = 0;   ///< exploration time limit of its runs [s], > 0
+  std::string name;               ///< folder name and table label (the YAML's file stem)
+  std::string yaml_path;          ///< map_server YAML of the ground truth (absolute when written by the CLI)
+  double time_limit_s = 0;        ///< exploration time limit of its runs [s], > 0
   double reference_length_m = 0;  ///< known-map reference tour length (`gvdtg reference`) [m]; 0 = not computed
-  std::string family;        ///< suite family of the map ("real" for map files), empty outside a suite
+  std::string family;             ///< suite family of the map ("real" for map files), empty outside a suite
 };
 
 /// A sweep: every map × planner × seed.
@@ -69,12 +69,12 @@ using EpisodeRunner = std::function<sim::Metrics(const BenchJob&)>;
 
 /// Reported once per finished run (resumed ones included), serialised (never two at once).
 struct BenchProgress {
-  std::size_t done = 0;        ///< runs finished so far, resumed ones included
-  std::size_t total = 0;       ///< runs of this invocation
-  std::size_t resumed = 0;     ///< runs read back instead of run
-  double elapsed_s = 0.0;      ///< wall time since the start of runBench [s]
-  double eta_s = -1.0;         ///< estimated wall time left [s], < 0 while unknown
-  bool was_resumed = false;    ///< this run was read back
+  std::size_t done = 0;      ///< runs finished so far, resumed ones included
+  std::size_t total = 0;     ///< runs of this invocation
+  std::size_t resumed = 0;   ///< runs read back instead of run
+  double elapsed_s = 0.0;    ///< wall time since the start of runBench [s]
+  double eta_s = -1.0;       ///< estimated wall time left [s], < 0 while unknown
+  bool was_resumed = false;  ///< this run was read back
   const BenchJob* job = nullptr;
   const sim::Metrics* metrics = nullptr;
 };
@@ -85,12 +85,11 @@ using BenchProgressCallback = std::function<void(const BenchProgress&)>;
 using RunKey = std::function<std::string(const BenchJob&)>;
 
 /// Runs the jobs of `plan` in `shard` into `out_dir`: a run whose metrics.json exists (and, when
-/// `key` is given, whose key.txt holds key(job)) is read back and not run again; the others are given to `threads` worker threads (0 = the hardware's
-/// concurrency), each writing trajectory.csv then metrics.json. Merges `plan` into the folder's
-/// bench.json first. Returns the metrics of the shard's jobs in job order (trajectories empty for
-/// resumed runs). If a runner throws, no new job starts and the first error is rethrown after the
-/// workers stop; finished runs stay on disk. With `key`, a run also writes key.txt before its
-/// metrics.json, and a run without key.txt is run again.
+/// `key` is given, whose key.txt holds key(job)) is read back and not run again; the others are given to `threads`
+/// worker threads (0 = the hardware's concurrency), each writing trajectory.csv then metrics.json. Merges `plan` into
+/// the folder's bench.json first. Returns the metrics of the shard's jobs in job order (trajectories empty for resumed
+/// runs). If a runner throws, no new job starts and the first error is rethrown after the workers stop; finished runs
+/// stay on disk. With `key`, a run also writes key.txt before its metrics.json, and a run without key.txt is run again.
 std::vector<sim::Metrics> runBench(const BenchPlan& plan, const Shard& shard, const std::string& out_dir,
                                    const EpisodeRunner& runner, int threads = 0,
                                    const BenchProgressCallback& progress = {}, const RunKey& key = {});

@@ -28,22 +28,22 @@ struct Door {
 /// middle and its free area.
 struct Room {
   int id = 0;
-  std::string kind;                   ///< "office", "bedroom", "chamber", "hall", ...
+  std::string kind;                     ///< "office", "bedroom", "chamber", "hall", ...
   std::vector<CellIndex> cells_sample;  ///< up to 9 free cells spread over the room
-  Point2 centre;                      ///< a free cell centre near the middle [m]
-  double area_m2 = 0.0;               ///< free cells inside bbox [m²]
-  CellRect bbox;                      ///< the room's interior [cells]
+  Point2 centre;                        ///< a free cell centre near the middle [m]
+  double area_m2 = 0.0;                 ///< free cells inside bbox [m²]
+  CellRect bbox;                        ///< the room's interior [cells]
 };
 
 struct GeneratedMap {
-  std::string family, name;           ///< name e.g. "office-s3", a variant "office-s3-speckle"
-  OccupancyGrid grid;                 ///< Free / Occupied only, 0.05 m cells, closed border
-  Pose2 start;                        ///< free, clearance >= 0.5 m
+  std::string family, name;  ///< name e.g. "office-s3", a variant "office-s3-speckle"
+  OccupancyGrid grid;        ///< Free / Occupied only, 0.05 m cells, closed border
+  Pose2 start;               ///< free, clearance >= 0.5 m
   std::vector<Room> rooms;
   std::vector<Door> doors;
-  double free_area_m2 = 0.0;          ///< free area reachable from the start by a 0.105 m disk
-  double time_limit_s = 0.0;          ///< a generous exploration time limit for the map [s]
-  std::string variant = "clean";      ///< variantName() of the SLAM edits applied
+  double free_area_m2 = 0.0;      ///< free area reachable from the start by a 0.105 m disk
+  double time_limit_s = 0.0;      ///< a generous exploration time limit for the map [s]
+  std::string variant = "clean";  ///< variantName() of the SLAM edits applied
 };
 
 /// The families, in a fixed order.
@@ -82,9 +82,9 @@ void saveGeneratedMap(const GeneratedMap& m, const std::string& dir);
 
 /// What checkMap() holds a map to.
 struct MapChecks {
-  bool wall_thickness = true;         ///< no 1-cell walls (speckle maps waive it)
-  bool reach_025 = true;              ///< every free region reachable by a 0.25 m disk (clean maps)
-  double min_door_width_m = 0.6;      ///< least clear width of every labelled door
+  bool wall_thickness = true;     ///< no 1-cell walls (speckle maps waive it)
+  bool reach_025 = true;          ///< every free region reachable by a 0.25 m disk (clean maps)
+  double min_door_width_m = 0.6;  ///< least clear width of every labelled door
 };
 
 /// The guarantees a generated map must meet: Free/Occupied only, closed border, one 4-connected

@@ -15,16 +15,17 @@ namespace gvdtg::experiments {
 
 /// Parameters of the known-map reference.
 struct ReferenceTourParams {
-  double spacing_m = 0.25;            ///< candidate viewpoint lattice spacing [m], > 0
-  double coverage_target = 0.95;      ///< stop the set cover once this fraction of the reachable free cells is seen, in (0, 1]
-  double robot_radius_m = 0.105;      ///< robot disk radius [m], > 0 (coverage set and footprint)
-  double clearance_m = 0.05;          ///< extra clearance beyond the radius of the tour's grid paths [m], ≥ 0
-  double range_min_m = 0.12;          ///< lidar readings below this are dropped [m], ≥ 0
-  double range_max_m = 3.5;           ///< lidar range [m], > range_min
+  double spacing_m = 0.25;  ///< candidate viewpoint lattice spacing [m], > 0
+  double coverage_target =
+      0.95;  ///< stop the set cover once this fraction of the reachable free cells is seen, in (0, 1]
+  double robot_radius_m = 0.105;  ///< robot disk radius [m], > 0 (coverage set and footprint)
+  double clearance_m = 0.05;      ///< extra clearance beyond the radius of the tour's grid paths [m], ≥ 0
+  double range_min_m = 0.12;      ///< lidar readings below this are dropped [m], ≥ 0
+  double range_max_m = 3.5;       ///< lidar range [m], > range_min
   double angular_step_rad = 0.017453292519943295;  ///< beam spacing of the 360° scan [rad], in (0, π] (1°)
-  double v_max_mps = 0.3;             ///< forward speed for the tour time [m/s], > 0
-  double omega_max_radps = 0.3;       ///< turn rate for the tour time [rad/s], > 0
-  bool count_start_scan = true;       ///< the scan taken at the start counts as seen before any viewpoint
+  double v_max_mps = 0.3;                          ///< forward speed for the tour time [m/s], > 0
+  double omega_max_radps = 0.3;                    ///< turn rate for the tour time [rad/s], > 0
+  bool count_start_scan = true;                    ///< the scan taken at the start counts as seen before any viewpoint
   void validate() const;
 };
 
@@ -58,21 +59,22 @@ void twoOpt(const std::vector<double>& d, std::size_t n, std::vector<std::size_t
 double tourLength(const std::vector<double>& d, std::size_t n, const std::vector<std::size_t>& tour);
 
 struct ReferenceTour {
-  std::vector<Point2> viewpoints;     ///< chosen viewpoints in tour order (start excluded)
-  std::vector<Point2> polyline;       ///< the driven tour: start, shortcut grid paths, each viewpoint
-  std::size_t candidates = 0;         ///< candidate viewpoints considered
-  std::size_t reachable_cells = 0;    ///< size of the coverage universe (reachableFreeCells)
-  double coverage = 0.0;              ///< fraction of the universe seen by the start (if counted) and the viewpoints
-  double grid_length_m = 0.0;         ///< tour length over 8-connected grid path distances [m]
-  double tour_length_m = 0.0;         ///< length of `polyline` [m] (shortcut grid paths, ≤ grid_length)
-  double turn_rad = 0.0;              ///< sum of |heading change| at the polyline vertices, from the start yaw [rad]
-  double tour_time_s = 0.0;           ///< tour_length / v_max + turn / ω_max [s]
+  std::vector<Point2> viewpoints;   ///< chosen viewpoints in tour order (start excluded)
+  std::vector<Point2> polyline;     ///< the driven tour: start, shortcut grid paths, each viewpoint
+  std::size_t candidates = 0;       ///< candidate viewpoints considered
+  std::size_t reachable_cells = 0;  ///< size of the coverage universe (reachableFreeCells)
+  double coverage = 0.0;            ///< fraction of the universe seen by the start (if counted) and the viewpoints
+  double grid_length_m = 0.0;       ///< tour length over 8-connected grid path distances [m]
+  double tour_length_m = 0.0;       ///< length of `polyline` [m] (shortcut grid paths, ≤ grid_length)
+  double turn_rad = 0.0;            ///< sum of |heading change| at the polyline vertices, from the start yaw [rad]
+  double tour_time_s = 0.0;         ///< tour_length / v_max + turn / ω_max [s]
 };
 
 /// The known-map reference from `start` (see the file comment). Candidates: lattice cells (every
 /// `spacing`) in the start's component of the map inflated by radius + clearance (Unknown blocks).
 /// @throw InvalidParamsError when params are invalid, the start lies outside the map or the
 ///        inflated start cell is blocked.
-ReferenceTour computeReferenceTour(const OccupancyGrid& ground_truth, const Pose2& start, const ReferenceTourParams& params = {});
+ReferenceTour computeReferenceTour(const OccupancyGrid& ground_truth, const Pose2& start,
+                                   const ReferenceTourParams& params = {});
 
 }  // namespace gvdtg::experiments

@@ -16,9 +16,9 @@ namespace gvdtg::experiments {
 /// A map of a suite, ready to run.
 struct SuiteMap {
   io::SuiteMapEntry entry;
-  std::string family;        ///< the generator family, or "real" for a map file
-  OccupancyGrid grid;        ///< the ground truth
-  std::string labels_json;   ///< rooms and doors of a generated map (labelsJson()), empty for files
+  std::string family;       ///< the generator family, or "real" for a map file
+  OccupancyGrid grid;       ///< the ground truth
+  std::string labels_json;  ///< rooms and doors of a generated map (labelsJson()), empty for files
 };
 
 /// Makes every map of `suite`: generated ones from family, seed and variant, files relative to

@@ -18,22 +18,22 @@ namespace gvdtg::experiments {
 /// What the summary needs of each map of the suite.
 struct SuiteMapInfo {
   std::string name;
-  std::string family;              ///< generator family, or "real" for map files
-  double time_limit_s = 0.0;       ///< a failed run counts with this time
-  double reference_length_m = 0.0; ///< 0 = no reference tour
+  std::string family;               ///< generator family, or "real" for map files
+  double time_limit_s = 0.0;        ///< a failed run counts with this time
+  double reference_length_m = 0.0;  ///< 0 = no reference tour
 };
 
 /// One planner on one map, over its seeds.
 struct MapPlannerCell {
   int runs = 0, successes = 0;
-  double median_time_s = 0.0;      ///< failed runs count as the time limit
+  double median_time_s = 0.0;  ///< failed runs count as the time limit
   double median_distance_m = 0.0;
-  double ratio = 0.0;              ///< median time / the map's best-baseline median time; 0 when the map is not counted
+  double ratio = 0.0;  ///< median time / the map's best-baseline median time; 0 when the map is not counted
 };
 
 struct SuiteMapRow {
   SuiteMapInfo map;
-  bool counted = false;            ///< some planner succeeded at least once
+  bool counted = false;  ///< some planner succeeded at least once
   double best_baseline_s = 0.0;
   std::map<std::string, MapPlannerCell> planners;
 };
@@ -41,14 +41,14 @@ struct SuiteMapRow {
 /// A planner over a set of maps (the suite, or one family).
 struct PlannerFigures {
   std::string planner;
-  int maps = 0;                    ///< counted maps
+  int maps = 0;  ///< counted maps
   int runs = 0, successes = 0;
   double median_ratio = 0.0, median_ratio_lo = 0.0, median_ratio_hi = 0.0;
   double geomean_ratio = 0.0, geomean_ratio_lo = 0.0, geomean_ratio_hi = 0.0;
-  double win_rate = 0.0;           ///< share of counted maps with ratio < kWinRatio
+  double win_rate = 0.0;                 ///< share of counted maps with ratio < kWinRatio
   double distance_over_reference = 0.0;  ///< median over maps with a reference tour; 0 when none
-  double mean_speed_mps = 0.0;     ///< mean over runs of distance / time
-  double turning_share = 0.0;      ///< mean over runs of in-place turning time / exploration time
+  double mean_speed_mps = 0.0;           ///< mean over runs of distance / time
+  double turning_share = 0.0;            ///< mean over runs of in-place turning time / exploration time
 };
 
 struct SuiteSummary {
@@ -60,7 +60,7 @@ struct SuiteSummary {
   std::map<std::string, std::vector<PlannerFigures>> by_family;
 };
 
-constexpr double kWinRatio = 0.97;          ///< a win: time ratio below this
+constexpr double kWinRatio = 0.97;  ///< a win: time ratio below this
 constexpr int kBootstrapResamples = 10000;
 constexpr std::uint64_t kBootstrapSeed = 20240601;
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Grid frontiers (used by the baseline planners and as the GVD-TG fallback): known-free cells 8-adjacent to an unknown cell,
-// grouped by 8-connectivity.
+// Grid frontiers (used by the baseline planners and as the GVD-TG fallback): known-free cells 8-adjacent to an unknown
+// cell, grouped by 8-connectivity.
 #pragma once
 
 #include <cstdint>
@@ -56,8 +56,8 @@ class FrontierCells {
   // Every group (of any size) of the cells at the last groups() call, by first cell ascending.
   struct Held {
     FrontierGroup group;
-    std::size_t first;  // linear index of the group's first cell (its smallest)
-    CellRect box;       // of its cells
+    std::size_t first;        // linear index of the group's first cell (its smallest)
+    CellRect box;             // of its cells
     std::uint64_t stamp = 0;  // see groupStamps()
   };
   void indexRows();
@@ -70,14 +70,14 @@ class FrontierCells {
   int width_ = -1;
   int height_ = -1;
   std::vector<std::size_t> cells_;
-  std::vector<std::uint32_t> row_start_;  // cells_[row_start_[y] .. row_start_[y + 1]) lie in row y
-  std::vector<std::size_t> scratch_;  // per-update scratch: cells near the change
-  std::vector<std::size_t> merged_;   // per-update scratch: the new cells_
+  std::vector<std::uint32_t> row_start_;     // cells_[row_start_[y] .. row_start_[y + 1]) lie in row y
+  std::vector<std::size_t> scratch_;         // per-update scratch: cells near the change
+  std::vector<std::size_t> merged_;          // per-update scratch: the new cells_
   mutable std::vector<std::uint8_t> taken_;  // groups() scratch
   mutable std::vector<std::size_t> queue_;   // groups() scratch
   mutable std::vector<Held> held_;
-  mutable bool held_valid_ = false;          // false after a rescan: groups() regroups everything
-  mutable CellRect pending_;                 // box of the map changes since held_ was made
+  mutable bool held_valid_ = false;  // false after a rescan: groups() regroups everything
+  mutable CellRect pending_;         // box of the map changes since held_ was made
   mutable std::size_t kept_ = 0, grown_ = 0;
   mutable std::uint64_t next_stamp_ = 1;
   mutable std::vector<std::uint64_t> stamps_;  // of the last groups() result

@@ -19,20 +19,20 @@ enum class FrontierTest {
 
 struct FrontierParams {
   FrontierTest test = FrontierTest::Morphological;  ///< which test to apply
-  int min_overlap_pixels = 5;      ///< unknown∩free contact below this → not a frontier [cells]
+  int min_overlap_pixels = 5;                       ///< unknown∩free contact below this → not a frontier [cells]
   double max_obstacle_ratio = 0.8;  ///< share of the contact next to obstacles above this → not a frontier
-  int crop_margin_cells = 1;       ///< crop = disk of radius r_g + margin around the node
+  int crop_margin_cells = 1;        ///< crop = disk of radius r_g + margin around the node
   void validate() const;
 };
 
 /// Why a node was or was not judged a frontier (for tests, figures and the replay).
 enum class FrontierVerdict {
-  NoUnknown,        ///< the crop holds no unknown cell
-  OpenFrontier,     ///< unknown and free, no obstacle: frontier
-  SmallContact,     ///< unknown∩free overlap < min_overlap_pixels
-  ObstacleEdge,     ///< overlap mostly next to obstacles (> max_obstacle_ratio)
-  Frontier,         ///< passed both tests
-  NaiveFrontier,    ///< naive test: unknown inside the cell
+  NoUnknown,      ///< the crop holds no unknown cell
+  OpenFrontier,   ///< unknown and free, no obstacle: frontier
+  SmallContact,   ///< unknown∩free overlap < min_overlap_pixels
+  ObstacleEdge,   ///< overlap mostly next to obstacles (> max_obstacle_ratio)
+  Frontier,       ///< passed both tests
+  NaiveFrontier,  ///< naive test: unknown inside the cell
 };
 
 inline bool isFrontier(FrontierVerdict v) {

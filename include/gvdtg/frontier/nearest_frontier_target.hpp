@@ -11,10 +11,11 @@
 namespace gvdtg::frontier {
 
 struct NearestTargetParams {
-  double inflation_m = 0.155;          ///< robot radius + clearance margin: the map's inflation [m], >= 0
-  double min_frontier_size_m = 0.3;    ///< groups shorter than this (cells x resolution) are dropped [m]
-  double blacklist_radius_m = 0.3;     ///< frontier cells this close to a blacklisted point are skipped [m]
-  double min_target_distance_m = 0.0;  ///< frontier cells (or stand cells) nearer the robot only when no other is left [m]
+  double inflation_m = 0.155;        ///< robot radius + clearance margin: the map's inflation [m], >= 0
+  double min_frontier_size_m = 0.3;  ///< groups shorter than this (cells x resolution) are dropped [m]
+  double blacklist_radius_m = 0.3;   ///< frontier cells this close to a blacklisted point are skipped [m]
+  double min_target_distance_m =
+      0.0;  ///< frontier cells (or stand cells) nearer the robot only when no other is left [m]
 };
 
 /// The answer of nearestFrontierTarget().

@@ -118,7 +118,8 @@ std::vector<int> labelComponents(const OccupancyGrid& grid, const Passable& pass
 /// The grid and mask must outlive this object and stay unchanged.
 class LazyComponents {
  public:
-  LazyComponents(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked) : grid_(grid), blocked_(blocked) {}
+  LazyComponents(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked)
+      : grid_(grid), blocked_(blocked) {}
   int of(CellIndex c);
 
  private:

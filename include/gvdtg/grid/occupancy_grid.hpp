@@ -21,8 +21,7 @@ class OccupancyGrid {
  public:
   OccupancyGrid() = default;
   /// @throw InvalidMapError if width/height < 0, or resolution is not finite and > 0.
-  OccupancyGrid(int width, int height, double resolution_m, Point2 origin = {},
-                CellState fill = CellState::Unknown);
+  OccupancyGrid(int width, int height, double resolution_m, Point2 origin = {}, CellState fill = CellState::Unknown);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -38,9 +37,14 @@ class OccupancyGrid {
   bool inBounds(CellIndex c) const { return inBounds(c.x, c.y); }
   CellRect bounds() const { return {0, 0, width_, height_}; }
 
-  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x); }
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+  }
   std::size_t index(CellIndex c) const { return index(c.x, c.y); }
-  CellIndex cellOf(std::size_t i) const { return {static_cast<int>(i % static_cast<std::size_t>(width_)), static_cast<int>(i / static_cast<std::size_t>(width_))}; }
+  CellIndex cellOf(std::size_t i) const {
+    return {static_cast<int>(i % static_cast<std::size_t>(width_)),
+            static_cast<int>(i / static_cast<std::size_t>(width_))};
+  }
 
   /// Unchecked access (asserts in debug builds).
   CellState operator()(int x, int y) const { return cells_[index(x, y)]; }

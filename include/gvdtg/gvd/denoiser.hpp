@@ -20,9 +20,9 @@ VoteCount voteCountFromString(std::string_view s);
 const char* toString(VoteCount c);
 
 struct DenoiseParams {
-  int window = 5;                      ///< side of the square vote window [cells], odd, 3..15
-  int vote_threshold = 3;              ///< an unknown cell turns free when the count is > this, 0..window²-1
-  VoteCount count = VoteCount::Free;   ///< what is counted in the window
+  int window = 5;                     ///< side of the square vote window [cells], odd, 3..15
+  int vote_threshold = 3;             ///< an unknown cell turns free when the count is > this, 0..window²-1
+  VoteCount count = VoteCount::Free;  ///< what is counted in the window
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
 };

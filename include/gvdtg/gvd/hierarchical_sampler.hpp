@@ -22,18 +22,18 @@ class ObstacleIndex;
 }
 
 struct SamplerParams {
-  double dense_window_m = 5.0;    ///< side of the square M_high centred on the robot [m], >= 0
-  int step_high_cells = 1;        ///< Δs_h: lattice step of candidates inside M_high [cells], >= 1
-  int step_low_cells = 8;         ///< Δs_l: lattice step of candidates outside M_high [cells], >= 1
-  double r_min_m = 0.15;          ///< nodes need clearance r_g > r_min; the search starts at r_min [m], >= 0
-  double r_max_m = 3.5;           ///< radius cap (lidar range) [m], > r_min
-  double delta_cells = 1.5;       ///< δ: obstacles with distance < d_min + δ form the set O [cells], > 0
-  double distinct_factor = 1.0;   ///< two obstacles of O are distinct when apart > factor · d_min (d_o > r), > 0
-  bool hierarchy = true;          ///< false: Δs_h everywhere (one uniform step)
-  bool coverage = true;           ///< false: no coverage map, every candidate is evaluated
-  bool open_space_nodes = true;   ///< a candidate with no obstacle within r_max becomes a node of radius r_max
+  double dense_window_m = 5.0;        ///< side of the square M_high centred on the robot [m], >= 0
+  int step_high_cells = 1;            ///< Δs_h: lattice step of candidates inside M_high [cells], >= 1
+  int step_low_cells = 8;             ///< Δs_l: lattice step of candidates outside M_high [cells], >= 1
+  double r_min_m = 0.15;              ///< nodes need clearance r_g > r_min; the search starts at r_min [m], >= 0
+  double r_max_m = 3.5;               ///< radius cap (lidar range) [m], > r_min
+  double delta_cells = 1.5;           ///< δ: obstacles with distance < d_min + δ form the set O [cells], > 0
+  double distinct_factor = 1.0;       ///< two obstacles of O are distinct when apart > factor · d_min (d_o > r), > 0
+  bool hierarchy = true;              ///< false: Δs_h everywhere (one uniform step)
+  bool coverage = true;               ///< false: no coverage map, every candidate is evaluated
+  bool open_space_nodes = true;       ///< a candidate with no obstacle within r_max becomes a node of radius r_max
   bool resample_dense_window = true;  ///< revisit uncovered cells of M_high every update
-  std::uint32_t seed = 0;         ///< seed of the shuffled visiting order
+  std::uint32_t seed = 0;             ///< seed of the shuffled visiting order
   /// Threads that evaluate a pass's candidates, in [1, 64]. The nodes do not depend on it (the
   /// proposals are taken in candidate order); only SamplerStats::shared does (a memo per thread).
   int threads = 1;
@@ -47,9 +47,10 @@ struct SamplerStats {
   std::size_t proposals = 0;   ///< candidates that yielded a node proposal
   std::size_t cached = 0;      ///< candidates whose evaluation was reused (nothing it read changed)
   std::size_t covered = 0;     ///< candidates whose retraction ended on a covered cell (not finished: discarded anyway)
-  std::size_t shared = 0;      ///< evaluated candidates whose retracted point an earlier one of the pass (on the same thread) had answered
-  std::vector<int> added;      ///< ids born in the last update, ascending
-  std::vector<int> removed;    ///< ids removed in the last update, ascending
+  std::size_t shared =
+      0;  ///< evaluated candidates whose retracted point an earlier one of the pass (on the same thread) had answered
+  std::vector<int> added;    ///< ids born in the last update, ascending
+  std::vector<int> removed;  ///< ids removed in the last update, ascending
 };
 
 /// GVD nodes {centre, clearance} over the free space of a (denoised) working map, kept across
@@ -199,8 +200,8 @@ class HierarchicalSampler {
   struct PassMemo {
     FlatTable<RetractedAnswer> retracted;
     struct Step {
-      CellIndex cell;        ///< the nearest obstacle, if found within `bound`
-      double bound = 0.0;    ///< the largest bound asked so far
+      CellIndex cell;      ///< the nearest obstacle, if found within `bound`
+      double bound = 0.0;  ///< the largest bound asked so far
       bool found = false;
     };
     FlatTable<Step> steps;
@@ -242,14 +243,14 @@ class HierarchicalSampler {
   std::map<int, GvdNode> nodes_;
   std::vector<std::uint16_t> cover_;
   std::unordered_map<std::size_t, int> node_at_;  ///< cell index -> id of the node centred there
-  std::vector<std::vector<int>> node_buckets_;  ///< node ids by centre, kNodeBucket-cell squares
+  std::vector<std::vector<int>> node_buckets_;    ///< node ids by centre, kNodeBucket-cell squares
   int nbx_ = 0;
   int nby_ = 0;
-  std::vector<std::vector<CellIndex>> disks_;   ///< cached disk offsets by integer radius
+  std::vector<std::vector<CellIndex>> disks_;  ///< cached disk offsets by integer radius
   CellRect dense_;
-  std::vector<EvalSlot> evals_;  ///< M_high candidates' evaluations, see EvalSlot
-  int eval_side_ = 0;             ///< side of the largest dense window [cells]
-  std::vector<std::uint32_t> sat_any_, sat_occ_;        ///< per-update scratch (summed-area tables)
+  std::vector<EvalSlot> evals_;                   ///< M_high candidates' evaluations, see EvalSlot
+  int eval_side_ = 0;                             ///< side of the largest dense window [cells]
+  std::vector<std::uint32_t> sat_any_, sat_occ_;  ///< per-update scratch (summed-area tables)
   int next_id_ = 0;
   std::mt19937 rng_;
   std::unique_ptr<WorkerPool> pool_;  // params_.threads; a pointer so that the sampler stays movable

@@ -13,9 +13,9 @@
 namespace gvdtg::io {
 
 struct FigureOptions {
-  int min_size_px = 800;  ///< the map is scaled up by a whole factor until its longer side reaches this [px], > 0
-  int max_scale = 16;     ///< largest scale factor [px per cell], ≥ 1
-  bool colour_bar = true; ///< a time colour bar with labels under the map
+  int min_size_px = 800;   ///< the map is scaled up by a whole factor until its longer side reaches this [px], > 0
+  int max_scale = 16;      ///< largest scale factor [px per cell], ≥ 1
+  bool colour_bar = true;  ///< a time colour bar with labels under the map
 };
 
 /// An 8-bit RGB raster, row 0 at the top, 3 bytes per pixel.
@@ -25,19 +25,20 @@ struct RgbImage {
   std::vector<std::uint8_t> rgb;
   /// The pixel at column `u`, row `v` (from the top) as {r, g, b}.
   std::array<std::uint8_t, 3> at(int u, int v) const {
-    const std::size_t i = (static_cast<std::size_t>(v) * static_cast<std::size_t>(width) + static_cast<std::size_t>(u)) * 3;
+    const std::size_t i =
+        (static_cast<std::size_t>(v) * static_cast<std::size_t>(width) + static_cast<std::size_t>(u)) * 3;
     return {rgb[i], rgb[i + 1], rgb[i + 2]};
   }
 };
 
 /// Colours of the figure ({r, g, b}).
 namespace figure_colours {
-inline constexpr std::array<std::uint8_t, 3> kObstacle{45, 45, 45};        ///< ground truth Occupied
-inline constexpr std::array<std::uint8_t, 3> kOutside{110, 110, 110};      ///< ground truth Unknown
+inline constexpr std::array<std::uint8_t, 3> kObstacle{45, 45, 45};           ///< ground truth Occupied
+inline constexpr std::array<std::uint8_t, 3> kOutside{110, 110, 110};         ///< ground truth Unknown
 inline constexpr std::array<std::uint8_t, 3> kUnexploredFree{175, 175, 175};  ///< free, never seen
 inline constexpr std::array<std::uint8_t, 3> kExploredFree{238, 238, 238};    ///< free in the explored map
-inline constexpr std::array<std::uint8_t, 3> kStart{0, 170, 0};            ///< dot at the start
-inline constexpr std::array<std::uint8_t, 3> kEnd{220, 0, 0};              ///< star at the end
+inline constexpr std::array<std::uint8_t, 3> kStart{0, 170, 0};               ///< dot at the start
+inline constexpr std::array<std::uint8_t, 3> kEnd{220, 0, 0};                 ///< star at the end
 }  // namespace figure_colours
 
 /// Renders the ground truth (grey shades, obstacles dark), the explored free space (lighter), the

@@ -21,12 +21,12 @@ namespace gvdtg::io {
 
 /// A copy of what the perception stages hold after a cycle, independent of the planner object.
 struct TopologySnapshot {
-  std::string map;                               ///< map name
-  std::optional<Point2> robot;                   ///< robot position used for M_high [m]
-  std::vector<GvdNode> gvd_nodes;                ///< ascending id
-  std::vector<topology::TopoNode> topo_nodes;    ///< ascending id, with members
-  std::vector<topology::Edge> edges;             ///< path from a to b [m]
-  std::vector<int> frontiers;                    ///< GVD node ids that are frontiers, ascending
+  std::string map;                                    ///< map name
+  std::optional<Point2> robot;                        ///< robot position used for M_high [m]
+  std::vector<GvdNode> gvd_nodes;                     ///< ascending id
+  std::vector<topology::TopoNode> topo_nodes;         ///< ascending id, with members
+  std::vector<topology::Edge> edges;                  ///< path from a to b [m]
+  std::vector<int> frontiers;                         ///< GVD node ids that are frontiers, ascending
   std::vector<std::pair<std::string, double>> stats;  ///< counters in output order (name, value)
 };
 
@@ -49,7 +49,8 @@ void writeGraphJson(const std::string& path, const TopologySnapshot& snapshot);
 /// circles, GVD node centres, topological nodes (bigger, outlined), edges coloured by kind,
 /// frontier nodes highlighted, the robot, and a legend under the map with the counts.
 /// @throw InvalidMapError when the map is empty.
-RgbImage renderTopologyFigure(const OccupancyGrid& map, const TopologySnapshot& snapshot, const FigureOptions& opts = {});
+RgbImage renderTopologyFigure(const OccupancyGrid& map, const TopologySnapshot& snapshot,
+                              const FigureOptions& opts = {});
 
 /// Renders and writes a PNG atomically. @throw IoError naming the path.
 void writeTopologyPng(const std::string& path, const OccupancyGrid& map, const TopologySnapshot& snapshot,
@@ -57,14 +58,14 @@ void writeTopologyPng(const std::string& path, const OccupancyGrid& map, const T
 
 /// Colours of the topology figure ({r, g, b}).
 namespace topology_colours {
-inline constexpr std::array<std::uint8_t, 3> kGvdDisk{90, 150, 230};     ///< disk outlines (blended)
-inline constexpr std::array<std::uint8_t, 3> kGvdNode{20, 80, 200};      ///< GVD node centres
-inline constexpr std::array<std::uint8_t, 3> kTopoNode{255, 150, 0};     ///< topological centres
-inline constexpr std::array<std::uint8_t, 3> kEdgeGvd{0, 150, 140};      ///< GVD ↔ GVD edges
-inline constexpr std::array<std::uint8_t, 3> kEdgeCenter{170, 120, 200}; ///< GVD ↔ centre edges
-inline constexpr std::array<std::uint8_t, 3> kEdgeAStar{230, 0, 130};    ///< A* join edges
-inline constexpr std::array<std::uint8_t, 3> kFrontier{230, 30, 30};     ///< frontier GVD nodes
-inline constexpr std::array<std::uint8_t, 3> kRobot{0, 170, 0};          ///< robot position
+inline constexpr std::array<std::uint8_t, 3> kGvdDisk{90, 150, 230};      ///< disk outlines (blended)
+inline constexpr std::array<std::uint8_t, 3> kGvdNode{20, 80, 200};       ///< GVD node centres
+inline constexpr std::array<std::uint8_t, 3> kTopoNode{255, 150, 0};      ///< topological centres
+inline constexpr std::array<std::uint8_t, 3> kEdgeGvd{0, 150, 140};       ///< GVD ↔ GVD edges
+inline constexpr std::array<std::uint8_t, 3> kEdgeCenter{170, 120, 200};  ///< GVD ↔ centre edges
+inline constexpr std::array<std::uint8_t, 3> kEdgeAStar{230, 0, 130};     ///< A* join edges
+inline constexpr std::array<std::uint8_t, 3> kFrontier{230, 30, 30};      ///< frontier GVD nodes
+inline constexpr std::array<std::uint8_t, 3> kRobot{0, 170, 0};           ///< robot position
 }  // namespace topology_colours
 
 }  // namespace gvdtg::io

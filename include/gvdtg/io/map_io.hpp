@@ -12,12 +12,12 @@ namespace gvdtg::io {
 
 /// The map_server keys of a map YAML, plus gvdtg's optional extras.
 struct MapMetadata {
-  std::string image;                ///< image path as written in the YAML (relative to it)
-  std::string mode = "trinary";     ///< "trinary" or "scale" ("raw" is rejected)
+  std::string image;             ///< image path as written in the YAML (relative to it)
+  std::string mode = "trinary";  ///< "trinary" or "scale" ("raw" is rejected)
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
-  std::optional<Pose2> start;       ///< gvdtg extra key `start: [x, y, yaw]`
+  std::optional<Pose2> start;          ///< gvdtg extra key `start: [x, y, yaw]`
   std::optional<double> time_limit_s;  ///< gvdtg extra key `time_limit: s`
 };
 
@@ -25,7 +25,7 @@ struct LoadedMap {
   OccupancyGrid grid;
   MapMetadata meta;
   std::string yaml_path;
-  std::string name;                 ///< file stem of the YAML (e.g. "S2")
+  std::string name;  ///< file stem of the YAML (e.g. "S2")
 };
 
 /// Maximum width or height accepted by the loader [cells].

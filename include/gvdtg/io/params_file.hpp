@@ -16,9 +16,9 @@ namespace gvdtg::io {
 /// nearest-frontier baseline's min_target_distance_m: 0.3 m here (the robot's own cell and its
 /// lidar dead zone are no target), 0 in the struct, which the GVD-TG grid fallback uses unchanged.
 struct ParamsFile {
-  planner::GvdtgParams gvdtg;                    ///< sections denoise, gvd, topology, graph, frontier, viewpoint, explorer
+  planner::GvdtgParams gvdtg;  ///< sections denoise, gvd, topology, graph, frontier, viewpoint, explorer
   baselines::NearestFrontierParams nearest_frontier{.min_target_distance_m = 0.3};  ///< section nearest_frontier
-  baselines::ExploreLiteParams explore_lite;     ///< section explore_lite
+  baselines::ExploreLiteParams explore_lite;                                        ///< section explore_lite
   /// Section sim with sub-sections robot, lidar, mapper, follower, episode. The seed
   /// (episode.seed) is not part of the file: drivers take it from the command line.
   sim::SimParams sim;

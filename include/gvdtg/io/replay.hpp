@@ -55,15 +55,15 @@ struct ReplayEdge {
 /// cycle's are against an all-Unknown map and empty layers); the other fields are complete.
 /// Values are rounded as written (docs/replay.md), so a read replay equals the recorded one.
 struct ReplayCycle {
-  int index = 0;        ///< 0, 1, 2, …
-  double t_s = 0.0;     ///< simulated time [s]
+  int index = 0;     ///< 0, 1, 2, …
+  double t_s = 0.0;  ///< simulated time [s]
   Pose2 pose{};
   double coverage = 0.0;
-  double plan_ms = 0.0;  ///< wall-clock duration of plan() [ms]
+  double plan_ms = 0.0;                                  ///< wall-clock duration of plan() [ms]
   std::vector<std::pair<std::string, double>> stage_ms;  ///< per planning stage [ms], may be empty
   PlanStatus status = PlanStatus::Goal;
   std::string reason;
-  std::vector<CellRun> map_runs;  ///< changed cells, ascending index, non-overlapping
+  std::vector<CellRun> map_runs;       ///< changed cells, ascending index, non-overlapping
   std::vector<DebugCircle> gvd_added;  ///< new or moved GVD nodes (id, centre, radius)
   std::vector<int> gvd_removed;        ///< ids gone (applied before gvd_added)
   std::vector<DebugCircle> topo_added;

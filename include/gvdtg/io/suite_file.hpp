@@ -14,26 +14,26 @@ namespace gvdtg::io {
 
 /// One map of a suite: a generated one (family + seed + variant) or a map_server YAML file.
 struct SuiteMapEntry {
-  int line = 0;                  ///< line of the entry in the suite file (1-based), for errors
-  std::string name;              ///< unique within the suite: the result folder and table label
-  std::string file;              ///< map YAML (relative to the repository root), or empty
-  std::string family;            ///< generator family when generated (experiments::familyNames())
-  std::uint64_t seed = 0;        ///< generator seed
-  std::string variant = "clean"; ///< SLAM-style variant of a generated map
-  std::string hash;              ///< experiments::contentHash() of the ground truth the entry must give
-  Pose2 start;                   ///< start pose [m, m, rad]
-  double time_limit_s = 0.0;     ///< exploration time limit [s], > 0
+  int line = 0;                     ///< line of the entry in the suite file (1-based), for errors
+  std::string name;                 ///< unique within the suite: the result folder and table label
+  std::string file;                 ///< map YAML (relative to the repository root), or empty
+  std::string family;               ///< generator family when generated (experiments::familyNames())
+  std::uint64_t seed = 0;           ///< generator seed
+  std::string variant = "clean";    ///< SLAM-style variant of a generated map
+  std::string hash;                 ///< experiments::contentHash() of the ground truth the entry must give
+  Pose2 start;                      ///< start pose [m, m, rad]
+  double time_limit_s = 0.0;        ///< exploration time limit [s], > 0
   double reference_length_m = 0.0;  ///< known-map reference tour length [m], 0 = not recorded
-  double free_area_m2 = 0.0;     ///< reachable free area [m²], as the suite's generator measured it
+  double free_area_m2 = 0.0;        ///< reachable free area [m²], as the suite's generator measured it
   bool generated() const { return file.empty(); }
 };
 
 struct SuiteFile {
-  std::string path;              ///< where it was read from
+  std::string path;  ///< where it was read from
   std::string name;
   std::string description;
   std::vector<std::string> planners;
-  std::string seeds;             ///< seed list text, e.g. "1-3" (experiments::parseSeeds)
+  std::string seeds;  ///< seed list text, e.g. "1-3" (experiments::parseSeeds)
   std::vector<SuiteMapEntry> maps;
 };
 

@@ -63,11 +63,11 @@ struct TargetCost {
 struct DebugLayers {
   std::vector<DebugCircle> gvd_nodes;
   std::vector<DebugCircle> topo_nodes;
-  std::vector<std::vector<Point2>> edges;       ///< polylines
+  std::vector<std::vector<Point2>> edges;  ///< polylines
   std::vector<Point2> frontiers;
   std::vector<Point2> blacklisted;
   std::optional<TargetCost> chosen;
-  std::vector<TargetCost> runners_up;           ///< next-best candidates, cheapest first
+  std::vector<TargetCost> runners_up;  ///< next-best candidates, cheapest first
   /// Wall-clock time of each stage of this plan() call [ms], in pipeline order (name, ms); empty
   /// for planners that do not time their stages.
   std::vector<std::pair<std::string, double>> stage_ms;
@@ -80,8 +80,8 @@ struct DebugLayers {
 struct Plan {
   PlanStatus status = PlanStatus::Done;
   Point2 goal{};
-  std::vector<Point2> path;   ///< from (near) the robot to the goal, world coordinates
-  std::string reason;         ///< human-readable why (for Stuck/Done, and for logs)
+  std::vector<Point2> path;                   ///< from (near) the robot to the goal, world coordinates
+  std::string reason;                         ///< human-readable why (for Stuck/Done, and for logs)
   std::vector<Point2> unreachable_frontiers;  ///< filled when Stuck
   DebugLayers debug;
 };

@@ -27,14 +27,14 @@ class PlannerCore;
 
 /// Explorer-level switches; the stage params live in their own structs.
 struct ExplorerParams {
-  double robot_radius_m = 0.105;      ///< robot disk radius [m], > 0 (copied into the connectivity oracle)
-  bool denoise = true;                ///< run Alg. 1 (off: the stages see the raw explored map)
+  double robot_radius_m = 0.105;  ///< robot disk radius [m], > 0 (copied into the connectivity oracle)
+  bool denoise = true;            ///< run Alg. 1 (off: the stages see the raw explored map)
   /// With denoise on: frontier tests (GVD frontiers, uncovered and fallback grid frontiers) read
   /// the raw explored map, so cells the denoiser filled but the lidar never saw stay targets;
   /// the GVD, connectivity and graph still use the denoised map.
   bool frontiers_on_raw = true;
-  double reached_m = 0.3;             ///< a frontier this close to the robot counts as visited [m], > 0
-  bool grid_fallback = true;          ///< when no GVD cell is a frontier, go to the nearest grid frontier
+  double reached_m = 0.3;                ///< a frontier this close to the robot counts as visited [m], > 0
+  bool grid_fallback = true;             ///< when no GVD cell is a frontier, go to the nearest grid frontier
   double fallback_min_frontier_m = 0.3;  ///< smallest grid frontier group the fallback considers [m], >= 0
   /// Extension: grid frontier groups that no GVD frontier disk covers (e.g. a room seen through a
   /// door, whose visible patch holds no GVD node) become candidates too, costed the same way.
@@ -59,8 +59,8 @@ struct GvdtgParams {
 
 /// Wall-clock time of each stage of the last cycle [ms].
 struct CycleTimings {
-  double diff_ms = 0, denoise_ms = 0, gvd_ms = 0, connectivity_ms = 0, clustering_ms = 0, graph_ms = 0,
-         frontier_ms = 0, selection_ms = 0, total_ms = 0;
+  double diff_ms = 0, denoise_ms = 0, gvd_ms = 0, connectivity_ms = 0, clustering_ms = 0, graph_ms = 0, frontier_ms = 0,
+         selection_ms = 0, total_ms = 0;
 };
 
 class GvdtgPlanner : public ExplorationPlanner {

@@ -17,15 +17,15 @@ enum class Selection {
 };
 
 struct ViewpointParams {
-  double alpha = 1.0;               ///< weight of heading (direct) and node count (topological) terms [-], >= 0
-  double beta = 1.0;                ///< weight of the heading term on D_e (topological) [-], >= 0
+  double alpha = 1.0;  ///< weight of heading (direct) and node count (topological) terms [-], >= 0
+  double beta = 1.0;   ///< weight of the heading term on D_e (topological) [-], >= 0
   Selection selection = Selection::CostFunction;  ///< cost function or nearest target
   /// Extension beyond the paper: the first target is the one minimising C + tour_weight·(length
   /// of a short open tour from it through every other candidate, nearest neighbour + 2-opt over
   /// graph distances), so the robot clears a pocket on its way instead of coming back for it.
   bool tour = true;
-  double tour_weight = 1.0;         ///< weight of the onward tour length [-], >= 0
-  int tour_max_candidates = 40;     ///< only the cheapest this many (by C) enter the tour, >= 2
+  double tour_weight = 1.0;      ///< weight of the onward tour length [-], >= 0
+  int tour_max_candidates = 40;  ///< only the cheapest this many (by C) enter the tour, >= 2
   /// Deferred pockets (extension beyond the paper; 0 = off, the paper's choice) [m²], >= 0: a
   /// candidate whose stand point sees less than this much Unknown (GvdtgPlanner::visibleUnknown())
   /// and lies farther than pocket_grab_m from the robot is a pocket. While any other candidate
@@ -33,7 +33,8 @@ struct ViewpointParams {
   /// leftover shadows behind boxes do not outbid the doors to unexplored rooms. Default 4 from the
   /// sweep over S2 + S4 × seeds 1-40 (docs/planner.md, deferred pockets).
   double pocket_gain_m2 = 4.0;
-  double pocket_range_m = 3.5;      ///< ray length of that visibility count (+ r_max for an open-space frontier node) [m], > 0
+  double pocket_range_m =
+      3.5;  ///< ray length of that visibility count (+ r_max for an open-space frontier node) [m], > 0
   double pocket_grab_m = 1.0;       ///< a pocket this close to the robot (straight) counts as usual [m], >= 0
   bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
   double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
@@ -69,7 +70,8 @@ class ViewpointSelector {
 
   /// Chooses among costed, reachable candidates (their `total` filled by evaluateCost). Skips
   /// blacklisted ones; keeps the current target unless it vanished or a candidate is cheaper by
-  /// the margin (of the current target's C, its tour term excluded). Returns the index into `candidates`, or nullopt when none is eligible.
+  /// the margin (of the current target's C, its tour term excluded). Returns the index into `candidates`, or nullopt
+  /// when none is eligible.
   std::optional<std::size_t> choose(const std::vector<TargetCost>& candidates);
 
   /// The driver could not reach `goal`. After max_failures reports it is blacklisted.

@@ -12,9 +12,9 @@
 namespace gvdtg {
 
 struct PlannerConfig {
-  std::string params_file;          ///< optional YAML params file ("" = defaults)
-  std::uint64_t seed = 1;           ///< seeds every random choice of the planner
-  double robot_radius_m = 0.105;    ///< robot disk radius used for collision-free paths [m]
+  std::string params_file;        ///< optional YAML params file ("" = defaults)
+  std::uint64_t seed = 1;         ///< seeds every random choice of the planner
+  double robot_radius_m = 0.105;  ///< robot disk radius used for collision-free paths [m]
 };
 
 /// @throw InvalidParamsError for an unknown name (the message lists the known ones) or bad params.

@@ -59,14 +59,14 @@ struct Metrics {
   std::string map;
   std::string planner;
   std::uint64_t seed = 0;
-  bool success = false;              ///< coverage ≥ target within the time limit and no collision
-  double coverage = 0.0;             ///< explored-Free share of the reachable free cells, in [0, 1]
-  double exploration_time_s = 0.0;   ///< simulated time when exploration ended [s]
-  double distance_m = 0.0;           ///< path length driven while exploring [m]
-  double average_speed_mps = 0.0;    ///< distance / exploration time [m/s]
+  bool success = false;             ///< coverage ≥ target within the time limit and no collision
+  double coverage = 0.0;            ///< explored-Free share of the reachable free cells, in [0, 1]
+  double exploration_time_s = 0.0;  ///< simulated time when exploration ended [s]
+  double distance_m = 0.0;          ///< path length driven while exploring [m]
+  double average_speed_mps = 0.0;   ///< distance / exploration time [m/s]
   double time_limit_s = 0.0;
   int collisions = 0;
-  int replans = 0;                   ///< number of plan() calls
+  int replans = 0;  ///< number of plan() calls
   PlanningStats planning_ms;
   std::vector<std::pair<double, double>> coverage_curve;  ///< (t [s], coverage) every sample period, plus the end
   /// Size of the planner's debug layers at each plan call: (t [s], GVD nodes, topological nodes,
@@ -80,10 +80,10 @@ struct Metrics {
   std::vector<LayerCounts> layer_counts;
   EndReason end_reason = EndReason::TimeLimit;
   std::vector<Point2> unreachable_frontiers;  ///< from the last plan when Stuck
-  std::string end_detail;            ///< the planner's reason for Done/Stuck, or the collision pose
-  std::size_t reachable_free_cells = 0;  ///< size of the coverage denominator
+  std::string end_detail;                     ///< the planner's reason for Done/Stuck, or the collision pose
+  std::size_t reachable_free_cells = 0;       ///< size of the coverage denominator
   ReturnHome return_home;
-  std::optional<MotionBreakdown> motion;  ///< of the exploration (not the return), set by the episode
+  std::optional<MotionBreakdown> motion;     ///< of the exploration (not the return), set by the episode
   std::vector<TrajectorySample> trajectory;  ///< every step, exploration then return
 };
 
@@ -98,12 +98,12 @@ using ProgressCallback = std::function<void(double t_s, double coverage)>;
 /// One planning cycle as the driver saw it: what the planner was given and what it answered.
 /// References are valid only during the observer call.
 struct PlanCycle {
-  double t_s = 0.0;            ///< simulated time of the call [s]
-  Pose2 pose{};                ///< robot pose given to the planner
-  const OccupancyGrid& map;    ///< explored map given to the planner
-  const Plan& plan;            ///< the planner's answer (path, goal, debug layers)
-  double plan_ms = 0.0;        ///< wall-clock duration of plan() [ms]
-  double coverage = 0.0;       ///< coverage at the call, in [0, 1]
+  double t_s = 0.0;          ///< simulated time of the call [s]
+  Pose2 pose{};              ///< robot pose given to the planner
+  const OccupancyGrid& map;  ///< explored map given to the planner
+  const Plan& plan;          ///< the planner's answer (path, goal, debug layers)
+  double plan_ms = 0.0;      ///< wall-clock duration of plan() [ms]
+  double coverage = 0.0;     ///< coverage at the call, in [0, 1]
 };
 
 /// Called after every plan() call of the exploration (e.g. by the replay recorder).

@@ -18,12 +18,12 @@ double castRay(const OccupancyGrid& ground_truth, Point2 origin, double angle_ra
 
 /// One sweep. Beam i points at `pose.yaw + angle_min + i·angle_step`.
 struct Scan {
-  Pose2 pose;                   ///< sensor pose (the robot centre)
-  double angle_min = 0.0;       ///< first beam, relative to pose.yaw [rad]
-  double angle_step = 0.0;      ///< [rad]
-  double range_min = 0.0;       ///< [m]
-  double range_max = 0.0;       ///< [m]
-  std::vector<float> ranges;    ///< measured range [m]; NaN when below range_min (dropped)
+  Pose2 pose;                     ///< sensor pose (the robot centre)
+  double angle_min = 0.0;         ///< first beam, relative to pose.yaw [rad]
+  double angle_step = 0.0;        ///< [rad]
+  double range_min = 0.0;         ///< [m]
+  double range_max = 0.0;         ///< [m]
+  std::vector<float> ranges;      ///< measured range [m]; NaN when below range_min (dropped)
   std::vector<std::uint8_t> hit;  ///< 1 = the beam returned from an obstacle, 0 = max range (no return)
   std::size_t size() const { return ranges.size(); }
   double beamAngle(std::size_t i) const { return pose.yaw + angle_min + static_cast<double>(i) * angle_step; }

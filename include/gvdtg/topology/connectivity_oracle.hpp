@@ -33,9 +33,11 @@ struct ConnectivityParams {
 struct ConnectivityStats {
   std::uint64_t hits = 0;
   std::uint64_t misses = 0;
-  std::uint64_t lru_evictions = 0;   ///< entries dropped because their set of the cache was full
-  std::uint64_t invalidations = 0;   ///< lookups that found their entry stale (a bucket on its segment changed)
-  double hitRate() const { return hits + misses == 0 ? 0.0 : static_cast<double>(hits) / static_cast<double>(hits + misses); }
+  std::uint64_t lru_evictions = 0;  ///< entries dropped because their set of the cache was full
+  std::uint64_t invalidations = 0;  ///< lookups that found their entry stale (a bucket on its segment changed)
+  double hitRate() const {
+    return hits + misses == 0 ? 0.0 : static_cast<double>(hits) / static_cast<double>(hits + misses);
+  }
 };
 
 /// Owns a copy of the working map and its blocked mask; answers connected(a, b) for cells.
@@ -72,9 +74,7 @@ class ConnectivityOracle {
   bool connectedUncached(CellIndex a, CellIndex b) const;
 
   /// In bounds and not blocked.
-  bool passable(CellIndex c) const {
-    return grid_.inBounds(c) && blocked_[grid_.index(c)] == 0;
-  }
+  bool passable(CellIndex c) const { return grid_.inBounds(c) && blocked_[grid_.index(c)] == 0; }
   bool passable(Point2 p) const { return passable(cellOf(p)); }
   /// Predicate for the grid searches (valid while the oracle lives and is not updated).
   Passable passablePredicate() const { return passableFromMask(grid_, blocked_); }
@@ -102,7 +102,9 @@ class ConnectivityOracle {
   /// column alone (the same arithmetic). Exposed for tests.
   bool segmentTouchesBucket(CellIndex a, CellIndex b, int bx, int by) const;
   /// Bytes held by the cache and its stamps (not the map copy and mask).
-  std::size_t cacheBytes() const { return slots_.capacity() * sizeof(Slot) + stamps_.capacity() * sizeof(std::uint32_t); }
+  std::size_t cacheBytes() const {
+    return slots_.capacity() * sizeof(Slot) + stamps_.capacity() * sizeof(std::uint32_t);
+  }
 
  private:
   // One cached pair: linear cell indices lo < hi (lo == hi: empty slot), the epoch whose mask
@@ -138,12 +140,13 @@ class ConnectivityOracle {
   int buckets_y_ = 0;
   std::size_t ways_ = kWays;
   std::size_t sets_ = 0;
-  std::vector<Slot> slots_;             // sets_ × ways_, allocated on the first reset
+  std::vector<Slot> slots_;  // sets_ × ways_, allocated on the first reset
   std::size_t size_ = 0;
-  std::vector<std::uint32_t> stamps_;   // per bucket: the last epoch in which a mask cell changed
-  std::uint32_t epoch_ = 0;             // count of updates that changed the mask
+  std::vector<std::uint32_t> stamps_;  // per bucket: the last epoch in which a mask cell changed
+  std::uint32_t epoch_ = 0;            // count of updates that changed the mask
   static constexpr std::uint32_t kRecentEpochs = 8;
-  std::array<CellRect, kRecentEpochs> recent_changes_{};  // bbox of the changed mask cells of epoch e, at [e % kRecentEpochs]
+  std::array<CellRect, kRecentEpochs>
+      recent_changes_{};  // bbox of the changed mask cells of epoch e, at [e % kRecentEpochs]
   /// The buckets stamped in epoch e (each once, as by << 16 | bx), at [e % kRecentEpochs]; fresh()
   /// tests a segment against these when they are few instead of walking the segment's buckets.
   std::array<std::vector<std::uint32_t>, kRecentEpochs> recent_buckets_{};
@@ -158,7 +161,7 @@ class ConnectivityOracle {
     int c0, c1;
   };
   SegmentSpan segmentSpan(CellIndex a, CellIndex b) const;
-  std::uint32_t tick_ = 0;              // LRU clock
+  std::uint32_t tick_ = 0;  // LRU clock
   ConnectivityStats stats_;
 };
 

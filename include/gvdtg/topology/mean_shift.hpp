@@ -18,18 +18,21 @@
 namespace gvdtg::topology {
 
 struct MeanShiftParams {
-  double quantile = 0.3;                          ///< q of eq. (bandwith): r_m = q-quantile of pairwise distances, (0, 1)
-  std::size_t exact_bandwidth_max_nodes = 2000;   ///< up to this many nodes r_m is exact (all pairs); above, sampled, >= 2
-  std::size_t bandwidth_sample_pairs = 200000;    ///< pairs drawn (seeded) when sampling r_m, >= 100
-  double bandwidth_max_m = 3.0;                   ///< > 0: the quantile r_m is capped at this [m] (bounds the cost; chosen on S1-S4, docs/planner.md); 0 = uncapped (paper); >= 0
-  double bandwidth_tolerance = 0.25;              ///< relative drift of the re-estimated r_m that triggers a full re-cluster, > 0
-  double bandwidth_recheck_growth = 0.25;         ///< relative change of the node count since the last estimate that triggers a re-estimate, > 0
-  int max_iterations = 50;                        ///< mean-shift iterations per seed, >= 1
-  double convergence_epsilon_m = 1e-3;            ///< a seed has converged when its centre moves less than this [m], > 0
-  double merge_fraction = 0.5;                    ///< converged centres closer than merge_fraction·r_m (and connected) merge, (0, 2]
-  bool constrained = true;                        ///< false: plain mean shift (no connectivity anywhere), for comparison
-  bool use_kdtree = true;                         ///< false: linear neighbour scan (benchmark reference)
-  std::uint32_t seed = 1;                         ///< seed of the pair sampler
+  double quantile = 0.3;  ///< q of eq. (bandwith): r_m = q-quantile of pairwise distances, (0, 1)
+  std::size_t exact_bandwidth_max_nodes =
+      2000;  ///< up to this many nodes r_m is exact (all pairs); above, sampled, >= 2
+  std::size_t bandwidth_sample_pairs = 200000;  ///< pairs drawn (seeded) when sampling r_m, >= 100
+  double bandwidth_max_m = 3.0;  ///< > 0: the quantile r_m is capped at this [m] (bounds the cost; chosen on S1-S4,
+                                 ///< docs/planner.md); 0 = uncapped (paper); >= 0
+  double bandwidth_tolerance = 0.25;  ///< relative drift of the re-estimated r_m that triggers a full re-cluster, > 0
+  double bandwidth_recheck_growth =
+      0.25;  ///< relative change of the node count since the last estimate that triggers a re-estimate, > 0
+  int max_iterations = 50;              ///< mean-shift iterations per seed, >= 1
+  double convergence_epsilon_m = 1e-3;  ///< a seed has converged when its centre moves less than this [m], > 0
+  double merge_fraction = 0.5;  ///< converged centres closer than merge_fraction·r_m (and connected) merge, (0, 2]
+  bool constrained = true;      ///< false: plain mean shift (no connectivity anywhere), for comparison
+  bool use_kdtree = true;       ///< false: linear neighbour scan (benchmark reference)
+  std::uint32_t seed = 1;       ///< seed of the pair sampler
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
 };
@@ -44,11 +47,11 @@ struct TopoNode {
 
 /// What the last compute()/update() did.
 struct MeanShiftStats {
-  bool full_recluster = false;     ///< every node was re-seeded (first call, bandwidth drift, map reset)
-  double bandwidth_m = 0.0;        ///< r_m in use
-  std::size_t nodes = 0;           ///< GVD nodes held
-  std::size_t seeds_run = 0;       ///< nodes whose mean shift was run this cycle
-  std::size_t stranded = 0;        ///< nodes whose own cell is blocked (no label)
+  bool full_recluster = false;  ///< every node was re-seeded (first call, bandwidth drift, map reset)
+  double bandwidth_m = 0.0;     ///< r_m in use
+  std::size_t nodes = 0;        ///< GVD nodes held
+  std::size_t seeds_run = 0;    ///< nodes whose mean shift was run this cycle
+  std::size_t stranded = 0;     ///< nodes whose own cell is blocked (no label)
   std::size_t centres = 0;
   std::size_t centres_created = 0;
   std::size_t centres_removed = 0;
@@ -69,7 +72,7 @@ struct MeanShiftChanges {
   bool full = false;                 ///< every node was re-clustered; the lists below are not filled
   std::vector<int> centres_created;  ///< ascending (ids count up)
   std::vector<int> centres_erased;
-  std::vector<int> relabelled;       ///< GVD node ids attached to or detached from a centre (repeats possible)
+  std::vector<int> relabelled;  ///< GVD node ids attached to or detached from a centre (repeats possible)
 };
 
 class MeanShift {

@@ -17,8 +17,8 @@
 namespace gvdtg::topology {
 
 struct TopoGraphParams {
-  double join_search_radius_m = 5.0;       ///< longest straight "gvd" link bridging two components [m], > 0
-  bool astar_fallback = true;              ///< run bidirectional A* when no straight link exists
+  double join_search_radius_m = 5.0;  ///< longest straight "gvd" link bridging two components [m], > 0
+  bool astar_fallback = true;         ///< run bidirectional A* when no straight link exists
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
 };
@@ -45,37 +45,35 @@ struct Edge {
 /// A route on the graph from a world point.
 struct GraphPath {
   bool found = false;
-  std::vector<Point2> polyline;       ///< from the query point to the target vertex [m]
-  double length_m = 0.0;              ///< polyline length [m]
-  int topo_nodes = 0;                 ///< topological centres on the route (paper's N)
-  std::vector<VertexRef> vertices;    ///< attach vertex first, target last
+  std::vector<Point2> polyline;     ///< from the query point to the target vertex [m]
+  double length_m = 0.0;            ///< polyline length [m]
+  int topo_nodes = 0;               ///< topological centres on the route (paper's N)
+  std::vector<VertexRef> vertices;  ///< attach vertex first, target last
 };
 
 /// The graph's adjacency as arrays: dense vertex numbers in ascending vertex-key order (so comparing
 /// dense numbers compares keys), each vertex's neighbours in the order its edges were added, with
 /// the edge lengths. TopoGraph builds them at every update() and shares them until the next.
 struct GraphArrays {
-  std::vector<std::uint32_t> keys;   ///< dense number -> vertex key
-  std::vector<int> dense_of_key;     ///< vertex key -> dense number, -1 when not a vertex
-  std::vector<int> start;            ///< CSR: neighbours of v are to[start[v] .. start[v + 1])
+  std::vector<std::uint32_t> keys;  ///< dense number -> vertex key
+  std::vector<int> dense_of_key;    ///< vertex key -> dense number, -1 when not a vertex
+  std::vector<int> start;           ///< CSR: neighbours of v are to[start[v] .. start[v + 1])
   std::vector<int> to;
-  std::vector<double> len;           ///< edge length [m], parallel to `to`
-  int denseOf(std::uint32_t key) const {
-    return key < dense_of_key.size() ? dense_of_key[key] : -1;
-  }
+  std::vector<double> len;  ///< edge length [m], parallel to `to`
+  int denseOf(std::uint32_t key) const { return key < dense_of_key.size() ? dense_of_key[key] : -1; }
 };
 
 /// Single-source shortest paths from a world point (for costing many targets at once).
 struct ShortestPathTree {
-  bool attached = false;              ///< the source reached some vertex by a straight connected segment
+  bool attached = false;  ///< the source reached some vertex by a straight connected segment
   Point2 source;
   VertexRef attach;
   double attach_length_m = 0.0;
-  std::vector<Point2> attach_path;    ///< source → attach vertex
+  std::vector<Point2> attach_path;           ///< source → attach vertex
   std::shared_ptr<const GraphArrays> graph;  ///< the arrays the tree was computed on
-  std::vector<double> dist;           ///< by dense number: graph distance from attach [m], +inf when unreached
-  std::vector<int> parent;            ///< by dense number: the previous vertex on the route, -1 for attach / unreached
-  std::size_t reached = 0;            ///< vertices with a finite distance
+  std::vector<double> dist;                  ///< by dense number: graph distance from attach [m], +inf when unreached
+  std::vector<int> parent;  ///< by dense number: the previous vertex on the route, -1 for attach / unreached
+  std::size_t reached = 0;  ///< vertices with a finite distance
   /// Route length from the source to `v` [m]; +inf when unreachable.
   double distanceTo(VertexRef v) const;
 };
@@ -83,14 +81,14 @@ struct ShortestPathTree {
 struct GraphStats {
   std::size_t vertices = 0;
   std::size_t edges = 0;
-  std::size_t components = 0;          ///< among joinable vertices (stranded GVD nodes excluded)
-  std::size_t stranded = 0;            ///< GVD nodes whose cell is blocked for the robot (isolated)
-  std::size_t joins_gvd = 0;           ///< straight joins added this cycle
-  std::size_t joins_astar = 0;         ///< A* joins added this cycle
-  std::size_t astar_failures = 0;      ///< A* joins impossible this cycle (free space separates them, or the search failed)
-  std::size_t edges_rechecked = 0;     ///< edges re-validated because the map changed under them
-  bool components_flooded = false;     ///< the components were found by a flood over the whole graph
-                                       ///< (not shown to be still one by local searches)
+  std::size_t components = 0;      ///< among joinable vertices (stranded GVD nodes excluded)
+  std::size_t stranded = 0;        ///< GVD nodes whose cell is blocked for the robot (isolated)
+  std::size_t joins_gvd = 0;       ///< straight joins added this cycle
+  std::size_t joins_astar = 0;     ///< A* joins added this cycle
+  std::size_t astar_failures = 0;  ///< A* joins impossible this cycle (free space separates them, or the search failed)
+  std::size_t edges_rechecked = 0;  ///< edges re-validated because the map changed under them
+  bool components_flooded = false;  ///< the components were found by a flood over the whole graph
+                                    ///< (not shown to be still one by local searches)
 };
 
 /// The topological graph (docs/topology.md): a vertex/edge store that follows the clustering and
@@ -101,7 +99,7 @@ class TopoGraph {
  public:
   /// @throw InvalidParamsError if params are invalid.
   explicit TopoGraph(TopoGraphParams params = {});
-  TopoGraph(TopoGraph&&) noexcept;             ///< the moved-from graph may only be assigned or destroyed
+  TopoGraph(TopoGraph&&) noexcept;  ///< the moved-from graph may only be assigned or destroyed
   TopoGraph& operator=(TopoGraph&&) noexcept;
   ~TopoGraph();
 
@@ -111,8 +109,7 @@ class TopoGraph {
   /// already have run), and the oracle's mask delta. Re-validates edges the change touches,
   /// follows label changes, then re-joins components.
   const GraphStats& update(const MeanShift& clusters, const std::vector<GvdNode>& added,
-                           const std::vector<int>& removed, const MapDelta& mask_delta,
-                           ConnectivityOracle& oracle);
+                           const std::vector<int>& removed, const MapDelta& mask_delta, ConnectivityOracle& oracle);
 
   std::vector<Edge> edges() const;  ///< sorted by (a, b)
   std::size_t edgeCount() const;
@@ -149,9 +146,7 @@ class TopoGraph {
   static std::uint32_t keyOf(VertexRef v) {
     return (static_cast<std::uint32_t>(v.id) << 1) | static_cast<std::uint32_t>(v.type);
   }
-  static VertexRef refOf(std::uint32_t key) {
-    return {static_cast<VertexType>(key & 1U), static_cast<int>(key >> 1)};
-  }
+  static VertexRef refOf(std::uint32_t key) { return {static_cast<VertexType>(key & 1U), static_cast<int>(key >> 1)}; }
 
  private:
   friend class DistanceCache;  // reads the store and its change journal

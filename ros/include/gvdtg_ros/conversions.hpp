@@ -41,8 +41,7 @@ OccupancyGrid fromMessage(const nav_msgs::OccupancyGrid& msg, const GridConversi
 
 /// Writes a map_msgs/OccupancyGridUpdate patch into `grid` (as received after `fromMessage`).
 /// @throw InvalidMapError if the patch's data size is not width*height or it leaves the grid.
-void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params,
-                 OccupancyGrid& grid);
+void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params, OccupancyGrid& grid);
 
 /// True when a planner built on `before` must be re-created (re-anchored) for `after`: size,
 /// resolution or origin differ. An empty `before` never needs it.
@@ -58,13 +57,14 @@ geometry_msgs::PoseStamped toPoseStamped(Point2 goal, double yaw, const std::str
 nav_msgs::Path toPath(const std::vector<Point2>& path, const std::string& frame, const ros::Time& stamp);
 
 /// Frontier points as a PoseArray (identity orientations).
-geometry_msgs::PoseArray toPoseArray(const std::vector<Point2>& points, const std::string& frame, const ros::Time& stamp);
+geometry_msgs::PoseArray toPoseArray(const std::vector<Point2>& points, const std::string& frame,
+                                     const ros::Time& stamp);
 
 geometry_msgs::PointStamped toPointStamped(Point2 p, const std::string& frame, const ros::Time& stamp);
 
 /// Marker namespaces produced by toMarkers(), one marker per namespace (plus a text marker).
-inline const std::vector<std::string> kMarkerNamespaces = {
-    "gvd_nodes", "topo_nodes", "topo_edges", "frontiers", "blacklisted", "chosen", "chosen_cost"};
+inline const std::vector<std::string> kMarkerNamespaces = {"gvd_nodes",   "topo_nodes", "topo_edges", "frontiers",
+                                                           "blacklisted", "chosen",     "chosen_cost"};
 
 /// RViz markers of a plan's debug layers: GVD disks (cylinders, diameter = clearance), topological
 /// nodes (spheres) and edges (line list), frontiers, blacklisted frontiers, the chosen target and a

@@ -40,11 +40,14 @@ std::uint64_t mixSeed(const std::string& tag, std::uint64_t seed, std::uint64_t 
 class Canvas {
  public:
   Canvas() = default;
-  Canvas(int w, int h, std::uint8_t fill) : w_(w), h_(h), c_(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
+  Canvas(int w, int h, std::uint8_t fill)
+      : w_(w), h_(h), c_(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
   int width() const { return w_; }
   int height() const { return h_; }
   bool in(int x, int y) const { return x >= 0 && y >= 0 && x < w_ && y < h_; }
-  std::size_t idx(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x); }
+  std::size_t idx(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x);
+  }
   bool occ(int x, int y) const { return !in(x, y) || c_[idx(x, y)] != 0; }
   bool freeAt(int x, int y) const { return !occ(x, y); }
   void set(int x, int y, std::uint8_t v) {
@@ -87,7 +90,7 @@ struct Draft {
   std::vector<DraftDoor> doors;
   CellIndex start_hint;
   double start_yaw = 0.0;
-  int roomAt(int x, int y) const;  ///< index of the room whose rect holds the cell, else -1
+  int roomAt(int x, int y) const;                           ///< index of the room whose rect holds the cell, else -1
   int addRoom(const std::string& kind, const CellRect& r);  ///< carves r and labels it; returns its id
 };
 
@@ -160,7 +163,9 @@ void relabel(GeneratedMap& m);
 struct DoorCells {
   bool vertical = false;  ///< the wall runs along y: line is a column, the span rows
   int line = 0, s0 = 0, s1 = 0;
-  bool free(const OccupancyGrid& g, int across, int along) const { return vertical ? g.isFree(across, along) : g.isFree(along, across); }
+  bool free(const OccupancyGrid& g, int across, int along) const {
+    return vertical ? g.isFree(across, along) : g.isFree(along, across);
+  }
 };
 DoorCells doorCells(const OccupancyGrid& g, const Door& d);
 

@@ -13,8 +13,8 @@ namespace gvdtg::internal {
 
 /// Where the robot should stand to reach `target`, and the path length of getting there.
 struct Approach {
-  CellIndex stand;          ///< a reached cell (== target when the target itself is reached)
-  double distance_cells;    ///< field[stand] + straight distance stand -> target [cells]
+  CellIndex stand;        ///< a reached cell (== target when the target itself is reached)
+  double distance_cells;  ///< field[stand] + straight distance stand -> target [cells]
 };
 
 /// Path distances from the robot over the explored map inflated by `inflation_m` (Unknown blocks).

@@ -79,11 +79,13 @@ class ObstacleIndex {
   bool isBoundary(const OccupancyGrid& map, int x, int y) const;
   // Bitmap of the indexed cells over [-1, w] x [-1, h]: bit (x + 1) of row (y + 1).
   bool bit(int x, int y) const {
-    const std::size_t k = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);
+    const std::size_t k =
+        static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);
     return ((bits_[k >> 6] >> (k & 63)) & 1u) != 0;
   }
   void setBit(int x, int y, bool on) {
-    const std::size_t k = static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);
+    const std::size_t k =
+        static_cast<std::size_t>(y + 1) * static_cast<std::size_t>(words_) * 64 + static_cast<std::size_t>(x + 1);
     const std::uint64_t m = std::uint64_t{1} << (k & 63);
     bits_[k >> 6] = on ? (bits_[k >> 6] | m) : (bits_[k >> 6] & ~m);
   }
@@ -155,10 +157,10 @@ class ObstacleIndex {
     const double ey = std::max({0.0, b.y0 - py, py - b.y1});
     return ex * ex + ey * ey;
   }
-  int nwords_ = 0;                    ///< 64-bit words per bucket row of nonempty_
+  int nwords_ = 0;                       ///< 64-bit words per bucket row of nonempty_
   std::vector<std::uint64_t> nonempty_;  ///< one bit per bucket: 1 if it holds an obstacle
-  int words_ = 0;                     ///< 64-bit words per bitmap row
-  std::vector<std::uint64_t> bits_;   ///< the indexed cells (edge ring included), one bit each
+  int words_ = 0;                        ///< 64-bit words per bitmap row
+  std::vector<std::uint64_t> bits_;      ///< the indexed cells (edge ring included), one bit each
 };
 
 }  // namespace gvdtg::gvd::internal

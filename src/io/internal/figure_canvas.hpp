@@ -14,16 +14,20 @@
 
 namespace gvdtg::io::internal {
 
-inline cv::Vec3b bgr(const std::array<std::uint8_t, 3>& c) { return {c[2], c[1], c[0]}; }
-inline cv::Scalar bgrScalar(const std::array<std::uint8_t, 3>& c) { return {double(c[2]), double(c[1]), double(c[0])}; }
+inline cv::Vec3b bgr(const std::array<std::uint8_t, 3>& c) {
+  return {c[2], c[1], c[0]};
+}
+inline cv::Scalar bgrScalar(const std::array<std::uint8_t, 3>& c) {
+  return {double(c[2]), double(c[1]), double(c[0])};
+}
 
 /// Sub-pixel precision (bits) used by the drawing calls with a `shift` argument.
 inline constexpr int kShift = 4;
 
 /// The map drawn cell by cell, scaled up, with the world → pixel mapping of that raster.
 struct MapCanvas {
-  cv::Mat image;          ///< BGR, map row 0 at the bottom
-  int scale = 1;          ///< pixels per cell
+  cv::Mat image;  ///< BGR, map row 0 at the bottom
+  int scale = 1;  ///< pixels per cell
   int height_cells = 0;
   double resolution = 0.05;
   Point2 origin;

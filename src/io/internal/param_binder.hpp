@@ -38,13 +38,25 @@ class SectionReader {
     if (!n) return;
     if constexpr (std::is_same_v<T, bool>) {
       if (!n.IsScalar()) fail(key, "must be true or false");
-      try { value = n.as<bool>(); } catch (const YAML::Exception&) { fail(key, "must be true or false, got '" + n.Scalar() + "'"); }
+      try {
+        value = n.as<bool>();
+      } catch (const YAML::Exception&) {
+        fail(key, "must be true or false, got '" + n.Scalar() + "'");
+      }
     } else if constexpr (std::is_integral_v<T>) {
       if (!n.IsScalar()) fail(key, "must be an integer");
-      try { value = n.as<T>(); } catch (const YAML::Exception&) { fail(key, "must be an integer, got '" + n.Scalar() + "'"); }
+      try {
+        value = n.as<T>();
+      } catch (const YAML::Exception&) {
+        fail(key, "must be an integer, got '" + n.Scalar() + "'");
+      }
     } else if constexpr (std::is_floating_point_v<T>) {
       if (!n.IsScalar()) fail(key, "must be a number");
-      try { value = n.as<T>(); } catch (const YAML::Exception&) { fail(key, "must be a number, got '" + n.Scalar() + "'"); }
+      try {
+        value = n.as<T>();
+      } catch (const YAML::Exception&) {
+        fail(key, "must be a number, got '" + n.Scalar() + "'");
+      }
       if (!std::isfinite(value)) fail(key, "must be finite");
     } else if constexpr (std::is_same_v<T, std::string>) {
       if (!n.IsScalar()) fail(key, "must be a string");

@@ -72,8 +72,8 @@ class UncoveredFrontiers {
   std::vector<const GvdNode*> changedSinceLast(const std::vector<const GvdNode*>& covering,
                                                std::vector<GvdNode>& now) const;
   RegionCache<std::uint64_t, Verdict> cache_{std::numeric_limits<std::size_t>::max()};  // by group stamp
-  int calls_ = 0;                   // cached calls: the cache's use counter
-  std::vector<GvdNode> covering_;   // the covering nodes of the last cached call, by id
+  int calls_ = 0;                  // cached calls: the cache's use counter
+  std::vector<GvdNode> covering_;  // the covering nodes of the last cached call, by id
   std::vector<const GvdNode*> near_;
   std::vector<std::pair<double, CellIndex>> by_distance_;
 };

@@ -28,7 +28,7 @@ class GridFrontierPlanner {
   frontier::NearestTargetParams params_;
   std::vector<Point2> blacklist_;
   std::optional<Point2> last_goal_;  ///< goal of the last Goal plan (where the robot stands)
-  Point2 last_target_{};              ///< the frontier cell that plan was for
+  Point2 last_target_{};             ///< the frontier cell that plan was for
 };
 
 }  // namespace gvdtg::planner::internal

@@ -64,7 +64,7 @@ class PlannerCore {
   frontier::MorphologicalDetector detector;
   frontier::FrontierCells grid_frontiers;  ///< frontierMap()'s grid frontier cells (explorer.uncovered_frontiers)
   ViewpointSelector selector;
-  GridFrontierPlanner fallback;            ///< the target when no GVD cell is a frontier (explorer.grid_fallback)
+  GridFrontierPlanner fallback;  ///< the target when no GVD cell is a frontier (explorer.grid_fallback)
   MapHistory maps;
   StandPoints stands;
   EscapeCells escapes;

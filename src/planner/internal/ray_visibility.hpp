@@ -32,16 +32,16 @@ class RayVisibility {
   void deriveTables(int map_width, int r);
   std::size_t countRays(const OccupancyGrid& map, CellIndex c0, int r, std::size_t cap);
 
-  int range_ = -1;                         // the ray table, built up to this range [cells]
-  std::vector<CellIndex> cells_;           // ... cells of all rays, as offsets
-  std::vector<int> steps_;                 // ... the half-cell step first reaching each
-  std::vector<std::size_t> starts_;        // ... ray k is [starts[k], starts[k + 1])
-  std::vector<std::uint32_t> seen_;        // ... cells counted in call stamp_, over the (2 range + 1)^2 window
+  int range_ = -1;                   // the ray table, built up to this range [cells]
+  std::vector<CellIndex> cells_;     // ... cells of all rays, as offsets
+  std::vector<int> steps_;           // ... the half-cell step first reaching each
+  std::vector<std::size_t> starts_;  // ... ray k is [starts[k], starts[k + 1])
+  std::vector<std::uint32_t> seen_;  // ... cells counted in call stamp_, over the (2 range + 1)^2 window
   std::uint32_t stamp_ = 0;
-  std::vector<std::uint32_t> slot_;        // ... each cell's slot in seen_
-  std::vector<std::ptrdiff_t> lin_;        // ... each cell's offset in a map of width width_
+  std::vector<std::uint32_t> slot_;  // ... each cell's slot in seen_
+  std::vector<std::ptrdiff_t> lin_;  // ... each cell's offset in a map of width width_
   int width_ = -1;
-  std::vector<std::size_t> ends_;          // ... ray k read over [starts[k], ends[k]) at range ends_r_
+  std::vector<std::size_t> ends_;  // ... ray k read over [starts[k], ends[k]) at range ends_r_
   int ends_r_ = -1;
   RegionCache<std::uint64_t, Count> cache_{100000};
 };

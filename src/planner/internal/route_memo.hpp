@@ -19,8 +19,10 @@ struct RouteSummary {
   double length_m = 0.0;
   std::optional<Point2> heading;
   void operator()(Point2 p) {
-    if (points == 0) front = p;
-    else length_m += distance(last, p);
+    if (points == 0)
+      front = p;
+    else
+      length_m += distance(last, p);
     if (!heading && distance(p, front) >= kHeadingM) heading = p;
     before_last = last;
     last = p;
@@ -36,9 +38,9 @@ class RouteMemo {
  public:
   struct State {
     RouteSummary sum;
-    Point2 last;       // the last point forEachPathPoint() passed on (its duplicate test)
+    Point2 last;  // the last point forEachPathPoint() passed on (its duplicate test)
     bool any = false;
-    int topo = 0;      // topological centres on the route
+    int topo = 0;  // topological centres on the route
   };
   /// `robot` is streamed first when the tree's source `src` differs from it (walkRoute()).
   RouteMemo(const topology::TopoGraph& graph, const topology::ShortestPathTree& tree, Point2 robot, Point2 src)
@@ -74,7 +76,8 @@ class RouteMemo {
         s.last = p;
         s.any = true;
       });
-      s.topo += topology::TopoGraph::refOf(g.keys[static_cast<std::size_t>(*it)]).type == topology::VertexType::Topo ? 1 : 0;
+      s.topo +=
+          topology::TopoGraph::refOf(g.keys[static_cast<std::size_t>(*it)]).type == topology::VertexType::Topo ? 1 : 0;
       states_[static_cast<std::size_t>(*it)] = s;
       done_[static_cast<std::size_t>(*it)] = 1;
     }

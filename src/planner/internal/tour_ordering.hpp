@@ -28,8 +28,8 @@ bool deferPockets(const std::vector<TourStop>& stops, const ViewpointSelector& s
 /// tour_max_candidates stops by C (blacklisted and deferred ones left out) make the tour; the
 /// others get the longest member's tour, so they rank behind the members and among themselves by C.
 std::vector<double> onwardTours(const std::vector<TourStop>& stops, const topology::TopoGraph& graph,
-                                topology::DistanceCache& distances, topology::ConnectivityOracle& oracle, const ViewpointSelector& selector,
-                                const ViewpointParams& vp);
+                                topology::DistanceCache& distances, topology::ConnectivityOracle& oracle,
+                                const ViewpointSelector& selector, const ViewpointParams& vp);
 
 /// The tour's n x n distance matrix (row-major) between stops[members[k]]: straight when short
 /// and connected, else through the graph between their anchors plus both final legs; 1.5 x

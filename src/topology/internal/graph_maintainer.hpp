@@ -42,12 +42,12 @@ class GraphMaintainer {
 
   // Ordered containers where the graph iterates: the order edges come and go in shapes the
   // adjacency lists. The hash sets are only asked for membership.
-  std::map<int, int> centre_of_;            // gvd id -> centre id of its "center" edge
-  std::set<int> unlinked_;                  // labelled gvd ids without a "center" edge
-  std::uint64_t synced_update_ = 0;         // the MeanShift update syncCentres() followed last
-  bool sync_all_ = true;                    // syncCentres() looks at every centre and label next time
-  std::unordered_set<int> stranded_;        // gvd ids whose cell is blocked
-  double max_radius_m_ = 0.0;               // the largest GVD disk seen
+  std::map<int, int> centre_of_;      // gvd id -> centre id of its "center" edge
+  std::set<int> unlinked_;            // labelled gvd ids without a "center" edge
+  std::uint64_t synced_update_ = 0;   // the MeanShift update syncCentres() followed last
+  bool sync_all_ = true;              // syncCentres() looks at every centre and label next time
+  std::unordered_set<int> stranded_;  // gvd ids whose cell is blocked
+  double max_radius_m_ = 0.0;         // the largest GVD disk seen
 };
 
 }  // namespace gvdtg::topology::internal

@@ -65,7 +65,7 @@ struct ChangeJournal {
   std::uint64_t removed_end = 0;  // vertex removals logged in this epoch
   std::deque<EdgeChange> edges;   // the last ones: edges[i] is change edge_end - edges.size() + i
   std::deque<std::pair<std::uint64_t, std::uint32_t>> removed;  // (edge_end then, key), likewise
-  void restart();                 // a new epoch, nothing logged
+  void restart();                                               // a new epoch, nothing logged
   void logEdge(const EdgeChange& c);
   void logRemoved(std::uint32_t key);
 };

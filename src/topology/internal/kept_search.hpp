@@ -17,20 +17,20 @@ struct KeptSearch {
   // kExact: the kept distance is the graph's; kUnsettled: the vertex was removed, or a change
   // left its distance unknown (the vertex is at least `bound` away, as if never settled).
   enum State : std::uint8_t { kExact, kUnsettled };
-  std::uint32_t source = 0;            // the attach vertex's key
-  std::vector<std::uint32_t> keys;     // the settled vertices (and some that are no more)
-  std::vector<double> dist;            // parallel to keys: settled distance from source
-  std::vector<int> parent;             // the tree parent's index, -1 for the source
+  std::uint32_t source = 0;         // the attach vertex's key
+  std::vector<std::uint32_t> keys;  // the settled vertices (and some that are no more)
+  std::vector<double> dist;         // parallel to keys: settled distance from source
+  std::vector<int> parent;          // the tree parent's index, -1 for the source
   // Each entry's children (entries whose parent it is, settled or not) as a doubly linked list.
   std::vector<int> first_child, next_sibling, prev_sibling;
   std::vector<State> state;
-  std::vector<int> table;              // open addressing, key -> index, -1 empty; size a power of 2
-  double bound = 0.0;                  // every unsettled vertex is at least this far (+inf: unreachable)
-  std::uint64_t used = 0;              // the distancesFrom() call that last used it
-  void index();                        // builds `table` from `keys`
-  int find(std::uint32_t key) const;   // index, or -1 when never settled
-  int add(std::uint32_t key);          // a new entry for a key never settled
-  void setParent(int i, int p);        // parent[i] = p, keeping the children lists
+  std::vector<int> table;             // open addressing, key -> index, -1 empty; size a power of 2
+  double bound = 0.0;                 // every unsettled vertex is at least this far (+inf: unreachable)
+  std::uint64_t used = 0;             // the distancesFrom() call that last used it
+  void index();                       // builds `table` from `keys`
+  int find(std::uint32_t key) const;  // index, or -1 when never settled
+  int add(std::uint32_t key);         // a new entry for a key never settled
+  void setParent(int i, int p);       // parent[i] = p, keeping the children lists
   bool exact(int i) const { return i >= 0 && state[static_cast<std::size_t>(i)] == kExact; }
   /// A lower bound on the graph's distance to entry i (-1: never settled): its distance, or
   /// `bound` when it is unsettled.
@@ -63,13 +63,13 @@ struct DistanceCache::State {
   // Per-vertex search buffers, kept between calls.
   std::vector<double> dist;
   std::vector<std::uint8_t> done;
-  std::vector<int> wanted;   // how many of the current source's targets a vertex is
+  std::vector<int> wanted;  // how many of the current source's targets a vertex is
   std::vector<int> touched;
-  std::vector<int> heap;     // Dijkstra's open set: a binary heap of dense numbers
-  std::vector<int> heap_pos; // by dense number: place in heap, -1 when absent
-  std::vector<int> parent;   // by dense number, set when a vertex is improved
-  std::vector<int> settled;  // dense numbers settled by the current search
-  std::vector<int> order;    // by dense number: index in the search's settling order
+  std::vector<int> heap;      // Dijkstra's open set: a binary heap of dense numbers
+  std::vector<int> heap_pos;  // by dense number: place in heap, -1 when absent
+  std::vector<int> parent;    // by dense number, set when a vertex is improved
+  std::vector<int> settled;   // dense numbers settled by the current search
+  std::vector<int> order;     // by dense number: index in the search's settling order
 };
 
 }  // namespace gvdtg::topology

@@ -106,7 +106,7 @@ void loadMapList(const std::string& list, experiments::BenchPlan& plan, std::vec
 // `name` as a suite file: a path, else bench/suites/NAME.yaml here or in the source tree.
 std::string suitePath(const std::string& name) {
   if (fs::is_regular_file(name)) return name;
-  for (const fs::path dir : {fs::path("bench/suites"), fs::path(GVDTG_SUITES_DIR)}) {
+  for (const fs::path& dir : {fs::path("bench/suites"), fs::path(GVDTG_SUITES_DIR)}) {
     if (fs::is_regular_file(dir / (name + ".yaml"))) return (dir / (name + ".yaml")).string();
   }
   throw InvalidParamsError("--suite '" + name + "': no such file, and no bench/suites/" + name +

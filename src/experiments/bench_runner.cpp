@@ -192,7 +192,7 @@ struct Sweep {
   const RunKey& key;
   int threads = 1;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
-  std::mutex mutex;  // guards the counters and the progress callback
+  std::mutex mutex{};  // guards the counters and the progress callback
   std::size_t done = 0, resumed = 0, fresh = 0;
   double fresh_wall_s = 0.0;  // sum over fresh runs of their wall time, for the ETA
 

@@ -25,7 +25,7 @@ struct BenchMap {
   std::string yaml_path;          ///< map_server YAML of the ground truth (absolute when written by the CLI)
   double time_limit_s = 0;        ///< exploration time limit of its runs [s], > 0
   double reference_length_m = 0;  ///< known-map reference tour length (`gvdtg reference`) [m]; 0 = not computed
-  std::string family;             ///< suite family of the map ("real" for map files), empty outside a suite
+  std::string family{};           ///< suite family of the map ("real" for map files), empty outside a suite
 };
 
 /// A sweep: every map × planner × seed.

@@ -29,10 +29,12 @@ clean:
 	rm -rf $(BUILD) out
 
 # Source checks CI runs after the tests: module arrows against docs/architecture.md, work-log
-# words, clang-tidy on every library source (make lint; scripts/lint.sh --since REF for fewer).
+# words, the house format (.clang-format), clang-tidy on every library source (make lint;
+# scripts/lint.sh --since REF for fewer).
 check: lint
 	@python3 scripts/check-module-arrows.py
 	@bash scripts/check-worklog-words.sh
+	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror && echo "format: clean"
 
 lint: configure
 	@bash scripts/lint.sh --build $(BUILD)

@@ -7,7 +7,7 @@ pkgs=(cmake g++ make ninja-build pkg-config
       libnanoflann-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
       libgtest-dev libgmock-dev libbenchmark-dev
       python3 chromium chromium-driver  # the replay viewer's end-to-end test (tests/viewer/)
-      clang-tidy)                       # make lint (scripts/lint.sh)
+      clang-tidy clang-format)          # make check (scripts/lint.sh, .clang-format)
 for arg in "$@"; do
   # clang + compiler-rt (libFuzzer, ASan, UBSan, TSan runtimes) for make test-sanitize / fuzz / test-tsan.
   # time: /usr/bin/time for the soak run's peak RSS.

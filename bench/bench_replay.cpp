@@ -372,7 +372,7 @@ int main(int argc, char** argv) {
     const Plan p = inc->plan(PlanRequest{m, c.robot, c.t_s, changed, false});
     row.inc_ms = msSince(t0);
     row.inc = inc->lastTimings();
-    row.gvd_nodes = p.debug.gvd_node_count;
+    row.gvd_nodes = p.debug.count("gvd_nodes");
     row.candidates = inc->sampler().lastStats().candidates;
     row.proposals = inc->sampler().lastStats().proposals;
     same += p.status == c.status && (p.status != PlanStatus::Goal || distance(p.goal, c.goal) < 1e-12);

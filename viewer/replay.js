@@ -22,7 +22,7 @@ function parseReplay(text) {
     }
     if (!header) {
       if (j.type !== "header" || j.format !== "gvdtg-replay") throw new Error("line 1 is not a gvdtg-replay header");
-      if (j.version !== 1) throw new Error(`replay version ${j.version} is not supported (this viewer reads 1)`);
+      if (j.version !== 2) throw new Error(`replay version ${j.version} is not supported (this viewer reads 2)`);
       header = j;
     } else if (j.type === "cycle") {
       cycles.push(j);

@@ -413,13 +413,20 @@
   // ---- hover ----
 
   const f3 = (v) => Number(v).toFixed(3);
+  // A candidate's terms are whatever its planner wrote ({name: value}, units alongside), in order.
+  // A term without a unit that is whole (a count such as N) is shown as an integer.
+  const termValue = (t, name) => {
+    const v = t.terms[name];
+    return !(t.units && t.units[name]) && Number.isInteger(v) ? String(v) : f3(v);
+  };
   function costText(t) {
-    const path = t.direct ? `direct  D_t = ${f3(t.d_t)} m` : `via graph  T = ${f3(t.t)} m  N = ${t.n}  D_e = ${f3(t.d_e)} m`;
-    return `${path}\nθ_t = ${f3(t.theta_t)} rad${t.unknown_m2 ? `  A_u = ${f3(t.unknown_m2)} m²` : ""}${t.tour_m ? `\ntour = ${f3(t.tour_m)} m` : ""}\nC = ${f3(t.total)}`;
+    const units = t.units || {};
+    const terms = Object.keys(t.terms).map((name) => `${name} = ${termValue(t, name)}${units[name] ? " " + units[name] : ""}`);
+    return `${terms.join("  ")}${t.note ? `\n${t.note}` : ""}\nC = ${f3(t.total)}`;
   }
   function candidateOf(c, nodeId) {
-    if (c.chosen && c.chosen.node === nodeId) return { rank: 1, t: c.chosen };
-    const k = c.runners_up.findIndex((t) => t.node === nodeId);
+    if (c.chosen && c.chosen.id === nodeId) return { rank: 1, t: c.chosen };
+    const k = c.runners_up.findIndex((t) => t.id === nodeId);
     return k >= 0 ? { rank: k + 2, t: c.runners_up[k] } : null;
   }
   function gvdAt(x, y) {
@@ -443,7 +450,7 @@
       all.forEach((t, k) => {
         if (!found && near(t.x, t.y)) {
           const rank = c.chosen ? k + 1 : k + 2;
-          found = { x: t.x, y: t.y, text: `${rank === 1 ? "chosen target" : "runner-up #" + rank}  (GVD node ${t.node})\n${costText(t)}` };
+          found = { x: t.x, y: t.y, text: `${rank === 1 ? "chosen target" : "runner-up #" + rank}  (id ${t.id})\n${costText(t)}` };
         }
       });
     }
@@ -515,13 +522,17 @@
       $("target").innerHTML = `<div class="dim">no candidate this cycle</div>`;
       return;
     }
-    let html = `<table><tr><th>#</th><th>node</th><th>D_t / T</th><th>N</th><th>D_e</th><th>θ_t</th><th>C</th></tr>`;
+    // One column per term name any row carries, in the order they first appear.
+    const names = [];
+    for (const [t] of rows) for (const name of Object.keys(t.terms)) if (!names.includes(name)) names.push(name);
+    // C before the terms, so that it stays in view when many terms make the table wide.
+    let html = `<table><tr><th>#</th><th>id</th><th>C</th>${names.map((n) => `<th>${esc(n)}</th>`).join("")}</tr>`;
     rows.forEach(([t, chosen], k) => {
-      html += `<tr class="${chosen ? "chosen" : ""}"><td>${k + (c.chosen ? 1 : 2)}</td><td>${t.node}</td>` +
-              `<td>${t.direct ? f3(t.d_t) + " d" : f3(t.t)}</td><td>${t.direct ? "" : t.n}</td>` +
-              `<td>${t.direct ? "" : f3(t.d_e)}</td><td>${f3(t.theta_t)}</td><td>${f3(t.total)}</td></tr>`;
+      const cells = names.map((n) => `<td>${n in t.terms ? termValue(t, n) : ""}</td>`).join("");
+      html += `<tr class="${chosen ? "chosen" : ""}"${t.note ? ` title="${esc(t.note)}"` : ""}><td>${k + (c.chosen ? 1 : 2)}</td><td>${t.id}</td>` +
+              `<td>${f3(t.total)}</td>${cells}</tr>`;
     });
-    $("target").innerHTML = html + `</table><div class="dim">d: direct line (D_t); else graph path T.</div>`;
+    $("target").innerHTML = html + `</table>`;
   }
 
   function renderStages(c) {

@@ -159,10 +159,16 @@ geometry_msgs::PointStamped toPointStamped(Point2 p, const std::string& frame, c
   return msg;
 }
 
-visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::string& frame, const ros::Time& stamp) {
+namespace {
+
+// One marker per namespace, ids in the order of kMarkerNamespaces.
+struct MarkerBuilder {
+  const std::string& frame;
+  const ros::Time& stamp;
   visualization_msgs::MarkerArray out;
   int id = 0;
-  auto base = [&](const std::string& ns, int type) {
+
+  visualization_msgs::Marker base(const std::string& ns, int type) {
     visualization_msgs::Marker m;
     m.header.frame_id = frame;
     m.header.stamp = stamp;
@@ -172,19 +178,29 @@ visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::s
     m.action = visualization_msgs::Marker::ADD;
     m.pose.orientation.w = 1.0;
     return m;
-  };
-  auto finish = [&](visualization_msgs::Marker& m, bool empty) {
+  }
+  void finish(visualization_msgs::Marker& m, bool empty) {
     if (empty) m.action = visualization_msgs::Marker::DELETE;
     out.markers.push_back(std::move(m));
-  };
+  }
+};
+
+// The graph layers, looked up by name: a layer the planner does not have is drawn as empty, so
+// that its markers are deleted.
+void addGraphMarkers(MarkerBuilder& b, const DebugLayers& debug) {
+  static const std::vector<DebugCircle> kNoCircles;
+  static const std::vector<std::vector<Point2>> kNoLines;
+  const std::vector<DebugCircle>* gvd = debug.circleLayer("gvd_nodes");
+  const std::vector<DebugCircle>* topo = debug.circleLayer("topo_nodes");
+  const std::vector<std::vector<Point2>>* edges = debug.polylineLayer("edges");
   // GVD disks: one flat cylinder per node would be many markers; a SPHERE_LIST cannot vary radii,
   // so disks are drawn as a TRIANGLE_LIST fan per node (one marker for all).
   {
-    auto m = base("gvd_nodes", visualization_msgs::Marker::TRIANGLE_LIST);
+    auto m = b.base("gvd_nodes", visualization_msgs::Marker::TRIANGLE_LIST);
     m.scale.x = m.scale.y = m.scale.z = 1.0;
     m.color = rgba(0.2f, 0.6f, 1.0f, 0.25f);
     constexpr int kSegments = 16;
-    for (const DebugCircle& c : debug.gvd_nodes) {
+    for (const DebugCircle& c : gvd ? *gvd : kNoCircles) {
       for (int k = 0; k < kSegments; ++k) {
         const double a0 = 2.0 * M_PI * k / kSegments, a1 = 2.0 * M_PI * (k + 1) / kSegments;
         m.points.push_back(pointOf({c.x, c.y}, 0.01));
@@ -192,68 +208,72 @@ visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::s
         m.points.push_back(pointOf({c.x + c.r * std::cos(a1), c.y + c.r * std::sin(a1)}, 0.01));
       }
     }
-    finish(m, m.points.empty());
+    b.finish(m, m.points.empty());
   }
   {
-    auto m = base("topo_nodes", visualization_msgs::Marker::SPHERE_LIST);
+    auto m = b.base("topo_nodes", visualization_msgs::Marker::SPHERE_LIST);
     m.scale.x = m.scale.y = m.scale.z = 0.15;
     m.color = rgba(1.0f, 0.5f, 0.0f, 1.0f);
-    for (const DebugCircle& c : debug.topo_nodes) m.points.push_back(pointOf({c.x, c.y}, 0.05));
-    finish(m, m.points.empty());
+    for (const DebugCircle& c : topo ? *topo : kNoCircles) m.points.push_back(pointOf({c.x, c.y}, 0.05));
+    b.finish(m, m.points.empty());
   }
-  {
-    auto m = base("topo_edges", visualization_msgs::Marker::LINE_LIST);
-    m.scale.x = 0.03;
-    m.color = rgba(1.0f, 0.8f, 0.0f, 1.0f);
-    for (const auto& edge : debug.edges) {
-      for (std::size_t i = 0; i + 1 < edge.size(); ++i) {
-        m.points.push_back(pointOf(edge[i], 0.04));
-        m.points.push_back(pointOf(edge[i + 1], 0.04));
-      }
+  auto m = b.base("topo_edges", visualization_msgs::Marker::LINE_LIST);
+  m.scale.x = 0.03;
+  m.color = rgba(1.0f, 0.8f, 0.0f, 1.0f);
+  for (const auto& edge : edges ? *edges : kNoLines) {
+    for (std::size_t i = 0; i + 1 < edge.size(); ++i) {
+      m.points.push_back(pointOf(edge[i], 0.04));
+      m.points.push_back(pointOf(edge[i + 1], 0.04));
     }
-    finish(m, m.points.empty());
   }
+  b.finish(m, m.points.empty());
+}
+
+void addTargetMarkers(MarkerBuilder& b, const DebugLayers& debug) {
   {
-    auto m = base("frontiers", visualization_msgs::Marker::POINTS);
-    m.scale.x = m.scale.y = 0.05;
-    m.color = rgba(0.0f, 0.9f, 0.2f, 1.0f);
-    for (const Point2& p : debug.frontiers) m.points.push_back(pointOf(p, 0.02));
-    finish(m, m.points.empty());
-  }
-  {
-    auto m = base("blacklisted", visualization_msgs::Marker::POINTS);
-    m.scale.x = m.scale.y = 0.08;
-    m.color = rgba(0.9f, 0.0f, 0.0f, 1.0f);
-    for (const Point2& p : debug.blacklisted) m.points.push_back(pointOf(p, 0.03));
-    finish(m, m.points.empty());
-  }
-  {
-    auto m = base("chosen", visualization_msgs::Marker::SPHERE);
+    auto m = b.base("chosen", visualization_msgs::Marker::SPHERE);
     m.scale.x = m.scale.y = m.scale.z = 0.3;
     m.color = rgba(1.0f, 0.0f, 1.0f, 0.9f);
     if (debug.chosen) m.pose.position = pointOf(debug.chosen->target, 0.1);
-    finish(m, !debug.chosen);
+    b.finish(m, !debug.chosen);
+  }
+  auto m = b.base("chosen_cost", visualization_msgs::Marker::TEXT_VIEW_FACING);
+  m.scale.z = 0.25;
+  m.color = rgba(1.0f, 1.0f, 1.0f, 1.0f);
+  if (debug.chosen) {
+    // Whatever terms the planner gave, in its order.
+    const DebugCandidate& c = *debug.chosen;
+    std::ostringstream os;
+    os.precision(3);
+    os << "C=" << c.total;
+    for (const CostTerm& t : c.terms) os << ' ' << t.name << '=' << t.value;
+    m.text = os.str();
+    m.pose.position = pointOf(c.target, 0.5);
+  }
+  b.finish(m, !debug.chosen);
+}
+
+}  // namespace
+
+visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::string& frame, const ros::Time& stamp) {
+  MarkerBuilder b{frame, stamp, {}};
+  addGraphMarkers(b, debug);
+  {
+    auto m = b.base("frontiers", visualization_msgs::Marker::POINTS);
+    m.scale.x = m.scale.y = 0.05;
+    m.color = rgba(0.0f, 0.9f, 0.2f, 1.0f);
+    for (const Point2& p : debug.frontiers) m.points.push_back(pointOf(p, 0.02));
+    b.finish(m, m.points.empty());
   }
   {
-    auto m = base("chosen_cost", visualization_msgs::Marker::TEXT_VIEW_FACING);
-    m.scale.z = 0.25;
-    m.color = rgba(1.0f, 1.0f, 1.0f, 1.0f);
-    if (debug.chosen) {
-      const TargetCost& c = *debug.chosen;
-      std::ostringstream os;
-      os.precision(3);
-      os << "C=" << c.total;
-      if (c.direct)
-        os << " direct d_t=" << c.d_t;
-      else
-        os << " t=" << c.t << " n=" << c.n << " d_e=" << c.d_e;
-      os << " theta=" << c.theta_t;
-      m.text = os.str();
-      m.pose.position = pointOf(c.target, 0.5);
-    }
-    finish(m, !debug.chosen);
+    auto m = b.base("blacklisted", visualization_msgs::Marker::POINTS);
+    m.scale.x = m.scale.y = 0.08;
+    m.color = rgba(0.9f, 0.0f, 0.0f, 1.0f);
+    for (const Point2& p : debug.blacklisted) m.points.push_back(pointOf(p, 0.03));
+    b.finish(m, m.points.empty());
   }
-  return out;
+  addTargetMarkers(b, debug);
+  return std::move(b.out);
 }
 
 std::string statusText(PlanStatus status, const std::string& reason) {

@@ -191,15 +191,14 @@ TEST(ToPath, HeadsEachPoseTowardsTheNextPoint) {
 
 TEST(ToMarkers, OneMarkerPerNamespaceDeletesEmptyLayers) {
   DebugLayers d;
-  d.gvd_nodes = {{1.0, 1.0, 0.5, 0}, {2.0, 1.0, 0.4, 1}};
-  d.topo_nodes = {{1.0, 1.0, 0.5, 0}};
-  d.edges = {{{1.0, 1.0}, {2.0, 1.0}, {2.0, 2.0}}};
+  d.circleLayer("gvd_nodes") = {{1.0, 1.0, 0.5, 0}, {2.0, 1.0, 0.4, 1}};
+  d.circleLayer("topo_nodes") = {{1.0, 1.0, 0.5, 0}};
+  d.polylineLayer("edges") = {{{1.0, 1.0}, {2.0, 1.0}, {2.0, 2.0}}};
   d.frontiers = {{3.0, 3.0}, {3.1, 3.0}, {3.2, 3.0}};
-  TargetCost c;
+  DebugCandidate c;
   c.target = {3.1, 3.0};
   c.total = 4.25;
-  c.t = 3.5;
-  c.n = 2;
+  c.terms = {{"T", 3.5, "m"}, {"N", 2.0, ""}};
   d.chosen = c;
   const auto m = toMarkers(d, "map", ros::Time(3.0));
   ASSERT_EQ(m.markers.size(), kMarkerNamespaces.size());
@@ -212,7 +211,7 @@ TEST(ToMarkers, OneMarkerPerNamespaceDeletesEmptyLayers) {
   EXPECT_EQ(m.markers[0].points.size(), 2u * 16u * 3u);  // two disks, 16 triangles each
   // Every fan vertex lies on its disk's rim or centre.
   for (std::size_t k = 0; k < m.markers[0].points.size(); ++k) {
-    const auto& disk = d.gvd_nodes[k / 48];
+    const auto& disk = d.circleLayer("gvd_nodes")[k / 48];
     const double r = std::hypot(m.markers[0].points[k].x - disk.x, m.markers[0].points[k].y - disk.y);
     EXPECT_TRUE(std::abs(r) < 1e-9 || std::abs(r - disk.r) < 1e-9) << r;
   }
@@ -223,7 +222,7 @@ TEST(ToMarkers, OneMarkerPerNamespaceDeletesEmptyLayers) {
   EXPECT_EQ(m.markers[5].action, Marker::ADD);
   EXPECT_DOUBLE_EQ(m.markers[5].pose.position.x, 3.1);
   EXPECT_NE(m.markers[6].text.find("C=4.25"), std::string::npos) << m.markers[6].text;
-  EXPECT_NE(m.markers[6].text.find("n=2"), std::string::npos) << m.markers[6].text;
+  EXPECT_NE(m.markers[6].text.find("N=2"), std::string::npos) << m.markers[6].text;
 
   const auto empty = toMarkers(DebugLayers{}, "map", ros::Time(3.0));
   ASSERT_EQ(empty.markers.size(), kMarkerNamespaces.size());

@@ -191,10 +191,10 @@ Plan ExploreLite::plan(const PlanRequest& request) {
     plan.path = reach.worldPath(goal_cell);
     plan.reason = "frontier of " + std::to_string(c.group.size_m) + " m at " + std::to_string(c.min_distance_m) +
                   " m, cost " + std::to_string(c.cost);
-    TargetCost tc;
+    // explore_lite's own terms: cost = potential_scale · distance − gain_scale · size.
+    DebugCandidate tc;
     tc.target = plan.goal;
-    tc.direct = false;
-    tc.d_t = c.min_distance_m;
+    tc.terms = {{"distance", c.min_distance_m, "m"}, {"size", c.group.size_m, "m"}};
     tc.total = c.cost;
     plan.debug.chosen = tc;
     last_goal_ = plan.goal;

@@ -47,16 +47,11 @@ DebugCircle qcircle(const DebugCircle& c) {
   return {q(c.x, kMetre), q(c.y, kMetre), q(c.r, kMetre), c.id};
 }
 
-TargetCost qcost(const TargetCost& c) {
-  TargetCost o = c;
+DebugCandidate qcandidate(const DebugCandidate& c) {
+  DebugCandidate o = c;
   o.target = qp(c.target);
-  o.d_t = q(c.d_t, kCost);
-  o.t = q(c.t, kCost);
-  o.d_e = q(c.d_e, kCost);
-  o.theta_t = q(c.theta_t, kAngle);
-  o.unknown_m2 = q(c.unknown_m2, kCost);
-  o.tour_m = q(c.tour_m, kCost);
   o.total = q(c.total, kCost);
+  for (CostTerm& t : o.terms) t.value = q(t.value, t.unit == "rad" ? kAngle : kCost);
   return o;
 }
 
@@ -91,19 +86,17 @@ Json flat(const std::vector<Point2>& pts) {
   return a;
 }
 
-Json costJson(const TargetCost& c) {
-  return Json{{"x", c.target.x},
-              {"y", c.target.y},
-              {"node", c.node_id},
-              {"direct", c.direct},
-              {"d_t", c.d_t},
-              {"t", c.t},
-              {"n", c.n},
-              {"d_e", c.d_e},
-              {"theta_t", c.theta_t},
-              {"unknown_m2", c.unknown_m2},
-              {"tour_m", c.tour_m},
-              {"total", c.total}};
+Json candidateJson(const DebugCandidate& c) {
+  Json terms = Json::object();
+  Json units = Json::object();
+  for (const CostTerm& t : c.terms) {
+    terms[t.name] = t.value;
+    if (!t.unit.empty()) units[t.name] = t.unit;
+  }
+  Json j{{"x", c.target.x}, {"y", c.target.y}, {"id", c.id}, {"total", c.total}, {"terms", std::move(terms)}};
+  if (!units.empty()) j["units"] = std::move(units);
+  if (!c.note.empty()) j["note"] = c.note;
+  return j;
 }
 
 Json circlesJson(const std::vector<DebugCircle>& added, const std::vector<int>& removed, bool radius) {
@@ -168,9 +161,9 @@ Json cycleJson(const ReplayCycle& c) {
   j["blacklisted"] = flat(c.blacklisted);
   if (c.status == PlanStatus::Goal) j["goal"] = {c.goal.x, c.goal.y};
   j["path"] = flat(c.path);
-  if (c.chosen) j["chosen"] = costJson(*c.chosen);
+  if (c.chosen) j["chosen"] = candidateJson(*c.chosen);
   Json ru = Json::array();
-  for (const TargetCost& t : c.runners_up) ru.push_back(costJson(t));
+  for (const DebugCandidate& t : c.runners_up) ru.push_back(candidateJson(t));
   j["runners_up"] = std::move(ru);
   return j;
 }
@@ -246,21 +239,22 @@ class LineReader {
     for (std::size_t i = 0; i < a.size(); i += 2) out.push_back({number(a[i], key), number(a[i + 1], key)});
     return out;
   }
-  TargetCost cost(const Json& j) const {
-    if (!j.is_object()) fail("a target cost must be an object");
-    TargetCost c;
+  DebugCandidate candidate(const Json& j) const {
+    if (!j.is_object()) fail("a candidate must be an object");
+    DebugCandidate c;
     c.target = {num(j, "x"), num(j, "y")};
-    c.node_id = static_cast<int>(integer(at(j, "node"), "node"));
-    c.direct = boolean(j, "direct");
-    c.d_t = num(j, "d_t");
-    c.t = num(j, "t");
-    c.n = static_cast<int>(integer(at(j, "n"), "n"));
-    c.d_e = num(j, "d_e");
-    c.theta_t = num(j, "theta_t");
-    c.unknown_m2 = num(j, "unknown_m2");
-    // Older replays have no tour term.
-    c.tour_m = j.contains("tour_m") ? num(j, "tour_m") : 0.0;
+    c.id = static_cast<int>(integer(at(j, "id"), "id"));
     c.total = num(j, "total");
+    const Json& terms = at(j, "terms");
+    if (!terms.is_object()) fail("a candidate's 'terms' must be an object {name: value}");
+    const auto units = j.find("units");
+    if (units != j.end() && !units->is_object()) fail("a candidate's 'units' must be an object {name: unit}");
+    for (const auto& [name, value] : terms.items()) {
+      CostTerm t{name, number(value, "terms"), ""};
+      if (units != j.end() && units->contains(name)) t.unit = str(*units, name.c_str());
+      c.terms.push_back(std::move(t));
+    }
+    if (j.contains("note")) c.note = str(j, "note");
     return c;
   }
   void circles(const Json& j, const char* key, bool radius, std::vector<DebugCircle>& added,
@@ -375,8 +369,8 @@ ReplayCycle parseCycle(const LineReader& r, const Json& j, const ReplayInfo& inf
     c.goal = {r.number(g[0], "goal"), r.number(g[1], "goal")};
   }
   c.path = r.points(j, "path");
-  if (const auto it = j.find("chosen"); it != j.end()) c.chosen = r.cost(*it);
-  for (const Json& t : r.array(j, "runners_up")) c.runners_up.push_back(r.cost(t));
+  if (const auto it = j.find("chosen"); it != j.end()) c.chosen = r.candidate(*it);
+  for (const Json& t : r.array(j, "runners_up")) c.runners_up.push_back(r.candidate(t));
   return c;
 }
 
@@ -397,6 +391,33 @@ ReplayEnd parseEnd(const LineReader& r, const Json& j) {
                             r.number(traj[k + 2], "trajectory"), r.number(traj[k + 3], "trajectory")});
   }
   return e;
+}
+
+// Edges: identified by their rounded polyline, which keeps its id while it stays the same.
+void edgeDelta(std::map<std::vector<std::int64_t>, int>& prev, int& next_id,
+               const std::vector<std::vector<Point2>>& lines, ReplayCycle& c) {
+  std::map<std::vector<std::int64_t>, int> edges;
+  for (const auto& line : lines) {
+    std::vector<std::int64_t> key;
+    key.reserve(2 * line.size());
+    for (const Point2& p : line) {
+      key.push_back(qi(p.x, kMetre));
+      key.push_back(qi(p.y, kMetre));
+    }
+    if (edges.count(key) != 0) continue;  // a duplicate polyline is one edge
+    const auto it = prev.find(key);
+    if (it != prev.end()) {
+      edges.emplace(key, it->second);
+    } else {
+      const int id = next_id++;
+      edges.emplace(key, id);
+      c.edges_added.push_back({id, qpoints(line)});
+    }
+  }
+  for (const auto& [key, id] : prev) {
+    if (edges.count(key) == 0) c.edges_removed.push_back(id);
+  }
+  prev = std::move(edges);
 }
 
 }  // namespace
@@ -443,41 +464,24 @@ void ReplayRecorder::addCycle(const sim::PlanCycle& in) {
   }
   map_ = now;
 
-  circleDelta(gvd_, d.gvd_nodes, c.gvd_added, c.gvd_removed);
-  std::vector<DebugCircle> topo = d.topo_nodes;
+  static const std::vector<DebugCircle> kNone;
+  const std::vector<DebugCircle>* gvd = d.circleLayer("gvd_nodes");
+  circleDelta(gvd_, gvd ? *gvd : kNone, c.gvd_added, c.gvd_removed);
+  const std::vector<DebugCircle>* topo_layer = d.circleLayer("topo_nodes");
+  std::vector<DebugCircle> topo = topo_layer ? *topo_layer : kNone;
   for (DebugCircle& t : topo) t.r = 0.0;  // the replay keeps no radius for topological nodes
   circleDelta(topo_, topo, c.topo_added, c.topo_removed);
 
-  // Edges: identified by their rounded polyline, which keeps its id while it stays the same.
-  std::map<std::vector<std::int64_t>, int> edges;
-  for (const auto& line : d.edges) {
-    std::vector<std::int64_t> key;
-    key.reserve(2 * line.size());
-    for (const Point2& p : line) {
-      key.push_back(qi(p.x, kMetre));
-      key.push_back(qi(p.y, kMetre));
-    }
-    if (edges.count(key) != 0) continue;  // a duplicate polyline is one edge
-    const auto it = edges_.find(key);
-    if (it != edges_.end()) {
-      edges.emplace(key, it->second);
-    } else {
-      const int id = next_edge_id_++;
-      edges.emplace(key, id);
-      c.edges_added.push_back({id, qpoints(line)});
-    }
-  }
-  for (const auto& [key, id] : edges_) {
-    if (edges.count(key) == 0) c.edges_removed.push_back(id);
-  }
-  edges_ = std::move(edges);
+  static const std::vector<std::vector<Point2>> kNoLines;
+  const std::vector<std::vector<Point2>>* lines = d.polylineLayer("edges");
+  edgeDelta(edges_, next_edge_id_, lines ? *lines : kNoLines, c);
 
   c.frontiers = qpoints(d.frontiers);
   c.blacklisted = qpoints(d.blacklisted);
   if (plan.status == PlanStatus::Goal) c.goal = qp(plan.goal);
   c.path = qpoints(plan.path);
-  if (d.chosen) c.chosen = qcost(*d.chosen);
-  for (const TargetCost& t : d.runners_up) c.runners_up.push_back(qcost(t));
+  if (d.chosen) c.chosen = qcandidate(*d.chosen);
+  for (const DebugCandidate& t : d.runners_up) c.runners_up.push_back(qcandidate(t));
   replay_.cycles.push_back(std::move(c));
 }
 

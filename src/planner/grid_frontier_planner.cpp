@@ -32,14 +32,15 @@ Plan GridFrontierPlanner::plan(const OccupancyGrid& map, Point2 robot) {
   plan.status = PlanStatus::Goal;
   plan.goal = map.cellToWorld(t.stand);
   plan.path = t.path;
-  TargetCost chosen;
+  DebugCandidate chosen;
   chosen.target = map.cellToWorld(t.frontier);
-  chosen.t = t.distance_cells * map.resolution();
-  chosen.total = chosen.t;
+  const double path_m = t.distance_cells * map.resolution();
+  chosen.terms.push_back({"path", path_m, "m"});
+  chosen.total = path_m;
   plan.debug.chosen = chosen;
   last_goal_ = plan.goal;
   last_target_ = chosen.target;
-  plan.reason = "nearest frontier at " + std::to_string(chosen.t) + " m";
+  plan.reason = "nearest frontier at " + std::to_string(path_m) + " m";
   return plan;
 }
 

@@ -160,15 +160,17 @@ std::vector<Point2> PlannerCore::uncoveredFrontierStands(const std::vector<int>&
 
 void PlannerCore::fillDebug(Plan& plan, bool layers) const {
   DebugLayers& d = plan.debug;
-  d.gvd_node_count = sampler.size();
-  d.topo_node_count = clusters.centreCount();
+  d.counts = {{"gvd_nodes", sampler.size()}, {"topo_nodes", clusters.centreCount()}};
   if (layers) {
-    for (const GvdNode& n : sampler.nodes()) d.gvd_nodes.push_back({n.position.x, n.position.y, n.radius_m, n.id});
+    std::vector<DebugCircle>& gvd = d.circleLayer("gvd_nodes");
+    for (const GvdNode& n : sampler.nodes()) gvd.push_back({n.position.x, n.position.y, n.radius_m, n.id});
+    std::vector<DebugCircle>& topo = d.circleLayer("topo_nodes");
     for (const topology::TopoNode& t : clusters.topoNodes(false))
-      d.topo_nodes.push_back({t.position.x, t.position.y, 0.0, t.id});
+      topo.push_back({t.position.x, t.position.y, 0.0, t.id});
     std::vector<topology::Edge> edges = graph.edges();
-    d.edges.reserve(edges.size());
-    for (topology::Edge& e : edges) d.edges.push_back(std::move(e.path));  // one copy of each path, not two
+    std::vector<std::vector<Point2>>& lines = d.polylineLayer("edges");
+    lines.reserve(edges.size());
+    for (topology::Edge& e : edges) lines.push_back(std::move(e.path));  // one copy of each path, not two
   }
   for (const int id : detector.frontiers()) {
     if (const GvdNode* n = sampler.node(id)) d.frontiers.push_back(n->position);

@@ -364,13 +364,14 @@ Plan Selection::goalPlan(std::size_t pick, const std::vector<TargetCost>& costs)
   });
   c_.last_path = plan.path;
   plan.reason = std::string(chosen.cost.direct ? "direct frontier" : "frontier via topological graph") + tally();
-  plan.debug.chosen = chosen.cost;
+  plan.debug.chosen = debugCandidate(chosen.cost);
   std::vector<std::size_t> order(scored_.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return costs[a].total < costs[b].total; });
   for (const std::size_t i : order) {
-    if (i != pick && plan.debug.runners_up.size() < kRunnersUp) plan.debug.runners_up.push_back(costs[i]);
+    if (i != pick && plan.debug.runners_up.size() < kRunnersUp)
+      plan.debug.runners_up.push_back(debugCandidate(costs[i]));
   }
   return plan;
 }

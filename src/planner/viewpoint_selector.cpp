@@ -104,6 +104,23 @@ std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t 
   return out;
 }
 
+DebugCandidate debugCandidate(const TargetCost& c) {
+  DebugCandidate d;
+  d.target = c.target;
+  d.total = c.total;
+  d.id = c.node_id;
+  if (c.direct) {
+    d.terms.push_back({"D_t", c.d_t, "m"});
+  } else {
+    d.terms.push_back({"T", c.t, "m"});
+    d.terms.push_back({"N", static_cast<double>(c.n), ""});
+    d.terms.push_back({"D_e", c.d_e, "m"});
+  }
+  d.terms.push_back({"theta_t", c.theta_t, "rad"});
+  if (c.tour_m != 0.0) d.terms.push_back({"tour", c.tour_m, "m"});
+  return d;
+}
+
 void evaluateCost(TargetCost& c, const ViewpointParams& p) {
   if (p.selection == Selection::Nearest) {
     c.total = c.direct ? c.d_t : c.t;

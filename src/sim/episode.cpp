@@ -249,7 +249,8 @@ class Episode {
     Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t, changed, static_cast<bool>(observer_)});
     plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ++m.replans;
-    m.layer_counts.push_back({t, plan.debug.gvd_node_count, plan.debug.topo_node_count, plan.debug.frontiers.size()});
+    m.layer_counts.push_back(
+        {t, plan.debug.count("gvd_nodes"), plan.debug.count("topo_nodes"), plan.debug.frontiers.size()});
     g.last_plan = k_;
     if (observer_) observer_(PlanCycle{t, pose_, mapper_.map(), plan, plan_ms.back(), coverage()});
     if (plan.status == PlanStatus::Done) {

@@ -13,6 +13,18 @@
 namespace gvdtg::io {
 namespace {
 
+// A plan's layers by name; a layer it does not have is empty.
+const std::vector<DebugCircle>& gvdOf(const Plan& p) {
+  static const std::vector<DebugCircle> none;
+  const auto* l = p.debug.circleLayer("gvd_nodes");
+  return l ? *l : none;
+}
+const std::vector<std::vector<Point2>>& edgesOf(const Plan& p) {
+  static const std::vector<std::vector<Point2>> none;
+  const auto* l = p.debug.polylineLayer("edges");
+  return l ? *l : none;
+}
+
 ReplayInfo smallInfo() {
   ReplayInfo i;
   i.map = "hand";
@@ -54,25 +66,21 @@ struct HandRun {
     p0.status = PlanStatus::Goal;
     p0.goal = {1.0, 3.0};
     p0.path = {{0.25, 2.75}, {1.0, 3.0}};
-    p0.debug.gvd_nodes = {{0.1, 2.1, 0.3, 1}, {0.6, 2.4, 0.25, 2}};
-    p0.debug.topo_nodes = {{0.3, 2.3, 0.0, 0}};
-    p0.debug.edges = {{{0.1, 2.1}, {0.6, 2.4}}};
+    p0.debug.circleLayer("gvd_nodes") = {{0.1, 2.1, 0.3, 1}, {0.6, 2.4, 0.25, 2}};
+    p0.debug.circleLayer("topo_nodes") = {{0.3, 2.3, 0.0, 0}};
+    p0.debug.polylineLayer("edges") = {{{0.1, 2.1}, {0.6, 2.4}}};
     p0.debug.frontiers = {{0.6, 2.4}};
-    TargetCost c;
+    DebugCandidate c;
     c.target = {1.0, 3.0};
-    c.direct = true;
-    c.d_t = 0.79057;
-    c.theta_t = 0.123456;
+    c.terms = {{"D_t", 0.79057, "m"}, {"theta_t", 0.123456, "rad"}};
     c.total = 0.8881;
-    c.node_id = 2;
+    c.id = 2;
     p0.debug.chosen = c;
-    TargetCost r = c;
-    r.direct = false;
-    r.t = 2.5;
-    r.n = 2;
-    r.d_e = 0.4;
+    DebugCandidate r = c;
+    r.terms = {{"T", 2.5, "m"}, {"N", 2.0, ""}, {"D_e", 0.4, "m"}, {"theta_t", 0.123456, "rad"}};
     r.total = 9.0;
-    r.node_id = 1;
+    r.id = 1;
+    r.note = "costlier";
     p0.debug.runners_up = {r};
     p0.debug.stage_ms = {{"gvd", 0.5}, {"selection", 0.25}};
     maps.push_back(m);
@@ -84,8 +92,8 @@ struct HandRun {
     m(4, 2) = CellState::Occupied;
     m(5, 2) = CellState::Occupied;
     Plan p1 = p0;
-    p1.debug.gvd_nodes = {{0.7, 2.4, 0.25, 2}, {1.1, 2.9, 0.2, 3}};
-    p1.debug.edges = {{{0.1, 2.1}, {0.6, 2.4}}, {{0.6, 2.4}, {0.9, 2.6}, {1.1, 2.9}}};
+    p1.debug.circleLayer("gvd_nodes") = {{0.7, 2.4, 0.25, 2}, {1.1, 2.9, 0.2, 3}};
+    p1.debug.polylineLayer("edges") = {{{0.1, 2.1}, {0.6, 2.4}}, {{0.6, 2.4}, {0.9, 2.6}, {1.1, 2.9}}};
     p1.debug.chosen.reset();
     p1.debug.runners_up.clear();
     p1.status = PlanStatus::Done;
@@ -95,7 +103,7 @@ struct HandRun {
     record(rec, 1.0, m, p1);
     // Cycle 2: nothing on the map; the first edge is gone.
     Plan p2 = p1;
-    p2.debug.edges = {{{0.6, 2.4}, {0.9, 2.6}, {1.1, 2.9}}};
+    p2.debug.polylineLayer("edges") = {{{0.6, 2.4}, {0.9, 2.6}, {1.1, 2.9}}};
     maps.push_back(m);
     plans.push_back(p2);
     record(rec, 2.0, m, p2);
@@ -142,12 +150,13 @@ TEST(ReplayRecorder, DeltasAreTheChangedCellsAndLayers) {
 
 TEST(ReplayRecorder, RoundsToThePrecisionOfTheFile) {
   const HandRun run;
-  const TargetCost& c = *run.replay.cycles[0].chosen;
-  EXPECT_EQ(c.d_t, 0.7906);      // 1e-4
-  EXPECT_EQ(c.theta_t, 0.1235);  // 1e-4 rad
+  const DebugCandidate& c = *run.replay.cycles[0].chosen;
+  EXPECT_EQ(c.term("D_t"), 0.7906);      // 1e-4
+  EXPECT_EQ(c.term("theta_t"), 0.1235);  // 1e-4 rad
   const std::string text = replayText(run.replay);
-  EXPECT_NE(text.find("\"d_t\":0.7906"), std::string::npos);
-  EXPECT_NE(text.find("\"theta_t\":0.1235"), std::string::npos);
+  EXPECT_NE(text.find("\"terms\":{\"D_t\":0.7906,\"theta_t\":0.1235}"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"units\":{\"D_t\":\"m\",\"theta_t\":\"rad\"}"), std::string::npos);
+  EXPECT_NE(text.find("\"note\":\"costlier\""), std::string::npos);
 }
 
 TEST(Replay, TextRoundTripIsExact) {
@@ -171,12 +180,12 @@ TEST(Replay, StateRebuildsEveryRecordedCycle) {
   for (std::size_t k = 0; k < back.cycles.size(); ++k) {
     state.apply(back.cycles[k]);
     EXPECT_EQ(state.map().data(), run.maps[k].data()) << "cycle " << k;
-    EXPECT_EQ(state.gvdNodes().size(), run.plans[k].debug.gvd_nodes.size());
-    for (const DebugCircle& n : run.plans[k].debug.gvd_nodes) {
+    EXPECT_EQ(state.gvdNodes().size(), gvdOf(run.plans[k]).size());
+    for (const DebugCircle& n : gvdOf(run.plans[k])) {
       ASSERT_EQ(state.gvdNodes().count(n.id), 1u);
       EXPECT_EQ(state.gvdNodes().at(n.id), n);
     }
-    EXPECT_EQ(state.edges().size(), run.plans[k].debug.edges.size());
+    EXPECT_EQ(state.edges().size(), edgesOf(run.plans[k]).size());
   }
   EXPECT_EQ(state.edges().count(1), 1u);
   EXPECT_EQ(state.edges().at(1).size(), 3u);
@@ -221,8 +230,8 @@ TEST(Replay, RandomEpisodesRebuildExactly) {
         const int i = id(rng);
         nodes[i] = {mm(), mm(), std::abs(mm()), i};
       }
-      for (const auto& [i, c] : nodes) p.debug.gvd_nodes.push_back(c);
-      for (int n = count(rng) / 8; n > 0; --n) p.debug.edges.push_back({{mm(), mm()}, {mm(), mm()}});
+      for (const auto& [i, c] : nodes) p.debug.circleLayer("gvd_nodes").push_back(c);
+      for (int n = count(rng) / 8; n > 0; --n) p.debug.polylineLayer("edges").push_back({{mm(), mm()}, {mm(), mm()}});
       maps.push_back(m);
       plans.push_back(p);
       record(rec, k, m, p);
@@ -235,7 +244,7 @@ TEST(Replay, RandomEpisodesRebuildExactly) {
       s.apply(back.cycles[k]);
       ASSERT_EQ(s.map().data(), maps[k].data()) << "seed " << seed << " cycle " << k;
       std::map<int, DebugCircle> expect;
-      for (const DebugCircle& c : plans[k].debug.gvd_nodes) expect[c.id] = c;
+      for (const DebugCircle& c : gvdOf(plans[k])) expect[c.id] = c;
       ASSERT_EQ(s.gvdNodes(), expect) << "seed " << seed << " cycle " << k;
       auto flat = [](const std::vector<Point2>& line) {
         std::vector<double> v;
@@ -243,7 +252,7 @@ TEST(Replay, RandomEpisodesRebuildExactly) {
         return v;
       };
       std::set<std::vector<double>> lines, got;
-      for (const auto& line : plans[k].debug.edges) lines.insert(flat(line));
+      for (const auto& line : edgesOf(plans[k])) lines.insert(flat(line));
       for (const auto& [i, line] : s.edges()) got.insert(flat(line));
       ASSERT_EQ(got, lines) << "seed " << seed << " cycle " << k;
     }
@@ -266,7 +275,7 @@ TEST(Replay, MalformedTextNamesTheLine) {
   EXPECT_NE(errorOf(text.substr(0, end_line + 1)).find("no end line"), std::string::npos);
   EXPECT_NE(errorOf("").find("no header"), std::string::npos);
   std::string bad_version = text;
-  bad_version.replace(bad_version.find("\"version\":1"), 11, "\"version\":9");
+  bad_version.replace(bad_version.find("\"version\":2"), 11, "\"version\":9");
   EXPECT_NE(errorOf(bad_version).find("r.jsonl line 1: version 9"), std::string::npos);
   // A run beyond the 24 cells of the grid, on line 2.
   std::string outside = text;
@@ -278,6 +287,10 @@ TEST(Replay, MalformedTextNamesTheLine) {
   std::string no_key = text;
   no_key.replace(no_key.find("\"plan_ms\""), 9, "\"plan_xx\"");
   EXPECT_NE(errorOf(no_key).find("line 2: missing key 'plan_ms'"), std::string::npos);
+  std::string bad_terms = text;
+  const std::string terms = "\"terms\":{\"D_t\":0.7906,\"theta_t\":0.1235}";
+  bad_terms.replace(bad_terms.find(terms), terms.size(), "\"terms\":7");
+  EXPECT_NE(errorOf(bad_terms).find("line 2: a candidate's 'terms' must be an object"), std::string::npos);
 }
 
 TEST(ReplayRecorder, RejectsAMapOfAnotherSize) {

@@ -18,6 +18,18 @@
 namespace gvdtg::planner {
 namespace {
 
+// A plan's circle and polyline layers by name; a layer the plan does not have is empty.
+const std::vector<DebugCircle>& circles(const Plan& p, std::string_view name) {
+  static const std::vector<DebugCircle> none;
+  const auto* l = p.debug.circleLayer(name);
+  return l ? *l : none;
+}
+const std::vector<std::vector<Point2>>& lines(const Plan& p, std::string_view name) {
+  static const std::vector<std::vector<Point2>> none;
+  const auto* l = p.debug.polylineLayer(name);
+  return l ? *l : none;
+}
+
 // A closed room (walls 2 cells thick) of w×h cells; cells with x >= unknown_from are unknown.
 OccupancyGrid room(int w, int h, int unknown_from) {
   OccupancyGrid g(w, h, 0.05, {}, CellState::Free);
@@ -58,12 +70,12 @@ TEST(GvdtgPlannerTest, GoalIsKnownFreeAndPathClearInHalfKnownRoom) {
   EXPECT_EQ(map.get(g.x, g.y), CellState::Free);
   EXPECT_GT(p.goal.x, 2.0);  // towards the unknown half
   expectPathClear(map, p.path, 0.105);
-  EXPECT_FALSE(p.debug.gvd_nodes.empty());
-  EXPECT_FALSE(p.debug.topo_nodes.empty());
+  EXPECT_FALSE(circles(p, "gvd_nodes").empty());
+  EXPECT_FALSE(circles(p, "topo_nodes").empty());
   EXPECT_FALSE(p.debug.frontiers.empty());
   ASSERT_TRUE(p.debug.chosen.has_value());
   EXPECT_GT(p.debug.chosen->total, 0.0);
-  for (const auto& n : p.debug.gvd_nodes)
+  for (const auto& n : circles(p, "gvd_nodes"))
     EXPECT_EQ(map.get(map.worldToCell({n.x, n.y}).x, map.worldToCell({n.x, n.y}).y), CellState::Free);
 }
 
@@ -142,8 +154,8 @@ TEST(GvdtgPlannerTest, TourLengthsDoNotDependOnWhereTheRobotStands) {
     GvdtgPlanner planner(params);
     const Plan p = planner.plan({map, robot, 0.0});
     std::vector<std::pair<Point2, double>> out;
-    if (p.debug.chosen) out.push_back({p.debug.chosen->target, p.debug.chosen->tour_m});
-    for (const auto& c : p.debug.runners_up) out.push_back({c.target, c.tour_m});
+    if (p.debug.chosen) out.push_back({p.debug.chosen->target, p.debug.chosen->term("tour").value_or(0.0)});
+    for (const auto& c : p.debug.runners_up) out.push_back({c.target, c.term("tour").value_or(0.0)});
     std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
       return std::tie(a.first.x, a.first.y) < std::tie(b.first.x, b.first.y);
     });
@@ -537,13 +549,13 @@ TEST(GvdtgPlannerTest, PlansWithoutDebugLayersEqualPlansWithThem) {
     EXPECT_EQ(p.goal, q.goal);
     EXPECT_EQ(p.path, q.path);
     EXPECT_EQ(p.debug.frontiers, q.debug.frontiers);
-    ASSERT_FALSE(p.debug.gvd_nodes.empty());
-    ASSERT_FALSE(p.debug.edges.empty());
-    EXPECT_EQ(p.debug.gvd_node_count, p.debug.gvd_nodes.size());
-    EXPECT_EQ(p.debug.topo_node_count, p.debug.topo_nodes.size());
-    EXPECT_TRUE(q.debug.gvd_nodes.empty() && q.debug.topo_nodes.empty() && q.debug.edges.empty());
-    EXPECT_EQ(q.debug.gvd_node_count, p.debug.gvd_nodes.size());
-    EXPECT_EQ(q.debug.topo_node_count, p.debug.topo_nodes.size());
+    ASSERT_FALSE(circles(p, "gvd_nodes").empty());
+    ASSERT_FALSE(lines(p, "edges").empty());
+    EXPECT_EQ(p.debug.count("gvd_nodes"), circles(p, "gvd_nodes").size());
+    EXPECT_EQ(p.debug.count("topo_nodes"), circles(p, "topo_nodes").size());
+    EXPECT_TRUE(circles(q, "gvd_nodes").empty() && circles(q, "topo_nodes").empty() && lines(q, "edges").empty());
+    EXPECT_EQ(q.debug.count("gvd_nodes"), circles(p, "gvd_nodes").size());
+    EXPECT_EQ(q.debug.count("topo_nodes"), circles(p, "topo_nodes").size());
   }
 }
 
@@ -585,7 +597,7 @@ TEST(GvdtgPlannerTest, RandomMapsKeepInvariants) {
         ASSERT_EQ(work[i], CellState::Occupied);
       }
     }
-    for (const auto& n : p.debug.gvd_nodes) {
+    for (const auto& n : circles(p, "gvd_nodes")) {
       const CellIndex c = work.worldToCell({n.x, n.y});
       ASSERT_EQ(work.get(c.x, c.y), CellState::Free) << "trial " << trial;
     }

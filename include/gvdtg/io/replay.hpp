@@ -19,7 +19,7 @@
 
 namespace gvdtg::io {
 
-inline constexpr int kReplayVersion = 1;
+inline constexpr int kReplayVersion = 2;
 
 /// The header line: what was explored, by whom, on which grid.
 struct ReplayInfo {
@@ -74,8 +74,8 @@ struct ReplayCycle {
   std::vector<Point2> blacklisted;
   Point2 goal{};  ///< meaningful when status is Goal
   std::vector<Point2> path;
-  std::optional<TargetCost> chosen;
-  std::vector<TargetCost> runners_up;
+  std::optional<DebugCandidate> chosen;
+  std::vector<DebugCandidate> runners_up;
   friend bool operator==(const ReplayCycle&, const ReplayCycle&) = default;
 };
 

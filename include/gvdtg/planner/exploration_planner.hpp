@@ -30,9 +30,9 @@ struct PlanRequest {
   /// box). Lets incremental planners diff only that rectangle instead of the whole map. nullopt:
   /// unknown, the planner compares the whole map. A wrong hint makes the planner miss changes.
   std::optional<CellRect> changed = std::nullopt;
-  /// Whether to fill the debug layers that grow with the map (DebugLayers::gvd_nodes, topo_nodes,
-  /// edges): copying them costs O(map) per call, so a driver that draws or records nothing asks
-  /// for none. Their sizes are in DebugLayers::gvd_node_count / topo_node_count either way.
+  /// Whether to fill the debug layers that grow with the map (DebugLayers::circles, polylines):
+  /// copying them costs O(map) per call, so a driver that draws or records nothing asks for none.
+  /// Their sizes are in DebugLayers::counts either way.
   bool debug_layers = true;
 };
 
@@ -43,38 +43,83 @@ struct DebugCircle {
   friend bool operator==(const DebugCircle&, const DebugCircle&) = default;
 };
 
-/// The cost terms of a candidate target (paper eq. viewpoint_selection).
-struct TargetCost {
-  Point2 target;
-  bool direct = false;      ///< straight collision-free line from the robot
-  double d_t = 0.0;         ///< Euclidean distance when direct [m]
-  double t = 0.0;           ///< topological path length (incl. D_e) otherwise [m]
-  int n = 0;                ///< topological nodes on the path
-  double d_e = 0.0;         ///< end node → target [m]
-  double theta_t = 0.0;     ///< heading change [rad], in [0, pi]
-  double unknown_m2 = 0.0;  ///< unknown area inside the frontier's GVD disk [m²]
-  double tour_m = 0.0;      ///< extension: onward tour from this target through the other candidates [m], 0 when off
-  double total = 0.0;       ///< C (+ tour_weight · tour_m when the tour ordering is on)
-  int node_id = -1;         ///< GVD node of the frontier
-  friend bool operator==(const TargetCost&, const TargetCost&) = default;
+/// One term of a candidate's cost, named as the planner's documentation names it.
+struct CostTerm {
+  std::string name;  ///< e.g. "D_t", "theta_t"
+  double value = 0.0;
+  std::string unit;  ///< e.g. "m", "rad"; empty for a count or a ratio
+  friend bool operator==(const CostTerm&, const CostTerm&) = default;
 };
 
-/// What a planner can show of its reasoning (figures, replay viewer, RViz markers).
+/// A target a planner weighed, with the terms of its cost; every planner fills what it has, so a
+/// reader shows the terms it finds instead of knowing each planner's cost model.
+struct DebugCandidate {
+  Point2 target;
+  double total = 0.0;  ///< the cost the planner ranks by (lower is better)
+  std::vector<CostTerm> terms;
+  int id = -1;       ///< the planner's own id of the candidate (e.g. a GVD node), -1 when none
+  std::string note;  ///< why it was not taken, when it was not and the planner says
+  /// The value of the term `name`, or nullopt when the candidate has no such term.
+  std::optional<double> term(std::string_view name) const {
+    for (const CostTerm& t : terms) {
+      if (t.name == name) return t.value;
+    }
+    return std::nullopt;
+  }
+  friend bool operator==(const DebugCandidate&, const DebugCandidate&) = default;
+};
+
+/// A named debug layer (e.g. "gvd_nodes" of circles, "edges" of polylines).
+template <typename T>
+struct NamedLayer {
+  std::string name;
+  std::vector<T> items;
+};
+
+/// What a planner can show of its reasoning (figures, replay viewer, RViz markers). The layers
+/// are named by the planner; readers look them up by name and draw those they know.
 struct DebugLayers {
-  std::vector<DebugCircle> gvd_nodes;
-  std::vector<DebugCircle> topo_nodes;
-  std::vector<std::vector<Point2>> edges;  ///< polylines
+  std::vector<NamedLayer<DebugCircle>> circles;            ///< e.g. "gvd_nodes", "topo_nodes"
+  std::vector<NamedLayer<std::vector<Point2>>> polylines;  ///< e.g. "edges"
   std::vector<Point2> frontiers;
   std::vector<Point2> blacklisted;
-  std::optional<TargetCost> chosen;
-  std::vector<TargetCost> runners_up;  ///< next-best candidates, cheapest first
+  std::optional<DebugCandidate> chosen;
+  std::vector<DebugCandidate> runners_up;  ///< next-best candidates, cheapest first
   /// Wall-clock time of each stage of this plan() call [ms], in pipeline order (name, ms); empty
   /// for planners that do not time their stages.
   std::vector<std::pair<std::string, double>> stage_ms;
-  /// Sizes of gvd_nodes and topo_nodes, set also when PlanRequest::debug_layers left them empty
-  /// (0 for planners without these layers).
-  std::size_t gvd_node_count = 0;
-  std::size_t topo_node_count = 0;
+  /// Sizes of the layers that grow with the map, by layer name, set also when
+  /// PlanRequest::debug_layers left the layers empty.
+  std::vector<std::pair<std::string, std::size_t>> counts;
+
+  /// The circle layer `name`, or nullptr when the planner has none of that name.
+  const std::vector<DebugCircle>* circleLayer(std::string_view name) const { return find(circles, name); }
+  std::vector<DebugCircle>& circleLayer(std::string_view name) { return get(circles, name); }
+  const std::vector<std::vector<Point2>>* polylineLayer(std::string_view name) const { return find(polylines, name); }
+  std::vector<std::vector<Point2>>& polylineLayer(std::string_view name) { return get(polylines, name); }
+  /// The count `name`, 0 when there is none.
+  std::size_t count(std::string_view name) const {
+    for (const auto& [n, c] : counts) {
+      if (n == name) return c;
+    }
+    return 0;
+  }
+
+ private:
+  template <typename T>
+  static const std::vector<T>* find(const std::vector<NamedLayer<T>>& layers, std::string_view name) {
+    for (const NamedLayer<T>& l : layers) {
+      if (l.name == name) return &l.items;
+    }
+    return nullptr;
+  }
+  template <typename T>
+  static std::vector<T>& get(std::vector<NamedLayer<T>>& layers, std::string_view name) {
+    for (NamedLayer<T>& l : layers) {
+      if (l.name == name) return l.items;
+    }
+    return layers.emplace_back(NamedLayer<T>{std::string(name), {}}).items;
+  }
 };
 
 struct Plan {

@@ -11,6 +11,26 @@
 
 namespace gvdtg::planner {
 
+/// The cost terms of a GVD-TG candidate target (paper eq. viewpoint_selection); its debug output
+/// carries them as DebugCandidate terms.
+struct TargetCost {
+  Point2 target;
+  bool direct = false;   ///< straight collision-free line from the robot
+  double d_t = 0.0;      ///< Euclidean distance when direct [m]
+  double t = 0.0;        ///< topological path length (incl. D_e) otherwise [m]
+  int n = 0;             ///< topological nodes on the path
+  double d_e = 0.0;      ///< end node → target [m]
+  double theta_t = 0.0;  ///< heading change [rad], in [0, pi]
+  double tour_m = 0.0;   ///< extension: onward tour from this target through the other candidates [m], 0 when off
+  double total = 0.0;    ///< C (+ tour_weight · tour_m when the tour ordering is on)
+  int node_id = -1;      ///< GVD node of the frontier
+  friend bool operator==(const TargetCost&, const TargetCost&) = default;
+};
+
+/// The debug form of `c`: the terms under the names of the paper (D_t when direct, else T, N, D_e;
+/// theta_t; tour when the tour ordering added one).
+DebugCandidate debugCandidate(const TargetCost& c);
+
 enum class Selection {
   CostFunction,  ///< the paper's cost
   Nearest,       ///< path length only (ablation: "nearest-target")

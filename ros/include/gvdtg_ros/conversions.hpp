@@ -66,10 +66,11 @@ geometry_msgs::PointStamped toPointStamped(Point2 p, const std::string& frame, c
 inline const std::vector<std::string> kMarkerNamespaces = {"gvd_nodes",   "topo_nodes", "topo_edges", "frontiers",
                                                            "blacklisted", "chosen",     "chosen_cost"};
 
-/// RViz markers of a plan's debug layers: GVD disks (cylinders, diameter = clearance), topological
-/// nodes (spheres) and edges (line list), frontiers, blacklisted frontiers, the chosen target and a
-/// text with its cost terms. Every namespace is always present (empty layers become DELETE
-/// markers), so stale markers disappear in RViz.
+/// RViz markers of a plan's debug layers: the circle layers "gvd_nodes" (disks, diameter =
+/// clearance) and "topo_nodes" (spheres), the polyline layer "edges" (line list), frontiers,
+/// blacklisted frontiers, the chosen target and a text with its cost terms by name. Every namespace
+/// is always present (empty or absent layers become DELETE markers), so stale markers disappear in
+/// RViz.
 visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::string& frame, const ros::Time& stamp);
 
 /// "exploring", "done", "stuck" (+ ": reason" when the reason is not empty).

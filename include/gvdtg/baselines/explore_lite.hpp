@@ -13,22 +13,31 @@ namespace gvdtg::baselines {
 /// Defaults are those of explore_lite's shipped explore.launch. planner_frequency (0.33 Hz there)
 /// is the driver's business: this planner answers whenever it is called.
 struct ExploreLiteParams {
-  double potential_scale = 3.0;       ///< weight of the distance term, >= 0
-  double gain_scale = 1.0;            ///< weight of the frontier size term, >= 0
-  double min_frontier_size_m = 0.75;  ///< groups shorter than this (cells x resolution) are dropped [m], >= 0
-  double progress_timeout_s =
-      30.0;  ///< a goal whose frontier distance has not shrunk for this long is blacklisted [s], > 0
-  int blacklist_tolerance_cells =
-      5;  ///< a goal within this many cells (per axis) of a blacklisted one is skipped, >= 1
+  double potential_scale = 3.0;       // >= 0
+  double gain_scale = 1.0;            // >= 0
+  double min_frontier_size_m = 0.75;  // >= 0; a group's size is cells x resolution
+  double progress_timeout_s = 30.0;   // > 0; progress = the goal's frontier distance shrinks
+  int blacklist_tolerance_cells = 5;  // >= 1, per axis
   /// true: explore_lite's own units, cost = potential_scale * d[m] * res - gain_scale * n_cells * res
   /// (the distance, already in metres, is multiplied by the resolution once more); false: both
   /// terms in metres, cost = potential_scale * d[m] - gain_scale * size[m].
   bool explore_lite_units = true;
   double robot_radius_m = 0.105;     ///< robot disk radius for path planning [m], > 0
-  double clearance_margin_m = 0.05;  ///< extra inflation beyond the radius [m], >= 0
+  double clearance_margin_m = 0.05;  // >= 0
 
   /// @throw InvalidParamsError naming the field and its value.
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("potential_scale", potential_scale, "weight of the distance term");
+    v.field("gain_scale", gain_scale, "weight of the frontier size term");
+    v.field("min_frontier_size_m", min_frontier_size_m, "smallest frontier group [m]");
+    v.field("progress_timeout_s", progress_timeout_s, "no progress for this long: blacklist [s]");
+    v.field("blacklist_tolerance_cells", blacklist_tolerance_cells, "blacklist tolerance [cells]");
+    v.field("explore_lite_units", explore_lite_units, "explore_lite's own cost units");
+    v.field("clearance_margin_m", clearance_margin_m, "extra inflation beyond the robot radius [m]");
+  }
 };
 
 /// Frontier search by breadth-first search from the robot over 4-connected free cells; a frontier

@@ -15,17 +15,24 @@ class GridFrontierPlanner;
 namespace gvdtg::baselines {
 
 struct NearestFrontierParams {
-  double robot_radius_m = 0.105;     ///< robot disk radius [m], > 0
-  double clearance_margin_m = 0.05;  ///< extra inflation beyond the radius [m], >= 0; >= half a cell
-                                     ///< diagonal keeps the whole disk clear between cell centres
-  double min_frontier_size_m = 0.3;  ///< groups shorter than this (cells x resolution) are dropped [m], >= 0
-  double blacklist_radius_m = 0.3;   ///< frontier cells this close to a failed goal are skipped [m], >= 0
-  double min_target_distance_m =
-      0.0;  ///< frontier cells nearer the robot are targets only when no other is left [m], >= 0;
-            ///< 0 = off (the GVD-TG grid fallback); the baseline gets 0.3 (io::ParamsFile)
+  double robot_radius_m = 0.105;  ///< robot disk radius [m], > 0
+  /// >= 0; at least half a cell diagonal keeps the whole disk clear between cell centres.
+  double clearance_margin_m = 0.05;
+  double min_frontier_size_m = 0.3;    // >= 0; a group's size is cells x resolution
+  double blacklist_radius_m = 0.3;     // >= 0
+  double min_target_distance_m = 0.0;  // >= 0; 0 = off
 
   /// @throw InvalidParamsError naming the field and its value.
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("clearance_margin_m", clearance_margin_m, "extra inflation beyond the robot radius [m]");
+    v.field("min_frontier_size_m", min_frontier_size_m, "smallest frontier group [m]");
+    v.field("blacklist_radius_m", blacklist_radius_m, "blacklist radius around failed goals [m]");
+    v.field("min_target_distance_m", min_target_distance_m,
+            "frontier cells nearer the robot only when no other is left [m]");
+  }
 };
 
 /// Frontier cells = known-free cells 8-adjacent to unknown, 8-connected groups, small groups

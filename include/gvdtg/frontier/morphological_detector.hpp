@@ -18,11 +18,19 @@ enum class FrontierTest {
 };
 
 struct FrontierParams {
-  FrontierTest test = FrontierTest::Morphological;  ///< which test to apply
-  int min_overlap_pixels = 5;                       ///< unknown∩free contact below this → not a frontier [cells]
-  double max_obstacle_ratio = 0.8;  ///< share of the contact next to obstacles above this → not a frontier
-  int crop_margin_cells = 1;        ///< crop = disk of radius r_g + margin around the node
+  FrontierTest test = FrontierTest::Morphological;
+  int min_overlap_pixels = 5;  // [cells]
+  double max_obstacle_ratio = 0.8;
+  int crop_margin_cells = 1;  // around the disk of radius r_g
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.choice("test", test, {{"morphological", FrontierTest::Morphological}, {"naive", FrontierTest::Naive}});
+    v.field("min_overlap_pixels", min_overlap_pixels, "unknown/free contact below this: not a frontier");
+    v.field("max_obstacle_ratio", max_obstacle_ratio, "contact share next to obstacles above this: not a frontier");
+    v.field("crop_margin_cells", crop_margin_cells, "crop = GVD disk + this margin [cells]");
+  }
 };
 
 /// Why a node was or was not judged a frontier (for tests, figures and the replay).

@@ -20,11 +20,18 @@ VoteCount voteCountFromString(std::string_view s);
 const char* toString(VoteCount c);
 
 struct DenoiseParams {
-  int window = 5;                     ///< side of the square vote window [cells], odd, 3..15
-  int vote_threshold = 3;             ///< an unknown cell turns free when the count is > this, 0..window²-1
-  VoteCount count = VoteCount::Free;  ///< what is counted in the window
+  int window = 5;          // 3..15
+  int vote_threshold = 3;  // 0..window²-1
+  VoteCount count = VoteCount::Free;
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("window", window, "vote window side [cells], odd");
+    v.field("vote_threshold", vote_threshold, "unknown -> free when the count is > this");
+    v.choice("count", count, {{"free", VoteCount::Free}, {"known", VoteCount::Known}});
+  }
 };
 
 /// Holds the denoised working map. Each update copies the raw state of the changed cells and

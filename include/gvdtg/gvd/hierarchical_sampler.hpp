@@ -22,23 +22,39 @@ class ObstacleIndex;
 }
 
 struct SamplerParams {
-  double dense_window_m = 5.0;        ///< side of the square M_high centred on the robot [m], >= 0
-  int step_high_cells = 1;            ///< Δs_h: lattice step of candidates inside M_high [cells], >= 1
-  int step_low_cells = 8;             ///< Δs_l: lattice step of candidates outside M_high [cells], >= 1
-  double r_min_m = 0.15;              ///< nodes need clearance r_g > r_min; the search starts at r_min [m], >= 0
-  double r_max_m = 3.5;               ///< radius cap (lidar range) [m], > r_min
-  double delta_cells = 1.5;           ///< δ: obstacles with distance < d_min + δ form the set O [cells], > 0
-  double distinct_factor = 1.0;       ///< two obstacles of O are distinct when apart > factor · d_min (d_o > r), > 0
-  bool hierarchy = true;              ///< false: Δs_h everywhere (one uniform step)
-  bool coverage = true;               ///< false: no coverage map, every candidate is evaluated
-  bool open_space_nodes = true;       ///< a candidate with no obstacle within r_max becomes a node of radius r_max
-  bool resample_dense_window = true;  ///< revisit uncovered cells of M_high every update
-  std::uint32_t seed = 0;             ///< seed of the shuffled visiting order
-  /// Threads that evaluate a pass's candidates, in [1, 64]. The nodes do not depend on it (the
-  /// proposals are taken in candidate order); only SamplerStats::shared does (a memo per thread).
+  double dense_window_m = 5.0;  // >= 0
+  int step_high_cells = 1;      // Δs_h, >= 1
+  int step_low_cells = 8;       // Δs_l, >= 1
+  double r_min_m = 0.15;        // nodes need clearance r_g > r_min; the search starts at r_min, >= 0
+  double r_max_m = 3.5;
+  double delta_cells = 1.5;      // δ: obstacles with distance < d_min + δ form the set O, > 0
+  double distinct_factor = 1.0;  // d_o > r, > 0
+  bool hierarchy = true;
+  bool coverage = true;  // off: no coverage map, every candidate is evaluated
+  bool open_space_nodes = true;
+  bool resample_dense_window = true;
+  std::uint32_t seed = 0;  ///< seed of the shuffled visiting order
+  /// In [1, 64]. Only SamplerStats::shared depends on it (a memo per thread): the proposals are
+  /// taken in candidate order.
   int threads = 1;
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("dense_window_m", dense_window_m, "side of M_high around the robot [m]");
+    v.field("step_high_cells", step_high_cells, "fine step inside M_high [cells]");
+    v.field("step_low_cells", step_low_cells, "coarse step outside M_high [cells]");
+    v.field("r_min_m", r_min_m, "minimum GVD radius [m]");
+    v.field("r_max_m", r_max_m, "radius cap (lidar range) [m]");
+    v.field("delta_cells", delta_cells, "equidistance tolerance [cells]");
+    v.field("distinct_factor", distinct_factor, "obstacles distinct when apart > factor * d_min");
+    v.field("hierarchy", hierarchy, "dense window on (off: fine step everywhere)");
+    v.field("coverage", coverage, "coverage map M_c on");
+    v.field("open_space_nodes", open_space_nodes, "nodes of radius r_max in open space");
+    v.field("resample_dense_window", resample_dense_window, "revisit uncovered cells of M_high every cycle");
+    v.field("threads", threads, "threads evaluating a pass's candidates (the nodes do not depend on it)");
+  }
 };
 
 /// What the last update did.

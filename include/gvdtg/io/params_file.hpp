@@ -12,13 +12,15 @@
 
 namespace gvdtg::io {
 
-/// Everything a params file can set. Defaults are those of the member structs, except the
-/// nearest-frontier baseline's min_target_distance_m: 0.3 m here (the robot's own cell and its
-/// lidar dead zone are no target), 0 in the struct, which the GVD-TG grid fallback uses unchanged.
+/// Everything a params file can set. Defaults are those of the member structs, except the one
+/// set at nearest_frontier's initialiser.
 struct ParamsFile {
   planner::GvdtgParams gvdtg;  ///< sections denoise, gvd, topology, graph, frontier, viewpoint, explorer
-  baselines::NearestFrontierParams nearest_frontier{.min_target_distance_m = 0.3};  ///< section nearest_frontier
-  baselines::ExploreLiteParams explore_lite;                                        ///< section explore_lite
+  /// Section nearest_frontier. The baseline skips frontier cells within 0.3 m (the robot's own cell
+  /// and its lidar dead zone are no target); the struct's default stays 0 because the GVD-TG grid
+  /// fallback uses the struct unchanged.
+  baselines::NearestFrontierParams nearest_frontier{.min_target_distance_m = 0.3};
+  baselines::ExploreLiteParams explore_lite;  ///< section explore_lite
   /// Section sim with sub-sections robot, lidar, mapper, follower, episode. The seed
   /// (episode.seed) is not part of the file: drivers take it from the command line.
   sim::SimParams sim;

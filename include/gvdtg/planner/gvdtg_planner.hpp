@@ -27,20 +27,32 @@ class PlannerCore;
 
 /// Explorer-level switches; the stage params live in their own structs.
 struct ExplorerParams {
-  double robot_radius_m = 0.105;  ///< robot disk radius [m], > 0 (copied into the connectivity oracle)
-  bool denoise = true;            ///< run Alg. 1 (off: the stages see the raw explored map)
+  double robot_radius_m = 0.105;  // > 0; copied into the connectivity oracle
+  bool denoise = true;            // off: the stages see the raw explored map
   /// With denoise on: frontier tests (GVD frontiers, uncovered and fallback grid frontiers) read
   /// the raw explored map, so cells the denoiser filled but the lidar never saw stay targets;
   /// the GVD, connectivity and graph still use the denoised map.
   bool frontiers_on_raw = true;
-  double reached_m = 0.3;                ///< a frontier this close to the robot counts as visited [m], > 0
-  bool grid_fallback = true;             ///< when no GVD cell is a frontier, go to the nearest grid frontier
-  double fallback_min_frontier_m = 0.3;  ///< smallest grid frontier group the fallback considers [m], >= 0
+  double reached_m = 0.3;                // > 0
+  bool grid_fallback = true;             // the fallback goes to the nearest grid frontier
+  double fallback_min_frontier_m = 0.3;  // >= 0
   /// Extension: grid frontier groups that no GVD frontier disk covers (e.g. a room seen through a
   /// door, whose visible patch holds no GVD node) become candidates too, costed the same way.
   bool uncovered_frontiers = true;
-  double uncovered_min_frontier_m = 0.5;  ///< smallest such group [m], >= 0
+  double uncovered_min_frontier_m = 0.5;  // >= 0
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("robot_radius_m", robot_radius_m, "robot disk radius [m]");
+    v.field("denoise", denoise, "run the incremental denoiser (Alg. 1)");
+    v.field("frontiers_on_raw", frontiers_on_raw, "frontier tests read the raw explored map, not the denoised one");
+    v.field("reached_m", reached_m, "a frontier this close to the robot counts as visited [m]");
+    v.field("grid_fallback", grid_fallback, "use grid frontiers when no GVD cell is a frontier");
+    v.field("fallback_min_frontier_m", fallback_min_frontier_m, "smallest grid frontier group of the fallback [m]");
+    v.field("uncovered_frontiers", uncovered_frontiers, "grid frontiers no GVD frontier covers are candidates too");
+    v.field("uncovered_min_frontier_m", uncovered_min_frontier_m, "smallest such grid frontier group [m]");
+  }
 };
 
 /// Every parameter of the GVD-TG planner. Defaults are the struct initialisers (docs/planner.md).

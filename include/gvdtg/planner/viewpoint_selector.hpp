@@ -17,15 +17,15 @@ enum class Selection {
 };
 
 struct ViewpointParams {
-  double alpha = 1.0;  ///< weight of heading (direct) and node count (topological) terms [-], >= 0
-  double beta = 1.0;   ///< weight of the heading term on D_e (topological) [-], >= 0
-  Selection selection = Selection::CostFunction;  ///< cost function or nearest target
+  double alpha = 1.0;  // >= 0
+  double beta = 1.0;   // >= 0; a term of the topological cost
+  Selection selection = Selection::CostFunction;
   /// Extension beyond the paper: the first target is the one minimising C + tour_weight·(length
   /// of a short open tour from it through every other candidate, nearest neighbour + 2-opt over
   /// graph distances), so the robot clears a pocket on its way instead of coming back for it.
   bool tour = true;
-  double tour_weight = 1.0;      ///< weight of the onward tour length [-], >= 0
-  int tour_max_candidates = 40;  ///< only the cheapest this many (by C) enter the tour, >= 2
+  double tour_weight = 1.0;      // >= 0
+  int tour_max_candidates = 40;  // >= 2
   /// Deferred pockets (extension beyond the paper; 0 = off, the paper's choice) [m²], >= 0: a
   /// candidate whose stand point sees less than this much Unknown (GvdtgPlanner::visibleUnknown())
   /// and lies farther than pocket_grab_m from the robot is a pocket. While any other candidate
@@ -33,17 +33,38 @@ struct ViewpointParams {
   /// leftover shadows behind boxes do not outbid the doors to unexplored rooms. Default 4 from the
   /// sweep over S2 + S4 × seeds 1-40 (docs/planner.md, deferred pockets).
   double pocket_gain_m2 = 4.0;
-  double pocket_range_m =
-      3.5;  ///< ray length of that visibility count (+ r_max for an open-space frontier node) [m], > 0
-  double pocket_grab_m = 1.0;       ///< a pocket this close to the robot (straight) counts as usual [m], >= 0
-  bool switching = true;            ///< re-evaluate and switch targets every tick (off: keep until reached)
-  double switch_margin = 0.5;       ///< switch only when a candidate costs < (1 − margin)·current [-], [0, 1)
-  double same_target_m = 0.6;       ///< a candidate this close to the current target continues it [m]
-  int max_failures = 2;             ///< reported failures before a target is blacklisted, >= 1
-  double blacklist_radius_m = 0.5;  ///< candidates this close to a blacklisted point are skipped [m]
-  double forgive_radius_m = 1.0;    ///< a map change this close to an entry lifts it [m]
-  int forgive_min_cells = 20;       ///< ... when at least this many cells changed there
+  double pocket_range_m = 3.5;  // > 0; plus r_max for an open-space frontier node
+  double pocket_grab_m = 1.0;   // >= 0; a straight-line distance
+  bool switching = true;        // off: keep a target until reached
+  double switch_margin = 0.5;   // in [0, 1): switch when a candidate costs < (1 − margin)·current
+  double same_target_m = 0.6;
+  int max_failures = 2;             // >= 1
+  double blacklist_radius_m = 0.5;  // candidates this close to a blacklisted point are skipped
+  double forgive_radius_m = 1.0;
+  int forgive_min_cells = 20;
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("alpha", alpha, "weight of heading (direct) / node count (topological) terms");
+    v.field("beta", beta, "weight of the heading term on D_e");
+    v.choice("selection", selection, {{"cost", Selection::CostFunction}, {"nearest", Selection::Nearest}});
+    v.field("tour", tour,
+            "extension: first target minimises C + tour_weight * onward tour through the other candidates");
+    v.field("tour_weight", tour_weight, "weight of the onward tour length");
+    v.field("tour_max_candidates", tour_max_candidates, "only the cheapest this many candidates (by C) enter the tour");
+    v.field("pocket_gain_m2", pocket_gain_m2,
+            "> 0: stand points seeing less Unknown than this are pockets, deferred [m2]");
+    v.field("pocket_range_m", pocket_range_m, "ray length of that visibility count [m]");
+    v.field("pocket_grab_m", pocket_grab_m, "a pocket this close to the robot is not deferred [m]");
+    v.field("switching", switching, "re-evaluate and switch targets every tick");
+    v.field("switch_margin", switch_margin, "switch only when cheaper by this fraction");
+    v.field("same_target_m", same_target_m, "a candidate this close continues the current target [m]");
+    v.field("max_failures", max_failures, "failures before a target is blacklisted");
+    v.field("blacklist_radius_m", blacklist_radius_m, "blacklist radius [m]");
+    v.field("forgive_radius_m", forgive_radius_m, "map changes this close lift a blacklist entry [m]");
+    v.field("forgive_min_cells", forgive_min_cells, "... when at least this many cells changed");
+  }
 };
 
 /// Heading change [rad, in [0, π]] from `robot`'s yaw to the direction of `toward`.

@@ -9,80 +9,136 @@ namespace gvdtg::sim {
 
 /// The unicycle robot.
 struct RobotParams {
-  double radius_m = 0.105;       ///< footprint disk radius [m], > 0
-  double v_max_mps = 0.3;        ///< forward speed limit [m/s], > 0 (the robot never reverses)
-  double omega_max_radps = 0.3;  ///< turn rate limit [rad/s], > 0
+  double radius_m = 0.105;
+  double v_max_mps = 0.3;  // the robot never reverses
+  double omega_max_radps = 0.3;
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("radius_m", radius_m, "footprint disk radius [m], > 0");
+    v.field("v_max_mps", v_max_mps, "forward speed limit [m/s], > 0");
+    v.field("omega_max_radps", omega_max_radps, "turn rate limit [rad/s], > 0");
+  }
 };
 
 /// The 2D lidar.
 struct LidarParams {
-  double fov_rad = 4.71238898038469;  ///< field of view [rad], in (0, 2π]; 2π = full circle (default 270°)
-  double angular_step_rad = 0.017453292519943295;  ///< angle between beams [rad], in (0, fov] (default 1°)
-  double range_min_m = 0.12;                       ///< readings below this are dropped [m], ≥ 0
-  double range_max_m = 3.5;                        ///< maximum range [m], > range_min; no return = free up to it
-  double rate_hz = 5.0;                            ///< scan rate [Hz], > 0; rounded to a whole number of sim steps
-  double noise_sigma_m = 0.01;                     ///< Gaussian range noise std-dev [m], ≥ 0 (seeded)
+  double fov_rad = 4.71238898038469;               // 270°; 2π = full circle
+  double angular_step_rad = 0.017453292519943295;  // 1°
+  double range_min_m = 0.12;
+  double range_max_m = 3.5;     // no return = free up to it
+  double rate_hz = 5.0;         // rounded to a whole number of sim steps
+  double noise_sigma_m = 0.01;  // seeded
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("fov_rad", fov_rad, "field of view [rad], in (0, 2pi]");
+    v.field("angular_step_rad", angular_step_rad, "angle between beams [rad], in (0, fov]");
+    v.field("range_min_m", range_min_m, "readings below this are dropped [m], >= 0");
+    v.field("range_max_m", range_max_m, "maximum range [m], > range_min");
+    v.field("rate_hz", rate_hz, "scan rate [Hz], > 0");
+    v.field("noise_sigma_m", noise_sigma_m, "Gaussian range noise std-dev [m], >= 0");
+  }
 };
 
 /// The log-odds occupancy mapper.
 struct MapperParams {
-  double logodds_hit = 0.85;        ///< added to the hit cell (p = 0.7) [log-odds], > 0
-  double logodds_miss = -0.4;       ///< added to each traversed cell (p = 0.4) [log-odds], < 0
-  double logodds_min = -2.0;        ///< lower clamp [log-odds], < 0
-  double logodds_max = 3.5;         ///< upper clamp [log-odds], > 0
-  double occupied_threshold = 0.0;  ///< an observed cell is Occupied when its log-odds > this, else Free
+  double logodds_hit = 0.85;   // p = 0.7
+  double logodds_miss = -0.4;  // p = 0.4
+  double logodds_min = -2.0;
+  double logodds_max = 3.5;
+  double occupied_threshold = 0.0;  // an observed cell at or below it is Free
   /// The hit cell is the one holding the point this far beyond the measured range [m], ≥ 0. The
   /// ground truth's walls lie exactly on cell edges, so symmetric noise would otherwise put half the
   /// hits in the free cell before the wall (a real wall is not cell-aligned). Must be < one cell.
   double hit_extension_m = 0.025;
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("logodds_hit", logodds_hit, "added to the hit cell [log-odds], > 0");
+    v.field("logodds_miss", logodds_miss, "added to each traversed cell [log-odds], < 0");
+    v.field("logodds_min", logodds_min, "lower clamp [log-odds], < 0");
+    v.field("logodds_max", logodds_max, "upper clamp [log-odds], > 0");
+    v.field("occupied_threshold", occupied_threshold, "Occupied when log-odds > this");
+    v.field("hit_extension_m", hit_extension_m, "hit cell taken this far beyond the range [m], < one cell");
+  }
 };
 
 /// The path follower (regulated pure pursuit inside a deviation tube, see docs/simulator.md).
 struct FollowerParams {
-  double lookahead_m = 0.3;  ///< longest carrot distance along the path [m], > 0
-  double min_lookahead_m =
-      0.05;  ///< shortest carrot distance when shortened for a large heading error [m], in (0, lookahead]
-  double corridor_tolerance_m = 0.025;  ///< the chord robot→carrot stays this close to the path vertices [m], > 0
-  double arc_sagitta_m =
-      0.012;  ///< carrot shortened so the pure-pursuit arc bulges at most this off its chord [m], > 0
-  double max_deviation_m = 0.025;  ///< hard bound: a step never ends (or passes its midpoint) farther than this from
-                                   ///< the path, unless it gets closer [m], > 0
-  double rotate_enter_rad =
-      1.4;  ///< turn in place when |heading error| exceeds this (always above π/2) [rad], in (0, π]
-  double rotate_exit_rad = 1.1;      ///< ... until it falls below this [rad], in (0, rotate_enter]
-  double rotate_gain = 2.0;          ///< ω = gain · error while turning in place [1/s], > 0
-  double goal_tolerance_m = 0.1;     ///< goal reached within this distance [m], > 0
-  double slowdown_distance_m = 0.2;  ///< speed ramps down linearly over this remaining path length [m], ≥ 0
-  double v_min_mps = 0.1;            ///< floor of the ramped speed [m/s], in (0, v_max]
+  double lookahead_m = 0.3;             // the longest carrot
+  double min_lookahead_m = 0.05;        // in (0, lookahead]
+  double corridor_tolerance_m = 0.025;  // > 0; measured to the path vertices
+  double arc_sagitta_m = 0.012;         // > 0; the pure-pursuit arc off its chord
+  double max_deviation_m = 0.025;    // > 0; a step never ends (or passes its midpoint) farther, unless it gets closer
+  double rotate_enter_rad = 1.4;     // in (0, π]; always above π/2
+  double rotate_exit_rad = 1.1;      // in (0, rotate_enter]
+  double rotate_gain = 2.0;          // > 0
+  double goal_tolerance_m = 0.1;     // > 0
+  double slowdown_distance_m = 0.2;  // >= 0; a linear ramp
+  double v_min_mps = 0.1;            // in (0, v_max]
   /// Map-aware corner cutting (used when the follower is given the explored map): carrot distance
   /// along the path [m], ≥ 0; 0 turns the mode off (the tube-bound follower only).
   double map_lookahead_m = 1.0;
-  double map_corridor_m = 0.5;    ///< path vertices stay this close to the chord robot→carrot in that mode [m], > 0
-  double map_clearance_m = 0.05;  ///< the arc keeps the robot disk grown by this off explored Occupied cells [m], ≥ 0
+  double map_corridor_m = 0.5;    // > 0
+  double map_clearance_m = 0.05;  // >= 0; off explored Occupied cells
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("lookahead_m", lookahead_m, "carrot distance along the path [m], > 0");
+    v.field("corridor_tolerance_m", corridor_tolerance_m, "chord robot->carrot stays this close to the path [m]");
+    v.field("rotate_enter_rad", rotate_enter_rad, "turn in place above this heading error [rad]");
+    v.field("rotate_exit_rad", rotate_exit_rad, "... until it falls below this [rad]");
+    v.field("rotate_gain", rotate_gain, "omega = gain * error while turning in place [1/s]");
+    v.field("goal_tolerance_m", goal_tolerance_m, "goal reached within this distance [m]");
+    v.field("slowdown_distance_m", slowdown_distance_m, "speed ramps down over this remaining length [m]");
+    v.field("v_min_mps", v_min_mps, "floor of the ramped speed [m/s]");
+    v.field("min_lookahead_m", min_lookahead_m, "shortest carrot when shortened for a large heading error [m]");
+    v.field("arc_sagitta_m", arc_sagitta_m, "carrot shortened so the arc bulges at most this [m]");
+    v.field("max_deviation_m", max_deviation_m, "hard bound on the distance from the path [m]");
+    v.field("map_lookahead_m", map_lookahead_m, "carrot distance of map-aware corner cutting [m]; 0 = off");
+    v.field("map_corridor_m", map_corridor_m, "... path vertices stay this close to the chord [m]");
+    v.field("map_clearance_m", map_clearance_m, "... arc keeps this beyond the radius off Occupied [m]");
+  }
 };
 
 /// The episode loop.
 struct EpisodeParams {
-  double dt_s = 0.1;              ///< fixed simulation step [s], > 0
-  double replan_period_s = 1.0;   ///< planner called at least this often [s], ≥ dt
-  double time_limit_s = 500.0;    ///< exploration ends after this [s], > 0
-  double coverage_target = 0.95;  ///< success when coverage ≥ this, in (0, 1]
-  double no_progress_window_s =
-      10.0;  ///< same goal and less than `no_progress_distance_m` moved over this [s] → failure, > 0
-  double no_progress_distance_m = 0.05;   ///< see above [m], > 0
-  double coverage_sample_period_s = 1.0;  ///< coverage curve / progress callback period [s], ≥ dt
+  double dt_s = 0.1;
+  double replan_period_s = 1.0;
+  double time_limit_s = 500.0;  // > 0
+  double coverage_target = 0.95;
+  double no_progress_window_s = 10.0;     // > 0; failure = the same goal all the while
+  double no_progress_distance_m = 0.05;   // > 0
+  double coverage_sample_period_s = 1.0;  // also the progress callback's period
   /// A path counts as blocked when the disk of (radius − this) along it overlaps an explored
   /// Occupied cell [m], in [0, radius): tolerates paths planned at exactly the radius [m].
   double blocked_check_margin_m = 0.025;
-  bool return_home = false;            ///< after exploring, drive back to the start
-  double return_time_limit_s = 300.0;  ///< time budget of the return [s], > 0
-  double return_clearance_m = 0.05;    ///< extra clearance beyond the radius of the return path [m], ≥ 0
+  bool return_home = false;
+  double return_time_limit_s = 300.0;  // > 0
+  double return_clearance_m = 0.05;    // >= 0
   std::uint64_t seed = 1;              ///< seeds the lidar noise
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    // The seed is deliberately absent: it comes from the command line.
+    v.field("dt_s", dt_s, "fixed simulation step [s], > 0");
+    v.field("replan_period_s", replan_period_s, "planner called at least this often [s], >= dt");
+    v.field("time_limit_s", time_limit_s, "exploration time limit [s] (a map's time_limit and --time-limit win)");
+    v.field("coverage_target", coverage_target, "success when coverage >= this, in (0, 1]");
+    v.field("no_progress_window_s", no_progress_window_s, "no progress over this long -> failure [s]");
+    v.field("no_progress_distance_m", no_progress_distance_m, "... i.e. moved less than this [m]");
+    v.field("coverage_sample_period_s", coverage_sample_period_s, "coverage curve period [s], >= dt");
+    v.field("blocked_check_margin_m", blocked_check_margin_m, "path blocked check uses radius minus this [m]");
+    v.field("return_home", return_home, "after exploring, drive back to the start");
+    v.field("return_time_limit_s", return_time_limit_s, "time budget of the return [s]");
+    v.field("return_clearance_m", return_clearance_m, "extra clearance of the return path [m]");
+  }
 };
 
 struct SimParams {

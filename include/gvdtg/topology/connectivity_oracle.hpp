@@ -21,12 +21,16 @@ struct ConnectivityParams {
   /// robot_radius_m + res·√2/2 (Unknown blocks), so the robot disk centred anywhere inside any
   /// crossed cell touches no Occupied/Unknown cell.
   double robot_radius_m = 0.105;
-  /// Maximum number of cached cell pairs (LRU within sets of 8), >= 1.
-  std::size_t cache_capacity = 100000;
-  /// Edge of the square buckets [cells] whose change stamps invalidate cache entries, >= 1.
-  int bucket_cells = 16;
+  std::size_t cache_capacity = 100000;  // >= 1; LRU within sets of 8
+  int bucket_cells = 16;                // >= 1; the buckets' change stamps invalidate cache entries
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("cache_capacity", cache_capacity, "LRU connectivity cache entries");
+    v.field("bucket_cells", bucket_cells, "invalidation bucket side [cells]");
+  }
 };
 
 /// Counters of the cache since construction (or resetStats()).

@@ -18,23 +18,35 @@
 namespace gvdtg::topology {
 
 struct MeanShiftParams {
-  double quantile = 0.3;  ///< q of eq. (bandwith): r_m = q-quantile of pairwise distances, (0, 1)
-  std::size_t exact_bandwidth_max_nodes =
-      2000;  ///< up to this many nodes r_m is exact (all pairs); above, sampled, >= 2
-  std::size_t bandwidth_sample_pairs = 200000;  ///< pairs drawn (seeded) when sampling r_m, >= 100
-  double bandwidth_max_m = 3.0;  ///< > 0: the quantile r_m is capped at this [m] (bounds the cost; chosen on S1-S4,
-                                 ///< docs/planner.md); 0 = uncapped (paper); >= 0
-  double bandwidth_tolerance = 0.25;  ///< relative drift of the re-estimated r_m that triggers a full re-cluster, > 0
-  double bandwidth_recheck_growth =
-      0.25;  ///< relative change of the node count since the last estimate that triggers a re-estimate, > 0
-  int max_iterations = 50;              ///< mean-shift iterations per seed, >= 1
-  double convergence_epsilon_m = 1e-3;  ///< a seed has converged when its centre moves less than this [m], > 0
-  double merge_fraction = 0.5;  ///< converged centres closer than merge_fraction·r_m (and connected) merge, (0, 2]
-  bool constrained = true;      ///< false: plain mean shift (no connectivity anywhere), for comparison
-  bool use_kdtree = true;       ///< false: linear neighbour scan (benchmark reference)
-  std::uint32_t seed = 1;       ///< seed of the pair sampler
+  double quantile = 0.3;                         // q of eq. (bandwith), in (0, 1)
+  std::size_t exact_bandwidth_max_nodes = 2000;  // >= 2; above, r_m is sampled
+  std::size_t bandwidth_sample_pairs = 200000;   // >= 100; drawn seeded
+  double bandwidth_max_m = 3.0;                  // >= 0; the cap bounds the cost, chosen on S1-S4 (docs/planner.md)
+  double bandwidth_tolerance = 0.25;             // > 0
+  double bandwidth_recheck_growth = 0.25;        // > 0
+  int max_iterations = 50;                       // >= 1
+  double convergence_epsilon_m = 1e-3;           // > 0
+  double merge_fraction = 0.5;                   // in (0, 2]; merged centres must also be connected
+  bool constrained = true;                       // off: no connectivity anywhere, for comparison
+  bool use_kdtree = true;                        // off: the benchmark reference
+  std::uint32_t seed = 1;                        ///< seed of the pair sampler
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("quantile", quantile, "bandwidth quantile q of pairwise distances");
+    v.field("exact_bandwidth_max_nodes", exact_bandwidth_max_nodes, "exact bandwidth up to this many nodes");
+    v.field("bandwidth_sample_pairs", bandwidth_sample_pairs, "pairs sampled above that");
+    v.field("bandwidth_max_m", bandwidth_max_m, "> 0: cap of the quantile bandwidth [m]; 0 = uncapped (paper)");
+    v.field("bandwidth_tolerance", bandwidth_tolerance, "relative drift that triggers a full re-cluster");
+    v.field("bandwidth_recheck_growth", bandwidth_recheck_growth, "node count growth that triggers a re-estimate");
+    v.field("max_iterations", max_iterations, "mean-shift iterations per seed");
+    v.field("convergence_epsilon_m", convergence_epsilon_m, "convergence step [m]");
+    v.field("merge_fraction", merge_fraction, "merge centres closer than this * bandwidth");
+    v.field("constrained", constrained, "connectivity constraint on (off: plain mean shift)");
+    v.field("use_kdtree", use_kdtree, "KD-tree neighbour search (off: linear scan)");
+  }
 };
 
 /// A topological node: a cluster centre in free space and the GVD nodes labelled to it.

@@ -17,10 +17,16 @@
 namespace gvdtg::topology {
 
 struct TopoGraphParams {
-  double join_search_radius_m = 5.0;  ///< longest straight "gvd" link bridging two components [m], > 0
-  bool astar_fallback = true;         ///< run bidirectional A* when no straight link exists
+  double join_search_radius_m = 5.0;  // > 0
+  bool astar_fallback = true;
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("join_search_radius_m", join_search_radius_m, "longest straight link joining components [m]");
+    v.field("astar_fallback", astar_fallback, "bidirectional A* when no GVD link joins components");
+  }
 };
 
 enum class VertexType : std::uint8_t { Topo = 0, Gvd = 1 };

@@ -1,22 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// One description of each params struct serves both reading a params file (typed, unknown keys
-// rejected) and printing the defaults (`gvdtg print-params`). The struct initialisers stay the
-// only place defaults are written.
+// The visitors a params struct's visit() is called with: one reads a params file section (typed,
+// unknown keys rejected), the other prints the defaults (`gvdtg print-params`). So the struct
+// initialisers stay the only place defaults are written, and visit() the only place keys and
+// their docs are.
 #pragma once
-
-#include <charconv>
-#include <string>
-#include <type_traits>
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
-#include <map>
+#include <initializer_list>
 #include <set>
 #include <string>
 #include <type_traits>
 #include <utility>
-#include <vector>
 
 #include "gvdtg/common/error.hpp"
 
@@ -66,7 +63,7 @@ class SectionReader {
 
   /// An enum read from one of the given names.
   template <typename E>
-  void choice(const char* key, E& value, const std::vector<std::pair<const char*, E>>& names) {
+  void choice(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> names) {
     used_.insert(key);
     if (!node_ || !node_[key]) return;
     const YAML::Node n = node_[key];
@@ -125,7 +122,7 @@ class SectionWriter {
     if (doc && *doc) out_ << YAML::Comment(doc);
   }
   template <typename E>
-  void choice(const char* key, E& value, const std::vector<std::pair<const char*, E>>& names) {
+  void choice(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> names) {
     for (const auto& [name, v] : names) {
       if (v == value) out_ << YAML::Key << key << YAML::Value << name;
     }

@@ -21,6 +21,19 @@ namespace gvdtg::experiments {
 namespace {
 namespace fs = std::filesystem;
 
+// Real episodes on `map` with default params and the job's planner, seed and time limit.
+EpisodeRunner realEpisodes(const io::LoadedMap& map) {
+  return [&map](const BenchJob& j) {
+    sim::SimParams params;
+    params.episode.seed = j.seed;
+    params.episode.time_limit_s = j.time_limit_s;
+    PlannerConfig cfg;
+    cfg.seed = j.seed;
+    auto planner = makePlanner(j.planner, cfg);
+    return sim::runEpisode(map.grid, *map.meta.start, *planner, params, {map.name, j.planner}).metrics;
+  };
+}
+
 class TempDir {
  public:
   TempDir() {
@@ -210,15 +223,7 @@ TEST(RunBench, ShardsMergedEqualOneWholeRun) {
   plan.maps = {{map.name, map.yaml_path, *map.meta.time_limit_s}};
   plan.planners = {"nearest-frontier", "explore-lite"};
   plan.seeds = {1, 2, 3};
-  const EpisodeRunner real = [&](const BenchJob& j) {
-    sim::SimParams params;
-    params.episode.seed = j.seed;
-    params.episode.time_limit_s = j.time_limit_s;
-    PlannerConfig cfg;
-    cfg.seed = j.seed;
-    auto planner = makePlanner(j.planner, cfg);
-    return sim::runEpisode(map.grid, *map.meta.start, *planner, params, {map.name, j.planner}).metrics;
-  };
+  const EpisodeRunner real = realEpisodes(map);
   runBench(plan, {}, tmp / "whole", real, 2);
   writeBenchReports(tmp / "whole");
   runBench(plan, {0, 2}, tmp / "s0", real, 2);
@@ -258,15 +263,7 @@ TEST(RunBench, TwoWorkersEqualOneWorkerForEveryPlannerFamily) {
   plan.maps = {{map.name, map.yaml_path, *map.meta.time_limit_s}};
   plan.planners = {"gvdtg", "uniform-gvd", "nearest-frontier", "explore-lite"};
   plan.seeds = {1, 2};
-  const EpisodeRunner real = [&](const BenchJob& j) {
-    sim::SimParams params;
-    params.episode.seed = j.seed;
-    params.episode.time_limit_s = j.time_limit_s;
-    PlannerConfig cfg;
-    cfg.seed = j.seed;
-    auto planner = makePlanner(j.planner, cfg);
-    return sim::runEpisode(map.grid, *map.meta.start, *planner, params, {map.name, j.planner}).metrics;
-  };
+  const EpisodeRunner real = realEpisodes(map);
   const std::vector<sim::Metrics> par = runBench(plan, {}, tmp / "par", real, 2);
   const std::vector<sim::Metrics> ser = runBench(plan, {}, tmp / "ser", real, 1);
   ASSERT_EQ(par.size(), 8u);

@@ -5,9 +5,9 @@
 #
 # Greps every file git tracks (code, tests, config, docs, scripts, ros, viewer, tools, bench;
 # binary files are skipped) for:
-#   - numbered work periods: "session N", "session-N", "sessions N-M", and "sitting";
-#   - issue references: "issue N", "issue-N", "#N";
-#   - roles: the lead, reviewers, founding engineers, the chief executive;
+#   - numbered work periods and the word for a sitting of work;
+#   - references to tracker numbers (the word for a tracker item followed by a number, or "#N");
+#   - the roles of the people who did the work;
 #   - dated diary headings: a Markdown heading that starts with a date (YYYY-MM...);
 #   - paths of one particular machine: under /work, /home/NAME, /root, /tmp/NAME (a mktemp
 #     template /tmp/NAME_XXXXXX is not one).
@@ -30,11 +30,11 @@ self="scripts/$(basename "$0")"
 
 # One Perl-compatible regex per kind; (?i) makes a part case-insensitive.
 patterns=(
-  # numbered work periods (also "sessions 5-8", "session-12") and "sitting"
+  # numbered work periods (singular or plural, with a space, "_" or "-" before the number)
   '(?i)\bsessions?[ _-]?[0-9]+'
   '(?i)\bsittings?\b'
-  # issue references: "issue 7", "issue-7", "issues 5 and 6", "#7" (not a colour "#333" in CSS,
-  # not "&#39;", not a URL fragment, not a shell "$#")
+  # tracker references, also as "#N" (not a CSS colour, an HTML entity, a URL fragment or a
+  # shell "$#")
   '(?i)\bissues?[ _-]?#?[0-9]+'
   '(?<![\w&#/$"'"'"'=:.-])#[0-9]{1,5}\b(?![0-9a-fA-F])'
   # roles

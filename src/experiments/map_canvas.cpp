@@ -55,7 +55,7 @@ void Canvas::border() {
   fill(w_ - kBorder, 0, w_, h_, 1);
 }
 
-int Draft::roomAt(int x, int y) const {
+int FloorPlan::roomAt(int x, int y) const {
   // The smallest room holding the cell: a room may lie inside a labelled hall or floor.
   int best = -1;
   long long best_area = 0;
@@ -67,18 +67,18 @@ int Draft::roomAt(int x, int y) const {
   return best;
 }
 
-Draft newDraft(Rng& rng, int min_w_m, int max_w_m, int min_h_m, int max_h_m) {
-  Draft d;
+FloorPlan newPlan(Rng& rng, int min_w_m, int max_w_m, int min_h_m, int max_h_m) {
+  FloorPlan d;
   const int w = rng.uniform(min_w_m * 20, max_w_m * 20), h = rng.uniform(min_h_m * 20, max_h_m * 20);
   d.c = Canvas(w, h, 1);
   return d;
 }
 
-CellRect interior(const Draft& d) {
+CellRect interior(const FloorPlan& d) {
   return {kBorder, kBorder, d.c.width() - kBorder, d.c.height() - kBorder};
 }
 
-int Draft::addRoom(const std::string& kind, const CellRect& r) {
+int FloorPlan::addRoom(const std::string& kind, const CellRect& r) {
   c.carve(r);
   rooms.push_back({kind, r});
   return static_cast<int>(rooms.size()) - 1;
@@ -96,7 +96,7 @@ static bool doorFits(const Canvas& c, bool vertical, int across0, int thick, int
   return true;
 }
 
-bool carveDoor(Draft& d, Rng& rng, bool vertical, int across0, int thick, int span_lo, int span_hi, int width) {
+bool carveDoor(FloorPlan& d, Rng& rng, bool vertical, int across0, int thick, int span_lo, int span_hi, int width) {
   if (span_hi - span_lo < width) return false;
   int s = -1;
   for (int attempt = 0; attempt < 40 && s < 0; ++attempt) {
@@ -107,7 +107,7 @@ bool carveDoor(Draft& d, Rng& rng, bool vertical, int across0, int thick, int sp
   for (int t = span_lo; t <= span_hi - width && s < 0; ++t)
     if (doorFits(d.c, vertical, across0, thick, t, width)) s = t;
   if (s < 0) return false;
-  DraftDoor door{vertical, across0, across0 + thick, s, s + width, -1, -1};
+  CellDoor door{vertical, across0, across0 + thick, s, s + width, -1, -1};
   const int mid = s + width / 2;
   if (vertical) {
     d.c.fill(across0, s, across0 + thick, s + width, 0);

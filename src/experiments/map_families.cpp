@@ -20,7 +20,7 @@ namespace {
 
 struct Family {
   const char* name;
-  std::function<Draft(Rng&)> build;
+  std::function<FloorPlan(Rng&)> build;
 };
 
 const std::vector<Family>& families() {
@@ -64,7 +64,7 @@ std::vector<CellIndex> nearestFree(const OccupancyGrid& g, const CellRect& r, co
 
 namespace detail {
 
-Door toDoor(const DraftDoor& d) {
+Door toDoor(const CellDoor& d) {
   const double mid = 0.5 * (d.across0 + d.across1) * kRes, lo = d.span0 * kRes, hi = d.span1 * kRes;
   Door out;
   out.a = d.vertical ? Point2{mid, lo} : Point2{lo, mid};
@@ -105,7 +105,7 @@ void relabel(GeneratedMap& m) {
   std::vector<Door> doors;
   for (Door d : m.doors) {
     d.width_m = doorClearWidth(m.grid, d);
-    if (d.width_m <= 0.0) continue;  // the draft's repairs closed it
+    if (d.width_m <= 0.0) continue;  // the floor plan's repairs closed it
     d.room_a = known(d.room_a);
     d.room_b = known(d.room_b);
     doors.push_back(d);
@@ -113,7 +113,7 @@ void relabel(GeneratedMap& m) {
   m.doors = doors;
 }
 
-GeneratedMap finishDraft(Draft d, const std::string& family, const std::string& name) {
+GeneratedMap finishPlan(FloorPlan d, const std::string& family, const std::string& name) {
   Canvas& c = d.c;
   c.border();
   thickenWalls(c);
@@ -132,7 +132,7 @@ GeneratedMap finishDraft(Draft d, const std::string& family, const std::string& 
   m.start = {p.x, p.y, d.start_yaw};
   for (std::size_t i = 0; i < d.rooms.size(); ++i)
     m.rooms.push_back({static_cast<int>(i), d.rooms[i].kind, {}, {}, 0.0, d.rooms[i].rect});
-  for (const DraftDoor& dd : d.doors) m.doors.push_back(toDoor(dd));
+  for (const CellDoor& dd : d.doors) m.doors.push_back(toDoor(dd));
   relabel(m);
   m.free_area_m2 = reachableFreeArea(m.grid, m.start.position(), 0.105);
   // Generous: the default planner needs up to about 3.5 s per m² on room-heavy SLAM variants.
@@ -165,7 +165,7 @@ GeneratedMap generateMap(const std::string& family, std::uint64_t seed) {
   for (std::uint64_t sub = 0; sub < 8; ++sub) {
     Rng rng(mixSeed(family, seed, sub));
     try {
-      GeneratedMap m = finishDraft(fam->build(rng), family, name);
+      GeneratedMap m = finishPlan(fam->build(rng), family, name);
       const double floor_m2 = (m.grid.width() - 2 * kBorder) * (m.grid.height() - 2 * kBorder) * kRes * kRes;
       if (m.free_area_m2 >= 0.25 * floor_m2) return m;
       why = name + ": only " + std::to_string(m.free_area_m2) + " m^2 reachable";

@@ -7,7 +7,7 @@
 
 namespace gvdtg::experiments::detail {
 
-void hallBlock(Draft& d, Rng& rng, const CellRect& area, int attempts, int keep) {
+void hallBlock(FloorPlan& d, Rng& rng, const CellRect& area, int attempts, int keep) {
   d.addRoom("hall", area);
   if (rng.chance(1, 2)) {  // a grid of columns
     const int step = rng.uniform(100, 140), side = rng.uniform(8, 12);
@@ -17,8 +17,8 @@ void hallBlock(Draft& d, Rng& rng, const CellRect& area, int attempts, int keep)
         if (d.c.allFree(r, kKeep)) d.c.block(r);
       }
   }
-  const int stubs = rng.uniform(1, 4);  // free-standing partitions
-  for (int attempt = 0, placed = 0; attempt < 40 && placed < stubs; ++attempt) {
+  const int partitions = rng.uniform(1, 4);  // free-standing partition walls
+  for (int attempt = 0, placed = 0; attempt < 40 && placed < partitions; ++attempt) {
     const int len = rng.uniform(40, 120);
     const bool along_x = rng.chance(1, 2);
     const int w = along_x ? len : kWall, h = along_x ? kWall : len;
@@ -32,8 +32,8 @@ void hallBlock(Draft& d, Rng& rng, const CellRect& area, int attempts, int keep)
   clutter(d.c, rng, area, attempts, 6, 36, keep);
 }
 
-Draft buildHall(Rng& rng, bool dense) {
-  Draft d = newDraft(rng, 20, 36, 20, 36);
+FloorPlan buildHall(Rng& rng, bool dense) {
+  FloorPlan d = newPlan(rng, 20, 36, 20, 36);
   const CellRect a = interior(d);
   if (dense)
     hallBlock(d, rng, a, 3000, rng.uniform(12, 15));
@@ -56,7 +56,7 @@ struct UV {
 
 // Rows of racks across [v0, v1): single or back-to-back racks 0.8-2.2 m deep, 4-10 m long, with
 // cross aisles between them and aisles 1.2-2.2 m wide between rows.
-void rackRows(Draft& d, Rng& rng, const UV& uv, int u0, int u1, int v0, int v1) {
+void rackRows(FloorPlan& d, Rng& rng, const UV& uv, int u0, int u1, int v0, int v1) {
   int v = v0;
   while (true) {
     const int depth = rng.uniform(16, 22) * (rng.chance(1, 3) ? 2 : 1);
@@ -73,8 +73,8 @@ void rackRows(Draft& d, Rng& rng, const UV& uv, int u0, int u1, int v0, int v1) 
 
 }  // namespace
 
-Draft buildWarehouse(Rng& rng) {
-  Draft d = newDraft(rng, 24, 40, 24, 40);
+FloorPlan buildWarehouse(Rng& rng) {
+  FloorPlan d = newPlan(rng, 24, 40, 24, 40);
   const CellRect a = interior(d);
   d.addRoom("floor", a);
   const UV uv{rng.chance(1, 2)};
@@ -95,7 +95,7 @@ Draft buildWarehouse(Rng& rng) {
   return d;
 }
 
-void mazeBlock(Draft& d, Rng& rng, const CellRect& area, int pitch) {
+void mazeBlock(FloorPlan& d, Rng& rng, const CellRect& area, int pitch) {
   const int nc = (area.width() + kWall) / pitch, nr = (area.height() + kWall) / pitch, cw = pitch - kWall;
   if (nc < 1 || nr < 1) return;
   // What is left over of the area becomes thicker outer walls, shared out on both sides.
@@ -145,8 +145,8 @@ void mazeBlock(Draft& d, Rng& rng, const CellRect& area, int pitch) {
   }
 }
 
-Draft buildMaze(Rng& rng) {
-  Draft d = newDraft(rng, 20, 28, 20, 28);
+FloorPlan buildMaze(Rng& rng) {
+  FloorPlan d = newPlan(rng, 20, 28, 20, 28);
   const int pitch = rng.uniform(36, 50);
   // The smallest whole number of maze cells that is at least the drawn side (and >= 20 m).
   const auto fit = [&](int side) {
@@ -252,8 +252,8 @@ void smooth(Canvas& c, int r) {
 
 }  // namespace
 
-Draft buildCave(Rng& rng) {
-  Draft d = newDraft(rng, 20, 32, 20, 32);
+FloorPlan buildCave(Rng& rng) {
+  FloorPlan d = newPlan(rng, 20, 32, 20, 32);
   constexpr int k = 8;  // coarse cell: 0.4 m
   const int gw = (d.c.width() - 2 * kBorder) / k, gh = (d.c.height() - 2 * kBorder) / k;
   std::vector<std::uint8_t> g = caveAutomaton(rng, gw, gh);

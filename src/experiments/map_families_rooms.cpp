@@ -45,7 +45,7 @@ std::vector<Band> officeBands(Rng& rng, const CellRect& a) {
 
 // Rooms side by side in [x0, x1) × [y0, y1), each with a door in the wall at `door_wall` (the
 // corridor side) and now and then a door to its neighbour; a few pieces of furniture each.
-void roomRow(Draft& d, Rng& rng, int x0, int x1, int y0, int y1, int door_wall) {
+void roomRow(FloorPlan& d, Rng& rng, int x0, int x1, int y0, int y1, int door_wall) {
   int x = x0;
   while (x1 - x >= 30) {
     int w = rng.uniform(50, 90);
@@ -77,7 +77,7 @@ std::vector<CellRect> connectors(Rng& rng, const CellRect& a, const std::vector<
 
 }  // namespace
 
-std::vector<CellRect> officeWing(Draft& d, Rng& rng, const CellRect& a) {
+std::vector<CellRect> officeWing(FloorPlan& d, Rng& rng, const CellRect& a) {
   const std::vector<Band> bands = officeBands(rng, a);
   std::vector<CellRect> corridors = connectors(rng, a, bands);
   for (const Band& b : bands)
@@ -113,8 +113,8 @@ std::vector<CellRect> officeWing(Draft& d, Rng& rng, const CellRect& a) {
   return corridors;
 }
 
-Draft buildOffice(Rng& rng) {
-  Draft d = newDraft(rng, 24, 40, 24, 40);
+FloorPlan buildOffice(Rng& rng) {
+  FloorPlan d = newPlan(rng, 24, 40, 24, 40);
   const std::vector<CellRect> corridors = officeWing(d, rng, interior(d));
   // Start in the lowest horizontal corridor (connectors come first in the list, rows bottom up).
   const CellRect& first =
@@ -141,7 +141,7 @@ const char* apartmentKind(const CellRect& r) {
 }
 
 // A room; with a hallway along one side (1 below, 2 above) it gets a door onto it.
-void bspLeaf(Draft& d, Rng& rng, const BspStyle& st, const CellRect& r, int hall_side) {
+void bspLeaf(FloorPlan& d, Rng& rng, const BspStyle& st, const CellRect& r, int hall_side) {
   d.addRoom(st.apartment ? apartmentKind(r) : "room", r);
   if (hall_side != 0)
     carveDoor(d, rng, false, hall_side == 1 ? r.y0 - kWall : r.y1, kWall, r.x0 + 4, r.x1 - 4,
@@ -149,7 +149,7 @@ void bspLeaf(Draft& d, Rng& rng, const BspStyle& st, const CellRect& r, int hall
   clutter(d.c, rng, r, st.clutter_attempts, 12, 36, kKeep);
 }
 
-void doorsAcross(Draft& d, Rng& rng, const BspStyle& st, bool vertical, int wall, int lo, int hi) {
+void doorsAcross(FloorPlan& d, Rng& rng, const BspStyle& st, bool vertical, int wall, int lo, int hi) {
   carveDoor(d, rng, vertical, wall, kWall, lo + 2, hi - 2, rng.uniform(st.door_lo, st.door_hi));
   if (rng.uniform(0, 99) < st.extra_door_pct)
     carveDoor(d, rng, vertical, wall, kWall, lo + 2, hi - 2, rng.uniform(st.door_lo, st.door_hi));
@@ -158,7 +158,7 @@ void doorsAcross(Draft& d, Rng& rng, const BspStyle& st, bool vertical, int wall
 // Binary space partition of r into rooms. Doors are cut after both halves exist, so they join
 // whichever rooms ended up on either side; a door across every split that needs one keeps all
 // rooms connected (rooms on the hallway reach it directly).
-void bsp(Draft& d, Rng& rng, const BspStyle& st, const CellRect& r, int hall_side, int depth) {
+void bsp(FloorPlan& d, Rng& rng, const BspStyle& st, const CellRect& r, int hall_side, int depth) {
   const bool can_x = r.width() >= 2 * st.min_side + kWall, can_y = r.height() >= 2 * st.min_side + kWall;
   const bool big = r.width() > st.max_side || r.height() > st.max_side;
   if (!(can_x || can_y) || !(big || (depth < 2 && rng.chance(1, 2)))) {
@@ -181,8 +181,8 @@ void bsp(Draft& d, Rng& rng, const BspStyle& st, const CellRect& r, int hall_sid
 
 }  // namespace
 
-Draft buildApartment(Rng& rng) {
-  Draft d = newDraft(rng, 20, 30, 20, 30);
+FloorPlan buildApartment(Rng& rng) {
+  FloorPlan d = newPlan(rng, 20, 30, 20, 30);
   const CellRect a = interior(d);
   const BspStyle st{50, 120, 16, 18, false, 15, 8, true};
   const int hw = rng.uniform(24, 32);
@@ -213,8 +213,8 @@ Draft buildApartment(Rng& rng) {
   return d;
 }
 
-Draft buildPartitioned(Rng& rng) {
-  Draft d = newDraft(rng, 20, 36, 20, 36);
+FloorPlan buildPartitioned(Rng& rng) {
+  FloorPlan d = newPlan(rng, 20, 36, 20, 36);
   const CellRect a = interior(d);
   const BspStyle st{90, 200, 12, 16, true, 30, 10, false};
   bsp(d, rng, st, a, 0, 0);
@@ -222,8 +222,8 @@ Draft buildPartitioned(Rng& rng) {
   return d;
 }
 
-Draft buildMixed(Rng& rng) {
-  Draft d = newDraft(rng, 32, 40, 20, 28);
+FloorPlan buildMixed(Rng& rng) {
+  FloorPlan d = newPlan(rng, 32, 40, 20, 28);
   const CellRect a = interior(d);
   const int ww = rng.uniform(200, 250), pitch = rng.uniform(36, 46);
   const int mw = (rng.uniform(170, 210) + kWall) / pitch * pitch - kWall;  // whole maze cells wide

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The pieces the map families are built from: an integer PRNG, a cell canvas that rooms and
-// corridors are carved out of, door and clutter helpers, and the repairs that make a draft meet
+// corridors are carved out of, door and clutter helpers, and the repairs that make a floor plan meet
 // the guarantees. Integer geometry only, so the output does not depend on floating-point details.
 #pragma once
 
@@ -71,38 +71,38 @@ class Canvas {
   std::vector<std::uint8_t> c_;
 };
 
-/// A door under construction: the opening [span0, span1) along the wall, through the wall cells
+/// A door in cell coordinates: the opening [span0, span1) along the wall, through the wall cells
 /// [across0, across1). `vertical` = the wall runs along y (the opening spans rows).
-struct DraftDoor {
+struct CellDoor {
   bool vertical = false;
   int across0 = 0, across1 = 0, span0 = 0, span1 = 0;
   int room_a = -1, room_b = -1;
 };
 
-struct DraftRoom {
+struct PlanRoom {
   std::string kind;
   CellRect rect;
 };
 
-struct Draft {
+struct FloorPlan {
   Canvas c;
-  std::vector<DraftRoom> rooms;
-  std::vector<DraftDoor> doors;
+  std::vector<PlanRoom> rooms;
+  std::vector<CellDoor> doors;
   CellIndex start_hint;
   double start_yaw = 0.0;
   int roomAt(int x, int y) const;                           ///< index of the room whose rect holds the cell, else -1
   int addRoom(const std::string& kind, const CellRect& r);  ///< carves r and labels it; returns its id
 };
 
-/// A draft of a random size, side in [min_m, max_m] metres, all occupied.
-Draft newDraft(Rng& rng, int min_w_m, int max_w_m, int min_h_m, int max_h_m);
-/// The free interior of a draft: inside the border.
-CellRect interior(const Draft& d);
+/// A floor plan of a random size, side in [min_m, max_m] metres, all occupied.
+FloorPlan newPlan(Rng& rng, int min_w_m, int max_w_m, int min_h_m, int max_h_m);
+/// The free interior of a floor plan: inside the border.
+CellRect interior(const FloorPlan& d);
 
 /// Carves a door `width` cells wide through the wall [across0, across0 + thick) between the two
 /// free sides, somewhere in [span_lo, span_hi), where both sides are free over the door and two
 /// cells beyond it; labels it with the rooms found on both sides. False when no place fits.
-bool carveDoor(Draft& d, Rng& rng, bool vertical, int across0, int thick, int span_lo, int span_hi, int width);
+bool carveDoor(FloorPlan& d, Rng& rng, bool vertical, int across0, int thick, int span_lo, int span_hi, int width);
 
 /// Boxes and round pillars of side [min_side, max_side] cells at random in `area`, each keeping
 /// `keep` cells from every occupied cell, so they narrow passages but never below `keep`.
@@ -137,24 +137,24 @@ void fillUnreachable(Canvas& c, CellIndex start, int max_blob);
 OccupancyGrid toGrid(const Canvas& c);
 Canvas fromGrid(const OccupancyGrid& g);
 
-/// The family builders (each fills a Draft of its own size).
-Draft buildOffice(Rng& rng);
-Draft buildApartment(Rng& rng);
-Draft buildHall(Rng& rng, bool dense);
-Draft buildWarehouse(Rng& rng);
-Draft buildMaze(Rng& rng);
-Draft buildCave(Rng& rng);
-Draft buildPartitioned(Rng& rng);
-Draft buildMixed(Rng& rng);
+/// The family builders (each fills a FloorPlan of its own size).
+FloorPlan buildOffice(Rng& rng);
+FloorPlan buildApartment(Rng& rng);
+FloorPlan buildHall(Rng& rng, bool dense);
+FloorPlan buildWarehouse(Rng& rng);
+FloorPlan buildMaze(Rng& rng);
+FloorPlan buildCave(Rng& rng);
+FloorPlan buildPartitioned(Rng& rng);
+FloorPlan buildMixed(Rng& rng);
 
 /// Region builders the families share: each works inside `area` of an all-occupied canvas.
 /// Offices: rows of rooms off horizontal corridors joined by vertical ones; returns the corridors.
-std::vector<CellRect> officeWing(Draft& d, Rng& rng, const CellRect& area);
-void mazeBlock(Draft& d, Rng& rng, const CellRect& area, int pitch);
-void hallBlock(Draft& d, Rng& rng, const CellRect& area, int attempts, int keep);
+std::vector<CellRect> officeWing(FloorPlan& d, Rng& rng, const CellRect& area);
+void mazeBlock(FloorPlan& d, Rng& rng, const CellRect& area, int pitch);
+void hallBlock(FloorPlan& d, Rng& rng, const CellRect& area, int attempts, int keep);
 
-/// Turns a finished draft into a map: repairs, start, labels. Throws Error when a check fails.
-GeneratedMap finishDraft(Draft d, const std::string& family, const std::string& name);
+/// Turns a finished floor plan into a map: repairs, start, labels. Throws Error when a check fails.
+GeneratedMap finishPlan(FloorPlan d, const std::string& family, const std::string& name);
 
 /// Recomputes the labels' areas, centres and samples and drops rooms left without free cells.
 void relabel(GeneratedMap& m);
@@ -169,7 +169,7 @@ struct DoorCells {
 };
 DoorCells doorCells(const OccupancyGrid& g, const Door& d);
 
-/// Converts draft doors to labelled doors.
-Door toDoor(const DraftDoor& d);
+/// Converts floor plan doors to labelled doors.
+Door toDoor(const CellDoor& d);
 
 }  // namespace gvdtg::experiments::detail

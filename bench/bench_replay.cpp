@@ -20,6 +20,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,8 @@ class Recorder final : public ExplorationPlanner {
     pending_.push_back(goal);
     inner_.reportFailure(goal);
   }
+  // A recording has no place for a reset; an episode never asks for one.
+  void reset() override { throw std::logic_error("bench_replay: the recorded episode reset its planner"); }
   std::vector<Cycle>& cycles() { return cycles_; }
   double overheadMs() const { return overhead_ms_; }
   double plannerMs() const { return planner_ms_; }

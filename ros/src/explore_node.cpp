@@ -139,14 +139,16 @@ void ExploreNode::publishStatus(const std::string& text) {
 }
 
 void ExploreNode::installMap(OccupancyGrid map) {
-  if (needsReanchor(map_, map)) {
-    ROS_INFO(
-        "gvdtg_explore: map geometry changed (%dx%d @ %.3f m, origin %.2f,%.2f -> %dx%d @ %.3f m, "
-        "origin %.2f,%.2f); re-anchoring the planner",
-        map_.width(), map_.height(), map_.resolution(), map_.origin().x, map_.origin().y, map.width(), map.height(),
-        map.resolution(), map.origin().x, map.origin().y);
-    planner_.reset();  // re-created on the next tick, anchored to the new geometry
-    last_goal_.reset();
+  if (needsReanchor(map_, map) && planner_) {
+    // SLAM maps grow and shift: the planner is told, never re-created, so that what it learned
+    // (blacklist, current target) survives a whole-cell change.
+    const ReanchorResult r = planner_->reanchor(MapFrame::of(map_), MapFrame::of(map));
+    if (r.kept) {
+      ROS_INFO("gvdtg_explore: map frame changed; planner re-anchored, %s", r.reason.c_str());
+    } else {
+      ROS_WARN("gvdtg_explore: map frame changed; planner %s", r.reason.c_str());
+      last_goal_.reset();
+    }
   }
   map_ = std::move(map);
   have_map_ = true;

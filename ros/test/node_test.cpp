@@ -393,27 +393,23 @@ TEST(ExploreNode, PublishesAFrontierGoalMarkersAndDoneOnS1) {
   EXPECT_TRUE(node.process().running());
 }
 
-TEST(ExploreNode, ReanchorsWhenTheMapOriginAndSizeChange) {
+TEST(ExploreNode, ReanchorsTheSamePlannerWhenTheMapOriginAndSizeChange) {
   NodeUnderTest node("/grow");
   node.publishMap(toMsg(maps().partial));
   ASSERT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << node.process().log();
   const gvdtg::OccupancyGrid bigger = padded(maps().partial, 20);  // SLAM grew the map left and down
-  std::size_t before = 0;
-  {
-    std::lock_guard lock(node.mutex_);
-    before = node.goals_.size();
-  }
   node.publishMap(toMsg(bigger));
-  ASSERT_TRUE(node.waitFor(15.0, [&] { return node.goals_.size() > before; }))
-      << "no goal after the map grew; statuses " << node.statusList() << "\n"
-      << node.process().log();
+  ASSERT_TRUE(node.waitFor(15.0, [&] {
+    return node.process().log().find("planner re-anchored, kept") != std::string::npos;
+  })) << node.process().log();
+  // The goal in force (re-sent only when the target changes) is a frontier of the grown map.
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
   {
     std::lock_guard lock(node.mutex_);
     const auto& g = node.goals_.back();
     EXPECT_TRUE(goalAtFrontier(bigger, g.pose.position.x, g.pose.position.y, kFrontierTolM));
   }
   EXPECT_TRUE(node.process().running());
-  EXPECT_NE(node.process().log().find("re-anchoring"), std::string::npos) << node.process().log();
 }
 
 TEST(ExploreNode, RejectsAMapWithInconsistentDataSizeAndKeepsRunning) {

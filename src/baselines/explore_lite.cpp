@@ -96,6 +96,10 @@ ExploreLite::ExploreLite(const ExploreLiteParams& params) : params_(params) {
   params_.validate();
 }
 
+void ExploreLite::reset() {
+  *this = ExploreLite(params_);
+}
+
 void ExploreLite::reportFailure(Point2 goal) {
   blacklist_.push_back(goal);
   // The goal is where the robot stands; explore_lite blacklists the frontier's centroid.

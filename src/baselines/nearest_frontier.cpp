@@ -45,6 +45,10 @@ void NearestFrontier::reportFailure(Point2 goal) {
   search_->reportFailure(goal);
 }
 
+void NearestFrontier::reset() {
+  *this = NearestFrontier(params_);
+}
+
 const std::vector<Point2>& NearestFrontier::blacklist() const {
   return search_->blacklist();
 }

@@ -77,6 +77,39 @@ void GvdtgPlanner::reportFailure(Point2 goal) {
   core_->fallback.reportFailure(goal);
 }
 
+void GvdtgPlanner::reset() {
+  core_ = std::make_unique<internal::PlannerCore>(core_->params);
+}
+
+namespace {
+// `map` in the frame `to`, whose cell (x, y) is `map`'s (x + shift.x, y + shift.y); Unknown outside it.
+OccupancyGrid reframed(const OccupancyGrid& map, const MapFrame& to, CellIndex shift) {
+  OccupancyGrid out(to.width, to.height, to.resolution, to.origin);
+  for (int y = 0; y < to.height; ++y) {
+    for (int x = 0; x < to.width; ++x) out(x, y) = map.get(x + shift.x, y + shift.y);
+  }
+  return out;
+}
+}  // namespace
+
+ReanchorResult GvdtgPlanner::reanchor(const MapFrame& from, const MapFrame& to) {
+  const std::optional<CellIndex> shift = wholeCellShift(from, to);
+  if (!shift) {
+    reset();
+    return {false, "reset: the map frame changed by more than whole cells (" + describeFrameChange(from, to) + ")"};
+  }
+  auto next = std::make_unique<internal::PlannerCore>(core_->params);
+  next->selector = std::move(core_->selector);
+  next->fallback = std::move(core_->fallback);
+  next->visited = std::move(core_->visited);
+  next->last_path = std::move(core_->last_path);
+  next->cycle = core_->cycle;
+  if (!core_->maps.raw().empty()) next->carried_map = reframed(core_->maps.raw(), to, *shift);
+  core_ = std::move(next);
+  return {true, "kept: blacklist, visited frontiers and current target; graph rebuilt from the next map (" +
+                    describeFrameChange(from, to) + ")"};
+}
+
 const CycleTimings& GvdtgPlanner::lastTimings() const {
   return core_->timings;
 }

@@ -120,7 +120,12 @@ void PlannerCore::updateFrontiers(const OccupancyGrid& map, const CycleDelta& d,
                     frontier_delta);
   }
   if (params.explorer.uncovered_frontiers) grid_frontiers.update(frontier_map, on_raw ? d.raw : d.work);
-  selector.onMapChange(map, d.raw);
+  if (carried_map) {
+    selector.onMapChange(map, diff(*carried_map, map));
+    carried_map.reset();
+  } else {
+    selector.onMapChange(map, d.raw);
+  }
   rays.onMapChange(d.raw, d.work);
 }
 

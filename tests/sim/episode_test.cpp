@@ -24,6 +24,7 @@ class TestFrontierPlanner : public ExplorationPlanner {
   explicit TestFrontierPlanner(double clearance_m) : clearance_m_(clearance_m) {}
   std::string_view name() const override { return "test-frontier"; }
   void reportFailure(Point2 goal) override { blacklist_.push_back(goal); }
+  void reset() override { blacklist_.clear(); }
 
   Plan plan(const PlanRequest& req) override {
     const OccupancyGrid& m = req.map;
@@ -104,6 +105,7 @@ class ScriptedPlanner : public ExplorationPlanner {
     return plan_;
   }
   void reportFailure(Point2 goal) override { failures.push_back(goal); }
+  void reset() override { failures.clear(); }
   int calls = 0;
   bool stuck_after_failure = false;
   std::vector<Point2> failures;

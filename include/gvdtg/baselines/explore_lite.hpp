@@ -60,6 +60,7 @@ class ExploreLite final : public ExplorationPlanner {
   /// Blacklists `goal`, and the centroid of its frontier when `goal` is the last plan's goal
   /// (explore_lite blacklists the centroid when move_base aborts).
   void reportFailure(Point2 goal) override;
+  void reset() override;
 
   const ExploreLiteParams& params() const { return params_; }
   const std::vector<Point2>& blacklist() const { return blacklist_; }

@@ -131,6 +131,30 @@ struct Plan {
   DebugLayers debug;
 };
 
+/// Where a map lies in the world: what changes when a SLAM map grows or shifts.
+struct MapFrame {
+  Point2 origin{};  ///< world position of cell (0, 0)'s lower-left corner [m]
+  double resolution = 0.0;
+  int width = 0;
+  int height = 0;
+  static MapFrame of(const OccupancyGrid& map) { return {map.origin(), map.resolution(), map.width(), map.height()}; }
+  friend bool operator==(const MapFrame&, const MapFrame&) = default;
+};
+
+/// The offset of `to`'s cell grid in `from`'s [cells] (cell (x, y) of `to` is cell (x + dx, y + dy)
+/// of `from`), when both have the same resolution and their origins differ by whole cells (to
+/// 1e-3 cell); nullopt otherwise. Sizes may differ.
+std::optional<CellIndex> wholeCellShift(const MapFrame& from, const MapFrame& to);
+
+/// "WxH @ res m, origin (x, y) -> WxH @ res m, origin (x, y)", for logs.
+std::string describeFrameChange(const MapFrame& from, const MapFrame& to);
+
+/// What ExplorationPlanner::reanchor() did.
+struct ReanchorResult {
+  bool kept = false;   ///< false: the planner reset itself (see reason)
+  std::string reason;  ///< one line for the driver's log
+};
+
 class ExplorationPlanner {
  public:
   virtual ~ExplorationPlanner() = default;
@@ -139,6 +163,16 @@ class ExplorationPlanner {
   virtual std::string_view name() const = 0;
   /// Told by the driver that the current goal could not be reached (path blocked, no progress).
   virtual void reportFailure(Point2 /*goal*/) {}
+  /// Forgets everything learned since construction (blacklist, current target, graph): the next
+  /// plan() behaves as a newly made planner's with the same params and seed.
+  virtual void reset() = 0;
+  /// Told by the driver that the next map's frame differs from the previous one's (a SLAM map
+  /// grew, or its origin moved). When the new frame is the old one shifted by whole cells
+  /// (wholeCellShift()), what the planner learned in world coordinates is kept (blacklist,
+  /// failures, current target); otherwise (another resolution, a shift by part of a cell) it
+  /// resets. This default suits planners whose whole state is in world coordinates; a planner
+  /// that keeps cell-indexed state overrides it. Use it instead of re-creating the planner.
+  virtual ReanchorResult reanchor(const MapFrame& from, const MapFrame& to);
 };
 
 }  // namespace gvdtg

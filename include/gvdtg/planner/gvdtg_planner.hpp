@@ -85,6 +85,12 @@ class GvdtgPlanner : public ExplorationPlanner {
   Plan plan(const PlanRequest& request) override;
   std::string_view name() const override { return name_; }
   void reportFailure(Point2 goal) override;
+  void reset() override;
+  /// A whole-cell shift or growth keeps what was learned by driving (blacklist, failures, visited
+  /// frontiers, the current target and last path, the cycle count); the GVD, graph and caches,
+  /// indexed by the old frame's cells, are rebuilt from the next map in one full cycle. Any other
+  /// change resets.
+  ReanchorResult reanchor(const MapFrame& from, const MapFrame& to) override;
 
   /// Runs the perception stages (denoise → GVD → clustering → graph → frontiers) on `map`
   /// without selecting a target (used by `gvdtg topo` and by plan()). `changed`, when given,

@@ -43,8 +43,8 @@ OccupancyGrid fromMessage(const nav_msgs::OccupancyGrid& msg, const GridConversi
 /// @throw InvalidMapError if the patch's data size is not width*height or it leaves the grid.
 void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params, OccupancyGrid& grid);
 
-/// True when a planner built on `before` must be re-created (re-anchored) for `after`: size,
-/// resolution or origin differ. An empty `before` never needs it.
+/// True when a planner that planned on `before` must be told (ExplorationPlanner::reanchor()) before
+/// it plans on `after`: size, resolution or origin differ. An empty `before` never needs it.
 bool needsReanchor(const OccupancyGrid& before, const OccupancyGrid& after);
 
 /// Planar pose of a transform (x, y and the yaw of its rotation about z).

@@ -73,6 +73,9 @@ class PlannerCore {
   UncoveredFrontiers uncovered;
   std::vector<Point2> last_path;  ///< path of the last Goal plan
   std::vector<Point2> visited;    ///< frontiers reached that stayed frontiers: not targets again
+  /// After GvdtgPlanner::reanchor(): the last explored map in the new frame. The blacklist's
+  /// forgiveness diffs the next map against it, not against nothing (which would forgive all).
+  std::optional<OccupancyGrid> carried_map;
   CycleTimings timings;
   int cycle = 0;
   bool started = false;

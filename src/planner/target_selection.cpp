@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <string>
@@ -41,8 +42,22 @@ struct Candidate {
   Point2 where;  // reported when unreachable
   bool pocket;
   std::optional<Scored> scored;
-  bool tried;  // costed, or without a stand point
+  bool tried;     // costed, or without a stand point
+  bool no_stand;  // no passable cell to stand on (never costed)
 };
+
+// The notes of DebugLayers::dropped and runners_up.
+constexpr const char* kNoStand = "no stand point: no cell of the node's disk (to 1.5 m) is passable";
+constexpr const char* kNoRoute = "no route: the stand point is in no graph component the robot reaches";
+constexpr const char* kVisited = "visited: the robot stood here and it stayed a frontier";
+
+DebugCandidate droppedCandidate(Point2 where, int id, const char* why) {
+  DebugCandidate d;
+  d.target = where;
+  d.id = id;
+  d.note = why;
+  return d;
+}
 
 class Selection {
  public:
@@ -60,7 +75,11 @@ class Selection {
       costCandidates(candidates);
     } else if (!frontier_ids_.empty()) {
       for (const int id : frontier_ids_) {
-        if (const GvdNode* n = c_.sampler.node(id)) unreachable_.push_back(n->position);
+        if (const GvdNode* n = c_.sampler.node(id)) {
+          unreachable_.push_back(n->position);
+          dropped_.push_back(
+              droppedCandidate(n->position, id, "no route: the robot has no passable cell to start from"));
+        }
       }
     }
     addTourTerms();
@@ -83,6 +102,7 @@ class Selection {
   void addTourTerms();
   void rankPocketsLast();
   std::string tally() const;
+  std::string runnerUpNote(const Scored& s, double more) const;
   Plan noTargetPlan();
   Plan goalPlan(std::size_t pick, const std::vector<TargetCost>& costs);
 
@@ -100,6 +120,7 @@ class Selection {
   const std::vector<int>& frontier_ids_;
   std::vector<Scored> scored_;
   std::vector<Point2> unreachable_;
+  std::vector<DebugCandidate> dropped_;  // DebugLayers::dropped
   int skipped_visited_ = 0;
   int skipped_pockets_ = 0;
   Point2 src_;  // where the routes start: the robot, or its escape cell
@@ -221,23 +242,25 @@ std::vector<Candidate> Selection::gatherCandidates() {
     if (!n) continue;
     if (visited(n->position)) {
       ++skipped_visited_;
+      dropped_.push_back(droppedCandidate(n->position, id, kVisited));
       continue;
     }
     // A frontier node's centre often lies within the robot's clearance of the unknown it
     // touches; the robot then aims at the nearest cell of the disk it can stand on.
     if (const std::optional<Point2> stand = c_.standPoint(*n, true)) {
-      out.push_back({*stand, id, n->position, c_.isPocket(robot, *stand, n), std::nullopt, false});
+      out.push_back({*stand, id, n->position, c_.isPocket(robot, *stand, n), std::nullopt, false, false});
     } else {
-      out.push_back({n->position, id, n->position, false, std::nullopt, true});  // unreachable
+      out.push_back({n->position, id, n->position, false, std::nullopt, true, true});  // unreachable
     }
   }
   if (c_.params.explorer.uncovered_frontiers) {
     for (const Point2 stand : c_.uncoveredFrontierStands(frontier_ids_, true)) {
       if (visited(stand)) {
         ++skipped_visited_;
+        dropped_.push_back(droppedCandidate(stand, -1, kVisited));
         continue;
       }
-      out.push_back({stand, -1, stand, c_.isPocket(robot, stand, nullptr), std::nullopt, false});
+      out.push_back({stand, -1, stand, c_.isPocket(robot, stand, nullptr), std::nullopt, false, false});
     }
   }
   return out;
@@ -285,6 +308,7 @@ void Selection::costCandidates(std::vector<Candidate>& candidates) {
       scored_.push_back(std::move(*c.scored));
     } else {
       unreachable_.push_back(c.where);
+      dropped_.push_back(droppedCandidate(c.where, c.node_id, c.no_stand ? kNoStand : kNoRoute));
     }
   }
 }
@@ -324,10 +348,23 @@ std::string Selection::tally() const {
          (skipped_pockets_ > 0 ? ", " + std::to_string(skipped_pockets_) + " deferred pockets not costed]" : "]");
 }
 
+std::string Selection::runnerUpNote(const Scored& s, double more) const {
+  if (c_.selector.isBlacklisted(s.cost.target)) return "blacklisted";
+  if (more < 0.0) return s.pocket ? "pocket: ranked behind the openings" : "cheaper, but the current target is kept";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "cost +%.2f over the chosen", more);
+  return buf;
+}
+
 Plan Selection::noTargetPlan() {
   c_.last_path.clear();
+  for (const Scored& s : scored_) {
+    if (c_.selector.isBlacklisted(s.cost.target))
+      dropped_.push_back(droppedCandidate(s.cost.target, s.cost.node_id, "blacklisted"));
+  }
   if (c_.params.explorer.grid_fallback) {
     Plan fb = c_.fallback.plan(c_.workingMap(), robot_.position());
+    fb.debug.dropped = std::move(dropped_);
     fb.reason = "grid fallback: " + fb.reason + tally();
     if (fb.status == PlanStatus::Stuck) {
       fb.unreachable_frontiers.insert(fb.unreachable_frontiers.end(), unreachable_.begin(), unreachable_.end());
@@ -343,6 +380,7 @@ Plan Selection::noTargetPlan() {
     plan.reason = std::to_string(frontier_ids_.size()) + " frontier(s), none reachable";
     plan.unreachable_frontiers = unreachable_;
   }
+  plan.debug.dropped = std::move(dropped_);
   return plan;
 }
 
@@ -370,9 +408,12 @@ Plan Selection::goalPlan(std::size_t pick, const std::vector<TargetCost>& costs)
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return costs[a].total < costs[b].total; });
   for (const std::size_t i : order) {
-    if (i != pick && plan.debug.runners_up.size() < kRunnersUp)
-      plan.debug.runners_up.push_back(debugCandidate(costs[i]));
+    if (i == pick || plan.debug.runners_up.size() >= kRunnersUp) continue;
+    DebugCandidate d = debugCandidate(costs[i]);
+    d.note = runnerUpNote(scored_[i], costs[i].total - chosen.cost.total);
+    plan.debug.runners_up.push_back(std::move(d));
   }
+  plan.debug.dropped = std::move(dropped_);
   return plan;
 }
 

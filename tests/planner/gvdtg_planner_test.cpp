@@ -75,6 +75,11 @@ TEST(GvdtgPlannerTest, GoalIsKnownFreeAndPathClearInHalfKnownRoom) {
   EXPECT_FALSE(p.debug.frontiers.empty());
   ASSERT_TRUE(p.debug.chosen.has_value());
   EXPECT_GT(p.debug.chosen->total, 0.0);
+  // A first plan keeps no current target, so every runner-up costs more than the choice.
+  for (const DebugCandidate& r : p.debug.runners_up) {
+    EXPECT_GE(r.total, p.debug.chosen->total);
+    EXPECT_TRUE(r.note.starts_with("cost +")) << r.note;
+  }
   for (const auto& n : circles(p, "gvd_nodes"))
     EXPECT_EQ(map.get(map.worldToCell({n.x, n.y}).x, map.worldToCell({n.x, n.y}).y), CellState::Free);
 }
@@ -99,6 +104,12 @@ TEST(GvdtgPlannerTest, StuckWhenTheOnlyFrontierIsBehindASlit) {
   const Plan p = planner.plan({map, Pose2{1.0, 1.5, 0.0}, 0.0});
   EXPECT_EQ(p.status, PlanStatus::Stuck) << p.reason;
   EXPECT_FALSE(p.unreachable_frontiers.empty());
+  // Every frontier beyond the slit is listed as dropped, with why.
+  ASSERT_FALSE(p.debug.dropped.empty());
+  for (const DebugCandidate& d : p.debug.dropped) {
+    EXPECT_GT(d.target.x, 41 * 0.05) << "a frontier on the robot's side was dropped: " << d.note;
+    EXPECT_TRUE(d.note.starts_with("no route") || d.note.starts_with("no stand point")) << d.note;
+  }
 }
 
 TEST(GvdtgPlannerTest, FrontiersOnRawSeeAHoleTheDenoiserFilled) {

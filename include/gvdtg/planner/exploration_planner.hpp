@@ -84,7 +84,10 @@ struct DebugLayers {
   std::vector<Point2> frontiers;
   std::vector<Point2> blacklisted;
   std::optional<DebugCandidate> chosen;
-  std::vector<DebugCandidate> runners_up;  ///< next-best candidates, cheapest first
+  std::vector<DebugCandidate> runners_up;  ///< next-best candidates, cheapest first, each with its note
+  /// Targets the planner dropped before ranking them, each with the reason in its note (e.g. no
+  /// place to stand, no route, already visited); terms and total are empty.
+  std::vector<DebugCandidate> dropped;
   /// Wall-clock time of each stage of this plan() call [ms], in pipeline order (name, ms); empty
   /// for planners that do not time their stages.
   std::vector<std::pair<std::string, double>> stage_ms;

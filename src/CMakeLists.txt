@@ -20,7 +20,7 @@ endfunction()
 gvdtg_module(core
   SOURCES
     common/error.cpp common/motion_model.cpp common/worker_pool.cpp
-    grid/grid_algorithms.cpp grid/map_delta.cpp grid/occupancy_grid.cpp grid/robot_reach.cpp
+    grid/footprint.cpp grid/grid_algorithms.cpp grid/map_delta.cpp grid/occupancy_grid.cpp grid/robot_reach.cpp
     gvd/denoiser.cpp gvd/hierarchical_sampler.cpp gvd/obstacle_index.cpp
     topology/connectivity_oracle.cpp topology/free_space_probe.cpp topology/mean_shift.cpp
     topology/point_index.cpp topology/topo_graph.cpp topology/graph_store.cpp topology/graph_maintainer.cpp

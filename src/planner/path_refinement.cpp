@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gvdtg/grid/footprint.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 
 namespace gvdtg::planner::internal {
@@ -30,29 +31,6 @@ std::vector<Point2> pulled(const std::vector<Point2>& path, topology::Connectivi
 }
 
 }  // namespace
-
-bool diskLegClear(const OccupancyGrid& g, Point2 a, Point2 b, double radius_m) {
-  const double res = g.resolution();
-  const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) / (0.25 * res))));
-  const int reach = static_cast<int>(std::ceil(radius_m / res)) + 1;
-  for (int i = 0; i <= n; ++i) {
-    const double t = static_cast<double>(i) / n;
-    const Point2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-    const CellIndex c = g.worldToCell(p);
-    for (int dy = -reach; dy <= reach; ++dy) {
-      for (int dx = -reach; dx <= reach; ++dx) {
-        const int x = c.x + dx;
-        const int y = c.y + dy;
-        if (g.get(x, y) == CellState::Free) continue;
-        const Point2 lo{g.origin().x + x * res, g.origin().y + y * res};
-        const double ex = std::max({lo.x - p.x, 0.0, p.x - (lo.x + res)});
-        const double ey = std::max({lo.y - p.y, 0.0, p.y - (lo.y + res)});
-        if (ex * ex + ey * ey < radius_m * radius_m) return false;
-      }
-    }
-  }
-  return true;
-}
 
 std::vector<Point2> refinePath(std::vector<Point2> path, const OccupancyGrid& work,
                                topology::ConnectivityOracle& oracle, double robot_radius_m,

@@ -55,38 +55,16 @@ std::optional<CellIndex> EscapeCells::find(const OccupancyGrid& work, const topo
                                            Point2 p) {
   const CellIndex c = work.worldToCell(p);
   if (oracle.passable(p)) return c;
-  if (!work.inBounds(c)) return search(work, oracle, c);
+  if (!work.inBounds(c)) return search_.find(work, oracle.passablePredicate(), c);
   // The answer reads the working map and the mask inside its window only (the search offsets
   // and the lines of sight to them, which stay in the box of their two ends).
   const auto [e, fresh] = cache_.findOrAdd(work.index(c), 0);
   if (fresh) {
-    e->value = search(work, oracle, c);
-    const int r = radius_;
+    e->value = search_.find(work, oracle.passablePredicate(), c);
+    const int r = static_cast<int>(std::ceil(kEscapeRadiusM / work.resolution()));
     e->box = CellRect{c.x - r, c.y - r, c.x + r + 1, c.y + r + 1};
   }
   return e->value;
-}
-
-std::optional<CellIndex> EscapeCells::search(const OccupancyGrid& work, const topology::ConnectivityOracle& oracle,
-                                             CellIndex c) {
-  const int r = static_cast<int>(std::ceil(0.5 / work.resolution()));
-  if (offsets_.empty() || radius_ != r) {
-    radius_ = r;
-    offsets_.clear();
-    for (int dy = -r; dy <= r; ++dy) {
-      for (int dx = -r; dx <= r; ++dx) offsets_.push_back({dx, dy});
-    }
-    // Stable: equal distances keep the raster order.
-    std::stable_sort(offsets_.begin(), offsets_.end(),
-                     [](CellIndex a, CellIndex b) { return a.x * a.x + a.y * a.y < b.x * b.x + b.y * b.y; });
-  }
-  for (const CellIndex& o : offsets_) {
-    const CellIndex n{c.x + o.x, c.y + o.y};
-    if (!work.inBounds(n) || !oracle.passable(n)) continue;  // the cell of its centre is n
-    // Only cells the robot can slide to: free on the raw line.
-    if (lineOfSight(work, c, n)) return n;
-  }
-  return std::nullopt;
 }
 
 void EscapeCells::onMapChange(const MapDelta& work_delta, const MapDelta& mask_delta) {

@@ -25,15 +25,21 @@ ConnectivityOracle::ConnectivityOracle(ConnectivityParams params) : params_(para
 }
 
 double ConnectivityOracle::inflationRadius() const {
+  return inflationFor(grid().resolution());
+}
+
+// The disk swept along a segment between cell centres stays within half a cell diagonal of the
+// segment's cells: the mask is inflated by that much more than the robot.
+double ConnectivityOracle::inflationFor(double resolution) const {
   if (params_.robot_radius_m <= 0.0) return 0.0;
-  return params_.robot_radius_m + grid_.resolution() * std::sqrt(2.0) / 2.0;
+  return params_.robot_radius_m + resolution * std::sqrt(2.0) / 2.0;
 }
 
 void ConnectivityOracle::reset(const OccupancyGrid& grid) {
-  grid_ = grid;
-  blocked_.assign(grid_.size(), 1);
-  buckets_x_ = (grid_.width() + params_.bucket_cells - 1) / params_.bucket_cells;
-  buckets_y_ = (grid_.height() + params_.bucket_cells - 1) / params_.bucket_cells;
+  mask_ = FootprintMask(inflationFor(grid.resolution()));
+  mask_.reset(grid);
+  buckets_x_ = (grid.width() + params_.bucket_cells - 1) / params_.bucket_cells;
+  buckets_y_ = (grid.height() + params_.bucket_cells - 1) / params_.bucket_cells;
   stamps_.assign(static_cast<std::size_t>(buckets_x_) * static_cast<std::size_t>(buckets_y_), 0);
   epoch_ = 0;
   recent_changes_.fill(CellRect{});
@@ -44,65 +50,17 @@ void ConnectivityOracle::reset(const OccupancyGrid& grid) {
   sets_ = std::max<std::size_t>(1, params_.cache_capacity / ways_);
   slots_.assign(sets_ * ways_, Slot{});
   size_ = 0;
-  computeMask(grid_.bounds());
-}
-
-void ConnectivityOracle::computeMask(CellRect region) {
-  region = region.intersected(grid_.bounds());
-  if (region.empty()) return;
-  const double radius = inflationRadius();
-  if (radius <= 0.0) {
-    for (int y = region.y0; y < region.y1; ++y) {
-      for (int x = region.x0; x < region.x1; ++x) {
-        blocked_[grid_.index(x, y)] = grid_(x, y) == CellState::Free ? 0 : 1;
-      }
-    }
-    return;
-  }
-  // Inflate a crop whose border lies farther than the inflation reach from `region`, so the crop's
-  // own edge (treated as a wall by inflate()) cannot influence the cells written back.
-  const int margin = static_cast<int>(std::ceil(radius / grid_.resolution() + 0.5)) + 1;
-  const CellRect crop = region.expanded(margin).intersected(grid_.bounds());
-  OccupancyGrid sub(crop.width(), crop.height(), grid_.resolution(),
-                    grid_.origin() + Point2{crop.x0 * grid_.resolution(), crop.y0 * grid_.resolution()});
-  for (int y = crop.y0; y < crop.y1; ++y) {
-    for (int x = crop.x0; x < crop.x1; ++x) sub(x - crop.x0, y - crop.y0) = grid_(x, y);
-  }
-  const std::vector<std::uint8_t> m = inflate(sub, radius, true);
-  for (int y = region.y0; y < region.y1; ++y) {
-    for (int x = region.x0; x < region.x1; ++x) blocked_[grid_.index(x, y)] = m[sub.index(x - crop.x0, y - crop.y0)];
-  }
 }
 
 MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& delta) {
   MapDelta out;
-  if (grid_.empty() || delta.full_reset || !grid_.sameGeometry(grid)) {
+  if (this->grid().empty() || delta.full_reset || !this->grid().sameGeometry(grid)) {
     reset(grid);
     out.full_reset = true;
-    out.bbox = grid_.bounds();
+    out.bbox = this->grid().bounds();
     return out;
   }
-  if (delta.changed.empty()) return out;
-  for (const std::size_t i : delta.changed) grid_[i] = grid[i];
-  const double radius = inflationRadius();
-  const int reach = radius > 0.0 ? static_cast<int>(std::ceil(radius / grid_.resolution() + 0.5)) + 1 : 0;
-  const CellRect region = delta.bbox.expanded(reach).intersected(grid_.bounds());
-  std::vector<std::uint8_t> before;
-  before.reserve(static_cast<std::size_t>(region.width()) * static_cast<std::size_t>(region.height()));
-  for (int y = region.y0; y < region.y1; ++y) {
-    for (int x = region.x0; x < region.x1; ++x) before.push_back(blocked_[grid_.index(x, y)]);
-  }
-  computeMask(region);
-  std::size_t k = 0;
-  for (int y = region.y0; y < region.y1; ++y) {
-    for (int x = region.x0; x < region.x1; ++x, ++k) {
-      const std::size_t i = grid_.index(x, y);
-      if (before[k] != blocked_[i]) {
-        out.changed.push_back(i);
-        out.bbox = out.bbox.united(CellRect{x, y, x + 1, y + 1});
-      }
-    }
-  }
+  out = mask_.update(grid, delta);
   if (out.changed.empty()) return out;
   // Stamp the buckets holding a changed cell: entries computed before this epoch whose segment
   // touches one of them are stale (checked lazily, at lookup).
@@ -111,7 +69,7 @@ MapDelta ConnectivityOracle::update(const OccupancyGrid& grid, const MapDelta& d
   std::vector<std::uint32_t>& listed = recent_buckets_[epoch_ % kRecentEpochs];
   listed.clear();
   for (const std::size_t i : out.changed) {
-    const CellIndex c = grid_.cellOf(i);
+    const CellIndex c = this->grid().cellOf(i);
     const std::size_t bi =
         static_cast<std::size_t>(c.y / params_.bucket_cells) * buckets_x_ + c.x / params_.bucket_cells;
     if (stamps_[bi] != epoch_) {  // the first changed cell of this bucket in this epoch
@@ -142,8 +100,8 @@ ConnectivityOracle::Slot* ConnectivityOracle::find(std::uint32_t lo, std::uint32
 }
 
 void ConnectivityOracle::prefetch(CellIndex a, CellIndex b) const {
-  if (slots_.empty() || !grid_.inBounds(a) || !grid_.inBounds(b)) return;
-  std::uint32_t lo = static_cast<std::uint32_t>(grid_.index(a)), hi = static_cast<std::uint32_t>(grid_.index(b));
+  if (slots_.empty() || !grid().inBounds(a) || !grid().inBounds(b)) return;
+  std::uint32_t lo = static_cast<std::uint32_t>(grid().index(a)), hi = static_cast<std::uint32_t>(grid().index(b));
   if (lo > hi) std::swap(lo, hi);
   const char* set = reinterpret_cast<const char*>(&slots_[setOf(lo, hi) * ways_]);
   __builtin_prefetch(set);
@@ -200,11 +158,11 @@ bool ConnectivityOracle::segmentTouchesBucket(CellIndex a, CellIndex b, int bx, 
 }
 
 bool ConnectivityOracle::clearSupercover(CellIndex a, CellIndex b) const {
-  // walkSupercover()'s steps (same cells, same order) on a pointer into blocked_: a step in x
+  // walkSupercover()'s steps (same cells, same order) on a pointer into the mask: a step in x
   // moves it by sx, a step in y by sy rows, instead of computing y * width + x for every cell.
   // a and b are in bounds, so every cell of the supercover (inside their box) is.
-  const std::ptrdiff_t w = grid_.width();
-  const std::uint8_t* p = blocked_.data() + grid_.index(a);
+  const std::ptrdiff_t w = grid().width();
+  const std::uint8_t* p = mask_.blocked().data() + grid().index(a);
   const int dx = b.x > a.x ? b.x - a.x : a.x - b.x;
   const int dy = b.y > a.y ? b.y - a.y : a.y - b.y;
   const std::ptrdiff_t sx = b.x > a.x ? 1 : -1;
@@ -235,14 +193,15 @@ bool ConnectivityOracle::clearSupercover(CellIndex a, CellIndex b) const {
 }
 
 bool ConnectivityOracle::connectedUncached(CellIndex a, CellIndex b) const {
-  if (!grid_.inBounds(a) || !grid_.inBounds(b)) return false;
-  if (grid_.index(a) > grid_.index(b)) std::swap(a, b);
-  return walkSupercover(a, b, [&](int x, int y) { return grid_.inBounds(x, y) && blocked_[grid_.index(x, y)] == 0; });
+  if (!grid().inBounds(a) || !grid().inBounds(b)) return false;
+  if (grid().index(a) > grid().index(b)) std::swap(a, b);
+  return walkSupercover(a, b,
+                        [&](int x, int y) { return grid().inBounds(x, y) && mask_.blocked()[grid().index(x, y)] == 0; });
 }
 
 bool ConnectivityOracle::isCached(CellIndex a, CellIndex b) const {
-  if (!grid_.inBounds(a) || !grid_.inBounds(b) || slots_.empty()) return false;
-  std::uint32_t lo = static_cast<std::uint32_t>(grid_.index(a)), hi = static_cast<std::uint32_t>(grid_.index(b));
+  if (!grid().inBounds(a) || !grid().inBounds(b) || slots_.empty()) return false;
+  std::uint32_t lo = static_cast<std::uint32_t>(grid().index(a)), hi = static_cast<std::uint32_t>(grid().index(b));
   if (lo == hi) return false;
   if (lo > hi) std::swap(lo, hi);
   const Slot* s = find(lo, hi);
@@ -250,9 +209,9 @@ bool ConnectivityOracle::isCached(CellIndex a, CellIndex b) const {
 }
 
 bool ConnectivityOracle::connected(CellIndex a, CellIndex b) {
-  if (!grid_.inBounds(a) || !grid_.inBounds(b)) return false;
-  std::uint32_t lo = static_cast<std::uint32_t>(grid_.index(a)), hi = static_cast<std::uint32_t>(grid_.index(b));
-  if (lo == hi) return blocked_[lo] == 0;
+  if (!grid().inBounds(a) || !grid().inBounds(b)) return false;
+  std::uint32_t lo = static_cast<std::uint32_t>(grid().index(a)), hi = static_cast<std::uint32_t>(grid().index(b));
+  if (lo == hi) return mask_.blocked()[lo] == 0;
   if (lo > hi) {
     std::swap(lo, hi);
     std::swap(a, b);
@@ -265,13 +224,13 @@ void ConnectivityOracle::connectedMany(CellIndex a, const CellIndex* bs, std::si
   // its own cell) and hashes the others; pass 2 looks those up in order, loading each set kAhead
   // pairs ahead. Only the lookups touch the cache and its counters, as in connected().
   constexpr std::size_t kAhead = 8;
-  if (!grid_.inBounds(a)) {
+  if (!grid().inBounds(a)) {
     std::fill(out, out + n, std::uint8_t{0});
     return;
   }
   many_.resize(n);
-  const auto w = static_cast<unsigned>(grid_.width()), h = static_cast<unsigned>(grid_.height());
-  const std::uint32_t ia = static_cast<std::uint32_t>(grid_.index(a));
+  const auto w = static_cast<unsigned>(grid().width()), h = static_cast<unsigned>(grid().height());
+  const std::uint32_t ia = static_cast<std::uint32_t>(grid().index(a));
   for (std::size_t k = 0; k < n; ++k) {
     const CellIndex b = bs[k];
     Pending& q = many_[k];
@@ -282,7 +241,7 @@ void ConnectivityOracle::connectedMany(CellIndex a, const CellIndex* bs, std::si
     }
     const std::uint32_t ib = static_cast<std::uint32_t>(b.y) * w + static_cast<std::uint32_t>(b.x);
     if (ib == ia) {
-      out[k] = blocked_[ia] == 0 ? 1 : 0;
+      out[k] = mask_.blocked()[ia] == 0 ? 1 : 0;
       continue;
     }
     q.lo = ia < ib ? ia : ib;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gvdtg/grid/footprint.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/grid/map_delta.hpp"
 #include "gvdtg/grid/occupancy_grid.hpp"
@@ -78,15 +79,15 @@ class ConnectivityOracle {
   bool connectedUncached(CellIndex a, CellIndex b) const;
 
   /// In bounds and not blocked.
-  bool passable(CellIndex c) const { return grid_.inBounds(c) && blocked_[grid_.index(c)] == 0; }
+  bool passable(CellIndex c) const { return mask_.passable(c); }
   bool passable(Point2 p) const { return passable(cellOf(p)); }
   /// Predicate for the grid searches (valid while the oracle lives and is not updated).
-  Passable passablePredicate() const { return passableFromMask(grid_, blocked_); }
+  Passable passablePredicate() const { return mask_.predicate(); }
 
-  CellIndex cellOf(Point2 p) const { return grid_.worldToCell(p); }
-  const OccupancyGrid& grid() const { return grid_; }
+  CellIndex cellOf(Point2 p) const { return mask_.grid().worldToCell(p); }
+  const OccupancyGrid& grid() const { return mask_.grid(); }
   /// Row-major, 1 = blocked for the robot (or not Free when robot_radius_m == 0).
-  const std::vector<std::uint8_t>& blockedMask() const { return blocked_; }
+  const std::vector<std::uint8_t>& blockedMask() const { return mask_.blocked(); }
   const ConnectivityParams& params() const { return params_; }
   /// The radius the grid is inflated by [m] (0 when robot_radius_m == 0).
   double inflationRadius() const;
@@ -133,13 +134,12 @@ class ConnectivityOracle {
     std::uint32_t hi = 0;
   };
   std::vector<Pending> many_;  // scratch of connectedMany()
-  void computeMask(CellRect region);
-  /// walkSupercover(a, b) over blocked_ == 0, for in-bounds a and b, stepping a pointer.
+  /// walkSupercover(a, b) over the mask's 0 cells, for in-bounds a and b, stepping a pointer.
   bool clearSupercover(CellIndex a, CellIndex b) const;
 
   ConnectivityParams params_;
-  OccupancyGrid grid_;
-  std::vector<std::uint8_t> blocked_;
+  double inflationFor(double resolution) const;
+  FootprintMask mask_;
   int buckets_x_ = 0;
   int buckets_y_ = 0;
   std::size_t ways_ = kWays;

@@ -12,11 +12,6 @@
 
 namespace gvdtg::planner::internal {
 
-/// True when the bare robot disk, swept along [a, b] (sampled every quarter cell), keeps off every
-/// Occupied or Unknown cell square of `g`: the test of a first leg that starts inside the
-/// oracle's inflation band (where the oracle's conservative mask refuses every line).
-bool diskLegClear(const OccupancyGrid& g, Point2 a, Point2 b, double radius_m);
-
 /// The path the robot follows along `path` (robot first): each kept point jumps to the farthest
 /// later point in straight sight; a leg the oracle does not connect becomes a shortcut grid path
 /// on `work` (the first leg may instead be clear for the bare disk, or start by stepping to the

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "gvdtg/grid/footprint.hpp"
 #include "gvdtg/grid/map_delta.hpp"
 #include "gvdtg/gvd/gvd_node.hpp"
 #include "gvdtg/topology/connectivity_oracle.hpp"
@@ -34,8 +35,8 @@ class StandPoints {
   RegionCache<int, std::optional<Point2>> cache_{200000};
 };
 
-/// The nearest passable cell of a point inside the inflation band next to a wall (Euclidean
-/// order within a 0.5 m window, ties in raster order), reached by a free line of sight.
+/// The escape cell (gvdtg::EscapeSearch over the oracle's mask) of a point inside the inflation
+/// band, kept by cell until a map or mask change reaches its window.
 class EscapeCells {
  public:
   std::optional<CellIndex> find(const OccupancyGrid& work, const topology::ConnectivityOracle& oracle, Point2 p);
@@ -43,9 +44,7 @@ class EscapeCells {
   void onMapChange(const MapDelta& work_delta, const MapDelta& mask_delta);
 
  private:
-  std::optional<CellIndex> search(const OccupancyGrid& work, const topology::ConnectivityOracle& oracle, CellIndex c);
-  std::vector<CellIndex> offsets_;  // the window, nearest first
-  int radius_ = -1;
+  EscapeSearch search_;
   RegionCache<std::size_t, std::optional<CellIndex>> cache_{200000};  // by cell index
 };
 

@@ -66,6 +66,17 @@ if(TARGET gvdtg_cli)
   set_tests_properties(gvdtg_viewer_e2e PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
 
+# The viewer's replay model (viewer/replay.js) under Node.js, when Node.js is installed (skipped,
+# exit 77, where it is not; the end-to-end test above drives the same model in Chromium).
+find_program(GVDTG_NODE NAMES node nodejs)
+if(GVDTG_NODE)
+  add_test(NAME gvdtg_viewer_model COMMAND ${GVDTG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/replay_model_test.js
+    ${PROJECT_SOURCE_DIR}/viewer)
+else()
+  add_test(NAME gvdtg_viewer_model COMMAND sh -c "echo 'SKIP: Node.js not found, the viewer model test did not run'; exit 77")
+endif()
+set_tests_properties(gvdtg_viewer_model PROPERTIES TIMEOUT 30 SKIP_RETURN_CODE 77)
+
 # The installed package, as a downstream project uses it: install into the build tree, then
 # configure, build and run tests/package (a planner user who links gvdtg::planners only).
 set(_pkg ${PROJECT_BINARY_DIR}/package_test)

@@ -1,11 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The replay model of the gvdtg viewer: parses a replay (docs/replay.md) and rebuilds the map and
-// the graph layers at any cycle by applying deltas from the nearest in-memory snapshot.
+// the planner's named layers at any cycle by applying deltas from the nearest in-memory snapshot.
 // No DOM here: the page (viewer.js) draws what this model holds.
 "use strict";
 
 // Cell states as in the file ("cell_states").
 const CELL_UNKNOWN = 0, CELL_FREE = 1, CELL_OCCUPIED = 2;
+const REPLAY_VERSION = 3, REPLAY_VERSION_COMPAT = 2;
+const NO_LAYER = new Map();  // what a layer lookup of an absent name returns (never written)
+
+// A version 2 cycle held three fixed layers; they are the gvdtg planner's layers of those names,
+// so the rest of the viewer sees only named layers.
+function fromVersion2(c) {
+  const out = Object.assign({}, c, { circles: {}, polylines: {} });
+  delete out.gvd;
+  delete out.topo;
+  delete out.edges;
+  if (c.gvd) out.circles.gvd_nodes = c.gvd;
+  if (c.topo) out.circles.topo_nodes = { add: c.topo.add.map((e) => [e[0], e[1], e[2], 0]), del: c.topo.del };
+  if (c.edges) out.polylines.edges = c.edges;
+  return out;
+}
 
 function parseReplay(text) {
   const lines = text.split("\n");
@@ -22,10 +37,11 @@ function parseReplay(text) {
     }
     if (!header) {
       if (j.type !== "header" || j.format !== "gvdtg-replay") throw new Error("line 1 is not a gvdtg-replay header");
-      if (j.version !== 2) throw new Error(`replay version ${j.version} is not supported (this viewer reads 2)`);
+      if (j.version !== REPLAY_VERSION && j.version !== REPLAY_VERSION_COMPAT)
+        throw new Error(`replay version ${j.version} is not supported (this viewer reads ${REPLAY_VERSION_COMPAT} and ${REPLAY_VERSION})`);
       header = j;
     } else if (j.type === "cycle") {
-      cycles.push(j);
+      cycles.push(header.version === REPLAY_VERSION_COMPAT ? fromVersion2(j) : j);
     } else if (j.type === "end") {
       end = j;
     } else {
@@ -52,16 +68,20 @@ class ReplayModel {
     const maxSnapshots = Math.max(2, Math.floor(256e6 / cells));
     this.snapshotEvery = Math.max(8, Math.ceil(cycles.length / maxSnapshots));
     this.map = new Uint8Array(cells);
-    this.gvd = new Map();    // id -> [id, x, y, r]
-    this.topo = new Map();   // id -> [id, x, y]
-    this.edges = new Map();  // id -> flat [x0, y0, x1, y1, ...]
+    this.circles = new Map();    // layer name -> Map(id -> [id, x, y, r])
+    this.polylines = new Map();  // layer name -> Map(id -> flat [x0, y0, x1, y1, ...])
+    // Every layer name of the file, in the order it first appears (for toggles and the panel).
+    this.circleNames = [];
+    this.polylineNames = [];
     this.cur = -1;           // cycle the state holds (-1: before the first)
-    this.snapshots = [];     // {cycle, map, gvd, topo, edges}
+    this.snapshots = [];     // {cycle, map, circles, polylines}
     // Trajectory (flat [t, x, y, yaw, ...]) and the cycles' times, for time lookups.
     this.traj = end.trajectory || [];
     this.times = cycles.map((c) => c.t);
     // Build the snapshots in one pass (also validates the runs).
     for (let k = 0; k < cycles.length; ++k) {
+      for (const name of Object.keys(cycles[k].circles || {})) if (!this.circleNames.includes(name)) this.circleNames.push(name);
+      for (const name of Object.keys(cycles[k].polylines || {})) if (!this.polylineNames.includes(name)) this.polylineNames.push(name);
       this.applyCycle(cycles[k], null);
       this.cur = k;
       if (k % this.snapshotEvery === 0) this.snapshots.push(this.snapshot());
@@ -70,8 +90,13 @@ class ReplayModel {
   }
 
   snapshot() {
-    return { cycle: this.cur, map: this.map.slice(), gvd: new Map(this.gvd), topo: new Map(this.topo), edges: new Map(this.edges) };
+    return { cycle: this.cur, map: this.map.slice(), circles: copyLayers(this.circles), polylines: copyLayers(this.polylines) };
   }
+
+  // The circle layer `name` (id -> [id, x, y, r]), empty when the state has none of that name.
+  circleLayer(name) { return this.circles.get(name) || NO_LAYER; }
+  // The polyline layer `name` (id -> flat [x0, y0, ...]), empty when there is none.
+  polylineLayer(name) { return this.polylines.get(name) || NO_LAYER; }
 
   // Applies one cycle's deltas. `dirty` (or null) collects the changed cell box {x0, y0, x1, y1}.
   applyCycle(c, dirty) {
@@ -92,17 +117,17 @@ class ReplayModel {
         if (y1 > dirty.y1) dirty.y1 = y1;
       }
     }
-    const layer = (delta, target) => {
-      if (!delta) return;
-      for (const id of delta.del) target.delete(id);
-      for (const e of delta.add) target.set(e[0], e);
+    // {name: {add, del}}: ids deleted first, then entries added (a moved one is both).
+    const apply = (deltas, layers, value) => {
+      for (const [name, d] of Object.entries(deltas || {})) {
+        let layer = layers.get(name);
+        if (!layer) layers.set(name, (layer = new Map()));
+        for (const id of d.del) layer.delete(id);
+        for (const e of d.add) layer.set(e[0], value(e));
+      }
     };
-    layer(c.gvd, this.gvd);
-    layer(c.topo, this.topo);
-    if (c.edges) {
-      for (const id of c.edges.del) this.edges.delete(id);
-      for (const e of c.edges.add) this.edges.set(e[0], e.slice(1));
-    }
+    apply(c.circles, this.circles, (e) => e);
+    apply(c.polylines, this.polylines, (e) => e.slice(1));
   }
 
   // Moves the state to cycle k. Returns {full: true} when the whole map must be redrawn, else
@@ -119,9 +144,8 @@ class ReplayModel {
     let s = this.snapshots[0];
     for (const snap of this.snapshots) if (snap.cycle <= k) s = snap;
     this.map.set(s.map);
-    this.gvd = new Map(s.gvd);
-    this.topo = new Map(s.topo);
-    this.edges = new Map(s.edges);
+    this.circles = copyLayers(s.circles);
+    this.polylines = copyLayers(s.polylines);
     for (let i = s.cycle + 1; i <= k; ++i) this.applyCycle(this.cycles[i], null);
     this.cur = k;
     return { full: true, box: null };
@@ -164,6 +188,11 @@ class ReplayModel {
     }
     return best;
   }
+}
+
+// A copy of layers (name -> Map(id -> entry)) whose Maps can change without touching the original.
+function copyLayers(layers) {
+  return new Map([...layers].map(([name, items]) => [name, new Map(items)]));
 }
 
 if (typeof module !== "undefined") module.exports = { parseReplay, ReplayModel, CELL_UNKNOWN, CELL_FREE, CELL_OCCUPIED };

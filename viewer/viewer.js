@@ -11,6 +11,26 @@
   const tooltip = $("tooltip"), message = $("message");
   const layerIds = ["gvd", "topo", "frontiers", "target", "trajectory"];
 
+  // How a named layer of the replay is drawn. A name not listed here gets the default of its
+  // kind and a checkbox of its own. `toggle`: the checkbox that shows it; `order`: layers with a
+  // lower order are drawn first (under the others); circles with `disk` are drawn with their
+  // radius, those with `dot` as a dot of that many px (with both: a dot when the radius is 0).
+  const LAYER_STYLES = {
+    circles: {
+      gvd_nodes: { toggle: "gvd", order: 0, disk: true, fill: "rgba(90, 170, 255, 0.10)", stroke: "rgba(90, 170, 255, 0.55)", lineWidth: 1, text: (n, c) => nodeText(n, c) },
+      topo_nodes: { toggle: "topo", order: 2, dot: 3.5, dotFill: "#21c46b", label: "topological node" },
+    },
+    polylines: {
+      edges: { toggle: "topo", order: 1, stroke: "rgba(60, 200, 120, 0.9)", lineWidth: 1.5 },
+    },
+  };
+  const DEFAULT_STYLES = {
+    circles: { order: 3, disk: true, dot: 3, fill: "rgba(255, 170, 60, 0.12)", stroke: "rgba(255, 170, 60, 0.8)", lineWidth: 1, dotFill: "#ffaa3c" },
+    polylines: { order: 3, stroke: "rgba(205, 150, 255, 0.85)", lineWidth: 1.5 },
+  };
+  let layerList = [];  // the file's layers in the order they first appear: {kind, name, style, toggle}
+  let drawList = [];   // the same in drawing order
+
   const BACKGROUND = "#1e2127";
   // RGBA as little-endian uint32 (ABGR in memory) per cell state: unknown, free, occupied.
   const CELL_COLOURS = [rgba(112, 117, 128), rgba(238, 238, 232), rgba(24, 24, 28)];
@@ -52,6 +72,7 @@
     imageData = imageCtx.createImageData(w, h);
     pixels = new Uint32Array(imageData.data.buffer);
     baseValid = false;
+    setUpLayers();
     model.seek(0);
     paintCells(0, 0, w - 1, h - 1);
     slider.max = String(model.cycles.length - 1);
@@ -88,6 +109,42 @@
       .then((r) => (r.ok ? r.text() : Promise.reject(new Error(`HTTP ${r.status}`))))
       .then((t) => load(t, param), (e) => showError(`${param}: ${e.message}`));
   }
+
+  // The drawing order and the checkboxes of the file's layers: known names join their checkbox,
+  // other names get one each; a known checkbox no layer of the file uses is hidden.
+  function setUpLayers() {
+    for (const el of document.querySelectorAll("#layers .named-layer")) el.remove();
+    layerList = [];
+    const used = new Set();
+    for (const kind of ["circles", "polylines"]) {
+      const names = kind === "circles" ? model.circleNames : model.polylineNames;
+      names.forEach((name, k) => {
+        const style = LAYER_STYLES[kind][name] || DEFAULT_STYLES[kind];
+        const toggle = style.toggle || addToggle(kind, name, k);
+        used.add(toggle);
+        layerList.push({ kind, name, style, toggle, rank: layerList.length });
+      });
+    }
+    drawList = [...layerList].sort((a, b) => a.style.order - b.style.order || a.rank - b.rank);
+    for (const id of ["gvd", "topo"]) $("layer-" + id).parentElement.hidden = !used.has(id);
+  }
+
+  function addToggle(kind, name, k) {
+    const id = `${kind}-${k}`;
+    const label = document.createElement("label"), box = document.createElement("input");
+    label.className = "named-layer";
+    box.type = "checkbox";
+    box.id = "layer-" + id;
+    box.checked = true;
+    box.addEventListener("change", () => { hover = null; tooltip.hidden = true; requestDraw(); });
+    label.append(box, " " + name);
+    label.title = `${kind === "circles" ? "circle" : "polyline"} layer '${name}'`;
+    $("layers").append(label);
+    return id;
+  }
+
+  function layerItems(l) { return l.kind === "circles" ? model.circleLayer(l.name) : model.polylineLayer(l.name); }
+  function drawnAsDisk(style, n) { return style.disk && (!style.dot || n[3] > 0); }
 
   // ---- the map image ----
 
@@ -294,28 +351,7 @@
     const c = current();
     ctx.lineJoin = "round";
 
-    if (shown("gvd")) {
-      ctx.fillStyle = "rgba(90, 170, 255, 0.10)";
-      ctx.strokeStyle = "rgba(90, 170, 255, 0.55)";
-      ctx.lineWidth = 1;
-      for (const n of model.gvd.values()) {
-        ctx.beginPath();
-        ctx.arc(sx(n[1]), sy(n[2]), Math.max(1, metres(n[3])), 0, 2 * Math.PI);
-        ctx.fill();
-        ctx.stroke();
-      }
-    }
-    if (shown("topo")) {
-      ctx.strokeStyle = "rgba(60, 200, 120, 0.9)";
-      ctx.lineWidth = 1.5;
-      for (const e of model.edges.values()) polyline(e);
-      ctx.fillStyle = "#21c46b";
-      for (const n of model.topo.values()) {
-        ctx.beginPath();
-        ctx.arc(sx(n[1]), sy(n[2]), 3.5, 0, 2 * Math.PI);
-        ctx.fill();
-      }
-    }
+    for (const l of drawList) if (shown(l.toggle)) drawLayer(l);
     if (shown("trajectory")) {
       const last = model.trajIndexAt(clock);
       if (last > 0) {
@@ -395,6 +431,31 @@
     hook.drawMs = performance.now() - t0;
   }
 
+  function drawLayer(l) {
+    const st = l.style;
+    if (l.kind === "polylines") {
+      ctx.strokeStyle = st.stroke;
+      ctx.lineWidth = st.lineWidth;
+      for (const e of layerItems(l).values()) polyline(e);
+      return;
+    }
+    for (const n of layerItems(l).values()) {
+      ctx.beginPath();
+      if (drawnAsDisk(st, n)) {
+        ctx.fillStyle = st.fill;
+        ctx.strokeStyle = st.stroke;
+        ctx.lineWidth = st.lineWidth;
+        ctx.arc(sx(n[1]), sy(n[2]), Math.max(1, metres(n[3])), 0, 2 * Math.PI);
+        ctx.fill();
+        ctx.stroke();
+      } else {
+        ctx.fillStyle = st.dotFill;
+        ctx.arc(sx(n[1]), sy(n[2]), st.dot, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    }
+  }
+
   function star(x, y, r, colour) {
     ctx.fillStyle = colour;
     ctx.strokeStyle = "#000";
@@ -429,9 +490,15 @@
     const k = c.runners_up.findIndex((t) => t.id === nodeId);
     return k >= 0 ? { rank: k + 2, t: c.runners_up[k] } : null;
   }
+  // The GVD node at a frontier (gvdtg's frontiers are the centres of its frontier GVD nodes).
   function gvdAt(x, y) {
-    for (const n of model.gvd.values()) if (Math.abs(n[1] - x) < 1e-6 && Math.abs(n[2] - y) < 1e-6) return n;
+    for (const n of model.circleLayer("gvd_nodes").values()) if (Math.abs(n[1] - x) < 1e-6 && Math.abs(n[2] - y) < 1e-6) return n;
     return null;
+  }
+  function circleText(l, n, c) {
+    if (l.style.text) return l.style.text(n, c);
+    const s = `${l.style.label || l.name} ${n[0]}  (${f3(n[1])}, ${f3(n[2])})`;
+    return n[3] > 0 && drawnAsDisk(l.style, n) ? `${s}\nradius ${f3(n[3])} m` : s;
   }
   function nodeText(n, c) {
     let s = `GVD node ${n[0]}  (${f3(n[1])}, ${f3(n[2])})\nradius ${f3(n[3])} m`;
@@ -467,19 +534,25 @@
         found = { x: f[k], y: f[k + 1], text };
       }
     }
-    if (!found && shown("topo")) {
-      for (const n of model.topo.values()) {
-        if (near(n[1], n[2])) { found = { x: n[1], y: n[2], text: `topological node ${n[0]}  (${f3(n[1])}, ${f3(n[2])})` }; break; }
+    // Circles: first a dot near the cursor (the top layer first), then the smallest disk under it.
+    const circles = drawList.filter((l) => l.kind === "circles" && shown(l.toggle)).reverse();
+    for (const l of circles) {
+      if (found) break;
+      for (const n of layerItems(l).values()) {
+        if (!drawnAsDisk(l.style, n) && near(n[1], n[2])) { found = { x: n[1], y: n[2], text: circleText(l, n, c) }; break; }
       }
     }
-    if (!found && shown("gvd")) {
+    if (!found) {
       const w = worldAt(px, py);
-      let best = null;
-      for (const n of model.gvd.values()) {
-        const d = Math.hypot(n[1] - w.x, n[2] - w.y);
-        if (near(n[1], n[2]) || d <= n[3]) if (!best || n[3] < best[3]) best = n;
+      let best = null, bestLayer = null;
+      for (const l of circles) {
+        for (const n of layerItems(l).values()) {
+          if (!drawnAsDisk(l.style, n)) continue;
+          const d = Math.hypot(n[1] - w.x, n[2] - w.y);
+          if (near(n[1], n[2]) || d <= n[3]) if (!best || n[3] < best[3]) { best = n; bestLayer = l; }
+        }
       }
-      if (best) found = { x: best[1], y: best[2], r: best[3], text: nodeText(best, c) };
+      if (best) found = { x: best[1], y: best[2], r: best[3], text: circleText(bestLayer, best, c) };
     }
     if (!found) {
       if (hover) { hover = null; tooltip.hidden = true; requestDraw(); }
@@ -512,7 +585,8 @@
     $("cycle").innerHTML =
       `<table><tr><td>cycle · t</td><td>${c.i} · ${c.t.toFixed(1)} s</td></tr>` +
       `<tr><td>status</td><td>${esc(c.status)}</td></tr>` +
-      `<tr><td>layers</td><td>${model.gvd.size} GVD · ${model.topo.size} topo · ${model.edges.size} edges · ${c.frontiers.length / 2} frontiers</td></tr>` +
+      layerList.map((l) => `<tr class="layer-count"><td>${esc(l.name)}</td><td>${layerItems(l).size}</td></tr>`).join("") +
+      `<tr class="layer-count"><td>frontiers</td><td>${c.frontiers.length / 2}</td></tr>` +
       `</table><div class="dim">${esc(c.reason)}</div>`;
   }
 
@@ -595,4 +669,5 @@
   hook.current = () => (model ? current() : null);
   hook.state = () => model;
   hook.toScreen = (x, y) => [sx(x), sy(y)];  // world [m] -> CSS px in the map canvas
+  hook.load = (text, name) => load(text, name);  // a replay from a string, as the file picker does
 })();

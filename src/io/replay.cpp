@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 
 #include "gvdtg/common/error.hpp"
@@ -55,20 +56,74 @@ DebugCandidate qcandidate(const DebugCandidate& c) {
   return o;
 }
 
-// Layer deltas by id: removed ids (absent now, or moved), then added entries (new or moved).
+// Circle deltas by id: removed ids (absent now, or moved), then added entries (new or moved).
 void circleDelta(std::map<int, DebugCircle>& prev, const std::vector<DebugCircle>& now_list,
-                 std::vector<DebugCircle>& added, std::vector<int>& removed) {
+                 ReplayLayerDelta<DebugCircle>& delta) {
   std::map<int, DebugCircle> now;
   for (const DebugCircle& c : now_list) now[c.id] = qcircle(c);
   for (const auto& [id, c] : prev) {
     const auto it = now.find(id);
-    if (it == now.end() || !(it->second == c)) removed.push_back(id);
+    if (it == now.end() || !(it->second == c)) delta.removed.push_back(id);
   }
   for (const auto& [id, c] : now) {
     const auto it = prev.find(id);
-    if (it == prev.end() || !(it->second == c)) added.push_back(c);
+    if (it == prev.end() || !(it->second == c)) delta.added.push_back(c);
   }
   prev = std::move(now);
+}
+
+// Polylines have no id of their own: each is identified by its rounded points, and keeps its id
+// while those stay the same (a changed polyline is a new one).
+void polylineDelta(std::map<std::vector<std::int64_t>, int>& prev, int& next_id,
+                   const std::vector<std::vector<Point2>>& lines, ReplayLayerDelta<ReplayPolyline>& delta) {
+  std::map<std::vector<std::int64_t>, int> now;
+  for (const auto& line : lines) {
+    std::vector<std::int64_t> key;
+    key.reserve(2 * line.size());
+    for (const Point2& p : line) {
+      key.push_back(qi(p.x, kMetre));
+      key.push_back(qi(p.y, kMetre));
+    }
+    if (now.count(key) != 0) continue;  // a duplicate polyline is one polyline
+    const auto it = prev.find(key);
+    if (it != prev.end()) {
+      now.emplace(key, it->second);
+    } else {
+      const int id = next_id++;
+      now.emplace(key, id);
+      delta.added.push_back({id, qpoints(line)});
+    }
+  }
+  for (const auto& [key, id] : prev) {
+    if (now.count(key) == 0) delta.removed.push_back(id);
+  }
+  prev = std::move(now);
+}
+
+// The deltas of every named layer against `prev` (the previous cycle's layers by name), which
+// becomes this cycle's. A layer the planner no longer has is diffed against no items and dropped.
+template <typename Item, typename State, typename Entry, typename DeltaFn>
+void layerDeltas(const std::vector<NamedLayer<Item>>& layers, std::map<std::string, State, std::less<>>& prev,
+                 std::vector<ReplayLayerDelta<Entry>>& out, DeltaFn delta_of) {
+  std::set<std::string_view> seen;
+  auto diff = [&](State& state, const std::string& name, const std::vector<Item>& items) {
+    ReplayLayerDelta<Entry> d{name, {}, {}};
+    delta_of(state, items, d);
+    if (!d.added.empty() || !d.removed.empty()) out.push_back(std::move(d));
+  };
+  for (const NamedLayer<Item>& l : layers) {
+    if (!seen.insert(l.name).second) continue;  // a repeated name: DebugLayers finds the first
+    diff(prev[l.name], l.name, l.items);
+  }
+  static const std::vector<Item> kNone;
+  for (auto it = prev.begin(); it != prev.end();) {
+    if (seen.count(it->first) != 0) {
+      ++it;
+      continue;
+    }
+    diff(it->second, it->first, kNone);
+    it = prev.erase(it);
+  }
 }
 
 const char* stateName(PlanStatus s) {
@@ -99,14 +154,28 @@ Json candidateJson(const DebugCandidate& c) {
   return j;
 }
 
-Json circlesJson(const std::vector<DebugCircle>& added, const std::vector<int>& removed, bool radius) {
-  Json add = Json::array();
-  for (const DebugCircle& c : added) {
-    Json e = Json::array({c.id, c.x, c.y});
-    if (radius) e.push_back(c.r);
-    add.push_back(std::move(e));
+Json entryJson(const DebugCircle& c) {
+  return Json::array({c.id, c.x, c.y, c.r});
+}
+Json entryJson(const ReplayPolyline& l) {
+  Json a = Json::array({l.id});
+  for (const Point2& p : l.points) {
+    a.push_back(p.x);
+    a.push_back(p.y);
   }
-  return Json{{"add", std::move(add)}, {"del", removed}};
+  return a;
+}
+
+// {name: {"add": [entry, …], "del": [id, …]}, …} in the deltas' order.
+template <typename T>
+Json layersJson(const std::vector<ReplayLayerDelta<T>>& deltas) {
+  Json layers = Json::object();
+  for (const ReplayLayerDelta<T>& d : deltas) {
+    Json add = Json::array();
+    for (const T& e : d.added) add.push_back(entryJson(e));
+    layers[d.name] = Json{{"add", std::move(add)}, {"del", d.removed}};
+  }
+  return layers;
 }
 
 Json headerJson(const ReplayInfo& i) {
@@ -143,20 +212,8 @@ Json cycleJson(const ReplayCycle& c) {
     end = r.index + r.length;
   }
   j["map"] = std::move(runs);
-  if (!c.gvd_added.empty() || !c.gvd_removed.empty()) j["gvd"] = circlesJson(c.gvd_added, c.gvd_removed, true);
-  if (!c.topo_added.empty() || !c.topo_removed.empty()) j["topo"] = circlesJson(c.topo_added, c.topo_removed, false);
-  if (!c.edges_added.empty() || !c.edges_removed.empty()) {
-    Json add = Json::array();
-    for (const ReplayEdge& e : c.edges_added) {
-      Json a = Json::array({e.id});
-      for (const Point2& p : e.polyline) {
-        a.push_back(p.x);
-        a.push_back(p.y);
-      }
-      add.push_back(std::move(a));
-    }
-    j["edges"] = Json{{"add", std::move(add)}, {"del", c.edges_removed}};
-  }
+  if (!c.circles.empty()) j["circles"] = layersJson(c.circles);
+  if (!c.polylines.empty()) j["polylines"] = layersJson(c.polylines);
   j["frontiers"] = flat(c.frontiers);
   j["blacklisted"] = flat(c.blacklisted);
   if (c.status == PlanStatus::Goal) j["goal"] = {c.goal.x, c.goal.y};
@@ -257,23 +314,42 @@ class LineReader {
     if (j.contains("note")) c.note = str(j, "note");
     return c;
   }
-  void circles(const Json& j, const char* key, bool radius, std::vector<DebugCircle>& added,
-               std::vector<int>& removed) const {
+  // A circle entry [id, x, y, r], or [id, x, y] (radius 0) when !radius.
+  DebugCircle circle(const Json& e, const std::string& what, bool radius) const {
+    const std::size_t width = radius ? 4 : 3;
+    if (!e.is_array() || e.size() != width)
+      fail("'" + what + ".add' entries must be [id, x, y" + (radius ? ", r]" : "]"));
+    DebugCircle c;
+    c.id = static_cast<int>(integer(e[0], what.c_str()));
+    c.x = number(e[1], what.c_str());
+    c.y = number(e[2], what.c_str());
+    if (radius) c.r = number(e[3], what.c_str());
+    return c;
+  }
+  ReplayPolyline polyline(const Json& e, const std::string& what) const {
+    if (!e.is_array() || e.size() % 2 != 1) fail("'" + what + ".add' entries must be [id, x0, y0, x1, y1, …]");
+    ReplayPolyline l;
+    l.id = static_cast<int>(integer(e[0], what.c_str()));
+    for (std::size_t k = 1; k < e.size(); k += 2)
+      l.points.push_back({number(e[k], what.c_str()), number(e[k + 1], what.c_str())});
+    return l;
+  }
+  // One layer's {"add": [entry, …], "del": [id, …]}; `what` names it in errors.
+  template <typename T, typename EntryFn>
+  ReplayLayerDelta<T> delta(const Json& v, const std::string& name, const std::string& what, EntryFn entry) const {
+    if (!v.is_object()) fail("'" + what + "' must be an object {\"add\": […], \"del\": […]}");
+    ReplayLayerDelta<T> d{name, {}, {}};
+    for (const Json& e : array(v, "add")) d.added.push_back(entry(e, what));
+    for (const Json& id : array(v, "del")) d.removed.push_back(static_cast<int>(integer(id, what.c_str())));
+    return d;
+  }
+  // The named layers under `key`: {name: delta, …}; absent when none changed.
+  template <typename T, typename EntryFn>
+  void layers(const Json& j, const char* key, std::vector<ReplayLayerDelta<T>>& out, EntryFn entry) const {
     const auto it = j.find(key);
     if (it == j.end()) return;
-    const Json& add = array(*it, "add");
-    const std::size_t width = radius ? 4 : 3;
-    for (const Json& e : add) {
-      if (!e.is_array() || e.size() != width)
-        fail(std::string("'") + key + ".add' entries must be [id, x, y" + (radius ? ", r]" : "]"));
-      DebugCircle c;
-      c.id = static_cast<int>(integer(e[0], key));
-      c.x = number(e[1], key);
-      c.y = number(e[2], key);
-      if (radius) c.r = number(e[3], key);
-      added.push_back(c);
-    }
-    for (const Json& id : array(*it, "del")) removed.push_back(static_cast<int>(integer(id, key)));
+    if (!it->is_object()) fail(std::string("'") + key + "' must be an object {layer name: {\"add\", \"del\"}}");
+    for (const auto& [name, v] : it->items()) out.push_back(delta<T>(v, name, std::string(key) + "." + name, entry));
   }
 
  private:
@@ -288,14 +364,15 @@ PlanStatus parseStatus(const LineReader& r, const std::string& s) {
   r.fail("unknown status '" + s + "'");
 }
 
-ReplayInfo parseHeader(const LineReader& r, const Json& j) {
+ReplayInfo parseHeader(const LineReader& r, const Json& j, int& version_out) {
   if (r.str(j, "type") != "header") r.fail("the first line must be the header ({\"type\": \"header\", …})");
   if (r.str(j, "format") != "gvdtg-replay") r.fail("format is not 'gvdtg-replay'");
   const long long version = r.integer(r.at(j, "version"), "version");
-  if (version != kReplayVersion) {
+  if (version != kReplayVersion && version != kReplayVersionCompat) {
     r.fail("version " + std::to_string(version) + " is not supported (this reader reads " +
-           std::to_string(kReplayVersion) + ")");
+           std::to_string(kReplayVersionCompat) + " and " + std::to_string(kReplayVersion) + ")");
   }
+  version_out = static_cast<int>(version);
   ReplayInfo i;
   i.map = r.str(j, "map");
   i.planner = r.str(j, "planner");
@@ -319,7 +396,27 @@ ReplayInfo parseHeader(const LineReader& r, const Json& j) {
   return i;
 }
 
-ReplayCycle parseCycle(const LineReader& r, const Json& j, const ReplayInfo& info) {
+// The layers of a cycle line: every named layer (current version), or the three fixed keys of
+// kReplayVersionCompat, read as the layers the gvdtg planner names.
+void parseLayers(const LineReader& r, const Json& j, int version, ReplayCycle& c) {
+  const auto circle = [&r](bool radius) {
+    return [&r, radius](const Json& e, const std::string& what) { return r.circle(e, what, radius); };
+  };
+  const auto polyline = [&r](const Json& e, const std::string& what) { return r.polyline(e, what); };
+  if (version == kReplayVersion) {
+    r.layers<DebugCircle>(j, "circles", c.circles, circle(true));
+    r.layers<ReplayPolyline>(j, "polylines", c.polylines, polyline);
+    return;
+  }
+  if (const auto it = j.find("gvd"); it != j.end())
+    c.circles.push_back(r.delta<DebugCircle>(*it, "gvd_nodes", "gvd", circle(true)));
+  if (const auto it = j.find("topo"); it != j.end())
+    c.circles.push_back(r.delta<DebugCircle>(*it, "topo_nodes", "topo", circle(false)));
+  if (const auto it = j.find("edges"); it != j.end())
+    c.polylines.push_back(r.delta<ReplayPolyline>(*it, "edges", "edges", polyline));
+}
+
+ReplayCycle parseCycle(const LineReader& r, const Json& j, const ReplayInfo& info, int version) {
   ReplayCycle c;
   c.index = static_cast<int>(r.integer(r.at(j, "i"), "i"));
   c.t_s = r.num(j, "t");
@@ -348,19 +445,7 @@ ReplayCycle parseCycle(const LineReader& r, const Json& j, const ReplayInfo& inf
     c.map_runs.push_back({index, static_cast<std::size_t>(len), static_cast<CellState>(st)});
     end = index + static_cast<std::size_t>(len);
   }
-  r.circles(j, "gvd", true, c.gvd_added, c.gvd_removed);
-  r.circles(j, "topo", false, c.topo_added, c.topo_removed);
-  if (const auto it = j.find("edges"); it != j.end()) {
-    for (const Json& e : r.array(*it, "add")) {
-      if (!e.is_array() || e.size() % 2 != 1) r.fail("'edges.add' entries must be [id, x0, y0, x1, y1, …]");
-      ReplayEdge edge;
-      edge.id = static_cast<int>(r.integer(e[0], "edges"));
-      for (std::size_t k = 1; k < e.size(); k += 2)
-        edge.polyline.push_back({r.number(e[k], "edges"), r.number(e[k + 1], "edges")});
-      c.edges_added.push_back(std::move(edge));
-    }
-    for (const Json& id : r.array(*it, "del")) c.edges_removed.push_back(static_cast<int>(r.integer(id, "edges")));
-  }
+  parseLayers(r, j, version, c);
   c.frontiers = r.points(j, "frontiers");
   c.blacklisted = r.points(j, "blacklisted");
   if (c.status == PlanStatus::Goal) {
@@ -391,33 +476,6 @@ ReplayEnd parseEnd(const LineReader& r, const Json& j) {
                             r.number(traj[k + 2], "trajectory"), r.number(traj[k + 3], "trajectory")});
   }
   return e;
-}
-
-// Edges: identified by their rounded polyline, which keeps its id while it stays the same.
-void edgeDelta(std::map<std::vector<std::int64_t>, int>& prev, int& next_id,
-               const std::vector<std::vector<Point2>>& lines, ReplayCycle& c) {
-  std::map<std::vector<std::int64_t>, int> edges;
-  for (const auto& line : lines) {
-    std::vector<std::int64_t> key;
-    key.reserve(2 * line.size());
-    for (const Point2& p : line) {
-      key.push_back(qi(p.x, kMetre));
-      key.push_back(qi(p.y, kMetre));
-    }
-    if (edges.count(key) != 0) continue;  // a duplicate polyline is one edge
-    const auto it = prev.find(key);
-    if (it != prev.end()) {
-      edges.emplace(key, it->second);
-    } else {
-      const int id = next_id++;
-      edges.emplace(key, id);
-      c.edges_added.push_back({id, qpoints(line)});
-    }
-  }
-  for (const auto& [key, id] : prev) {
-    if (edges.count(key) == 0) c.edges_removed.push_back(id);
-  }
-  prev = std::move(edges);
 }
 
 }  // namespace
@@ -464,17 +522,10 @@ void ReplayRecorder::addCycle(const sim::PlanCycle& in) {
   }
   map_ = now;
 
-  static const std::vector<DebugCircle> kNone;
-  const std::vector<DebugCircle>* gvd = d.circleLayer("gvd_nodes");
-  circleDelta(gvd_, gvd ? *gvd : kNone, c.gvd_added, c.gvd_removed);
-  const std::vector<DebugCircle>* topo_layer = d.circleLayer("topo_nodes");
-  std::vector<DebugCircle> topo = topo_layer ? *topo_layer : kNone;
-  for (DebugCircle& t : topo) t.r = 0.0;  // the replay keeps no radius for topological nodes
-  circleDelta(topo_, topo, c.topo_added, c.topo_removed);
-
-  static const std::vector<std::vector<Point2>> kNoLines;
-  const std::vector<std::vector<Point2>>* lines = d.polylineLayer("edges");
-  edgeDelta(edges_, next_edge_id_, lines ? *lines : kNoLines, c);
+  layerDeltas(d.circles, circles_, c.circles, circleDelta);
+  layerDeltas(d.polylines, polylines_, c.polylines,
+              [](PolylineIds& prev, const std::vector<std::vector<Point2>>& lines,
+                 ReplayLayerDelta<ReplayPolyline>& delta) { polylineDelta(prev.ids, prev.next_id, lines, delta); });
 
   c.frontiers = qpoints(d.frontiers);
   c.blacklisted = qpoints(d.blacklisted);
@@ -516,6 +567,7 @@ Replay parseReplay(std::string_view text, const std::string& source) {
   Replay replay;
   int line_no = 0;
   bool have_header = false, have_end = false;
+  int version = kReplayVersion;
   std::size_t pos = 0;
   while (pos < text.size()) {
     std::size_t nl = text.find('\n', pos);
@@ -534,13 +586,13 @@ Replay parseReplay(std::string_view text, const std::string& source) {
     if (!j.is_object()) r.fail("each line must be a JSON object");
     if (have_end) r.fail("a line after the end line");
     if (!have_header) {
-      replay.info = parseHeader(r, j);
+      replay.info = parseHeader(r, j, version);
       have_header = true;
       continue;
     }
     const std::string type = r.str(j, "type");
     if (type == "cycle") {
-      replay.cycles.push_back(parseCycle(r, j, replay.info));
+      replay.cycles.push_back(parseCycle(r, j, replay.info, version));
     } else if (type == "end") {
       replay.end = parseEnd(r, j);
       have_end = true;
@@ -575,12 +627,46 @@ void ReplayState::apply(const ReplayCycle& c) {
       throw IoError("replay cycle " + std::to_string(c.index) + ": a map run leaves the grid");
     std::fill_n(cells.begin() + static_cast<std::ptrdiff_t>(r.index), r.length, r.state);
   }
-  for (const int id : c.gvd_removed) gvd_.erase(id);
-  for (const DebugCircle& n : c.gvd_added) gvd_[n.id] = n;
-  for (const int id : c.topo_removed) topo_.erase(id);
-  for (const DebugCircle& n : c.topo_added) topo_[n.id] = n;
-  for (const int id : c.edges_removed) edges_.erase(id);
-  for (const ReplayEdge& e : c.edges_added) edges_[e.id] = e.polyline;
+  for (const ReplayLayerDelta<DebugCircle>& d : c.circles) {
+    Circles& layer = circles_[d.name];
+    for (const int id : d.removed) layer.erase(id);
+    for (const DebugCircle& n : d.added) layer[n.id] = n;
+  }
+  for (const ReplayLayerDelta<ReplayPolyline>& d : c.polylines) {
+    Polylines& layer = polylines_[d.name];
+    for (const int id : d.removed) layer.erase(id);
+    for (const ReplayPolyline& l : d.added) layer[l.id] = l.points;
+  }
+}
+
+const ReplayState::Circles& ReplayState::circleLayer(std::string_view name) const {
+  static const Circles kNone;
+  const auto it = circles_.find(name);
+  return it == circles_.end() ? kNone : it->second;
+}
+
+const ReplayState::Polylines& ReplayState::polylineLayer(std::string_view name) const {
+  static const Polylines kNone;
+  const auto it = polylines_.find(name);
+  return it == polylines_.end() ? kNone : it->second;
+}
+
+namespace {
+template <typename T>
+const ReplayLayerDelta<T>* findDelta(const std::vector<ReplayLayerDelta<T>>& deltas, std::string_view name) {
+  for (const ReplayLayerDelta<T>& d : deltas) {
+    if (d.name == name) return &d;
+  }
+  return nullptr;
+}
+}  // namespace
+
+const ReplayLayerDelta<DebugCircle>* ReplayCycle::circleDelta(std::string_view name) const {
+  return findDelta(circles, name);
+}
+
+const ReplayLayerDelta<ReplayPolyline>* ReplayCycle::polylineDelta(std::string_view name) const {
+  return findDelta(polylines, name);
 }
 
 }  // namespace gvdtg::io

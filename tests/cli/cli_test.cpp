@@ -186,7 +186,7 @@ TEST_F(CliTest, ExploreReplayHoldsEveryPlanningCycle) {
   gvdtg::io::ReplayState first(replay.info);
   first.apply(replay.cycles[0]);
   EXPECT_GT(known(state.map()), known(first.map()));
-  EXPECT_FALSE(state.gvdNodes().empty());
+  EXPECT_FALSE(state.circleLayer("gvd_nodes").empty());
 }
 
 TEST_F(CliTest, ViewBadInput) {

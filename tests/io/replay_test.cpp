@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 #include <set>
+#include <utility>
 
 #include "gvdtg/common/error.hpp"
 
@@ -23,6 +24,18 @@ const std::vector<std::vector<Point2>>& edgesOf(const Plan& p) {
   static const std::vector<std::vector<Point2>> none;
   const auto* l = p.debug.polylineLayer("edges");
   return l ? *l : none;
+}
+
+// A cycle's change of a layer; an unchanged layer's is empty.
+const ReplayLayerDelta<DebugCircle>& circlesOf(const ReplayCycle& c, std::string_view name) {
+  static const ReplayLayerDelta<DebugCircle> none;
+  const auto* d = c.circleDelta(name);
+  return d ? *d : none;
+}
+const ReplayLayerDelta<ReplayPolyline>& polylinesOf(const ReplayCycle& c, std::string_view name) {
+  static const ReplayLayerDelta<ReplayPolyline> none;
+  const auto* d = c.polylineDelta(name);
+  return d ? *d : none;
 }
 
 ReplayInfo smallInfo() {
@@ -126,26 +139,28 @@ TEST(ReplayRecorder, DeltasAreTheChangedCellsAndLayers) {
   // Cycle 0 against an all-Unknown map: indices 0..2 Free, 3 Occupied, 7 (= 1·6 + 1) Free.
   const std::vector<CellRun> runs0{{0, 3, CellState::Free}, {3, 1, CellState::Occupied}, {7, 1, CellState::Free}};
   EXPECT_EQ(r.cycles[0].map_runs, runs0);
-  EXPECT_EQ(r.cycles[0].gvd_added.size(), 2u);
-  EXPECT_TRUE(r.cycles[0].gvd_removed.empty());
-  ASSERT_EQ(r.cycles[0].edges_added.size(), 1u);
-  EXPECT_EQ(r.cycles[0].edges_added[0].id, 0);
+  EXPECT_EQ(circlesOf(r.cycles[0], "gvd_nodes").added.size(), 2u);
+  EXPECT_TRUE(circlesOf(r.cycles[0], "gvd_nodes").removed.empty());
+  EXPECT_EQ(circlesOf(r.cycles[0], "topo_nodes").added, (std::vector<DebugCircle>{{0.3, 2.3, 0.0, 0}}));
+  ASSERT_EQ(polylinesOf(r.cycles[0], "edges").added.size(), 1u);
+  EXPECT_EQ(polylinesOf(r.cycles[0], "edges").added[0].id, 0);
   // Cycle 1: index 3 Free, indices 16, 17 (= 2·6 + 4, 5) Occupied.
   const std::vector<CellRun> runs1{{3, 1, CellState::Free}, {16, 2, CellState::Occupied}};
   EXPECT_EQ(r.cycles[1].map_runs, runs1);
-  EXPECT_EQ(r.cycles[1].gvd_removed, (std::vector<int>{1, 2}));
-  ASSERT_EQ(r.cycles[1].gvd_added.size(), 2u);
-  EXPECT_EQ(r.cycles[1].gvd_added[0], (DebugCircle{0.7, 2.4, 0.25, 2}));
-  EXPECT_EQ(r.cycles[1].gvd_added[1], (DebugCircle{1.1, 2.9, 0.2, 3}));
-  EXPECT_TRUE(r.cycles[1].topo_added.empty());
-  EXPECT_TRUE(r.cycles[1].topo_removed.empty());
-  ASSERT_EQ(r.cycles[1].edges_added.size(), 1u);
-  EXPECT_EQ(r.cycles[1].edges_added[0].id, 1);
-  EXPECT_TRUE(r.cycles[1].edges_removed.empty());
+  const auto& gvd1 = circlesOf(r.cycles[1], "gvd_nodes");
+  EXPECT_EQ(gvd1.removed, (std::vector<int>{1, 2}));
+  ASSERT_EQ(gvd1.added.size(), 2u);
+  EXPECT_EQ(gvd1.added[0], (DebugCircle{0.7, 2.4, 0.25, 2}));
+  EXPECT_EQ(gvd1.added[1], (DebugCircle{1.1, 2.9, 0.2, 3}));
+  EXPECT_EQ(r.cycles[1].circleDelta("topo_nodes"), nullptr) << "an unchanged layer has no delta";
+  ASSERT_EQ(polylinesOf(r.cycles[1], "edges").added.size(), 1u);
+  EXPECT_EQ(polylinesOf(r.cycles[1], "edges").added[0].id, 1);
+  EXPECT_TRUE(polylinesOf(r.cycles[1], "edges").removed.empty());
   // Cycle 2: no map change, edge 0 removed.
   EXPECT_TRUE(r.cycles[2].map_runs.empty());
-  EXPECT_TRUE(r.cycles[2].edges_added.empty());
-  EXPECT_EQ(r.cycles[2].edges_removed, (std::vector<int>{0}));
+  EXPECT_TRUE(r.cycles[2].circles.empty());
+  EXPECT_TRUE(polylinesOf(r.cycles[2], "edges").added.empty());
+  EXPECT_EQ(polylinesOf(r.cycles[2], "edges").removed, (std::vector<int>{0}));
 }
 
 TEST(ReplayRecorder, RoundsToThePrecisionOfTheFile) {
@@ -180,15 +195,18 @@ TEST(Replay, StateRebuildsEveryRecordedCycle) {
   for (std::size_t k = 0; k < back.cycles.size(); ++k) {
     state.apply(back.cycles[k]);
     EXPECT_EQ(state.map().data(), run.maps[k].data()) << "cycle " << k;
-    EXPECT_EQ(state.gvdNodes().size(), gvdOf(run.plans[k]).size());
+    const ReplayState::Circles& gvd = state.circleLayer("gvd_nodes");
+    EXPECT_EQ(gvd.size(), gvdOf(run.plans[k]).size());
     for (const DebugCircle& n : gvdOf(run.plans[k])) {
-      ASSERT_EQ(state.gvdNodes().count(n.id), 1u);
-      EXPECT_EQ(state.gvdNodes().at(n.id), n);
+      ASSERT_EQ(gvd.count(n.id), 1u);
+      EXPECT_EQ(gvd.at(n.id), n);
     }
-    EXPECT_EQ(state.edges().size(), edgesOf(run.plans[k]).size());
+    EXPECT_EQ(state.circleLayer("topo_nodes").size(), 1u);
+    EXPECT_EQ(state.polylineLayer("edges").size(), edgesOf(run.plans[k]).size());
   }
-  EXPECT_EQ(state.edges().count(1), 1u);
-  EXPECT_EQ(state.edges().at(1).size(), 3u);
+  EXPECT_EQ(state.polylineLayer("edges").count(1), 1u);
+  EXPECT_EQ(state.polylineLayer("edges").at(1).size(), 3u);
+  EXPECT_TRUE(state.circleLayer("no_such_layer").empty());
 }
 
 TEST(Replay, FileRoundTripAndAtomicWrite) {
@@ -232,6 +250,10 @@ TEST(Replay, RandomEpisodesRebuildExactly) {
       }
       for (const auto& [i, c] : nodes) p.debug.circleLayer("gvd_nodes").push_back(c);
       for (int n = count(rng) / 8; n > 0; --n) p.debug.polylineLayer("edges").push_back({{mm(), mm()}, {mm(), mm()}});
+      // A layer of another name that comes and goes.
+      if (count(rng) % 3 != 0) {
+        for (int n = count(rng) / 8; n > 0; --n) p.debug.polylineLayer("walls").push_back({{mm(), mm()}, {mm(), mm()}});
+      }
       maps.push_back(m);
       plans.push_back(p);
       record(rec, k, m, p);
@@ -245,7 +267,7 @@ TEST(Replay, RandomEpisodesRebuildExactly) {
       ASSERT_EQ(s.map().data(), maps[k].data()) << "seed " << seed << " cycle " << k;
       std::map<int, DebugCircle> expect;
       for (const DebugCircle& c : gvdOf(plans[k])) expect[c.id] = c;
-      ASSERT_EQ(s.gvdNodes(), expect) << "seed " << seed << " cycle " << k;
+      ASSERT_EQ(s.circleLayer("gvd_nodes"), expect) << "seed " << seed << " cycle " << k;
       auto flat = [](const std::vector<Point2>& line) {
         std::vector<double> v;
         for (const Point2& q : line) v.insert(v.end(), {q.x, q.y});
@@ -253,8 +275,14 @@ TEST(Replay, RandomEpisodesRebuildExactly) {
       };
       std::set<std::vector<double>> lines, got;
       for (const auto& line : edgesOf(plans[k])) lines.insert(flat(line));
-      for (const auto& [i, line] : s.edges()) got.insert(flat(line));
+      for (const auto& [i, line] : s.polylineLayer("edges")) got.insert(flat(line));
       ASSERT_EQ(got, lines) << "seed " << seed << " cycle " << k;
+      std::set<std::vector<double>> walls, got_walls;
+      if (const auto* l = std::as_const(plans[k]).debug.polylineLayer("walls")) {
+        for (const auto& line : *l) walls.insert(flat(line));
+      }
+      for (const auto& [i, line] : s.polylineLayer("walls")) got_walls.insert(flat(line));
+      ASSERT_EQ(got_walls, walls) << "seed " << seed << " cycle " << k;
     }
   }
 }
@@ -275,7 +303,7 @@ TEST(Replay, MalformedTextNamesTheLine) {
   EXPECT_NE(errorOf(text.substr(0, end_line + 1)).find("no end line"), std::string::npos);
   EXPECT_NE(errorOf("").find("no header"), std::string::npos);
   std::string bad_version = text;
-  bad_version.replace(bad_version.find("\"version\":2"), 11, "\"version\":9");
+  bad_version.replace(bad_version.find("\"version\":3"), 11, "\"version\":9");
   EXPECT_NE(errorOf(bad_version).find("r.jsonl line 1: version 9"), std::string::npos);
   // A run beyond the 24 cells of the grid, on line 2.
   std::string outside = text;
@@ -291,6 +319,113 @@ TEST(Replay, MalformedTextNamesTheLine) {
   const std::string terms = "\"terms\":{\"D_t\":0.7906,\"theta_t\":0.1235}";
   bad_terms.replace(bad_terms.find(terms), terms.size(), "\"terms\":7");
   EXPECT_NE(errorOf(bad_terms).find("line 2: a candidate's 'terms' must be an object"), std::string::npos);
+  std::string bad_layers = text;
+  bad_layers.replace(bad_layers.find("\"circles\":{"), 11, "\"circles\":7,\"x\":{");
+  EXPECT_NE(errorOf(bad_layers).find("line 2: 'circles' must be an object"), std::string::npos);
+  std::string bad_circle = text;
+  bad_circle.replace(bad_circle.find("[1,0.1,2.1,0.3]"), 15, "[1,0.1,2.1]");
+  EXPECT_NE(errorOf(bad_circle).find("line 2: 'circles.gvd_nodes.add' entries must be [id, x, y, r]"),
+            std::string::npos)
+      << errorOf(bad_circle);
+}
+
+// Layers are recorded by whatever name the planner gives them, not only the gvdtg planner's.
+TEST(Replay, AnyNamedLayerRoundTripsByName) {
+  const ReplayInfo info = smallInfo();
+  ReplayRecorder rec(info);
+  const OccupancyGrid m = grid(info);
+  Plan p0;
+  p0.debug.circleLayer("rooms") = {{0.5, 2.5, 1.25, 4}, {1.5, 3.0, 0.0, 9}};
+  p0.debug.polylineLayer("corridors") = {{{0.0, 2.0}, {1.0, 2.5}, {1.5, 3.0}}};
+  p0.debug.circleLayer("rooms_again").push_back({0.1, 2.1, 0.1, 1});
+  record(rec, 0.0, m, p0);
+  Plan p1 = p0;
+  p1.debug.circleLayer("rooms") = {{1.5, 3.0, 0.0, 9}};         // room 4 gone
+  p1.debug.circles.erase(p1.debug.circles.begin() + 1);         // "rooms_again" no longer given
+  p1.debug.circles.push_back({"rooms", {{9.0, 9.0, 9.0, 7}}});  // a repeated name: not recorded
+  record(rec, 1.0, m, p1);
+  rec.finish(sim::Metrics{});
+
+  const std::string text = replayText(rec.replay());
+  EXPECT_NE(text.find("\"circles\":{\"rooms\":{\"add\":[[4,0.5,2.5,1.25],[9,1.5,3.0,0.0]],\"del\":[]}"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\"polylines\":{\"corridors\":{\"add\":[[0,0.0,2.0,1.0,2.5,1.5,3.0]],\"del\":[]}}"),
+            std::string::npos)
+      << text;
+  const Replay back = parseReplay(text);
+  ASSERT_EQ(back, rec.replay());
+  ASSERT_EQ(back.cycles.size(), 2u);
+  ASSERT_EQ(back.cycles[0].circles.size(), 2u);
+  EXPECT_EQ(back.cycles[0].circles[0].name, "rooms");
+  EXPECT_EQ(back.cycles[0].circles[1].name, "rooms_again");
+  EXPECT_EQ(circlesOf(back.cycles[1], "rooms").removed, (std::vector<int>{4}));
+  EXPECT_TRUE(circlesOf(back.cycles[1], "rooms").added.empty());
+  EXPECT_EQ(circlesOf(back.cycles[1], "rooms_again").removed, (std::vector<int>{1}));
+  EXPECT_EQ(back.cycles[1].polylineDelta("corridors"), nullptr);
+
+  ReplayState s(back.info);
+  s.apply(back.cycles[0]);
+  EXPECT_EQ(s.circleLayer("rooms"), (ReplayState::Circles{{4, {0.5, 2.5, 1.25, 4}}, {9, {1.5, 3.0, 0.0, 9}}}));
+  EXPECT_EQ(s.polylineLayer("corridors"), (ReplayState::Polylines{{0, {{0.0, 2.0}, {1.0, 2.5}, {1.5, 3.0}}}}));
+  s.apply(back.cycles[1]);
+  EXPECT_EQ(s.circleLayer("rooms"), (ReplayState::Circles{{9, {1.5, 3.0, 0.0, 9}}}));
+  EXPECT_TRUE(s.circleLayer("rooms_again").empty());
+  EXPECT_EQ(s.polylineLayer("corridors").size(), 1u);
+  EXPECT_TRUE(s.circleLayer("gvd_nodes").empty());
+}
+
+// A version 2 file: its three fixed layers are read as the named layers of the gvdtg planner.
+TEST(Replay, ReadsAVersion2File) {
+  const std::string header =
+      R"({"type":"header","format":"gvdtg-replay","version":2,"map":"hand","planner":"gvdtg","seed":7,)"
+      R"("width":6,"height":4,"resolution":0.5,"origin":[-1.0,2.0],"start":[0.25,2.75,0.5],)"
+      R"("time_limit_s":60.0,"coverage_target":0.95,"cell_states":["unknown","free","occupied"]})";
+  const std::string cycle =
+      [](int i, const std::string& layers) {
+        return R"({"type":"cycle","i":)" + std::to_string(i) +
+               R"(,"t":0.0,"pose":[0.25,2.75,0.5],"coverage":0.5,"plan_ms":1.5,"stages":{},"status":"done",)"
+               R"("reason":"","map":[0,3,1],)" +
+               layers + R"("frontiers":[],"blacklisted":[],"path":[],"runners_up":[]})";
+      }(0, R"("gvd":{"add":[[1,0.1,2.1,0.3]],"del":[]},"topo":{"add":[[0,0.3,2.3]],"del":[]},)"
+           R"("edges":{"add":[[0,0.1,2.1,0.6,2.4]],"del":[]},)");
+  const std::string end =
+      R"({"type":"end","end_reason":"no_frontier","success":false,"coverage":0.5,"exploration_time_s":2.0,)"
+      R"("distance_m":0.3,"coverage_curve":[],"trajectory":[]})";
+  const Replay r = parseReplay(header + "\n" + cycle + "\n" + end + "\n", "v2.jsonl");
+  ASSERT_EQ(r.cycles.size(), 1u);
+  EXPECT_EQ(circlesOf(r.cycles[0], "gvd_nodes").added, (std::vector<DebugCircle>{{0.1, 2.1, 0.3, 1}}));
+  EXPECT_EQ(circlesOf(r.cycles[0], "topo_nodes").added, (std::vector<DebugCircle>{{0.3, 2.3, 0.0, 0}}));
+  ASSERT_EQ(polylinesOf(r.cycles[0], "edges").added.size(), 1u);
+  EXPECT_EQ(polylinesOf(r.cycles[0], "edges").added[0], (ReplayPolyline{0, {{0.1, 2.1}, {0.6, 2.4}}}));
+  ReplayState s(r.info);
+  s.apply(r.cycles[0]);
+  EXPECT_EQ(s.circleLayer("gvd_nodes").size(), 1u);
+  EXPECT_EQ(s.circleLayer("topo_nodes").size(), 1u);
+  EXPECT_EQ(s.polylineLayer("edges").size(), 1u);
+  // Written again, it is a current-version file holding the same layers.
+  const std::string again = replayText(r);
+  EXPECT_NE(again.find("\"version\":3"), std::string::npos);
+  EXPECT_EQ(parseReplay(again), r);
+}
+
+TEST(Replay, AnotherVersionIsRefusedNamingTheFileAndVersion) {
+  const HandRun run;
+  std::string text = replayText(run.replay);
+  text.replace(text.find("\"version\":3"), 11, "\"version\":1");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gvdtg_replay_version_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "old.jsonl").string();
+  std::ofstream(path) << text;
+  std::string what;
+  try {
+    readReplay(path);
+  } catch (const IoError& e) {
+    what = e.what();
+  }
+  std::filesystem::remove_all(dir);
+  EXPECT_NE(what.find(path), std::string::npos) << what;
+  EXPECT_NE(what.find("version 1 is not supported (this reader reads 2 and 3)"), std::string::npos) << what;
 }
 
 TEST(ReplayRecorder, RejectsAMapOfAnotherSize) {

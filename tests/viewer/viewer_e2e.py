@@ -3,10 +3,11 @@
 """End-to-end test of the replay viewer in headless Chromium, driven over WebDriver (chromedriver).
 
 Records a short S1 exploration with `gvdtg explore --replay`, serves it with `gvdtg view`, checks
-the HTTP server (content types, 404, 405), then in the browser: the canvas shows the map, stepping
-moves the pose marker, toggling a layer changes the picture, hovering the chosen target shows its
-cost terms, and seeking in any order rebuilds the same map as replaying in order. Saves a
-screenshot. Exit 0 pass, 1 fail, 77 skip (no Chromium / chromedriver on this machine).
+the HTTP server (content types, 404, 405), then in the browser: the canvas shows the map, the side
+panel lists each layer with its count, stepping moves the pose marker, toggling a layer changes the
+picture, hovering the chosen target shows its cost terms, seeking in any order rebuilds the same
+map and layers as replaying in order, and layers of names the viewer does not know get a checkbox,
+a panel row and a drawing of their own. Saves a screenshot. Exit 0 pass, 1 fail, 77 skip (no Chromium / chromedriver on this machine).
 Python standard library only.
 """
 import argparse
@@ -122,6 +123,16 @@ for (let i = 0; i < Math.min(d.length, s.length); i += 4) if (d[i] !== s[i] || d
 return n;
 """
 NEXT_FRAME = "const done = arguments[arguments.length - 1]; requestAnimationFrame(() => requestAnimationFrame(() => done(window.gvdtgViewer.draws)));"
+# The side panel's layer rows {name: count} and the model's layer sizes at the shown cycle.
+LAYER_ROWS = """
+const rows = {};
+for (const tr of document.querySelectorAll('#cycle tr.layer-count')) rows[tr.cells[0].textContent] = Number(tr.cells[1].textContent);
+const m = window.gvdtgViewer.state(), sizes = {};
+for (const n of m.circleNames) sizes[n] = m.circleLayer(n).size;
+for (const n of m.polylineNames) sizes[n] = m.polylineLayer(n).size;
+sizes.frontiers = window.gvdtgViewer.current().frontiers.length / 2;
+return {rows, sizes};
+"""
 SEEK_CONSISTENT = """
 // Seek through the slider in a scrambled order; after each, compare the shown map and layers with
 // a fresh model that applied every cycle in order.
@@ -131,6 +142,8 @@ const order = [];
 for (let k = 0; k < 12; ++k) order.push((k * 37 + 11) % n);
 order.push(n - 1, 0, Math.floor(n / 2));
 const seq = parseReplay(text);
+// Same layer names with the same sizes (a layer absent from one is empty there).
+const sameLayers = (a, b, names, get) => names.every((name) => get(a, name).size === get(b, name).size);
 let bad = [];
 for (const k of order) {
   s.value = String(k);
@@ -142,11 +155,45 @@ for (const k of order) {
   const shown = v.state();
   let diff = 0;
   for (let i = 0; i < seq.map.length; ++i) if (seq.map[i] !== shown.map[i]) diff++;
-  if (diff || seq.gvd.size !== shown.gvd.size || seq.edges.size !== shown.edges.size || seq.topo.size !== shown.topo.size)
-    bad.push('cycle ' + k + ': ' + diff + ' cells differ');
+  const circles = sameLayers(seq, shown, seq.circleNames, (m, n) => m.circleLayer(n));
+  const polylines = sameLayers(seq, shown, seq.polylineNames, (m, n) => m.polylineLayer(n));
+  if (diff || !circles || !polylines) bad.push('cycle ' + k + ': ' + diff + ' cells differ, layers ' + (circles && polylines ? 'agree' : 'differ'));
 }
 return bad;
 """
+
+
+def unknown_layers(wd, text):
+    """A replay with layers of names the viewer has no style for: each gets a checkbox, a panel
+    row and the default drawing; hovering one of its dots names the layer."""
+    lines = [json.loads(line) for line in text.splitlines() if line.strip()]
+    x, y = lines[1]["pose"][0], lines[1]["pose"][1]
+    lines[1].setdefault("circles", {})["rooms"] = {"add": [[1, x + 0.6, y, 0.4], [2, x - 0.6, y, 0.0]], "del": []}
+    lines[1].setdefault("polylines", {})["walls"] = {"add": [[0, x - 1.0, y - 0.8, x + 1.0, y - 0.8]], "del": []}
+    wd.js("window.gvdtgViewer.load(arguments[0], 'rooms.jsonl'); return 0;", "\n".join(json.dumps(l) for l in lines) + "\n")
+    wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
+    labels = wd.js("return [...document.querySelectorAll('#layers label.named-layer')].map((l) => l.textContent.trim());")
+    check(labels == ["rooms", "walls"], "layers of unknown names get a checkbox each: %s" % labels)
+    rows = wd.js(LAYER_ROWS)["rows"]
+    check(rows.get("rooms") == 2 and rows.get("walls") == 1 and "gvd_nodes" in rows, "the panel lists them with their counts: %s" % rows)
+    for name in ("rooms", "walls"):
+        wd.js(SNAPSHOT)
+        box = "const b = [...document.querySelectorAll('#layers label.named-layer')].find((l) => l.textContent.trim() === arguments[0]).firstChild;" \
+              "b.checked = arguments[1]; b.dispatchEvent(new Event('change')); return 0;"
+        wd.js(box, name, False)
+        wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
+        diff = wd.js(DIFF)
+        wd.js(box, name, True)
+        check(diff > 20, "hiding the unknown layer '%s' changed the picture (%d pixels)" % (name, diff))
+    for other in ("frontiers", "target", "gvd", "topo"):
+        wd.js("const b = document.getElementById('layer-' + arguments[0]); b.checked = false; b.dispatchEvent(new Event('change')); return 0;", other)
+    dot = wd.js("return window.gvdtgViewer.toScreen(arguments[0], arguments[1]);", x - 0.6, y)
+    canvas_el = wd.element("#map")
+    size = wd.js("const r = document.getElementById('map').getBoundingClientRect(); return [r.width, r.height];")
+    wd.hover(canvas_el, dot[0] - size[0] / 2, dot[1] - size[1] / 2)
+    wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
+    tip = wd.js("const t = document.getElementById('tooltip'); return t.hidden ? '' : t.textContent;")
+    check(tip.startswith("rooms 2"), "hovering a dot of the unknown layer names it: %r" % tip)
 
 
 def main():
@@ -281,6 +328,10 @@ def main():
 
             bad = wd.js(SEEK_CONSISTENT, replay.decode())
             check(bad == [], "seeking in any order shows the same map and layers as replaying in order %s" % bad)
+            layers = wd.js(LAYER_ROWS)
+            check(all(k in layers["rows"] for k in ("gvd_nodes", "topo_nodes", "edges")) and layers["rows"] == layers["sizes"],
+                  "the panel lists each layer with its count: %s" % layers["rows"])
+            unknown_layers(wd, replay.decode())
 
         finally:
             wd.quit()

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The replay file of an exploration episode (docs/replay.md): one JSON line per planning cycle
-// holding what changed since the previous cycle (map cells, GVD nodes, topological nodes and
-// edges) and what the planner answered (frontiers, target with its cost terms, runners-up, path,
-// stage times), between a header line and an end line (trajectory, coverage curve, outcome).
+// holding what changed since the previous cycle (map cells, and every named circle and polyline
+// layer of the planner's DebugLayers) and what the planner answered (frontiers, target with its
+// cost terms, runners-up, path, stage times), between a header line and an end line (trajectory,
+// coverage curve, outcome).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -19,7 +21,9 @@
 
 namespace gvdtg::io {
 
-inline constexpr int kReplayVersion = 2;
+inline constexpr int kReplayVersion = 3;
+/// The older version parseReplay() still reads (its three fixed layers become named layers).
+inline constexpr int kReplayVersionCompat = 2;
 
 /// The header line: what was explored, by whom, on which grid.
 struct ReplayInfo {
@@ -43,12 +47,22 @@ struct CellRun {
   friend bool operator==(const CellRun&, const CellRun&) = default;
 };
 
-/// An edge of the topological graph as the replay names it: an id given by the recorder (the
-/// same polyline keeps its id from cycle to cycle) and the polyline.
-struct ReplayEdge {
+/// A polyline of a polyline layer as the replay names it: an id given by the recorder (the same
+/// polyline keeps its id from cycle to cycle within its layer) and the points.
+struct ReplayPolyline {
   int id = -1;
-  std::vector<Point2> polyline;
-  friend bool operator==(const ReplayEdge&, const ReplayEdge&) = default;
+  std::vector<Point2> points;
+  friend bool operator==(const ReplayPolyline&, const ReplayPolyline&) = default;
+};
+
+/// What changed in one named layer since the previous cycle: ids gone (applied first), then
+/// entries new or moved (a moved entry is removed and added again).
+template <typename T>
+struct ReplayLayerDelta {
+  std::string name;
+  std::vector<T> added;
+  std::vector<int> removed;
+  friend bool operator==(const ReplayLayerDelta&, const ReplayLayerDelta&) = default;
 };
 
 /// One planning cycle. Map and graph layers are deltas against the previous cycle (the first
@@ -63,19 +77,22 @@ struct ReplayCycle {
   std::vector<std::pair<std::string, double>> stage_ms;  ///< per planning stage [ms], may be empty
   PlanStatus status = PlanStatus::Goal;
   std::string reason;
-  std::vector<CellRun> map_runs;       ///< changed cells, ascending index, non-overlapping
-  std::vector<DebugCircle> gvd_added;  ///< new or moved GVD nodes (id, centre, radius)
-  std::vector<int> gvd_removed;        ///< ids gone (applied before gvd_added)
-  std::vector<DebugCircle> topo_added;
-  std::vector<int> topo_removed;
-  std::vector<ReplayEdge> edges_added;
-  std::vector<int> edges_removed;
+  std::vector<CellRun> map_runs;  ///< changed cells, ascending index, non-overlapping
+  /// The circle layers that changed (circles by id), one entry per name; an unchanged layer has
+  /// none. Present layers in the planner's order, then the layers it no longer has.
+  std::vector<ReplayLayerDelta<DebugCircle>> circles;
+  /// The polyline layers that changed (polylines by recorder id), as `circles`.
+  std::vector<ReplayLayerDelta<ReplayPolyline>> polylines;
   std::vector<Point2> frontiers;
   std::vector<Point2> blacklisted;
   Point2 goal{};  ///< meaningful when status is Goal
   std::vector<Point2> path;
   std::optional<DebugCandidate> chosen;
   std::vector<DebugCandidate> runners_up;
+  /// The change of the circle layer `name`, or nullptr when it did not change this cycle.
+  const ReplayLayerDelta<DebugCircle>* circleDelta(std::string_view name) const;
+  /// The change of the polyline layer `name`, or nullptr when it did not change this cycle.
+  const ReplayLayerDelta<ReplayPolyline>* polylineDelta(std::string_view name) const;
   friend bool operator==(const ReplayCycle&, const ReplayCycle&) = default;
 };
 
@@ -99,7 +116,8 @@ struct Replay {
 };
 
 /// Builds a Replay while an episode runs: give it every PlanCycle (runEpisode's observer), then
-/// the final metrics. It keeps the previous cycle's map and layers to compute the deltas.
+/// the final metrics. It keeps the previous cycle's map and layers to compute the deltas. A layer
+/// name the planner gives twice is recorded once, from its first layer (as DebugLayers finds it).
 class ReplayRecorder {
  public:
   /// `info` gives the grid; every map passed to addCycle() must have that size.
@@ -112,10 +130,14 @@ class ReplayRecorder {
 
  private:
   Replay replay_;
-  std::vector<CellState> map_;  ///< the map of the previous cycle
-  std::map<int, DebugCircle> gvd_, topo_;
-  std::map<std::vector<std::int64_t>, int> edges_;  ///< rounded polyline → edge id
-  int next_edge_id_ = 0;
+  /// The polylines of one layer in the previous cycle: rounded polyline → id, and the next id.
+  struct PolylineIds {
+    std::map<std::vector<std::int64_t>, int> ids;
+    int next_id = 0;
+  };
+  std::vector<CellState> map_;                                              ///< the map of the previous cycle
+  std::map<std::string, std::map<int, DebugCircle>, std::less<>> circles_;  ///< by layer name, id
+  std::map<std::string, PolylineIds, std::less<>> polylines_;               ///< by layer name
 };
 
 /// The replay as JSON lines (header, cycles, end), each line ending in '\n'.
@@ -123,7 +145,9 @@ std::string replayText(const Replay& replay);
 
 /// Parses replayText(). `source` names the text in errors.
 /// @throw IoError "<source> line N: …" on malformed JSON, a missing or mistyped key, a wrong
-/// format/version, or cycle deltas outside the grid.
+/// format/version, or cycle deltas outside the grid. Reads versions kReplayVersion and
+/// kReplayVersionCompat (whose "gvd", "topo" and "edges" become the layers "gvd_nodes",
+/// "topo_nodes" and "edges").
 Replay parseReplay(std::string_view text, const std::string& source = "replay");
 
 /// Writes replayText() to `path` atomically. @throw IoError naming the path.
@@ -132,21 +156,27 @@ void writeReplay(const std::string& path, const Replay& replay);
 /// Reads and parses a replay file. @throw IoError naming the path (and line).
 Replay readReplay(const std::string& path);
 
-/// The layers at a cycle, rebuilt by applying the cycles from the first in order.
+/// The map and layers at a cycle, rebuilt by applying the cycles from the first in order.
 class ReplayState {
  public:
+  using Circles = std::map<int, DebugCircle>;            ///< by id
+  using Polylines = std::map<int, std::vector<Point2>>;  ///< by recorder id
   explicit ReplayState(const ReplayInfo& info);
   /// Applies one cycle's deltas. @throw IoError when a run leaves the grid.
   void apply(const ReplayCycle& cycle);
   const OccupancyGrid& map() const { return map_; }
-  const std::map<int, DebugCircle>& gvdNodes() const { return gvd_; }
-  const std::map<int, DebugCircle>& topoNodes() const { return topo_; }
-  const std::map<int, std::vector<Point2>>& edges() const { return edges_; }
+  /// Every circle layer seen so far, by name (a layer emptied since stays, empty).
+  const std::map<std::string, Circles, std::less<>>& circles() const { return circles_; }
+  const std::map<std::string, Polylines, std::less<>>& polylines() const { return polylines_; }
+  /// The circle layer `name`; empty when there is none.
+  const Circles& circleLayer(std::string_view name) const;
+  /// The polyline layer `name`; empty when there is none.
+  const Polylines& polylineLayer(std::string_view name) const;
 
  private:
   OccupancyGrid map_;
-  std::map<int, DebugCircle> gvd_, topo_;
-  std::map<int, std::vector<Point2>> edges_;
+  std::map<std::string, Circles, std::less<>> circles_;
+  std::map<std::string, Polylines, std::less<>> polylines_;
 };
 
 }  // namespace gvdtg::io

@@ -316,11 +316,7 @@ void writeFileAtomic(const std::string& path, std::string_view content) {
   }
 }
 
-void saveMap(const OccupancyGrid& grid, const std::string& yaml_path, const MapMetadata& extras) {
-  const fs::path yp(yaml_path);
-  const std::string image_name = yp.stem().string() + ".pgm";
-  const fs::path image_path = yp.parent_path() / image_name;
-
+std::string mapPgm(const OccupancyGrid& grid) {
   std::string pgm = "P5\n" + std::to_string(grid.width()) + " " + std::to_string(grid.height()) + "\n255\n";
   const std::size_t header = pgm.size();
   pgm.resize(header + grid.size());
@@ -333,6 +329,13 @@ void saveMap(const OccupancyGrid& grid, const std::string& yaml_path, const MapM
           static_cast<char>(v);
     }
   }
+  return pgm;
+}
+
+void saveMap(const OccupancyGrid& grid, const std::string& yaml_path, const MapMetadata& extras) {
+  const fs::path yp(yaml_path);
+  const std::string image_name = yp.stem().string() + ".pgm";
+  const fs::path image_path = yp.parent_path() / image_name;
   YAML::Emitter y;
   y << YAML::BeginMap;
   y << YAML::Key << "image" << YAML::Value << image_name;
@@ -349,7 +352,7 @@ void saveMap(const OccupancyGrid& grid, const std::string& yaml_path, const MapM
   }
   if (extras.time_limit_s) y << YAML::Key << "time_limit" << YAML::Value << *extras.time_limit_s;
   y << YAML::EndMap;
-  writeFileAtomic(image_path.string(), pgm);
+  writeFileAtomic(image_path.string(), mapPgm(grid));
   writeFileAtomic(yaml_path, std::string(y.c_str()) + "\n");
 }
 

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
@@ -106,6 +107,8 @@ TEST_F(MapIoTest, TrinaryRoundTripIsLossless) {
   EXPECT_EQ(*m.meta.start, *extras.start);
   EXPECT_EQ(*m.meta.time_limit_s, 123.0);
   EXPECT_FALSE(fs::exists(p + ".tmp"));
+  std::ifstream pgm(dir_ / "sub" / "rt.pgm", std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(pgm), {}), mapPgm(g)) << "saveMap writes mapPgm()";
 }
 
 TEST_F(MapIoTest, MissingFiles) {

@@ -37,6 +37,10 @@ inline constexpr int kMaxMapDimension = 20000;
 /// @throw InvalidMapError / IoError with a message naming the file and the field at fault.
 LoadedMap loadMap(const std::string& yaml_path);
 
+/// The 8-bit binary PGM (P5) of `grid` that saveMap() writes: 254 free, 0 occupied, 205 unknown,
+/// image row 0 at the top (the grid's last row).
+std::string mapPgm(const OccupancyGrid& grid);
+
 /// Writes `<yaml_path>` and an 8-bit PGM beside it (254 free, 0 occupied, 205 unknown,
 /// trinary, thresholds 0.65/0.196) so that loadMap() reads back the same grid. Atomic per file.
 /// @throw IoError if the files cannot be written.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "experiments/internal/map_canvas.hpp"
@@ -264,6 +265,17 @@ CellIndex findStart(const Canvas& c, CellIndex hint, double clearance_m) {
       if (blocked[c.idx(x, y)] || c.occ(x, y)) continue;
       const long long dx = x - hint.x, dy = y - hint.y, dd = dx * dx + dy * dy;
       if (best_d < 0 || dd < best_d) best_d = dd, best = {x, y};
+    }
+  return best;
+}
+
+double clearance(const Canvas& c, CellIndex p, int window) {
+  double best = window * kRes;
+  for (int dy = -window; dy <= window; ++dy)
+    for (int dx = -window; dx <= window; ++dx) {
+      if (!c.occ(p.x + dx, p.y + dy)) continue;
+      const double ex = std::max(std::abs(dx) - 0.5, 0.0), ey = std::max(std::abs(dy) - 0.5, 0.0);
+      best = std::min(best, std::hypot(ex, ey) * kRes);
     }
   return best;
 }

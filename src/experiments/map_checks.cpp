@@ -2,6 +2,7 @@
 // The guarantees of a generated map, checked on the grid as it is (not on how it was built).
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "experiments/internal/map_canvas.hpp"
 #include "gvdtg/experiments/map_families.hpp"
@@ -80,8 +81,13 @@ std::vector<std::string> checkMap(const GeneratedMap& m, const MapChecks& ch) {
     if (std::abs(g.resolution() - kRes) > 1e-12)
       bad.push_back("resolution " + std::to_string(g.resolution()) + " != 0.05");
     const double w = g.width() * g.resolution(), h = g.height() * g.resolution();
-    if (w < 20.0 - 1e-9 || w > 40.0 + 1e-9 || h < 20.0 - 1e-9 || h > 40.0 + 1e-9)
-      bad.push_back("size " + std::to_string(w) + " x " + std::to_string(h) + " m outside 20-40 m");
+    const double lo = ch.min_side_m - 1e-9, hi = ch.max_side_m + 1e-9;
+    if (w < lo || w > hi || h < lo || h > hi) {
+      std::ostringstream why;
+      why << "size " << std::to_string(w) << " x " << std::to_string(h) << " m outside " << ch.min_side_m << "-"
+          << ch.max_side_m << " m";
+      bad.push_back(why.str());
+    }
     checkCells(g, ch, bad);
     checkReach(m, ch, bad);
     for (const Door& d : m.doors) {

@@ -119,6 +119,24 @@ TEST(MapFamilies, CheckMapNamesTheBrokenRules) {
   EXPECT_NE(checkMap(m).front().find("border"), std::string::npos);
 }
 
+TEST(MapFamilies, CheckMapHoldsTheSidesToTheirBounds) {
+  GeneratedMap m;
+  m.name = "hand";
+  m.grid = box(420, 420);  // 21 m
+  m.start = {10.5, 10.5, 0.0};
+  m.free_area_m2 = reachableFreeArea(m.grid, m.start.position(), 0.105);
+  MapChecks checks;
+  checks.min_side_m = 22.0;
+  const std::vector<std::string> bad = checkMap(m, checks);
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_NE(bad.front().find("outside 22-40 m"), std::string::npos) << bad.front();
+  checks.min_side_m = 20.0;
+  checks.max_side_m = 20.5;
+  EXPECT_EQ(checkMap(m, checks).size(), 1u);
+  checks.max_side_m = 100.0;
+  EXPECT_TRUE(checkMap(m, checks).empty());
+}
+
 // Independent of checkMap(): the border is closed and the free cells form one component
 // (8-connected without cutting corners, which joins exactly the 4-connected cells).
 void expectClosedAndConnected(const GeneratedMap& m) {

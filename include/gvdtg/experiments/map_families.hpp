@@ -85,11 +85,14 @@ struct MapChecks {
   bool wall_thickness = true;     ///< no 1-cell walls (speckle maps waive it)
   bool reach_025 = true;          ///< every free region reachable by a 0.25 m disk (clean maps)
   double min_door_width_m = 0.6;  ///< least clear width of every labelled door
+  double min_side_m = 20.0;       ///< least width and height of the map [m]
+  double max_side_m = 40.0;       ///< greatest width and height of the map [m]
 };
 
 /// The guarantees a generated map must meet: Free/Occupied only, closed border, one 4-connected
-/// free component, no diagonal-only gaps, start free with clearance >= 0.5 m, side 20-40 m, and
-/// the checks selected in `checks`. Returns one line per violation (empty = all hold).
+/// free component, no diagonal-only gaps, start free with clearance >= 0.5 m, sides within
+/// [min_side_m, max_side_m] and the checks selected in `checks`. Returns one line per violation
+/// (empty = all hold).
 std::vector<std::string> checkMap(const GeneratedMap& m, const MapChecks& checks = {});
 
 /// Free area [m²] covered by a disk of `radius_m` moving from `start` without touching an

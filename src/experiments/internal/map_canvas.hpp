@@ -127,6 +127,9 @@ std::vector<std::uint8_t> reachCentres(const Canvas& c, CellIndex start, double 
 std::vector<std::uint8_t> diskReach(const Canvas& c, CellIndex start, double radius_m);
 /// The free cell nearest `hint` whose clearance is >= clearance_m; {-1, -1} if none.
 CellIndex findStart(const Canvas& c, CellIndex hint, double clearance_m);
+/// Distance [m] from the centre of cell p to the nearest occupied cell's square, looking `window`
+/// cells around p: at most window * kRes.
+double clearance(const Canvas& c, CellIndex p, int window);
 /// Labels the 4-connected blobs of free cells a 0.25 m disk from `start` does not cover (-1
 /// elsewhere); `sizes` receives each blob's cell count.
 std::vector<int> unreachedBlobs(const Canvas& c, CellIndex start, std::vector<int>* sizes);

@@ -1,7 +1,9 @@
 # Developer tools. make_maps regenerates the built-in maps:
 #   build/tools/make_maps --out maps --preview docs/img/maps_preview.png
+# It draws on the map families' canvas (src/experiments/internal/map_canvas.hpp).
 add_executable(make_maps make_maps.cpp)
-target_link_libraries(make_maps PRIVATE gvdtg::gvdtg OpenCVModules::OpenCVModules)
+target_link_libraries(make_maps PRIVATE gvdtg::experiments OpenCVModules::OpenCVModules)
+target_include_directories(make_maps PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(make_maps PRIVATE ${GVDTG_WARNINGS})
 # The maps test reruns the generator and compares its output with the committed maps.
 if(TARGET gvdtg_maps_tests)

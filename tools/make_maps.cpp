@@ -5,75 +5,65 @@
 //
 //   make_maps --out DIR [--preview PNG]
 //
-// Every map is checked before it is written (closed border, one 4-connected free component,
-// no diagonal-only gaps, walls >= 2 cells thick, start clearance >= 0.5 m, every free region
-// reachable by a disk of radius 0.25 m); a map that fails is a bug here and the program exits 1.
+// The scenes are drawn on the map families' canvas (src/experiments/internal/map_canvas.hpp), and
+// every map is repaired and checked as a family map is before it is written (closed border, one
+// 4-connected free component, no diagonal-only gaps, walls >= 2 cells thick, start clearance
+// >= 0.5 m, every free region reachable by a disk of radius 0.25 m: experiments::checkMap); a map
+// that fails is a bug here and the program exits 1.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <fstream>
-#include <functional>
+#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "gvdtg/grid/grid_algorithms.hpp"
-#include "gvdtg/grid/occupancy_grid.hpp"
+#include "experiments/internal/map_canvas.hpp"
+#include "gvdtg/common/error.hpp"
+#include "gvdtg/experiments/map_families.hpp"
+#include "gvdtg/io/map_io.hpp"
 
 namespace {
 
-constexpr int kSize = 400;                // cells per side
-constexpr double kRes = 0.05;             // m/cell
-constexpr double kBorderM = 0.20;         // outer wall thickness [m]
-constexpr double kWallM = 0.15;           // inner wall thickness [m]
-constexpr double kReachRadiusM = 0.25;    // disk that must reach every free region (passages >= 0.55 m)
-constexpr double kStartClearanceM = 0.6;  // wanted clearance at the start (>= 0.5 m required)
-constexpr int kMaxUnreachedBlob = 40;     // free cells the reach disk may miss per corner blob
+namespace ex = gvdtg::experiments;
+using ex::detail::Canvas;
+using ex::detail::kRes;  // m/cell
+
+constexpr int kSize = 400;                               // cells per side
+constexpr double kBorderM = ex::detail::kBorder * kRes;  // outer wall thickness [m]
+constexpr double kWallM = 0.15;                          // inner wall thickness [m]
+constexpr double kStartClearanceM = 0.6;                 // wanted clearance at the start (>= 0.5 m required)
 
 int toCell(double m) {
   return static_cast<int>(std::lround(m / kRes));
 }
 
-// A map under construction: 1 = occupied, 0 = free. Row 0 is the bottom (y up).
-class Canvas {
+// A scene drawn in metres on the generators' cell canvas (1 = occupied, row 0 at the bottom).
+class Sketch : public Canvas {
  public:
-  Canvas() : Canvas(kSize) {}
-  explicit Canvas(int size) : n_(size), occ_(static_cast<std::size_t>(size) * static_cast<std::size_t>(size), 0) {}
-  int size() const { return n_; }
-  std::uint8_t& at(int x, int y) {
-    return occ_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)];
-  }
-  std::uint8_t at(int x, int y) const {
-    return occ_[static_cast<std::size_t>(y) * static_cast<std::size_t>(n_) + static_cast<std::size_t>(x)];
-  }
-  bool occupied(int x, int y) const { return x < 0 || y < 0 || x >= n_ || y >= n_ || at(x, y) != 0; }
+  Sketch() : Sketch(kSize) {}
+  explicit Sketch(int size) : Canvas(size, size, 0) {}
 
   // Fills the cells of [x0, x1) x [y0, y1) metres (rounded to the grid) with `v`.
   void rect(double x0, double y0, double x1, double y1, std::uint8_t v = 1) {
-    const int cx0 = std::max(0, toCell(std::min(x0, x1)));
-    const int cx1 = std::min(n_, toCell(std::max(x0, x1)));
-    const int cy0 = std::max(0, toCell(std::min(y0, y1)));
-    const int cy1 = std::min(n_, toCell(std::max(y0, y1)));
-    for (int y = cy0; y < cy1; ++y)
-      for (int x = cx0; x < cx1; ++x) at(x, y) = v;
+    fill(toCell(std::min(x0, x1)), toCell(std::min(y0, y1)), toCell(std::max(x0, x1)), toCell(std::max(y0, y1)), v);
   }
   void clear(double x0, double y0, double x1, double y1) { rect(x0, y0, x1, y1, 0); }
   // Occupies every cell whose centre lies within r of (cx, cy) [m].
   void disk(double cx, double cy, double r) {
-    const int x0 = std::max(0, toCell(cx - r) - 1), x1 = std::min(n_, toCell(cx + r) + 2);
-    const int y0 = std::max(0, toCell(cy - r) - 1), y1 = std::min(n_, toCell(cy + r) + 2);
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
+    for (int y = toCell(cy - r) - 1; y < toCell(cy + r) + 2; ++y)
+      for (int x = toCell(cx - r) - 1; x < toCell(cx + r) + 2; ++x) {
         const double px = (x + 0.5) * kRes - cx;
         const double py = (y + 0.5) * kRes - cy;
-        if (px * px + py * py <= r * r) at(x, y) = 1;
+        if (px * px + py * py <= r * r) set(x, y, 1);
       }
   }
   // A horizontal wall centred on y from x0 to x1 with door gaps [a, b) (metres).
@@ -87,19 +77,6 @@ class Canvas {
     rect(x - t / 2, y0, x + t / 2, y1);
     for (const auto& [a, b] : doors) clear(x - t / 2, a, x + t / 2, b);
   }
-  void border() {
-    const double side = n_ * kRes;
-    rect(0, 0, side, kBorderM);
-    rect(0, side - kBorderM, side, side);
-    rect(0, 0, kBorderM, side);
-    rect(side - kBorderM, 0, side, side);
-  }
-  const std::vector<std::uint8_t>& data() const { return occ_; }
-  std::vector<std::uint8_t>& data() { return occ_; }
-
- private:
-  int n_;
-  std::vector<std::uint8_t> occ_;
 };
 
 struct MapSpec {
@@ -107,7 +84,7 @@ struct MapSpec {
   std::string description;
   double start_hint_x = 0, start_hint_y = 0, start_yaw = 0;
   int time_limit_s = 0;
-  Canvas canvas;
+  Sketch canvas;
   int obstacles = 0;               // randomly placed clutter (S4, O1)
   std::string image_ext = ".pgm";  // O1 is stored as PNG: 4 MB as PGM, a few tens of kB compressed
 };
@@ -118,7 +95,7 @@ struct MapSpec {
 // S1: open 20 x 20 m room with a few obstacles (boxes, round pillars, an L).
 MapSpec makeS1() {
   MapSpec m{"S1", "a few obstacles in an open 20 m x 20 m room", 1.5, 1.5, 0.0, 500, {}};
-  Canvas& c = m.canvas;
+  Sketch& c = m.canvas;
   c.border();
   c.rect(3.5, 4.0, 5.5, 7.0);      // box
   c.disk(10.0, 6.5, 1.0);          // round pillar
@@ -135,7 +112,7 @@ MapSpec makeS1() {
 // narrow passages 0.6-0.8 m wide, plus clutter.
 MapSpec makeS2() {
   MapSpec m{"S2", "rooms and corridors joined by narrow passages 0.6-0.8 m wide", 2.0, 2.0, 0.0, 550, {}};
-  Canvas& c = m.canvas;
+  Sketch& c = m.canvas;
   c.border();
   // West wing | east wings: a wall at x = 7 with two doors.
   c.wallV(7.0, 0.0, 20.0, {{3.0, 3.7}, {14.0, 14.8}});
@@ -167,7 +144,7 @@ MapSpec makeS2() {
 MapSpec makeS3() {
   MapSpec m{"S3", "a partition wall with two passages at opposite ends joining two halves", 10.0, 2.0, M_PI / 2, 600,
             {}};
-  Canvas& c = m.canvas;
+  Sketch& c = m.canvas;
   c.border();
   // The partition at y = 10 (thicker: 0.25 m), passages 0.8 m near both ends.
   c.wallH(10.0, 0.0, 20.0, {{1.2, 2.0}, {18.0, 18.8}}, 0.25);
@@ -199,12 +176,38 @@ double uniformReal(std::mt19937& rng, double lo, double hi) {
   return lo + (hi - lo) * (static_cast<double>(rng()) / 4294967296.0);
 }
 
+// Places up to `attempts` boxes and pillars (0.3 m to max_m) at random inside [x0, x1) x [y0, y1)
+// metres, each keeping >= 0.6 m (12 cells) from every occupied cell, so clutter can narrow but
+// never close a passage; none is placed with its corner in [0, spare) x [0, spare), the open space
+// around a start there. Returns how many were placed.
+int clutter(Sketch& c, std::mt19937& rng, double x0, double y0, double x1, double y1, int attempts, double max_m,
+            double spare = 0.0) {
+  const int keep = toCell(0.6);
+  int placed = 0;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    const bool round = uniformInt(rng, 0, 2) == 0;
+    const double w = uniformReal(rng, 0.3, max_m);
+    const double h = round ? w : uniformReal(rng, 0.3, max_m);
+    if (x1 - x0 <= w || y1 - y0 <= h) continue;
+    const double x = uniformReal(rng, x0, x1 - w);
+    const double y = uniformReal(rng, y0, y1 - h);
+    if (x < spare && y < spare) continue;
+    if (!c.allFree({toCell(x), toCell(y), toCell(x + w), toCell(y + h)}, keep)) continue;
+    if (round)
+      c.disk(x + w / 2, y + w / 2, w / 2);
+    else
+      c.rect(x, y, x + w, y + h);
+    ++placed;
+  }
+  return placed;
+}
+
 // S4: an extremely complex scene - a 4 x 4 grid of 5 m rooms joined as a random maze (a spanning
 // tree, hence dead ends, plus a few loops and merged rooms), every room cluttered with obstacles.
 // Doors are 0.7-1.1 m; obstacles keep >= 0.6 m from everything else, so no passage is narrower.
 MapSpec makeS4() {
   MapSpec m{"S4", "a maze of 16 cluttered rooms with dead ends, loops and doors 0.7-1.1 m", 2.5, 2.5, 0.0, 750, {}};
-  Canvas& c = m.canvas;
+  Sketch& c = m.canvas;
   c.border();
   std::mt19937 rng(20240604u);
   constexpr int kRooms = 4;
@@ -293,60 +296,9 @@ MapSpec makeS4() {
       if (side == 2) c.wallV(x0 + mid, y0, y0 + len);
       if (side == 3) c.wallV(x0 + mid, y0 + kRoomM - len, y0 + kRoomM);
     }
-  // Clutter: boxes and pillars that keep >= 0.6 m (12 cells) from every occupied cell, so they
-  // can narrow but never close a passage. Room (0, 0) around the start stays lighter.
-  const int keep = toCell(0.6);
-  auto fits = [&](int x0, int y0, int x1, int y1) {
-    for (int y = y0 - keep; y < y1 + keep; ++y)
-      for (int x = x0 - keep; x < x1 + keep; ++x)
-        if (c.occupied(x, y)) return false;
-    return true;
-  };
-  for (int attempt = 0; attempt < 2000; ++attempt) {
-    const bool round = uniformInt(rng, 0, 2) == 0;
-    const double w = uniformReal(rng, 0.3, 1.8);
-    const double h = round ? w : uniformReal(rng, 0.3, 1.8);
-    const double x = uniformReal(rng, 0.2, 19.8 - w);
-    const double y = uniformReal(rng, 0.2, 19.8 - h);
-    if (x < 4.0 && y < 4.0) continue;  // open space around the start
-    const int cx0 = toCell(x), cy0 = toCell(y), cx1 = toCell(x + w), cy1 = toCell(y + h);
-    if (!fits(cx0, cy0, cx1, cy1)) continue;
-    if (round)
-      c.disk(x + w / 2, y + w / 2, w / 2);
-    else
-      c.rect(x, y, x + w, y + h);
-    ++m.obstacles;
-  }
+  // Clutter everywhere but in the open space around the start.
+  m.obstacles += clutter(c, rng, 0.2, 0.2, 19.8, 19.8, 2000, 1.8, 4.0);
   return m;
-}
-
-// Places up to `attempts` boxes and pillars at random inside [x0, x1) x [y0, y1) metres, each
-// keeping >= 0.6 m (12 cells) from every occupied cell, so clutter can narrow but never close a
-// passage. Returns how many were placed.
-int clutter(Canvas& c, std::mt19937& rng, double x0, double y0, double x1, double y1, int attempts, double max_m) {
-  const int keep = toCell(0.6);
-  auto fits = [&](int cx0, int cy0, int cx1, int cy1) {
-    for (int y = cy0 - keep; y < cy1 + keep; ++y)
-      for (int x = cx0 - keep; x < cx1 + keep; ++x)
-        if (c.occupied(x, y)) return false;
-    return true;
-  };
-  int placed = 0;
-  for (int attempt = 0; attempt < attempts; ++attempt) {
-    const bool round = uniformInt(rng, 0, 2) == 0;
-    const double w = uniformReal(rng, 0.3, max_m);
-    const double h = round ? w : uniformReal(rng, 0.3, max_m);
-    if (x1 - x0 <= w || y1 - y0 <= h) continue;
-    const double x = uniformReal(rng, x0, x1 - w);
-    const double y = uniformReal(rng, y0, y1 - h);
-    if (!fits(toCell(x), toCell(y), toCell(x + w), toCell(y + h))) continue;
-    if (round)
-      c.disk(x + w / 2, y + w / 2, w / 2);
-    else
-      c.rect(x, y, x + w, y + h);
-    ++placed;
-  }
-  return placed;
 }
 
 // O1: a 100 m x 100 m office floor (2000 x 2000 cells) for the performance benchmarks. Two
@@ -363,10 +315,10 @@ MapSpec makeO1() {
             33.3,
             0.0,
             20000,
-            Canvas(kCells),
+            Sketch(kCells),
             0,
             ".png"};
-  Canvas& c = m.canvas;
+  Sketch& c = m.canvas;
   c.border();
   std::mt19937 rng(20261213u);
   constexpr double kSide = 100.0;
@@ -441,82 +393,6 @@ MapSpec makeO1() {
 // ---------------------------------------------------------------------------------------------
 // Clean-up and checks.
 
-// Removes diagonal-only gaps: in every 2x2 window where two free cells touch only at a corner
-// between two occupied cells, occupies one of the free cells (the lower-left one of the pair).
-void fixDiagonals(Canvas& c) {
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (int y = 0; y + 1 < c.size(); ++y)
-      for (int x = 0; x + 1 < c.size(); ++x) {
-        const bool a = c.at(x, y) == 0, b = c.at(x + 1, y) == 0, d = c.at(x, y + 1) == 0, e = c.at(x + 1, y + 1) == 0;
-        if (a && e && !b && !d) {
-          c.at(x, y) = 1;
-          changed = true;
-        } else if (b && d && !a && !e) {
-          c.at(x + 1, y) = 1;
-          changed = true;
-        }
-      }
-  }
-}
-
-// Thickens 1-cell walls: an occupied cell with free cells on two opposite sides gets its
-// neighbour on one side occupied too (the +x / +y one).
-void thickenWalls(Canvas& c) {
-  for (int y = 1; y + 1 < c.size(); ++y)
-    for (int x = 1; x + 1 < c.size(); ++x) {
-      if (c.at(x, y) == 0) continue;
-      if (c.at(x - 1, y) == 0 && c.at(x + 1, y) == 0) c.at(x + 1, y) = 1;
-      if (c.at(x, y - 1) == 0 && c.at(x, y + 1) == 0) c.at(x, y + 1) = 1;
-    }
-}
-
-// Labels 4-connected components of free cells; returns the label of every cell (-1 occupied).
-std::vector<int> freeComponents(const Canvas& c, int* count) {
-  std::vector<int> label(static_cast<std::size_t>(c.size()) * static_cast<std::size_t>(c.size()), -1);
-  int n = 0;
-  std::vector<int> queue;
-  for (int s = 0; s < c.size() * c.size(); ++s) {
-    if (c.data()[static_cast<std::size_t>(s)] != 0 || label[static_cast<std::size_t>(s)] >= 0) continue;
-    queue.assign(1, s);
-    label[static_cast<std::size_t>(s)] = n;
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const int x = queue[q] % c.size(), y = queue[q] / c.size();
-      const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
-      for (int k = 0; k < 4; ++k) {
-        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= c.size() || ny[k] >= c.size()) continue;
-        const int ni = ny[k] * c.size() + nx[k];
-        if (c.data()[static_cast<std::size_t>(ni)] == 0 && label[static_cast<std::size_t>(ni)] < 0) {
-          label[static_cast<std::size_t>(ni)] = n;
-          queue.push_back(ni);
-        }
-      }
-    }
-    ++n;
-  }
-  *count = n;
-  return label;
-}
-
-// Exact clearance of a cell: distance from its centre to the nearest occupied cell's square [m].
-double clearance(const Canvas& c, int x, int y, int window) {
-  double best = window * kRes;
-  for (int dy = -window; dy <= window; ++dy)
-    for (int dx = -window; dx <= window; ++dx) {
-      if (!c.occupied(x + dx, y + dy)) continue;
-      const double ex = std::max(std::abs(dx) - 0.5, 0.0), ey = std::max(std::abs(dy) - 0.5, 0.0);
-      best = std::min(best, std::hypot(ex, ey) * kRes);
-    }
-  return best;
-}
-
-gvdtg::OccupancyGrid toGrid(const Canvas& c) {
-  gvdtg::OccupancyGrid g(c.size(), c.size(), kRes);
-  for (std::size_t i = 0; i < g.size(); ++i) g[i] = c.data()[i] ? gvdtg::CellState::Occupied : gvdtg::CellState::Free;
-  return g;
-}
-
 struct Finished {
   double start_x = 0, start_y = 0;
   double start_clearance = 0;
@@ -524,105 +400,44 @@ struct Finished {
   int unreached_cells = 0;
 };
 
-[[noreturn]] void fail(const std::string& map, const std::string& what) {
-  std::cerr << "make_maps: " << map << ": " << what << "\n";
+[[noreturn]] void fail(const std::string& what) {
+  std::cerr << "make_maps: " << what << "\n";
   std::exit(1);
 }
 
+// Repairs the scene as the map families are repaired (walls >= 2 cells, no diagonal-only gaps, one
+// free component around the start) and holds it to their guarantees (experiments::checkMap).
 Finished finish(MapSpec& m) {
   Canvas& c = m.canvas;
-  thickenWalls(c);
-  fixDiagonals(c);
-  Finished f;
+  ex::detail::thickenWalls(c);
+  ex::detail::fixDiagonals(c);
   // Start: the free cell nearest the hint with clearance >= kStartClearanceM.
-  const int hx = toCell(m.start_hint_x - kRes / 2), hy = toCell(m.start_hint_y - kRes / 2);
-  const int window = toCell(kStartClearanceM) + 2;
-  double best_d = 1e18;
-  int sx = -1, sy = -1;
-  for (int y = 0; y < c.size(); ++y)
-    for (int x = 0; x < c.size(); ++x) {
-      const double d = std::hypot(x - hx, y - hy);
-      if (c.at(x, y) != 0 || d >= best_d) continue;
-      if (clearance(c, x, y, window) + 1e-9 < kStartClearanceM) continue;
-      best_d = d;
-      sx = x;
-      sy = y;
-    }
-  if (sx < 0) fail(m.name, "no start cell with enough clearance");
+  const gvdtg::CellIndex hint{toCell(m.start_hint_x - kRes / 2), toCell(m.start_hint_y - kRes / 2)};
+  const gvdtg::CellIndex s = ex::detail::findStart(c, hint, kStartClearanceM);
+  if (s.x < 0) fail(m.name + ": no start cell with enough clearance");
   // Keep only the free component holding the start; others become occupied.
-  int n = 0;
-  std::vector<int> label = freeComponents(c, &n);
-  const int keep = label[static_cast<std::size_t>(sy * c.size() + sx)];
-  for (std::size_t i = 0; i < label.size(); ++i)
-    if (label[i] >= 0 && label[i] != keep) c.data()[i] = 1;
-  fixDiagonals(c);
-  // Checks.
-  for (int i = 0; i < c.size(); ++i)
-    if (!c.at(i, 0) || !c.at(i, c.size() - 1) || !c.at(0, i) || !c.at(c.size() - 1, i))
-      fail(m.name, "border not closed");
-  label = freeComponents(c, &n);
-  if (n != 1) fail(m.name, "free space is not one 4-connected component");
-  for (int y = 1; y + 1 < c.size(); ++y)
-    for (int x = 1; x + 1 < c.size(); ++x)
-      if (c.at(x, y) && ((!c.at(x - 1, y) && !c.at(x + 1, y)) || (!c.at(x, y - 1) && !c.at(x, y + 1))))
-        fail(m.name, "1-cell wall at " + std::to_string(x) + "," + std::to_string(y));
-  // Reach: cells where a disk of kReachRadiusM fits, connected to the start, dilated back.
-  const gvdtg::OccupancyGrid g = toGrid(c);
-  const auto blocked = gvdtg::inflate(g, kReachRadiusM, true);
-  const auto field = gvdtg::distanceField(g, {sx, sy}, gvdtg::passableFromMask(g, blocked));
-  Canvas reached(c.size());  // 1 = reached
-  const auto disk = gvdtg::diskOffsets(kReachRadiusM / kRes + 0.5);
-  for (int y = 0; y < c.size(); ++y)
-    for (int x = 0; x < c.size(); ++x) {
-      if (!std::isfinite(field[g.index(x, y)])) continue;
-      for (const auto& o : disk)
-        if (!c.occupied(x + o.x, y + o.y)) reached.at(x + o.x, y + o.y) = 1;
-    }
-  // Unreached free cells must form only small blobs (corners a disk cannot fill).
-  Canvas unreached(c.size());  // 0 = free and unreached (component search treats 0 as free)
-  for (std::size_t i = 0; i < c.data().size(); ++i)
-    unreached.data()[i] = (c.data()[i] == 0 && !reached.data()[i]) ? 0 : 1;
-  int nu = 0;
-  const auto ul = freeComponents(unreached, &nu);
-  std::vector<int> sizes(static_cast<std::size_t>(nu), 0);
-  for (int l : ul)
-    if (l >= 0) ++sizes[static_cast<std::size_t>(l)], ++f.unreached_cells;
-  for (int s : sizes)
-    if (s > kMaxUnreachedBlob)
-      fail(m.name, "a free region of " + std::to_string(s) + " cells is not reachable by the 0.25 m disk");
-  f.start_x = (sx + 0.5) * kRes;
-  f.start_y = (sy + 0.5) * kRes;
-  f.start_clearance = clearance(c, sx, sy, 40);
+  ex::detail::keepComponent(c, s);
+  ex::detail::fixDiagonals(c);
+  Finished f;
+  f.start_x = (s.x + 0.5) * kRes;
+  f.start_y = (s.y + 0.5) * kRes;
+  f.start_clearance = ex::detail::clearance(c, s, 40);
   f.free_area_m2 = static_cast<double>(std::count(c.data().begin(), c.data().end(), 0)) * kRes * kRes;
+  // Checks: those of a clean family map, but O1 is 100 m wide.
+  ex::GeneratedMap g;
+  g.name = m.name;
+  g.grid = ex::detail::toGrid(c);
+  g.start = {f.start_x, f.start_y, m.start_yaw};
+  g.free_area_m2 = ex::reachableFreeArea(g.grid, g.start.position(), 0.105);
+  ex::MapChecks checks;
+  checks.max_side_m = 100.0;
+  const std::vector<std::string> bad = ex::checkMap(g, checks);
+  if (!bad.empty()) fail(bad.front());
+  // The free cells the 0.25 m disk misses: corner blobs of at most 40 cells (checked above).
+  std::vector<int> blobs;
+  ex::detail::unreachedBlobs(c, s, &blobs);
+  for (const int n : blobs) f.unreached_cells += n;
   return f;
-}
-
-void writeFile(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) {
-    std::cerr << "make_maps: cannot write " << path << "\n";
-    std::exit(1);
-  }
-}
-
-std::string pgmBytes(const Canvas& c) {
-  std::string s = "P5\n" + std::to_string(c.size()) + " " + std::to_string(c.size()) + "\n255\n";
-  // PGM rows run top to bottom; grid row 0 is the bottom.
-  for (int y = c.size() - 1; y >= 0; --y)
-    for (int x = 0; x < c.size(); ++x) s.push_back(static_cast<char>(c.at(x, y) ? 0 : 254));
-  return s;
-}
-
-// The map as an 8-bit grey PNG (same pixel values as the PGM), maximum compression.
-void writePng(const Canvas& c, const std::string& path) {
-  cv::Mat img(c.size(), c.size(), CV_8UC1);
-  for (int y = 0; y < c.size(); ++y)
-    for (int x = 0; x < c.size(); ++x) img.at<std::uint8_t>(c.size() - 1 - y, x) = c.at(x, y) ? 0 : 254;
-  if (!cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
-    std::cerr << "make_maps: cannot write " << path << "\n";
-    std::exit(1);
-  }
 }
 
 std::string fmt(double v, int prec) {
@@ -637,7 +452,7 @@ std::string yamlText(const MapSpec& m, const Finished& f) {
   std::ostringstream y;
   y << "# " << m.name << ": " << m.description << "\n"
     << "# built-in gvdtg map, generated by tools/make_maps.cpp (do not edit by hand)\n"
-    << "# " << m.canvas.size() << " x " << m.canvas.size() << " cells, free area " << fmt(f.free_area_m2, 2)
+    << "# " << m.canvas.width() << " x " << m.canvas.height() << " cells, free area " << fmt(f.free_area_m2, 2)
     << " m^2; start clearance " << fmt(f.start_clearance, 2) << " m\n"
     << "# pixels: 254 free, 0 occupied (no unknown)\n"
     << "image: " << m.name << m.image_ext << "\n"
@@ -652,6 +467,24 @@ std::string yamlText(const MapSpec& m, const Finished& f) {
   return y.str();
 }
 
+// Writes the map's image and YAML into `dir`. @throw gvdtg::IoError naming the file.
+void writeMap(const MapSpec& m, const Finished& f, const std::string& dir) {
+  std::string pgm = gvdtg::io::mapPgm(ex::detail::toGrid(m.canvas));
+  if (m.image_ext == ".png") {
+    // The PGM's pixels (its last width x height bytes) as an 8-bit grey PNG, maximum compression.
+    const int w = m.canvas.width(), h = m.canvas.height();
+    const cv::Mat img(h, w, CV_8UC1, pgm.data() + (pgm.size() - m.canvas.data().size()));
+    std::vector<std::uint8_t> png;
+    if (!cv::imencode(".png", img, png, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+      throw gvdtg::IoError("cannot encode " + m.name + ".png");
+    gvdtg::io::writeFileAtomic(dir + "/" + m.name + ".png",
+                               std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  } else {
+    gvdtg::io::writeFileAtomic(dir + "/" + m.name + ".pgm", pgm);
+  }
+  gvdtg::io::writeFileAtomic(dir + "/" + m.name + ".yaml", yamlText(m, f));
+}
+
 // A 2 x 2 montage of the maps with their starts (free white, occupied black, start red).
 void writePreview(const std::vector<MapSpec>& maps, const std::vector<Finished>& fin, const std::string& path) {
   const int pad = 30;
@@ -661,7 +494,7 @@ void writePreview(const std::vector<MapSpec>& maps, const std::vector<Finished>&
     const int oy = pad + static_cast<int>(k / 2) * (kSize + pad);
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
-        const std::uint8_t v = maps[k].canvas.at(x, y) ? 40 : 255;
+        const std::uint8_t v = maps[k].canvas.occ(x, y) ? 40 : 255;
         img.at<cv::Vec3b>(oy + kSize - 1 - y, ox + x) = cv::Vec3b(v, v, v);
       }
     // 1 m grid ticks along the frame.
@@ -677,10 +510,7 @@ void writePreview(const std::vector<MapSpec>& maps, const std::vector<Finished>&
     cv::putText(img, maps[k].name + "  (" + std::to_string(maps[k].time_limit_s) + " s)", {ox, oy - 8},
                 cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
-  if (!cv::imwrite(path, img)) {
-    std::cerr << "make_maps: cannot write " << path << "\n";
-    std::exit(1);
-  }
+  if (!cv::imwrite(path, img)) fail("cannot write " + path);
 }
 
 }  // namespace
@@ -716,11 +546,11 @@ int main(int argc, char** argv) {
   std::vector<Finished> fin;
   for (auto& m : maps) {
     fin.push_back(finish(m));
-    if (m.image_ext == ".png")
-      writePng(m.canvas, out_dir + "/" + m.name + ".png");
-    else
-      writeFile(out_dir + "/" + m.name + ".pgm", pgmBytes(m.canvas));
-    writeFile(out_dir + "/" + m.name + ".yaml", yamlText(m, fin.back()));
+    try {
+      writeMap(m, fin.back(), out_dir);
+    } catch (const gvdtg::Error& e) {
+      fail(e.what());
+    }
     std::cout << m.name << ": start (" << fin.back().start_x << ", " << fin.back().start_y << "), clearance "
               << fin.back().start_clearance << " m, free " << fin.back().free_area_m2 << " m^2, "
               << fin.back().unreached_cells << " corner cells unreached by the 0.25 m disk";

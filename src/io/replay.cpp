@@ -222,6 +222,11 @@ Json cycleJson(const ReplayCycle& c) {
   Json ru = Json::array();
   for (const DebugCandidate& t : c.runners_up) ru.push_back(candidateJson(t));
   j["runners_up"] = std::move(ru);
+  if (!c.dropped.empty()) {
+    Json dr = Json::array();
+    for (const DebugCandidate& t : c.dropped) dr.push_back(candidateJson(t));
+    j["dropped"] = std::move(dr);
+  }
   return j;
 }
 
@@ -456,6 +461,9 @@ ReplayCycle parseCycle(const LineReader& r, const Json& j, const ReplayInfo& inf
   c.path = r.points(j, "path");
   if (const auto it = j.find("chosen"); it != j.end()) c.chosen = r.candidate(*it);
   for (const Json& t : r.array(j, "runners_up")) c.runners_up.push_back(r.candidate(t));
+  if (j.contains("dropped")) {
+    for (const Json& t : r.array(j, "dropped")) c.dropped.push_back(r.candidate(t));
+  }
   return c;
 }
 
@@ -533,6 +541,7 @@ void ReplayRecorder::addCycle(const sim::PlanCycle& in) {
   c.path = qpoints(plan.path);
   if (d.chosen) c.chosen = qcandidate(*d.chosen);
   for (const DebugCandidate& t : d.runners_up) c.runners_up.push_back(qcandidate(t));
+  for (const DebugCandidate& t : d.dropped) c.dropped.push_back(qcandidate(t));
   replay_.cycles.push_back(std::move(c));
 }
 

@@ -95,6 +95,11 @@ struct HandRun {
     r.id = 1;
     r.note = "costlier";
     p0.debug.runners_up = {r};
+    DebugCandidate dropped;
+    dropped.target = {2.0, 0.5};
+    dropped.id = 7;
+    dropped.note = "no route: behind a slit";
+    p0.debug.dropped = {dropped};
     p0.debug.stage_ms = {{"gvd", 0.5}, {"selection", 0.25}};
     maps.push_back(m);
     plans.push_back(p0);
@@ -184,6 +189,9 @@ TEST(Replay, TextRoundTripIsExact) {
   EXPECT_EQ(back.cycles[1].status, PlanStatus::Done);
   EXPECT_FALSE(back.cycles[1].chosen.has_value());
   EXPECT_EQ(back.cycles[0].stage_ms, run.plans[0].debug.stage_ms);
+  ASSERT_EQ(back.cycles[0].dropped.size(), 1u);
+  EXPECT_EQ(back.cycles[0].dropped[0].note, "no route: behind a slit");
+  EXPECT_EQ(back.cycles[0].dropped[0].id, 7);
   EXPECT_EQ(back.end.end_reason, "no_frontier");
   EXPECT_EQ(back.end.trajectory.size(), 2u);
 }

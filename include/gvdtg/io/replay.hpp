@@ -89,6 +89,7 @@ struct ReplayCycle {
   std::vector<Point2> path;
   std::optional<DebugCandidate> chosen;
   std::vector<DebugCandidate> runners_up;
+  std::vector<DebugCandidate> dropped;  ///< DebugLayers::dropped: candidates dropped before costing, with why
   /// The change of the circle layer `name`, or nullptr when it did not change this cycle.
   const ReplayLayerDelta<DebugCircle>* circleDelta(std::string_view name) const;
   /// The change of the polyline layer `name`, or nullptr when it did not change this cycle.

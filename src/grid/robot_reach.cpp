@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/footprint.hpp"
 
 namespace gvdtg::internal {
 
@@ -19,11 +20,13 @@ RobotReach::RobotReach(const OccupancyGrid& map, Point2 robot, double inflation_
   blocked_ = inflate(map, inflation_m, true);
   const std::size_t ri = map.index(robot_);
   if (blocked_[ri] != 0) {
-    // Escape: known-free cells near the robot become passable (marked 2), the robot cell too.
-    const double r_cells = inflation_m / map.resolution() + 1.0;
-    for (const auto& o : diskOffsets(r_cells)) {
-      const int x = robot_.x + o.x, y = robot_.y + o.y;
-      if (map.isFree(x, y) && blocked_[map.index(x, y)] == 1) blocked_[map.index(x, y)] = 2;
+    // Escape as every planner does (gvdtg::EscapeSearch): the straight slide to the escape cell
+    // becomes passable (marked 2), the robot cell in any case.
+    const Passable clear_cell = [this](int x, int y) { return clear(x, y); };
+    if (const std::optional<CellIndex> e = EscapeSearch().find(map, clear_cell, robot_)) {
+      for (const CellIndex& c : supercoverLine(robot_, *e)) {
+        if (blocked_[map.index(c)] == 1) blocked_[map.index(c)] = 2;
+      }
     }
     blocked_[ri] = 2;
   }

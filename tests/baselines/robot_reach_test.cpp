@@ -48,17 +48,19 @@ TEST(RobotReachTest, FrontierCellIsApproachedFromAClearCellThatSeesIt) {
 }
 
 TEST(RobotReachTest, EscapeCellsAreNeverStandCells) {
-  // Regression (reliability property test, seed 1072): the robot stands 2.5 cells from the west
-  // wall, inside the 0.155 m inflation; an unknown pocket 3 cells east of it. Its frontier cells
-  // are escape cells (known-free, within inflation + 1 cell of the robot), and approach() used to
-  // return one of them as the stand cell: a goal 0.5 cell from the unknown, the disk touching it.
+  // The robot stands 2.5 cells from the west wall, inside the 0.155 m inflation; an unknown pocket
+  // 3 cells east of it. A stand cell must be clear: never the robot's own cell nor a frontier cell
+  // 0.5 cell from the unknown, where the disk touches it.
   OccupancyGrid g = walledGrid(30, 30);
   fillRect(g, 1, 10, 3, 20, CellState::Occupied);   // west wall 3 cells thick: free from x = 3
   fillRect(g, 10, 14, 13, 17, CellState::Unknown);  // pocket: x = 9 is its frontier column
   const CellIndex robot{5, 15};
   const RobotReach r(g, g.cellToWorld(robot), 0.155);
   ASSERT_FALSE(r.clear(robot.x, robot.y));  // 0.125 m from the wall face < 0.155
-  ASSERT_TRUE(r.passable(9, 15));           // an escape cell: 4 cells <= 0.155/0.05 + 1
+  ASSERT_TRUE(r.passable(robot.x, robot.y));
+  // The escape slides one cell east, to the nearest clear cell; the frontier cells stay blocked.
+  EXPECT_TRUE(r.clear(6, 15));
+  EXPECT_FALSE(r.passable(9, 15));
   const auto a = r.approach({9, 15});
   ASSERT_TRUE(a.has_value());  // from a clear cell farther out (the east side of the room)
   EXPECT_TRUE(r.clear(a->stand.x, a->stand.y)) << "stand (" << a->stand.x << ", " << a->stand.y << ")";

@@ -21,9 +21,9 @@ struct Approach {
 /// A frontier cell touches unknown, so it is always inside the inflation: it is *approached* from
 /// a reached cell clear of the inflation within `inflation_m` + 1.5 cells that sees it over
 /// known-free cells (escape cells are never stand cells).
-/// The robot's own cell is always passable; when it lies inside the inflation, the known-free
-/// cells within `inflation_m` + 1 cell of it are passable too, so the robot can escape to the
-/// nearest properly passable cell.
+/// The robot's own cell is always passable; when it lies inside the inflation, the cells of the
+/// straight line to its escape cell (gvdtg::EscapeSearch: the nearest clear cell within 0.5 m in
+/// sight) are passable too, the way GVD-TG leaves the inflation.
 class RobotReach {
  public:
   /// @throw InvalidParamsError if inflation_m is negative or not finite.

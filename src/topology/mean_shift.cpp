@@ -403,9 +403,15 @@ void MeanShift::preferNewCentres(const std::unordered_set<int>& seed_set, int fi
       }
     }
   }
-  for (const auto& [gid, dc] : better) {
+  // By node id: the members' order in their centres, and so what later cycles read, does not
+  // depend on the hash table's order.
+  std::vector<std::pair<int, int>> moves;  // (gvd id, centre)
+  moves.reserve(better.size());
+  for (const auto& [gid, dc] : better) moves.emplace_back(gid, dc.second);
+  std::sort(moves.begin(), moves.end());
+  for (const auto& [gid, cid] : moves) {
     detach(gid);
-    attach(gid, dc.second);
+    attach(gid, cid);
     ++stats_.labels_changed;
   }
 }
@@ -425,15 +431,17 @@ void MeanShift::recluster(const std::vector<int>& seeds, ConnectivityOracle& ora
     auto pit = previous_label.find(s);
     if (pit == previous_label.end() || pit->second != label_.at(s)) ++stats_.labels_changed;
   }
-  for (auto it = centres_.begin(); it != centres_.end();) {
-    if (it->second.members.empty()) {
-      if (!changes_.full) changes_.centres_erased.push_back(it->first);
-      centre_index_.erase(it->first);
-      it = centres_.erase(it);
-      ++stats_.centres_removed;
-    } else {
-      ++it;
-    }
+  // Emptied centres go in id order: the graph drops their vertices in the order of this list.
+  std::vector<int> emptied;
+  for (const auto& [cid, c] : centres_) {
+    if (c.members.empty()) emptied.push_back(cid);
+  }
+  std::sort(emptied.begin(), emptied.end());
+  for (const int cid : emptied) {
+    if (!changes_.full) changes_.centres_erased.push_back(cid);
+    centre_index_.erase(cid);
+    centres_.erase(cid);
+    ++stats_.centres_removed;
   }
 }
 

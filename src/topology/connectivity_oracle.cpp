@@ -195,8 +195,8 @@ bool ConnectivityOracle::clearSupercover(CellIndex a, CellIndex b) const {
 bool ConnectivityOracle::connectedUncached(CellIndex a, CellIndex b) const {
   if (!grid().inBounds(a) || !grid().inBounds(b)) return false;
   if (grid().index(a) > grid().index(b)) std::swap(a, b);
-  return walkSupercover(a, b,
-                        [&](int x, int y) { return grid().inBounds(x, y) && mask_.blocked()[grid().index(x, y)] == 0; });
+  return walkSupercover(
+      a, b, [&](int x, int y) { return grid().inBounds(x, y) && mask_.blocked()[grid().index(x, y)] == 0; });
 }
 
 bool ConnectivityOracle::isCached(CellIndex a, CellIndex b) const {

@@ -30,7 +30,12 @@ using gvdtg::io::SuiteMapEntry;
 
 const std::vector<std::string> kPlanners{"gvdtg", "nearest-frontier", "explore-lite"};
 
-SuiteMapEntry generated(const std::string& family, std::uint64_t seed, const std::string& variant) {
+// The robot of standard-full-wide (bench/suites/configs/wide-robot.yaml): its reachable area and
+// time limits, no reference tour (that is the default robot's).
+constexpr double kWideRadiusM = 0.2;
+
+SuiteMapEntry generated(const std::string& family, std::uint64_t seed, const std::string& variant,
+                        double wide_radius_m = 0.0) {
   using namespace gvdtg::experiments;
   const GeneratedMap clean = generateMap(family, seed);
   const SlamVariant v = parseVariant(variant);
@@ -41,17 +46,19 @@ SuiteMapEntry generated(const std::string& family, std::uint64_t seed, const std
   e.seed = seed;
   e.variant = variant;
   std::fprintf(stderr, "  %s\n", e.name.c_str());
+  if (wide_radius_m > 0.0) return completeSuiteEntry(e, m.grid, m.start, false, wide_radius_m);
   return completeSuiteEntry(e, m.grid, m.start);
 }
 
 // `file` relative to the repository root; the suite file refers to it from bench/suites/.
-SuiteMapEntry fromFile(const fs::path& root, const std::string& file, bool reference) {
+SuiteMapEntry fromFile(const fs::path& root, const std::string& file, bool reference, double wide_radius_m = 0.0) {
   const gvdtg::io::LoadedMap map = gvdtg::io::loadMap((root / file).string());
   if (!map.meta.start) throw gvdtg::InvalidParamsError(file + " has no start key");
   SuiteMapEntry e;
   e.name = map.name;
   e.file = "../../" + file;
   std::fprintf(stderr, "  %s\n", e.name.c_str());
+  if (wide_radius_m > 0.0) return completeSuiteEntry(e, map.grid, *map.meta.start, false, wide_radius_m);
   return completeSuiteEntry(e, map.grid, *map.meta.start, reference);
 }
 
@@ -67,6 +74,16 @@ SuiteFile suite(const std::string& name, const std::string& description, const s
 // Generator seeds: dev 101, standard 1-5 (one variant each), holdout 1001-1003. The holdout
 // seeds are used for nothing else.
 const std::vector<std::string> kStandardVariants{"clean", "speckle", "ragged", "leaks", "slam"};
+// The real maps of standard: the bundled ones and the KTH floors up to 2000 m^2.
+const std::vector<const char*> kStandardFiles{"maps/S1.yaml",
+                                              "maps/S2.yaml",
+                                              "maps/S3.yaml",
+                                              "maps/S4.yaml",
+                                              "maps/houseexpo_0a1b29.yaml",
+                                              "maps/tuw_cave.yaml",
+                                              "maps/aws_small_warehouse.yaml",
+                                              "maps/kth/kth_50052751.yaml",
+                                              "maps/kth/kth_50052754.yaml"};
 
 SuiteFile makeSuite(const std::string& name, const fs::path& root) {
   const std::vector<std::string> families = gvdtg::experiments::familyNames();
@@ -81,20 +98,32 @@ SuiteFile makeSuite(const std::string& name, const fs::path& root) {
     s.maps.push_back(generated(families.front(), 7, "speckle"));
     return s;
   }
-  if (name == "standard") {
-    SuiteFile s = suite("standard",
-                        "every family with five layouts, each with one SLAM-style variant, and the real "
-                        "maps up to 2000 m^2; three seeds",
+  if (name == "standard" || name == "standard-full-wide") {
+    const bool wide = name == "standard-full-wide";
+    const double r = wide ? kWideRadiusM : 0.0;
+    SuiteFile s = suite(name,
+                        wide ? "the maps of standard with a second robot: 0.2 m radius, 360 deg lidar of 8 m "
+                               "(configs/wide-robot.yaml); no reference tour; three seeds"
+                             : "every family with five layouts, each with one SLAM-style variant, and the real "
+                               "maps up to 2000 m^2; three seeds",
                         "1-3");
+    if (wide) {
+      s.planners.push_back("uniform-gvd");
+      s.config = "configs/wide-robot.yaml";
+    }
     for (const std::string& f : families) {
       for (std::uint64_t k = 1; k <= kStandardVariants.size(); ++k)
-        s.maps.push_back(generated(f, k, kStandardVariants[k - 1]));
+        s.maps.push_back(generated(f, k, kStandardVariants[k - 1], r));
     }
-    for (const char* file : {"maps/S1.yaml", "maps/S2.yaml", "maps/S3.yaml", "maps/S4.yaml",
-                             "maps/houseexpo_0a1b29.yaml", "maps/tuw_cave.yaml", "maps/aws_small_warehouse.yaml",
-                             "maps/kth/kth_50052751.yaml", "maps/kth/kth_50052754.yaml"}) {
-      s.maps.push_back(fromFile(root, file, true));
-    }
+    for (const char* file : kStandardFiles) s.maps.push_back(fromFile(root, file, true, r));
+    return s;
+  }
+  if (name == "standard-full") {
+    // The frozen standard suite's own entries, with uniform-gvd beside its planners.
+    SuiteFile s = gvdtg::io::loadSuiteFile((fs::path(root) / "bench/suites/standard.yaml").string());
+    s.name = name;
+    s.description = "standard with uniform-gvd as well (standard-full-wide runs the second robot)";
+    s.planners.push_back("uniform-gvd");
     return s;
   }
   if (name == "holdout") {
@@ -121,7 +150,8 @@ SuiteFile makeSuite(const std::string& name, const fs::path& root) {
               [](const SuiteMapEntry& a, const SuiteMapEntry& b) { return a.name < b.name; });
     return s;
   }
-  throw gvdtg::InvalidParamsError("unknown suite '" + name + "' (dev, smoke, standard, holdout, large)");
+  throw gvdtg::InvalidParamsError("unknown suite '" + name +
+                                  "' (dev, smoke, standard, standard-full, standard-full-wide, holdout, large)");
 }
 
 }  // namespace
@@ -139,7 +169,8 @@ int main(int argc, char** argv) {
   }
   try {
     fs::create_directories(out);
-    for (const std::string name : {"smoke", "dev", "standard", "holdout", "large"}) {
+    for (const std::string name :
+         {"smoke", "dev", "standard", "standard-full", "standard-full-wide", "holdout", "large"}) {
       if (!only.empty() && name != only) continue;
       std::fprintf(stderr, "suite %s:\n", name.c_str());
       const SuiteFile s = makeSuite(name, root);

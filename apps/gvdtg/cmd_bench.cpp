@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -115,8 +116,8 @@ std::string suitePath(const std::string& name) {
 
 // The maps of a suite, made and checked before any run, written to OUT/maps/ (YAML + PGM and the
 // labels of generated maps) so that every run, figure and later resume reads them as files.
-void loadSuite(const BenchOptions& o, experiments::BenchPlan& plan, std::vector<Loaded>& loaded, double radius_m) {
-  const io::SuiteFile suite = io::loadSuiteFile(suitePath(o.suite));
+void loadSuite(const BenchOptions& o, const io::SuiteFile& suite, experiments::BenchPlan& plan,
+               std::vector<Loaded>& loaded, double radius_m) {
   const std::vector<experiments::SuiteMap> maps = experiments::resolveSuite(suite, plannerNames(), radius_m);
   const fs::path dir = fs::path(o.out) / "maps";
   fs::create_directories(dir);
@@ -214,8 +215,12 @@ int runBenchCommand(const BenchOptions& o) {
   if (o.jobs < 0) throw InvalidParamsError("--jobs " + std::to_string(o.jobs) + " must be ≥ 0 (0 = number of cores)");
   const experiments::Shard shard = experiments::parseShard(o.shard);
   // Simulator params as in `gvdtg explore`: defaults < the params file's sim section < each map's
-  // time_limit (or the default that grows with its free area).
-  const io::ParamsFile params = o.config.empty() ? io::ParamsFile{} : io::loadParams(o.config);
+  // time_limit (or the default that grows with its free area). The params file is --config, else
+  // the suite's own (its `config` key).
+  std::optional<io::SuiteFile> suite;
+  if (!o.suite.empty()) suite = io::loadSuiteFile(suitePath(o.suite));
+  const std::string config = !o.config.empty() ? o.config : suite ? suite->configPath() : std::string();
+  const io::ParamsFile params = config.empty() ? io::ParamsFile{} : io::loadParams(config);
 
   // Every map up front: errors surface before any run starts, and the workers share the grids.
   experiments::BenchPlan plan;
@@ -225,11 +230,11 @@ int runBenchCommand(const BenchOptions& o) {
   if (o.suite.empty()) {
     loadMapList(o.maps, plan, loaded);
   } else {
-    loadSuite(o, plan, loaded, params.sim.robot.radius_m);
+    loadSuite(o, *suite, plan, loaded, params.sim.robot.radius_m);
   }
   if (plan.planners.empty()) throw InvalidParamsError("--planners is empty");
   PlannerConfig check_cfg;
-  check_cfg.params_file = o.config;
+  check_cfg.params_file = config;
   for (const std::string& p : plan.planners) (void)makePlanner(p, check_cfg);  // unknown names and bad params fail now
   for (const Loaded& l : loaded) {
     if (sim::collides(l.map.grid, l.start.position(), params.sim.robot.radius_m)) {
@@ -243,13 +248,15 @@ int runBenchCommand(const BenchOptions& o) {
     sp.episode.time_limit_s = job.time_limit_s;
     sp.validate();
     PlannerConfig cfg;
-    cfg.params_file = o.config;
+    cfg.params_file = config;
     cfg.seed = job.seed;
     cfg.robot_radius_m = sp.robot.radius_m;
     std::unique_ptr<ExplorationPlanner> planner = makePlanner(job.planner, cfg);
     return sim::runEpisode(l.map.grid, l.start, *planner, sp, {l.map.name, job.planner}).metrics;
   };
-  if (!o.no_reference) addReferenceTours(o, plan, loaded);
+  // A suite file records its reference tours; where it has none (building-sized maps, the second
+  // robot) none is computed.
+  if (!o.no_reference && o.suite.empty()) addReferenceTours(o, plan, loaded);
   const experiments::RunKey key = [&](const experiments::BenchJob& job) { return runKey(job, params, loaded); };
   experiments::runBench(plan, shard, o.out, runner, o.jobs, progressPrinter(o), key);
   printTable(experiments::writeBenchReports(o.out), o.out);
@@ -267,7 +274,8 @@ void addBenchCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--maps", o->maps,
                   "comma-separated map YAMLs; a map without 'time_limit' gets max(300 s, 2.25 s/m^2 x free area)");
   cmd->add_option("--suite", o->suite,
-                  "a suite file, or NAME of bench/suites/NAME.yaml (dev, smoke, standard, holdout, large): its maps, "
+                  "a suite file, or NAME of bench/suites/NAME.yaml (dev, smoke, standard, standard-full, "
+                  "standard-full-wide, holdout, large): its maps, "
                   "planners and seeds (--planners and --seeds override them)");
   cmd->add_option("--planners", o->planners_given,
                   "comma-separated planner names (default: gvdtg,nearest-frontier,explore-lite, or the suite's)");
@@ -281,7 +289,8 @@ void addBenchCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_flag("--no-reference", o->no_reference,
-                "skip the known-map reference tour per map (the reference_ratio column stays empty)");
+                "skip the known-map reference tour per map (the reference_ratio column stays empty); a suite uses the "
+                "lengths its file records");
   cmd->callback([o, &selected] { selected = [o] { return runBenchCommand(*o); }; });
 }
 

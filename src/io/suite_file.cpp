@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -80,7 +81,7 @@ SuiteFile loadSuiteFile(const std::string& path) {
     throw InvalidParamsError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw InvalidParamsError(path + ":1: a suite file is a mapping (name, planners, seeds, maps)");
-  checkKeys(path, root, {"name", "description", "planners", "seeds", "maps"});
+  checkKeys(path, root, {"name", "description", "planners", "seeds", "config", "maps"});
   for (const char* key : {"name", "planners", "seeds", "maps"}) {
     if (!root[key]) fail(path, root, std::string("no '") + key + "' key");
   }
@@ -90,6 +91,12 @@ SuiteFile loadSuiteFile(const std::string& path) {
   if (root["description"]) s.description = read<std::string>(path, root, "description", "a string");
   s.planners = read<std::vector<std::string>>(path, root, "planners", "a list of planner names");
   s.seeds = read<std::string>(path, root, "seeds", "a seed list such as 1-3");
+  if (root["config"]) {
+    s.config = read<std::string>(path, root, "config", "a params file path");
+    if (!std::filesystem::is_regular_file(s.configPath())) {
+      fail(path, root["config"], "config '" + s.config + "': no such file (" + s.configPath() + ")");
+    }
+  }
   if (!root["maps"].IsSequence() || root["maps"].size() == 0)
     fail(path, root["maps"], "'maps' must be a non-empty list");
   std::set<std::string> names;
@@ -101,6 +108,12 @@ SuiteFile loadSuiteFile(const std::string& path) {
   return s;
 }
 
+std::string SuiteFile::configPath() const {
+  if (config.empty()) return {};
+  const std::filesystem::path c(config);
+  return (c.is_absolute() ? c : std::filesystem::path(path).parent_path() / c).lexically_normal().string();
+}
+
 std::string suiteFileText(const SuiteFile& s) {
   YAML::Emitter out;
   out.SetDoublePrecision(10);
@@ -108,6 +121,7 @@ std::string suiteFileText(const SuiteFile& s) {
   if (!s.description.empty()) out << YAML::Key << "description" << YAML::Value << s.description;
   out << YAML::Key << "planners" << YAML::Value << YAML::Flow << s.planners;
   out << YAML::Key << "seeds" << YAML::Value << YAML::DoubleQuoted << s.seeds;
+  if (!s.config.empty()) out << YAML::Key << "config" << YAML::Value << s.config;
   out << YAML::Key << "maps" << YAML::Value << YAML::BeginSeq;
   for (const SuiteMapEntry& e : s.maps) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << e.name;

@@ -94,5 +94,22 @@ TEST_F(SuiteFileTest, ErrorsNameTheFileTheLineAndTheKey) {
   }
 }
 
+TEST_F(SuiteFileTest, ConfigIsAParamsFileBesideTheSuite) {
+  const std::string map = "  - {name: a, family: office, seed: 1, hash: x, start: [1, 1, 0], time_limit: 300}\n";
+  const fs::path params = fs::temp_directory_path() / ("gvdtg_suite_params_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(params) << "sim:\n  robot:\n    radius_m: 0.2\n";
+  paths_.push_back(params);
+  const fs::path p =
+      write("name: t\nplanners: [gvdtg]\nseeds: \"1\"\nconfig: " + params.filename().string() + "\nmaps:\n" + map);
+  const SuiteFile s = loadSuiteFile(p.string());
+  EXPECT_EQ(s.config, params.filename().string());
+  EXPECT_EQ(s.configPath(), params.lexically_normal().string());  // resolved against the suite's folder
+  const SuiteFile back = loadSuiteFile(write(suiteFileText(s)).string());
+  EXPECT_EQ(back.config, s.config);
+  const std::string e = errorOf("name: t\nplanners: [gvdtg]\nseeds: \"1\"\nconfig: no-such.yaml\nmaps:\n" + map);
+  EXPECT_NE(e.find(".yaml:4: config 'no-such.yaml': no such file"), std::string::npos) << e;
+  EXPECT_TRUE(SuiteFile{}.configPath().empty());
+}
+
 }  // namespace
 }  // namespace gvdtg::io

@@ -33,11 +33,15 @@ struct SuiteFile {
   std::string name;
   std::string description;
   std::vector<std::string> planners;
-  std::string seeds;  ///< seed list text, e.g. "1-3" (experiments::parseSeeds)
+  std::string seeds;   ///< seed list text, e.g. "1-3" (experiments::parseSeeds)
+  std::string config;  ///< params file the suite runs with, as written (relative to the suite file); empty: defaults
+  /// `config` as a path usable from here (resolved against the suite file's folder), or empty.
+  std::string configPath() const;
   std::vector<SuiteMapEntry> maps;
 };
 
-/// Reads a suite file. Keys: name, description, planners (list), seeds (text), maps (list of
+/// Reads a suite file. Keys: name, description, planners (list), seeds (text), config (a params
+/// file, optional; it must exist), maps (list of
 /// {name, file | family + seed [+ variant], hash, start: [x, y, yaw], time_limit, reference_length,
 /// free_area}). @throw InvalidParamsError "PATH:LINE: …" naming the key, for a missing or unknown
 /// key, a wrong type, a duplicate map name, or a map with both or neither of file and family;

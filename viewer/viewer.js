@@ -590,10 +590,23 @@
       `</table><div class="dim">${esc(c.reason)}</div>`;
   }
 
+  // "dropped 3: no route 2 · visited 1", by the part of each note before its colon.
+  function droppedSummary(c) {
+    const dropped = c.dropped || [];
+    if (dropped.length === 0) return "";
+    const by = new Map();
+    for (const d of dropped) {
+      const why = (d.note || "?").split(":")[0];
+      by.set(why, (by.get(why) || 0) + 1);
+    }
+    const parts = [...by].map(([why, n]) => `${esc(why)} ${n}`).join(" · ");
+    return `<div class="dim dropped">dropped ${dropped.length}: ${parts}</div>`;
+  }
+
   function renderTarget(c) {
     const rows = (c.chosen ? [c.chosen] : []).map((t) => [t, true]).concat(c.runners_up.map((t) => [t, false]));
     if (rows.length === 0) {
-      $("target").innerHTML = `<div class="dim">no candidate this cycle</div>`;
+      $("target").innerHTML = `<div class="dim">no candidate this cycle</div>` + droppedSummary(c);
       return;
     }
     // One column per term name any row carries, in the order they first appear.
@@ -606,7 +619,7 @@
       html += `<tr class="${chosen ? "chosen" : ""}"${t.note ? ` title="${esc(t.note)}"` : ""}><td>${k + (c.chosen ? 1 : 2)}</td><td>${t.id}</td>` +
               `<td>${f3(t.total)}</td>${cells}</tr>`;
     });
-    $("target").innerHTML = html + `</table>`;
+    $("target").innerHTML = html + `</table>` + droppedSummary(c);
   }
 
   function renderStages(c) {

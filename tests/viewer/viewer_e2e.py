@@ -170,12 +170,17 @@ def unknown_layers(wd, text):
     x, y = lines[1]["pose"][0], lines[1]["pose"][1]
     lines[1].setdefault("circles", {})["rooms"] = {"add": [[1, x + 0.6, y, 0.4], [2, x - 0.6, y, 0.0]], "del": []}
     lines[1].setdefault("polylines", {})["walls"] = {"add": [[0, x - 1.0, y - 0.8, x + 1.0, y - 0.8]], "del": []}
+    lines[1]["dropped"] = [{"x": x + 2.0, "y": y, "id": 5, "total": 0, "terms": {}, "note": "no route: behind a slit"},
+                           {"x": x + 2.5, "y": y, "id": 6, "total": 0, "terms": {}, "note": "no route: behind a slit"},
+                           {"x": x - 2.0, "y": y, "id": 7, "total": 0, "terms": {}, "note": "visited: stood here"}]
     wd.js("window.gvdtgViewer.load(arguments[0], 'rooms.jsonl'); return 0;", "\n".join(json.dumps(l) for l in lines) + "\n")
     wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
     labels = wd.js("return [...document.querySelectorAll('#layers label.named-layer')].map((l) => l.textContent.trim());")
     check(labels == ["rooms", "walls"], "layers of unknown names get a checkbox each: %s" % labels)
     rows = wd.js(LAYER_ROWS)["rows"]
     check(rows.get("rooms") == 2 and rows.get("walls") == 1 and "gvd_nodes" in rows, "the panel lists them with their counts: %s" % rows)
+    dropped = wd.js("const d = document.querySelector('#target .dropped'); return d ? d.textContent : '';")
+    check(dropped == "dropped 3: no route 2 · visited 1", "the panel counts the dropped candidates by reason: %r" % dropped)
     for name in ("rooms", "walls"):
         wd.js(SNAPSHOT)
         box = "const b = [...document.querySelectorAll('#layers label.named-layer')].find((l) => l.textContent.trim() === arguments[0]).firstChild;" \

@@ -1,9 +1,12 @@
 # Optional ROS 1 node gvdtg_explore (Debian's ROS: headers in /usr/include, found by pkg-config).
 # GVDTG_ROS=ON requires ROS, AUTO builds when found, OFF never gets here.
 find_package(PkgConfig QUIET)
-set(GVDTG_ROS_MODULES roscpp tf2_ros nav_msgs map_msgs geometry_msgs visualization_msgs std_msgs)
+set(GVDTG_ROS_MODULES roscpp tf2_ros nav_msgs map_msgs geometry_msgs visualization_msgs std_msgs sensor_msgs)
+# The simulator node also serves move_base's action and publishes /clock.
+set(GVDTG_ROS_SIM_MODULES actionlib actionlib_msgs move_base_msgs rosgraph_msgs)
 if(PkgConfig_FOUND)
   pkg_check_modules(GVDTG_ROS_DEPS QUIET IMPORTED_TARGET ${GVDTG_ROS_MODULES})
+  pkg_check_modules(GVDTG_ROS_SIM_DEPS QUIET IMPORTED_TARGET ${GVDTG_ROS_SIM_MODULES})
 endif()
 if(NOT GVDTG_ROS_DEPS_FOUND)
   if(GVDTG_ROS STREQUAL "ON")
@@ -38,6 +41,24 @@ foreach(_f package.xml launch/explore.launch rviz/explore.rviz)
 endforeach()
 target_compile_options(gvdtg_explore PRIVATE ${GVDTG_WARNINGS})
 install(TARGETS gvdtg_explore RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The simulated robot, navigation and SLAM window: no ROS, unit-tested without a roscore.
+add_library(gvdtg_ros_sim STATIC src/sim_robot.cpp)
+target_include_directories(gvdtg_ros_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gvdtg_ros_sim PUBLIC gvdtg::sim)
+target_compile_options(gvdtg_ros_sim PRIVATE ${GVDTG_WARNINGS})
+
+if(GVDTG_ROS_SIM_DEPS_FOUND)
+  message(STATUS "gvdtg: building the ROS 1 simulator node gvdtg_sim_node")
+  add_executable(gvdtg_sim_node src/sim_node.cpp)
+  target_link_libraries(gvdtg_sim_node PRIVATE gvdtg_ros_conversions gvdtg_ros_sim PkgConfig::GVDTG_ROS_SIM_DEPS)
+  set_target_properties(gvdtg_sim_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${GVDTG_ROS_PACKAGE_DIR})
+  target_compile_options(gvdtg_sim_node PRIVATE ${GVDTG_WARNINGS})
+  install(TARGETS gvdtg_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+else()
+  message(STATUS "gvdtg: ${GVDTG_ROS_SIM_MODULES} not all found, skipping gvdtg_sim_node "
+                 "(scripts/install-deps.sh --ros installs them)")
+endif()
 install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/gvdtg/ros)
 
 if(GVDTG_BUILD_TESTS)
@@ -47,6 +68,11 @@ if(GVDTG_BUILD_TESTS)
   target_link_libraries(gvdtg_ros_conversions_tests PRIVATE gvdtg_ros_conversions GTest::gtest_main)
   target_compile_options(gvdtg_ros_conversions_tests PRIVATE ${GVDTG_WARNINGS})
   gtest_discover_tests(gvdtg_ros_conversions_tests TEST_PREFIX "ros." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  add_executable(gvdtg_ros_sim_tests test/sim_robot_test.cpp)
+  target_link_libraries(gvdtg_ros_sim_tests PRIVATE gvdtg_ros_sim gvdtg_ros_conversions GTest::gtest_main)
+  target_compile_options(gvdtg_ros_sim_tests PRIVATE ${GVDTG_WARNINGS})
+  target_compile_definitions(gvdtg_ros_sim_tests PRIVATE GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(gvdtg_ros_sim_tests TEST_PREFIX "ros." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
   find_program(GVDTG_ROSCORE roscore)
   if(GVDTG_ROSCORE)

@@ -14,9 +14,11 @@ for arg in "$@"; do
   [[ "$arg" == "--fuzz" ]] && pkgs+=(clang libclang-rt-14-dev time)
 done
 if [[ " $* " == *" --ros "* ]]; then
-  # roscpp + message headers for the node, tf2_ros for the pose, python3-roslaunch for roscore.
+  # roscpp + message headers for the nodes, tf2_ros for the pose, python3-roslaunch for roscore;
+  # actionlib, move_base_msgs and rosgraph_msgs (/clock) for the simulator node.
   pkgs+=(libroscpp-dev libtf2-ros-dev libnav-msgs-dev libmap-msgs-dev libgeometry-msgs-dev
-         libvisualization-msgs-dev libstd-msgs-dev python3-roslaunch)
+         libvisualization-msgs-dev libstd-msgs-dev libsensor-msgs-dev libros-rosgraph-msgs-dev
+         libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev python3-roslaunch)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

@@ -2,6 +2,7 @@
 #include "gvdtg_ros/conversions.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "gvdtg/common/error.hpp"
@@ -104,6 +105,73 @@ void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversi
           toCellState(update.data[static_cast<std::size_t>(r) * update.width + c], params);
     }
   }
+}
+
+namespace {
+std::int8_t toValue(CellState s) {
+  return s == CellState::Free ? 0 : s == CellState::Occupied ? 100 : -1;
+}
+}  // namespace
+
+nav_msgs::OccupancyGrid toMessage(const OccupancyGrid& grid, const std::string& frame, const ros::Time& stamp) {
+  nav_msgs::OccupancyGrid msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  msg.info.map_load_time = stamp;
+  msg.info.width = static_cast<unsigned>(grid.width());
+  msg.info.height = static_cast<unsigned>(grid.height());
+  msg.info.resolution = static_cast<float>(grid.resolution());
+  msg.info.origin.position.x = grid.origin().x;
+  msg.info.origin.position.y = grid.origin().y;
+  msg.info.origin.orientation.w = 1.0;
+  msg.data.resize(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) msg.data[i] = toValue(grid[i]);
+  return msg;
+}
+
+map_msgs::OccupancyGridUpdate toUpdate(const OccupancyGrid& grid, const CellRect& rect, const std::string& frame,
+                                       const ros::Time& stamp) {
+  const CellRect r = rect.intersected(grid.bounds());
+  map_msgs::OccupancyGridUpdate msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  msg.x = r.x0;
+  msg.y = r.y0;
+  msg.width = static_cast<unsigned>(r.width());
+  msg.height = static_cast<unsigned>(r.height());
+  msg.data.reserve(static_cast<std::size_t>(r.width()) * static_cast<std::size_t>(r.height()));
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) msg.data.push_back(toValue(grid(x, y)));
+  return msg;
+}
+
+sensor_msgs::LaserScan toLaserScan(const sim::Scan& scan, double scan_time_s, const std::string& frame,
+                                   const ros::Time& stamp) {
+  sensor_msgs::LaserScan msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  msg.angle_min = static_cast<float>(scan.angle_min);
+  msg.angle_increment = static_cast<float>(scan.angle_step);
+  msg.angle_max =
+      static_cast<float>(scan.angle_min + static_cast<double>(scan.size() > 0 ? scan.size() - 1 : 0) * scan.angle_step);
+  msg.time_increment = 0.0f;  // the simulated sweep is instantaneous
+  msg.scan_time = static_cast<float>(scan_time_s);
+  msg.range_min = static_cast<float>(scan.range_min);
+  msg.range_max = static_cast<float>(scan.range_max);
+  msg.ranges.resize(scan.size());
+  const float inf = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const float r = scan.ranges[i];
+    msg.ranges[i] = std::isnan(r) ? -inf : scan.hit[i] ? r : inf;
+  }
+  return msg;
+}
+
+std::vector<Point2> fromPath(const nav_msgs::Path& path) {
+  std::vector<Point2> out;
+  out.reserve(path.poses.size());
+  for (const auto& p : path.poses) out.push_back({p.pose.position.x, p.pose.position.y});
+  return out;
 }
 
 bool needsReanchor(const OccupancyGrid& before, const OccupancyGrid& after) {

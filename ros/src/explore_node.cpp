@@ -9,16 +9,11 @@
 #include <std_msgs/String.h>
 
 #include "gvdtg/common/error.hpp"
+#include "param_read.hpp"
 
 namespace gvdtg::ros1 {
 
 namespace {
-
-template <typename T>
-void read(const ros::NodeHandle& nh, const std::string& name, T& value, const char* type) {
-  if (!nh.hasParam(name)) return;
-  if (!nh.getParam(name, value)) throw InvalidParamsError("~" + name + " has the wrong type; expected " + type);
-}
 
 std::string num(double v) {
   std::ostringstream os;
@@ -69,22 +64,22 @@ void NodeParams::validate() const {
 
 NodeParams readParams(const ros::NodeHandle& nh) {
   NodeParams p;
-  read(nh, "planner", p.planner, "string");
-  read(nh, "params_file", p.params_file, "string");
-  read(nh, "seed", p.seed, "int");
-  read(nh, "robot_radius", p.robot_radius, "double");
-  read(nh, "global_frame", p.global_frame, "string");
-  read(nh, "robot_base_frame", p.robot_base_frame, "string");
-  read(nh, "transform_tolerance", p.transform_tolerance, "double");
-  read(nh, "planner_frequency", p.planner_frequency, "double");
-  read(nh, "progress_timeout", p.progress_timeout, "double");
-  read(nh, "visualize", p.visualize, "bool");
-  read(nh, "goal_topic", p.goal_topic, "string");
-  read(nh, "planner_only", p.planner_only, "bool");
-  read(nh, "return_home", p.return_home, "bool");
-  read(nh, "progress_distance", p.progress_distance, "double");
-  read(nh, "occupied_threshold", p.grid.occupied_threshold, "int");
-  read(nh, "free_threshold", p.grid.free_threshold, "int");
+  readParam(nh, "planner", p.planner, "string");
+  readParam(nh, "params_file", p.params_file, "string");
+  readParam(nh, "seed", p.seed, "int");
+  readParam(nh, "robot_radius", p.robot_radius, "double");
+  readParam(nh, "global_frame", p.global_frame, "string");
+  readParam(nh, "robot_base_frame", p.robot_base_frame, "string");
+  readParam(nh, "transform_tolerance", p.transform_tolerance, "double");
+  readParam(nh, "planner_frequency", p.planner_frequency, "double");
+  readParam(nh, "progress_timeout", p.progress_timeout, "double");
+  readParam(nh, "visualize", p.visualize, "bool");
+  readParam(nh, "goal_topic", p.goal_topic, "string");
+  readParam(nh, "planner_only", p.planner_only, "bool");
+  readParam(nh, "return_home", p.return_home, "bool");
+  readParam(nh, "progress_distance", p.progress_distance, "double");
+  readParam(nh, "occupied_threshold", p.grid.occupied_threshold, "int");
+  readParam(nh, "free_threshold", p.grid.free_threshold, "int");
   p.validate();
   // Unknown private parameters are most likely typos: say so, but do not fail.
   std::vector<std::string> names;

@@ -14,10 +14,12 @@
 #include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
+#include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/planner/exploration_planner.hpp"
+#include "gvdtg/sim/lidar.hpp"
 
 namespace gvdtg::ros1 {
 
@@ -42,6 +44,21 @@ OccupancyGrid fromMessage(const nav_msgs::OccupancyGrid& msg, const GridConversi
 /// Writes a map_msgs/OccupancyGridUpdate patch into `grid` (as received after `fromMessage`).
 /// @throw InvalidMapError if the patch's data size is not width*height or it leaves the grid.
 void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params, OccupancyGrid& grid);
+
+/// gvdtg::OccupancyGrid -> nav_msgs/OccupancyGrid: Free 0, Occupied 100, Unknown -1, same index order.
+nav_msgs::OccupancyGrid toMessage(const OccupancyGrid& grid, const std::string& frame, const ros::Time& stamp);
+
+/// The cells of `rect` (grid cell coordinates, inside the grid) as a patch of `grid`, values as in toMessage().
+map_msgs::OccupancyGridUpdate toUpdate(const OccupancyGrid& grid, const CellRect& rect, const std::string& frame,
+                                       const ros::Time& stamp);
+
+/// A simulated scan as sensor_msgs/LaserScan in the sensor's frame (REP 117: a beam without a
+/// return reads +inf, a reading dropped below range_min reads -inf). `scan_time_s` = 1 / rate.
+sensor_msgs::LaserScan toLaserScan(const sim::Scan& scan, double scan_time_s, const std::string& frame,
+                                   const ros::Time& stamp);
+
+/// Points of a nav_msgs/Path.
+std::vector<Point2> fromPath(const nav_msgs::Path& path);
 
 /// True when a planner that planned on `before` must be told (ExplorationPlanner::reanchor()) before
 /// it plans on `after`: size, resolution or origin differ. An empty `before` never needs it.

@@ -86,6 +86,20 @@ if(GVDTG_BUILD_TESTS)
     # One process: one roscore on a free loopback port for all cases; a watchdog bounds it.
     add_test(NAME gvdtg_ros_node_tests COMMAND gvdtg_ros_node_tests)
     set_tests_properties(gvdtg_ros_node_tests PROPERTIES TIMEOUT 180)
+    if(TARGET gvdtg_sim_node)
+      add_executable(gvdtg_ros_sim_node_tests test/sim_node_test.cpp)
+      target_link_libraries(gvdtg_ros_sim_node_tests PRIVATE PkgConfig::GVDTG_ROS_DEPS PkgConfig::GVDTG_ROS_SIM_DEPS
+                                                             GTest::gtest)
+      target_include_directories(gvdtg_ros_sim_node_tests BEFORE PRIVATE ${GVDTG_ROS_COMPAT_DIR})
+      target_include_directories(gvdtg_ros_sim_node_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+      target_compile_options(gvdtg_ros_sim_node_tests PRIVATE ${GVDTG_WARNINGS})
+      target_compile_definitions(gvdtg_ros_sim_node_tests PRIVATE
+        GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_ROSCORE="${GVDTG_ROSCORE}"
+        GVDTG_SIM_NODE="$<TARGET_FILE:gvdtg_sim_node>")
+      add_dependencies(gvdtg_ros_sim_node_tests gvdtg_sim_node)
+      add_test(NAME gvdtg_ros_sim_node_tests COMMAND gvdtg_ros_sim_node_tests)
+      set_tests_properties(gvdtg_ros_sim_node_tests PROPERTIES TIMEOUT 180)
+    endif()
   else()
     message(STATUS "gvdtg: roscore not found; the ROS node integration test is not registered")
   endif()

@@ -16,6 +16,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_msgs/String.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -45,8 +46,13 @@ using MoveBaseServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAct
 // nodes on simulated time.
 constexpr double kEpochS = 1.0;
 
-// Wall time given to subscribers between a step's state and the clock of a lock-step wait [s].
-constexpr double kSettleS = 0.005;
+// Wall time given to subscribers between a step's state and the clock of a lock-step wait [s],
+// plus this much per cell of a full map published at that step (a big map takes a while to be
+// taken in under load).
+constexpr double kSettleS = 0.02;
+constexpr double kSettlePerMapCellS = 2e-7;
+// Quiet time after the last message of a planning cycle before a lock-step hold ends [wall s].
+constexpr double kQuietS = 0.02;
 
 ros::Time stampOf(double t_s) {
   return ros::Time(kEpochS + t_s);
@@ -183,6 +189,8 @@ class SimNode {
 
     path_sub_ = nh_.subscribe("gvdtg/path", 2, &SimNode::onPath, this);
     frontiers_sub_ = nh_.subscribe("gvdtg/frontiers", 2, &SimNode::onFrontiers, this);
+    status_sub_ = nh_.subscribe<std_msgs::String>(
+        "gvdtg/status", 10, [this](const std_msgs::String::ConstPtr&) { last_activity_ = ros::WallTime::now(); });
     simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 2, &SimNode::onSimpleGoal, this);
     server_ = std::make_unique<MoveBaseServer>(nh_, "move_base", false);
     server_->registerGoalCallback([this] { onActionGoal(); });
@@ -216,7 +224,7 @@ class SimNode {
       const std::uint64_t answers = answers_;
       // The clock is what fires the other nodes' timers: let them take in this step's TF, scan
       // and map first, or a planning cycle may see the pose of a step before.
-      if (wait) ros::WallDuration(kSettleS).sleep();
+      if (wait) ros::WallDuration(kSettleS + kSettlePerMapCellS * static_cast<double>(map_cells_sent_)).sleep();
       rosgraph_msgs::Clock clock;
       clock.clock = now;
       clock_pub_.publish(clock);
@@ -248,13 +256,19 @@ class SimNode {
   void waitForAnswer(std::uint64_t before, const ros::Time& now) {
     ++waits_;
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(params_.lockstep_timeout);
-    while (ros::ok() && ros::WallTime::now() < end && !stop_()) {
+    auto answered = [&] { return answers_ > before && last_answer_stamp_ >= now - ros::Duration(1e-6); };
+    // A planning cycle sends several messages (frontiers, path, goal, status) on separate
+    // connections: the clock moves on only once they have stopped coming, so that all of them,
+    // not just the first, are taken in at the held time.
+    auto quiet = [&] { return (ros::WallTime::now() - last_activity_).toSec() >= kQuietS; };
+    while (ros::ok() && !stop_()) {
       ros::spinOnce();
-      if (answers_ > before && last_answer_stamp_ >= now - ros::Duration(1e-6)) break;
+      if (answered() && quiet()) break;
+      if (ros::WallTime::now() >= end && !answered()) break;
+      if (ros::WallTime::now() >= end + ros::WallDuration(params_.lockstep_timeout)) break;
       ros::WallDuration(0.0005).sleep();
     }
-    const bool answered = answers_ > before && last_answer_stamp_ >= now - ros::Duration(1e-6);
-    if (!answered) {
+    if (!answered()) {
       ++timeouts_;
       ROS_DEBUG("gvdtg_sim_node: no answer at t=%.3f within %.2f s", now.toSec(), params_.lockstep_timeout);
     }
@@ -264,6 +278,7 @@ class SimNode {
 
   // An answer of a planning cycle: every message the explore node sends after planning.
   void answer(const ros::Time& stamp) {
+    last_activity_ = ros::WallTime::now();
     ++answers_;
     last_answer_stamp_ = stamp;
     if (!params_.lockstep) return;
@@ -273,6 +288,7 @@ class SimNode {
   }
 
   void publishState(const ros::Time& now, const std::optional<sim::Scan>& scan) {
+    map_cells_sent_ = 0;
     const Pose2& p = robot_->pose();
     geometry_msgs::TransformStamped t;
     t.header.stamp = now;
@@ -300,7 +316,9 @@ class SimNode {
     if (robot_->step() % map_every_ == 0) {
       window_->cover(robot_->knownBox(), explored.worldToCell(p.position()));
       robot_->takeChangedBox();  // the full map holds every change so far
-      map_pub_.publish(toMessage(window_->crop(explored), params_.global_frame, now));
+      const OccupancyGrid map = window_->crop(explored);
+      map_cells_sent_ = map.size();
+      map_pub_.publish(toMessage(map, params_.global_frame, now));
     } else if (scan) {
       const CellRect patch = window_->patch(robot_->takeChangedBox());
       if (!patch.empty()) {
@@ -429,12 +447,14 @@ class SimNode {
   double scan_time_ = 0.2;
   std::uint64_t answers_ = 0;
   std::function<bool()> stop_ = [] { return false; };
+  ros::WallTime last_activity_;
+  std::size_t map_cells_sent_ = 0;  // cells of the full map published at this step, 0 when none
   std::uint64_t waits_ = 0;
   std::uint64_t timeouts_ = 0;
   ros::Time last_answer_stamp_;
   std::vector<Point2> last_path_;
   ros::Publisher clock_pub_, scan_pub_, odom_pub_, map_pub_, update_pub_, path_pub_;
-  ros::Subscriber path_sub_, frontiers_sub_, simple_goal_sub_;
+  ros::Subscriber path_sub_, frontiers_sub_, status_sub_, simple_goal_sub_;
   std::unique_ptr<MoveBaseServer> server_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;

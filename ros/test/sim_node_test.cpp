@@ -23,6 +23,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ros_harness.hpp"
@@ -159,8 +160,6 @@ TEST(SimNode, PublishesScansTfAndAGrowingMapWithAnUnknownMargin) {
     EXPECT_NEAR(s.range_max, 3.5, 1e-6);
     EXPECT_GT(sim.clock_, 1.0);
     for (const MapInfo& m : sim.maps_) EXPECT_GE(m.min_margin_m, 2.0 - 1e-6);
-    EXPECT_GT(sim.updates_, 0u) << "no map_updates between two maps";
-    EXPECT_EQ(sim.bad_updates_, 0u) << "map_updates patches outside the map";
   }
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
@@ -198,6 +197,9 @@ TEST(SimNode, ActionGoalIsReachedAndTheMapGrowsAsTheRobotSeesMore) {
   ASSERT_TRUE(sim.waitFor(20.0, [&] { return sim.maps_.size() > n; }));
   std::lock_guard lock(sim.mutex_);
   const MapInfo& after = sim.maps_.back();
+  // Moving, the robot sees new cells with every scan: patches come between the full maps.
+  EXPECT_GT(sim.updates_, 0u) << "no map_updates between two maps";
+  EXPECT_EQ(sim.bad_updates_, 0u) << "map_updates patches outside the map";
   EXPECT_GT(after.known, before.known);
   EXPECT_GT(after.x1, before.x1) << "the map did not grow towards where the robot went";
   EXPECT_LE(after.x0, before.x0);
@@ -231,6 +233,31 @@ TEST(SimNode, SimpleGoalIsDriven) {
   EXPECT_TRUE(sim.waitFor(60.0, [&] {
     return std::hypot(sim.odom_.pose.pose.position.x - 4.0, sim.odom_.pose.pose.position.y - 2.5) < 0.11;
   })) << sim.process().log();
+}
+
+bool waitState(MoveBaseClient& c, actionlib::SimpleClientGoalState::StateEnum s, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (c.getState() != s && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  return c.getState() == s;
+}
+
+TEST(SimNode, ANewGoalPreemptsTheActiveOneAndACancelStops) {
+  SimUnderTest& sim = *g_sim;
+  MoveBaseClient first("move_base", false), second("move_base", false);
+  ASSERT_TRUE(first.waitForServer(ros::Duration(10.0)) && second.waitForServer(ros::Duration(10.0)));
+  first.sendGoal(goalAt(2.5, 3.0));
+  ASSERT_TRUE(waitState(first, actionlib::SimpleClientGoalState::ACTIVE, 10.0)) << first.getState().toString();
+  second.sendGoal(goalAt(3.5, 2.0));
+  EXPECT_TRUE(waitState(first, actionlib::SimpleClientGoalState::PREEMPTED, 10.0)) << first.getState().toString();
+  ASSERT_TRUE(second.waitForResult(ros::Duration(60.0)));
+  EXPECT_EQ(second.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << second.getState().getText();
+
+  first.sendGoal(goalAt(2.5, 3.0));
+  ASSERT_TRUE(waitState(first, actionlib::SimpleClientGoalState::ACTIVE, 10.0));
+  first.cancelGoal();
+  EXPECT_TRUE(waitState(first, actionlib::SimpleClientGoalState::PREEMPTED, 10.0)) << first.getState().toString();
+  EXPECT_GT(sim.distanceTo(2.5, 3.0), 0.11);  // stopped on the way
 }
 
 TEST(SimNode, BadInputExitsNonZeroNamingTheParameterOrFile) {

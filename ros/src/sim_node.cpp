@@ -240,11 +240,21 @@ class SimNode {
         }
       }
       ros::spinOnce();
+      const Point2 before = robot_->pose().position();
       robot_->move();
+      distance_m_ += distance(before, robot_->pose().position());
+      if (!target_logged_ && robot_->coverage() >= robot_->params().episode.coverage_target) {
+        target_logged_ = true;  // the CLI's success criterion, for comparing a run with it
+        ROS_INFO("gvdtg_sim_node: coverage %.1f %% (target %.0f %%) at t=%.1f s, driven %.1f m",
+                 100.0 * robot_->coverage(), 100.0 * robot_->params().episode.coverage_target, robot_->time(),
+                 distance_m_);
+      }
       reportGoal(stampOf(robot_->time()));
     }
+    ROS_INFO("gvdtg_sim_node: stopped at t=%.1f s, coverage %.1f %%, driven %.1f m", robot_->time(),
+             100.0 * robot_->coverage(), distance_m_);
     if (params_.lockstep)
-      ROS_INFO("gvdtg_sim_node: stopped at t=%.1f s; lock-step: %llu waits, %llu ended by the timeout", robot_->time(),
+      ROS_INFO("gvdtg_sim_node: lock-step: %llu holds, %llu ended by the timeout",
                static_cast<unsigned long long>(waits_), static_cast<unsigned long long>(timeouts_));
   }
 
@@ -448,6 +458,8 @@ class SimNode {
   std::uint64_t answers_ = 0;
   std::function<bool()> stop_ = [] { return false; };
   ros::WallTime last_activity_;
+  double distance_m_ = 0.0;
+  bool target_logged_ = false;
   std::size_t map_cells_sent_ = 0;  // cells of the full map published at this step, 0 when none
   std::uint64_t waits_ = 0;
   std::uint64_t timeouts_ = 0;

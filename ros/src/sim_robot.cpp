@@ -137,6 +137,12 @@ SimRobot::SimRobot(OccupancyGrid ground_truth, Pose2 start, const sim::SimParams
                              at(start.position()) + " overlaps an obstacle or unknown cell of the map");
   scan_every_ = stepsFor(1.0 / params_.lidar.rate_hz, params_.episode.dt_s);
   follower_.setMap(&mapper_.map());
+  reachable_ = sim::reachableFreeCells(gt_, start.position(), params_.robot.radius_m);
+  reachable_count_ = static_cast<std::size_t>(std::count(reachable_.begin(), reachable_.end(), std::uint8_t{1}));
+}
+
+double SimRobot::coverage() const {
+  return reachable_count_ == 0 ? 0.0 : static_cast<double>(covered_) / static_cast<double>(reachable_count_);
 }
 
 double SimRobot::time() const {
@@ -149,6 +155,10 @@ std::optional<sim::Scan> SimRobot::sense() {
   sim::Scan scan = lidar_.scan(gt_, pose_);
   const std::vector<sim::CellChange> changes = mapper_.integrate(scan);
   for (const sim::CellChange& c : changes) {
+    if (reachable_[c.index]) {
+      if (c.after == CellState::Free) ++covered_;
+      if (c.before == CellState::Free) --covered_;
+    }
     if (c.before != CellState::Unknown) continue;
     const CellIndex q = gt_.cellOf(c.index);
     known_box_ = known_box_.united({q.x, q.y, q.x + 1, q.y + 1});

@@ -76,6 +76,8 @@ TEST(SimRobot, FirstScanMapsAroundTheStart) {
   ASSERT_TRUE(r.sense().has_value());
   EXPECT_FALSE(r.knownBox().empty());
   EXPECT_GT(r.explored().count(CellState::Free), 1000u);
+  EXPECT_GT(r.coverage(), 0.0);
+  EXPECT_LT(r.coverage(), 0.5);
   r.move();
   EXPECT_FALSE(r.sense().has_value());  // 5 Hz lidar, 0.1 s steps
 }

@@ -62,6 +62,9 @@ class SimRobot {
   const sim::SimParams& params() const { return params_; }
   /// Bounding box of the explored (non-Unknown) cells, in ground-truth cell coordinates.
   CellRect knownBox() const { return known_box_; }
+  /// Explored-Free share of the free cells reachable from the start, in [0, 1] (the episode's
+  /// coverage measure).
+  double coverage() const;
   /// Bounding box of the cells that changed state since the last call; resets it.
   CellRect takeChangedBox() { return mapper_.takeChangedBox(); }
 
@@ -97,6 +100,9 @@ class SimRobot {
   long scan_every_ = 1;
   bool map_changed_ = false;
   CellRect known_box_;
+  std::vector<std::uint8_t> reachable_;
+  std::size_t reachable_count_ = 0;
+  std::size_t covered_ = 0;
   GoalState state_ = GoalState::Idle;
   Point2 goal_{};
   std::string abort_reason_;

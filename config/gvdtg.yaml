@@ -98,20 +98,21 @@ sim:
     occupied_threshold: 0  # Occupied when log-odds > this
     hit_extension_m: 0.025  # hit cell taken this far beyond the range [m], < one cell
   follower:
-    lookahead_m: 0.3  # carrot distance along the path [m], > 0
-    corridor_tolerance_m: 0.025  # chord robot->carrot stays this close to the path [m]
+    min_lookahead_m: 0.6  # shortest lookahead (at rest) [m]
+    max_lookahead_m: 1.5  # longest lookahead [m]
+    lookahead_time_s: 4  # lookahead = speed x this, within the bounds [s]
     rotate_enter_rad: 1.4  # turn in place above this heading error [rad]
     rotate_exit_rad: 1.1  # ... until it falls below this [rad]
     rotate_gain: 2  # omega = gain * error while turning in place [1/s]
+    min_turn_radius_m: 0.9  # speed scaled by radius / this on tighter arcs [m]
+    clearance_m: 0.05  # kept beyond the radius off seen Occupied cells [m]
+    slow_clearance_m: 0.1  # speed scaled by clearance / this below it [m]
+    regulated_min_speed_mps: 0.05  # floor of the curvature and clearance scaling [m/s]
+    approach_distance_m: 0.2  # speed scaled by the distance left / this [m]
+    approach_min_speed_mps: 0.05  # floor of the approach scaling [m/s]
     goal_tolerance_m: 0.1  # goal reached within this distance [m]
-    slowdown_distance_m: 0.2  # speed ramps down over this remaining length [m]
-    v_min_mps: 0.1  # floor of the ramped speed [m/s]
-    min_lookahead_m: 0.05  # shortest carrot when shortened for a large heading error [m]
-    arc_sagitta_m: 0.012  # carrot shortened so the arc bulges at most this [m]
-    max_deviation_m: 0.025  # hard bound on the distance from the path [m]
-    map_lookahead_m: 1  # carrot distance of map-aware corner cutting [m]; 0 = off
-    map_corridor_m: 0.5  # ... path vertices stay this close to the chord [m]
-    map_clearance_m: 0.05  # ... arc keeps this beyond the radius off Occupied [m]
+    max_accel_mps2: 0  # forward acceleration limit [m/s^2]; 0 = none
+    max_angular_accel_radps2: 0  # turn acceleration limit [rad/s^2]; 0 = none
   episode:
     dt_s: 0.1  # fixed simulation step [s], > 0
     replan_period_s: 1  # planner called at least this often [s], >= dt
@@ -124,3 +125,4 @@ sim:
     return_home: false  # after exploring, drive back to the start
     return_time_limit_s: 300  # time budget of the return [s]
     return_clearance_m: 0.05  # extra clearance of the return path [m]
+    navigation: planner_path

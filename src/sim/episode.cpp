@@ -36,7 +36,10 @@ const char* toString(EndReason r) {
 
 MotionBreakdown motionBreakdown(const std::vector<TrajectorySample>& trajectory, double until_t_s, double slow_mps) {
   MotionBreakdown out;
-  constexpr double kInPlaceMps = 0.03;  // docs/simulator.md: moves < 3 mm in a 0.1 s step
+  // docs/simulator.md: a step is "in place" when it is slower than slow_mps while turning faster
+  // than kTurningRadps, "stopped" when it neither moves (kStoppedMps) nor turns that fast.
+  constexpr double kTurningRadps = 0.1;
+  constexpr double kStoppedMps = 0.03;
   for (std::size_t k = 1; k < trajectory.size() && trajectory[k].t <= until_t_s + 1e-9; ++k) {
     const TrajectorySample& a = trajectory[k - 1];
     const TrajectorySample& b = trajectory[k];
@@ -45,8 +48,10 @@ MotionBreakdown motionBreakdown(const std::vector<TrajectorySample>& trajectory,
     const double v = std::hypot(b.x - a.x, b.y - a.y) / dt;
     const double turn = std::abs(wrapAngle(b.yaw - a.yaw));
     out.rotation_rad += turn;
-    if (v < kInPlaceMps) {
-      (turn > 1e-9 ? out.turning_in_place_s : out.stopped_s) += dt;
+    if (v < slow_mps && turn / dt > kTurningRadps) {
+      out.turning_in_place_s += dt;
+    } else if (v < kStoppedMps) {
+      out.stopped_s += dt;
     } else {
       out.moving_s += dt;
       if (v < slow_mps) out.slow_s += dt;
@@ -270,6 +275,14 @@ class Episode {
     }
     g.has_goal = true;
     g.goal = plan.goal;
+    if (p_.episode.navigation == Navigation::OwnPath) {
+      // As a navigation stack would: its own path to the goal on the map grown by the radius, the
+      // follower's clearance and half a cell diagonal (so that straight legs between cell centres
+      // keep the clearance too); the planner's path when there is none at that size.
+      const double grow = p_.robot.radius_m + p_.follower.clearance_m + 0.5 * std::sqrt(2.0) * gt_.resolution();
+      std::vector<Point2> own = homePath(mapper_.map(), pose_.position(), plan.goal, grow);
+      if (!own.empty()) plan.path = std::move(own);
+    }
     if (plan.path.empty()) plan.path.push_back(plan.goal);
     follower_.setPath(std::move(plan.path));
     g.new_path = true;

@@ -4,9 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "gvdtg/common/error.hpp"
-#include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/grid/footprint.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::sim {
@@ -20,189 +21,57 @@ double projectParam(Point2 p, Point2 a, Point2 b) {
   return std::clamp(((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / len2, 0.0, 1.0);
 }
 
-// Heading error below which the robot counts as facing a target [rad].
-constexpr double kRecoverAlignRad = 0.05;
-
 Point2 lerp(Point2 a, Point2 b, double t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
 }
 
-double distToSegment(Point2 p, Point2 a, Point2 b) {
-  return distance(p, lerp(a, b, projectParam(p, a, b)));
-}
+// The margins are tried in steps of this [m]: fine enough that a path planned a few centimetres
+// inside clearance_m costs the robot at most this much of it.
+constexpr double kMarginStepM = 0.01;
+// Each shorter carrot candidate is this share of the previous lookahead, down to kShortestCarrotM.
+constexpr double kCarrotShrink = 0.6;
+constexpr double kShortestCarrotM = 0.05;
 
 }  // namespace
 
 PathFollower::PathFollower(const RobotParams& robot, const FollowerParams& params) : robot_(robot), params_(params) {
   robot_.validate();
   params_.validate();
+  if (params_.regulated_min_speed_mps > robot_.v_max_mps || params_.approach_min_speed_mps > robot_.v_max_mps) {
+    throw InvalidParamsError("PathFollower: the speed floors must not exceed robot.v_max_mps");
+  }
 }
 
 void PathFollower::setPath(std::vector<Point2> path) {
-  // The turn-in-place state is kept: the next command() re-evaluates it against the new path with
-  // the same hysteresis, so a replan towards the same side neither stops nor restarts a turn.
+  // The last command and the turn-in-place state are kept: a replan neither stops the robot nor
+  // shrinks its lookahead, and the next command() re-evaluates the turn with the same hysteresis.
   path_ = std::move(path);
   segment_ = 0;
   seg_t_ = 0.0;
   reached_ = path_.empty();
-  recovering_ = false;
-}
-
-void PathFollower::setMap(const OccupancyGrid* map) {
-  map_ = map;
-  occupied_offsets_.clear();
-  unknown_offsets_.clear();
-  if (map_ == nullptr) return;
-  const double res = map_->resolution();
-  occupied_offsets_ = footprintOffsets((robot_.radius_m + params_.map_clearance_m) / res);
-  unknown_offsets_ = diskOffsets(robot_.radius_m / res);
-}
-
-bool PathFollower::footprintClear(Point2 p) const {
-  const CellIndex c = map_->worldToCell(p);
-  for (const CellIndex& o : occupied_offsets_) {
-    if (map_->get(c.x + o.x, c.y + o.y) == CellState::Occupied) return false;
-  }
-  for (const CellIndex& o : unknown_offsets_) {
-    if (map_->isUnknown(c.x + o.x, c.y + o.y)) return false;
-  }
-  return true;
-}
-
-bool PathFollower::touchesMap(Point2 p) const {
-  return diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) { return map_->get(x, y) != CellState::Free; });
-}
-
-bool PathFollower::stepBlockedByMap(const Pose2& pose, const Twist& c, double dt_s) const {
-  // With the explored map (map mode on), a step must keep the bare robot disk off explored
-  // non-Free cells, unless the robot already touches one: a path leg planned at exactly the radius
-  // from a box corner plus the tube's 2.5 cm let the robot clip the corner (S4 seed 2).
-  if (map_ == nullptr || !(params_.map_lookahead_m > 0.0) || touchesMap(pose.position())) return false;
-  return touchesMap(integrateUnicycle(pose, c.v, c.omega, 0.5 * dt_s).position()) ||
-         touchesMap(integrateUnicycle(pose, c.v, c.omega, dt_s).position());
-}
-
-bool PathFollower::chordClear(Point2 a, Point2 b) const {
-  const double len = distance(a, b);
-  const double step = 0.5 * map_->resolution();
-  const int n = static_cast<int>(std::ceil(len / step));
-  for (int i = 1; i <= n; ++i) {
-    if (!footprintClear(lerp(a, b, static_cast<double>(i) / n))) return false;
-  }
-  return true;
-}
-
-std::optional<Twist> PathFollower::mapCommand(const Pose2& pose, double remaining) {
-  if (path_.size() < 2) return std::nullopt;
-  const Point2 p = pose.position();
-  // The farthest carrot (path vertices, or the point at map_lookahead_m) with a clear chord that
-  // passes every skipped vertex within map_corridor_m; the search stops at the first refusal.
-  const double look = params_.map_lookahead_m;
-  std::vector<Point2> between;
-  std::optional<Point2> best;
-  Point2 from = lerp(path_[segment_], path_[segment_ + 1], seg_t_);
-  double travelled = 0.0;
-  for (std::size_t j = segment_ + 1; j < path_.size(); ++j) {
-    const double seg = distance(from, path_[j]);
-    const bool beyond = travelled + seg >= look;
-    const Point2 c = beyond && seg > 0.0 ? lerp(from, path_[j], (look - travelled) / seg) : path_[j];
-    bool ok = chordClear(p, c);
-    for (std::size_t k = 0; ok && k < between.size(); ++k)
-      ok = distToSegment(between[k], p, c) <= params_.map_corridor_m;
-    if (!ok) break;
-    best = c;
-    if (beyond) break;
-    travelled += seg;
-    between.push_back(path_[j]);
-    from = path_[j];
-  }
-  if (!best || distance(p, *best) < 1e-6) return std::nullopt;
-  const Point2 c = *best;
-  const double err = wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw);
-  const double ae = std::abs(err);
-  const double w_max = robot_.omega_max_radps;
-  const Twist turn{0.0, std::clamp(params_.rotate_gain * err, -w_max, w_max)};
-  const bool was_rotating = rotating_;
-  if (rotating_ && ae < params_.rotate_exit_rad) rotating_ = false;
-  if (!rotating_ && (ae > params_.rotate_enter_rad || ae >= 0.5 * M_PI)) rotating_ = true;
-  if (rotating_) {
-    carrot_ = c;
-    return turn;
-  }
-  double v = robot_.v_max_mps;
-  if (params_.slowdown_distance_m > 0.0) {
-    v = std::max(params_.v_min_mps, robot_.v_max_mps * std::min(1.0, remaining / params_.slowdown_distance_m));
-  }
-  const double d = distance(p, c);
-  const double kappa = 2.0 * std::sin(err) / d;
-  if (std::abs(kappa) * v > w_max) v = w_max / std::abs(kappa);
-  // The pure-pursuit arc through the carrot (chord d, turning 2·err) must be clear all along.
-  const double arc = ae > 1e-9 ? d * ae / std::sin(ae) : d;
-  const double step = 0.5 * map_->resolution();
-  const int n = static_cast<int>(std::ceil(arc / step));
-  for (int i = 1; i <= n; ++i) {
-    const Pose2 q = integrateUnicycle(pose, 1.0, kappa, arc * i / n);
-    if (footprintClear(q.position())) continue;
-    // A turn in place towards this carrot has begun: finish it while the arc is blocked (the
-    // chord is clear, and the arc tends to it as the error shrinks) rather than hand over to the
-    // tube follower, whose nearer carrot may lie on the other side and undo the turn (a livelock
-    // seen on S4: the two alternated for 26 s at one corner).
-    if (was_rotating && ae >= kRecoverAlignRad) {
-      rotating_ = true;
-      carrot_ = c;
-      return turn;
-    }
-    return std::nullopt;
-  }
-  carrot_ = c;
-  Twist cmd;
-  cmd.v = std::clamp(v, 0.0, robot_.v_max_mps);
-  cmd.omega = std::clamp(cmd.v * kappa, -w_max, w_max);
-  return cmd;
 }
 
 void PathFollower::clear() {
   setPath({});
   rotating_ = false;
+  last_ = {};
 }
 
-Point2 PathFollower::closestPathPoint(Point2 p) const {
-  if (path_.size() < 2) return path_.empty() ? p : path_[0];
-  // Only the part of the path around the robot's projection: from the segment before it to
-  // lookahead + 0.5 m ahead, so a far part of a path that loops back is never mistaken for it.
-  const double window = params_.lookahead_m + 0.5;
-  double best = std::numeric_limits<double>::infinity();
-  Point2 out = path_[segment_];
-  double ahead = 0.0;
-  for (std::size_t i = segment_ > 0 ? segment_ - 1 : 0; i + 1 < path_.size(); ++i) {
-    const Point2 q = lerp(path_[i], path_[i + 1], projectParam(p, path_[i], path_[i + 1]));
-    const double d = distance(p, q);
-    if (d < best) {
-      best = d;
-      out = q;
-    }
-    if (i >= segment_) ahead += distance(path_[i], path_[i + 1]) * (i == segment_ ? 1.0 - seg_t_ : 1.0);
-    if (ahead > window) break;
-  }
-  return out;
-}
-
-double PathFollower::distanceToPath(Point2 p) const {
-  return distance(p, closestPathPoint(p));
+double PathFollower::lookahead() const {
+  return std::clamp(last_.v * params_.lookahead_time_s, params_.min_lookahead_m, params_.max_lookahead_m);
 }
 
 void PathFollower::advanceProjection(Point2 p) {
   if (path_.size() < 2) return;
-  // Search forward only, over the segments within lookahead + 1 m of path ahead.
-  const double window = params_.lookahead_m + 1.0;
+  // Search forward only, over the segments within the longest lookahead + 1 m of path ahead.
+  const double window = params_.max_lookahead_m + 1.0;
   double best_d = std::numeric_limits<double>::infinity();
   std::size_t best_seg = segment_;
   double best_t = seg_t_;
   double ahead = 0.0;
   for (std::size_t i = segment_; i + 1 < path_.size(); ++i) {
     const double t0 = i == segment_ ? seg_t_ : 0.0;
-    double t = projectParam(p, path_[i], path_[i + 1]);
-    t = std::max(t, t0);
+    const double t = std::max(projectParam(p, path_[i], path_[i + 1]), t0);
     const double d = distance(p, lerp(path_[i], path_[i + 1], t));
     if (d < best_d) {
       best_d = d;
@@ -216,140 +85,210 @@ void PathFollower::advanceProjection(Point2 p) {
   seg_t_ = best_t;
 }
 
-Point2 PathFollower::chooseCarrot(Point2 p, double lookahead) const {
-  if (path_.size() < 2) return path_.back();
-  const Point2 q0 = lerp(path_[segment_], path_[segment_ + 1], seg_t_);
-  std::vector<Point2> between;  // path vertices passed so far, from q0 towards the candidate
-  Point2 best = path_[segment_ + 1];
-  double travelled = distance(q0, path_[segment_ + 1]);
-  if (travelled >= lookahead) return lerp(q0, path_[segment_ + 1], lookahead / travelled);
-  auto chord_ok = [&](Point2 c) {
-    for (const Point2& v : between) {
-      if (distToSegment(v, p, c) > params_.corridor_tolerance_m) return false;
-    }
-    return true;
-  };
-  for (std::size_t j = segment_ + 1; j + 1 < path_.size(); ++j) {
-    between.push_back(path_[j]);
-    const double seg = distance(path_[j], path_[j + 1]);
-    const bool beyond = travelled + seg >= lookahead;
-    const Point2 c = beyond ? lerp(path_[j], path_[j + 1], (lookahead - travelled) / seg) : path_[j + 1];
-    if (!chord_ok(c)) break;
-    best = c;
-    if (beyond) break;
-    travelled += seg;
-  }
-  return best;
-}
-
-double PathFollower::remainingLength(Point2 p) const {
-  if (path_.size() < 2) return distance(p, path_.back());
+double PathFollower::remainingLength() const {
+  if (path_.size() < 2) return 0.0;
   double len = distance(lerp(path_[segment_], path_[segment_ + 1], seg_t_), path_[segment_ + 1]);
   for (std::size_t i = segment_ + 1; i + 1 < path_.size(); ++i) len += distance(path_[i], path_[i + 1]);
   return len;
 }
 
-double PathFollower::fitCarrot(const Pose2& pose) {
-  const Point2 p = pose.position();
-  auto errorTo = [&](Point2 c) { return wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw); };
-  carrot_ = chooseCarrot(p, params_.lookahead_m);
-  if (distance(p, carrot_) < 1e-6) carrot_ = path_.back();
-  double err = errorTo(carrot_);
-  // Bring the carrot closer while the arc through it would bulge more than arc_sagitta_m off its
-  // chord: sagitta = (d/2)·tan(|e|/2). Two passes, since a closer carrot changes e a little.
-  for (int pass = 0; pass < 2 && std::abs(err) < 0.5 * M_PI; ++pass) {
-    const double d = distance(p, carrot_);
-    const double half = std::tan(0.5 * std::abs(err));
-    if (0.5 * d * half <= params_.arc_sagitta_m) break;
-    const double shorter = std::max(params_.min_lookahead_m, 2.0 * params_.arc_sagitta_m / half);
-    if (shorter >= d) break;
-    const Point2 c = chooseCarrot(p, shorter);
-    if (distance(p, c) < 1e-6) break;
-    carrot_ = c;
-    err = errorTo(carrot_);
+Point2 PathFollower::carrotAt(Point2 p, double look) const {
+  if (path_.size() < 2) return path_.back();
+  // Walk the path from the projection; the carrot is where it first leaves the circle of radius
+  // `look` around the robot. The walk is bounded so that a path looping back near the robot does
+  // not put the carrot far along it.
+  Point2 a = lerp(path_[segment_], path_[segment_ + 1], seg_t_);
+  if (distance(a, p) >= look) return a;
+  double walked = 0.0;
+  for (std::size_t i = segment_ + 1; i < path_.size(); ++i) {
+    const Point2 b = path_[i];
+    const double len = distance(a, b);
+    if (distance(b, p) >= look && len > 0.0) {
+      // |a + t (b − a) − p| = look with |a − p| < look: the larger root, in (0, 1].
+      const Point2 ab = b - a, ap = a - p;
+      const double qa = ab.x * ab.x + ab.y * ab.y;
+      const double qb = 2.0 * (ab.x * ap.x + ab.y * ap.y);
+      const double qc = ap.x * ap.x + ap.y * ap.y - look * look;
+      const double t = (-qb + std::sqrt(std::max(0.0, qb * qb - 4.0 * qa * qc))) / (2.0 * qa);
+      return lerp(a, b, std::clamp(t, 0.0, 1.0));
+    }
+    walked += len;
+    if (walked > 3.0 * look) return b;
+    a = b;
   }
-  return err;
+  return path_.back();
 }
 
-Twist PathFollower::recoveryCommand(const Pose2& pose, double dt_s) const {
-  // Turn towards the path's closest point, then drive straight at it (the distance to the path
-  // only shrinks along that line).
-  const Point2 p = pose.position();
-  const Point2 q = closestPathPoint(p);
-  const double eq = wrapAngle(std::atan2(q.y - p.y, q.x - p.x) - pose.yaw);
-  const double w_max = robot_.omega_max_radps;
-  Twist back;
-  back.omega = std::clamp(params_.rotate_gain * eq, -w_max, w_max);
-  if (std::abs(eq) < kRecoverAlignRad) {
-    back.omega = 0.0;
-    back.v = std::min(robot_.v_max_mps, distance(p, q) / dt_s);
-    // No straight step onto a seen obstacle either (the robot then waits, and the driver's
-    // no-progress watch asks for a new path).
-    if (stepBlockedByMap(pose, back, dt_s)) back.v = 0.0;
+double PathFollower::marginAt(Point2 p) const {
+  const auto occupied = [&](int x, int y) { return map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied; };
+  const int steps = static_cast<int>(std::ceil(params_.clearance_m / kMarginStepM - 1e-9));
+  for (int k = 0; k <= steps; ++k) {
+    const double m = std::max(0.0, params_.clearance_m - k * kMarginStepM);
+    if (!diskOverlaps(*map_, p, robot_.radius_m + m, occupied)) return m;
   }
-  return back;
+  return -1.0;
 }
 
-Twist PathFollower::keepInTube(const Pose2& pose, const Twist& cmd, const Twist& turn, double err, double dt_s) {
-  // The step's end and midpoint must stay within max_deviation_m of the path, or at least not get
-  // farther than the robot is now. Slower candidates turn at least as fast towards the carrot;
-  // turning in place never moves the robot and so always passes.
-  const double w_max = robot_.omega_max_radps;
-  const double bound = std::max(params_.max_deviation_m, distanceToPath(pose.position()));
-  auto inside = [&](const Twist& c) {
-    return distanceToPath(integrateUnicycle(pose, c.v, c.omega, 0.5 * dt_s).position()) <= bound &&
-           distanceToPath(integrateUnicycle(pose, c.v, c.omega, dt_s).position()) <= bound &&
-           !stepBlockedByMap(pose, c, dt_s);
-  };
-  if (inside(cmd)) return cmd;
-  const double w_turn = std::copysign(std::max(std::abs(cmd.omega), std::abs(turn.omega)), err);
-  for (double f = 0.5; f > 0.03; f *= 0.5) {
-    const Twist slower{cmd.v * f, std::clamp(w_turn, -w_max, w_max)};
-    if (inside(slower)) return slower;
+double PathFollower::stepMargin(Point2 p, Point2 carrot) const {
+  double m = std::min(params_.clearance_m, marginAt(p));
+  if (path_.size() < 2) return m;
+  // The path from the projection on to the carrot's distance (plus one step), sampled every quarter
+  // cell: where the planner's path itself comes closer, the robot may too (but keeps the bare disk
+  // off Occupied cells).
+  const auto occupied = [&](int x, int y) { return map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied; };
+  const double reach = distance(p, carrot) + 0.25;
+  const double step = 0.25 * map_->resolution();
+  double along = 0.0;
+  Point2 a = lerp(path_[segment_], path_[segment_ + 1], seg_t_);
+  for (std::size_t i = segment_ + 1; i < path_.size() && along < reach; ++i) {
+    const double len = distance(a, path_[i]);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int j = 0; j <= n && m > 0.0; ++j) {
+      const Point2 q = lerp(a, path_[i], static_cast<double>(j) / n);
+      if (diskOverlaps(*map_, q, robot_.radius_m + m, occupied)) m = std::max(0.0, std::min(m, marginAt(q)));
+    }
+    along += len;
+    a = path_[i];
   }
-  // Already facing the carrot but no forward step stays in the tube (the carrot lies beyond a
-  // corner the robot is on the outside of): go back onto the path first instead of waiting.
-  if (std::abs(err) < kRecoverAlignRad) recovering_ = true;
-  return turn;
+  return m;
+}
+
+double PathFollower::clearance(Point2 p) const {
+  const double top = params_.slow_clearance_m;
+  const auto occupied = [&](int x, int y) { return map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied; };
+  if (!diskOverlaps(*map_, p, robot_.radius_m + top, occupied)) return top;
+  double lo = 0.0, hi = top;  // the grown disk overlaps at hi
+  if (diskOverlaps(*map_, p, robot_.radius_m, occupied)) return 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (diskOverlaps(*map_, p, robot_.radius_m + mid, occupied) ? hi : lo) = mid;
+  }
+  return lo;
+}
+
+bool PathFollower::touchesUnknown(Point2 p) const {
+  const auto unknown = [&](int x, int y) { return !map_->inBounds(x, y) || map_->isUnknown(x, y); };
+  return diskOverlaps(*map_, p, robot_.radius_m, unknown);
+}
+
+bool PathFollower::poseClear(Point2 p, double margin) const {
+  const auto occupied = [&](int x, int y) { return map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied; };
+  if (margin >= 0.0 && diskOverlaps(*map_, p, robot_.radius_m + margin, occupied)) return false;
+  return !unknown_blocks_ || !touchesUnknown(p);
+}
+
+bool PathFollower::arcClear(const Pose2& pose, const Twist& c, double length, double margin, double dt_s) const {
+  if (map_ == nullptr || !(c.v > 0.0)) return true;
+  const double kappa = c.omega / c.v;
+  // The step's own midpoint and end exactly (the poses the robot will take), then the arc on to
+  // the carrot every quarter cell.
+  for (const double s : {0.5 * c.v * dt_s, c.v * dt_s}) {
+    if (!poseClear(integrateUnicycle(pose, 1.0, kappa, s).position(), margin)) return false;
+  }
+  const double step = 0.25 * map_->resolution();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
+  for (int i = 1; i <= n; ++i) {
+    if (!poseClear(integrateUnicycle(pose, 1.0, kappa, length * i / n).position(), margin)) return false;
+  }
+  return true;
+}
+
+Twist PathFollower::pursue(const Pose2& pose, Point2 carrot, double err, double remaining) {
+  const double d = distance(pose.position(), carrot);
+  const double kappa = d > 1e-9 ? 2.0 * std::sin(err) / d : 0.0;
+  const double v_max = robot_.v_max_mps;
+  const double w_max = robot_.omega_max_radps;
+  double v = v_max;
+  // Curvature and clearance regulation (floored so that the robot keeps moving), then the approach
+  // to the path's end, then the turn-rate limit, which keeps the robot on the arc it checked.
+  if (params_.min_turn_radius_m > 0.0 && std::abs(kappa) * params_.min_turn_radius_m > 1.0) {
+    v *= 1.0 / (std::abs(kappa) * params_.min_turn_radius_m);
+  }
+  if (map_ != nullptr && params_.slow_clearance_m > 0.0) {
+    v *= clearance(pose.position()) / params_.slow_clearance_m;
+  }
+  v = std::max(v, params_.regulated_min_speed_mps);
+  if (params_.approach_distance_m > 0.0 && remaining < params_.approach_distance_m) {
+    v = std::min(v, std::max(params_.approach_min_speed_mps, v * remaining / params_.approach_distance_m));
+  }
+  if (std::abs(kappa) * v > w_max) v = w_max / std::abs(kappa);
+  Twist c;
+  c.v = std::clamp(v, 0.0, v_max);
+  c.omega = std::clamp(c.v * kappa, -w_max, w_max);
+  return c;
+}
+
+Twist PathFollower::finish(Twist c, double dt_s) {
+  if (params_.max_accel_mps2 > 0.0) {
+    const double dv = params_.max_accel_mps2 * dt_s;
+    c.v = std::clamp(c.v, std::max(0.0, last_.v - dv), std::min(robot_.v_max_mps, last_.v + dv));
+  }
+  if (params_.max_angular_accel_radps2 > 0.0) {
+    const double dw = params_.max_angular_accel_radps2 * dt_s;
+    const double w_max = robot_.omega_max_radps;
+    c.omega = std::clamp(c.omega, std::max(-w_max, last_.omega - dw), std::min(w_max, last_.omega + dw));
+  }
+  last_ = c;
+  return c;
 }
 
 Twist PathFollower::command(const Pose2& pose, double dt_s) {
   if (!(dt_s > 0.0)) throw InvalidParamsError("PathFollower::command(): dt_s must be > 0");
-  if (reached_ || path_.empty()) return {};
+  if (reached_ || path_.empty()) return finish({}, dt_s);
   const Point2 p = pose.position();
   advanceProjection(p);
-  const double remaining = remainingLength(p);
+  const double remaining = path_.size() < 2 ? distance(p, path_.back()) : remainingLength();
   if (distance(p, path_.back()) < params_.goal_tolerance_m &&
-      remaining < params_.goal_tolerance_m + params_.lookahead_m) {
+      remaining < params_.goal_tolerance_m + params_.max_lookahead_m) {
     reached_ = true;
-    return {};
+    return finish({}, dt_s);
   }
-  if (map_ != nullptr && params_.map_lookahead_m > 0.0 && !recovering_) {
-    if (const auto cmd = mapCommand(pose, remaining)) return *cmd;
+  const double look = lookahead();
+  margin_ = map_ != nullptr ? stepMargin(p, carrotAt(p, look)) : params_.clearance_m;
+  // A robot that overlaps Unknown cells itself (at the start, before its own footprint was seen)
+  // could not move at all under the Unknown rule; it keeps only the Occupied one until it is out.
+  unknown_blocks_ = map_ != nullptr && !touchesUnknown(p);
+  const double enter = rotating_ ? params_.rotate_exit_rad : params_.rotate_enter_rad;
+  // Carrots from the lookahead inwards: the first one the robot can drive an arc to (heading error
+  // below the turn-in-place bound, arc clear) wins, so the robot keeps driving round a corner
+  // instead of stopping to face a carrot beyond it.
+  std::optional<double> far_err;  // towards the farthest carrot
+  Point2 far_carrot{};
+  double near_err = 0.0;  // towards the nearest one
+  Point2 near_carrot{};
+  bool blocked = false;  // some carrot was within the bound, but its arc was not clear
+  Point2 previous{std::numeric_limits<double>::quiet_NaN(), 0.0};
+  for (double l = look; l >= std::min(look, kShortestCarrotM) - 1e-12; l *= kCarrotShrink) {
+    const Point2 c = carrotAt(p, l);
+    if (distance(c, previous) < 1e-9) continue;
+    previous = c;
+    const double err = distance(p, c) > 1e-9 ? wrapAngle(std::atan2(c.y - p.y, c.x - p.x) - pose.yaw) : 0.0;
+    if (!far_err) {
+      far_err = err;
+      far_carrot = c;
+    }
+    near_err = err;
+    near_carrot = c;
+    if (std::abs(err) > enter) continue;
+    const Twist cmd = pursue(pose, c, err, remaining);
+    const double ae = std::abs(err);
+    const double arc = ae > 1e-6 ? std::min(3.0, ae / std::sin(ae)) * distance(p, c) : distance(p, c);
+    if (!arcClear(pose, cmd, arc, margin_, dt_s)) {
+      blocked = true;
+      continue;
+    }
+    rotating_ = false;
+    carrot_ = c;
+    return finish(cmd, dt_s);
   }
-  const double err = fitCarrot(pose);
-  const double d = distance(p, carrot_);
-  const double ae = std::abs(err);
-  if (rotating_ && ae < params_.rotate_exit_rad) rotating_ = false;
-  if (!rotating_ && (ae > params_.rotate_enter_rad || ae >= 0.5 * M_PI)) rotating_ = true;
+  // No drivable arc: turn in place towards the farthest carrot when the heading error was the
+  // reason, towards the nearest one when an arc was blocked (off the path beside an obstacle, the
+  // straight line to the nearest path point is the one most likely clear).
+  rotating_ = true;
+  carrot_ = blocked ? near_carrot : far_carrot;
+  const double turn_err = blocked ? near_err : far_err.value_or(0.0);
   const double w_max = robot_.omega_max_radps;
-  Twist turn;  // turning in place towards the carrot, the always-safe fallback
-  turn.omega = std::clamp(params_.rotate_gain * err, -w_max, w_max);
-  if (recovering_ && distanceToPath(p) < 0.5 * params_.max_deviation_m) recovering_ = false;
-  if (recovering_) return recoveryCommand(pose, dt_s);
-  if (rotating_) return turn;
-
-  double v = robot_.v_max_mps;
-  if (params_.slowdown_distance_m > 0.0) {
-    v = std::max(params_.v_min_mps, robot_.v_max_mps * std::min(1.0, remaining / params_.slowdown_distance_m));
-  }
-  // Pure-pursuit arc through the carrot; slow down so its turn rate stays within the limit.
-  const double kappa = d > 1e-9 ? 2.0 * std::sin(err) / d : 0.0;
-  if (std::abs(kappa) * v > w_max) v = w_max / std::abs(kappa);
-  Twist cmd;
-  cmd.v = std::clamp(v, 0.0, robot_.v_max_mps);
-  cmd.omega = std::clamp(cmd.v * kappa, -w_max, w_max);
-  return keepInTube(pose, cmd, turn, err, dt_s);
+  return finish({0.0, std::clamp(params_.rotate_gain * turn_err, -w_max, w_max)}, dt_s);
 }
 
 }  // namespace gvdtg::sim

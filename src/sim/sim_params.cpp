@@ -50,28 +50,28 @@ void MapperParams::validate() const {
 }
 
 void FollowerParams::validate() const {
-  require(finite(lookahead_m) && lookahead_m > 0.0, "follower.lookahead_m", lookahead_m, "finite and > 0");
-  require(finite(min_lookahead_m) && min_lookahead_m > 0.0 && min_lookahead_m <= lookahead_m,
-          "follower.min_lookahead_m", min_lookahead_m, "in (0, lookahead_m]");
-  require(finite(arc_sagitta_m) && arc_sagitta_m > 0.0, "follower.arc_sagitta_m", arc_sagitta_m, "finite and > 0");
-  require(finite(max_deviation_m) && max_deviation_m > 0.0, "follower.max_deviation_m", max_deviation_m,
-          "finite and > 0");
-  require(finite(corridor_tolerance_m) && corridor_tolerance_m > 0.0, "follower.corridor_tolerance_m",
-          corridor_tolerance_m, "finite and > 0");
+  auto nonneg = [](double v) { return finite(v) && v >= 0.0; };
+  auto positive = [](double v) { return finite(v) && v > 0.0; };
+  require(positive(min_lookahead_m), "follower.min_lookahead_m", min_lookahead_m, "finite and > 0");
+  require(finite(max_lookahead_m) && max_lookahead_m >= min_lookahead_m, "follower.max_lookahead_m", max_lookahead_m,
+          ">= min_lookahead_m");
+  require(positive(lookahead_time_s), "follower.lookahead_time_s", lookahead_time_s, "finite and > 0");
   require(finite(rotate_enter_rad) && rotate_enter_rad > 0.0 && rotate_enter_rad <= M_PI, "follower.rotate_enter_rad",
           rotate_enter_rad, "in (0, π]");
   require(finite(rotate_exit_rad) && rotate_exit_rad > 0.0 && rotate_exit_rad <= rotate_enter_rad,
           "follower.rotate_exit_rad", rotate_exit_rad, "in (0, rotate_enter_rad]");
-  require(finite(rotate_gain) && rotate_gain > 0.0, "follower.rotate_gain", rotate_gain, "finite and > 0");
-  require(finite(goal_tolerance_m) && goal_tolerance_m > 0.0, "follower.goal_tolerance_m", goal_tolerance_m,
+  require(positive(rotate_gain), "follower.rotate_gain", rotate_gain, "finite and > 0");
+  require(nonneg(min_turn_radius_m), "follower.min_turn_radius_m", min_turn_radius_m, "finite and >= 0");
+  require(nonneg(clearance_m), "follower.clearance_m", clearance_m, "finite and >= 0");
+  require(nonneg(slow_clearance_m), "follower.slow_clearance_m", slow_clearance_m, "finite and >= 0");
+  require(positive(regulated_min_speed_mps), "follower.regulated_min_speed_mps", regulated_min_speed_mps,
           "finite and > 0");
-  require(finite(slowdown_distance_m) && slowdown_distance_m >= 0.0, "follower.slowdown_distance_m",
-          slowdown_distance_m, "finite and >= 0");
-  require(finite(v_min_mps) && v_min_mps > 0.0, "follower.v_min_mps", v_min_mps, "finite and > 0");
-  require(finite(map_lookahead_m) && map_lookahead_m >= 0.0, "follower.map_lookahead_m", map_lookahead_m,
-          "finite and >= 0");
-  require(finite(map_corridor_m) && map_corridor_m > 0.0, "follower.map_corridor_m", map_corridor_m, "finite and > 0");
-  require(finite(map_clearance_m) && map_clearance_m >= 0.0, "follower.map_clearance_m", map_clearance_m,
+  require(nonneg(approach_distance_m), "follower.approach_distance_m", approach_distance_m, "finite and >= 0");
+  require(positive(approach_min_speed_mps), "follower.approach_min_speed_mps", approach_min_speed_mps,
+          "finite and > 0");
+  require(positive(goal_tolerance_m), "follower.goal_tolerance_m", goal_tolerance_m, "finite and > 0");
+  require(nonneg(max_accel_mps2), "follower.max_accel_mps2", max_accel_mps2, "finite and >= 0");
+  require(nonneg(max_angular_accel_radps2), "follower.max_angular_accel_radps2", max_angular_accel_radps2,
           "finite and >= 0");
 }
 
@@ -103,7 +103,10 @@ void SimParams::validate() const {
   require(std::isfinite(episode.blocked_check_margin_m) && episode.blocked_check_margin_m >= 0.0 &&
               episode.blocked_check_margin_m < robot.radius_m,
           "episode.blocked_check_margin_m", episode.blocked_check_margin_m, "in [0, robot.radius_m)");
-  require(follower.v_min_mps <= robot.v_max_mps, "follower.v_min_mps", follower.v_min_mps, "<= robot.v_max_mps");
+  require(follower.regulated_min_speed_mps <= robot.v_max_mps, "follower.regulated_min_speed_mps",
+          follower.regulated_min_speed_mps, "<= robot.v_max_mps");
+  require(follower.approach_min_speed_mps <= robot.v_max_mps, "follower.approach_min_speed_mps",
+          follower.approach_min_speed_mps, "<= robot.v_max_mps");
   require(lidar.range_max_m > robot.radius_m, "lidar.range_max_m", lidar.range_max_m, "> robot.radius_m");
 }
 

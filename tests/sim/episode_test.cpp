@@ -181,18 +181,19 @@ TEST(Episode, TestPlannerExploresAHandmadeRoom) {
 }
 
 TEST(MotionBreakdownTest, StepsByHand) {
-  // 0.1 s steps: 3 cm straight (0.3 m/s, moving), a 0.03 rad turn without moving (in place), a
-  // step that neither moves nor turns (stopped), 1 cm with a 0.02 rad turn (0.1 m/s: moving,
-  // slow below 0.15 m/s), 2 mm with a turn (0.02 m/s: in place); the last step is after until_t.
-  const std::vector<TrajectorySample> traj{{0.0, 0.0, 0.0, 0.0},   {0.1, 0.03, 0.0, 0.0},  {0.2, 0.03, 0.0, 0.03},
-                                           {0.3, 0.03, 0.0, 0.03}, {0.4, 0.04, 0.0, 0.05}, {0.5, 0.042, 0.0, 0.1},
-                                           {0.6, 0.5, 0.0, 3.0}};
-  const MotionBreakdown b = motionBreakdown(traj, 0.5, 0.15);
+  // 0.1 s steps, "slow" below 0.15 m/s: 3 cm straight (0.3 m/s: moving), a 0.03 rad turn without
+  // moving (in place), a step that neither moves nor turns (stopped), 1 cm with a 0.005 rad turn
+  // (0.1 m/s turning at 0.05 rad/s: moving, slow), 2 mm with a 0.05 rad turn (in place), 1 cm
+  // with a 0.02 rad turn (0.1 m/s turning at 0.2 rad/s: in place); the last step is after until_t.
+  const std::vector<TrajectorySample> traj{{0.0, 0.0, 0.0, 0.0},     {0.1, 0.03, 0.0, 0.0},   {0.2, 0.03, 0.0, 0.03},
+                                           {0.3, 0.03, 0.0, 0.03},   {0.4, 0.04, 0.0, 0.035}, {0.5, 0.042, 0.0, 0.085},
+                                           {0.6, 0.052, 0.0, 0.105}, {0.7, 0.5, 0.0, 3.0}};
+  const MotionBreakdown b = motionBreakdown(traj, 0.6, 0.15);
   EXPECT_NEAR(b.moving_s, 0.2, 1e-12);
   EXPECT_NEAR(b.slow_s, 0.1, 1e-12);
-  EXPECT_NEAR(b.turning_in_place_s, 0.2, 1e-12);
+  EXPECT_NEAR(b.turning_in_place_s, 0.3, 1e-12);
   EXPECT_NEAR(b.stopped_s, 0.1, 1e-12);
-  EXPECT_NEAR(b.rotation_rad, 0.1, 1e-12);
+  EXPECT_NEAR(b.rotation_rad, 0.105, 1e-12);
   // Heading changes wrap: from 3.1 to -3.1 is 0.083 rad, not 6.2.
   const MotionBreakdown w = motionBreakdown({{0.0, 0.0, 0.0, 3.1}, {0.1, 0.0, 0.0, -3.1}}, 1.0, 0.15);
   EXPECT_NEAR(w.rotation_rad, 2.0 * M_PI - 6.2, 1e-9);
@@ -220,7 +221,8 @@ TEST(Episode, SameSeedGivesTheSameTrajectoryBitForBit) {
 }
 
 TEST(Episode, CollisionStopsTheRobotAndFailsTheEpisode) {
-  const OccupancyGrid gt = test::boxWorld(40, 40);  // inner faces at 0.05 and 1.95
+  OccupancyGrid gt = test::boxWorld(80, 40);
+  test::fillRect(gt, 39, 1, 40, 39, CellState::Occupied);  // a wall from x = 1.95 to 2.0 m
   Plan p;
   p.status = PlanStatus::Goal;
   p.goal = {2.5, 1.0};
@@ -228,14 +230,17 @@ TEST(Episode, CollisionStopsTheRobotAndFailsTheEpisode) {
   ScriptedPlanner planner(p);
   SimParams params;
   params.episode.time_limit_s = 30.0;
-  // The tube-bound follower only: the map-aware one refuses to drive into a wall it has seen.
-  params.follower.map_lookahead_m = 0.0;
+  // A lidar so noisy that its beams reach past the wall, and a mapper that takes the wall for free
+  // space (a hit adds almost nothing): the follower, which only knows the explored map, drives
+  // into the wall.
+  params.lidar.noise_sigma_m = 0.3;
+  params.mapper.logodds_hit = 0.01;
+  params.mapper.occupied_threshold = 3.0;
   const EpisodeResult r = runEpisode(gt, {1.0, 1.0, 0.0}, planner, params);
   const Metrics& m = r.metrics;
   EXPECT_EQ(m.end_reason, EndReason::Collision);
   EXPECT_EQ(m.collisions, 1);
   EXPECT_FALSE(m.success);
-  EXPECT_FALSE(planner.failures.empty());  // the blocked path was reported on the way
   const auto& last = m.trajectory.back();
   EXPECT_FALSE(collides(gt, {last.x, last.y}, 0.105));
   EXPECT_GT(last.x, 1.95 - 0.105 - 0.031);  // stopped within one step of the wall
@@ -258,7 +263,8 @@ TEST(Episode, MapAwareFollowerStopsShortOfASeenWallOnABadPath) {
   EXPECT_EQ(r.metrics.end_reason, EndReason::TimeLimit);
   EXPECT_FALSE(planner.failures.empty());
   const auto& last = r.metrics.trajectory.back();
-  EXPECT_GT(last.x, 1.95 - 0.105 - 0.05);  // it did drive up to the wall
+  // It did drive up to the wall: to its clearance, less the shortest carrot it checks.
+  EXPECT_GT(last.x, 1.95 - 0.105 - 0.05 - 0.1);
   EXPECT_FALSE(collides(gt, {last.x, last.y}, 0.105));
 }
 

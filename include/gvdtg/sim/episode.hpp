@@ -28,9 +28,10 @@ struct TrajectorySample {
   friend bool operator==(const TrajectorySample&, const TrajectorySample&) = default;
 };
 
-/// Where an exploration's time went, from its trajectory: steps slower than 0.03 m/s that turn
-/// are "turning in place", those that neither move nor turn "stopped", the others "moving" (of
-/// which "slow" below half of v_max); and the heading change summed over all steps.
+/// Where an exploration's time went, from its trajectory: steps slower than the "slow" speed
+/// (half of v_max in an episode) that turn faster than 0.1 rad/s are "turning in place", the
+/// other steps slower than 0.03 m/s "stopped", the rest "moving" (of which "slow" below the slow
+/// speed); and the heading change summed over all steps.
 struct MotionBreakdown {
   double turning_in_place_s = 0.0;
   double stopped_s = 0.0;

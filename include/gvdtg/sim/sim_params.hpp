@@ -67,43 +67,49 @@ struct MapperParams {
   }
 };
 
-/// The path follower (regulated pure pursuit inside a deviation tube, see docs/simulator.md).
+/// The path follower: regulated pure pursuit (after nav2's RPP controller, see docs/simulator.md).
 struct FollowerParams {
-  double lookahead_m = 0.3;             // the longest carrot
-  double min_lookahead_m = 0.05;        // in (0, lookahead]
-  double corridor_tolerance_m = 0.025;  // > 0; measured to the path vertices
-  double arc_sagitta_m = 0.012;         // > 0; the pure-pursuit arc off its chord
-  double max_deviation_m = 0.025;    // > 0; a step never ends (or passes its midpoint) farther, unless it gets closer
-  double rotate_enter_rad = 1.4;     // in (0, π]; always above π/2
-  double rotate_exit_rad = 1.1;      // in (0, rotate_enter]
-  double rotate_gain = 2.0;          // > 0
-  double goal_tolerance_m = 0.1;     // > 0
-  double slowdown_distance_m = 0.2;  // >= 0; a linear ramp
-  double v_min_mps = 0.1;            // in (0, v_max]
-  /// Map-aware corner cutting (used when the follower is given the explored map): carrot distance
-  /// along the path [m], ≥ 0; 0 turns the mode off (the tube-bound follower only).
-  double map_lookahead_m = 1.0;
-  double map_corridor_m = 0.5;    // > 0
-  double map_clearance_m = 0.05;  // >= 0; off explored Occupied cells
+  double min_lookahead_m = 0.6;           // in (0, max_lookahead]
+  double max_lookahead_m = 1.5;           // the lookahead is clamped to it
+  double lookahead_time_s = 4.0;          // > 0; lookahead = speed x this, within the bounds
+  double rotate_enter_rad = 1.4;          // in (0, π]; turn in place above this heading error
+  double rotate_exit_rad = 1.1;           // in (0, rotate_enter]
+  double rotate_gain = 2.0;               // > 0
+  double min_turn_radius_m = 0.9;         // >= 0; speed scaled by radius / this on tighter arcs
+  double clearance_m = 0.05;              // >= 0; kept beyond the radius off seen Occupied cells
+  double slow_clearance_m = 0.1;          // >= 0; speed scaled by clearance / this below it
+  double regulated_min_speed_mps = 0.05;  // in (0, v_max]; floor of the curvature / clearance scaling
+  double approach_distance_m = 0.2;       // >= 0; speed scaled by distance left / this
+  double approach_min_speed_mps = 0.05;   // in (0, v_max]
+  double goal_tolerance_m = 0.1;          // > 0
+  double max_accel_mps2 = 0.0;            // >= 0; 0 = unlimited (the paper's model)
+  double max_angular_accel_radps2 = 0.0;  // >= 0; 0 = unlimited
   void validate() const;
   /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
   template <typename V>
   void visit(V& v) {
-    v.field("lookahead_m", lookahead_m, "carrot distance along the path [m], > 0");
-    v.field("corridor_tolerance_m", corridor_tolerance_m, "chord robot->carrot stays this close to the path [m]");
+    v.field("min_lookahead_m", min_lookahead_m, "shortest lookahead (at rest) [m]");
+    v.field("max_lookahead_m", max_lookahead_m, "longest lookahead [m]");
+    v.field("lookahead_time_s", lookahead_time_s, "lookahead = speed x this, within the bounds [s]");
     v.field("rotate_enter_rad", rotate_enter_rad, "turn in place above this heading error [rad]");
     v.field("rotate_exit_rad", rotate_exit_rad, "... until it falls below this [rad]");
     v.field("rotate_gain", rotate_gain, "omega = gain * error while turning in place [1/s]");
+    v.field("min_turn_radius_m", min_turn_radius_m, "speed scaled by radius / this on tighter arcs [m]");
+    v.field("clearance_m", clearance_m, "kept beyond the radius off seen Occupied cells [m]");
+    v.field("slow_clearance_m", slow_clearance_m, "speed scaled by clearance / this below it [m]");
+    v.field("regulated_min_speed_mps", regulated_min_speed_mps, "floor of the curvature and clearance scaling [m/s]");
+    v.field("approach_distance_m", approach_distance_m, "speed scaled by the distance left / this [m]");
+    v.field("approach_min_speed_mps", approach_min_speed_mps, "floor of the approach scaling [m/s]");
     v.field("goal_tolerance_m", goal_tolerance_m, "goal reached within this distance [m]");
-    v.field("slowdown_distance_m", slowdown_distance_m, "speed ramps down over this remaining length [m]");
-    v.field("v_min_mps", v_min_mps, "floor of the ramped speed [m/s]");
-    v.field("min_lookahead_m", min_lookahead_m, "shortest carrot when shortened for a large heading error [m]");
-    v.field("arc_sagitta_m", arc_sagitta_m, "carrot shortened so the arc bulges at most this [m]");
-    v.field("max_deviation_m", max_deviation_m, "hard bound on the distance from the path [m]");
-    v.field("map_lookahead_m", map_lookahead_m, "carrot distance of map-aware corner cutting [m]; 0 = off");
-    v.field("map_corridor_m", map_corridor_m, "... path vertices stay this close to the chord [m]");
-    v.field("map_clearance_m", map_clearance_m, "... arc keeps this beyond the radius off Occupied [m]");
+    v.field("max_accel_mps2", max_accel_mps2, "forward acceleration limit [m/s^2]; 0 = none");
+    v.field("max_angular_accel_radps2", max_angular_accel_radps2, "turn acceleration limit [rad/s^2]; 0 = none");
   }
+};
+
+/// How the episode gets the path the follower drives to the planner's goal.
+enum class Navigation {
+  PlannerPath,  ///< the planner's own path
+  OwnPath,      ///< a grid A* on the inflated explored map, shortcut (as move_base would plan)
 };
 
 /// The episode loop.
@@ -121,7 +127,8 @@ struct EpisodeParams {
   bool return_home = false;
   double return_time_limit_s = 300.0;  // > 0
   double return_clearance_m = 0.05;    // >= 0
-  std::uint64_t seed = 1;              ///< seeds the lidar noise
+  Navigation navigation = Navigation::PlannerPath;
+  std::uint64_t seed = 1;  ///< seeds the lidar noise
   void validate() const;
   /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
   template <typename V>
@@ -138,6 +145,7 @@ struct EpisodeParams {
     v.field("return_home", return_home, "after exploring, drive back to the start");
     v.field("return_time_limit_s", return_time_limit_s, "time budget of the return [s]");
     v.field("return_clearance_m", return_clearance_m, "extra clearance of the return path [m]");
+    v.choice("navigation", navigation, {{"planner_path", Navigation::PlannerPath}, {"own_path", Navigation::OwnPath}});
   }
 };
 

@@ -32,6 +32,22 @@ TEST(MotionModel, AReversalCostsAHalfTurnFromTheStartHeading) {
   EXPECT_NEAR(t.drive_s, 4.0, 1e-12);
 }
 
+TEST(MotionModel, ATurnOverlapsTheDriveOverTheLookaheadOnEachSide) {
+  // 3 m east, a left quarter turn, 3 m north, with a 0.6 m turn lookahead: the controller turns
+  // while driving the 0.6 m before and after the vertex, 1.2 m / 0.3 m/s = 4 s of the 5.236 s turn.
+  const PathTime t = pathTime({{0, 0}, {3, 0}, {3, 3}}, 0.0, {0.3, 0.3, 0.6});
+  EXPECT_NEAR(t.overlap_s, 4.0, 1e-12);
+  EXPECT_NEAR(t.total_s(), 20.0 + kPi / 2 / 0.3 - 4.0, 1e-12);
+  // A small turn costs nothing more than driving: its overlap is capped by the turn time.
+  const PathTime s = pathTime({{0, 0}, {3, 0}, {6, 0.3}}, 0.0, {0.3, 0.3, 0.6});
+  EXPECT_NEAR(s.overlap_s, s.turn_s, 1e-12);
+  EXPECT_NEAR(s.total_s(), s.drive_s, 1e-12);
+  // Wiggles within 5 cm of a straight line (a grid path) are not turned at all.
+  const PathTime w = pathTime({{0, 0}, {1, 0.03}, {2, 0}, {3, 0.03}, {4, 0}}, 0.0, {0.3, 0.3, 0.6});
+  EXPECT_EQ(w.turn_rad, 0.0);
+  EXPECT_THROW((MotionLimits{0.3, 0.3, -0.1}.validate()), InvalidParamsError);
+}
+
 TEST(MotionModel, EmptyAndSinglePointPathsTakeNoTime) {
   EXPECT_EQ(pathTime({}, 1.0, {}).total_s(), 0.0);
   EXPECT_EQ(pathTime({{1, 1}}, 1.0, {}).total_s(), 0.0);

@@ -59,12 +59,12 @@ TEST(ParamsFileTest, RejectsUnknownKeysWrongTypesAndBadValues) {
 TEST(ParamsFileTest, SimSectionMapsOntoSimParams) {
   const ParamsFile p = parseParams(
       "sim:\n  robot: {radius_m: 0.2}\n  lidar: {range_max_m: 5.0}\n  mapper: {logodds_hit: 1.0}\n"
-      "  follower: {max_lookahead_m: 0.4}\n  episode: {time_limit_s: 42, return_home: true}\n",
+      "  follower: {max_lookahead_m: 1.4}\n  episode: {time_limit_s: 42, return_home: true}\n",
       "p.yaml");
   EXPECT_DOUBLE_EQ(p.sim.robot.radius_m, 0.2);
   EXPECT_DOUBLE_EQ(p.sim.lidar.range_max_m, 5.0);
   EXPECT_DOUBLE_EQ(p.sim.mapper.logodds_hit, 1.0);
-  EXPECT_DOUBLE_EQ(p.sim.follower.max_lookahead_m, 0.4);
+  EXPECT_DOUBLE_EQ(p.sim.follower.max_lookahead_m, 1.4);
   EXPECT_DOUBLE_EQ(p.sim.episode.time_limit_s, 42.0);
   EXPECT_TRUE(p.sim.episode.return_home);
   EXPECT_EQ(p.sim.episode.seed, sim::EpisodeParams{}.seed);  // untouched

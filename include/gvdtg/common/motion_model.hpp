@@ -13,18 +13,24 @@ namespace gvdtg {
 struct MotionLimits {
   double v_max_mps = 0.3;        ///< forward speed limit [m/s], finite and > 0
   double omega_max_radps = 0.3;  ///< turn rate limit [rad/s], finite and > 0
+  /// How far ahead of a vertex the controller starts turning [m], finite and >= 0 (the
+  /// simulator's follower: its lookahead at full speed); 0 = every turn is made on the spot.
+  double turn_lookahead_m = 0.0;
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
 };
 
-/// What driving a polyline costs when every leg is driven straight at v_max and every heading
-/// change is turned in place at ω_max (a lower bound for a real controller, which also slows).
+/// What driving a polyline costs when every leg is driven at v_max and every heading change is
+/// turned at ω_max, the turn overlapping the drive where the controller rounds the vertex: over
+/// min(turn_lookahead_m, half of each adjacent leg) of path before and after it, and never for
+/// longer than the turn itself takes (so turn_lookahead_m = 0 is stop-and-turn).
 struct PathTime {
-  double length_m = 0.0;  ///< sum of the leg lengths [m]
-  double turn_rad = 0.0;  ///< sum of |heading change| at the vertices, from the start heading [rad]
-  double drive_s = 0.0;   ///< length / v_max [s]
-  double turn_s = 0.0;    ///< turn / ω_max [s]
-  double total_s() const { return drive_s + turn_s; }
+  double length_m = 0.0;   ///< sum of the leg lengths [m]
+  double turn_rad = 0.0;   ///< sum of |heading change| at the vertices, from the start heading [rad]
+  double drive_s = 0.0;    ///< length / v_max [s]
+  double turn_s = 0.0;     ///< turn / ω_max [s]
+  double overlap_s = 0.0;  ///< the part of turn_s spent driving, in [0, turn_s] [s]
+  double total_s() const { return drive_s + turn_s - overlap_s; }
 };
 
 /// The PathTime of `path` (world points, the first where the robot stands) for a robot facing

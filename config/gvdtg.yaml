@@ -106,7 +106,7 @@ sim:
     rotate_gain: 2  # omega = gain * error while turning in place [1/s]
     min_turn_radius_m: 0.9  # speed scaled by radius / this on tighter arcs [m]
     clearance_m: 0.05  # kept beyond the radius off seen Occupied cells [m]
-    slow_clearance_m: 0.1  # speed scaled by clearance / this below it [m]
+    slow_clearance_m: 0  # speed scaled by clearance / this below it [m]; 0 = none
     regulated_min_speed_mps: 0.05  # floor of the curvature and clearance scaling [m/s]
     approach_distance_m: 0.2  # speed scaled by the distance left / this [m]
     approach_min_speed_mps: 0.05  # floor of the approach scaling [m/s]

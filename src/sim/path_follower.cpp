@@ -130,11 +130,13 @@ double PathFollower::marginAt(Point2 p) const {
 }
 
 double PathFollower::stepMargin(Point2 p, Point2 carrot) const {
-  double m = std::min(params_.clearance_m, marginAt(p));
+  const double own = std::min(params_.clearance_m, marginAt(p));
+  double m = own;
   if (path_.size() < 2) return m;
   // The path from the projection on to the carrot's distance (plus one step), sampled every quarter
   // cell: where the planner's path itself comes closer, the robot may too (but keeps the bare disk
-  // off Occupied cells).
+  // off Occupied cells). A path whose bare disk runs into an Occupied cell there is blocked, not
+  // close: it lowers nothing.
   const auto occupied = [&](int x, int y) { return map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied; };
   const double reach = distance(p, carrot) + 0.25;
   const double step = 0.25 * map_->resolution();
@@ -143,9 +145,12 @@ double PathFollower::stepMargin(Point2 p, Point2 carrot) const {
   for (std::size_t i = segment_ + 1; i < path_.size() && along < reach; ++i) {
     const double len = distance(a, path_[i]);
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
-    for (int j = 0; j <= n && m > 0.0; ++j) {
+    for (int j = 0; j <= n; ++j) {
       const Point2 q = lerp(a, path_[i], static_cast<double>(j) / n);
-      if (diskOverlaps(*map_, q, robot_.radius_m + m, occupied)) m = std::max(0.0, std::min(m, marginAt(q)));
+      if (!diskOverlaps(*map_, q, robot_.radius_m + m, occupied)) continue;
+      const double mq = marginAt(q);
+      if (mq < 0.0) return own;
+      m = std::min(m, mq);
     }
     along += len;
     a = path_[i];

@@ -174,8 +174,10 @@ TEST(PathFollower, CurvatureRegulationSlowsOnATightArc) {
 
 TEST(PathFollower, AWallWithinTheSlowClearanceLowersTheSpeed) {
   // A straight path along y = 1 m with a wall whose edge is at y = 1.15 m: the robot disk keeps
-  // 0.045 m, below slow_clearance_m, so v = v_max · 0.045 / slow_clearance_m. Without the wall: v_max.
-  const FollowerParams params;
+  // 0.045 m, below slow_clearance_m = 0.1 m, so v = v_max · 0.045 / slow_clearance_m. Without the
+  // wall: v_max.
+  FollowerParams params;
+  params.slow_clearance_m = 0.1;
   OccupancyGrid room = freeBox(80, 40);
   PathFollower open(RobotParams{}, params);
   open.setMap(&room);

@@ -77,7 +77,7 @@ struct FollowerParams {
   double rotate_gain = 2.0;               // > 0
   double min_turn_radius_m = 0.9;         // >= 0; speed scaled by radius / this on tighter arcs
   double clearance_m = 0.05;              // >= 0; kept beyond the radius off seen Occupied cells
-  double slow_clearance_m = 0.1;          // >= 0; speed scaled by clearance / this below it
+  double slow_clearance_m = 0.0;          // >= 0; speed scaled by clearance / this below it; 0 = none
   double regulated_min_speed_mps = 0.05;  // in (0, v_max]; floor of the curvature / clearance scaling
   double approach_distance_m = 0.2;       // >= 0; speed scaled by distance left / this
   double approach_min_speed_mps = 0.05;   // in (0, v_max]
@@ -96,7 +96,7 @@ struct FollowerParams {
     v.field("rotate_gain", rotate_gain, "omega = gain * error while turning in place [1/s]");
     v.field("min_turn_radius_m", min_turn_radius_m, "speed scaled by radius / this on tighter arcs [m]");
     v.field("clearance_m", clearance_m, "kept beyond the radius off seen Occupied cells [m]");
-    v.field("slow_clearance_m", slow_clearance_m, "speed scaled by clearance / this below it [m]");
+    v.field("slow_clearance_m", slow_clearance_m, "speed scaled by clearance / this below it [m]; 0 = none");
     v.field("regulated_min_speed_mps", regulated_min_speed_mps, "floor of the curvature and clearance scaling [m/s]");
     v.field("approach_distance_m", approach_distance_m, "speed scaled by the distance left / this [m]");
     v.field("approach_min_speed_mps", approach_min_speed_mps, "floor of the approach scaling [m/s]");

@@ -104,6 +104,7 @@ sim:
     rotate_enter_rad: 1.4  # turn in place above this heading error [rad]
     rotate_exit_rad: 1.1  # ... until it falls below this [rad]
     rotate_gain: 2  # omega = gain * error while turning in place [1/s]
+    turn_arc_radius_m: 0.55  # widest clear arc of a turn above rotate_enter [m]; 0 = none
     min_turn_radius_m: 0.9  # speed scaled by radius / this on tighter arcs [m]
     clearance_m: 0.05  # kept beyond the radius off seen Occupied cells [m]
     slow_clearance_m: 0  # speed scaled by clearance / this below it [m]; 0 = none

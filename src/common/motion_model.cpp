@@ -21,6 +21,9 @@ void MotionLimits::validate() const {
   if (!std::isfinite(turn_lookahead_m) || turn_lookahead_m < 0.0) {
     throw InvalidParamsError("turn_lookahead_m = " + std::to_string(turn_lookahead_m) + ": must be finite and >= 0");
   }
+  if (!std::isfinite(turn_arc_radius_m) || turn_arc_radius_m < 0.0) {
+    throw InvalidParamsError("turn_arc_radius_m = " + std::to_string(turn_arc_radius_m) + ": must be finite and >= 0");
+  }
 }
 
 namespace {
@@ -78,7 +81,11 @@ PathTime pathTime(const std::vector<Point2>& raw, double start_yaw, const Motion
     t.turn_rad += turn;
     // The robot drives while it turns over the path it rounds: at the start only the leg ahead.
     double rounded = std::min(limits.turn_lookahead_m, 0.5 * len);
-    if (previous_leg >= 0.0) rounded = std::min(rounded, 0.5 * previous_leg) * 2.0;
+    if (previous_leg >= 0.0) {
+      rounded = std::min(rounded, 0.5 * previous_leg) * 2.0;
+    } else {
+      rounded += limits.turn_arc_radius_m * std::fabs(std::sin(turn));
+    }
     t.overlap_s += std::min(turn / limits.omega_max_radps, rounded / limits.v_max_mps);
     heading = h;
     previous_leg = len;

@@ -31,6 +31,10 @@ constexpr double kMarginStepM = 0.01;
 // Each shorter carrot candidate is this share of the previous lookahead, down to kShortestCarrotM.
 constexpr double kCarrotShrink = 0.6;
 constexpr double kShortestCarrotM = 0.05;
+// A turn arc keeps the carrot this share of the way out to the circle through it; arcs tighter
+// than kShortestTurnArcM are turned on the spot.
+constexpr double kTurnArcShare = 0.9;
+constexpr double kShortestTurnArcM = 0.1;
 
 }  // namespace
 
@@ -286,13 +290,26 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
     carrot_ = c;
     return finish(cmd, dt_s);
   }
-  // No drivable arc: turn in place towards the farthest carrot when the heading error was the
-  // reason, towards the nearest one when an arc was blocked (off the path beside an obstacle, the
-  // straight line to the nearest path point is the one most likely clear).
+  // No drivable arc: turn towards the farthest carrot when the heading error was the reason,
+  // towards the nearest one when an arc was blocked (off the path beside an obstacle, the straight
+  // line to the nearest path point is the one most likely clear).
   rotating_ = true;
   carrot_ = blocked ? near_carrot : far_carrot;
   const double turn_err = blocked ? near_err : far_err.value_or(0.0);
   const double w_max = robot_.omega_max_radps;
+  if (!blocked) {
+    // A large heading error (a new goal beside or behind the robot): the turn takes |e| / ω_max
+    // either way, so it is driven on the widest clear arc (at ω_max) that still leaves the carrot
+    // outside the turning circle, r <= d / (2 |sin e|), and is made on the spot only when none is.
+    const double d = distance(p, carrot_);
+    const double s = std::abs(std::sin(turn_err));
+    double r = params_.turn_arc_radius_m;
+    if (s > 1e-9) r = std::min(r, kTurnArcShare * d / (2.0 * s));
+    for (; r >= kShortestTurnArcM; r *= kCarrotShrink) {
+      const Twist arc{r * w_max, turn_err > 0.0 ? w_max : -w_max};
+      if (arcClear(pose, arc, r * std::abs(turn_err), margin_, dt_s)) return finish(arc, dt_s);
+    }
+  }
   return finish({0.0, std::clamp(params_.rotate_gain * turn_err, -w_max, w_max)}, dt_s);
 }
 

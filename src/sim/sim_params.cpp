@@ -61,6 +61,7 @@ void FollowerParams::validate() const {
   require(finite(rotate_exit_rad) && rotate_exit_rad > 0.0 && rotate_exit_rad <= rotate_enter_rad,
           "follower.rotate_exit_rad", rotate_exit_rad, "in (0, rotate_enter_rad]");
   require(positive(rotate_gain), "follower.rotate_gain", rotate_gain, "finite and > 0");
+  require(nonneg(turn_arc_radius_m), "follower.turn_arc_radius_m", turn_arc_radius_m, "finite and >= 0");
   require(nonneg(min_turn_radius_m), "follower.min_turn_radius_m", min_turn_radius_m, "finite and >= 0");
   require(nonneg(clearance_m), "follower.clearance_m", clearance_m, "finite and >= 0");
   require(nonneg(slow_clearance_m), "follower.slow_clearance_m", slow_clearance_m, "finite and >= 0");

@@ -52,7 +52,8 @@ TEST_P(MotionModelDrivenTest, PredictsTheDrivenTimeWithinTenPercent) {
   const sim::FollowerParams follower;
   const MotionLimits limits{
       robot.v_max_mps, robot.omega_max_radps,
-      std::clamp(robot.v_max_mps * follower.lookahead_time_s, follower.min_lookahead_m, follower.max_lookahead_m)};
+      std::clamp(robot.v_max_mps * follower.lookahead_time_s, follower.min_lookahead_m, follower.max_lookahead_m),
+      follower.turn_arc_radius_m};
   double driven = 0.0, predicted = 0.0;
   int reached = 0;
   for (const Segment& s : segments) {

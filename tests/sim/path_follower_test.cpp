@@ -99,9 +99,19 @@ TEST(PathFollower, TurnsInPlaceOnlyAboveTheHeadingErrorBound) {
   const FollowerParams params;
   PathFollower f(RobotParams{}, params);
   f.setPath({{0.0, 0.0}, {2.0, 0.0}});
-  const Twist side = f.command({0.0, 0.0, M_PI / 2});  // error −π/2, above the bound
-  EXPECT_DOUBLE_EQ(side.v, 0.0);
+  // Error −π/2, above the bound: the turn at ω_max on the widest arc that keeps the carrot (at the
+  // lookahead L of a robot at rest) outside the turning circle, r = 0.9 · L / 2.
+  const Twist side = f.command({0.0, 0.0, M_PI / 2});
+  EXPECT_NEAR(side.v, 0.3 * 0.9 * params.min_lookahead_m / 2.0, 1e-9);
   EXPECT_DOUBLE_EQ(side.omega, -0.3);
+  // Without turn arcs: on the spot.
+  FollowerParams spot = params;
+  spot.turn_arc_radius_m = 0.0;
+  PathFollower h(RobotParams{}, spot);
+  h.setPath({{0.0, 0.0}, {2.0, 0.0}});
+  const Twist in_place = h.command({0.0, 0.0, M_PI / 2});
+  EXPECT_DOUBLE_EQ(in_place.v, 0.0);
+  EXPECT_DOUBLE_EQ(in_place.omega, -0.3);
   PathFollower g(RobotParams{}, params);
   g.setPath({{0.0, 0.0}, {2.0, 0.0}});
   const Twist c = g.command({0.0, 0.0, 0.6});  // error −0.6 rad, below it: turns while driving

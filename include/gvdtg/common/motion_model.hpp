@@ -16,6 +16,10 @@ struct MotionLimits {
   /// How far ahead of a vertex the controller starts turning [m], finite and >= 0 (the
   /// simulator's follower: its lookahead at full speed); 0 = every turn is made on the spot.
   double turn_lookahead_m = 0.0;
+  /// The widest arc the controller turns a large heading error on [m], finite and >= 0 (the
+  /// simulator's follower: its turn_arc_radius_m); the progress r·|sin e| made on it during the
+  /// first turn overlaps the drive. 0 = that turn is made on the spot.
+  double turn_arc_radius_m = 0.0;
   /// @throw InvalidParamsError naming the field and value.
   void validate() const;
 };

@@ -75,6 +75,7 @@ struct FollowerParams {
   double rotate_enter_rad = 1.4;          // in (0, π]; turn in place above this heading error
   double rotate_exit_rad = 1.1;           // in (0, rotate_enter]
   double rotate_gain = 2.0;               // > 0
+  double turn_arc_radius_m = 0.55;        // >= 0; above rotate_enter, turn on an arc this wide when clear; 0 = none
   double min_turn_radius_m = 0.9;         // >= 0; speed scaled by radius / this on tighter arcs
   double clearance_m = 0.05;              // >= 0; kept beyond the radius off seen Occupied cells
   double slow_clearance_m = 0.0;          // >= 0; speed scaled by clearance / this below it; 0 = none
@@ -94,6 +95,7 @@ struct FollowerParams {
     v.field("rotate_enter_rad", rotate_enter_rad, "turn in place above this heading error [rad]");
     v.field("rotate_exit_rad", rotate_exit_rad, "... until it falls below this [rad]");
     v.field("rotate_gain", rotate_gain, "omega = gain * error while turning in place [1/s]");
+    v.field("turn_arc_radius_m", turn_arc_radius_m, "widest clear arc of a turn above rotate_enter [m]; 0 = none");
     v.field("min_turn_radius_m", min_turn_radius_m, "speed scaled by radius / this on tighter arcs [m]");
     v.field("clearance_m", clearance_m, "kept beyond the radius off seen Occupied cells [m]");
     v.field("slow_clearance_m", slow_clearance_m, "speed scaled by clearance / this below it [m]; 0 = none");

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -103,6 +104,13 @@ PlannerFigures figures(const std::string& planner, const std::vector<SuiteMapRow
     turning += m.motion ? m.motion->turning_in_place_s / m.exploration_time_s : 0.0;
     ++n;
   }
+  for (const sim::Metrics& m : runs) {
+    if (m.planner != planner || !names.count(m.map)) continue;
+    ++f.end_reasons[sim::toString(m.end_reason)];
+    const bool premature = m.end_reason == sim::EndReason::Stuck || m.end_reason == sim::EndReason::NoFrontier;
+    f.premature_ends += premature && !m.success ? 1 : 0;
+    f.collision_runs += m.collisions > 0 ? 1 : 0;
+  }
   if (n > 0) {
     f.mean_speed_mps = speed / n;
     f.turning_share = turning / n;
@@ -190,7 +198,10 @@ nlohmann::ordered_json figuresJson(const PlannerFigures& f) {
           {"win_rate", f.win_rate},
           {"distance_over_reference", f.distance_over_reference},
           {"mean_speed_mps", f.mean_speed_mps},
-          {"turning_share", f.turning_share}};
+          {"turning_share", f.turning_share},
+          {"premature_ends", f.premature_ends},
+          {"collision_runs", f.collision_runs},
+          {"end_reasons", f.end_reasons}};
 }
 
 std::string fmt(double v, int prec) {
@@ -213,6 +224,25 @@ void figuresTable(std::ostringstream& os, const std::vector<PlannerFigures>& row
   }
 }
 
+// How the runs ended, per planner: a premature end is `stuck` or `no_frontier` below the target.
+void endsTable(std::ostringstream& os, const std::vector<PlannerFigures>& rows) {
+  const sim::EndReason reasons[] = {sim::EndReason::CoverageReached, sim::EndReason::TimeLimit, sim::EndReason::Stuck,
+                                    sim::EndReason::NoFrontier, sim::EndReason::Collision};
+  os << "\n### How the runs ended\n\n| planner | premature ends | runs with a collision |";
+  for (sim::EndReason r : reasons) os << " " << sim::toString(r) << " |";
+  os << "\n|---|---|---|";
+  for (std::size_t i = 0; i < std::size(reasons); ++i) os << "---|";
+  os << "\n";
+  for (const PlannerFigures& f : rows) {
+    os << "| " << f.planner << " | " << f.premature_ends << " | " << f.collision_runs << " |";
+    for (sim::EndReason r : reasons) {
+      const auto it = f.end_reasons.find(sim::toString(r));
+      os << " " << (it == f.end_reasons.end() ? 0 : it->second) << " |";
+    }
+    os << "\n";
+  }
+}
+
 }  // namespace
 
 std::string suiteJson(const SuiteSummary& s) {
@@ -222,7 +252,8 @@ std::string suiteJson(const SuiteSummary& s) {
   j["definitions"] = {{"ratio", "median time / the lower median time of the baselines on the same map"},
                       {"failed_run_time", "the map's time limit"},
                       {"interval", "percentile bootstrap over maps, 10000 resamples, fixed seed"},
-                      {"win", "ratio < 0.97"}};
+                      {"win", "ratio < 0.97"},
+                      {"premature_end", "a run that ended stuck or no_frontier below the coverage target"}};
   nlohmann::ordered_json overall = nlohmann::ordered_json::array();
   for (const PlannerFigures& f : s.overall) overall.push_back(figuresJson(f));
   j["overall"] = std::move(overall);
@@ -262,6 +293,7 @@ std::string suiteMarkdown(const SuiteSummary& s) {
   for (std::size_t i = 0; i < s.baselines.size(); ++i) os << (i ? " and " : "") << s.baselines[i];
   os << " on it; a failed run counts as the time limit; intervals: percentile bootstrap over maps.\n\n";
   figuresTable(os, s.overall);
+  endsTable(os, s.overall);
   for (const auto& [fam, rows] : s.by_family) {
     os << "\n### " << fam << "\n\n";
     figuresTable(os, rows);

@@ -66,6 +66,31 @@ TEST(SuiteReport, SuiteFiguresOfAPlanner) {
   EXPECT_EQ(s.by_family.at("maze")[0].maps, 1);
 }
 
+TEST(SuiteReport, EndReasonsAndPrematureEndsPerPlanner) {
+  std::vector<sim::Metrics> runs = handmade();
+  for (sim::Metrics& m : runs) m.end_reason = m.success ? sim::EndReason::CoverageReached : sim::EndReason::TimeLimit;
+  runs[3].end_reason = sim::EndReason::Stuck;  // gvdtg on B gave up at 150 s
+  runs[7].end_reason = sim::EndReason::Collision;
+  runs[7].collisions = 1;
+  runs[8].end_reason = sim::EndReason::NoFrontier;
+  const SuiteSummary s = summarizeSuite(runs, kMaps, kPlanners);
+  const PlannerFigures& g = s.overall[0];
+  EXPECT_EQ(g.premature_ends, 1);
+  EXPECT_EQ(g.collision_runs, 0);
+  EXPECT_EQ(g.end_reasons.at("coverage_reached"), 1);
+  EXPECT_EQ(g.end_reasons.at("stuck"), 1);
+  EXPECT_EQ(g.end_reasons.at("time_limit"), 1);  // on C, which counts here though not in the ratios
+  EXPECT_EQ(s.overall[1].collision_runs, 1);
+  EXPECT_EQ(s.overall[1].premature_ends, 0);
+  EXPECT_EQ(s.overall[2].premature_ends, 1);
+  EXPECT_EQ(s.by_family.at("maze")[0].premature_ends, 1);
+  EXPECT_EQ(s.by_family.at("office")[0].premature_ends, 0);
+  const std::string md = suiteMarkdown(s);
+  EXPECT_NE(md.find("| gvdtg | 1 | 0 | 1 | 1 | 1 | 0 | 0 |"), std::string::npos) << md;
+  const auto j = nlohmann::json::parse(suiteJson(s));
+  EXPECT_EQ(j.at("overall")[2].at("end_reasons").at("no_frontier"), 1);
+}
+
 TEST(SuiteReport, BootstrapIntervalIsDeterministicAndBracketsTheStatistic) {
   std::vector<double> v;
   for (int i = 1; i <= 101; ++i) v.push_back(i);

@@ -49,6 +49,11 @@ struct PlannerFigures {
   double distance_over_reference = 0.0;  ///< median over maps with a reference tour; 0 when none
   double mean_speed_mps = 0.0;           ///< mean over runs of distance / time
   double turning_share = 0.0;            ///< mean over runs of in-place turning time / exploration time
+  /// Runs per end reason (sim::toString names), over every map of the set, counted or not.
+  std::map<std::string, int> end_reasons;
+  /// Runs that ended `stuck` or `no_frontier` (below the coverage target, before the time limit).
+  int premature_ends = 0;
+  int collision_runs = 0;  ///< runs with at least one collision
 };
 
 struct SuiteSummary {

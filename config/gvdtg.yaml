@@ -121,6 +121,7 @@ sim:
     coverage_target: 0.95  # success when coverage >= this, in (0, 1]
     no_progress_window_s: 10  # no progress over this long -> failure [s]
     no_progress_distance_m: 0.05  # ... i.e. moved less than this [m]
+    no_progress_turn_rad: 0.5  # ... and turned less than this [rad]
     coverage_sample_period_s: 1  # coverage curve period [s], >= dt
     blocked_check_margin_m: 0.025  # path blocked check uses radius minus this [m]
     return_home: false  # after exploring, drive back to the start

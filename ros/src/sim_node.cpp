@@ -127,6 +127,7 @@ SimNodeParams readSimParams(const ros::NodeHandle& nh) {
   readParam(nh, "goal_snap", p.drive.goal_snap_m, "double");
   readParam(nh, "no_progress_timeout", p.drive.no_progress_timeout_s, "double");
   readParam(nh, "no_progress_distance", p.drive.no_progress_distance_m, "double");
+  readParam(nh, "no_progress_turn", p.drive.no_progress_turn_rad, "double");
   return p;
 }
 

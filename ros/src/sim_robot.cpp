@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <sstream>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/footprint.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/sim/progress_watch.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::ros1 {
@@ -25,35 +25,6 @@ std::string at(Point2 p) {
   return "(" + str(p.x) + ", " + str(p.y) + ")";
 }
 
-long stepsFor(double seconds, double dt) {
-  return std::max(1L, std::lround(seconds / dt));
-}
-
-// Nearest passable cell to `c` by 8-connected BFS within `max_cells` steps (c itself if passable).
-std::optional<CellIndex> nearestPassable(const OccupancyGrid& g, CellIndex c, const Passable& passable, int max_cells) {
-  if (!g.inBounds(c)) return std::nullopt;
-  if (passable(c.x, c.y)) return c;
-  std::vector<int> depth(g.size(), -1);
-  std::deque<CellIndex> queue{c};
-  depth[g.index(c)] = 0;
-  while (!queue.empty()) {
-    const CellIndex q = queue.front();
-    queue.pop_front();
-    const int d = depth[g.index(q)];
-    if (d >= max_cells) continue;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const CellIndex n{q.x + dx, q.y + dy};
-        if (!g.inBounds(n) || depth[g.index(n)] >= 0) continue;
-        depth[g.index(n)] = d + 1;
-        if (passable(n.x, n.y)) return n;
-        queue.push_back(n);
-      }
-    }
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 void DriveParams::validate() const {
@@ -68,6 +39,7 @@ void DriveParams::validate() const {
   nonNegative("goal_snap", goal_snap_m);
   positive("no_progress_timeout", no_progress_timeout_s);
   positive("no_progress_distance", no_progress_distance_m);
+  positive("no_progress_turn", no_progress_turn_rad);
 }
 
 std::vector<Point2> gridPath(const OccupancyGrid& explored, Point2 from, Point2 to, double inflate_m, double snap_m,
@@ -124,6 +96,8 @@ SimRobot::SimRobot(OccupancyGrid ground_truth, Pose2 start, const sim::SimParams
       lidar_(params.lidar, params.episode.seed),
       mapper_(gt_.width(), gt_.height(), gt_.resolution(), gt_.origin(), params.mapper),
       follower_(params.robot, params.follower),
+      watch_(sim::stepsFor(drive.no_progress_timeout_s, params.episode.dt_s), drive.no_progress_distance_m,
+             drive.no_progress_turn_rad),
       pose_(start) {
   params_.validate();
   drive_.validate();
@@ -135,7 +109,7 @@ SimRobot::SimRobot(OccupancyGrid ground_truth, Pose2 start, const sim::SimParams
   if (sim::collides(gt_, start.position(), params_.robot.radius_m))
     throw InvalidParamsError("the robot disk (radius " + str(params_.robot.radius_m) + " m) at the start " +
                              at(start.position()) + " overlaps an obstacle or unknown cell of the map");
-  scan_every_ = stepsFor(1.0 / params_.lidar.rate_hz, params_.episode.dt_s);
+  scan_every_ = sim::stepsFor(1.0 / params_.lidar.rate_hz, params_.episode.dt_s);
   follower_.setMap(&mapper_.map());
   reachable_ = sim::reachableFreeCells(gt_, start.position(), params_.robot.radius_m);
   reachable_count_ = static_cast<std::size_t>(std::count(reachable_.begin(), reachable_.end(), std::uint8_t{1}));
@@ -196,8 +170,7 @@ bool SimRobot::setGoal(Point2 goal, const std::vector<Point2>& offered) {
   goal_ = goal;
   state_ = GoalState::Active;
   abort_reason_.clear();
-  watch_pos_ = pose_.position();
-  watch_step_ = k_;
+  watch_.restart(pose_, k_);
   if (offerPath(offered)) return true;
   return planOwn("");
 }
@@ -268,12 +241,9 @@ void SimRobot::move() {
   }
   twist_ = cmd;
   pose_ = next;
-  if (distance(pose_.position(), watch_pos_) >= drive_.no_progress_distance_m) {
-    watch_pos_ = pose_.position();
-    watch_step_ = k_;
-  } else if (k_ - watch_step_ >= stepsFor(drive_.no_progress_timeout_s, dt)) {
-    abort("no progress: moved less than " + str(drive_.no_progress_distance_m) + " m in " +
-          str(drive_.no_progress_timeout_s) + " s");
+  if (watch_.stalled(pose_, k_)) {
+    abort("no progress: moved less than " + str(drive_.no_progress_distance_m) + " m and turned less than " +
+          str(drive_.no_progress_turn_rad) + " rad in " + str(drive_.no_progress_timeout_s) + " s");
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <queue>
 
@@ -191,6 +192,30 @@ std::vector<std::uint8_t> inflate(const OccupancyGrid& grid, double radius_m, bo
 
 Passable passableFromMask(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked) {
   return [&grid, &blocked](int x, int y) { return grid.inBounds(x, y) && blocked[grid.index(x, y)] == 0; };
+}
+
+std::optional<CellIndex> nearestPassable(const OccupancyGrid& g, CellIndex c, const Passable& passable, int max_cells) {
+  if (!g.inBounds(c)) return std::nullopt;
+  if (passable(c.x, c.y)) return c;
+  std::vector<int> depth(g.size(), -1);
+  std::deque<CellIndex> queue{c};
+  depth[g.index(c)] = 0;
+  while (!queue.empty()) {
+    const CellIndex q = queue.front();
+    queue.pop_front();
+    const int d = depth[g.index(q)];
+    if (d >= max_cells) continue;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const CellIndex n{q.x + dx, q.y + dy};
+        if (!g.inBounds(n) || depth[g.index(n)] >= 0) continue;
+        depth[g.index(n)] = d + 1;
+        if (passable(n.x, n.y)) return n;
+        queue.push_back(n);
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 GridPath aStar(const OccupancyGrid& grid, CellIndex start, CellIndex goal, const Passable& passable) {

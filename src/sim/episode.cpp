@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -14,6 +13,7 @@
 #include "gvdtg/sim/lidar.hpp"
 #include "gvdtg/sim/mapper.hpp"
 #include "gvdtg/sim/path_follower.hpp"
+#include "gvdtg/sim/progress_watch.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::sim {
@@ -62,16 +62,9 @@ MotionBreakdown motionBreakdown(const std::vector<TrajectorySample>& trajectory,
 
 namespace {
 
-// A goal within this distance of the previous one counts as the same goal (no-progress watch).
-constexpr double kSameGoalM = 0.25;
-
 // Simulated time of step k [s], rounded to 1 ns so that 2376 · 0.1 prints as 237.6.
 double simTime(long k, double dt) {
   return std::round(static_cast<double>(k) * dt * 1e9) / 1e9;
-}
-
-long stepsFor(double seconds, double dt) {
-  return std::max(1L, std::lround(seconds / dt));
 }
 
 PlanningStats planningStats(std::vector<double> ms) {
@@ -108,31 +101,6 @@ bool pathBlocked(const OccupancyGrid& explored, const PathFollower& follower, Po
   return false;
 }
 
-// Nearest passable cell to `c` by 8-connected BFS within `max_cells` steps (c itself if passable).
-std::optional<CellIndex> nearestPassable(const OccupancyGrid& g, CellIndex c, const Passable& passable, int max_cells) {
-  if (!g.inBounds(c)) return std::nullopt;
-  if (passable(c.x, c.y)) return c;
-  std::vector<int> depth(g.size(), -1);
-  std::deque<CellIndex> queue{c};
-  depth[g.index(c)] = 0;
-  while (!queue.empty()) {
-    const CellIndex q = queue.front();
-    queue.pop_front();
-    const int d = depth[g.index(q)];
-    if (d >= max_cells) continue;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const CellIndex n{q.x + dx, q.y + dy};
-        if (!g.inBounds(n) || depth[g.index(n)] >= 0) continue;
-        depth[g.index(n)] = d + 1;
-        if (passable(n.x, n.y)) return n;
-        queue.push_back(n);
-      }
-    }
-  }
-  return std::nullopt;
-}
-
 // A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
 std::vector<Point2> homePath(const OccupancyGrid& explored, Point2 from, Point2 to, double inflate_m) {
   const std::vector<std::uint8_t> blocked = inflate(explored, inflate_m, /*unknown_blocks=*/true);
@@ -162,6 +130,8 @@ class Episode {
         lidar_(params.lidar, params.episode.seed),
         mapper_(gt.width(), gt.height(), gt.resolution(), gt.origin(), params.mapper),
         follower_(params.robot, params.follower),
+        watch_(stepsFor(params.episode.no_progress_window_s, params.episode.dt_s), params.episode.no_progress_distance_m,
+               params.episode.no_progress_turn_rad),
         pose_(start) {
     follower_.setMap(&mapper_.map());
     reachable_ = reachableFreeCells(gt, start.position(), params.robot.radius_m);
@@ -178,7 +148,7 @@ class Episode {
     const long limit = static_cast<long>(std::ceil(e.time_limit_s / e.dt_s - 1e-9));
     std::vector<double> plan_ms;
     GoalState g;
-    g.watch_pos = pose_.position();
+    watch_.restart(pose_, k_);
     m.trajectory.push_back({0.0, pose_.x, pose_.y, pose_.yaw});
 
     for (;;) {
@@ -214,8 +184,6 @@ class Episode {
     bool has_goal = false;
     bool new_path = false;  // a fresh plan's path is checked against the map once, too
     Point2 goal{};
-    Point2 watch_pos;
-    long watch_step = 0;
     long last_plan = std::numeric_limits<long>::min() / 2;
   };
 
@@ -231,16 +199,9 @@ class Episode {
       need = true;
     }
     g.new_path = false;
-    if (g.has_goal) {
-      if (distance(pose_.position(), g.watch_pos) >= e.no_progress_distance_m) {
-        g.watch_pos = pose_.position();
-        g.watch_step = k_;
-      } else if (k_ - g.watch_step >= stepsFor(e.no_progress_window_s, e.dt_s)) {
-        planner_.reportFailure(g.goal);
-        need = true;
-        g.watch_pos = pose_.position();
-        g.watch_step = k_;
-      }
+    if (g.has_goal && watch_.stalled(pose_, k_)) {
+      planner_.reportFailure(g.goal);
+      need = true;
     }
     return need;
   }
@@ -269,10 +230,7 @@ class Episode {
       m.unreachable_frontiers = plan.unreachable_frontiers;
       return false;
     }
-    if (!g.has_goal || distance(g.goal, plan.goal) > kSameGoalM) {
-      g.watch_pos = pose_.position();
-      g.watch_step = k_;
-    }
+    if (!g.has_goal) watch_.restart(pose_, k_);
     g.has_goal = true;
     g.goal = plan.goal;
     if (p_.episode.navigation == Navigation::OwnPath) {
@@ -389,6 +347,7 @@ class Episode {
   Lidar lidar_;
   LogOddsMapper mapper_;
   PathFollower follower_;
+  ProgressWatch watch_;
   Pose2 pose_;
   std::vector<std::uint8_t> reachable_;
   std::size_t total_ = 0;

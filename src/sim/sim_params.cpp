@@ -87,6 +87,8 @@ void EpisodeParams::validate() const {
           no_progress_window_s, "finite and > 0");
   require(finite(no_progress_distance_m) && no_progress_distance_m > 0.0, "episode.no_progress_distance_m",
           no_progress_distance_m, "finite and > 0");
+  require(finite(no_progress_turn_rad) && no_progress_turn_rad > 0.0, "episode.no_progress_turn_rad",
+          no_progress_turn_rad, "finite and > 0");
   require(finite(coverage_sample_period_s) && coverage_sample_period_s >= dt_s, "episode.coverage_sample_period_s",
           coverage_sample_period_s, "finite and >= dt_s");
   require(finite(return_time_limit_s) && return_time_limit_s > 0.0, "episode.return_time_limit_s", return_time_limit_s,

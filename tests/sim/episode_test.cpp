@@ -311,6 +311,66 @@ TEST(Episode, NoProgressReportsFailureEveryWindowAndTimeLimitEnds) {
   EXPECT_EQ(r.metrics.distance_m, 0.0);
 }
 
+// A planner whose goal flips between two points every call, as two frontiers of nearly equal
+// cost can make a planner do; each plan's path starts where the robot stands.
+class FlippingPlanner : public ExplorationPlanner {
+ public:
+  FlippingPlanner(Point2 a, Point2 b) : a_(a), b_(b) {}
+  std::string_view name() const override { return "flipping"; }
+  Plan plan(const PlanRequest& req) override {
+    Plan p;
+    p.status = PlanStatus::Goal;
+    p.goal = (calls++ % 2 == 0) ? a_ : b_;
+    p.path = {req.robot.position(), p.goal};
+    return p;
+  }
+  void reportFailure(Point2 goal) override { failures.push_back(goal); }
+  void reset() override { failures.clear(); }
+  int calls = 0;
+  std::vector<Point2> failures;
+
+ private:
+  Point2 a_, b_;
+};
+
+// A 10 m × 0.4 m corridor along x: too narrow for the robot to turn on an arc, too long for the
+// lidar to see all of it from one end.
+OccupancyGrid corridor() { return test::boxWorld(200, 10); }
+
+TEST(Episode, GoalsThatFlipEveryCycleDoNotHideARobotRockingOnTheSpot) {
+  // Facing the side wall, the robot turns towards the east goal for a cycle, then towards the
+  // west one: it rocks by 0.3 rad and never leaves its cell. The watch must still fire.
+  FlippingPlanner planner({2.5, 0.25}, {0.5, 0.25});
+  SimParams params;
+  params.episode.time_limit_s = 25.0;
+  params.episode.coverage_target = 1.0;
+  const EpisodeResult r = runEpisode(corridor(), {1.5, 0.25, M_PI / 2}, planner, params);
+  EXPECT_EQ(r.metrics.end_reason, EndReason::TimeLimit);
+  EXPECT_LT(r.metrics.distance_m, 0.05);
+  EXPECT_EQ(planner.failures.size(), 2u);  // at 10 s and 20 s
+}
+
+TEST(Episode, TurningOnTheSpotTowardsAGoalBehindIsProgress) {
+  // At the corridor's east end, facing the wall, with the goal 2 m behind, a robot that turns at
+  // 0.15 rad/s spends longer than the 10 s window turning on the spot (to the follower's 1.1 rad
+  // exit bound: 13.6 s), then drives.
+  Plan p;
+  p.status = PlanStatus::Goal;
+  p.goal = {7.5, 0.25};
+  p.path = {{9.6, 0.25}, p.goal};
+  ScriptedPlanner planner(p);
+  SimParams params;
+  params.episode.time_limit_s = 25.0;
+  params.episode.coverage_target = 1.0;
+  params.robot.omega_max_radps = 0.15;
+  const EpisodeResult r = runEpisode(corridor(), {9.6, 0.25, 0.0}, planner, params);
+  EXPECT_EQ(r.metrics.end_reason, EndReason::TimeLimit);
+  ASSERT_TRUE(r.metrics.motion.has_value());
+  EXPECT_GT(r.metrics.motion->turning_in_place_s, 12.0);
+  EXPECT_GT(r.metrics.distance_m, 0.5);
+  EXPECT_TRUE(planner.failures.empty());
+}
+
 TEST(Episode, PathThroughASeenObstacleIsReportedBlocked) {
   OccupancyGrid gt = test::boxWorld(80, 40);                // 4 m × 2 m
   test::fillRect(gt, 40, 10, 44, 30, CellState::Occupied);  // pillar at x ∈ [2.0, 2.2)

@@ -88,6 +88,11 @@ using Passable = std::function<bool(int, int)>;
 /// A predicate over a blocked-mask as produced by inflate().
 Passable passableFromMask(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked);
 
+/// The passable cell nearest to `c` by 8-connected breadth-first search within `max_cells` steps:
+/// `c` itself when passable, none when `c` is off the map or nothing passable is that near.
+std::optional<CellIndex> nearestPassable(const OccupancyGrid& grid, CellIndex c, const Passable& passable,
+                                         int max_cells);
+
 /// 8-connected A* with octile heuristic. Diagonal moves must not cut a blocked corner.
 /// Returns an empty path when no path exists or an endpoint is not passable.
 GridPath aStar(const OccupancyGrid& grid, CellIndex start, CellIndex goal, const Passable& passable);

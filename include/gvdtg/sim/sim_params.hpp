@@ -120,8 +120,9 @@ struct EpisodeParams {
   double replan_period_s = 1.0;
   double time_limit_s = 500.0;  // > 0
   double coverage_target = 0.95;
-  double no_progress_window_s = 10.0;     // > 0; failure = the same goal all the while
+  double no_progress_window_s = 10.0;     // > 0; failure = no progress all the while, whatever the goals
   double no_progress_distance_m = 0.05;   // > 0
+  double no_progress_turn_rad = 0.5;      // > 0; turning this far is progress too
   double coverage_sample_period_s = 1.0;  // also the progress callback's period
   /// A path counts as blocked when the disk of (radius − this) along it overlaps an explored
   /// Occupied cell [m], in [0, radius): tolerates paths planned at exactly the radius [m].
@@ -142,6 +143,7 @@ struct EpisodeParams {
     v.field("coverage_target", coverage_target, "success when coverage >= this, in (0, 1]");
     v.field("no_progress_window_s", no_progress_window_s, "no progress over this long -> failure [s]");
     v.field("no_progress_distance_m", no_progress_distance_m, "... i.e. moved less than this [m]");
+    v.field("no_progress_turn_rad", no_progress_turn_rad, "... and turned less than this [rad]");
     v.field("coverage_sample_period_s", coverage_sample_period_s, "coverage curve period [s], >= dt");
     v.field("blocked_check_margin_m", blocked_check_margin_m, "path blocked check uses radius minus this [m]");
     v.field("return_home", return_home, "after exploring, drive back to the start");

@@ -14,6 +14,7 @@
 #include "gvdtg/sim/lidar.hpp"
 #include "gvdtg/sim/mapper.hpp"
 #include "gvdtg/sim/path_follower.hpp"
+#include "gvdtg/sim/progress_watch.hpp"
 #include "gvdtg/sim/sim_params.hpp"
 
 namespace gvdtg::ros1 {
@@ -23,8 +24,9 @@ struct DriveParams {
   double path_goal_tolerance_m = 0.1;  ///< an offered path ending this close to the goal is driven [m], > 0
   double path_clearance_m = 0.05;      ///< own A* paths keep this beyond the robot radius off obstacles [m], >= 0
   double goal_snap_m = 0.3;  ///< a known-free goal too close to a wall moves to a passable cell this near [m], >= 0
-  double no_progress_timeout_s = 10.0;   ///< moving less than no_progress_distance_m for this long aborts [s], > 0
-  double no_progress_distance_m = 0.05;  ///< [m], > 0
+  double no_progress_timeout_s = 10.0;   ///< no progress for this long aborts [s], > 0
+  double no_progress_distance_m = 0.05;  ///< progress = moving this far [m], > 0
+  double no_progress_turn_rad = 0.5;     ///< ... or turning this far [rad], > 0
   /// @throw InvalidParamsError naming the field.
   void validate() const;
 };
@@ -107,8 +109,7 @@ class SimRobot {
   Point2 goal_{};
   std::string abort_reason_;
   std::string path_source_;
-  Point2 watch_pos_{};
-  long watch_step_ = 0;
+  sim::ProgressWatch watch_;
 };
 
 /// The bounds of the map a SLAM node publishes, in ground-truth cell coordinates (they may reach

@@ -31,6 +31,8 @@ constexpr double kMarginStepM = 0.01;
 // Each shorter carrot candidate is this share of the previous lookahead, down to kShortestCarrotM.
 constexpr double kCarrotShrink = 0.6;
 constexpr double kShortestCarrotM = 0.05;
+// A path ending this close to the previous one's end leads to the same goal (its turn is kept).
+constexpr double kSameGoalM = 0.05;
 // A turn arc keeps the carrot this share of the way out to the circle through it; arcs tighter
 // than kShortestTurnArcM are turned on the spot.
 constexpr double kTurnArcShare = 0.9;
@@ -49,6 +51,8 @@ PathFollower::PathFollower(const RobotParams& robot, const FollowerParams& param
 void PathFollower::setPath(std::vector<Point2> path) {
   // The last command and the turn-in-place state are kept: a replan neither stops the robot nor
   // shrinks its lookahead, and the next command() re-evaluates the turn with the same hysteresis.
+  // A new goal may lie on the other side: its turn direction is chosen afresh.
+  if (path.empty() || path_.empty() || distance(path.back(), path_.back()) > kSameGoalM) turn_sign_ = 0;
   path_ = std::move(path);
   segment_ = 0;
   seg_t_ = 0.0;
@@ -293,9 +297,19 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
   // No drivable arc: turn towards the farthest carrot when the heading error was the reason,
   // towards the nearest one when an arc was blocked (off the path beside an obstacle, the straight
   // line to the nearest path point is the one most likely clear).
-  rotating_ = true;
   carrot_ = blocked ? near_carrot : far_carrot;
-  const double turn_err = blocked ? near_err : far_err.value_or(0.0);
+  double turn_err = blocked ? near_err : far_err.value_or(0.0);
+  // A turn keeps the direction it began with until some carrot is drivable (or the goal moves):
+  // the two rules above can disagree, and at a hairpin whose corner-cutting arc is blocked,
+  // turning towards the nearest carrot brings the farthest one within the bound, whose blocked arc
+  // hands the turn back to the other rule; switching with them rocks the robot on the spot.
+  const int sign = turn_err > 0.0 ? 1 : (turn_err < 0.0 ? -1 : 0);
+  if (!rotating_ || turn_sign_ == 0) {
+    turn_sign_ = sign;
+  } else if (sign != turn_sign_) {
+    turn_err = turn_sign_ * M_PI;
+  }
+  rotating_ = true;
   const double w_max = robot_.omega_max_radps;
   if (!blocked) {
     // A large heading error (a new goal beside or behind the robot): the turn takes |e| / ω_max

@@ -332,6 +332,33 @@ TEST(PathFollowerMap, KeepsThePathsOwnClearanceWhereItIsBelowTheMargin) {
   for (const Pose2& q : r.poses) ASSERT_FALSE(occupiedWithin(room, q.position(), 0.105));
 }
 
+TEST(PathFollowerMap, LeavesAHairpinWhoseCornerCutIsBlockedFromAnyHeading) {
+  // A route that first doubles back (to a graph node behind the robot) and then passes the robot
+  // again, with a small obstacle 0.2 m beside the robot blocking the arc that cuts the hairpin:
+  // from some headings the farthest carrot (arc blocked) and the nearest one (heading error above
+  // the bound) each handed the turn to the other and the robot rocked on the spot for good. From
+  // every start heading it must now drive the route to its end without touching the obstacles.
+  OccupancyGrid room = freeBox(60, 60);
+  fill(room, 0, 0, 60, 1, CellState::Occupied);
+  fill(room, 0, 59, 60, 60, CellState::Occupied);
+  fill(room, 0, 0, 1, 60, CellState::Occupied);
+  fill(room, 59, 0, 60, 60, CellState::Occupied);
+  fill(room, 34, 31, 37, 32, CellState::Occupied);  // the speck: 0.2-0.35 m east, 0.05 m north
+  fill(room, 30, 24, 34, 25, CellState::Occupied);  // a wall stub 0.3 m south
+  const Point2 o{1.525, 1.525};
+  const std::vector<Point2> route{o, {o.x - 0.44, o.y + 0.22}, {o.x + 0.31, o.y + 0.43}, {o.x + 0.96, o.y - 0.07},
+                                  {o.x + 1.3, o.y + 0.62}};
+  for (int k = -8; k < 8; ++k) {
+    const double yaw = k * M_PI / 8.0 + 0.03;
+    PathFollower f(RobotParams{}, FollowerParams{});
+    f.setMap(&room);
+    f.setPath(route);
+    const Drive r = drive(f, {o.x, o.y, yaw}, 60.0);
+    EXPECT_TRUE(r.reached) << "start yaw " << yaw << " ended at " << r.end.x << ", " << r.end.y << ", " << r.end.yaw;
+    for (const Pose2& q : r.poses) ASSERT_FALSE(occupiedWithin(room, q.position(), 0.105)) << "start yaw " << yaw;
+  }
+}
+
 TEST(PathFollowerMap, StopsShortOfASeenWallOnAPathThroughIt) {
   // The path runs into a wall: the robot stops before its grown disk reaches it.
   OccupancyGrid room = freeBox(80, 40);

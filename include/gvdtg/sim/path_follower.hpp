@@ -93,6 +93,7 @@ class PathFollower {
   std::size_t segment_ = 0;
   double seg_t_ = 0.0;  // projection parameter on the current segment, in [0, 1]
   bool rotating_ = false;
+  int turn_sign_ = 0;  // direction of the turn under way (while rotating_), 0 = none chosen
   bool reached_ = true;
   Twist last_{};
   Point2 carrot_{};

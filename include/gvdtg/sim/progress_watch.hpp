@@ -17,9 +17,10 @@ inline long stepsFor(double seconds, double dt) { return std::max(1L, std::lroun
 /// `window_steps` without either is a stall.
 ///
 /// Turning counts because a unicycle turning on the spot towards a goal behind it (π at 0.3 rad/s
-/// is 10.5 s) is on its way. A change of goal does not restart the watch: a planner whose goal
-/// flips every cycle keeps the robot rocking on the spot, and each flip would otherwise hide the
-/// stall for good.
+/// is 10.5 s) is on its way, but only for one full turn since the robot last moved: a robot that
+/// spins for good is stalled too. A change of goal does not restart the watch: a planner whose
+/// goal flips every cycle keeps the robot rocking on the spot, and each flip would otherwise hide
+/// the stall for good.
 class ProgressWatch {
  public:
   ProgressWatch(long window_steps, double distance_m, double turn_rad)
@@ -30,13 +31,21 @@ class ProgressWatch {
     pos_ = pose.position();
     yaw_ = pose.yaw;
     start_ = k;
+    turned_ = 0.0;
   }
 
   /// Called once per step with the new pose: true when a whole window passed without progress
   /// (the watch then restarts, so a stall is reported once per window).
   bool stalled(const Pose2& pose, long k) {
-    if (distance(pose.position(), pos_) >= distance_ || std::abs(wrapAngle(pose.yaw - yaw_)) >= turn_) {
+    if (distance(pose.position(), pos_) >= distance_) {
       restart(pose, k);
+      return false;
+    }
+    const double turn = std::abs(wrapAngle(pose.yaw - yaw_));
+    if (turn >= turn_ && turned_ + turn <= 2.0 * M_PI) {
+      turned_ += turn;
+      yaw_ = pose.yaw;
+      start_ = k;
       return false;
     }
     if (k - start_ < window_) return false;
@@ -51,6 +60,7 @@ class ProgressWatch {
   Point2 pos_{};
   double yaw_ = 0.0;
   long start_ = 0;
+  double turned_ = 0.0;  // net turns counted as progress since the robot last moved [rad]
 };
 
 }  // namespace gvdtg::sim

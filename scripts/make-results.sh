@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # Regenerates docs/RESULTS.md and its figures in docs/img/results/ from a benchmark suite and two sweeps.
 #
-# Usage: scripts/make-results.sh [--work DIR] [--suite NAME] [GVDTG_BINARY]
+# Usage: scripts/make-results.sh [--work DIR] [--suite NAME] [--before DIR] [--own-path SEEDS] [GVDTG_BINARY]
 #
 #   GVDTG_BINARY  the gvdtg command line to run (default: build/apps/gvdtg/gvdtg); nothing is built
 #   --work DIR    keep the sweeps' output folders in DIR (default: a temporary folder, removed at
 #                 the end). A DIR that already holds runs is resumed, so use a fresh one per commit.
 #   --suite NAME  also run the benchmark suite NAME (bench/suites/NAME.yaml, docs/bench.md) and put
 #                 its suite figures first (default: dev; "none" skips it)
+#   --before DIR  the --work folder of an earlier run of this script: adds a before/after section
+#                 (scripts/compare-runs.py, per planner, on the suite and on S1-S4)
+#   --own-path SEEDS  also run the suite on SEEDS (e.g. 1, 1-3) with every planner driven along
+#                 the simulator's own paths (bench/suites/configs/own-path.yaml) and compare the
+#                 two navigation modes on those seeds
 #
 # Runs, from the repository root:
 #   gvdtg bench --suite NAME --jobs 2 --out DIR/suite
@@ -19,13 +24,15 @@
 # commit, the commands, the machine and the date) and copies the figures. Progress goes to stderr.
 set -euo pipefail
 
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
-work="" bin="" suite=dev
+usage() { sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; }
+work="" bin="" suite=dev before="" own_seeds=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
     --work) [[ $# -ge 2 ]] || { echo "error: --work needs a folder" >&2; exit 2; }; work=$2; shift 2 ;;
     --suite) [[ $# -ge 2 ]] || { echo "error: --suite needs a name" >&2; exit 2; }; suite=$2; shift 2 ;;
+    --before) [[ $# -ge 2 ]] || { echo "error: --before needs a folder" >&2; exit 2; }; before=$2; shift 2 ;;
+    --own-path) [[ $# -ge 2 ]] || { echo "error: --own-path needs seeds" >&2; exit 2; }; own_seeds=$2; shift 2 ;;
     -*) echo "error: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) [[ -z "$bin" ]] || { echo "error: more than one binary given (see --help)" >&2; exit 2; }; bin=$1; shift ;;
   esac
@@ -48,6 +55,12 @@ trap 'rm -f "$tmp_md" "$work/RESULTS.md" "$root"/docs/img/results/.*.png.tmp; [[
 
 commit=$(git rev-parse --short HEAD)
 [[ -z "$(git status --porcelain --untracked-files=no)" ]] || commit="$commit-dirty"
+if [[ -n "$before" ]]; then
+  for s in sim $([[ "$suite" != none ]] && echo suite); do
+    [[ -s "$before/$s/results.csv" ]] || { echo "error: --before '$before' holds no $s/results.csv" >&2; exit 2; }
+  done
+fi
+echo "$commit" > "$work/commit.txt"
 started=$(date -u '+%Y-%m-%d %H:%M UTC')
 cpu=$(grep -m1 '^model name' /proc/cpuinfo | sed 's/^model name[[:space:]]*:[[:space:]]*//' || echo unknown)
 machine="$(uname -m), $(nproc) cores, $cpu"
@@ -75,6 +88,13 @@ if [[ "$suite" != none ]]; then
   for f in table.md suite.json ratios.png coverage_families.png; do
     [[ -s "$work/suite/$f" ]] || { echo "error: the suite run wrote no $f" >&2; exit 1; }
   done
+fi
+own_cmd="gvdtg bench --suite $suite --config bench/suites/configs/own-path.yaml --seeds $own_seeds --jobs 2 --out DIR/suite-own-path"
+if [[ -n "$own_seeds" ]]; then
+  [[ "$suite" != none ]] || { echo "error: --own-path needs a suite (--suite NAME)" >&2; exit 2; }
+  echo "make-results: suite '$suite' with own paths (seeds $own_seeds) into $work/suite-own-path" >&2
+  "$bin" bench --suite "$suite" --config bench/suites/configs/own-path.yaml --seeds "$own_seeds" --jobs 2 \
+    --out "$work/suite-own-path" >&2
 fi
 sweep sim "$sim_maps" 1-10
 sweep real "$real_maps" 1-5
@@ -119,6 +139,31 @@ suite_section() {
   sed -n '/^## Suite/,$p' "$work/suite/table.md" | tail -n +2 | sed 's/^### /#### /'
   printf '\n![time ratio per map](img/results/suite_ratios.png)\n\n![coverage per family](img/results/suite_coverage_families.png)\n'
 }
+# Before/after, per planner, against the --before folder.
+before_section() {
+  [[ -n "$before" ]] || return 0
+  local was
+  was=$(cat "$before/commit.txt" 2>/dev/null || echo "unknown")
+  printf '## Before / after\n\nThe same commands at commit `%s` (before) and `%s` (after); time ratios are after / before of\n' "$was" "$commit"
+  printf 'the median time per map (a failed run counts as its time limit), their geometric mean over\nmaps with a bootstrap interval; speed and turning are means over runs.\n\n'
+  if [[ "$suite" != none ]]; then
+    printf '### Suite `%s`\n\n' "$suite"
+    python3 scripts/compare-runs.py "$before/suite" "$work/suite" --summary
+    printf '\n'
+  fi
+  printf '### S1–S4 (seeds 1–10)\n\n'
+  python3 scripts/compare-runs.py "$before/sim" "$work/sim" --summary
+  printf '\n'
+}
+# planner_path against own_path on the seeds both suite runs hold.
+navigation_section() {
+  [[ -n "$own_seeds" ]] || return 0
+  printf '## Navigation modes (suite `%s`, seeds %s)\n\n' "$suite" "$own_seeds"
+  printf 'Before = every planner drives its own path (`planner_path`, the headline tables); after = the\n'
+  printf 'simulator plans its own path to each goal (`own_path`, docs/simulator.md):\n\n```sh\n%s\n```\n\n' "$own_cmd"
+  python3 scripts/compare-runs.py "$work/suite" "$work/suite-own-path" --summary
+  printf '\n'
+}
 ratio_col=$(grep -o -m1 'Distance / [a-z]*' "$work/sim/table.md" || echo "Distance / reference")
 
 mkdir -p docs/img/results
@@ -158,6 +203,10 @@ lower bound. Planning times are wall-clock and depend on the machine;
 everything else is deterministic.
 
 $(suite_section)
+
+$(before_section)
+
+$(navigation_section)
 
 ## S1–S4 (seeds 1–10)
 

@@ -146,6 +146,14 @@ TEST(SimRobot, RejectsAStartInAWall) {
   DriveParams bad;
   bad.no_progress_timeout_s = 0.0;
   EXPECT_THROW(SimRobot(s1().grid, *s1().meta.start, sim::SimParams{}, bad), InvalidParamsError);
+  DriveParams no_turn;
+  no_turn.no_progress_turn_rad = -1.0;
+  try {
+    SimRobot(s1().grid, *s1().meta.start, sim::SimParams{}, no_turn);
+    ADD_FAILURE() << "a negative no_progress_turn was accepted";
+  } catch (const InvalidParamsError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_progress_turn = -1"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SimConversions, LaserScanFollowsRep117AndMapsRoundTrip) {

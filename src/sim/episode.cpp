@@ -130,8 +130,8 @@ class Episode {
         lidar_(params.lidar, params.episode.seed),
         mapper_(gt.width(), gt.height(), gt.resolution(), gt.origin(), params.mapper),
         follower_(params.robot, params.follower),
-        watch_(stepsFor(params.episode.no_progress_window_s, params.episode.dt_s), params.episode.no_progress_distance_m,
-               params.episode.no_progress_turn_rad),
+        watch_(stepsFor(params.episode.no_progress_window_s, params.episode.dt_s),
+               params.episode.no_progress_distance_m, params.episode.no_progress_turn_rad),
         pose_(start) {
     follower_.setMap(&mapper_.map());
     reachable_ = reachableFreeCells(gt, start.position(), params.robot.radius_m);

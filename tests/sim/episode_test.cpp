@@ -335,7 +335,9 @@ class FlippingPlanner : public ExplorationPlanner {
 
 // A 10 m × 0.4 m corridor along x: too narrow for the robot to turn on an arc, too long for the
 // lidar to see all of it from one end.
-OccupancyGrid corridor() { return test::boxWorld(200, 10); }
+OccupancyGrid corridor() {
+  return test::boxWorld(200, 10);
+}
 
 TEST(Episode, GoalsThatFlipEveryCycleDoNotHideARobotRockingOnTheSpot) {
   // Facing the side wall, the robot turns towards the east goal for a cycle, then towards the

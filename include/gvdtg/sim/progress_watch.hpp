@@ -10,7 +10,9 @@
 namespace gvdtg::sim {
 
 /// Steps of `dt` in `seconds`, at least one.
-inline long stepsFor(double seconds, double dt) { return std::max(1L, std::lround(seconds / dt)); }
+inline long stepsFor(double seconds, double dt) {
+  return std::max(1L, std::lround(seconds / dt));
+}
 
 /// Watches the robot for progress in fixed steps: moving `distance_m` from where the watch last
 /// started, or turning `turn_rad` (net) from the heading it had then, is progress. A window of

@@ -145,7 +145,7 @@ before_section() {
   local was
   was=$(cat "$before/commit.txt" 2>/dev/null || echo "unknown")
   printf '## Before / after\n\nThe same commands at commit `%s` (before) and `%s` (after); time ratios are after / before of\n' "$was" "$commit"
-  printf 'the median time per map (a failed run counts as its time limit), their geometric mean over\nmaps with a bootstrap interval; speed and turning are means over runs.\n\n'
+  printf 'the median time per map (a failed run counts as its time limit), their geometric mean over\nmaps with a bootstrap interval; speed and turning are means over runs, turning in place as the\nmetrics.json of each commit defines it (docs/simulator.md, "Metrics", at that commit).\n\n'
   if [[ "$suite" != none ]]; then
     printf '### Suite `%s`\n\n' "$suite"
     python3 scripts/compare-runs.py "$before/suite" "$work/suite" --summary

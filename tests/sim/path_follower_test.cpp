@@ -344,7 +344,7 @@ TEST(PathFollowerMap, LeavesAHairpinWhoseCornerCutIsBlockedFromAnyHeading) {
   fill(room, 0, 0, 1, 60, CellState::Occupied);
   fill(room, 59, 0, 60, 60, CellState::Occupied);
   fill(room, 34, 31, 37, 32, CellState::Occupied);  // the speck: 0.2-0.35 m east, 0.05 m north
-  fill(room, 30, 24, 34, 25, CellState::Occupied);  // a wall stub 0.3 m south
+  fill(room, 30, 24, 34, 25, CellState::Occupied);  // a short wall 0.3 m south
   const Point2 o{1.525, 1.525};
   const std::vector<Point2> route{
       o, {o.x - 0.44, o.y + 0.22}, {o.x + 0.31, o.y + 0.43}, {o.x + 0.96, o.y - 0.07}, {o.x + 1.3, o.y + 0.62}};

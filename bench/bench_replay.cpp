@@ -48,7 +48,7 @@ struct Cycle {
   double t_s = 0.0;
   std::optional<CellRect> changed;
   std::vector<std::pair<std::uint32_t, CellState>> delta;  // cells changed since the previous call
-  std::vector<Point2> failures;                            // reportFailure() calls before this one
+  std::vector<std::pair<Point2, std::string>> failures;    // reportFailure() calls before this one
   PlanStatus status = PlanStatus::Done;
   Point2 goal{};
 };
@@ -82,9 +82,9 @@ class Recorder final : public ExplorationPlanner {
     return p;
   }
   std::string_view name() const override { return inner_.name(); }
-  void reportFailure(Point2 goal) override {
-    pending_.push_back(goal);
-    inner_.reportFailure(goal);
+  void reportFailure(Point2 goal, const std::string& reason) override {
+    pending_.emplace_back(goal, reason);
+    inner_.reportFailure(goal, reason);
   }
   // A recording has no place for a reset; an episode never asks for one.
   void reset() override { throw std::logic_error("bench_replay: the recorded episode reset its planner"); }
@@ -96,7 +96,7 @@ class Recorder final : public ExplorationPlanner {
   ExplorationPlanner& inner_;
   OccupancyGrid prev_;
   std::vector<Cycle> cycles_;
-  std::vector<Point2> pending_;
+  std::vector<std::pair<Point2, std::string>> pending_;
   double overhead_ms_ = 0.0;
   double planner_ms_ = 0.0;
 };
@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
       free_cells += s == CellState::Free;
       m[idx] = s;
     }
-    for (const Point2& f : c.failures) inc->reportFailure(f);
+    for (const auto& [goal, reason] : c.failures) inc->reportFailure(goal, reason);
     Row& row = rows[i];
     row.explored_m2 = static_cast<double>(free_cells) * cell_m2;
     const std::optional<CellRect> changed = hint ? c.changed : std::nullopt;

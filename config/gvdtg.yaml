@@ -63,8 +63,10 @@ viewpoint:
   same_target_m: 0.6  # a candidate this close continues the current target [m]
   max_failures: 2  # failures before a target is blacklisted
   blacklist_radius_m: 0.5  # blacklist radius [m]
-  forgive_radius_m: 1  # map changes this close lift a blacklist entry [m]
-  forgive_min_cells: 20  # ... when at least this many cells changed
+  retry_radius_m: 1  # map changes this close to a blacklist entry count for its retry [m]
+  retry_min_cells: 20  # an entry is retried after this many changed cells ...
+  retry_backoff_s: 20  # ... and this long after it was blacklisted, doubled per retry [s]
+  max_retries: 3  # retries of an entry after map changes (0: blacklisted for the run)
 nearest_frontier:
   clearance_margin_m: 0.05  # extra inflation beyond the robot radius [m]
   min_frontier_size_m: 0.3  # smallest frontier group [m]

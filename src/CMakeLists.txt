@@ -26,6 +26,7 @@ gvdtg_module(core
     topology/point_index.cpp topology/topo_graph.cpp topology/graph_store.cpp topology/graph_maintainer.cpp
     topology/component_joiner.cpp topology/graph_search.cpp topology/distance_cache.cpp topology/kept_search.cpp
     frontier/grid_frontiers.cpp frontier/morphological_detector.cpp frontier/nearest_frontier_target.cpp
+    frontier/frontier_reach.cpp
   PUBLIC_DEPS Threads::Threads nanoflann::nanoflann)
 
 # The planner interface, the GVD-TG planner and the baselines.
@@ -34,7 +35,7 @@ gvdtg_module(planners
     planner/exploration_planner.cpp planner/gvdtg_planner.cpp planner/planner_core.cpp planner/cycle_delta.cpp
     planner/stand_points.cpp planner/ray_visibility.cpp planner/frontier_neighbours.cpp planner/tour_ordering.cpp
     planner/target_selection.cpp planner/path_refinement.cpp planner/grid_frontier_planner.cpp
-    planner/viewpoint_selector.cpp
+    planner/viewpoint_selector.cpp planner/blacklist.cpp planner/honest_end.cpp
     baselines/explore_lite.cpp baselines/nearest_frontier.cpp
   PUBLIC_DEPS gvdtg::core)
 

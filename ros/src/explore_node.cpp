@@ -279,7 +279,7 @@ void ExploreNode::tick(const ros::TimerEvent&) {
     } else if ((now - last_progress_).toSec() > params_.progress_timeout) {
       ROS_WARN("gvdtg_explore: no progress towards goal (%.2f, %.2f) for %.1f s; blacklisting it", plan.goal.x,
                plan.goal.y, params_.progress_timeout);
-      planner_->reportFailure(plan.goal);
+      planner_->reportFailure(plan.goal, "no progress");
       last_goal_.reset();
     }
   }

@@ -100,7 +100,7 @@ void ExploreLite::reset() {
   *this = ExploreLite(params_);
 }
 
-void ExploreLite::reportFailure(Point2 goal) {
+void ExploreLite::reportFailure(Point2 goal, const std::string& /*reason*/) {
   blacklist_.push_back(goal);
   // The goal is where the robot stands; explore_lite blacklists the frontier's centroid.
   if (last_goal_ && *last_goal_ == goal) blacklist_.push_back(last_centroid_);

@@ -34,22 +34,25 @@ NearestFrontier::NearestFrontier(const NearestFrontierParams& params) : params_(
   t.min_frontier_size_m = params_.min_frontier_size_m;
   t.blacklist_radius_m = params_.blacklist_radius_m;
   t.min_target_distance_m = params_.min_target_distance_m;
-  search_ = std::make_unique<planner::internal::GridFrontierPlanner>(t);
+  // The baseline's blacklist is permanent, as in the usual nearest-frontier explorers.
+  planner::BlacklistParams permanent;
+  permanent.max_retries = 0;
+  search_ = std::make_unique<planner::internal::GridFrontierPlanner>(t, permanent);
 }
 
 NearestFrontier::~NearestFrontier() = default;
 NearestFrontier::NearestFrontier(NearestFrontier&&) noexcept = default;
 NearestFrontier& NearestFrontier::operator=(NearestFrontier&&) noexcept = default;
 
-void NearestFrontier::reportFailure(Point2 goal) {
-  search_->reportFailure(goal);
+void NearestFrontier::reportFailure(Point2 goal, const std::string& reason) {
+  search_->reportFailure(goal, 0.0, reason);
 }
 
 void NearestFrontier::reset() {
   *this = NearestFrontier(params_);
 }
 
-const std::vector<Point2>& NearestFrontier::blacklist() const {
+std::vector<Point2> NearestFrontier::blacklist() const {
   return search_->blacklist();
 }
 

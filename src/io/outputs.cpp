@@ -84,6 +84,13 @@ std::string metricsJson(const sim::Metrics& m) {
     for (const Point2& p : m.unreachable_frontiers) u.push_back({p.x, p.y});
     j["unreachable_frontiers"] = std::move(u);
   }
+  if (!m.frontiers_left.empty()) {
+    nlohmann::ordered_json fl = nlohmann::ordered_json::array();
+    for (const FrontierLeft& f : m.frontiers_left) {
+      fl.push_back({{"x", f.at.x}, {"y", f.at.y}, {"size_m", f.size_m}, {"why", f.why}});
+    }
+    j["frontiers_left"] = std::move(fl);
+  }
   if (m.return_home.attempted) {
     j["return_home"] = {{"reached", m.return_home.reached},
                         {"time_s", m.return_home.time_s},

@@ -5,16 +5,30 @@
 
 namespace gvdtg::planner::internal {
 
-void GridFrontierPlanner::reportFailure(Point2 goal) {
-  blacklist_.push_back(goal);
+namespace {
+BlacklistParams withRadius(BlacklistParams b, double radius_m) {
+  b.radius_m = radius_m;
+  return b;
+}
+}  // namespace
+
+GridFrontierPlanner::GridFrontierPlanner(const frontier::NearestTargetParams& params, BlacklistParams retry)
+    : params_(params), blacklist_(withRadius(retry, params.blacklist_radius_m)) {}
+
+void GridFrontierPlanner::reportFailure(Point2 goal, double t, const std::string& reason) {
+  blacklist_.add(goal, t, reason);
   // The goal is where the robot stands; the frontier cell it was sent to see is blacklisted too.
-  if (last_goal_ && *last_goal_ == goal) blacklist_.push_back(last_target_);
+  if (last_goal_ && *last_goal_ == goal) blacklist_.add(last_target_, t, reason);
 }
 
 Plan GridFrontierPlanner::plan(const OccupancyGrid& map, Point2 robot) {
+  return plan(map, robot, blacklist_.active());
+}
+
+Plan GridFrontierPlanner::plan(const OccupancyGrid& map, Point2 robot, const std::vector<Point2>& skip) {
   Plan plan;
-  plan.debug.blacklisted = blacklist_;
-  const frontier::NearestTarget t = frontier::nearestFrontierTarget(map, robot, params_, blacklist_);
+  plan.debug.blacklisted = skip;
+  const frontier::NearestTarget t = frontier::nearestFrontierTarget(map, robot, params_, skip);
   for (const auto& g : t.groups)
     for (const auto& c : g.cells) plan.debug.frontiers.push_back(map.cellToWorld(c));
   if (t.groups.empty()) {

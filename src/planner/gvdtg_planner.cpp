@@ -58,6 +58,7 @@ GvdtgPlanner::~GvdtgPlanner() = default;
 // connectivity, clustering, topological graph, frontier nodes), then the viewpoint selection,
 // which also turns the chosen route into the path the robot follows.
 Plan GvdtgPlanner::plan(const PlanRequest& request) {
+  core_->now_s = request.time_s;
   updateStages(request.map, request.robot, request.changed);
   const auto t = std::chrono::steady_clock::now();
   Plan p = internal::selectTarget(*core_, request.robot);
@@ -72,9 +73,9 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
   core_->updateStages(map, robot, changed);
 }
 
-void GvdtgPlanner::reportFailure(Point2 goal) {
-  core_->selector.reportFailure(goal);
-  core_->fallback.reportFailure(goal);
+void GvdtgPlanner::reportFailure(Point2 goal, const std::string& reason) {
+  core_->selector.reportFailure(goal, core_->now_s, reason);
+  core_->fallback.reportFailure(goal, core_->now_s, reason);
 }
 
 void GvdtgPlanner::reset() {
@@ -104,6 +105,7 @@ ReanchorResult GvdtgPlanner::reanchor(const MapFrame& from, const MapFrame& to) 
   next->visited = std::move(core_->visited);
   next->last_path = std::move(core_->last_path);
   next->cycle = core_->cycle;
+  next->now_s = core_->now_s;
   if (!core_->maps.raw().empty()) next->carried_map = reframed(core_->maps.raw(), to, *shift);
   core_ = std::move(next);
   return {true, "kept: blacklist, visited frontiers and current target; graph rebuilt from the next map (" +

@@ -37,7 +37,7 @@ PlannerCore::PlannerCore(const GvdtgParams& p)
       graph(params.graph),
       detector(params.frontier),
       selector(params.viewpoint),
-      fallback(fallbackParams(params.explorer)) {}
+      fallback(fallbackParams(params.explorer), params.viewpoint.blacklistParams()) {}
 
 void PlannerCore::updateStages(const OccupancyGrid& map, const Pose2& robot, std::optional<CellRect> changed) {
   const auto t_start = Clock::now();
@@ -120,12 +120,11 @@ void PlannerCore::updateFrontiers(const OccupancyGrid& map, const CycleDelta& d,
                     frontier_delta);
   }
   if (params.explorer.uncovered_frontiers) grid_frontiers.update(frontier_map, on_raw ? d.raw : d.work);
-  if (carried_map) {
-    selector.onMapChange(map, diff(*carried_map, map));
-    carried_map.reset();
-  } else {
-    selector.onMapChange(map, d.raw);
-  }
+  const MapDelta since_last = carried_map ? diff(*carried_map, map) : MapDelta{};
+  const MapDelta& raw_delta = carried_map ? since_last : d.raw;
+  selector.onMapChange(map, raw_delta, now_s);
+  fallback.onMapChange(map, raw_delta, now_s);
+  carried_map.reset();
   rays.onMapChange(d.raw, d.work);
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/internal/honest_end.hpp"
 #include "planner/internal/path_refinement.hpp"
 #include "planner/internal/route_memo.hpp"
 #include "planner/internal/tour_ordering.hpp"
@@ -362,23 +363,35 @@ Plan Selection::noTargetPlan() {
     if (c_.selector.isBlacklisted(s.cost.target))
       dropped_.push_back(droppedCandidate(s.cost.target, s.cost.node_id, "blacklisted"));
   }
-  if (c_.params.explorer.grid_fallback) {
-    Plan fb = c_.fallback.plan(c_.workingMap(), robot_.position());
-    fb.debug.dropped = std::move(dropped_);
-    fb.reason = "grid fallback: " + fb.reason + tally();
-    if (fb.status == PlanStatus::Stuck) {
-      fb.unreachable_frontiers.insert(fb.unreachable_frontiers.end(), unreachable_.begin(), unreachable_.end());
-    }
-    return fb;
-  }
   Plan plan;
-  if (frontier_ids_.empty()) {
+  if (c_.params.explorer.grid_fallback) {
+    plan = c_.fallback.plan(c_.workingMap(), robot_.position());
+    plan.reason = "grid fallback: " + plan.reason + tally();
+  } else if (frontier_ids_.empty()) {
     plan.status = PlanStatus::Done;
     plan.reason = "no frontier left";
   } else {
     plan.status = PlanStatus::Stuck;
     plan.reason = std::to_string(frontier_ids_.size()) + " frontier(s), none reachable";
-    plan.unreachable_frontiers = unreachable_;
+  }
+  if (plan.status != PlanStatus::Goal) {
+    // Ending is honest only when the robot disk reaches no frontier on the raw map, blacklist or
+    // denoiser aside.
+    if (std::optional<Plan> again = recheckBeforeEnd(c_, robot_.position())) {
+      plan = std::move(*again);
+    } else {
+      plan.frontiers_left = frontiersLeft(c_, robot_.position());
+      for (const FrontierLeft& f : plan.frontiers_left) {
+        DebugCandidate d;
+        d.target = f.at;
+        d.terms.push_back({"size", f.size_m, "m"});
+        d.note = f.why;
+        dropped_.push_back(std::move(d));
+      }
+    }
+  }
+  if (plan.status == PlanStatus::Stuck) {
+    plan.unreachable_frontiers.insert(plan.unreachable_frontiers.end(), unreachable_.begin(), unreachable_.end());
   }
   plan.debug.dropped = std::move(dropped_);
   return plan;

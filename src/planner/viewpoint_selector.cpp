@@ -24,9 +24,7 @@ void ViewpointParams::validate() const {
   if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");
   if (!(same_target_m >= 0.0)) bad("same_target_m", same_target_m, ">= 0");
   if (max_failures < 1) bad("max_failures", max_failures, ">= 1");
-  if (!(blacklist_radius_m >= 0.0)) bad("blacklist_radius_m", blacklist_radius_m, ">= 0");
-  if (!(forgive_radius_m >= 0.0)) bad("forgive_radius_m", forgive_radius_m, ">= 0");
-  if (forgive_min_cells < 1) bad("forgive_min_cells", forgive_min_cells, ">= 1");
+  blacklistParams().validate("viewpoint");
 }
 
 double headingChange(const Pose2& robot, Point2 toward) {
@@ -131,16 +129,15 @@ void evaluateCost(TargetCost& c, const ViewpointParams& p) {
   }
 }
 
-ViewpointSelector::ViewpointSelector(ViewpointParams params) : params_(params) {
-  params_.validate();
+namespace {
+ViewpointParams validated(const ViewpointParams& p) {
+  p.validate();
+  return p;
 }
+}  // namespace
 
-bool ViewpointSelector::isBlacklisted(Point2 p) const {
-  for (const auto& b : blacklist_) {
-    if (distance(b, p) < params_.blacklist_radius_m) return true;
-  }
-  return false;
-}
+ViewpointSelector::ViewpointSelector(ViewpointParams params)
+    : params_(validated(params)), blacklist_(params_.blacklistParams()) {}
 
 std::optional<std::size_t> ViewpointSelector::choose(const std::vector<TargetCost>& candidates) {
   std::optional<std::size_t> best;
@@ -175,46 +172,31 @@ std::optional<std::size_t> ViewpointSelector::choose(const std::vector<TargetCos
   return pick;
 }
 
-void ViewpointSelector::blacklist(Point2 p) {
-  blacklist_.push_back(p);
+void ViewpointSelector::blacklist(Point2 p, double t, std::string reason) {
+  blacklist_.add(p, t, std::move(reason));
   if (current_ && distance(*current_, p) < params_.blacklist_radius_m) current_.reset();
 }
 
-void ViewpointSelector::reportFailure(Point2 goal) {
+void ViewpointSelector::reportFailure(Point2 goal, double t, const std::string& reason) {
+  current_.reset();
   for (auto& f : failures_) {
     if (distance(f.at, goal) < params_.blacklist_radius_m) {
-      if (++f.count >= params_.max_failures) blacklist(goal);
-      if (current_) current_.reset();
+      if (++f.count >= params_.max_failures) {
+        blacklist(goal, t, reason + " (" + std::to_string(f.count) + " failures)");
+        f.count = 0;  // a retried entry gets max_failures tries again
+      }
       return;
     }
   }
   failures_.push_back({goal, 1});
-  if (params_.max_failures <= 1) blacklist(goal);
-  current_.reset();
+  if (params_.max_failures <= 1) {
+    blacklist(goal, t, reason);
+    failures_.back().count = 0;
+  }
 }
 
-void ViewpointSelector::onMapChange(const OccupancyGrid& map, const MapDelta& delta) {
-  if (blacklist_.empty() || delta.changed.empty()) return;
-  const double r = params_.forgive_radius_m;
-  for (auto it = blacklist_.begin(); it != blacklist_.end();) {
-    const CellIndex c = map.worldToCell(*it);
-    const int rc = static_cast<int>(std::ceil(r / map.resolution()));
-    const CellRect near{c.x - rc, c.y - rc, c.x + rc + 1, c.y + rc + 1};
-    int changed = 0;
-    if (!delta.bbox.intersected(near).empty()) {
-      for (const std::size_t i : delta.changed) {
-        const CellIndex k = map.cellOf(i);
-        if (near.contains(k.x, k.y)) ++changed;
-      }
-    }
-    if (changed >= params_.forgive_min_cells) {
-      const Point2 p = *it;
-      it = blacklist_.erase(it);
-      std::erase_if(failures_, [&](const Failure& f) { return distance(f.at, p) < params_.blacklist_radius_m; });
-    } else {
-      ++it;
-    }
-  }
+void ViewpointSelector::onMapChange(const OccupancyGrid& map, const MapDelta& delta, double t) {
+  blacklist_.onMapChange(map, delta, t);
 }
 
 }  // namespace gvdtg::planner

@@ -195,12 +195,12 @@ class Episode {
     bool need = !g.has_goal || k_ - g.last_plan >= stepsFor(e.replan_period_s, e.dt_s) || follower_.reached();
     if (g.has_goal && (map_changed || g.new_path) &&
         pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius())) {
-      planner_.reportFailure(g.goal);
+      planner_.reportFailure(g.goal, "path blocked");
       need = true;
     }
     g.new_path = false;
     if (g.has_goal && watch_.stalled(pose_, k_)) {
-      planner_.reportFailure(g.goal);
+      planner_.reportFailure(g.goal, "no progress");
       need = true;
     }
     return need;
@@ -222,12 +222,14 @@ class Episode {
     if (plan.status == PlanStatus::Done) {
       m.end_reason = EndReason::NoFrontier;
       m.end_detail = plan.reason;
+      m.frontiers_left = plan.frontiers_left;
       return false;
     }
     if (plan.status == PlanStatus::Stuck) {
       m.end_reason = EndReason::Stuck;
       m.end_detail = plan.reason;
       m.unreachable_frontiers = plan.unreachable_frontiers;
+      m.frontiers_left = plan.frontiers_left;
       return false;
     }
     if (!g.has_goal) watch_.restart(pose_, k_);

@@ -127,11 +127,11 @@ TEST(ExploreLiteTest, ReportFailureBlacklistsTheFrontier) {
   ExploreLite el;
   const Plan p1 = el.plan({g, at(g, 20, 40), 0.0});
   ASSERT_EQ(p1.status, PlanStatus::Goal);
-  el.reportFailure(p1.goal);
+  el.reportFailure(p1.goal, "test");
   const Plan p2 = el.plan({g, at(g, 20, 40), 1.0});
   ASSERT_EQ(p2.status, PlanStatus::Goal);
   EXPECT_LT(p2.goal.x, 1.0) << "B blacklisted, A next";
-  el.reportFailure(p2.goal);
+  el.reportFailure(p2.goal, "test");
   EXPECT_EQ(el.plan({g, at(g, 20, 40), 2.0}).status, PlanStatus::Stuck);
 }
 

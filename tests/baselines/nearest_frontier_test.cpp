@@ -104,12 +104,12 @@ TEST(NearestFrontierTest, ReportFailureBlacklistsTheGoalNeighbourhood) {
   const Plan p1 = nf.plan({g, at(g, 20, 5), 0.0});
   ASSERT_EQ(p1.status, PlanStatus::Goal);
   EXPECT_LT(p1.goal.x, 1.0);
-  nf.reportFailure(p1.goal);
+  nf.reportFailure(p1.goal, "test");
   const Plan p2 = nf.plan({g, at(g, 20, 5), 1.0});
   ASSERT_EQ(p2.status, PlanStatus::Goal);
   EXPECT_GT(p2.goal.x, 3.0) << "the west frontier (0.5 m long) lies within 0.3 m of the failed target";
   EXPECT_EQ(p2.debug.blacklisted.size(), 2u);  // the goal and its target cell
-  nf.reportFailure(p2.goal);
+  nf.reportFailure(p2.goal, "test");
   const Plan p3 = nf.plan({g, at(g, 20, 5), 2.0});
   EXPECT_EQ(p3.status, PlanStatus::Stuck);
   EXPECT_EQ(p3.unreachable_frontiers.size(), 2u);
@@ -213,8 +213,8 @@ TEST(NearestFrontierTest, DeterministicAcrossInstances) {
       EXPECT_EQ(pa.path, pb.path);
       EXPECT_EQ(pa.debug.frontiers, pb.debug.frontiers);
       if (pa.status != PlanStatus::Goal) break;
-      a.reportFailure(pa.goal);
-      b.reportFailure(pb.goal);
+      a.reportFailure(pa.goal, "test");
+      b.reportFailure(pb.goal, "test");
     }
   }
 }

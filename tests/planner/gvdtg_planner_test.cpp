@@ -104,11 +104,55 @@ TEST(GvdtgPlannerTest, StuckWhenTheOnlyFrontierIsBehindASlit) {
   const Plan p = planner.plan({map, Pose2{1.0, 1.5, 0.0}, 0.0});
   EXPECT_EQ(p.status, PlanStatus::Stuck) << p.reason;
   EXPECT_FALSE(p.unreachable_frontiers.empty());
-  // Every frontier beyond the slit is listed as dropped, with why.
+  // Every frontier beyond the slit is listed as dropped, with why; the groups left say the robot
+  // cannot get there.
   ASSERT_FALSE(p.debug.dropped.empty());
   for (const DebugCandidate& d : p.debug.dropped) {
     EXPECT_GT(d.target.x, 41 * 0.05) << "a frontier on the robot's side was dropped: " << d.note;
-    EXPECT_TRUE(d.note.starts_with("no route") || d.note.starts_with("no stand point")) << d.note;
+    EXPECT_TRUE(d.note.starts_with("no route") || d.note.starts_with("no stand point") ||
+                d.note.starts_with("unreachable"))
+        << d.note;
+  }
+  ASSERT_FALSE(p.frontiers_left.empty());
+  for (const FrontierLeft& f : p.frontiers_left) {
+    EXPECT_GT(f.at.x, 41 * 0.05);
+    EXPECT_TRUE(f.why.starts_with("unreachable: the robot reaches no nearer than")) << f.why;
+  }
+}
+
+TEST(GvdtgPlannerTest, BlacklistedFrontiersAreRecheckedOnceBeforeEndingStuck) {
+  // The room of DoneInFullyKnownRoom with one opening in its top wall to unknown: a single frontier
+  // the robot disk reaches. The driver reports its goal failed until both the GVD-TG selector and
+  // the grid fallback have blacklisted it. Ending `stuck` then would leave a reachable frontier:
+  // the planner re-checks the blacklist on the raw map and sends the robot there once more. When
+  // that fails too, it ends `stuck` and says why the frontier was left.
+  OccupancyGrid map = room(80, 60, 1000);
+  for (int x = 36; x < 44; ++x) {
+    map(x, 59) = CellState::Free;
+    map(x, 58) = CellState::Free;
+  }
+  OccupancyGrid grown(80, 70, 0.05, {}, CellState::Unknown);
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 80; ++x) grown(x, y) = map(x, y);
+  const Pose2 robot{2.0, 1.0, 0.0};
+  GvdtgPlanner planner;
+  Plan p = planner.plan({grown, robot, 0.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  bool rechecked = false;
+  double t = 1.0;
+  for (int k = 0; k < 12 && p.status == PlanStatus::Goal; ++k, t += 1.0) {
+    rechecked = rechecked || p.reason.starts_with("re-checked before ending");
+    planner.reportFailure(p.goal, "no progress");
+    p = planner.plan({grown, robot, t});
+  }
+  EXPECT_TRUE(rechecked) << "never re-checked the blacklist before ending";
+  ASSERT_EQ(p.status, PlanStatus::Stuck) << p.reason;
+  ASSERT_FALSE(p.frontiers_left.empty());
+  for (const FrontierLeft& f : p.frontiers_left) {
+    EXPECT_GT(f.at.y, 2.8);
+    EXPECT_TRUE(f.why.starts_with("blacklisted at")) << f.why;
+    EXPECT_NE(f.why.find("no progress"), std::string::npos) << f.why;
+    EXPECT_NE(f.why.find("re-checked before the end"), std::string::npos) << f.why;
   }
 }
 
@@ -124,7 +168,10 @@ TEST(GvdtgPlannerTest, FrontiersOnRawSeeAHoleTheDenoiserFilled) {
   GvdtgParams params;
   params.explorer.frontiers_on_raw = false;
   GvdtgPlanner denoised(params);
-  EXPECT_EQ(denoised.plan({map, robot, 0.0}).status, PlanStatus::Done);
+  // The stages see no frontier, but the planner does not end while the raw map has one in reach.
+  const Plan d = denoised.plan({map, robot, 0.0});
+  EXPECT_EQ(d.status, PlanStatus::Goal);
+  EXPECT_TRUE(d.reason.starts_with("re-checked before ending")) << d.reason;
   params.explorer.frontiers_on_raw = true;
   GvdtgPlanner raw(params);
   const Plan p = raw.plan({map, robot, 0.0});

@@ -50,7 +50,7 @@ Plan blacklistFirstGoal(ExplorationPlanner& p, const OccupancyGrid& map, Point2&
   Plan plan = p.plan({map, kRobot, 0.0});
   first = plan.goal;
   for (int i = 0; i < 10 && plan.status == PlanStatus::Goal && sameEnd(plan.goal, first); ++i) {
-    p.reportFailure(plan.goal);
+    p.reportFailure(plan.goal, "test");
     plan = p.plan({map, kRobot, 1.0 + i});
   }
   return plan;

@@ -89,22 +89,25 @@ TEST(ViewpointSelectorTest, BlacklistAfterRepeatedFailureAndForgiveOnChange) {
   c[0].total = 1.0;
   c[1].total = 2.0;
   EXPECT_EQ(s.choose(c), 0u);
-  s.reportFailure({1, 1});
+  s.reportFailure({1, 1}, 10.0, "no progress");
   EXPECT_FALSE(s.isBlacklisted({1, 1}));
   EXPECT_EQ(s.choose(c), 0u);
-  s.reportFailure({1.1, 1});
+  s.reportFailure({1.1, 1}, 12.0, "no progress");
   EXPECT_TRUE(s.isBlacklisted({1, 1}));
   EXPECT_EQ(s.choose(c), 1u);
-  // A change of a few cells far away does not lift it; many cells near it do.
+  ASSERT_NE(s.blacklistEntries().find({1, 1}), nullptr);
+  EXPECT_EQ(s.blacklistEntries().find({1, 1})->reason, "no progress (2 failures)");
+  // A change of many cells far away does not lift it; 40 cells near it do, once the back-off
+  // (retry_backoff_s = 20 s after the blacklisting at 12 s) is over.
   OccupancyGrid g(200, 200, 0.05, {}, CellState::Unknown);
   OccupancyGrid g2 = g;
   for (int x = 150; x < 190; ++x) g2(x, 150) = CellState::Free;
-  s.onMapChange(g2, diff(g, g2));
+  s.onMapChange(g2, diff(g, g2), 40.0);
   EXPECT_TRUE(s.isBlacklisted({1, 1}));
   OccupancyGrid g3 = g2;
   for (int x = 15; x < 25; ++x)
     for (int y = 18; y < 22; ++y) g3(x, y) = CellState::Free;
-  s.onMapChange(g3, diff(g2, g3));
+  s.onMapChange(g3, diff(g2, g3), 40.0);
   EXPECT_FALSE(s.isBlacklisted({1, 1}));
   EXPECT_EQ(s.choose(c), 0u);
 }
@@ -114,7 +117,7 @@ TEST(ViewpointSelectorTest, AllBlacklistedGivesNothing) {
   p.max_failures = 1;
   ViewpointSelector s(p);
   std::vector<TargetCost> c{direct({1, 1}, 0, 0)};
-  s.reportFailure({1, 1});
+  s.reportFailure({1, 1}, 0.0, "path blocked");
   EXPECT_FALSE(s.choose(c).has_value());
   EXPECT_FALSE(s.current().has_value());
 }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "baselines/baseline_properties.hpp"
+#include "gvdtg/frontier/frontier_reach.hpp"
 #include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 
@@ -265,47 +266,7 @@ inline ::testing::AssertionResult robotPathSafe(const OccupancyGrid& g, const st
   return pathClear(g, tail, radius_m);
 }
 
-/// Reachability of frontiers for the robot disk, from the grid algorithms of src/grid:
-/// blocked = inflate(map, inflation_m, unknown blocks); the robot's component = labelComponents()
-/// of the unblocked cells, holding the robot's cell (which must be unblocked: `valid()`).
-/// A frontier cell f (frontier::isFrontierCell; it touches unknown, so it is always blocked) is
-/// reachable when a cell s of the robot's component lies within inflation_m / res + 1.5 cells
-/// (centre distance) of f and lineOfSight(map, s, f) holds.
-class FrontierReach {
- public:
-  FrontierReach(const OccupancyGrid& map, Point2 robot, double inflation_m) : map_(map) {
-    const CellIndex rc = map.worldToCell(robot);
-    if (!map.inBounds(rc)) return;
-    blocked_ = inflate(map, inflation_m, true);
-    if (blocked_[map.index(rc)]) return;
-    labels_ = labelComponents(map, passableFromMask(map, blocked_));
-    robot_label_ = labels_[map.index(rc)];
-    offsets_ = diskOffsets(inflation_m / map.resolution() + 1.5);
-  }
-  bool valid() const { return robot_label_ >= 0; }
-  bool reachable(CellIndex f) const {
-    for (const CellIndex& o : offsets_) {
-      const CellIndex s{f.x + o.x, f.y + o.y};
-      if (map_.inBounds(s) && labels_[map_.index(s)] == robot_label_ && lineOfSight(map_, s, f)) return true;
-    }
-    return false;
-  }
-  /// A reachable cell of a frontier group of at least min_size_m, or {-1, -1}.
-  CellIndex anyReachableFrontier(double min_size_m) const {
-    if (!valid()) return {-1, -1};
-    for (const auto& g : frontier::findFrontierGroups(map_, min_size_m))
-      for (const CellIndex& c : g.cells)
-        if (reachable(c)) return c;
-    return {-1, -1};
-  }
-
- private:
-  const OccupancyGrid& map_;
-  std::vector<std::uint8_t> blocked_;
-  std::vector<int> labels_;
-  std::vector<CellIndex> offsets_;
-  int robot_label_ = -1;
-};
+using frontier::FrontierReach;
 
 /// ASCII picture of the cells within `rad` of `p` (top row first; '#' occupied, '?' unknown,
 /// '.' free, 'R' the cell of p, digits: path points by index mod 10), for failure messages.

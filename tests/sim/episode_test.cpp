@@ -23,7 +23,7 @@ class TestFrontierPlanner : public ExplorationPlanner {
  public:
   explicit TestFrontierPlanner(double clearance_m) : clearance_m_(clearance_m) {}
   std::string_view name() const override { return "test-frontier"; }
-  void reportFailure(Point2 goal) override { blacklist_.push_back(goal); }
+  void reportFailure(Point2 goal, const std::string& /*reason*/) override { blacklist_.push_back(goal); }
   void reset() override { blacklist_.clear(); }
 
   Plan plan(const PlanRequest& req) override {
@@ -104,7 +104,7 @@ class ScriptedPlanner : public ExplorationPlanner {
     }
     return plan_;
   }
-  void reportFailure(Point2 goal) override { failures.push_back(goal); }
+  void reportFailure(Point2 goal, const std::string& /*reason*/) override { failures.push_back(goal); }
   void reset() override { failures.clear(); }
   int calls = 0;
   bool stuck_after_failure = false;
@@ -324,7 +324,7 @@ class FlippingPlanner : public ExplorationPlanner {
     p.path = {req.robot.position(), p.goal};
     return p;
   }
-  void reportFailure(Point2 goal) override { failures.push_back(goal); }
+  void reportFailure(Point2 goal, const std::string& /*reason*/) override { failures.push_back(goal); }
   void reset() override { failures.clear(); }
   int calls = 0;
   std::vector<Point2> failures;

@@ -59,7 +59,7 @@ class ExploreLite final : public ExplorationPlanner {
   std::string_view name() const override { return "explore-lite"; }
   /// Blacklists `goal`, and the centroid of its frontier when `goal` is the last plan's goal
   /// (explore_lite blacklists the centroid when move_base aborts).
-  void reportFailure(Point2 goal) override;
+  void reportFailure(Point2 goal, const std::string& reason) override;
   void reset() override;
 
   const ExploreLiteParams& params() const { return params_; }

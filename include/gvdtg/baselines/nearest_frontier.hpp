@@ -57,11 +57,11 @@ class NearestFrontier final : public ExplorationPlanner {
   std::string_view name() const override { return "nearest-frontier"; }
   /// Blacklists the frontier cells within blacklist_radius_m of `goal` (and of the frontier cell
   /// it was chosen for, when `goal` is the last plan's goal) for the rest of the run.
-  void reportFailure(Point2 goal) override;
+  void reportFailure(Point2 goal, const std::string& reason) override;
   void reset() override;
 
   const NearestFrontierParams& params() const { return params_; }
-  const std::vector<Point2>& blacklist() const;
+  std::vector<Point2> blacklist() const;
 
  private:
   NearestFrontierParams params_;

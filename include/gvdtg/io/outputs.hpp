@@ -11,9 +11,11 @@ namespace gvdtg::io {
 
 /// The metrics as JSON text, keys in this order: map, planner, seed, success, coverage,
 /// exploration_time_s, distance_m, average_speed_mps, time_limit_s, collisions, replans,
-/// planning_ms {median, p95, max}, coverage_curve [[t, coverage], …], end_reason. Two keys are
+/// planning_ms {median, p95, max}, coverage_curve [[t, coverage], …], end_reason. Three keys are
 /// added only when they apply: "unreachable_frontiers" [[x, y], …] when end_reason is "stuck",
-/// and "return_home" {reached, time_s, distance_m, failure} when a return was attempted.
+/// "frontiers_left" [{x, y, size_m, why}, …] when the planner listed the frontier groups left at
+/// its end (Plan::frontiers_left), and "return_home" {reached, time_s, distance_m, failure} when
+/// a return was attempted.
 std::string metricsJson(const sim::Metrics& m);
 
 /// `t,x,y,yaw` header, then one row per sample (t in s to 1e-3, x y in m and yaw in rad to 1e-6).

@@ -125,12 +125,22 @@ struct DebugLayers {
   }
 };
 
+/// A frontier group left when a planner ends, and why it was not taken.
+struct FrontierLeft {
+  Point2 at;            ///< the group's cell nearest its centroid [m]
+  double size_m = 0.0;  ///< cells × resolution [m]
+  std::string why;      ///< e.g. "below size", "blacklisted at 310 s: no progress", "unreachable: ..."
+  friend bool operator==(const FrontierLeft&, const FrontierLeft&) = default;
+};
+
 struct Plan {
   PlanStatus status = PlanStatus::Done;
   Point2 goal{};
   std::vector<Point2> path;                   ///< from (near) the robot to the goal, world coordinates
   std::string reason;                         ///< human-readable why (for Stuck/Done, and for logs)
   std::vector<Point2> unreachable_frontiers;  ///< filled when Stuck
+  /// Filled by planners that say so when Stuck or Done: every frontier group left on the map.
+  std::vector<FrontierLeft> frontiers_left;
   DebugLayers debug;
 };
 
@@ -164,8 +174,10 @@ class ExplorationPlanner {
   /// Called every replanning tick.
   virtual Plan plan(const PlanRequest& request) = 0;
   virtual std::string_view name() const = 0;
-  /// Told by the driver that the current goal could not be reached (path blocked, no progress).
-  virtual void reportFailure(Point2 /*goal*/) {}
+  /// Told by the driver that the current goal could not be reached, and why in a few words (e.g.
+  /// "path blocked", "no progress", a navigation stack's abort text); planners that blacklist
+  /// keep the reason with the entry.
+  virtual void reportFailure(Point2 /*goal*/, const std::string& /*reason*/) {}
   /// Forgets everything learned since construction (blacklist, current target, graph): the next
   /// plan() behaves as a newly made planner's with the same params and seed.
   virtual void reset() = 0;

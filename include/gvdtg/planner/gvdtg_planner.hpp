@@ -84,7 +84,7 @@ class GvdtgPlanner : public ExplorationPlanner {
 
   Plan plan(const PlanRequest& request) override;
   std::string_view name() const override { return name_; }
-  void reportFailure(Point2 goal) override;
+  void reportFailure(Point2 goal, const std::string& reason) override;
   void reset() override;
   /// A whole-cell shift or growth keeps what was learned by driving (blacklist, failures, visited
   /// frontiers, the current target and last path, the cycle count); the GVD, graph and caches,

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The paper's viewpoint cost (eq. viewpoint_selection) and real-time target switching with
-// hysteresis and a blacklist that forgives when the map near an entry changes.
+// hysteresis and a blacklist whose entries are retried when the map near them changes.
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "gvdtg/grid/map_delta.hpp"
+#include "gvdtg/planner/blacklist.hpp"
 #include "gvdtg/planner/exploration_planner.hpp"
 
 namespace gvdtg::planner {
@@ -58,10 +60,16 @@ struct ViewpointParams {
   bool switching = true;        // off: keep a target until reached
   double switch_margin = 0.5;   // in [0, 1): switch when a candidate costs < (1 − margin)·current
   double same_target_m = 0.6;
-  int max_failures = 2;             // >= 1
-  double blacklist_radius_m = 0.5;  // candidates this close to a blacklisted point are skipped
-  double forgive_radius_m = 1.0;
-  int forgive_min_cells = 20;
+  int max_failures = 2;  // >= 1
+  /// The blacklist and its retry rule (BlacklistParams, which documents each field).
+  double blacklist_radius_m = 0.5;
+  double retry_radius_m = 1.0;
+  int retry_min_cells = 20;
+  double retry_backoff_s = 20.0;
+  int max_retries = 3;
+  BlacklistParams blacklistParams() const {
+    return {blacklist_radius_m, retry_radius_m, retry_min_cells, retry_backoff_s, max_retries};
+  }
   void validate() const;
   /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
   template <typename V>
@@ -82,8 +90,10 @@ struct ViewpointParams {
     v.field("same_target_m", same_target_m, "a candidate this close continues the current target [m]");
     v.field("max_failures", max_failures, "failures before a target is blacklisted");
     v.field("blacklist_radius_m", blacklist_radius_m, "blacklist radius [m]");
-    v.field("forgive_radius_m", forgive_radius_m, "map changes this close lift a blacklist entry [m]");
-    v.field("forgive_min_cells", forgive_min_cells, "... when at least this many cells changed");
+    v.field("retry_radius_m", retry_radius_m, "map changes this close to a blacklist entry count for its retry [m]");
+    v.field("retry_min_cells", retry_min_cells, "an entry is retried after this many changed cells ...");
+    v.field("retry_backoff_s", retry_backoff_s, "... and this long after it was blacklisted, doubled per retry [s]");
+    v.field("max_retries", max_retries, "retries of an entry after map changes (0: blacklisted for the run)");
   }
 };
 
@@ -115,14 +125,17 @@ class ViewpointSelector {
   /// when none is eligible.
   std::optional<std::size_t> choose(const std::vector<TargetCost>& candidates);
 
-  /// The driver could not reach `goal`. After max_failures reports it is blacklisted.
-  void reportFailure(Point2 goal);
+  /// The driver could not reach `goal` at time `t` [s] because of `reason`. After max_failures
+  /// reports it is blacklisted.
+  void reportFailure(Point2 goal, double t, const std::string& reason);
   /// Blacklists immediately (e.g. no path at all).
-  void blacklist(Point2 p);
-  /// Lifts blacklist entries near enough changed cells: the map there is different now.
-  void onMapChange(const OccupancyGrid& map, const MapDelta& delta);
-  bool isBlacklisted(Point2 p) const;
-  const std::vector<Point2>& blacklisted() const { return blacklist_; }
+  void blacklist(Point2 p, double t, std::string reason);
+  /// Retries blacklist entries whose map changed enough (Blacklist::onMapChange()).
+  void onMapChange(const OccupancyGrid& map, const MapDelta& delta, double t);
+  bool isBlacklisted(Point2 p) const { return blacklist_.contains(p); }
+  std::vector<Point2> blacklisted() const { return blacklist_.active(); }
+  Blacklist& blacklistEntries() { return blacklist_; }
+  const Blacklist& blacklistEntries() const { return blacklist_; }
 
   std::optional<Point2> current() const { return current_; }
   void clearCurrent() { current_.reset(); }
@@ -135,7 +148,7 @@ class ViewpointSelector {
   };
   ViewpointParams params_;
   std::optional<Point2> current_;
-  std::vector<Point2> blacklist_;
+  Blacklist blacklist_;
   std::vector<Failure> failures_;
 };
 

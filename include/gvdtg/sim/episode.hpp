@@ -81,6 +81,7 @@ struct Metrics {
   std::vector<LayerCounts> layer_counts;
   EndReason end_reason = EndReason::TimeLimit;
   std::vector<Point2> unreachable_frontiers;  ///< from the last plan when Stuck
+  std::vector<FrontierLeft> frontiers_left;   ///< from the last plan when Stuck or Done (Plan::frontiers_left)
   std::string end_detail;                     ///< the planner's reason for Done/Stuck, or the collision pose
   std::size_t reachable_free_cells = 0;       ///< size of the coverage denominator
   ReturnHome return_home;

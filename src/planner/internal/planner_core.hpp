@@ -74,10 +74,11 @@ class PlannerCore {
   std::vector<Point2> last_path;  ///< path of the last Goal plan
   std::vector<Point2> visited;    ///< frontiers reached that stayed frontiers: not targets again
   /// After GvdtgPlanner::reanchor(): the last explored map in the new frame. The blacklist's
-  /// forgiveness diffs the next map against it, not against nothing (which would forgive all).
+  /// retry rule diffs the next map against it, not against nothing (which would count every cell).
   std::optional<OccupancyGrid> carried_map;
   CycleTimings timings;
   int cycle = 0;
+  double now_s = 0.0;  ///< PlanRequest::time_s of the current cycle: the blacklist's clock
   bool started = false;
 
  private:

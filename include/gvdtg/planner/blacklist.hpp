@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Places the robot failed to reach, with why and when, and the rule that lets the planner try them
+// again once the map around them has changed enough.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "gvdtg/grid/map_delta.hpp"
+#include "gvdtg/grid/occupancy_grid.hpp"
+
+namespace gvdtg::planner {
+
+/// When a blacklisted place is tried again. An entry is retried once at least `retry_min_cells`
+/// cells within `retry_radius_m` of it changed state since it was blacklisted (summed over cycles,
+/// so the map has to change there, not flicker once) and `retry_backoff_s · 2^k` seconds passed
+/// since it was blacklisted, where k counts its earlier retries; after `max_retries` retries it
+/// stays. Independently, the planner's last check before it ends `stuck` may retry each entry once
+/// more when the raw map shows it reachable (Blacklist::recheck()).
+struct BlacklistParams {
+  double radius_m = 0.5;          ///< points this close to an entry are blacklisted [m], >= 0
+  double retry_radius_m = 1.0;    ///< changed cells this close to an entry count towards its retry [m], >= 0
+  int retry_min_cells = 20;       ///< changed cells needed for a retry, >= 1
+  double retry_backoff_s = 20.0;  ///< wait before the first retry, doubled for each later one [s], >= 0
+  int max_retries = 3;            ///< retries from map changes; 0 = an entry stays for the run, >= 0
+  void validate(const char* section) const;
+};
+
+/// One blacklisted place.
+struct BlacklistEntry {
+  Point2 at;
+  double since_s = 0.0;    ///< planner time it was (last) blacklisted [s]
+  std::string reason;      ///< what the driver or the planner said
+  int retries = 0;         ///< times it was lifted by map changes
+  int changed_cells = 0;   ///< cells changed within retry_radius_m since since_s
+  bool active = true;      ///< false while it is being retried
+  bool rechecked = false;  ///< the final check before `stuck` has retried it
+};
+
+class Blacklist {
+ public:
+  explicit Blacklist(BlacklistParams params = {});
+
+  /// Blacklists `p` at time `t` for `reason`. A retried (inactive) entry within radius_m is
+  /// blacklisted again, keeping its retry count, so the back-off grows for a place that keeps failing.
+  void add(Point2 p, double t, std::string reason);
+  /// Whether an active entry lies within radius_m of `p`.
+  bool contains(Point2 p) const;
+  /// The active entry nearest to `p` within radius_m, or nullptr.
+  const BlacklistEntry* find(Point2 p) const;
+  /// Counts the changed cells near each active entry and lifts those whose retry is due at `t`.
+  /// Returns the number lifted.
+  int onMapChange(const OccupancyGrid& map, const MapDelta& delta, double t);
+  /// The final check before `stuck`: lifts every active entry within radius_m of `p` that this
+  /// check has not lifted before. Returns the number lifted.
+  int recheck(Point2 p);
+  /// Positions of the active entries.
+  std::vector<Point2> active() const;
+  /// Positions of the active entries the final check may not lift again.
+  std::vector<Point2> rechecked() const;
+  const std::vector<BlacklistEntry>& entries() const { return entries_; }
+  const BlacklistParams& params() const { return params_; }
+
+ private:
+  /// Index of the nearest entry of that state within radius_m, entries_.size() when none.
+  std::size_t nearest(Point2 p, bool active) const;
+  BlacklistParams params_;
+  std::vector<BlacklistEntry> entries_;
+};
+
+}  // namespace gvdtg::planner

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/planner/blacklist.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gvdtg/common/error.hpp"
+
+namespace gvdtg::planner {
+namespace {
+
+// A 4 m × 4 m Unknown map at 0.1 m; `reveal` turns the cells of a square Free and returns the delta.
+struct Map {
+  OccupancyGrid g{40, 40, 0.1, {}, CellState::Unknown};
+  MapDelta reveal(int x0, int y0, int side) {
+    const OccupancyGrid before = g;
+    for (int y = y0; y < y0 + side; ++y)
+      for (int x = x0; x < x0 + side; ++x) g(x, y) = g(x, y) == CellState::Free ? CellState::Occupied : CellState::Free;
+    return diff(before, g);
+  }
+};
+
+BlacklistParams params() {
+  BlacklistParams p;
+  p.radius_m = 0.5;
+  p.retry_radius_m = 1.0;
+  p.retry_min_cells = 20;
+  p.retry_backoff_s = 10.0;
+  p.max_retries = 2;
+  return p;
+}
+
+TEST(Blacklist, KeepsReasonAndTimeAndCoversItsRadius) {
+  Blacklist b(params());
+  b.add({2.0, 2.0}, 30.0, "no progress");
+  EXPECT_TRUE(b.contains({2.4, 2.0}));
+  EXPECT_FALSE(b.contains({2.6, 2.0}));
+  ASSERT_NE(b.find({2.1, 2.1}), nullptr);
+  EXPECT_EQ(b.find({2.1, 2.1})->reason, "no progress");
+  EXPECT_DOUBLE_EQ(b.find({2.1, 2.1})->since_s, 30.0);
+}
+
+TEST(Blacklist, ChangedCellsAddUpOverCyclesButOnlyNearTheEntry) {
+  Blacklist b(params());
+  b.add({2.05, 2.05}, 0.0, "path blocked");
+  Map m;
+  // 3 × 3 = 9 cells near the entry per cycle: two cycles are not enough, the third is.
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(19, 19, 3), 100.0), 0);
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(19, 19, 3), 101.0), 0);
+  EXPECT_TRUE(b.contains({2.05, 2.05}));
+  // 100 cells 1.5 m away count for nothing.
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(30, 30, 10), 102.0), 0);
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(19, 19, 3), 103.0), 1);
+  EXPECT_FALSE(b.contains({2.05, 2.05}));
+  EXPECT_EQ(b.entries().front().retries, 1);
+}
+
+TEST(Blacklist, BackOffDoublesAndRetriesAreBounded) {
+  Blacklist b(params());  // back-off 10 s, at most 2 retries
+  Map m;
+  const Point2 p{2.05, 2.05};
+  b.add(p, 0.0, "no progress");
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(17, 17, 6), 9.0), 0);   // 36 cells, but only 9 s after
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(25, 25, 1), 10.0), 1);  // the counted cells carry over
+  b.add({2.1, 2.0}, 50.0, "no progress again");                 // the same place fails again: the entry, not a new one
+  ASSERT_EQ(b.entries().size(), 1u);
+  EXPECT_EQ(b.entries().front().reason, "no progress again");
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(17, 17, 6), 69.0), 0);  // the second retry waits 2 × 10 s
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(25, 25, 1), 70.0), 1);
+  b.add(p, 100.0, "no progress");
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(17, 17, 6), 1000.0), 0);  // two retries spent
+  EXPECT_TRUE(b.contains(p));
+}
+
+TEST(Blacklist, ZeroRetriesKeepsEveryEntry) {
+  BlacklistParams p = params();
+  p.max_retries = 0;
+  Blacklist b(p);
+  Map m;
+  b.add({2.05, 2.05}, 0.0, "path blocked");
+  EXPECT_EQ(b.onMapChange(m.g, m.reveal(15, 15, 10), 1000.0), 0);
+  EXPECT_TRUE(b.contains({2.05, 2.05}));
+}
+
+TEST(Blacklist, TheFinalRecheckLiftsEachEntryOnce) {
+  Blacklist b(params());
+  b.add({1.0, 1.0}, 0.0, "no progress");
+  b.add({3.0, 3.0}, 0.0, "no progress");
+  EXPECT_EQ(b.recheck({1.2, 1.0}), 1);
+  EXPECT_FALSE(b.contains({1.0, 1.0}));
+  EXPECT_TRUE(b.contains({3.0, 3.0}));
+  EXPECT_TRUE(b.rechecked().empty());
+  b.add({1.0, 1.0}, 40.0, "no progress");
+  ASSERT_EQ(b.rechecked().size(), 1u);
+  EXPECT_EQ(b.recheck({1.0, 1.0}), 0);
+  EXPECT_TRUE(b.contains({1.0, 1.0}));
+}
+
+TEST(Blacklist, InvalidParamsNameTheField) {
+  BlacklistParams p = params();
+  p.retry_min_cells = 0;
+  try {
+    p.validate("viewpoint");
+    FAIL() << "no throw";
+  } catch (const InvalidParamsError& e) {
+    EXPECT_NE(std::string(e.what()).find("viewpoint.retry_min_cells"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gvdtg::planner

@@ -251,6 +251,8 @@ int runBenchCommand(const BenchOptions& o) {
     cfg.params_file = config;
     cfg.seed = job.seed;
     cfg.robot_radius_m = sp.robot.radius_m;
+    cfg.v_max_mps = sp.robot.v_max_mps;
+    cfg.omega_max_radps = sp.robot.omega_max_radps;
     std::unique_ptr<ExplorationPlanner> planner = makePlanner(job.planner, cfg);
     return sim::runEpisode(l.map.grid, l.start, *planner, sp, {l.map.name, job.planner}).metrics;
   };

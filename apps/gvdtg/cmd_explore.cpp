@@ -75,6 +75,8 @@ int runExplore(const ExploreOptions& o) {
   cfg.params_file = o.config;
   cfg.seed = o.seed;
   cfg.robot_radius_m = params.robot.radius_m;
+  cfg.v_max_mps = params.robot.v_max_mps;
+  cfg.omega_max_radps = params.robot.omega_max_radps;
   std::unique_ptr<ExplorationPlanner> planner = makePlanner(planner_name, cfg);
   prepareOutDir(o.out);  // every input is valid: fail now, not after the episode, if --out is not writable
 

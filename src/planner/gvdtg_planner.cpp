@@ -16,6 +16,12 @@ void ExplorerParams::validate() const {
   if (!(robot_radius_m > 0.0) || !std::isfinite(robot_radius_m)) {
     throw InvalidParamsError("explorer.robot_radius_m = " + std::to_string(robot_radius_m) + " must be > 0");
   }
+  if (!(v_max_mps > 0.0) || !std::isfinite(v_max_mps)) {
+    throw InvalidParamsError("explorer.v_max_mps = " + std::to_string(v_max_mps) + " must be > 0");
+  }
+  if (!(omega_max_radps > 0.0) || !std::isfinite(omega_max_radps)) {
+    throw InvalidParamsError("explorer.omega_max_radps = " + std::to_string(omega_max_radps) + " must be > 0");
+  }
   if (!(reached_m > 0.0))
     throw InvalidParamsError("explorer.reached_m = " + std::to_string(reached_m) + " must be > 0");
   if (!(uncovered_min_frontier_m >= 0.0)) {
@@ -43,6 +49,8 @@ namespace {
 GvdtgParams prepared(GvdtgParams p, std::uint64_t seed) {
   p.validate();
   p.connectivity.robot_radius_m = p.explorer.robot_radius_m;
+  p.viewpoint.v_max_mps = p.explorer.v_max_mps;
+  p.viewpoint.omega_max_radps = p.explorer.omega_max_radps;
   p.gvd.seed = static_cast<std::uint32_t>(seed ^ (seed >> 32));
   p.mean_shift.seed = static_cast<std::uint32_t>(seed * 2654435761ULL);
   return p;

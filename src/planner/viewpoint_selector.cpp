@@ -23,6 +23,9 @@ void ViewpointParams::validate() const {
   if (tour_max_candidates < 2) bad("tour_max_candidates", tour_max_candidates, ">= 2");
   if (!(switch_margin >= 0.0 && switch_margin < 1.0)) bad("switch_margin", switch_margin, "in [0, 1)");
   if (!(same_target_m >= 0.0)) bad("same_target_m", same_target_m, ">= 0");
+  if (!(switch_min_s >= 0.0) || !std::isfinite(switch_min_s)) bad("switch_min_s", switch_min_s, ">= 0");
+  if (!(v_max_mps > 0.0) || !std::isfinite(v_max_mps)) bad("v_max_mps", v_max_mps, "> 0");
+  if (!(omega_max_radps > 0.0) || !std::isfinite(omega_max_radps)) bad("omega_max_radps", omega_max_radps, "> 0");
   if (max_failures < 1) bad("max_failures", max_failures, ">= 1");
   blacklistParams().validate("viewpoint");
 }
@@ -102,6 +105,11 @@ std::vector<double> onwardTourLengths(const std::vector<double>& d, std::size_t 
   return out;
 }
 
+double estimatedSeconds(const TargetCost& c, const ViewpointParams& p) {
+  const double route_m = c.direct ? c.d_t : c.t;
+  return (route_m + p.tour_weight * c.tour_m) / p.v_max_mps + c.theta_t / p.omega_max_radps;
+}
+
 DebugCandidate debugCandidate(const TargetCost& c) {
   DebugCandidate d;
   d.target = c.target;
@@ -165,7 +173,9 @@ std::optional<std::size_t> ViewpointSelector::choose(const std::vector<TargetCos
     // onward tour would otherwise make every switch look small.
     const TargetCost& cur = candidates[*continuing];
     const double own = cur.total - params_.tour_weight * cur.tour_m;
-    const bool cheaper = candidates[*best].total < cur.total - params_.switch_margin * own;
+    const bool saves = params_.switch_min_s <= 0.0 ||
+                       estimatedSeconds(candidates[*best], params_) <= estimatedSeconds(cur, params_) - params_.switch_min_s;
+    const bool cheaper = candidates[*best].total < cur.total - params_.switch_margin * own && saves;
     if (!params_.switching || !cheaper) pick = *continuing;
   }
   current_ = candidates[pick].target;

@@ -68,6 +68,8 @@ std::vector<std::string> plannerNames() {
 
 std::unique_ptr<ExplorationPlanner> makePlanner(const std::string& name, const PlannerConfig& cfg) {
   io::ParamsFile params = cfg.params_file.empty() ? io::ParamsFile{} : io::loadParams(cfg.params_file);
+  params.gvdtg.explorer.v_max_mps = cfg.v_max_mps;
+  params.gvdtg.explorer.omega_max_radps = cfg.omega_max_radps;
   if (name == "gvdtg") {
     params.gvdtg.explorer.robot_radius_m = cfg.robot_radius_m;
     return std::make_unique<planner::GvdtgPlanner>(params.gvdtg, cfg.seed);

@@ -69,6 +69,46 @@ TEST(ViewpointSelectorTest, PicksCheapestThenHoldsWithHysteresis) {
   EXPECT_EQ(*s.current(), (Point2{0, 0}));
 }
 
+TEST(ViewpointSelectorTest, EstimatedSecondsOfACandidate) {
+  ViewpointParams p;
+  p.tour_weight = 0.5;
+  p.v_max_mps = 0.25;
+  p.omega_max_radps = 0.5;
+  TargetCost d = direct({1, 0}, 2.0, 1.0);
+  d.tour_m = 4.0;
+  EXPECT_DOUBLE_EQ(estimatedSeconds(d, p), (2.0 + 0.5 * 4.0) / 0.25 + 1.0 / 0.5);
+  TargetCost t;
+  t.t = 3.0;
+  t.d_e = 1.0;
+  t.theta_t = 0.5;
+  EXPECT_DOUBLE_EQ(estimatedSeconds(t, p), 3.0 / 0.25 + 0.5 / 0.5);
+}
+
+TEST(ViewpointSelectorTest, ASwitchMustSaveTheFloorInSeconds) {
+  // Close to the current target its own cost is small, so the share margin alone lets a rival a
+  // second closer take over, and then the first one back: the floor in seconds holds the target.
+  ViewpointParams p;
+  p.switch_min_s = 10.0;  // 3 m at 0.3 m/s
+  ViewpointSelector s(p);
+  std::vector<TargetCost> c{direct({0, 0}, 0.5, 0.0), direct({5, 0}, 3.0, 0.0)};
+  c[0].tour_m = 30.0;
+  c[1].tour_m = 28.0;
+  for (TargetCost& x : c) x.total = x.d_t + x.tour_m;
+  EXPECT_EQ(s.choose(c), 0u);  // 30.5 against 31
+  c[1].tour_m = 26.0;          // 29 < 30.5 − 0.5·0.5, but only 5 s sooner
+  c[1].total = c[1].d_t + c[1].tour_m;
+  EXPECT_EQ(s.choose(c), 0u);
+  p.switch_min_s = 0.0;  // the paper's rule: switches
+  ViewpointSelector paper(p);
+  c[1].total = 31.0;
+  EXPECT_EQ(paper.choose(c), 0u);
+  c[1].total = c[1].d_t + c[1].tour_m;
+  EXPECT_EQ(paper.choose(c), 1u);
+  c[1].tour_m = 24.0;  // 12 s sooner: the floor lets it through
+  c[1].total = c[1].d_t + c[1].tour_m;
+  EXPECT_EQ(s.choose(c), 1u);
+}
+
 TEST(ViewpointSelectorTest, NoSwitchingKeepsTargetUntilItVanishes) {
   ViewpointParams p;
   p.switching = false;

@@ -59,6 +59,15 @@ struct ViewpointParams {
   double pocket_grab_m = 1.0;   // >= 0; a straight-line distance
   bool switching = true;        // off: keep a target until reached
   double switch_margin = 0.5;   // in [0, 1): switch when a candidate costs < (1 − margin)·current
+  /// ... and when it saves at least this many seconds, estimated as the route and the onward tour
+  /// at v_max_mps plus the first turn at omega_max_radps (>= 0; 0 = no such floor, the paper's
+  /// rule): near a target its own cost, and with it the margin, shrinks to nothing, and two
+  /// targets a second apart then take turns, the robot turning back and forth between them.
+  double switch_min_s = 0.0;
+  /// The robot's limits for those estimates; not params-file keys: GvdtgPlanner copies them from
+  /// ExplorerParams.
+  double v_max_mps = 0.3;
+  double omega_max_radps = 0.3;
   double same_target_m = 0.6;
   int max_failures = 2;  // >= 1
   /// The blacklist and its retry rule (BlacklistParams, which documents each field).
@@ -87,6 +96,7 @@ struct ViewpointParams {
     v.field("pocket_grab_m", pocket_grab_m, "a pocket this close to the robot is not deferred [m]");
     v.field("switching", switching, "re-evaluate and switch targets every tick");
     v.field("switch_margin", switch_margin, "switch only when cheaper by this fraction");
+    v.field("switch_min_s", switch_min_s, "... and by at least this many seconds (estimated) [s]");
     v.field("same_target_m", same_target_m, "a candidate this close continues the current target [m]");
     v.field("max_failures", max_failures, "failures before a target is blacklisted");
     v.field("blacklist_radius_m", blacklist_radius_m, "blacklist radius [m]");
@@ -96,6 +106,10 @@ struct ViewpointParams {
     v.field("max_retries", max_retries, "retries of an entry after map changes (0: blacklisted for the run)");
   }
 };
+
+/// The time `c` takes, estimated for the switching floor: its route (D_t, or T) and its onward
+/// tour at p.v_max_mps, its first heading change at p.omega_max_radps [s].
+double estimatedSeconds(const TargetCost& c, const ViewpointParams& p);
 
 /// Heading change [rad, in [0, π]] from `robot`'s yaw to the direction of `toward`.
 double headingChange(const Pose2& robot, Point2 toward);

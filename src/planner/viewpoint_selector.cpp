@@ -173,8 +173,8 @@ std::optional<std::size_t> ViewpointSelector::choose(const std::vector<TargetCos
     // onward tour would otherwise make every switch look small.
     const TargetCost& cur = candidates[*continuing];
     const double own = cur.total - params_.tour_weight * cur.tour_m;
-    const bool saves = params_.switch_min_s <= 0.0 ||
-                       estimatedSeconds(candidates[*best], params_) <= estimatedSeconds(cur, params_) - params_.switch_min_s;
+    const bool saves = params_.switch_min_s <= 0.0 || estimatedSeconds(candidates[*best], params_) <=
+                                                          estimatedSeconds(cur, params_) - params_.switch_min_s;
     const bool cheaper = candidates[*best].total < cur.total - params_.switch_margin * own && saves;
     if (!params_.switching || !cheaper) pick = *continuing;
   }

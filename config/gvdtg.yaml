@@ -1,6 +1,8 @@
 # gvdtg params file: every key with its default. Absent keys keep the default.
 explorer:
   robot_radius_m: 0.105  # robot disk radius [m]
+  v_max_mps: 0.3  # robot speed limit, for estimates in seconds [m/s]
+  omega_max_radps: 0.3  # robot turn-rate limit [rad/s]
   denoise: true  # run the incremental denoiser (Alg. 1)
   frontiers_on_raw: true  # frontier tests read the raw explored map, not the denoised one
   reached_m: 0.3  # a frontier this close to the robot counts as visited [m]
@@ -60,6 +62,7 @@ viewpoint:
   pocket_grab_m: 1  # a pocket this close to the robot is not deferred [m]
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.5  # switch only when cheaper by this fraction
+  switch_min_s: 0  # ... and by at least this many seconds (estimated) [s]
   same_target_m: 0.6  # a candidate this close continues the current target [m]
   max_failures: 2  # failures before a target is blacklisted
   blacklist_radius_m: 0.5  # blacklist radius [m]

@@ -17,6 +17,7 @@ void ViewpointParams::validate() const {
   if (!(alpha >= 0.0) || !std::isfinite(alpha)) bad("alpha", alpha, ">= 0");
   if (!(beta >= 0.0) || !std::isfinite(beta)) bad("beta", beta, ">= 0");
   if (!(tour_weight >= 0.0) || !std::isfinite(tour_weight)) bad("tour_weight", tour_weight, ">= 0");
+  if (!(turn_weight >= 0.0) || !std::isfinite(turn_weight)) bad("turn_weight", turn_weight, ">= 0");
   if (!(pocket_gain_m2 >= 0.0) || !std::isfinite(pocket_gain_m2)) bad("pocket_gain_m2", pocket_gain_m2, ">= 0");
   if (!(pocket_range_m > 0.0) || !std::isfinite(pocket_range_m)) bad("pocket_range_m", pocket_range_m, "> 0");
   if (!(pocket_grab_m >= 0.0) || !std::isfinite(pocket_grab_m)) bad("pocket_grab_m", pocket_grab_m, ">= 0");
@@ -135,6 +136,7 @@ void evaluateCost(TargetCost& c, const ViewpointParams& p) {
   } else {
     c.total = c.t + p.alpha * c.n * c.t + p.beta * c.theta_t * c.d_e;
   }
+  if (p.selection == Selection::CostFunction) c.total += p.turn_weight * c.theta_t * p.v_max_mps / p.omega_max_radps;
 }
 
 namespace {

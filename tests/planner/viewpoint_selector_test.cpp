@@ -162,6 +162,23 @@ TEST(ViewpointSelectorTest, AllBlacklistedGivesNothing) {
   EXPECT_FALSE(s.current().has_value());
 }
 
+TEST(ViewpointCostTest, TurnWeightPricesTheFirstTurnAsTheDistanceDrivenMeanwhile) {
+  // At 0.3 m/s and 0.15 rad/s a turn of θ takes θ / 0.15 s, in which the robot would drive 2θ m.
+  ViewpointParams p;
+  p.v_max_mps = 0.3;
+  p.omega_max_radps = 0.15;
+  p.turn_weight = 0.5;
+  TargetCost ahead = direct({3, 0}, 3.0, 0.0);
+  TargetCost behind = direct({-2, 0}, 2.0, M_PI);
+  evaluateCost(ahead, p);
+  evaluateCost(behind, p);
+  EXPECT_NEAR(ahead.total, 3.0, 1e-12);
+  EXPECT_NEAR(behind.total, 2.0 + 1.0 * M_PI * 2.0 + 0.5 * M_PI * 2.0, 1e-12);
+  p.turn_weight = 0.0;  // the paper's cost
+  evaluateCost(behind, p);
+  EXPECT_NEAR(behind.total, 2.0 + M_PI * 2.0, 1e-12);
+}
+
 TEST(ViewpointSelectorTest, MarginIsAShareOfTheOwnCostNotOfTheTour) {
   // Totals carry tour_weight · tour_m; the margin compares against the current target's own C.
   ViewpointParams p;

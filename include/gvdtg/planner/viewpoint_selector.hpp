@@ -57,8 +57,12 @@ struct ViewpointParams {
   double pocket_gain_m2 = 4.0;
   double pocket_range_m = 3.5;  // > 0; plus r_max for an open-space frontier node
   double pocket_grab_m = 1.0;   // >= 0; a straight-line distance
-  bool switching = true;        // off: keep a target until reached
-  double switch_margin = 0.5;   // in [0, 1): switch when a candidate costs < (1 − margin)·current
+  /// Extension: the first turn, θ_t at omega_max_radps, costed as the distance driven in that
+  /// time at v_max_mps, times this (>= 0; 0 = the paper's cost): a target behind the robot costs
+  /// about π m more than one ahead, the 10.5 s a reversal takes at 0.3 rad/s.
+  double turn_weight = 0.0;
+  bool switching = true;       // off: keep a target until reached
+  double switch_margin = 0.5;  // in [0, 1): switch when a candidate costs < (1 − margin)·current
   /// ... and when it saves at least this many seconds, estimated as the route and the onward tour
   /// at v_max_mps plus the first turn at omega_max_radps (>= 0; 0 = no such floor, the paper's
   /// rule): near a target its own cost, and with it the margin, shrinks to nothing, and two
@@ -94,6 +98,7 @@ struct ViewpointParams {
             "> 0: stand points seeing less Unknown than this are pockets, deferred [m2]");
     v.field("pocket_range_m", pocket_range_m, "ray length of that visibility count [m]");
     v.field("pocket_grab_m", pocket_grab_m, "a pocket this close to the robot is not deferred [m]");
+    v.field("turn_weight", turn_weight, "extension: + this * (first turn time) * v_max, in metres");
     v.field("switching", switching, "re-evaluate and switch targets every tick");
     v.field("switch_margin", switch_margin, "switch only when cheaper by this fraction");
     v.field("switch_min_s", switch_min_s, "... and by at least this many seconds (estimated) [s]");
@@ -125,8 +130,8 @@ double openTourLength(const std::vector<double>& d, std::size_t n, const std::ve
 /// The orders behind onwardTourLengths(): result[i] starts at i and lists every index once.
 std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>& d, std::size_t n);
 
-/// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e.
-/// With Selection::Nearest, total = D_t or T.
+/// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e;
+/// plus turn_weight·θ_t·v_max_mps/omega_max_radps. With Selection::Nearest, total = D_t or T.
 void evaluateCost(TargetCost& c, const ViewpointParams& p);
 
 class ViewpointSelector {

@@ -60,10 +60,10 @@ viewpoint:
   pocket_gain_m2: 4  # > 0: stand points seeing less Unknown than this are pockets, deferred [m2]
   pocket_range_m: 3.5  # ray length of that visibility count [m]
   pocket_grab_m: 1  # a pocket this close to the robot is not deferred [m]
-  turn_weight: 0  # extension: + this * (first turn time) * v_max, in metres
+  turn_weight: 1  # extension: + this * (first turn time) * v_max, in metres
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.5  # switch only when cheaper by this fraction
-  switch_min_s: 0  # ... and by at least this many seconds (estimated) [s]
+  switch_min_s: 20  # ... and by at least this many seconds (estimated) [s]
   same_target_m: 0.6  # a candidate this close continues the current target [m]
   max_failures: 2  # failures before a target is blacklisted
   blacklist_radius_m: 0.5  # blacklist radius [m]

@@ -51,13 +51,30 @@ void keepFar(const std::vector<Point2>& path, std::size_t a, std::size_t b, doub
 
 }  // namespace
 
+// `path` cut into chords of length `step` (the last one shorter): the headings a controller
+// steering at a carrot about that far ahead follows.
+std::vector<Point2> resampled(const std::vector<Point2>& path, double step) {
+  std::vector<Point2> out{path.front()};
+  double carry = 0.0;  // path length since the last sample [m]
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Point2 a = path[i - 1];
+    const double len = distance(a, path[i]);
+    double s = step - carry;
+    for (; s <= len; s += step) out.push_back(a + (s / len) * (path[i] - a));
+    carry = len - (s - step);
+  }
+  if (distance(out.back(), path.back()) > 1e-9) out.push_back(path.back());
+  return out;
+}
+
 PathTime pathTime(const std::vector<Point2>& raw, double start_yaw, const MotionLimits& limits) {
   // With a lookahead, the controller drives through the wiggles of a grid path that stay within
   // kWiggleM of a straight line: their heading changes are not turned.
   constexpr double kWiggleM = 0.05;
   constexpr double kShortLegM = 0.25;
+  const bool rounds = limits.turn_lookahead_m > 0.0;
   std::vector<Point2> path = raw;
-  if (limits.turn_lookahead_m > 0.0 && raw.size() > 2) {
+  if (rounds && raw.size() > 2) {
     std::vector<char> keep(raw.size(), 0);
     keep.front() = keep.back() = 1;
     keepFar(raw, 0, raw.size() - 1, kWiggleM, keep);
@@ -69,30 +86,34 @@ PathTime pathTime(const std::vector<Point2>& raw, double start_yaw, const Motion
     }
   }
   PathTime t;
+  if (path.size() < 2) return t;
+  // The controller spreads a corner over its lookahead: heading changes are measured between
+  // chords of half of it. Fitted on the paths gvdtg plans on S1-S4, driven by the simulator's
+  // follower (tests/integration/motion_model_driven_test.cpp).
+  if (rounds) path = resampled(path, 0.5 * limits.turn_lookahead_m);
   double heading = start_yaw;
-  double previous_leg = -1.0;  // the leg before the current vertex [m]; < 0 at the start
+  double first_turn = -1.0;  // the turn before the first leg [rad]; < 0 until it is known
   for (std::size_t k = 1; k < path.size(); ++k) {
-    const double dx = path[k].x - path[k - 1].x;
-    const double dy = path[k].y - path[k - 1].y;
-    const double len = std::hypot(dx, dy);
+    const double len = distance(path[k - 1], path[k]);
     if (len < 1e-12) continue;
-    const double h = std::atan2(dy, dx);
+    const double h = std::atan2(path[k].y - path[k - 1].y, path[k].x - path[k - 1].x);
     const double turn = std::fabs(wrapAngle(h - heading));
+    if (first_turn < 0.0) first_turn = turn;
     t.turn_rad += turn;
-    // The robot drives while it turns over the path it rounds: at the start only the leg ahead.
-    double rounded = std::min(limits.turn_lookahead_m, 0.5 * len);
-    if (previous_leg >= 0.0) {
-      rounded = std::min(rounded, 0.5 * previous_leg) * 2.0;
-    } else {
-      rounded += limits.turn_arc_radius_m * std::fabs(std::sin(turn));
-    }
-    t.overlap_s += std::min(turn / limits.omega_max_radps, rounded / limits.v_max_mps);
     heading = h;
-    previous_leg = len;
     t.length_m += len;
   }
   t.drive_s = t.length_m / limits.v_max_mps;
   t.turn_s = t.turn_rad / limits.omega_max_radps;
+  if (rounds && first_turn >= 0.0) {
+    // The first turn is made mostly on the spot, but for the progress r·|sin e| on the widest
+    // turning arc; the later turns are made while driving, and only turning faster than the
+    // drive allows (on average more than ω_max / v_max per metre) adds time.
+    const double first_s = first_turn / limits.omega_max_radps;
+    const double along_s = t.turn_s - first_s;
+    t.overlap_s = std::min(first_s, limits.turn_arc_radius_m * std::fabs(std::sin(first_turn)) / limits.v_max_mps) +
+                  std::min(along_s, t.drive_s);
+  }
   return t;
 }
 

@@ -32,16 +32,21 @@ const Variant kVariants[] = {
        p.viewpoint.pocket_gain_m2 = 0.0;
      }},
     // The paper's selection alone: none of the extensions (tour ordering, deferred pockets,
-    // uncovered grid frontiers, frontier tests on the raw map, the bandwidth cap).
+    // uncovered grid frontiers, frontier tests on the raw map, the bandwidth cap, the turn cost
+    // and the switching floor in seconds).
     {"gvdtg-paper",
      [](planner::GvdtgParams& p) {
        p.viewpoint.tour = false;
+       p.viewpoint.turn_weight = 0.0;
+       p.viewpoint.switch_min_s = 0.0;
        p.mean_shift.bandwidth_max_m = 0.0;
        p.viewpoint.pocket_gain_m2 = 0.0;
        p.explorer.uncovered_frontiers = false;
        p.explorer.frontiers_on_raw = false;
      }},
     {"gvdtg-no-tour", [](planner::GvdtgParams& p) { p.viewpoint.tour = false; }},
+    {"gvdtg-distance-cost", [](planner::GvdtgParams& p) { p.viewpoint.turn_weight = 0.0; }},
+    {"gvdtg-share-switching", [](planner::GvdtgParams& p) { p.viewpoint.switch_min_s = 0.0; }},
     {"gvdtg-no-pockets", [](planner::GvdtgParams& p) { p.viewpoint.pocket_gain_m2 = 0.0; }},
     {"gvdtg-uncapped-bandwidth", [](planner::GvdtgParams& p) { p.mean_shift.bandwidth_max_m = 0.0; }},
     {"gvdtg-no-denoise", [](planner::GvdtgParams& p) { p.explorer.denoise = false; }},

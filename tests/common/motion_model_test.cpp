@@ -32,13 +32,22 @@ TEST(MotionModel, AReversalCostsAHalfTurnFromTheStartHeading) {
   EXPECT_NEAR(t.drive_s, 4.0, 1e-12);
 }
 
-TEST(MotionModel, ATurnOverlapsTheDriveOverTheLookaheadOnEachSide) {
-  // 3 m east, a left quarter turn, 3 m north, with a 0.6 m turn lookahead: the controller turns
-  // while driving the 0.6 m before and after the vertex, 1.2 m / 0.3 m/s = 4 s of the 5.236 s turn.
+TEST(MotionModel, TurnsAlongThePathOverlapTheDriveUpToTheTurnRateLimit) {
+  // 3 m east, a left quarter turn, 3 m north, with a 0.6 m lookahead: chords of 0.3 m, and the
+  // π/2 (5.24 s) of turning overlaps the 20 s of driving.
   const PathTime t = pathTime({{0, 0}, {3, 0}, {3, 3}}, 0.0, {0.3, 0.3, 0.6});
-  EXPECT_NEAR(t.overlap_s, 4.0, 1e-12);
-  EXPECT_NEAR(t.total_s(), 20.0 + kPi / 2 / 0.3 - 4.0, 1e-12);
-  // A small turn costs nothing more than driving: its overlap is capped by the turn time.
+  EXPECT_NEAR(t.turn_rad, kPi / 2, 1e-9);
+  EXPECT_NEAR(t.overlap_s, t.turn_s, 1e-9);
+  EXPECT_NEAR(t.total_s(), 20.0, 1e-9);
+  // A zig-zag of 0.6 m legs turning ±π/2 at each vertex (more than 1 rad per metre at 0.3 m/s and
+  // 0.3 rad/s): the turning beyond the drive adds time.
+  std::vector<Point2> zig{{0, 0}};
+  for (int i = 1; i <= 8; ++i) zig.push_back({0.6 * ((i + 1) / 2), 0.6 * (i / 2)});
+  const PathTime z = pathTime(zig, 0.0, {0.3, 0.3, 0.6});
+  EXPECT_NEAR(z.length_m, 4.8, 1e-9);
+  EXPECT_GT(z.turn_s, z.drive_s);
+  EXPECT_NEAR(z.total_s(), z.turn_s, 1e-9);
+  // A small turn costs nothing more than driving.
   const PathTime s = pathTime({{0, 0}, {3, 0}, {6, 0.3}}, 0.0, {0.3, 0.3, 0.6});
   EXPECT_NEAR(s.overlap_s, s.turn_s, 1e-12);
   EXPECT_NEAR(s.total_s(), s.drive_s, 1e-12);

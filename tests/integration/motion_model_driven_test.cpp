@@ -23,18 +23,18 @@ struct Segment {
   std::vector<Point2> path;
 };
 
-// Every 10th planned path of at least 1 m from the first 200 s of a gvdtg exploration of `map_name`.
+// Every 5th planned path of at least 1 m from the first 300 s of a gvdtg exploration of `map_name`.
 std::vector<Segment> plannedSegments(const std::string& map_name) {
   const io::LoadedMap m = io::loadMap(std::string(GVDTG_SOURCE_DIR) + "/maps/" + map_name + ".yaml");
   PlannerConfig cfg;
   cfg.seed = 1;
   auto planner = makePlanner("gvdtg", cfg);
   sim::SimParams sp;
-  sp.episode.time_limit_s = 200.0;
+  sp.episode.time_limit_s = 300.0;
   std::vector<Segment> out;
   int cycle = 0;
   const sim::PlanObserver observer = [&](const sim::PlanCycle& c) {
-    if (cycle++ % 10 != 0 || c.plan.path.size() < 2) return;
+    if (cycle++ % 5 != 0 || c.plan.path.size() < 2) return;
     double len = 0.0;
     for (std::size_t i = 1; i < c.plan.path.size(); ++i) len += distance(c.plan.path[i - 1], c.plan.path[i]);
     if (len >= 1.0) out.push_back({c.pose, c.map, c.plan.path});
@@ -47,7 +47,7 @@ class MotionModelDrivenTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MotionModelDrivenTest, PredictsTheDrivenTimeWithinTenPercent) {
   const std::vector<Segment> segments = plannedSegments(GetParam());
-  ASSERT_GE(segments.size(), 5u);
+  ASSERT_GE(segments.size(), 20u);
   const sim::RobotParams robot;
   const sim::FollowerParams follower;
   const MotionLimits limits{
@@ -71,7 +71,7 @@ TEST_P(MotionModelDrivenTest, PredictsTheDrivenTimeWithinTenPercent) {
     driven += t;
     predicted += pathTime(s.path, s.pose.yaw, limits).total_s();
   }
-  ASSERT_GE(reached, 5);
+  ASSERT_GE(reached, 20);
   std::printf("%s: %d segments, driven %.1f s, predicted %.1f s, ratio %.3f\n", GetParam().c_str(), reached, driven,
               predicted, predicted / driven);
   EXPECT_NEAR(predicted / driven, 1.0, 0.10);

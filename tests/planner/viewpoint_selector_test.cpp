@@ -22,8 +22,15 @@ TargetCost direct(Point2 t, double d, double theta) {
   return c;
 }
 
+// The paper's cost and switching rule: no turn cost, no switching floor in seconds.
+void paperRules(ViewpointParams& p) {
+  p.turn_weight = 0.0;
+  p.switch_min_s = 0.0;
+}
+
 TEST(ViewpointCostTest, DirectAndTopologicalFormulas) {
   ViewpointParams p;
+  paperRules(p);
   p.alpha = 0.5;
   p.beta = 2.0;
   TargetCost d = direct({1, 0}, 4.0, M_PI / 2);
@@ -51,6 +58,7 @@ TEST(ViewpointCostTest, HeadingChange) {
 
 TEST(ViewpointSelectorTest, PicksCheapestThenHoldsWithHysteresis) {
   ViewpointParams p;
+  paperRules(p);
   p.switch_margin = 0.25;
   ViewpointSelector s(p);
   std::vector<TargetCost> c{direct({0, 0}, 0, 0), direct({5, 0}, 0, 0)};
@@ -123,6 +131,7 @@ TEST(ViewpointSelectorTest, NoSwitchingKeepsTargetUntilItVanishes) {
 
 TEST(ViewpointSelectorTest, BlacklistAfterRepeatedFailureAndForgiveOnChange) {
   ViewpointParams p;
+  paperRules(p);
   p.switch_margin = 0.25;
   ViewpointSelector s(p);  // max_failures 2
   std::vector<TargetCost> c{direct({1, 1}, 0, 0), direct({5, 5}, 0, 0)};
@@ -182,6 +191,7 @@ TEST(ViewpointCostTest, TurnWeightPricesTheFirstTurnAsTheDistanceDrivenMeanwhile
 TEST(ViewpointSelectorTest, MarginIsAShareOfTheOwnCostNotOfTheTour) {
   // Totals carry tour_weight · tour_m; the margin compares against the current target's own C.
   ViewpointParams p;
+  paperRules(p);
   p.switch_margin = 0.5;
   p.tour_weight = 1.0;
   ViewpointSelector s(p);

@@ -24,13 +24,16 @@ struct MotionLimits {
   void validate() const;
 };
 
-/// What driving a polyline costs when every leg is driven at v_max and every heading change is
-/// turned at ω_max, the turn overlapping the drive where the controller rounds the vertex: over
-/// min(turn_lookahead_m, half of each adjacent leg) of path before and after it, and never for
-/// longer than the turn itself takes (so turn_lookahead_m = 0 is stop-and-turn).
+/// What driving a polyline costs when it is driven at v_max and turned at ω_max. With
+/// turn_lookahead_m = 0 every heading change is turned on the spot (stop-and-turn). With a
+/// lookahead, the heading changes are measured between chords of half the lookahead (a controller
+/// spreads a corner over it); the first one, from the start heading, is turned on the spot but for
+/// the progress turn_arc_radius_m·|sin θ| on the turning arc, and the later ones overlap the drive:
+/// they add time only where the path turns faster than the drive allows, ω_max / v_max per metre on
+/// average over the path.
 struct PathTime {
   double length_m = 0.0;   ///< sum of the leg lengths [m]
-  double turn_rad = 0.0;   ///< sum of |heading change| at the vertices, from the start heading [rad]
+  double turn_rad = 0.0;   ///< sum of |heading change| between legs (chords), from the start heading [rad]
   double drive_s = 0.0;    ///< length / v_max [s]
   double turn_s = 0.0;     ///< turn / ω_max [s]
   double overlap_s = 0.0;  ///< the part of turn_s spent driving, in [0, turn_s] [s]

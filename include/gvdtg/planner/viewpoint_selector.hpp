@@ -59,15 +59,17 @@ struct ViewpointParams {
   double pocket_grab_m = 1.0;   // >= 0; a straight-line distance
   /// Extension: the first turn, θ_t at omega_max_radps, costed as the distance driven in that
   /// time at v_max_mps, times this (>= 0; 0 = the paper's cost): a target behind the robot costs
-  /// about π m more than one ahead, the 10.5 s a reversal takes at 0.3 rad/s.
-  double turn_weight = 0.0;
+  /// about π m more than one ahead, the 10.5 s a reversal takes at 0.3 rad/s. Default 1 from the
+  /// dev suite sweep (docs/planner.md, switching in seconds).
+  double turn_weight = 1.0;
   bool switching = true;       // off: keep a target until reached
   double switch_margin = 0.5;  // in [0, 1): switch when a candidate costs < (1 − margin)·current
   /// ... and when it saves at least this many seconds, estimated as the route and the onward tour
   /// at v_max_mps plus the first turn at omega_max_radps (>= 0; 0 = no such floor, the paper's
   /// rule): near a target its own cost, and with it the margin, shrinks to nothing, and two
   /// targets a second apart then take turns, the robot turning back and forth between them.
-  double switch_min_s = 0.0;
+  /// Default 20 from the dev suite sweep (docs/planner.md, switching in seconds).
+  double switch_min_s = 20.0;
   /// The robot's limits for those estimates; not params-file keys: GvdtgPlanner copies them from
   /// ExplorerParams.
   double v_max_mps = 0.3;

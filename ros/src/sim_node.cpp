@@ -255,8 +255,11 @@ class SimNode {
     ROS_INFO("gvdtg_sim_node: stopped at t=%.1f s, coverage %.1f %%, driven %.1f m", robot_->time(),
              100.0 * robot_->coverage(), distance_m_);
     if (params_.lockstep)
-      ROS_INFO("gvdtg_sim_node: lock-step: %llu holds, %llu ended by the timeout",
-               static_cast<unsigned long long>(waits_), static_cast<unsigned long long>(timeouts_));
+      ROS_INFO(
+          "gvdtg_sim_node: lock-step: %llu holds, %llu ended by the timeout, %llu moved onto the explore "
+          "node's ticks",
+          static_cast<unsigned long long>(waits_), static_cast<unsigned long long>(timeouts_),
+          static_cast<unsigned long long>(rephased_));
   }
 
  private:
@@ -272,19 +275,31 @@ class SimNode {
     // connections: the clock moves on only once they have stopped coming, so that all of them,
     // not just the first, are taken in at the held time.
     auto quiet = [&] { return (ros::WallTime::now() - last_activity_).toSec() >= kQuietS; };
+    // A cycle stamped between the last hold and this one: the explore node's timer is out of
+    // phase with the holds (it started while the clock ran); waiting for an answer at this time
+    // would only run into the timeout.
+    auto early = [&] { return answers_ > before && last_answer_stamp_ > last_hold_ + ros::Duration(1e-6); };
     while (ros::ok() && !stop_()) {
       ros::spinOnce();
       if (answered() && quiet()) break;
+      if (early() && !answered() && quiet()) break;
       if (ros::WallTime::now() >= end && !answered()) break;
       if (ros::WallTime::now() >= end + ros::WallDuration(params_.lockstep_timeout)) break;
       ros::WallDuration(0.0005).sleep();
     }
-    if (!answered()) {
+    const long step = robot_->step();
+    next_wait_step_ = step + lockstep_every_;
+    if (!answered() && early()) {
+      // Move the holds onto the explore node's ticks: the next one is a period after that cycle.
+      long next = std::lround((last_answer_stamp_.toSec() - kEpochS) / robot_->dt()) + lockstep_every_;
+      while (next <= step) next += lockstep_every_;
+      next_wait_step_ = next;
+      ++rephased_;
+    } else if (!answered()) {
       ++timeouts_;
       ROS_DEBUG("gvdtg_sim_node: no answer at t=%.3f within %.2f s", now.toSec(), params_.lockstep_timeout);
     }
-    const long step = robot_->step();
-    next_wait_step_ = step + lockstep_every_;
+    last_hold_ = now;
   }
 
   // An answer of a planning cycle: every message the explore node sends after planning.
@@ -464,6 +479,8 @@ class SimNode {
   std::size_t map_cells_sent_ = 0;  // cells of the full map published at this step, 0 when none
   std::uint64_t waits_ = 0;
   std::uint64_t timeouts_ = 0;
+  std::uint64_t rephased_ = 0;  // holds that ended on a cycle stamped before them
+  ros::Time last_hold_;         // held time of the previous hold
   ros::Time last_answer_stamp_;
   std::vector<Point2> last_path_;
   ros::Publisher clock_pub_, scan_pub_, odom_pub_, map_pub_, update_pub_, path_pub_;

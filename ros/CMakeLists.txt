@@ -1,9 +1,11 @@
 # Optional ROS 1 node gvdtg_explore (Debian's ROS: headers in /usr/include, found by pkg-config).
 # GVDTG_ROS=ON requires ROS, AUTO builds when found, OFF never gets here.
 find_package(PkgConfig QUIET)
-set(GVDTG_ROS_MODULES roscpp tf2_ros nav_msgs map_msgs geometry_msgs visualization_msgs std_msgs sensor_msgs)
-# The simulator node also serves move_base's action and publishes /clock.
-set(GVDTG_ROS_SIM_MODULES actionlib actionlib_msgs move_base_msgs rosgraph_msgs)
+# The explore node sends move_base action goals and serves std_srvs services.
+set(GVDTG_ROS_MODULES roscpp tf2_ros nav_msgs map_msgs geometry_msgs visualization_msgs std_msgs sensor_msgs
+                      actionlib actionlib_msgs move_base_msgs std_srvs)
+# The simulator node also publishes /clock.
+set(GVDTG_ROS_SIM_MODULES rosgraph_msgs)
 if(PkgConfig_FOUND)
   pkg_check_modules(GVDTG_ROS_DEPS QUIET IMPORTED_TARGET ${GVDTG_ROS_MODULES})
   pkg_check_modules(GVDTG_ROS_SIM_DEPS QUIET IMPORTED_TARGET ${GVDTG_ROS_SIM_MODULES})
@@ -24,10 +26,11 @@ set(GVDTG_ROS_COMPAT_DIR ${CMAKE_CURRENT_BINARY_DIR}/cxx20_compat_include)
 gvdtg_ros_cxx20_compat(${GVDTG_ROS_COMPAT_DIR} /usr/include)
 
 # Message conversions: pure functions, unit-tested without a roscore.
-add_library(gvdtg_ros_conversions STATIC src/conversions.cpp)
+add_library(gvdtg_ros_conversions STATIC src/conversions.cpp src/status.cpp)
 target_include_directories(gvdtg_ros_conversions BEFORE PUBLIC ${GVDTG_ROS_COMPAT_DIR})
 target_include_directories(gvdtg_ros_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gvdtg_ros_conversions PUBLIC gvdtg::registry PkgConfig::GVDTG_ROS_DEPS)
+target_link_libraries(gvdtg_ros_conversions PUBLIC gvdtg::registry PkgConfig::GVDTG_ROS_DEPS
+                                            PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(gvdtg_ros_conversions PRIVATE ${GVDTG_WARNINGS})
 
 add_executable(gvdtg_explore src/main.cpp src/explore_node.cpp)
@@ -77,7 +80,7 @@ if(GVDTG_BUILD_TESTS)
   find_program(GVDTG_ROSCORE roscore)
   if(GVDTG_ROSCORE)
     add_executable(gvdtg_ros_node_tests test/node_test.cpp)
-    target_link_libraries(gvdtg_ros_node_tests PRIVATE gvdtg_ros_conversions GTest::gtest)
+    target_link_libraries(gvdtg_ros_node_tests PRIVATE gvdtg_ros_conversions GTest::gtest nlohmann_json::nlohmann_json)
     target_compile_options(gvdtg_ros_node_tests PRIVATE ${GVDTG_WARNINGS})
     target_compile_definitions(gvdtg_ros_node_tests PRIVATE
       GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_ROSCORE="${GVDTG_ROSCORE}"

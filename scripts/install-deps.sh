@@ -15,10 +15,11 @@ for arg in "$@"; do
 done
 if [[ " $* " == *" --ros "* ]]; then
   # roscpp + message headers for the nodes, tf2_ros for the pose, python3-roslaunch for roscore;
-  # actionlib, move_base_msgs and rosgraph_msgs (/clock) for the simulator node.
+  # actionlib and move_base_msgs for the move_base action, std_srvs for the explore node's
+  # services, rosgraph_msgs (/clock) for the simulator node.
   pkgs+=(libroscpp-dev libtf2-ros-dev libnav-msgs-dev libmap-msgs-dev libgeometry-msgs-dev
          libvisualization-msgs-dev libstd-msgs-dev libsensor-msgs-dev libros-rosgraph-msgs-dev
-         libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev python3-roslaunch)
+         libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev libstd-srvs-dev python3-roslaunch)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

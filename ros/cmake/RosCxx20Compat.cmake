@@ -3,7 +3,7 @@
 # `ContainerAllocator::template rebind<` into OUT_DIR, patched, and sets ${OUT_VAR} to OUT_DIR.
 function(gvdtg_ros_cxx20_compat OUT_DIR INCLUDE_ROOT)
   set(_dirs ros std_msgs geometry_msgs nav_msgs map_msgs visualization_msgs actionlib_msgs
-            rosgraph_msgs sensor_msgs tf2_msgs move_base_msgs)
+            rosgraph_msgs sensor_msgs tf2_msgs move_base_msgs std_srvs)
   foreach(_d ${_dirs})
     file(GLOB _headers ${INCLUDE_ROOT}/${_d}/*.h)
     foreach(_h ${_headers})

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/String.h>
@@ -32,6 +33,9 @@ const std::set<std::string> kKnownParams = {"planner",
                                             "progress_timeout",
                                             "visualize",
                                             "goal_topic",
+                                            "goal_interface",
+                                            "move_base_action",
+                                            "goal_update_distance",
                                             "planner_only",
                                             "return_home",
                                             "progress_distance",
@@ -55,6 +59,11 @@ void NodeParams::validate() const {
   if (global_frame.empty()) throw InvalidParamsError("~global_frame is empty");
   if (robot_base_frame.empty()) throw InvalidParamsError("~robot_base_frame is empty");
   if (goal_topic.empty()) throw InvalidParamsError("~goal_topic is empty");
+  if (goal_interface != "action" && goal_interface != "simple")
+    throw InvalidParamsError("~goal_interface = '" + goal_interface + "'; must be 'action' or 'simple'");
+  if (move_base_action.empty()) throw InvalidParamsError("~move_base_action is empty");
+  if (!std::isfinite(goal_update_distance) || goal_update_distance < 0.0)
+    throw InvalidParamsError("~goal_update_distance = " + num(goal_update_distance) + "; must be >= 0");
   try {
     grid.validate();
   } catch (const InvalidParamsError& e) {
@@ -75,6 +84,9 @@ NodeParams readParams(const ros::NodeHandle& nh) {
   readParam(nh, "progress_timeout", p.progress_timeout, "double");
   readParam(nh, "visualize", p.visualize, "bool");
   readParam(nh, "goal_topic", p.goal_topic, "string");
+  readParam(nh, "goal_interface", p.goal_interface, "string");
+  readParam(nh, "move_base_action", p.move_base_action, "string");
+  readParam(nh, "goal_update_distance", p.goal_update_distance, "double");
   readParam(nh, "planner_only", p.planner_only, "bool");
   readParam(nh, "return_home", p.return_home, "bool");
   readParam(nh, "progress_distance", p.progress_distance, "double");
@@ -105,8 +117,15 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   } catch (const InvalidParamsError& e) {
     throw InvalidParamsError(std::string("~planner / ~params_file: ") + e.what());
   }
+  status_.planner_creations = 1;
+  status_.goal_interface = params_.goal_interface;
 
-  goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>(params_.goal_topic, 1, true);
+  if (params_.goal_interface == "action") {
+    // No spin thread: results come through the node's own queue, so they never race a tick.
+    move_base_ = std::make_unique<MoveBaseClient>(nh_, params_.move_base_action, false);
+  } else {
+    goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>(params_.goal_topic, 1, true);
+  }
   path_pub_ = nh_.advertise<nav_msgs::Path>("gvdtg/path", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("gvdtg/markers", 1, true);
   status_pub_ = nh_.advertise<std_msgs::String>("gvdtg/status", 10, true);
@@ -117,20 +136,38 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   map_sub_ = nh_.subscribe("map", 1, &ExploreNode::onMap, this);
   update_sub_ = nh_.subscribe("map_updates", 10, &ExploreNode::onMapUpdate, this);
   resume_sub_ = nh_.subscribe("gvdtg/resume", 1, &ExploreNode::onResume, this);
+  running_srv_ = nh_.advertiseService("gvdtg/set_running", &ExploreNode::onSetRunning, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / params_.planner_frequency), &ExploreNode::tick, this);
-  publishStatus("waiting: no map yet");
-  ROS_INFO("gvdtg_explore: planner '%s', %s -> %s, %.2f Hz%s", params_.planner.c_str(), params_.global_frame.c_str(),
-           params_.robot_base_frame.c_str(), params_.planner_frequency,
+  publishStatus("waiting", "no map yet");
+  ROS_INFO("gvdtg_explore: planner '%s', %s -> %s, %.2f Hz, goals %s%s", params_.planner.c_str(),
+           params_.global_frame.c_str(), params_.robot_base_frame.c_str(), params_.planner_frequency,
+           params_.goal_interface == "action" ? ("to the action server '" + params_.move_base_action + "'").c_str()
+                                              : ("on " + params_.goal_topic).c_str(),
            params_.planner_only ? ", planner-only mode" : "");
 }
 
-void ExploreNode::publishStatus(const std::string& text) {
-  if (text == last_status_) return;
-  last_status_ = text;
+void ExploreNode::publishStatus(const std::string& state, const std::string& detail) {
+  status_.state = state;
+  status_.detail = detail;
+  status_.end_reason = state == "done" || state == "stuck" ? detail : "";
+  status_.time_s = ros::Time::now().toSec();
+  status_.goal = goal_;
+  status_.action_server_connected = move_base_ && move_base_->isServerConnected();
+  const std::string text = status_.text();
+  if (text != last_status_text_) {
+    last_status_text_ = text;
+    ROS_INFO("gvdtg_explore: %s", text.c_str());
+  }
   std_msgs::String msg;
-  msg.data = text;
+  msg.data = toJson(status_);
   status_pub_.publish(msg);
-  ROS_INFO("gvdtg_explore: %s", text.c_str());
+}
+
+void ExploreNode::countMapArea() {
+  const double cell = map_.resolution() * map_.resolution();
+  const std::size_t free = map_.count(CellState::Free);
+  status_.explored_area_m2 = static_cast<double>(free) * cell;
+  status_.known_area_m2 = static_cast<double>(free + map_.count(CellState::Occupied)) * cell;
 }
 
 void ExploreNode::installMap(OccupancyGrid map) {
@@ -139,10 +176,12 @@ void ExploreNode::installMap(OccupancyGrid map) {
     // (blacklist, current target) survives a whole-cell change.
     const ReanchorResult r = planner_->reanchor(MapFrame::of(map_), MapFrame::of(map));
     if (r.kept) {
+      ++status_.reanchors;
       ROS_INFO("gvdtg_explore: map frame changed; planner re-anchored, %s", r.reason.c_str());
     } else {
+      ++status_.planner_resets;
       ROS_WARN("gvdtg_explore: map frame changed; planner %s", r.reason.c_str());
-      last_goal_.reset();
+      goal_.reset();
     }
   }
   map_ = std::move(map);
@@ -158,7 +197,8 @@ void ExploreNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     installMap(fromMessage(*msg, params_.grid));
   } catch (const InvalidMapError& e) {
     ROS_ERROR("gvdtg_explore: map rejected: %s", e.what());
-    publishStatus(std::string("error: map rejected: ") + e.what());
+    status_.last_error = std::string("map rejected: ") + e.what();
+    publishStatus("error", status_.last_error);
   }
 }
 
@@ -170,20 +210,43 @@ void ExploreNode::onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg
     map_ = std::move(updated);
   } catch (const InvalidMapError& e) {
     ROS_ERROR("gvdtg_explore: map update rejected: %s", e.what());
-    publishStatus(std::string("error: map update rejected: ") + e.what());
+    status_.last_error = std::string("map update rejected: ") + e.what();
+    publishStatus("error", status_.last_error);
   }
 }
 
-void ExploreNode::onResume(const std_msgs::Bool::ConstPtr& msg) {
-  paused_ = !msg->data;
-  if (paused_) {
+std::string ExploreNode::setRunning(bool run) {
+  if (!run) {
+    std::string what = "paused";
+    if (!paused_ && move_base_ && goal_) {
+      // As explore_lite does when stopped: the robot should not drive on to a goal nobody follows.
+      move_base_->cancelGoal();
+      what += "; the move_base goal was cancelled";
+    }
+    paused_ = true;
+    goal_.reset();
     publishStatus("paused");
-  } else {
-    last_status_.clear();
-    last_goal_.reset();
+    return what;
+  }
+  if (paused_) {
+    paused_ = false;
+    goal_.reset();
     last_progress_ = ros::Time::now();
     ROS_INFO("gvdtg_explore: resumed");
+    publishStatus("exploring", "resumed");
+    return "resumed";
   }
+  return "already running";
+}
+
+void ExploreNode::onResume(const std_msgs::Bool::ConstPtr& msg) {
+  setRunning(msg->data);
+}
+
+bool ExploreNode::onSetRunning(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+  res.message = setRunning(req.data);
+  res.success = true;
+  return true;
 }
 
 std::optional<Pose2> ExploreNode::robotPose() {
@@ -207,69 +270,155 @@ std::optional<Pose2> ExploreNode::robotPose() {
   return toPose2(tf.transform);
 }
 
-void ExploreNode::publishGoal(Point2 goal, double yaw, const ros::Time& now) {
-  goal_pub_.publish(toPoseStamped(goal, yaw, params_.global_frame, now));
+bool ExploreNode::goalChannelReady() {
+  if (!move_base_) return true;
+  const bool connected = move_base_->isServerConnected();
+  if (connected && !server_was_connected_) {
+    server_seen_ = true;
+    ROS_INFO("gvdtg_explore: connected to the move_base action server '%s'", params_.move_base_action.c_str());
+  } else if (!connected && server_was_connected_) {
+    // The goal in force died with the server; it is sent again (or replaced) once one is back.
+    status_.last_error =
+        "the move_base action server '" + params_.move_base_action + "' went away; no goals are sent until it is back";
+    ROS_ERROR("gvdtg_explore: %s", status_.last_error.c_str());
+    goal_.reset();
+  }
+  server_was_connected_ = connected;
+  return connected;
+}
+
+void ExploreNode::sendGoal(Point2 goal, double yaw, const ros::Time& now) {
+  const geometry_msgs::PoseStamped pose = toPoseStamped(goal, yaw, params_.global_frame, now);
+  ++status_.goals_sent;
+  if (!move_base_) {
+    goal_pub_.publish(pose);
+    return;
+  }
+  move_base_msgs::MoveBaseGoal g;
+  g.target_pose = pose;
+  const std::uint64_t id = ++goal_id_;
+  move_base_->sendGoal(g, [this, id](const actionlib::SimpleClientGoalState& state,
+                                     const move_base_msgs::MoveBaseResultConstPtr&) { onGoalDone(id, state); });
+}
+
+void ExploreNode::failGoal(const std::string& reason) {
+  if (!goal_) return;
+  ROS_WARN("gvdtg_explore: goal (%.2f, %.2f) failed: %s; blacklisting it", goal_->x, goal_->y, reason.c_str());
+  planner_->reportFailure(*goal_);
+  ++status_.goals_failed;
+  status_.failed_goals.push_back({*goal_, reason});
+  constexpr std::size_t kKeptFailures = 20;  // enough to see a pattern, small enough for 1 Hz
+  if (status_.failed_goals.size() > kKeptFailures) status_.failed_goals.erase(status_.failed_goals.begin());
+  goal_.reset();
+}
+
+void ExploreNode::onGoalDone(std::uint64_t id, const actionlib::SimpleClientGoalState& state) {
+  if (id != goal_id_ || !goal_) return;  // an older goal, or one given up already (pause, server lost)
+  using S = actionlib::SimpleClientGoalState;
+  const std::string text = state.getText();
+  switch (state.state_) {
+    case S::SUCCEEDED:
+      ++status_.goals_succeeded;
+      ROS_INFO("gvdtg_explore: goal (%.2f, %.2f) reached", goal_->x, goal_->y);
+      goal_.reset();
+      break;
+    case S::ABORTED:
+    case S::REJECTED: {
+      const std::string reason = std::string("move_base ") + (state.state_ == S::ABORTED ? "aborted" : "rejected") +
+                                 " the goal" + (text.empty() ? std::string() : ": " + text);
+      status_.last_error = reason;
+      failGoal(reason);
+      break;
+    }
+    default:  // PREEMPTED, RECALLED (someone else's goal or cancel), LOST: plan anew, nothing failed
+      ROS_INFO("gvdtg_explore: goal (%.2f, %.2f) ended %s%s", goal_->x, goal_->y, state.toString().c_str(),
+               text.empty() ? "" : (": " + text).c_str());
+      goal_.reset();
+      break;
+  }
 }
 
 void ExploreNode::tick(const ros::TimerEvent&) {
-  if (paused_) return;
+  if (paused_) {
+    publishStatus("paused");
+    return;
+  }
   if (!have_map_) {
-    publishStatus("waiting: no map yet");
+    publishStatus("waiting", "no map yet");
     return;
   }
   const std::optional<Pose2> pose = robotPose();
   if (!pose) {
-    publishStatus("waiting: no robot pose (" + params_.global_frame + " -> " + params_.robot_base_frame + ")");
+    publishStatus("waiting", "no robot pose (" + params_.global_frame + " -> " + params_.robot_base_frame + ")");
     return;
   }
   if (!home_) home_ = *pose;
   const ros::Time now = ros::Time::now();
-  if (!planner_) planner_ = makePlanner(params_.planner, planner_cfg_);
+  if (!planner_) {
+    planner_ = makePlanner(params_.planner, planner_cfg_);
+    ++status_.planner_creations;
+  }
 
   Plan plan;
   try {
     plan = planner_->plan(PlanRequest{map_, *pose, now.toSec(), std::nullopt, params_.visualize});
   } catch (const Error& e) {
     ROS_ERROR_THROTTLE(5.0, "gvdtg_explore: planning failed: %s", e.what());
-    publishStatus(std::string("error: planning failed: ") + e.what());
+    status_.last_error = std::string("planning failed: ") + e.what();
+    publishStatus("error", status_.last_error);
     return;
   }
+  ++status_.cycles;
+  countMapArea();
+  status_.frontiers = plan.debug.frontiers.size();
+  status_.blacklisted = plan.debug.blacklisted.size();
 
   const std::string& frame = params_.global_frame;
   if (params_.visualize) marker_pub_.publish(toMarkers(plan.debug, frame, now));
   frontiers_pub_.publish(toPoseArray(plan.debug.frontiers, frame, now));
   blacklisted_pub_.publish(toPoseArray(plan.debug.blacklisted, frame, now));
   if (plan.debug.chosen) chosen_pub_.publish(toPointStamped(plan.debug.chosen->target, frame, now));
+  const bool channel = goalChannelReady();
+  const std::string no_channel = server_seen_ ? "error" : "waiting";
+  const std::string no_channel_why = server_seen_
+                                         ? "the move_base action server '" + params_.move_base_action + "' went away"
+                                         : "no move_base action server on '" + params_.move_base_action + "' yet";
 
   if (plan.status != PlanStatus::Goal) {
-    last_goal_.reset();
-    if (plan.status == PlanStatus::Done && params_.return_home && !home_sent_) {
-      publishGoal(home_->position(), home_->yaw, now);
-      path_pub_.publish(toPath({}, frame, now));
-      home_sent_ = true;
-      publishStatus(statusText(plan.status, "returning home"));
-      return;
+    const std::string state = plan.status == PlanStatus::Done ? "done" : "stuck";
+    if (!home_sent_) {
+      if (move_base_ && goal_) move_base_->cancelGoal();  // nothing left to drive to
+      goal_.reset();
+      if (plan.status == PlanStatus::Done && params_.return_home && channel) {
+        sendGoal(home_->position(), home_->yaw, now);
+        goal_ = home_->position();
+        path_pub_.publish(toPath({}, frame, now));
+        home_sent_ = true;
+      }
     }
-    if (plan.status == PlanStatus::Done && home_sent_) {
-      publishStatus(statusText(plan.status, "returning home"));
-      return;
-    }
-    publishStatus(statusText(plan.status, plan.reason));
+    publishStatus(state, home_sent_ ? "returning home" : plan.reason);
     return;
   }
 
   home_sent_ = false;
   path_pub_.publish(toPath(plan.path, frame, now));
-  const double dist = distance(pose->position(), plan.goal);
-  const bool new_goal = !last_goal_ || distance(*last_goal_, plan.goal) > 1e-6;
-  if (new_goal) {
+  if (!channel) {
+    publishStatus(no_channel, no_channel_why);
+    return;
+  }
+  // Goal-update policy: the goal in force is replaced only when the planner's goal moved more
+  // than ~goal_update_distance from it (a new target, or the same one drifting as the map grows);
+  // replacing it every cycle would make move_base replan its path every cycle.
+  const bool replace = !goal_ || distance(*goal_, plan.goal) > params_.goal_update_distance;
+  const double dist = distance(pose->position(), replace ? plan.goal : *goal_);
+  if (replace) {
     double yaw = pose->yaw;
     if (plan.path.size() >= 2) {
       const Point2 a = plan.path[plan.path.size() - 2], b = plan.path.back();
       if (distance(a, b) > 0.0) yaw = std::atan2(b.y - a.y, b.x - a.x);
     }
-    publishGoal(plan.goal, yaw, now);
-    last_goal_ = plan.goal;
+    sendGoal(plan.goal, yaw, now);
+    goal_ = plan.goal;
     best_goal_distance_ = dist;
     last_progress_ = now;
   } else if (!params_.planner_only) {
@@ -277,13 +426,13 @@ void ExploreNode::tick(const ros::TimerEvent&) {
       best_goal_distance_ = dist;
       last_progress_ = now;
     } else if ((now - last_progress_).toSec() > params_.progress_timeout) {
-      ROS_WARN("gvdtg_explore: no progress towards goal (%.2f, %.2f) for %.1f s; blacklisting it", plan.goal.x,
-               plan.goal.y, params_.progress_timeout);
-      planner_->reportFailure(plan.goal);
-      last_goal_.reset();
+      std::ostringstream why;
+      why << "no progress for " << params_.progress_timeout << " s";
+      if (move_base_) move_base_->cancelGoal();
+      failGoal(why.str());
     }
   }
-  publishStatus(statusText(plan.status, plan.reason));
+  publishStatus("exploring", plan.reason);
 }
 
 }  // namespace gvdtg::ros1

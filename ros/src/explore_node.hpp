@@ -2,20 +2,25 @@
 // The gvdtg_explore node: map + TF in, goal / path / markers / status out. No algorithms here.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include <actionlib/client/simple_action_client.h>
 #include <map_msgs/OccupancyGridUpdate.h>
+#include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
+#include <std_srvs/SetBool.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
 #include "gvdtg/planner/exploration_planner.hpp"
 #include "gvdtg/registry/factory.hpp"
 #include "gvdtg_ros/conversions.hpp"
+#include "gvdtg_ros/status.hpp"
 
 namespace gvdtg::ros1 {
 
@@ -31,9 +36,13 @@ struct NodeParams {
   double planner_frequency = 1.0;                    ///< replanning rate [Hz], > 0
   double progress_timeout = 30.0;                    ///< no progress towards a goal this long -> blacklist [s], > 0
   bool visualize = true;                             ///< publish gvdtg/markers
-  std::string goal_topic = "move_base_simple/goal";  ///< where goals go (geometry_msgs/PoseStamped)
-  bool planner_only = false;                         ///< publish goal and path only; nobody drives them
-  bool return_home = false;                          ///< when done, send the start pose as the last goal
+  std::string goal_interface = "action";             ///< action (move_base action) | simple (goal_topic)
+  std::string move_base_action = "move_base";        ///< name of the move_base action server
+  std::string goal_topic = "move_base_simple/goal";  ///< where simple goals go (geometry_msgs/PoseStamped)
+  /// A goal in force is replaced only when the planner's goal moved more than this from it [m], >= 0
+  double goal_update_distance = 0.25;
+  bool planner_only = false;       ///< publish goal and path only; nobody drives them
+  bool return_home = false;        ///< when done, send the start pose as the last goal
   double progress_distance = 0.1;  ///< getting this much closer to the goal counts as progress [m], > 0
   GridConversionParams grid;       ///< occupied_threshold / free_threshold
 
@@ -45,6 +54,8 @@ struct NodeParams {
 /// @throw InvalidParamsError naming the parameter.
 NodeParams readParams(const ros::NodeHandle& private_nh);
 
+using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+
 class ExploreNode {
  public:
   /// @throw InvalidParamsError for invalid parameters or an unknown planner name.
@@ -54,11 +65,21 @@ class ExploreNode {
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg);
   void onResume(const std_msgs::Bool::ConstPtr& msg);
+  bool onSetRunning(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+  /// Pauses (cancelling the action goal in force, so the robot stops) or resumes; returns what it did.
+  std::string setRunning(bool run);
   void tick(const ros::TimerEvent&);
   std::optional<Pose2> robotPose();
-  void publishStatus(const std::string& text);
-  void publishGoal(Point2 goal, double yaw, const ros::Time& now);
+  /// Sets state and detail, logs the line when it changed, and publishes the status.
+  void publishStatus(const std::string& state, const std::string& detail = {});
+  /// Whether a goal can be sent now (the action server is there, or the simple interface is used).
+  bool goalChannelReady();
+  void sendGoal(Point2 goal, double yaw, const ros::Time& now);
+  void onGoalDone(std::uint64_t id, const actionlib::SimpleClientGoalState& state);
+  /// Tells the planner that the goal in force failed, and records why.
+  void failGoal(const std::string& reason);
   void installMap(OccupancyGrid map);
+  void countMapArea();
 
   NodeParams params_;
   PlannerConfig planner_cfg_;
@@ -69,7 +90,12 @@ class ExploreNode {
   ros::Subscriber map_sub_, update_sub_, resume_sub_;
   ros::Publisher goal_pub_, path_pub_, marker_pub_, status_pub_;
   ros::Publisher frontiers_pub_, blacklisted_pub_, chosen_pub_;
+  ros::ServiceServer running_srv_;
   ros::Timer timer_;
+  std::unique_ptr<MoveBaseClient> move_base_;  ///< set with goal_interface action
+  bool server_was_connected_ = false;
+  bool server_seen_ = false;   ///< connected once: losing it is an error, never having it is waiting
+  std::uint64_t goal_id_ = 0;  ///< id of the last goal sent, so that a late result of an older one is ignored
 
   std::unique_ptr<ExplorationPlanner> planner_;
   OccupancyGrid map_;
@@ -77,10 +103,11 @@ class ExploreNode {
   bool paused_ = false;
   std::optional<Pose2> home_;
   bool home_sent_ = false;
-  std::optional<Point2> last_goal_;
+  std::optional<Point2> goal_;  ///< the goal in force: sent and not finished
   double best_goal_distance_ = 0.0;
   ros::Time last_progress_;
-  std::string last_status_;
+  std::string last_status_text_;
+  ExploreStatus status_;
 };
 
 }  // namespace gvdtg::ros1

@@ -11,15 +11,19 @@
 #include <thread>
 #include <vector>
 
+#include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
+#include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
+#include <std_srvs/SetBool.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <nlohmann/json.hpp>
 
 #include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
@@ -120,7 +124,10 @@ class NodeUnderTest {
     });
     status_sub_ = nh_.subscribe<std_msgs::String>("gvdtg/status", 50, [this](const auto& m) {
       std::lock_guard lock(mutex_);
-      statuses_.push_back(m->data);
+      // Every status is one JSON object; a parse failure fails the test through an empty text.
+      const nlohmann::json j = nlohmann::json::parse(m->data, nullptr, false);
+      statuses_.push_back(j.is_object() ? j.value("text", "") : "");
+      status_json_.push_back(j.is_object() ? j : nlohmann::json::object());
       cv_.notify_all();
     });
     frontier_sub_ = nh_.subscribe<geometry_msgs::PoseArray>("gvdtg/frontiers", 10, [this](const auto& m) {
@@ -148,6 +155,16 @@ class NodeUnderTest {
     std::unique_lock lock(mutex_);
     return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), pred);
   }
+  /// Whether a status published so far satisfies `pred` (call under the lock, e.g. in waitFor).
+  bool sawJson(const std::function<bool(const nlohmann::json&)>& pred) const {
+    for (const auto& j : status_json_)
+      if (pred(j)) return true;
+    return false;
+  }
+  nlohmann::json lastStatus() {
+    std::lock_guard lock(mutex_);
+    return status_json_.empty() ? nlohmann::json::object() : status_json_.back();
+  }
   bool sawStatus(const std::string& prefix) const {
     for (const auto& s : statuses_)
       if (s.rfind(prefix, 0) == 0) return true;
@@ -165,14 +182,21 @@ class NodeUnderTest {
   std::condition_variable cv_;
   std::vector<geometry_msgs::PoseStamped> goals_;
   std::vector<visualization_msgs::MarkerArray> markers_;
-  std::vector<std::string> statuses_;
+  std::vector<std::string> statuses_;        // the "text" field of each status
+  std::vector<nlohmann::json> status_json_;  // each status as published
   std::vector<std::size_t> frontier_counts_;
 
  private:
+  // The simple goal interface unless a test asks for another.
   static std::vector<std::string> args(const std::string& ns, std::vector<std::string> extra) {
     std::vector<std::string> a = {GVDTG_EXPLORE_NODE, "__ns:=" + ns, "__name:=explore",
                                   "_planner:=" GVDTG_ROS_TEST_PLANNER, "_planner_frequency:=5.0"};
-    for (auto& e : extra) a.push_back(std::move(e));
+    bool interface_given = false;
+    for (auto& e : extra) {
+      interface_given = interface_given || e.rfind("_goal_interface:=", 0) == 0;
+      a.push_back(std::move(e));
+    }
+    if (!interface_given) a.push_back("_goal_interface:=simple");
     return a;
   }
   ros::NodeHandle nh_;
@@ -261,6 +285,131 @@ TEST(ExploreNode, RejectsAMapWithInconsistentDataSizeAndKeepsRunning) {
   EXPECT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << node.process().log();
 }
 
+// A move_base action server inside the test process: it takes goals and does what the test says.
+class FakeMoveBase {
+ public:
+  explicit FakeMoveBase(const std::string& ns) : nh_(ns), server_(nh_, "move_base", false) {
+    server_.registerGoalCallback([this] {
+      const auto g = server_.acceptNewGoal();
+      std::lock_guard lock(mutex_);
+      if (g) goals_.push_back(g->target_pose);
+      cv_.notify_all();
+    });
+    server_.registerPreemptCallback([this] {
+      if (server_.isNewGoalAvailable()) return;  // replaced, not cancelled
+      server_.setPreempted(move_base_msgs::MoveBaseResult(), "cancelled");
+      std::lock_guard lock(mutex_);
+      ++cancels_;
+      cv_.notify_all();
+    });
+    server_.start();
+  }
+  bool waitFor(double timeout_s, const std::function<bool()>& pred) {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), pred);
+  }
+  /// Called without holding mutex_: the server's own lock is taken inside, and its callbacks take mutex_.
+  void abort(const std::string& text) { server_.setAborted(move_base_msgs::MoveBaseResult(), text); }
+  std::size_t goalCount() {
+    std::lock_guard lock(mutex_);
+    return goals_.size();
+  }
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<geometry_msgs::PoseStamped> goals_;
+  std::size_t cancels_ = 0;
+
+ private:
+  ros::NodeHandle nh_;
+  actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> server_;
+};
+
+bool hasFailure(const nlohmann::json& j, const std::string& text) {
+  if (!j.contains("failed_goals")) return false;
+  for (const auto& f : j["failed_goals"])
+    if (f.value("reason", "").find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(ExploreNode, SpeaksTheMoveBaseActionBlacklistsAbortsAndSurvivesTheServerGoingAway) {
+  auto server = std::make_unique<FakeMoveBase>("/act");
+  NodeUnderTest node("/act", {"_goal_interface:=action"});
+  node.publishMap(toMsg(maps().partial));
+  ASSERT_TRUE(server->waitFor(15.0, [&] { return !server->goals_.empty(); }))
+      << "no action goal; statuses " << node.statusList() << "\nnode log:\n"
+      << node.process().log();
+  geometry_msgs::PoseStamped first;
+  {
+    std::lock_guard lock(server->mutex_);
+    first = server->goals_.front();
+  }
+  EXPECT_EQ(first.header.frame_id, "map");
+  EXPECT_TRUE(goalAtFrontier(maps().partial, first.pose.position.x, first.pose.position.y, kFrontierTolM));
+
+  // Goal-update policy: the map and the pose stand still, so ten more cycles at 5 Hz send nothing.
+  const auto cycles0 = node.lastStatus().value("cycles", 0);
+  ASSERT_TRUE(node.waitFor(
+      10.0, [&] { return !node.status_json_.empty() && node.status_json_.back().value("cycles", 0) >= cycles0 + 10; }));
+  EXPECT_EQ(server->goalCount(), 1u) << "the goal was re-sent although the plan did not change";
+  {
+    std::lock_guard lock(node.mutex_);
+    EXPECT_TRUE(node.goals_.empty()) << "goals on move_base_simple/goal with the action interface";
+  }
+
+  // ABORTED: reported to the planner with move_base's text; gvdtg blacklists a target after its
+  // second failure (viewpoint.max_failures), so two aborts later another target is sent.
+  const std::string why = "goal lies in the inflation of the costmap (test)";
+  server->abort(why);
+  EXPECT_TRUE(node.waitFor(10.0, [&] {
+    return node.sawJson([&](const nlohmann::json& j) {
+      return j.value("goals_failed", 0) >= 1 && j.value("last_error", "").find(why) != std::string::npos &&
+             hasFailure(j, why);
+    });
+  })) << node.statusList();
+  ASSERT_TRUE(server->waitFor(10.0, [&] { return server->goals_.size() >= 2; })) << node.process().log();
+  server->abort(why);
+  ASSERT_TRUE(server->waitFor(10.0, [&] { return server->goals_.size() >= 3; })) << node.process().log();
+  {
+    std::lock_guard lock(server->mutex_);
+    const auto& third = server->goals_[2].pose.position;
+    EXPECT_GT(std::hypot(third.x - first.pose.position.x, third.y - first.pose.position.y), 0.25)
+        << "the twice aborted goal was sent again";
+  }
+  EXPECT_TRUE(node.waitFor(5.0, [&] { return node.status_json_.back().value("blacklisted", 0) >= 1; }))
+      << node.statusList();
+  EXPECT_NE(node.process().log().find(why), std::string::npos) << "no log line with the abort text";
+
+  // Pause through the service: the goal in force is cancelled; resume sends one again.
+  std_srvs::SetBool pause;
+  pause.request.data = false;
+  ASSERT_TRUE(ros::service::waitForService("/act/gvdtg/set_running", ros::Duration(5.0)));
+  ASSERT_TRUE(ros::service::call("/act/gvdtg/set_running", pause));
+  EXPECT_TRUE(pause.response.success);
+  EXPECT_NE(pause.response.message.find("cancelled"), std::string::npos) << pause.response.message;
+  EXPECT_TRUE(server->waitFor(5.0, [&] { return server->cancels_ >= 1; })) << "pause did not cancel the goal";
+  EXPECT_TRUE(node.waitFor(5.0, [&] { return node.status_json_.back().value("state", "") == "paused"; }));
+  const std::size_t before_resume = server->goalCount();
+  std_srvs::SetBool resume;
+  resume.request.data = true;
+  ASSERT_TRUE(ros::service::call("/act/gvdtg/set_running", resume));
+  EXPECT_TRUE(resume.response.success);
+  EXPECT_TRUE(server->waitFor(10.0, [&] { return server->goals_.size() > before_resume; })) << "no goal after resume";
+
+  // The server goes away: a clear status and a log line, and the node keeps planning.
+  server.reset();
+  EXPECT_TRUE(node.waitFor(15.0, [&] {
+    const auto& j = node.status_json_.back();
+    return j.value("state", "") == "error" && j.value("detail", "").find("went away") != std::string::npos &&
+           !j.value("action_server_connected", true);
+  })) << node.statusList();
+  const auto cycles1 = node.lastStatus().value("cycles", 0);
+  EXPECT_TRUE(node.waitFor(5.0, [&] { return node.status_json_.back().value("cycles", 0) > cycles1 + 3; }))
+      << "planning stopped without the server";
+  EXPECT_TRUE(node.process().running());
+  EXPECT_NE(node.process().log().find("went away"), std::string::npos) << node.process().log();
+}
+
 struct BadParam {
   std::string arg;
   std::string must_mention;
@@ -272,6 +421,8 @@ TEST(ExploreNode, BadParametersExitNonZeroNamingTheParameter) {
       {"_occupied_threshold:=150", "occupied_threshold"},
       {"_transform_tolerance:=not-a-number", "transform_tolerance"},
       {"_planner:=no-such-planner", "no-such-planner"},
+      {"_goal_interface:=topic", "goal_interface"},
+      {"_goal_update_distance:=-0.5", "goal_update_distance"},
   };
   int k = 0;
   for (const auto& c : cases) {

@@ -102,6 +102,19 @@ if(GVDTG_BUILD_TESTS)
       add_dependencies(gvdtg_ros_sim_node_tests gvdtg_sim_node)
       add_test(NAME gvdtg_ros_sim_node_tests COMMAND gvdtg_ros_sim_node_tests)
       set_tests_properties(gvdtg_ros_sim_node_tests PROPERTIES TIMEOUT 180)
+      # Closed loop: gvdtg_explore explores S1 against gvdtg_sim_node in lock-step; the CLI's run
+      # of the same map is the reference time.
+      add_executable(gvdtg_ros_explore_sim_tests test/explore_sim_test.cpp)
+      target_link_libraries(gvdtg_ros_explore_sim_tests PRIVATE gvdtg_ros_conversions PkgConfig::GVDTG_ROS_SIM_DEPS
+                                                                GTest::gtest nlohmann_json::nlohmann_json)
+      target_compile_options(gvdtg_ros_explore_sim_tests PRIVATE ${GVDTG_WARNINGS})
+      target_compile_definitions(gvdtg_ros_explore_sim_tests PRIVATE
+        GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_ROSCORE="${GVDTG_ROSCORE}"
+        GVDTG_SIM_NODE="$<TARGET_FILE:gvdtg_sim_node>" GVDTG_EXPLORE_NODE="$<TARGET_FILE:gvdtg_explore>"
+        GVDTG_CLI="$<TARGET_FILE:gvdtg_cli>")
+      add_dependencies(gvdtg_ros_explore_sim_tests gvdtg_sim_node gvdtg_explore gvdtg_cli)
+      add_test(NAME gvdtg_ros_explore_sim_tests COMMAND gvdtg_ros_explore_sim_tests)
+      set_tests_properties(gvdtg_ros_explore_sim_tests PROPERTIES TIMEOUT 480)
     endif()
   else()
     message(STATUS "gvdtg: roscore not found; the ROS node integration test is not registered")

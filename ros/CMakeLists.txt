@@ -39,7 +39,7 @@ target_link_libraries(gvdtg_explore PRIVATE gvdtg_ros_conversions)
 # with ROS_PACKAGE_PATH=<build>/ros.
 set(GVDTG_ROS_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/gvdtg)
 set_target_properties(gvdtg_explore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${GVDTG_ROS_PACKAGE_DIR})
-foreach(_f package.xml launch/explore.launch rviz/explore.rviz)
+foreach(_f package.xml launch/explore.launch launch/sim.launch rviz/explore.rviz)
   configure_file(${_f} ${GVDTG_ROS_PACKAGE_DIR}/${_f} COPYONLY)
 endforeach()
 target_compile_options(gvdtg_explore PRIVATE ${GVDTG_WARNINGS})
@@ -127,5 +127,13 @@ if(GVDTG_BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} -E env ROS_PACKAGE_PATH=${CMAKE_CURRENT_BINARY_DIR} ROS_HOME=${CMAKE_CURRENT_BINARY_DIR}/roshome
                      ${GVDTG_ROSLAUNCH} --args gvdtg_explore gvdtg explore.launch)
     set_tests_properties(gvdtg_ros_launch_file PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "gvdtg/gvdtg_explore")
+    # sim.launch: both nodes resolve, and the explore node gets the goal interface.
+    foreach(_node gvdtg_sim gvdtg_explore)
+      add_test(NAME gvdtg_ros_sim_launch_file_${_node}
+               COMMAND ${CMAKE_COMMAND} -E env ROS_PACKAGE_PATH=${CMAKE_CURRENT_BINARY_DIR} ROS_HOME=${CMAKE_CURRENT_BINARY_DIR}/roshome
+                       ${GVDTG_ROSLAUNCH} --args ${_node} gvdtg sim.launch map:=${PROJECT_SOURCE_DIR}/maps/S1.yaml record:=true)
+    endforeach()
+    set_tests_properties(gvdtg_ros_sim_launch_file_gvdtg_sim PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "gvdtg/gvdtg_sim_node")
+    set_tests_properties(gvdtg_ros_sim_launch_file_gvdtg_explore PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "gvdtg/gvdtg_explore")
   endif()
 endif()

@@ -1,5 +1,5 @@
 <!-- gvdtg exploration next to a SLAM node (publishing /map and map -> base_link via TF) and
-     move_base (listening on move_base_simple/goal). Example:
+     move_base (its action server; goal_interface:=simple uses move_base_simple/goal). Example:
        roslaunch gvdtg explore.launch planner:=gvdtg rviz:=true -->
 <launch>
   <arg name="planner" default="gvdtg"/>
@@ -10,6 +10,8 @@
   <arg name="planner_only" default="false"/>
   <arg name="return_home" default="false"/>
   <arg name="map_topic" default="map"/>
+  <arg name="goal_interface" default="action"/>
+  <arg name="goal_update_distance" default="0.25"/>
   <arg name="goal_topic" default="move_base_simple/goal"/>
   <arg name="rviz" default="false"/>
 
@@ -27,6 +29,8 @@
     <param name="free_threshold" value="25"/>
     <param name="planner_only" value="$(arg planner_only)"/>
     <param name="return_home" value="$(arg return_home)"/>
+    <param name="goal_interface" value="$(arg goal_interface)"/>
+    <param name="goal_update_distance" value="$(arg goal_update_distance)"/>
     <param name="goal_topic" value="$(arg goal_topic)"/>
     <remap from="map" to="$(arg map_topic)"/>
     <remap from="map_updates" to="$(arg map_topic)_updates"/>

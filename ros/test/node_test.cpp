@@ -256,6 +256,11 @@ TEST(ExploreNode, ReanchorsTheSamePlannerWhenTheMapOriginAndSizeChange) {
   ASSERT_TRUE(node.waitFor(15.0, [&] {
     return node.process().log().find("planner re-anchored, kept") != std::string::npos;
   })) << node.process().log();
+  EXPECT_TRUE(node.waitFor(5.0, [&] {
+    return node.sawJson([](const nlohmann::json& j) { return j.value("reanchors", 0) >= 1; });
+  })) << node.statusList();
+  EXPECT_EQ(node.lastStatus().value("planner_creations", 0), 1);
+  EXPECT_EQ(node.lastStatus().value("planner_resets", 0), 0);
   // The goal in force (re-sent only when the target changes) is a frontier of the grown map.
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));
   {

@@ -107,6 +107,9 @@ class Process {
     args.push_back(nullptr);
     pid_ = fork();
     if (pid_ == 0) {
+      // Before exec the child still has the test's handlers, and a signal there (a stop() right
+      // after the start) would run killAllNow() on the test's processes, roscore included.
+      for (int sig : {SIGINT, SIGTERM, SIGABRT, SIGSEGV, SIGHUP}) signal(sig, SIG_DFL);
       setpgid(0, 0);
       prctl(PR_SET_PDEATHSIG, SIGKILL);
       const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -1,9 +1,11 @@
 # Optional ROS 1 node gvdtg_explore (Debian's ROS: headers in /usr/include, found by pkg-config).
 # GVDTG_ROS=ON requires ROS, AUTO builds when found, OFF never gets here.
 find_package(PkgConfig QUIET)
-set(GVDTG_ROS_MODULES roscpp tf2_ros nav_msgs map_msgs geometry_msgs visualization_msgs std_msgs sensor_msgs)
-# The simulator node also serves move_base's action and publishes /clock.
-set(GVDTG_ROS_SIM_MODULES actionlib actionlib_msgs move_base_msgs rosgraph_msgs)
+# The explore node sends move_base action goals and serves std_srvs services.
+set(GVDTG_ROS_MODULES roscpp tf2_ros nav_msgs map_msgs geometry_msgs visualization_msgs std_msgs sensor_msgs
+                      actionlib actionlib_msgs move_base_msgs std_srvs)
+# The simulator node also publishes /clock.
+set(GVDTG_ROS_SIM_MODULES rosgraph_msgs)
 if(PkgConfig_FOUND)
   pkg_check_modules(GVDTG_ROS_DEPS QUIET IMPORTED_TARGET ${GVDTG_ROS_MODULES})
   pkg_check_modules(GVDTG_ROS_SIM_DEPS QUIET IMPORTED_TARGET ${GVDTG_ROS_SIM_MODULES})
@@ -24,10 +26,11 @@ set(GVDTG_ROS_COMPAT_DIR ${CMAKE_CURRENT_BINARY_DIR}/cxx20_compat_include)
 gvdtg_ros_cxx20_compat(${GVDTG_ROS_COMPAT_DIR} /usr/include)
 
 # Message conversions: pure functions, unit-tested without a roscore.
-add_library(gvdtg_ros_conversions STATIC src/conversions.cpp)
+add_library(gvdtg_ros_conversions STATIC src/conversions.cpp src/status.cpp)
 target_include_directories(gvdtg_ros_conversions BEFORE PUBLIC ${GVDTG_ROS_COMPAT_DIR})
 target_include_directories(gvdtg_ros_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gvdtg_ros_conversions PUBLIC gvdtg::registry PkgConfig::GVDTG_ROS_DEPS)
+target_link_libraries(gvdtg_ros_conversions PUBLIC gvdtg::registry PkgConfig::GVDTG_ROS_DEPS
+                                            PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(gvdtg_ros_conversions PRIVATE ${GVDTG_WARNINGS})
 
 add_executable(gvdtg_explore src/main.cpp src/explore_node.cpp)
@@ -36,7 +39,7 @@ target_link_libraries(gvdtg_explore PRIVATE gvdtg_ros_conversions)
 # with ROS_PACKAGE_PATH=<build>/ros.
 set(GVDTG_ROS_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/gvdtg)
 set_target_properties(gvdtg_explore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${GVDTG_ROS_PACKAGE_DIR})
-foreach(_f package.xml launch/explore.launch rviz/explore.rviz)
+foreach(_f package.xml launch/explore.launch launch/sim.launch rviz/explore.rviz)
   configure_file(${_f} ${GVDTG_ROS_PACKAGE_DIR}/${_f} COPYONLY)
 endforeach()
 target_compile_options(gvdtg_explore PRIVATE ${GVDTG_WARNINGS})
@@ -64,8 +67,9 @@ install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/gvdtg/ros)
 if(GVDTG_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  add_executable(gvdtg_ros_conversions_tests test/conversions_test.cpp)
-  target_link_libraries(gvdtg_ros_conversions_tests PRIVATE gvdtg_ros_conversions GTest::gtest_main)
+  add_executable(gvdtg_ros_conversions_tests test/conversions_test.cpp test/status_test.cpp)
+  target_link_libraries(gvdtg_ros_conversions_tests PRIVATE gvdtg_ros_conversions GTest::gtest_main
+                                                            nlohmann_json::nlohmann_json)
   target_compile_options(gvdtg_ros_conversions_tests PRIVATE ${GVDTG_WARNINGS})
   gtest_discover_tests(gvdtg_ros_conversions_tests TEST_PREFIX "ros." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
   add_executable(gvdtg_ros_sim_tests test/sim_robot_test.cpp)
@@ -77,7 +81,7 @@ if(GVDTG_BUILD_TESTS)
   find_program(GVDTG_ROSCORE roscore)
   if(GVDTG_ROSCORE)
     add_executable(gvdtg_ros_node_tests test/node_test.cpp)
-    target_link_libraries(gvdtg_ros_node_tests PRIVATE gvdtg_ros_conversions GTest::gtest)
+    target_link_libraries(gvdtg_ros_node_tests PRIVATE gvdtg_ros_conversions GTest::gtest nlohmann_json::nlohmann_json)
     target_compile_options(gvdtg_ros_node_tests PRIVATE ${GVDTG_WARNINGS})
     target_compile_definitions(gvdtg_ros_node_tests PRIVATE
       GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_ROSCORE="${GVDTG_ROSCORE}"
@@ -99,6 +103,19 @@ if(GVDTG_BUILD_TESTS)
       add_dependencies(gvdtg_ros_sim_node_tests gvdtg_sim_node)
       add_test(NAME gvdtg_ros_sim_node_tests COMMAND gvdtg_ros_sim_node_tests)
       set_tests_properties(gvdtg_ros_sim_node_tests PROPERTIES TIMEOUT 180)
+      # Closed loop: gvdtg_explore explores S1 against gvdtg_sim_node in lock-step; the CLI's run
+      # of the same map is the reference time.
+      add_executable(gvdtg_ros_explore_sim_tests test/explore_sim_test.cpp)
+      target_link_libraries(gvdtg_ros_explore_sim_tests PRIVATE gvdtg_ros_conversions PkgConfig::GVDTG_ROS_SIM_DEPS
+                                                                GTest::gtest nlohmann_json::nlohmann_json)
+      target_compile_options(gvdtg_ros_explore_sim_tests PRIVATE ${GVDTG_WARNINGS})
+      target_compile_definitions(gvdtg_ros_explore_sim_tests PRIVATE
+        GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_ROSCORE="${GVDTG_ROSCORE}"
+        GVDTG_SIM_NODE="$<TARGET_FILE:gvdtg_sim_node>" GVDTG_EXPLORE_NODE="$<TARGET_FILE:gvdtg_explore>"
+        GVDTG_CLI="$<TARGET_FILE:gvdtg_cli>")
+      add_dependencies(gvdtg_ros_explore_sim_tests gvdtg_sim_node gvdtg_explore gvdtg_cli)
+      add_test(NAME gvdtg_ros_explore_sim_tests COMMAND gvdtg_ros_explore_sim_tests)
+      set_tests_properties(gvdtg_ros_explore_sim_tests PROPERTIES TIMEOUT 480)
     endif()
   else()
     message(STATUS "gvdtg: roscore not found; the ROS node integration test is not registered")
@@ -110,5 +127,13 @@ if(GVDTG_BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} -E env ROS_PACKAGE_PATH=${CMAKE_CURRENT_BINARY_DIR} ROS_HOME=${CMAKE_CURRENT_BINARY_DIR}/roshome
                      ${GVDTG_ROSLAUNCH} --args gvdtg_explore gvdtg explore.launch)
     set_tests_properties(gvdtg_ros_launch_file PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "gvdtg/gvdtg_explore")
+    # sim.launch: both nodes resolve, and the explore node gets the goal interface.
+    foreach(_node gvdtg_sim gvdtg_explore)
+      add_test(NAME gvdtg_ros_sim_launch_file_${_node}
+               COMMAND ${CMAKE_COMMAND} -E env ROS_PACKAGE_PATH=${CMAKE_CURRENT_BINARY_DIR} ROS_HOME=${CMAKE_CURRENT_BINARY_DIR}/roshome
+                       ${GVDTG_ROSLAUNCH} --args ${_node} gvdtg sim.launch map:=${PROJECT_SOURCE_DIR}/maps/S1.yaml record:=true)
+    endforeach()
+    set_tests_properties(gvdtg_ros_sim_launch_file_gvdtg_sim PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "gvdtg/gvdtg_sim_node")
+    set_tests_properties(gvdtg_ros_sim_launch_file_gvdtg_explore PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "gvdtg/gvdtg_explore")
   endif()
 endif()

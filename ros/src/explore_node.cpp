@@ -26,6 +26,8 @@ const std::set<std::string> kKnownParams = {"planner",
                                             "params_file",
                                             "seed",
                                             "robot_radius",
+                                            "max_speed",
+                                            "max_turn_rate",
                                             "global_frame",
                                             "robot_base_frame",
                                             "transform_tolerance",
@@ -52,6 +54,8 @@ void NodeParams::validate() const {
   if (planner.empty()) throw InvalidParamsError("~planner is empty; give a planner name (e.g. gvdtg)");
   if (seed < 0) throw InvalidParamsError("~seed = " + std::to_string(seed) + "; must be >= 0");
   positive("robot_radius", robot_radius);
+  positive("max_speed", max_speed);
+  positive("max_turn_rate", max_turn_rate);
   positive("transform_tolerance", transform_tolerance);
   positive("planner_frequency", planner_frequency);
   positive("progress_timeout", progress_timeout);
@@ -77,6 +81,8 @@ NodeParams readParams(const ros::NodeHandle& nh) {
   readParam(nh, "params_file", p.params_file, "string");
   readParam(nh, "seed", p.seed, "int");
   readParam(nh, "robot_radius", p.robot_radius, "double");
+  readParam(nh, "max_speed", p.max_speed, "double");
+  readParam(nh, "max_turn_rate", p.max_turn_rate, "double");
   readParam(nh, "global_frame", p.global_frame, "string");
   readParam(nh, "robot_base_frame", p.robot_base_frame, "string");
   readParam(nh, "transform_tolerance", p.transform_tolerance, "double");
@@ -112,6 +118,8 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   planner_cfg_.params_file = params_.params_file;
   planner_cfg_.seed = static_cast<std::uint64_t>(params_.seed);
   planner_cfg_.robot_radius_m = params_.robot_radius;
+  planner_cfg_.v_max_mps = params_.max_speed;
+  planner_cfg_.omega_max_radps = params_.max_turn_rate;
   try {
     planner_ = makePlanner(params_.planner, planner_cfg_);  // fail early on a bad name or params file
   } catch (const InvalidParamsError& e) {

@@ -428,6 +428,7 @@ TEST(ExploreNode, BadParametersExitNonZeroNamingTheParameter) {
       {"_planner:=no-such-planner", "no-such-planner"},
       {"_goal_interface:=topic", "goal_interface"},
       {"_goal_update_distance:=-0.5", "goal_update_distance"},
+      {"_max_turn_rate:=0", "max_turn_rate"},
   };
   int k = 0;
   for (const auto& c : cases) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gvdtg/grid/grid_algorithms.hpp"
 #include "planner/internal/honest_end.hpp"
 #include "planner/internal/path_refinement.hpp"
 #include "planner/internal/route_memo.hpp"
@@ -33,6 +34,7 @@ struct Scored {
   std::optional<VertexRef> anchor;  // last graph vertex of a graph route to the target
   std::optional<RouteEnd> end;      // a graph route's end; `route` is then built for the pick only
   bool pocket = false;              // deferred, see ViewpointParams::pocket_gain_m2
+  bool grid = false;                // routed on the grid, not on the graph (routeOnTheGrid())
 };
 
 // Every frontier node, then every uncovered grid frontier: where the robot would stand and
@@ -51,6 +53,14 @@ struct Candidate {
 constexpr const char* kNoStand = "no stand point: no cell of the node's disk (to 1.5 m) is passable";
 constexpr const char* kNoRoute = "no route: the stand point is in no graph component the robot reaches";
 constexpr const char* kVisited = "visited: the robot stood here and it stayed a frontier";
+
+// Candidates the graph does not reach that get a grid route instead: the nearest this many
+// within this straight distance of the robot. A door the GVD has no node in yet leaves the room
+// behind it unreachable on the graph although the robot disk passes; the bounds keep the A*
+// searches few and short.
+constexpr std::size_t kGridRoutes = 1;
+constexpr double kGridRouteM = 6.0;
+constexpr int kGridRouteRetryCycles = 10;  // a stand point without a grid route is searched again after this
 
 DebugCandidate droppedCandidate(Point2 where, int id, const char* why) {
   DebugCandidate d;
@@ -98,6 +108,8 @@ class Selection {
   std::optional<VertexRef> tourAnchor(int node_id, Point2 stand, const std::vector<VertexRef>& options);
   std::optional<RouteEnd> routeEnd(int node_id, Point2 stand, const std::vector<VertexRef>& options);
   std::optional<Scored> costed(Point2 stand, int node_id);
+  std::optional<Scored> gridRouted(Point2 stand, int node_id);
+  void routeOnTheGrid(std::vector<Candidate>& candidates);
   std::vector<Candidate> gatherCandidates();
   void costCandidates(std::vector<Candidate>& candidates);
   void addTourTerms();
@@ -235,6 +247,58 @@ std::optional<Scored> Selection::costed(Point2 stand, int node_id) {
   return sc;
 }
 
+std::optional<Scored> Selection::gridRouted(Point2 stand, int node_id) {
+  const OccupancyGrid& work = c_.workingMap();
+  const Passable passable = c_.oracle.passablePredicate();
+  const CellIndex goal = work.worldToCell(stand);
+  if (!work.inBounds(goal)) return std::nullopt;
+  if (const auto failed = c_.grid_route_failed.find(work.index(goal)); failed != c_.grid_route_failed.end()) {
+    if (c_.cycle - failed->second < kGridRouteRetryCycles) return std::nullopt;
+    c_.grid_route_failed.erase(failed);
+  }
+  const GridPath g = bidirectionalAStar(work, work.worldToCell(src_), goal, passable);
+  if (!g.found()) {
+    c_.grid_route_failed[work.index(goal)] = c_.cycle;
+    return std::nullopt;
+  }
+  Scored sc;
+  sc.cost.target = stand;
+  sc.cost.node_id = node_id;
+  sc.grid = true;
+  if (src_ != robot_.position()) sc.route.push_back(robot_.position());
+  for (const Point2& p : toWorld(work, shortcutPath(g.cells, passable))) sc.route.push_back(p);
+  sc.route.back() = stand;
+  for (std::size_t i = 1; i < sc.route.size(); ++i) sc.cost.t += distance(sc.route[i - 1], sc.route[i]);
+  // The heading towards the first route point at least 0.25 m away, as for graph routes.
+  Point2 ahead = sc.route.back();
+  for (const Point2& p : sc.route) {
+    if (distance(p, robot_.position()) >= 0.25) {
+      ahead = p;
+      break;
+    }
+  }
+  sc.cost.theta_t = headingChange(robot_, ahead);
+  return sc;
+}
+
+void Selection::routeOnTheGrid(std::vector<Candidate>& candidates) {
+  std::vector<Candidate*> unrouted;
+  for (Candidate& c : candidates) {
+    if (c.tried && !c.scored && !c.no_stand && distance(c.stand, robot_.position()) <= kGridRouteM)
+      unrouted.push_back(&c);
+  }
+  std::sort(unrouted.begin(), unrouted.end(), [&](const Candidate* a, const Candidate* b) {
+    return distance(a->stand, robot_.position()) < distance(b->stand, robot_.position());
+  });
+  if (unrouted.size() > kGridRoutes) unrouted.resize(kGridRoutes);
+  for (Candidate* c : unrouted) {
+    c->scored = gridRouted(c->stand, c->node_id);
+    if (!c->scored) continue;
+    evaluateCost(c->scored->cost, c_.params.viewpoint);
+    c->scored->pocket = c->pocket;
+  }
+}
+
 std::vector<Candidate> Selection::gatherCandidates() {
   std::vector<Candidate> out;
   const Point2 robot = robot_.position();
@@ -303,6 +367,7 @@ void Selection::costCandidates(std::vector<Candidate>& candidates) {
     cost(c);
     deferral_shown = deferral_shown || (c.pocket && eligible(c));
   }
+  routeOnTheGrid(candidates);
   for (Candidate& c : candidates) {
     if (!c.tried) continue;
     if (c.scored) {
@@ -414,7 +479,10 @@ Plan Selection::goalPlan(std::size_t pick, const std::vector<TargetCost>& costs)
     return c_.escapeCell(p);
   });
   c_.last_path = plan.path;
-  plan.reason = std::string(chosen.cost.direct ? "direct frontier" : "frontier via topological graph") + tally();
+  plan.reason = std::string(chosen.cost.direct ? "direct frontier"
+                            : chosen.grid      ? "frontier via a grid route (no graph route)"
+                                               : "frontier via topological graph") +
+                tally();
   plan.debug.chosen = debugCandidate(chosen.cost);
   std::vector<std::size_t> order(scored_.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;

@@ -156,6 +156,35 @@ TEST(GvdtgPlannerTest, BlacklistedFrontiersAreRecheckedOnceBeforeEndingStuck) {
   }
 }
 
+TEST(GvdtgPlannerTest, AFrontierTheGraphDoesNotReachIsRoutedOnTheGrid) {
+  // Left room (x < 2 m) with an unknown patch in its far corner; a wall at x = 2.0..2.1 m with a
+  // 0.4 m door; beyond it a 0.9 m strip ending in unknown. With r_min = 0.25 m no GVD node lies in
+  // the door, and without joins the strip's nodes form their own graph component: the strip's
+  // frontier has no graph route although the robot disk (0.105 m) passes the door.
+  OccupancyGrid map = room(90, 60, 60);
+  for (int y = 2; y < 58; ++y) {
+    if (y >= 26 && y < 34) continue;
+    map(40, y) = CellState::Occupied;
+    map(41, y) = CellState::Occupied;
+  }
+  for (int y = 46; y < 58; ++y)
+    for (int x = 30; x < 38; ++x) map(x, y) = CellState::Unknown;
+  GvdtgParams params;
+  params.gvd.r_min_m = 0.25;
+  params.graph.join_search_radius_m = 0.05;
+  params.graph.astar_fallback = false;
+  params.viewpoint.tour = false;
+  GvdtgPlanner planner(params);
+  const Plan p = planner.plan({map, Pose2{1.0, 1.0, 0.0}, 0.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  // The nearest of the strip's frontiers is costed by its grid route (the others wait their turn).
+  auto beyond = [](Point2 q) { return q.x > 2.1; };
+  std::vector<DebugCandidate> costed = p.debug.runners_up;
+  costed.push_back(*p.debug.chosen);
+  ASSERT_TRUE(std::any_of(costed.begin(), costed.end(), [&](const DebugCandidate& d) { return beyond(d.target); }))
+      << "the strip's frontier was not costed";
+}
+
 TEST(GvdtgPlannerTest, FrontiersOnRawSeeAHoleTheDenoiserFilled) {
   // A fully known room but for a 3 x 3 unknown hole in open floor. Every hole cell has more than
   // 3 free cells in its 5 x 5 window, so the denoised map is complete: Done. With the frontier

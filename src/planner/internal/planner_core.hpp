@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "gvdtg/frontier/grid_frontiers.hpp"
@@ -73,6 +74,9 @@ class PlannerCore {
   UncoveredFrontiers uncovered;
   std::vector<Point2> last_path;  ///< path of the last Goal plan
   std::vector<Point2> visited;    ///< frontiers reached that stayed frontiers: not targets again
+  /// Stand cells (working-map index) whose grid route failed, with the cycle it failed in: a
+  /// failed search floods the robot's whole component, so it is not repeated every cycle.
+  std::unordered_map<std::size_t, int> grid_route_failed;
   /// After GvdtgPlanner::reanchor(): the last explored map in the new frame. The blacklist's
   /// retry rule diffs the next map against it, not against nothing (which would count every cell).
   std::optional<OccupancyGrid> carried_map;

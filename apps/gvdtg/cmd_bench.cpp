@@ -141,19 +141,18 @@ void loadSuite(const BenchOptions& o, const io::SuiteFile& suite, experiments::B
 }
 
 // The cache key of a run: everything its result depends on that the folder cannot tell by name.
-// Only the planner's own params section counts, so a change to gvdtg's params re-runs gvdtg only.
+// Only the planner's own params sections and sim count, defaults included, so a change to gvdtg's
+// params or defaults re-runs gvdtg only.
 std::string runKey(const experiments::BenchJob& job, const io::ParamsFile& params, const std::vector<Loaded>& loaded) {
-  io::ParamsFile k;
-  k.sim = params.sim;
-  if (job.planner.rfind("gvdtg", 0) == 0) k.gvdtg = params.gvdtg;
-  if (job.planner == "nearest-frontier") k.nearest_frontier = params.nearest_frontier;
-  if (job.planner == "explore-lite") k.explore_lite = params.explore_lite;
+  const io::ParamsScope scope = job.planner == "nearest-frontier" ? io::ParamsScope::NearestFrontier
+                                : job.planner == "explore-lite"   ? io::ParamsScope::ExploreLite
+                                                                  : io::ParamsScope::Gvdtg;
   std::ostringstream os;
   const Pose2& s = loaded[job.map_index].start;
   os << "planner " << job.planner << "\nseed " << job.seed << "\ntime_limit " << job.time_limit_s << "\nmap "
      << experiments::contentHash(loaded[job.map_index].map.grid) << "\nstart " << s.x << " " << s.y << " " << s.yaw
      << "\n"
-     << io::dumpParams(k);
+     << io::dumpParams(params, scope);
   return os.str();
 }
 

@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "io/internal/param_binder.hpp"
 
@@ -99,12 +100,26 @@ ParamsFile loadParams(const std::string& path) {
   return parseParams(ss.str(), path);
 }
 
-std::string dumpParams(const ParamsFile& params) {
+std::string dumpParams(const ParamsFile& params, ParamsScope scope) {
   ParamsFile p = params;
   YAML::Emitter out;
   out.SetDoublePrecision(15);  // enough that the shipped defaults read back (nearly) bit-exact
   out << YAML::BeginMap;
+  const auto wanted = [scope](std::string_view name) {
+    switch (scope) {
+      case ParamsScope::Everything:
+        return true;
+      case ParamsScope::NearestFrontier:
+        return name == "nearest_frontier";
+      case ParamsScope::ExploreLite:
+        return name == "explore_lite";
+      case ParamsScope::Gvdtg:
+        return name != "nearest_frontier" && name != "explore_lite";
+    }
+    return true;
+  };
   forEachSection(p, [&](const char* name, auto& section) {
+    if (!wanted(name)) return;
     out << YAML::Key << name << YAML::Value << YAML::BeginMap;
     SectionWriter w(out);
     section.visit(w);

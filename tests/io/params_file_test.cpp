@@ -88,6 +88,27 @@ TEST(ParamsFileTest, DumpRoundTripsAndShippedConfigLoads) {
   EXPECT_THROW(loadParams("/nonexistent/params.yaml"), IoError);
 }
 
+TEST(ParamsFileTest, APlannersScopeHoldsOnlyItsSectionsAndSim) {
+  ParamsFile p;
+  const std::string nf = dumpParams(p, ParamsScope::NearestFrontier);
+  EXPECT_NE(nf.find("nearest_frontier:"), std::string::npos);
+  EXPECT_NE(nf.find("sim:"), std::string::npos);
+  EXPECT_EQ(nf.find("viewpoint:"), std::string::npos);
+  EXPECT_EQ(nf.find("explore_lite:"), std::string::npos);
+  const std::string gv = dumpParams(p, ParamsScope::Gvdtg);
+  EXPECT_NE(gv.find("explorer:"), std::string::npos);
+  EXPECT_NE(gv.find("viewpoint:"), std::string::npos);
+  EXPECT_EQ(gv.find("nearest_frontier:"), std::string::npos);
+  // A change to gvdtg's params leaves the baselines' scopes as they were; a change to sim does not.
+  ParamsFile q = p;
+  q.gvdtg.viewpoint.switch_min_s += 5.0;
+  EXPECT_EQ(dumpParams(q, ParamsScope::NearestFrontier), nf);
+  EXPECT_EQ(dumpParams(q, ParamsScope::ExploreLite), dumpParams(p, ParamsScope::ExploreLite));
+  EXPECT_NE(dumpParams(q, ParamsScope::Gvdtg), gv);
+  q.sim.robot.v_max_mps = 0.5;
+  EXPECT_NE(dumpParams(q, ParamsScope::NearestFrontier), nf);
+}
+
 TEST(ParamsFileTest, PrintedDefaultsReadBackBitForBit) {
   // A run with `--config` of the printed defaults must be the run without it: every double reads
   // back exactly (3π/2 and 1° in radians are the values that did not with 15 digits).

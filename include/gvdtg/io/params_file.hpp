@@ -33,7 +33,16 @@ ParamsFile loadParams(const std::string& path);
 /// Parses params from YAML text (`origin` names it in errors).
 ParamsFile parseParams(const std::string& yaml_text, const std::string& origin);
 
-/// The whole params file with every default and its doc comment (`gvdtg print-params`).
-std::string dumpParams(const ParamsFile& params = {});
+/// Which sections dumpParams() writes.
+enum class ParamsScope {
+  Everything,       ///< the whole file (`gvdtg print-params`)
+  Gvdtg,            ///< the GVD-TG sections (explorer … viewpoint) and sim
+  NearestFrontier,  ///< nearest_frontier and sim
+  ExploreLite,      ///< explore_lite and sim
+};
+
+/// The params file with every default and its doc comment (`gvdtg print-params`), or only the
+/// sections one planner reads (a cache key that other planners' params do not change).
+std::string dumpParams(const ParamsFile& params = {}, ParamsScope scope = ParamsScope::Everything);
 
 }  // namespace gvdtg::io

@@ -344,6 +344,17 @@ visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::s
   return std::move(b.out);
 }
 
+std::string radiusWarning(double robot_radius, double inflation_radius) {
+  if (!(inflation_radius > robot_radius)) return "";
+  std::ostringstream os;
+  os.precision(3);
+  os << "~robot_radius " << robot_radius << " m is below the costmap's inflation radius " << inflation_radius
+     << " m: gvdtg chooses goals and paths that keep only " << robot_radius
+     << " m off walls, move_base rejects or aborts the goals inside its inflation, and gvdtg blacklists them "
+        "(rooms behind narrow doors are then left). Set ~robot_radius to the radius the costmap keeps clear.";
+  return os.str();
+}
+
 std::string statusText(PlanStatus status, const std::string& reason) {
   std::string s = status == PlanStatus::Goal ? "exploring" : status == PlanStatus::Done ? "done" : "stuck";
   if (!reason.empty()) s += ": " + reason;

@@ -28,6 +28,7 @@ const std::set<std::string> kKnownParams = {"planner",
                                             "robot_radius",
                                             "max_speed",
                                             "max_turn_rate",
+                                            "costmap_inflation_radius",
                                             "global_frame",
                                             "robot_base_frame",
                                             "transform_tolerance",
@@ -56,6 +57,8 @@ void NodeParams::validate() const {
   positive("robot_radius", robot_radius);
   positive("max_speed", max_speed);
   positive("max_turn_rate", max_turn_rate);
+  if (!std::isfinite(costmap_inflation_radius) || costmap_inflation_radius < 0.0)
+    throw InvalidParamsError("~costmap_inflation_radius = " + num(costmap_inflation_radius) + "; must be >= 0");
   positive("transform_tolerance", transform_tolerance);
   positive("planner_frequency", planner_frequency);
   positive("progress_timeout", progress_timeout);
@@ -83,6 +86,7 @@ NodeParams readParams(const ros::NodeHandle& nh) {
   readParam(nh, "robot_radius", p.robot_radius, "double");
   readParam(nh, "max_speed", p.max_speed, "double");
   readParam(nh, "max_turn_rate", p.max_turn_rate, "double");
+  readParam(nh, "costmap_inflation_radius", p.costmap_inflation_radius, "double");
   readParam(nh, "global_frame", p.global_frame, "string");
   readParam(nh, "robot_base_frame", p.robot_base_frame, "string");
   readParam(nh, "transform_tolerance", p.transform_tolerance, "double");
@@ -127,6 +131,8 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   }
   status_.planner_creations = 1;
   status_.goal_interface = params_.goal_interface;
+  if (const std::string w = radiusWarning(params_.robot_radius, params_.costmap_inflation_radius); !w.empty())
+    ROS_WARN("gvdtg_explore: %s", w.c_str());
 
   if (params_.goal_interface == "action") {
     // No spin thread: results come through the node's own queue, so they never race a tick.

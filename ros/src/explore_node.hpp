@@ -26,13 +26,16 @@ namespace gvdtg::ros1 {
 
 /// Node parameters (private namespace ~). Names follow explore_lite where it has an equivalent.
 struct NodeParams {
-  std::string planner = "gvdtg";     ///< planner name for makePlanner()
-  std::string params_file;           ///< library YAML params file ("" = defaults)
-  int seed = 1;                      ///< seed of every random choice, >= 0
-  double robot_radius = 0.105;       ///< robot disk radius [m], > 0
-  double max_speed = 0.3;            ///< the robot's speed limit, for the planner's estimates in seconds [m/s], > 0
-  double max_turn_rate = 0.3;        ///< the robot's turn-rate limit, for the same [rad/s], > 0
-  std::string global_frame = "map";  ///< frame of the map and of published goals
+  std::string planner = "gvdtg";  ///< planner name for makePlanner()
+  std::string params_file;        ///< library YAML params file ("" = defaults)
+  int seed = 1;                   ///< seed of every random choice, >= 0
+  double robot_radius = 0.105;    ///< robot disk radius [m], > 0
+  double max_speed = 0.3;         ///< the robot's speed limit, for the planner's estimates in seconds [m/s], > 0
+  double max_turn_rate = 0.3;     ///< the robot's turn-rate limit, for the same [rad/s], > 0
+  /// The navigation stack's costmap inflation radius when the user gives it [m], >= 0; 0 = unknown.
+  /// A ~robot_radius below it gets a warning at start-up (radiusWarning()).
+  double costmap_inflation_radius = 0.0;
+  std::string global_frame = "map";                  ///< frame of the map and of published goals
   std::string robot_base_frame = "base_link";        ///< robot frame looked up in TF
   double transform_tolerance = 0.3;                  ///< max age of the robot pose transform [s], > 0
   double planner_frequency = 1.0;                    ///< replanning rate [Hz], > 0

@@ -229,6 +229,16 @@ TEST(ToMarkers, OneMarkerPerNamespaceDeletesEmptyLayers) {
   for (const auto& mk : empty.markers) EXPECT_EQ(mk.action, Marker::DELETE) << mk.ns;
 }
 
+TEST(RadiusWarning, SaysWhatGoesWrongWhenTheCostmapKeepsMoreClearance) {
+  EXPECT_EQ(radiusWarning(0.105, 0.0), "");  // not given
+  EXPECT_EQ(radiusWarning(0.3, 0.25), "");   // gvdtg keeps more than the costmap: consistent
+  EXPECT_EQ(radiusWarning(0.25, 0.25), "");
+  const std::string w = radiusWarning(0.105, 0.3);
+  EXPECT_NE(w.find("~robot_radius 0.105 m"), std::string::npos) << w;
+  EXPECT_NE(w.find("inflation radius 0.3 m"), std::string::npos) << w;
+  EXPECT_NE(w.find("blacklists"), std::string::npos) << w;
+}
+
 TEST(StatusText, NamesTheStateAndTheReason) {
   EXPECT_EQ(statusText(PlanStatus::Goal, ""), "exploring");
   EXPECT_EQ(statusText(PlanStatus::Done, "no frontier left"), "done: no frontier left");

@@ -429,6 +429,7 @@ TEST(ExploreNode, BadParametersExitNonZeroNamingTheParameter) {
       {"_goal_interface:=topic", "goal_interface"},
       {"_goal_update_distance:=-0.5", "goal_update_distance"},
       {"_max_turn_rate:=0", "max_turn_rate"},
+      {"_costmap_inflation_radius:=-1.0", "costmap_inflation_radius"},
   };
   int k = 0;
   for (const auto& c : cases) {

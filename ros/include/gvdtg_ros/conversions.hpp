@@ -90,6 +90,11 @@ inline const std::vector<std::string> kMarkerNamespaces = {"gvd_nodes",   "topo_
 /// RViz.
 visualization_msgs::MarkerArray toMarkers(const DebugLayers& debug, const std::string& frame, const ros::Time& stamp);
 
+/// What goes wrong when gvdtg's robot disk (`robot_radius` [m]) is smaller than the navigation
+/// stack's costmap inflation radius (`inflation_radius` [m], 0 = not given): an empty string when
+/// they are consistent, else one line for the log.
+std::string radiusWarning(double robot_radius, double inflation_radius);
+
 /// "exploring", "done", "stuck" (+ ": reason" when the reason is not empty).
 std::string statusText(PlanStatus status, const std::string& reason);
 

@@ -1,8 +1,6 @@
 # gvdtg params file: every key with its default. Absent keys keep the default.
 explorer:
   robot_radius_m: 0.105  # robot disk radius [m]
-  v_max_mps: 0.3  # robot speed limit, for estimates in seconds [m/s]
-  omega_max_radps: 0.3  # robot turn-rate limit [rad/s]
   denoise: true  # run the incremental denoiser (Alg. 1)
   frontiers_on_raw: true  # frontier tests read the raw explored map, not the denoised one
   reached_m: 0.3  # a frontier this close to the robot counts as visited [m]

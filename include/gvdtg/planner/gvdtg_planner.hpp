@@ -28,9 +28,11 @@ class PlannerCore;
 /// Explorer-level switches; the stage params live in their own structs.
 struct ExplorerParams {
   double robot_radius_m = 0.105;  // > 0; copied into the connectivity oracle
-  double v_max_mps = 0.3;         // > 0; the robot's limits, for estimates in seconds
-  double omega_max_radps = 0.3;   // > 0
-  bool denoise = true;            // off: the stages see the raw explored map
+  /// The robot's limits, for estimates in seconds (> 0). Not params-file keys: the driver knows
+  /// them (sim.robot, the ROS node's ~max_speed / ~max_turn_rate) and makePlanner() sets them.
+  double v_max_mps = 0.3;
+  double omega_max_radps = 0.3;
+  bool denoise = true;  // off: the stages see the raw explored map
   /// With denoise on: frontier tests (GVD frontiers, uncovered and fallback grid frontiers) read
   /// the raw explored map, so cells the denoiser filled but the lidar never saw stay targets;
   /// the GVD, connectivity and graph still use the denoised map.
@@ -47,8 +49,6 @@ struct ExplorerParams {
   template <typename V>
   void visit(V& v) {
     v.field("robot_radius_m", robot_radius_m, "robot disk radius [m]");
-    v.field("v_max_mps", v_max_mps, "robot speed limit, for estimates in seconds [m/s]");
-    v.field("omega_max_radps", omega_max_radps, "robot turn-rate limit [rad/s]");
     v.field("denoise", denoise, "run the incremental denoiser (Alg. 1)");
     v.field("frontiers_on_raw", frontiers_on_raw, "frontier tests read the raw explored map, not the denoised one");
     v.field("reached_m", reached_m, "a frontier this close to the robot counts as visited [m]");

@@ -30,6 +30,49 @@ std::vector<Point2> pulled(const std::vector<Point2>& path, topology::Connectivi
   return out;
 }
 
+double pathLength(const std::vector<Point2>& path, std::size_t upto) {
+  double len = 0.0;
+  for (std::size_t i = 0; i < upto && i + 1 < path.size(); ++i) len += distance(path[i], path[i + 1]);
+  return len;
+}
+
+// The route enters the graph at the node nearest the robot, which often lies behind it (the robot
+// has driven past it): the pulled path then doubles back, and the robot turns on the spot twice
+// for nothing. The first kStartRepairM of the path are planned again on the grid, and the grid
+// path replaces them when it is shorter by more than kStartRepairGainM.
+constexpr double kStartRepairM = 3.0;
+constexpr double kStartRepairGainM = 0.1;
+
+std::vector<Point2> repairedStart(std::vector<Point2> path, const OccupancyGrid& work,
+                                  topology::ConnectivityOracle& oracle,
+                                  const std::function<std::optional<CellIndex>(Point2)>& escape) {
+  if (path.size() < 3) return path;
+  // The anchor: the first vertex at least kStartRepairM along the path, else the goal.
+  std::size_t anchor = 1;
+  double along = distance(path[0], path[1]);
+  while (anchor + 1 < path.size() && along < kStartRepairM) {
+    along += distance(path[anchor], path[anchor + 1]);
+    ++anchor;
+  }
+  const Passable passable = oracle.passablePredicate();
+  CellIndex start = work.worldToCell(path.front());
+  std::vector<Point2> head{path.front()};
+  if (!oracle.passable(start)) {
+    const auto e = escape(path.front());
+    if (!e) return path;
+    start = *e;
+    head.push_back(work.cellToWorld(start));
+  }
+  const GridPath gp = bidirectionalAStar(work, start, work.worldToCell(path[anchor]), passable);
+  if (!gp.found()) return path;
+  const std::vector<CellIndex> cells = shortcutPath(gp.cells, passable);
+  for (std::size_t k = 1; k + 1 < cells.size(); ++k) head.push_back(work.cellToWorld(cells[k]));
+  head.push_back(path[anchor]);
+  if (pathLength(head, head.size()) > pathLength(path, anchor) - kStartRepairGainM) return path;
+  head.insert(head.end(), path.begin() + static_cast<std::ptrdiff_t>(anchor) + 1, path.end());
+  return head;
+}
+
 }  // namespace
 
 std::vector<Point2> refinePath(std::vector<Point2> path, const OccupancyGrid& work,
@@ -72,7 +115,7 @@ std::vector<Point2> refinePath(std::vector<Point2> path, const OccupancyGrid& wo
     for (std::size_t k = 1; k + 1 < cells.size(); ++k) out.push_back(work.cellToWorld(cells[k]));
     out.push_back(b);
   }
-  return out;
+  return repairedStart(std::move(out), work, oracle, escape);
 }
 
 std::optional<std::vector<Point2>> trimmedLastPath(const std::vector<Point2>& last_path, Point2 robot, Point2 goal,

@@ -171,15 +171,27 @@ std::optional<std::size_t> ViewpointSelector::choose(const std::vector<TargetCos
   }
   std::size_t pick = *best;
   if (continuing) {
+    // The onward tour is a heuristic over the other candidates: when one of them drops out of
+    // the robot's graph component for a cycle or ten (speckle breaking an edge as the robot
+    // moves), the current target's tour jumps by tens of metres and back, and without a memory the
+    // robot turns back and forth between two targets. The current target keeps the smallest
+    // tour it had lately; a switch must beat that.
+    TargetCost cur = candidates[*continuing];
+    double tour = cur.tour_m;
+    for (const double t : current_tours_) tour = std::min(tour, t);
+    cur.total -= params_.tour_weight * (cur.tour_m - tour);
+    cur.tour_m = tour;
     // The margin is a share of the current target's own cost C, not of its tour term: a long
     // onward tour would otherwise make every switch look small.
-    const TargetCost& cur = candidates[*continuing];
     const double own = cur.total - params_.tour_weight * cur.tour_m;
     const bool saves = params_.switch_min_s <= 0.0 || estimatedSeconds(candidates[*best], params_) <=
                                                           estimatedSeconds(cur, params_) - params_.switch_min_s;
     const bool cheaper = candidates[*best].total < cur.total - params_.switch_margin * own && saves;
     if (!params_.switching || !cheaper) pick = *continuing;
   }
+  if (!continuing || pick != *continuing) current_tours_.clear();
+  current_tours_.push_back(candidates[pick].tour_m);
+  if (current_tours_.size() > kTourMemory) current_tours_.pop_front();
   current_ = candidates[pick].target;
   return pick;
 }

@@ -207,6 +207,31 @@ TEST(ViewpointSelectorTest, MarginIsAShareOfTheOwnCostNotOfTheTour) {
   EXPECT_EQ(s.choose(c), 1u);
 }
 
+TEST(ViewpointSelectorTest, ATourThatJumpsForAFewCyclesDoesNotTakeTheTargetAway) {
+  // The current target A's onward tour jumps from 116 m to 137 m (another candidate dropped out
+  // of the robot's graph component); B's stays. Without a memory B (total 124) would take over
+  // from A (now 142), and take turns with it as the tour jumps back. A keeps its smallest recent
+  // tour until the jump has lasted kTourMemory choices.
+  ViewpointParams p;
+  p.tour_weight = 1.0;
+  p.turn_weight = 0.0;
+  ViewpointSelector s(p);
+  std::vector<TargetCost> c{direct({0, 3}, 5.0, 0.0), direct({3, -3}, 8.0, 0.0)};
+  auto tours = [&](double a, double b) {
+    c[0].tour_m = a;
+    c[1].tour_m = b;
+    for (TargetCost& x : c) x.total = x.d_t + x.tour_m;
+  };
+  tours(116.0, 113.0);
+  ASSERT_EQ(s.choose(c), 0u);  // 121 against 121: the first cheapest
+  tours(137.0, 113.0);
+  for (std::size_t k = 0; k < ViewpointSelector::kTourMemory; ++k) EXPECT_EQ(s.choose(c), 0u) << "choice " << k;
+  EXPECT_EQ(s.choose(c), 1u) << "a jump that lasts is taken";
+  ViewpointSelector fresh(p);
+  tours(137.0, 113.0);
+  EXPECT_EQ(fresh.choose(c), 1u) << "without a history the tour counts as it is";
+}
+
 // Points on a line, distance |xi - xj|, every open tour from each start by brute force.
 std::vector<double> lineMatrix(const std::vector<double>& x) {
   std::vector<double> d(x.size() * x.size());

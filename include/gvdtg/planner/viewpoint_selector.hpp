@@ -3,6 +3,7 @@
 // hysteresis and a blacklist whose entries are retried when the map near them changes.
 #pragma once
 
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -138,12 +139,15 @@ void evaluateCost(TargetCost& c, const ViewpointParams& p);
 
 class ViewpointSelector {
  public:
+  /// How many of the current target's last tour terms the switching test takes the smallest of.
+  static constexpr std::size_t kTourMemory = 10;
   explicit ViewpointSelector(ViewpointParams params = {});
 
   /// Chooses among costed, reachable candidates (their `total` filled by evaluateCost). Skips
   /// blacklisted ones; keeps the current target unless it vanished or a candidate is cheaper by
-  /// the margin (of the current target's C, its tour term excluded). Returns the index into `candidates`, or nullopt
-  /// when none is eligible.
+  /// the margin (of the current target's C, its tour term excluded). The current target's tour
+  /// term counts at the smallest value it had over its last kTourMemory choices. Returns the
+  /// index into `candidates`, or nullopt when none is eligible.
   std::optional<std::size_t> choose(const std::vector<TargetCost>& candidates);
 
   /// The driver could not reach `goal` at time `t` [s] because of `reason`. After max_failures
@@ -169,6 +173,7 @@ class ViewpointSelector {
   };
   ViewpointParams params_;
   std::optional<Point2> current_;
+  std::deque<double> current_tours_;  // the current target's tour_m, newest last
   Blacklist blacklist_;
   std::vector<Failure> failures_;
 };

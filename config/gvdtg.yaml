@@ -128,7 +128,28 @@ sim:
     no_progress_turn_rad: 0.5  # ... and turned less than this [rad]
     coverage_sample_period_s: 1  # coverage curve period [s], >= dt
     blocked_check_margin_m: 0.025  # path blocked check uses radius minus this [m]
+    stuck_wait_s: 0  # a Stuck plan ends the run only after this long of Stuck plans [s]; 0 = at once
     return_home: false  # after exploring, drive back to the start
     return_time_limit_s: 300  # time budget of the return [s]
     return_clearance_m: 0.05  # extra clearance of the return path [m]
     navigation: planner_path
+  faults:
+    enabled: ""  # fault classes: comma list of dropouts, slow-maps, movers, doors, or all; empty = none
+    dropout_rate_hz: 0.02  # dropouts: mean rate of scan losses [1/s], >= 0
+    dropout_max_s: 2  # dropouts: a loss lasts uniform (0, this] [s], in (0, 60]
+    spurious_probability: 0.002  # dropouts: per-beam chance of a short return, in [0, 1]
+    spurious_max_range_m: 1  # dropouts: short returns uniform [range_min, this] [m]
+    glass_panels: 4  # dropouts: wall stretches made of glass, >= 0
+    glass_panel_length_m: 1.5  # dropouts: length of a glass stretch [m], > 0
+    glass_min_incidence_rad: 0.5  # dropouts: glass returns nothing beyond this angle off its normal [rad], in (0, pi/2)
+    map_period_s: 5  # slow-maps: the planner's map is refreshed this often [s], >= dt
+    mover_count: 3  # movers: people walking about, >= 0
+    mover_radius_m: 0.25  # movers: disk radius [m], > 0
+    mover_speed_min_mps: 0.5  # movers: slowest walking speed [m/s], > 0
+    mover_speed_max_mps: 1.2  # movers: fastest walking speed [m/s], >= the slowest
+    mover_pause_max_s: 5  # movers: pause at each goal uniform [0, this] [s], >= 0
+    mover_start_clear_m: 2  # movers: start at least this far from the robot [m], >= 0
+    door_share: 0.3  # doors: share of the labelled doors that close at times, in [0, 1]
+    door_mean_open_s: 240  # doors: mean open interval of such a door [s], > 0
+    door_mean_closed_s: 60  # doors: mean closed interval [s], > 0
+    door_keep_clear_m: 1  # doors: a door waits to close while the robot or a mover is this near [m], >= 0

@@ -41,7 +41,7 @@ gvdtg_module(planners
 
 # The simulator: world, lidar, mapper, path follower, episode.
 gvdtg_module(sim
-  SOURCES sim/episode.cpp sim/lidar.cpp sim/mapper.cpp sim/path_follower.cpp sim/sim_params.cpp sim/world.cpp
+  SOURCES sim/episode.cpp sim/faults.cpp sim/lidar.cpp sim/mapper.cpp sim/path_follower.cpp sim/sim_params.cpp sim/world.cpp
   PUBLIC_DEPS gvdtg::planners)
 
 # Files and figures: the only module that sees OpenCV, yaml-cpp and nlohmann-json (privately).

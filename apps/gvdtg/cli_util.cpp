@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/sim/faults.hpp"
 #include "gvdtg/sim/world.hpp"
 
 namespace gvdtg::cli {
@@ -64,6 +65,15 @@ Pose2 startPose(const std::string& start_text, const io::LoadedMap& map, const s
     throw InvalidParamsError(os.str());
   }
   return start;
+}
+
+std::string checkedFaults(const std::string& text) {
+  try {
+    (void)sim::parseFaults(text);
+  } catch (const InvalidParamsError& e) {
+    throw InvalidParamsError("--faults '" + text + "': " + e.what());
+  }
+  return text;
 }
 
 void prepareOutDir(const std::string& dir) {

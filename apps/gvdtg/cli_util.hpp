@@ -19,6 +19,9 @@ std::vector<double> parseNumbers(const std::string& option, const std::string& t
 /// occupied and unknown cells. @throw InvalidParamsError naming the option, the map and the pose.
 Pose2 startPose(const std::string& start_text, const io::LoadedMap& map, const std::string& map_path, double radius_m);
 
+/// `text` as given to --faults, checked. @throw InvalidParamsError naming the option and the unknown class.
+std::string checkedFaults(const std::string& text);
+
 /// Makes sure `dir` exists (created if missing) and a file can be written into it; called after
 /// every input is validated and before any work, so a bad --out fails early and writes nothing.
 /// @throw IoError naming the folder.

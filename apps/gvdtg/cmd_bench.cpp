@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/experiments/bench_report.hpp"
@@ -50,6 +51,7 @@ struct BenchOptions {
   std::string out;
   bool quiet = false;
   bool no_reference = false;
+  std::optional<std::string> faults;
 };
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -87,6 +89,7 @@ int runMerge(const BenchOptions& o) {
 struct Loaded {
   io::LoadedMap map;
   Pose2 start;
+  sim::EpisodeWorld world{};
 };
 
 // The maps of --maps, each with its start and time limit, into plan.maps and `loaded`.
@@ -219,7 +222,8 @@ int runBenchCommand(const BenchOptions& o) {
   std::optional<io::SuiteFile> suite;
   if (!o.suite.empty()) suite = io::loadSuiteFile(suitePath(o.suite));
   const std::string config = !o.config.empty() ? o.config : suite ? suite->configPath() : std::string();
-  const io::ParamsFile params = config.empty() ? io::ParamsFile{} : io::loadParams(config);
+  io::ParamsFile params = config.empty() ? io::ParamsFile{} : io::loadParams(config);
+  if (o.faults) params.sim.faults.enabled = checkedFaults(*o.faults);
 
   // Every map up front: errors surface before any run starts, and the workers share the grids.
   experiments::BenchPlan plan;
@@ -235,6 +239,9 @@ int runBenchCommand(const BenchOptions& o) {
   PlannerConfig check_cfg;
   check_cfg.params_file = config;
   for (const std::string& p : plan.planners) (void)makePlanner(p, check_cfg);  // unknown names and bad params fail now
+  if (sim::hasFault(sim::parseFaults(params.sim.faults.enabled), sim::Fault::Doors)) {
+    for (Loaded& l : loaded) l.world.doors = io::loadDoorLabels(l.map.yaml_path);
+  }
   for (const Loaded& l : loaded) {
     if (sim::collides(l.map.grid, l.start.position(), params.sim.robot.radius_m)) {
       throw InvalidParamsError("map '" + l.map.yaml_path + "': its start is in or too close to an obstacle");
@@ -253,7 +260,7 @@ int runBenchCommand(const BenchOptions& o) {
     cfg.v_max_mps = sp.robot.v_max_mps;
     cfg.omega_max_radps = sp.robot.omega_max_radps;
     std::unique_ptr<ExplorationPlanner> planner = makePlanner(job.planner, cfg);
-    return sim::runEpisode(l.map.grid, l.start, *planner, sp, {l.map.name, job.planner}).metrics;
+    return sim::runEpisode(l.map.grid, l.start, *planner, sp, {l.map.name, job.planner}, {}, {}, l.world).metrics;
   };
   // A suite file records its reference tours; where it has none (building-sized maps, the second
   // robot) none is computed.
@@ -284,6 +291,9 @@ void addBenchCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--seeds", o->seeds, "seed list, e.g. 1-10 or 1,3,5");
   cmd->add_option("--jobs", o->jobs, "worker threads (0 = number of cores)")->capture_default_str();
   cmd->add_option("--config", o->config, "params YAML: planner sections and sim (see gvdtg print-params)");
+  cmd->add_option("--faults", o->faults,
+                  "seeded faults of every run: a comma list of dropouts, slow-maps, movers, doors, or all (default: "
+                  "sim.faults.enabled, none)");
   cmd->add_option("--shard", o->shard, "run share i of n (every n-th run starting at i), e.g. 0/2")
       ->capture_default_str();
   cmd->add_option("--merge", o->merge, "result folders to combine into --out (no runs)")->expected(1, -1);

@@ -40,6 +40,7 @@ struct ExploreOptions {
   bool quiet = false;
   bool return_home = false;
   bool replay = false;
+  std::optional<std::string> faults;
 };
 
 int runExplore(const ExploreOptions& o) {
@@ -56,6 +57,7 @@ int runExplore(const ExploreOptions& o) {
     params.episode.coverage_target = *o.coverage_target;
   }
   if (o.return_home) params.episode.return_home = true;
+  if (o.faults) params.faults.enabled = checkedFaults(*o.faults);
   if (o.time_limit_s) {
     if (!std::isfinite(*o.time_limit_s) || *o.time_limit_s <= 0.0) {
       throw InvalidParamsError("--time-limit " + std::to_string(*o.time_limit_s) + " s must be finite and > 0");
@@ -97,8 +99,11 @@ int runExplore(const ExploreOptions& o) {
                                     gt.origin(), start, params.episode.time_limit_s, params.episode.coverage_target});
     observer = [&recorder](const sim::PlanCycle& c) { recorder->addCycle(c); };
   }
+  sim::EpisodeWorld world;
+  if (sim::hasFault(sim::parseFaults(params.faults.enabled), sim::Fault::Doors))
+    world.doors = io::loadDoorLabels(o.map);
   const sim::EpisodeResult result =
-      sim::runEpisode(gt, start, *planner, params, {map.name, planner_name}, progress, observer);
+      sim::runEpisode(gt, start, *planner, params, {map.name, planner_name}, progress, observer, world);
   if (show) std::fputc('\n', stderr);
 
   const std::filesystem::path out(o.out);
@@ -143,6 +148,9 @@ void addExploreCommand(CLI::App& app, Command& selected) {
   cmd->add_flag("--quiet", o->quiet, "no progress display");
   cmd->add_flag("--return-home", o->return_home,
                 "drive back to the start after exploring (time reported apart; or sim.episode.return_home)");
+  cmd->add_option("--faults", o->faults,
+                  "seeded faults, a comma list of dropouts, slow-maps, movers, doors, or all (default: "
+                  "sim.faults.enabled, none); doors close the doors of the map's .labels.json");
   cmd->add_flag("--replay", o->replay,
                 "also write replay.jsonl, every planning cycle for the replay viewer (gvdtg view DIR)");
   cmd->callback([o, &selected] { selected = [o] { return runExplore(*o); }; });

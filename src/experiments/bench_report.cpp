@@ -135,6 +135,13 @@ sim::Metrics parseMetricsJson(const std::string& text, const std::string& origin
   } catch (const IoError& e) {
     throw IoError(origin + ": " + e.what());
   }
+  if (j.contains("faults")) {
+    m.faults = field<std::string>(j, "faults", origin);
+    m.mover_contacts = field<int>(j, "mover_contacts", origin);
+    m.door_closings = field<int>(j, "door_closings", origin);
+    m.scans_lost = field<int>(j, "scans_lost", origin);
+    m.spurious_returns = field<int>(j, "spurious_returns", origin);
+  }
   if (j.contains("unreachable_frontiers")) {
     for (const auto& [x, y] : field<std::vector<std::pair<double, double>>>(j, "unreachable_frontiers", origin)) {
       m.unreachable_frontiers.push_back({x, y});

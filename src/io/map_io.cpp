@@ -2,6 +2,7 @@
 #include "gvdtg/io/map_io.hpp"
 
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -354,6 +355,29 @@ void saveMap(const OccupancyGrid& grid, const std::string& yaml_path, const MapM
   y << YAML::EndMap;
   writeFileAtomic(image_path.string(), mapPgm(grid));
   writeFileAtomic(yaml_path, std::string(y.c_str()) + "\n");
+}
+
+std::vector<sim::DoorSpan> loadDoorLabels(const std::string& yaml_path) {
+  namespace fs = std::filesystem;
+  const fs::path yaml(yaml_path);
+  const fs::path labels = yaml.parent_path() / (yaml.stem().string() + ".labels.json");
+  std::vector<sim::DoorSpan> out;
+  std::ifstream in(labels);
+  if (!in) return out;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const auto& d : j.at("doors")) {
+      const auto a = d.at("a").get<std::vector<double>>();
+      const auto b = d.at("b").get<std::vector<double>>();
+      if (a.size() != 2 || b.size() != 2) throw IoError("a door's a and b must be [x, y]");
+      out.push_back({{a[0], a[1]}, {b[0], b[1]}});
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError("labels file '" + labels.string() + "': " + e.what());
+  } catch (const IoError& e) {
+    throw IoError("labels file '" + labels.string() + "': " + e.what());
+  }
+  return out;
 }
 
 }  // namespace gvdtg::io

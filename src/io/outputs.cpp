@@ -91,6 +91,13 @@ std::string metricsJson(const sim::Metrics& m) {
     }
     j["frontiers_left"] = std::move(fl);
   }
+  if (!m.faults.empty()) {
+    j["faults"] = m.faults;
+    j["mover_contacts"] = m.mover_contacts;
+    j["door_closings"] = m.door_closings;
+    j["scans_lost"] = m.scans_lost;
+    j["spurious_returns"] = m.spurious_returns;
+  }
   if (m.return_home.attempted) {
     j["return_home"] = {{"reached", m.return_home.reached},
                         {"time_s", m.return_home.time_s},

@@ -18,6 +18,7 @@ void forEachSimSection(sim::SimParams& p, MakeVisitor&& make) {
   make("mapper", p.mapper);
   make("follower", p.follower);
   make("episode", p.episode);
+  make("faults", p.faults);
 }
 
 // Visits every section of the params file with a section visitor made by `make(name)`.

@@ -10,6 +10,7 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/sim/faults.hpp"
 #include "gvdtg/sim/lidar.hpp"
 #include "gvdtg/sim/mapper.hpp"
 #include "gvdtg/sim/path_follower.hpp"
@@ -120,7 +121,7 @@ std::vector<Point2> homePath(const OccupancyGrid& explored, Point2 from, Point2 
 class Episode {
  public:
   Episode(const OccupancyGrid& gt, const Pose2& start, ExplorationPlanner& planner, const SimParams& params,
-          const ProgressCallback& progress, const PlanObserver& observer)
+          const ProgressCallback& progress, const PlanObserver& observer, const EpisodeWorld& world)
       : gt_(gt),
         start_(start),
         planner_(planner),
@@ -132,9 +133,27 @@ class Episode {
         follower_(params.robot, params.follower),
         watch_(stepsFor(params.episode.no_progress_window_s, params.episode.dt_s),
                params.episode.no_progress_distance_m, params.episode.no_progress_turn_rad),
-        pose_(start) {
+        pose_(start),
+        faults_(parseFaults(params.faults.enabled)) {
     follower_.setMap(&mapper_.map());
-    reachable_ = reachableFreeCells(gt, start.position(), params.robot.radius_m);
+    const std::uint64_t seed = params.episode.seed;
+    const FaultParams& f = params.faults;
+    if (hasFault(faults_, Fault::Dropouts)) {
+      dropouts_.emplace(f, seed);
+      glass_ = placeGlass(gt, f, seed);
+    }
+    if (hasFault(faults_, Fault::SlowMaps)) planner_map_ = mapper_.map();
+    if (hasFault(faults_, Fault::Movers)) {
+      crowd_.emplace(gt, f, seed, start.position());
+      in_contact_.assign(crowd_->disks().size(), 0);
+    }
+    if (hasFault(faults_, Fault::Doors) && !world.doors.empty()) {
+      doors_.emplace(gt, world.doors, f, seed, params.episode.time_limit_s);
+      world_ = gt;
+    }
+    // With doors the target is what stays reachable whichever of them are closed.
+    reachable_ = doors_ ? reachableFreeCells(doors_->closedWorld(gt), start.position(), params.robot.radius_m)
+                        : reachableFreeCells(gt, start.position(), params.robot.radius_m);
     total_ = static_cast<std::size_t>(std::count(reachable_.begin(), reachable_.end(), std::uint8_t{1}));
     if (total_ == 0) {
       throw InvalidParamsError("runEpisode(): no free cell is reachable from the start pose");
@@ -146,6 +165,7 @@ class Episode {
     const long scan_every = stepsFor(1.0 / p_.lidar.rate_hz, e.dt_s);
     const long sample_every = stepsFor(e.coverage_sample_period_s, e.dt_s);
     const long limit = static_cast<long>(std::ceil(e.time_limit_s / e.dt_s - 1e-9));
+    const long map_every = stepsFor(p_.faults.map_period_s, e.dt_s);
     std::vector<double> plan_ms;
     GoalState g;
     watch_.restart(pose_, k_);
@@ -153,7 +173,11 @@ class Episode {
 
     for (;;) {
       const double t = simTime(k_, e.dt_s);
-      const bool map_changed = k_ % scan_every == 0 && scanAndMap();
+      const bool map_changed = k_ % scan_every == 0 && scanAndMap(m);
+      if (planner_map_ && k_ % map_every == 0) {
+        *planner_map_ = mapper_.map();
+        planner_box_ = planner_box_.united(mapper_.takeChangedBox());
+      }
       if (k_ % sample_every == 0) {
         m.coverage_curve.emplace_back(t, coverage());
         if (progress_) progress_(t, coverage());
@@ -183,6 +207,8 @@ class Episode {
   struct GoalState {
     bool has_goal = false;
     bool new_path = false;  // a fresh plan's path is checked against the map once, too
+    bool waiting = false;   // standing after a Stuck plan, within stuck_wait_s
+    double stuck_since = 0.0;
     Point2 goal{};
     long last_plan = std::numeric_limits<long>::min() / 2;
   };
@@ -192,7 +218,9 @@ class Episode {
   // progress for a whole window.
   bool needPlan(GoalState& g, bool map_changed) {
     const EpisodeParams& e = p_.episode;
-    bool need = !g.has_goal || k_ - g.last_plan >= stepsFor(e.replan_period_s, e.dt_s) || follower_.reached();
+    const bool period_over = k_ - g.last_plan >= stepsFor(e.replan_period_s, e.dt_s);
+    if (g.waiting) return period_over;
+    bool need = !g.has_goal || period_over || follower_.reached();
     if (g.has_goal && (map_changed || g.new_path) &&
         pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius())) {
       planner_.reportFailure(g.goal, "path blocked");
@@ -209,22 +237,39 @@ class Episode {
   // Plans once and hands the path to the follower; false when the plan ends the episode (Done or
   // Stuck, recorded in `m`).
   bool replan(Metrics& m, GoalState& g, double t, std::vector<double>& plan_ms) {
-    const CellRect changed = mapper_.takeChangedBox();
+    CellRect changed;
+    if (planner_map_) {
+      changed = planner_box_;
+      planner_box_ = {};
+    } else {
+      changed = mapper_.takeChangedBox();
+    }
+    const OccupancyGrid& seen = plannerMap();
     const auto t0 = std::chrono::steady_clock::now();
     // The map-sized debug layers only when an observer may draw or record them.
-    Plan plan = planner_.plan(PlanRequest{mapper_.map(), pose_, t, changed, static_cast<bool>(observer_)});
+    Plan plan = planner_.plan(PlanRequest{seen, pose_, t, changed, static_cast<bool>(observer_)});
     plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ++m.replans;
     m.layer_counts.push_back(
         {t, plan.debug.count("gvd_nodes"), plan.debug.count("topo_nodes"), plan.debug.frontiers.size()});
     g.last_plan = k_;
-    if (observer_) observer_(PlanCycle{t, pose_, mapper_.map(), plan, plan_ms.back(), coverage()});
+    if (observer_) observer_(PlanCycle{t, pose_, seen, plan, plan_ms.back(), coverage()});
     if (plan.status == PlanStatus::Done) {
       m.end_reason = EndReason::NoFrontier;
       m.end_detail = plan.reason;
       m.frontiers_left = plan.frontiers_left;
       return false;
     }
+    if (plan.status == PlanStatus::Stuck && p_.episode.stuck_wait_s > 0.0) {
+      if (!g.waiting) g.stuck_since = t;
+      if (t - g.stuck_since < p_.episode.stuck_wait_s - 1e-9) {
+        g.waiting = true;
+        g.has_goal = false;
+        follower_.setPath({});
+        return true;
+      }
+    }
+    g.waiting = false;
     if (plan.status == PlanStatus::Stuck) {
       m.end_reason = EndReason::Stuck;
       m.end_detail = plan.reason;
@@ -240,7 +285,7 @@ class Episode {
       // follower's clearance and half a cell diagonal (so that straight legs between cell centres
       // keep the clearance too); the planner's path when there is none at that size.
       const double grow = p_.robot.radius_m + p_.follower.clearance_m + 0.5 * std::sqrt(2.0) * gt_.resolution();
-      std::vector<Point2> own = homePath(mapper_.map(), pose_.position(), plan.goal, grow);
+      std::vector<Point2> own = homePath(seen, pose_.position(), plan.goal, grow);
       if (!own.empty()) plan.path = std::move(own);
     }
     if (plan.path.empty()) plan.path.push_back(plan.goal);
@@ -261,6 +306,8 @@ class Episode {
     m.average_speed_mps = m.exploration_time_s > 0.0 ? m.distance_m / m.exploration_time_s : 0.0;
     m.motion = motionBreakdown(m.trajectory, m.exploration_time_s, 0.5 * p_.robot.v_max_mps);
     m.planning_ms = planningStats(std::move(plan_ms));
+    m.faults = faultNames(faults_);
+    m.door_closings = doors_ ? doors_->closings() : 0;
     m.success = m.collisions == 0 && m.coverage >= e.coverage_target && m.exploration_time_s <= e.time_limit_s + 1e-9;
     if (e.return_home && m.end_reason != EndReason::Collision) returnHome(m);
   }
@@ -269,8 +316,20 @@ class Episode {
   double coverage() const { return static_cast<double>(covered_) / static_cast<double>(total_); }
 
   // One scan into the map; keeps the covered count. True when a cell changed.
-  bool scanAndMap() {
-    const Scan scan = lidar_.scan(gt_, pose_);
+  bool scanAndMap(Metrics& m) {
+    if (dropouts_ && dropouts_->lost(simTime(k_, p_.episode.dt_s))) {
+      ++m.scans_lost;
+      return false;
+    }
+    Scan scan;
+    if (crowd_ || !glass_.empty()) {
+      scan = lidar_.scan(truth(), pose_,
+                         ScanExtras{crowd_ ? &crowd_->disks() : nullptr, glass_.empty() ? nullptr : &glass_,
+                                    p_.faults.glass_min_incidence_rad});
+    } else {
+      scan = lidar_.scan(truth(), pose_);
+    }
+    if (dropouts_) m.spurious_returns += dropouts_->addSpuriousReturns(scan);
     const std::vector<CellChange> changes = mapper_.integrate(scan);
     for (const CellChange& c : changes) {
       if (!reachable_[c.index]) continue;
@@ -283,10 +342,12 @@ class Episode {
   // Advances one step with the follower's command; false (robot stopped) on a collision.
   bool step(Metrics& m, double& distance_m) {
     const Twist cmd = follower_.command(pose_, p_.episode.dt_s);
-    const Pose2 next = integrateUnicycle(pose_, cmd.v, cmd.omega, p_.episode.dt_s);
+    Pose2 next = integrateUnicycle(pose_, cmd.v, cmd.omega, p_.episode.dt_s);
     ++k_;
     const double t = simTime(k_, p_.episode.dt_s);
-    if (collides(gt_, next.position(), p_.robot.radius_m)) {
+    moveWorld(t);
+    if (crowd_ && touchesMover(m, next)) next = {pose_.x, pose_.y, next.yaw};
+    if (collides(truth(), next.position(), p_.robot.radius_m)) {
       ++m.collisions;
       std::ostringstream os;
       os << "collision at t=" << t << " s moving to (" << next.x << ", " << next.y << ")";
@@ -300,6 +361,47 @@ class Episode {
     return true;
   }
 
+  // Movers walk and doors change, before the robot's move of the same step is checked.
+  void moveWorld(double t) {
+    if (crowd_) {
+      crowd_->step(p_.episode.dt_s, [this](Point2 q, double r) { return world_ && acrossClosedDoor(q, r); });
+    }
+    if (doors_) {
+      std::vector<Disk> keep{{pose_.position(), p_.robot.radius_m}};
+      if (crowd_) keep.insert(keep.end(), crowd_->disks().begin(), crowd_->disks().end());
+      doors_->update(t, *world_, keep);
+    }
+  }
+
+  bool acrossClosedDoor(Point2 q, double r) const {
+    return diskOverlaps(*world_, q, r, [this](int x, int y) {
+      return world_->inBounds(x, y) && (*world_)(x, y) == CellState::Occupied && gt_(x, y) == CellState::Free;
+    });
+  }
+
+  // Counts a contact when the move to `next` brings the robot disk onto a mover it was not yet
+  // touching while heading towards it; true when such a mover holds the robot back.
+  bool touchesMover(Metrics& m, const Pose2& next) {
+    bool held = false;
+    const auto& disks = crowd_->disks();
+    for (std::size_t i = 0; i < disks.size(); ++i) {
+      const Disk& d = disks[i];
+      if (distance(next.position(), d.c) >= p_.robot.radius_m + d.r) {
+        in_contact_[i] = 0;
+        continue;
+      }
+      const double towards = (next.x - pose_.x) * (d.c.x - pose_.x) + (next.y - pose_.y) * (d.c.y - pose_.y);
+      if (!(towards > 0.0)) continue;
+      held = true;
+      if (!in_contact_[i]) ++m.mover_contacts;
+      in_contact_[i] = 1;
+    }
+    return held;
+  }
+
+  const OccupancyGrid& truth() const { return world_ ? *world_ : gt_; }
+  const OccupancyGrid& plannerMap() const { return planner_map_ ? *planner_map_ : mapper_.map(); }
+
   void returnHome(Metrics& m) {
     const EpisodeParams& e = p_.episode;
     ReturnHome& rh = m.return_home;
@@ -310,7 +412,7 @@ class Episode {
     const Point2 home = start_.position();
     bool has_path = false;
     for (;;) {
-      const bool changed = k_ % scan_every == 0 && scanAndMap();
+      const bool changed = k_ % scan_every == 0 && scanAndMap(m);
       if (distance(pose_.position(), home) < p_.follower.goal_tolerance_m) {
         rh.reached = true;
         break;
@@ -355,13 +457,22 @@ class Episode {
   std::size_t total_ = 0;
   std::size_t covered_ = 0;
   long k_ = 0;
+  FaultSet faults_ = 0;
+  std::optional<ScanDropouts> dropouts_;
+  std::vector<std::uint8_t> glass_;
+  std::optional<OccupancyGrid> planner_map_;  // slow-maps: the map as the planner last got it
+  CellRect planner_box_;                      // ... and the cells changed since it was handed over
+  std::optional<Crowd> crowd_;
+  std::vector<std::uint8_t> in_contact_;
+  std::optional<DoorSchedule> doors_;
+  std::optional<OccupancyGrid> world_;  // the ground truth with the doors as they stand
 };
 
 }  // namespace
 
 EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, ExplorationPlanner& planner,
                          const SimParams& params, const EpisodeLabels& labels, const ProgressCallback& progress,
-                         const PlanObserver& observer) {
+                         const PlanObserver& observer, const EpisodeWorld& world) {
   params.validate();
   if (ground_truth.empty()) throw InvalidParamsError("runEpisode(): the ground-truth map is empty");
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.yaw)) {
@@ -378,7 +489,7 @@ EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, 
        << start.y << ") overlaps an obstacle or unknown cell of the ground truth";
     throw InvalidParamsError(os.str());
   }
-  Episode episode(ground_truth, start, planner, params, progress, observer);
+  Episode episode(ground_truth, start, planner, params, progress, observer, world);
   EpisodeResult result;
   Metrics& m = result.metrics;
   m.map = labels.map;

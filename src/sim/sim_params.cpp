@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/sim/faults.hpp"
 
 namespace gvdtg::sim {
 namespace {
@@ -91,10 +92,42 @@ void EpisodeParams::validate() const {
           no_progress_turn_rad, "finite and > 0");
   require(finite(coverage_sample_period_s) && coverage_sample_period_s >= dt_s, "episode.coverage_sample_period_s",
           coverage_sample_period_s, "finite and >= dt_s");
+  require(finite(stuck_wait_s) && stuck_wait_s >= 0.0, "episode.stuck_wait_s", stuck_wait_s, "finite and >= 0");
   require(finite(return_time_limit_s) && return_time_limit_s > 0.0, "episode.return_time_limit_s", return_time_limit_s,
           "finite and > 0");
   require(finite(return_clearance_m) && return_clearance_m >= 0.0, "episode.return_clearance_m", return_clearance_m,
           "finite and >= 0");
+}
+
+void FaultParams::validate() const {
+  try {
+    (void)parseFaults(enabled);
+  } catch (const InvalidParamsError& e) {
+    throw InvalidParamsError(std::string("SimParams: faults.enabled: ") + e.what());
+  }
+  auto nonneg = [](double v) { return finite(v) && v >= 0.0; };
+  auto positive = [](double v) { return finite(v) && v > 0.0; };
+  require(nonneg(dropout_rate_hz), "faults.dropout_rate_hz", dropout_rate_hz, "finite and >= 0");
+  require(positive(dropout_max_s) && dropout_max_s <= 60.0, "faults.dropout_max_s", dropout_max_s, "in (0, 60]");
+  require(finite(spurious_probability) && spurious_probability >= 0.0 && spurious_probability <= 1.0,
+          "faults.spurious_probability", spurious_probability, "in [0, 1]");
+  require(nonneg(spurious_max_range_m), "faults.spurious_max_range_m", spurious_max_range_m, "finite and >= 0");
+  require(glass_panels >= 0, "faults.glass_panels", glass_panels, ">= 0");
+  require(positive(glass_panel_length_m), "faults.glass_panel_length_m", glass_panel_length_m, "finite and > 0");
+  require(finite(glass_min_incidence_rad) && glass_min_incidence_rad > 0.0 && glass_min_incidence_rad < 0.5 * M_PI,
+          "faults.glass_min_incidence_rad", glass_min_incidence_rad, "in (0, pi/2)");
+  require(positive(map_period_s), "faults.map_period_s", map_period_s, "finite and > 0");
+  require(mover_count >= 0 && mover_count <= 100, "faults.mover_count", mover_count, "in [0, 100]");
+  require(positive(mover_radius_m), "faults.mover_radius_m", mover_radius_m, "finite and > 0");
+  require(positive(mover_speed_min_mps), "faults.mover_speed_min_mps", mover_speed_min_mps, "finite and > 0");
+  require(finite(mover_speed_max_mps) && mover_speed_max_mps >= mover_speed_min_mps, "faults.mover_speed_max_mps",
+          mover_speed_max_mps, "finite and >= mover_speed_min_mps");
+  require(nonneg(mover_pause_max_s), "faults.mover_pause_max_s", mover_pause_max_s, "finite and >= 0");
+  require(nonneg(mover_start_clear_m), "faults.mover_start_clear_m", mover_start_clear_m, "finite and >= 0");
+  require(finite(door_share) && door_share >= 0.0 && door_share <= 1.0, "faults.door_share", door_share, "in [0, 1]");
+  require(positive(door_mean_open_s), "faults.door_mean_open_s", door_mean_open_s, "finite and > 0");
+  require(positive(door_mean_closed_s), "faults.door_mean_closed_s", door_mean_closed_s, "finite and > 0");
+  require(nonneg(door_keep_clear_m), "faults.door_keep_clear_m", door_keep_clear_m, "finite and >= 0");
 }
 
 void SimParams::validate() const {
@@ -103,6 +136,8 @@ void SimParams::validate() const {
   mapper.validate();
   follower.validate();
   episode.validate();
+  faults.validate();
+  require(faults.map_period_s >= episode.dt_s, "faults.map_period_s", faults.map_period_s, ">= episode.dt_s");
   require(std::isfinite(episode.blocked_check_margin_m) && episode.blocked_check_margin_m >= 0.0 &&
               episode.blocked_check_margin_m < robot.radius_m,
           "episode.blocked_check_margin_m", episode.blocked_check_margin_m, "in [0, robot.radius_m)");

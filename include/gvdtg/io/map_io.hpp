@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "gvdtg/grid/occupancy_grid.hpp"
+#include "gvdtg/sim/faults.hpp"
 
 namespace gvdtg::io {
 
@@ -45,6 +46,11 @@ std::string mapPgm(const OccupancyGrid& grid);
 /// trinary, thresholds 0.65/0.196) so that loadMap() reads back the same grid. Atomic per file.
 /// @throw IoError if the files cannot be written.
 void saveMap(const OccupancyGrid& grid, const std::string& yaml_path, const MapMetadata& extras = {});
+
+/// The doors of the `<stem>.labels.json` beside a map YAML (written for generated maps, see
+/// docs/map_families.md), as the simulator's doors fault closes them; empty when there is no
+/// such file. @throw IoError naming the file when it exists but is malformed.
+std::vector<sim::DoorSpan> loadDoorLabels(const std::string& yaml_path);
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so a
 /// reader never sees a half-written file. Creates missing parent folders.

@@ -10,6 +10,7 @@
 
 #include "gvdtg/grid/occupancy_grid.hpp"
 #include "gvdtg/planner/exploration_planner.hpp"
+#include "gvdtg/sim/faults.hpp"
 #include "gvdtg/sim/sim_params.hpp"
 
 namespace gvdtg::sim {
@@ -87,6 +88,13 @@ struct Metrics {
   ReturnHome return_home;
   std::optional<MotionBreakdown> motion;     ///< of the exploration (not the return), set by the episode
   std::vector<TrajectorySample> trajectory;  ///< every step, exploration then return
+  /// The fault classes the run had (FaultParams::enabled, canonical order); "" = none, and then
+  /// the counts below stay 0 and metrics.json omits them.
+  std::string faults;
+  int mover_contacts = 0;    ///< contacts begun while the robot moved towards a mover
+  int door_closings = 0;     ///< doors closed during the run
+  int scans_lost = 0;        ///< scans a dropout swallowed
+  int spurious_returns = 0;  ///< beams replaced by a short return
 };
 
 struct EpisodeResult {
@@ -117,15 +125,24 @@ struct EpisodeLabels {
   std::string planner;
 };
 
+/// What the world holds besides its cells: the doors that the `doors` fault closes and opens.
+struct EpisodeWorld {
+  std::vector<DoorSpan> doors;
+};
+
 /// Runs one episode. The planner sees only the explored map. Ends with one of EndReason; when
 /// `params.episode.return_home` is set and exploration ended without a collision, then drives back
 /// to `start` along a grid A* path on the explored map (Occupied and Unknown block, inflated by the
 /// radius + return_clearance_m), reported apart in `metrics.return_home`.
 /// `observer`, when set, sees every planning cycle; it cannot change the episode.
+/// `params.faults` switches on seeded faults (docs/simulator.md, "Faults"); the doors of `world`
+/// are those the `doors` fault closes. Static collisions (walls, closed doors) end the run; a
+/// contact with a mover is counted and the run goes on.
 /// Deterministic: same inputs and seed give the same trajectory, bit for bit.
 /// @throw InvalidParamsError on invalid params, a start outside the map or colliding.
 EpisodeResult runEpisode(const OccupancyGrid& ground_truth, const Pose2& start, ExplorationPlanner& planner,
                          const SimParams& params, const EpisodeLabels& labels = {},
-                         const ProgressCallback& progress = {}, const PlanObserver& observer = {});
+                         const ProgressCallback& progress = {}, const PlanObserver& observer = {},
+                         const EpisodeWorld& world = {});
 
 }  // namespace gvdtg::sim

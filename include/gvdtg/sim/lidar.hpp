@@ -16,6 +16,25 @@ namespace gvdtg::sim {
 /// Returns `max_range_m` when nothing blocks within it, and 0 if the origin cell itself blocks.
 double castRay(const OccupancyGrid& ground_truth, Point2 origin, double angle_rad, double max_range_m);
 
+/// A disk a beam can hit besides the ground truth (a mover).
+struct Disk {
+  Point2 c;
+  double r = 0.0;
+};
+
+/// What a scan sees besides the ground truth's cells: moving disks, and glass cells that return
+/// nothing to a beam arriving more obliquely than `glass_min_incidence_rad` off their face's normal.
+struct ScanExtras {
+  const std::vector<Disk>* disks = nullptr;
+  const std::vector<std::uint8_t>* glass = nullptr;  ///< per cell of the ground truth, 1 = glass
+  double glass_min_incidence_rad = 0.0;
+};
+
+/// castRay() with `extras`: the nearest of the first blocking cell and the disks. A beam whose
+/// first blocking cell is glass met obliquely returns nothing (`max_range_m`, *no_return set).
+double castRay(const OccupancyGrid& ground_truth, Point2 origin, double angle_rad, double max_range_m,
+               const ScanExtras& extras, bool* no_return);
+
 /// One sweep. Beam i points at `pose.yaw + angle_min + i·angle_step`.
 struct Scan {
   Pose2 pose;                     ///< sensor pose (the robot centre)
@@ -37,6 +56,8 @@ class Lidar {
   std::size_t beamCount() const { return beams_; }
   /// Casts every beam from `pose` on `ground_truth`; advances the noise generator.
   Scan scan(const OccupancyGrid& ground_truth, const Pose2& pose);
+  /// The same with what `extras` adds; the noise stream advances exactly as scan()'s.
+  Scan scan(const OccupancyGrid& ground_truth, const Pose2& pose, const ScanExtras& extras);
 
  private:
   LidarParams params_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 namespace gvdtg::sim {
 
@@ -127,6 +128,10 @@ struct EpisodeParams {
   /// A path counts as blocked when the disk of (radius − this) along it overlaps an explored
   /// Occupied cell [m], in [0, radius): tolerates paths planned at exactly the radius [m].
   double blocked_check_margin_m = 0.025;
+  /// A Stuck answer ends the run only after the planner has answered Stuck for this long [s],
+  /// >= 0; meanwhile the robot stands and the planner is asked every replan period. 0 = the first
+  /// Stuck ends it. For worlds that change (doors, people): what blocks the way may move.
+  double stuck_wait_s = 0.0;
   bool return_home = false;
   double return_time_limit_s = 300.0;  // > 0
   double return_clearance_m = 0.05;    // >= 0
@@ -146,10 +151,68 @@ struct EpisodeParams {
     v.field("no_progress_turn_rad", no_progress_turn_rad, "... and turned less than this [rad]");
     v.field("coverage_sample_period_s", coverage_sample_period_s, "coverage curve period [s], >= dt");
     v.field("blocked_check_margin_m", blocked_check_margin_m, "path blocked check uses radius minus this [m]");
+    v.field("stuck_wait_s", stuck_wait_s,
+            "a Stuck plan ends the run only after this long of Stuck plans [s]; 0 = at once");
     v.field("return_home", return_home, "after exploring, drive back to the start");
     v.field("return_time_limit_s", return_time_limit_s, "time budget of the return [s]");
     v.field("return_clearance_m", return_clearance_m, "extra clearance of the return path [m]");
     v.choice("navigation", navigation, {{"planner_path", Navigation::PlannerPath}, {"own_path", Navigation::OwnPath}});
+  }
+};
+
+/// Seeded faults of a real robot (docs/simulator.md, "Faults"). All off by default; each class
+/// draws from its own generator seeded from the run seed, so adding a class leaves the others'
+/// draws (and the lidar noise) unchanged.
+struct FaultParams {
+  std::string enabled;  ///< comma-separated classes (dropouts, slow-maps, movers, doors) or "all"; "" = none
+  // dropouts
+  double dropout_rate_hz = 0.02;         ///< mean rate at which the scan stream stops [1/s], >= 0
+  double dropout_max_s = 2.0;            ///< a stop lasts uniform (0, this] [s], > 0
+  double spurious_probability = 0.002;   ///< per beam: a short return [0, 1]
+  double spurious_max_range_m = 1.0;     ///< ... at uniform [range_min, this] [m]
+  int glass_panels = 4;                  ///< wall stretches that are glass, >= 0
+  double glass_panel_length_m = 1.5;     ///< length of each [m], > 0
+  double glass_min_incidence_rad = 0.5;  ///< glass returns nothing beyond this angle from its normal, in (0, pi/2)
+  // slow-maps
+  double map_period_s = 5.0;  ///< the planner's map is refreshed this often [s], >= dt
+  // movers
+  int mover_count = 3;               ///< >= 0
+  double mover_radius_m = 0.25;      ///< > 0
+  double mover_speed_min_mps = 0.5;  ///< > 0
+  double mover_speed_max_mps = 1.2;  ///< >= the minimum
+  double mover_pause_max_s = 5.0;    ///< pause at each goal uniform [0, this] [s], >= 0
+  double mover_start_clear_m = 2.0;  ///< movers start at least this far from the robot [m], >= 0
+  // doors
+  double door_share = 0.3;           ///< share of the labelled doors that close at times, [0, 1]
+  double door_mean_open_s = 240.0;   ///< mean open interval of such a door [s], > 0
+  double door_mean_closed_s = 60.0;  ///< mean closed interval [s], > 0
+  double door_keep_clear_m = 1.0;    ///< a door waits to close while the robot or a mover is this near [m], >= 0
+  void validate() const;
+  /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
+  template <typename V>
+  void visit(V& v) {
+    v.field("enabled", enabled,
+            "fault classes: comma list of dropouts, slow-maps, movers, doors, or all; empty = none");
+    v.field("dropout_rate_hz", dropout_rate_hz, "dropouts: mean rate of scan losses [1/s], >= 0");
+    v.field("dropout_max_s", dropout_max_s, "dropouts: a loss lasts uniform (0, this] [s], in (0, 60]");
+    v.field("spurious_probability", spurious_probability, "dropouts: per-beam chance of a short return, in [0, 1]");
+    v.field("spurious_max_range_m", spurious_max_range_m, "dropouts: short returns uniform [range_min, this] [m]");
+    v.field("glass_panels", glass_panels, "dropouts: wall stretches made of glass, >= 0");
+    v.field("glass_panel_length_m", glass_panel_length_m, "dropouts: length of a glass stretch [m], > 0");
+    v.field("glass_min_incidence_rad", glass_min_incidence_rad,
+            "dropouts: glass returns nothing beyond this angle off its normal [rad], in (0, pi/2)");
+    v.field("map_period_s", map_period_s, "slow-maps: the planner's map is refreshed this often [s], >= dt");
+    v.field("mover_count", mover_count, "movers: people walking about, >= 0");
+    v.field("mover_radius_m", mover_radius_m, "movers: disk radius [m], > 0");
+    v.field("mover_speed_min_mps", mover_speed_min_mps, "movers: slowest walking speed [m/s], > 0");
+    v.field("mover_speed_max_mps", mover_speed_max_mps, "movers: fastest walking speed [m/s], >= the slowest");
+    v.field("mover_pause_max_s", mover_pause_max_s, "movers: pause at each goal uniform [0, this] [s], >= 0");
+    v.field("mover_start_clear_m", mover_start_clear_m, "movers: start at least this far from the robot [m], >= 0");
+    v.field("door_share", door_share, "doors: share of the labelled doors that close at times, in [0, 1]");
+    v.field("door_mean_open_s", door_mean_open_s, "doors: mean open interval of such a door [s], > 0");
+    v.field("door_mean_closed_s", door_mean_closed_s, "doors: mean closed interval [s], > 0");
+    v.field("door_keep_clear_m", door_keep_clear_m,
+            "doors: a door waits to close while the robot or a mover is this near [m], >= 0");
   }
 };
 
@@ -159,6 +222,7 @@ struct SimParams {
   MapperParams mapper;
   FollowerParams follower;
   EpisodeParams episode;
+  FaultParams faults;
   /// Validates every sub-struct and their cross-constraints. @throw InvalidParamsError naming the field.
   void validate() const;
 };

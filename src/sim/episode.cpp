@@ -385,13 +385,12 @@ class Episode {
     bool held = false;
     const auto& disks = crowd_->disks();
     for (std::size_t i = 0; i < disks.size(); ++i) {
-      const Disk& d = disks[i];
-      if (distance(next.position(), d.c) >= p_.robot.radius_m + d.r) {
+      const MoverTouch touch = moverTouch(pose_.position(), next.position(), p_.robot.radius_m, disks[i]);
+      if (!touch.overlaps) {
         in_contact_[i] = 0;
         continue;
       }
-      const double towards = (next.x - pose_.x) * (d.c.x - pose_.x) + (next.y - pose_.y) * (d.c.y - pose_.y);
-      if (!(towards > 0.0)) continue;
+      if (!touch.towards) continue;
       held = true;
       if (!in_contact_[i]) ++m.mover_contacts;
       in_contact_[i] = 1;

@@ -93,8 +93,11 @@ ScanDropouts::ScanDropouts(const FaultParams& p, std::uint64_t seed)
 }
 
 bool ScanDropouts::lost(double t_s) {
+  // At least a second of scans between two losses, so that no two merge into one longer than
+  // dropout_max_s.
+  constexpr double kMinGapS = 1.0;
   while (t_s >= loss_end_) {
-    loss_start_ = loss_end_ + rng_.exponential(1.0 / p_.dropout_rate_hz);
+    loss_start_ = loss_end_ + std::max(kMinGapS, rng_.exponential(1.0 / p_.dropout_rate_hz));
     loss_end_ = loss_start_ + p_.dropout_max_s * (1.0 - rng_.uniform());
   }
   return t_s >= loss_start_;
@@ -234,6 +237,13 @@ void Crowd::step(double dt_s, const std::function<bool(Point2, double)>& blocked
     d.c = p;
     if (w.next >= w.path.size()) w.pause_left = std::max(dt_s, rng_.uniform(0.0, p_.mover_pause_max_s));
   }
+}
+
+MoverTouch moverTouch(Point2 from, Point2 to, double radius_m, const Disk& d) {
+  MoverTouch out;
+  out.overlaps = distance(to, d.c) < radius_m + d.r;
+  out.towards = (to.x - from.x) * (d.c.x - from.x) + (to.y - from.y) * (d.c.y - from.y) > 0.0;
+  return out;
 }
 
 // ---- doors ----

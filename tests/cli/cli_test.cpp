@@ -386,6 +386,34 @@ TEST_F(CliTest, BadParamsFiles) {
   expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "none.yaml"), {"none.yaml"});
 }
 
+TEST_F(CliTest, BadFaults) {
+  const std::string map = q(writeRoom());
+  expectBadInput("explore --quiet --map " + map + " --faults movers,bogus",
+                 {"--faults", "unknown fault 'bogus'", "doors"});
+  expectBadInput("explore --quiet --map " + map + " --faults pose-drift", {"--faults", "pose-drift"});
+  expectBadInput("bench --maps " + map + " --planners nearest-frontier --seeds 1 --jobs 1 --faults nope",
+                 {"--faults", "nope"});
+  spit(dir_ / "faultname.yaml", "sim: {faults: {enabled: \"doors,windows\"}}\n");
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "faultname.yaml"),
+                 {"faultname.yaml", "faults.enabled", "windows"});
+  spit(dir_ / "faultval.yaml", "sim: {faults: {mover_radius_m: -0.25}}\n");
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "faultval.yaml"),
+                 {"faultval.yaml", "faults.mover_radius_m"});
+  spit(dir_ / "faultkey.yaml", "sim: {faults: {movers: 3}}\n");
+  expectBadInput("explore --quiet --map " + map + " --config " + q(dir_ / "faultkey.yaml"), {"sim.faults.movers"});
+}
+
+TEST_F(CliTest, ExploreWithEveryFaultWritesTheFaultCounts) {
+  const fs::path out = dir_ / "faulty";
+  const RunResult r = run("explore --quiet --map " + q(writeRoom()) + " --faults all --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  EXPECT_EQ(m.at("faults"), "dropouts,slow-maps,movers,doors");
+  EXPECT_EQ(m.at("collisions"), 0);
+  EXPECT_GE(m.at("mover_contacts").get<int>(), 0);
+  EXPECT_EQ(m.at("door_closings"), 0);  // the room has no labels file, so no doors
+}
+
 TEST_F(CliTest, UnwritableOutputFolder) {
   const std::string map = q(writeRoom());
   spit(dir_ / "plain_file", "x");

@@ -106,5 +106,31 @@ TEST(Blacklist, InvalidParamsNameTheField) {
   }
 }
 
+// A door 0.8 m wide and 0.1 m thick (cells x = 40, 41, y = 32..47 of a 4 m map at 0.05 m, 32
+// cells) closes while the robot heads through it to a goal 0.5 m beyond, at (2.6, 2.0); the
+// driver reports the path blocked and the goal is blacklisted. The planner's own defaults
+// (retry radius 1 m, 20 cells, 20 s back-off).
+TEST(Blacklist, ADoorThatOpensAgainLiftsTheGoalBehindIt) {
+  OccupancyGrid g(80, 80, 0.05, {}, CellState::Free);
+  auto setDoor = [&](CellState s) {
+    const OccupancyGrid before = g;
+    for (int y = 32; y < 48; ++y)
+      for (int x = 40; x < 42; ++x) g(x, y) = s;
+    return diff(before, g);
+  };
+  (void)setDoor(CellState::Occupied);
+  Blacklist b{BlacklistParams{}};
+  const Point2 goal{2.6, 2.0}, far_goal{3.6, 2.0};
+  b.add(goal, 100.0, "path blocked");
+  b.add(far_goal, 100.0, "path blocked");
+  // Opens 30 s later: all 32 cells lie within 1 m of the goal (the farthest centre, (2.025,
+  // 1.625), is sqrt(0.575² + 0.375²) = 0.69 m off) and the 20 s back-off is over.
+  EXPECT_EQ(b.onMapChange(g, setDoor(CellState::Free), 130.0), 1);
+  EXPECT_FALSE(b.contains(goal));
+  // A goal 1.5 m beyond the door sees none of it change (the nearest centre is 1.525 m off): it
+  // stays, to be retried only by the planner's recheck before it ends the run.
+  EXPECT_TRUE(b.contains(far_goal));
+}
+
 }  // namespace
 }  // namespace gvdtg::planner

@@ -50,8 +50,9 @@ class FaultRng {
 
 // ---- dropouts ----
 
-/// When the scan stream stops (a Poisson process of losses, each up to dropout_max_s long) and
-/// which beams return short.
+/// When the scan stream stops and which beams return short. Losses last uniform (0,
+/// dropout_max_s]; the gap after one is exponential of mean 1 / dropout_rate_hz but at least 1 s,
+/// so two losses never merge.
 class ScanDropouts {
  public:
   ScanDropouts(const FaultParams& p, std::uint64_t seed);
@@ -104,6 +105,16 @@ class Crowd {
   std::vector<Disk> disks_;
   std::vector<Walker> walkers_;
 };
+
+/// How the robot disk of `radius_m`, moving from `from` to `to`, meets mover `d`: whether the
+/// disk at `to` overlaps it, and whether the move heads towards its centre (a positive component
+/// along from → centre). A contact counts only when both hold: a mover walking into a robot
+/// standing or driving away is the mover's doing.
+struct MoverTouch {
+  bool overlaps = false;
+  bool towards = false;
+};
+MoverTouch moverTouch(Point2 from, Point2 to, double radius_m, const Disk& d);
 
 // ---- doors ----
 

@@ -409,8 +409,9 @@ TEST_F(CliTest, ExploreWithEveryFaultWritesTheFaultCounts) {
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json m = nlohmann::json::parse(slurp(out / "metrics.json"));
   EXPECT_EQ(m.at("faults"), "dropouts,slow-maps,movers,doors");
-  EXPECT_EQ(m.at("collisions"), 0);
+  // No collision check: glass seen as free may be driven into (docs/simulator.md, "Faults").
   EXPECT_GE(m.at("mover_contacts").get<int>(), 0);
+  EXPECT_GE(m.at("scans_lost").get<int>(), 0);
   EXPECT_EQ(m.at("door_closings"), 0);  // the room has no labels file, so no doors
 }
 

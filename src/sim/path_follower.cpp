@@ -186,7 +186,16 @@ bool PathFollower::touchesUnknown(Point2 p) const {
 
 bool PathFollower::poseClear(Point2 p, double margin) const {
   const auto occupied = [&](int x, int y) { return map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied; };
-  if (margin >= 0.0 && diskOverlaps(*map_, p, robot_.radius_m + margin, occupied)) return false;
+  if (margin >= 0.0) {
+    if (diskOverlaps(*map_, p, robot_.radius_m + margin, occupied)) return false;
+  } else {
+    // The bare disk already overlaps Occupied cells (a noisy hit beside the robot): it may move off
+    // them, but not onto any other.
+    const auto other = [&](int x, int y) {
+      return occupied(x, y) && std::find(touched_.begin(), touched_.end(), CellIndex{x, y}) == touched_.end();
+    };
+    if (diskOverlaps(*map_, p, robot_.radius_m, other)) return false;
+  }
   return !unknown_blocks_ || !touchesUnknown(p);
 }
 
@@ -258,6 +267,20 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
   }
   const double look = lookahead();
   margin_ = map_ != nullptr ? stepMargin(p, carrotAt(p, look)) : params_.clearance_m;
+  touched_.clear();
+  if (margin_ < 0.0) {
+    // Every Occupied cell of the disk's bounding square, then those the disk overlaps.
+    std::vector<CellIndex> near;
+    diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) {
+      if (map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied) near.push_back({x, y});
+      return false;
+    });
+    for (const CellIndex c : near) {
+      if (diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) { return x == c.x && y == c.y; })) {
+        touched_.push_back(c);
+      }
+    }
+  }
   // A robot that overlaps Unknown cells itself (at the start, before its own footprint was seen)
   // could not move at all under the Unknown rule; it keeps only the Occupied one until it is out.
   unknown_blocks_ = map_ != nullptr && !touchesUnknown(p);

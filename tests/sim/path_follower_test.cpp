@@ -372,6 +372,24 @@ TEST(PathFollowerMap, StopsShortOfASeenWallOnAPathThroughIt) {
   EXPECT_GT(r.end.x, 2.5 - 0.155 - 0.1);  // and it got within the shortest carrots of it
 }
 
+TEST(PathFollowerMap, ARobotOnANoisyHitStillStopsShortOfTheWallAhead) {
+  // A noisy hit (one Occupied cell) overlaps the robot's disk at (2.2, 1.0), beside it; the path
+  // runs into the wall at x >= 2.4 m. The robot may drive off the hit, but its bare disk must not
+  // enter the wall: no margin is kept while it overlaps the hit, yet no new Occupied cell is touched.
+  OccupancyGrid room = freeBox(80, 40);
+  fill(room, 48, 0, 80, 40, CellState::Occupied);  // x >= 2.4 m
+  room(44, 21) = CellState::Occupied;              // [2.2, 2.25] x [1.05, 1.1]
+  PathFollower f(RobotParams{}, FollowerParams{});
+  f.setMap(&room);
+  f.setPath({{2.2, 1.0}, {3.5, 1.0}});
+  ASSERT_TRUE(occupiedWithin(room, {2.2, 1.0}, 0.105));
+  const Drive r = drive(f, {2.2, 1.0, 0.0}, 10.0);
+  EXPECT_FALSE(r.reached);
+  OccupancyGrid wall = freeBox(80, 40);
+  fill(wall, 48, 0, 80, 40, CellState::Occupied);
+  for (const Pose2& q : r.poses) ASSERT_FALSE(occupiedWithin(wall, q.position(), 0.105)) << q.x << ", " << q.y;
+}
+
 TEST(PathFollower, EmptyPathIsReachedAndCommandsNothing) {
   PathFollower f(RobotParams{}, FollowerParams{});
   f.setPath({});

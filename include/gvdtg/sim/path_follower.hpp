@@ -77,7 +77,8 @@ class PathFollower {
   /// True when the bare disk at `p` overlaps an Unknown or off-map cell.
   bool touchesUnknown(Point2 p) const;
   /// True when the disk at `p` keeps `margin` off Occupied cells and the bare disk off Unknown
-  /// (while unknown_blocks_).
+  /// (while unknown_blocks_); with margin < 0, when the bare disk overlaps no Occupied cell but
+  /// those it overlapped at the step's start.
   bool poseClear(Point2 p, double margin) const;
   /// True when driving `c` from `pose` along its arc keeps poseClear() at the step's midpoint and
   /// end (held for dt_s) and on for `length` [m].
@@ -98,6 +99,7 @@ class PathFollower {
   Twist last_{};
   Point2 carrot_{};
   double margin_ = 0.0;
+  std::vector<CellIndex> touched_;  // Occupied cells the bare disk overlaps at the pose of a step with margin_ < 0
   bool unknown_blocks_ = true;
   const OccupancyGrid* map_ = nullptr;
 };

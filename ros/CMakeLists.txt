@@ -89,7 +89,7 @@ if(GVDTG_BUILD_TESTS)
     add_dependencies(gvdtg_ros_node_tests gvdtg_explore)
     # One process: one roscore on a free loopback port for all cases; a watchdog bounds it.
     add_test(NAME gvdtg_ros_node_tests COMMAND gvdtg_ros_node_tests)
-    set_tests_properties(gvdtg_ros_node_tests PROPERTIES TIMEOUT 180)
+    set_tests_properties(gvdtg_ros_node_tests PROPERTIES TIMEOUT 240)
     if(TARGET gvdtg_sim_node)
       add_executable(gvdtg_ros_sim_node_tests test/sim_node_test.cpp)
       target_link_libraries(gvdtg_ros_sim_node_tests PRIVATE PkgConfig::GVDTG_ROS_DEPS PkgConfig::GVDTG_ROS_SIM_DEPS
@@ -103,8 +103,8 @@ if(GVDTG_BUILD_TESTS)
       add_dependencies(gvdtg_ros_sim_node_tests gvdtg_sim_node)
       add_test(NAME gvdtg_ros_sim_node_tests COMMAND gvdtg_ros_sim_node_tests)
       set_tests_properties(gvdtg_ros_sim_node_tests PROPERTIES TIMEOUT 180)
-      # Closed loop: gvdtg_explore explores S1 against gvdtg_sim_node in lock-step; the CLI's run
-      # of the same map is the reference time.
+      # Closed loop: gvdtg_explore explores S1, a real map and a map corrected mid-run against
+      # gvdtg_sim_node in lock-step; the CLI's run of the same map is the reference time and goals.
       add_executable(gvdtg_ros_explore_sim_tests test/explore_sim_test.cpp)
       target_link_libraries(gvdtg_ros_explore_sim_tests PRIVATE gvdtg_ros_conversions PkgConfig::GVDTG_ROS_SIM_DEPS
                                                                 GTest::gtest nlohmann_json::nlohmann_json)
@@ -115,7 +115,7 @@ if(GVDTG_BUILD_TESTS)
         GVDTG_CLI="$<TARGET_FILE:gvdtg_cli>")
       add_dependencies(gvdtg_ros_explore_sim_tests gvdtg_sim_node gvdtg_explore gvdtg_cli)
       add_test(NAME gvdtg_ros_explore_sim_tests COMMAND gvdtg_ros_explore_sim_tests)
-      set_tests_properties(gvdtg_ros_explore_sim_tests PROPERTIES TIMEOUT 480)
+      set_tests_properties(gvdtg_ros_explore_sim_tests PROPERTIES TIMEOUT 720)
     endif()
   else()
     message(STATUS "gvdtg: roscore not found; the ROS node integration test is not registered")

@@ -73,6 +73,16 @@ OccupancyGrid fromMessage(const nav_msgs::OccupancyGrid& msg, const GridConversi
   if (!std::isfinite(info.resolution) || info.resolution <= 0.0f) {
     throw InvalidMapError("fromMessage(): resolution " + std::to_string(info.resolution) + " must be finite and > 0");
   }
+  const auto& o = info.origin;
+  if (!std::isfinite(o.position.x) || !std::isfinite(o.position.y) || !std::isfinite(o.position.z) ||
+      !std::isfinite(o.orientation.x) || !std::isfinite(o.orientation.y) || !std::isfinite(o.orientation.z) ||
+      !std::isfinite(o.orientation.w)) {
+    std::ostringstream os;
+    os << "fromMessage(): map origin (" << o.position.x << ", " << o.position.y << ", " << o.position.z
+       << ") / orientation (" << o.orientation.x << ", " << o.orientation.y << ", " << o.orientation.z << ", "
+       << o.orientation.w << ") is not finite";
+    throw InvalidMapError(os.str());
+  }
   const double yaw = yawOf(info.origin.orientation);
   if (!std::isfinite(yaw) || std::abs(yaw) > 1e-3) {
     throw InvalidMapError("fromMessage(): map origin is rotated by " + std::to_string(yaw) +

@@ -263,21 +263,25 @@ bool ExploreNode::onSetRunning(std_srvs::SetBool::Request& req, std_srvs::SetBoo
   return true;
 }
 
-std::optional<Pose2> ExploreNode::robotPose() {
+std::optional<Pose2> ExploreNode::robotPose(std::string& why) {
   geometry_msgs::TransformStamped tf;
+  const std::string pair = params_.global_frame + " -> " + params_.robot_base_frame;
   try {
     tf = tf_buffer_.lookupTransform(params_.global_frame, params_.robot_base_frame, ros::Time(0));
   } catch (const tf2::TransformException& e) {
-    ROS_WARN_THROTTLE(5.0, "gvdtg_explore: no transform %s -> %s: %s", params_.global_frame.c_str(),
-                      params_.robot_base_frame.c_str(), e.what());
+    why = "no transform " + pair + ": " + e.what();
     return std::nullopt;
   }
   // A stamp of 0 comes from static transforms, which never go stale.
   if (!tf.header.stamp.isZero()) {
     const double age = (ros::Time::now() - tf.header.stamp).toSec();
     if (age > params_.transform_tolerance) {
-      ROS_WARN_THROTTLE(5.0, "gvdtg_explore: robot pose is %.2f s old (> ~transform_tolerance %.2f s)", age,
-                        params_.transform_tolerance);
+      // The last stamp, not the age: the text stays the same while TF stays silent, so the
+      // status logs it once instead of every cycle.
+      std::ostringstream os;
+      os << "the newest " << pair << " transform (t=" << tf.header.stamp.toSec() << " s) is older than "
+         << "~transform_tolerance " << params_.transform_tolerance << " s";
+      why = os.str();
       return std::nullopt;
     }
   }
@@ -361,10 +365,30 @@ void ExploreNode::tick(const ros::TimerEvent&) {
     publishStatus("waiting", "no map yet");
     return;
   }
-  const std::optional<Pose2> pose = robotPose();
+  std::string pose_why;
+  const std::optional<Pose2> pose = robotPose(pose_why);
   if (!pose) {
-    publishStatus("waiting", "no robot pose (" + params_.global_frame + " -> " + params_.robot_base_frame + ")");
+    if (!pose_lost_since_) {
+      // Before the first pose this is start-up (TF not there yet); after it, localisation or the
+      // TF publisher failed, which the user must hear about.
+      pose_lost_since_ = ros::Time::now();
+      if (home_) ROS_ERROR("gvdtg_explore: robot pose lost: %s; planning stops until it is back", pose_why.c_str());
+    }
+    if (!home_) {
+      ROS_WARN_THROTTLE(5.0, "gvdtg_explore: waiting for the robot pose: %s", pose_why.c_str());
+      publishStatus("waiting", "no robot pose yet: " + pose_why);
+      return;
+    }
+    status_.last_error = "robot pose lost: " + pose_why;
+    publishStatus("error", status_.last_error);
     return;
+  }
+  if (pose_lost_since_) {
+    const double gap = (ros::Time::now() - *pose_lost_since_).toSec();
+    if (home_) ROS_INFO("gvdtg_explore: robot pose back after %.1f s", gap);
+    pose_lost_since_.reset();
+    // The time without a pose is not the robot's failure to progress.
+    last_progress_ = ros::Time::now();
   }
   if (!home_) home_ = *pose;
   const ros::Time now = ros::Time::now();

@@ -74,7 +74,8 @@ class ExploreNode {
   /// Pauses (cancelling the action goal in force, so the robot stops) or resumes; returns what it did.
   std::string setRunning(bool run);
   void tick(const ros::TimerEvent&);
-  std::optional<Pose2> robotPose();
+  /// The robot pose from TF, or nullopt with why it is not there (no transform, or a stale one).
+  std::optional<Pose2> robotPose(std::string& why);
   /// Sets state and detail, logs the line when it changed, and publishes the status.
   void publishStatus(const std::string& state, const std::string& detail = {});
   /// Whether a goal can be sent now (the action server is there, or the simple interface is used).
@@ -111,6 +112,7 @@ class ExploreNode {
   std::optional<Point2> goal_;  ///< the goal in force: sent and not finished
   double best_goal_distance_ = 0.0;
   ros::Time last_progress_;
+  std::optional<ros::Time> pose_lost_since_;  ///< since when the pose lookup fails; unset while it works
   std::string last_status_text_;
   ExploreStatus status_;
 };

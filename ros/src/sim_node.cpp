@@ -76,6 +76,11 @@ struct SimNodeParams {
   double map_period = 2.0;        ///< full /map every this long [s], >= dt
   double map_margin = 2.0;        ///< unknown margin kept around the known part [m], >= 0
   double map_growth = 1.0;        ///< an edge that moves out moves this much further [m], >= 0
+  /// A test of the explore node's response to a SLAM loop closure: at this simulated time [s] the
+  /// explored cells of correction_block move by correction_offset; < 0 = never.
+  double correction_time = -1.0;
+  std::vector<double> correction_block;                ///< [x0, y0, x1, y1] in the map frame [m]
+  std::vector<double> correction_offset = {0.2, 0.0};  ///< [dx, dy] [m], rounded to whole cells
   std::string global_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
@@ -96,6 +101,22 @@ struct SimNodeParams {
       throw InvalidParamsError("~lockstep_timeout = " + num(lockstep_timeout) + "; must be > 0");
     if (!std::isfinite(map_period) || map_period < dt - 1e-9)
       throw InvalidParamsError("~map_period = " + num(map_period) + "; must be >= the step " + num(dt) + " s");
+    if (!std::isfinite(correction_time))
+      throw InvalidParamsError("~correction_time is not finite; give a time in s, or < 0 for none");
+    if (correction_time >= 0.0) {
+      if (correction_block.size() != 4)
+        throw InvalidParamsError("~correction_block has " + std::to_string(correction_block.size()) +
+                                 " values; expected [x0, y0, x1, y1] (m) with ~correction_time set");
+      for (double v : correction_block)
+        if (!std::isfinite(v)) throw InvalidParamsError("~correction_block has a value that is not finite");
+      if (correction_block[2] <= correction_block[0] || correction_block[3] <= correction_block[1])
+        throw InvalidParamsError("~correction_block is empty; expected x0 < x1 and y0 < y1");
+      if (correction_offset.size() != 2)
+        throw InvalidParamsError("~correction_offset has " + std::to_string(correction_offset.size()) +
+                                 " values; expected [dx, dy] (m)");
+      for (double v : correction_offset)
+        if (!std::isfinite(v)) throw InvalidParamsError("~correction_offset has a value that is not finite");
+    }
     if (global_frame.empty() || odom_frame.empty() || base_frame.empty())
       throw InvalidParamsError("~global_frame, ~odom_frame and ~base_frame must not be empty");
     try {
@@ -119,6 +140,9 @@ SimNodeParams readSimParams(const ros::NodeHandle& nh) {
   readParam(nh, "map_period", p.map_period, "double");
   readParam(nh, "map_margin", p.map_margin, "double");
   readParam(nh, "map_growth", p.map_growth, "double");
+  readParam(nh, "correction_time", p.correction_time, "double");
+  readParam(nh, "correction_block", p.correction_block, "list of 4 doubles");
+  readParam(nh, "correction_offset", p.correction_offset, "list of 2 doubles");
   readParam(nh, "global_frame", p.global_frame, "string");
   readParam(nh, "odom_frame", p.odom_frame, "string");
   readParam(nh, "base_frame", p.base_frame, "string");
@@ -217,6 +241,8 @@ class SimNode {
     ros::WallTime next = ros::WallTime::now();
     while (ros::ok() && !stop_()) {
       ros::spinOnce();
+      if (!corrected_ && params_.correction_time >= 0.0 && robot_->time() >= params_.correction_time - 1e-9)
+        correctMap();
       const ros::Time now = stampOf(robot_->time());
       ros::Time::setNow(now);  // this node is the clock: actionlib's stamps follow it
       const std::optional<sim::Scan> scan = robot_->sense();
@@ -302,6 +328,30 @@ class SimNode {
     last_hold_ = now;
   }
 
+  // As a loop closure of slam_toolbox or gmapping: a part of the map moves, and the full map goes
+  // out at once.
+  void correctMap() {
+    corrected_ = true;
+    const OccupancyGrid& g = robot_->explored();
+    const double res = g.resolution();
+    const std::vector<double>& b = params_.correction_block;
+    const CellIndex lo = g.worldToCell({b[0], b[1]});
+    const CellIndex hi = g.worldToCell({b[2], b[3]});
+    const CellRect block{lo.x, lo.y, hi.x + 1, hi.y + 1};
+    const int dx = static_cast<int>(std::lround(params_.correction_offset[0] / res));
+    const int dy = static_cast<int>(std::lround(params_.correction_offset[1] / res));
+    if (std::abs(dx * res - params_.correction_offset[0]) > 1e-6 ||
+        std::abs(dy * res - params_.correction_offset[1]) > 1e-6)
+      ROS_WARN("gvdtg_sim_node: ~correction_offset (%g, %g) m rounded to whole cells (%d, %d)",
+               params_.correction_offset[0], params_.correction_offset[1], dx, dy);
+    const std::size_t changed = robot_->shiftMap(block, dx, dy);
+    force_map_ = true;
+    ROS_INFO(
+        "gvdtg_sim_node: map correction at t=%.1f s: the cells of [%.2f, %.2f] x [%.2f, %.2f] m moved by (%.2f, "
+        "%.2f) m, %zu cells changed; coverage %.1f %%",
+        robot_->time(), b[0], b[2], b[1], b[3], dx * res, dy * res, changed, 100.0 * robot_->coverage());
+  }
+
   // An answer of a planning cycle: every message the explore node sends after planning.
   void answer(const ros::Time& stamp) {
     last_activity_ = ros::WallTime::now();
@@ -339,7 +389,8 @@ class SimNode {
     if (scan) scan_pub_.publish(toLaserScan(*scan, scan_time_, params_.base_frame, now));
 
     const OccupancyGrid& explored = robot_->explored();
-    if (robot_->step() % map_every_ == 0) {
+    if (robot_->step() % map_every_ == 0 || force_map_) {
+      force_map_ = false;
       window_->cover(robot_->knownBox(), explored.worldToCell(p.position()));
       robot_->takeChangedBox();  // the full map holds every change so far
       const OccupancyGrid map = window_->crop(explored);
@@ -476,6 +527,8 @@ class SimNode {
   ros::WallTime last_activity_;
   double distance_m_ = 0.0;
   bool target_logged_ = false;
+  bool corrected_ = false;          // the map correction is done (or none is asked for)
+  bool force_map_ = false;          // publish the full map at the next step
   std::size_t map_cells_sent_ = 0;  // cells of the full map published at this step, 0 when none
   std::uint64_t waits_ = 0;
   std::uint64_t timeouts_ = 0;

@@ -141,6 +141,22 @@ std::optional<sim::Scan> SimRobot::sense() {
   return scan;
 }
 
+std::size_t SimRobot::shiftMap(const CellRect& block, int dx, int dy) {
+  const std::vector<sim::CellChange> changes = mapper_.shiftBlock(block, dx, dy);
+  for (const sim::CellChange& c : changes) {
+    if (reachable_[c.index]) {
+      if (c.after == CellState::Free) ++covered_;
+      if (c.before == CellState::Free) --covered_;
+    }
+    if (c.after == CellState::Unknown) continue;
+    // The known box only grows (as a SLAM map's bounds do): cells left Unknown stay inside it.
+    const CellIndex q = gt_.cellOf(c.index);
+    known_box_ = known_box_.united({q.x, q.y, q.x + 1, q.y + 1});
+  }
+  map_changed_ = map_changed_ || !changes.empty();
+  return changes.size();
+}
+
 void SimRobot::abort(std::string reason) {
   state_ = GoalState::Aborted;
   abort_reason_ = std::move(reason);

@@ -2,6 +2,7 @@
 #include "gvdtg_ros/conversions.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -94,6 +95,23 @@ TEST(FromMessage, RejectsEmptyBadResolutionAndRotatedOrigin) {
   rotated.info.origin.orientation.z = std::sin(0.25);
   rotated.info.origin.orientation.w = std::cos(0.25);
   EXPECT_THROW(fromMessage(rotated, {}), InvalidMapError);
+}
+
+TEST(FromMessage, RejectsANonFiniteOriginNamingIt) {
+  // The grid would place every cell at NaN: the planner's geometry would be meaningless, not wrong.
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    auto m = makeMsg(2, 2, {0, 0, 0, 0}, 0.1, bad, 0.0);
+    try {
+      fromMessage(m, {});
+      ADD_FAILURE() << "origin x " << bad << " accepted";
+    } catch (const InvalidMapError& e) {
+      EXPECT_NE(std::string(e.what()).find("origin"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+    }
+    m = makeMsg(2, 2, {0, 0, 0, 0});
+    m.info.origin.orientation.w = bad;
+    EXPECT_THROW(fromMessage(m, {}), InvalidMapError);
+  }
 }
 
 TEST(FromMessage, SeededRandomMapsMatchCellByCell) {

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Closed-loop test: gvdtg_explore explores S1 through ROS topics only, against gvdtg_sim_node in
-// lock-step (simulated clock, SLAM-like growing /map, move_base action server), on a real
-// roscore on a free loopback port (harness in ros_harness.hpp: every process started is stopped
-// on every path). One run is shared by the tests below; the CLI's run on the same map is the
-// reference for its time.
+// Closed-loop tests: gvdtg_explore explores S1 and a real bundled map (houseexpo_0a1b29) through
+// ROS topics only, against gvdtg_sim_node in lock-step (simulated clock, SLAM-like growing /map,
+// move_base action server), on a real roscore on a free loopback port (harness in
+// ros_harness.hpp: every process started is stopped on every path). Each run is shared by the
+// tests that read it; the CLI's run on the same map is the reference for time and goals. A third
+// run moves a block of the mapped house by 0.2 m mid-run, as a SLAM loop closure does.
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -29,13 +32,24 @@
 namespace {
 
 using gvdtg_test::Process;
-constexpr int kWatchdogSeconds = 400;      // the whole binary; ctest's TIMEOUT is larger
-constexpr double kRunWallLimitS = 300.0;   // the closed-loop run; about 30 s on an idle machine
+constexpr int kWatchdogSeconds = 600;      // the whole binary; ctest's TIMEOUT is larger
+constexpr double kRunWallLimitS = 240.0;   // one closed-loop run; S1 takes about 30 s on an idle machine
 constexpr double kGoalUpdateDistM = 0.25;  // gvdtg_explore's default ~goal_update_distance
 const std::string kMap = GVDTG_SOURCE_DIR "/maps/S1.yaml";
+// A small real map (14.25 m x 21.25 m, racks and aisles): a whole run in lock-step is a few tens
+// of seconds.
+const std::string kRealMap = GVDTG_SOURCE_DIR "/maps/aws_small_warehouse.yaml";
+// The smallest real map (11.85 m x 11.35 m, seven rooms and doorways), for the map correction.
+const std::string kHouseMap = GVDTG_SOURCE_DIR "/maps/houseexpo_0a1b29.yaml";
 
 struct MapSize {
   double width_m = 0, height_m = 0;
+};
+
+/// The goal of one planning cycle: the end of the path planned at simulated time t.
+struct CycleGoal {
+  double t = 0.0;
+  double x = 0.0, y = 0.0;
 };
 
 /// What one closed-loop run left behind.
@@ -44,11 +58,15 @@ struct RunResult {
   double target_coverage = 0.0;         // coverage then [%]
   double final_coverage = 0.0;          // at shutdown [%]
   std::vector<geometry_msgs::PoseStamped> action_goals;
+  std::vector<int> goal_cell_in_map;  // per action goal: its cell in the last full /map (-1, 0, 100; -2 outside)
   std::size_t simple_goals = 0;
   std::vector<MapSize> maps;
+  std::vector<CycleGoal> cycle_goals;
   nlohmann::json last_status = nlohmann::json::object();
   std::size_t bad_statuses = 0;  // messages on gvdtg/status that are not a JSON object
   std::string sim_log, explore_log;
+  bool explore_alive = false, sim_alive = false;  // both still running when the run ended
+  double wall_s = 0.0;
 };
 
 /// Parses the number after `key` in the first line of `log` holding both `line_mark` and `key`.
@@ -61,14 +79,34 @@ std::optional<double> numberAfter(const std::string& log, const std::string& lin
   return std::atof(log.c_str() + k + key.size());
 }
 
-RunResult runClosedLoop() {
+/// Simulated time of a stamp of gvdtg_sim_node, whose clock starts at 1 s.
+double simTime(const ros::Time& stamp) {
+  return stamp.toSec() - 1.0;
+}
+
+/// One closed-loop run; the sim node is named `sim_<name>`, so that private parameters a run sets
+/// (`sim_params`, set on the master before the node starts) belong to that run only.
+RunResult runClosedLoop(const std::string& map, const std::string& name,
+                        const std::vector<std::pair<std::string, std::vector<double>>>& sim_params = {}) {
   RunResult run;
   std::mutex mutex;
   ros::NodeHandle nh;
+  nav_msgs::OccupancyGridConstPtr last_map;
   ros::Subscriber goal_sub = nh.subscribe<move_base_msgs::MoveBaseActionGoal>(
       "/move_base/goal", 100, [&](const move_base_msgs::MoveBaseActionGoalConstPtr& g) {
         std::lock_guard lock(mutex);
         run.action_goals.push_back(g->goal.target_pose);
+        // What the explore node's map said there, to tell a planner's mistake from a wrong map.
+        int value = -2;
+        if (last_map) {
+          const auto& info = last_map->info;
+          const auto& p = g->goal.target_pose.pose.position;
+          const long cx = std::lround(std::floor((p.x - info.origin.position.x) / info.resolution));
+          const long cy = std::lround(std::floor((p.y - info.origin.position.y) / info.resolution));
+          if (cx >= 0 && cy >= 0 && cx < static_cast<long>(info.width) && cy < static_cast<long>(info.height))
+            value = last_map->data[static_cast<std::size_t>(cy) * info.width + static_cast<std::size_t>(cx)];
+        }
+        run.goal_cell_in_map.push_back(value);
       });
   ros::Subscriber simple_sub = nh.subscribe<geometry_msgs::PoseStamped>("/move_base_simple/goal", 10, [&](const auto&) {
     std::lock_guard lock(mutex);
@@ -77,6 +115,13 @@ RunResult runClosedLoop() {
   ros::Subscriber map_sub = nh.subscribe<nav_msgs::OccupancyGrid>("/map", 10, [&](const auto& m) {
     std::lock_guard lock(mutex);
     run.maps.push_back({m->info.width * m->info.resolution, m->info.height * m->info.resolution});
+    last_map = m;
+  });
+  ros::Subscriber path_sub = nh.subscribe<nav_msgs::Path>("/gvdtg/path", 50, [&](const nav_msgs::PathConstPtr& p) {
+    if (p->poses.empty()) return;
+    std::lock_guard lock(mutex);
+    run.cycle_goals.push_back(
+        {simTime(p->header.stamp), p->poses.back().pose.position.x, p->poses.back().pose.position.y});
   });
   ros::Subscriber status_sub = nh.subscribe<std_msgs::String>("/gvdtg/status", 50, [&](const auto& m) {
     const nlohmann::json j = nlohmann::json::parse(m->data, nullptr, false);
@@ -89,9 +134,19 @@ RunResult runClosedLoop() {
   });
 
   // Both nodes with their defaults: the explore node plans at 1 Hz, the holds come every 1 s.
-  Process sim({GVDTG_SIM_NODE, "__name:=sim", "_map:=" + kMap, "_lockstep:=true"}, "closed_loop_sim.log");
-  Process explore({GVDTG_EXPLORE_NODE, "__name:=explore", "_goal_interface:=action"}, "closed_loop_explore.log");
-  const auto end = gvdtg_test::Clock::now() + std::chrono::duration<double>(kRunWallLimitS);
+  // Lists cannot be given as _name:= arguments (roscpp reads those as scalars).
+  for (const auto& [key, value] : sim_params) {
+    const std::string full = "/sim_" + name + "/" + key;
+    if (value.size() == 1) {
+      ros::param::set(full, value[0]);
+    } else {
+      ros::param::set(full, value);
+    }
+  }
+  Process sim({GVDTG_SIM_NODE, "__name:=sim_" + name, "_map:=" + map, "_lockstep:=true"}, name + "_sim.log");
+  Process explore({GVDTG_EXPLORE_NODE, "__name:=explore", "_goal_interface:=action"}, name + "_explore.log");
+  const auto start = gvdtg_test::Clock::now();
+  const auto end = start + std::chrono::duration<double>(kRunWallLimitS);
   while (gvdtg_test::Clock::now() < end && sim.running() && explore.running()) {
     if (sim.log().find("(target ") != std::string::npos) break;
     {
@@ -102,6 +157,9 @@ RunResult runClosedLoop() {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last status and goals come in
+  run.wall_s = std::chrono::duration<double>(gvdtg_test::Clock::now() - start).count();
+  run.explore_alive = explore.running();
+  run.sim_alive = sim.running();
   explore.stop();
   sim.stop();  // its last line has the final coverage
   run.sim_log = sim.log();
@@ -113,19 +171,60 @@ RunResult runClosedLoop() {
 }
 
 const RunResult& closedLoop() {
-  static const RunResult run = runClosedLoop();
+  static const RunResult run = runClosedLoop(kMap, "s1");
   return run;
 }
 
-/// The CLI's exploration time of the same map with the same defaults [simulated s].
-std::optional<double> cliTime() {
-  const std::string out = gvdtg_test::g_tmp_dir + "/cli";
-  Process cli({GVDTG_CLI, "explore", "--map", kMap, "--out", out}, "cli.log");
+const RunResult& realMapRun() {
+  static const RunResult run = runClosedLoop(kRealMap, "warehouse");
+  return run;
+}
+
+// A loop closure mid-run: at t=70 s (the robot is in the corridor north of the rooms, CLI run) the
+// start room and the rooms east and south of it, all mapped by then, move 0.2 m east: their walls
+// land in free space and a 0.2 m strip west of them becomes unknown again.
+const std::vector<std::pair<std::string, std::vector<double>>> kCorrection = {
+    {"correction_time", {70.0}}, {"correction_block", {4.6, -0.3, 11.7, 5.0}}, {"correction_offset", {0.2, 0.0}}};
+
+const RunResult& correctionRun() {
+  static const RunResult run = runClosedLoop(kHouseMap, "correction", kCorrection);
+  return run;
+}
+
+/// The CLI's run of a map with the same defaults: its exploration time and every cycle's goal.
+struct CliRun {
+  double time_s = 0.0;  // simulated
+  std::vector<CycleGoal> cycle_goals;
+};
+
+std::optional<CliRun> runCli(const std::string& map, const std::string& name) {
+  const std::string out = gvdtg_test::g_tmp_dir + "/cli_" + name;
+  Process cli({GVDTG_CLI, "explore", "--map", map, "--out", out, "--replay"}, "cli_" + name + ".log");
   if (cli.waitExit(120.0) != 0) return std::nullopt;
   std::ifstream in(out + "/metrics.json");
   const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
   if (!m.is_object() || !m.value("success", false)) return std::nullopt;
-  return m.value("exploration_time_s", 0.0);
+  CliRun r;
+  r.time_s = m.value("exploration_time_s", 0.0);
+  std::ifstream replay(out + "/replay.jsonl");
+  for (std::string line; std::getline(replay, line);) {
+    const nlohmann::json c = nlohmann::json::parse(line, nullptr, false);
+    if (!c.is_object() || c.value("type", "") != "cycle" || !c.contains("goal")) continue;
+    r.cycle_goals.push_back({c.value("t", 0.0), c["goal"][0].get<double>(), c["goal"][1].get<double>()});
+  }
+  return r;
+}
+
+const std::optional<CliRun>& cliRun(const std::string& map) {
+  static std::map<std::string, std::optional<CliRun>> runs;
+  auto it = runs.find(map);
+  if (it == runs.end()) it = runs.emplace(map, runCli(map, std::to_string(runs.size()))).first;
+  return it->second;
+}
+
+std::optional<double> cliTime() {
+  const auto& r = cliRun(kMap);
+  return r ? std::optional<double>(r->time_s) : std::nullopt;
 }
 
 std::string tail(const std::string& log, std::size_t n = 3000) {
@@ -153,16 +252,49 @@ TEST(ClosedLoop, S1ReachesTheCoverageTargetThroughTheActionInterfaceWithin1_2Tim
   EXPECT_GT(r.last_status.value("explored_area_m2", 0.0), 0.75 * 347.43) << r.last_status.dump();
 }
 
-TEST(ClosedLoop, GoalsAreNeverInAWall) {
-  const RunResult& r = closedLoop();
-  const gvdtg::OccupancyGrid truth = gvdtg::io::loadMap(kMap).grid;
+/// ROS times [s] of the explore node's "planner re-anchored" log lines.
+std::vector<double> reanchorTimes(const std::string& log) {
+  std::vector<double> out;
+  for (auto at = log.find("planner re-anchored"); at != std::string::npos;
+       at = log.find("planner re-anchored", at + 1)) {
+    const auto line = log.rfind('\n', at);
+    const auto comma = log.find(", ", line == std::string::npos ? 0 : line);
+    if (comma != std::string::npos && comma < at) out.push_back(std::atof(log.c_str() + comma + 2));
+  }
+  return out;
+}
+
+/// Every action goal is in a free cell of the ground truth. With `known_reanchor_issue`, a goal
+/// that is not is tolerated only when it was planned in the first cycle after a re-anchor that
+/// moved the map's origin (the planner issue described in docs/ros.md); it is printed.
+void expectGoalsInFreeCells(const RunResult& r, const std::string& map, bool known_reanchor_issue = false) {
+  const gvdtg::OccupancyGrid truth = gvdtg::io::loadMap(map).grid;
+  const std::vector<double> reanchors = reanchorTimes(r.explore_log);
   ASSERT_FALSE(r.action_goals.empty());
-  for (const auto& g : r.action_goals) {
+  for (std::size_t i = 0; i < r.action_goals.size(); ++i) {
+    const auto& g = r.action_goals[i];
     EXPECT_EQ(g.header.frame_id, "map");
     const gvdtg::CellIndex c = truth.worldToCell({g.pose.position.x, g.pose.position.y});
-    EXPECT_TRUE(truth.inBounds(c.x, c.y) && truth.isFree(c.x, c.y))
-        << "goal (" << g.pose.position.x << ", " << g.pose.position.y << ") is not in a free cell of the ground truth";
+    if (truth.inBounds(c.x, c.y) && truth.isFree(c.x, c.y)) continue;
+    const double t = g.header.stamp.toSec();
+    bool after_reanchor = false;
+    for (double a : reanchors) after_reanchor = after_reanchor || (a <= t + 1e-6 && t - a <= 1.0 + 1e-6);
+    const int in_map = i < r.goal_cell_in_map.size() ? r.goal_cell_in_map[i] : -3;
+    if (known_reanchor_issue && after_reanchor) {
+      std::printf(
+          "known issue: goal (%.3f, %.3f) at t=%.1f, right after a re-anchor, is not in a free cell of the "
+          "ground truth (the last /map had %d there)\n",
+          g.pose.position.x, g.pose.position.y, simTime(g.header.stamp), in_map);
+      continue;
+    }
+    ADD_FAILURE() << "goal (" << g.pose.position.x << ", " << g.pose.position.y << ") at t=" << simTime(g.header.stamp)
+                  << " is not in a free cell of the ground truth; the last /map before it had " << in_map << " there"
+                  << (after_reanchor ? " (right after a re-anchor)" : "");
   }
+}
+
+TEST(ClosedLoop, GoalsAreNeverInAWall) {
+  expectGoalsInFreeCells(closedLoop(), kMap);
 }
 
 TEST(ClosedLoop, AGoalIsReplacedOnlyWhenItMovesBeyondTheUpdateDistanceOrFinished) {
@@ -195,6 +327,96 @@ TEST(GrowingMap, ThePlannerIsReanchoredAndNeverRecreated) {
   EXPECT_GE(r.last_status.value("reanchors", 0), 3) << r.last_status.dump();
   EXPECT_EQ(r.last_status.value("planner_creations", 0), 1) << r.last_status.dump();
   EXPECT_EQ(r.last_status.value("planner_resets", 0), 0) << r.last_status.dump();
+}
+
+constexpr double kSameGoalM = 0.1;          // two goals this close are the same (two cells)
+constexpr std::size_t kSameFirstGoals = 6;  // 11 were the same when this was written
+
+/// The goal of the cycle at time t of `goals` (sorted by t), if one was planned within 0.05 s of t.
+std::optional<CycleGoal> goalAt(const std::vector<CycleGoal>& goals, double t) {
+  for (const CycleGoal& g : goals)
+    if (std::abs(g.t - t) < 0.05) return g;
+  return std::nullopt;
+}
+
+TEST(GrowingMap, TheGoalSequenceFollowsTheCliRun) {
+  const RunResult& r = closedLoop();
+  const auto& cli = cliRun(kMap);
+  ASSERT_TRUE(cli.has_value()) << "the CLI run failed";
+  ASSERT_FALSE(r.cycle_goals.empty());
+  // Both plan in the world frame of the ground truth (the sim's map -> odom is the identity), so
+  // the re-anchor offset is zero in metres; only cell indices differ.
+  const double offset = r.cycle_goals.front().t - cli->cycle_goals.front().t;
+  std::printf("growing map: first goal at t=%.1f in ROS, t=%.1f in the CLI\n", r.cycle_goals.front().t,
+              cli->cycle_goals.front().t);
+  std::size_t compared = 0, same = 0, first_diff = r.cycle_goals.size();
+  for (std::size_t i = 0; i < r.cycle_goals.size(); ++i) {
+    const CycleGoal& g = r.cycle_goals[i];
+    const std::optional<CycleGoal> c = goalAt(cli->cycle_goals, g.t - offset);
+    if (!c) continue;
+    ++compared;
+    const double d = std::hypot(g.x - c->x, g.y - c->y);
+    if (d <= kSameGoalM) {
+      ++same;
+    } else if (first_diff == r.cycle_goals.size()) {
+      first_diff = i;
+      std::printf("growing map: first differing goal at t=%.1f: ROS (%.3f, %.3f), CLI (%.3f, %.3f)\n", g.t, g.x, g.y,
+                  c->x, c->y);
+    }
+  }
+  std::printf("growing map: %zu ROS cycles, %zu at a CLI cycle time, %zu with the same goal (0.1 m), first %zu same\n",
+              r.cycle_goals.size(), compared, same, first_diff);
+  // The strongest property that holds (docs/ros.md, "Goal sequence against the CLI"): the first
+  // cycles plan the same goals as the CLI to a cell or two, on a map that grew and was
+  // re-anchored meanwhile; later the runs drift apart (other lidar noise draws, the goal-update
+  // policy), so the whole sequence is not required to match.
+  EXPECT_GE(first_diff, kSameFirstGoals) << "the first goals differ from the CLI's";
+  EXPECT_LE(r.cycle_goals.front().t, 3.0) << "the first goal came late";
+}
+
+TEST(RealMap, AwsSmallWarehouseReachesTheCoverageTargetWithin1_2TimesTheCliTime) {
+  const RunResult& r = realMapRun();
+  ASSERT_TRUE(r.target_time_s.has_value())
+      << "coverage target not reached; final coverage " << r.final_coverage << " %\nsim log:\n"
+      << tail(r.sim_log) << "\nexplore log:\n"
+      << tail(r.explore_log);
+  EXPECT_GE(r.target_coverage, 95.0);
+  const auto& cli = cliRun(kRealMap);
+  ASSERT_TRUE(cli.has_value()) << "the CLI run failed";
+  std::printf("real map: coverage %.1f %% at t=%.1f s (%.0f s wall); CLI: %.1f s\n", r.target_coverage,
+              *r.target_time_s, r.wall_s, cli->time_s);
+  EXPECT_LE(*r.target_time_s, 1.2 * cli->time_s);
+  EXPECT_EQ(r.simple_goals, 0u);
+  EXPECT_EQ(r.bad_statuses, 0u);
+  EXPECT_EQ(r.last_status.value("planner_creations", 0), 1) << r.last_status.dump();
+  EXPECT_EQ(r.last_status.value("planner_resets", 0), 0) << r.last_status.dump();
+}
+
+TEST(RealMap, GoalsAreNeverInAWallExceptRightAfterAReanchor) {
+  expectGoalsInFreeCells(realMapRun(), kRealMap, /*known_reanchor_issue=*/true);
+}
+
+TEST(MapCorrection, ABlockShiftedBy0_2MMidRunIsSurvivedAndTheExplorationCompletes) {
+  const RunResult& r = correctionRun();
+  const auto corrected = r.sim_log.find("map correction at t=");
+  ASSERT_NE(corrected, std::string::npos) << tail(r.sim_log);
+  const std::optional<double> changed = numberAfter(r.sim_log, "map correction at t=", "m, ");
+  std::printf("map correction: %s\n", r.sim_log.substr(corrected, r.sim_log.find('\n', corrected) - corrected).c_str());
+  EXPECT_GT(changed.value_or(0.0), 100.0) << "the shift changed (almost) nothing";
+  ASSERT_TRUE(r.target_time_s.has_value())
+      << "coverage target not reached after the correction; final coverage " << r.final_coverage << " %\nsim log:\n"
+      << tail(r.sim_log) << "\nexplore log:\n"
+      << tail(r.explore_log);
+  EXPECT_GT(r.sim_log.find("(target "), corrected) << "the target was reached before the correction";
+  EXPECT_GE(r.target_coverage, 95.0);
+  EXPECT_TRUE(r.explore_alive) << tail(r.explore_log);
+  EXPECT_TRUE(r.sim_alive) << tail(r.sim_log);
+  // The cells that changed are ordinary deltas: the same planner, no reset.
+  EXPECT_EQ(r.last_status.value("planner_creations", 0), 1) << r.last_status.dump();
+  EXPECT_EQ(r.last_status.value("planner_resets", 0), 0) << r.last_status.dump();
+  EXPECT_EQ(r.explore_log.find("planning failed"), std::string::npos) << tail(r.explore_log);
+  std::printf("map correction: coverage %.1f %% at t=%.1f s (%.0f s wall)\n", r.target_coverage, *r.target_time_s,
+              r.wall_s);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Integration test of gvdtg_explore against a real roscore on a free loopback port (harness in
 // ros_harness.hpp: every process started is stopped on every path).
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -22,6 +23,7 @@
 #include <std_msgs/String.h>
 #include <std_srvs/SetBool.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <nlohmann/json.hpp>
 
@@ -34,7 +36,7 @@
 namespace {
 
 using gvdtg_test::Process;
-constexpr int kWatchdogSeconds = 150;  // the whole binary; ctest's TIMEOUT is larger
+constexpr int kWatchdogSeconds = 200;  // the whole binary; ctest's TIMEOUT is larger
 
 // ---- maps ------------------------------------------------------------------------------------
 
@@ -288,6 +290,115 @@ TEST(ExploreNode, RejectsAMapWithInconsistentDataSizeAndKeepsRunning) {
   }
   node.publishMap(toMsg(maps().partial));  // a good map afterwards still works
   EXPECT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << node.process().log();
+}
+
+bool lastErrorHas(const nlohmann::json& j, const std::string& text) {
+  return j.value("last_error", "").find(text) != std::string::npos;
+}
+
+TEST(ExploreNode, RejectsANanOriginAndAZeroResolutionKeepsThePreviousMapAndRecovers) {
+  NodeUnderTest node("/badgeo");
+  auto nan_origin = toMsg(maps().partial);
+  nan_origin.info.origin.position.x = std::nan("");
+  node.publishMap(nan_origin);
+  EXPECT_TRUE(node.waitFor(10.0,
+                           [&] {
+                             return node.sawJson([](const nlohmann::json& j) {
+                               return j.value("state", "") == "error" && lastErrorHas(j, "map rejected") &&
+                                      lastErrorHas(j, "origin") && lastErrorHas(j, "not finite");
+                             });
+                           }))
+      << "statuses " << node.statusList() << "\n"
+      << node.process().log();
+  auto zero_res = toMsg(maps().partial);
+  zero_res.info.resolution = 0.0f;
+  node.publishMap(zero_res);
+  EXPECT_TRUE(node.waitFor(
+      10.0, [&] { return node.sawJson([](const nlohmann::json& j) { return lastErrorHas(j, "resolution"); }); }))
+      << "statuses " << node.statusList();
+  ASSERT_TRUE(node.process().running()) << node.process().log();
+  const std::string log = node.process().log();
+  EXPECT_NE(log.find("map rejected: fromMessage(): map origin"), std::string::npos) << log;
+  EXPECT_NE(log.find("map rejected: fromMessage(): resolution"), std::string::npos) << log;
+  {
+    std::lock_guard lock(node.mutex_);
+    EXPECT_TRUE(node.goals_.empty()) << "a goal planned on a rejected map";
+  }
+
+  // A good map plans; a bad one after it is rejected and the node plans on on the good one.
+  node.publishMap(toMsg(maps().partial));
+  ASSERT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << node.process().log();
+  node.publishMap(nan_origin);
+  ASSERT_TRUE(node.waitFor(10.0, [&] {
+    return node.process().log().find("map rejected", log.size()) != std::string::npos;
+  })) << node.process().log();
+  const auto cycles = node.lastStatus().value("cycles", 0);
+  EXPECT_TRUE(node.waitFor(5.0, [&] {
+    const auto& j = node.status_json_.back();
+    return j.value("cycles", 0) >= cycles + 3 && j.value("state", "") == "exploring";
+  })) << node.statusList();
+  EXPECT_TRUE(node.process().running());
+}
+
+TEST(ExploreNode, ReportsARobotPoseLostFor10SecondsAndRecoversWhenTfIsBack) {
+  // Its own robot frame, so that the static map -> base_link of the other cases does not answer.
+  const std::string base = "tf_gap_base_link";
+  std::atomic<bool> publish{true}, quit{false};
+  std::thread tf_thread([&] {
+    tf2_ros::TransformBroadcaster br;
+    while (!quit) {
+      if (publish) {
+        geometry_msgs::TransformStamped t;
+        t.header.stamp = ros::Time::now();
+        t.header.frame_id = "map";
+        t.child_frame_id = base;
+        t.transform.translation.x = maps().start.x;
+        t.transform.translation.y = maps().start.y;
+        t.transform.rotation.w = 1.0;
+        br.sendTransform(t);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  struct Join {
+    std::atomic<bool>& quit;
+    std::thread& t;
+    ~Join() {
+      quit = true;
+      t.join();
+    }
+  } join{quit, tf_thread};
+  NodeUnderTest node("/tfgap", {"_robot_base_frame:=" + base});
+  node.publishMap(toMsg(maps().partial));
+  ASSERT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << "statuses " << node.statusList() << "\n"
+                                                                        << node.process().log();
+
+  publish = false;
+  const auto gap_start = gvdtg_test::Clock::now();
+  EXPECT_TRUE(node.waitFor(5.0, [&] {
+    const auto& j = node.status_json_.back();
+    return j.value("state", "") == "error" && lastErrorHas(j, "robot pose lost") && lastErrorHas(j, base);
+  })) << node.statusList();
+  // It stays so (and alive) for the whole 10 s, without planning.
+  const auto cycles = node.lastStatus().value("cycles", 0);
+  std::this_thread::sleep_for(std::chrono::duration<double>(10.0) - (gvdtg_test::Clock::now() - gap_start));
+  ASSERT_TRUE(node.process().running()) << node.process().log();
+  {
+    const nlohmann::json j = node.lastStatus();
+    EXPECT_EQ(j.value("state", ""), "error") << j.dump();
+    EXPECT_EQ(j.value("cycles", 0), cycles) << "planned without a pose";
+  }
+  const std::string log = node.process().log();
+  EXPECT_NE(log.find("ERROR"), std::string::npos) << log;
+  EXPECT_NE(log.find("robot pose lost"), std::string::npos) << log;
+
+  publish = true;
+  EXPECT_TRUE(node.waitFor(10.0, [&] {
+    const auto& j = node.status_json_.back();
+    return j.value("state", "") == "exploring" && j.value("cycles", 0) > cycles + 2;
+  })) << node.statusList();
+  EXPECT_NE(node.process().log().find("robot pose back after"), std::string::npos) << node.process().log();
+  EXPECT_TRUE(node.process().running());
 }
 
 // A move_base action server inside the test process: it takes goals and does what the test says.

@@ -33,6 +33,40 @@ GoalState drive(SimRobot& r, double max_s) {
   return r.goalState();
 }
 
+TEST(SimRobot, AMapCorrectionMovesTheBlockLeavesUnknownBehindAndLaterScansMapItAgain) {
+  SimRobot r = makeRobot();
+  r.sense();  // the first scan from the start
+  const OccupancyGrid before = r.explored();
+  const double coverage0 = r.coverage();
+  r.takeChangedBox();
+  const CellIndex s = before.worldToCell(s1().meta.start->position());
+  const CellRect block{s.x - 20, s.y - 20, s.x + 20, s.y + 20};
+  const std::size_t changed = r.shiftMap(block, 4, 0);  // 0.2 m east
+  ASSERT_GT(changed, 0u);
+  const OccupancyGrid& after = r.explored();
+  for (int y = block.y0; y < block.y1; ++y) {
+    for (int x = block.x0; x < block.x1 + 4; ++x) {
+      if (!before.inBounds(x, y)) continue;
+      const CellState want = x >= block.x0 + 4 ? before(x - 4, y) : CellState::Unknown;
+      ASSERT_EQ(after(x, y), want) << x << ", " << y;
+    }
+  }
+  EXPECT_EQ(after(block.x0 - 1, block.y0), before(block.x0 - 1, block.y0));  // outside: unchanged
+  const CellRect box = r.takeChangedBox();
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    const CellIndex c = after.cellOf(i);
+    if (after[i] != before[i]) ASSERT_TRUE(box.contains(c.x, c.y)) << c.x << ", " << c.y;
+  }
+  // The Unknown strip and the walls moved into free space are no longer covered.
+  EXPECT_LT(r.coverage(), coverage0);
+  // Later scans map the strip again.
+  for (int k = 0; k < 10; ++k) {
+    r.sense();
+    r.move();
+  }
+  EXPECT_GT(r.coverage(), 0.9 * coverage0);
+}
+
 TEST(SlamWindow, StartsAroundTheKnownPartWithTheMarginAndTheGrowth) {
   SlamWindow w(2.0, 1.0, 0.05);
   EXPECT_TRUE(w.cover({100, 100, 110, 120}, {0, 0}));

@@ -21,6 +21,47 @@ CellRect LogOddsMapper::takeChangedBox() {
   return r;
 }
 
+std::vector<CellChange> LogOddsMapper::shiftBlock(const CellRect& block, int dx, int dy) {
+  const CellRect from = block.intersected(map_.bounds());
+  if (from.empty() || (dx == 0 && dy == 0)) return {};
+  const CellRect to = CellRect{from.x0 + dx, from.y0 + dy, from.x1 + dx, from.y1 + dy}.intersected(map_.bounds());
+  // Copies first: source and destination overlap for shifts smaller than the block.
+  std::vector<float> odds(static_cast<std::size_t>(from.width()) * static_cast<std::size_t>(from.height()));
+  std::vector<CellState> states(odds.size());
+  for (int y = from.y0; y < from.y1; ++y) {
+    for (int x = from.x0; x < from.x1; ++x) {
+      const std::size_t k = static_cast<std::size_t>(y - from.y0) * from.width() + (x - from.x0);
+      odds[k] = logodds_[map_.index(x, y)];
+      states[k] = map_(x, y);
+    }
+  }
+  const OccupancyGrid before = map_;
+  for (int y = from.y0; y < from.y1; ++y) {
+    for (int x = from.x0; x < from.x1; ++x) {
+      logodds_[map_.index(x, y)] = 0.0f;
+      map_(x, y) = CellState::Unknown;
+    }
+  }
+  for (int y = to.y0; y < to.y1; ++y) {
+    for (int x = to.x0; x < to.x1; ++x) {
+      const std::size_t k = static_cast<std::size_t>(y - dy - from.y0) * from.width() + (x - dx - from.x0);
+      logodds_[map_.index(x, y)] = odds[k];
+      map_(x, y) = states[k];
+    }
+  }
+  std::vector<CellChange> changes;
+  const CellRect touched = from.united(to);
+  for (int y = touched.y0; y < touched.y1; ++y) {
+    for (int x = touched.x0; x < touched.x1; ++x) {
+      const std::size_t i = map_.index(x, y);
+      if (before[i] == map_[i]) continue;
+      changes.push_back({i, before[i], map_[i]});
+      changed_box_ = changed_box_.united(CellRect{x, y, x + 1, y + 1});
+    }
+  }
+  return changes;
+}
+
 std::vector<CellChange> LogOddsMapper::integrate(const Scan& scan) {
   ++scan_id_;
   const std::uint32_t miss_stamp = 2 * scan_id_;

@@ -28,6 +28,11 @@ class LogOddsMapper {
   LogOddsMapper(int width, int height, double resolution_m, Point2 origin, const MapperParams& params);
   /// Integrates one scan; returns the cells whose trinary state changed, ascending by index.
   std::vector<CellChange> integrate(const Scan& scan);
+  /// Moves the cells of `block` (clipped to the map) by (dx, dy) cells, log-odds and state
+  /// together, as a SLAM loop closure moves a part of its map; the cells the block leaves become
+  /// Unknown (never observed), the cells it lands on take its values. Returns the cells whose
+  /// state changed, ascending by index; they are in the changed box too.
+  std::vector<CellChange> shiftBlock(const CellRect& block, int dx, int dy);
   /// The trinary explored map.
   const OccupancyGrid& map() const { return map_; }
   /// Log-odds of a cell (0 if never observed).

@@ -69,6 +69,11 @@ class SimRobot {
   double coverage() const;
   /// Bounding box of the cells that changed state since the last call; resets it.
   CellRect takeChangedBox() { return mapper_.takeChangedBox(); }
+  /// A loop closure in the explored map: the cells of `block` (ground-truth cell coordinates)
+  /// move by (dx, dy) cells and leave Unknown behind (LogOddsMapper::shiftBlock). Coverage, the
+  /// known box and the changed box follow; a path the shifted cells block is replaced at the next
+  /// move(). Returns how many cells changed state.
+  std::size_t shiftMap(const CellRect& block, int dx, int dy);
 
   /// Starts driving to `goal`, preempting any goal in progress without stopping: along `offered`
   /// when it ends within path_goal_tolerance_m of the goal, else along an own A* path on the

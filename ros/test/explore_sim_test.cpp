@@ -330,7 +330,7 @@ TEST(GrowingMap, ThePlannerIsReanchoredAndNeverRecreated) {
 }
 
 constexpr double kSameGoalM = 0.1;          // two goals this close are the same (two cells)
-constexpr std::size_t kSameFirstGoals = 6;  // 11 were the same when this was written
+constexpr std::size_t kSameFirstGoals = 6;  // 10 or 11 were the same in the runs measured
 
 /// The goal of the cycle at time t of `goals` (sorted by t), if one was planned within 0.05 s of t.
 std::optional<CycleGoal> goalAt(const std::vector<CycleGoal>& goals, double t) {

@@ -184,6 +184,10 @@ std::vector<Point2> fromPath(const nav_msgs::Path& path) {
   return out;
 }
 
+bool updateIsCurrent(const ros::Time& update, const ros::Time& map) {
+  return update.isZero() || map.isZero() || update >= map;
+}
+
 bool needsReanchor(const OccupancyGrid& before, const OccupancyGrid& after) {
   if (before.empty()) return false;
   return !before.sameGeometry(after);

@@ -209,6 +209,7 @@ void ExploreNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   }
   try {
     installMap(fromMessage(*msg, params_.grid));
+    map_stamp_ = msg->header.stamp;
   } catch (const InvalidMapError& e) {
     ROS_ERROR("gvdtg_explore: map rejected: %s", e.what());
     status_.last_error = std::string("map rejected: ") + e.what();
@@ -218,6 +219,14 @@ void ExploreNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 
 void ExploreNode::onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
   if (!have_map_) return;
+  if (!updateIsCurrent(msg->header.stamp, map_stamp_)) {
+    // Published before the full map in force, so its cells are in that map already; after a
+    // re-anchor its offsets are cells of the previous frame.
+    ++status_.stale_map_updates;
+    ROS_DEBUG("gvdtg_explore: map update stamped %.3f s dropped: older than the map (%.3f s)",
+              msg->header.stamp.toSec(), map_stamp_.toSec());
+    return;
+  }
   OccupancyGrid updated = map_;
   try {
     applyUpdate(*msg, params_.grid, updated);

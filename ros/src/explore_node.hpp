@@ -105,6 +105,7 @@ class ExploreNode {
 
   std::unique_ptr<ExplorationPlanner> planner_;
   OccupancyGrid map_;
+  ros::Time map_stamp_;  ///< of the full map map_ was made from: older map_updates are dropped
   bool have_map_ = false;
   bool paused_ = false;
   std::optional<Pose2> home_;

@@ -31,6 +31,7 @@ std::string toJson(const ExploreStatus& s) {
   j["planner_creations"] = s.planner_creations;
   j["reanchors"] = s.reanchors;
   j["planner_resets"] = s.planner_resets;
+  j["stale_map_updates"] = s.stale_map_updates;
   nlohmann::json failed = nlohmann::json::array();
   for (const FailedGoal& f : s.failed_goals) failed.push_back({{"x", f.goal.x}, {"y", f.goal.y}, {"reason", f.reason}});
   j["failed_goals"] = std::move(failed);

@@ -162,6 +162,15 @@ TEST(ApplyUpdate, WritesThePatchAndRejectsBadOnes) {
   EXPECT_EQ(g, before);
 }
 
+TEST(UpdateIsCurrent, AnUpdateOlderThanTheFullMapIsNot) {
+  const ros::Time map(12.0);
+  EXPECT_FALSE(updateIsCurrent(ros::Time(11.9), map));
+  EXPECT_TRUE(updateIsCurrent(ros::Time(12.0), map));
+  EXPECT_TRUE(updateIsCurrent(ros::Time(12.1), map));
+  EXPECT_TRUE(updateIsCurrent(ros::Time(), map));  // unstamped: nothing to order by
+  EXPECT_TRUE(updateIsCurrent(ros::Time(11.9), ros::Time()));
+}
+
 TEST(NeedsReanchor, OnAnyGeometryChangeButNotOnContent) {
   const OccupancyGrid a = fromMessage(makeMsg(2, 2, {0, 0, 0, 0}, 0.1, 0.0, 0.0), {});
   const OccupancyGrid content = fromMessage(makeMsg(2, 2, {100, -1, 0, 0}, 0.1, 0.0, 0.0), {});

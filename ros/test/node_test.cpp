@@ -16,6 +16,7 @@
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
+#include <map_msgs/OccupancyGridUpdate.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
@@ -138,6 +139,7 @@ class NodeUnderTest {
       cv_.notify_all();
     });
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+    update_pub_ = nh_.advertise<map_msgs::OccupancyGridUpdate>("map_updates", 10);
     resume_pub_ = nh_.advertise<std_msgs::Bool>("gvdtg/resume", 1, true);
   }
 
@@ -146,6 +148,15 @@ class NodeUnderTest {
   void publishMap(const nav_msgs::OccupancyGrid& m) {
     waitFor(10.0, [&] { return !statuses_.empty(); });
     map_pub_.publish(m);
+  }
+  /// Publishes a map update once the node subscribes to them (not latched: sent before, it is lost).
+  bool publishUpdate(const map_msgs::OccupancyGridUpdate& u) {
+    const auto end = gvdtg_test::Clock::now() + std::chrono::seconds(10);
+    while (update_pub_.getNumSubscribers() == 0 && gvdtg_test::Clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (update_pub_.getNumSubscribers() == 0) return false;
+    update_pub_.publish(u);
+    return true;
   }
   void resume(bool on) {
     std_msgs::Bool b;
@@ -204,7 +215,7 @@ class NodeUnderTest {
   ros::NodeHandle nh_;
   Process proc_;
   ros::Subscriber goal_sub_, marker_sub_, status_sub_, frontier_sub_;
-  ros::Publisher map_pub_, resume_pub_;
+  ros::Publisher map_pub_, update_pub_, resume_pub_;
 };
 
 const TestMaps& maps() {
@@ -270,6 +281,55 @@ TEST(ExploreNode, ReanchorsTheSamePlannerWhenTheMapOriginAndSizeChange) {
     const auto& g = node.goals_.back();
     EXPECT_TRUE(goalAtFrontier(bigger, g.pose.position.x, g.pose.position.y, kFrontierTolM));
   }
+  EXPECT_TRUE(node.process().running());
+}
+
+/// A patch of `w` x `h` Free cells at cell (x, y), stamped `stamp`.
+map_msgs::OccupancyGridUpdate freePatch(int x, int y, unsigned w, unsigned h, const ros::Time& stamp) {
+  map_msgs::OccupancyGridUpdate u;
+  u.header.frame_id = "map";
+  u.header.stamp = stamp;
+  u.x = x;
+  u.y = y;
+  u.width = w;
+  u.height = h;
+  u.data.assign(static_cast<std::size_t>(w) * h, 0);
+  return u;
+}
+
+TEST(ExploreNode, DropsAMapUpdateOlderThanTheFullMapItArrivesAfter) {
+  // As on a SLAM map that grew: a patch cut from the smaller map arrives after the grown one. Its
+  // offsets are cells of the smaller map; written into the grown one, its cells would land 20
+  // cells off, in unknown space, where the planner then finds free cells that are not there.
+  NodeUnderTest node("/stale");
+  const gvdtg::OccupancyGrid& small = maps().partial;
+  node.publishMap(toMsg(small));
+  ASSERT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << node.process().log();
+  const ros::Time small_stamp = ros::Time::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  node.publishMap(toMsg(padded(small, 20)));
+  ASSERT_TRUE(node.waitFor(15.0, [&] {
+    return node.sawJson([](const nlohmann::json& j) { return j.value("reanchors", 0) >= 1; });
+  })) << node.statusList();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const double before = node.lastStatus().value("explored_area_m2", 0.0);
+
+  // Both patches lie in the unknown far corner, in either frame.
+  const int x = small.width() - 30, y = small.height() - 30;
+  ASSERT_TRUE(node.publishUpdate(freePatch(x, y, 10, 10, small_stamp)));          // stale: 100 cells
+  ASSERT_TRUE(node.publishUpdate(freePatch(x - 12, y, 6, 5, ros::Time::now())));  // current: 30 cells
+  ASSERT_TRUE(node.waitFor(10.0,
+                           [&] {
+                             return node.sawJson([&](const nlohmann::json& j) {
+                               return j.value("explored_area_m2", 0.0) > before + 1e-9;
+                             });
+                           }))
+      << "no update was applied; " << node.statusList();
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // a few cycles at 5 Hz
+  const double cell = small.resolution() * small.resolution();
+  const nlohmann::json last = node.lastStatus();
+  EXPECT_NEAR(last.value("explored_area_m2", 0.0), before + 30 * cell, 1e-6) << "the stale patch was applied";
+  EXPECT_EQ(last.value("stale_map_updates", 0), 1) << last.dump();
   EXPECT_TRUE(node.process().running());
 }
 

@@ -46,9 +46,10 @@ TEST(ExploreStatus, JsonHasEveryDocumentedFieldAndANullGoalWhenNoneIsInForce) {
                           "planner_creations",
                           "reanchors",
                           "planner_resets",
+                          "stale_map_updates",
                           "failed_goals"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j.size(), 21u) << "a field was added: document it in docs/ros.md and list it here";
+  EXPECT_EQ(j.size(), 22u) << "a field was added: document it in docs/ros.md and list it here";
   EXPECT_EQ(j["state"], "stuck");
   EXPECT_EQ(j["end_reason"], "2 frontier(s), none reachable");
   EXPECT_EQ(j["frontiers"], 2);

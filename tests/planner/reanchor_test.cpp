@@ -88,6 +88,31 @@ TEST_P(EveryPlanner, GrowingTheMapKeepsTheBlacklist) {
   EXPECT_EQ(big.get(big.worldToCell(after.goal).x, big.worldToCell(after.goal).y), CellState::Free);
 }
 
+TEST_P(EveryPlanner, AfterAGrowthThatMovesTheOriginTheGoalIsAFreeCellAtTheKeptTarget) {
+  // The map grows by 20 cells on every side, so its origin moves by (-20, -20) cells, and the
+  // cells beyond the corridor's ends are Unknown. The first plan on it aims at a Free cell of the
+  // new map, the world point of the same cell 20 cells further in, at the end targeted before.
+  const OccupancyGrid map = corridor();
+  const OccupancyGrid big = grown(map, 20);
+  auto p = makePlanner(GetParam(), {});
+  const Plan before = p->plan({map, kRobot, 0.0});
+  ASSERT_EQ(before.status, PlanStatus::Goal) << before.reason;
+  const ReanchorResult r = p->reanchor(MapFrame::of(map), MapFrame::of(big));
+  ASSERT_TRUE(r.kept) << r.reason;
+  const Plan after = p->plan({big, kRobot, 1.0});
+  ASSERT_EQ(after.status, PlanStatus::Goal) << after.reason;
+  const CellIndex c = big.worldToCell(after.goal);
+  ASSERT_TRUE(big.inBounds(c)) << after.goal.x << ", " << after.goal.y;
+  EXPECT_EQ(big(c.x, c.y), CellState::Free) << after.goal.x << ", " << after.goal.y;
+  const CellIndex old_cell = map.worldToCell(after.goal);
+  ASSERT_TRUE(map.inBounds(old_cell));
+  EXPECT_EQ(map(old_cell.x, old_cell.y), CellState::Free);
+  EXPECT_EQ(c.x, old_cell.x + 20);
+  EXPECT_EQ(c.y, old_cell.y + 20);
+  EXPECT_TRUE(sameEnd(after.goal, before.goal)) << "(" << before.goal.x << ", " << before.goal.y << ") before, ("
+                                                << after.goal.x << ", " << after.goal.y << ") after";
+}
+
 TEST_P(EveryPlanner, ResetAndAFractionalShiftPlanAsANewPlanner) {
   const OccupancyGrid map = corridor();
   OccupancyGrid shifted = map;

@@ -45,6 +45,13 @@ OccupancyGrid fromMessage(const nav_msgs::OccupancyGrid& msg, const GridConversi
 /// @throw InvalidMapError if the patch's data size is not width*height or it leaves the grid.
 void applyUpdate(const map_msgs::OccupancyGridUpdate& update, const GridConversionParams& params, OccupancyGrid& grid);
 
+/// Whether a map_msgs/OccupancyGridUpdate stamped `update` is to be applied to the full map stamped
+/// `map`: not when it is older. ROS 1 does not order /map and /map_updates, so a patch published
+/// before a full map can arrive after it; its cells are in that map already, and its offsets are
+/// cells of the map it was cut from, whose origin may differ (the map grew): written into the new
+/// map, its cells would land displaced by the shift. A zero stamp on either side orders nothing.
+bool updateIsCurrent(const ros::Time& update, const ros::Time& map);
+
 /// gvdtg::OccupancyGrid -> nav_msgs/OccupancyGrid: Free 0, Occupied 100, Unknown -1, same index order.
 nav_msgs::OccupancyGrid toMessage(const OccupancyGrid& grid, const std::string& frame, const ros::Time& stamp);
 

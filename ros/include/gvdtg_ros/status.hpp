@@ -40,6 +40,7 @@ struct ExploreStatus {
   std::uint64_t planner_creations = 0;   ///< planners made; 1 unless something forced a new one
   std::uint64_t reanchors = 0;           ///< map frame changes handed to reanchor() that kept the state
   std::uint64_t planner_resets = 0;      ///< map frame changes after which the planner reset itself
+  std::uint64_t stale_map_updates = 0;   ///< map_updates older than the full map in force, dropped
   std::vector<FailedGoal> failed_goals;  ///< the most recent failures, oldest first
 
   /// "state" or "state: detail", the one-line form for logs.

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Closed-loop tests: gvdtg_explore explores S1 and a real bundled map (houseexpo_0a1b29) through
+// Closed-loop tests: gvdtg_explore explores S1 and a real bundled map (aws_small_warehouse) through
 // ROS topics only, against gvdtg_sim_node in lock-step (simulated clock, SLAM-like growing /map,
 // move_base action server), on a real roscore on a free loopback port (harness in
 // ros_harness.hpp: every process started is stopped on every path). Each run is shared by the
-// tests that read it; the CLI's run on the same map is the reference for time and goals. A third
-// run moves a block of the mapped house by 0.2 m mid-run, as a SLAM loop closure does.
+// tests that read it; the CLI's run on the same map is the reference for time and goals. Both
+// maps are run three times, for a time check on the median. Another run moves a block of the
+// mapped houseexpo_0a1b29 by 0.2 m mid-run, as a SLAM loop closure does.
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <move_base_msgs/MoveBaseAction.h>
@@ -13,10 +14,12 @@
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -170,14 +173,21 @@ RunResult runClosedLoop(const std::string& map, const std::string& name,
   return run;
 }
 
-const RunResult& closedLoop() {
-  static const RunResult run = runClosedLoop(kMap, "s1");
-  return run;
+// Lock-step runs of one map are not identical (docs/ros.md), and their times scatter by a third
+// or more: a time check on one run fails now and then, on the median of three it holds.
+constexpr std::size_t kTimedRuns = 3;
+
+/// Run `i` (0 first) of `map`, made when first asked for and shared by the tests that read it.
+const RunResult& run(const std::string& map, const std::string& name, std::size_t i) {
+  static std::map<std::string, RunResult> runs;
+  const std::string key = i == 0 ? name : name + "_" + std::to_string(i + 1);
+  auto it = runs.find(key);
+  if (it == runs.end()) it = runs.emplace(key, runClosedLoop(map, key)).first;
+  return it->second;
 }
 
-const RunResult& realMapRun() {
-  static const RunResult run = runClosedLoop(kRealMap, "warehouse");
-  return run;
+const RunResult& closedLoop() {
+  return run(kMap, "s1", 0);
 }
 
 // A loop closure mid-run: at t=70 s (the robot is in the corridor north of the rooms, CLI run) the
@@ -231,70 +241,66 @@ std::string tail(const std::string& log, std::size_t n = 3000) {
   return log.size() > n ? log.substr(log.size() - n) : log;
 }
 
+/// The times at which each of the kTimedRuns runs of `map` reached the coverage target (each must
+/// reach it, at >= 95 %), printed with `cli_s`; their median is within 1.2 x `cli_s`. `check`
+/// runs on every run.
+void expectMedianTimeWithin1_2TimesTheCli(const std::string& map, const std::string& name, double cli_s,
+                                          const std::function<void(const RunResult&)>& check) {
+  std::vector<double> times;
+  for (std::size_t i = 0; i < kTimedRuns; ++i) {
+    SCOPED_TRACE(name + " run " + std::to_string(i + 1));
+    const RunResult& r = run(map, name, i);
+    check(r);
+    ASSERT_TRUE(r.target_time_s.has_value())
+        << "coverage target not reached; final coverage " << r.final_coverage << " %\nsim log:\n"
+        << tail(r.sim_log) << "\nexplore log:\n"
+        << tail(r.explore_log);
+    EXPECT_GE(r.target_coverage, 95.0);
+    std::printf("%s run %zu: coverage %.1f %% at t=%.1f s (%.0f s wall)\n", name.c_str(), i + 1, r.target_coverage,
+                *r.target_time_s, r.wall_s);
+    times.push_back(*r.target_time_s);
+  }
+  std::sort(times.begin(), times.end());
+  const double median = times[times.size() / 2];
+  std::printf("%s: median %.1f s over %zu runs; CLI: %.1f s\n", name.c_str(), median, times.size(), cli_s);
+  EXPECT_LE(median, 1.2 * cli_s);
+}
+
 TEST(ClosedLoop, S1ReachesTheCoverageTargetThroughTheActionInterfaceWithin1_2TimesTheCliTime) {
-  const RunResult& r = closedLoop();
-  ASSERT_TRUE(r.target_time_s.has_value())
-      << "coverage target not reached; final coverage " << r.final_coverage << " %\nsim log:\n"
-      << tail(r.sim_log) << "\nexplore log:\n"
-      << tail(r.explore_log);
-  EXPECT_GE(r.target_coverage, 95.0);
   const std::optional<double> cli = cliTime();
   ASSERT_TRUE(cli.has_value()) << "the CLI run failed";
-  std::printf("closed loop: coverage %.1f %% at t=%.1f s; CLI: %.1f s\n", r.target_coverage, *r.target_time_s, *cli);
-  EXPECT_LE(*r.target_time_s, 1.2 * *cli);
-  // Goals went through the action (gvdtg usually moves on to the next target before a goal is
-  // reached, so results are not required).
-  EXPECT_FALSE(r.action_goals.empty());
-  EXPECT_EQ(r.simple_goals, 0u) << "goals on move_base_simple/goal with ~goal_interface action";
-  EXPECT_EQ(r.bad_statuses, 0u);
-  EXPECT_TRUE(r.last_status.value("action_server_connected", false)) << r.last_status.dump();
-  // Most of S1's 347 m^2 of free space is in the explore node's map.
-  EXPECT_GT(r.last_status.value("explored_area_m2", 0.0), 0.75 * 347.43) << r.last_status.dump();
+  expectMedianTimeWithin1_2TimesTheCli(kMap, "s1", *cli, [](const RunResult& r) {
+    // Goals went through the action (gvdtg usually moves on to the next target before a goal is
+    // reached, so results are not required).
+    EXPECT_FALSE(r.action_goals.empty());
+    EXPECT_EQ(r.simple_goals, 0u) << "goals on move_base_simple/goal with ~goal_interface action";
+    EXPECT_EQ(r.bad_statuses, 0u);
+    EXPECT_TRUE(r.last_status.value("action_server_connected", false)) << r.last_status.dump();
+    // Most of S1's 347 m^2 of free space is in the explore node's map.
+    EXPECT_GT(r.last_status.value("explored_area_m2", 0.0), 0.75 * 347.43) << r.last_status.dump();
+  });
 }
 
-/// ROS times [s] of the explore node's "planner re-anchored" log lines.
-std::vector<double> reanchorTimes(const std::string& log) {
-  std::vector<double> out;
-  for (auto at = log.find("planner re-anchored"); at != std::string::npos;
-       at = log.find("planner re-anchored", at + 1)) {
-    const auto line = log.rfind('\n', at);
-    const auto comma = log.find(", ", line == std::string::npos ? 0 : line);
-    if (comma != std::string::npos && comma < at) out.push_back(std::atof(log.c_str() + comma + 2));
-  }
-  return out;
-}
-
-/// Every action goal is in a free cell of the ground truth. With `known_reanchor_issue`, a goal
-/// that is not is tolerated only when it was planned in the first cycle after a re-anchor that
-/// moved the map's origin (the planner issue described in docs/ros.md); it is printed.
-void expectGoalsInFreeCells(const RunResult& r, const std::string& map, bool known_reanchor_issue = false) {
+/// Every action goal is in a free cell of the ground truth.
+void expectGoalsInFreeCells(const RunResult& r, const std::string& map) {
   const gvdtg::OccupancyGrid truth = gvdtg::io::loadMap(map).grid;
-  const std::vector<double> reanchors = reanchorTimes(r.explore_log);
   ASSERT_FALSE(r.action_goals.empty());
   for (std::size_t i = 0; i < r.action_goals.size(); ++i) {
     const auto& g = r.action_goals[i];
     EXPECT_EQ(g.header.frame_id, "map");
     const gvdtg::CellIndex c = truth.worldToCell({g.pose.position.x, g.pose.position.y});
     if (truth.inBounds(c.x, c.y) && truth.isFree(c.x, c.y)) continue;
-    const double t = g.header.stamp.toSec();
-    bool after_reanchor = false;
-    for (double a : reanchors) after_reanchor = after_reanchor || (a <= t + 1e-6 && t - a <= 1.0 + 1e-6);
     const int in_map = i < r.goal_cell_in_map.size() ? r.goal_cell_in_map[i] : -3;
-    if (known_reanchor_issue && after_reanchor) {
-      std::printf(
-          "known issue: goal (%.3f, %.3f) at t=%.1f, right after a re-anchor, is not in a free cell of the "
-          "ground truth (the last /map had %d there)\n",
-          g.pose.position.x, g.pose.position.y, simTime(g.header.stamp), in_map);
-      continue;
-    }
     ADD_FAILURE() << "goal (" << g.pose.position.x << ", " << g.pose.position.y << ") at t=" << simTime(g.header.stamp)
-                  << " is not in a free cell of the ground truth; the last /map before it had " << in_map << " there"
-                  << (after_reanchor ? " (right after a re-anchor)" : "");
+                  << " is not in a free cell of the ground truth; the last /map before it had " << in_map << " there";
   }
 }
 
 TEST(ClosedLoop, GoalsAreNeverInAWall) {
-  expectGoalsInFreeCells(closedLoop(), kMap);
+  for (std::size_t i = 0; i < kTimedRuns; ++i) {
+    SCOPED_TRACE("s1 run " + std::to_string(i + 1));
+    expectGoalsInFreeCells(run(kMap, "s1", i), kMap);
+  }
 }
 
 TEST(ClosedLoop, AGoalIsReplacedOnlyWhenItMovesBeyondTheUpdateDistanceOrFinished) {
@@ -375,25 +381,21 @@ TEST(GrowingMap, TheGoalSequenceFollowsTheCliRun) {
 }
 
 TEST(RealMap, AwsSmallWarehouseReachesTheCoverageTargetWithin1_2TimesTheCliTime) {
-  const RunResult& r = realMapRun();
-  ASSERT_TRUE(r.target_time_s.has_value())
-      << "coverage target not reached; final coverage " << r.final_coverage << " %\nsim log:\n"
-      << tail(r.sim_log) << "\nexplore log:\n"
-      << tail(r.explore_log);
-  EXPECT_GE(r.target_coverage, 95.0);
   const auto& cli = cliRun(kRealMap);
   ASSERT_TRUE(cli.has_value()) << "the CLI run failed";
-  std::printf("real map: coverage %.1f %% at t=%.1f s (%.0f s wall); CLI: %.1f s\n", r.target_coverage,
-              *r.target_time_s, r.wall_s, cli->time_s);
-  EXPECT_LE(*r.target_time_s, 1.2 * cli->time_s);
-  EXPECT_EQ(r.simple_goals, 0u);
-  EXPECT_EQ(r.bad_statuses, 0u);
-  EXPECT_EQ(r.last_status.value("planner_creations", 0), 1) << r.last_status.dump();
-  EXPECT_EQ(r.last_status.value("planner_resets", 0), 0) << r.last_status.dump();
+  expectMedianTimeWithin1_2TimesTheCli(kRealMap, "warehouse", cli->time_s, [](const RunResult& r) {
+    EXPECT_EQ(r.simple_goals, 0u);
+    EXPECT_EQ(r.bad_statuses, 0u);
+    EXPECT_EQ(r.last_status.value("planner_creations", 0), 1) << r.last_status.dump();
+    EXPECT_EQ(r.last_status.value("planner_resets", 0), 0) << r.last_status.dump();
+  });
 }
 
-TEST(RealMap, GoalsAreNeverInAWallExceptRightAfterAReanchor) {
-  expectGoalsInFreeCells(realMapRun(), kRealMap, /*known_reanchor_issue=*/true);
+TEST(RealMap, GoalsAreNeverInAWall) {
+  for (std::size_t i = 0; i < kTimedRuns; ++i) {
+    SCOPED_TRACE("warehouse run " + std::to_string(i + 1));
+    expectGoalsInFreeCells(run(kRealMap, "warehouse", i), kRealMap);
+  }
 }
 
 TEST(MapCorrection, ABlockShiftedBy0_2MMidRunIsSurvivedAndTheExplorationCompletes) {

@@ -2,6 +2,7 @@
 #include "gvdtg_ros/conversions.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -96,6 +97,23 @@ TEST(FromMessage, RejectsEmptyBadResolutionAndRotatedOrigin) {
   EXPECT_THROW(fromMessage(rotated, {}), InvalidMapError);
 }
 
+TEST(FromMessage, RejectsANonFiniteOriginNamingIt) {
+  // The grid would place every cell at NaN: the planner's geometry would be meaningless, not wrong.
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    auto m = makeMsg(2, 2, {0, 0, 0, 0}, 0.1, bad, 0.0);
+    try {
+      fromMessage(m, {});
+      ADD_FAILURE() << "origin x " << bad << " accepted";
+    } catch (const InvalidMapError& e) {
+      EXPECT_NE(std::string(e.what()).find("origin"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+    }
+    m = makeMsg(2, 2, {0, 0, 0, 0});
+    m.info.origin.orientation.w = bad;
+    EXPECT_THROW(fromMessage(m, {}), InvalidMapError);
+  }
+}
+
 TEST(FromMessage, SeededRandomMapsMatchCellByCell) {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> value(-1, 100), dim(1, 40);
@@ -142,6 +160,15 @@ TEST(ApplyUpdate, WritesThePatchAndRejectsBadOnes) {
   u.x = -1;
   EXPECT_THROW(applyUpdate(u, {}, g), InvalidMapError);
   EXPECT_EQ(g, before);
+}
+
+TEST(UpdateIsCurrent, AnUpdateOlderThanTheFullMapIsNot) {
+  const ros::Time map(12.0);
+  EXPECT_FALSE(updateIsCurrent(ros::Time(11.9), map));
+  EXPECT_TRUE(updateIsCurrent(ros::Time(12.0), map));
+  EXPECT_TRUE(updateIsCurrent(ros::Time(12.1), map));
+  EXPECT_TRUE(updateIsCurrent(ros::Time(), map));  // unstamped: nothing to order by
+  EXPECT_TRUE(updateIsCurrent(ros::Time(11.9), ros::Time()));
 }
 
 TEST(NeedsReanchor, OnAnyGeometryChangeButNotOnContent) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Integration test of gvdtg_explore against a real roscore on a free loopback port (harness in
 // ros_harness.hpp: every process started is stopped on every path).
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -15,6 +16,7 @@
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
+#include <map_msgs/OccupancyGridUpdate.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
@@ -22,6 +24,7 @@
 #include <std_msgs/String.h>
 #include <std_srvs/SetBool.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <nlohmann/json.hpp>
 
@@ -34,7 +37,7 @@
 namespace {
 
 using gvdtg_test::Process;
-constexpr int kWatchdogSeconds = 150;  // the whole binary; ctest's TIMEOUT is larger
+constexpr int kWatchdogSeconds = 200;  // the whole binary; ctest's TIMEOUT is larger
 
 // ---- maps ------------------------------------------------------------------------------------
 
@@ -136,6 +139,7 @@ class NodeUnderTest {
       cv_.notify_all();
     });
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+    update_pub_ = nh_.advertise<map_msgs::OccupancyGridUpdate>("map_updates", 10);
     resume_pub_ = nh_.advertise<std_msgs::Bool>("gvdtg/resume", 1, true);
   }
 
@@ -144,6 +148,15 @@ class NodeUnderTest {
   void publishMap(const nav_msgs::OccupancyGrid& m) {
     waitFor(10.0, [&] { return !statuses_.empty(); });
     map_pub_.publish(m);
+  }
+  /// Publishes a map update once the node subscribes to them (not latched: sent before, it is lost).
+  bool publishUpdate(const map_msgs::OccupancyGridUpdate& u) {
+    const auto end = gvdtg_test::Clock::now() + std::chrono::seconds(10);
+    while (update_pub_.getNumSubscribers() == 0 && gvdtg_test::Clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (update_pub_.getNumSubscribers() == 0) return false;
+    update_pub_.publish(u);
+    return true;
   }
   void resume(bool on) {
     std_msgs::Bool b;
@@ -202,7 +215,7 @@ class NodeUnderTest {
   ros::NodeHandle nh_;
   Process proc_;
   ros::Subscriber goal_sub_, marker_sub_, status_sub_, frontier_sub_;
-  ros::Publisher map_pub_, resume_pub_;
+  ros::Publisher map_pub_, update_pub_, resume_pub_;
 };
 
 const TestMaps& maps() {
@@ -271,6 +284,55 @@ TEST(ExploreNode, ReanchorsTheSamePlannerWhenTheMapOriginAndSizeChange) {
   EXPECT_TRUE(node.process().running());
 }
 
+/// A patch of `w` x `h` Free cells at cell (x, y), stamped `stamp`.
+map_msgs::OccupancyGridUpdate freePatch(int x, int y, unsigned w, unsigned h, const ros::Time& stamp) {
+  map_msgs::OccupancyGridUpdate u;
+  u.header.frame_id = "map";
+  u.header.stamp = stamp;
+  u.x = x;
+  u.y = y;
+  u.width = w;
+  u.height = h;
+  u.data.assign(static_cast<std::size_t>(w) * h, 0);
+  return u;
+}
+
+TEST(ExploreNode, DropsAMapUpdateOlderThanTheFullMapItArrivesAfter) {
+  // As on a SLAM map that grew: a patch cut from the smaller map arrives after the grown one. Its
+  // offsets are cells of the smaller map; written into the grown one, its cells would land 20
+  // cells off, in unknown space, where the planner then finds free cells that are not there.
+  NodeUnderTest node("/stale");
+  const gvdtg::OccupancyGrid& small = maps().partial;
+  node.publishMap(toMsg(small));
+  ASSERT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << node.process().log();
+  const ros::Time small_stamp = ros::Time::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  node.publishMap(toMsg(padded(small, 20)));
+  ASSERT_TRUE(node.waitFor(15.0, [&] {
+    return node.sawJson([](const nlohmann::json& j) { return j.value("reanchors", 0) >= 1; });
+  })) << node.statusList();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const double before = node.lastStatus().value("explored_area_m2", 0.0);
+
+  // Both patches lie in the unknown far corner, in either frame.
+  const int x = small.width() - 30, y = small.height() - 30;
+  ASSERT_TRUE(node.publishUpdate(freePatch(x, y, 10, 10, small_stamp)));          // stale: 100 cells
+  ASSERT_TRUE(node.publishUpdate(freePatch(x - 12, y, 6, 5, ros::Time::now())));  // current: 30 cells
+  ASSERT_TRUE(node.waitFor(10.0,
+                           [&] {
+                             return node.sawJson([&](const nlohmann::json& j) {
+                               return j.value("explored_area_m2", 0.0) > before + 1e-9;
+                             });
+                           }))
+      << "no update was applied; " << node.statusList();
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // a few cycles at 5 Hz
+  const double cell = small.resolution() * small.resolution();
+  const nlohmann::json last = node.lastStatus();
+  EXPECT_NEAR(last.value("explored_area_m2", 0.0), before + 30 * cell, 1e-6) << "the stale patch was applied";
+  EXPECT_EQ(last.value("stale_map_updates", 0), 1) << last.dump();
+  EXPECT_TRUE(node.process().running());
+}
+
 TEST(ExploreNode, RejectsAMapWithInconsistentDataSizeAndKeepsRunning) {
   NodeUnderTest node("/bad");
   auto bad = toMsg(maps().partial);
@@ -288,6 +350,115 @@ TEST(ExploreNode, RejectsAMapWithInconsistentDataSizeAndKeepsRunning) {
   }
   node.publishMap(toMsg(maps().partial));  // a good map afterwards still works
   EXPECT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << node.process().log();
+}
+
+bool lastErrorHas(const nlohmann::json& j, const std::string& text) {
+  return j.value("last_error", "").find(text) != std::string::npos;
+}
+
+TEST(ExploreNode, RejectsANanOriginAndAZeroResolutionKeepsThePreviousMapAndRecovers) {
+  NodeUnderTest node("/badgeo");
+  auto nan_origin = toMsg(maps().partial);
+  nan_origin.info.origin.position.x = std::nan("");
+  node.publishMap(nan_origin);
+  EXPECT_TRUE(node.waitFor(10.0,
+                           [&] {
+                             return node.sawJson([](const nlohmann::json& j) {
+                               return j.value("state", "") == "error" && lastErrorHas(j, "map rejected") &&
+                                      lastErrorHas(j, "origin") && lastErrorHas(j, "not finite");
+                             });
+                           }))
+      << "statuses " << node.statusList() << "\n"
+      << node.process().log();
+  auto zero_res = toMsg(maps().partial);
+  zero_res.info.resolution = 0.0f;
+  node.publishMap(zero_res);
+  EXPECT_TRUE(node.waitFor(
+      10.0, [&] { return node.sawJson([](const nlohmann::json& j) { return lastErrorHas(j, "resolution"); }); }))
+      << "statuses " << node.statusList();
+  ASSERT_TRUE(node.process().running()) << node.process().log();
+  const std::string log = node.process().log();
+  EXPECT_NE(log.find("map rejected: fromMessage(): map origin"), std::string::npos) << log;
+  EXPECT_NE(log.find("map rejected: fromMessage(): resolution"), std::string::npos) << log;
+  {
+    std::lock_guard lock(node.mutex_);
+    EXPECT_TRUE(node.goals_.empty()) << "a goal planned on a rejected map";
+  }
+
+  // A good map plans; a bad one after it is rejected and the node plans on on the good one.
+  node.publishMap(toMsg(maps().partial));
+  ASSERT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << node.process().log();
+  node.publishMap(nan_origin);
+  ASSERT_TRUE(node.waitFor(10.0, [&] {
+    return node.process().log().find("map rejected", log.size()) != std::string::npos;
+  })) << node.process().log();
+  const auto cycles = node.lastStatus().value("cycles", 0);
+  EXPECT_TRUE(node.waitFor(5.0, [&] {
+    const auto& j = node.status_json_.back();
+    return j.value("cycles", 0) >= cycles + 3 && j.value("state", "") == "exploring";
+  })) << node.statusList();
+  EXPECT_TRUE(node.process().running());
+}
+
+TEST(ExploreNode, ReportsARobotPoseLostFor10SecondsAndRecoversWhenTfIsBack) {
+  // Its own robot frame, so that the static map -> base_link of the other cases does not answer.
+  const std::string base = "tf_gap_base_link";
+  std::atomic<bool> publish{true}, quit{false};
+  std::thread tf_thread([&] {
+    tf2_ros::TransformBroadcaster br;
+    while (!quit) {
+      if (publish) {
+        geometry_msgs::TransformStamped t;
+        t.header.stamp = ros::Time::now();
+        t.header.frame_id = "map";
+        t.child_frame_id = base;
+        t.transform.translation.x = maps().start.x;
+        t.transform.translation.y = maps().start.y;
+        t.transform.rotation.w = 1.0;
+        br.sendTransform(t);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  struct Join {
+    std::atomic<bool>& quit;
+    std::thread& t;
+    ~Join() {
+      quit = true;
+      t.join();
+    }
+  } join{quit, tf_thread};
+  NodeUnderTest node("/tfgap", {"_robot_base_frame:=" + base});
+  node.publishMap(toMsg(maps().partial));
+  ASSERT_TRUE(node.waitFor(15.0, [&] { return !node.goals_.empty(); })) << "statuses " << node.statusList() << "\n"
+                                                                        << node.process().log();
+
+  publish = false;
+  const auto gap_start = gvdtg_test::Clock::now();
+  EXPECT_TRUE(node.waitFor(5.0, [&] {
+    const auto& j = node.status_json_.back();
+    return j.value("state", "") == "error" && lastErrorHas(j, "robot pose lost") && lastErrorHas(j, base);
+  })) << node.statusList();
+  // It stays so (and alive) for the whole 10 s, without planning.
+  const auto cycles = node.lastStatus().value("cycles", 0);
+  std::this_thread::sleep_for(std::chrono::duration<double>(10.0) - (gvdtg_test::Clock::now() - gap_start));
+  ASSERT_TRUE(node.process().running()) << node.process().log();
+  {
+    const nlohmann::json j = node.lastStatus();
+    EXPECT_EQ(j.value("state", ""), "error") << j.dump();
+    EXPECT_EQ(j.value("cycles", 0), cycles) << "planned without a pose";
+  }
+  const std::string log = node.process().log();
+  EXPECT_NE(log.find("ERROR"), std::string::npos) << log;
+  EXPECT_NE(log.find("robot pose lost"), std::string::npos) << log;
+
+  publish = true;
+  EXPECT_TRUE(node.waitFor(10.0, [&] {
+    const auto& j = node.status_json_.back();
+    return j.value("state", "") == "exploring" && j.value("cycles", 0) > cycles + 2;
+  })) << node.statusList();
+  EXPECT_NE(node.process().log().find("robot pose back after"), std::string::npos) << node.process().log();
+  EXPECT_TRUE(node.process().running());
 }
 
 // A move_base action server inside the test process: it takes goals and does what the test says.

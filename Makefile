@@ -93,12 +93,19 @@ fuzz: $(SAN_BUILD)/build.ninja
 # collision or a missed target; prints the peak RSS.
 SOAK_MAP ?= maps/S4.yaml
 SOAK_TIME_LIMIT ?= 1500
+SOAK_FAULTS_MAP ?= maps/willow_garage.yaml
+SOAK_FAULTS_TIME_LIMIT ?= 1500
 soak: san-build
 	@rm -rf $(SAN_BUILD)/soak
 	@$(SAN_ENV) /usr/bin/time -f "soak: %e s wall, peak RSS %M KiB" $(SAN_BUILD)/apps/gvdtg/gvdtg explore --quiet \
 	  --map $(SOAK_MAP) --time-limit $(SOAK_TIME_LIMIT) --out $(SAN_BUILD)/soak
 	@grep -q '"success": true' $(SAN_BUILD)/soak/metrics.json && grep -q '"collisions": 0' $(SAN_BUILD)/soak/metrics.json \
 	  || { echo "soak: target missed or collision (see $(SAN_BUILD)/soak/metrics.json)"; exit 1; }
+	@rm -rf $(SAN_BUILD)/soak-faults
+	@$(SAN_ENV) /usr/bin/time -f "soak with faults: %e s wall, peak RSS %M KiB" $(SAN_BUILD)/apps/gvdtg/gvdtg explore \
+	  --quiet --map $(SOAK_FAULTS_MAP) --faults all --time-limit $(SOAK_FAULTS_TIME_LIMIT) --out $(SAN_BUILD)/soak-faults
+	@grep -q '"end_reason"' $(SAN_BUILD)/soak-faults/metrics.json \
+	  || { echo "soak with faults: no metrics written (see $(SAN_BUILD)/soak-faults)"; exit 1; }
 
 # What CI adds after `make test` and `make check` (.ci/run): sanitizer tests, both fuzzers, the
 # soak and the TSan run of the bench workers (its own small tree, docs/RELIABILITY.md).

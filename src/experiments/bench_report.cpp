@@ -257,7 +257,8 @@ std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const
 std::string resultsCsv(const std::vector<sim::Metrics>& runs, const ReferenceLengths& reference) {
   std::string out =
       "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
-      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,turning_in_place_s,rotation_rad\n";
+      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,turning_in_place_s,rotation_rad,"
+      "faults,mover_contacts\n";
   for (const sim::Metrics& m : runs) {
     const auto ref = reference.find(m.map);
     const std::string ratio =
@@ -268,9 +269,30 @@ std::string resultsCsv(const std::vector<sim::Metrics>& runs, const ReferenceLen
            ',' + std::to_string(m.collisions) + ',' + fmtNumber(m.planning_ms.median, 2) + ',' +
            fmtNumber(m.planning_ms.p95, 2) + ',' + fmtNumber(m.planning_ms.max, 2) + ',' + sim::toString(m.end_reason) +
            ',' + ratio + ',' + (m.motion ? fmtNumber(m.motion->turning_in_place_s, 1) : std::string()) + ',' +
-           (m.motion ? fmtNumber(m.motion->rotation_rad, 1) : std::string()) + '\n';
+           (m.motion ? fmtNumber(m.motion->rotation_rad, 1) : std::string()) + ',' + csvField(m.faults) + ',' +
+           (m.faults.empty() ? std::string() : std::to_string(m.mover_contacts)) + '\n';
   }
   return out;
+}
+
+std::string faultsSummary(const std::vector<sim::Metrics>& runs) {
+  std::map<std::string, std::pair<int, double>> sets;  // fault set -> runs, exploration hours
+  int contacts = 0;
+  double hours = 0.0;
+  for (const sim::Metrics& m : runs) {
+    if (m.faults.empty()) continue;
+    auto& s = sets[m.faults];
+    ++s.first;
+    s.second += m.exploration_time_s / 3600.0;
+    contacts += m.mover_contacts;
+    hours += m.exploration_time_s / 3600.0;
+  }
+  if (sets.empty()) return {};
+  std::string out = "Faults (sim.faults, docs/simulator.md):";
+  for (const auto& [set, n] : sets) out += " " + set + " in " + std::to_string(n.first) + " run(s);";
+  out += " mover contacts: " + std::to_string(contacts) + " in " + fmtNumber(hours, 2) + " h of exploration";
+  if (hours > 0.0) out += " (" + fmtNumber(contacts / hours, 1) + " per hour)";
+  return out + ".\n\n";
 }
 
 bool isAblationPreset(const std::string& planner) {

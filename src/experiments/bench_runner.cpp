@@ -399,7 +399,7 @@ std::vector<TableRow> writeBenchReports(const std::string& dir) {
   const std::vector<TableRow> rows = summarizeRuns(runs, reference);
   io::writeFileAtomic((fs::path(dir) / "results.csv").string(), resultsCsv(runs, reference));
   const std::string suite_md = writeSuiteReport(dir, plan, runs);
-  io::writeFileAtomic((fs::path(dir) / "table.md").string(), tableMarkdown(rows) + suite_md);
+  io::writeFileAtomic((fs::path(dir) / "table.md").string(), faultsSummary(runs) + tableMarkdown(rows) + suite_md);
 
   // coverage.png: one panel per map that has runs.
   std::vector<io::CoveragePanel> panels;

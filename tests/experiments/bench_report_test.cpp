@@ -120,10 +120,10 @@ TEST(TableMarkdown, ReferenceRatioIsTheMeanSuccessfulDistanceOverTheReferenceTou
   EXPECT_NE(md.find("| S1 | gvdtg | 110.0 | 10.0 | 34.00 | 4.58 | 0.31 | 500 | 3/4 | 1.70 |"), std::string::npos) << md;
   // Per run, every run carries its own ratio, failures included.
   const std::string csv = resultsCsv(handmadeRuns(), reference);
-  EXPECT_NE(csv.find("S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,1.500,,\n"),
+  EXPECT_NE(csv.find("S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,1.500,,,,\n"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,4.500,,\n"),
+  EXPECT_NE(csv.find("S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,4.500,,,,\n"),
             std::string::npos)
       << csv;
 }
@@ -209,9 +209,32 @@ TEST(ResultsCsv, OneRowPerRunWithTheIssueColumns) {
   EXPECT_EQ(
       lines[0],
       "map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,time_limit_s,collisions,"
-      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,turning_in_place_s,rotation_rad");
-  EXPECT_EQ(lines[1], "S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,,,");
-  EXPECT_EQ(lines[4], "S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,,,");
+      "planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,turning_in_place_s,rotation_rad,"
+      "faults,mover_contacts");
+  EXPECT_EQ(lines[1], "S1,gvdtg,1,1,0.9600,100.0,30.00,0.300,500.0,0,1.00,2.00,3.00,coverage_reached,,,,,");
+  EXPECT_EQ(lines[4], "S1,gvdtg,4,0,0.5000,500.0,90.00,0.180,500.0,0,1.00,2.00,3.00,time_limit,,,,,");
+}
+
+TEST(ResultsCsv, RunsWithFaultsCarryTheirSetAndContactsAndTheTableSaysSo) {
+  std::vector<sim::Metrics> runs = handmadeRuns();
+  EXPECT_EQ(faultsSummary(runs), "");
+  runs[0].faults = "dropouts,movers";  // 100 s
+  runs[0].mover_contacts = 2;
+  runs[1].faults = "dropouts,movers";
+  runs[1].mover_contacts = 1;
+  runs[2].faults = "doors";
+  const std::string csv = resultsCsv(runs);
+  EXPECT_NE(csv.find(",coverage_reached,,,,\"dropouts,movers\",2\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",doors,0\n"), std::string::npos) << csv;
+  double hours = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) hours += runs[i].exploration_time_s / 3600.0;
+  const std::string line = faultsSummary(runs);
+  EXPECT_NE(line.find("doors in 1 run(s); dropouts,movers in 2 run(s);"), std::string::npos) << line;
+  EXPECT_NE(line.find("mover contacts: 3 in "), std::string::npos) << line;
+  std::ostringstream rate;
+  rate.precision(1);
+  rate << std::fixed << 3.0 / hours;
+  EXPECT_NE(line.find("(" + rate.str() + " per hour)"), std::string::npos) << line;
 }
 
 TEST(MetricsJsonReader, ReadsBackWhatTheWriterWrote) {
@@ -247,7 +270,7 @@ TEST(MetricsJsonReader, ReadsBackWhatTheWriterWrote) {
   EXPECT_DOUBLE_EQ(r.motion->slow_s, 30.0);
   EXPECT_DOUBLE_EQ(r.motion->rotation_rad, 61.5);
   EXPECT_EQ(resultsCsv({r}), resultsCsv({m}));
-  EXPECT_NE(resultsCsv({m}).find(",40.2,61.5\n"), std::string::npos) << resultsCsv({m});
+  EXPECT_NE(resultsCsv({m}).find(",40.2,61.5,,\n"), std::string::npos) << resultsCsv({m});
 }
 
 TEST(MetricsJsonReader, NamesTheOriginAndKeyOnBadInput) {

@@ -75,11 +75,17 @@ using ReferenceLengths = std::map<std::string, double>;
 std::vector<TableRow> summarizeRuns(const std::vector<sim::Metrics>& runs, const ReferenceLengths& reference = {});
 
 /// results.csv: header `map,planner,seed,success,coverage,time_s,distance_m,average_speed_mps,
-/// time_limit_s,collisions,planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio`,
-/// then one row per run in the given order (success as 0/1; coverage to 1e-4, times to 0.1 s,
-/// distances to 0.01 m, speeds to 1e-3 m/s, planning times to 0.01 ms; reference_ratio = distance /
-/// the map's reference tour length, to 1e-3, empty when the map has none).
+/// time_limit_s,collisions,planning_ms_median,planning_ms_p95,planning_ms_max,end_reason,reference_ratio,
+/// turning_in_place_s,rotation_rad,faults,mover_contacts`, then one row per run in the given order
+/// (success as 0/1; coverage to 1e-4, times to 0.1 s, distances to 0.01 m, speeds to 1e-3 m/s,
+/// planning times to 0.01 ms; reference_ratio = distance / the map's reference tour length, to
+/// 1e-3, empty when the map has none; the motion columns empty for runs without a breakdown;
+/// faults = the run's fault classes, quoted when several, and mover_contacts empty without faults).
 std::string resultsCsv(const std::vector<sim::Metrics>& runs, const ReferenceLengths& reference = {});
+
+/// The line table.md starts with when runs had faults: each fault set with its number of runs,
+/// and the mover contacts per hour of those runs' exploration time. Empty when no run had faults.
+std::string faultsSummary(const std::vector<sim::Metrics>& runs);
 
 /// table.md: the paper's table layout — Scene | Method | exploration time avg, std (s) |
 /// movement distance avg, std (m) | average speed (m/s) | time limit (s) | success number (k/n) |

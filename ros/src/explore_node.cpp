@@ -419,6 +419,7 @@ void ExploreNode::tick(const ros::TimerEvent&) {
   countMapArea();
   status_.frontiers = plan.debug.frontiers.size();
   status_.blacklisted = plan.debug.blacklisted.size();
+  status_.frontiers_left = plan.frontiers_left;
 
   const std::string& frame = params_.global_frame;
   if (params_.visualize) marker_pub_.publish(toMarkers(plan.debug, frame, now));

@@ -35,6 +35,11 @@ std::string toJson(const ExploreStatus& s) {
   nlohmann::json failed = nlohmann::json::array();
   for (const FailedGoal& f : s.failed_goals) failed.push_back({{"x", f.goal.x}, {"y", f.goal.y}, {"reason", f.reason}});
   j["failed_goals"] = std::move(failed);
+  nlohmann::json left = nlohmann::json::array();
+  for (const FrontierLeft& f : s.frontiers_left) {
+    left.push_back({{"x", f.at.x}, {"y", f.at.y}, {"size_m", f.size_m}, {"why", f.why}});
+  }
+  j["frontiers_left"] = std::move(left);
   // Replace invalid UTF-8 (an abort text from another node may carry any bytes) instead of throwing.
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }

@@ -25,6 +25,8 @@ TEST(ExploreStatus, JsonHasEveryDocumentedFieldAndANullGoalWhenNoneIsInForce) {
   s.frontiers = 2;
   s.planner_creations = 1;
   s.failed_goals.push_back({{1.5, -2.0}, "move_base aborted the goal: no path"});
+  s.frontiers_left.push_back(
+      {{4.0, 0.5}, 0.85, "unreachable: the robot reaches no nearer than (3.1, 0.5), 0.9 m away"});
   const nlohmann::json j = nlohmann::json::parse(toJson(s));
   for (const char* key : {"state",
                           "detail",
@@ -47,9 +49,10 @@ TEST(ExploreStatus, JsonHasEveryDocumentedFieldAndANullGoalWhenNoneIsInForce) {
                           "reanchors",
                           "planner_resets",
                           "stale_map_updates",
-                          "failed_goals"})
+                          "failed_goals",
+                          "frontiers_left"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j.size(), 22u) << "a field was added: document it in docs/ros.md and list it here";
+  EXPECT_EQ(j.size(), 23u) << "a field was added: document it in docs/ros.md and list it here";
   EXPECT_EQ(j["state"], "stuck");
   EXPECT_EQ(j["end_reason"], "2 frontier(s), none reachable");
   EXPECT_EQ(j["frontiers"], 2);
@@ -57,6 +60,10 @@ TEST(ExploreStatus, JsonHasEveryDocumentedFieldAndANullGoalWhenNoneIsInForce) {
   ASSERT_EQ(j["failed_goals"].size(), 1u);
   EXPECT_EQ(j["failed_goals"][0]["x"], 1.5);
   EXPECT_EQ(j["failed_goals"][0]["reason"], "move_base aborted the goal: no path");
+  ASSERT_EQ(j["frontiers_left"].size(), 1u);
+  EXPECT_EQ(j["frontiers_left"][0]["x"], 4.0);
+  EXPECT_EQ(j["frontiers_left"][0]["size_m"], 0.85);
+  EXPECT_EQ(j["frontiers_left"][0]["why"], "unreachable: the robot reaches no nearer than (3.1, 0.5), 0.9 m away");
 
   s.goal = Point2{3.0, 4.0};
   const nlohmann::json g = nlohmann::json::parse(toJson(s));

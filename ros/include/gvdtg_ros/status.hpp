@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gvdtg/common/types.hpp"
+#include "gvdtg/planner/exploration_planner.hpp"
 
 namespace gvdtg::ros1 {
 
@@ -42,6 +43,8 @@ struct ExploreStatus {
   std::uint64_t planner_resets = 0;      ///< map frame changes after which the planner reset itself
   std::uint64_t stale_map_updates = 0;   ///< map_updates older than the full map in force, dropped
   std::vector<FailedGoal> failed_goals;  ///< the most recent failures, oldest first
+  /// For done and stuck: every frontier group of the map left, with why (Plan::frontiers_left).
+  std::vector<FrontierLeft> frontiers_left;
 
   /// "state" or "state: detail", the one-line form for logs.
   std::string text() const;

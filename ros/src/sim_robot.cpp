@@ -96,9 +96,9 @@ SimRobot::SimRobot(OccupancyGrid ground_truth, Pose2 start, const sim::SimParams
       lidar_(params.lidar, params.episode.seed),
       mapper_(gt_.width(), gt_.height(), gt_.resolution(), gt_.origin(), params.mapper),
       follower_(params.robot, params.follower),
+      pose_(start),
       watch_(sim::stepsFor(drive.no_progress_timeout_s, params.episode.dt_s), drive.no_progress_distance_m,
-             drive.no_progress_turn_rad),
-      pose_(start) {
+             drive.no_progress_turn_rad) {
   params_.validate();
   drive_.validate();
   if (gt_.empty()) throw InvalidParamsError("the ground-truth map is empty");

@@ -179,6 +179,25 @@ double PathFollower::clearance(Point2 p) const {
   return lo;
 }
 
+void PathFollower::updateMargin(Point2 p, double look) {
+  margin_ = map_ != nullptr ? stepMargin(p, carrotAt(p, look)) : params_.clearance_m;
+  touched_ = margin_ < 0.0 ? touchedCells(p) : std::vector<CellIndex>{};
+}
+
+std::vector<CellIndex> PathFollower::touchedCells(Point2 p) const {
+  // Every Occupied cell of the disk's bounding square, then those the disk overlaps.
+  std::vector<CellIndex> near;
+  diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) {
+    if (map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied) near.push_back({x, y});
+    return false;
+  });
+  std::vector<CellIndex> out;
+  for (const CellIndex c : near) {
+    if (diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) { return x == c.x && y == c.y; })) out.push_back(c);
+  }
+  return out;
+}
+
 bool PathFollower::touchesUnknown(Point2 p) const {
   const auto unknown = [&](int x, int y) { return !map_->inBounds(x, y) || map_->isUnknown(x, y); };
   return diskOverlaps(*map_, p, robot_.radius_m, unknown);
@@ -266,21 +285,7 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
     return finish({}, dt_s);
   }
   const double look = lookahead();
-  margin_ = map_ != nullptr ? stepMargin(p, carrotAt(p, look)) : params_.clearance_m;
-  touched_.clear();
-  if (margin_ < 0.0) {
-    // Every Occupied cell of the disk's bounding square, then those the disk overlaps.
-    std::vector<CellIndex> near;
-    diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) {
-      if (map_->inBounds(x, y) && (*map_)(x, y) == CellState::Occupied) near.push_back({x, y});
-      return false;
-    });
-    for (const CellIndex c : near) {
-      if (diskOverlaps(*map_, p, robot_.radius_m, [&](int x, int y) { return x == c.x && y == c.y; })) {
-        touched_.push_back(c);
-      }
-    }
-  }
+  updateMargin(p, look);
   // A robot that overlaps Unknown cells itself (at the start, before its own footprint was seen)
   // could not move at all under the Unknown rule; it keeps only the Occupied one until it is out.
   unknown_blocks_ = map_ != nullptr && !touchesUnknown(p);

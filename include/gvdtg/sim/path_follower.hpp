@@ -74,6 +74,10 @@ class PathFollower {
   double stepMargin(Point2 p, Point2 carrot) const;
   /// The robot's clearance to Occupied cells beyond its radius, up to slow_clearance_m [m].
   double clearance(Point2 p) const;
+  /// Sets margin_ (stepMargin() towards the carrot at `look`) and touched_ for this step.
+  void updateMargin(Point2 p, double look);
+  /// The Occupied cells the bare disk at `p` overlaps.
+  std::vector<CellIndex> touchedCells(Point2 p) const;
   /// True when the bare disk at `p` overlaps an Unknown or off-map cell.
   bool touchesUnknown(Point2 p) const;
   /// True when the disk at `p` keeps `margin` off Occupied cells and the bare disk off Unknown

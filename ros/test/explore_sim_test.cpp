@@ -3,8 +3,9 @@
 // ROS topics only, against gvdtg_sim_node in lock-step (simulated clock, SLAM-like growing /map,
 // move_base action server), on a real roscore on a free loopback port (harness in
 // ros_harness.hpp: every process started is stopped on every path). Each run is shared by the
-// tests that read it; the CLI's run on the same map is the reference for time and goals. Both
-// maps are run three times, for a time check on the median. Another run moves a block of the
+// tests that read it; the CLI's runs on the same map are the reference for time and goals. Both
+// maps are run with lidar seeds 1-3, for a time check on the median against the CLI's median over
+// the same seeds. Another run moves a block of the
 // mapped houseexpo_0a1b29 by 0.2 m mid-run, as a SLAM loop closure does.
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
@@ -87,9 +88,10 @@ double simTime(const ros::Time& stamp) {
   return stamp.toSec() - 1.0;
 }
 
-/// One closed-loop run; the sim node is named `sim_<name>`, so that private parameters a run sets
-/// (`sim_params`, set on the master before the node starts) belong to that run only.
-RunResult runClosedLoop(const std::string& map, const std::string& name,
+/// One closed-loop run with the sim node's lidar noise seed `seed`; the sim node is named
+/// `sim_<name>`, so that private parameters a run sets (`sim_params`, set on the master before the
+/// node starts) belong to that run only.
+RunResult runClosedLoop(const std::string& map, const std::string& name, int seed = 1,
                         const std::vector<std::pair<std::string, std::vector<double>>>& sim_params = {}) {
   RunResult run;
   std::mutex mutex;
@@ -146,7 +148,8 @@ RunResult runClosedLoop(const std::string& map, const std::string& name,
       ros::param::set(full, value);
     }
   }
-  Process sim({GVDTG_SIM_NODE, "__name:=sim_" + name, "_map:=" + map, "_lockstep:=true"}, name + "_sim.log");
+  Process sim({GVDTG_SIM_NODE, "__name:=sim_" + name, "_map:=" + map, "_lockstep:=true", "_seed:=" + std::to_string(seed)},
+              name + "_sim.log");
   Process explore({GVDTG_EXPLORE_NODE, "__name:=explore", "_goal_interface:=action"}, name + "_explore.log");
   const auto start = gvdtg_test::Clock::now();
   const auto end = start + std::chrono::duration<double>(kRunWallLimitS);
@@ -173,16 +176,19 @@ RunResult runClosedLoop(const std::string& map, const std::string& name,
   return run;
 }
 
-// Lock-step runs of one map are not identical (docs/ros.md), and their times scatter by a third
-// or more: a time check on one run fails now and then, on the median of three it holds.
+// Exploration times are chaotic: a few centimetres of difference early on (another noise draw, a
+// goal sent a cycle later) lead to another order of rooms, and the CLI's own S1 times over seeds
+// 1-40 range from 227 s to 423 s. Lock-step runs with one seed mostly repeat one another, so
+// repeating a seed samples nothing; the time check compares the medians over seeds 1-3 of both.
 constexpr std::size_t kTimedRuns = 3;
 
-/// Run `i` (0 first) of `map`, made when first asked for and shared by the tests that read it.
+/// Run `i` (0 first, lidar seed i + 1) of `map`, made when first asked for and shared by the
+/// tests that read it.
 const RunResult& run(const std::string& map, const std::string& name, std::size_t i) {
   static std::map<std::string, RunResult> runs;
   const std::string key = i == 0 ? name : name + "_" + std::to_string(i + 1);
   auto it = runs.find(key);
-  if (it == runs.end()) it = runs.emplace(key, runClosedLoop(map, key)).first;
+  if (it == runs.end()) it = runs.emplace(key, runClosedLoop(map, key, static_cast<int>(i) + 1)).first;
   return it->second;
 }
 
@@ -197,7 +203,7 @@ const std::vector<std::pair<std::string, std::vector<double>>> kCorrection = {
     {"correction_time", {70.0}}, {"correction_block", {4.6, -0.3, 11.7, 5.0}}, {"correction_offset", {0.2, 0.0}}};
 
 const RunResult& correctionRun() {
-  static const RunResult run = runClosedLoop(kHouseMap, "correction", kCorrection);
+  static const RunResult run = runClosedLoop(kHouseMap, "correction", 1, kCorrection);
   return run;
 }
 
@@ -207,9 +213,11 @@ struct CliRun {
   std::vector<CycleGoal> cycle_goals;
 };
 
-std::optional<CliRun> runCli(const std::string& map, const std::string& name) {
+/// The CLI's run of `map` with seed `seed`, every other setting its default.
+std::optional<CliRun> runCli(const std::string& map, const std::string& name, int seed) {
   const std::string out = gvdtg_test::g_tmp_dir + "/cli_" + name;
-  Process cli({GVDTG_CLI, "explore", "--map", map, "--out", out, "--replay"}, "cli_" + name + ".log");
+  Process cli({GVDTG_CLI, "explore", "--map", map, "--seed", std::to_string(seed), "--out", out, "--replay"},
+              "cli_" + name + ".log");
   if (cli.waitExit(120.0) != 0) return std::nullopt;
   std::ifstream in(out + "/metrics.json");
   const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
@@ -225,16 +233,29 @@ std::optional<CliRun> runCli(const std::string& map, const std::string& name) {
   return r;
 }
 
-const std::optional<CliRun>& cliRun(const std::string& map) {
-  static std::map<std::string, std::optional<CliRun>> runs;
-  auto it = runs.find(map);
-  if (it == runs.end()) it = runs.emplace(map, runCli(map, std::to_string(runs.size()))).first;
+const std::optional<CliRun>& cliRun(const std::string& map, int seed = 1) {
+  static std::map<std::pair<std::string, int>, std::optional<CliRun>> runs;
+  const auto key = std::make_pair(map, seed);
+  auto it = runs.find(key);
+  if (it == runs.end()) it = runs.emplace(key, runCli(map, std::to_string(runs.size()), seed)).first;
   return it->second;
 }
 
-std::optional<double> cliTime() {
-  const auto& r = cliRun(kMap);
-  return r ? std::optional<double>(r->time_s) : std::nullopt;
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// The median of the CLI's times on `map` over the seeds of the timed runs; nullopt if one failed.
+std::optional<double> cliMedianTime(const std::string& map) {
+  std::vector<double> times;
+  for (std::size_t i = 0; i < kTimedRuns; ++i) {
+    const auto& r = cliRun(map, static_cast<int>(i) + 1);
+    if (!r) return std::nullopt;
+    std::printf("CLI %s seed %zu: %.1f s\n", map.substr(map.rfind('/') + 1).c_str(), i + 1, r->time_s);
+    times.push_back(r->time_s);
+  }
+  return median(times);
 }
 
 std::string tail(const std::string& log, std::size_t n = 3000) {
@@ -242,7 +263,8 @@ std::string tail(const std::string& log, std::size_t n = 3000) {
 }
 
 /// The times at which each of the kTimedRuns runs of `map` reached the coverage target (each must
-/// reach it, at >= 95 %), printed with `cli_s`; their median is within 1.2 x `cli_s`. `check`
+/// reach it, at >= 95 %), printed with `cli_s`, the CLI's median over the same seeds; their median
+/// is within 1.2 x `cli_s`. `check`
 /// runs on every run.
 void expectMedianTimeWithin1_2TimesTheCli(const std::string& map, const std::string& name, double cli_s,
                                           const std::function<void(const RunResult&)>& check) {
@@ -260,14 +282,14 @@ void expectMedianTimeWithin1_2TimesTheCli(const std::string& map, const std::str
                 *r.target_time_s, r.wall_s);
     times.push_back(*r.target_time_s);
   }
-  std::sort(times.begin(), times.end());
-  const double median = times[times.size() / 2];
-  std::printf("%s: median %.1f s over %zu runs; CLI: %.1f s\n", name.c_str(), median, times.size(), cli_s);
-  EXPECT_LE(median, 1.2 * cli_s);
+  const double ros_median = median(times);
+  std::printf("%s: median %.1f s over seeds 1-%zu; CLI median %.1f s\n", name.c_str(), ros_median, times.size(),
+              cli_s);
+  EXPECT_LE(ros_median, 1.2 * cli_s);
 }
 
 TEST(ClosedLoop, S1ReachesTheCoverageTargetThroughTheActionInterfaceWithin1_2TimesTheCliTime) {
-  const std::optional<double> cli = cliTime();
+  const std::optional<double> cli = cliMedianTime(kMap);
   ASSERT_TRUE(cli.has_value()) << "the CLI run failed";
   expectMedianTimeWithin1_2TimesTheCli(kMap, "s1", *cli, [](const RunResult& r) {
     // Goals went through the action (gvdtg usually moves on to the next target before a goal is
@@ -381,9 +403,9 @@ TEST(GrowingMap, TheGoalSequenceFollowsTheCliRun) {
 }
 
 TEST(RealMap, AwsSmallWarehouseReachesTheCoverageTargetWithin1_2TimesTheCliTime) {
-  const auto& cli = cliRun(kRealMap);
-  ASSERT_TRUE(cli.has_value()) << "the CLI run failed";
-  expectMedianTimeWithin1_2TimesTheCli(kRealMap, "warehouse", cli->time_s, [](const RunResult& r) {
+  const std::optional<double> cli = cliMedianTime(kRealMap);
+  ASSERT_TRUE(cli.has_value()) << "a CLI run failed";
+  expectMedianTimeWithin1_2TimesTheCli(kRealMap, "warehouse", *cli, [](const RunResult& r) {
     EXPECT_EQ(r.simple_goals, 0u);
     EXPECT_EQ(r.bad_statuses, 0u);
     EXPECT_EQ(r.last_status.value("planner_creations", 0), 1) << r.last_status.dump();

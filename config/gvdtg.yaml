@@ -134,7 +134,7 @@ sim:
     return_clearance_m: 0.05  # extra clearance of the return path [m]
     navigation: planner_path
   faults:
-    enabled: ""  # fault classes: comma list of dropouts, slow-maps, movers, doors, or all; empty = none
+    enabled: ""  # fault classes: comma list of dropouts, slow-maps, movers, doors, pose-drift, or all; empty = none
     dropout_rate_hz: 0.02  # dropouts: mean rate of scan losses [1/s], >= 0
     dropout_max_s: 2  # dropouts: a loss lasts uniform (0, this] [s], in (0, 60]
     spurious_probability: 0.002  # dropouts: per-beam chance of a short return, in [0, 1]
@@ -153,3 +153,10 @@ sim:
     door_mean_open_s: 240  # doors: mean open interval of such a door [s], > 0
     door_mean_closed_s: 60  # doors: mean closed interval [s], > 0
     door_keep_clear_m: 1  # doors: a door waits to close while the robot or a mover is this near [m], >= 0
+    drift_translation_m_per_sqrt_m: 0.01  # pose-drift: forward odometry error per sqrt(m) driven, sideways half [m], >= 0
+    drift_heading_rad_per_sqrt_m: 0.005  # pose-drift: heading error per sqrt(m) driven [rad], >= 0
+    drift_heading_rad_per_sqrt_rad: 0.01  # pose-drift: heading error per sqrt(rad) turned [rad], >= 0
+    drift_correction_period_s: 30  # pose-drift: a loop closure resets the estimate and re-renders the map this often [s], > 0
+    drift_jump_rate_hz: 0.002  # pose-drift: mean rate of localisation jumps [1/s], >= 0
+    drift_jump_m: 0.2  # pose-drift: a jump moves the estimate this far [m], in [0, 2]
+    drift_jump_rad: 0.05  # pose-drift: ... and turns it this much [rad], in [0, pi]

@@ -4,7 +4,10 @@
 # time cost against no faults) written between the fault-table markers of docs/RELIABILITY.md.
 #
 #   scripts/fault-table.sh [--seeds 1-3] [--planners gvdtg] [--jobs 1] [--out build/fault-table]
-#                          [--gvdtg build/apps/gvdtg/gvdtg] [--no-write]
+#                          [--gvdtg build/apps/gvdtg/gvdtg] [--rerun CLASS,...] [--no-write]
+#
+# A class whose folder under --out exists is not run again (the bench resumes runs by key) unless
+# --rerun names it: its folder is deleted and its runs made afresh.
 #
 # Every run, with or without faults, stands up to 120 s when its planner answers Stuck
 # (sim.episode.stuck_wait_s): a closed door or a person may be what blocks the way.
@@ -17,6 +20,7 @@ jobs=1
 out=build/fault-table
 gvdtg=build/apps/gvdtg/gvdtg
 write=1
+rerun=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
@@ -24,19 +28,21 @@ while [[ $# -gt 0 ]]; do
     --jobs) jobs=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --gvdtg) gvdtg=$2; shift 2 ;;
+    --rerun) rerun=$2; shift 2 ;;
     --no-write) write=0; shift ;;
     *) echo "error: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
 [[ -x "$gvdtg" ]] || { echo "error: no gvdtg binary at '$gvdtg' (build first, or pass --gvdtg)" >&2; exit 2; }
 
-classes=(none dropouts slow-maps movers doors)
+classes=(none dropouts slow-maps movers doors pose-drift all)
 mkdir -p "$out"
 config="$out/faults.yaml"
 printf 'sim:\n  episode:\n    stuck_wait_s: 120\n' > "$config"
 for c in "${classes[@]}"; do
   flags=()
   [[ "$c" != none ]] && flags=(--faults "$c")
+  [[ ",$rerun," == *",$c,"* ]] && rm -rf "${out:?}/$c"
   echo "fault-table: $c" >&2
   "$gvdtg" bench --suite dev --planners "$planners" --seeds "$seeds" --jobs "$jobs" --config "$config" \
     --quiet "${flags[@]}" --out "$out/$c" > /dev/null
@@ -91,7 +97,7 @@ for cls in classes:
     coll = sum(1 for m in r.values() if m["collisions"] > 0)
     prem = sum(1 for m in r.values() if premature(m))
     hours = sum(m["exploration_time_s"] for m in r.values()) / 3600.0
-    if cls == "movers":
+    if cls in ("movers", "all"):
         k = sum(m.get("mover_contacts", 0) for m in r.values())
         lo, hi = poisson_interval(k, hours)
         contacts = f"{k / hours:.2f} ({lo:.2f}-{hi:.2f}), {k} in {hours:.1f} h"

@@ -291,9 +291,10 @@ void addBenchCommand(CLI::App& app, Command& selected) {
   cmd->add_option("--seeds", o->seeds, "seed list, e.g. 1-10 or 1,3,5");
   cmd->add_option("--jobs", o->jobs, "worker threads (0 = number of cores)")->capture_default_str();
   cmd->add_option("--config", o->config, "params YAML: planner sections and sim (see gvdtg print-params)");
-  cmd->add_option("--faults", o->faults,
-                  "seeded faults of every run: a comma list of dropouts, slow-maps, movers, doors, or all (default: "
-                  "sim.faults.enabled, none)");
+  cmd->add_option(
+      "--faults", o->faults,
+      "seeded faults of every run: a comma list of dropouts, slow-maps, movers, doors, pose-drift, or all (default: "
+      "sim.faults.enabled, none)");
   cmd->add_option("--shard", o->shard, "run share i of n (every n-th run starting at i), e.g. 0/2")
       ->capture_default_str();
   cmd->add_option("--merge", o->merge, "result folders to combine into --out (no runs)")->expected(1, -1);

@@ -149,7 +149,7 @@ void addExploreCommand(CLI::App& app, Command& selected) {
   cmd->add_flag("--return-home", o->return_home,
                 "drive back to the start after exploring (time reported apart; or sim.episode.return_home)");
   cmd->add_option("--faults", o->faults,
-                  "seeded faults, a comma list of dropouts, slow-maps, movers, doors, or all (default: "
+                  "seeded faults, a comma list of dropouts, slow-maps, movers, doors, pose-drift, or all (default: "
                   "sim.faults.enabled, none); doors close the doors of the map's .labels.json");
   cmd->add_flag("--replay", o->replay,
                 "also write replay.jsonl, every planning cycle for the replay viewer (gvdtg view DIR)");

@@ -148,8 +148,9 @@ RunResult runClosedLoop(const std::string& map, const std::string& name, int see
       ros::param::set(full, value);
     }
   }
-  Process sim({GVDTG_SIM_NODE, "__name:=sim_" + name, "_map:=" + map, "_lockstep:=true", "_seed:=" + std::to_string(seed)},
-              name + "_sim.log");
+  Process sim(
+      {GVDTG_SIM_NODE, "__name:=sim_" + name, "_map:=" + map, "_lockstep:=true", "_seed:=" + std::to_string(seed)},
+      name + "_sim.log");
   Process explore({GVDTG_EXPLORE_NODE, "__name:=explore", "_goal_interface:=action"}, name + "_explore.log");
   const auto start = gvdtg_test::Clock::now();
   const auto end = start + std::chrono::duration<double>(kRunWallLimitS);
@@ -283,8 +284,7 @@ void expectMedianTimeWithin1_2TimesTheCli(const std::string& map, const std::str
     times.push_back(*r.target_time_s);
   }
   const double ros_median = median(times);
-  std::printf("%s: median %.1f s over seeds 1-%zu; CLI median %.1f s\n", name.c_str(), ros_median, times.size(),
-              cli_s);
+  std::printf("%s: median %.1f s over seeds 1-%zu; CLI median %.1f s\n", name.c_str(), ros_median, times.size(), cli_s);
   EXPECT_LE(ros_median, 1.2 * cli_s);
 }
 

@@ -141,6 +141,11 @@ sim::Metrics parseMetricsJson(const std::string& text, const std::string& origin
     m.door_closings = field<int>(j, "door_closings", origin);
     m.scans_lost = field<int>(j, "scans_lost", origin);
     m.spurious_returns = field<int>(j, "spurious_returns", origin);
+    if (j.contains("pose_corrections")) {  // optional: result folders written without these keys stay readable
+      m.pose_corrections = field<int>(j, "pose_corrections", origin);
+      m.pose_jumps = field<int>(j, "pose_jumps", origin);
+      m.max_pose_error_m = field<double>(j, "max_pose_error_m", origin);
+    }
   }
   if (j.contains("unreachable_frontiers")) {
     for (const auto& [x, y] : field<std::vector<std::pair<double, double>>>(j, "unreachable_frontiers", origin)) {

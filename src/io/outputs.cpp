@@ -61,6 +61,7 @@ std::string metricsJson(const sim::Metrics& m) {
   for (const auto& [t, c] : m.coverage_curve) curve.push_back({t, c});
   j["coverage_curve"] = std::move(curve);
   j["end_reason"] = sim::toString(m.end_reason);
+  if (!m.end_detail.empty()) j["end_detail"] = m.end_detail;
   if (m.motion) {
     j["motion"] = {{"turning_in_place_s", m.motion->turning_in_place_s},
                    {"stopped_s", m.motion->stopped_s},
@@ -97,6 +98,9 @@ std::string metricsJson(const sim::Metrics& m) {
     j["door_closings"] = m.door_closings;
     j["scans_lost"] = m.scans_lost;
     j["spurious_returns"] = m.spurious_returns;
+    j["pose_corrections"] = m.pose_corrections;
+    j["pose_jumps"] = m.pose_jumps;
+    j["max_pose_error_m"] = m.max_pose_error_m;
   }
   if (m.return_home.attempted) {
     j["return_home"] = {{"reached", m.return_home.reached},

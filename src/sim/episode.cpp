@@ -147,6 +147,12 @@ class Episode {
       crowd_.emplace(gt, f, seed, start.position());
       in_contact_.assign(crowd_->disks().size(), 0);
     }
+    if (hasFault(faults_, Fault::PoseDrift)) {
+      drift_.emplace(f, seed, start);
+      truth_mapper_.emplace(gt.width(), gt.height(), gt.resolution(), gt.origin(), params.mapper);
+      local_map_ = mapper_.map();
+      follower_.setMap(&*local_map_);
+    }
     if (hasFault(faults_, Fault::Doors) && !world.doors.empty()) {
       doors_.emplace(gt, world.doors, f, seed, params.episode.time_limit_s);
       world_ = gt;
@@ -173,7 +179,8 @@ class Episode {
 
     for (;;) {
       const double t = simTime(k_, e.dt_s);
-      const bool map_changed = k_ % scan_every == 0 && scanAndMap(m);
+      const bool corrected = drift_ && correctPose(m, t);
+      const bool map_changed = (k_ % scan_every == 0 && scanAndMap(m)) || corrected;
       if (planner_map_ && k_ % map_every == 0) {
         *planner_map_ = mapper_.map();
         planner_box_ = planner_box_.united(mapper_.takeChangedBox());
@@ -222,12 +229,12 @@ class Episode {
     if (g.waiting) return period_over;
     bool need = !g.has_goal || period_over || follower_.reached();
     if (g.has_goal && (map_changed || g.new_path) &&
-        pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius())) {
+        pathBlocked(mapper_.map(), follower_, believed().position(), blockRadius())) {
       planner_.reportFailure(g.goal, "path blocked");
       need = true;
     }
     g.new_path = false;
-    if (g.has_goal && watch_.stalled(pose_, k_)) {
+    if (g.has_goal && watch_.stalled(believed(), k_)) {
       planner_.reportFailure(g.goal, "no progress");
       need = true;
     }
@@ -247,13 +254,13 @@ class Episode {
     const OccupancyGrid& seen = plannerMap();
     const auto t0 = std::chrono::steady_clock::now();
     // The map-sized debug layers only when an observer may draw or record them.
-    Plan plan = planner_.plan(PlanRequest{seen, pose_, t, changed, static_cast<bool>(observer_)});
+    Plan plan = planner_.plan(PlanRequest{seen, believed(), t, changed, static_cast<bool>(observer_)});
     plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ++m.replans;
     m.layer_counts.push_back(
         {t, plan.debug.count("gvd_nodes"), plan.debug.count("topo_nodes"), plan.debug.frontiers.size()});
     g.last_plan = k_;
-    if (observer_) observer_(PlanCycle{t, pose_, seen, plan, plan_ms.back(), coverage()});
+    if (observer_) observer_(PlanCycle{t, believed(), seen, plan, plan_ms.back(), coverage()});
     if (plan.status == PlanStatus::Done) {
       m.end_reason = EndReason::NoFrontier;
       m.end_detail = plan.reason;
@@ -277,7 +284,7 @@ class Episode {
       m.frontiers_left = plan.frontiers_left;
       return false;
     }
-    if (!g.has_goal) watch_.restart(pose_, k_);
+    if (!g.has_goal) watch_.restart(believed(), k_);
     g.has_goal = true;
     g.goal = plan.goal;
     if (p_.episode.navigation == Navigation::OwnPath) {
@@ -285,7 +292,7 @@ class Episode {
       // follower's clearance and half a cell diagonal (so that straight legs between cell centres
       // keep the clearance too); the planner's path when there is none at that size.
       const double grow = p_.robot.radius_m + p_.follower.clearance_m + 0.5 * std::sqrt(2.0) * gt_.resolution();
-      std::vector<Point2> own = homePath(seen, pose_.position(), plan.goal, grow);
+      std::vector<Point2> own = homePath(seen, believed().position(), plan.goal, grow);
       if (!own.empty()) plan.path = std::move(own);
     }
     if (plan.path.empty()) plan.path.push_back(plan.goal);
@@ -308,6 +315,10 @@ class Episode {
     m.planning_ms = planningStats(std::move(plan_ms));
     m.faults = faultNames(faults_);
     m.door_closings = doors_ ? doors_->closings() : 0;
+    if (drift_) {
+      m.pose_corrections = drift_->corrections();
+      m.pose_jumps = drift_->jumps();
+    }
     m.success = m.collisions == 0 && m.coverage >= e.coverage_target && m.exploration_time_s <= e.time_limit_s + 1e-9;
     if (e.return_home && m.end_reason != EndReason::Collision) returnHome(m);
   }
@@ -315,7 +326,38 @@ class Episode {
   double blockRadius() const { return p_.robot.radius_m - p_.episode.blocked_check_margin_m; }
   double coverage() const { return static_cast<double>(covered_) / static_cast<double>(total_); }
 
-  // One scan into the map; keeps the covered count. True when a cell changed.
+  // The pose the planner and the follower act on: the true one, or the drifting estimate.
+  const Pose2& believed() const { return drift_ ? drift_->estimate() : pose_; }
+
+  // Pose drift's events due at `t`; after a loop closure the planner's map is the one built from
+  // the true poses, as a SLAM back end re-renders its map from corrected poses (the cells mapped
+  // from drifted poses move back where they belong). True when a cell changed.
+  bool correctPose(Metrics& m, double t) {
+    const bool closed = drift_->update(t, pose_);
+    m.max_pose_error_m = std::max(m.max_pose_error_m, distance(drift_->estimate().position(), pose_.position()));
+    if (!closed || mapper_.assign(*truth_mapper_).empty()) return false;
+    *local_map_ = mapper_.map();
+    return true;
+  }
+
+  // Pose drift: the follower keeps off the map and off the hits of the latest scan, placed around
+  // the estimate as the scan saw them, the way a local costmap marks each scan at once. After a
+  // jump the map's walls near the robot are off by the jump until the log-odds of the new hits
+  // flip their cells; the scan's own hits are where the walls are relative to the robot.
+  void markLatestHits(const Scan& scan) {
+    *local_map_ = mapper_.map();
+    const double extend = p_.mapper.hit_extension_m;
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      if (!scan.hit[i] || !std::isfinite(scan.ranges[i])) continue;
+      const double a = scan.beamAngle(i);
+      const double r = static_cast<double>(scan.ranges[i]) + extend;
+      const CellIndex c = local_map_->worldToCell({scan.pose.x + r * std::cos(a), scan.pose.y + r * std::sin(a)});
+      if (local_map_->inBounds(c)) (*local_map_)(c.x, c.y) = CellState::Occupied;
+    }
+  }
+
+  // One scan into the map; keeps the covered count, which comes from where the scans taken at the
+  // true pose reached. True when a cell of the planner's map changed.
   bool scanAndMap(Metrics& m) {
     if (dropouts_ && dropouts_->lost(simTime(k_, p_.episode.dt_s))) {
       ++m.scans_lost;
@@ -330,8 +372,12 @@ class Episode {
       scan = lidar_.scan(truth(), pose_);
     }
     if (dropouts_) m.spurious_returns += dropouts_->addSpuriousReturns(scan);
+    const std::vector<CellChange> truth_changes =
+        truth_mapper_ ? truth_mapper_->integrate(scan) : std::vector<CellChange>{};
+    if (drift_) scan.pose = drift_->estimate();
     const std::vector<CellChange> changes = mapper_.integrate(scan);
-    for (const CellChange& c : changes) {
+    if (local_map_) markLatestHits(scan);
+    for (const CellChange& c : truth_mapper_ ? truth_changes : changes) {
       if (!reachable_[c.index]) continue;
       if (c.after == CellState::Free) ++covered_;
       if (c.before == CellState::Free) --covered_;
@@ -341,7 +387,7 @@ class Episode {
 
   // Advances one step with the follower's command; false (robot stopped) on a collision.
   bool step(Metrics& m, double& distance_m) {
-    const Twist cmd = follower_.command(pose_, p_.episode.dt_s);
+    const Twist cmd = follower_.command(believed(), p_.episode.dt_s);
     Pose2 next = integrateUnicycle(pose_, cmd.v, cmd.omega, p_.episode.dt_s);
     ++k_;
     const double t = simTime(k_, p_.episode.dt_s);
@@ -356,6 +402,7 @@ class Episode {
       return false;
     }
     distance_m += distance(pose_.position(), next.position());
+    if (drift_) drift_->move(pose_, next);
     pose_ = next;
     m.trajectory.push_back({t, pose_.x, pose_.y, pose_.yaw});
     return true;
@@ -412,7 +459,7 @@ class Episode {
     bool has_path = false;
     for (;;) {
       const bool changed = k_ % scan_every == 0 && scanAndMap(m);
-      if (distance(pose_.position(), home) < p_.follower.goal_tolerance_m) {
+      if (distance(believed().position(), home) < p_.follower.goal_tolerance_m) {
         rh.reached = true;
         break;
       }
@@ -421,9 +468,9 @@ class Episode {
         break;
       }
       if (!has_path || follower_.reached() ||
-          (changed && pathBlocked(mapper_.map(), follower_, pose_.position(), blockRadius()))) {
+          (changed && pathBlocked(mapper_.map(), follower_, believed().position(), blockRadius()))) {
         std::vector<Point2> path =
-            homePath(mapper_.map(), pose_.position(), home, p_.robot.radius_m + e.return_clearance_m);
+            homePath(mapper_.map(), believed().position(), home, p_.robot.radius_m + e.return_clearance_m);
         if (path.empty()) {
           rh.failure = "no path to the start on the explored map";
           break;
@@ -465,6 +512,9 @@ class Episode {
   std::vector<std::uint8_t> in_contact_;
   std::optional<DoorSchedule> doors_;
   std::optional<OccupancyGrid> world_;  // the ground truth with the doors as they stand
+  std::optional<PoseDrift> drift_;
+  std::optional<LogOddsMapper> truth_mapper_;  // pose drift: the scans mapped at the true poses
+  std::optional<OccupancyGrid> local_map_;     // pose drift: what the follower keeps off (markLatestHits)
 };
 
 }  // namespace

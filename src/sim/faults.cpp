@@ -15,8 +15,11 @@ struct NamedFault {
   const char* name;
   Fault fault;
 };
-constexpr NamedFault kFaultNames[] = {
-    {"dropouts", Fault::Dropouts}, {"slow-maps", Fault::SlowMaps}, {"movers", Fault::Movers}, {"doors", Fault::Doors}};
+constexpr NamedFault kFaultNames[] = {{"dropouts", Fault::Dropouts},
+                                      {"slow-maps", Fault::SlowMaps},
+                                      {"movers", Fault::Movers},
+                                      {"doors", Fault::Doors},
+                                      {"pose-drift", Fault::PoseDrift}};
 
 std::string knownFaults() {
   std::string s;
@@ -45,9 +48,6 @@ FaultSet parseFaults(const std::string& text) {
       }
     }
     if (!found) {
-      if (name == "pose-drift") {
-        throw InvalidParamsError("fault 'pose-drift' is not modelled by this simulator (known: " + knownFaults() + ")");
-      }
       throw InvalidParamsError("unknown fault '" + name + "' (known: " + knownFaults() + ")");
     }
   }
@@ -81,6 +81,12 @@ double FaultRng::uniform() {
 
 double FaultRng::exponential(double mean) {
   return -mean * std::log1p(-uniform());
+}
+
+double FaultRng::normal() {
+  const double u1 = 1.0 - uniform();  // in (0, 1]: the log stays finite
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
 // ---- dropouts ----
@@ -320,6 +326,59 @@ bool DoorSchedule::update(double t_s, OccupancyGrid& world, const std::vector<Di
     changed = true;
   }
   return changed;
+}
+
+// ---- pose drift ----
+
+namespace {
+double nextEvent(FaultRng& rng, double rate_hz, double after_s) {
+  return rate_hz > 0.0 ? after_s + rng.exponential(1.0 / rate_hz) : std::numeric_limits<double>::infinity();
+}
+}  // namespace
+
+PoseDrift::PoseDrift(const FaultParams& p, std::uint64_t seed, const Pose2& start)
+    : p_(p), rng_(FaultRng::forFault(seed, Fault::PoseDrift)), estimate_(start) {
+  next_correction_ = p_.drift_correction_period_s;
+  next_jump_ = nextEvent(rng_, p_.drift_jump_rate_hz, 0.0);
+}
+
+void PoseDrift::move(const Pose2& before, const Pose2& after) {
+  // The step in the robot frame of `before`, as odometry measures it.
+  const double dxw = after.x - before.x, dyw = after.y - before.y;
+  const double c = std::cos(before.yaw), s = std::sin(before.yaw);
+  double fwd = c * dxw + s * dyw;
+  double side = -s * dxw + c * dyw;
+  double turn = wrapAngle(after.yaw - before.yaw);
+  const double d = std::hypot(fwd, side);
+  // Three draws per step whatever the motion, so that the stream does not depend on it.
+  const double n_fwd = rng_.normal(), n_side = rng_.normal(), n_turn = rng_.normal();
+  const double sd = std::sqrt(d);
+  fwd += p_.drift_translation_m_per_sqrt_m * sd * n_fwd;
+  side += 0.5 * p_.drift_translation_m_per_sqrt_m * sd * n_side;
+  turn +=
+      (p_.drift_heading_rad_per_sqrt_m * sd + p_.drift_heading_rad_per_sqrt_rad * std::sqrt(std::abs(turn))) * n_turn;
+  // The same step applied in the estimate's own frame.
+  const double ce = std::cos(estimate_.yaw), se = std::sin(estimate_.yaw);
+  estimate_.x += ce * fwd - se * side;
+  estimate_.y += se * fwd + ce * side;
+  estimate_.yaw = wrapAngle(estimate_.yaw + turn);
+}
+
+bool PoseDrift::update(double t_s, const Pose2& truth) {
+  if (t_s >= next_jump_) {
+    const double dir = rng_.uniform(-M_PI, M_PI);
+    const double sign = rng_.uniform() < 0.5 ? -1.0 : 1.0;
+    estimate_.x += p_.drift_jump_m * std::cos(dir);
+    estimate_.y += p_.drift_jump_m * std::sin(dir);
+    estimate_.yaw = wrapAngle(estimate_.yaw + sign * p_.drift_jump_rad);
+    next_jump_ = nextEvent(rng_, p_.drift_jump_rate_hz, t_s);
+    ++jumps_;
+  }
+  if (t_s < next_correction_) return false;
+  estimate_ = truth;
+  next_correction_ += p_.drift_correction_period_s;
+  ++corrections_;
+  return true;
 }
 
 }  // namespace gvdtg::sim

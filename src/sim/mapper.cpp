@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/ray_traversal.hpp"
 
 namespace gvdtg::sim {
@@ -19,6 +21,26 @@ CellRect LogOddsMapper::takeChangedBox() {
   const CellRect r = changed_box_;
   changed_box_ = {};
   return r;
+}
+
+std::vector<CellChange> LogOddsMapper::assign(const LogOddsMapper& other) {
+  if (other.map_.width() != map_.width() || other.map_.height() != map_.height()) {
+    throw InvalidParamsError("LogOddsMapper::assign(): the other map is " + std::to_string(other.map_.width()) + "x" +
+                             std::to_string(other.map_.height()) + " cells, this one " + std::to_string(map_.width()) +
+                             "x" + std::to_string(map_.height()));
+  }
+  std::vector<CellChange> changes;
+  for (int y = 0; y < map_.height(); ++y) {
+    for (int x = 0; x < map_.width(); ++x) {
+      const std::size_t i = map_.index(x, y);
+      logodds_[i] = other.logodds_[i];
+      if (map_[i] == other.map_[i]) continue;
+      changes.push_back({i, map_[i], other.map_[i]});
+      map_[i] = other.map_[i];
+      changed_box_ = changed_box_.united(CellRect{x, y, x + 1, y + 1});
+    }
+  }
+  return changes;
 }
 
 std::vector<CellChange> LogOddsMapper::shiftBlock(const CellRect& block, int dx, int dy) {

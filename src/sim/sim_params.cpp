@@ -128,6 +128,17 @@ void FaultParams::validate() const {
   require(positive(door_mean_open_s), "faults.door_mean_open_s", door_mean_open_s, "finite and > 0");
   require(positive(door_mean_closed_s), "faults.door_mean_closed_s", door_mean_closed_s, "finite and > 0");
   require(nonneg(door_keep_clear_m), "faults.door_keep_clear_m", door_keep_clear_m, "finite and >= 0");
+  require(nonneg(drift_translation_m_per_sqrt_m) && drift_translation_m_per_sqrt_m <= 1.0,
+          "faults.drift_translation_m_per_sqrt_m", drift_translation_m_per_sqrt_m, "in [0, 1]");
+  require(nonneg(drift_heading_rad_per_sqrt_m) && drift_heading_rad_per_sqrt_m <= 1.0,
+          "faults.drift_heading_rad_per_sqrt_m", drift_heading_rad_per_sqrt_m, "in [0, 1]");
+  require(nonneg(drift_heading_rad_per_sqrt_rad) && drift_heading_rad_per_sqrt_rad <= 1.0,
+          "faults.drift_heading_rad_per_sqrt_rad", drift_heading_rad_per_sqrt_rad, "in [0, 1]");
+  require(positive(drift_correction_period_s), "faults.drift_correction_period_s", drift_correction_period_s,
+          "finite and > 0");
+  require(nonneg(drift_jump_rate_hz), "faults.drift_jump_rate_hz", drift_jump_rate_hz, "finite and >= 0");
+  require(nonneg(drift_jump_m) && drift_jump_m <= 2.0, "faults.drift_jump_m", drift_jump_m, "in [0, 2]");
+  require(nonneg(drift_jump_rad) && drift_jump_rad <= M_PI, "faults.drift_jump_rad", drift_jump_rad, "in [0, pi]");
 }
 
 void SimParams::validate() const {

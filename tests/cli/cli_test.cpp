@@ -390,7 +390,7 @@ TEST_F(CliTest, BadFaults) {
   const std::string map = q(writeRoom());
   expectBadInput("explore --quiet --map " + map + " --faults movers,bogus",
                  {"--faults", "unknown fault 'bogus'", "doors"});
-  expectBadInput("explore --quiet --map " + map + " --faults pose-drift", {"--faults", "pose-drift"});
+  expectBadInput("explore --quiet --map " + map + " --faults pose-drift,rain", {"--faults", "rain"});
   expectBadInput("bench --maps " + map + " --planners nearest-frontier --seeds 1 --jobs 1 --faults nope",
                  {"--faults", "nope"});
   spit(dir_ / "faultname.yaml", "sim: {faults: {enabled: \"doors,windows\"}}\n");
@@ -408,7 +408,9 @@ TEST_F(CliTest, ExploreWithEveryFaultWritesTheFaultCounts) {
   const RunResult r = run("explore --quiet --map " + q(writeRoom()) + " --faults all --out " + q(out));
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json m = nlohmann::json::parse(slurp(out / "metrics.json"));
-  EXPECT_EQ(m.at("faults"), "dropouts,slow-maps,movers,doors");
+  EXPECT_EQ(m.at("faults"), "dropouts,slow-maps,movers,doors,pose-drift");
+  EXPECT_GE(m.at("pose_corrections").get<int>(), 0);
+  EXPECT_GE(m.at("max_pose_error_m").get<double>(), 0.0);
   // No collision check: glass seen as free may be driven into (docs/simulator.md, "Faults").
   EXPECT_GE(m.at("mover_contacts").get<int>(), 0);
   EXPECT_GE(m.at("scans_lost").get<int>(), 0);

@@ -21,7 +21,8 @@ TEST(Faults, NamesParseAndUnknownOnesAreNamed) {
   EXPECT_EQ(parseFaults("doors,dropouts"),
             static_cast<unsigned>(Fault::Doors) | static_cast<unsigned>(Fault::Dropouts));
   EXPECT_EQ(parseFaults("all"), kAllFaults);
-  EXPECT_EQ(faultNames(kAllFaults), "dropouts,slow-maps,movers,doors");
+  EXPECT_EQ(faultNames(kAllFaults), "dropouts,slow-maps,movers,doors,pose-drift");
+  EXPECT_EQ(parseFaults("pose-drift"), static_cast<unsigned>(Fault::PoseDrift));
   try {
     parseFaults("movers,ghosts");
     FAIL() << "ghosts accepted";
@@ -30,7 +31,6 @@ TEST(Faults, NamesParseAndUnknownOnesAreNamed) {
     EXPECT_NE(std::string(e.what()).find("slow-maps"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parseFaults("movers,"), InvalidParamsError);  // an empty name is no class
-  EXPECT_THROW(parseFaults("pose-drift"), InvalidParamsError);
 }
 
 TEST(Faults, OutOfRangeParametersAreNamed) {
@@ -60,6 +60,15 @@ TEST(Faults, OutOfRangeParametersAreNamed) {
   b.glass_min_incidence_rad = 2.0;
   expectBad(b, "faults.glass_min_incidence_rad");
   b = p;
+  b.drift_correction_period_s = 0.0;
+  expectBad(b, "faults.drift_correction_period_s");
+  b = p;
+  b.drift_jump_m = 3.0;
+  expectBad(b, "faults.drift_jump_m");
+  b = p;
+  b.drift_heading_rad_per_sqrt_m = -0.1;
+  expectBad(b, "faults.drift_heading_rad_per_sqrt_m");
+  b = p;
   b.enabled = "doors,rain";
   expectBad(b, "rain");
 }
@@ -78,6 +87,84 @@ TEST(Faults, EachClassHasItsOwnReproducibleStream) {
     ASSERT_GE(u, 0.0);
     ASSERT_LT(u, 1.0);
   }
+}
+
+// Pose drift with every noise off and no jumps: dead reckoning of the true motion is exact.
+TEST(Faults, PoseDriftWithoutNoiseIsDeadReckoningOfTheTrueMotion) {
+  FaultParams p;
+  p.drift_translation_m_per_sqrt_m = 0.0;
+  p.drift_heading_rad_per_sqrt_m = 0.0;
+  p.drift_heading_rad_per_sqrt_rad = 0.0;
+  p.drift_jump_rate_hz = 0.0;
+  Pose2 truth{1.0, 2.0, 0.3};
+  PoseDrift drift(p, 1, truth);
+  for (int k = 0; k < 500; ++k) {
+    const Pose2 next = integrateUnicycle(truth, 0.3, 0.2 * std::sin(0.01 * k), 0.1);
+    drift.move(truth, next);
+    truth = next;
+  }
+  EXPECT_NEAR(drift.estimate().x, truth.x, 1e-9);
+  EXPECT_NEAR(drift.estimate().y, truth.y, 1e-9);
+  EXPECT_NEAR(wrapAngle(drift.estimate().yaw - truth.yaw), 0.0, 1e-9);
+}
+
+// Straight 16 m drives of 400 seeds: the forward error's spread is sigma · sqrt(16 m) and the
+// heading's sigma_heading · 4; standing still adds nothing.
+TEST(Faults, PoseDriftGrowsWithTheSquareRootOfTheDistance) {
+  FaultParams p;
+  p.drift_jump_rate_hz = 0.0;
+  double sum_fwd2 = 0.0, sum_yaw2 = 0.0;
+  constexpr int kSeeds = 400;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const Pose2 start{0.0, 0.0, 0.0};
+    PoseDrift drift(p, static_cast<std::uint64_t>(seed), start);
+    for (int k = 0; k < 100; ++k) drift.move(start, start);
+    ASSERT_EQ(drift.estimate().x, 0.0);
+    ASSERT_EQ(drift.estimate().yaw, 0.0);
+    for (int k = 0; k < 533; ++k) drift.move({0.03 * k, 0.0, 0.0}, {0.03 * (k + 1), 0.0, 0.0});
+    sum_fwd2 += std::pow(drift.estimate().x - 0.03 * 533, 2);
+    sum_yaw2 += std::pow(drift.estimate().yaw, 2);
+  }
+  const double root_m = std::sqrt(0.03 * 533);
+  EXPECT_NEAR(std::sqrt(sum_fwd2 / kSeeds), p.drift_translation_m_per_sqrt_m * root_m,
+              0.15 * p.drift_translation_m_per_sqrt_m * root_m);
+  EXPECT_NEAR(std::sqrt(sum_yaw2 / kSeeds), p.drift_heading_rad_per_sqrt_m * root_m,
+              0.15 * p.drift_heading_rad_per_sqrt_m * root_m);
+}
+
+// Closures every period put the estimate back on the true pose; a jump moves it by the jump.
+TEST(Faults, PoseDriftClosuresResetTheEstimateAndJumpsMoveIt) {
+  FaultParams p;
+  p.drift_correction_period_s = 10.0;
+  p.drift_jump_rate_hz = 0.0;
+  const Pose2 truth{2.0, 0.0, 0.0};
+  PoseDrift drift(p, 5, {0.0, 0.0, 0.0});
+  for (int k = 0; k < 200; ++k) drift.move({0.01 * k, 0.0, 0.0}, {0.01 * (k + 1), 0.0, 0.0});
+  EXPECT_GT(distance(drift.estimate().position(), truth.position()), 0.0);
+  EXPECT_FALSE(drift.update(9.9, truth));
+  EXPECT_TRUE(drift.update(10.0, truth));
+  EXPECT_EQ(drift.estimate().position(), truth.position());
+  EXPECT_FALSE(drift.update(19.9, truth));
+  EXPECT_TRUE(drift.update(20.0, truth));
+  EXPECT_EQ(drift.corrections(), 2);
+
+  p.drift_jump_rate_hz = 1.0;  // a jump every second on average
+  p.drift_correction_period_s = 1000.0;
+  PoseDrift jumpy(p, 5, truth);
+  int jumps = 0;
+  for (int k = 1; k <= 1000; ++k) {
+    const Pose2 before = jumpy.estimate();
+    jumpy.update(0.1 * k, truth);
+    if (jumpy.jumps() == jumps) {
+      EXPECT_EQ(jumpy.estimate().position(), before.position());
+      continue;
+    }
+    jumps = jumpy.jumps();
+    EXPECT_NEAR(distance(jumpy.estimate().position(), before.position()), p.drift_jump_m, 1e-9);
+    EXPECT_NEAR(std::abs(wrapAngle(jumpy.estimate().yaw - before.yaw)), p.drift_jump_rad, 1e-9);
+  }
+  EXPECT_GT(jumps, 70);  // about 100 in 100 s
+  EXPECT_LT(jumps, 130);
 }
 
 // 2 m × 2 m box (40 × 40 cells of 5 cm, walls the outer ring); the robot at its centre (1, 1).
@@ -407,6 +494,38 @@ TEST(Faults, MoversAndDropoutsRunsAreReproducibleAndGoOnAfterContacts) {
   EXPECT_GT(ra.metrics.mover_contacts, 0);
 }
 
+// A shuttle with strong drift and a closure every 5 s: reproducible, no collision (the follower
+// acts on the estimate, the robot moves in the true world), and coverage counted from the true
+// poses, about that of the same shuttle without drift.
+TEST(Faults, PoseDriftRunsAreReproducibleAndCoverageComesFromTheTruePoses) {
+  const OccupancyGrid gt = test::boxWorld(200, 80);  // 10 m x 4 m: the shuttle never sees the far end
+  SimParams sp;
+  sp.episode.time_limit_s = 60.0;
+  sp.episode.coverage_target = 1.0;
+  sp.faults.enabled = "pose-drift";
+  sp.faults.drift_translation_m_per_sqrt_m = 0.03;
+  sp.faults.drift_heading_rad_per_sqrt_m = 0.02;
+  sp.faults.drift_correction_period_s = 5.0;
+  RecordingPlanner a, b;
+  const EpisodeResult ra = runEpisode(gt, {1.0, 2.0, 0.0}, a, sp);
+  const EpisodeResult rb = runEpisode(gt, {1.0, 2.0, 0.0}, b, sp);
+  EXPECT_EQ(ra.metrics.trajectory, rb.metrics.trajectory);
+  EXPECT_EQ(ra.metrics.collisions, 0) << ra.metrics.end_detail;
+  EXPECT_EQ(ra.metrics.end_reason, EndReason::TimeLimit) << ra.metrics.end_detail;
+  EXPECT_EQ(ra.metrics.pose_corrections, 12);  // at 5, 10, ..., 60 s (the step at the limit too)
+  EXPECT_GT(ra.metrics.max_pose_error_m, 0.005);
+  EXPECT_LT(ra.metrics.max_pose_error_m, 0.2);
+  EXPECT_EQ(ra.metrics.faults, "pose-drift");
+  EXPECT_GT(ra.metrics.distance_m, 10.0);  // it shuttled
+
+  SimParams plain = sp;
+  plain.faults.enabled = "";
+  RecordingPlanner c;
+  const EpisodeResult rc = runEpisode(gt, {1.0, 2.0, 0.0}, c, plain);
+  EXPECT_GT(ra.metrics.coverage, 0.5);
+  EXPECT_NEAR(ra.metrics.coverage, rc.metrics.coverage, 0.02);
+}
+
 TEST(Faults, NoFaultsLeavesTheRunAsItWas) {
   const OccupancyGrid gt = test::boxWorld(80, 80);
   SimParams sp;
@@ -417,6 +536,7 @@ TEST(Faults, NoFaultsLeavesTheRunAsItWas) {
   sp.faults.mover_count = 9;
   sp.faults.map_period_s = 1.0;
   sp.faults.spurious_probability = 1.0;
+  sp.faults.drift_jump_rate_hz = 1.0;
   const EpisodeResult tuned = runEpisode(gt, {1.0, 2.0, 0.0}, b, sp);
   EXPECT_EQ(plain.metrics.trajectory, tuned.metrics.trajectory);
   EXPECT_TRUE(plain.explored == tuned.explored);

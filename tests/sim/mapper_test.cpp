@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gvdtg/common/error.hpp"
 #include "sim/test_worlds.hpp"
 
 namespace gvdtg::sim {
@@ -48,6 +49,30 @@ TEST(LogOddsMapper, MaxRangeBeamIsFreeUpToTheRangeAndDroppedBeamDoesNothing) {
   LogOddsMapper m2(10, 1, 0.05, {}, MapperParams{});
   EXPECT_TRUE(m2.integrate(oneBeam(std::numeric_limits<float>::quiet_NaN(), true)).empty());
   EXPECT_EQ(m2.map().count(CellState::Unknown), 10u);
+}
+
+// One beam with its hit in cell 4 here and in cell 7 there (the same beam from a
+// pose 0.1 m off): assign() takes the other map over, cell by cell and with its log-odds.
+TEST(LogOddsMapper, AssignTakesTheOtherMapOverAndListsTheChangedCells) {
+  LogOddsMapper here(10, 1, 0.05, {}, MapperParams{});
+  LogOddsMapper there(10, 1, 0.05, {}, MapperParams{});
+  here.integrate(oneBeam(0.16f, true));   // free 0..3, hit 4
+  there.integrate(oneBeam(0.31f, true));  // free 0..6, hit 7
+  (void)here.takeChangedBox();
+  const auto changes = here.assign(there);
+  // Cell 4 Occupied -> Free, 5 and 6 Unknown -> Free, 7 Unknown -> Occupied.
+  ASSERT_EQ(changes.size(), 4u);
+  EXPECT_EQ(changes[0].index, 4u);
+  EXPECT_EQ(changes[0].before, CellState::Occupied);
+  EXPECT_EQ(changes[0].after, CellState::Free);
+  EXPECT_EQ(changes[3].index, 7u);
+  EXPECT_EQ(changes[3].after, CellState::Occupied);
+  EXPECT_TRUE(here.map() == there.map());
+  for (int x = 0; x < 10; ++x) EXPECT_EQ(here.logOdds(x, 0), there.logOdds(x, 0)) << x;
+  EXPECT_EQ(here.takeChangedBox(), (CellRect{4, 0, 8, 1}));
+  EXPECT_TRUE(here.assign(there).empty());
+  LogOddsMapper other_size(9, 1, 0.05, {}, MapperParams{});
+  EXPECT_THROW(here.assign(other_size), InvalidParamsError);
 }
 
 TEST(LogOddsMapper, LogOddsAccumulateAndFlipState) {

@@ -91,10 +91,13 @@ struct Metrics {
   /// The fault classes the run had (FaultParams::enabled, canonical order); "" = none, and then
   /// the counts below stay 0 and metrics.json omits them.
   std::string faults;
-  int mover_contacts = 0;    ///< contacts begun while the robot moved towards a mover
-  int door_closings = 0;     ///< doors closed during the run
-  int scans_lost = 0;        ///< scans a dropout swallowed
-  int spurious_returns = 0;  ///< beams replaced by a short return
+  int mover_contacts = 0;         ///< contacts begun while the robot moved towards a mover
+  int door_closings = 0;          ///< doors closed during the run
+  int scans_lost = 0;             ///< scans a dropout swallowed
+  int spurious_returns = 0;       ///< beams replaced by a short return
+  int pose_corrections = 0;       ///< pose-drift loop closures
+  int pose_jumps = 0;             ///< pose-drift localisation jumps
+  double max_pose_error_m = 0.0;  ///< largest distance of the estimate from the true pose [m]
 };
 
 struct EpisodeResult {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Faults a real robot meets, as seeded models the episode switches on (FaultParams,
 // docs/simulator.md "Faults"): lost scans, short returns and glass; a map the planner sees only
-// every few seconds; people walking about; doors that close and open.
+// every few seconds; people walking about; doors that close and open; a pose estimate that drifts
+// and is corrected now and then.
 #pragma once
 
 #include <cstdint>
@@ -16,11 +17,11 @@
 namespace gvdtg::sim {
 
 /// One fault class (a bit of a FaultSet).
-enum class Fault : unsigned { Dropouts = 1, SlowMaps = 2, Movers = 4, Doors = 8 };
+enum class Fault : unsigned { Dropouts = 1, SlowMaps = 2, Movers = 4, Doors = 8, PoseDrift = 16 };
 using FaultSet = unsigned;
 
 /// Every class, in the order the names list them.
-inline constexpr FaultSet kAllFaults = 15;
+inline constexpr FaultSet kAllFaults = 31;
 
 /// Parses "a,b,..." or "all" ("" = none). @throw InvalidParamsError naming an unknown class and the known ones.
 FaultSet parseFaults(const std::string& text);
@@ -43,6 +44,8 @@ class FaultRng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// Exponential with the given mean (> 0).
   double exponential(double mean);
+  /// Standard normal (Box-Muller on two uniform draws).
+  double normal();
 
  private:
   std::uint64_t state_;
@@ -156,6 +159,36 @@ class DoorSchedule {
   FaultRng rng_;
   std::vector<Door> doors_;  // only the doors that close within the horizon
   int closings_ = 0;
+};
+
+// ---- pose drift ----
+
+/// The pose a robot believes it has, as a SLAM front end gives it: dead reckoning from the true
+/// motion with noise that grows with the distance driven and the angle turned, a loop closure
+/// every drift_correction_period_s that sets it back to the true pose, and rare jumps by
+/// drift_jump_m / drift_jump_rad in a seeded direction between two closures.
+class PoseDrift {
+ public:
+  PoseDrift(const FaultParams& p, std::uint64_t seed, const Pose2& start);
+  /// Moves the estimate by the true motion `before` -> `after` (one step), with noise: forward
+  /// drift_translation_m_per_sqrt_m · sqrt(d), sideways half that, heading
+  /// drift_heading_rad_per_sqrt_m · sqrt(d) + drift_heading_rad_per_sqrt_rad · sqrt(|turn|).
+  void move(const Pose2& before, const Pose2& after);
+  /// Applies what is due at `t_s` (`t_s` must not decrease between calls): a jump, or a loop
+  /// closure that sets the estimate to `truth`. True when a closure happened.
+  bool update(double t_s, const Pose2& truth);
+  const Pose2& estimate() const { return estimate_; }
+  int corrections() const { return corrections_; }
+  int jumps() const { return jumps_; }
+
+ private:
+  FaultParams p_;
+  FaultRng rng_;
+  Pose2 estimate_;
+  double next_correction_ = 0.0;
+  double next_jump_ = 0.0;
+  int corrections_ = 0;
+  int jumps_ = 0;
 };
 
 }  // namespace gvdtg::sim

@@ -33,6 +33,10 @@ class LogOddsMapper {
   /// Unknown (never observed), the cells it lands on take its values. Returns the cells whose
   /// state changed, ascending by index; they are in the changed box too.
   std::vector<CellChange> shiftBlock(const CellRect& block, int dx, int dy);
+  /// Takes over the log-odds and states of `other` (same geometry), as a SLAM back end re-renders
+  /// its map from corrected poses after a loop closure. Returns the cells whose state changed,
+  /// ascending by index; they are in the changed box too. @throw InvalidParamsError on another geometry.
+  std::vector<CellChange> assign(const LogOddsMapper& other);
   /// The trinary explored map.
   const OccupancyGrid& map() const { return map_; }
   /// Log-odds of a cell (0 if never observed).

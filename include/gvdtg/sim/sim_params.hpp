@@ -164,7 +164,8 @@ struct EpisodeParams {
 /// draws from its own generator seeded from the run seed, so adding a class leaves the others'
 /// draws (and the lidar noise) unchanged.
 struct FaultParams {
-  std::string enabled;  ///< comma-separated classes (dropouts, slow-maps, movers, doors) or "all"; "" = none
+  std::string
+      enabled;  ///< comma-separated classes (dropouts, slow-maps, movers, doors, pose-drift) or "all"; "" = none
   // dropouts
   double dropout_rate_hz = 0.02;         ///< mean rate at which the scan stream stops [1/s], >= 0
   double dropout_max_s = 2.0;            ///< a stop lasts uniform (0, this] [s], > 0
@@ -187,12 +188,20 @@ struct FaultParams {
   double door_mean_open_s = 240.0;   ///< mean open interval of such a door [s], > 0
   double door_mean_closed_s = 60.0;  ///< mean closed interval [s], > 0
   double door_keep_clear_m = 1.0;    ///< a door waits to close while the robot or a mover is this near [m], >= 0
+  // pose drift
+  double drift_translation_m_per_sqrt_m = 0.01;  ///< forward error per sqrt(metre) driven, sideways half [m], >= 0
+  double drift_heading_rad_per_sqrt_m = 0.005;   ///< heading error per sqrt(metre) driven [rad], >= 0
+  double drift_heading_rad_per_sqrt_rad = 0.01;  ///< heading error per sqrt(radian) turned [rad], >= 0
+  double drift_correction_period_s = 30.0;       ///< a loop closure this often [s], > 0
+  double drift_jump_rate_hz = 0.002;             ///< mean rate of localisation jumps [1/s], >= 0
+  double drift_jump_m = 0.2;                     ///< a jump moves the estimate this far [m], in [0, 2]
+  double drift_jump_rad = 0.05;                  ///< ... and turns it this much [rad], in [0, pi]
   void validate() const;
   /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
   template <typename V>
   void visit(V& v) {
     v.field("enabled", enabled,
-            "fault classes: comma list of dropouts, slow-maps, movers, doors, or all; empty = none");
+            "fault classes: comma list of dropouts, slow-maps, movers, doors, pose-drift, or all; empty = none");
     v.field("dropout_rate_hz", dropout_rate_hz, "dropouts: mean rate of scan losses [1/s], >= 0");
     v.field("dropout_max_s", dropout_max_s, "dropouts: a loss lasts uniform (0, this] [s], in (0, 60]");
     v.field("spurious_probability", spurious_probability, "dropouts: per-beam chance of a short return, in [0, 1]");
@@ -213,6 +222,17 @@ struct FaultParams {
     v.field("door_mean_closed_s", door_mean_closed_s, "doors: mean closed interval [s], > 0");
     v.field("door_keep_clear_m", door_keep_clear_m,
             "doors: a door waits to close while the robot or a mover is this near [m], >= 0");
+    v.field("drift_translation_m_per_sqrt_m", drift_translation_m_per_sqrt_m,
+            "pose-drift: forward odometry error per sqrt(m) driven, sideways half [m], >= 0");
+    v.field("drift_heading_rad_per_sqrt_m", drift_heading_rad_per_sqrt_m,
+            "pose-drift: heading error per sqrt(m) driven [rad], >= 0");
+    v.field("drift_heading_rad_per_sqrt_rad", drift_heading_rad_per_sqrt_rad,
+            "pose-drift: heading error per sqrt(rad) turned [rad], >= 0");
+    v.field("drift_correction_period_s", drift_correction_period_s,
+            "pose-drift: a loop closure resets the estimate and re-renders the map this often [s], > 0");
+    v.field("drift_jump_rate_hz", drift_jump_rate_hz, "pose-drift: mean rate of localisation jumps [1/s], >= 0");
+    v.field("drift_jump_m", drift_jump_m, "pose-drift: a jump moves the estimate this far [m], in [0, 2]");
+    v.field("drift_jump_rad", drift_jump_rad, "pose-drift: ... and turns it this much [rad], in [0, pi]");
   }
 };
 

@@ -2,11 +2,15 @@
 #include "planner/internal/honest_end.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "gvdtg/frontier/frontier_reach.hpp"
 #include "gvdtg/frontier/grid_frontiers.hpp"
+#include "gvdtg/grid/grid_algorithms.hpp"
 
 namespace gvdtg::planner::internal {
 namespace {
@@ -52,6 +56,139 @@ std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot) {
   }
   p.reason = "re-checked before ending: " + p.reason;
   return p;
+}
+
+namespace {
+
+// `raw` with every cell that is Occupied now but was seen Free set Free; nullopt when none is.
+std::optional<OccupancyGrid> openedMap(const OccupancyGrid& raw, const std::vector<std::uint8_t>& seen_free) {
+  OccupancyGrid opened = raw;
+  bool any = false;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (raw[i] != CellState::Occupied || !seen_free[i]) continue;
+    opened[i] = CellState::Free;
+    any = true;
+  }
+  return any ? std::optional<OccupancyGrid>(std::move(opened)) : std::nullopt;
+}
+
+// A cell of a frontier group the robot reaches on `opened` only: none of the group's cells is
+// reachable on `raw` (a group it reaches as it is, but blacklisted, is not what a closed passage
+// keeps it from). {-1, -1} when there is none.
+CellIndex frontierBeyond(const OccupancyGrid& raw, const OccupancyGrid& opened, Point2 robot,
+                         const frontier::NearestTargetParams& fp) {
+  const frontier::FrontierReach reach(opened, robot, fp.inflation_m);
+  const frontier::FrontierReach reach_now(raw, robot, fp.inflation_m);
+  if (!reach.valid() || !reach_now.valid()) return {-1, -1};
+  for (const frontier::FrontierGroup& g : frontier::findFrontierGroups(raw, fp.min_frontier_size_m)) {
+    CellIndex through{-1, -1};
+    bool now = false;
+    for (const CellIndex& c : g.cells) {
+      now = now || reach_now.reachable(c);
+      if (through.x < 0 && reach.reachable(c)) through = c;
+    }
+    if (!now && through.x >= 0) return through;
+  }
+  return {-1, -1};
+}
+
+struct WayOut {
+  std::size_t stand = 0;  // the component's cell the way leaves from
+  CellIndex passage;      // the first closed cell on the way on
+};
+
+// Breadth-first on `open` from every cell of the robot's component on the map as it is (`labels`
+// == `mine`) to a cell that sees frontier cell `f` as FrontierReach counts it (near enough, in
+// line of sight on `opened`). From the whole component at once, the way leaves it only where it
+// must, so its first cell faces the passage; a shortest way from the robot would cross any closed
+// speckle near a wall instead.
+std::optional<WayOut> wayOut(const OccupancyGrid& raw, const OccupancyGrid& opened, const Passable& open,
+                             const std::vector<int>& labels, int mine, CellIndex f, double see_cells) {
+  const auto width = static_cast<std::size_t>(raw.width());
+  const auto cell = [&](std::size_t i) { return CellIndex{static_cast<int>(i % width), static_cast<int>(i / width)}; };
+  const auto sees = [&](CellIndex c) {
+    return std::hypot(c.x - f.x, c.y - f.y) <= see_cells && lineOfSight(opened, c, f);
+  };
+  std::vector<int> parent(raw.size(), -2);  // -2 unseen, -1 a source
+  std::vector<std::size_t> queue;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (labels[i] != mine) continue;
+    parent[i] = -1;
+    queue.push_back(i);
+    if (!sees(cell(i))) continue;
+    // The component sees the frontier through the closed cells: the passage is the first closed
+    // cell on that line of sight.
+    WayOut w{i, f};
+    for (const CellIndex& c : supercoverLine(cell(i), f)) {
+      if (raw(c.x, c.y) != CellState::Occupied) continue;
+      w.passage = c;
+      break;
+    }
+    return w;
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const CellIndex c = cell(queue[head]);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const CellIndex n{c.x + dx, c.y + dy};
+        if ((dx == 0 && dy == 0) || !raw.inBounds(n) || !open(n.x, n.y) || parent[raw.index(n.x, n.y)] != -2) continue;
+        const std::size_t ni = raw.index(n.x, n.y);
+        parent[ni] = static_cast<int>(queue[head]);
+        queue.push_back(ni);
+        if (!sees(n)) continue;
+        std::vector<std::size_t> back{ni};  // the way from here back to the component
+        while (parent[back.back()] != -1) back.push_back(static_cast<std::size_t>(parent[back.back()]));
+        WayOut w{back.back(), cell(back[back.size() - 2])};
+        for (auto it = back.rbegin(); it != back.rend(); ++it) {
+          if (raw[*it] != CellState::Occupied) continue;
+          w.passage = cell(*it);
+          break;
+        }
+        return w;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Plan> watchClosedPassage(const PlannerCore& core, Point2 robot) {
+  const OccupancyGrid& raw = core.maps.raw();
+  const CellIndex start = raw.worldToCell(robot);
+  if (raw.empty() || core.seen_free.size() != raw.size() || !raw.inBounds(start)) return std::nullopt;
+  const std::optional<OccupancyGrid> opened = openedMap(raw, core.seen_free);
+  if (!opened) return std::nullopt;
+  const frontier::NearestTargetParams& fp = core.fallback.params();
+  const CellIndex f = frontierBeyond(raw, *opened, robot, fp);
+  if (f.x < 0) return std::nullopt;
+  const std::vector<std::uint8_t> real_mask = inflate(raw, fp.inflation_m, /*unknown_blocks=*/true);
+  const Passable real = passableFromMask(raw, real_mask);
+  const std::vector<int> labels = labelComponents(raw, real);
+  const int mine = labels[raw.index(start.x, start.y)];
+  if (mine < 0) return std::nullopt;
+  const std::vector<std::uint8_t> open_mask = inflate(*opened, fp.inflation_m, /*unknown_blocks=*/true);
+  const std::optional<WayOut> w = wayOut(raw, *opened, passableFromMask(*opened, open_mask), labels, mine, f,
+                                         fp.inflation_m / raw.resolution() + 1.5);
+  if (!w) return std::nullopt;
+  const CellIndex stand{static_cast<int>(w->stand % static_cast<std::size_t>(raw.width())),
+                        static_cast<int>(w->stand / static_cast<std::size_t>(raw.width()))};
+  const Point2 goal = raw.cellToWorld(stand);
+  if (distance(goal, robot) < kWatchingM) return std::nullopt;
+  const GridPath way = aStar(raw, start, stand, real);
+  if (!way.found()) return std::nullopt;
+  Plan plan;
+  plan.status = PlanStatus::Goal;
+  plan.goal = goal;
+  plan.path.push_back(robot);
+  for (const Point2& p : toWorld(raw, shortcutPath(way.cells, real))) plan.path.push_back(p);
+  const Point2 door = raw.cellToWorld(w->passage);
+  const Point2 beyond = raw.cellToWorld(f);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "watching a closed passage at (%.2f, %.2f) on the way to a frontier at (%.2f, %.2f)",
+                door.x, door.y, beyond.x, beyond.y);
+  plan.reason = buf;
+  return plan;
 }
 
 std::vector<FrontierLeft> frontiersLeft(const PlannerCore& core, Point2 robot) {

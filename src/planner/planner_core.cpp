@@ -45,6 +45,7 @@ void PlannerCore::updateStages(const OccupancyGrid& map, const Pose2& robot, std
   auto t = Clock::now();
   CycleDelta d;
   d.raw = maps.updateRaw(map, changed);
+  noteSeenFree(d.raw);
   timings.diff_ms = msSince(t);
 
   t = Clock::now();
@@ -78,6 +79,19 @@ void PlannerCore::updateStages(const OccupancyGrid& map, const Pose2& robot, std
   timings.frontier_ms = msSince(t);
   started = true;
   timings.total_ms = msSince(t_start);
+}
+
+void PlannerCore::noteSeenFree(const MapDelta& raw_delta) {
+  const OccupancyGrid& raw = maps.raw();
+  if (raw_delta.full_reset || seen_free.size() != raw.size()) {
+    // A new geometry: what was seen Free before is not known in the new cells' terms.
+    seen_free.assign(raw.size(), 0);
+    for (std::size_t i = 0; i < raw.size(); ++i) seen_free[i] = raw[i] == CellState::Free ? 1 : 0;
+    return;
+  }
+  for (const std::size_t i : raw_delta.changed) {
+    if (raw[i] == CellState::Free) seen_free[i] = 1;
+  }
 }
 
 void PlannerCore::updateTopology(const CycleDelta& d, bool reset, std::vector<GvdNode>& added,

@@ -444,6 +444,9 @@ Plan Selection::noTargetPlan() {
     // denoiser aside.
     if (std::optional<Plan> again = recheckBeforeEnd(c_, robot_.position())) {
       plan = std::move(*again);
+    } else if (std::optional<Plan> watch =
+                   plan.status == PlanStatus::Stuck ? watchClosedPassage(c_, robot_.position()) : std::nullopt) {
+      plan = std::move(*watch);
     } else {
       plan.frontiers_left = frontiersLeft(c_, robot_.position());
       for (const FrontierLeft& f : plan.frontiers_left) {

@@ -120,6 +120,40 @@ TEST(GvdtgPlannerTest, StuckWhenTheOnlyFrontierIsBehindASlit) {
   }
 }
 
+TEST(GvdtgPlannerTest, ADoorSeenOpenThatClosedIsWatchedBeforeEndingStuck) {
+  // The wall of the slit test with a door 0.5 m wide (cells y = 20..29, 1.0-1.5 m) that the first
+  // map shows open and the second closed; beyond it free space up to unknown at x >= 70. With the
+  // door closed no frontier is reachable, but the door was seen open: the robot is sent to where
+  // its side of the map faces the door, the edge of the inflated wall (0.155 m off the wall at
+  // x = 2.0 m: cell 36, centre 1.825 m), to see it open again. Standing there it is Stuck (the
+  // episode's stuck wait); a wall never seen open leaves it Stuck at once.
+  OccupancyGrid open = room(100, 60, 70);
+  for (int y = 2; y < 58; ++y) {
+    if (y >= 20 && y < 30) continue;
+    open(40, y) = CellState::Occupied;
+    open(41, y) = CellState::Occupied;
+  }
+  OccupancyGrid closed = open;
+  for (int y = 20; y < 30; ++y) {
+    closed(40, y) = CellState::Occupied;
+    closed(41, y) = CellState::Occupied;
+  }
+  const Pose2 robot{1.0, 1.5, 0.0};
+  GvdtgPlanner planner;
+  ASSERT_EQ(planner.plan({open, robot, 0.0}).status, PlanStatus::Goal);
+  const Plan p = planner.plan({closed, robot, 1.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  EXPECT_TRUE(p.reason.starts_with("watching a closed passage at (2.0")) << p.reason;
+  EXPECT_NEAR(p.goal.x, 1.825, 0.051);
+  EXPECT_GT(p.goal.y, 0.9);
+  EXPECT_LT(p.goal.y, 1.6);
+  expectPathClear(closed, p.path, 0.105);
+  const Plan there = planner.plan({closed, Pose2{p.goal.x, p.goal.y, 0.0}, 2.0});
+  EXPECT_EQ(there.status, PlanStatus::Stuck) << there.reason;
+  GvdtgPlanner never_open;
+  EXPECT_EQ(never_open.plan({closed, robot, 0.0}).status, PlanStatus::Stuck);
+}
+
 TEST(GvdtgPlannerTest, BlacklistedFrontiersAreRecheckedOnceBeforeEndingStuck) {
   // The room of DoneInFullyKnownRoom with one opening in its top wall to unknown: a single frontier
   // the robot disk reaches. The driver reports its goal failed until both the GVD-TG selector and

@@ -16,6 +16,15 @@ namespace gvdtg::planner::internal {
 /// most once per run, Blacklist::recheck()). nullopt when there is no such frontier.
 std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot);
 
+/// When the robot is shut in by cells that were seen Free and are Occupied now (a door that
+/// closed, a person standing in a passage): a Goal plan to the cell of the robot's component on
+/// the raw map where the way to a frontier beyond such cells (breadth-first on the raw map with
+/// them Free, from the whole component) leaves the component, so that the robot sees the passage
+/// when it opens again. nullopt when no frontier lies beyond a closed passage or the robot stands
+/// within kWatchingM of that cell already.
+std::optional<Plan> watchClosedPassage(const PlannerCore& core, Point2 robot);
+inline constexpr double kWatchingM = 0.3;
+
 /// Every frontier group of the raw explored map with why it was not taken: below the fallback's
 /// size, blacklisted (when, why, retries), or unreachable (the nearest cell the robot reaches).
 std::vector<FrontierLeft> frontiersLeft(const PlannerCore& core, Point2 robot);

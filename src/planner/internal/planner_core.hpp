@@ -3,6 +3,7 @@
 // the components the target choice asks, and what it keeps between cycles.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -80,6 +81,9 @@ class PlannerCore {
   /// After GvdtgPlanner::reanchor(): the last explored map in the new frame. The blacklist's
   /// retry rule diffs the next map against it, not against nothing (which would count every cell).
   std::optional<OccupancyGrid> carried_map;
+  /// Per raw-map cell: 1 once it was seen Free. An Occupied cell that was Free is a passage that
+  /// closed (a door, a person standing): watchClosedPassage() looks at those before the end.
+  std::vector<std::uint8_t> seen_free;
   CycleTimings timings;
   int cycle = 0;
   double now_s = 0.0;  ///< PlanRequest::time_s of the current cycle: the blacklist's clock
@@ -91,6 +95,7 @@ class PlannerCore {
   void updateTopology(const CycleDelta& d, bool reset, std::vector<GvdNode>& added, std::vector<GvdNode>& nodes);
   void updateFrontiers(const OccupancyGrid& map, const CycleDelta& d, bool reset, const std::vector<GvdNode>& added,
                        std::vector<GvdNode>& nodes);
+  void noteSeenFree(const MapDelta& raw_delta);
 };
 
 }  // namespace gvdtg::planner::internal

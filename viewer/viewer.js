@@ -405,6 +405,26 @@
         ctx.stroke();
       }
     }
+    // What the planner does not know, in runs with faults: people walking about (orange disks)
+    // and the doors closed now (red bars across the opening).
+    if (c.movers) {
+      ctx.fillStyle = "rgba(255, 140, 0, 0.8)";
+      for (let k = 0; k + 2 < c.movers.length; k += 3) {
+        ctx.beginPath();
+        ctx.arc(sx(c.movers[k]), sy(c.movers[k + 1]), Math.max(3, metres(c.movers[k + 2])), 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    }
+    if (c.closed_doors) {
+      ctx.strokeStyle = "#e0102f";
+      ctx.lineWidth = Math.max(3, metres(0.1));
+      for (let k = 0; k + 3 < c.closed_doors.length; k += 4) {
+        ctx.beginPath();
+        ctx.moveTo(sx(c.closed_doors[k]), sy(c.closed_doors[k + 1]));
+        ctx.lineTo(sx(c.closed_doors[k + 2]), sy(c.closed_doors[k + 3]));
+        ctx.stroke();
+      }
+    }
     // The robot, always drawn: a disk with a heading tick.
     const p = model.poseAt(clock, c);
     const rx = sx(p.x), ry = sy(p.y), rr = Math.max(5, metres(0.105));

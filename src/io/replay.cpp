@@ -227,6 +227,16 @@ Json cycleJson(const ReplayCycle& c) {
     for (const DebugCandidate& t : c.dropped) dr.push_back(candidateJson(t));
     j["dropped"] = std::move(dr);
   }
+  if (!c.movers.empty()) {
+    Json mv = Json::array();
+    for (const sim::Disk& d : c.movers) mv.insert(mv.end(), {d.c.x, d.c.y, d.r});
+    j["movers"] = std::move(mv);
+  }
+  if (!c.closed_doors.empty()) {
+    Json cd = Json::array();
+    for (const sim::DoorSpan& d : c.closed_doors) cd.insert(cd.end(), {d.a.x, d.a.y, d.b.x, d.b.y});
+    j["closed_doors"] = std::move(cd);
+  }
   return j;
 }
 
@@ -464,6 +474,18 @@ ReplayCycle parseCycle(const LineReader& r, const Json& j, const ReplayInfo& inf
   if (j.contains("dropped")) {
     for (const Json& t : r.array(j, "dropped")) c.dropped.push_back(r.candidate(t));
   }
+  if (j.contains("movers")) {
+    const Json& a = r.array(j, "movers", 3);
+    for (std::size_t k = 0; k < a.size(); k += 3)
+      c.movers.push_back({{r.number(a[k], "movers"), r.number(a[k + 1], "movers")}, r.number(a[k + 2], "movers")});
+  }
+  if (j.contains("closed_doors")) {
+    const Json& a = r.array(j, "closed_doors", 4);
+    for (std::size_t k = 0; k < a.size(); k += 4) {
+      c.closed_doors.push_back({{r.number(a[k], "closed_doors"), r.number(a[k + 1], "closed_doors")},
+                                {r.number(a[k + 2], "closed_doors"), r.number(a[k + 3], "closed_doors")}});
+    }
+  }
   return c;
 }
 
@@ -542,6 +564,8 @@ void ReplayRecorder::addCycle(const sim::PlanCycle& in) {
   if (d.chosen) c.chosen = qcandidate(*d.chosen);
   for (const DebugCandidate& t : d.runners_up) c.runners_up.push_back(qcandidate(t));
   for (const DebugCandidate& t : d.dropped) c.dropped.push_back(qcandidate(t));
+  for (const sim::Disk& m : in.movers) c.movers.push_back({qp(m.c), q(m.r, kMetre)});
+  for (const sim::DoorSpan& s : in.closed_doors) c.closed_doors.push_back({qp(s.a), qp(s.b)});
   replay_.cycles.push_back(std::move(c));
 }
 

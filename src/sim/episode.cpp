@@ -260,7 +260,12 @@ class Episode {
     m.layer_counts.push_back(
         {t, plan.debug.count("gvd_nodes"), plan.debug.count("topo_nodes"), plan.debug.frontiers.size()});
     g.last_plan = k_;
-    if (observer_) observer_(PlanCycle{t, believed(), seen, plan, plan_ms.back(), coverage()});
+    if (observer_) {
+      PlanCycle cycle{t, believed(), seen, plan, plan_ms.back(), coverage()};
+      if (crowd_) cycle.movers = crowd_->disks();
+      if (doors_) cycle.closed_doors = doors_->closedSpans();
+      observer_(cycle);
+    }
     if (plan.status == PlanStatus::Done) {
       m.end_reason = EndReason::NoFrontier;
       m.end_detail = plan.reason;

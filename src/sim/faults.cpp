@@ -287,6 +287,7 @@ DoorSchedule::DoorSchedule(const OccupancyGrid& truth, const std::vector<DoorSpa
     const double first = rng_.exponential(p_.door_mean_open_s);
     if (!closes || first > horizon_s) continue;
     Door d;
+    d.span = span;
     d.cells = doorCells(truth, span);
     if (d.cells.empty()) continue;
     d.centre = {0.5 * (span.a.x + span.b.x), 0.5 * (span.a.y + span.b.y)};
@@ -300,6 +301,14 @@ OccupancyGrid DoorSchedule::closedWorld(const OccupancyGrid& truth) const {
   OccupancyGrid out = truth;
   for (const Door& d : doors_) {
     for (const std::size_t i : d.cells) out[i] = CellState::Occupied;
+  }
+  return out;
+}
+
+std::vector<DoorSpan> DoorSchedule::closedSpans() const {
+  std::vector<DoorSpan> out;
+  for (const Door& d : doors_) {
+    if (d.closed) out.push_back(d.span);
   }
   return out;
 }

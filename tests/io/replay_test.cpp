@@ -57,8 +57,12 @@ OccupancyGrid grid(const ReplayInfo& i) {
   return OccupancyGrid(i.width, i.height, i.resolution, i.origin);
 }
 
-void record(ReplayRecorder& rec, double t, const OccupancyGrid& map, const Plan& plan) {
-  rec.addCycle(sim::PlanCycle{t, Pose2{0.25, 2.75, 0.5}, map, plan, 1.5, 0.25});
+void record(ReplayRecorder& rec, double t, const OccupancyGrid& map, const Plan& plan,
+            std::vector<sim::Disk> movers = {}, std::vector<sim::DoorSpan> closed_doors = {}) {
+  sim::PlanCycle c{t, Pose2{0.25, 2.75, 0.5}, map, plan, 1.5, 0.25};
+  c.movers = std::move(movers);
+  c.closed_doors = std::move(closed_doors);
+  rec.addCycle(c);
 }
 
 // Three cycles on a 6 x 4 grid whose deltas are written out by hand below.
@@ -118,7 +122,8 @@ struct HandRun {
     p1.path.clear();
     maps.push_back(m);
     plans.push_back(p1);
-    record(rec, 1.0, m, p1);
+    // A person at (0.8, 1.2) and a closed door from (1.5, 0) to (1.5, 0.5), rounded to the mm.
+    record(rec, 1.0, m, p1, {{{0.80004, 1.2}, 0.25}}, {{{1.5, 0.0}, {1.5, 0.50001}}});
     // Cycle 2: nothing on the map; the first edge is gone.
     Plan p2 = p1;
     p2.debug.polylineLayer("edges") = {{{0.6, 2.4}, {0.9, 2.6}, {1.1, 2.9}}};
@@ -194,6 +199,14 @@ TEST(Replay, TextRoundTripIsExact) {
   EXPECT_EQ(back.cycles[0].dropped[0].id, 7);
   EXPECT_EQ(back.end.end_reason, "no_frontier");
   EXPECT_EQ(back.end.trajectory.size(), 2u);
+  // The world of a fault run: only where it was given, rounded to the file's millimetres.
+  EXPECT_TRUE(back.cycles[0].movers.empty());
+  ASSERT_EQ(back.cycles[1].movers.size(), 1u);
+  EXPECT_EQ(back.cycles[1].movers[0], (sim::Disk{{0.8, 1.2}, 0.25}));
+  ASSERT_EQ(back.cycles[1].closed_doors.size(), 1u);
+  EXPECT_EQ(back.cycles[1].closed_doors[0], (sim::DoorSpan{{1.5, 0.0}, {1.5, 0.5}}));
+  EXPECT_NE(text.find("\"movers\":[0.8,1.2,0.25]"), std::string::npos);
+  EXPECT_NE(text.find("\"closed_doors\":[1.5,0.0,1.5,0.5]"), std::string::npos);
 }
 
 TEST(Replay, StateRebuildsEveryRecordedCycle) {
@@ -330,6 +343,11 @@ TEST(Replay, MalformedTextNamesTheLine) {
   std::string bad_layers = text;
   bad_layers.replace(bad_layers.find("\"circles\":{"), 11, "\"circles\":7,\"x\":{");
   EXPECT_NE(errorOf(bad_layers).find("line 2: 'circles' must be an object"), std::string::npos);
+  std::string bad_movers = text;
+  const std::string movers = "\"movers\":[0.8,1.2,0.25]";
+  bad_movers.replace(bad_movers.find(movers), movers.size(), "\"movers\":[0.8,1.2]");
+  EXPECT_NE(errorOf(bad_movers).find("line 3: 'movers' must hold a multiple of 3 values"), std::string::npos)
+      << errorOf(bad_movers);
   std::string bad_circle = text;
   bad_circle.replace(bad_circle.find("[1,0.1,2.1,0.3]"), 15, "[1,0.1,2.1]");
   EXPECT_NE(errorOf(bad_circle).find("line 2: 'circles.gvd_nodes.add' entries must be [id, x, y, r]"),

@@ -117,6 +117,10 @@ struct PlanCycle {
   const Plan& plan;          ///< the planner's answer (path, goal, debug layers)
   double plan_ms = 0.0;      ///< wall-clock duration of plan() [ms]
   double coverage = 0.0;     ///< coverage at the call, in [0, 1]
+  /// The world the planner does not know, for the replay: the movers (faults `movers`) and the
+  /// doors closed now (faults `doors`); both empty without those faults.
+  std::vector<Disk> movers;
+  std::vector<DoorSpan> closed_doors;
 };
 
 /// Called after every plan() call of the exploration (e.g. by the replay recorder).

@@ -124,6 +124,7 @@ MoverTouch moverTouch(Point2 from, Point2 to, double radius_m, const Disk& d);
 /// A door as a segment across its opening, through the middle of the wall [m].
 struct DoorSpan {
   Point2 a, b;
+  bool operator==(const DoorSpan&) const = default;
 };
 
 /// The Free cells of `truth` a closed door fills: those the segment crosses, one or two cells
@@ -146,9 +147,12 @@ class DoorSchedule {
   bool update(double t_s, OccupancyGrid& world, const std::vector<Disk>& keep_clear);
   int closings() const { return closings_; }
   std::size_t closingDoors() const { return doors_.size(); }
+  /// The doors closed now.
+  std::vector<DoorSpan> closedSpans() const;
 
  private:
   struct Door {
+    DoorSpan span;
     std::vector<std::size_t> cells;
     Point2 centre;
     double half_length = 0.0;

@@ -20,6 +20,7 @@ double castRay(const OccupancyGrid& ground_truth, Point2 origin, double angle_ra
 struct Disk {
   Point2 c;
   double r = 0.0;
+  bool operator==(const Disk&) const = default;
 };
 
 /// What a scan sees besides the ground truth's cells: moving disks, and glass cells that return

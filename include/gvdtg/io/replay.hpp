@@ -90,7 +90,7 @@ struct ReplayCycle {
   std::optional<DebugCandidate> chosen;
   std::vector<DebugCandidate> runners_up;
   std::vector<DebugCandidate> dropped;  ///< DebugLayers::dropped: candidates dropped before costing, with why
-  std::vector<sim::Disk> movers;            ///< faults `movers`: the people at the cycle (the planner does not know them)
+  std::vector<sim::Disk> movers;        ///< faults `movers`: the people at the cycle (the planner does not know them)
   std::vector<sim::DoorSpan> closed_doors;  ///< faults `doors`: the doors closed at the cycle
   /// The change of the circle layer `name`, or nullptr when it did not change this cycle.
   const ReplayLayerDelta<DebugCircle>* circleDelta(std::string_view name) const;

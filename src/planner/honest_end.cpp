@@ -41,25 +41,6 @@ const BlacklistEntry* blacklistedNear(const PlannerCore& core, const OccupancyGr
   return found;
 }
 
-}  // namespace
-
-std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot) {
-  const OccupancyGrid& raw = core.maps.raw();
-  if (raw.empty()) return std::nullopt;
-  std::vector<Point2> skip = core.selector.blacklistEntries().rechecked();
-  for (const Point2& p : core.fallback.blacklistEntries().rechecked()) skip.push_back(p);
-  Plan p = core.fallback.plan(raw, robot, skip);
-  if (p.status != PlanStatus::Goal) return std::nullopt;
-  for (Blacklist* b : {&core.selector.blacklistEntries(), &core.fallback.blacklistEntries()}) {
-    b->recheck(p.goal);
-    if (p.debug.chosen) b->recheck(p.debug.chosen->target);
-  }
-  p.reason = "re-checked before ending: " + p.reason;
-  return p;
-}
-
-namespace {
-
 // `raw` with every cell that is Occupied now but was seen Free set Free; nullopt when none is.
 std::optional<OccupancyGrid> openedMap(const OccupancyGrid& raw, const std::vector<std::uint8_t>& seen_free) {
   OccupancyGrid opened = raw;
@@ -104,8 +85,7 @@ struct WayOut {
 // speckle near a wall instead.
 std::optional<WayOut> wayOut(const OccupancyGrid& raw, const OccupancyGrid& opened, const Passable& open,
                              const std::vector<int>& labels, int mine, CellIndex f, double see_cells) {
-  const auto width = static_cast<std::size_t>(raw.width());
-  const auto cell = [&](std::size_t i) { return CellIndex{static_cast<int>(i % width), static_cast<int>(i / width)}; };
+  const auto cell = [&](std::size_t i) { return raw.cellOf(i); };
   const auto sees = [&](CellIndex c) {
     return std::hypot(c.x - f.x, c.y - f.y) <= see_cells && lineOfSight(opened, c, f);
   };
@@ -153,6 +133,21 @@ std::optional<WayOut> wayOut(const OccupancyGrid& raw, const OccupancyGrid& open
 
 }  // namespace
 
+std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot) {
+  const OccupancyGrid& raw = core.maps.raw();
+  if (raw.empty()) return std::nullopt;
+  std::vector<Point2> skip = core.selector.blacklistEntries().rechecked();
+  for (const Point2& p : core.fallback.blacklistEntries().rechecked()) skip.push_back(p);
+  Plan p = core.fallback.plan(raw, robot, skip);
+  if (p.status != PlanStatus::Goal) return std::nullopt;
+  for (Blacklist* b : {&core.selector.blacklistEntries(), &core.fallback.blacklistEntries()}) {
+    b->recheck(p.goal);
+    if (p.debug.chosen) b->recheck(p.debug.chosen->target);
+  }
+  p.reason = "re-checked before ending: " + p.reason;
+  return p;
+}
+
 std::optional<Plan> watchClosedPassage(const PlannerCore& core, Point2 robot) {
   const OccupancyGrid& raw = core.maps.raw();
   const CellIndex start = raw.worldToCell(robot);
@@ -171,8 +166,7 @@ std::optional<Plan> watchClosedPassage(const PlannerCore& core, Point2 robot) {
   const std::optional<WayOut> w = wayOut(raw, *opened, passableFromMask(*opened, open_mask), labels, mine, f,
                                          fp.inflation_m / raw.resolution() + 1.5);
   if (!w) return std::nullopt;
-  const CellIndex stand{static_cast<int>(w->stand % static_cast<std::size_t>(raw.width())),
-                        static_cast<int>(w->stand / static_cast<std::size_t>(raw.width()))};
+  const CellIndex stand = raw.cellOf(w->stand);
   const Point2 goal = raw.cellToWorld(stand);
   if (distance(goal, robot) < kWatchingM) return std::nullopt;
   const GridPath way = aStar(raw, start, stand, real);

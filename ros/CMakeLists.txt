@@ -113,6 +113,15 @@ if(GVDTG_BUILD_TESTS)
         GVDTG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GVDTG_ROSCORE="${GVDTG_ROSCORE}"
         GVDTG_SIM_NODE="$<TARGET_FILE:gvdtg_sim_node>" GVDTG_EXPLORE_NODE="$<TARGET_FILE:gvdtg_explore>"
         GVDTG_CLI="$<TARGET_FILE:gvdtg_cli>")
+      # sim.launch record:=true: roslaunch finds the staged package here and rosbag's package.xml
+      # where Debian installs it.
+      find_program(GVDTG_ROSLAUNCH_FOR_TESTS roslaunch)
+      find_program(GVDTG_ROSBAG rosbag)
+      if(GVDTG_ROSLAUNCH_FOR_TESTS AND GVDTG_ROSBAG)
+        target_compile_definitions(gvdtg_ros_explore_sim_tests PRIVATE
+          GVDTG_ROSLAUNCH="${GVDTG_ROSLAUNCH_FOR_TESTS}" GVDTG_ROSBAG="${GVDTG_ROSBAG}"
+          GVDTG_ROS_PACKAGE_PATH="${CMAKE_CURRENT_BINARY_DIR}:/usr/share")
+      endif()
       add_dependencies(gvdtg_ros_explore_sim_tests gvdtg_sim_node gvdtg_explore gvdtg_cli)
       add_test(NAME gvdtg_ros_explore_sim_tests COMMAND gvdtg_ros_explore_sim_tests)
       set_tests_properties(gvdtg_ros_explore_sim_tests PROPERTIES TIMEOUT 720)

@@ -16,10 +16,12 @@ done
 if [[ " $* " == *" --ros "* ]]; then
   # roscpp + message headers for the nodes, tf2_ros for the pose, python3-roslaunch for roscore;
   # actionlib and move_base_msgs for the move_base action, std_srvs for the explore node's
-  # services, rosgraph_msgs (/clock) for the simulator node.
+  # services, rosgraph_msgs (/clock) for the simulator node, python3-rosbag for sim.launch's
+  # record option.
   pkgs+=(libroscpp-dev libtf2-ros-dev libnav-msgs-dev libmap-msgs-dev libgeometry-msgs-dev
          libvisualization-msgs-dev libstd-msgs-dev libsensor-msgs-dev libros-rosgraph-msgs-dev
-         libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev libstd-srvs-dev python3-roslaunch)
+         libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev libstd-srvs-dev python3-roslaunch
+         python3-rosbag)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

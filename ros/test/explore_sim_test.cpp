@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -441,6 +442,70 @@ TEST(MapCorrection, ABlockShiftedBy0_2MMidRunIsSurvivedAndTheExplorationComplete
   EXPECT_EQ(r.explore_log.find("planning failed"), std::string::npos) << tail(r.explore_log);
   std::printf("map correction: coverage %.1f %% at t=%.1f s (%.0f s wall)\n", r.target_coverage, *r.target_time_s,
               r.wall_s);
+}
+
+#if defined(GVDTG_ROSLAUNCH) && defined(GVDTG_ROSBAG)
+/// Message counts per topic of `rosbag info --yaml` output.
+std::map<std::string, long> bagTopics(const std::string& info) {
+  std::map<std::string, long> counts;
+  std::istringstream in(info);
+  std::string topic;
+  for (std::string line; std::getline(in, line);) {
+    if (const auto t = line.find("- topic: "); t != std::string::npos) {
+      topic = line.substr(t + 9);
+    } else if (const auto m = line.find("messages: "); m != std::string::npos && !topic.empty()) {
+      counts[topic] = std::atol(line.c_str() + m + 10);
+      topic.clear();
+    }
+  }
+  return counts;
+}
+#endif
+
+// sim.launch with record:=true (docs/ros.md): roslaunch starts both nodes and rosbag record, the
+// run ends, and the closed bag holds what a replay into gvdtg_explore needs (map, patches, TF,
+// clock) and the run's goals and status.
+TEST(SimLaunch, RecordWritesABagWithWhatAReplayNeeds) {
+#if !defined(GVDTG_ROSLAUNCH) || !defined(GVDTG_ROSBAG)
+  GTEST_SKIP() << "roslaunch or rosbag was not found when configuring (scripts/install-deps.sh --ros installs both)";
+#else
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::string state;
+  ros::Subscriber status_sub = nh.subscribe<std_msgs::String>("/gvdtg/status", 10, [&](const auto& m) {
+    const nlohmann::json j = nlohmann::json::parse(m->data, nullptr, false);
+    std::lock_guard lock(mutex);
+    if (j.is_object()) state = j.value("state", "");
+  });
+  // The staged package, and Debian's rosbag package.xml for the record node.
+  setenv("ROS_PACKAGE_PATH", GVDTG_ROS_PACKAGE_PATH, 1);
+  const std::string bag = gvdtg_test::g_tmp_dir + "/launch_run";
+  Process launch({GVDTG_ROSLAUNCH, "gvdtg", "sim.launch", "map:=" + kHouseMap, "lockstep:=true", "record:=true",
+                  "bag:=" + bag},
+                 "launch.log");
+  const auto end = gvdtg_test::Clock::now() + std::chrono::duration<double>(kRunWallLimitS);
+  bool finished = false;
+  while (!finished && gvdtg_test::Clock::now() < end && launch.running()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::lock_guard lock(mutex);
+    finished = state == "done" || state == "stuck";
+  }
+  EXPECT_TRUE(finished) << "the launched run did not end; state '" << state << "'\n" << tail(launch.log());
+  // roslaunch stops its nodes on SIGINT; rosbag needs a moment to close the bag.
+  kill(launch.pid(), SIGINT);
+  EXPECT_EQ(launch.waitExit(30.0), 0) << tail(launch.log());
+  Process info({GVDTG_ROSBAG, "info", "--yaml", bag + ".bag"}, "bag_info.log");
+  ASSERT_EQ(info.waitExit(60.0), 0) << info.log();
+  const std::map<std::string, long> topics = bagTopics(info.log());
+  for (const char* t : {"/clock", "/tf", "/map", "/map_updates", "/scan", "/odom", "/gvdtg/status", "/gvdtg/path",
+                        "/move_base/goal", "/move_base/result", "/sim/path"}) {
+    const auto it = topics.find(t);
+    EXPECT_TRUE(it != topics.end() && it->second > 0) << t << " is not in the bag:\n" << info.log();
+  }
+  std::printf("sim.launch record: %zu topics, /scan %ld, /map %ld, /move_base/goal %ld messages\n", topics.size(),
+              topics.count("/scan") ? topics.at("/scan") : 0L, topics.count("/map") ? topics.at("/map") : 0L,
+              topics.count("/move_base/goal") ? topics.at("/move_base/goal") : 0L);
+#endif
 }
 
 }  // namespace

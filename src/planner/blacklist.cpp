@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gvdtg/planner/blacklist.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/footprint.hpp"
 
 namespace gvdtg::planner {
 
@@ -42,9 +44,14 @@ void Blacklist::add(Point2 p, double t, std::string reason) {
     e.since_s = t;
     e.reason = std::move(reason);
     e.changed_cells = 0;
+    e.blocked_by.clear();
     return;
   }
-  entries_.push_back({p, t, std::move(reason)});
+  BlacklistEntry e;
+  e.at = p;
+  e.since_s = t;
+  e.reason = std::move(reason);
+  entries_.push_back(std::move(e));
 }
 
 bool Blacklist::contains(Point2 p) const {
@@ -56,6 +63,23 @@ const BlacklistEntry* Blacklist::find(Point2 p) const {
   return i < entries_.size() ? &entries_[i] : nullptr;
 }
 
+bool Blacklist::attachBlock(Point2 p, std::vector<Point2> cells) {
+  const std::size_t i = nearest(p, true);
+  if (i == entries_.size() || cells.empty()) return false;
+  entries_[i].blocked_by = std::move(cells);
+  return true;
+}
+
+namespace {
+bool allClear(const OccupancyGrid& map, const std::vector<Point2>& cells) {
+  for (const Point2& w : cells) {
+    const CellIndex c = map.worldToCell(w);
+    if (map.inBounds(c) && map(c.x, c.y) == CellState::Occupied) return false;
+  }
+  return true;
+}
+}  // namespace
+
 int Blacklist::onMapChange(const OccupancyGrid& map, const MapDelta& delta, double t) {
   if (delta.changed.empty()) return 0;
   const int rc = static_cast<int>(std::ceil(params_.retry_radius_m / map.resolution()));
@@ -63,6 +87,13 @@ int Blacklist::onMapChange(const OccupancyGrid& map, const MapDelta& delta, doub
   int lifted = 0;
   for (BlacklistEntry& e : entries_) {
     if (!e.active) continue;
+    if (!e.blocked_by.empty() && e.retries < params_.max_retries && allClear(map, e.blocked_by)) {
+      e.active = false;
+      e.blocked_by.clear();
+      ++e.retries;
+      ++lifted;
+      continue;
+    }
     const CellIndex c = map.worldToCell(e.at);
     const CellRect near{c.x - rc, c.y - rc, c.x + rc + 1, c.y + rc + 1};
     if (delta.bbox.intersected(near).empty()) continue;
@@ -107,6 +138,41 @@ std::vector<Point2> Blacklist::rechecked() const {
   std::vector<Point2> out;
   for (const BlacklistEntry& e : entries_) {
     if (e.active && e.rechecked) out.push_back(e.at);
+  }
+  return out;
+}
+
+std::vector<Point2> cellsBlockingPath(const OccupancyGrid& map, const std::vector<Point2>& path, double radius_m,
+                                      std::size_t max_cells) {
+  std::vector<Point2> out;
+  if (path.size() < 2 || map.empty()) return out;
+  // The cells under the robot's own disk at the start (a noisy hit beside it) are not the block.
+  std::vector<std::size_t> seen;
+  diskOverlaps(map, path.front(), radius_m, [&](int x, int y) {
+    if (map.inBounds(x, y) && diskOverlaps(map, path.front(), radius_m, [&](int cx, int cy) {
+          return cx == x && cy == y;
+        }))
+      seen.push_back(map.index(x, y));
+    return false;
+  });
+  const double step = 0.5 * map.resolution();
+  for (std::size_t i = 0; i + 1 < path.size() && out.size() < max_cells; ++i) {
+    const double len = distance(path[i], path[i + 1]);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int j = 0; j <= n && out.size() < max_cells; ++j) {
+      const double f = static_cast<double>(j) / n;
+      const Point2 q{path[i].x + f * (path[i + 1].x - path[i].x), path[i].y + f * (path[i + 1].y - path[i].y)};
+      // diskOverlaps() visits the disk's bounding square; a cell counts when the disk overlaps it.
+      diskOverlaps(map, q, radius_m, [&](int x, int y) {
+        if (!map.inBounds(x, y) || map(x, y) != CellState::Occupied || out.size() >= max_cells) return false;
+        const std::size_t k = map.index(x, y);
+        if (std::find(seen.begin(), seen.end(), k) != seen.end()) return false;
+        if (!diskOverlaps(map, q, radius_m, [&](int cx, int cy) { return cx == x && cy == y; })) return false;
+        seen.push_back(k);
+        out.push_back(map.cellToWorld(CellIndex{x, y}));
+        return false;
+      });
+    }
   }
   return out;
 }

@@ -21,6 +21,11 @@ void GridFrontierPlanner::reportFailure(Point2 goal, double t, const std::string
   if (last_goal_ && *last_goal_ == goal) blacklist_.add(last_target_, t, reason);
 }
 
+void GridFrontierPlanner::attachBlock(Point2 goal, const std::vector<Point2>& cells) {
+  blacklist_.attachBlock(goal, cells);
+  if (last_goal_ && *last_goal_ == goal) blacklist_.attachBlock(last_target_, cells);
+}
+
 Plan GridFrontierPlanner::plan(const OccupancyGrid& map, Point2 robot) {
   return plan(map, robot, blacklist_.active());
 }

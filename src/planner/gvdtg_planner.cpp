@@ -55,6 +55,21 @@ GvdtgParams prepared(GvdtgParams p, std::uint64_t seed) {
   p.mean_shift.seed = static_cast<std::uint32_t>(seed * 2654435761ULL);
   return p;
 }
+
+// The blacklist entries of the goal reported failed last cycle learn what blocked its path on the
+// map that made the driver give up, so they are retried once that clears.
+void attachReportedBlock(internal::PlannerCore& core) {
+  if (!core.reported_failure) return;
+  const internal::PlannerCore::ReportedFailure f = std::move(*core.reported_failure);
+  core.reported_failure.reset();
+  // Half a cell less than the disk: a path that only grazes a cell was not blocked by it.
+  const OccupancyGrid& raw = core.maps.raw();
+  const double radius = core.params.explorer.robot_radius_m - 0.5 * raw.resolution();
+  const std::vector<Point2> cells = cellsBlockingPath(raw, f.path, radius);
+  if (cells.empty()) return;
+  core.selector.blacklistEntries().attachBlock(f.goal, cells);
+  core.fallback.attachBlock(f.goal, cells);
+}
 }  // namespace
 
 GvdtgPlanner::GvdtgPlanner(GvdtgParams params, std::uint64_t seed, std::string name)
@@ -68,6 +83,7 @@ GvdtgPlanner::~GvdtgPlanner() = default;
 Plan GvdtgPlanner::plan(const PlanRequest& request) {
   core_->now_s = request.time_s;
   updateStages(request.map, request.robot, request.changed);
+  attachReportedBlock(*core_);
   const auto t = std::chrono::steady_clock::now();
   Plan p = internal::selectTarget(*core_, request.robot);
   CycleTimings& timings = core_->timings;
@@ -84,7 +100,9 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
 void GvdtgPlanner::reportFailure(Point2 goal, const std::string& reason) {
   core_->selector.reportFailure(goal, core_->now_s, reason);
   core_->fallback.reportFailure(goal, core_->now_s, reason);
+  core_->reported_failure = internal::PlannerCore::ReportedFailure{goal, core_->last_path};
 }
+
 
 void GvdtgPlanner::reset() {
   core_ = std::make_unique<internal::PlannerCore>(core_->params);

@@ -21,6 +21,10 @@ std::string blacklistNote(const BlacklistEntry& e) {
   std::string s = buf;
   if (!e.reason.empty()) s += ": " + e.reason;
   if (e.retries > 0) s += ", retried " + std::to_string(e.retries) + "x";
+  if (!e.blocked_by.empty()) {
+    std::snprintf(buf, sizeof buf, ", retried once (%.2f, %.2f) clears", e.blocked_by.front().x, e.blocked_by.front().y);
+    s += buf;
+  }
   if (e.rechecked) s += ", re-checked before the end";
   return s;
 }

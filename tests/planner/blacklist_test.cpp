@@ -132,5 +132,53 @@ TEST(Blacklist, ADoorThatOpensAgainLiftsTheGoalBehindIt) {
   EXPECT_TRUE(b.contains(far_goal));
 }
 
+TEST(Blacklist, AGoalWhosePathABlockBarredIsRetriedOnceTheBlockClearsHoweverFar) {
+  // ADoorThatOpensAgainLiftsTheGoalBehindIt's far goal, 1.5 m beyond the door, but blacklisted
+  // with what blocked its path: the door's cells. When they open it is retried at once, without
+  // nearby changes or the back-off.
+  OccupancyGrid g(80, 80, 0.05, {}, CellState::Free);
+  auto setDoor = [&](CellState s) {
+    const OccupancyGrid before = g;
+    for (int y = 32; y < 48; ++y)
+      for (int x = 40; x < 42; ++x) g(x, y) = s;
+    return diff(before, g);
+  };
+  (void)setDoor(CellState::Occupied);
+  Blacklist b{BlacklistParams{}};
+  const Point2 far_goal{3.6, 2.0}, other{3.6, 3.5};
+  b.add(far_goal, 100.0, "path blocked");
+  b.add(other, 100.0, "path blocked");
+  const std::vector<Point2> path{{1.0, 2.0}, far_goal};
+  const std::vector<Point2> block = cellsBlockingPath(g, path, 0.1);
+  ASSERT_FALSE(block.empty());
+  for (const Point2& c : block) EXPECT_NEAR(c.x, 2.05, 0.051) << c.y;  // the door's two columns
+  EXPECT_TRUE(b.attachBlock(far_goal, block));
+  EXPECT_FALSE(b.attachBlock({0.5, 0.5}, block)) << "no entry there";
+  // Any change elsewhere leaves it while the door is shut.
+  const OccupancyGrid before = g;
+  g(5, 5) = CellState::Occupied;
+  EXPECT_EQ(b.onMapChange(g, diff(before, g), 101.0), 0);
+  EXPECT_TRUE(b.contains(far_goal));
+  // The door opens a second later: only the entry it blocked is lifted.
+  EXPECT_EQ(b.onMapChange(g, setDoor(CellState::Free), 102.0), 1);
+  EXPECT_FALSE(b.contains(far_goal));
+  EXPECT_TRUE(b.contains(other));
+  EXPECT_EQ(b.entries().front().retries, 1);
+}
+
+TEST(Blacklist, CellsBlockingAPathAreThoseTheDiskOverlapsPastTheRobot) {
+  OccupancyGrid g(60, 20, 0.05, {}, CellState::Free);
+  const std::vector<Point2> path{{0.2, 0.5}, {1.0, 0.5}, {2.8, 0.5}};
+  EXPECT_TRUE(cellsBlockingPath(g, path, 0.1).empty());
+  g(30, 10) = CellState::Occupied;  // on the path at x = 1.5 m
+  g(30, 14) = CellState::Occupied;  // 0.2 m beside it: outside the 0.1 m disk
+  g(4, 10) = CellState::Occupied;   // under the robot's own disk at the start
+  const std::vector<Point2> cells = cellsBlockingPath(g, path, 0.1);
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_NEAR(cells[0].x, 1.525, 1e-9);
+  EXPECT_NEAR(cells[0].y, 0.525, 1e-9);
+  EXPECT_TRUE(cellsBlockingPath(g, {{0.2, 0.5}}, 0.1).empty()) << "a single point is no path";
+}
+
 }  // namespace
 }  // namespace gvdtg::planner

@@ -190,6 +190,36 @@ TEST(GvdtgPlannerTest, BlacklistedFrontiersAreRecheckedOnceBeforeEndingStuck) {
   }
 }
 
+TEST(GvdtgPlannerTest, ATargetBlacklistedBehindAPersonIsTakenAgainOnceThePersonMovesOn) {
+  // A corridor 0.6 m wide (cells y = 2..13) ending in unknown at x = 4.5 m. A person fills it at
+  // x = 2.0-2.4 m; the driver reports the goal failed twice before the planner's map shows them
+  // (slow maps), so both blacklists hold the target. The next cycle's map shows what blocked the
+  // path; once those cells are Free again, the selection takes the target again, rather than
+  // leaving it to the grid fallback or the one re-check before the end: the changed cells are
+  // 2 m from the target, too far for the retry by nearby changes.
+  const OccupancyGrid clear = room(120, 16, 90);
+  OccupancyGrid person = clear;
+  for (int y = 2; y < 14; ++y)
+    for (int x = 40; x < 48; ++x) person(x, y) = CellState::Occupied;
+  const Pose2 robot{0.5, 0.4, 0.0};
+  GvdtgPlanner planner;
+  Plan p = planner.plan({clear, robot, 0.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  ASSERT_GT(p.goal.x, 3.0);
+  const Point2 goal = p.goal;
+  planner.reportFailure(goal, "path blocked");
+  planner.reportFailure(goal, "path blocked");
+  p = planner.plan({person, robot, 1.0});
+  // Nothing to go to but the person, seen where the corridor was Free: watched.
+  EXPECT_TRUE(p.status != PlanStatus::Goal || p.reason.starts_with("watching a closed passage")) << p.reason;
+  p = planner.plan({clear, robot, 2.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  // The GVD-TG selection's own target again, not the grid fallback's way round its blacklist.
+  EXPECT_FALSE(p.reason.starts_with("re-checked before ending")) << p.reason;
+  EXPECT_FALSE(p.reason.starts_with("grid fallback")) << p.reason;
+  EXPECT_LT(distance(p.goal, goal), 0.5);
+}
+
 TEST(GvdtgPlannerTest, AFrontierTheGraphDoesNotReachIsRoutedOnTheGrid) {
   // Left room (x < 2 m) with an unknown patch in its far corner; a wall at x = 2.0..2.1 m with a
   // 0.4 m door; beyond it a 0.9 m strip ending in unknown. With r_min = 0.25 m no GVD node lies in

@@ -16,7 +16,11 @@ namespace gvdtg::planner {
 /// cells within `retry_radius_m` of it changed state since it was blacklisted (summed over cycles,
 /// so the map has to change there, not flicker once) and `retry_backoff_s · 2^k` seconds passed
 /// since it was blacklisted, where k counts its earlier retries; after `max_retries` retries it
-/// stays. Independently, the planner's last check before it ends `stuck` may retry each entry once
+/// stays. An entry that failed because its path ran into Occupied cells (attachBlock(): a person
+/// standing in a corridor, a door that closed) is also retried as soon as none of those cells is
+/// Occupied any more, however far from the entry they are: the cause is gone, and waiting for
+/// changes near the entry would leave every target behind the obstacle blacklisted.
+/// Independently, the planner's last check before it ends `stuck` may retry each entry once
 /// more when the raw map shows it reachable (Blacklist::recheck()).
 struct BlacklistParams {
   double radius_m = 0.5;          ///< points this close to an entry are blacklisted [m], >= 0
@@ -36,7 +40,14 @@ struct BlacklistEntry {
   int changed_cells = 0;   ///< cells changed within retry_radius_m since since_s
   bool active = true;      ///< false while it is being retried
   bool rechecked = false;  ///< the final check before `stuck` has retried it
+  std::vector<Point2> blocked_by;  ///< centres of the Occupied cells its path ran into [m]
 };
+
+/// Centres [m] of the Occupied cells of `map` that a disk of `radius_m` moved along `path`
+/// overlaps, except those the disk overlaps at the path's start (under the robot): what blocked
+/// the path. At most `max_cells` of them, the first along the path.
+std::vector<Point2> cellsBlockingPath(const OccupancyGrid& map, const std::vector<Point2>& path, double radius_m,
+                                      std::size_t max_cells = 64);
 
 class Blacklist {
  public:
@@ -49,7 +60,11 @@ class Blacklist {
   bool contains(Point2 p) const;
   /// The active entry nearest to `p` within radius_m, or nullptr.
   const BlacklistEntry* find(Point2 p) const;
-  /// Counts the changed cells near each active entry and lifts those whose retry is due at `t`.
+  /// Records that the active entry within radius_m of `p` failed because `cells` (centres, from
+  /// cellsBlockingPath()) blocked its path; false when there is no such entry or no cell.
+  bool attachBlock(Point2 p, std::vector<Point2> cells);
+  /// Counts the changed cells near each active entry and lifts those whose retry is due at `t`,
+  /// and those whose blocking cells are all clear in `map` (within max_retries).
   /// Returns the number lifted.
   int onMapChange(const OccupancyGrid& map, const MapDelta& delta, double t);
   /// The final check before `stuck`: lifts every active entry within radius_m of `p` that this

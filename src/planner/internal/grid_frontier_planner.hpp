@@ -27,6 +27,8 @@ class GridFrontierPlanner {
   /// Blacklists `goal` (and the frontier cell it was chosen for, when `goal` is the last plan's
   /// goal) at time `t` for `reason`.
   void reportFailure(Point2 goal, double t, const std::string& reason);
+  /// Blacklist::attachBlock() for the entries reportFailure() made for `goal`.
+  void attachBlock(Point2 goal, const std::vector<Point2>& cells);
   void onMapChange(const OccupancyGrid& map, const MapDelta& delta, double t) { blacklist_.onMapChange(map, delta, t); }
   std::vector<Point2> blacklist() const { return blacklist_.active(); }
   Blacklist& blacklistEntries() { return blacklist_; }

@@ -74,6 +74,13 @@ class PlannerCore {
   NearestNodes nearest;
   UncoveredFrontiers uncovered;
   std::vector<Point2> last_path;  ///< path of the last Goal plan
+  /// The goal the driver last reported failed, with the path it was given: the next cycle, on
+  /// the map that made the driver give up, finds what blocked that path (cellsBlockingPath()).
+  struct ReportedFailure {
+    Point2 goal;
+    std::vector<Point2> path;
+  };
+  std::optional<ReportedFailure> reported_failure;
   std::vector<Point2> visited;    ///< frontiers reached that stayed frontiers: not targets again
   /// Stand cells (working-map index) whose grid route failed, with the cycle it failed in: a
   /// failed search floods the robot's whole component, so it is not repeated every cycle.

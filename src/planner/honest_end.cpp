@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "planner/internal/honest_end.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -45,12 +46,18 @@ const BlacklistEntry* blacklistedNear(const PlannerCore& core, const OccupancyGr
   return found;
 }
 
-// `raw` with every cell that is Occupied now but was seen Free set Free; nullopt when none is.
-std::optional<OccupancyGrid> openedMap(const OccupancyGrid& raw, const std::vector<std::uint8_t>& seen_free) {
+// `raw` with every cell that is Occupied now but was seen Free set Free, except near the passages
+// given up; nullopt when none is.
+std::optional<OccupancyGrid> openedMap(const OccupancyGrid& raw, const std::vector<std::uint8_t>& seen_free,
+                                       const std::vector<Point2>& given_up) {
   OccupancyGrid opened = raw;
   bool any = false;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     if (raw[i] != CellState::Occupied || !seen_free[i]) continue;
+    const Point2 w = raw.cellToWorld(raw.cellOf(i));
+    bool near = false;
+    for (const Point2& g : given_up) near = near || distance(w, g) < kGivenUpPassageM;
+    if (near) continue;
     opened[i] = CellState::Free;
     any = true;
   }
@@ -152,11 +159,18 @@ std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot) {
   return p;
 }
 
-std::optional<Plan> watchClosedPassage(const PlannerCore& core, Point2 robot) {
+namespace {
+// One search of watchClosedPassage(): the stand cell facing the first passage on the way out to a
+// frontier beyond closed cells (those near `given_up` stay closed), with the path there.
+struct Watch {
+  Point2 goal, passage, beyond;
+  std::vector<Point2> path;
+};
+std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std::vector<Point2>& given_up) {
   const OccupancyGrid& raw = core.maps.raw();
   const CellIndex start = raw.worldToCell(robot);
   if (raw.empty() || core.seen_free.size() != raw.size() || !raw.inBounds(start)) return std::nullopt;
-  const std::optional<OccupancyGrid> opened = openedMap(raw, core.seen_free);
+  const std::optional<OccupancyGrid> opened = openedMap(raw, core.seen_free, given_up);
   if (!opened) return std::nullopt;
   const frontier::NearestTargetParams& fp = core.fallback.params();
   const CellIndex f = frontierBeyond(raw, *opened, robot, fp);
@@ -171,22 +185,44 @@ std::optional<Plan> watchClosedPassage(const PlannerCore& core, Point2 robot) {
                                          fp.inflation_m / raw.resolution() + 1.5);
   if (!w) return std::nullopt;
   const CellIndex stand = raw.cellOf(w->stand);
-  const Point2 goal = raw.cellToWorld(stand);
-  if (distance(goal, robot) < kWatchingM) return std::nullopt;
+  Watch out{raw.cellToWorld(stand), raw.cellToWorld(w->passage), raw.cellToWorld(f), {robot}};
+  if (distance(out.goal, robot) < kWatchingM) return out;  // there already: no path needed
   const GridPath way = aStar(raw, start, stand, real);
   if (!way.found()) return std::nullopt;
-  Plan plan;
-  plan.status = PlanStatus::Goal;
-  plan.goal = goal;
-  plan.path.push_back(robot);
-  for (const Point2& p : toWorld(raw, shortcutPath(way.cells, real))) plan.path.push_back(p);
-  const Point2 door = raw.cellToWorld(w->passage);
-  const Point2 beyond = raw.cellToWorld(f);
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "watching a closed passage at (%.2f, %.2f) on the way to a frontier at (%.2f, %.2f)",
-                door.x, door.y, beyond.x, beyond.y);
-  plan.reason = buf;
-  return plan;
+  for (const Point2& p : toWorld(raw, shortcutPath(way.cells, real))) out.path.push_back(p);
+  return out;
+}
+}  // namespace
+
+std::optional<Plan> watchClosedPassage(PlannerCore& core, Point2 robot) {
+  std::vector<Point2> given_up;
+  for (const PlannerCore::WatchedPassage& w : core.watched)
+    if (w.given_up) given_up.push_back(w.at);
+  // Each round gives one passage up at most; a handful of rounds is plenty per cycle.
+  for (int round = 0; round < 4; ++round) {
+    const std::optional<Watch> w = findWatch(core, robot, given_up);
+    if (!w) return std::nullopt;
+    if (distance(w->goal, robot) < kWatchingM) {
+      auto it = std::find_if(core.watched.begin(), core.watched.end(), [&](const PlannerCore::WatchedPassage& p) {
+        return !p.given_up && distance(p.at, w->passage) < kGivenUpPassageM;
+      });
+      if (it == core.watched.end()) it = core.watched.insert(core.watched.end(), {w->passage, core.now_s, false});
+      if (core.now_s - it->since_s < kWatchPassageS) return std::nullopt;  // watching it
+      it->given_up = true;
+      given_up.push_back(it->at);
+      continue;
+    }
+    Plan plan;
+    plan.status = PlanStatus::Goal;
+    plan.goal = w->goal;
+    plan.path = w->path;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "watching a closed passage at (%.2f, %.2f) on the way to a frontier at (%.2f, %.2f)",
+                  w->passage.x, w->passage.y, w->beyond.x, w->beyond.y);
+    plan.reason = buf;
+    return plan;
+  }
+  return std::nullopt;
 }
 
 std::vector<FrontierLeft> frontiersLeft(const PlannerCore& core, Point2 robot) {

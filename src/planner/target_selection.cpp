@@ -439,6 +439,7 @@ Plan Selection::noTargetPlan() {
     plan.status = PlanStatus::Stuck;
     plan.reason = std::to_string(frontier_ids_.size()) + " frontier(s), none reachable";
   }
+  if (plan.status == PlanStatus::Goal) c_.watched.clear();  // exploring again: no passage is given up
   if (plan.status != PlanStatus::Goal) {
     // Ending is honest only when the robot disk reaches no frontier on the raw map, blacklist or
     // denoiser aside.

@@ -14,6 +14,7 @@
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/registry/factory.hpp"
+#include "planner/internal/honest_end.hpp"
 
 namespace gvdtg::planner {
 namespace {
@@ -152,6 +153,40 @@ TEST(GvdtgPlannerTest, ADoorSeenOpenThatClosedIsWatchedBeforeEndingStuck) {
   EXPECT_EQ(there.status, PlanStatus::Stuck) << there.reason;
   GvdtgPlanner never_open;
   EXPECT_EQ(never_open.plan({closed, robot, 0.0}).status, PlanStatus::Stuck);
+}
+
+TEST(GvdtgPlannerTest, AClosedPassageWatchedInVainIsGivenUpForTheNextOne) {
+  // The wall of the door test with two openings seen open and then closed: y = 1.0-1.5 m (the
+  // nearer to the robot) and y = 2.25-2.75 m. The robot watches the nearer one; after
+  // kWatchPassageS in vain it goes to watch the other, and after that one too it is Stuck.
+  OccupancyGrid open = room(100, 60, 70);
+  for (int y = 2; y < 58; ++y) {
+    if ((y >= 20 && y < 30) || (y >= 45 && y < 55)) continue;
+    open(40, y) = CellState::Occupied;
+    open(41, y) = CellState::Occupied;
+  }
+  OccupancyGrid closed = open;
+  for (int y = 2; y < 58; ++y) {
+    closed(40, y) = CellState::Occupied;
+    closed(41, y) = CellState::Occupied;
+  }
+  GvdtgPlanner planner;
+  ASSERT_EQ(planner.plan({open, Pose2{1.0, 1.5, 0.0}, 0.0}).status, PlanStatus::Goal);
+  const Plan first = planner.plan({closed, Pose2{1.0, 1.5, 0.0}, 1.0});
+  ASSERT_TRUE(first.reason.starts_with("watching a closed passage at (2.0")) << first.reason;
+  ASSERT_LT(first.goal.y, 1.6);
+  const Pose2 at_first{first.goal.x, first.goal.y, 0.0};
+  EXPECT_EQ(planner.plan({closed, at_first, 2.0}).status, PlanStatus::Stuck);
+  EXPECT_EQ(planner.plan({closed, at_first, 2.0 + 0.5 * internal::kWatchPassageS}).status, PlanStatus::Stuck);
+  const Plan second = planner.plan({closed, at_first, 3.0 + internal::kWatchPassageS});
+  ASSERT_EQ(second.status, PlanStatus::Goal) << second.reason;
+  EXPECT_TRUE(second.reason.starts_with("watching a closed passage at (2.0")) << second.reason;
+  EXPECT_GT(second.goal.y, 2.1);
+  EXPECT_LT(second.goal.y, 2.9);
+  expectPathClear(closed, second.path, 0.105);
+  const Pose2 at_second{second.goal.x, second.goal.y, 0.0};
+  EXPECT_EQ(planner.plan({closed, at_second, 4.0 + internal::kWatchPassageS}).status, PlanStatus::Stuck);
+  EXPECT_EQ(planner.plan({closed, at_second, 5.0 + 2.0 * internal::kWatchPassageS}).status, PlanStatus::Stuck);
 }
 
 TEST(GvdtgPlannerTest, BlacklistedFrontiersAreRecheckedOnceBeforeEndingStuck) {

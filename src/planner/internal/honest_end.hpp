@@ -21,9 +21,15 @@ std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot);
 /// the raw map where the way to a frontier beyond such cells (breadth-first on the raw map with
 /// them Free, from the whole component) leaves the component, so that the robot sees the passage
 /// when it opens again. nullopt when no frontier lies beyond a closed passage or the robot stands
-/// within kWatchingM of that cell already.
-std::optional<Plan> watchClosedPassage(const PlannerCore& core, Point2 robot);
+/// within kWatchingM of that cell already. A passage watched for kWatchPassageS that stays closed
+/// is given up (PlannerCore::watched) and the next one looked for: the robot's map marks more
+/// once-Free cells Occupied than doors (a person who stood still, walls a loop closure moved), and
+/// the nearest such cell can keep it from the door that will open.
+std::optional<Plan> watchClosedPassage(PlannerCore& core, Point2 robot);
 inline constexpr double kWatchingM = 0.3;
+inline constexpr double kWatchPassageS = 20.0;
+/// Cells this close to a passage given up stay closed in the search for the next one [m].
+inline constexpr double kGivenUpPassageM = 0.6;
 
 /// Every frontier group of the raw explored map with why it was not taken: below the fallback's
 /// size, blacklisted (when, why, retries), or unreachable (the nearest cell the robot reaches).

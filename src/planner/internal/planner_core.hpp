@@ -91,6 +91,14 @@ class PlannerCore {
   /// Per raw-map cell: 1 once it was seen Free. An Occupied cell that was Free is a passage that
   /// closed (a door, a person standing): watchClosedPassage() looks at those before the end.
   std::vector<std::uint8_t> seen_free;
+  /// Closed passages the robot stood watching (watchClosedPassage()), since when, and whether it
+  /// gave them up; forgotten once a frontier is a target again.
+  struct WatchedPassage {
+    Point2 at;
+    double since_s = 0.0;
+    bool given_up = false;
+  };
+  std::vector<WatchedPassage> watched;
   CycleTimings timings;
   int cycle = 0;
   double now_s = 0.0;  ///< PlanRequest::time_s of the current cycle: the blacklist's clock

@@ -5,6 +5,10 @@
 #
 #   scripts/fault-table.sh [--seeds 1-3] [--planners gvdtg] [--jobs 1] [--out build/fault-table]
 #                          [--gvdtg build/apps/gvdtg/gvdtg] [--rerun CLASS,...] [--no-write]
+#                          [--contact-planners nearest-frontier,explore-lite]
+#
+# A second table compares mover contacts per hour: `movers` on the same suite and seeds for
+# --planners and each of --contact-planners (empty: none; --rerun movers-others runs them afresh).
 #
 # A class whose folder under --out exists is not run again (the bench resumes runs by key) unless
 # --rerun names it: its folder is deleted and its runs made afresh.
@@ -21,6 +25,7 @@ out=build/fault-table
 gvdtg=build/apps/gvdtg/gvdtg
 write=1
 rerun=""
+contact_planners=nearest-frontier,explore-lite
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
@@ -30,6 +35,7 @@ while [[ $# -gt 0 ]]; do
     --gvdtg) gvdtg=$2; shift 2 ;;
     --rerun) rerun=$2; shift 2 ;;
     --no-write) write=0; shift ;;
+    --contact-planners) contact_planners=$2; shift 2 ;;
     *) echo "error: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -48,10 +54,17 @@ for c in "${classes[@]}"; do
     --quiet "${flags[@]}" --out "$out/$c" > /dev/null
 done
 
-python3 - "$out" "$write" "$seeds" "$planners" "${classes[@]}" <<'PY'
+if [[ -n "$contact_planners" ]]; then
+  [[ ",$rerun," == *",movers-others,"* ]] && rm -rf "${out:?}/movers-others"
+  echo "fault-table: movers for $contact_planners" >&2
+  "$gvdtg" bench --suite dev --planners "$contact_planners" --seeds "$seeds" --jobs "$jobs" --config "$config" \
+    --quiet --faults movers --out "$out/movers-others" > /dev/null
+fi
+python3 - "$out" "$write" "$seeds" "$planners" "$contact_planners" "${classes[@]}" <<'PY'
 import glob, json, math, os, statistics, sys
 
-out, write, seeds, planners, classes = sys.argv[1], sys.argv[2] == "1", sys.argv[3], sys.argv[4], sys.argv[5:]
+out, write, seeds, planners, contact_planners = sys.argv[1], sys.argv[2] == "1", sys.argv[3], sys.argv[4], sys.argv[5]
+classes = sys.argv[6:]
 
 def runs(cls):
     rows = {}
@@ -109,6 +122,21 @@ for cls in classes:
     share = f"{kept}/{len(base_ok)} ({100.0 * kept / len(base_ok):.0f} %)" if base_ok else "-"
     lines.append(f"| {cls} | {n} | {ok} | {share} | {coll} | {prem} | {contacts} | {cost} |")
 table = "\n".join(lines)
+if contact_planners:
+    # Mover contacts per planner: the first table's `movers` runs and the other planners' own.
+    both = dict(runs("movers"))
+    both.update(runs("movers-others"))
+    table += ("\n\nMover contacts per planner (`movers`, the same maps and seeds):\n\n"
+              "| planner | runs | successes | contacts | hours | contacts / h (95 %) |\n|---|---|---|---|---|---|")
+    for name in planners.split(",") + contact_planners.split(","):
+        r = [m for (mp, pl, sd), m in both.items() if pl == name]
+        if not r:
+            continue
+        k = sum(m.get("mover_contacts", 0) for m in r)
+        hours = sum(m["exploration_time_s"] for m in r) / 3600.0
+        lo, hi = poisson_interval(k, hours)
+        table += (f"\n| {name} | {len(r)} | {sum(m['success'] for m in r)} | {k} | {hours:.1f} | "
+                  f"{k / hours:.2f} ({lo:.2f}-{hi:.2f}) |")
 print(table)
 if write:
     path = "docs/RELIABILITY.md"

@@ -56,19 +56,21 @@ GvdtgParams prepared(GvdtgParams p, std::uint64_t seed) {
   return p;
 }
 
-// The blacklist entries of the goal reported failed last cycle learn what blocked its path on the
-// map that made the driver give up, so they are retried once that clears.
-void attachReportedBlock(internal::PlannerCore& core) {
-  if (!core.reported_failure) return;
-  const internal::PlannerCore::ReportedFailure f = std::move(*core.reported_failure);
-  core.reported_failure.reset();
+// The blacklist entries of a goal reported failed learn what blocked its path, on the first map
+// since the report that shows Occupied cells on it, so they are retried once that clears.
+void attachReportedBlocks(internal::PlannerCore& core) {
   // Half a cell less than the disk: a path that only grazes a cell was not blocked by it.
   const OccupancyGrid& raw = core.maps.raw();
   const double radius = core.params.explorer.robot_radius_m - 0.5 * raw.resolution();
-  const std::vector<Point2> cells = cellsBlockingPath(raw, f.path, radius);
-  if (cells.empty()) return;
-  core.selector.blacklistEntries().attachBlock(f.goal, cells);
-  core.fallback.attachBlock(f.goal, cells);
+  std::erase_if(core.reported_failures, [&](const internal::PlannerCore::ReportedFailure& f) {
+    const std::vector<Point2> cells = cellsBlockingPath(raw, f.path, radius);
+    if (!cells.empty()) {
+      core.selector.blacklistEntries().attachBlock(f.goal, cells);
+      core.fallback.attachBlock(f.goal, cells);
+      return true;
+    }
+    return core.now_s - f.at_s > internal::PlannerCore::kBlockLookupS;
+  });
 }
 }  // namespace
 
@@ -83,7 +85,7 @@ GvdtgPlanner::~GvdtgPlanner() = default;
 Plan GvdtgPlanner::plan(const PlanRequest& request) {
   core_->now_s = request.time_s;
   updateStages(request.map, request.robot, request.changed);
-  attachReportedBlock(*core_);
+  attachReportedBlocks(*core_);
   const auto t = std::chrono::steady_clock::now();
   Plan p = internal::selectTarget(*core_, request.robot);
   CycleTimings& timings = core_->timings;
@@ -100,7 +102,7 @@ void GvdtgPlanner::updateStages(const OccupancyGrid& map, const Pose2& robot, st
 void GvdtgPlanner::reportFailure(Point2 goal, const std::string& reason) {
   core_->selector.reportFailure(goal, core_->now_s, reason);
   core_->fallback.reportFailure(goal, core_->now_s, reason);
-  core_->reported_failure = internal::PlannerCore::ReportedFailure{goal, core_->last_path};
+  core_->reported_failures.push_back({goal, core_->last_path, core_->now_s});
 }
 
 

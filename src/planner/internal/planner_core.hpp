@@ -74,13 +74,16 @@ class PlannerCore {
   NearestNodes nearest;
   UncoveredFrontiers uncovered;
   std::vector<Point2> last_path;  ///< path of the last Goal plan
-  /// The goal the driver last reported failed, with the path it was given: the next cycle, on
-  /// the map that made the driver give up, finds what blocked that path (cellsBlockingPath()).
+  /// Goals the driver reported failed, with the path each was given: the next cycles, once the
+  /// planner's map shows what made the driver give up (a slow map comes seconds later), find what
+  /// blocked that path (cellsBlockingPath()); after kBlockLookupS they are dropped.
   struct ReportedFailure {
     Point2 goal;
     std::vector<Point2> path;
+    double at_s = 0.0;
   };
-  std::optional<ReportedFailure> reported_failure;
+  std::vector<ReportedFailure> reported_failures;
+  static constexpr double kBlockLookupS = 10.0;
   std::vector<Point2> visited;    ///< frontiers reached that stayed frontiers: not targets again
   /// Stand cells (working-map index) whose grid route failed, with the cycle it failed in: a
   /// failed search floods the robot's whole component, so it is not repeated every cycle.

@@ -64,24 +64,31 @@ std::optional<OccupancyGrid> openedMap(const OccupancyGrid& raw, const std::vect
   return any ? std::optional<OccupancyGrid>(std::move(opened)) : std::nullopt;
 }
 
-// A cell of a frontier group the robot reaches on `opened` only: none of the group's cells is
-// reachable on `raw` (a group it reaches as it is, but blacklisted, is not what a closed passage
-// keeps it from). {-1, -1} when there is none.
+// A cell of the largest frontier group the robot reaches on `opened` only: none of the group's
+// cells is reachable on `raw` (a group it reaches as it is, but blacklisted, is not what a closed
+// passage keeps it from). The largest, since the small ones beyond once-Free cells are mostly
+// laser leaks at the map's edge and speckle, and the rooms behind a door are not. {-1, -1} when
+// there is none.
 CellIndex frontierBeyond(const OccupancyGrid& raw, const OccupancyGrid& opened, Point2 robot,
                          const frontier::NearestTargetParams& fp) {
   const frontier::FrontierReach reach(opened, robot, fp.inflation_m);
   const frontier::FrontierReach reach_now(raw, robot, fp.inflation_m);
   if (!reach.valid() || !reach_now.valid()) return {-1, -1};
+  CellIndex best{-1, -1};
+  std::size_t best_size = 0;
   for (const frontier::FrontierGroup& g : frontier::findFrontierGroups(raw, fp.min_frontier_size_m)) {
+    if (g.cells.size() <= best_size) continue;
     CellIndex through{-1, -1};
     bool now = false;
     for (const CellIndex& c : g.cells) {
       now = now || reach_now.reachable(c);
       if (through.x < 0 && reach.reachable(c)) through = c;
     }
-    if (!now && through.x >= 0) return through;
+    if (now || through.x < 0) continue;
+    best = through;
+    best_size = g.cells.size();
   }
-  return {-1, -1};
+  return best;
 }
 
 struct WayOut {

@@ -26,8 +26,8 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <string>
 #include <sstream>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -480,9 +480,9 @@ TEST(SimLaunch, RecordWritesABagWithWhatAReplayNeeds) {
   // The staged package, and Debian's rosbag package.xml for the record node.
   setenv("ROS_PACKAGE_PATH", GVDTG_ROS_PACKAGE_PATH, 1);
   const std::string bag = gvdtg_test::g_tmp_dir + "/launch_run";
-  Process launch({GVDTG_ROSLAUNCH, "gvdtg", "sim.launch", "map:=" + kHouseMap, "lockstep:=true", "record:=true",
-                  "bag:=" + bag},
-                 "launch.log");
+  Process launch(
+      {GVDTG_ROSLAUNCH, "gvdtg", "sim.launch", "map:=" + kHouseMap, "lockstep:=true", "record:=true", "bag:=" + bag},
+      "launch.log");
   const auto end = gvdtg_test::Clock::now() + std::chrono::duration<double>(kRunWallLimitS);
   bool finished = false;
   while (!finished && gvdtg_test::Clock::now() < end && launch.running()) {

@@ -149,9 +149,8 @@ std::vector<Point2> cellsBlockingPath(const OccupancyGrid& map, const std::vecto
   // The cells under the robot's own disk at the start (a noisy hit beside it) are not the block.
   std::vector<std::size_t> seen;
   diskOverlaps(map, path.front(), radius_m, [&](int x, int y) {
-    if (map.inBounds(x, y) && diskOverlaps(map, path.front(), radius_m, [&](int cx, int cy) {
-          return cx == x && cy == y;
-        }))
+    if (map.inBounds(x, y) &&
+        diskOverlaps(map, path.front(), radius_m, [&](int cx, int cy) { return cx == x && cy == y; }))
       seen.push_back(map.index(x, y));
     return false;
   });

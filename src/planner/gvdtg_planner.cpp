@@ -105,7 +105,6 @@ void GvdtgPlanner::reportFailure(Point2 goal, const std::string& reason) {
   core_->reported_failures.push_back({goal, core_->last_path, core_->now_s});
 }
 
-
 void GvdtgPlanner::reset() {
   core_ = std::make_unique<internal::PlannerCore>(core_->params);
 }

@@ -23,7 +23,8 @@ std::string blacklistNote(const BlacklistEntry& e) {
   if (!e.reason.empty()) s += ": " + e.reason;
   if (e.retries > 0) s += ", retried " + std::to_string(e.retries) + "x";
   if (!e.blocked_by.empty()) {
-    std::snprintf(buf, sizeof buf, ", retried once (%.2f, %.2f) clears", e.blocked_by.front().x, e.blocked_by.front().y);
+    std::snprintf(buf, sizeof buf, ", retried once (%.2f, %.2f) clears", e.blocked_by.front().x,
+                  e.blocked_by.front().y);
     s += buf;
   }
   if (e.rechecked) s += ", re-checked before the end";

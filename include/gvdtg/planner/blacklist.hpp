@@ -34,12 +34,12 @@ struct BlacklistParams {
 /// One blacklisted place.
 struct BlacklistEntry {
   Point2 at;
-  double since_s = 0.0;    ///< planner time it was (last) blacklisted [s]
-  std::string reason;      ///< what the driver or the planner said
-  int retries = 0;         ///< times it was lifted by map changes
-  int changed_cells = 0;   ///< cells changed within retry_radius_m since since_s
-  bool active = true;      ///< false while it is being retried
-  bool rechecked = false;  ///< the final check before `stuck` has retried it
+  double since_s = 0.0;            ///< planner time it was (last) blacklisted [s]
+  std::string reason;              ///< what the driver or the planner said
+  int retries = 0;                 ///< times it was lifted by map changes
+  int changed_cells = 0;           ///< cells changed within retry_radius_m since since_s
+  bool active = true;              ///< false while it is being retried
+  bool rechecked = false;          ///< the final check before `stuck` has retried it
   std::vector<Point2> blocked_by;  ///< centres of the Occupied cells its path ran into [m]
 };
 

@@ -84,7 +84,7 @@ class PlannerCore {
   };
   std::vector<ReportedFailure> reported_failures;
   static constexpr double kBlockLookupS = 10.0;
-  std::vector<Point2> visited;    ///< frontiers reached that stayed frontiers: not targets again
+  std::vector<Point2> visited;  ///< frontiers reached that stayed frontiers: not targets again
   /// Stand cells (working-map index) whose grid route failed, with the cycle it failed in: a
   /// failed search floods the robot's whole component, so it is not repeated every cycle.
   std::unordered_map<std::size_t, int> grid_route_failed;

@@ -150,24 +150,6 @@ std::optional<WayOut> wayOut(const OccupancyGrid& raw, const OccupancyGrid& open
   return std::nullopt;
 }
 
-}  // namespace
-
-std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot) {
-  const OccupancyGrid& raw = core.maps.raw();
-  if (raw.empty()) return std::nullopt;
-  std::vector<Point2> skip = core.selector.blacklistEntries().rechecked();
-  for (const Point2& p : core.fallback.blacklistEntries().rechecked()) skip.push_back(p);
-  Plan p = core.fallback.plan(raw, robot, skip);
-  if (p.status != PlanStatus::Goal) return std::nullopt;
-  for (Blacklist* b : {&core.selector.blacklistEntries(), &core.fallback.blacklistEntries()}) {
-    b->recheck(p.goal);
-    if (p.debug.chosen) b->recheck(p.debug.chosen->target);
-  }
-  p.reason = "re-checked before ending: " + p.reason;
-  return p;
-}
-
-namespace {
 // One search of watchClosedPassage(): the stand cell facing the first passage on the way out to a
 // frontier beyond closed cells (those near `given_up` stay closed), with the path there.
 struct Watch {
@@ -201,6 +183,21 @@ std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std:
   return out;
 }
 }  // namespace
+
+std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot) {
+  const OccupancyGrid& raw = core.maps.raw();
+  if (raw.empty()) return std::nullopt;
+  std::vector<Point2> skip = core.selector.blacklistEntries().rechecked();
+  for (const Point2& p : core.fallback.blacklistEntries().rechecked()) skip.push_back(p);
+  Plan p = core.fallback.plan(raw, robot, skip);
+  if (p.status != PlanStatus::Goal) return std::nullopt;
+  for (Blacklist* b : {&core.selector.blacklistEntries(), &core.fallback.blacklistEntries()}) {
+    b->recheck(p.goal);
+    if (p.debug.chosen) b->recheck(p.debug.chosen->target);
+  }
+  p.reason = "re-checked before ending: " + p.reason;
+  return p;
+}
 
 std::optional<Plan> watchClosedPassage(PlannerCore& core, Point2 robot) {
   std::vector<Point2> given_up;

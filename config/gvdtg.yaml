@@ -82,6 +82,8 @@ explore_lite:
   blacklist_tolerance_cells: 5  # blacklist tolerance [cells]
   explore_lite_units: true  # explore_lite's own cost units
   clearance_margin_m: 0.05  # extra inflation beyond the robot radius [m]
+boundary:
+  polygon: []  # explore only inside [[x, y], ...] (map frame) [m]; [] = everywhere
 sim:
   robot:
     radius_m: 0.105  # footprint disk radius [m], > 0

@@ -20,7 +20,8 @@ endfunction()
 gvdtg_module(core
   SOURCES
     common/error.cpp common/motion_model.cpp common/worker_pool.cpp
-    grid/footprint.cpp grid/grid_algorithms.cpp grid/map_delta.cpp grid/occupancy_grid.cpp grid/robot_reach.cpp
+    grid/footprint.cpp grid/grid_algorithms.cpp grid/map_delta.cpp grid/occupancy_grid.cpp grid/polygon.cpp
+    grid/robot_reach.cpp
     gvd/denoiser.cpp gvd/hierarchical_sampler.cpp gvd/obstacle_index.cpp
     topology/connectivity_oracle.cpp topology/free_space_probe.cpp topology/mean_shift.cpp
     topology/point_index.cpp topology/topo_graph.cpp topology/graph_store.cpp topology/graph_maintainer.cpp
@@ -35,7 +36,7 @@ gvdtg_module(planners
     planner/exploration_planner.cpp planner/gvdtg_planner.cpp planner/planner_core.cpp planner/cycle_delta.cpp
     planner/stand_points.cpp planner/ray_visibility.cpp planner/frontier_neighbours.cpp planner/tour_ordering.cpp
     planner/target_selection.cpp planner/path_refinement.cpp planner/grid_frontier_planner.cpp
-    planner/viewpoint_selector.cpp planner/blacklist.cpp planner/honest_end.cpp
+    planner/viewpoint_selector.cpp planner/blacklist.cpp planner/honest_end.cpp planner/bounded_planner.cpp
     baselines/explore_lite.cpp baselines/nearest_frontier.cpp
   PUBLIC_DEPS gvdtg::core)
 

@@ -114,7 +114,9 @@ int runExplore(const ExploreOptions& o) {
   }
   io::writeMetricsJson((out / "metrics.json").string(), m);
   io::writeTrajectoryCsv((out / "trajectory.csv").string(), m.trajectory);
-  io::writeTrajectoryPng((out / "trajectory.png").string(), gt, result.explored, m.trajectory);
+  io::FigureOptions figure;
+  figure.boundary = params.episode.boundary;
+  io::writeTrajectoryPng((out / "trajectory.png").string(), gt, result.explored, m.trajectory, figure);
   io::saveMap(result.explored, (out / "map.yaml").string());
 
   std::printf("%s %s: success=%s coverage=%.1f%% time=%.1fs distance=%.2fm end=%s", m.map.c_str(), m.planner.c_str(),

@@ -184,6 +184,17 @@ std::vector<Point2> fromPath(const nav_msgs::Path& path) {
   return out;
 }
 
+std::vector<Point2> fromPolygon(const geometry_msgs::PolygonStamped& polygon, const std::string& frame) {
+  if (!polygon.header.frame_id.empty() && polygon.header.frame_id != frame) {
+    throw InvalidParamsError("boundary in frame '" + polygon.header.frame_id + "', not in the map frame '" + frame +
+                             "' (it is not transformed)");
+  }
+  std::vector<Point2> out;
+  out.reserve(polygon.polygon.points.size());
+  for (const auto& p : polygon.polygon.points) out.push_back({p.x, p.y});
+  return out;
+}
+
 bool updateIsCurrent(const ros::Time& update, const ros::Time& map) {
   return update.isZero() || map.isZero() || update >= map;
 }

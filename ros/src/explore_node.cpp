@@ -125,7 +125,7 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   planner_cfg_.v_max_mps = params_.max_speed;
   planner_cfg_.omega_max_radps = params_.max_turn_rate;
   try {
-    planner_ = makePlanner(params_.planner, planner_cfg_);  // fail early on a bad name or params file
+    createPlanner();  // fail early on a bad name or params file
   } catch (const InvalidParamsError& e) {
     throw InvalidParamsError(std::string("~planner / ~params_file: ") + e.what());
   }
@@ -150,6 +150,7 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   map_sub_ = nh_.subscribe("map", 1, &ExploreNode::onMap, this);
   update_sub_ = nh_.subscribe("map_updates", 10, &ExploreNode::onMapUpdate, this);
   resume_sub_ = nh_.subscribe("gvdtg/resume", 1, &ExploreNode::onResume, this);
+  boundary_sub_ = nh_.subscribe("gvdtg/boundary", 1, &ExploreNode::onBoundary, this);
   running_srv_ = nh_.advertiseService("gvdtg/set_running", &ExploreNode::onSetRunning, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / params_.planner_frequency), &ExploreNode::tick, this);
   publishStatus("waiting", "no map yet");
@@ -158,6 +159,33 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
            params_.goal_interface == "action" ? ("to the action server '" + params_.move_base_action + "'").c_str()
                                               : ("on " + params_.goal_topic).c_str(),
            params_.planner_only ? ", planner-only mode" : "");
+}
+
+void ExploreNode::createPlanner() {
+  planner_ = makePlanner(params_.planner, planner_cfg_);
+  bounded_ = dynamic_cast<planner::BoundedPlanner*>(planner_.get());
+  if (!bounded_) {
+    auto wrapped = std::make_unique<planner::BoundedPlanner>(std::move(planner_), std::vector<Point2>{});
+    bounded_ = wrapped.get();
+    planner_ = std::move(wrapped);
+  }
+  if (topic_boundary_) bounded_->setPolygon(*topic_boundary_);
+  status_.boundary_vertices = bounded_->polygon().size();
+}
+
+void ExploreNode::onBoundary(const geometry_msgs::PolygonStamped::ConstPtr& msg) {
+  try {
+    std::vector<Point2> polygon = fromPolygon(*msg, params_.global_frame);
+    bounded_->setPolygon(polygon);
+    topic_boundary_ = std::move(polygon);
+  } catch (const InvalidParamsError& e) {
+    ROS_ERROR("gvdtg_explore: gvdtg/boundary ignored, the boundary in force stays: %s", e.what());
+    status_.last_error = std::string("gvdtg/boundary: ") + e.what();
+    return;
+  }
+  status_.boundary_vertices = bounded_->polygon().size();
+  ROS_INFO("gvdtg_explore: exploration boundary %s (%zu vertices)", status_.boundary_vertices > 0 ? "set" : "cleared",
+           status_.boundary_vertices);
 }
 
 void ExploreNode::publishStatus(const std::string& state, const std::string& detail) {
@@ -402,7 +430,7 @@ void ExploreNode::tick(const ros::TimerEvent&) {
   if (!home_) home_ = *pose;
   const ros::Time now = ros::Time::now();
   if (!planner_) {
-    planner_ = makePlanner(params_.planner, planner_cfg_);
+    createPlanner();
     ++status_.planner_creations;
   }
 

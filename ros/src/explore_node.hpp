@@ -8,6 +8,7 @@
 #include <string>
 
 #include <actionlib/client/simple_action_client.h>
+#include <geometry_msgs/PolygonStamped.h>
 #include <map_msgs/OccupancyGridUpdate.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -17,6 +18,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "gvdtg/planner/bounded_planner.hpp"
 #include "gvdtg/planner/exploration_planner.hpp"
 #include "gvdtg/registry/factory.hpp"
 #include "gvdtg_ros/conversions.hpp"
@@ -70,6 +72,10 @@ class ExploreNode {
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg);
   void onResume(const std_msgs::Bool::ConstPtr& msg);
+  /// A new exploration boundary (no vertices: none); a bad one is logged and the old one kept.
+  void onBoundary(const geometry_msgs::PolygonStamped::ConstPtr& msg);
+  /// makePlanner(), wrapped in a BoundedPlanner unless the params file's boundary already did.
+  void createPlanner();
   bool onSetRunning(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   /// Pauses (cancelling the action goal in force, so the robot stops) or resumes; returns what it did.
   std::string setRunning(bool run);
@@ -93,7 +99,7 @@ class ExploreNode {
   ros::NodeHandle private_nh_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Subscriber map_sub_, update_sub_, resume_sub_;
+  ros::Subscriber map_sub_, update_sub_, resume_sub_, boundary_sub_;
   ros::Publisher goal_pub_, path_pub_, marker_pub_, status_pub_;
   ros::Publisher frontiers_pub_, blacklisted_pub_, chosen_pub_;
   ros::ServiceServer running_srv_;
@@ -104,6 +110,8 @@ class ExploreNode {
   std::uint64_t goal_id_ = 0;  ///< id of the last goal sent, so that a late result of an older one is ignored
 
   std::unique_ptr<ExplorationPlanner> planner_;
+  planner::BoundedPlanner* bounded_ = nullptr;         ///< planner_ itself, or what it wraps
+  std::optional<std::vector<Point2>> topic_boundary_;  ///< the last gvdtg/boundary, over the params file's
   OccupancyGrid map_;
   ros::Time map_stamp_;  ///< of the full map map_ was made from: older map_updates are dropped
   bool have_map_ = false;

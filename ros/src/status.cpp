@@ -21,6 +21,7 @@ std::string toJson(const ExploreStatus& s) {
   j["known_area_m2"] = s.known_area_m2;
   j["frontiers"] = s.frontiers;
   j["blacklisted"] = s.blacklisted;
+  j["boundary_vertices"] = s.boundary_vertices;
   j["goal_interface"] = s.goal_interface;
   j["action_server_connected"] = s.action_server_connected;
   j["goal"] = s.goal ? nlohmann::json{{"x", s.goal->x}, {"y", s.goal->y}} : nlohmann::json(nullptr);

@@ -201,6 +201,28 @@ TEST(ToPose2, ReadsYawFromTheQuaternion) {
   }
 }
 
+TEST(FromPolygon, ReadsTheVerticesInTheMapFrameAndRefusesAnother) {
+  geometry_msgs::PolygonStamped p;
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {2.5, 0.0}, {2.5, 1.5}}) {
+    geometry_msgs::Point32 q;
+    q.x = static_cast<float>(x);
+    q.y = static_cast<float>(y);
+    q.z = 7.0f;
+    p.polygon.points.push_back(q);
+  }
+  const std::vector<Point2> want{{0.0, 0.0}, {2.5, 0.0}, {2.5, 1.5}};
+  EXPECT_EQ(fromPolygon(p, "map"), want);  // an empty frame counts as the map frame
+  p.header.frame_id = "map";
+  EXPECT_EQ(fromPolygon(p, "map"), want);
+  p.header.frame_id = "odom";
+  try {
+    (void)fromPolygon(p, "map");
+    FAIL();
+  } catch (const InvalidParamsError& e) {
+    EXPECT_NE(std::string(e.what()).find("'odom'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ToPath, HeadsEachPoseTowardsTheNextPoint) {
   const auto path = toPath({{0, 0}, {1, 0}, {1, 1}}, "map", ros::Time(2.0));
   ASSERT_EQ(path.poses.size(), 3u);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/PolygonStamped.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
@@ -141,6 +142,7 @@ class NodeUnderTest {
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
     update_pub_ = nh_.advertise<map_msgs::OccupancyGridUpdate>("map_updates", 10);
     resume_pub_ = nh_.advertise<std_msgs::Bool>("gvdtg/resume", 1, true);
+    boundary_pub_ = nh_.advertise<geometry_msgs::PolygonStamped>("gvdtg/boundary", 1, true);
   }
 
   /// Publishes a map once the node is up and connected (its first status reached us), so no
@@ -157,6 +159,18 @@ class NodeUnderTest {
     if (update_pub_.getNumSubscribers() == 0) return false;
     update_pub_.publish(u);
     return true;
+  }
+  /// Publishes an exploration boundary (latched) with the given vertices and frame.
+  void boundary(const std::vector<std::pair<double, double>>& vertices, const std::string& frame = "map") {
+    geometry_msgs::PolygonStamped p;
+    p.header.frame_id = frame;
+    for (const auto& [x, y] : vertices) {
+      geometry_msgs::Point32 q;
+      q.x = static_cast<float>(x);
+      q.y = static_cast<float>(y);
+      p.polygon.points.push_back(q);
+    }
+    boundary_pub_.publish(p);
   }
   void resume(bool on) {
     std_msgs::Bool b;
@@ -215,7 +229,7 @@ class NodeUnderTest {
   ros::NodeHandle nh_;
   Process proc_;
   ros::Subscriber goal_sub_, marker_sub_, status_sub_, frontier_sub_;
-  ros::Publisher map_pub_, update_pub_, resume_pub_;
+  ros::Publisher map_pub_, update_pub_, resume_pub_, boundary_pub_;
 };
 
 const TestMaps& maps() {
@@ -257,6 +271,35 @@ TEST(ExploreNode, PublishesAFrontierGoalMarkersAndDoneOnS1) {
   EXPECT_TRUE(node.waitFor(15.0, [&] { return node.sawStatus("done"); }))
       << "statuses " << node.statusList() << "\nnode log:\n"
       << node.process().log();
+  EXPECT_TRUE(node.process().running());
+}
+
+TEST(ExploreNode, ABoundaryTopicEndsExplorationInsideItAndClearingItResumes) {
+  // The partial S1 map is known within 3 m of the start (1.525, 1.525): a boundary over
+  // [0.3, 2.5]^2 holds no frontier, so the node is done; cleared, the frontiers are targets again.
+  NodeUnderTest node("/bnd");
+  node.publishMap(toMsg(maps().partial));
+  ASSERT_TRUE(node.waitFor(15.0, [&] { return node.sawStatus("exploring"); })) << node.statusList();
+  node.boundary({{0.3, 0.3}, {2.5, 0.3}, {2.5, 2.5}}, "odom");  // another frame: refused, logged
+  node.boundary({{0.3, 0.3}, {2.5, 0.3}, {2.5, 2.5}, {0.3, 2.5}});
+  EXPECT_TRUE(node.waitFor(15.0,
+                           [&] {
+                             return node.sawJson([](const nlohmann::json& j) {
+                               return j["state"] == "done" && j["boundary_vertices"] == 4;
+                             });
+                           }))
+      << node.statusList() << "\nnode log:\n"
+      << node.process().log();
+  EXPECT_NE(node.process().log().find("not in the map frame 'map'"), std::string::npos) << node.process().log();
+  const std::size_t goals_before = [&] {
+    std::lock_guard lock(node.mutex_);
+    return node.goals_.size();
+  }();
+  node.boundary({});
+  EXPECT_TRUE(node.waitFor(15.0, [&] {
+    return node.goals_.size() > goals_before && !node.status_json_.empty() &&
+           node.status_json_.back()["boundary_vertices"] == 0;
+  })) << node.statusList();
   EXPECT_TRUE(node.process().running());
 }
 

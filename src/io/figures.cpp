@@ -113,6 +113,12 @@ cv::Mat render(const OccupancyGrid& gt, const OccupancyGrid& explored, const std
   };
   const int thickness = std::max(2, scale / 2);
   auto fixed = [](cv::Point2d p) { return internal::MapCanvas::fixedPx(p); };
+  if (opts.boundary.size() >= 3) {
+    std::vector<cv::Point> outline;
+    for (const Point2& v : opts.boundary) outline.push_back(fixed(toPx(v.x, v.y)));
+    cv::polylines(map_img, std::vector<std::vector<cv::Point>>{outline}, true, bgrScalar(fc::kBoundary), thickness,
+                  cv::LINE_AA, kShift);
+  }
   for (std::size_t i = 1; i < traj.size(); ++i) {
     const cv::Point2d a = toPx(traj[i - 1].x, traj[i - 1].y);
     const cv::Point2d b = toPx(traj[i].x, traj[i].y);

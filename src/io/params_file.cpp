@@ -34,6 +34,7 @@ void forEachSection(ParamsFile& p, MakeVisitor&& make) {
   make("viewpoint", p.gvdtg.viewpoint);
   make("nearest_frontier", p.nearest_frontier);
   make("explore_lite", p.explore_lite);
+  make("boundary", p.boundary);
 }
 
 }  // namespace
@@ -86,10 +87,12 @@ ParamsFile parseParams(const std::string& text, const std::string& origin) {
     out.gvdtg.validate();
     out.nearest_frontier.validate();
     out.explore_lite.validate();
+    out.boundary.validate();
     out.sim.validate();
   } catch (const InvalidParamsError& e) {
     throw InvalidParamsError(origin + ": " + e.what());
   }
+  out.sim.episode.boundary = out.boundary.polygon;
   return out;
 }
 
@@ -111,9 +114,9 @@ std::string dumpParams(const ParamsFile& params, ParamsScope scope) {
       case ParamsScope::Everything:
         return true;
       case ParamsScope::NearestFrontier:
-        return name == "nearest_frontier";
+        return name == "nearest_frontier" || name == "boundary";
       case ParamsScope::ExploreLite:
-        return name == "explore_lite";
+        return name == "explore_lite" || name == "boundary";
       case ParamsScope::Gvdtg:
         return name != "nearest_frontier" && name != "explore_lite";
     }

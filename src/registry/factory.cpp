@@ -5,6 +5,7 @@
 #include "gvdtg/baselines/nearest_frontier.hpp"
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/io/params_file.hpp"
+#include "gvdtg/planner/bounded_planner.hpp"
 #include "gvdtg/planner/gvdtg_planner.hpp"
 
 namespace gvdtg {
@@ -71,8 +72,10 @@ std::vector<std::string> plannerNames() {
   return names;
 }
 
-std::unique_ptr<ExplorationPlanner> makePlanner(const std::string& name, const PlannerConfig& cfg) {
-  io::ParamsFile params = cfg.params_file.empty() ? io::ParamsFile{} : io::loadParams(cfg.params_file);
+namespace {
+
+std::unique_ptr<ExplorationPlanner> makeUnbounded(const std::string& name, io::ParamsFile& params,
+                                                  const PlannerConfig& cfg) {
   params.gvdtg.explorer.v_max_mps = cfg.v_max_mps;
   params.gvdtg.explorer.omega_max_radps = cfg.omega_max_radps;
   if (name == "gvdtg") {
@@ -97,6 +100,15 @@ std::unique_ptr<ExplorationPlanner> makePlanner(const std::string& name, const P
   std::string known;
   for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
   throw InvalidParamsError("unknown planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+std::unique_ptr<ExplorationPlanner> makePlanner(const std::string& name, const PlannerConfig& cfg) {
+  io::ParamsFile params = cfg.params_file.empty() ? io::ParamsFile{} : io::loadParams(cfg.params_file);
+  std::unique_ptr<ExplorationPlanner> inner = makeUnbounded(name, params, cfg);
+  if (params.boundary.polygon.empty()) return inner;
+  return std::make_unique<planner::BoundedPlanner>(std::move(inner), params.boundary.polygon);
 }
 
 }  // namespace gvdtg

@@ -10,6 +10,7 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/grid/polygon.hpp"
 #include "gvdtg/sim/faults.hpp"
 #include "gvdtg/sim/lidar.hpp"
 #include "gvdtg/sim/mapper.hpp"
@@ -160,7 +161,14 @@ class Episode {
     // With doors the target is what stays reachable whichever of them are closed.
     reachable_ = doors_ ? reachableFreeCells(doors_->closedWorld(gt), start.position(), params.robot.radius_m)
                         : reachableFreeCells(gt, start.position(), params.robot.radius_m);
+    if (!params.episode.boundary.empty()) {
+      const std::vector<std::uint8_t> inside = polygonCells(gt, params.episode.boundary);
+      for (std::size_t i = 0; i < reachable_.size(); ++i) reachable_[i] &= inside[i];
+    }
     total_ = static_cast<std::size_t>(std::count(reachable_.begin(), reachable_.end(), std::uint8_t{1}));
+    if (total_ == 0 && !params.episode.boundary.empty()) {
+      throw InvalidParamsError("runEpisode(): no free cell reachable from the start pose lies inside the boundary");
+    }
     if (total_ == 0) {
       throw InvalidParamsError("runEpisode(): no free cell is reachable from the start pose");
     }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/grid/polygon.hpp"
 #include "gvdtg/sim/faults.hpp"
 
 namespace gvdtg::sim {
@@ -78,6 +79,7 @@ void FollowerParams::validate() const {
 }
 
 void EpisodeParams::validate() const {
+  if (!boundary.empty()) validatePolygon(boundary, "episode.boundary");
   require(finite(dt_s) && dt_s > 0.0, "episode.dt_s", dt_s, "finite and > 0");
   require(finite(replan_period_s) && replan_period_s >= dt_s, "episode.replan_period_s", replan_period_s,
           "finite and >= dt_s");

@@ -109,6 +109,23 @@ TEST(ParamsFileTest, APlannersScopeHoldsOnlyItsSectionsAndSim) {
   EXPECT_NE(dumpParams(q, ParamsScope::NearestFrontier), nf);
 }
 
+TEST(ParamsFileTest, TheBoundaryReachesTheSimulatorAndEveryPlannersScope) {
+  const ParamsFile p = parseParams("boundary:\n  polygon: [[0, 0], [4.5, 0], [4.5, 3], [0, 3]]\n", "p.yaml");
+  const std::vector<Point2> want{{0, 0}, {4.5, 0}, {4.5, 3}, {0, 3}};
+  EXPECT_EQ(p.boundary.polygon, want);
+  EXPECT_EQ(p.sim.episode.boundary, want);
+  EXPECT_EQ(parseParams(dumpParams(p), "dump").boundary.polygon, want);
+  for (const ParamsScope s : {ParamsScope::Gvdtg, ParamsScope::NearestFrontier, ParamsScope::ExploreLite}) {
+    EXPECT_NE(dumpParams(p, s), dumpParams(ParamsFile{}, s));  // a cached run is not reused across boundaries
+  }
+  EXPECT_TRUE(parseParams("", "p.yaml").sim.episode.boundary.empty());
+  expectParamsError("boundary: {polygon: [[0, 0], [1, 1]]}", {"p.yaml", "boundary.polygon", "at least 3 vertices"});
+  expectParamsError("boundary: {polygon: [[0, 0], [1, 0], [2, 0]]}", {"boundary.polygon", "no area"});
+  expectParamsError("boundary: {polygon: [[0, 0], [1, a], [2, 2]]}", {"boundary.polygon", "vertex 1"});
+  expectParamsError("boundary: {polygon: 3}", {"boundary.polygon", "list of [x, y] pairs"});
+  expectParamsError("boundary: {poly: []}", {"boundary.poly", "not a known key"});
+}
+
 TEST(ParamsFileTest, PrintedDefaultsReadBackBitForBit) {
   // A run with `--config` of the printed defaults must be the run without it: every double reads
   // back exactly (3π/2 and 1° in radians are the values that did not with 15 digits).

@@ -9,6 +9,8 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "gvdtg/grid/polygon.hpp"
+#include "gvdtg/planner/bounded_planner.hpp"
 #include "gvdtg/sim/world.hpp"
 #include "sim/test_worlds.hpp"
 
@@ -178,6 +180,33 @@ TEST(Episode, TestPlannerExploresAHandmadeRoom) {
   EXPECT_NEAR(m.motion->turning_in_place_s + m.motion->stopped_s + m.motion->moving_s, m.exploration_time_s, 1e-6);
   EXPECT_LE(m.motion->slow_s, m.motion->moving_s);
   EXPECT_GT(m.motion->rotation_rad, 0.0);
+}
+
+TEST(Episode, ABoundaryLimitsCoverageAndExplorationToItsInside) {
+  // Two 4 m x 4 m rooms side by side, a 0.8 m door between them; the boundary is the left room.
+  OccupancyGrid gt = test::boxWorld(160, 80);
+  test::fillRect(gt, 79, 0, 81, 80, CellState::Occupied);
+  test::fillRect(gt, 79, 32, 81, 48, CellState::Free);
+  SimParams p = roomParams();
+  const Pose2 start{0.6, 0.6, 0.0};
+  TestFrontierPlanner everywhere(0.105 + 0.05);
+  const Metrics all = runEpisode(gt, start, everywhere, p, {"rooms", ""}).metrics;
+  p.episode.boundary = {{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}, {0.0, 4.0}};
+  planner::BoundedPlanner inside(std::make_unique<TestFrontierPlanner>(0.105 + 0.05), p.episode.boundary);
+  const EpisodeResult r = runEpisode(gt, start, inside, p, {"rooms", ""});
+  const Metrics& m = r.metrics;
+  ASSERT_EQ(all.end_reason, EndReason::CoverageReached) << all.end_detail;
+  ASSERT_EQ(m.end_reason, EndReason::CoverageReached) << m.end_detail;
+  // The target counts the reachable free cells of the left room only (their centres x < 4 m).
+  const std::vector<std::uint8_t> reach = reachableFreeCells(gt, start.position(), 0.105);
+  const std::vector<std::uint8_t> in = polygonCells(gt, p.episode.boundary);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < gt.size(); ++i) total += reach[i] && in[i];
+  EXPECT_EQ(m.reachable_free_cells, total);
+  EXPECT_LT(2 * m.reachable_free_cells, all.reachable_free_cells + 200);
+  EXPECT_LT(m.exploration_time_s, all.exploration_time_s);
+  // No goal beyond the door: the robot never gets past it.
+  for (const auto& s : m.trajectory) EXPECT_LT(s.x, 4.3);
 }
 
 TEST(MotionBreakdownTest, StepsByHand) {

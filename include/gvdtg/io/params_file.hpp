@@ -7,6 +7,7 @@
 
 #include "gvdtg/baselines/explore_lite.hpp"
 #include "gvdtg/baselines/nearest_frontier.hpp"
+#include "gvdtg/planner/bounded_planner.hpp"
 #include "gvdtg/planner/gvdtg_planner.hpp"
 #include "gvdtg/sim/sim_params.hpp"
 
@@ -21,6 +22,10 @@ struct ParamsFile {
   /// fallback uses the struct unchanged.
   baselines::NearestFrontierParams nearest_frontier{.min_target_distance_m = 0.3};
   baselines::ExploreLiteParams explore_lite;  ///< section explore_lite
+  /// Section boundary, for every planner (makePlanner() wraps it in a BoundedPlanner); parsing
+  /// copies the polygon to sim.episode.boundary, so that the simulator's coverage counts its
+  /// inside only.
+  planner::BoundaryParams boundary;
   /// Section sim with sub-sections robot, lidar, mapper, follower, episode. The seed
   /// (episode.seed) is not part of the file: drivers take it from the command line.
   sim::SimParams sim;
@@ -36,9 +41,9 @@ ParamsFile parseParams(const std::string& yaml_text, const std::string& origin);
 /// Which sections dumpParams() writes.
 enum class ParamsScope {
   Everything,       ///< the whole file (`gvdtg print-params`)
-  Gvdtg,            ///< the GVD-TG sections (explorer … viewpoint) and sim
-  NearestFrontier,  ///< nearest_frontier and sim
-  ExploreLite,      ///< explore_lite and sim
+  Gvdtg,            ///< the GVD-TG sections (explorer … viewpoint), boundary and sim
+  NearestFrontier,  ///< nearest_frontier, boundary and sim
+  ExploreLite,      ///< explore_lite, boundary and sim
 };
 
 /// The params file with every default and its doc comment (`gvdtg print-params`), or only the

@@ -5,6 +5,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "gvdtg/common/types.hpp"
 
 namespace gvdtg::sim {
 
@@ -136,6 +139,10 @@ struct EpisodeParams {
   double return_time_limit_s = 300.0;  // > 0
   double return_clearance_m = 0.05;    // >= 0
   Navigation navigation = Navigation::PlannerPath;
+  /// The exploration boundary (polygon in the map frame [m]; empty = none): coverage counts the
+  /// reachable free cells inside it only. Not a key of this section: io::parseParams copies the
+  /// params file's boundary.polygon here.
+  std::vector<Point2> boundary;
   std::uint64_t seed = 1;  ///< seeds the lidar noise
   void validate() const;
   /// The params-file keys of this struct (io::loadParams, gvdtg print-params).

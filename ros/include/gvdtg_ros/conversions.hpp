@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/PolygonStamped.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Transform.h>
@@ -66,6 +67,12 @@ sensor_msgs::LaserScan toLaserScan(const sim::Scan& scan, double scan_time_s, co
 
 /// Points of a nav_msgs/Path.
 std::vector<Point2> fromPath(const nav_msgs::Path& path);
+
+/// The vertices of an exploration boundary (x, y; z is ignored). The polygon must be in `frame`
+/// (an empty frame_id counts as it): the planner works in the map frame and the boundary is not
+/// transformed. No vertices clears the boundary.
+/// @throw InvalidParamsError naming the message's frame when it is another one.
+std::vector<Point2> fromPolygon(const geometry_msgs::PolygonStamped& polygon, const std::string& frame);
 
 /// True when a planner that planned on `before` must be told (ExplorationPlanner::reanchor()) before
 /// it plans on `after`: size, resolution or origin differ. An empty `before` never needs it.

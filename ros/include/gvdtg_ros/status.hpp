@@ -42,6 +42,7 @@ struct ExploreStatus {
   std::uint64_t reanchors = 0;           ///< map frame changes handed to reanchor() that kept the state
   std::uint64_t planner_resets = 0;      ///< map frame changes after which the planner reset itself
   std::uint64_t stale_map_updates = 0;   ///< map_updates older than the full map in force, dropped
+  std::size_t boundary_vertices = 0;     ///< of the exploration boundary in force; 0 = none
   std::vector<FailedGoal> failed_goals;  ///< the most recent failures, oldest first
   /// For done and stuck: every frontier group of the map left, with why (Plan::frontiers_left).
   std::vector<FrontierLeft> frontiers_left;

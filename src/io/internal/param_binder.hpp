@@ -14,8 +14,10 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "gvdtg/common/error.hpp"
+#include "gvdtg/common/types.hpp"
 
 namespace gvdtg::io {
 
@@ -58,6 +60,20 @@ class SectionReader {
     } else if constexpr (std::is_same_v<T, std::string>) {
       if (!n.IsScalar()) fail(key, "must be a string");
       value = n.Scalar();
+    } else if constexpr (std::is_same_v<T, std::vector<Point2>>) {
+      if (!n.IsSequence()) fail(key, "must be a list of [x, y] pairs");
+      value.clear();
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const YAML::Node v = n[i];
+        const std::string which = "vertex " + std::to_string(i);
+        if (!v.IsSequence() || v.size() != 2) fail(key, which + " must be a pair [x, y]");
+        try {
+          value.push_back({v[0].as<double>(), v[1].as<double>()});
+        } catch (const YAML::Exception&) {
+          fail(key, which + " must be two numbers");
+        }
+        if (!std::isfinite(value.back().x) || !std::isfinite(value.back().y)) fail(key, which + " must be finite");
+      }
     }
   }
 
@@ -116,6 +132,10 @@ class SectionWriter {
       char buf[32];
       const auto res = std::to_chars(buf, buf + sizeof buf, value);
       out_ << std::string(buf, res.ptr);
+    } else if constexpr (std::is_same_v<T, std::vector<Point2>>) {
+      out_ << YAML::Flow << YAML::BeginSeq;
+      for (const Point2& p : value) out_ << YAML::Flow << YAML::BeginSeq << p.x << p.y << YAML::EndSeq;
+      out_ << YAML::EndSeq;
     } else {
       out_ << value;
     }

@@ -10,6 +10,7 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/common/motion_model.hpp"
+#include "gvdtg/common/worker_pool.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/grid/ray_traversal.hpp"
 #include "gvdtg/sim/world.hpp"
@@ -29,6 +30,9 @@ bool finite(double v) {
 
 void ReferenceTourParams::validate() const {
   require(finite(spacing_m) && spacing_m > 0.0, "spacing_m", spacing_m, "finite and > 0");
+  require(max_candidates > 0, "max_candidates", static_cast<double>(max_candidates), "> 0");
+  require(finite(exact_leg_m) && exact_leg_m > 0.0, "exact_leg_m", exact_leg_m, "finite and > 0");
+  require(threads >= 1, "threads", threads, ">= 1");
   require(finite(coverage_target) && coverage_target > 0.0 && coverage_target <= 1.0, "coverage_target",
           coverage_target, "in (0, 1]");
   require(finite(robot_radius_m) && robot_radius_m > 0.0, "robot_radius_m", robot_radius_m, "finite and > 0");
@@ -102,15 +106,30 @@ std::vector<std::size_t> greedySetCover(const std::vector<std::vector<std::uint3
       sets.size(), [&sets](std::size_t s) { return sets[s]; }, covered, target_count);
 }
 
+namespace {
+
+std::size_t gainOver(const std::vector<std::uint32_t>& set, const std::vector<std::uint8_t>& covered) {
+  std::size_t g = 0;
+  for (const std::uint32_t e : set) g += covered[e] ? 0 : 1;
+  return g;
+}
+
+}  // namespace
+
 std::vector<std::size_t> greedySetCover(std::size_t set_count, const SetOf& set_of, std::vector<std::uint8_t>& covered,
                                         std::size_t target_count) {
+  std::vector<std::size_t> gains(set_count);
+  for (std::size_t s = 0; s < set_count; ++s) gains[s] = gainOver(set_of(s), covered);
+  return greedySetCover(gains, set_of, covered, target_count);
+}
+
+std::vector<std::size_t> greedySetCover(const std::vector<std::size_t>& gains, const SetOf& set_of,
+                                        std::vector<std::uint8_t>& covered, std::size_t target_count) {
   std::size_t count = static_cast<std::size_t>(std::count(covered.begin(), covered.end(), std::uint8_t{1}));
   std::vector<std::uint32_t> current;
   auto gainOf = [&](std::size_t s) {
     current = set_of(s);
-    std::size_t g = 0;
-    for (const std::uint32_t e : current) g += covered[e] ? 0 : 1;
-    return g;
+    return gainOver(current, covered);
   };
   // Lazy greedy: queued gains are upper bounds (gains only shrink); order (gain desc, index asc).
   using Entry = std::pair<std::size_t, std::size_t>;  // gain, index
@@ -118,9 +137,8 @@ std::vector<std::size_t> greedySetCover(std::size_t set_count, const SetOf& set_
     return a.first != b.first ? a.first < b.first : a.second > b.second;
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> queue(worse);
-  for (std::size_t s = 0; s < set_count; ++s) {
-    const std::size_t g = gainOf(s);
-    if (g > 0) queue.push({g, s});
+  for (std::size_t s = 0; s < gains.size(); ++s) {
+    if (gains[s] > 0) queue.push({gains[s], s});
   }
   std::vector<std::size_t> picks;
   while (count < target_count && !queue.empty()) {
@@ -213,43 +231,73 @@ ReferenceTour computeReferenceTour(const OccupancyGrid& gt, const Pose2& start, 
   const std::vector<int> labels = labelComponents(gt, passable);
   const int start_label = labels[gt.index(sc)];
 
-  // Candidates on the lattice, in the start's component.
-  const int step = std::max(1, static_cast<int>(std::lround(params.spacing_m / gt.resolution())));
-  std::vector<CellIndex> cand;
-  for (int y = step / 2; y < gt.height(); y += step)
-    for (int x = step / 2; x < gt.width(); x += step)
-      if (labels[gt.index(x, y)] == start_label) cand.push_back({x, y});
+  // Candidates on the lattice, in the start's component; coarser until there are few enough.
+  const auto lattice = [&](int step) {
+    std::vector<CellIndex> c;
+    for (int y = step / 2; y < gt.height(); y += step)
+      for (int x = step / 2; x < gt.width(); x += step)
+        if (labels[gt.index(x, y)] == start_label) c.push_back({x, y});
+    return c;
+  };
+  int step = std::max(1, static_cast<int>(std::lround(params.spacing_m / gt.resolution())));
+  std::vector<CellIndex> cand = lattice(step);
+  while (cand.size() > params.max_candidates) {
+    const double grow = std::sqrt(static_cast<double>(cand.size()) / static_cast<double>(params.max_candidates));
+    step = std::max(step + 1, static_cast<int>(std::ceil(step * grow)));
+    cand = lattice(step);
+  }
   r.candidates = cand.size();
+  r.spacing_m = step * gt.resolution();
+  WorkerPool pool(params.threads);
   // Visibility sets are recomputed on demand (lazy greedy needs few re-evaluations) instead of
   // being held: all of them would take ~0.6 GB on a 400×400 map.
-  VisScratch scratch;
+  std::vector<VisScratch> scratch(static_cast<std::size_t>(pool.size()));
   const SetOf set_of = [&](std::size_t i) {
-    return visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch);
+    return visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch[0]);
   };
 
   std::vector<std::uint8_t> covered(gt.size(), 0);
   if (params.count_start_scan)
-    for (const std::uint32_t e : visibleCellsWith(gt, start.position(), counted, params, scratch)) covered[e] = 1;
+    for (const std::uint32_t e : visibleCellsWith(gt, start.position(), counted, params, scratch[0])) covered[e] = 1;
   const auto target =
       static_cast<std::size_t>(std::ceil(params.coverage_target * static_cast<double>(r.reachable_cells) - 1e-9));
-  const std::vector<std::size_t> picks = greedySetCover(cand.size(), set_of, covered, target);
+  // The first scan of every candidate is most of the work: made in parallel.
+  std::vector<std::size_t> gains(cand.size());
+  pool.forEach(cand.size(), 64, [&](std::size_t i, int w) {
+    std::size_t g = 0;
+    for (const std::uint32_t e : visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch[w]))
+      g += covered[e] ? 0 : 1;
+    gains[i] = g;
+  });
+  const std::vector<std::size_t> picks = greedySetCover(gains, set_of, covered, target);
   std::size_t seen = 0;
   for (std::size_t i = 0; i < covered.size(); ++i) seen += covered[i] && counted[i] ? 1 : 0;
   r.coverage = static_cast<double>(seen) / static_cast<double>(r.reachable_cells);
 
-  // Distance matrix over start + picks (grid path distances on the inflated map, symmetrised).
+  // Distance matrix over start + picks (grid path distances on the inflated map, symmetrised),
+  // searched to exact_leg_m: beyond it, max(exact_leg_m, octile distance), a lower bound. A tour
+  // is made of short legs; the long ones only need to look long.
   std::vector<CellIndex> verts{sc};
   for (const std::size_t p : picks) verts.push_back(cand[p]);
   const std::size_t n = verts.size();
   std::vector<double> d(n * n, 0.0);
-  for (std::size_t a = 0; a + 1 < n; ++a) {
-    const std::vector<float> field = distanceField(gt, verts[a], passable);
+  std::vector<DistanceFieldWorkspace> fields(static_cast<std::size_t>(pool.size()));
+  std::vector<std::size_t> estimated(static_cast<std::size_t>(pool.size()), 0);
+  const double reach_cells = params.exact_leg_m / gt.resolution();
+  pool.forEach(n > 0 ? n - 1 : 0, 1, [&](std::size_t a, int w) {
+    distanceField(gt, verts[a], passable, reach_cells, fields[w]);
     for (std::size_t b = a + 1; b < n; ++b) {
-      const double v = static_cast<double>(field[gt.index(verts[b])]) * gt.resolution();
-      d[a * n + b] = v;
-      d[b * n + a] = v;
+      double v = fields[w].at(gt.index(verts[b]));
+      if (!std::isfinite(v) || v > reach_cells) {
+        const double dx = std::abs(verts[a].x - verts[b].x), dy = std::abs(verts[a].y - verts[b].y);
+        v = std::max(reach_cells, std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
+        ++estimated[w];
+      }
+      d[a * n + b] = v * gt.resolution();
+      d[b * n + a] = d[a * n + b];
     }
-  }
+  });
+  for (const std::size_t e : estimated) r.estimated_pairs += e;
   std::vector<std::size_t> tour = nearestNeighbourTour(d, n);
   twoOpt(d, n, tour);
   r.grid_length_m = tourLength(d, n, tour);

@@ -326,32 +326,47 @@ GridPath bidirectionalAStar(const OccupancyGrid& grid, CellIndex start, CellInde
 
 std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source, const Passable& passable,
                                  double max_distance) {
-  const float inf = std::numeric_limits<float>::infinity();
-  std::vector<float> dist(grid.size(), inf);
-  if (!grid.inBounds(source) || !passable(source.x, source.y)) return dist;
-  std::vector<double> g(grid.size(), std::numeric_limits<double>::infinity());
+  DistanceFieldWorkspace ws;
+  distanceField(grid, source, passable, max_distance, ws);
+  std::vector<float> dist(grid.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < dist.size(); ++i) dist[i] = static_cast<float>(ws.at(i));
+  return dist;
+}
+
+void distanceField(const OccupancyGrid& grid, CellIndex source, const Passable& passable, double max_distance,
+                   DistanceFieldWorkspace& ws) {
+  std::vector<double>& g = ws.g_;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (g.size() != grid.size()) {
+    g.assign(grid.size(), inf);
+    ws.reached_.clear();
+  }
+  for (const std::size_t i : ws.reached_) g[i] = inf;
+  ws.reached_.clear();
+  if (!grid.inBounds(source) || !passable(source.x, source.y)) return;
+  // Every cell pushed is popped once with its final distance (Dijkstra): the pushed cells are
+  // those the next call resets.
   MinQueue open;
   const std::size_t s = grid.index(source);
   g[s] = 0.0;
+  ws.reached_.push_back(s);
   open.push({0.0, 0.0, s});
   while (!open.empty()) {
     const QueueEntry cur = open.top();
     open.pop();
-    if (cur.g > g[cur.idx]) continue;
-    dist[cur.idx] = static_cast<float>(cur.g);
-    if (cur.g > max_distance) continue;
+    if (cur.g > g[cur.idx] || cur.g > max_distance) continue;
     const CellIndex c = grid.cellOf(cur.idx);
     for (int k = 0; k < 8; ++k) {
       if (!stepAllowed(grid, passable, c.x, c.y, k)) continue;
       const std::size_t ni = grid.index(c.x + kDx[k], c.y + kDy[k]);
       const double ng = cur.g + stepCost(k);
       if (ng < g[ni]) {
+        if (g[ni] == inf) ws.reached_.push_back(ni);
         g[ni] = ng;
         open.push({ng, ng, ni});
       }
     }
   }
-  return dist;
 }
 
 GridPath pathFromDistanceField(const OccupancyGrid& grid, const std::vector<float>& field, CellIndex goal,

@@ -225,10 +225,49 @@ TEST(ReferenceTour, Deterministic) {
   EXPECT_EQ(a.tour_time_s, b.tour_time_s);
 }
 
+TEST(ReferenceTour, ThreadsAndTheExactLegBoundDoNotChangeTheTourOnASmallMap) {
+  const OccupancyGrid g = twoRooms();
+  const ReferenceTour one = computeReferenceTour(g, {1.0, 1.0, 0.3});
+  ReferenceTourParams p;
+  p.threads = 2;
+  const ReferenceTour two = computeReferenceTour(g, {1.0, 1.0, 0.3}, p);
+  EXPECT_EQ(one.viewpoints, two.viewpoints);
+  EXPECT_EQ(one.tour_length_m, two.tour_length_m);
+  EXPECT_EQ(one.estimated_pairs, 0u);  // every pair lies within exact_leg_m
+  // With a bound below the pairs' distances they are estimated, by lower bounds: the tour drives
+  // the same legs here (two viewpoints), so the driven length is the same.
+  p.exact_leg_m = 0.5;
+  const ReferenceTour bounded = computeReferenceTour(g, {1.0, 1.0, 0.3}, p);
+  EXPECT_GT(bounded.estimated_pairs, 0u);
+  EXPECT_EQ(bounded.viewpoints.size(), one.viewpoints.size());
+  EXPECT_NEAR(bounded.tour_length_m, one.tour_length_m, 1e-9);
+}
+
+TEST(ReferenceTour, TooManyCandidatesMakeTheLatticeCoarserAndTheCoverStillReachesTheTarget) {
+  const OccupancyGrid g = twoRooms();
+  const ReferenceTour fine = computeReferenceTour(g, {1.0, 1.0, 0.3});
+  EXPECT_DOUBLE_EQ(fine.spacing_m, 0.25);
+  ReferenceTourParams p;
+  p.max_candidates = fine.candidates / 4;
+  const ReferenceTour coarse = computeReferenceTour(g, {1.0, 1.0, 0.3}, p);
+  EXPECT_LE(coarse.candidates, p.max_candidates);
+  EXPECT_GT(coarse.spacing_m, 0.25);
+  EXPECT_GE(coarse.coverage, 0.95);
+}
+
 TEST(ReferenceTour, RejectsBadInput) {
   const OccupancyGrid g = boxWorld(62, 62);
   ReferenceTourParams p;
   p.coverage_target = 1.5;
+  EXPECT_THROW(computeReferenceTour(g, {1.5, 1.5, 0.0}, p), InvalidParamsError);
+  p = {};
+  p.max_candidates = 0;
+  EXPECT_THROW(computeReferenceTour(g, {1.5, 1.5, 0.0}, p), InvalidParamsError);
+  p = {};
+  p.threads = 0;
+  EXPECT_THROW(computeReferenceTour(g, {1.5, 1.5, 0.0}, p), InvalidParamsError);
+  p = {};
+  p.exact_leg_m = -1.0;
   EXPECT_THROW(computeReferenceTour(g, {1.5, 1.5, 0.0}, p), InvalidParamsError);
   EXPECT_THROW(computeReferenceTour(g, {10.0, 1.5, 0.0}), InvalidParamsError);
   EXPECT_THROW(computeReferenceTour(g, {0.07, 1.5, 0.0}), InvalidParamsError);  // inside the inflated wall

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "gvdtg/common/error.hpp"
@@ -175,6 +176,29 @@ TEST(AStarTest, BidirectionalMatchesPlainCostOnRandomGrids) {
     ASSERT_EQ(p3.cells.front(), a);
   }
   EXPECT_GT(found, 500);
+}
+
+TEST(DistanceFieldTest, AWorkspaceReusedAcrossSearchesGivesTheFreshFields) {
+  // One workspace for many searches (from other sources, with and without a bound): every field
+  // equals a fresh distanceField(), the bounded one up to the bound.
+  std::mt19937 rng(5);
+  const OccupancyGrid g = randomGrid(rng, 40, 30, 0.3);
+  auto pass = [&](int x, int y) { return g.isFree(x, y); };
+  DistanceFieldWorkspace ws;
+  std::uniform_int_distribution<int> dx(0, g.width() - 1), dy(0, g.height() - 1);
+  for (int k = 0; k < 40; ++k) {
+    const CellIndex a{dx(rng), dy(rng)};
+    const double bound = k % 2 == 0 ? std::numeric_limits<double>::infinity() : 8.0;
+    const std::vector<float> fresh = distanceField(g, a, pass, bound);
+    distanceField(g, a, pass, bound, ws);
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (std::isfinite(fresh[i]) && fresh[i] <= bound) {
+        ASSERT_NEAR(ws.at(i), fresh[i], 1e-4) << "k=" << k << " i=" << i;
+      } else {  // beyond the bound, or not reached
+        ASSERT_FALSE(std::isfinite(ws.at(i)) && ws.at(i) <= bound) << "k=" << k << " i=" << i;
+      }
+    }
+  }
 }
 
 TEST(MapDeltaTest, ReportsChangedCellsAndBox) {

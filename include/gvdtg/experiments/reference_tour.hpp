@@ -16,6 +16,13 @@ namespace gvdtg::experiments {
 /// Parameters of the known-map reference.
 struct ReferenceTourParams {
   double spacing_m = 0.25;  ///< candidate viewpoint lattice spacing [m], > 0
+  /// The lattice is made coarser (whole cells) until the start's component holds at most this
+  /// many candidates, > 0: each costs a 360° scan, and a floor of 20 000 m² holds 340 000 at 0.25 m.
+  std::size_t max_candidates = 40000;
+  /// Grid path distances between viewpoints are searched up to this far [m], > 0; a pair farther
+  /// apart gets max(this, octile distance), a lower bound. The tour's driven legs are exact.
+  double exact_leg_m = 30.0;
+  int threads = 1;  ///< threads for the scans and the distance searches, >= 1 (the result does not depend on it)
   double coverage_target =
       0.95;  ///< stop the set cover once this fraction of the reachable free cells is seen, in (0, 1]
   double robot_radius_m = 0.105;  ///< robot disk radius [m], > 0 (coverage set and footprint)
@@ -47,6 +54,11 @@ using SetOf = std::function<std::vector<std::uint32_t>(std::size_t)>;
 std::vector<std::size_t> greedySetCover(std::size_t set_count, const SetOf& set_of, std::vector<std::uint8_t>& covered,
                                         std::size_t target_count);
 
+/// The same with the sets' gains over the initial `covered` given (`gains[i]` for set i, e.g.
+/// computed in parallel): same picks.
+std::vector<std::size_t> greedySetCover(const std::vector<std::size_t>& gains, const SetOf& set_of,
+                                        std::vector<std::uint8_t>& covered, std::size_t target_count);
+
 /// Open tour from vertex 0 over every vertex by nearest neighbour (ties: the lowest index) on the
 /// symmetric distance matrix `d` (n×n row-major). Returns the order, starting with 0.
 std::vector<std::size_t> nearestNeighbourTour(const std::vector<double>& d, std::size_t n);
@@ -62,6 +74,8 @@ struct ReferenceTour {
   std::vector<Point2> viewpoints;   ///< chosen viewpoints in tour order (start excluded)
   std::vector<Point2> polyline;     ///< the driven tour: start, shortcut grid paths, each viewpoint
   std::size_t candidates = 0;       ///< candidate viewpoints considered
+  double spacing_m = 0.0;           ///< the lattice spacing used (see max_candidates) [m]
+  std::size_t estimated_pairs = 0;  ///< viewpoint pairs farther apart than exact_leg_m (estimated distance)
   std::size_t reachable_cells = 0;  ///< size of the coverage universe (reachableFreeCells)
   double coverage = 0.0;            ///< fraction of the universe seen by the start (if counted) and the viewpoints
   double grid_length_m = 0.0;       ///< tour length over 8-connected grid path distances [m]

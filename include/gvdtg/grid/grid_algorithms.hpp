@@ -107,6 +107,23 @@ GridPath bidirectionalAStar(const OccupancyGrid& grid, CellIndex start, CellInde
 std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source, const Passable& passable,
                                  double max_distance = std::numeric_limits<double>::infinity());
 
+/// The buffers of distanceField() kept between calls on one grid, so that a call costs the cells
+/// it reaches, not the grid (many short searches on a large map).
+class DistanceFieldWorkspace {
+ public:
+  /// The distance [cells] of cell `i` found by the last call, +infinity when it was not reached.
+  double at(std::size_t i) const { return i < g_.size() ? g_[i] : std::numeric_limits<double>::infinity(); }
+
+ private:
+  friend void distanceField(const OccupancyGrid&, CellIndex, const Passable&, double, DistanceFieldWorkspace&);
+  std::vector<double> g_;
+  std::vector<std::size_t> reached_;
+};
+
+/// distanceField() into `workspace` (the same distances, read with workspace.at()).
+void distanceField(const OccupancyGrid& grid, CellIndex source, const Passable& passable, double max_distance,
+                   DistanceFieldWorkspace& workspace);
+
 /// Reconstructs the path to `goal` from a distance field by steepest descent (empty if unreachable).
 GridPath pathFromDistanceField(const OccupancyGrid& grid, const std::vector<float>& field, CellIndex goal,
                                const Passable& passable);

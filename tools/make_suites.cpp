@@ -140,10 +140,10 @@ SuiteFile makeSuite(const std::string& name, const fs::path& root) {
   }
   if (name == "large") {
     SuiteFile s = suite("large", "building-sized floors: the KTH plans, O1 and willow_garage; one seed", "1");
-    for (const fs::path& p : {"maps/O1.yaml", "maps/willow_garage.yaml"}) s.maps.push_back(fromFile(root, p, false));
+    for (const fs::path& p : {"maps/O1.yaml", "maps/willow_garage.yaml"}) s.maps.push_back(fromFile(root, p, true));
     for (const auto& entry : fs::directory_iterator(root / "maps/kth")) {
       if (entry.path().extension() == ".yaml") {
-        s.maps.push_back(fromFile(root, "maps/kth/" + entry.path().filename().string(), false));
+        s.maps.push_back(fromFile(root, "maps/kth/" + entry.path().filename().string(), true));
       }
     }
     std::sort(s.maps.begin() + 2, s.maps.end(),

@@ -351,6 +351,12 @@
     const c = current();
     ctx.lineJoin = "round";
 
+    const boundary = model.header.boundary;
+    if (boundary && boundary.length >= 3) {
+      ctx.strokeStyle = "#c800c8";
+      ctx.lineWidth = 2;
+      polyline(boundary.flat().concat(boundary[0]));
+    }
     for (const l of drawList) if (shown(l.toggle)) drawLayer(l);
     if (shown("trajectory")) {
       const last = model.trajIndexAt(clock);

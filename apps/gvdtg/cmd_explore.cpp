@@ -96,7 +96,8 @@ int runExplore(const ExploreOptions& o) {
   sim::PlanObserver observer;
   if (o.replay) {
     recorder.emplace(io::ReplayInfo{map.name, planner_name, o.seed, gt.width(), gt.height(), gt.resolution(),
-                                    gt.origin(), start, params.episode.time_limit_s, params.episode.coverage_target});
+                                    gt.origin(), start, params.episode.time_limit_s, params.episode.coverage_target,
+                                    params.episode.boundary});
     observer = [&recorder](const sim::PlanCycle& c) { recorder->addCycle(c); };
   }
   sim::EpisodeWorld world;

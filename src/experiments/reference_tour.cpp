@@ -300,12 +300,12 @@ ReferenceTour computeReferenceTour(const OccupancyGrid& gt, const Pose2& start, 
   for (const std::size_t e : estimated) r.estimated_pairs += e;
   std::vector<std::size_t> tour = nearestNeighbourTour(d, n);
   twoOpt(d, n, tour);
-  r.grid_length_m = tourLength(d, n, tour);
 
   // The driven polyline: shortcut grid path of every leg.
   r.polyline.push_back(start.position());
   for (std::size_t k = 1; k < tour.size(); ++k) {
     const GridPath leg = aStar(gt, verts[tour[k - 1]], verts[tour[k]], passable);
+    r.grid_length_m += leg.length_cells * gt.resolution();  // exact, where `d` may hold estimates
     const std::vector<CellIndex> cut = shortcutPath(leg.cells, passable);
     for (std::size_t c = 1; c < cut.size(); ++c) r.polyline.push_back(gt.cellToWorld(cut[c]));
     r.viewpoints.push_back(gt.cellToWorld(verts[tour[k]]));

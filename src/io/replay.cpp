@@ -179,7 +179,7 @@ Json layersJson(const std::vector<ReplayLayerDelta<T>>& deltas) {
 }
 
 Json headerJson(const ReplayInfo& i) {
-  return Json{{"type", "header"},
+  Json j{{"type", "header"},
               {"format", "gvdtg-replay"},
               {"version", kReplayVersion},
               {"map", i.map},
@@ -193,6 +193,12 @@ Json headerJson(const ReplayInfo& i) {
               {"time_limit_s", i.time_limit_s},
               {"coverage_target", i.coverage_target},
               {"cell_states", {"unknown", "free", "occupied"}}};
+  if (!i.boundary.empty()) {
+    Json b = Json::array();
+    for (const Point2& p : i.boundary) b.push_back({p.x, p.y});
+    j["boundary"] = b;
+  }
+  return j;
 }
 
 Json cycleJson(const ReplayCycle& c) {
@@ -408,6 +414,12 @@ ReplayInfo parseHeader(const LineReader& r, const Json& j, int& version_out) {
   i.start = {r.number(s[0], "start"), r.number(s[1], "start"), r.number(s[2], "start")};
   i.time_limit_s = r.num(j, "time_limit_s");
   i.coverage_target = r.num(j, "coverage_target");
+  if (j.contains("boundary")) {
+    for (const Json& p : r.array(j, "boundary")) {
+      if (!p.is_array() || p.size() != 2) r.fail("'boundary' must be a list of [x, y] pairs");
+      i.boundary.push_back({r.number(p[0], "boundary"), r.number(p[1], "boundary")});
+    }
+  }
   return i;
 }
 

@@ -356,6 +356,18 @@ TEST(Replay, MalformedTextNamesTheLine) {
 }
 
 // Layers are recorded by whatever name the planner gives them, not only the gvdtg planner's.
+TEST(Replay, TheExplorationBoundaryRoundTripsAndIsOmittedWithoutOne) {
+  HandRun run;
+  EXPECT_EQ(replayText(run.replay).find("boundary"), std::string::npos);
+  run.replay.info.boundary = {{0.0, 0.0}, {1.2, 0.0}, {1.2, 0.9}};
+  const std::string text = replayText(run.replay);
+  EXPECT_NE(text.find("\"boundary\":[[0.0,0.0],[1.2,0.0],[1.2,0.9]]"), std::string::npos) << text.substr(0, 400);
+  EXPECT_EQ(parseReplay(text).info.boundary, run.replay.info.boundary);
+  std::string bad = text;
+  bad.replace(bad.find("[1.2,0.9]"), 9, "[1.2]");
+  EXPECT_NE(errorOf(bad).find("'boundary' must be a list of [x, y] pairs"), std::string::npos) << errorOf(bad);
+}
+
 TEST(Replay, AnyNamedLayerRoundTripsByName) {
   const ReplayInfo info = smallInfo();
   ReplayRecorder rec(info);

@@ -107,12 +107,13 @@ class WebDriver:
 CANVAS_STATS = """
 const c = document.getElementById('map'), g = c.getContext('2d');
 const d = g.getImageData(0, 0, c.width, c.height).data;
-let notBg = 0, free = 0;
+let notBg = 0, free = 0, boundary = 0;
 for (let i = 0; i < d.length; i += 4) {
   if (!(d[i] === 0x1e && d[i + 1] === 0x21 && d[i + 2] === 0x27)) notBg++;
   if (d[i] === 238 && d[i + 1] === 238 && d[i + 2] === 232) free++;
+  if (d[i] === 200 && d[i + 1] === 0 && d[i + 2] === 200) boundary++;
 }
-return {w: c.width, h: c.height, notBg, free};
+return {w: c.width, h: c.height, notBg, free, boundary};
 """
 SNAPSHOT = "window.__snap = document.getElementById('map').getContext('2d').getImageData(0, 0, 1280, 800).data; return true;"
 DIFF = """
@@ -212,8 +213,14 @@ def main():
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
     run_dir = os.path.join(a.work, "run")
+    # An exploration boundary just inside S1's outer walls: the run is that of the whole map, and
+    # the viewer outlines the polygon.
+    config = os.path.join(a.work, "boundary.yaml")
+    with open(config, "w") as f:
+        f.write("boundary:\n  polygon: [[0.3, 0.3], [19.7, 0.3], [19.7, 19.7], [0.3, 19.7]]\n")
     r = subprocess.run([a.gvdtg, "explore", "--map", os.path.join(a.source_dir, "maps", "S1.yaml"), "--time-limit", "60",
-                        "--replay", "--quiet", "--out", run_dir], capture_output=True, text=True, timeout=120)
+                        "--config", config, "--replay", "--quiet", "--out", run_dir], capture_output=True, text=True,
+                       timeout=120)
     check(r.returncode == 0, "gvdtg explore --replay ran (%s)" % (r.stdout.strip() or r.stderr.strip()))
     replay_path = os.path.join(run_dir, "replay.jsonl")
     replay = open(replay_path, "rb").read()
@@ -276,6 +283,7 @@ def main():
             st = wd.js(CANVAS_STATS)
             check(st["w"] == 1280 - 330 or st["w"] > 500, "map canvas is %dx%d" % (st["w"], st["h"]))
             check(st["notBg"] > 0.2 * st["w"] * st["h"], "the canvas drew the map: %d of %d pixels are not background" % (st["notBg"], st["w"] * st["h"]))
+            check(st["boundary"] > 500, "the exploration boundary is outlined (%d magenta pixels)" % st["boundary"])
             # The translucent GVD disks tint the free cells under them (how much depends on the
             # run), so free cells are counted with that layer hidden.
             toggle = "const b = document.getElementById('layer-gvd'); b.checked = %s; b.dispatchEvent(new Event('change'));"

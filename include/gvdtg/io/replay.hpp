@@ -36,6 +36,7 @@ struct ReplayInfo {
   Pose2 start{};
   double time_limit_s = 0.0;
   double coverage_target = 0.0;
+  std::vector<Point2> boundary;  ///< the exploration boundary [m]; empty = none (header key omitted)
   friend bool operator==(const ReplayInfo&, const ReplayInfo&) = default;
 };
 

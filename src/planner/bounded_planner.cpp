@@ -38,7 +38,14 @@ ReanchorResult BoundedPlanner::reanchor(const MapFrame& from, const MapFrame& to
 }
 
 Plan BoundedPlanner::plan(const PlanRequest& request) {
-  if (polygon_.empty()) return inner_->plan(request);
+  if (polygon_.empty()) {
+    // Just cleared: the wrapped planner last saw the masked map, which differs from this one
+    // outside the request's changed rectangle too.
+    const bool whole = full_;
+    full_ = false;
+    if (!whole) return inner_->plan(request);
+    return inner_->plan({request.map, request.robot, request.time_s, std::nullopt, request.debug_layers});
+  }
   const OccupancyGrid& map = request.map;
   if (!masked_.sameGeometry(map) || inside_.size() != map.size()) {
     inside_ = polygonCells(map, polygon_);

@@ -51,9 +51,10 @@ TEST_P(BoundaryForEveryPlanner, IsDoneWhenTheOnlyUnknownLiesOutside) {
   const OccupancyGrid map = corridor();
   BoundedPlanner bounded(make(), kKnownPart);
   EXPECT_EQ(bounded.plan({map, kRobot, 0.0}).status, PlanStatus::Done);
-  // Without the polygon from the next call on, the ends are targets again.
+  // Without the polygon from the next call on, the ends are targets again, even when the driver
+  // says that no cell changed (the wrapped planner last saw them masked).
   bounded.setPolygon({});
-  EXPECT_EQ(bounded.plan({map, kRobot, 1.0}).status, PlanStatus::Goal);
+  EXPECT_EQ(bounded.plan({map, kRobot, 1.0, CellRect{}}).status, PlanStatus::Goal);
 }
 
 TEST_P(BoundaryForEveryPlanner, AChangedRectangleGivesThePlanOfTheWholeMap) {

@@ -44,14 +44,13 @@ class BoundedPlanner final : public ExplorationPlanner {
   /// @throw InvalidParamsError as the constructor.
   void setPolygon(std::vector<Point2> polygon);
   const std::vector<Point2>& polygon() const { return polygon_; }
-  ExplorationPlanner& inner() { return *inner_; }
 
  private:
   std::unique_ptr<ExplorationPlanner> inner_;
   std::vector<Point2> polygon_;
   std::vector<std::uint8_t> inside_;  // polygonCells() of masked_'s frame; empty = not yet made
   OccupancyGrid masked_;
-  bool full_ = true;  // the next plan() copies the whole map (first call, new frame or polygon)
+  bool full_ = true;  // the next plan() gives no changed rectangle (first call, new frame or polygon)
 };
 
 }  // namespace gvdtg::planner

@@ -49,10 +49,11 @@ TEST(ExploreStatus, JsonHasEveryDocumentedFieldAndANullGoalWhenNoneIsInForce) {
                           "reanchors",
                           "planner_resets",
                           "stale_map_updates",
+                          "boundary_vertices",
                           "failed_goals",
                           "frontiers_left"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j.size(), 23u) << "a field was added: document it in docs/ros.md and list it here";
+  EXPECT_EQ(j.size(), 24u) << "a field was added: document it in docs/ros.md and list it here";
   EXPECT_EQ(j["state"], "stuck");
   EXPECT_EQ(j["end_reason"], "2 frontier(s), none reachable");
   EXPECT_EQ(j["frontiers"], 2);

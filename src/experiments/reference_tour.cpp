@@ -206,6 +206,91 @@ double tourLength(const std::vector<double>& d, std::size_t n, const std::vector
   return len;
 }
 
+namespace {
+
+// Lattice cells every `spacing_m` of the component `label`, the lattice coarser by whole cells
+// until it holds at most max_candidates; sets the spacing used.
+std::vector<CellIndex> latticeCandidates(const OccupancyGrid& gt, const std::vector<int>& labels, int label,
+                                         const ReferenceTourParams& params, double& spacing_m) {
+  const auto lattice = [&](int step) {
+    std::vector<CellIndex> c;
+    for (int y = step / 2; y < gt.height(); y += step)
+      for (int x = step / 2; x < gt.width(); x += step)
+        if (labels[gt.index(x, y)] == label) c.push_back({x, y});
+    return c;
+  };
+  int step = std::max(1, static_cast<int>(std::lround(params.spacing_m / gt.resolution())));
+  std::vector<CellIndex> cand = lattice(step);
+  while (cand.size() > params.max_candidates) {
+    const double grow = std::sqrt(static_cast<double>(cand.size()) / static_cast<double>(params.max_candidates));
+    step = std::max(step + 1, static_cast<int>(std::ceil(step * grow)));
+    cand = lattice(step);
+  }
+  spacing_m = step * gt.resolution();
+  return cand;
+}
+
+// The greedy cover's picks (indices into `cand`) and the share of `counted` they and the start
+// scan see.
+std::vector<std::size_t> coverPicks(const OccupancyGrid& gt, const std::vector<CellIndex>& cand, Point2 start,
+                                    const std::vector<std::uint8_t>& counted, std::size_t counted_cells,
+                                    const ReferenceTourParams& params, WorkerPool& pool, double& coverage) {
+  // Visibility sets are recomputed on demand (lazy greedy needs few re-evaluations) instead of
+  // being held: all of them would take ~0.6 GB on a 400×400 map.
+  std::vector<VisScratch> scratch(static_cast<std::size_t>(pool.size()));
+  const SetOf set_of = [&](std::size_t i) {
+    return visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch[0]);
+  };
+  std::vector<std::uint8_t> covered(gt.size(), 0);
+  if (params.count_start_scan)
+    for (const std::uint32_t e : visibleCellsWith(gt, start, counted, params, scratch[0])) covered[e] = 1;
+  const auto target =
+      static_cast<std::size_t>(std::ceil(params.coverage_target * static_cast<double>(counted_cells) - 1e-9));
+  // The first scan of every candidate is most of the work: made in parallel.
+  std::vector<std::size_t> gains(cand.size());
+  pool.forEach(cand.size(), 64, [&](std::size_t i, int w) {
+    std::size_t g = 0;
+    for (const std::uint32_t e : visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch[w]))
+      g += covered[e] ? 0 : 1;
+    gains[i] = g;
+  });
+  const std::vector<std::size_t> picks = greedySetCover(gains, set_of, covered, target);
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < covered.size(); ++i) seen += covered[i] && counted[i] ? 1 : 0;
+  coverage = static_cast<double>(seen) / static_cast<double>(counted_cells);
+  return picks;
+}
+
+// Distance matrix over `verts` [m] (grid path distances on the inflated map, symmetrised),
+// searched to exact_leg_m: beyond it, max(exact_leg_m, octile distance), a lower bound. A tour is
+// made of short legs; the long ones only need to look long. Counts the estimated pairs.
+std::vector<double> legDistances(const OccupancyGrid& gt, const std::vector<CellIndex>& verts, const Passable& passable,
+                                 const ReferenceTourParams& params, WorkerPool& pool, std::size_t& estimated_pairs) {
+  const std::size_t n = verts.size();
+  std::vector<double> d(n * n, 0.0);
+  std::vector<DistanceFieldWorkspace> fields(static_cast<std::size_t>(pool.size()));
+  std::vector<std::size_t> estimated(static_cast<std::size_t>(pool.size()), 0);
+  const double reach_cells = params.exact_leg_m / gt.resolution();
+  pool.forEach(n > 0 ? n - 1 : 0, 1, [&](std::size_t a, int w) {
+    distanceField(gt, verts[a], passable, reach_cells, fields[w]);
+    for (std::size_t b = a + 1; b < n; ++b) {
+      double v = fields[w].at(gt.index(verts[b]));
+      if (!std::isfinite(v) || v > reach_cells) {
+        const double dx = std::abs(verts[a].x - verts[b].x), dy = std::abs(verts[a].y - verts[b].y);
+        v = std::max(reach_cells, std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
+        ++estimated[w];
+      }
+      d[a * n + b] = v * gt.resolution();
+      d[b * n + a] = d[a * n + b];
+    }
+  });
+  estimated_pairs = 0;
+  for (const std::size_t e : estimated) estimated_pairs += e;
+  return d;
+}
+
+}  // namespace
+
 ReferenceTour computeReferenceTour(const OccupancyGrid& gt, const Pose2& start, const ReferenceTourParams& params) {
   params.validate();
   const CellIndex sc = gt.worldToCell(start.position());
@@ -229,77 +314,17 @@ ReferenceTour computeReferenceTour(const OccupancyGrid& gt, const Pose2& start, 
     throw InvalidParamsError(os.str());
   }
   const std::vector<int> labels = labelComponents(gt, passable);
-  const int start_label = labels[gt.index(sc)];
-
-  // Candidates on the lattice, in the start's component; coarser until there are few enough.
-  const auto lattice = [&](int step) {
-    std::vector<CellIndex> c;
-    for (int y = step / 2; y < gt.height(); y += step)
-      for (int x = step / 2; x < gt.width(); x += step)
-        if (labels[gt.index(x, y)] == start_label) c.push_back({x, y});
-    return c;
-  };
-  int step = std::max(1, static_cast<int>(std::lround(params.spacing_m / gt.resolution())));
-  std::vector<CellIndex> cand = lattice(step);
-  while (cand.size() > params.max_candidates) {
-    const double grow = std::sqrt(static_cast<double>(cand.size()) / static_cast<double>(params.max_candidates));
-    step = std::max(step + 1, static_cast<int>(std::ceil(step * grow)));
-    cand = lattice(step);
-  }
+  const std::vector<CellIndex> cand = latticeCandidates(gt, labels, labels[gt.index(sc)], params, r.spacing_m);
   r.candidates = cand.size();
-  r.spacing_m = step * gt.resolution();
   WorkerPool pool(params.threads);
-  // Visibility sets are recomputed on demand (lazy greedy needs few re-evaluations) instead of
-  // being held: all of them would take ~0.6 GB on a 400×400 map.
-  std::vector<VisScratch> scratch(static_cast<std::size_t>(pool.size()));
-  const SetOf set_of = [&](std::size_t i) {
-    return visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch[0]);
-  };
+  const std::vector<std::size_t> picks =
+      coverPicks(gt, cand, start.position(), counted, r.reachable_cells, params, pool, r.coverage);
 
-  std::vector<std::uint8_t> covered(gt.size(), 0);
-  if (params.count_start_scan)
-    for (const std::uint32_t e : visibleCellsWith(gt, start.position(), counted, params, scratch[0])) covered[e] = 1;
-  const auto target =
-      static_cast<std::size_t>(std::ceil(params.coverage_target * static_cast<double>(r.reachable_cells) - 1e-9));
-  // The first scan of every candidate is most of the work: made in parallel.
-  std::vector<std::size_t> gains(cand.size());
-  pool.forEach(cand.size(), 64, [&](std::size_t i, int w) {
-    std::size_t g = 0;
-    for (const std::uint32_t e : visibleCellsWith(gt, gt.cellToWorld(cand[i]), counted, params, scratch[w]))
-      g += covered[e] ? 0 : 1;
-    gains[i] = g;
-  });
-  const std::vector<std::size_t> picks = greedySetCover(gains, set_of, covered, target);
-  std::size_t seen = 0;
-  for (std::size_t i = 0; i < covered.size(); ++i) seen += covered[i] && counted[i] ? 1 : 0;
-  r.coverage = static_cast<double>(seen) / static_cast<double>(r.reachable_cells);
-
-  // Distance matrix over start + picks (grid path distances on the inflated map, symmetrised),
-  // searched to exact_leg_m: beyond it, max(exact_leg_m, octile distance), a lower bound. A tour
-  // is made of short legs; the long ones only need to look long.
   std::vector<CellIndex> verts{sc};
   for (const std::size_t p : picks) verts.push_back(cand[p]);
-  const std::size_t n = verts.size();
-  std::vector<double> d(n * n, 0.0);
-  std::vector<DistanceFieldWorkspace> fields(static_cast<std::size_t>(pool.size()));
-  std::vector<std::size_t> estimated(static_cast<std::size_t>(pool.size()), 0);
-  const double reach_cells = params.exact_leg_m / gt.resolution();
-  pool.forEach(n > 0 ? n - 1 : 0, 1, [&](std::size_t a, int w) {
-    distanceField(gt, verts[a], passable, reach_cells, fields[w]);
-    for (std::size_t b = a + 1; b < n; ++b) {
-      double v = fields[w].at(gt.index(verts[b]));
-      if (!std::isfinite(v) || v > reach_cells) {
-        const double dx = std::abs(verts[a].x - verts[b].x), dy = std::abs(verts[a].y - verts[b].y);
-        v = std::max(reach_cells, std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
-        ++estimated[w];
-      }
-      d[a * n + b] = v * gt.resolution();
-      d[b * n + a] = d[a * n + b];
-    }
-  });
-  for (const std::size_t e : estimated) r.estimated_pairs += e;
-  std::vector<std::size_t> tour = nearestNeighbourTour(d, n);
-  twoOpt(d, n, tour);
+  const std::vector<double> d = legDistances(gt, verts, passable, params, pool, r.estimated_pairs);
+  std::vector<std::size_t> tour = nearestNeighbourTour(d, verts.size());
+  twoOpt(d, verts.size(), tour);
 
   // The driven polyline: shortcut grid path of every leg.
   r.polyline.push_back(start.position());

@@ -180,19 +180,19 @@ Json layersJson(const std::vector<ReplayLayerDelta<T>>& deltas) {
 
 Json headerJson(const ReplayInfo& i) {
   Json j{{"type", "header"},
-              {"format", "gvdtg-replay"},
-              {"version", kReplayVersion},
-              {"map", i.map},
-              {"planner", i.planner},
-              {"seed", i.seed},
-              {"width", i.width},
-              {"height", i.height},
-              {"resolution", i.resolution},
-              {"origin", {i.origin.x, i.origin.y}},
-              {"start", {i.start.x, i.start.y, i.start.yaw}},
-              {"time_limit_s", i.time_limit_s},
-              {"coverage_target", i.coverage_target},
-              {"cell_states", {"unknown", "free", "occupied"}}};
+         {"format", "gvdtg-replay"},
+         {"version", kReplayVersion},
+         {"map", i.map},
+         {"planner", i.planner},
+         {"seed", i.seed},
+         {"width", i.width},
+         {"height", i.height},
+         {"resolution", i.resolution},
+         {"origin", {i.origin.x, i.origin.y}},
+         {"start", {i.start.x, i.start.y, i.start.yaw}},
+         {"time_limit_s", i.time_limit_s},
+         {"coverage_target", i.coverage_target},
+         {"cell_states", {"unknown", "free", "occupied"}}};
   if (!i.boundary.empty()) {
     Json b = Json::array();
     for (const Point2& p : i.boundary) b.push_back({p.x, p.y});

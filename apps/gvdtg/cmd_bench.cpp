@@ -5,6 +5,7 @@
 // `--merge` combines folders.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_util.hpp"
@@ -201,7 +203,9 @@ void addReferenceTours(const BenchOptions& o, experiments::BenchPlan& plan, cons
       continue;
     }
     if (!o.quiet) std::fprintf(stderr, "reference %s: computing the known-map reference tour...", m.name.c_str());
-    const experiments::ReferenceTour r = experiments::computeReferenceTour(loaded[i].map.grid, loaded[i].start);
+    experiments::ReferenceTourParams params;
+    params.threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const experiments::ReferenceTour r = experiments::computeReferenceTour(loaded[i].map.grid, loaded[i].start, params);
     m.reference_length_m = r.tour_length_m;
     if (!o.quiet) std::fprintf(stderr, " %.2f m (coverage %.3f)\n", r.tour_length_m, r.coverage);
   }

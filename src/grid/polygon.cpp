@@ -39,9 +39,13 @@ std::vector<std::uint8_t> polygonCells(const OccupancyGrid& grid, const std::vec
   for (int y = 0; y < grid.height(); ++y) {
     const std::vector<double> xs = crossings(vertices, o.y + (y + 0.5) * res);
     // Cells whose centre x lies in [xs[k], xs[k + 1]) for even k: first x with centre >= xs[k].
+    // Clamped to the grid before the cast: a vertex far off the map must not overflow an int.
+    const auto column = [&](double x) {
+      return static_cast<int>(std::clamp(std::ceil((x - o.x) / res - 0.5), 0.0, static_cast<double>(grid.width())));
+    };
     for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
-      const int x0 = std::max(0, static_cast<int>(std::ceil((xs[k] - o.x) / res - 0.5)));
-      const int x1 = std::min(grid.width(), static_cast<int>(std::ceil((xs[k + 1] - o.x) / res - 0.5)));
+      const int x0 = column(xs[k]);
+      const int x1 = column(xs[k + 1]);
       for (int x = x0; x < x1; ++x) in[grid.index(x, y)] = 1;
     }
   }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "gvdtg/common/error.hpp"
@@ -33,6 +34,13 @@ TEST(Polygon, CellsOfARectangleByHand) {
       EXPECT_EQ(in[g.index(x, y)], (x >= 2 && x <= 5 && y >= 2 && y <= 4) ? 1 : 0) << x << ", " << y;
     }
   }
+}
+
+TEST(Polygon, AVertexFarOffTheMapIsClampedNotOverflowed) {
+  // A triangle reaching 1e12 m to the east and west: every row through its middle is inside.
+  const OccupancyGrid g(10, 10, 1.0);
+  const std::vector<std::uint8_t> in = polygonCells(g, {{-1e12, 0.0}, {1e12, 0.0}, {0.0, 1e12}});
+  EXPECT_EQ(std::count(in.begin(), in.end(), std::uint8_t{1}), 100);
 }
 
 TEST(Polygon, CellsAgreeWithThePointTestOnRandomPolygons) {

@@ -280,7 +280,12 @@ TEST(ExploreNode, ABoundaryTopicEndsExplorationInsideItAndClearingItResumes) {
   NodeUnderTest node("/bnd");
   node.publishMap(toMsg(maps().partial));
   ASSERT_TRUE(node.waitFor(15.0, [&] { return node.sawStatus("exploring"); })) << node.statusList();
-  node.boundary({{0.3, 0.3}, {2.5, 0.3}, {2.5, 2.5}}, "odom");  // another frame: refused, logged
+  // Another frame: refused and logged. The node keeps one boundary message in its queue, so the
+  // next one is published only once this one was handled.
+  node.boundary({{0.3, 0.3}, {2.5, 0.3}, {2.5, 2.5}}, "odom");
+  const auto refused = [&] { return node.process().log().find("not in the map frame 'map'") != std::string::npos; };
+  for (int i = 0; i < 200 && !refused(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_TRUE(refused()) << node.process().log();
   node.boundary({{0.3, 0.3}, {2.5, 0.3}, {2.5, 2.5}, {0.3, 2.5}});
   EXPECT_TRUE(node.waitFor(15.0,
                            [&] {
@@ -290,7 +295,6 @@ TEST(ExploreNode, ABoundaryTopicEndsExplorationInsideItAndClearingItResumes) {
                            }))
       << node.statusList() << "\nnode log:\n"
       << node.process().log();
-  EXPECT_NE(node.process().log().find("not in the map frame 'map'"), std::string::npos) << node.process().log();
   const std::size_t goals_before = [&] {
     std::lock_guard lock(node.mutex_);
     return node.goals_.size();

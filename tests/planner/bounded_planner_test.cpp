@@ -10,23 +10,13 @@
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/registry/factory.hpp"
+#include "planner/corridor_map.hpp"
 
 namespace gvdtg::planner {
 namespace {
 
-// A corridor 8 m x 3 m (0.05 m cells, walls 2 cells thick), known over x 1.5-6.5 m, its two ends
-// unknown: a frontier at each end. The robot at x = 5 is nearer the right one.
-OccupancyGrid corridor() {
-  const int w = 160, h = 60;
-  OccupancyGrid g(w, h, 0.05, {}, CellState::Free);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      if (y < 2 || y >= h - 2) g(x, y) = CellState::Occupied;
-      if (x < 30 || x >= w - 30) g(x, y) = CellState::Unknown;
-    }
-  }
-  return g;
-}
+using test::corridorWithUnknownEnds;
+// The robot at x = 5 m is nearer the right end of the corridor.
 const Pose2 kRobot{5.0, 1.5, 0.0};
 const std::vector<Point2> kLeftPart{{-1, -1}, {4, -1}, {4, 4}, {-1, 4}};
 const std::vector<Point2> kKnownPart{{1.6, -1}, {6.4, -1}, {6.4, 4}, {1.6, 4}};
@@ -37,7 +27,7 @@ class BoundaryForEveryPlanner : public testing::TestWithParam<std::string> {
 };
 
 TEST_P(BoundaryForEveryPlanner, TakesTheNearerEndWithoutABoundaryAndTheFartherOneInsideIt) {
-  const OccupancyGrid map = corridor();
+  const OccupancyGrid map = corridorWithUnknownEnds();
   const Plan free_plan = make()->plan({map, kRobot, 0.0});
   ASSERT_EQ(free_plan.status, PlanStatus::Goal);
   EXPECT_GT(free_plan.goal.x, kRobot.x);
@@ -48,7 +38,7 @@ TEST_P(BoundaryForEveryPlanner, TakesTheNearerEndWithoutABoundaryAndTheFartherOn
 }
 
 TEST_P(BoundaryForEveryPlanner, IsDoneWhenTheOnlyUnknownLiesOutside) {
-  const OccupancyGrid map = corridor();
+  const OccupancyGrid map = corridorWithUnknownEnds();
   BoundedPlanner bounded(make(), kKnownPart);
   EXPECT_EQ(bounded.plan({map, kRobot, 0.0}).status, PlanStatus::Done);
   // Without the polygon from the next call on, the ends are targets again, even when the driver
@@ -60,7 +50,7 @@ TEST_P(BoundaryForEveryPlanner, IsDoneWhenTheOnlyUnknownLiesOutside) {
 TEST_P(BoundaryForEveryPlanner, AChangedRectangleGivesThePlanOfTheWholeMap) {
   // The left end explored a little further (x 1.0-1.5 m), told as a changed rectangle to one
   // bounded planner and as nothing to another: the same plan.
-  OccupancyGrid map = corridor();
+  OccupancyGrid map = corridorWithUnknownEnds();
   BoundedPlanner hinted(make(), kLeftPart), whole(make(), kLeftPart);
   (void)hinted.plan({map, kRobot, 0.0});
   (void)whole.plan({map, kRobot, 0.0});
@@ -82,7 +72,7 @@ TEST(BoundedPlanner, ThePlannersOfAParamsFileWithABoundaryKeepInsideIt) {
   std::ofstream(file) << "boundary:\n  polygon: [[-1, -1], [4, -1], [4, 4], [-1, 4]]\n";
   PlannerConfig cfg;
   cfg.params_file = file.string();
-  const OccupancyGrid map = corridor();
+  const OccupancyGrid map = corridorWithUnknownEnds();
   for (const char* name : {"gvdtg", "explore-lite"}) {
     const Plan plan = makePlanner(name, cfg)->plan({map, kRobot, 0.0});
     ASSERT_EQ(plan.status, PlanStatus::Goal) << name;

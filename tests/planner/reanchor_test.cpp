@@ -9,23 +9,12 @@
 
 #include "gvdtg/planner/exploration_planner.hpp"
 #include "gvdtg/registry/factory.hpp"
+#include "planner/corridor_map.hpp"
 
 namespace gvdtg {
 namespace {
 
-// A corridor 8 m x 3 m (0.05 m cells, walls 2 cells thick) whose two ends are unknown: one
-// frontier at each end, the robot in the middle.
-OccupancyGrid corridor() {
-  const int w = 160, h = 60;
-  OccupancyGrid g(w, h, 0.05, {}, CellState::Free);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      if (y < 2 || y >= h - 2) g(x, y) = CellState::Occupied;
-      if (x < 30 || x >= w - 30) g(x, y) = CellState::Unknown;
-    }
-  }
-  return g;
-}
+using test::corridorWithUnknownEnds;
 
 // `map` grown by `pad` unknown cells on every side (a SLAM map growing): the origin moves by
 // -pad cells, every known cell keeps its world position.
@@ -70,7 +59,7 @@ TEST(Reanchor, WholeCellShiftByHand) {
 class EveryPlanner : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryPlanner, GrowingTheMapKeepsTheBlacklist) {
-  const OccupancyGrid map = corridor();
+  const OccupancyGrid map = corridorWithUnknownEnds();
   auto p = makePlanner(GetParam(), {});
   Point2 first{};
   const Plan other = blacklistFirstGoal(*p, map, first);
@@ -92,7 +81,7 @@ TEST_P(EveryPlanner, AfterAGrowthThatMovesTheOriginTheGoalIsAFreeCellAtTheKeptTa
   // The map grows by 20 cells on every side, so its origin moves by (-20, -20) cells, and the
   // cells beyond the corridor's ends are Unknown. The first plan on it aims at a Free cell of the
   // new map, the world point of the same cell 20 cells further in, at the end targeted before.
-  const OccupancyGrid map = corridor();
+  const OccupancyGrid map = corridorWithUnknownEnds();
   const OccupancyGrid big = grown(map, 20);
   auto p = makePlanner(GetParam(), {});
   const Plan before = p->plan({map, kRobot, 0.0});
@@ -114,7 +103,7 @@ TEST_P(EveryPlanner, AfterAGrowthThatMovesTheOriginTheGoalIsAFreeCellAtTheKeptTa
 }
 
 TEST_P(EveryPlanner, ResetAndAFractionalShiftPlanAsANewPlanner) {
-  const OccupancyGrid map = corridor();
+  const OccupancyGrid map = corridorWithUnknownEnds();
   OccupancyGrid shifted = map;
   shifted.setOrigin(map.origin() + Point2{0.5 * map.resolution(), 0.0});
   for (const bool by_reset : {true, false}) {

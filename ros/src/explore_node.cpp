@@ -45,6 +45,9 @@ const std::set<std::string> kKnownParams = {"planner",
                                             "occupied_threshold",
                                             "free_threshold"};
 
+// Longest wait of a planning cycle for the robot's transform at the cycle's time [wall s].
+constexpr double kPoseWaitS = 0.2;
+
 }  // namespace
 
 void NodeParams::validate() const {
@@ -147,12 +150,16 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh)
   blacklisted_pub_ = nh_.advertise<geometry_msgs::PoseArray>("gvdtg/frontiers_blacklisted", 1, true);
   chosen_pub_ = nh_.advertise<geometry_msgs::PointStamped>("gvdtg/frontier_chosen", 1, true);
 
-  map_sub_ = nh_.subscribe("map", 1, &ExploreNode::onMap, this);
-  update_sub_ = nh_.subscribe("map_updates", 10, &ExploreNode::onMapUpdate, this);
+  map_nh_ = nh_;
+  map_nh_.setCallbackQueue(&map_queue_);
+  // Without TCP_NODELAY small updates wait for the previous packet's (delayed) ACK, tens of ms.
+  const ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();
+  map_sub_ = map_nh_.subscribe("map", 1, &ExploreNode::onMap, this, no_delay);
+  update_sub_ = map_nh_.subscribe("map_updates", 10, &ExploreNode::onMapUpdate, this, no_delay);
   resume_sub_ = nh_.subscribe("gvdtg/resume", 1, &ExploreNode::onResume, this);
   boundary_sub_ = nh_.subscribe("gvdtg/boundary", 1, &ExploreNode::onBoundary, this);
   running_srv_ = nh_.advertiseService("gvdtg/set_running", &ExploreNode::onSetRunning, this);
-  timer_ = nh_.createTimer(ros::Duration(1.0 / params_.planner_frequency), &ExploreNode::tick, this);
+  scheduleTick();
   publishStatus("waiting", "no map yet");
   ROS_INFO("gvdtg_explore: planner '%s', %s -> %s, %.2f Hz, goals %s%s", params_.planner.c_str(),
            params_.global_frame.c_str(), params_.robot_base_frame.c_str(), params_.planner_frequency,
@@ -300,11 +307,19 @@ bool ExploreNode::onSetRunning(std_srvs::SetBool::Request& req, std_srvs::SetBoo
   return true;
 }
 
-std::optional<Pose2> ExploreNode::robotPose(std::string& why) {
+std::optional<Pose2> ExploreNode::robotPose(const ros::Time& now, std::string& why) {
   geometry_msgs::TransformStamped tf;
   const std::string pair = params_.global_frame + " -> " + params_.robot_base_frame;
+  // The pose at the cycle's own time when it comes within kPoseWaitS (odometry at 20 Hz or more
+  // brings it in a few ms), else the newest. The wait is in wall time: on simulated time a held
+  // clock would never end a wait measured by it.
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(kPoseWaitS);
+  while (!tf_buffer_.canTransform(params_.global_frame, params_.robot_base_frame, now) && ros::WallTime::now() < end &&
+         ros::ok())
+    ros::WallDuration(0.001).sleep();
+  const bool at_now = tf_buffer_.canTransform(params_.global_frame, params_.robot_base_frame, now);
   try {
-    tf = tf_buffer_.lookupTransform(params_.global_frame, params_.robot_base_frame, ros::Time(0));
+    tf = tf_buffer_.lookupTransform(params_.global_frame, params_.robot_base_frame, at_now ? now : ros::Time(0));
   } catch (const tf2::TransformException& e) {
     why = "no transform " + pair + ": " + e.what();
     return std::nullopt;
@@ -393,6 +408,22 @@ void ExploreNode::onGoalDone(std::uint64_t id, const actionlib::SimpleClientGoal
   }
 }
 
+// Cycles fall on whole multiples of the period on the clock rather than one period after the
+// node happened to start: a simulator holding its clock for each cycle (lock-step) and a replay
+// of a bag then meet the same cycles in every run. Before the first clock message (simulated time)
+// now() is 0 and the first cycle comes at one period.
+void ExploreNode::scheduleTick() {
+  const double period = 1.0 / params_.planner_frequency;
+  const double now = ros::Time::now().toSec();
+  const double next = (std::floor(now / period + 1e-9) + 1.0) * period;
+  timer_ = nh_.createTimer(ros::Duration(next - now), &ExploreNode::onTimer, this, /*oneshot=*/true);
+}
+
+void ExploreNode::onTimer(const ros::TimerEvent& event) {
+  scheduleTick();
+  tick(event);
+}
+
 void ExploreNode::tick(const ros::TimerEvent&) {
   if (paused_) {
     publishStatus("paused");
@@ -402,8 +433,12 @@ void ExploreNode::tick(const ros::TimerEvent&) {
     publishStatus("waiting", "no map yet");
     return;
   }
+  const ros::Time now = ros::Time::now();
   std::string pose_why;
-  const std::optional<Pose2> pose = robotPose(pose_why);
+  const std::optional<Pose2> pose = robotPose(now, pose_why);
+  // Map data published before that pose (a SLAM node sends both from one scan) is taken in now,
+  // so that the cycle plans with the map and the pose of one moment.
+  processMaps();
   if (!pose) {
     if (!pose_lost_since_) {
       // Before the first pose this is start-up (TF not there yet); after it, localisation or the
@@ -428,7 +463,6 @@ void ExploreNode::tick(const ros::TimerEvent&) {
     last_progress_ = ros::Time::now();
   }
   if (!home_) home_ = *pose;
-  const ros::Time now = ros::Time::now();
   if (!planner_) {
     createPlanner();
     ++status_.planner_creations;

@@ -12,6 +12,7 @@
 #include <map_msgs/OccupancyGridUpdate.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_srvs/SetBool.h>
@@ -67,6 +68,9 @@ class ExploreNode {
  public:
   /// @throw InvalidParamsError for invalid parameters or an unknown planner name.
   ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  /// Takes in the map messages that have arrived; the spin loop of main() calls it between the
+  /// other callbacks.
+  void processMaps() { map_queue_.callAvailable(); }
 
  private:
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
@@ -79,9 +83,13 @@ class ExploreNode {
   bool onSetRunning(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   /// Pauses (cancelling the action goal in force, so the robot stops) or resumes; returns what it did.
   std::string setRunning(bool run);
+  /// Arms the one-shot timer for the next planning cycle, at the next whole multiple of the period.
+  void scheduleTick();
+  void onTimer(const ros::TimerEvent& event);
   void tick(const ros::TimerEvent&);
-  /// The robot pose from TF, or nullopt with why it is not there (no transform, or a stale one).
-  std::optional<Pose2> robotPose(std::string& why);
+  /// The robot pose from TF at `now` (or the newest), or nullopt with why it is not there (no
+  /// transform, or a stale one).
+  std::optional<Pose2> robotPose(const ros::Time& now, std::string& why);
   /// Sets state and detail, logs the line when it changed, and publishes the status.
   void publishStatus(const std::string& state, const std::string& detail = {});
   /// Whether a goal can be sent now (the action server is there, or the simple interface is used).
@@ -96,6 +104,11 @@ class ExploreNode {
   NodeParams params_;
   PlannerConfig planner_cfg_;
   ros::NodeHandle nh_;
+  // The map topics have a queue of their own, which a planning cycle drains before it plans: map
+  // data that came in while the cycle waited for its pose is planned with at once rather than a
+  // cycle later (see processMaps()).
+  ros::CallbackQueue map_queue_;
+  ros::NodeHandle map_nh_;
   ros::NodeHandle private_nh_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // gvdtg_explore: ROS 1 exploration node. Exit codes: 0 on shutdown, 2 on invalid parameters,
 // 1 on any other start-up error.
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include "explore_node.hpp"
@@ -14,7 +15,10 @@ int main(int argc, char** argv) {
   ros::NodeHandle private_nh("~");
   try {
     gvdtg::ros1::ExploreNode node{nh, private_nh};
-    ros::spin();
+    while (ros::ok()) {
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.005));
+      node.processMaps();
+    }
   } catch (const gvdtg::InvalidParamsError& e) {
     ROS_ERROR("gvdtg_explore: invalid parameter: %s", e.what());
     return 2;

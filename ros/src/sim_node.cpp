@@ -53,6 +53,10 @@ constexpr double kSettleS = 0.02;
 constexpr double kSettlePerMapCellS = 2e-7;
 // Quiet time after the last message of a planning cycle before a lock-step hold ends [wall s].
 constexpr double kQuietS = 0.02;
+// In lock-step, until the explore node's first planning cycle has answered, every step is a hold
+// of this long [wall s]: connecting to the action server and the first map and transform then
+// happen at the same simulated time in every run, however long the processes took to start.
+constexpr double kStartHoldS = 0.25;
 
 ros::Time stampOf(double t_s) {
   return ros::Time(kEpochS + t_s);
@@ -212,10 +216,14 @@ class SimNode {
     update_pub_ = nh_.advertise<map_msgs::OccupancyGridUpdate>("map_updates", 20);
     path_pub_ = nh_.advertise<nav_msgs::Path>("sim/path", 1, true);
 
-    path_sub_ = nh_.subscribe("gvdtg/path", 2, &SimNode::onPath, this);
-    frontiers_sub_ = nh_.subscribe("gvdtg/frontiers", 2, &SimNode::onFrontiers, this);
+    // The answers of a planning cycle are small: without TCP_NODELAY each may wait tens of ms for
+    // the ACK of the one before, longer than a lock-step hold waits for the next.
+    const ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();
+    path_sub_ = nh_.subscribe("gvdtg/path", 2, &SimNode::onPath, this, no_delay);
+    frontiers_sub_ = nh_.subscribe("gvdtg/frontiers", 2, &SimNode::onFrontiers, this, no_delay);
     status_sub_ = nh_.subscribe<std_msgs::String>(
-        "gvdtg/status", 10, [this](const std_msgs::String::ConstPtr&) { last_activity_ = ros::WallTime::now(); });
+        "gvdtg/status", 10, [this](const std_msgs::String::ConstPtr&) { last_activity_ = ros::WallTime::now(); },
+        ros::VoidConstPtr(), no_delay);
     simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 2, &SimNode::onSimpleGoal, this);
     server_ = std::make_unique<MoveBaseServer>(nh_, "move_base", false);
     server_->registerGoalCallback([this] { onActionGoal(); });
@@ -247,7 +255,8 @@ class SimNode {
       ros::Time::setNow(now);  // this node is the clock: actionlib's stamps follow it
       const std::optional<sim::Scan> scan = robot_->sense();
       publishState(now, scan);
-      const bool wait = params_.lockstep && robot_->step() >= next_wait_step_;
+      const bool starting = params_.lockstep && answers_ == 0;
+      const bool wait = starting || (params_.lockstep && robot_->step() >= next_wait_step_);
       const std::uint64_t answers = answers_;
       // The clock is what fires the other nodes' timers: let them take in this step's TF, scan
       // and map first, or a planning cycle may see the pose of a step before.
@@ -255,7 +264,9 @@ class SimNode {
       rosgraph_msgs::Clock clock;
       clock.clock = now;
       clock_pub_.publish(clock);
-      if (wait) {
+      if (starting) {
+        waitForFirstAnswer();
+      } else if (wait) {
         waitForAnswer(answers, now);
       } else if (!params_.lockstep) {
         next += ros::WallDuration(dt / params_.rate);
@@ -289,6 +300,22 @@ class SimNode {
   }
 
  private:
+  void waitForFirstAnswer() {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(kStartHoldS);
+    while (ros::ok() && !stop_() && answers_ == 0 && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      ros::WallDuration(0.0005).sleep();
+    }
+    if (answers_ > 0) {
+      const ros::WallTime quiet_end = ros::WallTime::now() + ros::WallDuration(params_.lockstep_timeout);
+      while (ros::ok() && (ros::WallTime::now() - last_activity_).toSec() < kQuietS &&
+             ros::WallTime::now() < quiet_end) {
+        ros::spinOnce();
+        ros::WallDuration(0.0005).sleep();
+      }
+    }
+  }
+
   // In lock-step the clock stands still until one answer of a planning cycle stamped at or after
   // `now` arrives (the explore node stamps its messages with the time it planned at), or the
   // timeout passes. The next wait is one period after the answer's stamp, so the waits fall on
@@ -365,6 +392,31 @@ class SimNode {
 
   void publishState(const ros::Time& now, const std::optional<sim::Scan>& scan) {
     map_cells_sent_ = 0;
+    // Map data first, the pose after it: a planning cycle that has the pose of this step has its map.
+    const OccupancyGrid& explored = robot_->explored();
+    if (robot_->step() % map_every_ == 0 || force_map_) {
+      force_map_ = false;
+      window_->cover(robot_->knownBox(), explored.worldToCell(robot_->pose().position()));
+      robot_->takeChangedBox();  // the full map holds every change so far
+      const OccupancyGrid map = window_->crop(explored);
+      map_cells_sent_ = map.size();
+      map_pub_.publish(toMessage(map, params_.global_frame, now));
+    } else if (scan) {
+      const CellRect patch = window_->patch(robot_->takeChangedBox());
+      if (!patch.empty()) {
+        // The patch is cut from the window's map so that its cells and offsets are the published map's.
+        const CellRect& b = window_->bounds();
+        OccupancyGrid part(patch.width(), patch.height(), explored.resolution());
+        for (int y = 0; y < patch.height(); ++y)
+          for (int x = 0; x < patch.width(); ++x)
+            part(x, y) = explored.get(b.x0 + patch.x0 + x, b.y0 + patch.y0 + y, CellState::Unknown);
+        map_msgs::OccupancyGridUpdate u =
+            toUpdate(part, {0, 0, patch.width(), patch.height()}, params_.global_frame, now);
+        u.x = patch.x0;
+        u.y = patch.y0;
+        update_pub_.publish(u);
+      }
+    }
     const Pose2& p = robot_->pose();
     geometry_msgs::TransformStamped t;
     t.header.stamp = now;
@@ -387,31 +439,6 @@ class SimNode {
     odom_pub_.publish(odom);
 
     if (scan) scan_pub_.publish(toLaserScan(*scan, scan_time_, params_.base_frame, now));
-
-    const OccupancyGrid& explored = robot_->explored();
-    if (robot_->step() % map_every_ == 0 || force_map_) {
-      force_map_ = false;
-      window_->cover(robot_->knownBox(), explored.worldToCell(p.position()));
-      robot_->takeChangedBox();  // the full map holds every change so far
-      const OccupancyGrid map = window_->crop(explored);
-      map_cells_sent_ = map.size();
-      map_pub_.publish(toMessage(map, params_.global_frame, now));
-    } else if (scan) {
-      const CellRect patch = window_->patch(robot_->takeChangedBox());
-      if (!patch.empty()) {
-        // The patch is cut from the window's map so that its cells and offsets are the published map's.
-        const CellRect& b = window_->bounds();
-        OccupancyGrid part(patch.width(), patch.height(), explored.resolution());
-        for (int y = 0; y < patch.height(); ++y)
-          for (int x = 0; x < patch.width(); ++x)
-            part(x, y) = explored.get(b.x0 + patch.x0 + x, b.y0 + patch.y0 + y, CellState::Unknown);
-        map_msgs::OccupancyGridUpdate u =
-            toUpdate(part, {0, 0, patch.width(), patch.height()}, params_.global_frame, now);
-        u.x = patch.x0;
-        u.y = patch.y0;
-        update_pub_.publish(u);
-      }
-    }
   }
 
   // Goals are taken in the global frame; the odom frame is the same here (ideal localisation).

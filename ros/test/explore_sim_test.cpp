@@ -180,7 +180,7 @@ RunResult runClosedLoop(const std::string& map, const std::string& name, int see
 
 // Exploration times are chaotic: a few centimetres of difference early on (another noise draw, a
 // goal sent a cycle later) lead to another order of rooms, and the CLI's own S1 times over seeds
-// 1-40 range from 227 s to 423 s. Lock-step runs with one seed mostly repeat one another, so
+// 1-40 range from 227 s to 423 s. Lock-step runs with one seed repeat one another exactly, so
 // repeating a seed samples nothing; the time check compares the medians over seeds 1-3 of both.
 constexpr std::size_t kTimedRuns = 3;
 
@@ -419,6 +419,28 @@ TEST(RealMap, GoalsAreNeverInAWall) {
     SCOPED_TRACE("warehouse run " + std::to_string(i + 1));
     expectGoalsInFreeCells(run(kRealMap, "warehouse", i), kRealMap);
   }
+}
+
+// Lock-step makes a run a function of its seed: a second run of the warehouse with seed 1 (the
+// other runs of this binary load the machine in between) plans the same goals at the same times
+// and reaches the target at the same time.
+TEST(LockStep, ASecondRunWithTheSameSeedRepeatsTheFirstExactly) {
+  const RunResult& first = run(kRealMap, "warehouse", 0);
+  const RunResult again = runClosedLoop(kRealMap, "warehouse_again", 1);
+  ASSERT_TRUE(first.target_time_s.has_value());
+  ASSERT_TRUE(again.target_time_s.has_value()) << tail(again.sim_log);
+  EXPECT_EQ(*again.target_time_s, *first.target_time_s);
+  const std::size_t n = std::min(first.cycle_goals.size(), again.cycle_goals.size());
+  ASSERT_GT(n, 20u);
+  std::size_t same = 0;
+  while (same < n && first.cycle_goals[same].t == again.cycle_goals[same].t &&
+         first.cycle_goals[same].x == again.cycle_goals[same].x &&
+         first.cycle_goals[same].y == again.cycle_goals[same].y)
+    ++same;
+  std::printf("lock-step repeat: %zu of %zu / %zu cycle goals the same; target at %.1f s and %.1f s\n", same,
+              first.cycle_goals.size(), again.cycle_goals.size(), *first.target_time_s, *again.target_time_s);
+  // The runs end a few cycles apart in wall time, after the target: compare up to the shorter one.
+  EXPECT_EQ(same, n);
 }
 
 TEST(MapCorrection, ABlockShiftedBy0_2MMidRunIsSurvivedAndTheExplorationCompletes) {

@@ -13,6 +13,7 @@
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/io/map_io.hpp"
+#include "sanitized.hpp"
 
 namespace gvdtg::experiments {
 namespace {
@@ -192,7 +193,9 @@ TEST_P(EveryFamily, SeedsOneToThreeMeetTheGuaranteesAndRepeat) {
 }
 
 TEST_P(EveryFamily, VariantsKeepTheirGuaranteesAndNinetyPercentOfTheArea) {
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+  // Under a sanitizer seed 1 only: the three seeds are most of the sanitized stage's time.
+  const std::uint64_t last_seed = test::kSanitized ? 1 : 3;
+  for (std::uint64_t seed = 1; seed <= last_seed; ++seed) {
     const GeneratedMap clean = generateMap(GetParam(), seed);
     for (const SlamVariant v : allVariants()) {
       const GeneratedMap m = applyVariant(clean, v, seed);

@@ -19,22 +19,9 @@
 #include "gvdtg/frontier/frontier_reach.hpp"
 #include "gvdtg/frontier/grid_frontiers.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
+#include "sanitized.hpp"
 
 namespace gvdtg::test {
-
-/// True in an ASan/UBSan/TSan build: the property tests then run a tenth of their cases so the
-/// whole suite stays within the CI budget (the Release run keeps the full counts).
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-inline constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-inline constexpr bool kSanitized = true;
-#else
-inline constexpr bool kSanitized = false;
-#endif
-#else
-inline constexpr bool kSanitized = false;
-#endif
 
 /// `n` cases in Release, n / 10 (at least 1) under a sanitizer.
 inline int scaledCount(int n) {

@@ -101,5 +101,7 @@ assert [p['planner'] for p in s['overall']] == ['gvdtg', 'nearest-frontier', 'ex
 assert len(s['maps']) == 2 and all(p['maps'] + len(s['unsolved']) == 2 for p in s['overall']); \
 print('suite smoke:', [(p['planner'], round(p['median_ratio'], 3)) for p in s['overall']])\" '${_suite_dir}/suite.json'; \
      test -s '${_suite_dir}/ratios.png' && test -s '${_suite_dir}/coverage_families.png' && grep -q '^## Suite' '${_suite_dir}/table.md'")
-  set_tests_properties(gvdtg_cli_suite_smoke PROPERTIES TIMEOUT 600)
+  # COST: ctest -j starts the longest tests first (a fresh tree has no timings to go by), so that
+  # they do not run alone at the end.
+  set_tests_properties(gvdtg_cli_suite_smoke PROPERTIES TIMEOUT 600 COST 140)
 endif()

@@ -269,7 +269,7 @@ class Episode {
         {t, plan.debug.count("gvd_nodes"), plan.debug.count("topo_nodes"), plan.debug.frontiers.size()});
     g.last_plan = k_;
     if (observer_) {
-      PlanCycle cycle{t, believed(), seen, plan, plan_ms.back(), coverage()};
+      PlanCycle cycle{t, believed(), seen, plan, plan_ms.back(), coverage(), {}, {}};
       if (crowd_) cycle.movers = crowd_->disks();
       if (doors_) cycle.closed_doors = doors_->closedSpans();
       observer_(cycle);

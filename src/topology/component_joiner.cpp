@@ -188,7 +188,7 @@ void ComponentJoiner::join(GraphStore& store, const GraphMaintainer& nodes, cons
   }
   stats.components_flooded = true;
   Components comps(store, nodes);
-  FreeSpaceProbe space(oracle.grid(), oracle.blockedMask());  // its searches serve every A* join
+  FreeSpaceProbe space(oracle.grid(), oracle.blockedMask(), probe_marks_);  // its searches serve every A* join
   while (true) {
     std::size_t count = 0;
     const int x = comps.smallestOpen(count);

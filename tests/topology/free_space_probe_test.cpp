@@ -40,6 +40,33 @@ TEST(FreeSpaceProbeTest, MatchesLazyComponentsOnRandomMasksAndQuerySequences) {
   }
 }
 
+// Probes that share their marks (one per planning cycle, each on the cycle's mask, the grid
+// growing and shrinking between them) answer as fresh probes do: the marks an earlier probe
+// left, exhausted components included, count as unvisited for the next.
+TEST(FreeSpaceProbeTest, ProbesSharingMarksAcrossMasksAndGridSizesMatchLazyComponents) {
+  std::mt19937 rng(11);
+  FreeSpaceProbe::Marks marks;
+  for (int cycle = 0; cycle < 80; ++cycle) {
+    const int w = 5 + static_cast<int>(rng() % 30), h = 5 + static_cast<int>(rng() % 30);
+    const OccupancyGrid g(w, h, 0.05, {}, CellState::Free);
+    std::bernoulli_distribution wall(0.35);
+    std::vector<std::uint8_t> blocked(g.size(), 0);
+    for (auto& b : blocked) b = wall(rng) ? 1 : 0;
+    const int x = static_cast<int>(rng() % static_cast<unsigned>(w));
+    for (int y = 0; y < h; ++y) blocked[g.index(x, y)] = 1;
+    LazyComponents ref(g, blocked);
+    FreeSpaceProbe probe(g, blocked, marks);
+    std::uniform_int_distribution<int> px(0, w - 1), py(0, h - 1);
+    for (int q = 0; q < 100; ++q) {
+      const CellIndex a{px(rng), py(rng)}, b{px(rng), py(rng)};
+      const int la = ref.of(a), lb = ref.of(b);
+      ASSERT_EQ(probe.sameComponent(a, b), la >= 0 && la == lb)
+          << "cycle " << cycle << " query " << q << " (" << a.x << "," << a.y << ") (" << b.x << "," << b.y << ")";
+    }
+  }
+  EXPECT_GT(marks.next, 80u * 2u) << "the probes gave out search ids from the shared counter";
+}
+
 // Diagonal moves need both straight neighbours free (LazyComponents' rule), both ways.
 TEST(FreeSpaceProbeTest, DiagonalThroughACornerIsNotAMove) {
   const OccupancyGrid g(3, 3, 0.05, {}, CellState::Free);

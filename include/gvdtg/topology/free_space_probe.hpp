@@ -20,7 +20,19 @@ namespace gvdtg::topology {
 /// must outlive the object and not change while it is used.
 class FreeSpaceProbe {
  public:
-  FreeSpaceProbe(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked) : g_(grid), blocked_(blocked) {}
+  /// Per-cell marks that the probes of successive planning cycles share: without them each probe
+  /// fills a grid-sized array, which on a whole building floor was most of a cycle. A probe's
+  /// searches take ids above every earlier probe's, and a mark below its first id is unvisited.
+  struct Marks {
+    std::vector<std::uint32_t> mark;  // per cell: the search that reached it last
+    std::uint32_t next = 0;           // the last search id given out
+  };
+  FreeSpaceProbe(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked)
+      : FreeSpaceProbe(grid, blocked, own_) {}
+  /// With `marks` kept by the caller between probes (over grids of any size).
+  FreeSpaceProbe(const OccupancyGrid& grid, const std::vector<std::uint8_t>& blocked, Marks& marks);
+  FreeSpaceProbe(const FreeSpaceProbe&) = delete;
+  FreeSpaceProbe& operator=(const FreeSpaceProbe&) = delete;
   bool sameComponent(CellIndex a, CellIndex b);
   /// Cells visited by all searches so far (for tests and benchmarks).
   std::size_t visited() const { return visited_; }
@@ -29,11 +41,15 @@ class FreeSpaceProbe {
   bool free(int x, int y) const { return g_.inBounds(x, y) && blocked_[g_.index(x, y)] == 0; }
   bool expand(std::uint32_t i, std::uint32_t own, std::uint32_t other, std::vector<std::uint32_t>& queue);
 
+  /// This probe's number of a search id, 0 for an id of an earlier probe (an unvisited cell).
+  std::uint32_t local(std::uint32_t id) const { return id >= first_ ? id - first_ + 1 : 0; }
+
+  Marks own_;
   const OccupancyGrid& g_;
   const std::vector<std::uint8_t>& blocked_;
-  std::vector<std::uint32_t> mark_;     // per cell: the search that reached it last, 0 = none
-  std::vector<std::uint8_t> complete_;  // by search: 1 when it exhausted its component
-  std::uint32_t next_ = 0;
+  Marks& marks_;
+  std::uint32_t first_ = 1;             // this probe's first search id
+  std::vector<std::uint8_t> complete_;  // by local search number: 1 when it exhausted its component
   std::vector<std::uint32_t> qa_, qb_;
   std::size_t visited_ = 0;
 };

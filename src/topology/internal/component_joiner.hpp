@@ -45,6 +45,8 @@ class ComponentJoiner {
   std::vector<std::uint32_t> added_mark_, proven_mark_, visit_mark_;
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> queue_;
+  // The free-space probe's per-cell marks, kept between the cycles that flood the components.
+  FreeSpaceProbe::Marks probe_marks_;
 };
 
 }  // namespace gvdtg::topology::internal

@@ -37,6 +37,13 @@
 
 namespace {
 
+// Bytes the allocator has handed out: small blocks (uordblks) and the large ones it maps on their
+// own (hblkhd), such as grid-sized arrays, which uordblks alone leaves out.
+std::size_t heapInUse() {
+  const struct mallinfo2 mi = mallinfo2();
+  return mi.uordblks + mi.hblkhd;
+}
+
 using namespace gvdtg;
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
@@ -357,7 +364,7 @@ int main(int argc, char** argv) {
   OccupancyGrid m(map.grid.width(), map.grid.height(), map.grid.resolution(), map.grid.origin());
   const double cell_m2 = m.resolution() * m.resolution();
   std::size_t free_cells = 0, same = 0;
-  const std::size_t heap0 = mallinfo2().uordblks;
+  const std::size_t heap0 = heapInUse();
   auto inc = std::make_unique<planner::GvdtgPlanner>(params, 1);
   for (std::size_t i = 0; i < n; ++i) {
     Cycle& c = cycles[i];
@@ -399,7 +406,7 @@ int main(int argc, char** argv) {
       }
     }
   }
-  const std::size_t heap1 = mallinfo2().uordblks;
+  const std::size_t heap1 = heapInUse();
   std::printf("planner state at the end: %zu GVD nodes, %zu graph edges, %zu cached connectivity pairs\n",
               inc->sampler().size(), inc->graph().edgeCount(), inc->oracle().cacheSize());
   {

@@ -92,7 +92,7 @@ times, on the same map and pose, (a) a fresh planner, i.e. every stage recompute
 and (b) explore-lite's full-map frontier search (the faster of two calls). It reports median, p95
 and max per stage, the ratios, the simulator speed of the recording run (simulated seconds per
 wall second, recorder overhead excluded) and the heap the replayed planner holds at the end
-(\`mallinfo2\`). Replayed calls ask for no debug layers, like a driver that draws nothing.
+(\`mallinfo2\`: small blocks and the blocks it maps on their own, such as grid-sized arrays). Replayed calls ask for no debug layers, like a driver that draws nothing.
 
 S4 is the 20 m × 20 m maze of the paper's hardest scene (explored to the end); O1 is the
 100 m × 100 m office floor of maps/README.md, of which the first 3000 simulated seconds are

@@ -124,6 +124,7 @@ sim::Metrics parseMetricsJson(const std::string& text, const std::string& origin
   m.time_limit_s = field<double>(j, "time_limit_s", origin);
   m.collisions = field<int>(j, "collisions", origin);
   m.replans = field<int>(j, "replans", origin);
+  if (j.contains("own_paths")) m.own_paths = field<int>(j, "own_paths", origin);
   const auto pm = field<nlohmann::json>(j, "planning_ms", origin);
   const std::string pm_origin = origin + " planning_ms";
   m.planning_ms = {field<double>(pm, "median", pm_origin), field<double>(pm, "p95", pm_origin),

@@ -56,6 +56,7 @@ std::string metricsJson(const sim::Metrics& m) {
   j["time_limit_s"] = m.time_limit_s;
   j["collisions"] = m.collisions;
   j["replans"] = m.replans;
+  if (m.own_paths > 0) j["own_paths"] = m.own_paths;
   j["planning_ms"] = {{"median", m.planning_ms.median}, {"p95", m.planning_ms.p95}, {"max", m.planning_ms.max}};
   nlohmann::ordered_json curve = nlohmann::ordered_json::array();
   for (const auto& [t, c] : m.coverage_curve) curve.push_back({t, c});

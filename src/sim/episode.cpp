@@ -104,6 +104,9 @@ bool pathBlocked(const OccupancyGrid& explored, const PathFollower& follower, Po
 }
 
 // A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
+// own_path: a goal that moves less than this between plans keeps its path [m].
+constexpr double kOwnGoalMoveM = 0.25;
+
 std::vector<Point2> homePath(const OccupancyGrid& explored, Point2 from, Point2 to, double inflate_m) {
   const std::vector<std::uint8_t> blocked = inflate(explored, inflate_m, /*unknown_blocks=*/true);
   const Passable passable = passableFromMask(explored, blocked);
@@ -226,6 +229,10 @@ class Episode {
     double stuck_since = 0.0;
     Point2 goal{};
     long last_plan = std::numeric_limits<long>::min() / 2;
+    // own_path: the goal the follower's path was planned to, and whether that path failed
+    // (blocked, or no progress) since.
+    std::optional<Point2> own_goal;
+    bool own_failed = false;
   };
 
   // Whether to plan at this step: no goal yet, the replanning period is over, the goal is
@@ -240,11 +247,13 @@ class Episode {
         pathBlocked(mapper_.map(), follower_, believed().position(), blockRadius())) {
       planner_.reportFailure(g.goal, "path blocked");
       need = true;
+      g.own_failed = true;
     }
     g.new_path = false;
     if (g.has_goal && watch_.stalled(believed(), k_)) {
       planner_.reportFailure(g.goal, "no progress");
       need = true;
+      g.own_failed = true;
     }
     return need;
   }
@@ -301,12 +310,22 @@ class Episode {
     g.has_goal = true;
     g.goal = plan.goal;
     if (p_.episode.navigation == Navigation::OwnPath) {
-      // As a navigation stack would: its own path to the goal on the map grown by the radius, the
-      // follower's clearance and half a cell diagonal (so that straight legs between cell centres
-      // keep the clearance too); the planner's path when there is none at that size.
+      // As move_base does with its default planner_frequency of 0: a path is planned for a new
+      // goal, or when the last one failed or was driven to its end, and kept otherwise. A goal
+      // that moves less than kOwnGoalMoveM is the same goal (explore_lite sends a new goal only
+      // when its target changes).
+      if (g.own_goal && !g.own_failed && !follower_.reached() && distance(*g.own_goal, plan.goal) < kOwnGoalMoveM) {
+        return true;
+      }
+      // Its own path to the goal on the map grown by the radius, the follower's clearance and
+      // half a cell diagonal (so that straight legs between cell centres keep the clearance too);
+      // the planner's path when there is none at that size.
       const double grow = p_.robot.radius_m + p_.follower.clearance_m + 0.5 * std::sqrt(2.0) * gt_.resolution();
       std::vector<Point2> own = homePath(seen, believed().position(), plan.goal, grow);
       if (!own.empty()) plan.path = std::move(own);
+      ++m.own_paths;
+      g.own_goal = plan.goal;
+      g.own_failed = false;
     }
     if (plan.path.empty()) plan.path.push_back(plan.goal);
     follower_.setPath(std::move(plan.path));

@@ -402,6 +402,65 @@ TEST(Episode, TurningOnTheSpotTowardsAGoalBehindIsProgress) {
   EXPECT_TRUE(planner.failures.empty());
 }
 
+// A planner whose goal moves by `step` at every call, along y from `first`, with a path that
+// detours through (first.x - 1.5, 1.7): the simulator's own path cuts it short.
+class DriftingGoalPlanner : public ExplorationPlanner {
+ public:
+  DriftingGoalPlanner(Point2 first, double step) : first_(first), step_(step) {}
+  std::string_view name() const override { return "drifting"; }
+  Plan plan(const PlanRequest& req) override {
+    Plan p;
+    p.status = PlanStatus::Goal;
+    p.goal = {first_.x, first_.y + step_ * static_cast<double>(calls++)};
+    p.path = {req.robot.position(), {req.robot.position().x, 1.7}, {p.goal.x, 1.7}, p.goal};
+    return p;
+  }
+  void reportFailure(Point2 /*goal*/, const std::string& /*reason*/) override {}
+  void reset() override {}
+  int calls = 0;
+
+ private:
+  Point2 first_;
+  double step_;
+};
+
+struct OwnPathRun {
+  EpisodeResult r;
+  double max_y = 0.0;
+};
+
+OwnPathRun ownPathRun(Navigation navigation, double step) {
+  // 4 m × 2 m, the robot at (0.5, 1.0) facing the first goal 2.6 m away: all of the straight way
+  // is in view from the start, and every goal keeps the clearance of the own path off the walls.
+  DriftingGoalPlanner planner({3.0, 0.4}, step);
+  SimParams params;
+  params.episode.time_limit_s = 6.0;
+  params.episode.coverage_target = 1.0;
+  params.episode.navigation = navigation;
+  OwnPathRun out{runEpisode(test::boxWorld(80, 40), {0.5, 1.0, 0.0}, planner, params)};
+  for (const TrajectorySample& s : out.r.metrics.trajectory) out.max_y = std::max(out.max_y, s.y);
+  return out;
+}
+
+TEST(Episode, OwnPathNavigationDrivesTheSimulatorsPathAndKeepsItForTheSameGoal) {
+  const OwnPathRun planner_path = ownPathRun(Navigation::PlannerPath, 0.0);
+  EXPECT_GT(planner_path.max_y, 1.3) << "the planner's detour is driven";
+  EXPECT_EQ(planner_path.r.metrics.own_paths, 0);
+  const OwnPathRun own = ownPathRun(Navigation::OwnPath, 0.0);
+  EXPECT_LT(own.max_y, 1.1) << "the simulator's straight path is driven";
+  EXPECT_EQ(own.r.metrics.replans, 6);
+  EXPECT_EQ(own.r.metrics.own_paths, 1) << "one goal, one path";
+  // A goal that moves 0.1 m per plan is the same goal until it has moved 0.25 m from the one the
+  // path was planned to: a new path every third plan.
+  const OwnPathRun drifting = ownPathRun(Navigation::OwnPath, 0.1);
+  EXPECT_EQ(drifting.r.metrics.replans, 6);
+  EXPECT_EQ(drifting.r.metrics.own_paths, 2);
+  // A goal that moves 0.26 m per plan is a new goal at every plan.
+  const OwnPathRun moving = ownPathRun(Navigation::OwnPath, 0.26);
+  EXPECT_EQ(moving.r.metrics.replans, 6);
+  EXPECT_EQ(moving.r.metrics.own_paths, 6);
+}
+
 TEST(Episode, PathThroughASeenObstacleIsReportedBlocked) {
   OccupancyGrid gt = test::boxWorld(80, 40);                // 4 m × 2 m
   test::fillRect(gt, 40, 10, 44, 30, CellState::Occupied);  // pillar at x ∈ [2.0, 2.2)

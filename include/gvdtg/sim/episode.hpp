@@ -69,6 +69,9 @@ struct Metrics {
   double time_limit_s = 0.0;
   int collisions = 0;
   int replans = 0;  ///< number of plan() calls
+  /// navigation own_path: searches for the simulator's own path (a kept path is not searched
+  /// again); 0 with planner_path
+  int own_paths = 0;
   PlanningStats planning_ms;
   std::vector<std::pair<double, double>> coverage_curve;  ///< (t [s], coverage) every sample period, plus the end
   /// Size of the planner's debug layers at each plan call: (t [s], GVD nodes, topological nodes,

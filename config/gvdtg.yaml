@@ -11,7 +11,7 @@ explorer:
 denoise:
   window: 5  # vote window side [cells], odd
   vote_threshold: 3  # unknown -> free when the count is > this
-  count: free
+  count: free  # one of free, known
 gvd:
   dense_window_m: 5  # side of M_high around the robot [m]
   step_high_cells: 1  # fine step inside M_high [cells]
@@ -44,14 +44,14 @@ graph:
   join_search_radius_m: 5  # longest straight link joining components [m]
   astar_fallback: true  # bidirectional A* when no GVD link joins components
 frontier:
-  test: morphological
+  test: morphological  # one of morphological, naive
   min_overlap_pixels: 5  # unknown/free contact below this: not a frontier
   max_obstacle_ratio: 0.8  # contact share next to obstacles above this: not a frontier
   crop_margin_cells: 1  # crop = GVD disk + this margin [cells]
 viewpoint:
   alpha: 1  # weight of heading (direct) / node count (topological) terms
   beta: 1  # weight of the heading term on D_e
-  selection: cost
+  selection: cost  # one of cost, nearest
   tour: true  # extension: first target minimises C + tour_weight * onward tour through the other candidates
   tour_weight: 1  # weight of the onward tour length
   tour_max_candidates: 40  # only the cheapest this many candidates (by C) enter the tour
@@ -134,7 +134,7 @@ sim:
     return_home: false  # after exploring, drive back to the start
     return_time_limit_s: 300  # time budget of the return [s]
     return_clearance_m: 0.05  # extra clearance of the return path [m]
-    navigation: planner_path
+    navigation: planner_path  # one of planner_path, own_path
   faults:
     enabled: ""  # fault classes: comma list of dropouts, slow-maps, movers, doors, pose-drift, or all; empty = none
     dropout_rate_hz: 0.02  # dropouts: mean rate of scan losses [1/s], >= 0

@@ -143,8 +143,10 @@ class SectionWriter {
   }
   template <typename E>
   void choice(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> names) {
+    std::string allowed;
+    for (const auto& [name, v] : names) allowed += (allowed.empty() ? "one of " : ", ") + std::string(name);
     for (const auto& [name, v] : names) {
-      if (v == value) out_ << YAML::Key << key << YAML::Value << name;
+      if (v == value) out_ << YAML::Key << key << YAML::Value << name << YAML::Comment(allowed);
     }
   }
 

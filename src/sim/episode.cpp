@@ -104,7 +104,6 @@ bool pathBlocked(const OccupancyGrid& explored, const PathFollower& follower, Po
   return false;
 }
 
-// A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
 // The obstacle memory (Episode::updateLocalMap()): a cell is an obstacle to the follower once
 // this many scans have hit it with no returning beam through it since, until this long after its
 // last hit [s]. One hit is not enough: a spurious return in open space, where the beams through
@@ -121,6 +120,7 @@ struct Mark {
 // own_path: a goal that moves less than this between plans keeps its path [m].
 constexpr double kOwnGoalMoveM = 0.25;
 
+// A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
 std::vector<Point2> homePath(const OccupancyGrid& explored, Point2 from, Point2 to, double inflate_m) {
   const std::vector<std::uint8_t> blocked = inflate(explored, inflate_m, /*unknown_blocks=*/true);
   const Passable passable = passableFromMask(explored, blocked);

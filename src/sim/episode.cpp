@@ -11,7 +11,6 @@
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 #include "gvdtg/grid/polygon.hpp"
-#include "gvdtg/grid/ray_traversal.hpp"
 #include "gvdtg/sim/faults.hpp"
 #include "gvdtg/sim/lidar.hpp"
 #include "gvdtg/sim/mapper.hpp"
@@ -104,23 +103,10 @@ bool pathBlocked(const OccupancyGrid& explored, const PathFollower& follower, Po
   return false;
 }
 
-// The obstacle memory (Episode::updateLocalMap()): a cell is an obstacle to the follower once
-// this many scans have hit it with no returning beam through it since, until this long after its
-// last hit [s]. One hit is not enough: a spurious return in open space, where the beams through
-// it return nothing, would stay for good; nor is a memory without an end.
-constexpr int kMarkHits = 2;
-constexpr double kMarkKeepS = 10.0;
-
-struct Mark {
-  int hits = 0;
-  double last_hit_s = -1.0;
-  bool listed = false;  // in Episode::marked_
-};
-
+// A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
 // own_path: a goal that moves less than this between plans keeps its path [m].
 constexpr double kOwnGoalMoveM = 0.25;
 
-// A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
 std::vector<Point2> homePath(const OccupancyGrid& explored, Point2 from, Point2 to, double inflate_m) {
   const std::vector<std::uint8_t> blocked = inflate(explored, inflate_m, /*unknown_blocks=*/true);
   const Passable passable = passableFromMask(explored, blocked);
@@ -159,7 +145,6 @@ class Episode {
     if (hasFault(faults_, Fault::Dropouts)) {
       dropouts_.emplace(f, seed);
       glass_ = placeGlass(gt, f, seed);
-      marks_.assign(gt.size(), Mark{});
     }
     if (hasFault(faults_, Fault::SlowMaps)) planner_map_ = mapper_.map();
     if (hasFault(faults_, Fault::Movers)) {
@@ -169,8 +154,6 @@ class Episode {
     if (hasFault(faults_, Fault::PoseDrift)) {
       drift_.emplace(f, seed, start);
       truth_mapper_.emplace(gt.width(), gt.height(), gt.resolution(), gt.origin(), params.mapper);
-    }
-    if (drift_ || !marks_.empty()) {
       local_map_ = mapper_.map();
       follower_.setMap(&*local_map_);
     }
@@ -208,8 +191,7 @@ class Episode {
     for (;;) {
       const double t = simTime(k_, e.dt_s);
       const bool corrected = drift_ && correctPose(m, t);
-      // With the obstacle memory every scan may mark a cell the map does not hold.
-      const bool map_changed = (k_ % scan_every == 0 && (scanAndMap(m) || !marks_.empty())) || corrected;
+      const bool map_changed = (k_ % scan_every == 0 && scanAndMap(m)) || corrected;
       if (planner_map_ && k_ % map_every == 0) {
         *planner_map_ = mapper_.map();
         planner_box_ = planner_box_.united(mapper_.takeChangedBox());
@@ -262,7 +244,7 @@ class Episode {
     if (g.waiting) return period_over;
     bool need = !g.has_goal || period_over || follower_.reached();
     if (g.has_goal && (map_changed || g.new_path) &&
-        pathBlocked(blockMap(), follower_, believed().position(), blockRadius())) {
+        pathBlocked(mapper_.map(), follower_, believed().position(), blockRadius())) {
       planner_.reportFailure(g.goal, "path blocked");
       need = true;
       g.own_failed = true;
@@ -374,9 +356,6 @@ class Episode {
   }
 
   double blockRadius() const { return p_.robot.radius_m - p_.episode.blocked_check_margin_m; }
-  // The map a path is checked against: with the obstacle memory, the follower's, whose marks the
-  // planner's map may have cleared.
-  const OccupancyGrid& blockMap() const { return marks_.empty() ? mapper_.map() : *local_map_; }
   double coverage() const { return static_cast<double>(covered_) / static_cast<double>(total_); }
 
   // The pose the planner and the follower act on: the true one, or the drifting estimate.
@@ -393,51 +372,20 @@ class Episode {
     return true;
   }
 
-  // What the follower keeps off besides the map, the way a local costmap marks each scan at once.
-  // Pose drift: the hits of the latest scan, placed around the estimate as the scan saw them.
-  // After a jump the map's walls near the robot are off by the jump until the log-odds of the new
-  // hits flip their cells; the scan's own hits are where the walls are relative to the robot.
-  // Dropouts: a memory of hits, as costmap_2d's obstacle layer keeps with its default
-  // inf_is_valid false. A returning beam marks its hit cell and clears the marks it passes
-  // through; a beam that returns nothing clears nothing. Glass met obliquely returns nothing and
-  // the mapper clears its cells along those beams, so without the memory a pane seen head-on is
-  // free again by the time the robot reaches it at an angle.
-  void updateLocalMap(const Scan& scan, double t) {
+  // Pose drift: the follower keeps off the map and off the hits of the latest scan, placed around
+  // the estimate as the scan saw them, the way a local costmap marks each scan at once. After a
+  // jump the map's walls near the robot are off by the jump until the log-odds of the new hits
+  // flip their cells; the scan's own hits are where the walls are relative to the robot.
+  void markLatestHits(const Scan& scan) {
     *local_map_ = mapper_.map();
     const double extend = p_.mapper.hit_extension_m;
-    const Point2 o = scan.pose.position();
     for (std::size_t i = 0; i < scan.size(); ++i) {
       if (!scan.hit[i] || !std::isfinite(scan.ranges[i])) continue;
       const double a = scan.beamAngle(i);
       const double r = static_cast<double>(scan.ranges[i]) + extend;
-      const CellIndex c = local_map_->worldToCell({o.x + r * std::cos(a), o.y + r * std::sin(a)});
-      if (!local_map_->inBounds(c)) continue;
-      if (!marks_.empty()) {
-        traverseRay(*local_map_, o, a, r, [&](int x, int y, double, double, bool last) {
-          if (last || !local_map_->inBounds(x, y)) return !last;
-          marks_[local_map_->index(x, y)].hits = 0;
-          return true;
-        });
-        Mark& mark = marks_[local_map_->index(c)];
-        if (!mark.listed) marked_.push_back(local_map_->index(c));
-        mark.listed = true;
-        if (mark.last_hit_s < t) ++mark.hits;  // once per scan
-        mark.last_hit_s = t;
-      }
-      if (drift_) (*local_map_)(c.x, c.y) = CellState::Occupied;
+      const CellIndex c = local_map_->worldToCell({scan.pose.x + r * std::cos(a), scan.pose.y + r * std::sin(a)});
+      if (local_map_->inBounds(c)) (*local_map_)(c.x, c.y) = CellState::Occupied;
     }
-    // The list holds each marked cell once; cleared ones leave it here.
-    std::size_t kept = 0;
-    for (const std::size_t k : marked_) {
-      Mark& mark = marks_[k];
-      if (mark.hits == 0 || t - mark.last_hit_s > kMarkKeepS) {
-        mark = Mark{};
-        continue;
-      }
-      marked_[kept++] = k;
-      if (mark.hits >= kMarkHits) local_map_->data()[k] = CellState::Occupied;
-    }
-    marked_.resize(kept);
   }
 
   // One scan into the map; keeps the covered count, which comes from where the scans taken at the
@@ -460,7 +408,7 @@ class Episode {
         truth_mapper_ ? truth_mapper_->integrate(scan) : std::vector<CellChange>{};
     if (drift_) scan.pose = drift_->estimate();
     const std::vector<CellChange> changes = mapper_.integrate(scan);
-    if (local_map_) updateLocalMap(scan, simTime(k_, p_.episode.dt_s));
+    if (local_map_) markLatestHits(scan);
     for (const CellChange& c : truth_mapper_ ? truth_changes : changes) {
       if (!reachable_[c.index]) continue;
       if (c.after == CellState::Free) ++covered_;
@@ -598,9 +546,7 @@ class Episode {
   std::optional<OccupancyGrid> world_;  // the ground truth with the doors as they stand
   std::optional<PoseDrift> drift_;
   std::optional<LogOddsMapper> truth_mapper_;  // pose drift: the scans mapped at the true poses
-  std::optional<OccupancyGrid> local_map_;     // pose drift, dropouts: what the follower keeps off (updateLocalMap)
-  std::vector<Mark> marks_;                    // dropouts: the obstacle memory, per cell
-  std::vector<std::size_t> marked_;            // ... the cells marked in it
+  std::optional<OccupancyGrid> local_map_;     // pose drift: what the follower keeps off (markLatestHits)
 };
 
 }  // namespace

@@ -449,55 +449,6 @@ class RecordingPlanner : public ExplorationPlanner {
   int calls = 0;
 };
 
-// Drives along a fixed straight path whatever the map holds; counts the failures reported.
-class StraightPlanner : public ExplorationPlanner {
- public:
-  explicit StraightPlanner(Point2 goal) : goal_(goal) {}
-  std::string_view name() const override { return "straight"; }
-  Plan plan(const PlanRequest& req) override {
-    Plan p;
-    p.status = PlanStatus::Goal;
-    p.goal = goal_;
-    p.path = {req.robot.position(), goal_};
-    return p;
-  }
-  void reportFailure(Point2 /*goal*/, const std::string& reason) override { failures.push_back(reason); }
-  void reset() override {}
-  std::vector<std::string> failures;
-
- private:
-  Point2 goal_;
-};
-
-TEST(Faults, AGlassPaneSeenHeadOnStaysAnObstacleForTheFollower) {
-  // A 4 m square split by a wall at y = 2.5 m, all of it glass. The robot starts 0.5 m below it
-  // at (0.5, 2.0) and drives at 30° towards (1.89, 2.8), through the wall. The glass answers only
-  // beams within 0.5 rad of its normal (the stretch around the foot of the perpendicular), and the
-  // mapper clears its cells along the oblique beams that return nothing, so the planner's map and
-  // the mapper's own hits come and go. The follower's memory keeps the head-on hits, which no
-  // returning beam crosses: the robot stops short and the path is reported blocked. Without the
-  // memory the robot drives into the pane at t = 5.1 s (checked by switching the memory off).
-  OccupancyGrid gt = test::boxWorld(80, 80);
-  test::fillRect(gt, 1, 50, 79, 51, CellState::Occupied);
-  SimParams sp;
-  sp.episode.time_limit_s = 30.0;
-  sp.episode.coverage_target = 1.0;
-  sp.faults.enabled = "dropouts";
-  sp.faults.dropout_rate_hz = 0.0;
-  sp.faults.spurious_probability = 0.0;
-  sp.faults.glass_panels = 60;
-  sp.faults.glass_panel_length_m = 8.0;
-  const double a = M_PI / 6;
-  StraightPlanner planner({0.5 + 0.8 / std::tan(a), 2.8});
-  const EpisodeResult r = runEpisode(gt, {0.5, 2.0, a}, planner, sp);
-  EXPECT_EQ(r.metrics.collisions, 0) << r.metrics.end_detail;
-  ASSERT_FALSE(planner.failures.empty());
-  EXPECT_EQ(planner.failures.front(), "path blocked");
-  double max_y = 0.0;
-  for (const TrajectorySample& s : r.metrics.trajectory) max_y = std::max(max_y, s.y);
-  EXPECT_LT(max_y, 2.5 - 0.105) << "the robot disk stays off the pane";
-}
-
 TEST(Faults, SlowMapsHandThePlannerTheMapOnlyEveryPeriod) {
   const OccupancyGrid gt = test::boxWorld(80, 80);
   SimParams sp;

@@ -103,10 +103,10 @@ bool pathBlocked(const OccupancyGrid& explored, const PathFollower& follower, Po
   return false;
 }
 
-// A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
 // own_path: a goal that moves less than this between plans keeps its path [m].
 constexpr double kOwnGoalMoveM = 0.25;
 
+// A grid A* path on the explored map (Occupied and Unknown block, inflated), shortcut, in world.
 std::vector<Point2> homePath(const OccupancyGrid& explored, Point2 from, Point2 to, double inflate_m) {
   const std::vector<std::uint8_t> blocked = inflate(explored, inflate_m, /*unknown_blocks=*/true);
   const Passable passable = passableFromMask(explored, blocked);

@@ -26,6 +26,7 @@ gvdtg_module(core
     topology/connectivity_oracle.cpp topology/free_space_probe.cpp topology/mean_shift.cpp
     topology/point_index.cpp topology/topo_graph.cpp topology/graph_store.cpp topology/graph_maintainer.cpp
     topology/component_joiner.cpp topology/graph_search.cpp topology/distance_cache.cpp topology/kept_search.cpp
+    topology/regions.cpp
     frontier/grid_frontiers.cpp frontier/morphological_detector.cpp frontier/nearest_frontier_target.cpp
     frontier/frontier_reach.cpp
   PUBLIC_DEPS Threads::Threads nanoflann::nanoflann)

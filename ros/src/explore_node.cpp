@@ -481,6 +481,11 @@ void ExploreNode::tick(const ros::TimerEvent&) {
   countMapArea();
   status_.frontiers = plan.debug.frontiers.size();
   status_.blacklisted = plan.debug.blacklisted.size();
+  status_.blacklist.clear();
+  for (std::size_t i = 0; i < plan.debug.blacklisted.size(); ++i) {
+    const std::vector<std::string>& why = plan.debug.blacklisted_why;
+    status_.blacklist.push_back({plan.debug.blacklisted[i], i < why.size() ? why[i] : std::string()});
+  }
   status_.frontiers_left = plan.frontiers_left;
 
   const std::string& frame = params_.global_frame;

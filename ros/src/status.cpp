@@ -36,6 +36,9 @@ std::string toJson(const ExploreStatus& s) {
   nlohmann::json failed = nlohmann::json::array();
   for (const FailedGoal& f : s.failed_goals) failed.push_back({{"x", f.goal.x}, {"y", f.goal.y}, {"reason", f.reason}});
   j["failed_goals"] = std::move(failed);
+  nlohmann::json blacklist = nlohmann::json::array();
+  for (const FailedGoal& f : s.blacklist) blacklist.push_back({{"x", f.goal.x}, {"y", f.goal.y}, {"why", f.reason}});
+  j["blacklist"] = std::move(blacklist);
   nlohmann::json left = nlohmann::json::array();
   for (const FrontierLeft& f : s.frontiers_left) {
     left.push_back({{"x", f.at.x}, {"y", f.at.y}, {"size_m", f.size_m}, {"why", f.why}});

@@ -25,6 +25,7 @@ TEST(ExploreStatus, JsonHasEveryDocumentedFieldAndANullGoalWhenNoneIsInForce) {
   s.frontiers = 2;
   s.planner_creations = 1;
   s.failed_goals.push_back({{1.5, -2.0}, "move_base aborted the goal: no path"});
+  s.blacklist.push_back({{2.0, 1.0}, "blacklisted at 310 s: no progress (2 failures), retried 1x"});
   s.frontiers_left.push_back(
       {{4.0, 0.5}, 0.85, "unreachable: the robot reaches no nearer than (3.1, 0.5), 0.9 m away"});
   const nlohmann::json j = nlohmann::json::parse(toJson(s));
@@ -51,9 +52,10 @@ TEST(ExploreStatus, JsonHasEveryDocumentedFieldAndANullGoalWhenNoneIsInForce) {
                           "stale_map_updates",
                           "boundary_vertices",
                           "failed_goals",
+                          "blacklist",
                           "frontiers_left"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j.size(), 24u) << "a field was added: document it in docs/ros.md and list it here";
+  EXPECT_EQ(j.size(), 25u) << "a field was added: document it in docs/ros.md and list it here";
   EXPECT_EQ(j["state"], "stuck");
   EXPECT_EQ(j["end_reason"], "2 frontier(s), none reachable");
   EXPECT_EQ(j["frontiers"], 2);
@@ -61,6 +63,9 @@ TEST(ExploreStatus, JsonHasEveryDocumentedFieldAndANullGoalWhenNoneIsInForce) {
   ASSERT_EQ(j["failed_goals"].size(), 1u);
   EXPECT_EQ(j["failed_goals"][0]["x"], 1.5);
   EXPECT_EQ(j["failed_goals"][0]["reason"], "move_base aborted the goal: no path");
+  ASSERT_EQ(j["blacklist"].size(), 1u);
+  EXPECT_EQ(j["blacklist"][0]["x"], 2.0);
+  EXPECT_EQ(j["blacklist"][0]["why"], "blacklisted at 310 s: no progress (2 failures), retried 1x");
   ASSERT_EQ(j["frontiers_left"].size(), 1u);
   EXPECT_EQ(j["frontiers_left"][0]["x"], 4.0);
   EXPECT_EQ(j["frontiers_left"][0]["size_m"], 0.85);

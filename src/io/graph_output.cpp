@@ -28,6 +28,10 @@ TopologySnapshot snapshotOf(const planner::GvdtgPlanner& p, std::string map_name
   s.topo_nodes = p.clusters().topoNodes(true);
   s.edges = p.graph().edges();
   s.frontiers = p.frontierDetector().frontiers();
+  const topology::RegionMap regions = p.regions();
+  s.regions = regions.regions();
+  s.gvd_region.reserve(s.gvd_nodes.size());
+  for (const GvdNode& n : s.gvd_nodes) s.gvd_region.push_back(regions.regionOf(n.id));
   std::map<topology::EdgeKind, std::size_t> by_kind;
   for (const auto& e : s.edges) ++by_kind[e.kind];
   const topology::GraphStats& g = p.graph().stats();
@@ -41,6 +45,7 @@ TopologySnapshot snapshotOf(const planner::GvdtgPlanner& p, std::string map_name
   add("edges_center", static_cast<double>(by_kind[topology::EdgeKind::Center]));
   add("edges_astar", static_cast<double>(by_kind[topology::EdgeKind::AStar]));
   add("frontiers", static_cast<double>(s.frontiers.size()));
+  add("regions", static_cast<double>(s.regions.size()));
   add("components", static_cast<double>(g.components));
   add("stranded", static_cast<double>(g.stranded));
   add("astar_failures", static_cast<double>(g.astar_failures));
@@ -64,10 +69,22 @@ std::string graphJson(const TopologySnapshot& s) {
   j["map"] = s.map;
   if (s.robot) j["robot"] = {s.robot->x, s.robot->y};
   Json gvd = Json::array();
-  for (const GvdNode& n : s.gvd_nodes) {
-    gvd.push_back({{"id", n.id}, {"x", n.position.x}, {"y", n.position.y}, {"r", n.radius_m}});
+  for (std::size_t i = 0; i < s.gvd_nodes.size(); ++i) {
+    const GvdNode& n = s.gvd_nodes[i];
+    const int region = i < s.gvd_region.size() ? s.gvd_region[i] : -1;
+    gvd.push_back({{"id", n.id}, {"x", n.position.x}, {"y", n.position.y}, {"r", n.radius_m}, {"region", region}});
   }
   j["gvd_nodes"] = std::move(gvd);
+  Json regions = Json::array();
+  for (const topology::Region& r : s.regions) {
+    regions.push_back({{"id", r.id},
+                       {"passage", r.passage},
+                       {"nodes", r.nodes},
+                       {"x", r.centroid.x},
+                       {"y", r.centroid.y},
+                       {"r_max", r.radius_max_m}});
+  }
+  j["regions"] = std::move(regions);
   Json topo = Json::array();
   for (const topology::TopoNode& n : s.topo_nodes) {
     topo.push_back({{"id", n.id}, {"x", n.position.x}, {"y", n.position.y}, {"members", n.members}});

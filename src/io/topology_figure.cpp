@@ -30,6 +30,17 @@ std::array<std::uint8_t, 3> edgeColour(topology::EdgeKind k) {
   return tc::kEdgeGvd;
 }
 
+// A GVD node's colour: passages black, regions from a fixed palette by id (neighbouring ids
+// are far apart in it), no region the plain node colour.
+std::array<std::uint8_t, 3> regionColour(const TopologySnapshot& s, int region) {
+  if (region < 0 || static_cast<std::size_t>(region) >= s.regions.size()) return tc::kGvdNode;
+  if (s.regions[static_cast<std::size_t>(region)].passage) return {0, 0, 0};
+  static constexpr std::array<std::uint8_t, 3> kPalette[] = {
+      {230, 25, 75},  {60, 180, 75},  {0, 130, 200}, {245, 130, 48}, {145, 30, 180}, {70, 200, 200},
+      {240, 50, 230}, {170, 110, 40}, {128, 128, 0}, {0, 0, 128},    {128, 0, 0},    {210, 180, 20}};
+  return kPalette[(static_cast<std::size_t>(region) * 5) % std::size(kPalette)];
+}
+
 // Draws the disks, edges, nodes and robot of `s` onto the canvas.
 void drawGraph(internal::MapCanvas& canvas, const TopologySnapshot& s) {
   cv::Mat& img = canvas.image;
@@ -60,15 +71,17 @@ void drawGraph(internal::MapCanvas& canvas, const TopologySnapshot& s) {
     }
   }
 
-  // GVD node centres; frontier nodes get a red ring.
+  // GVD node centres in their region's colour; frontier nodes get a red ring.
   const std::unordered_set<int> frontier(s.frontiers.begin(), s.frontiers.end());
-  for (const GvdNode& n : s.gvd_nodes) {
+  for (std::size_t i = 0; i < s.gvd_nodes.size(); ++i) {
+    const GvdNode& n = s.gvd_nodes[i];
     const cv::Point c = canvas.fixed(n.position);
     if (frontier.count(n.id)) {
       cv::circle(img, c, (node_r + 4) << kShift, bgrScalar(tc::kFrontier), 2, cv::LINE_AA, kShift);
       cv::circle(img, c, (node_r + 1) << kShift, bgrScalar(tc::kFrontier), cv::FILLED, cv::LINE_AA, kShift);
     } else {
-      cv::circle(img, c, node_r << kShift, bgrScalar(tc::kGvdNode), cv::FILLED, cv::LINE_AA, kShift);
+      const int region = i < s.gvd_region.size() ? s.gvd_region[i] : -1;
+      cv::circle(img, c, node_r << kShift, bgrScalar(regionColour(s, region)), cv::FILLED, cv::LINE_AA, kShift);
     }
   }
   // Topological centres: bigger, outlined.

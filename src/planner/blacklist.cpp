@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -124,6 +125,21 @@ int Blacklist::recheck(Point2 p) {
     }
   }
   return lifted;
+}
+
+std::string describe(const BlacklistEntry& e) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "blacklisted at %.0f s", e.since_s);
+  std::string s = buf;
+  if (!e.reason.empty()) s += ": " + e.reason;
+  if (e.retries > 0) s += ", retried " + std::to_string(e.retries) + "x";
+  if (!e.blocked_by.empty()) {
+    std::snprintf(buf, sizeof buf, ", retried once (%.2f, %.2f) clears", e.blocked_by.front().x,
+                  e.blocked_by.front().y);
+    s += buf;
+  }
+  if (e.rechecked) s += ", re-checked before the end";
+  return s;
 }
 
 std::vector<Point2> Blacklist::active() const {

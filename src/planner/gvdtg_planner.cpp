@@ -157,6 +157,11 @@ const topology::MeanShift& GvdtgPlanner::clusters() const {
 const topology::TopoGraph& GvdtgPlanner::graph() const {
   return core_->graph;
 }
+topology::RegionMap GvdtgPlanner::regions() const {
+  topology::RegionMap r;
+  r.build(core_->graph, core_->clusters, core_->workingMap(), core_->params.viewpoint.region_door_radius_m);
+  return r;
+}
 const topology::DistanceCache& GvdtgPlanner::tourDistanceCache() const {
   return core_->tour_distances;
 }

@@ -16,21 +16,6 @@
 namespace gvdtg::planner::internal {
 namespace {
 
-std::string blacklistNote(const BlacklistEntry& e) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "blacklisted at %.0f s", e.since_s);
-  std::string s = buf;
-  if (!e.reason.empty()) s += ": " + e.reason;
-  if (e.retries > 0) s += ", retried " + std::to_string(e.retries) + "x";
-  if (!e.blocked_by.empty()) {
-    std::snprintf(buf, sizeof buf, ", retried once (%.2f, %.2f) clears", e.blocked_by.front().x,
-                  e.blocked_by.front().y);
-    s += buf;
-  }
-  if (e.rechecked) s += ", re-checked before the end";
-  return s;
-}
-
 // The active entry of either blacklist within its radius of a cell of `cells`, preferring one the
 // final check re-checked (the group's last attempt), or nullptr.
 const BlacklistEntry* blacklistedNear(const PlannerCore& core, const OccupancyGrid& map,
@@ -250,7 +235,7 @@ std::vector<FrontierLeft> frontiersLeft(const PlannerCore& core, Point2 robot) {
       std::snprintf(buf, sizeof buf, "below size: %.2f m < %.2f m", f.size_m, fp.min_frontier_size_m);
       f.why = buf;
     } else if (const BlacklistEntry* e = blacklistedNear(core, raw, g.cells)) {
-      f.why = blacklistNote(*e);
+      f.why = describe(*e);
     } else if (!reach.valid()) {
       f.why = "unreachable: the robot's cell is inside the inflated map";
     } else {

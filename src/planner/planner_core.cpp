@@ -194,7 +194,13 @@ void PlannerCore::fillDebug(Plan& plan, bool layers) const {
   for (const int id : detector.frontiers()) {
     if (const GvdNode* n = sampler.node(id)) d.frontiers.push_back(n->position);
   }
-  d.blacklisted = selector.blacklisted();
+  d.blacklisted.clear();
+  d.blacklisted_why.clear();
+  for (const BlacklistEntry& e : selector.blacklistEntries().entries()) {
+    if (!e.active) continue;
+    d.blacklisted.push_back(e.at);
+    d.blacklisted_why.push_back(describe(e));
+  }
   const CycleTimings& t = timings;
   d.stage_ms = {{"diff", t.diff_ms},
                 {"denoise", t.denoise_ms},

@@ -71,6 +71,13 @@ TEST(GraphOutputTest, JsonOfTheStagesIsSelfConsistent) {
     const CellIndex c = work.worldToCell({n.at("x"), n.at("y")});
     EXPECT_EQ(work.get(c.x, c.y), CellState::Free);
   }
+  // Regions: every node in one of the listed regions, whose node counts add up.
+  std::map<int, std::size_t> per_region;
+  for (const Json& n : j.at("gvd_nodes")) ++per_region[n.at("region").get<int>()];
+  ASSERT_FALSE(j.at("regions").empty());
+  for (const Json& r : j.at("regions")) EXPECT_EQ(per_region[r.at("id").get<int>()], r.at("nodes").get<std::size_t>());
+  EXPECT_EQ(per_region.count(-1), 0u);
+  EXPECT_EQ(per_region.size(), j.at("regions").size());
   std::set<int> gvd_ids;
   for (const auto& n : s.gvd_nodes) gvd_ids.insert(n.id);
   for (const Json& t : j.at("topo_nodes")) {
@@ -132,10 +139,19 @@ TEST(GraphOutputTest, HandmadeSnapshotIsWrittenAsGiven) {
   e.path = {{1.5, 2.0}, {1.0, 2.0}};
   s.edges.push_back(e);
   s.frontiers = {4};
+  topology::Region r;
+  r.id = 0;
+  r.nodes = 1;
+  r.centroid = {1.0, 2.0};
+  r.radius_max_m = 0.5;
+  s.regions.push_back(r);
+  s.gvd_region = {0};
   s.stats = {{"count", 3.0}, {"rate", 0.25}};
   const Json j = Json::parse(graphJson(s));
   EXPECT_FALSE(j.contains("robot"));
-  EXPECT_EQ(j.at("gvd_nodes")[0], (Json{{"id", 4}, {"x", 1.0}, {"y", 2.0}, {"r", 0.5}}));
+  EXPECT_EQ(j.at("gvd_nodes")[0], (Json{{"id", 4}, {"x", 1.0}, {"y", 2.0}, {"r", 0.5}, {"region", 0}}));
+  EXPECT_EQ(j.at("regions")[0],
+            (Json{{"id", 0}, {"passage", false}, {"nodes", 1}, {"x", 1.0}, {"y", 2.0}, {"r_max", 0.5}}));
   EXPECT_EQ(j.at("topo_nodes")[0].at("members"), Json::array({4}));
   EXPECT_EQ(j.at("edges")[0].at("a"), (Json{{"type", "topo"}, {"id", 9}}));
   EXPECT_EQ(j.at("edges")[0].at("b"), (Json{{"type", "gvd"}, {"id", 4}}));

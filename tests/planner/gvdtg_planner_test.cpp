@@ -814,5 +814,68 @@ TEST(GvdtgPlannerTest, FactoryBuildsEveryPlannerAndRejectsUnknownNames) {
   EXPECT_THROW(GvdtgPlanner{bad}, InvalidParamsError);
 }
 
+// A 4 m x 5 m room (cells x 2..79) whose top-left corner (x 2..49, y 55..97: 5 m²) is unknown,
+// and a 0.75 m door (x 80..81, y 30..44) into a second room known for its first metre: the
+// robot, 0.5 m from the door and facing it, has its own room's corner behind it and the
+// second room's frontier ahead.
+OccupancyGrid roomBesideADoor() {
+  OccupancyGrid map = room(200, 100, 100);
+  for (int y = 2; y < 98; ++y) {
+    if (y >= 30 && y < 45) continue;
+    map(80, y) = CellState::Occupied;
+    map(81, y) = CellState::Occupied;
+  }
+  for (int y = 55; y < 98; ++y)
+    for (int x = 2; x < 50; ++x) map(x, y) = CellState::Unknown;
+  return map;
+}
+
+TEST(GvdtgPlannerTest, TheRobotsRoomIsFinishedBeforeItLeavesThroughTheDoor) {
+  const OccupancyGrid map = roomBesideADoor();
+  const Pose2 robot{3.5, 1.85, 0.0};
+  auto inOwnRoom = [](Point2 q) { return q.x < 4.0; };
+  GvdtgParams params;
+  params.viewpoint.tour = false;
+  params.viewpoint.region_keep_s = 0.0;
+  GvdtgPlanner off(params);
+  const Plan p_off = off.plan({map, robot, 0.0});
+  ASSERT_EQ(p_off.status, PlanStatus::Goal) << p_off.reason;
+  EXPECT_FALSE(inOwnRoom(p_off.goal)) << "without regions the nearer door is chosen: (" << p_off.goal.x << ", "
+                                      << p_off.goal.y << ")";
+  params.viewpoint.region_keep_s = 30.0;
+  GvdtgPlanner on(params);
+  const Plan p_on = on.plan({map, robot, 0.0});
+  ASSERT_EQ(p_on.status, PlanStatus::Goal) << p_on.reason;
+  EXPECT_TRUE(inOwnRoom(p_on.goal)) << "(" << p_on.goal.x << ", " << p_on.goal.y << ")";
+  // The door's candidate carries the cost of leaving: 30 s at 0.3 m/s.
+  bool door_priced = false;
+  for (const DebugCandidate& d : p_on.debug.runners_up) {
+    if (d.target.x < 4.0) continue;
+    for (const auto& t : d.terms) door_priced = door_priced || (t.name == "leave" && std::abs(t.value - 9.0) < 1e-9);
+  }
+  EXPECT_TRUE(door_priced);
+  // The robot's room and the room behind the door are different regions.
+  const topology::RegionMap regions = on.regions();
+  EXPECT_NE(regions.regionOf(p_off.debug.chosen->id), regions.regionOf(p_on.debug.chosen->id));
+}
+
+TEST(GvdtgPlannerTest, ABlacklistedGoalCarriesItsReasonInTheDebugOutput) {
+  const OccupancyGrid map = roomBesideADoor();
+  const Pose2 robot{3.5, 1.85, 0.0};
+  GvdtgPlanner planner;
+  const Plan first = planner.plan({map, robot, 0.0});
+  ASSERT_EQ(first.status, PlanStatus::Goal) << first.reason;
+  EXPECT_TRUE(first.debug.blacklisted.empty());
+  EXPECT_TRUE(first.debug.blacklisted_why.empty());
+  planner.reportFailure(first.goal, "path blocked");
+  planner.plan({map, robot, 1.0});
+  planner.reportFailure(first.goal, "path blocked");  // max_failures = 2: blacklisted now, at t = 1 s
+  const Plan after = planner.plan({map, robot, 2.0});
+  ASSERT_EQ(after.debug.blacklisted.size(), 1u);
+  ASSERT_EQ(after.debug.blacklisted_why.size(), 1u);
+  EXPECT_LT(distance(after.debug.blacklisted[0], first.goal), 1e-9);
+  EXPECT_EQ(after.debug.blacklisted_why[0], "blacklisted at 1 s: path blocked (2 failures)");
+}
+
 }  // namespace
 }  // namespace gvdtg::planner

@@ -11,6 +11,7 @@
 #include "gvdtg/gvd/gvd_node.hpp"
 #include "gvdtg/io/figures.hpp"
 #include "gvdtg/topology/mean_shift.hpp"
+#include "gvdtg/topology/regions.hpp"
 #include "gvdtg/topology/topo_graph.hpp"
 
 namespace gvdtg::planner {
@@ -27,6 +28,8 @@ struct TopologySnapshot {
   std::vector<topology::TopoNode> topo_nodes;         ///< ascending id, with members
   std::vector<topology::Edge> edges;                  ///< path from a to b [m]
   std::vector<int> frontiers;                         ///< GVD node ids that are frontiers, ascending
+  std::vector<topology::Region> regions;              ///< topology::RegionMap of the graph, ascending id
+  std::vector<int> gvd_region;                        ///< region of each gvd_nodes entry, -1 when none
   std::vector<std::pair<std::string, double>> stats;  ///< counters in output order (name, value)
 };
 
@@ -35,7 +38,8 @@ struct TopologySnapshot {
 /// stage timings).
 TopologySnapshot snapshotOf(const planner::GvdtgPlanner& planner, std::string map_name, std::optional<Point2> robot);
 
-/// graph.json text: {"map", "robot"?, "gvd_nodes": [{"id","x","y","r"}], "topo_nodes":
+/// graph.json text: {"map", "robot"?, "gvd_nodes": [{"id","x","y","r","region"}], "regions":
+/// [{"id","passage","nodes","x","y","r_max"}], "topo_nodes":
 /// [{"id","x","y","members"}], "edges": [{"a": {"type": "topo"|"gvd", "id"}, "b": {…}, "kind":
 /// "gvd"|"center"|"astar", "length", "path": [[x,y],…]}], "frontiers": [ids], "stats": {…}}.
 /// Every path has at least two points (a's position first, b's last). Stats whose value is a
@@ -46,8 +50,8 @@ std::string graphJson(const TopologySnapshot& snapshot);
 void writeGraphJson(const std::string& path, const TopologySnapshot& snapshot);
 
 /// The topology figure: the map (Occupied dark, Unknown grey, Free light), GVD disks as thin
-/// circles, GVD node centres, topological nodes (bigger, outlined), edges coloured by kind,
-/// frontier nodes highlighted, the robot, and a legend under the map with the counts.
+/// circles, GVD node centres in their region's colour (passages black), topological nodes (bigger, outlined), edges
+/// coloured by kind, frontier nodes highlighted, the robot, and a legend under the map with the counts.
 /// @throw InvalidMapError when the map is empty.
 RgbImage renderTopologyFigure(const OccupancyGrid& map, const TopologySnapshot& snapshot,
                               const FigureOptions& opts = {});

@@ -43,6 +43,10 @@ struct BlacklistEntry {
   std::vector<Point2> blocked_by;  ///< centres of the Occupied cells its path ran into [m]
 };
 
+/// One line on `e` for users: "blacklisted at T s: reason", its retries, what blocked its path,
+/// whether the final check re-checked it.
+std::string describe(const BlacklistEntry& e);
+
 /// Centres [m] of the Occupied cells of `map` that a disk of `radius_m` moved along `path`
 /// overlaps, except those the disk overlaps at the path's start (under the robot): what blocked
 /// the path. At most `max_cells` of them, the first along the path.

@@ -83,6 +83,9 @@ struct DebugLayers {
   std::vector<NamedLayer<std::vector<Point2>>> polylines;  ///< e.g. "edges"
   std::vector<Point2> frontiers;
   std::vector<Point2> blacklisted;
+  /// Why each `blacklisted` point is (same order; e.g. "blacklisted at 310 s: no progress (2
+  /// failures), retried 1x"); empty for a planner that keeps no reasons.
+  std::vector<std::string> blacklisted_why;
   std::optional<DebugCandidate> chosen;
   std::vector<DebugCandidate> runners_up;  ///< next-best candidates, cheapest first, each with its note
   /// Targets the planner dropped before ranking them, each with the reason in its note (e.g. no

@@ -18,6 +18,7 @@
 #include "gvdtg/topology/connectivity_oracle.hpp"
 #include "gvdtg/topology/distance_cache.hpp"
 #include "gvdtg/topology/mean_shift.hpp"
+#include "gvdtg/topology/regions.hpp"
 #include "gvdtg/topology/topo_graph.hpp"
 
 namespace gvdtg::planner {
@@ -108,6 +109,9 @@ class GvdtgPlanner : public ExplorationPlanner {
   const gvd::HierarchicalSampler& sampler() const;
   const topology::MeanShift& clusters() const;
   const topology::TopoGraph& graph() const;
+  /// The regions of the current graph (topology::RegionMap, split at viewpoint.region_door_radius_m),
+  /// built on each call.
+  topology::RegionMap regions() const;
   /// The tour ordering's kept graph searches (their counts, for bench_replay).
   const topology::DistanceCache& tourDistanceCache() const;
   const topology::ConnectivityOracle& oracle() const;

@@ -44,6 +44,8 @@ struct ExploreStatus {
   std::uint64_t stale_map_updates = 0;   ///< map_updates older than the full map in force, dropped
   std::size_t boundary_vertices = 0;     ///< of the exploration boundary in force; 0 = none
   std::vector<FailedGoal> failed_goals;  ///< the most recent failures, oldest first
+  /// The planner's blacklist at the last plan: each entry and why (DebugLayers::blacklisted_why).
+  std::vector<FailedGoal> blacklist;
   /// For done and stuck: every frontier group of the map left, with why (Plan::frontiers_left).
   std::vector<FrontierLeft> frontiers_left;
 

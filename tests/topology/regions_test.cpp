@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gvdtg/topology/regions.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "topology/topology_test_util.hpp"
+
+namespace gvdtg::topology {
+namespace {
+
+// Two 3 m x 3 m rooms (cells x 1..59 and 61..119) behind a wall at x = 60 with a 0.7 m door
+// (cells y 23..36), 5 cm cells.
+OccupancyGrid twoRooms() {
+  OccupancyGrid g(121, 60, 0.05, {}, CellState::Free);
+  for (int x = 0; x < 121; ++x) g(x, 0) = g(x, 59) = CellState::Occupied;
+  for (int y = 0; y < 60; ++y) {
+    g(0, y) = g(120, y) = CellState::Occupied;
+    if (y < 23 || y > 36) g(60, y) = CellState::Occupied;
+  }
+  return g;
+}
+
+// GVD nodes every 0.2 m along the line y = 30 through both rooms and the door, each with its
+// cell's exact clearance as radius, except the cells of x in [skip_from, skip_to].
+std::vector<GvdNode> lineNodes(const OccupancyGrid& g, int skip_from = 1000, int skip_to = -1) {
+  const std::vector<double> clear = testing::clearance(g);
+  std::vector<GvdNode> nodes;
+  for (int x = 8; x <= 112; x += 4) {
+    if (x >= skip_from && x <= skip_to) continue;
+    nodes.push_back(testing::nodeAt(g, static_cast<int>(nodes.size()), x, 30, clear[g.index(x, 30)]));
+  }
+  return nodes;
+}
+
+struct Built {
+  MeanShift clusters;
+  TopoGraph graph;
+  RegionMap regions;
+};
+
+void build(Built& b, const OccupancyGrid& g, const std::vector<GvdNode>& nodes) {
+  ConnectivityOracle oracle;
+  oracle.reset(g);
+  b.clusters.compute(nodes, oracle);
+  b.graph.rebuild(b.clusters, oracle);
+  b.regions.build(b.graph, b.clusters, g, 0.55);
+}
+
+TEST(RegionMapTest, ADoorBetweenTwoRoomsIsAPassageAndTheNarrowEndsJoinTheirRooms) {
+  const OccupancyGrid g = twoRooms();
+  const std::vector<GvdNode> nodes = lineNodes(g);
+  Built b;
+  build(b, g, nodes);
+  // By hand: the node in the door (x = 60) has the frames 0.35 m away square to either side, a
+  // door node; x <= 52 and x >= 68 are at least 0.5 m from the frames, floor. The end nodes
+  // (x = 8, 112) are 0.35 m from one wall only: floor, not doors. x = 56 and 64 see the frames
+  // ahead at about 60 degrees each way, on the 120-degree border of the test.
+  ASSERT_EQ(b.regions.regions().size(), 3u);
+  auto regionAt = [&](int x) { return b.regions.regionOf((x - 8) / 4); };
+  const int door = regionAt(60);
+  const int left = regionAt(8);
+  const int right = regionAt(112);
+  EXPECT_TRUE(b.regions.regions()[door].passage);
+  EXPECT_FALSE(b.regions.regions()[left].passage);
+  EXPECT_FALSE(b.regions.regions()[right].passage);
+  EXPECT_NE(left, right);
+  EXPECT_EQ(left, 0);  // numbered by the smallest node id
+  for (int x = 8; x <= 52; x += 4) EXPECT_EQ(regionAt(x), left) << "x = " << x;
+  for (int x = 68; x <= 112; x += 4) EXPECT_EQ(regionAt(x), right) << "x = " << x;
+  EXPECT_TRUE(regionAt(56) == left || regionAt(56) == door);
+  EXPECT_TRUE(regionAt(64) == right || regionAt(64) == door);
+  EXPECT_NEAR(b.regions.regions()[door].centroid.x, g.cellToWorld({60, 30}).x, 0.21);
+  EXPECT_EQ(b.regions.regionOf(-1), -1);
+  EXPECT_EQ(b.regions.regionOf(1000), -1);
+}
+
+TEST(RegionMapTest, TwoRoomsWhoseDisksTouchThroughTheDoorStaySeparate) {
+  const OccupancyGrid g = twoRooms();
+  // No node in the door: the disks of x = 48 and x = 72 (radius about 0.69 m, 1.2 m apart)
+  // touch through it, so the graph joins the rooms by that edge; its midpoint is 0.35 m from
+  // the door frame.
+  const std::vector<GvdNode> nodes = lineNodes(g, 52, 68);
+  Built b;
+  build(b, g, nodes);
+  const auto stats = b.graph.stats();
+  ASSERT_EQ(stats.components, 1u);
+  ASSERT_EQ(b.regions.regions().size(), 2u);
+  for (const GvdNode& n : nodes) EXPECT_EQ(b.regions.regionOf(n.id), n.cell.x < 60 ? 0 : 1) << "x = " << n.cell.x;
+  EXPECT_FALSE(b.regions.regions()[0].passage);
+  EXPECT_FALSE(b.regions.regions()[1].passage);
+}
+
+TEST(RegionMapTest, OneOpenHallIsOneRegion) {
+  OccupancyGrid g = twoRooms();
+  for (int y = 1; y < 59; ++y) g(60, y) = CellState::Free;  // no wall between the rooms
+  const std::vector<GvdNode> nodes = lineNodes(g);
+  Built b;
+  build(b, g, nodes);
+  ASSERT_EQ(b.regions.regions().size(), 1u);
+  EXPECT_EQ(b.regions.regions()[0].nodes, nodes.size());
+  EXPECT_NEAR(b.regions.regions()[0].radius_max_m, 1.375, 0.06);  // the middle of a 6 m x 3 m hall
+}
+
+}  // namespace
+}  // namespace gvdtg::topology

@@ -59,9 +59,6 @@ viewpoint:
   pocket_range_m: 3.5  # ray length of that visibility count [m]
   pocket_grab_m: 1  # a pocket this close to the robot is not deferred [m]
   turn_weight: 1  # extension: + this * (first turn time) * v_max, in metres
-  region_keep_s: 0  # > 0: candidates outside the robot's region cost this much more while it has one [s]
-  region_door_radius_m: 0.55  # GVD clearance below which a node splits regions [m]
-  region_pockets: false  # pockets in the robot's region are not deferred
   switching: true  # re-evaluate and switch targets every tick
   switch_margin: 0.5  # switch only when cheaper by this fraction
   switch_min_s: 20  # ... and by at least this many seconds (estimated) [s]

@@ -157,9 +157,9 @@ const topology::MeanShift& GvdtgPlanner::clusters() const {
 const topology::TopoGraph& GvdtgPlanner::graph() const {
   return core_->graph;
 }
-topology::RegionMap GvdtgPlanner::regions() const {
+topology::RegionMap GvdtgPlanner::regions(double door_radius_m) const {
   topology::RegionMap r;
-  r.build(core_->graph, core_->clusters, core_->workingMap(), core_->params.viewpoint.region_door_radius_m);
+  r.build(core_->graph, core_->clusters, core_->workingMap(), door_radius_m);
   return r;
 }
 const topology::DistanceCache& GvdtgPlanner::tourDistanceCache() const {

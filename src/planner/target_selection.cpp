@@ -35,7 +35,6 @@ struct Scored {
   std::optional<RouteEnd> end;      // a graph route's end; `route` is then built for the pick only
   bool pocket = false;              // deferred, see ViewpointParams::pocket_gain_m2
   bool grid = false;                // routed on the grid, not on the graph (routeOnTheGrid())
-  int region = -1;                  // topology::RegionMap region of its stand point, when regions are on
 };
 
 // Every frontier node, then every uncovered grid frontier: where the robot would stand and
@@ -45,7 +44,6 @@ struct Candidate {
   int node_id;
   Point2 where;  // reported when unreachable
   bool pocket;
-  int region;
   std::optional<Scored> scored;
   bool tried;     // costed, or without a stand point
   bool no_stand;  // no passable cell to stand on (never costed)
@@ -84,13 +82,6 @@ class Selection {
       src_ = *src_cell == work.worldToCell(robot_.position()) ? robot_.position() : work.cellToWorld(*src_cell);
       tree_ = c_.graph.shortestPaths(src_, c_.oracle);
       routes_.emplace(c_.graph, tree_, robot_.position(), src_);
-      if (c_.params.viewpoint.region_keep_s > 0.0) {
-        c_.regions.build(c_.graph, c_.clusters, c_.workingMap(), c_.params.viewpoint.region_door_radius_m);
-        // The vertex the robot's routes leave from, reached by a straight connected leg: unlike
-        // the nearest node, never one behind a wall.
-        robot_region_ = tree_.attached ? c_.regions.regionOfVertex(tree_.attach) : -1;
-        if (robot_region_ < 0) robot_region_ = regionNear(-1, robot_.position());
-      }
       std::vector<Candidate> candidates = gatherCandidates();
       costCandidates(candidates);
     } else if (!frontier_ids_.empty()) {
@@ -103,7 +94,6 @@ class Selection {
       }
     }
     addTourTerms();
-    addRegionTerms();
     rankPocketsLast();
     std::vector<TargetCost> costs;
     costs.reserve(scored_.size());
@@ -123,8 +113,6 @@ class Selection {
   std::vector<Candidate> gatherCandidates();
   void costCandidates(std::vector<Candidate>& candidates);
   void addTourTerms();
-  int regionNear(int node_id, Point2 p);
-  void addRegionTerms();
   void rankPocketsLast();
   std::string tally() const;
   std::string runnerUpNote(const Scored& s, double more) const;
@@ -148,8 +136,7 @@ class Selection {
   std::vector<DebugCandidate> dropped_;  // DebugLayers::dropped
   int skipped_visited_ = 0;
   int skipped_pockets_ = 0;
-  int robot_region_ = -1;  // the robot's region (regions on), -1 when none
-  Point2 src_;             // where the routes start: the robot, or its escape cell
+  Point2 src_;  // where the routes start: the robot, or its escape cell
   topology::ShortestPathTree tree_;
   std::optional<RouteMemo> routes_;  // of `tree_`
 };
@@ -309,7 +296,6 @@ void Selection::routeOnTheGrid(std::vector<Candidate>& candidates) {
     if (!c->scored) continue;
     evaluateCost(c->scored->cost, c_.params.viewpoint);
     c->scored->pocket = c->pocket;
-    c->scored->region = c->region;
   }
 }
 
@@ -327,10 +313,9 @@ std::vector<Candidate> Selection::gatherCandidates() {
     // A frontier node's centre often lies within the robot's clearance of the unknown it
     // touches; the robot then aims at the nearest cell of the disk it can stand on.
     if (const std::optional<Point2> stand = c_.standPoint(*n, true)) {
-      out.push_back(
-          {*stand, id, n->position, c_.isPocket(robot, *stand, n), regionNear(id, *stand), std::nullopt, false, false});
+      out.push_back({*stand, id, n->position, c_.isPocket(robot, *stand, n), std::nullopt, false, false});
     } else {
-      out.push_back({n->position, id, n->position, false, -1, std::nullopt, true, true});  // unreachable
+      out.push_back({n->position, id, n->position, false, std::nullopt, true, true});  // unreachable
     }
   }
   if (c_.params.explorer.uncovered_frontiers) {
@@ -340,12 +325,8 @@ std::vector<Candidate> Selection::gatherCandidates() {
         dropped_.push_back(droppedCandidate(stand, -1, kVisited));
         continue;
       }
-      out.push_back(
-          {stand, -1, stand, c_.isPocket(robot, stand, nullptr), regionNear(-1, stand), std::nullopt, false, false});
+      out.push_back({stand, -1, stand, c_.isPocket(robot, stand, nullptr), std::nullopt, false, false});
     }
-  }
-  if (c_.params.viewpoint.region_pockets && robot_region_ >= 0) {
-    for (Candidate& c : out) c.pocket = c.pocket && c.region != robot_region_;
   }
   return out;
 }
@@ -358,7 +339,6 @@ void Selection::costCandidates(std::vector<Candidate>& candidates) {
     if (!c.scored) return;
     evaluateCost(c.scored->cost, c_.params.viewpoint);
     c.scored->pocket = c.pocket;
-    c.scored->region = c.region;
   };
   auto eligible = [&](const Candidate& c) { return c.scored && !c_.selector.isBlacklisted(c.stand); };
   // Deferred pockets need no route. They stay out of the tour and rank behind every other
@@ -409,33 +389,6 @@ void Selection::addTourTerms() {
   for (std::size_t i = 0; i < scored_.size(); ++i) {
     scored_[i].cost.tour_m = tour[i];
     scored_[i].cost.total += vp.tour_weight * tour[i];
-  }
-}
-
-int Selection::regionNear(int node_id, Point2 p) {
-  if (c_.params.viewpoint.region_keep_s <= 0.0) return -1;
-  if (const int r = c_.regions.regionOf(node_id); r >= 0) return r;
-  // A grid frontier, or a node not in the graph: the region of the nearest GVD node that has one.
-  for (const int id : c_.nearestNodes(p)) {
-    if (const int r = c_.regions.regionOf(id); r >= 0) return r;
-  }
-  return -1;
-}
-
-void Selection::addRegionTerms() {
-  const ViewpointParams& vp = c_.params.viewpoint;
-  if (vp.region_keep_s <= 0.0 || robot_region_ < 0) return;
-  // Only an eligible opening inside keeps the robot: a region with nothing left but deferred
-  // pockets or blacklisted goals is done for now.
-  const bool owes = std::any_of(scored_.begin(), scored_.end(), [&](const Scored& s) {
-    return s.region == robot_region_ && !s.pocket && !c_.selector.isBlacklisted(s.cost.target);
-  });
-  if (!owes) return;
-  const double leave_m = vp.region_keep_s * vp.v_max_mps;
-  for (Scored& s : scored_) {
-    if (s.region == robot_region_) continue;
-    s.cost.leave_m = leave_m;
-    s.cost.total += leave_m;
   }
 }
 

@@ -18,9 +18,6 @@ void ViewpointParams::validate() const {
   if (!(beta >= 0.0) || !std::isfinite(beta)) bad("beta", beta, ">= 0");
   if (!(tour_weight >= 0.0) || !std::isfinite(tour_weight)) bad("tour_weight", tour_weight, ">= 0");
   if (!(turn_weight >= 0.0) || !std::isfinite(turn_weight)) bad("turn_weight", turn_weight, ">= 0");
-  if (!(region_keep_s >= 0.0) || !std::isfinite(region_keep_s)) bad("region_keep_s", region_keep_s, ">= 0");
-  if (!(region_door_radius_m > 0.0) || !std::isfinite(region_door_radius_m))
-    bad("region_door_radius_m", region_door_radius_m, "> 0");
   if (!(pocket_gain_m2 >= 0.0) || !std::isfinite(pocket_gain_m2)) bad("pocket_gain_m2", pocket_gain_m2, ">= 0");
   if (!(pocket_range_m > 0.0) || !std::isfinite(pocket_range_m)) bad("pocket_range_m", pocket_range_m, "> 0");
   if (!(pocket_grab_m >= 0.0) || !std::isfinite(pocket_grab_m)) bad("pocket_grab_m", pocket_grab_m, ">= 0");
@@ -128,7 +125,6 @@ DebugCandidate debugCandidate(const TargetCost& c) {
   }
   d.terms.push_back({"theta_t", c.theta_t, "rad"});
   if (c.tour_m != 0.0) d.terms.push_back({"tour", c.tour_m, "m"});
-  if (c.leave_m != 0.0) d.terms.push_back({"leave", c.leave_m, "m"});
   return d;
 }
 
@@ -185,9 +181,9 @@ std::optional<std::size_t> ViewpointSelector::choose(const std::vector<TargetCos
     for (const double t : current_tours_) tour = std::min(tour, t);
     cur.total -= params_.tour_weight * (cur.tour_m - tour);
     cur.tour_m = tour;
-    // The margin is a share of the current target's own cost C, not of its tour or region
-    // terms: a long onward tour would otherwise make every switch look small.
-    const double own = cur.total - params_.tour_weight * cur.tour_m - cur.leave_m;
+    // The margin is a share of the current target's own cost C, not of its tour term: a long
+    // onward tour would otherwise make every switch look small.
+    const double own = cur.total - params_.tour_weight * cur.tour_m;
     const bool saves = params_.switch_min_s <= 0.0 || estimatedSeconds(candidates[*best], params_) <=
                                                           estimatedSeconds(cur, params_) - params_.switch_min_s;
     const bool cheaper = candidates[*best].total < cur.total - params_.switch_margin * own && saves;

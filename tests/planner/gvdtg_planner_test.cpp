@@ -814,10 +814,8 @@ TEST(GvdtgPlannerTest, FactoryBuildsEveryPlannerAndRejectsUnknownNames) {
   EXPECT_THROW(GvdtgPlanner{bad}, InvalidParamsError);
 }
 
-// A 4 m x 5 m room (cells x 2..79) whose top-left corner (x 2..49, y 55..97: 5 m²) is unknown,
-// and a 0.75 m door (x 80..81, y 30..44) into a second room known for its first metre: the
-// robot, 0.5 m from the door and facing it, has its own room's corner behind it and the
-// second room's frontier ahead.
+// A 4 m x 5 m room (cells x 2..79) whose top-left corner (x 2..49, y 55..97) is unknown, and a
+// 0.75 m door (x 80..81, y 30..44) into a second room known for its first metre.
 OccupancyGrid roomBesideADoor() {
   OccupancyGrid map = room(200, 100, 100);
   for (int y = 2; y < 98; ++y) {
@@ -828,35 +826,6 @@ OccupancyGrid roomBesideADoor() {
   for (int y = 55; y < 98; ++y)
     for (int x = 2; x < 50; ++x) map(x, y) = CellState::Unknown;
   return map;
-}
-
-TEST(GvdtgPlannerTest, TheRobotsRoomIsFinishedBeforeItLeavesThroughTheDoor) {
-  const OccupancyGrid map = roomBesideADoor();
-  const Pose2 robot{3.5, 1.85, 0.0};
-  auto inOwnRoom = [](Point2 q) { return q.x < 4.0; };
-  GvdtgParams params;
-  params.viewpoint.tour = false;
-  params.viewpoint.region_keep_s = 0.0;
-  GvdtgPlanner off(params);
-  const Plan p_off = off.plan({map, robot, 0.0});
-  ASSERT_EQ(p_off.status, PlanStatus::Goal) << p_off.reason;
-  EXPECT_FALSE(inOwnRoom(p_off.goal)) << "without regions the nearer door is chosen: (" << p_off.goal.x << ", "
-                                      << p_off.goal.y << ")";
-  params.viewpoint.region_keep_s = 30.0;
-  GvdtgPlanner on(params);
-  const Plan p_on = on.plan({map, robot, 0.0});
-  ASSERT_EQ(p_on.status, PlanStatus::Goal) << p_on.reason;
-  EXPECT_TRUE(inOwnRoom(p_on.goal)) << "(" << p_on.goal.x << ", " << p_on.goal.y << ")";
-  // The door's candidate carries the cost of leaving: 30 s at 0.3 m/s.
-  bool door_priced = false;
-  for (const DebugCandidate& d : p_on.debug.runners_up) {
-    if (d.target.x < 4.0) continue;
-    for (const auto& t : d.terms) door_priced = door_priced || (t.name == "leave" && std::abs(t.value - 9.0) < 1e-9);
-  }
-  EXPECT_TRUE(door_priced);
-  // The robot's room and the room behind the door are different regions.
-  const topology::RegionMap regions = on.regions();
-  EXPECT_NE(regions.regionOf(p_off.debug.chosen->id), regions.regionOf(p_on.debug.chosen->id));
 }
 
 TEST(GvdtgPlannerTest, ABlacklistedGoalCarriesItsReasonInTheDebugOutput) {

@@ -109,9 +109,9 @@ class GvdtgPlanner : public ExplorationPlanner {
   const gvd::HierarchicalSampler& sampler() const;
   const topology::MeanShift& clusters() const;
   const topology::TopoGraph& graph() const;
-  /// The regions of the current graph (topology::RegionMap, split at viewpoint.region_door_radius_m),
-  /// built on each call.
-  topology::RegionMap regions() const;
+  /// The regions of the current graph (topology::RegionMap) on workingMap(), split where the floor
+  /// is narrower than 2 · door_radius_m (by default at doors up to 1.1 m), built on each call.
+  topology::RegionMap regions(double door_radius_m = 0.55) const;
   /// The tour ordering's kept graph searches (their counts, for bench_replay).
   const topology::DistanceCache& tourDistanceCache() const;
   const topology::ConnectivityOracle& oracle() const;

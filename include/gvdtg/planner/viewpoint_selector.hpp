@@ -25,7 +25,6 @@ struct TargetCost {
   double d_e = 0.0;      ///< end node → target [m]
   double theta_t = 0.0;  ///< heading change [rad], in [0, pi]
   double tour_m = 0.0;   ///< extension: onward tour from this target through the other candidates [m], 0 when off
-  double leave_m = 0.0;  ///< extension: the cost of leaving the robot's region (ViewpointParams::region_keep_s) [m]
   double total = 0.0;    ///< C (+ tour_weight · tour_m when the tour ordering is on)
   int node_id = -1;      ///< GVD node of the frontier
   friend bool operator==(const TargetCost&, const TargetCost&) = default;
@@ -64,15 +63,6 @@ struct ViewpointParams {
   /// about π m more than one ahead, the 10.5 s a reversal takes at 0.3 rad/s. Default 1 from the
   /// dev suite sweep (docs/planner.md, switching in seconds).
   double turn_weight = 1.0;
-  /// Regions (extension beyond the paper; 0 = off) [s], >= 0: while the robot's region
-  /// (topology::RegionMap: rooms, halls, corridor segments, doors) holds an eligible candidate,
-  /// each candidate outside it costs this many seconds more, as the distance driven in that time
-  /// at v_max_mps: a room is finished before the robot leaves it unless leaving saves more.
-  double region_keep_s = 0.0;
-  double region_door_radius_m = 0.55;  // > 0; GVD nodes narrower than this split regions [m]
-  /// With region_keep_s > 0: pockets inside the robot's region are not deferred, so the corners
-  /// of a room are seen before the robot leaves it instead of on a return.
-  bool region_pockets = false;
   bool switching = true;       // off: keep a target until reached
   double switch_margin = 0.5;  // in [0, 1): switch when a candidate costs < (1 − margin)·current
   /// ... and when it saves at least this many seconds, estimated as the route and the onward tour
@@ -112,10 +102,6 @@ struct ViewpointParams {
     v.field("pocket_range_m", pocket_range_m, "ray length of that visibility count [m]");
     v.field("pocket_grab_m", pocket_grab_m, "a pocket this close to the robot is not deferred [m]");
     v.field("turn_weight", turn_weight, "extension: + this * (first turn time) * v_max, in metres");
-    v.field("region_keep_s", region_keep_s,
-            "> 0: candidates outside the robot's region cost this much more while it has one [s]");
-    v.field("region_door_radius_m", region_door_radius_m, "GVD clearance below which a node splits regions [m]");
-    v.field("region_pockets", region_pockets, "pockets in the robot's region are not deferred");
     v.field("switching", switching, "re-evaluate and switch targets every tick");
     v.field("switch_margin", switch_margin, "switch only when cheaper by this fraction");
     v.field("switch_min_s", switch_min_s, "... and by at least this many seconds (estimated) [s]");
@@ -148,8 +134,7 @@ double openTourLength(const std::vector<double>& d, std::size_t n, const std::ve
 std::vector<std::vector<std::size_t>> onwardTourOrders(const std::vector<double>& d, std::size_t n);
 
 /// Fills `c.total` from its terms: direct → D_t + α·θ_t·D_t; otherwise T + α·N·T + β·θ_t·D_e;
-/// plus turn_weight·θ_t·v_max_mps/omega_max_radps (the region and tour terms are added later). With Selection::Nearest,
-/// total = D_t or T.
+/// plus turn_weight·θ_t·v_max_mps/omega_max_radps. With Selection::Nearest, total = D_t or T.
 void evaluateCost(TargetCost& c, const ViewpointParams& p);
 
 class ViewpointSelector {

@@ -17,7 +17,6 @@
 #include "gvdtg/topology/connectivity_oracle.hpp"
 #include "gvdtg/topology/distance_cache.hpp"
 #include "gvdtg/topology/mean_shift.hpp"
-#include "gvdtg/topology/regions.hpp"
 #include "gvdtg/topology/topo_graph.hpp"
 #include "planner/internal/cycle_delta.hpp"
 #include "planner/internal/frontier_neighbours.hpp"
@@ -63,7 +62,6 @@ class PlannerCore {
   topology::ConnectivityOracle oracle;
   topology::MeanShift clusters;
   topology::TopoGraph graph;
-  topology::RegionMap regions;             ///< rebuilt by the target choice when viewpoint.region_keep_s > 0
   topology::DistanceCache tour_distances;  ///< the tour ordering's graph searches, kept between cycles
   frontier::MorphologicalDetector detector;
   frontier::FrontierCells grid_frontiers;  ///< frontierMap()'s grid frontier cells (explorer.uncovered_frontiers)

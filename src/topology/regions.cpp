@@ -92,6 +92,85 @@ void RegionMap::clear() {
   regions_.clear();
 }
 
+namespace {
+
+// What build() knows of each vertex, by the graph arrays' dense number.
+struct Vertices {
+  std::vector<char> gvd, door;
+  std::vector<Point2> pos;
+  std::vector<double> radius;  // a centre's clearance is not known: 0
+};
+
+Vertices classify(const TopoGraph& graph, const GraphArrays& g, const MeanShift& clusters,
+                  const ConstrictionProbe& probe, double door_radius_m) {
+  const std::size_t n = g.keys.size();
+  Vertices out{std::vector<char>(n, 0), std::vector<char>(n, 0), std::vector<Point2>(n), std::vector<double>(n, 0.0)};
+  for (std::size_t v = 0; v < n; ++v) {
+    const VertexRef ref = TopoGraph::refOf(g.keys[v]);
+    out.pos[v] = graph.position(ref);
+    if (ref.type != VertexType::Gvd) continue;
+    const GvdNode* node = clusters.node(ref.id);
+    if (node == nullptr) continue;
+    out.gvd[v] = 1;
+    out.radius[v] = node->radius_m;
+    out.door[v] = node->radius_m < door_radius_m && probe.constrictedAt(node->position) ? 1 : 0;
+  }
+  return out;
+}
+
+// Floor vertices (centres and GVD nodes that are no door) joined by an edge free of
+// constrictions lie in one component; so do door nodes joined by an edge.
+void joinComponents(const TopoGraph& graph, const GraphArrays& g, const Vertices& vx, const ConstrictionProbe& probe,
+                    double door_radius_m, UnionFind& joined) {
+  const int n = static_cast<int>(g.keys.size());
+  for (int v = 0; v < n; ++v) {
+    for (int e = g.start[v]; e < g.start[v + 1]; ++e) {
+      const int u = g.to[e];
+      if (u <= v || vx.door[u] != vx.door[v]) continue;
+      // Each GVD disk is free of obstacles, so a point at route distance t from a lies at least
+      // max(r_a - t, r_b - (len - t)) >= (r_a + r_b - len) / 2 from every obstacle: only edges
+      // below door_radius_m by that bound are probed.
+      if (!vx.door[v] && (vx.radius[u] + vx.radius[v] - g.len[e]) / 2.0 < door_radius_m &&
+          probe.passesBetween(graph.edgePath(g.keys[v], g.keys[u]))) {
+        continue;
+      }
+      joined.unite(u, v);
+    }
+  }
+}
+
+// Each vertex's region root: a door component with exactly one floor neighbour is a niche of
+// it and takes its root; `passage` marks the door components between two or more.
+std::vector<int> regionRoots(const GraphArrays& g, const Vertices& vx, UnionFind& joined, std::vector<char>& passage) {
+  const int n = static_cast<int>(g.keys.size());
+  // The floor components each door component touches (the smallest two tell "none", "one" and
+  // "two or more").
+  constexpr int kNone = std::numeric_limits<int>::max();
+  std::vector<int> first(n, kNone), second(n, kNone);
+  for (int v = 0; v < n; ++v) {
+    if (!vx.door[v]) continue;
+    const int d = joined.find(v);
+    for (int e = g.start[v]; e < g.start[v + 1]; ++e) {
+      if (vx.door[g.to[e]]) continue;
+      const int f = joined.find(g.to[e]);
+      if (f == first[d] || f == second[d]) continue;
+      second[d] = std::min(second[d], std::max(f, first[d]));
+      first[d] = std::min(first[d], f);
+    }
+  }
+  std::vector<int> root(n, -1);
+  passage.assign(n, 0);
+  for (int v = 0; v < n; ++v) {
+    const int r = joined.find(v);
+    const bool niche = vx.door[v] && first[r] != kNone && second[r] == kNone;
+    root[v] = niche ? first[r] : r;
+    if (vx.door[v] && !niche) passage[r] = second[r] != kNone ? 1 : 0;
+  }
+  return root;
+}
+
+}  // namespace
+
 void RegionMap::build(const TopoGraph& graph, const MeanShift& clusters, const OccupancyGrid& map,
                       double door_radius_m) {
   clear();
@@ -100,91 +179,31 @@ void RegionMap::build(const TopoGraph& graph, const MeanShift& clusters, const O
   const GraphArrays& g = *arrays_;
   const int n = static_cast<int>(g.keys.size());
   const ConstrictionProbe probe(map, door_radius_m);
-  std::vector<char> gvd(n, 0), door(n, 0);
-  std::vector<Point2> pos(n);
-  std::vector<double> radius(n, 0.0);  // a centre's clearance is not known: 0
-  for (int v = 0; v < n; ++v) {
-    const VertexRef ref = TopoGraph::refOf(g.keys[v]);
-    pos[v] = graph.position(ref);
-    if (ref.type != VertexType::Gvd) continue;
-    const GvdNode* node = clusters.node(ref.id);
-    if (node == nullptr) continue;
-    gvd[v] = 1;
-    radius[v] = node->radius_m;
-    door[v] = node->radius_m < door_radius_m && probe.constrictedAt(node->position) ? 1 : 0;
-  }
-  // Floor vertices (centres and GVD nodes that are no door) joined by an edge free of
-  // constrictions lie in one component; so do door nodes joined by an edge.
-  UnionFind joined(n);
-  for (int v = 0; v < n; ++v) {
-    for (int e = g.start[v]; e < g.start[v + 1]; ++e) {
-      const int u = g.to[e];
-      if (u <= v || door[u] != door[v]) continue;
-      // Each GVD disk is free of obstacles, so a point at route distance t from a lies at least
-      // max(r_a - t, r_b - (len - t)) >= (r_a + r_b - len) / 2 from every obstacle: only edges
-      // below door_radius_m by that bound are probed.
-      if (!door[v] && (radius[u] + radius[v] - g.len[e]) / 2.0 < door_radius_m &&
-          probe.passesBetween(graph.edgePath(g.keys[v], g.keys[u]))) {
-        continue;
-      }
-      joined.unite(u, v);
-    }
-  }
-  // The floor components each door component touches (the smallest two tell "none", "one" and
-  // "two or more").
-  constexpr int kNone = std::numeric_limits<int>::max();
-  std::vector<int> first(n, kNone), second(n, kNone);
-  for (int v = 0; v < n; ++v) {
-    if (!door[v]) continue;
-    const int d = joined.find(v);
-    for (int e = g.start[v]; e < g.start[v + 1]; ++e) {
-      const int u = g.to[e];
-      if (door[u]) continue;
-      const int f = joined.find(u);
-      if (f == first[d] || f == second[d]) continue;
-      if (f < first[d]) {
-        second[d] = first[d];
-        first[d] = f;
-      } else if (f < second[d]) {
-        second[d] = f;
-      }
-    }
-  }
-  // A door component with exactly one floor neighbour is a niche of it and joins it.
-  std::vector<int> root(n, -1);
-  std::vector<char> passage(n, 0);
-  for (int v = 0; v < n; ++v) {
-    const int r = joined.find(v);
-    if (door[v] && first[r] != kNone && second[r] == kNone) {
-      root[v] = first[r];
-    } else {
-      root[v] = r;
-      if (door[v]) passage[r] = second[r] != kNone ? 1 : 0;
-    }
-  }
+  const Vertices vx = classify(graph, g, clusters, probe, door_radius_m);
+  UnionFind joined(static_cast<std::size_t>(n));
+  joinComponents(graph, g, vx, probe, door_radius_m, joined);
+  std::vector<char> passage;
+  const std::vector<int> root = regionRoots(g, vx, joined, passage);
   // Number the regions by their smallest GVD node id: dense numbers ascend with the vertex key,
   // and among GVD vertices with the node id.
   std::vector<int> id_of_root(n, -1);
   region_of_dense_.assign(n, -1);
   for (int v = 0; v < n; ++v) {
-    if (!gvd[v]) continue;
+    if (!vx.gvd[v]) continue;
     int& id = id_of_root[root[v]];
     if (id < 0) {
       id = static_cast<int>(regions_.size());
-      Region r;
-      r.id = id;
-      r.passage = passage[root[v]] != 0;
-      regions_.push_back(r);
+      regions_.push_back(Region{id, passage[root[v]] != 0, 0, {}, 0.0});
     }
     region_of_dense_[v] = id;
     Region& r = regions_[id];
     ++r.nodes;
-    r.centroid.x += pos[v].x;
-    r.centroid.y += pos[v].y;
-    r.radius_max_m = std::max(r.radius_max_m, radius[v]);
+    r.centroid.x += vx.pos[v].x;
+    r.centroid.y += vx.pos[v].y;
+    r.radius_max_m = std::max(r.radius_max_m, vx.radius[v]);
   }
   for (int v = 0; v < n; ++v) {
-    if (!gvd[v]) region_of_dense_[v] = id_of_root[root[v]];  // a centre: its floor region's, if any
+    if (!vx.gvd[v]) region_of_dense_[v] = id_of_root[root[v]];  // a centre: its floor region's, if any
   }
   for (Region& r : regions_) {
     r.centroid.x /= static_cast<double>(r.nodes);

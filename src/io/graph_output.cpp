@@ -82,7 +82,8 @@ std::string graphJson(const TopologySnapshot& s) {
                        {"nodes", r.nodes},
                        {"x", r.centroid.x},
                        {"y", r.centroid.y},
-                       {"r_max", r.radius_max_m}});
+                       {"r_max", r.radius_max_m},
+                       {"unknown_m2", r.unknown_m2}});
   }
   j["regions"] = std::move(regions);
   Json topo = Json::array();

@@ -193,7 +193,7 @@ void RegionMap::build(const TopoGraph& graph, const MeanShift& clusters, const O
     int& id = id_of_root[root[v]];
     if (id < 0) {
       id = static_cast<int>(regions_.size());
-      regions_.push_back(Region{id, passage[root[v]] != 0, 0, {}, 0.0});
+      regions_.push_back(Region{id, passage[root[v]] != 0, 0, {}, 0.0, 0.0});
     }
     region_of_dense_[v] = id;
     Region& r = regions_[id];
@@ -208,6 +208,30 @@ void RegionMap::build(const TopoGraph& graph, const MeanShift& clusters, const O
   for (Region& r : regions_) {
     r.centroid.x /= static_cast<double>(r.nodes);
     r.centroid.y /= static_cast<double>(r.nodes);
+  }
+  addUnknownArea(map, vx.gvd, vx.pos, vx.radius);
+}
+
+void RegionMap::addUnknownArea(const OccupancyGrid& map, const std::vector<char>& gvd, const std::vector<Point2>& pos,
+                               const std::vector<double>& radius) {
+  // Unknown does not stop a GVD radius, so a node's disk holds the Unknown its region still has
+  // to see; a cell in several disks counts once, for the node of the smallest id.
+  std::vector<char> counted(map.size(), 0);
+  const double res = map.resolution();
+  for (std::size_t v = 0; v < gvd.size(); ++v) {
+    if (!gvd[v]) continue;
+    Region& region = regions_[static_cast<std::size_t>(region_of_dense_[v])];
+    const CellIndex c = map.worldToCell(pos[v]);
+    const int reach = static_cast<int>(std::ceil(radius[v] / res));
+    for (int y = std::max(0, c.y - reach); y <= std::min(map.height() - 1, c.y + reach); ++y) {
+      for (int x = std::max(0, c.x - reach); x <= std::min(map.width() - 1, c.x + reach); ++x) {
+        const std::size_t i = map.index(x, y);
+        if (counted[i] || map(x, y) != CellState::Unknown) continue;
+        if (distance(map.cellToWorld({x, y}), pos[v]) > radius[v]) continue;
+        counted[i] = 1;
+        region.unknown_m2 += res * res;
+      }
+    }
   }
 }
 

@@ -103,5 +103,20 @@ TEST(RegionMapTest, OneOpenHallIsOneRegion) {
   EXPECT_NEAR(b.regions.regions()[0].radius_max_m, 1.375, 0.06);  // the middle of a 6 m x 3 m hall
 }
 
+TEST(RegionMapTest, ARegionOwesTheUnknownInsideItsDisksCountedOnce) {
+  OccupancyGrid g = twoRooms();
+  for (int y = 1; y < 59; ++y) g(60, y) = CellState::Free;  // one hall
+  // Two nodes 0.9 m apart on the row y = 30 (their disks overlap), and a 0.5 m x 0.5 m Unknown
+  // block (x 64..73, y 34..43) off that row: its farthest cell centre is 0.92 m from the first
+  // node, so the first disk holds all of it and the second part of it.
+  for (int y = 34; y < 44; ++y)
+    for (int x = 64; x < 74; ++x) g(x, y) = CellState::Unknown;
+  const std::vector<GvdNode> nodes = {testing::nodeAt(g, 0, 60, 30, 1.0), testing::nodeAt(g, 1, 78, 30, 0.5)};
+  Built b;
+  build(b, g, nodes);
+  ASSERT_EQ(b.regions.regions().size(), 1u);
+  EXPECT_NEAR(b.regions.regions()[0].unknown_m2, 100 * 0.05 * 0.05, 1e-9);
+}
+
 }  // namespace
 }  // namespace gvdtg::topology

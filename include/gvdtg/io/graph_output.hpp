@@ -39,7 +39,7 @@ struct TopologySnapshot {
 TopologySnapshot snapshotOf(const planner::GvdtgPlanner& planner, std::string map_name, std::optional<Point2> robot);
 
 /// graph.json text: {"map", "robot"?, "gvd_nodes": [{"id","x","y","r","region"}], "regions":
-/// [{"id","passage","nodes","x","y","r_max"}], "topo_nodes":
+/// [{"id","passage","nodes","x","y","r_max","unknown_m2"}], "topo_nodes":
 /// [{"id","x","y","members"}], "edges": [{"a": {"type": "topo"|"gvd", "id"}, "b": {…}, "kind":
 /// "gvd"|"center"|"astar", "length", "path": [[x,y],…]}], "frontiers": [ids], "stats": {…}}.
 /// Every path has at least two points (a's position first, b's last). Stats whose value is a

@@ -22,6 +22,9 @@ struct Region {
   std::size_t nodes = 0;      ///< GVD nodes in it
   Point2 centroid;            ///< mean position of its nodes [m]
   double radius_max_m = 0.0;  ///< largest clearance of its nodes [m]
+  /// What it still owes: Unknown cells inside its nodes' disks (a GVD radius is not stopped by
+  /// Unknown), each cell counted once [m²].
+  double unknown_m2 = 0.0;
 };
 
 /// The regions of a graph, rebuilt from scratch by build() (O(vertices + edges), plus a probe of
@@ -50,6 +53,8 @@ class RegionMap {
   void clear();
 
  private:
+  void addUnknownArea(const OccupancyGrid& map, const std::vector<char>& gvd, const std::vector<Point2>& pos,
+                      const std::vector<double>& radius);
   std::vector<int> region_of_dense_;  // by the graph arrays' dense number
   std::shared_ptr<const GraphArrays> arrays_;
   std::vector<Region> regions_;

@@ -43,6 +43,21 @@ OccupancyGrid room(int w, int h, int unknown_from) {
   return g;
 }
 
+// A wall two cells thick at cells x, x + 1 between room()'s inner walls, open for door_y0 <= y < door_y1.
+void wallWithDoor(OccupancyGrid& map, int x, int door_y0, int door_y1) {
+  for (int y = 2; y < map.height() - 2; ++y) {
+    if (y >= door_y0 && y < door_y1) continue;
+    map(x, y) = CellState::Occupied;
+    map(x + 1, y) = CellState::Occupied;
+  }
+}
+
+// Sets every cell of `box` to `state`.
+void fill(OccupancyGrid& map, CellRect box, CellState state) {
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) map(x, y) = state;
+}
+
 // Every point of the path is a cell the robot disk fits on in `map` (unknown and occupied block),
 // checked densely along each segment.
 void expectPathClear(const OccupancyGrid& map, const std::vector<Point2>& path, double radius) {
@@ -261,13 +276,8 @@ TEST(GvdtgPlannerTest, AFrontierTheGraphDoesNotReachIsRoutedOnTheGrid) {
   // the door, and without joins the strip's nodes form their own graph component: the strip's
   // frontier has no graph route although the robot disk (0.105 m) passes the door.
   OccupancyGrid map = room(90, 60, 60);
-  for (int y = 2; y < 58; ++y) {
-    if (y >= 26 && y < 34) continue;
-    map(40, y) = CellState::Occupied;
-    map(41, y) = CellState::Occupied;
-  }
-  for (int y = 46; y < 58; ++y)
-    for (int x = 30; x < 38; ++x) map(x, y) = CellState::Unknown;
+  wallWithDoor(map, 40, 26, 34);
+  fill(map, {30, 46, 38, 58}, CellState::Unknown);
   GvdtgParams params;
   params.gvd.r_min_m = 0.25;
   params.graph.join_search_radius_m = 0.05;
@@ -818,13 +828,8 @@ TEST(GvdtgPlannerTest, FactoryBuildsEveryPlannerAndRejectsUnknownNames) {
 // 0.75 m door (x 80..81, y 30..44) into a second room known for its first metre.
 OccupancyGrid roomBesideADoor() {
   OccupancyGrid map = room(200, 100, 100);
-  for (int y = 2; y < 98; ++y) {
-    if (y >= 30 && y < 45) continue;
-    map(80, y) = CellState::Occupied;
-    map(81, y) = CellState::Occupied;
-  }
-  for (int y = 55; y < 98; ++y)
-    for (int x = 2; x < 50; ++x) map(x, y) = CellState::Unknown;
+  wallWithDoor(map, 80, 30, 45);
+  fill(map, {2, 55, 50, 98}, CellState::Unknown);
   return map;
 }
 

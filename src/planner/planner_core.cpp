@@ -56,7 +56,10 @@ void PlannerCore::updateStages(const OccupancyGrid& map, const Pose2& robot, std
     d.work = d.raw;
   }
   const OccupancyGrid& work = workingMap();
-  if (d.work.full_reset) grid_route_failed.clear();  // its cell indices belong to the old geometry
+  if (d.work.full_reset) {  // their cell indices belong to the old geometry
+    grid_route_failed.clear();
+    grid_leg_failed.clear();
+  }
   timings.denoise_ms = msSince(t);
 
   t = Clock::now();

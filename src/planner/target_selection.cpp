@@ -26,6 +26,8 @@ using topology::VertexType;
 struct RouteEnd {
   VertexRef vertex;
   bool own = false;
+  bool grid_leg = false;    // joined to the stand point by gridLeg(), not by a straight leg
+  std::vector<Point2> leg;  // gridLeg()'s points between `vertex` and the stand point
 };
 
 struct Scored {
@@ -61,6 +63,16 @@ constexpr const char* kVisited = "visited: the robot stood here and it stayed a 
 constexpr std::size_t kGridRoutes = 1;
 constexpr double kGridRouteM = 6.0;
 constexpr int kGridRouteRetryCycles = 10;  // a stand point without a grid route is searched again after this
+
+// Stand points that no straight leg joins to the graph get a short grid leg instead: A* within
+// kGridLegM of the stand point to the reachable GVD nodes nearest it, at most kGridLegTries per
+// stand point and kGridLegSearches per cycle. Behind a narrow door every GVD node near the stand
+// point is stranded (its cell lies within the robot disk of the Unknown it faces), so the room
+// seen through the door had no graph route and was reachable only by the grid route from within
+// kGridRouteM of the robot: once the robot drove on, the room was forgotten.
+constexpr double kGridLegM = 3.0;
+constexpr std::size_t kGridLegTries = 2;
+constexpr int kGridLegSearches = 12;
 
 DebugCandidate droppedCandidate(Point2 where, int id, const char* why) {
   DebugCandidate d;
@@ -107,6 +119,7 @@ class Selection {
   std::vector<VertexRef> attachOptions(int node_id, Point2 stand);
   std::optional<VertexRef> tourAnchor(int node_id, Point2 stand, const std::vector<VertexRef>& options);
   std::optional<RouteEnd> routeEnd(int node_id, Point2 stand, const std::vector<VertexRef>& options);
+  std::optional<RouteEnd> gridLeg(Point2 stand);
   std::optional<Scored> costed(Point2 stand, int node_id);
   std::optional<Scored> gridRouted(Point2 stand, int node_id);
   void routeOnTheGrid(std::vector<Candidate>& candidates);
@@ -125,6 +138,7 @@ class Selection {
   void walkRoute(const RouteEnd& end, Point2 stand, F&& f) {
     if (src_ != robot_.position()) f(robot_.position());
     c_.graph.forEachPathPoint(tree_, end.vertex, f);
+    for (const Point2& p : end.leg) f(p);
     if (!end.own) f(stand);
   }
 
@@ -136,6 +150,7 @@ class Selection {
   std::vector<DebugCandidate> dropped_;  // DebugLayers::dropped
   int skipped_visited_ = 0;
   int skipped_pockets_ = 0;
+  int grid_legs_left_ = kGridLegSearches;
   Point2 src_;  // where the routes start: the robot, or its escape cell
   topology::ShortestPathTree tree_;
   std::optional<RouteMemo> routes_;  // of `tree_`
@@ -186,7 +201,7 @@ std::optional<RouteEnd> Selection::routeEnd(int node_id, Point2 stand, const std
   const topology::TopoGraph& g = c_.graph;
   const VertexRef own{VertexType::Gvd, node_id};
   if (g.hasVertex(own) && std::isfinite(tree_.distanceTo(own)) && distance(g.position(own), stand) < 1e-9) {
-    return RouteEnd{own, true};
+    return RouteEnd{own, true, false, {}};
   }
   // Attach the stand point to the reachable graph vertex that minimises route + final leg:
   // its own topological centre or one of the nearest GVD nodes, by a connected straight leg.
@@ -202,8 +217,50 @@ std::optional<RouteEnd> Selection::routeEnd(int node_id, Point2 stand, const std
       best_cost = cost;
     }
   }
-  if (!best) return std::nullopt;
-  return RouteEnd{*best, false};
+  if (!best) return gridLeg(stand);
+  return RouteEnd{*best, false, false, {}};
+}
+
+std::optional<RouteEnd> Selection::gridLeg(Point2 stand) {
+  const OccupancyGrid& work = c_.workingMap();
+  const CellIndex goal = work.worldToCell(stand);
+  if (grid_legs_left_ <= 0 || !work.inBounds(goal)) return std::nullopt;
+  const std::size_t key = work.index(goal);
+  if (const auto failed = c_.grid_leg_failed.find(key); failed != c_.grid_leg_failed.end()) {
+    if (c_.cycle - failed->second < kGridRouteRetryCycles) return std::nullopt;
+    c_.grid_leg_failed.erase(failed);
+  }
+  // The reachable GVD nodes within the box, by route length plus straight distance.
+  std::vector<topology::Neighbour> near;
+  c_.clusters.index().radiusSearch(stand, kGridLegM, near);
+  std::vector<std::pair<double, VertexRef>> order;
+  for (const topology::Neighbour& q : near) {
+    const VertexRef v{VertexType::Gvd, q.id};
+    if (!c_.graph.hasVertex(v)) continue;
+    const double d = tree_.distanceTo(v);
+    if (std::isfinite(d)) order.emplace_back(d + std::sqrt(q.distance_sq), v);
+  }
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && a.second.id < b.second.id);
+  });
+  if (order.size() > kGridLegTries) order.resize(kGridLegTries);
+  const Passable passable = c_.oracle.passablePredicate();
+  const int box = static_cast<int>(std::ceil(kGridLegM / work.resolution()));
+  const Passable in_box = [&](int x, int y) {
+    return std::abs(x - goal.x) <= box && std::abs(y - goal.y) <= box && passable(x, y);
+  };
+  for (const auto& [unused, v] : order) {
+    if (grid_legs_left_-- <= 0) break;
+    const GridPath g = bidirectionalAStar(work, work.worldToCell(c_.graph.position(v)), goal, in_box);
+    if (!g.found()) continue;
+    RouteEnd end{v, false, true, toWorld(work, shortcutPath(g.cells, in_box))};
+    // The leg's ends are the vertex and the stand point, which walkRoute() adds itself.
+    if (!end.leg.empty()) end.leg.erase(end.leg.begin());
+    if (!end.leg.empty()) end.leg.pop_back();
+    return end;
+  }
+  c_.grid_leg_failed[key] = c_.cycle;
+  return std::nullopt;
 }
 
 std::optional<Scored> Selection::costed(Point2 stand, int node_id) {
@@ -226,12 +283,16 @@ std::optional<Scored> Selection::costed(Point2 stand, int node_id) {
   const std::vector<VertexRef> options = attachOptions(node_id, stand);
   sc.end = routeEnd(node_id, stand, options);
   if (!sc.end) return std::nullopt;
-  if (tour) sc.anchor = tourAnchor(node_id, stand, options);
+  if (tour) {
+    sc.anchor = tourAnchor(node_id, stand, options);
+    if (!sc.anchor && sc.end->grid_leg) sc.anchor = sc.end->vertex;
+  }
   // The route's length, last leg and heading point, summed point by point as over the built
   // polyline (the same additions in the same order; walkRoute() with the memo's summary of the
   // route to the end vertex).
   const RouteMemo::State& to_end = routes_->to(sc.end->vertex);
   RouteSummary sum = to_end.sum;
+  for (const Point2& p : sc.end->leg) sum(p);
   if (!sc.end->own) sum(stand);
   sc.cost.n = to_end.topo;
   sc.cost.t = sum.length_m;

@@ -294,6 +294,49 @@ TEST(GvdtgPlannerTest, AFrontierTheGraphDoesNotReachIsRoutedOnTheGrid) {
       << "the strip's frontier was not costed";
 }
 
+TEST(GvdtgPlannerTest, AFrontierBehindADoorTheGraphMissesIsRoutedFromAfar) {
+  // A 8 m hall, a wall at x = 8.0..8.1 m with a 0.4 m door, beyond it a 0.9 m strip ending in
+  // unknown: as above, no GVD node lies in the door and the strip's nodes form their own
+  // component. The robot stands 7 m from the strip, farther than a grid route from the robot is
+  // searched; a short grid leg from the strip's stand point through the door joins it to the
+  // hall's graph, so the strip stays a target wherever the robot is.
+  OccupancyGrid map = room(200, 60, 180);
+  wallWithDoor(map, 160, 26, 34);
+  GvdtgParams params;
+  params.gvd.r_min_m = 0.25;
+  params.graph.join_search_radius_m = 0.05;
+  params.graph.astar_fallback = false;
+  params.explorer.grid_fallback = false;
+  GvdtgPlanner planner(params);
+  const Plan p = planner.plan({map, Pose2{1.0, 1.5, 0.0}, 0.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  ASSERT_TRUE(p.debug.chosen);
+  EXPECT_GT(p.debug.chosen->target.x, 8.1);
+  EXPECT_NE(p.reason.find("via topological graph"), std::string::npos) << p.reason;
+  // The path passes the door (x = 8.0..8.1 m, y = 1.3..1.7 m) and keeps the robot disk clear.
+  bool through_door = false;
+  for (std::size_t i = 1; i < p.path.size(); ++i) {
+    const Point2 a = p.path[i - 1], b = p.path[i];
+    if (a.x < 8.0 && b.x > 8.1) {
+      const double y = a.y + (b.y - a.y) * (8.05 - a.x) / (b.x - a.x);
+      through_door = through_door || (y > 1.3 && y < 1.7);
+    }
+  }
+  EXPECT_TRUE(through_door);
+  expectPathClear(map, p.path, params.explorer.robot_radius_m);
+
+  // With an unknown corner beside the robot the strip is a costed runner-up, not dropped as
+  // unreachable (without the leg it had no route, and the corner was the only target).
+  fill(map, {2, 40, 30, 58}, CellState::Unknown);
+  GvdtgPlanner again(params);
+  const Plan q = again.plan({map, Pose2{1.0, 1.0, 0.0}, 0.0});
+  ASSERT_EQ(q.status, PlanStatus::Goal) << q.reason;
+  EXPECT_TRUE(std::any_of(q.debug.runners_up.begin(), q.debug.runners_up.end(),
+                          [](const DebugCandidate& d) { return d.target.x > 8.1; }));
+  EXPECT_FALSE(std::any_of(q.debug.dropped.begin(), q.debug.dropped.end(),
+                           [](const DebugCandidate& d) { return d.target.x > 8.1; }));
+}
+
 TEST(GvdtgPlannerTest, FrontiersOnRawSeeAHoleTheDenoiserFilled) {
   // A fully known room but for a 3 x 3 unknown hole in open floor. Every hole cell has more than
   // 3 free cells in its 5 x 5 window, so the denoised map is complete: Done. With the frontier

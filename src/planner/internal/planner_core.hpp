@@ -88,6 +88,8 @@ class PlannerCore {
   /// Stand cells (working-map index) whose grid route failed, with the cycle it failed in: a
   /// failed search floods the robot's whole component, so it is not repeated every cycle.
   std::unordered_map<std::size_t, int> grid_route_failed;
+  /// Stand cells whose short grid leg to the graph failed (target_selection.cpp), by cycle.
+  std::unordered_map<std::size_t, int> grid_leg_failed;
   /// After GvdtgPlanner::reanchor(): the last explored map in the new frame. The blacklist's
   /// retry rule diffs the next map against it, not against nothing (which would count every cell).
   std::optional<OccupancyGrid> carried_map;

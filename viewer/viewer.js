@@ -22,6 +22,7 @@
     },
     polylines: {
       edges: { toggle: "topo", order: 1, stroke: "rgba(60, 200, 120, 0.9)", lineWidth: 1.5 },
+      regions: { order: 0, stroke: "rgba(255, 215, 90, 0.75)", lineWidth: 2 },
     },
   };
   const DEFAULT_STYLES = {

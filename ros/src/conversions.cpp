@@ -310,16 +310,22 @@ void addGraphMarkers(MarkerBuilder& b, const DebugLayers& debug) {
     for (const DebugCircle& c : topo ? *topo : kNoCircles) m.points.push_back(pointOf({c.x, c.y}, 0.05));
     b.finish(m, m.points.empty());
   }
-  auto m = b.base("topo_edges", visualization_msgs::Marker::LINE_LIST);
-  m.scale.x = 0.03;
-  m.color = rgba(1.0f, 0.8f, 0.0f, 1.0f);
-  for (const auto& edge : edges ? *edges : kNoLines) {
-    for (std::size_t i = 0; i + 1 < edge.size(); ++i) {
-      m.points.push_back(pointOf(edge[i], 0.04));
-      m.points.push_back(pointOf(edge[i + 1], 0.04));
+  // Edges and region outlines: one line list each, every polyline as its segments.
+  auto lineList = [&](const char* ns, const std::vector<std::vector<Point2>>* layer, float r, float g, float bl,
+                      double z) {
+    auto m = b.base(ns, visualization_msgs::Marker::LINE_LIST);
+    m.scale.x = 0.03;
+    m.color = rgba(r, g, bl, 1.0f);
+    for (const auto& line : layer ? *layer : kNoLines) {
+      for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+        m.points.push_back(pointOf(line[i], z));
+        m.points.push_back(pointOf(line[i + 1], z));
+      }
     }
-  }
-  b.finish(m, m.points.empty());
+    b.finish(m, m.points.empty());
+  };
+  lineList("topo_edges", edges, 1.0f, 0.8f, 0.0f, 0.04);
+  lineList("regions", debug.polylineLayer("regions"), 1.0f, 0.85f, 0.35f, 0.02);
 }
 
 void addTargetMarkers(MarkerBuilder& b, const DebugLayers& debug) {

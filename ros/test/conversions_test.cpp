@@ -243,6 +243,7 @@ TEST(ToMarkers, OneMarkerPerNamespaceDeletesEmptyLayers) {
   d.circleLayer("gvd_nodes") = {{1.0, 1.0, 0.5, 0}, {2.0, 1.0, 0.4, 1}};
   d.circleLayer("topo_nodes") = {{1.0, 1.0, 0.5, 0}};
   d.polylineLayer("edges") = {{{1.0, 1.0}, {2.0, 1.0}, {2.0, 2.0}}};
+  d.polylineLayer("regions") = {{{0.0, 0.0}, {3.0, 0.0}, {3.0, 3.0}, {0.0, 3.0}, {0.0, 0.0}}};
   d.frontiers = {{3.0, 3.0}, {3.1, 3.0}, {3.2, 3.0}};
   DebugCandidate c;
   c.target = {3.1, 3.0};
@@ -266,12 +267,15 @@ TEST(ToMarkers, OneMarkerPerNamespaceDeletesEmptyLayers) {
   }
   EXPECT_EQ(m.markers[1].points.size(), 1u);
   EXPECT_EQ(m.markers[2].points.size(), 4u);  // 2 segments
-  EXPECT_EQ(m.markers[3].points.size(), 3u);
-  EXPECT_EQ(m.markers[4].action, Marker::DELETE);  // no blacklisted frontiers
-  EXPECT_EQ(m.markers[5].action, Marker::ADD);
-  EXPECT_DOUBLE_EQ(m.markers[5].pose.position.x, 3.1);
-  EXPECT_NE(m.markers[6].text.find("C=4.25"), std::string::npos) << m.markers[6].text;
-  EXPECT_NE(m.markers[6].text.find("N=2"), std::string::npos) << m.markers[6].text;
+  ASSERT_EQ(m.markers[3].points.size(), 8u);  // the closed square outline: 4 segments
+  EXPECT_DOUBLE_EQ(m.markers[3].points[2].x, 3.0);
+  EXPECT_DOUBLE_EQ(m.markers[3].points[7].y, 0.0);
+  EXPECT_EQ(m.markers[4].points.size(), 3u);
+  EXPECT_EQ(m.markers[5].action, Marker::DELETE);  // no blacklisted frontiers
+  EXPECT_EQ(m.markers[6].action, Marker::ADD);
+  EXPECT_DOUBLE_EQ(m.markers[6].pose.position.x, 3.1);
+  EXPECT_NE(m.markers[7].text.find("C=4.25"), std::string::npos) << m.markers[7].text;
+  EXPECT_NE(m.markers[7].text.find("N=2"), std::string::npos) << m.markers[7].text;
 
   const auto empty = toMarkers(DebugLayers{}, "map", ros::Time(3.0));
   ASSERT_EQ(empty.markers.size(), kMarkerNamespaces.size());

@@ -77,13 +77,16 @@ std::string graphJson(const TopologySnapshot& s) {
   j["gvd_nodes"] = std::move(gvd);
   Json regions = Json::array();
   for (const topology::Region& r : s.regions) {
+    Json outline = Json::array();
+    for (const Point2& q : r.outline) outline.push_back({q.x, q.y});
     regions.push_back({{"id", r.id},
                        {"passage", r.passage},
                        {"nodes", r.nodes},
                        {"x", r.centroid.x},
                        {"y", r.centroid.y},
                        {"r_max", r.radius_max_m},
-                       {"unknown_m2", r.unknown_m2}});
+                       {"unknown_m2", r.unknown_m2},
+                       {"outline", std::move(outline)}});
   }
   j["regions"] = std::move(regions);
   Json topo = Json::array();

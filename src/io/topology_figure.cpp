@@ -58,6 +58,14 @@ void drawGraph(internal::MapCanvas& canvas, const TopologySnapshot& s) {
   }
   cv::addWeighted(disks, 0.55, img, 0.45, 0.0, img);
 
+  // Region outlines (hulls of their nodes' disks) in the regions' colours, under the edges.
+  for (const topology::Region& r : s.regions) {
+    for (std::size_t i = 1; i < r.outline.size(); ++i) {
+      cv::line(img, canvas.fixed(r.outline[i - 1]), canvas.fixed(r.outline[i]), bgrScalar(regionColour(s, r.id)), 2,
+               cv::LINE_AA, kShift);
+    }
+  }
+
   // Edges: centre links thin, GVD links medium, A* joins thick (drawn last, on top).
   const topology::EdgeKind order[] = {topology::EdgeKind::Center, topology::EdgeKind::Gvd, topology::EdgeKind::AStar};
   for (const topology::EdgeKind kind : order) {

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "gvdtg/topology/regions.hpp"
+
 namespace gvdtg::planner::internal {
 namespace {
 
@@ -193,6 +195,10 @@ void PlannerCore::fillDebug(Plan& plan, bool layers) const {
     std::vector<std::vector<Point2>>& lines = d.polylineLayer("edges");
     lines.reserve(edges.size());
     for (topology::Edge& e : edges) lines.push_back(std::move(e.path));  // one copy of each path, not two
+    topology::RegionMap regions;
+    regions.build(graph, clusters, workingMap(), topology::kDoorRadiusM);
+    std::vector<std::vector<Point2>>& outlines = d.polylineLayer("regions");
+    for (const topology::Region& r : regions.regions()) outlines.push_back(r.outline);
   }
   for (const int id : detector.frontiers()) {
     if (const GvdNode* n = sampler.node(id)) d.frontiers.push_back(n->position);

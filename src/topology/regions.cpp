@@ -29,6 +29,28 @@ class UnionFind {
   std::vector<int> parent_;
 };
 
+double cross(Point2 o, Point2 a, Point2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Andrew's monotone chain: the hull counter-clockwise from the lowest-leftmost point, closed.
+std::vector<Point2> convexHull(std::vector<Point2> p) {
+  std::sort(p.begin(), p.end(), [](Point2 a, Point2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (p.size() < 3) return p;
+  std::vector<Point2> hull(2 * p.size());
+  std::size_t k = 0;
+  for (const Point2& q : p) {  // lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], q) <= 0.0) --k;
+    hull[k++] = q;
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k);  // the last point is the first again
+  return hull;
+}
+
 // Whether the floor is a constriction: Occupied cells within `radius_m` in two opposite
 // directions (a door's two frames, a narrow corridor's walls). A point beside one wall, or
 // in a corner, is none: walls at 90 degrees give no opposite pair within the radius unless the
@@ -193,7 +215,7 @@ void RegionMap::build(const TopoGraph& graph, const MeanShift& clusters, const O
     int& id = id_of_root[root[v]];
     if (id < 0) {
       id = static_cast<int>(regions_.size());
-      regions_.push_back(Region{id, passage[root[v]] != 0, 0, {}, 0.0, 0.0});
+      regions_.push_back(Region{id, passage[root[v]] != 0, 0, {}, 0.0, 0.0, {}});
     }
     region_of_dense_[v] = id;
     Region& r = regions_[id];
@@ -210,6 +232,22 @@ void RegionMap::build(const TopoGraph& graph, const MeanShift& clusters, const O
     r.centroid.y /= static_cast<double>(r.nodes);
   }
   addUnknownArea(map, vx.gvd, vx.pos, vx.radius);
+  addOutlines(vx.gvd, vx.pos, vx.radius);
+}
+
+void RegionMap::addOutlines(const std::vector<char>& gvd, const std::vector<Point2>& pos,
+                            const std::vector<double>& radius) {
+  std::vector<std::vector<Point2>> points(regions_.size());
+  constexpr int kRim = 8;
+  for (std::size_t v = 0; v < gvd.size(); ++v) {
+    if (!gvd[v]) continue;
+    std::vector<Point2>& p = points[static_cast<std::size_t>(region_of_dense_[v])];
+    for (int k = 0; k < kRim; ++k) {
+      const double a = 2.0 * M_PI * k / kRim;
+      p.push_back({pos[v].x + radius[v] * std::cos(a), pos[v].y + radius[v] * std::sin(a)});
+    }
+  }
+  for (std::size_t r = 0; r < regions_.size(); ++r) regions_[r].outline = convexHull(std::move(points[r]));
 }
 
 void RegionMap::addUnknownArea(const OccupancyGrid& map, const std::vector<char>& gvd, const std::vector<Point2>& pos,

@@ -145,16 +145,22 @@ TEST(GraphOutputTest, HandmadeSnapshotIsWrittenAsGiven) {
   r.centroid = {1.0, 2.0};
   r.radius_max_m = 0.5;
   r.unknown_m2 = 0.25;
+  r.outline = {{0.5, 1.5}, {1.5, 1.5}, {1.0, 2.5}, {0.5, 1.5}};
   s.regions.push_back(r);
   s.gvd_region = {0};
   s.stats = {{"count", 3.0}, {"rate", 0.25}};
   const Json j = Json::parse(graphJson(s));
   EXPECT_FALSE(j.contains("robot"));
   EXPECT_EQ(j.at("gvd_nodes")[0], (Json{{"id", 4}, {"x", 1.0}, {"y", 2.0}, {"r", 0.5}, {"region", 0}}));
-  EXPECT_EQ(
-      j.at("regions")[0],
-      (Json{
-          {"id", 0}, {"passage", false}, {"nodes", 1}, {"x", 1.0}, {"y", 2.0}, {"r_max", 0.5}, {"unknown_m2", 0.25}}));
+  EXPECT_EQ(j.at("regions")[0], (Json{{"id", 0},
+                                      {"passage", false},
+                                      {"nodes", 1},
+                                      {"x", 1.0},
+                                      {"y", 2.0},
+                                      {"r_max", 0.5},
+                                      {"unknown_m2", 0.25},
+                                      {"outline", Json::array({Json::array({0.5, 1.5}), Json::array({1.5, 1.5}),
+                                                               Json::array({1.0, 2.5}), Json::array({0.5, 1.5})})}}));
   EXPECT_EQ(j.at("topo_nodes")[0].at("members"), Json::array({4}));
   EXPECT_EQ(j.at("edges")[0].at("a"), (Json{{"type", "topo"}, {"id", 9}}));
   EXPECT_EQ(j.at("edges")[0].at("b"), (Json{{"type", "gvd"}, {"id", 4}}));

@@ -894,5 +894,22 @@ TEST(GvdtgPlannerTest, ABlacklistedGoalCarriesItsReasonInTheDebugOutput) {
   EXPECT_EQ(after.debug.blacklisted_why[0], "blacklisted at 1 s: path blocked (2 failures)");
 }
 
+TEST(GvdtgPlannerTest, TheRegionsLayerHoldsEachRegionsOutline) {
+  const OccupancyGrid map = roomBesideADoor();
+  GvdtgPlanner planner;
+  const Plan p = planner.plan({map, Pose2{3.5, 1.85, 0.0}, 0.0});
+  const topology::RegionMap regions = planner.regions();
+  const auto& outlines = lines(p, "regions");
+  ASSERT_GE(regions.regions().size(), 2u);  // the two rooms at least
+  ASSERT_EQ(outlines.size(), regions.regions().size());
+  for (std::size_t i = 0; i < outlines.size(); ++i) {
+    ASSERT_EQ(outlines[i].size(), regions.regions()[i].outline.size());
+    EXPECT_LT(distance(outlines[i].front(), outlines[i].back()), 1e-12);
+  }
+  PlanRequest without{map, Pose2{3.5, 1.85, 0.0}, 1.0};
+  without.debug_layers = false;
+  EXPECT_TRUE(lines(planner.plan(without), "regions").empty());
+}
+
 }  // namespace
 }  // namespace gvdtg::planner

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "topology/topology_test_util.hpp"
@@ -90,6 +92,38 @@ TEST(RegionMapTest, TwoRoomsWhoseDisksTouchThroughTheDoorStaySeparate) {
   for (const GvdNode& n : nodes) EXPECT_EQ(b.regions.regionOf(n.id), n.cell.x < 60 ? 0 : 1) << "x = " << n.cell.x;
   EXPECT_FALSE(b.regions.regions()[0].passage);
   EXPECT_FALSE(b.regions.regions()[1].passage);
+}
+
+TEST(RegionMapTest, AnOutlineIsTheClosedHullOfItsNodesDisks) {
+  const OccupancyGrid g = twoRooms();
+  const std::vector<GvdNode> nodes = lineNodes(g, 52, 68);
+  Built b;
+  build(b, g, nodes);
+  ASSERT_EQ(b.regions.regions().size(), 2u);
+  for (const Region& r : b.regions.regions()) {
+    const std::vector<Point2>& o = r.outline;
+    ASSERT_GE(o.size(), 4u);
+    EXPECT_EQ(o.front().x, o.back().x);
+    EXPECT_EQ(o.front().y, o.back().y);
+    // Counter-clockwise and convex: every node centre is left of every edge, at least its radius in.
+    for (const GvdNode& n : nodes) {
+      if (b.regions.regionOf(n.id) != r.id) continue;
+      for (std::size_t i = 1; i < o.size(); ++i) {
+        const Point2 a = o[i - 1], c = o[i];
+        const double len = distance(a, c);
+        const double left = ((c.x - a.x) * (n.position.y - a.y) - (c.y - a.y) * (n.position.x - a.x)) / len;
+        EXPECT_GE(left, n.radius_m * std::cos(M_PI / 8) - 1e-9) << "region " << r.id << " node " << n.id;
+      }
+    }
+  }
+  // The left room's rightmost outline point is the east rim point of its last node (x = 48,
+  // 2.425 m, clearance 0.67 m to the door frames): 3.09 m, into the door but short of the right
+  // room's first node (x = 72, 3.625 m).
+  const GvdNode& last = *std::find_if(nodes.begin(), nodes.end(), [](const GvdNode& n) { return n.cell.x == 48; });
+  double max_x = -1.0;
+  for (const Point2& p : b.regions.regions()[0].outline) max_x = std::max(max_x, p.x);
+  EXPECT_NEAR(max_x, last.position.x + last.radius_m, 1e-9);
+  EXPECT_NEAR(max_x, 3.09, 0.01);
 }
 
 TEST(RegionMapTest, OneOpenHallIsOneRegion) {

@@ -111,7 +111,7 @@ class GvdtgPlanner : public ExplorationPlanner {
   const topology::TopoGraph& graph() const;
   /// The regions of the current graph (topology::RegionMap) on workingMap(), split where the floor
   /// is narrower than 2 · door_radius_m (by default at doors up to 1.1 m), built on each call.
-  topology::RegionMap regions(double door_radius_m = 0.55) const;
+  topology::RegionMap regions(double door_radius_m = topology::kDoorRadiusM) const;
   /// The tour ordering's kept graph searches (their counts, for bench_replay).
   const topology::DistanceCache& tourDistanceCache() const;
   const topology::ConnectivityOracle& oracle() const;

@@ -25,7 +25,14 @@ struct Region {
   /// What it still owes: Unknown cells inside its nodes' disks (a GVD radius is not stopped by
   /// Unknown), each cell counted once [m²].
   double unknown_m2 = 0.0;
+  /// Where it lies: the convex hull of its nodes' disks (each disk by 8 points on its circle),
+  /// counter-clockwise and closed (the first point repeated last) [m]. A region that is not
+  /// convex (an L-shaped room) is drawn larger than it is.
+  std::vector<Point2> outline;
 };
+
+/// The door radius GvdtgPlanner::regions() and the planner's debug layers use [m].
+inline constexpr double kDoorRadiusM = 0.55;
 
 /// The regions of a graph, rebuilt from scratch by build() (O(vertices + edges), plus a probe of
 /// the floor along the edges whose ends' disks do not show them wide).
@@ -53,6 +60,7 @@ class RegionMap {
   void clear();
 
  private:
+  void addOutlines(const std::vector<char>& gvd, const std::vector<Point2>& pos, const std::vector<double>& radius);
   void addUnknownArea(const OccupancyGrid& map, const std::vector<char>& gvd, const std::vector<Point2>& pos,
                       const std::vector<double>& radius);
   std::vector<int> region_of_dense_;  // by the graph arrays' dense number

@@ -94,11 +94,12 @@ geometry_msgs::PoseArray toPoseArray(const std::vector<Point2>& points, const st
 geometry_msgs::PointStamped toPointStamped(Point2 p, const std::string& frame, const ros::Time& stamp);
 
 /// Marker namespaces produced by toMarkers(), one marker per namespace (plus a text marker).
-inline const std::vector<std::string> kMarkerNamespaces = {"gvd_nodes",   "topo_nodes", "topo_edges", "frontiers",
-                                                           "blacklisted", "chosen",     "chosen_cost"};
+inline const std::vector<std::string> kMarkerNamespaces = {"gvd_nodes", "topo_nodes",  "topo_edges", "regions",
+                                                           "frontiers", "blacklisted", "chosen",     "chosen_cost"};
 
 /// RViz markers of a plan's debug layers: the circle layers "gvd_nodes" (disks, diameter =
-/// clearance) and "topo_nodes" (spheres), the polyline layer "edges" (line list), frontiers,
+/// clearance) and "topo_nodes" (spheres), the polyline layers "edges" and "regions" (the regions'
+/// outlines; line lists), frontiers,
 /// blacklisted frontiers, the chosen target and a text with its cost terms by name. Every namespace
 /// is always present (empty or absent layers become DELETE markers), so stale markers disappear in
 /// RViz.

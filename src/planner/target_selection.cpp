@@ -249,8 +249,9 @@ std::optional<RouteEnd> Selection::gridLeg(Point2 stand) {
   const Passable in_box = [&](int x, int y) {
     return std::abs(x - goal.x) <= box && std::abs(y - goal.y) <= box && passable(x, y);
   };
-  for (const auto& [unused, v] : order) {
-    if (grid_legs_left_-- <= 0) break;
+  for (const auto& [score, v] : order) {
+    if (grid_legs_left_ <= 0) return std::nullopt;  // not tried to the end: no failure to keep
+    --grid_legs_left_;
     const GridPath g = bidirectionalAStar(work, work.worldToCell(c_.graph.position(v)), goal, in_box);
     if (!g.found()) continue;
     RouteEnd end{v, false, true, toWorld(work, shortcutPath(g.cells, in_box))};

@@ -300,20 +300,20 @@ class SimNode {
   }
 
  private:
-  void waitForFirstAnswer() {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(kStartHoldS);
-    while (ros::ok() && !stop_() && answers_ == 0 && ros::WallTime::now() < end) {
+  // Spins every 0.5 ms until `done()` or `seconds` of wall time have passed.
+  template <typename Done>
+  void spinUntil(Done&& done, double seconds) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && !done() && ros::WallTime::now() < end) {
       ros::spinOnce();
       ros::WallDuration(0.0005).sleep();
     }
-    if (answers_ > 0) {
-      const ros::WallTime quiet_end = ros::WallTime::now() + ros::WallDuration(params_.lockstep_timeout);
-      while (ros::ok() && (ros::WallTime::now() - last_activity_).toSec() < kQuietS &&
-             ros::WallTime::now() < quiet_end) {
-        ros::spinOnce();
-        ros::WallDuration(0.0005).sleep();
-      }
-    }
+  }
+
+  void waitForFirstAnswer() {
+    spinUntil([&] { return stop_() || answers_ > 0; }, kStartHoldS);
+    if (answers_ > 0)
+      spinUntil([&] { return (ros::WallTime::now() - last_activity_).toSec() >= kQuietS; }, params_.lockstep_timeout);
   }
 
   // In lock-step the clock stands still until one answer of a planning cycle stamped at or after

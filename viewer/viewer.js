@@ -9,7 +9,7 @@
   const canvas = $("map"), ctx = canvas.getContext("2d");
   const slider = $("slider"), playBtn = $("play"), speedSel = $("speed"), clockEl = $("clock");
   const tooltip = $("tooltip"), message = $("message");
-  const layerIds = ["gvd", "topo", "frontiers", "target", "trajectory"];
+  const layerIds = ["gvd", "topo", "regions", "frontiers", "target", "trajectory"];
 
   // How a named layer of the replay is drawn. A name not listed here gets the default of its
   // kind and a checkbox of its own. `toggle`: the checkbox that shows it; `order`: layers with a
@@ -22,7 +22,7 @@
     },
     polylines: {
       edges: { toggle: "topo", order: 1, stroke: "rgba(60, 200, 120, 0.9)", lineWidth: 1.5 },
-      regions: { order: 0, stroke: "rgba(255, 215, 90, 0.75)", lineWidth: 2 },
+      regions: { toggle: "regions", order: 0, stroke: "rgba(255, 215, 90, 0.75)", lineWidth: 2 },
     },
   };
   const DEFAULT_STYLES = {
@@ -127,7 +127,7 @@
       });
     }
     drawList = [...layerList].sort((a, b) => a.style.order - b.style.order || a.rank - b.rank);
-    for (const id of ["gvd", "topo"]) $("layer-" + id).parentElement.hidden = !used.has(id);
+    for (const id of ["gvd", "topo", "regions"]) $("layer-" + id).parentElement.hidden = !used.has(id);
   }
 
   function addToggle(kind, name, k) {

@@ -293,6 +293,15 @@ def main():
             check(free > 1000, "free cells are drawn (%d pixels with the GVD disks hidden)" % free)
             wd.js(toggle % "true")
             wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
+            # The planner's region outlines have their own checkbox.
+            regions = "const b = document.getElementById('layer-regions'); b.checked = %s; b.dispatchEvent(new Event('change')); return !b.parentElement.hidden;"
+            wd.js(SNAPSHOT)
+            shown = wd.js(regions % "false")
+            wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
+            diff = wd.js(DIFF)
+            wd.js(regions % "true")
+            wd.cmd("POST", "/execute/async", {"script": NEXT_FRAME, "args": []})
+            check(shown and diff > 20, "the regions checkbox is shown and hides the outlines (%d pixels)" % diff)
 
             m0 = wd.js("return window.gvdtgViewer.marker();")
             wd.js(SNAPSHOT)

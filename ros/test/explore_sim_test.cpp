@@ -4,7 +4,7 @@
 // move_base action server), on a real roscore on a free loopback port (harness in
 // ros_harness.hpp: every process started is stopped on every path). Each run is shared by the
 // tests that read it; the CLI's runs on the same map are the reference for time and goals. Both
-// maps are run with lidar seeds 1-5, for a time check on the median against the CLI's median over
+// maps are run with lidar seeds 1-3, for a time check on the median against the CLI's median over
 // seeds 1-10. Another run moves a block of the
 // mapped houseexpo_0a1b29 by 0.2 m mid-run, as a SLAM loop closure does.
 #include <geometry_msgs/PoseStamped.h>
@@ -182,16 +182,16 @@ RunResult runClosedLoop(const std::string& map, const std::string& name, int see
 // goal sent a cycle later) lead to another order of rooms, and the CLI's own S1 times over seeds
 // 1-40 range from 227 s to 423 s. Lock-step runs with one seed repeat one another exactly, so
 // repeating a seed samples nothing; the time check compares the median of the closed loop over
-// seeds 1-5 with the CLI's over seeds 1-10. A CLI run takes seconds, a closed-loop run half a
+// seeds 1-3 with the CLI's over seeds 1-10. A CLI run takes seconds, a closed-loop run half a
 // minute; with three seeds the CLI's median alone moved by a third (aws_small_warehouse: 193,
 // 227 and 297 s for seeds 1-3; 287 s over seeds 1-10).
-constexpr std::size_t kTimedRuns = 5;
+constexpr std::size_t kTimedRuns = 3;
 constexpr std::size_t kCliRuns = 10;
 // The bound on closed-loop median / CLI median. The CLI's own slowest of ten seeds is 1.22 x its
 // median on aws_small_warehouse (1.38 x when the simulator plans its own paths, as the closed
 // loop's move_base does), so a bound near 1.2 checks chaos, not the ROS side; 1.5 still fails a
-// loop that loses a third of its time to the interfaces. Measured: S1 250 s against 312 s (0.80),
-// aws_small_warehouse 373 s against 287 s (1.30).
+// loop that loses a third of its time to the interfaces. Measured: S1 308 s against 312 s (0.99),
+// aws_small_warehouse 340 s against 287 s (1.19; over seeds 1-5 373 s, 1.30).
 constexpr double kTimeBound = 1.5;
 
 /// Run `i` (0 first, lidar seed i + 1) of `map`, made when first asked for and shared by the

@@ -270,6 +270,16 @@ TEST(GvdtgPlannerTest, ATargetBlacklistedBehindAPersonIsTakenAgainOnceThePersonM
   EXPECT_LT(distance(p.goal, goal), 0.5);
 }
 
+// Parameters under which a 0.4 m door holds no GVD node (r_min 0.25 m) and the graph does not
+// join the components on either side of it (no links, no A* joins).
+GvdtgParams noNodeInTheDoor() {
+  GvdtgParams params;
+  params.gvd.r_min_m = 0.25;
+  params.graph.join_search_radius_m = 0.05;
+  params.graph.astar_fallback = false;
+  return params;
+}
+
 TEST(GvdtgPlannerTest, AFrontierTheGraphDoesNotReachIsRoutedOnTheGrid) {
   // Left room (x < 2 m) with an unknown patch in its far corner; a wall at x = 2.0..2.1 m with a
   // 0.4 m door; beyond it a 0.9 m strip ending in unknown. With r_min = 0.25 m no GVD node lies in
@@ -278,10 +288,7 @@ TEST(GvdtgPlannerTest, AFrontierTheGraphDoesNotReachIsRoutedOnTheGrid) {
   OccupancyGrid map = room(90, 60, 60);
   wallWithDoor(map, 40, 26, 34);
   fill(map, {30, 46, 38, 58}, CellState::Unknown);
-  GvdtgParams params;
-  params.gvd.r_min_m = 0.25;
-  params.graph.join_search_radius_m = 0.05;
-  params.graph.astar_fallback = false;
+  GvdtgParams params = noNodeInTheDoor();
   params.viewpoint.tour = false;
   GvdtgPlanner planner(params);
   const Plan p = planner.plan({map, Pose2{1.0, 1.0, 0.0}, 0.0});
@@ -302,10 +309,7 @@ TEST(GvdtgPlannerTest, AFrontierBehindADoorTheGraphMissesIsRoutedFromAfar) {
   // hall's graph, so the strip stays a target wherever the robot is.
   OccupancyGrid map = room(200, 60, 180);
   wallWithDoor(map, 160, 26, 34);
-  GvdtgParams params;
-  params.gvd.r_min_m = 0.25;
-  params.graph.join_search_radius_m = 0.05;
-  params.graph.astar_fallback = false;
+  GvdtgParams params = noNodeInTheDoor();
   params.explorer.grid_fallback = false;
   GvdtgPlanner planner(params);
   const Plan p = planner.plan({map, Pose2{1.0, 1.5, 0.0}, 0.0});

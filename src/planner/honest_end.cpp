@@ -32,14 +32,14 @@ const BlacklistEntry* blacklistedNear(const PlannerCore& core, const OccupancyGr
   return found;
 }
 
-// `raw` with every cell that is Occupied now but was seen Free set Free, except near the passages
-// given up; nullopt when none is.
+// `raw` with every cell that is Occupied now but was seen Free set Free (only those marked in
+// `only`, when given), except near the passages given up; nullopt when none is.
 std::optional<OccupancyGrid> openedMap(const OccupancyGrid& raw, const std::vector<std::uint8_t>& seen_free,
-                                       const std::vector<Point2>& given_up) {
+                                       const std::vector<std::uint8_t>* only, const std::vector<Point2>& given_up) {
   OccupancyGrid opened = raw;
   bool any = false;
   for (std::size_t i = 0; i < raw.size(); ++i) {
-    if (raw[i] != CellState::Occupied || !seen_free[i]) continue;
+    if (raw[i] != CellState::Occupied || !seen_free[i] || (only && !(*only)[i])) continue;
     const Point2 w = raw.cellToWorld(raw.cellOf(i));
     bool near = false;
     for (const Point2& g : given_up) near = near || distance(w, g) < kGivenUpPassageM;
@@ -136,16 +136,21 @@ std::optional<WayOut> wayOut(const OccupancyGrid& raw, const OccupancyGrid& open
 }
 
 // One search of watchClosedPassage(): the stand cell facing the first passage on the way out to a
-// frontier beyond closed cells (those near `given_up` stay closed), with the path there.
+// frontier beyond closed cells (those near `given_up` stay closed; with `driven_only`, only those
+// near the robot's own way open), with the path there.
 struct Watch {
   Point2 goal, passage, beyond;
   std::vector<Point2> path;
 };
-std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std::vector<Point2>& given_up) {
+std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std::vector<Point2>& given_up,
+                               bool driven_only) {
   const OccupancyGrid& raw = core.maps.raw();
   const CellIndex start = raw.worldToCell(robot);
-  if (raw.empty() || core.seen_free.size() != raw.size() || !raw.inBounds(start)) return std::nullopt;
-  const std::optional<OccupancyGrid> opened = openedMap(raw, core.seen_free, given_up);
+  if (raw.empty() || core.seen_free.size() != raw.size() || core.driven.size() != raw.size() || !raw.inBounds(start)) {
+    return std::nullopt;
+  }
+  const std::optional<OccupancyGrid> opened =
+      openedMap(raw, core.seen_free, driven_only ? &core.driven : nullptr, given_up);
   if (!opened) return std::nullopt;
   const frontier::NearestTargetParams& fp = core.fallback.params();
   const CellIndex f = frontierBeyond(raw, *opened, robot, fp);
@@ -190,7 +195,10 @@ std::optional<Plan> watchClosedPassage(PlannerCore& core, Point2 robot) {
     if (w.given_up) given_up.push_back(w.at);
   // Each round gives one passage up at most; a handful of rounds is plenty per cycle.
   for (int round = 0; round < 4; ++round) {
-    const std::optional<Watch> w = findWatch(core, robot, given_up);
+    // A door the robot came through first: it is the one way out known to fit the robot, where
+    // the other once-Free cells may be a wall that pose drift or a loop closure moved.
+    std::optional<Watch> w = findWatch(core, robot, given_up, /*driven_only=*/true);
+    if (!w) w = findWatch(core, robot, given_up, /*driven_only=*/false);
     if (!w) return std::nullopt;
     if (distance(w->goal, robot) < kWatchingM) {
       auto it = std::find_if(core.watched.begin(), core.watched.end(), [&](const PlannerCore::WatchedPassage& p) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "gvdtg/grid/footprint.hpp"
 #include "gvdtg/topology/regions.hpp"
 
 namespace gvdtg::planner::internal {
@@ -48,6 +49,7 @@ void PlannerCore::updateStages(const OccupancyGrid& map, const Pose2& robot, std
   CycleDelta d;
   d.raw = maps.updateRaw(map, changed);
   noteSeenFree(d.raw);
+  noteDriven(d.raw, robot.position());
   timings.diff_ms = msSince(t);
 
   t = Clock::now();
@@ -97,6 +99,27 @@ void PlannerCore::noteSeenFree(const MapDelta& raw_delta) {
   for (const std::size_t i : raw_delta.changed) {
     if (raw[i] == CellState::Free) seen_free[i] = 1;
   }
+}
+
+void PlannerCore::noteDriven(const MapDelta& raw_delta, Point2 robot) {
+  const OccupancyGrid& raw = maps.raw();
+  if (raw_delta.full_reset || driven.size() != raw.size()) {
+    driven.assign(raw.size(), 0);
+    last_robot.reset();
+  }
+  if (raw.empty()) return;
+  // The segment since the last cycle (a cycle's drive is well under a metre; a longer one is a
+  // jump of the estimate, not a way driven), sampled every half cell.
+  const Point2 from = last_robot && distance(*last_robot, robot) < 1.0 ? *last_robot : robot;
+  const int n = 1 + static_cast<int>(std::ceil(distance(from, robot) / (0.5 * raw.resolution())));
+  for (int k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / n;
+    diskOverlaps(raw, {from.x + t * (robot.x - from.x), from.y + t * (robot.y - from.y)}, kDrivenM, [&](int x, int y) {
+      if (raw.inBounds(x, y)) driven[raw.index(x, y)] = 1;
+      return false;
+    });
+  }
+  last_robot = robot;
 }
 
 void PlannerCore::updateTopology(const CycleDelta& d, bool reset, std::vector<GvdNode>& added,

@@ -204,6 +204,40 @@ TEST(GvdtgPlannerTest, AClosedPassageWatchedInVainIsGivenUpForTheNextOne) {
   EXPECT_EQ(planner.plan({closed, at_second, 5.0 + 2.0 * internal::kWatchPassageS}).status, PlanStatus::Stuck);
 }
 
+TEST(GvdtgPlannerTest, AClosedPassageTheRobotCameThroughIsWatchedFirst) {
+  // The two openings of the test above, but the robot came in through the farther one (y =
+  // 2.25-2.75 m), from beyond the wall: with both closed it watches that one first, though the
+  // search over every once-Free cell reaches the nearer one first (the test above). After
+  // kWatchPassageS in vain it watches the nearer one.
+  OccupancyGrid open = room(100, 60, 70);
+  for (int y = 2; y < 58; ++y) {
+    if ((y >= 20 && y < 30) || (y >= 45 && y < 55)) continue;
+    open(40, y) = CellState::Occupied;
+    open(41, y) = CellState::Occupied;
+  }
+  OccupancyGrid closed = open;
+  for (int y = 2; y < 58; ++y) {
+    closed(40, y) = CellState::Occupied;
+    closed(41, y) = CellState::Occupied;
+  }
+  GvdtgPlanner planner;
+  planner.plan({open, Pose2{2.6, 2.5, M_PI}, 0.0});
+  planner.plan({open, Pose2{1.8, 2.5, M_PI}, 1.0});
+  planner.plan({open, Pose2{1.0, 2.5, M_PI}, 2.0});
+  ASSERT_EQ(planner.plan({open, Pose2{1.0, 1.5, 0.0}, 3.0}).status, PlanStatus::Goal);
+  const Plan first = planner.plan({closed, Pose2{1.0, 1.5, 0.0}, 4.0});
+  ASSERT_EQ(first.status, PlanStatus::Goal) << first.reason;
+  EXPECT_TRUE(first.reason.starts_with("watching a closed passage at (2.0")) << first.reason;
+  EXPECT_GT(first.goal.y, 2.1);
+  EXPECT_LT(first.goal.y, 2.9);
+  expectPathClear(closed, first.path, 0.105);
+  const Pose2 at_first{first.goal.x, first.goal.y, 0.0};
+  EXPECT_EQ(planner.plan({closed, at_first, 5.0}).status, PlanStatus::Stuck);
+  const Plan second = planner.plan({closed, at_first, 6.0 + internal::kWatchPassageS});
+  ASSERT_EQ(second.status, PlanStatus::Goal) << second.reason;
+  EXPECT_LT(second.goal.y, 1.6);
+}
+
 TEST(GvdtgPlannerTest, BlacklistedFrontiersAreRecheckedOnceBeforeEndingStuck) {
   // The room of DoneInFullyKnownRoom with one opening in its top wall to unknown: a single frontier
   // the robot disk reaches. The driver reports its goal failed until both the GVD-TG selector and

@@ -24,7 +24,9 @@ std::optional<Plan> recheckBeforeEnd(PlannerCore& core, Point2 robot);
 /// within kWatchingM of that cell already. A passage watched for kWatchPassageS that stays closed
 /// is given up (PlannerCore::watched) and the next one looked for: the robot's map marks more
 /// once-Free cells Occupied than doors (a person who stood still, walls a loop closure moved), and
-/// the nearest such cell can keep it from the door that will open.
+/// the nearest such cell can keep it from the door that will open. The search first opens only
+/// the closed cells near the robot's own way (PlannerCore::driven), the doors it came through,
+/// and every once-Free cell only when that finds no frontier beyond.
 std::optional<Plan> watchClosedPassage(PlannerCore& core, Point2 robot);
 inline constexpr double kWatchingM = 0.3;
 inline constexpr double kWatchPassageS = 20.0;

@@ -96,6 +96,11 @@ class PlannerCore {
   /// Per raw-map cell: 1 once it was seen Free. An Occupied cell that was Free is a passage that
   /// closed (a door, a person standing): watchClosedPassage() looks at those before the end.
   std::vector<std::uint8_t> seen_free;
+  /// Per raw-map cell: 1 once the robot's centre passed within kDrivenM of it. A closed passage
+  /// among those cells is one the robot came through: watchClosedPassage() looks at those first.
+  std::vector<std::uint8_t> driven;
+  static constexpr double kDrivenM = 0.3;
+  std::optional<Point2> last_robot;  ///< the robot's position at the last cycle, for driven
   /// Closed passages the robot stood watching (watchClosedPassage()), since when, and whether it
   /// gave them up; forgotten once a frontier is a target again.
   struct WatchedPassage {
@@ -116,6 +121,8 @@ class PlannerCore {
   void updateFrontiers(const OccupancyGrid& map, const CycleDelta& d, bool reset, const std::vector<GvdNode>& added,
                        std::vector<GvdNode>& nodes);
   void noteSeenFree(const MapDelta& raw_delta);
+  /// Marks `driven` along the robot's way since the last cycle.
+  void noteDriven(const MapDelta& raw_delta, Point2 robot);
 };
 
 }  // namespace gvdtg::planner::internal

@@ -11,6 +11,7 @@
 
 #include "gvdtg/frontier/frontier_reach.hpp"
 #include "gvdtg/frontier/grid_frontiers.hpp"
+#include "gvdtg/grid/footprint.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
 
 namespace gvdtg::planner::internal {
@@ -153,12 +154,18 @@ std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std:
       openedMap(raw, core.seen_free, driven_only ? &core.driven : nullptr, given_up);
   if (!opened) return std::nullopt;
   const frontier::NearestTargetParams& fp = core.fallback.params();
-  const CellIndex f = frontierBeyond(raw, *opened, robot, fp);
-  if (f.x < 0) return std::nullopt;
   const std::vector<std::uint8_t> real_mask = inflate(raw, fp.inflation_m, /*unknown_blocks=*/true);
   const Passable real = passableFromMask(raw, real_mask);
+  // A robot by a door jamb stands inside the inflation band, where no frontier is reachable and
+  // it has no component: the search starts from the cell it slides out to, as every planner's
+  // escape does.
+  const std::optional<CellIndex> out_of_band = EscapeSearch().find(raw, real, start);
+  if (!out_of_band) return std::nullopt;
+  const Point2 from = *out_of_band == start ? robot : raw.cellToWorld(*out_of_band);
+  const CellIndex f = frontierBeyond(raw, *opened, from, fp);
+  if (f.x < 0) return std::nullopt;
   const std::vector<int> labels = labelComponents(raw, real);
-  const int mine = labels[raw.index(start.x, start.y)];
+  const int mine = labels[raw.index(out_of_band->x, out_of_band->y)];
   if (mine < 0) return std::nullopt;
   const std::vector<std::uint8_t> open_mask = inflate(*opened, fp.inflation_m, /*unknown_blocks=*/true);
   const std::optional<WayOut> w = wayOut(raw, *opened, passableFromMask(*opened, open_mask), labels, mine, f,
@@ -167,7 +174,7 @@ std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std:
   const CellIndex stand = raw.cellOf(w->stand);
   Watch out{raw.cellToWorld(stand), raw.cellToWorld(w->passage), raw.cellToWorld(f), {robot}};
   if (distance(out.goal, robot) < kWatchingM) return out;  // there already: no path needed
-  const GridPath way = aStar(raw, start, stand, real);
+  const GridPath way = aStar(raw, *out_of_band, stand, real);
   if (!way.found()) return std::nullopt;
   for (const Point2& p : toWorld(raw, shortcutPath(way.cells, real))) out.path.push_back(p);
   return out;

@@ -170,6 +170,32 @@ TEST(GvdtgPlannerTest, ADoorSeenOpenThatClosedIsWatchedBeforeEndingStuck) {
   EXPECT_EQ(never_open.plan({closed, robot, 0.0}).status, PlanStatus::Stuck);
 }
 
+TEST(GvdtgPlannerTest, ARobotInsideTheInflationBandStillWatchesTheDoor) {
+  // The door test with the robot 5 cm from the wall below the door (x = 1.95 m, inside the
+  // 0.155 m inflation band), as a robot stops by a door jamb: no frontier is reachable from its
+  // own cell, so the search starts from the cell it slides out to, and it is sent to watch.
+  OccupancyGrid open = room(100, 60, 70);
+  for (int y = 2; y < 58; ++y) {
+    if (y >= 20 && y < 30) continue;
+    open(40, y) = CellState::Occupied;
+    open(41, y) = CellState::Occupied;
+  }
+  OccupancyGrid closed = open;
+  for (int y = 20; y < 30; ++y) {
+    closed(40, y) = CellState::Occupied;
+    closed(41, y) = CellState::Occupied;
+  }
+  const Pose2 jamb{1.95, 0.6, M_PI / 2};
+  GvdtgPlanner planner;
+  ASSERT_EQ(planner.plan({open, jamb, 0.0}).status, PlanStatus::Goal);
+  const Plan p = planner.plan({closed, jamb, 1.0});
+  ASSERT_EQ(p.status, PlanStatus::Goal) << p.reason;
+  EXPECT_TRUE(p.reason.starts_with("watching a closed passage at (2.0")) << p.reason;
+  EXPECT_NEAR(p.goal.x, 1.825, 0.051);
+  EXPECT_GT(p.goal.y, 0.9);
+  EXPECT_LT(p.goal.y, 1.6);
+}
+
 TEST(GvdtgPlannerTest, AClosedPassageWatchedInVainIsGivenUpForTheNextOne) {
   // The wall of the door test with two openings seen open and then closed: y = 1.0-1.5 m (the
   // nearer to the robot) and y = 2.25-2.75 m. The robot watches the nearer one; after

@@ -137,22 +137,20 @@ std::optional<WayOut> wayOut(const OccupancyGrid& raw, const OccupancyGrid& open
 }
 
 // One search of watchClosedPassage(): the stand cell facing the first passage on the way out to a
-// frontier beyond closed cells (those near `given_up` stay closed; with `driven_only`, only those
-// near the robot's own way open), with the path there.
+// frontier beyond closed cells (those near `given_up` stay closed), with the path there. The
+// closed cells near the robot's own way are opened first, every once-Free cell only when those
+// lead to no frontier: a door the robot came through is the one way out known to fit it, where
+// the other once-Free cells may be a wall that pose drift or a loop closure moved.
 struct Watch {
   Point2 goal, passage, beyond;
   std::vector<Point2> path;
 };
-std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std::vector<Point2>& given_up,
-                               bool driven_only) {
+std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std::vector<Point2>& given_up) {
   const OccupancyGrid& raw = core.maps.raw();
   const CellIndex start = raw.worldToCell(robot);
   if (raw.empty() || core.seen_free.size() != raw.size() || core.driven.size() != raw.size() || !raw.inBounds(start)) {
     return std::nullopt;
   }
-  const std::optional<OccupancyGrid> opened =
-      openedMap(raw, core.seen_free, driven_only ? &core.driven : nullptr, given_up);
-  if (!opened) return std::nullopt;
   const frontier::NearestTargetParams& fp = core.fallback.params();
   const std::vector<std::uint8_t> real_mask = inflate(raw, fp.inflation_m, /*unknown_blocks=*/true);
   const Passable real = passableFromMask(raw, real_mask);
@@ -162,22 +160,28 @@ std::optional<Watch> findWatch(const PlannerCore& core, Point2 robot, const std:
   const std::optional<CellIndex> out_of_band = EscapeSearch().find(raw, real, start);
   if (!out_of_band) return std::nullopt;
   const Point2 from = *out_of_band == start ? robot : raw.cellToWorld(*out_of_band);
-  const CellIndex f = frontierBeyond(raw, *opened, from, fp);
-  if (f.x < 0) return std::nullopt;
-  const std::vector<int> labels = labelComponents(raw, real);
-  const int mine = labels[raw.index(out_of_band->x, out_of_band->y)];
-  if (mine < 0) return std::nullopt;
-  const std::vector<std::uint8_t> open_mask = inflate(*opened, fp.inflation_m, /*unknown_blocks=*/true);
-  const std::optional<WayOut> w = wayOut(raw, *opened, passableFromMask(*opened, open_mask), labels, mine, f,
-                                         fp.inflation_m / raw.resolution() + 1.5);
-  if (!w) return std::nullopt;
-  const CellIndex stand = raw.cellOf(w->stand);
-  Watch out{raw.cellToWorld(stand), raw.cellToWorld(w->passage), raw.cellToWorld(f), {robot}};
-  if (distance(out.goal, robot) < kWatchingM) return out;  // there already: no path needed
-  const GridPath way = aStar(raw, *out_of_band, stand, real);
-  if (!way.found()) return std::nullopt;
-  for (const Point2& p : toWorld(raw, shortcutPath(way.cells, real))) out.path.push_back(p);
-  return out;
+  std::optional<std::vector<int>> labels;  // flooded once, when a frontier lies beyond
+  for (const std::vector<std::uint8_t>* only : {&core.driven, static_cast<const std::vector<std::uint8_t>*>(nullptr)}) {
+    const std::optional<OccupancyGrid> opened = openedMap(raw, core.seen_free, only, given_up);
+    if (!opened) continue;
+    const CellIndex f = frontierBeyond(raw, *opened, from, fp);
+    if (f.x < 0) continue;
+    if (!labels) labels = labelComponents(raw, real);
+    const int mine = (*labels)[raw.index(out_of_band->x, out_of_band->y)];
+    if (mine < 0) return std::nullopt;
+    const std::vector<std::uint8_t> open_mask = inflate(*opened, fp.inflation_m, /*unknown_blocks=*/true);
+    const std::optional<WayOut> w = wayOut(raw, *opened, passableFromMask(*opened, open_mask), *labels, mine, f,
+                                           fp.inflation_m / raw.resolution() + 1.5);
+    if (!w) continue;
+    const CellIndex stand = raw.cellOf(w->stand);
+    Watch out{raw.cellToWorld(stand), raw.cellToWorld(w->passage), raw.cellToWorld(f), {robot}};
+    if (distance(out.goal, robot) < kWatchingM) return out;  // there already: no path needed
+    const GridPath way = aStar(raw, *out_of_band, stand, real);
+    if (!way.found()) continue;
+    for (const Point2& p : toWorld(raw, shortcutPath(way.cells, real))) out.path.push_back(p);
+    return out;
+  }
+  return std::nullopt;
 }
 }  // namespace
 
@@ -202,10 +206,7 @@ std::optional<Plan> watchClosedPassage(PlannerCore& core, Point2 robot) {
     if (w.given_up) given_up.push_back(w.at);
   // Each round gives one passage up at most; a handful of rounds is plenty per cycle.
   for (int round = 0; round < 4; ++round) {
-    // A door the robot came through first: it is the one way out known to fit the robot, where
-    // the other once-Free cells may be a wall that pose drift or a loop closure moved.
-    std::optional<Watch> w = findWatch(core, robot, given_up, /*driven_only=*/true);
-    if (!w) w = findWatch(core, robot, given_up, /*driven_only=*/false);
+    const std::optional<Watch> w = findWatch(core, robot, given_up);
     if (!w) return std::nullopt;
     if (distance(w->goal, robot) < kWatchingM) {
       auto it = std::find_if(core.watched.begin(), core.watched.end(), [&](const PlannerCore::WatchedPassage& p) {

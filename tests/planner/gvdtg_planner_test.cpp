@@ -10,6 +10,8 @@
 #include <cmath>
 #include <random>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "gvdtg/common/error.hpp"
 #include "gvdtg/grid/grid_algorithms.hpp"
@@ -136,6 +138,22 @@ TEST(GvdtgPlannerTest, StuckWhenTheOnlyFrontierIsBehindASlit) {
   }
 }
 
+// The slit test's wall (x = 40..41, y = 2..57) with openings in cell rows [first, second): the
+// map with them open, and the same map with them closed. Beyond the wall, unknown at x >= 70.
+std::pair<OccupancyGrid, OccupancyGrid> wallWithDoors(const std::vector<std::pair<int, int>>& doors) {
+  OccupancyGrid open = room(100, 60, 70);
+  OccupancyGrid closed = open;
+  for (int y = 2; y < 58; ++y) {
+    const bool door =
+        std::any_of(doors.begin(), doors.end(), [&](const auto& d) { return y >= d.first && y < d.second; });
+    for (const int x : {40, 41}) {
+      if (!door) open(x, y) = CellState::Occupied;
+      closed(x, y) = CellState::Occupied;
+    }
+  }
+  return {std::move(open), std::move(closed)};
+}
+
 TEST(GvdtgPlannerTest, ADoorSeenOpenThatClosedIsWatchedBeforeEndingStuck) {
   // The wall of the slit test with a door 0.5 m wide (cells y = 20..29, 1.0-1.5 m) that the first
   // map shows open and the second closed; beyond it free space up to unknown at x >= 70. With the
@@ -143,17 +161,7 @@ TEST(GvdtgPlannerTest, ADoorSeenOpenThatClosedIsWatchedBeforeEndingStuck) {
   // its side of the map faces the door, the edge of the inflated wall (0.155 m off the wall at
   // x = 2.0 m: cell 36, centre 1.825 m), to see it open again. Standing there it is Stuck (the
   // episode's stuck wait); a wall never seen open leaves it Stuck at once.
-  OccupancyGrid open = room(100, 60, 70);
-  for (int y = 2; y < 58; ++y) {
-    if (y >= 20 && y < 30) continue;
-    open(40, y) = CellState::Occupied;
-    open(41, y) = CellState::Occupied;
-  }
-  OccupancyGrid closed = open;
-  for (int y = 20; y < 30; ++y) {
-    closed(40, y) = CellState::Occupied;
-    closed(41, y) = CellState::Occupied;
-  }
+  const auto [open, closed] = wallWithDoors({{20, 30}});
   const Pose2 robot{1.0, 1.5, 0.0};
   GvdtgPlanner planner;
   ASSERT_EQ(planner.plan({open, robot, 0.0}).status, PlanStatus::Goal);
@@ -174,17 +182,7 @@ TEST(GvdtgPlannerTest, ARobotInsideTheInflationBandStillWatchesTheDoor) {
   // The door test with the robot 5 cm from the wall below the door (x = 1.95 m, inside the
   // 0.155 m inflation band), as a robot stops by a door jamb: no frontier is reachable from its
   // own cell, so the search starts from the cell it slides out to, and it is sent to watch.
-  OccupancyGrid open = room(100, 60, 70);
-  for (int y = 2; y < 58; ++y) {
-    if (y >= 20 && y < 30) continue;
-    open(40, y) = CellState::Occupied;
-    open(41, y) = CellState::Occupied;
-  }
-  OccupancyGrid closed = open;
-  for (int y = 20; y < 30; ++y) {
-    closed(40, y) = CellState::Occupied;
-    closed(41, y) = CellState::Occupied;
-  }
+  const auto [open, closed] = wallWithDoors({{20, 30}});
   const Pose2 jamb{1.95, 0.6, M_PI / 2};
   GvdtgPlanner planner;
   ASSERT_EQ(planner.plan({open, jamb, 0.0}).status, PlanStatus::Goal);
@@ -200,17 +198,7 @@ TEST(GvdtgPlannerTest, AClosedPassageWatchedInVainIsGivenUpForTheNextOne) {
   // The wall of the door test with two openings seen open and then closed: y = 1.0-1.5 m (the
   // nearer to the robot) and y = 2.25-2.75 m. The robot watches the nearer one; after
   // kWatchPassageS in vain it goes to watch the other, and after that one too it is Stuck.
-  OccupancyGrid open = room(100, 60, 70);
-  for (int y = 2; y < 58; ++y) {
-    if ((y >= 20 && y < 30) || (y >= 45 && y < 55)) continue;
-    open(40, y) = CellState::Occupied;
-    open(41, y) = CellState::Occupied;
-  }
-  OccupancyGrid closed = open;
-  for (int y = 2; y < 58; ++y) {
-    closed(40, y) = CellState::Occupied;
-    closed(41, y) = CellState::Occupied;
-  }
+  const auto [open, closed] = wallWithDoors({{20, 30}, {45, 55}});
   GvdtgPlanner planner;
   ASSERT_EQ(planner.plan({open, Pose2{1.0, 1.5, 0.0}, 0.0}).status, PlanStatus::Goal);
   const Plan first = planner.plan({closed, Pose2{1.0, 1.5, 0.0}, 1.0});
@@ -235,17 +223,7 @@ TEST(GvdtgPlannerTest, AClosedPassageTheRobotCameThroughIsWatchedFirst) {
   // 2.25-2.75 m), from beyond the wall: with both closed it watches that one first, though the
   // search over every once-Free cell reaches the nearer one first (the test above). After
   // kWatchPassageS in vain it watches the nearer one.
-  OccupancyGrid open = room(100, 60, 70);
-  for (int y = 2; y < 58; ++y) {
-    if ((y >= 20 && y < 30) || (y >= 45 && y < 55)) continue;
-    open(40, y) = CellState::Occupied;
-    open(41, y) = CellState::Occupied;
-  }
-  OccupancyGrid closed = open;
-  for (int y = 2; y < 58; ++y) {
-    closed(40, y) = CellState::Occupied;
-    closed(41, y) = CellState::Occupied;
-  }
+  const auto [open, closed] = wallWithDoors({{20, 30}, {45, 55}});
   GvdtgPlanner planner;
   planner.plan({open, Pose2{2.6, 2.5, M_PI}, 0.0});
   planner.plan({open, Pose2{1.8, 2.5, M_PI}, 1.0});

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <limits>
 #include <queue>
@@ -331,6 +332,60 @@ std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source, co
   std::vector<float> dist(grid.size(), std::numeric_limits<float>::infinity());
   for (std::size_t i = 0; i < dist.size(); ++i) dist[i] = static_cast<float>(ws.at(i));
   return dist;
+}
+
+std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source,
+                                 const std::vector<std::uint8_t>& passable) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<float> out(grid.size(), std::numeric_limits<float>::infinity());
+  if (passable.size() != grid.size() || !grid.inBounds(source) || !passable[grid.index(source)]) return out;
+  // The distances are kept in double, as in the predicate version, so that both give the same
+  // floats; the buffer is reused per thread (a fresh one per call cost more in page faults than
+  // the search).
+  thread_local std::vector<double> g;
+  g.assign(grid.size(), inf);
+  const int w = grid.width(), h = grid.height();
+  const auto ok = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && passable[grid.index(x, y)]; };
+  // Dijkstra with one FIFO queue per step cost: the cells leave in order of distance, so each
+  // queue receives its entries (distance popped + its step) in order, and the nearer of the two
+  // heads is the heap's minimum; O(1) per cell instead of a heap's O(log n).
+  struct Entry {
+    double g;
+    std::size_t idx;
+  };
+  thread_local std::vector<Entry> queue[2];
+  std::size_t head[2] = {0, 0};
+  queue[0].clear();
+  queue[1].clear();
+  const std::size_t s = grid.index(source);
+  g[s] = 0.0;
+  queue[0].push_back({0.0, s});
+  for (;;) {
+    const bool has0 = head[0] < queue[0].size(), has1 = head[1] < queue[1].size();
+    if (!has0 && !has1) break;
+    const int q = !has1 || (has0 && queue[0][head[0]].g <= queue[1][head[1]].g) ? 0 : 1;
+    const Entry cur = queue[q][head[q]++];
+    if (cur.g > g[cur.idx]) continue;
+    out[cur.idx] = static_cast<float>(cur.g);
+    const CellIndex c = grid.cellOf(cur.idx);
+    bool straight[4];
+    for (int k = 0; k < 4; ++k) straight[k] = ok(c.x + kDx[k], c.y + kDy[k]);
+    for (int k = 0; k < 8; ++k) {
+      // kDx/kDy: 0..3 the straight moves (+x, −x, +y, −y), 4..7 the diagonals, each allowed only
+      // when both straight neighbours it passes are (no corner cutting).
+      if (k < 4 ? !straight[k]
+                : !(ok(c.x + kDx[k], c.y + kDy[k]) && straight[kDx[k] > 0 ? 0 : 1] && straight[kDy[k] > 0 ? 2 : 3])) {
+        continue;
+      }
+      const std::size_t ni = grid.index(c.x + kDx[k], c.y + kDy[k]);
+      const double ng = cur.g + stepCost(k);
+      if (ng < g[ni]) {
+        g[ni] = ng;
+        queue[k < 4 ? 0 : 1].push_back({ng, ni});
+      }
+    }
+  }
+  return out;
 }
 
 void distanceField(const OccupancyGrid& grid, CellIndex source, const Passable& passable, double max_distance,

@@ -30,7 +30,9 @@ RobotReach::RobotReach(const OccupancyGrid& map, Point2 robot, double inflation_
     }
     blocked_[ri] = 2;
   }
-  field_ = distanceField(map, robot_, predicate());
+  std::vector<std::uint8_t> pass(blocked_.size());
+  for (std::size_t i = 0; i < pass.size(); ++i) pass[i] = blocked_[i] != 1 ? 1 : 0;
+  field_ = distanceField(map, robot_, pass);
   approach_offsets_ = diskOffsets(inflation_m / map.resolution() + 1.5);
 }
 

@@ -201,6 +201,32 @@ TEST(DistanceFieldTest, AWorkspaceReusedAcrossSearchesGivesTheFreshFields) {
   }
 }
 
+TEST(DistanceFieldTest, TheMaskVersionGivesThePredicateVersionsFieldBitForBit) {
+  // Random grids, sources anywhere (blocked ones too): the same float in every cell, infinities
+  // included. A diagonal through a blocked corner cell is the move rule most easily got wrong, so
+  // the grids are dense with single blocked cells.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> density(0.05, 0.45);
+  int compared = 0;
+  for (int k = 0; k < 60; ++k) {
+    const OccupancyGrid g = randomGrid(rng, 37, 23, density(rng));
+    std::vector<std::uint8_t> mask(g.size());
+    for (int y = 0; y < g.height(); ++y) {
+      for (int x = 0; x < g.width(); ++x) mask[g.index(x, y)] = g.isFree(x, y) ? 1 : 0;
+    }
+    std::uniform_int_distribution<int> dx(0, g.width() - 1), dy(0, g.height() - 1);
+    const CellIndex a{dx(rng), dy(rng)};
+    const std::vector<float> by_predicate = distanceField(g, a, [&](int x, int y) { return g.isFree(x, y); });
+    const std::vector<float> by_mask = distanceField(g, a, mask);
+    ASSERT_EQ(by_mask.size(), by_predicate.size());
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      ASSERT_EQ(by_mask[i], by_predicate[i]) << "k=" << k << " i=" << i;
+      compared += std::isfinite(by_mask[i]) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(compared, 10000);
+}
+
 TEST(MapDeltaTest, ReportsChangedCellsAndBox) {
   OccupancyGrid a(10, 10, 0.05), b(10, 10, 0.05);
   b(2, 3) = CellState::Free;

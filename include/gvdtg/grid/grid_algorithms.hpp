@@ -107,6 +107,11 @@ GridPath bidirectionalAStar(const OccupancyGrid& grid, CellIndex start, CellInde
 std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source, const Passable& passable,
                                  double max_distance = std::numeric_limits<double>::infinity());
 
+/// distanceField() over a mask, `passable[i]` != 0 where the cell may be entered: the same field
+/// (bit for bit) without a predicate call per neighbour, for the whole-map searches of every cycle.
+std::vector<float> distanceField(const OccupancyGrid& grid, CellIndex source,
+                                 const std::vector<std::uint8_t>& passable);
+
 /// The buffers of distanceField() kept between calls on one grid, so that a call costs the cells
 /// it reaches, not the grid (many short searches on a large map).
 class DistanceFieldWorkspace {

@@ -271,7 +271,7 @@ class Episode {
     const OccupancyGrid& seen = plannerMap();
     const auto t0 = std::chrono::steady_clock::now();
     // The map-sized debug layers only when an observer may draw or record them.
-    Plan plan = planner_.plan(PlanRequest{seen, believed(), t, changed, static_cast<bool>(observer_)});
+    Plan plan = planner_.plan(PlanRequest{seen, leading(), t, changed, static_cast<bool>(observer_)});
     plan_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ++m.replans;
     m.layer_counts.push_back(
@@ -360,6 +360,12 @@ class Episode {
 
   // The pose the planner and the follower act on: the true one, or the drifting estimate.
   const Pose2& believed() const { return drift_ ? drift_->estimate() : pose_; }
+  // The pose the planner is told: a robot backing up (follower.reverse) travels towards its back,
+  // and the planners' heading terms are about the way it travels.
+  Pose2 leading() const {
+    const Pose2& b = believed();
+    return follower_.backward() ? Pose2{b.x, b.y, wrapAngle(b.yaw + M_PI)} : b;
+  }
 
   // Pose drift's events due at `t`; after a loop closure the planner's map is the one built from
   // the true poses, as a SLAM back end re-renders its map from corrected poses (the cells mapped

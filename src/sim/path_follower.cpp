@@ -66,7 +66,7 @@ void PathFollower::clear() {
 }
 
 double PathFollower::lookahead() const {
-  return std::clamp(last_.v * params_.lookahead_time_s, params_.min_lookahead_m, params_.max_lookahead_m);
+  return std::clamp(std::abs(last_.v) * params_.lookahead_time_s, params_.min_lookahead_m, params_.max_lookahead_m);
 }
 
 void PathFollower::advanceProjection(Point2 p) {
@@ -262,7 +262,7 @@ Twist PathFollower::pursue(const Pose2& pose, Point2 carrot, double err, double 
 Twist PathFollower::finish(Twist c, double dt_s) {
   if (params_.max_accel_mps2 > 0.0) {
     const double dv = params_.max_accel_mps2 * dt_s;
-    c.v = std::clamp(c.v, std::max(0.0, last_.v - dv), std::min(robot_.v_max_mps, last_.v + dv));
+    c.v = std::clamp(c.v, std::max(-robot_.v_max_mps, last_.v - dv), std::min(robot_.v_max_mps, last_.v + dv));
   }
   if (params_.max_angular_accel_radps2 > 0.0) {
     const double dw = params_.max_angular_accel_radps2 * dt_s;
@@ -276,13 +276,30 @@ Twist PathFollower::finish(Twist c, double dt_s) {
 Twist PathFollower::command(const Pose2& pose, double dt_s) {
   if (!(dt_s > 0.0)) throw InvalidParamsError("PathFollower::command(): dt_s must be > 0");
   if (reached_ || path_.empty()) return finish({}, dt_s);
+  // Driving backwards is driving forwards with the heading turned by π: the same ω, the opposite v,
+  // and every arc the same in the world.
+  const auto facing = [&] { return backward_ ? Pose2{pose.x, pose.y, wrapAngle(pose.yaw + M_PI)} : pose; };
+  std::optional<Twist> c = drive(facing(), dt_s, params_.reverse);
+  if (!c) {
+    // The path lies behind: the robot's other end faces it (within π/2), and it drives that way
+    // instead of turning round. After the flip the error is below π/2, so it never flips back at once.
+    backward_ = !backward_;
+    rotating_ = false;
+    turn_sign_ = 0;
+    c = drive(facing(), dt_s, false);
+  }
+  if (backward_) c->v = -c->v;
+  return finish(*c, dt_s);
+}
+
+std::optional<Twist> PathFollower::drive(const Pose2& pose, double dt_s, bool may_flip) {
   const Point2 p = pose.position();
   advanceProjection(p);
   const double remaining = path_.size() < 2 ? distance(p, path_.back()) : remainingLength();
   if (distance(p, path_.back()) < params_.goal_tolerance_m &&
       remaining < params_.goal_tolerance_m + params_.max_lookahead_m) {
     reached_ = true;
-    return finish({}, dt_s);
+    return Twist{};
   }
   const double look = lookahead();
   updateMargin(p, look);
@@ -320,11 +337,12 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
     }
     rotating_ = false;
     carrot_ = c;
-    return finish(cmd, dt_s);
+    return cmd;
   }
   // No drivable arc: turn towards the farthest carrot when the heading error was the reason,
   // towards the nearest one when an arc was blocked (off the path beside an obstacle, the straight
   // line to the nearest path point is the one most likely clear).
+  if (may_flip && !blocked && far_err && std::abs(*far_err) > 0.5 * M_PI) return std::nullopt;
   carrot_ = blocked ? near_carrot : far_carrot;
   double turn_err = blocked ? near_err : far_err.value_or(0.0);
   // A turn keeps the direction it began with until some carrot is drivable (or the goal moves):
@@ -349,10 +367,10 @@ Twist PathFollower::command(const Pose2& pose, double dt_s) {
     if (s > 1e-9) r = std::min(r, kTurnArcShare * d / (2.0 * s));
     for (; r >= kShortestTurnArcM; r *= kCarrotShrink) {
       const Twist arc{r * w_max, turn_err > 0.0 ? w_max : -w_max};
-      if (arcClear(pose, arc, r * std::abs(turn_err), margin_, dt_s)) return finish(arc, dt_s);
+      if (arcClear(pose, arc, r * std::abs(turn_err), margin_, dt_s)) return arc;
     }
   }
-  return finish({0.0, std::clamp(params_.rotate_gain * turn_err, -w_max, w_max)}, dt_s);
+  return Twist{0.0, std::clamp(params_.rotate_gain * turn_err, -w_max, w_max)};
 }
 
 }  // namespace gvdtg::sim

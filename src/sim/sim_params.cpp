@@ -159,6 +159,9 @@ void SimParams::validate() const {
   require(follower.approach_min_speed_mps <= robot.v_max_mps, "follower.approach_min_speed_mps",
           follower.approach_min_speed_mps, "<= robot.v_max_mps");
   require(lidar.range_max_m > robot.radius_m, "lidar.range_max_m", lidar.range_max_m, "> robot.radius_m");
+  // Backing into a blind cone leaves the target behind unseen until the robot stands on it.
+  require(!follower.reverse || lidar.fov_rad >= 2.0 * M_PI - 1e-9, "lidar.fov_rad", lidar.fov_rad,
+          "2π (a full circle) with follower.reverse");
 }
 
 }  // namespace gvdtg::sim

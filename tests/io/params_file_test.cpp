@@ -74,6 +74,10 @@ TEST(ParamsFileTest, SimSectionMapsOntoSimParams) {
   expectParamsError("sim: 3\n", {"sim", "mapping"});
   expectParamsError("sim: {robot: {radius_m: fat}}\n", {"sim.robot.radius_m", "number"});
   expectParamsError("sim: {lidar: {range_max_m: -1}}\n", {"p.yaml", "lidar.range_max_m"});
+  // Backing up needs a lidar that sees behind the robot.
+  expectParamsError("sim: {follower: {reverse: true}}\n", {"p.yaml", "lidar.fov_rad", "follower.reverse"});
+  EXPECT_TRUE(parseParams("sim: {follower: {reverse: true}, lidar: {fov_rad: 6.283185307179586}}\n", "p.yaml")
+                  .sim.follower.reverse);
 }
 
 TEST(ParamsFileTest, DumpRoundTripsAndShippedConfigLoads) {

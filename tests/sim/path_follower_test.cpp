@@ -50,8 +50,8 @@ Drive drive(PathFollower& f, Pose2 pose, double max_s = 120.0) {
   for (; r.time_s < max_s && !f.reached(); r.time_s += kDt) {
     const Twist c = f.command(pose, kDt);
     if (f.reached()) break;
-    EXPECT_GE(c.v, 0.0);
-    r.max_v = std::max(r.max_v, c.v);
+    EXPECT_GE(f.backward() ? -c.v : c.v, 0.0);  // the sign says which end leads
+    r.max_v = std::max(r.max_v, std::abs(c.v));
     r.max_abs_omega = std::max(r.max_abs_omega, std::abs(c.omega));
     if (c.v == 0.0 && c.omega != 0.0) r.in_place_s += kDt;
     r.poses.push_back(integrateUnicycle(pose, c.v, c.omega, 0.5 * kDt));
@@ -224,7 +224,9 @@ TEST(PathFollower, NeverExceedsLimitsAndReachesRandomPaths) {
   int reached = 0;
   const int trials = 200;
   for (int trial = 0; trial < trials; ++trial) {
-    PathFollower f(RobotParams{}, FollowerParams{});
+    FollowerParams params;
+    params.reverse = trial % 2 == 1;
+    PathFollower f(RobotParams{}, params);
     Pose2 pose{coord(rng), coord(rng), yaw(rng)};
     std::vector<Point2> path{pose.position()};
     const int n = count(rng);
@@ -249,7 +251,7 @@ TEST(PathFollowerMap, KeepsTheClearanceOnRandomMaps) {
   // Random rooms with scattered blocks and unknown patches and grid paths through them that keep
   // more than radius + clearance_m: the robot disk grown by clearance_m never overlaps an Occupied
   // cell and the bare disk never an Unknown one, at any step's end or midpoint; every path is
-  // driven to its end.
+  // driven to its end, forwards only or (every other trial) with `reverse`.
   const RobotParams robot;
   const FollowerParams params;
   std::mt19937 rng(11);
@@ -275,7 +277,9 @@ TEST(PathFollowerMap, KeepsTheClearanceOnRandomMaps) {
       c = n;
     }
     if (path.size() < 3) continue;
-    PathFollower f(robot, params);
+    FollowerParams mode = params;
+    mode.reverse = trial % 2 == 1;
+    PathFollower f(robot, mode);
     f.setMap(&room);
     f.setPath(path);
     const Point2 a = path[0], b = path[1];
@@ -388,6 +392,41 @@ TEST(PathFollowerMap, ARobotOnANoisyHitStillStopsShortOfTheWallAhead) {
   OccupancyGrid wall = freeBox(80, 40);
   fill(wall, 48, 0, 80, 40, CellState::Occupied);
   for (const Pose2& q : r.poses) ASSERT_FALSE(occupiedWithin(wall, q.position(), 0.105)) << q.x << ", " << q.y;
+}
+
+TEST(PathFollower, WithReverseDrivesAPathBehindItBackwards) {
+  // A straight path 2 m behind the robot. Forwards only, it first turns round (π at ω_max on its
+  // arc, then 2 m). With reverse it backs along it at once: every command has v < 0, the heading
+  // stays put, and it arrives sooner than the half turn alone takes.
+  const std::vector<Point2> behind{{0.0, 0.0}, {-2.0, 0.0}};
+  PathFollower forwards(RobotParams{}, FollowerParams{});
+  forwards.setPath(behind);
+  const Drive f = drive(forwards, {0.0, 0.0, 0.0});
+  ASSERT_TRUE(f.reached);
+  EXPECT_GT(f.time_s, M_PI / 0.3);
+  FollowerParams params;
+  params.reverse = true;
+  PathFollower backwards(RobotParams{}, params);
+  backwards.setPath(behind);
+  const Drive b = drive(backwards, {0.0, 0.0, 0.0});
+  ASSERT_TRUE(b.reached);
+  EXPECT_TRUE(backwards.backward());
+  for (const Twist& c : b.commands) EXPECT_LT(c.v, 0.0);
+  EXPECT_NEAR(b.end.yaw, 0.0, 1e-9);
+  EXPECT_LT(b.time_s, 2.0 / 0.3 + 1.0);
+  // A path ahead again (π off the back): its front leads again.
+  backwards.setPath({b.end.position(), b.end.position() + Point2{2.0, 0.0}});
+  const Drive on = drive(backwards, b.end);
+  ASSERT_TRUE(on.reached);
+  EXPECT_FALSE(backwards.backward());
+  for (const Twist& c : on.commands) EXPECT_GT(c.v, 0.0);
+  // A path within π/2 of the back keeps the robot backing (its heading error from the back is
+  // below the bound): no flip, it turns while backing.
+  PathFollower slanted(RobotParams{}, params);
+  slanted.setPath({{0.0, 0.0}, {-2.0, 0.8}});
+  const Twist c = slanted.command({0.0, 0.0, 0.0});
+  EXPECT_LT(c.v, 0.0);
+  EXPECT_LT(c.omega, 0.0);  // the back swings towards +y: the heading turns clockwise
 }
 
 TEST(PathFollower, EmptyPathIsReachedAndCommandsNothing) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "gvdtg/common/types.hpp"
@@ -13,7 +14,7 @@ namespace gvdtg::sim {
 
 /// A velocity command.
 struct Twist {
-  double v = 0.0;      ///< forward speed [m/s], in [0, v_max]
+  double v = 0.0;      ///< speed along the heading [m/s], in [0, v_max]; negative when driving backwards
   double omega = 0.0;  ///< turn rate [rad/s], in [-ω_max, ω_max]
 };
 
@@ -26,7 +27,9 @@ struct Twist {
 /// speed that is regulated by the curvature (scaled by r / min_turn_radius_m below that radius),
 /// by the clearance to seen obstacles (scaled below slow_clearance_m), by the distance left
 /// (scaled over approach_distance_m) and by the turn-rate limit (v·|κ| ≤ ω_max). It turns in place
-/// only while |e| exceeds rotate_enter_rad (until below rotate_exit_rad).
+/// only while |e| exceeds rotate_enter_rad (until below rotate_exit_rad). With `reverse`, a path
+/// behind the robot (|e| > π/2 where it would turn) is driven backwards instead, until it lies
+/// behind again.
 ///
 /// Safety (with the explored map, setMap()): the arc from the robot to the carrot must keep the
 /// robot disk grown by a margin off explored Occupied cells and the bare disk off Unknown ones;
@@ -58,6 +61,8 @@ class PathFollower {
   Point2 carrot() const { return carrot_; }
   /// The lookahead distance the next command() starts from [m].
   double lookahead() const;
+  /// True while the robot drives backwards (FollowerParams::reverse).
+  bool backward() const { return backward_; }
   /// The margin beyond the radius that the last command() kept off Occupied cells [m].
   double lastMargin() const { return margin_; }
 
@@ -87,6 +92,9 @@ class PathFollower {
   /// True when driving `c` from `pose` along its arc keeps poseClear() at the step's midpoint and
   /// end (held for dt_s) and on for `length` [m].
   bool arcClear(const Pose2& pose, const Twist& c, double length, double margin, double dt_s) const;
+  /// The command for a robot facing `pose.yaw`; nullopt when `may_flip` and the path lies behind
+  /// where it would have to turn (the other end faces it better).
+  std::optional<Twist> drive(const Pose2& pose, double dt_s, bool may_flip);
   /// The regulated command towards `carrot` (heading error `err`), before the acceleration limits.
   Twist pursue(const Pose2& pose, Point2 carrot, double err, double remaining);
   /// Applies the acceleration limits (when set) to `c` and remembers it.
@@ -98,7 +106,8 @@ class PathFollower {
   std::size_t segment_ = 0;
   double seg_t_ = 0.0;  // projection parameter on the current segment, in [0, 1]
   bool rotating_ = false;
-  int turn_sign_ = 0;  // direction of the turn under way (while rotating_), 0 = none chosen
+  bool backward_ = false;  // the robot's back leads (FollowerParams::reverse)
+  int turn_sign_ = 0;      // direction of the turn under way (while rotating_), 0 = none chosen
   bool reached_ = true;
   Twist last_{};
   Point2 carrot_{};

@@ -89,6 +89,7 @@ struct FollowerParams {
   double goal_tolerance_m = 0.1;          // > 0
   double max_accel_mps2 = 0.0;            // >= 0; 0 = unlimited (the paper's model)
   double max_angular_accel_radps2 = 0.0;  // >= 0; 0 = unlimited
+  bool reverse = false;                   // drive backwards along a path behind the robot instead of turning round
   void validate() const;
   /// The params-file keys of this struct (io::loadParams, gvdtg print-params).
   template <typename V>
@@ -109,6 +110,8 @@ struct FollowerParams {
     v.field("goal_tolerance_m", goal_tolerance_m, "goal reached within this distance [m]");
     v.field("max_accel_mps2", max_accel_mps2, "forward acceleration limit [m/s^2]; 0 = none");
     v.field("max_angular_accel_radps2", max_angular_accel_radps2, "turn acceleration limit [rad/s^2]; 0 = none");
+    v.field("reverse", reverse,
+            "drive backwards along a path behind the robot instead of turning round (a lidar seeing all round)");
   }
 };
 

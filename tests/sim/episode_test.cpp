@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -476,6 +477,57 @@ TEST(Episode, PathThroughASeenObstacleIsReportedBlocked) {
   ASSERT_EQ(planner.failures.size(), 1u);
   EXPECT_EQ(planner.failures[0], p.goal);
   EXPECT_LT(r.metrics.exploration_time_s, 1.0);  // reported right after the first plan
+}
+
+// Returns one plan every call and records the heading each request carried.
+class HeadingRecorder : public ExplorationPlanner {
+ public:
+  explicit HeadingRecorder(Plan p) : plan_(std::move(p)) {}
+  std::string_view name() const override { return "heading-recorder"; }
+  Plan plan(const PlanRequest& req) override {
+    yaws.push_back(req.robot.yaw);
+    return plan_;
+  }
+  void reportFailure(Point2, const std::string&) override {}
+  void reset() override {}
+  std::vector<double> yaws;
+
+ private:
+  Plan plan_;
+};
+
+TEST(Episode, ARobotBackingUpTellsThePlannerTheHeadingOfItsBack) {
+  // A goal 2.5 m behind the robot in a 4 m corridor. With reverse (and a full-circle lidar) it
+  // backs there: its own heading stays 0 while every request after the first says π, the way it
+  // travels. Forwards only it turns round, and the requests say what its heading says.
+  Plan p;
+  p.status = PlanStatus::Goal;
+  p.goal = {0.5, 1.0};
+  p.path = {{3.0, 1.0}, {0.5, 1.0}};
+  SimParams params;
+  params.lidar.fov_rad = 2.0 * M_PI;
+  params.follower.reverse = true;
+  params.episode.time_limit_s = 12.0;
+  params.episode.coverage_target = 1.0;  // the corridor is not "explored" before the drive
+  params.lidar.range_max_m = 1.0;
+  HeadingRecorder backing(p);
+  const EpisodeResult r = runEpisode(test::boxWorld(80, 40), {3.0, 1.0, 0.0}, backing, params);
+  const TrajectorySample& end = r.metrics.trajectory.back();
+  EXPECT_LT(distance({end.x, end.y}, p.goal), 0.15);
+  for (const TrajectorySample& s : r.metrics.trajectory) ASSERT_NEAR(s.yaw, 0.0, 1e-6) << "t " << s.t;
+  ASSERT_GE(backing.yaws.size(), 3u);
+  EXPECT_NEAR(backing.yaws.front(), 0.0, 1e-9);  // at rest, before the follower chose an end
+  for (std::size_t k = 1; k < backing.yaws.size(); ++k) EXPECT_NEAR(std::abs(backing.yaws[k]), M_PI, 1e-6) << k;
+  params.follower.reverse = false;
+  HeadingRecorder turning(p);
+  const EpisodeResult f = runEpisode(test::boxWorld(80, 40), {3.0, 1.0, 0.0}, turning, params);
+  EXPECT_GT(std::abs(f.metrics.trajectory.back().yaw), 2.0);
+  for (const double yaw : turning.yaws) {
+    const bool driven = std::any_of(f.metrics.trajectory.begin(), f.metrics.trajectory.end(),
+                                    [&](const TrajectorySample& s) { return s.yaw == yaw; });
+    EXPECT_TRUE(driven) << "a request heading " << yaw << " that the robot never had";
+  }
+  EXPECT_GT(std::abs(turning.yaws.back()), 2.0);
 }
 
 TEST(Episode, ReturnHomeDrivesBackToTheStart) {

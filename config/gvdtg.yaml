@@ -120,6 +120,7 @@ sim:
     goal_tolerance_m: 0.1  # goal reached within this distance [m]
     max_accel_mps2: 0  # forward acceleration limit [m/s^2]; 0 = none
     max_angular_accel_radps2: 0  # turn acceleration limit [rad/s^2]; 0 = none
+    reverse: false  # drive backwards along a path behind the robot instead of turning round (a lidar seeing all round)
   episode:
     dt_s: 0.1  # fixed simulation step [s], > 0
     replan_period_s: 1  # planner called at least this often [s], >= dt
